@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.25)
+project(luz VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(LUZ_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(LUZ_BUILD_BENCH "Build the Google Benchmark suites" ON)
+option(LUZ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(LUZ_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+# -ffp-contract=off: the host compiles the kernels' pure headers too, and fused multiply-adds
+# would make host results depend on the compiler's whims (and break watertight edge tests).
+add_compile_options(-Wall -Wextra -ffp-contract=off)
+if(LUZ_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(OpenCL REQUIRED)
+find_package(glm REQUIRED)
+# OpenImageIO through pkg-config: Debian's CMake config for it insists on its command-line tools
+# and on OpenCV's headers, neither of which Luz needs.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_package(nlohmann_json REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenSSL REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(kernels)
+add_subdirectory(scenes)
+add_subdirectory(host)
+add_subdirectory(reference)
+
+if(LUZ_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(LUZ_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+if(LUZ_FUZZ)
+  add_subdirectory(fuzz)
+endif()

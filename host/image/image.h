@@ -1,0 +1,22 @@
+// A film of linear RGB floats and what is done with one: written to disk (PNG sRGB or linear,
+// EXR linear float) and compared with another (the metrics the cross-checks assert on).
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace luz {
+
+struct Image {
+    int width = 0;
+    int height = 0;
+    std::vector<float> rgb;  // width·height·3, row 0 at the top
+
+    Image() = default;
+    Image(int w, int h) : width(w), height(h), rgb(static_cast<std::size_t>(w) * h * 3, 0.0f) {}
+    float* pixel(int x, int y) { return &rgb[(static_cast<std::size_t>(y) * width + x) * 3]; }
+    const float* pixel(int x, int y) const { return &rgb[(static_cast<std::size_t>(y) * width + x) * 3]; }
+};
+
+}  // namespace luz

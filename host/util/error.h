@@ -1,0 +1,26 @@
+// The two kinds of failure the `luz` command distinguishes by exit code:
+//   UserError     (exit 1): bad input or options; the message is one line that names the file
+//                 and, where there is one, the line: "scene.nff:12: sphere radius must be > 0".
+//   InternalError (exit 2): something that is not the user's fault (an OpenCL failure, a bug).
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace luz {
+
+class UserError : public std::runtime_error {
+public:
+    explicit UserError(const std::string& message) : std::runtime_error(message) {}
+    // "FILE:LINE: message" (LINE omitted when 0)
+    UserError(const std::string& file, int line, const std::string& message)
+        : std::runtime_error(file + (line > 0 ? ":" + std::to_string(line) : std::string()) +
+                             ": " + message) {}
+};
+
+class InternalError : public std::runtime_error {
+public:
+    explicit InternalError(const std::string& message) : std::runtime_error(message) {}
+};
+
+}  // namespace luz

@@ -1,0 +1,1 @@
+# kernel embedding: filled in with the kernels

@@ -1,0 +1,171 @@
+// Every struct that crosses the host/device boundary, defined once, compiled by both the host
+// (C++, with static_asserts on size and offsets below) and the kernels (OpenCL C; the device's
+// view of the same layout is checked at run time by the layout-probe kernel in the tests).
+//
+// Rules: no float3 in a buffer (float4 with a documented .w); integers never share a float4
+// with arithmetic (the .w lanes below hold floats only); 16-byte alignment for float4/int4.
+#pragma once
+
+#include "compat.h"
+
+// Primitive kinds, in the low 2 bits of a primitive id: id = index * 4 + kind. The index is
+// into the kind's array in BVH leaf order (planes: scene order). -1 is "no hit".
+#define LUZ_KIND_SPHERE 0
+#define LUZ_KIND_TRIANGLE 1
+#define LUZ_KIND_CONE 2
+#define LUZ_KIND_PLANE 3
+#define LUZ_NO_HIT (-1)
+
+// BVH leaf payload in a node's child slot: child = ~((first << 4) | (kind << 2) | (count - 1)),
+// always negative; first indexes the kind's primitive array, 1 <= count <= 4. An inner child is
+// the node's index (> 0). An empty slot has an inverted box (lo = +inf, hi = -inf) that no ray
+// hits, and child 0.
+#define LUZ_LEAF_MAX 4
+
+// A 4-wide BVH node: the four child boxes in structure-of-arrays form, so one float4 slab test
+// checks all four (the measured win on PoCL, see ARCHITECTURE.md).
+typedef struct LuzBvhNode {
+    float4 lo_x, lo_y, lo_z;  // lower corners of the four child boxes, a lane each
+    float4 hi_x, hi_y, hi_z;  // upper corners
+    int child[4];
+} LuzBvhNode;
+
+typedef struct LuzTriangle {
+    float4 p0, p1, p2;  // vertices, counter-clockwise from the front; .w = 0
+} LuzTriangle;
+
+// Per-triangle shading data, in the same (leaf) order as the LuzTriangle array.
+typedef struct LuzTriangleShading {
+    int normal[3];  // indices into the vertex-normal array, or -1 (flat)
+    int material;
+    int uv[3];      // indices into the uv array, or -1
+    int source;     // index of the triangle in the scene (meshes flattened in order)
+} LuzTriangleShading;
+
+typedef struct LuzCone {
+    float4 base;  // xyz base centre, w base radius
+    float4 apex;  // xyz apex centre, w apex radius
+} LuzCone;
+
+typedef struct LuzPlane {
+    float4 normal;  // xyz unit normal, w = dot(normal, point)
+    float4 u_axis;  // xyz, w = -dot(u_axis, point): u = dot(P, u_axis) + w
+    float4 v_axis;  // xyz, w = -dot(v_axis, point)
+    int material;
+    int pad[3];
+} LuzPlane;
+
+// Material, with the combination weights of scene.h already resolved by the host:
+//   I = w_local·local + w_mirror·I_mirror + w_trans·I_trans
+// and on total internal reflection the mirror ray's weight is w_mirror + w_trans.
+#define LUZ_SPEC_PHONG 0
+#define LUZ_SPEC_BLINN 1
+#define LUZ_TRANS_NONE 0
+#define LUZ_TRANS_STRAIGHT 1
+#define LUZ_TRANS_REFRACT 2
+#define LUZ_SHADE_FLAT 0
+#define LUZ_SHADE_GOURAUD 1
+#define LUZ_SHADE_PHONG 2
+typedef struct LuzMaterial {
+    float4 ka;            // rgb, w: ns (specular exponent)
+    float4 kd;            // rgb, w: kt (mask: fraction of pixels that drop the surface)
+    float4 ks;            // rgb, w: ior / ior_outside (relative index of the inside)
+    float4 w_local;       // rgb, w: 0
+    float4 w_mirror;      // rgb, w: 0
+    float4 w_trans;       // rgb, w: 0
+    float4 shadow_trans;  // rgb light an occluder lets through (0: opaque), w: 0
+    int specular;         // LUZ_SPEC_*
+    int transmission;     // LUZ_TRANS_*
+    int shading;          // LUZ_SHADE_*
+    int texture;          // index into the texture array, or -1
+    int mask;             // 1: screen-door surface
+    int pad[3];
+} LuzMaterial;
+
+#define LUZ_TEX_IMAGE 0
+#define LUZ_TEX_CHECKER 1
+typedef struct LuzTexture {
+    float4 colour_a;  // checker: rgb, w: squares per uv unit
+    float4 colour_b;  // checker: rgb, w: 0
+    int kind;         // LUZ_TEX_*
+    int width, height;
+    int offset;       // image: first texel in the texel array (float4 rgb, w = 0)
+} LuzTexture;
+
+#define LUZ_LIGHT_POINT 0
+#define LUZ_LIGHT_DIRECTIONAL 1
+#define LUZ_LIGHT_RECTANGLE 2
+#define LUZ_LIGHT_SPHERE 3
+typedef struct LuzLight {
+    float4 position;     // xyz point / rectangle corner / sphere centre; w: sphere radius
+    float4 intensity;    // rgb per sample point (the emitter's Il / samples), w: 0
+    float4 edge_u;       // rectangle edge; directional: xyz the unit direction towards the light
+    float4 edge_v;       // rectangle edge
+    float4 attenuation;  // a0, a1, a2, w: 0
+    int kind;            // LUZ_LIGHT_*
+    int samples;         // sample points (1 for point and directional)
+    int pad[2];
+} LuzLight;
+
+#define LUZ_SAMPLING_CENTRE 0
+#define LUZ_SAMPLING_CORNERS 1
+#define LUZ_SAMPLING_STRATIFIED 2
+// Scene-wide values, one per render, in constant memory.
+typedef struct LuzGlobals {
+    float4 eye;         // xyz, w: 0
+    float4 forward;     // unit view direction
+    float4 right;       // unit right · aspect · tan(fov/2)
+    float4 up;          // unit up · tan(fov/2)
+    float4 background;  // rgb
+    float4 ambient;     // rgb (Ia)
+    int width, height;  // image size in pixels
+    int sampling;       // LUZ_SAMPLING_*
+    int samples_per_axis;
+    int light_count;
+    int plane_count;
+    int max_depth;      // eye ray = 1
+    float cutoff;       // 0: off
+    int root;           // BVH root node, -1 when the BVH is empty
+    int opaque_shadows;
+    int pad[2];
+} LuzGlobals;
+
+// Ray counters by kind, summed per launch.
+#define LUZ_COUNT_EYE 0
+#define LUZ_COUNT_EYE_HIT 1
+#define LUZ_COUNT_SHADOW 2
+#define LUZ_COUNT_REFLECTED 3
+#define LUZ_COUNT_REFRACTED 4
+#define LUZ_COUNT_BAD_SAMPLES 5  // samples whose colour was NaN or Inf (written as black)
+#define LUZ_COUNT_KINDS 8
+
+// Stage-kernel records (the cross-checks and benchmarks).
+typedef struct LuzRay {
+    float4 origin;     // xyz, w: tmin
+    float4 direction;  // xyz (not necessarily unit), w: tmax
+} LuzRay;
+
+typedef struct LuzHit {
+    float t;
+    float u, v;  // barycentrics of p1 and p2 (triangles), or the shape's parameters
+    int prim;    // primitive id (see above), LUZ_NO_HIT on a miss
+} LuzHit;
+
+#ifndef __OPENCL_VERSION__
+#include <cstddef>
+// The host's view of the layout; the device's view is checked against these numbers by the
+// layout-probe test, so a change on either side fails loudly.
+static_assert(sizeof(LuzBvhNode) == 112 && alignof(LuzBvhNode) == 16);
+static_assert(offsetof(LuzBvhNode, hi_x) == 48 && offsetof(LuzBvhNode, child) == 96);
+static_assert(sizeof(LuzTriangle) == 48);
+static_assert(sizeof(LuzTriangleShading) == 32 && offsetof(LuzTriangleShading, uv) == 16);
+static_assert(sizeof(LuzCone) == 32);
+static_assert(sizeof(LuzPlane) == 64 && offsetof(LuzPlane, material) == 48);
+static_assert(sizeof(LuzMaterial) == 144 && offsetof(LuzMaterial, specular) == 112 &&
+              offsetof(LuzMaterial, mask) == 128);
+static_assert(sizeof(LuzTexture) == 48 && offsetof(LuzTexture, kind) == 32);
+static_assert(sizeof(LuzLight) == 96 && offsetof(LuzLight, kind) == 80);
+static_assert(sizeof(LuzGlobals) == 144 && offsetof(LuzGlobals, width) == 96 &&
+              offsetof(LuzGlobals, cutoff) == 124 && offsetof(LuzGlobals, root) == 128);
+static_assert(sizeof(LuzRay) == 32 && sizeof(LuzHit) == 16);
+#endif

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Installs every Debian package Luz needs to build, test and benchmark.
+# Idempotent: when everything is present it only runs one dpkg query and exits quietly.
+set -euo pipefail
+
+packages=(
+  # toolchain
+  cmake g++ make pkg-config clang
+  # OpenCL: the PoCL CPU device, the ICD loader, headers and C++ bindings
+  pocl-opencl-icd ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers clinfo
+  # libraries
+  libglm-dev libopenimageio-dev nlohmann-json3-dev libtinyobjloader-dev libcli11-dev libssl-dev
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev libembree-dev gnuplot-nox
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
+  [[ "$status" == "install ok installed" ]] || missing+=("$p")
+done
+
+if ((${#missing[@]} == 0)); then
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}" >&2
+sudo=""
+if [[ $(id -u) -ne 0 ]]; then sudo="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+if ! $sudo apt-get install -y --no-install-recommends "${missing[@]}" >/tmp/luz-apt.log 2>&1; then
+  $sudo apt-get update -q >>/tmp/luz-apt.log 2>&1
+  $sudo apt-get install -y --no-install-recommends "${missing[@]}" >>/tmp/luz-apt.log 2>&1 || {
+    echo "install-deps: apt-get failed; see /tmp/luz-apt.log" >&2
+    tail -n 20 /tmp/luz-apt.log >&2
+    exit 1
+  }
+fi

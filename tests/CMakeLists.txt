@@ -1,0 +1,21 @@
+include(GoogleTest)
+
+# Where tests find their inputs (absolute, never the working directory) and write what they
+# produce for a human to look at (images and difference images of failed comparisons).
+set(LUZ_TEST_OUTPUT_DIR "${CMAKE_BINARY_DIR}/test-output")
+file(MAKE_DIRECTORY "${LUZ_TEST_OUTPUT_DIR}")
+
+# luz_add_test(<name> SOURCES <files...> LIBS <libs...>)
+# One executable per area; each GoogleTest case becomes its own ctest entry.
+function(luz_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gmock GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/host ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE
+    LUZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    LUZ_TEST_OUTPUT_DIR="${LUZ_TEST_OUTPUT_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(scene)
