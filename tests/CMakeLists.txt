@@ -19,3 +19,4 @@ function(luz_add_test name)
 endfunction()
 
 add_subdirectory(scene)
+add_subdirectory(reference)

@@ -1,0 +1,1 @@
+# Reference-renderer tests (analytic scenes, SPD ray statistics).
