@@ -8,7 +8,7 @@ function(luz_embed)
   foreach(f IN LISTS E_FILES)
     list(APPEND deps "${E_BASE}/${f}")
   endforeach()
-  string(REPLACE ";" "\\;" files_arg "${E_FILES}")
+  string(REPLACE ";" "|" files_arg "${E_FILES}")
   add_custom_command(
     OUTPUT "${out}"
     COMMAND ${CMAKE_COMMAND} -DOUTPUT=${out} -DSYMBOL=${E_SYMBOL} -DBASE=${E_BASE}
