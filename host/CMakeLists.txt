@@ -1,1 +1,6 @@
 add_subdirectory(scene)
+
+# luz_image: films written and read through OpenImageIO, and image metrics.
+add_library(luz_image STATIC image/image_io.cpp)
+target_include_directories(luz_image PUBLIC ${PROJECT_SOURCE_DIR}/host)
+target_link_libraries(luz_image PRIVATE PkgConfig::OIIO)
