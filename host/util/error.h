@@ -14,8 +14,14 @@ public:
     explicit UserError(const std::string& message) : std::runtime_error(message) {}
     // "FILE:LINE: message" (LINE omitted when 0)
     UserError(const std::string& file, int line, const std::string& message)
-        : std::runtime_error(file + (line > 0 ? ":" + std::to_string(line) : std::string()) +
-                             ": " + message) {}
+        : std::runtime_error(located(file, line, message)) {}
+
+    static std::string located(const std::string& file, int line, const std::string& message) {
+        std::string s = file;
+        if (line > 0) s.append(":").append(std::to_string(line));
+        s.append(": ").append(message);
+        return s;
+    }
 };
 
 class InternalError : public std::runtime_error {
