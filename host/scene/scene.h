@@ -115,8 +115,12 @@ struct Texture {
 // Local shading at a hit (the seed's model, per RGB channel):
 //   local = Ka·Ia + Σ_lights f(d)·Il·[Kd·<N,L> + Ks·spec],
 //   spec  = <R,V>^ns with R = 2N<N,L> − L (Phong) or <N,H>^ns with H = (L+V)/|L+V| (Blinn).
-// N is the shading normal turned towards the incoming ray (every surface is two-sided), except
-// that the geometric side of a refractive surface decides entering or leaving.
+// N is the shading normal turned towards the incoming ray (every surface is two-sided): the
+// geometric normal decides the side — where <Ng, D> > 0 (the ray meets the back) both Ng and the
+// shading normal are negated, so an interpolated normal never flips alone at a silhouette — and
+// the same geometric side decides entering or leaving a refractive surface.
+// Textures are looked up where the lighting is evaluated: at the hit, or for Gouraud at each of
+// the three vertices (with the vertex's uv).
 //
 // How a hit combines its local colour with its secondary rays (combine = Seed, the native rule):
 //   None:         I = local + kr·I_mirror

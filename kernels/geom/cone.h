@@ -1,0 +1,81 @@
+// Ray intersection with an open truncated cone (a cylinder when the radii are equal), no caps,
+// as NFF's `c` defines it. With the axis unit a, base B, s the height along the axis and the
+// radius r(s) = r0 + k·s (k = (r1 − r0)/H), a point P is on the surface when
+//   |P⊥|² = r(s)²,  P⊥ = (P − B) − ((P − B)·a)·a,  0 <= s <= H.
+// Along the ray this is a quadratic in t, solved with the same stable form as the sphere.
+#pragma once
+
+#include "geom/vec.h"
+
+typedef struct ConeFrame {
+    float3 base, axis;  // axis unit
+    float height, r0, k;
+} ConeFrame;
+
+LUZ_INLINE ConeFrame cone_frame(float4 base, float4 apex) {
+    ConeFrame f;
+    const float3 h = f4_xyz(apex) - f4_xyz(base);
+    f.height = length3(h);
+    f.axis = h * (1.0f / f.height);
+    f.base = f4_xyz(base);
+    f.r0 = base.w;
+    f.k = (apex.w - base.w) / f.height;
+    return f;
+}
+
+// Nearest hit in (tmin, tmax) within the cone's height; *s_out gets the height fraction (0..1).
+LUZ_INLINE bool cone_intersect(float4 base, float4 apex, float3 o, float3 d, float tmin, float tmax,
+                               LUZ_PRIVATE float* t, LUZ_PRIVATE float* s_out) {
+    const ConeFrame f = cone_frame(base, apex);
+    const float3 w = o - f.base;
+    const float wa = dot3(w, f.axis), da = dot3(d, f.axis);
+    const float3 wp = w - f.axis * wa;  // perpendicular parts
+    const float3 dp = d - f.axis * da;
+    const float rw = f.r0 + f.k * wa;   // radius at the origin's height
+    const float qa = dot3(dp, dp) - f.k * f.k * da * da;
+    const float qb = dot3(wp, dp) - f.k * rw * da;  // half b
+    const float qc = dot3(wp, wp) - rw * rw;
+    float t0, t1;
+    if (qa == 0.0f) {
+        // The ray runs parallel to a line of the surface: the equation is linear. (A merely
+        // small qa is fine: the stable form then gives one finite root and one far away.)
+        if (qb == 0.0f) return false;
+        t0 = t1 = -qc / (2.0f * qb);
+    } else {
+        const float disc = qb * qb - qa * qc;
+        if (!(disc >= 0.0f)) return false;
+        const float q = -(qb + copysign(sqrt(disc), qb));
+        if (q == 0.0f) {
+            t0 = t1 = 0.0f;
+        } else {
+            t0 = qc / q;
+            t1 = q / qa;
+        }
+        if (t0 > t1) {
+            const float s = t0;
+            t0 = t1;
+            t1 = s;
+        }
+    }
+    for (int i = 0; i < 2; ++i) {
+        const float tc = i == 0 ? t0 : t1;
+        if (!(tc > tmin && tc < tmax)) continue;
+        const float s = wa + tc * da;
+        if (s < 0.0f || s > f.height) continue;
+        if (f.r0 + f.k * s < 0.0f) continue;  // the other nappe of the double cone
+        *t = tc;
+        *s_out = s / f.height;
+        return true;
+    }
+    return false;
+}
+
+// Outward unit normal at a point of the cone's surface: the gradient of |P⊥|² − r(s)².
+LUZ_INLINE float3 cone_normal(float4 base, float4 apex, float3 p) {
+    const ConeFrame f = cone_frame(base, apex);
+    const float3 w = p - f.base;
+    const float s = dot3(w, f.axis);
+    const float3 radial = w - f.axis * s;
+    const float r = f.r0 + f.k * s;
+    return safe_normalize3(radial - f.axis * (r * f.k));
+}

@@ -1,0 +1,30 @@
+// The seed's local illumination terms (MODEL.md): Lambert, Phong and Blinn highlights and the
+// distance attenuation f(d). Pure functions; dot products are clamped to max(0, ·) where they
+// multiply light.
+#pragma once
+
+#include "geom/vec.h"
+#include "shared/types.h"
+
+// f(d) = min(1, 1/(a0 + a1·d + a2·d²)); a denominator of 0 (a0 = 0 at d = 0) gives 1.
+LUZ_INLINE float attenuation_factor(float4 a, float d) {
+    const float denom = a.x + a.y * d + a.z * d * d;
+    return denom > 1.0f ? 1.0f / denom : 1.0f;
+}
+
+// <R,V>^ns with R = 2N<N,L> − L (Phong) or <N,H>^ns with H = (L+V)/|L+V| (Blinn).
+// N, L, V unit; <N,L> > 0 is the caller's precondition.
+LUZ_INLINE float specular_term(int model, float ns, float3 n, float3 l, float3 v) {
+    float c;
+    if (model == LUZ_SPEC_BLINN) {
+        const float3 h = l + v;
+        const float h2 = dot3(h, h);
+        if (!(h2 > 1e-30f)) return 0.0f;  // L = −V: no halfway vector, and no highlight
+        c = dot3(n, h) / sqrt(h2);
+    } else {
+        const float3 r = n * (2.0f * dot3(n, l)) - l;
+        c = dot3(r, v);
+    }
+    if (!(c > 0.0f)) return 0.0f;
+    return pow(fmin(c, 1.0f), ns);  // pow(x, 0) = 1 and x <= 1: no overflow for any ns
+}

@@ -1,0 +1,84 @@
+// The build options that specialise the kernels to a scene (host/render/build_options.cpp sets
+// them from the feature analysis; `luz render --verbose` prints them). A feature that is not
+// defined is compiled out. The sizes are always given by the host: they bound private arrays.
+#pragma once
+
+// Shapes
+#ifndef LUZ_HAS_SPHERES
+#define LUZ_HAS_SPHERES 0
+#endif
+#ifndef LUZ_HAS_TRIANGLES
+#define LUZ_HAS_TRIANGLES 0
+#endif
+#ifndef LUZ_HAS_CONES
+#define LUZ_HAS_CONES 0
+#endif
+#ifndef LUZ_HAS_PLANES
+#define LUZ_HAS_PLANES 0
+#endif
+// Lights (LUZ_LIGHT_COUNT, when defined, makes the light loop's bound a constant)
+#ifndef LUZ_HAS_POINT_LIGHTS
+#define LUZ_HAS_POINT_LIGHTS 0
+#endif
+#ifndef LUZ_HAS_DIRECTIONAL_LIGHTS
+#define LUZ_HAS_DIRECTIONAL_LIGHTS 0
+#endif
+#ifndef LUZ_HAS_RECTANGLE_LIGHTS
+#define LUZ_HAS_RECTANGLE_LIGHTS 0
+#endif
+#ifndef LUZ_HAS_SPHERE_LIGHTS
+#define LUZ_HAS_SPHERE_LIGHTS 0
+#endif
+#ifndef LUZ_HAS_ATTENUATION
+#define LUZ_HAS_ATTENUATION 0
+#endif
+// Specular models
+#ifndef LUZ_HAS_PHONG
+#define LUZ_HAS_PHONG 0
+#endif
+#ifndef LUZ_HAS_BLINN
+#define LUZ_HAS_BLINN 0
+#endif
+// Secondary rays and transparency
+#ifndef LUZ_HAS_REFLECTION
+#define LUZ_HAS_REFLECTION 0
+#endif
+#ifndef LUZ_HAS_REFRACTION
+#define LUZ_HAS_REFRACTION 0
+#endif
+#ifndef LUZ_HAS_STRAIGHT_TRANSMISSION
+#define LUZ_HAS_STRAIGHT_TRANSMISSION 0
+#endif
+#ifndef LUZ_HAS_MASK
+#define LUZ_HAS_MASK 0
+#endif
+#ifndef LUZ_HAS_TRANSPARENT_SHADOWS
+#define LUZ_HAS_TRANSPARENT_SHADOWS 0
+#endif
+#ifndef LUZ_HAS_CUTOFF
+#define LUZ_HAS_CUTOFF 0
+#endif
+// Surfaces
+#ifndef LUZ_HAS_GOURAUD
+#define LUZ_HAS_GOURAUD 0
+#endif
+#ifndef LUZ_HAS_SMOOTH_NORMALS
+#define LUZ_HAS_SMOOTH_NORMALS 0
+#endif
+#ifndef LUZ_HAS_IMAGE_TEXTURES
+#define LUZ_HAS_IMAGE_TEXTURES 0
+#endif
+#ifndef LUZ_HAS_CHECKER_TEXTURES
+#define LUZ_HAS_CHECKER_TEXTURES 0
+#endif
+#define LUZ_HAS_TEXTURES (LUZ_HAS_IMAGE_TEXTURES || LUZ_HAS_CHECKER_TEXTURES)
+#define LUZ_HAS_SECONDARY_RAYS (LUZ_HAS_REFLECTION || LUZ_HAS_REFRACTION || LUZ_HAS_STRAIGHT_TRANSMISSION)
+#define LUZ_HAS_AREA_LIGHTS (LUZ_HAS_RECTANGLE_LIGHTS || LUZ_HAS_SPHERE_LIGHTS)
+
+// Sizes (required)
+#ifndef LUZ_RAY_STACK
+#error "LUZ_RAY_STACK (entries of the explicit ray stack) must be set by the host"
+#endif
+#ifndef LUZ_BVH_STACK
+#error "LUZ_BVH_STACK (entries of the BVH traversal stack) must be set by the host"
+#endif

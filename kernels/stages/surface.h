@@ -1,0 +1,112 @@
+// From a hit record to the surface the shading needs: the point, the normals (turned towards
+// the incoming ray), the texture coordinates and the material.
+#pragma once
+
+#include "geom/cone.h"
+#include "stages/features.h"
+#include "stages/ray.h"
+#include "stages/scene_data.h"
+
+typedef struct Surface {
+    float3 p;        // hit point
+    float3 ng;       // geometric normal, unit, facing the incoming ray
+    float3 ns;       // shading normal, unit, facing the incoming ray
+    float2 uv;       // texture coordinates
+    int material;
+    bool entering;   // the ray met the geometric normal's front side (refraction: entering)
+    int kind, index; // the primitive
+    float b1, b2;    // triangle barycentrics of p1 and p2
+} Surface;
+
+LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const LuzHit* h) {
+    Surface sf;
+    sf.kind = h->prim & 3;
+    sf.index = h->prim >> 2;
+    sf.b1 = h->u;
+    sf.b2 = h->v;
+    sf.uv = make_float2(0.0f, 0.0f);
+    float3 n = make_float3(0.0f, 0.0f, 1.0f);
+    float3 ns;
+    switch (sf.kind) {
+#if LUZ_HAS_SPHERES
+    case LUZ_KIND_SPHERE: {
+        const float4 sp = s->spheres[sf.index];
+        const float3 c = sp.xyz;
+        // Re-project the hit onto the sphere (pbrt does the same): o + t·d carries the error of t
+        // times |d| plus that of o; the projection leaves only the error of the sphere itself.
+        n = safe_normalize3(r->o + r->d * h->t - c);
+        sf.p = c + n * sp.w;
+        ns = n;
+        sf.material = s->sphere_material[sf.index];
+#if LUZ_HAS_TEXTURES
+        sf.uv = make_float2(0.5f + atan2(n.x, n.z) * (0.5f / M_PI_F), 0.5f + asin(clamp(n.y, -1.0f, 1.0f)) * (1.0f / M_PI_F));
+#endif
+        break;
+    }
+#endif
+#if LUZ_HAS_TRIANGLES
+    case LUZ_KIND_TRIANGLE: {
+        __global const LuzTriangle* t = &s->triangles[sf.index];
+        __global const LuzTriangleShading* sh = &s->triangle_shading[sf.index];
+        const float b0 = 1.0f - h->u - h->v;
+        // From the barycentrics rather than o + t·d: the error is then relative to the vertices.
+        sf.p = t->p0.xyz * b0 + t->p1.xyz * h->u + t->p2.xyz * h->v;
+        n = safe_normalize3(cross3(t->p1.xyz - t->p0.xyz, t->p2.xyz - t->p0.xyz));
+        ns = n;
+        sf.material = sh->material;
+#if LUZ_HAS_SMOOTH_NORMALS || LUZ_HAS_GOURAUD
+        if (sh->normal[0] >= 0 && s->materials[sf.material].shading != LUZ_SHADE_FLAT) {
+            const float3 n0 = s->normals[sh->normal[0]].xyz, n1 = s->normals[sh->normal[1]].xyz,
+                         n2 = s->normals[sh->normal[2]].xyz;
+            const float3 interpolated = safe_normalize3(n0 * b0 + n1 * h->u + n2 * h->v);
+            if (dot3(interpolated, interpolated) > 0.0f) ns = interpolated;
+        }
+#endif
+#if LUZ_HAS_TEXTURES
+        if (sh->uv[0] >= 0) {
+            const float2 t0 = s->uvs[sh->uv[0]], t1 = s->uvs[sh->uv[1]], t2 = s->uvs[sh->uv[2]];
+            sf.uv = t0 * b0 + t1 * h->u + t2 * h->v;
+        } else {
+            sf.uv = make_float2(h->u, h->v);
+        }
+#endif
+        break;
+    }
+#endif
+#if LUZ_HAS_CONES
+    case LUZ_KIND_CONE: {
+        sf.p = r->o + r->d * h->t;
+        n = cone_normal(s->cones[sf.index].base, s->cones[sf.index].apex, sf.p);
+        ns = n;
+        sf.material = s->cone_material[sf.index];
+        sf.uv = make_float2(0.0f, h->v);
+        break;
+    }
+#endif
+#if LUZ_HAS_PLANES
+    case LUZ_KIND_PLANE: {
+        __global const LuzPlane* pl = &s->planes[sf.index];
+        n = pl->normal.xyz;
+        const float3 p = r->o + r->d * h->t;
+        sf.p = p - n * (dot3(n, p) - pl->normal.w);  // onto the plane
+        ns = n;
+        sf.material = pl->material;
+#if LUZ_HAS_TEXTURES
+        sf.uv = make_float2(dot3(sf.p, pl->u_axis.xyz) + pl->u_axis.w, dot3(sf.p, pl->v_axis.xyz) + pl->v_axis.w);
+#endif
+        break;
+    }
+#endif
+    default:
+        sf.p = r->o + r->d * h->t;
+        ns = n;
+        sf.material = 0;
+        break;
+    }
+    // Every surface is two-sided: the geometric side the ray came from turns both normals
+    // towards it (scene.h), so an interpolated normal never flips on its own at a silhouette.
+    sf.entering = dot3(n, r->d) < 0.0f;
+    sf.ng = sf.entering ? n : -n;
+    sf.ns = sf.entering ? ns : -ns;
+    return sf;
+}
