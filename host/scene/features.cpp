@@ -115,6 +115,7 @@ SceneFeatures analyse_features(const Scene& scene) {
     // Refraction reflects on total internal reflection, so a refractive scene needs the mirror
     // ray even when no material has kr > 0.
     if (f.refraction) f.reflection = true;
+    f.cutoff = scene.cutoff > 0.0 && f.max_branching > 0;
     if (f.max_branching <= 1) f.ray_stack_depth = 1;
     else f.ray_stack_depth = 1 + (scene.max_depth - 1) * (f.max_branching - 1);
     return f;
@@ -138,7 +139,7 @@ std::vector<std::string> SceneFeatures::describe() const {
     s.str("");
     s << "rays: reflection " << yes(reflection) << ", refraction " << yes(refraction)
       << ", interpolated " << yes(interpolated) << ", filtered " << yes(filtered) << ", mask "
-      << yes(mask) << ", transparent shadows " << yes(transparent_shadows);
+      << yes(mask) << ", transparent shadows " << yes(transparent_shadows) << ", cut-off " << yes(cutoff);
     out.push_back(s.str());
     s.str("");
     s << "mesh shading: flat " << yes(flat) << ", gouraud " << yes(gouraud) << ", phong " << yes(smooth)

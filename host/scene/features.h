@@ -24,6 +24,7 @@ struct SceneFeatures {
     bool refraction = false;            // some material refracts (Snell)
     bool interpolated = false, filtered = false, mask = false;  // transparency modes in use
     bool transparent_shadows = false;   // some occluder lets light through (and !opaque_shadows)
+    bool cutoff = false;                // secondary rays below a weight are not traced
     // surfaces
     bool flat = false, gouraud = false, smooth = false;  // triangle shading modes in use
     bool image_textures = false, checker_textures = false;

@@ -1,9 +1,15 @@
-// Spawned-ray origins: Wächter and Binder, "A Fast and Robust Method for Avoiding
-// Self-Intersection" (Ray Tracing Gems, ch. 6). The hit point is moved off the surface along
-// the normal by a number of float ULPs proportional to its magnitude (near the origin, where
-// ULPs are tiny, by a small fixed distance), which covers the error of the hit point's
-// computation at every scale without a scene-dependent epsilon. n must face the side the new
-// ray leaves to.
+// Spawned-ray origins: the integer-ULP offset of Wächter and Binder, "A Fast and Robust Method
+// for Avoiding Self-Intersection" (Ray Tracing Gems, ch. 6): the hit point moves off the
+// surface along the normal by a number of float ULPs (near zero, where ULPs vanish, by a small
+// fixed distance), which covers the hit point's rounding error at every scale without a
+// scene-dependent epsilon.
+//
+// One refinement: the ULPs are those of the *magnitude the hit point was computed from*, not
+// of the point itself. A sphere of radius 1e4 centred at x = 3000 has points with x ≈ 0 whose
+// error is that of 3000 + 1e4·n.x, far above ULP(x); pbrt-v4's error bounds make the same
+// observation (the error is relative to the operands). Callers pass `mag` >= |p| per component
+// (for a sphere |centre| + radius, for a triangle its largest vertex coordinates); with
+// mag = |p| this is exactly Wächter and Binder's method. n must face the side the new ray leaves to.
 #pragma once
 
 #include "geom/vec.h"
@@ -12,12 +18,14 @@
 #define LUZ_OFFSET_FLOAT_SCALE (1.0f / 65536.0f)
 #define LUZ_OFFSET_INT_SCALE 256.0f
 
-LUZ_INLINE float offset_component(float p, float n) {
-    const int of = (int)(LUZ_OFFSET_INT_SCALE * n);
-    const float pi = as_float(as_int(p) + (p < 0.0f ? -of : of));
-    return fabs(p) < LUZ_OFFSET_ORIGIN ? p + LUZ_OFFSET_FLOAT_SCALE * n : pi;
+LUZ_INLINE float offset_component(float p, float n, float mag) {
+    const float m = fmax(fabs(p), mag);
+    if (m < LUZ_OFFSET_ORIGIN) return p + LUZ_OFFSET_FLOAT_SCALE * n;
+    const float ulp = as_float(as_int(m) + 1) - m;
+    return p + n * (LUZ_OFFSET_INT_SCALE * ulp);
 }
 
-LUZ_INLINE float3 offset_ray_origin(float3 p, float3 n) {
-    return make_float3(offset_component(p.x, n.x), offset_component(p.y, n.y), offset_component(p.z, n.z));
+LUZ_INLINE float3 offset_ray_origin(float3 p, float3 n, float3 mag) {
+    return make_float3(offset_component(p.x, n.x, mag.x), offset_component(p.y, n.y, mag.y),
+                       offset_component(p.z, n.z, mag.z));
 }

@@ -11,6 +11,7 @@ typedef struct Surface {
     float3 p;        // hit point
     float3 ng;       // geometric normal, unit, facing the incoming ray
     float3 ns;       // shading normal, unit, facing the incoming ray
+    float3 mag;      // magnitude of what p was computed from, per component (geom/offset.h)
     float2 uv;       // texture coordinates
     int material;
     bool entering;   // the ray met the geometric normal's front side (refraction: entering)
@@ -36,6 +37,7 @@ LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const LuzHit* h)
         // times |d| plus that of o; the projection leaves only the error of the sphere itself.
         n = safe_normalize3(r->o + r->d * h->t - c);
         sf.p = c + n * sp.w;
+        sf.mag = fabs(c) + (float3)(sp.w);
         ns = n;
         sf.material = s->sphere_material[sf.index];
 #if LUZ_HAS_TEXTURES
@@ -51,6 +53,7 @@ LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const LuzHit* h)
         const float b0 = 1.0f - h->u - h->v;
         // From the barycentrics rather than o + t·d: the error is then relative to the vertices.
         sf.p = t->p0.xyz * b0 + t->p1.xyz * h->u + t->p2.xyz * h->v;
+        sf.mag = fmax(fabs(t->p0.xyz), fmax(fabs(t->p1.xyz), fabs(t->p2.xyz)));
         n = safe_normalize3(cross3(t->p1.xyz - t->p0.xyz, t->p2.xyz - t->p0.xyz));
         ns = n;
         sf.material = sh->material;
@@ -76,6 +79,7 @@ LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const LuzHit* h)
 #if LUZ_HAS_CONES
     case LUZ_KIND_CONE: {
         sf.p = r->o + r->d * h->t;
+        sf.mag = fabs(r->o) + fabs(sf.p);
         n = cone_normal(s->cones[sf.index].base, s->cones[sf.index].apex, sf.p);
         ns = n;
         sf.material = s->cone_material[sf.index];
@@ -89,6 +93,7 @@ LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const LuzHit* h)
         n = pl->normal.xyz;
         const float3 p = r->o + r->d * h->t;
         sf.p = p - n * (dot3(n, p) - pl->normal.w);  // onto the plane
+        sf.mag = fabs(r->o) + fabs(sf.p);
         ns = n;
         sf.material = pl->material;
 #if LUZ_HAS_TEXTURES
@@ -99,6 +104,7 @@ LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const LuzHit* h)
 #endif
     default:
         sf.p = r->o + r->d * h->t;
+        sf.mag = fabs(r->o) + fabs(sf.p);
         ns = n;
         sf.material = 0;
         break;

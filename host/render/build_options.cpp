@@ -1,0 +1,59 @@
+#include "render/build_options.h"
+
+#include "shared/types.h"
+
+#include <algorithm>
+
+namespace luz {
+
+Defines kernel_defines(const SceneFeatures& f, int ray_stack, int bvh_stack, const KernelConfig& config) {
+    Defines d;
+    const bool all = !config.specialise;
+    auto flag = [&](const char* name, bool on) {
+        if (all || on) d.emplace_back(name, "1");
+    };
+    flag("LUZ_HAS_SPHERES", f.spheres > 0);
+    flag("LUZ_HAS_TRIANGLES", f.triangles > 0);
+    flag("LUZ_HAS_CONES", f.cones > 0);
+    flag("LUZ_HAS_PLANES", f.planes > 0);
+    flag("LUZ_HAS_POINT_LIGHTS", f.point_lights > 0);
+    flag("LUZ_HAS_DIRECTIONAL_LIGHTS", f.directional_lights > 0);
+    flag("LUZ_HAS_RECTANGLE_LIGHTS", f.rectangle_lights > 0);
+    flag("LUZ_HAS_SPHERE_LIGHTS", f.sphere_lights > 0);
+    flag("LUZ_HAS_ATTENUATION", f.attenuation);
+    flag("LUZ_HAS_PHONG", f.phong);
+    flag("LUZ_HAS_BLINN", f.blinn);
+    flag("LUZ_HAS_REFLECTION", f.reflection);
+    flag("LUZ_HAS_REFRACTION", f.refraction);
+    flag("LUZ_HAS_STRAIGHT_TRANSMISSION", f.straight_transmission());
+    flag("LUZ_HAS_MASK", f.mask);
+    flag("LUZ_HAS_TRANSPARENT_SHADOWS", f.transparent_shadows);
+    flag("LUZ_HAS_CUTOFF", f.cutoff);
+    flag("LUZ_HAS_GOURAUD", f.gouraud);
+    flag("LUZ_HAS_SMOOTH_NORMALS", f.smooth);
+    flag("LUZ_HAS_IMAGE_TEXTURES", f.image_textures);
+    flag("LUZ_HAS_CHECKER_TEXTURES", f.checker_textures);
+    if (config.specialise) d.emplace_back("LUZ_LIGHT_COUNT", std::to_string(f.lights()));
+    const int sampling = f.sampling == PixelSampling::Centre       ? LUZ_SAMPLING_CENTRE
+                         : f.sampling == PixelSampling::SpdCorners ? LUZ_SAMPLING_CORNERS
+                                                                   : LUZ_SAMPLING_STRATIFIED;
+    d.emplace_back("LUZ_SAMPLING", std::to_string(sampling));
+    // The general kernel still needs a stack deep enough for any material mix at this depth.
+    const int general_stack = 1 + std::max(0, f.max_depth - 1);
+    d.emplace_back("LUZ_RAY_STACK", std::to_string(all ? std::max(ray_stack, general_stack) : ray_stack));
+    d.emplace_back("LUZ_BVH_STACK", std::to_string(std::max(1, bvh_stack)));
+    if (config.fp64) d.emplace_back("LUZ_FP64", "1");
+    return d;
+}
+
+std::string build_options(const Defines& defines, const KernelConfig& config) {
+    std::string s;
+    for (const auto& [name, value] : defines) {
+        if (!s.empty()) s += ' ';
+        s += "-D" + name + "=" + value;
+    }
+    if (config.fast_math) s += " -cl-fast-relaxed-math";
+    return s;
+}
+
+}  // namespace luz

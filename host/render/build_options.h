@@ -1,0 +1,27 @@
+// The kernels' build options, made in one place from the feature analysis: "compile and run
+// only what the scene needs". A general build (every feature on) exists to measure what the
+// specialisation buys; the sizes (ray stack, BVH stack) are the scene's in both.
+#pragma once
+
+#include "scene/features.h"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace luz {
+
+struct KernelConfig {
+    bool specialise = true;   // false: every feature compiled in (the general kernel)
+    bool fast_math = false;   // -cl-fast-relaxed-math (a named speed/error trade, off by default)
+    bool fp64 = false;        // the device has cl_khr_fp64: exact-zero edge fallback in double
+};
+
+using Defines = std::vector<std::pair<std::string, std::string>>;
+
+Defines kernel_defines(const SceneFeatures& features, int ray_stack, int bvh_stack, const KernelConfig& config);
+
+// "-D NAME=VALUE ..." plus the math flags.
+std::string build_options(const Defines& defines, const KernelConfig& config);
+
+}  // namespace luz

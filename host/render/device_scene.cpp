@@ -1,0 +1,242 @@
+#include "render/device_scene.h"
+
+#include "util/error.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace luz {
+
+namespace {
+
+float4 f4(const glm::dvec3& v, double w = 0.0) {
+    return make_float4(static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z), static_cast<float>(w));
+}
+
+glm::dvec3 as_double(const glm::dvec3& v) {  // the float the device will see, back in double
+    return glm::dvec3(static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z));
+}
+
+Color clamp_weight(const Color& c) { return glm::max(c, Color(0.0)); }
+
+// Bounds of the float geometry the device intersects (so the float boxes contain it).
+BvhPrimitive sphere_bounds(const Sphere& s, int index) {
+    const glm::dvec3 c = as_double(s.centre);
+    const double r = static_cast<float>(s.radius);
+    return BvhPrimitive{c - r, c + r, LUZ_KIND_SPHERE, index};
+}
+
+BvhPrimitive triangle_bounds(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, int index) {
+    const glm::dvec3 fa = as_double(a), fb = as_double(b), fc = as_double(c);
+    return BvhPrimitive{glm::min(fa, glm::min(fb, fc)), glm::max(fa, glm::max(fb, fc)), LUZ_KIND_TRIANGLE, index};
+}
+
+BvhPrimitive cone_bounds(const Cone& c, int index) {
+    // The box of the two end discs: a disc of radius r around axis a extends r·sqrt(1 − a_i²)
+    // along axis i.
+    const glm::dvec3 b = as_double(c.base), t = as_double(c.apex);
+    const glm::dvec3 axis = glm::normalize(t - b);
+    const glm::dvec3 spread = glm::sqrt(glm::max(glm::dvec3(0.0), glm::dvec3(1.0) - axis * axis));
+    const double rb = static_cast<float>(c.base_radius), rt = static_cast<float>(c.apex_radius);
+    const glm::dvec3 lo = glm::min(b - spread * rb, t - spread * rt);
+    const glm::dvec3 hi = glm::max(b + spread * rb, t + spread * rt);
+    const glm::dvec3 pad = 1e-6 * (glm::abs(hi - lo) + glm::abs(lo) + glm::abs(hi));  // float rounding of the test
+    return BvhPrimitive{lo - pad, hi + pad, LUZ_KIND_CONE, index};
+}
+
+}  // namespace
+
+LuzMaterial device_material(const Material& m, const Scene& scene) {
+    LuzMaterial d{};
+    const double kt = m.kt;
+    Color local(1.0), mirror = m.kr, trans(0.0), shadow(0.0);
+    int transmission = LUZ_TRANS_NONE;
+    if (m.combine == CombineRule::Spd) {
+        // I = local + kr·I_mirror + kt·I_transmitted
+        if (kt > 0.0 && m.transparency != Transparency::None && m.transparency != Transparency::Mask) {
+            trans = m.transparency == Transparency::Filtered ? kt * m.ot : Color(kt);
+            transmission = m.transparency == Transparency::Refractive ? LUZ_TRANS_REFRACT : LUZ_TRANS_STRAIGHT;
+        }
+    } else {
+        switch (m.transparency) {
+        case Transparency::None:
+        case Transparency::Mask: break;
+        case Transparency::Interpolated:
+        case Transparency::Refractive:
+            local = Color(1.0 - kt);
+            mirror = (1.0 - kt) * m.kr;
+            trans = Color(kt);
+            transmission = m.transparency == Transparency::Refractive ? LUZ_TRANS_REFRACT : LUZ_TRANS_STRAIGHT;
+            break;
+        case Transparency::Filtered:
+            trans = kt * m.ot;
+            transmission = LUZ_TRANS_STRAIGHT;
+            break;
+        }
+    }
+    if (!(kt > 0.0)) {
+        transmission = LUZ_TRANS_NONE;
+        trans = Color(0.0);
+    }
+    if (!scene.opaque_shadows && kt > 0.0) {
+        if (m.transparency == Transparency::Interpolated || m.transparency == Transparency::Refractive) shadow = Color(kt);
+        if (m.transparency == Transparency::Filtered) shadow = kt * m.ot;
+    }
+    d.ka = f4(m.ka, m.ns);
+    d.kd = f4(m.kd, m.transparency == Transparency::Mask ? kt : 0.0);
+    d.ks = f4(m.ks, m.ior / m.ior_outside);
+    d.w_local = f4(clamp_weight(local));
+    d.w_mirror = f4(clamp_weight(mirror));
+    d.w_trans = f4(clamp_weight(trans));
+    d.shadow_trans = f4(clamp_weight(shadow));
+    d.specular = m.specular == SpecularModel::Blinn ? LUZ_SPEC_BLINN : LUZ_SPEC_PHONG;
+    d.transmission = transmission;
+    d.shading = m.shading == MeshShading::Flat ? LUZ_SHADE_FLAT : m.shading == MeshShading::Gouraud ? LUZ_SHADE_GOURAUD : LUZ_SHADE_PHONG;
+    d.texture = m.texture;
+    d.mask = m.transparency == Transparency::Mask && kt > 0.0 ? 1 : 0;
+    return d;
+}
+
+LuzGlobals make_globals(const Scene& scene) {
+    const Camera& cam = scene.camera;
+    LuzGlobals g{};
+    const glm::dvec3 forward = glm::normalize(cam.look_at - cam.eye);
+    const glm::dvec3 right = glm::normalize(glm::cross(forward, cam.up));
+    const glm::dvec3 up = glm::cross(right, forward);
+    const double tan_half = std::tan(glm::radians(cam.fov_y_deg) * 0.5);
+    const double aspect = static_cast<double>(cam.width) / cam.height;
+    g.eye = f4(cam.eye);
+    g.forward = f4(forward);
+    g.right = f4(right * (aspect * tan_half));
+    g.up = f4(up * tan_half);
+    g.background = f4(scene.background);
+    g.ambient = f4(scene.ambient);
+    g.width = cam.width;
+    g.height = cam.height;
+    g.sampling = cam.sampling == PixelSampling::Centre       ? LUZ_SAMPLING_CENTRE
+                 : cam.sampling == PixelSampling::SpdCorners ? LUZ_SAMPLING_CORNERS
+                                                             : LUZ_SAMPLING_STRATIFIED;
+    g.samples_per_axis = cam.sampling == PixelSampling::Stratified ? cam.samples_per_axis : 1;
+    g.light_count = static_cast<int>(scene.lights.size());
+    g.plane_count = static_cast<int>(scene.planes.size());
+    g.max_depth = scene.max_depth;
+    g.cutoff = static_cast<float>(scene.cutoff);
+    g.root = -1;
+    g.opaque_shadows = scene.opaque_shadows ? 1 : 0;
+    return g;
+}
+
+DeviceScene make_device_scene(const Scene& scene) {
+    DeviceScene d;
+    d.globals = make_globals(scene);
+
+    // Flattened triangle list: (mesh, triangle) in scene order.
+    std::vector<std::pair<int, int>> tri_source;
+    std::vector<int> normal_base, uv_base;
+    for (std::size_t mi = 0; mi < scene.meshes.size(); ++mi) {
+        const Mesh& mesh = scene.meshes[mi];
+        normal_base.push_back(static_cast<int>(d.normals.size()));
+        uv_base.push_back(static_cast<int>(d.uvs.size()));
+        for (const auto& n : mesh.normals) d.normals.push_back(f4(n));
+        for (const auto& t : mesh.uvs) d.uvs.push_back(make_float2(static_cast<float>(t.x), static_cast<float>(t.y)));
+        for (std::size_t t = 0; t < mesh.triangles.size(); ++t) tri_source.emplace_back(static_cast<int>(mi), static_cast<int>(t));
+    }
+    const std::size_t primitive_total = scene.spheres.size() + tri_source.size() + scene.cones.size();
+    if (primitive_total >= (std::size_t(1) << 27))
+        throw UserError(scene.source, 0, "too many primitives for the device layout (" + std::to_string(primitive_total) + ", at most 134217727)");
+
+    std::vector<BvhPrimitive> prims;
+    prims.reserve(primitive_total);
+    for (std::size_t i = 0; i < scene.spheres.size(); ++i) prims.push_back(sphere_bounds(scene.spheres[i], static_cast<int>(i)));
+    for (std::size_t i = 0; i < tri_source.size(); ++i) {
+        const Mesh& mesh = scene.meshes[static_cast<std::size_t>(tri_source[i].first)];
+        const glm::ivec3 t = mesh.triangles[static_cast<std::size_t>(tri_source[i].second)];
+        prims.push_back(triangle_bounds(mesh.positions[static_cast<std::size_t>(t.x)], mesh.positions[static_cast<std::size_t>(t.y)],
+                                        mesh.positions[static_cast<std::size_t>(t.z)], static_cast<int>(i)));
+    }
+    for (std::size_t i = 0; i < scene.cones.size(); ++i) prims.push_back(cone_bounds(scene.cones[i], static_cast<int>(i)));
+
+    Bvh4 bvh = build_bvh4(prims);
+    d.nodes = std::move(bvh.nodes);
+    d.order = std::move(bvh.order);
+    d.bvh = bvh.stats;
+    d.bvh_stack = bvh.stack_size();
+    d.globals.root = d.nodes.empty() ? -1 : 0;
+
+    for (int i : d.order[LUZ_KIND_SPHERE]) {
+        const Sphere& s = scene.spheres[static_cast<std::size_t>(i)];
+        d.spheres.push_back(f4(s.centre, s.radius));
+        d.sphere_material.push_back(s.material);
+    }
+    for (int i : d.order[LUZ_KIND_TRIANGLE]) {
+        const auto [mi, ti] = tri_source[static_cast<std::size_t>(i)];
+        const Mesh& mesh = scene.meshes[static_cast<std::size_t>(mi)];
+        const glm::ivec3 t = mesh.triangles[static_cast<std::size_t>(ti)];
+        LuzTriangle tri;
+        tri.p0 = f4(mesh.positions[static_cast<std::size_t>(t.x)]);
+        tri.p1 = f4(mesh.positions[static_cast<std::size_t>(t.y)]);
+        tri.p2 = f4(mesh.positions[static_cast<std::size_t>(t.z)]);
+        d.triangles.push_back(tri);
+        LuzTriangleShading sh{};
+        sh.material = mesh.material;
+        sh.source = i;
+        const bool has_normals = !mesh.triangle_normals.empty() && mesh.triangle_normals[static_cast<std::size_t>(ti)].x >= 0;
+        const bool has_uvs = !mesh.triangle_uvs.empty() && mesh.triangle_uvs[static_cast<std::size_t>(ti)].x >= 0;
+        for (int k = 0; k < 3; ++k) {
+            sh.normal[k] = has_normals ? normal_base[static_cast<std::size_t>(mi)] + mesh.triangle_normals[static_cast<std::size_t>(ti)][k] : -1;
+            sh.uv[k] = has_uvs ? uv_base[static_cast<std::size_t>(mi)] + mesh.triangle_uvs[static_cast<std::size_t>(ti)][k] : -1;
+        }
+        d.triangle_shading.push_back(sh);
+    }
+    for (int i : d.order[LUZ_KIND_CONE]) {
+        const Cone& c = scene.cones[static_cast<std::size_t>(i)];
+        d.cones.push_back(LuzCone{f4(c.base, c.base_radius), f4(c.apex, c.apex_radius)});
+        d.cone_material.push_back(c.material);
+    }
+    for (const Plane& p : scene.planes) {
+        LuzPlane pl{};
+        pl.normal = f4(p.normal, glm::dot(p.normal, p.point));
+        pl.u_axis = f4(p.u_axis, -glm::dot(p.u_axis, p.point));
+        pl.v_axis = f4(p.v_axis, -glm::dot(p.v_axis, p.point));
+        pl.material = p.material;
+        d.planes.push_back(pl);
+    }
+    for (const Material& m : scene.materials) d.materials.push_back(device_material(m, scene));
+    for (const Light& l : scene.lights) {
+        LuzLight dl{};
+        const int samples = (l.kind == LightKind::Rectangle || l.kind == LightKind::Sphere) ? std::max(1, l.samples) : 1;
+        dl.kind = l.kind == LightKind::Point         ? LUZ_LIGHT_POINT
+                  : l.kind == LightKind::Directional ? LUZ_LIGHT_DIRECTIONAL
+                  : l.kind == LightKind::Rectangle   ? LUZ_LIGHT_RECTANGLE
+                                                     : LUZ_LIGHT_SPHERE;
+        dl.samples = samples;
+        dl.position = f4(l.position, l.radius);
+        dl.intensity = f4(l.intensity / static_cast<double>(samples));
+        dl.edge_u = l.kind == LightKind::Directional ? f4(-glm::normalize(l.direction)) : f4(l.edge_u);
+        dl.edge_v = f4(l.edge_v);
+        dl.attenuation = make_float4(static_cast<float>(l.attenuation.a0), static_cast<float>(l.attenuation.a1),
+                                     static_cast<float>(l.attenuation.a2), 0.0f);
+        d.lights.push_back(dl);
+    }
+    for (const Texture& t : scene.textures) {
+        LuzTexture dt{};
+        dt.kind = t.kind == TextureKind::Image ? LUZ_TEX_IMAGE : LUZ_TEX_CHECKER;
+        dt.colour_a = f4(t.colour_a, t.scale);
+        dt.colour_b = f4(t.colour_b);
+        dt.width = t.width;
+        dt.height = t.height;
+        dt.offset = static_cast<int>(d.texels.size());
+        for (std::size_t i = 0; i + 2 < t.texels.size(); i += 3) d.texels.push_back(make_float4(t.texels[i], t.texels[i + 1], t.texels[i + 2], 0.0f));
+        d.textures.push_back(dt);
+    }
+    return d;
+}
+
+std::size_t DeviceScene::device_bytes() const {
+    auto bytes = [](const auto& v) { return v.size() * sizeof(v[0]); };
+    return sizeof(LuzGlobals) + bytes(nodes) + bytes(spheres) + bytes(sphere_material) + bytes(triangles) +
+           bytes(triangle_shading) + bytes(normals) + bytes(uvs) + bytes(cones) + bytes(cone_material) + bytes(planes) +
+           bytes(materials) + bytes(lights) + bytes(textures) + bytes(texels);
+}
+
+}  // namespace luz

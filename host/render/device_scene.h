@@ -1,0 +1,48 @@
+// The upload form of a Scene: float arrays in the layouts of kernels/shared/types.h, with the
+// BVH built and the primitives in its leaf order, the material weights resolved, and the maps
+// back to scene order that the cross-checks need.
+#pragma once
+
+#include "bvh/bvh4.h"
+#include "scene/scene.h"
+#include "shared/types.h"
+
+#include <array>
+#include <vector>
+
+namespace luz {
+
+struct DeviceScene {
+    LuzGlobals globals{};
+    std::vector<LuzBvhNode> nodes;
+    std::vector<float4> spheres;
+    std::vector<int> sphere_material;
+    std::vector<LuzTriangle> triangles;
+    std::vector<LuzTriangleShading> triangle_shading;
+    std::vector<float4> normals;
+    std::vector<float2> uvs;
+    std::vector<LuzCone> cones;
+    std::vector<int> cone_material;
+    std::vector<LuzPlane> planes;
+    std::vector<LuzMaterial> materials;
+    std::vector<LuzLight> lights;
+    std::vector<LuzTexture> textures;
+    std::vector<float4> texels;
+
+    // Leaf-order position -> scene index, per kind (triangles: over all meshes, flattened).
+    std::array<std::vector<int>, 3> order;
+    BvhStats bvh;
+    int bvh_stack = 1;  // entries the traversal stack needs
+
+    std::size_t device_bytes() const;  // what the upload occupies on the device
+};
+
+// The device material for a scene material: the combination table of scene.h as weights.
+LuzMaterial device_material(const Material& m, const Scene& scene);
+
+DeviceScene make_device_scene(const Scene& scene);
+
+// Camera and scene-wide values (also used alone when only the resolution changes).
+LuzGlobals make_globals(const Scene& scene);
+
+}  // namespace luz

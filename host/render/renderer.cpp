@@ -1,0 +1,163 @@
+#include "render/renderer.h"
+
+#include "cl/error.h"
+#include "cl/launch.h"
+#include "render/progress.h"
+
+#include <algorithm>
+#include <chrono>
+#include <deque>
+
+namespace luz {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// Work-group size: 8×8 measured within a few percent of the best on PoCL, and a safe size on
+// GPUs; the global size is rounded up to it and the kernel ignores the overhang.
+constexpr std::size_t kGroup = 8;
+
+std::size_t round_up(std::size_t v, std::size_t m) { return (v + m - 1) / m * m; }
+
+// Arguments first, first + 1, ... of a kernel.
+template <typename... Args>
+void set_args_from(cl_kernel kernel, unsigned first, const Args&... args) {
+    unsigned index = first;
+    (set_arg(kernel, index++, args), ...);
+}
+
+struct Tile {
+    int x0, y0, x1, y1;
+};
+
+}  // namespace
+
+KernelRenderer::KernelRenderer(const Context& ctx, const Scene& scene, const RenderSettings& settings)
+    : ctx_(ctx), scene_(scene), settings_(settings) {
+    auto t = Clock::now();
+    features_ = analyse_features(scene_);
+    device_scene_ = make_device_scene(scene_);
+    prepare_seconds_ = since(t);
+
+    t = Clock::now();
+    buffers_ = upload_scene(ctx_, device_scene_);
+    upload_seconds_ = since(t);
+
+    t = Clock::now();
+    program_ = build_device_program(ctx_, features_, features_.ray_stack_depth, device_scene_.bvh_stack,
+                                    settings_.kernel, settings_.cache);
+    warm_up();
+    build_seconds_ = since(t);
+}
+
+int KernelRenderer::tile_edge() const {
+    if (settings_.tile > 0) return settings_.tile;
+    // CPUs: small tiles (many per core keep both busy, and Ctrl-C and the progress bar stay
+    // responsive). GPUs need far more work-items per launch to fill the device.
+    return ctx_.device_info().type == "cpu" ? 64 : 512;
+}
+
+// PoCL (and some GPU drivers) finish compiling a kernel for its work-group size at the first
+// launch. An empty launch here moves that cost into the build, out of the render time.
+void KernelRenderer::warm_up() {
+    cl_kernel k = kernel(KernelId::Render);
+    DeviceBuffer<float4> film = create_buffer<float4>(ctx_, "warm-up film", CL_MEM_WRITE_ONLY, 1);
+    DeviceBuffer<cl_uint> counters = create_buffer<cl_uint>(ctx_, "warm-up counters", CL_MEM_READ_WRITE, LUZ_COUNT_KINDS);
+    unsigned a = set_scene_args(k, buffers_);
+    set_args_from(k, a, 0, 0, 0, 0, 1, film, counters, 0);  // x_end = 0: every work-item returns
+    const std::size_t global[2] = {kGroup, kGroup}, local[2] = {kGroup, kGroup};
+    launch(ctx_, k, "luz_render (warm-up)", 2, global, local, nullptr);
+    ctx_.finish();
+}
+
+Image KernelRenderer::render(KernelRenderStats* stats_out) {
+    KernelRenderStats stats;
+    const auto start = Clock::now();
+    const Camera& cam = scene_.camera;
+    const bool corners = cam.sampling == PixelSampling::SpdCorners;
+    const int sw = corners ? cam.width + 1 : cam.width;  // sample grid
+    const int sh = corners ? cam.height + 1 : cam.height;
+
+    std::vector<Tile> tiles;
+    const int edge = tile_edge();
+    for (int y = 0; y < sh; y += edge)
+        for (int x = 0; x < sw; x += edge) tiles.push_back(Tile{x, y, std::min(x + edge, sw), std::min(y + edge, sh)});
+    stats.tiles_total = tiles.size();
+
+    const std::size_t samples = static_cast<std::size_t>(sw) * sh;
+    DeviceBuffer<float4> film = create_buffer<float4>(ctx_, "film", CL_MEM_READ_WRITE, samples);
+    DeviceBuffer<cl_uint> counters = create_buffer<cl_uint>(ctx_, "ray counters", CL_MEM_READ_WRITE, tiles.size() * LUZ_COUNT_KINDS);
+    const float4 zero4 = make_float4(0, 0, 0, 0);
+    const cl_uint zero = 0;
+    LUZ_CL_CHECK(clEnqueueFillBuffer(ctx_.queue(), film.get(), &zero4, sizeof zero4, 0, film.bytes(), 0, nullptr, nullptr));
+    LUZ_CL_CHECK(clEnqueueFillBuffer(ctx_.queue(), counters.get(), &zero, sizeof zero, 0, counters.bytes(), 0, nullptr, nullptr));
+
+    cl_kernel k = kernel(KernelId::Render);
+    const unsigned first_tile_arg = set_scene_args(k, buffers_);
+    Progress progress(settings_.progress, tiles.size());
+    // A few tiles in flight keep the device busy while the host waits on the oldest.
+    const std::size_t max_in_flight = 4;
+    std::deque<Event> in_flight;
+    std::size_t next = 0;
+    while (next < tiles.size() || !in_flight.empty()) {
+        const bool cancelled = settings_.cancel && settings_.cancel->load();
+        if (next < tiles.size() && in_flight.size() < max_in_flight && !cancelled) {
+            const Tile& t = tiles[next];
+            // Each tile's counters go to their own slot: read once at the end, summed in 64 bits.
+            set_args_from(k, first_tile_arg, t.x0, t.y0, t.x1, t.y1, sw, film, counters, static_cast<int>(next));
+            const std::size_t global[2] = {round_up(static_cast<std::size_t>(t.x1 - t.x0), kGroup),
+                                           round_up(static_cast<std::size_t>(t.y1 - t.y0), kGroup)};
+            const std::size_t local[2] = {kGroup, kGroup};
+            in_flight.push_back(launch(ctx_, k, "luz_render", 2, global, local, nullptr));
+            ++next;
+            continue;
+        }
+        if (in_flight.empty()) break;  // cancelled with nothing left running
+        const cl_event e = in_flight.front().get();
+        LUZ_CL_CHECK(clWaitForEvents(1, &e));
+        in_flight.pop_front();
+        ++stats.tiles_done;
+        progress.update(stats.tiles_done);
+    }
+    progress.finish();
+    stats.cancelled = stats.tiles_done < tiles.size();
+
+    Image image(cam.width, cam.height);
+    std::vector<float4> pixels;
+    if (corners) {
+        DeviceBuffer<float4> resolved = create_buffer<float4>(ctx_, "resolved film", CL_MEM_WRITE_ONLY,
+                                                              static_cast<std::size_t>(cam.width) * cam.height);
+        cl_kernel r = kernel(KernelId::ResolveCorners);
+        set_args(r, film, cam.width, cam.height, resolved);
+        const std::size_t global[2] = {round_up(static_cast<std::size_t>(cam.width), kGroup),
+                                       round_up(static_cast<std::size_t>(cam.height), kGroup)};
+        const std::size_t local[2] = {kGroup, kGroup};
+        launch(ctx_, r, "luz_resolve_corners", 2, global, local, nullptr);
+        pixels = read_buffer(ctx_, resolved);
+    } else {
+        pixels = read_buffer(ctx_, film);
+    }
+    for (std::size_t i = 0; i < pixels.size(); ++i) {
+        image.rgb[3 * i] = pixels[i].x;
+        image.rgb[3 * i + 1] = pixels[i].y;
+        image.rgb[3 * i + 2] = pixels[i].z;
+    }
+    const std::vector<cl_uint> counts = read_buffer(ctx_, counters);
+    for (std::size_t t = 0; t < tiles.size(); ++t) {
+        const cl_uint* c = &counts[t * LUZ_COUNT_KINDS];
+        stats.rays.eye += c[LUZ_COUNT_EYE];
+        stats.rays.eye_hit += c[LUZ_COUNT_EYE_HIT];
+        stats.rays.shadow += c[LUZ_COUNT_SHADOW];
+        stats.rays.reflected += c[LUZ_COUNT_REFLECTED];
+        stats.rays.refracted += c[LUZ_COUNT_REFRACTED];
+        stats.bad_samples += c[LUZ_COUNT_BAD_SAMPLES];
+    }
+    stats.render_seconds = since(start);
+    if (stats_out) *stats_out = stats;
+    return image;
+}
+
+}  // namespace luz

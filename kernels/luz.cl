@@ -1,0 +1,169 @@
+// Entry points. The per-pixel render kernel runs the whole seed algorithm for its samples; the
+// thin stage kernels run one stage over ray/hit buffers built from the same functions, for the
+// cross-check tests and the benchmarks. The host lists them once (host/render/kernels.h).
+#ifdef LUZ_FP64
+#pragma OPENCL EXTENSION cl_khr_fp64 : enable
+#endif
+
+#include "stages/generate.h"
+#include "stages/trace.h"
+
+LUZ_INLINE void add_counts(__global uint* out, const RayCounters* c, uint bad) {
+    if (c->eye) atomic_add(&out[LUZ_COUNT_EYE], c->eye);
+    if (c->eye_hit) atomic_add(&out[LUZ_COUNT_EYE_HIT], c->eye_hit);
+    if (c->shadow) atomic_add(&out[LUZ_COUNT_SHADOW], c->shadow);
+    if (c->reflected) atomic_add(&out[LUZ_COUNT_REFLECTED], c->reflected);
+    if (c->refracted) atomic_add(&out[LUZ_COUNT_REFRACTED], c->refracted);
+    if (bad) atomic_add(&out[LUZ_COUNT_BAD_SAMPLES], bad);
+}
+
+// A NaN or Inf colour never reaches the film: it is written as black and counted.
+LUZ_INLINE float3 finite_or_black(float3 c, uint* bad) {
+    if (is_finite3(c)) return c;
+    ++*bad;
+    return make_float3_s(0.0f);
+}
+
+// One work-item per sample position of the tile [x0, x_end) × [y0, y_end): a pixel (Centre,
+// Stratified: its N×N samples averaged here) or a pixel corner (SpdCorners: the film then holds
+// (width+1)×(height+1) corners, averaged by luz_resolve_corners). The tile's ray counters go to
+// slot counter_slot of `counters`.
+__kernel void luz_render(LUZ_SCENE_ARGS, int x0, int y0, int x_end, int y_end, int film_width,
+                         __global float4* film, __global uint* counters, int counter_slot) {
+    const int x = x0 + (int)get_global_id(0);
+    const int y = y0 + (int)get_global_id(1);
+    if (x >= x_end || y >= y_end) return;
+    LUZ_SCENE_INIT(s);
+    RayCounters counts = {0, 0, 0, 0, 0};
+    uint bad = 0;
+    float3 colour;
+#if LUZ_SAMPLING == LUZ_SAMPLING_STRATIFIED
+    const int n = s.g.samples_per_axis;
+    const float inv = 1.0f / (float)n;
+    colour = make_float3_s(0.0f);
+    for (int j = 0; j < n; ++j) {
+        for (int i = 0; i < n; ++i) {
+            const Ray r = camera_ray(&s.g, (float)x + ((float)i + 0.5f) * inv, (float)y + ((float)j + 0.5f) * inv, x, y);
+            colour += finite_or_black(trace_eye_ray(&s, &r, &counts), &bad);
+        }
+    }
+    colour *= inv * inv;
+#elif LUZ_SAMPLING == LUZ_SAMPLING_CORNERS
+    const Ray r = camera_ray(&s.g, (float)x, (float)y, x, y);
+    colour = finite_or_black(trace_eye_ray(&s, &r, &counts), &bad);
+#else
+    const Ray r = camera_ray(&s.g, (float)x + 0.5f, (float)y + 0.5f, x, y);
+    colour = finite_or_black(trace_eye_ray(&s, &r, &counts), &bad);
+#endif
+    film[y * film_width + x] = (float4)(colour, 0.0f);
+    add_counts(counters + counter_slot * LUZ_COUNT_KINDS, &counts, bad);
+}
+
+// SpdCorners: pixel (x, y) is the mean of corners (x, y), (x+1, y), (x, y+1), (x+1, y+1).
+__kernel void luz_resolve_corners(__global const float4* corners, int width, int height, __global float4* film) {
+    const int x = (int)get_global_id(0), y = (int)get_global_id(1);
+    if (x >= width || y >= height) return;
+    const int cw = width + 1;
+    const float4 sum = corners[y * cw + x] + corners[y * cw + x + 1] + corners[(y + 1) * cw + x] + corners[(y + 1) * cw + x + 1];
+    film[y * width + x] = sum * 0.25f;
+}
+
+// ---- Stage kernels -------------------------------------------------------------------------
+
+// Camera rays through the image-plane points `points` (pixel units; z, w = pixel address).
+__kernel void luz_stage_generate(__constant LuzGlobals* globals, __global const float4* points, int count,
+                                 __global LuzRay* rays) {
+    const int i = (int)get_global_id(0);
+    if (i >= count) return;
+    const LuzGlobals g = *globals;
+    const float4 p = points[i];
+    const Ray r = camera_ray(&g, p.x, p.y, (int)p.z, (int)p.w);
+    rays[i].origin = (float4)(r.o, r.tmin);
+    rays[i].direction = (float4)(r.d, r.tmax);
+}
+
+LUZ_INLINE Ray ray_from_record(__global const LuzRay* rec, int px, int py) {
+    Ray r;
+    r.o = rec->origin.xyz;
+    r.d = rec->direction.xyz;
+    r.tmin = rec->origin.w;
+    r.tmax = rec->direction.w;
+    r.px = px;
+    r.py = py;
+    return r;
+}
+
+// Closest hit of each ray (the mask pattern uses pixel (0, 0) unless `pixels` is given).
+__kernel void luz_stage_closest(LUZ_SCENE_ARGS, __global const LuzRay* rays, __global const int2* pixels, int count,
+                                __global LuzHit* hits) {
+    const int i = (int)get_global_id(0);
+    if (i >= count) return;
+    LUZ_SCENE_INIT(s);
+    const int2 px = pixels ? pixels[i] : (int2)(0, 0);
+    const Ray r = ray_from_record(&rays[i], px.x, px.y);
+    LuzHit h;
+    intersect_closest(&s, &r, LUZ_HAS_MASK, &h);
+    hits[i] = h;
+}
+
+// Whether anything blocks each ray (1) or not (0).
+__kernel void luz_stage_any(LUZ_SCENE_ARGS, __global const LuzRay* rays, __global const int2* pixels, int count,
+                            __global int* occluded) {
+    const int i = (int)get_global_id(0);
+    if (i >= count) return;
+    LUZ_SCENE_INIT(s);
+    const int2 px = pixels ? pixels[i] : (int2)(0, 0);
+    const Ray r = ray_from_record(&rays[i], px.x, px.y);
+    LuzHit h;
+    occluded[i] = intersect_any(&s, &r, LUZ_HAS_MASK && !s.g.opaque_shadows, &h) ? 1 : 0;
+}
+
+// Local shading (ambient + lights with their shadow rays, no secondary rays) of given hits.
+__kernel void luz_stage_shade(LUZ_SCENE_ARGS, __global const LuzRay* rays, __global const LuzHit* hits,
+                              __global const int2* pixels, int count, __global float4* colours,
+                              __global uint* counters) {
+    const int i = (int)get_global_id(0);
+    if (i >= count) return;
+    LUZ_SCENE_INIT(s);
+    const int2 px = pixels ? pixels[i] : (int2)(0, 0);
+    const Ray r = ray_from_record(&rays[i], px.x, px.y);
+    const LuzHit h = hits[i];
+    if (h.prim == LUZ_NO_HIT) {
+        colours[i] = (float4)(s.g.background.xyz, 0.0f);
+        return;
+    }
+    const Surface sf = surface_at(&s, &r, &h);
+    RayCounters counts = {0, 0, 0, 0, 0};
+    colours[i] = (float4)(shade_local(&s, &sf, &r, &counts.shadow), 0.0f);
+    add_counts(counters, &counts, 0);
+}
+
+// The device's view of the shared layouts (tests compare it with the host's static_asserts).
+#define LUZ_OFFSET(type, field) ((int)(size_t)&(((type*)0)->field))
+__kernel void luz_layout_probe(__global int* out) {
+    if (get_global_id(0) != 0) return;
+    int k = 0;
+    out[k++] = (int)sizeof(LuzBvhNode);
+    out[k++] = LUZ_OFFSET(LuzBvhNode, hi_x);
+    out[k++] = LUZ_OFFSET(LuzBvhNode, child);
+    out[k++] = (int)sizeof(LuzTriangle);
+    out[k++] = (int)sizeof(LuzTriangleShading);
+    out[k++] = LUZ_OFFSET(LuzTriangleShading, uv);
+    out[k++] = (int)sizeof(LuzCone);
+    out[k++] = (int)sizeof(LuzPlane);
+    out[k++] = LUZ_OFFSET(LuzPlane, material);
+    out[k++] = (int)sizeof(LuzMaterial);
+    out[k++] = LUZ_OFFSET(LuzMaterial, specular);
+    out[k++] = LUZ_OFFSET(LuzMaterial, mask);
+    out[k++] = (int)sizeof(LuzTexture);
+    out[k++] = LUZ_OFFSET(LuzTexture, kind);
+    out[k++] = (int)sizeof(LuzLight);
+    out[k++] = LUZ_OFFSET(LuzLight, kind);
+    out[k++] = (int)sizeof(LuzGlobals);
+    out[k++] = LUZ_OFFSET(LuzGlobals, width);
+    out[k++] = LUZ_OFFSET(LuzGlobals, cutoff);
+    out[k++] = LUZ_OFFSET(LuzGlobals, root);
+    out[k++] = (int)sizeof(LuzRay);
+    out[k++] = (int)sizeof(LuzHit);
+    out[k++] = -1;  // end marker
+}

@@ -1,0 +1,155 @@
+// The BVH builder: every primitive in exactly one leaf, leaves of one kind and at most four
+// primitives, every box containing what lies below it, and the SAH cost of a well-built tree
+// clearly below that of a degenerate one.
+#include "bvh/bvh4.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <set>
+
+namespace luz {
+namespace {
+
+struct Lane {
+    float lo[3], hi[3];
+};
+
+Lane lane_box(const LuzBvhNode& n, int lane) {
+    const float* lx = &n.lo_x.x;
+    const float* ly = &n.lo_y.x;
+    const float* lz = &n.lo_z.x;
+    const float* hx = &n.hi_x.x;
+    const float* hy = &n.hi_y.x;
+    const float* hz = &n.hi_z.x;
+    return Lane{{lx[lane], ly[lane], lz[lane]}, {hx[lane], hy[lane], hz[lane]}};
+}
+
+bool contains(const Lane& outer, const glm::dvec3& lo, const glm::dvec3& hi) {
+    for (int a = 0; a < 3; ++a)
+        if (!(outer.lo[a] <= lo[a] && hi[a] <= outer.hi[a])) return false;
+    return true;
+}
+
+std::vector<BvhPrimitive> random_primitives(int n, unsigned seed, bool mixed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> pos(-100.0, 100.0), size(0.01, 3.0);
+    std::vector<BvhPrimitive> prims;
+    int counters[3] = {0, 0, 0};
+    for (int i = 0; i < n; ++i) {
+        const glm::dvec3 c(pos(rng), pos(rng), pos(rng));
+        const glm::dvec3 e(size(rng), size(rng), size(rng));
+        const int kind = mixed ? i % 3 : LUZ_KIND_TRIANGLE;
+        prims.push_back(BvhPrimitive{c - e, c + e, kind, counters[kind]++});
+    }
+    return prims;
+}
+
+// Walks the tree, checking structure; returns the (kind, index) pairs of all leaves.
+void check_node(const Bvh4& bvh, const std::vector<BvhPrimitive>& prims, int node, int depth, int& max_depth,
+                std::vector<std::pair<int, int>>& seen) {
+    ASSERT_GE(node, 0);
+    ASSERT_LT(static_cast<std::size_t>(node), bvh.nodes.size());
+    max_depth = std::max(max_depth, depth);
+    const LuzBvhNode& n = bvh.nodes[static_cast<std::size_t>(node)];
+    for (int lane = 0; lane < 4; ++lane) {
+        const Lane box = lane_box(n, lane);
+        const int child = n.child[lane];
+        if (box.lo[0] > box.hi[0]) {  // empty slot
+            EXPECT_EQ(child, 0);
+            continue;
+        }
+        if (child > 0) {
+            EXPECT_GT(child, node) << "depth-first order: children follow their parent";
+            // The child's own lanes must lie inside this box.
+            const LuzBvhNode& c = bvh.nodes[static_cast<std::size_t>(child)];
+            for (int l = 0; l < 4; ++l) {
+                const Lane cb = lane_box(c, l);
+                if (cb.lo[0] > cb.hi[0]) continue;
+                EXPECT_TRUE(contains(box, glm::dvec3(cb.lo[0], cb.lo[1], cb.lo[2]), glm::dvec3(cb.hi[0], cb.hi[1], cb.hi[2])));
+            }
+            check_node(bvh, prims, child, depth + 1, max_depth, seen);
+            continue;
+        }
+        ASSERT_LT(child, 0);
+        const int payload = ~child;
+        const int kind = (payload >> 2) & 3, count = (payload & 3) + 1, first = payload >> 4;
+        ASSERT_LT(kind, 3);
+        ASSERT_LE(static_cast<std::size_t>(first + count), bvh.order[static_cast<std::size_t>(kind)].size());
+        for (int i = first; i < first + count; ++i) {
+            const int index = bvh.order[static_cast<std::size_t>(kind)][static_cast<std::size_t>(i)];
+            const auto it = std::find_if(prims.begin(), prims.end(), [&](const BvhPrimitive& p) { return p.kind == kind && p.index == index; });
+            ASSERT_NE(it, prims.end());
+            EXPECT_TRUE(contains(box, it->lo, it->hi)) << "a leaf box must contain its primitives";
+            seen.emplace_back(kind, index);
+        }
+    }
+}
+
+class BvhStructure : public ::testing::TestWithParam<std::tuple<int, bool>> {};
+
+TEST_P(BvhStructure, EveryPrimitiveOnceInAContainingLeafOfItsKind) {
+    const auto [n, mixed] = GetParam();
+    const auto prims = random_primitives(n, 1234u + static_cast<unsigned>(n), mixed);
+    const Bvh4 bvh = build_bvh4(prims);
+    ASSERT_FALSE(bvh.nodes.empty());
+    std::vector<std::pair<int, int>> seen;
+    int depth = 0;
+    check_node(bvh, prims, 0, 1, depth, seen);
+    EXPECT_EQ(depth, bvh.stats.depth);
+    EXPECT_EQ(seen.size(), prims.size());
+    std::set<std::pair<int, int>> unique(seen.begin(), seen.end());
+    EXPECT_EQ(unique.size(), prims.size()) << "no primitive may appear twice";
+    EXPECT_GT(bvh.stats.sah_cost, 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Sizes, BvhStructure,
+                         ::testing::Combine(::testing::Values(1, 2, 3, 4, 5, 17, 100, 5000), ::testing::Bool()));
+
+TEST(Bvh, EmptyInputGivesEmptyTree) {
+    const Bvh4 bvh = build_bvh4({});
+    EXPECT_TRUE(bvh.nodes.empty());
+    EXPECT_EQ(bvh.stats.primitives, 0u);
+}
+
+TEST(Bvh, CoincidentPrimitivesStillSplitIntoSmallLeaves) {
+    std::vector<BvhPrimitive> prims;
+    for (int i = 0; i < 64; ++i) prims.push_back(BvhPrimitive{glm::dvec3(-1), glm::dvec3(1), LUZ_KIND_SPHERE, i});
+    const Bvh4 bvh = build_bvh4(prims);
+    std::vector<std::pair<int, int>> seen;
+    int depth = 0;
+    check_node(bvh, prims, 0, 1, depth, seen);
+    EXPECT_EQ(seen.size(), prims.size());
+    EXPECT_LE(depth, 4) << "median splits of identical boxes stay logarithmic";
+}
+
+TEST(Bvh, SahCostOfAGridBeatsTheWorstCase) {
+    // 4096 unit boxes on a grid: a good tree touches a handful of leaves per ray, far fewer than
+    // the 4096 intersections of a flat list.
+    std::vector<BvhPrimitive> prims;
+    int i = 0;
+    for (int x = 0; x < 16; ++x)
+        for (int y = 0; y < 16; ++y)
+            for (int z = 0; z < 16; ++z) {
+                const glm::dvec3 c(3.0 * x, 3.0 * y, 3.0 * z);
+                prims.push_back(BvhPrimitive{c - 0.5, c + 0.5, LUZ_KIND_TRIANGLE, i++});
+            }
+    const Bvh4 bvh = build_bvh4(prims);
+    EXPECT_LT(bvh.stats.sah_cost, 100.0);
+    EXPECT_LE(bvh.stats.depth, 10);
+}
+
+TEST(Bvh, BoxesAreRoundedOutwardsToFloat) {
+    // A box whose double bounds are not floats must still contain them after conversion.
+    const double lo = 0.1, hi = 0.3;  // neither is a float
+    const Bvh4 bvh = build_bvh4({BvhPrimitive{glm::dvec3(lo), glm::dvec3(hi), LUZ_KIND_SPHERE, 0}});
+    const Lane box = lane_box(bvh.nodes[0], 0);
+    for (int a = 0; a < 3; ++a) {
+        EXPECT_LE(static_cast<double>(box.lo[a]), lo);
+        EXPECT_GE(static_cast<double>(box.hi[a]), hi);
+    }
+}
+
+}  // namespace
+}  // namespace luz

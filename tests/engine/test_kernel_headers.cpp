@@ -1,0 +1,278 @@
+// The kernels' pure geometric and shading functions, compiled as C++ on the host (through
+// kernels/shared/host_vector.h) and checked against exact or double-precision answers.
+#include "geom/cone.h"
+#include "geom/offset.h"
+#include "geom/plane.h"
+#include "geom/sphere.h"
+#include "geom/triangle.h"
+#include "shade/directions.h"
+#include "shade/lighting.h"
+#include "shade/sampling.h"
+#include "shade/texture.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+namespace {
+
+float3 f3(double x, double y, double z) { return make_float3(float(x), float(y), float(z)); }
+
+// ---- spheres --------------------------------------------------------------------------------
+
+TEST(KernelSphere, HitsFromOutsideAndInside) {
+    const float4 s = make_float4(0, 0, 0, 1);
+    float t = 0;
+    ASSERT_TRUE(sphere_intersect(s, f3(0, 0, -5), f3(0, 0, 1), 0.0f, INFINITY, &t));
+    EXPECT_FLOAT_EQ(t, 4.0f);
+    ASSERT_TRUE(sphere_intersect(s, f3(0, 0, 0), f3(0, 0, 1), 0.0f, INFINITY, &t));
+    EXPECT_FLOAT_EQ(t, 1.0f);
+    EXPECT_FALSE(sphere_intersect(s, f3(0, 2, -5), f3(0, 0, 1), 0.0f, INFINITY, &t));
+    EXPECT_FALSE(sphere_intersect(s, f3(0, 0, -5), f3(0, 0, 1), 0.0f, 3.5f, &t)) << "tmax bounds the hit";
+}
+
+// Double-precision root of the same float inputs, for the error bound.
+double nearest_root(double cx, double cy, double cz, double r, double ox, double oy, double oz, double dx, double dy, double dz) {
+    const double fx = ox - cx, fy = oy - cy, fz = oz - cz;
+    const double a = dx * dx + dy * dy + dz * dz, b = fx * dx + fy * dy + fz * dz;
+    const double c = fx * fx + fy * fy + fz * fz - r * r;
+    const double disc = b * b - a * c;
+    const double q = -(b + std::copysign(std::sqrt(disc), b));
+    return std::min(c / q, q / a);
+}
+
+struct SphereCase {
+    double radius, distance;
+};
+class KernelSphereScale : public ::testing::TestWithParam<SphereCase> {};
+
+TEST_P(KernelSphereScale, StableQuadraticKeepsTRelativeErrorNearEpsilon) {
+    // Rays over the whole disc of the sphere, grazing ones included: t within 32 float ulps of
+    // the double answer for the same float inputs (the plain formula loses ~1e-3 here).
+    const auto [radius, distance] = GetParam();
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const float4 s = make_float4(0, 0, 0, float(radius));
+    int hits = 0;
+    for (int i = 0; i < 2000; ++i) {
+        const double x = u(rng) * radius, y = u(rng) * radius;
+        if (x * x + y * y > radius * radius * 0.999999) continue;
+        const float3 o = f3(x, y, -distance);
+        const float3 d = f3(0, 0, 1);
+        float t = 0;
+        ASSERT_TRUE(sphere_intersect(s, o, d, 0.0f, INFINITY, &t)) << "x=" << x << " y=" << y;
+        const double ref = nearest_root(0, 0, 0, s.w, o.x, o.y, o.z, 0, 0, 1);
+        EXPECT_NEAR(t, ref, 32.0 * 1.19e-7 * ref) << "x=" << x << " y=" << y;
+        ++hits;
+    }
+    EXPECT_GT(hits, 1000);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scales, KernelSphereScale,
+                         ::testing::Values(SphereCase{1e-4, 1.0}, SphereCase{1.0, 1e5}, SphereCase{1.0, 3.0}, SphereCase{1e3, 1e4}));
+
+// ---- triangles ------------------------------------------------------------------------------
+
+TEST(KernelTriangle, BarycentricsAndT) {
+    const float3 p0 = f3(0, 0, 0), p1 = f3(1, 0, 0), p2 = f3(0, 1, 0);
+    const float3 d = f3(0, 0, -1);
+    const TriangleRay r = triangle_ray_setup(d);
+    float t, b1, b2;
+    ASSERT_TRUE(triangle_intersect(&r, f3(0.25, 0.5, 2), p0, p1, p2, 0.0f, INFINITY, &t, &b1, &b2));
+    EXPECT_FLOAT_EQ(t, 2.0f);
+    EXPECT_FLOAT_EQ(b1, 0.25f);
+    EXPECT_FLOAT_EQ(b2, 0.5f);
+    EXPECT_FALSE(triangle_intersect(&r, f3(0.75, 0.5, 2), p0, p1, p2, 0.0f, INFINITY, &t, &b1, &b2));
+    // Both windings are hit (two-sided).
+    ASSERT_TRUE(triangle_intersect(&r, f3(0.25, 0.5, 2), p0, p2, p1, 0.0f, INFINITY, &t, &b1, &b2));
+}
+
+// An octahedron: 6 vertices, 8 faces sharing edges and vertices.
+std::vector<std::array<float3, 3>> octahedron(double s, double cx) {
+    const float3 v[6] = {f3(cx + s, 0, 0), f3(cx - s, 0, 0), f3(cx, s, 0), f3(cx, -s, 0), f3(cx, 0, s), f3(cx, 0, -s)};
+    const int f[8][3] = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+    std::vector<std::array<float3, 3>> tris;
+    for (const auto& t : f) tris.push_back({v[t[0]], v[t[1]], v[t[2]]});
+    return tris;
+}
+
+TEST(KernelTriangle, WatertightThroughSharedEdgesAndVertices) {
+    // Rays from the centre of a closed octahedron aimed exactly at its vertices, at points on its
+    // edges and at random points: every one must hit (no escape through a crack).
+    for (double cx : {0.0, 1e3}) {
+        const auto tris = octahedron(1.0, cx);
+        std::vector<float3> targets;
+        for (const auto& t : tris) {
+            for (int k = 0; k < 3; ++k) {
+                targets.push_back(t[k]);
+                const float3 a = t[k], b = t[(k + 1) % 3];
+                for (int j = 1; j < 16; ++j) targets.push_back(a + (b - a) * (float(j) / 16.0f));
+            }
+        }
+        std::mt19937 rng(3);
+        std::normal_distribution<float> g;
+        for (int i = 0; i < 20000; ++i) targets.push_back(f3(cx, 0, 0) + normalize(make_float3(g(rng), g(rng), g(rng))));
+        int escaped = 0;
+        for (const float3& target : targets) {
+            const float3 o = f3(cx, 0, 0);
+            const float3 d = target - o;
+            const TriangleRay r = triangle_ray_setup(d);
+            bool hit = false;
+            for (const auto& t : tris) {
+                float tt, b1, b2;
+                if (triangle_intersect(&r, o, t[0], t[1], t[2], 0.0f, INFINITY, &tt, &b1, &b2)) hit = true;
+            }
+            escaped += hit ? 0 : 1;
+        }
+        EXPECT_EQ(escaped, 0) << "centre x = " << cx;
+    }
+}
+
+// ---- cones ----------------------------------------------------------------------------------
+
+TEST(KernelCone, CylinderAndConeHitsAndNormals) {
+    const float4 base = make_float4(0, 0, 0, 1), apex = make_float4(0, 0, 2, 1);  // cylinder r=1, z in [0, 2]
+    float t, s;
+    ASSERT_TRUE(cone_intersect(base, apex, f3(-5, 0, 1), f3(1, 0, 0), 0.0f, INFINITY, &t, &s));
+    EXPECT_NEAR(t, 4.0f, 1e-5f);
+    EXPECT_NEAR(s, 0.5f, 1e-6f);
+    const float3 n = cone_normal(base, apex, f3(-1, 0, 1));
+    EXPECT_NEAR(n.x, -1.0f, 1e-6f);
+    EXPECT_FALSE(cone_intersect(base, apex, f3(-5, 0, 3), f3(1, 0, 0), 0.0f, INFINITY, &t, &s)) << "above the top: open, no cap";
+    // From inside the open cylinder the far wall is hit.
+    ASSERT_TRUE(cone_intersect(base, apex, f3(0, 0, 1), f3(1, 0, 0), 0.0f, INFINITY, &t, &s));
+    EXPECT_NEAR(t, 1.0f, 1e-6f);
+    // A true cone: radius 1 at z=0 to 0 at z=1; a horizontal ray at z=0.5 meets r=0.5.
+    const float4 tip = make_float4(0, 0, 1, 0);
+    ASSERT_TRUE(cone_intersect(base, tip, f3(-5, 0, 0.5), f3(1, 0, 0), 0.0f, INFINITY, &t, &s));
+    EXPECT_NEAR(t, 4.5f, 1e-5f);
+    const float3 nc = cone_normal(base, tip, f3(-0.5, 0, 0.5));
+    EXPECT_NEAR(nc.x, -std::sqrt(0.5f), 1e-5f);
+    EXPECT_NEAR(nc.z, std::sqrt(0.5f), 1e-5f);
+}
+
+// ---- spawned rays -----------------------------------------------------------------------------
+
+class KernelOffset : public ::testing::TestWithParam<double> {};
+
+TEST_P(KernelOffset, ReflectedRaysNeverReHitTheirSphere) {
+    // Hit points computed in float on a sphere of the given scale, offset by Wächter-Binder,
+    // shoot a ray into the outer hemisphere: it must not meet the sphere again.
+    const double scale = GetParam();
+    const float4 s = make_float4(float(0.3 * scale), float(-0.2 * scale), float(scale), float(scale));
+    std::mt19937 rng(11);
+    std::normal_distribution<float> g;
+    int rehits = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const float3 dir_in = normalize(make_float3(g(rng), g(rng), g(rng)));
+        const float3 o = f4_xyz(s) - dir_in * float(4 * scale);
+        float t;
+        if (!sphere_intersect(s, o, dir_in, 0.0f, INFINITY, &t)) continue;
+        const float3 n = normalize(o + dir_in * t - f4_xyz(s));
+        const float3 p = f4_xyz(s) + n * s.w;
+        float3 out = normalize(make_float3(g(rng), g(rng), g(rng)));
+        if (dot3(out, n) < 0) out = -out;
+        float t2;
+        const float3 mag = fabs(f4_xyz(s)) + make_float3_s(s.w);
+        if (sphere_intersect(s, offset_ray_origin(p, n, mag), out, 0.0f, INFINITY, &t2)) ++rehits;
+        // Going inwards (a refracted ray), the far side must be hit, not the near one again.
+        if (sphere_intersect(s, offset_ray_origin(p, -n, mag), -out, 0.0f, INFINITY, &t2) && t2 < 1e-3f * s.w) ++rehits;
+    }
+    EXPECT_EQ(rehits, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scales, KernelOffset, ::testing::Values(1e-4, 1.0, 1e4, 1e6));
+
+// ---- shading terms ----------------------------------------------------------------------------
+
+TEST(KernelLighting, SpecularExtremesStayFinite) {
+    const float3 n = f3(0, 0, 1), l = normalize(f3(1, 0, 1)), v = normalize(f3(-1, 0, 1));
+    for (float ns : {0.0f, 1.0f, 1e4f, 1e6f}) {
+        for (int model : {LUZ_SPEC_PHONG, LUZ_SPEC_BLINN}) {
+            const float s = specular_term(model, ns, n, l, v);
+            EXPECT_TRUE(std::isfinite(s));
+            EXPECT_GE(s, 0.0f);
+            EXPECT_LE(s, 1.0f);
+        }
+    }
+    EXPECT_FLOAT_EQ(specular_term(LUZ_SPEC_PHONG, 0.0f, n, l, v), 1.0f) << "x^0 = 1 at the mirror direction";
+    EXPECT_EQ(specular_term(LUZ_SPEC_BLINN, 10.0f, n, l, -l), 0.0f) << "L = -V has no halfway vector";
+}
+
+TEST(KernelLighting, AttenuationFollowsTheSeedFormula) {
+    const float4 a = make_float4(1.0f, 0.5f, 0.25f, 0);
+    EXPECT_FLOAT_EQ(attenuation_factor(a, 2.0f), 1.0f / (1.0f + 1.0f + 1.0f));
+    EXPECT_FLOAT_EQ(attenuation_factor(make_float4(0, 0, 1, 0), 0.5f), 1.0f) << "min(1, 4) = 1";
+    EXPECT_FLOAT_EQ(attenuation_factor(make_float4(0, 0, 1, 0), 0.0f), 1.0f) << "a0 = 0 at d = 0: no division by zero";
+}
+
+TEST(KernelDirections, CriticalAngleSeparatesRefractionFromTir) {
+    const float3 n = f3(0, 0, 1);
+    const double critical = std::asin(1.0 / 1.5);
+    float3 t;
+    for (double delta : {-1e-3, 1e-3}) {
+        const double a = critical + delta;
+        // Inside glass (eta = 1.5) going out through a surface whose normal faces the ray.
+        const float3 d = f3(std::sin(a), 0, -std::cos(a));
+        const bool refracted = refract_direction(d, n, 1.5f, &t);
+        EXPECT_EQ(refracted, delta < 0) << "delta " << delta;
+    }
+    ASSERT_TRUE(refract_direction(f3(0, 0, -1), n, 1.0f / 1.5f, &t));
+    EXPECT_FLOAT_EQ(t.z, -1.0f) << "along the normal the ray goes straight on";
+    const float3 r = reflect_direction(normalize(f3(1, 0, -1)), n);
+    EXPECT_NEAR(r.x, std::sqrt(0.5f), 1e-6f);
+    EXPECT_NEAR(r.z, std::sqrt(0.5f), 1e-6f);
+}
+
+// ---- patterns ----------------------------------------------------------------------------------
+
+TEST(KernelSampling, HammersleyAndRadicalInverse) {
+    EXPECT_EQ(radical_inverse2(0u), 0.0f);
+    EXPECT_EQ(radical_inverse2(1u), 0.5f);
+    EXPECT_EQ(radical_inverse2(2u), 0.25f);
+    EXPECT_EQ(radical_inverse2(3u), 0.75f);
+    EXPECT_EQ(radical_inverse2(5u), 0.625f);
+    const float2 h = hammersley(3, 4);
+    EXPECT_FLOAT_EQ(h.x, 0.875f);
+    EXPECT_FLOAT_EQ(h.y, 0.75f);
+}
+
+TEST(KernelSampling, MaskDensityFollowsKt) {
+    for (int k = 0; k <= 16; ++k) {
+        const float kt = float(k) / 16.0f;
+        int dropped = 0;
+        for (int y = 0; y < 4; ++y)
+            for (int x = 0; x < 4; ++x) dropped += mask_drops(x, y, kt) ? 1 : 0;
+        EXPECT_EQ(dropped, k) << "kt = " << kt;
+    }
+    EXPECT_EQ(mask_drops(1, 0, 0.5f), mask_drops(5, 4, 0.5f)) << "the pattern repeats every 4 pixels";
+}
+
+TEST(KernelTexture, BilinearAtTexelCentresAndBetween) {
+    // 2×1 texture: left red, right blue.
+    const float4 texels[2] = {make_float4(1, 0, 0, 0), make_float4(0, 0, 1, 0)};
+    LuzTexture tex{};
+    tex.kind = LUZ_TEX_IMAGE;
+    tex.width = 2;
+    tex.height = 1;
+    const float3 left = texture_lookup(&tex, texels, 0.25f, 0.5f);
+    EXPECT_FLOAT_EQ(left.x, 1.0f);
+    EXPECT_FLOAT_EQ(left.z, 0.0f);
+    const float3 mid = texture_lookup(&tex, texels, 0.5f, 0.5f);
+    EXPECT_FLOAT_EQ(mid.x, 0.5f);
+    EXPECT_FLOAT_EQ(mid.z, 0.5f);
+    const float3 wrapped = texture_lookup(&tex, texels, 0.0f, 0.5f);  // between the last and first texel
+    EXPECT_FLOAT_EQ(wrapped.x, 0.5f);
+    LuzTexture checker{};
+    checker.kind = LUZ_TEX_CHECKER;
+    checker.colour_a = make_float4(1, 1, 1, 4);
+    checker.colour_b = make_float4(0, 0, 0, 0);
+    EXPECT_FLOAT_EQ(texture_lookup(&checker, texels, 0.1f, 0.1f).x, 1.0f);
+    EXPECT_FLOAT_EQ(texture_lookup(&checker, texels, 0.3f, 0.1f).x, 0.0f);
+    EXPECT_FLOAT_EQ(texture_lookup(&checker, texels, 1e30f, -1e30f).x, texture_lookup(&checker, texels, 1e30f, -1e30f).x)
+        << "absurd coordinates do not overflow";
+}
+
+}  // namespace
