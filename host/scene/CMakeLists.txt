@@ -1,7 +1,44 @@
 # luz_scene: the Scene model, its loaders (JSON, NFF, OBJ/MTL), validation and feature analysis.
 add_library(luz_scene STATIC
   features.cpp
+  # shared helpers
+  lexing.cpp
+  line_scanner.cpp
+  text_file.cpp
+  geometry.cpp
+  polygon.cpp
+  transform.cpp
+  image_texture.cpp
+  # native JSON
+  json_reader.cpp
+  json_scene.cpp
+  json_objects.cpp
+  # NFF
+  nff_tokens.cpp
+  nff_scene.cpp
+  # OBJ/MTL
+  tinyobj_impl.cpp
+  obj_scan.cpp
+  mtl_scan.cpp
+  mtl_material.cpp
+  obj_import.cpp
+  obj_framing.cpp
+  obj_scene.cpp
+  # every format
+  load.cpp
+  validate.cpp
+  spd_profile.cpp
+  describe.cpp
   $<TARGET_OBJECTS:luz_embedded_scenes>
 )
 target_include_directories(luz_scene PUBLIC ${PROJECT_SOURCE_DIR}/host ${PROJECT_SOURCE_DIR})
-target_link_libraries(luz_scene PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader PkgConfig::OIIO)
+# tinyobjloader is compiled from its header (tinyobj_impl.cpp), in double precision; only its
+# include directory is taken from the package.
+target_compile_definitions(luz_scene PRIVATE TINYOBJLOADER_USE_DOUBLE)
+target_include_directories(luz_scene SYSTEM PRIVATE $<TARGET_PROPERTY:tinyobjloader::tinyobjloader,INTERFACE_INCLUDE_DIRECTORIES>)
+target_link_libraries(luz_scene PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json luz_image)
+if(LUZ_FUZZ)
+  # Coverage instrumentation for libFuzzer and the sanitizers, in the code the fuzzers drive
+  # (fuzz/CMakeLists.txt links the fuzzing runtime into the targets).
+  target_compile_options(luz_scene PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
+endif()

@@ -1,0 +1,282 @@
+// The native JSON format: the "objects" array (docs/scene-format.md). Transforms are baked into
+// world-space geometry here.
+#include "geometry.h"
+#include "json_scene.h"
+#include "limits.h"
+#include "obj_import.h"
+#include "polygon.h"
+#include "text_file.h"
+#include "transform.h"
+#include "util/error.h"
+
+#include <cmath>
+
+namespace luz {
+
+namespace {
+
+Transform read_transform(const std::optional<JsonNode>& node) {
+    if (!node) return {};
+    node->allow_only({"translate", "rotate", "scale"});
+    dvec3 t(0.0), r(0.0), s(1.0);
+    if (auto n = node->find("translate")) t = n->vec3();
+    if (auto n = node->find("rotate")) r = n->vec3();
+    if (auto n = node->find("scale")) {
+        s = n->raw().is_number() ? dvec3(n->number()) : n->vec3();
+        if (s.x == 0.0 || s.y == 0.0 || s.z == 0.0) n->fail("no scale factor may be 0 (it would flatten the object)");
+    }
+    return Transform(t, r, s);
+}
+
+// Spheres and cones stay spheres and cones only under uniform scaling.
+void require_uniform(const Transform& t, const JsonNode& object, const char* kind) {
+    if (!t.is_uniform()) {
+        object.at("transform").at("scale").fail(std::string("a ") + kind +
+                                                " cannot be scaled non-uniformly (it would no longer be a " + kind +
+                                                "); use the same factor on every axis");
+    }
+}
+
+// Array readers that build per-element nodes only to report an error: inline meshes can hold
+// hundreds of thousands of numbers.
+double raw_number(const JsonNode& array, std::size_t i, std::size_t k, const Json& v) {
+    if (!v.is_number()) array.element(i).element(k).number();  // fails with the right path
+    const double d = v.get<double>();
+    if (!std::isfinite(d)) array.element(i).element(k).number();
+    return d;
+}
+
+std::vector<dvec3> read_vec3_array(const JsonNode& array, std::size_t min) {
+    const std::size_t n = array.array_size(min, static_cast<std::size_t>(-1));
+    std::vector<dvec3> out;
+    out.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Json& e = array.raw()[i];
+        if (!e.is_array() || e.size() != 3) array.element(i).vec3();
+        out.push_back({raw_number(array, i, 0, e[0]), raw_number(array, i, 1, e[1]), raw_number(array, i, 2, e[2])});
+    }
+    return out;
+}
+
+std::vector<dvec3> read_normal_array(const JsonNode& array, std::size_t count) {
+    std::vector<dvec3> out = read_vec3_array(array, count);
+    if (out.size() != count) array.fail("must have one normal per vertex (" + std::to_string(count) + "), not " + std::to_string(out.size()));
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        const double len = glm::length(out[i]);
+        if (!(len > 0.0) || !std::isfinite(len)) array.element(i).fail("a normal must be a non-zero vector");
+        out[i] /= len;
+    }
+    return out;
+}
+
+std::vector<dvec2> read_uv_array(const JsonNode& array, std::size_t count) {
+    const std::size_t n = array.array_size(count, count);
+    std::vector<dvec2> out;
+    out.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Json& e = array.raw()[i];
+        if (!e.is_array() || e.size() != 2) array.element(i).vec2();
+        out.push_back({raw_number(array, i, 0, e[0]), raw_number(array, i, 1, e[1])});
+    }
+    return out;
+}
+
+std::vector<glm::ivec3> read_index_array(const JsonNode& array, std::size_t vertex_count) {
+    const std::size_t n = array.array_size(1, static_cast<std::size_t>(-1));
+    std::vector<glm::ivec3> out;
+    out.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Json& e = array.raw()[i];
+        if (!e.is_array() || e.size() != 3) array.element(i).array_size(3, 3);
+        glm::ivec3 t;
+        for (std::size_t k = 0; k < 3; ++k) {
+            const Json& v = e[k];
+            const bool ok = v.is_number_integer() && v.get<long long>() >= 0 &&
+                            v.get<long long>() < static_cast<long long>(vertex_count);
+            if (!ok) {
+                array.element(i).element(k).integer_in(0, static_cast<long long>(vertex_count) - 1);
+                array.element(i).element(k).fail("must be an integer index");
+            }
+            t[static_cast<int>(k)] = static_cast<int>(v.get<long long>());
+        }
+        out.push_back(t);
+    }
+    return out;
+}
+
+// Bakes the transform into a mesh: positions, normals (inverse transpose) and, for mirroring
+// transforms, the winding.
+void transform_mesh(Mesh& mesh, const Transform& t) {
+    if (t.is_identity()) return;
+    for (dvec3& p : mesh.positions) p = t.point(p);
+    for (dvec3& n : mesh.normals) n = t.normal(n);
+    if (t.mirrors()) {
+        for (auto& tri : mesh.triangles) std::swap(tri.y, tri.z);
+        for (auto& tri : mesh.triangle_normals) std::swap(tri.y, tri.z);
+        for (auto& tri : mesh.triangle_uvs) std::swap(tri.y, tri.z);
+    }
+}
+
+void read_sphere(const JsonNode& o, JsonSceneBuilder& b) {
+    o.allow_only({"type", "centre", "radius", "material", "transform"});
+    const Transform t = read_transform(o.find("transform"));
+    Sphere s;
+    s.centre = o.at("centre").vec3();
+    s.radius = o.at("radius").number_at_least(0.0, false);
+    require_uniform(t, o, "sphere");
+    s.centre = t.point(s.centre);
+    s.radius *= t.length_factor();
+    s.material = b.material_for(o);
+    b.scene.spheres.push_back(s);
+}
+
+void read_plane(const JsonNode& o, JsonSceneBuilder& b) {
+    o.allow_only({"type", "point", "normal", "u_axis", "material", "transform"});
+    const Transform t = read_transform(o.find("transform"));
+    Plane p;
+    p.point = t.point(o.at("point").vec3());
+    p.normal = t.normal(o.at("normal").direction());
+    dvec3 hint(0.0);
+    if (auto n = o.find("u_axis")) {
+        const dvec3 u = n->direction();
+        if (glm::length(glm::cross(u, o.at("normal").direction())) < 1e-6) n->fail("must not be parallel to the normal");
+        hint = t.vector(u);
+    }
+    assign_plane_axes(p, hint);
+    p.material = b.material_for(o);
+    b.scene.planes.push_back(p);
+}
+
+void read_cone(const JsonNode& o, JsonSceneBuilder& b, bool cylinder) {
+    Cone c;
+    if (cylinder) {
+        o.allow_only({"type", "base", "apex", "radius", "material", "transform"});
+        c.base_radius = c.apex_radius = o.at("radius").number_at_least(0.0, false);
+    } else {
+        o.allow_only({"type", "base", "base_radius", "apex", "apex_radius", "material", "transform"});
+        c.base_radius = o.at("base_radius").number_at_least(0.0, true);
+        c.apex_radius = o.at("apex_radius").number_at_least(0.0, true);
+        if (c.base_radius == 0.0 && c.apex_radius == 0.0) o.fail("base_radius and apex_radius must not both be 0");
+    }
+    const Transform t = read_transform(o.find("transform"));
+    c.base = o.at("base").vec3();
+    c.apex = o.at("apex").vec3();
+    if (!(glm::length(c.apex - c.base) > 0.0)) o.at("apex").fail("must differ from base");
+    require_uniform(t, o, cylinder ? "cylinder" : "cone");
+    c.base = t.point(c.base);
+    c.apex = t.point(c.apex);
+    c.base_radius *= t.length_factor();
+    c.apex_radius *= t.length_factor();
+    c.material = b.material_for(o);
+    b.scene.cones.push_back(c);
+}
+
+// A triangle or a polygon: a mesh of its own.
+void read_polygon(const JsonNode& o, JsonSceneBuilder& b, bool triangle) {
+    o.allow_only({"type", "vertices", "normals", "uvs", "material", "transform"});
+    const Transform t = read_transform(o.find("transform"));
+    const JsonNode vertices = o.at("vertices");
+    const std::size_t n = triangle ? vertices.array_size(3, 3) : vertices.array_size(3, limits::kMaxPolygonVertices);
+    Mesh mesh;
+    mesh.positions = read_vec3_array(vertices, n);
+    if (auto nn = o.find("normals")) mesh.normals = read_normal_array(*nn, n);
+    if (auto nu = o.find("uvs")) mesh.uvs = read_uv_array(*nu, n);
+    transform_mesh(mesh, t);
+    const Triangulation tri = triangulate_polygon(mesh.positions, limits::kPlanarity);
+    if (!tri.error.empty()) vertices.fail(std::string(triangle ? "the triangle " : "the polygon ") + tri.error);
+    mesh.triangles = tri.triangles;
+    if (t.mirrors()) {
+        for (auto& tr : mesh.triangles) std::swap(tr.y, tr.z);
+    }
+    if (!mesh.normals.empty()) mesh.triangle_normals = mesh.triangles;
+    if (!mesh.uvs.empty()) mesh.triangle_uvs = mesh.triangles;
+    mesh.material = b.material_for(o);
+    b.scene.meshes.push_back(std::move(mesh));
+}
+
+void read_inline_mesh(const JsonNode& o, JsonSceneBuilder& b, const Transform& t) {
+    o.allow_only({"type", "name", "positions", "triangles", "normals", "uvs", "material", "transform"});
+    Mesh mesh;
+    if (auto n = o.find("name")) mesh.name = n->string();
+    mesh.positions = read_vec3_array(o.at("positions"), 3);
+    const JsonNode tris = o.at("triangles");
+    std::vector<glm::ivec3> triangles = read_index_array(tris, mesh.positions.size());
+    if (auto n = o.find("normals")) mesh.normals = read_normal_array(*n, mesh.positions.size());
+    if (auto n = o.find("uvs")) mesh.uvs = read_uv_array(*n, mesh.positions.size());
+    transform_mesh(mesh, t);
+    if (t.mirrors()) {
+        for (auto& tr : triangles) std::swap(tr.y, tr.z);
+    }
+    std::size_t skipped = 0, first = 0;
+    for (std::size_t i = 0; i < triangles.size(); ++i) {
+        const glm::ivec3& tr = triangles[i];
+        const auto p = [&](int k) { return mesh.positions[static_cast<std::size_t>(tr[k])]; };
+        if (degenerate_triangle(p(0), p(1), p(2))) {
+            if (skipped++ == 0) first = i;
+            continue;
+        }
+        mesh.triangles.push_back(tr);
+    }
+    if (skipped > 0) {
+        b.scene.warnings.push_back(tris.where() + ": skipped " + std::to_string(skipped) +
+                                   " degenerate triangle(s) (no area), the first at " + tris.element(first).pointer());
+    }
+    if (mesh.triangles.empty()) tris.fail("every triangle is degenerate (no area)");
+    if (!mesh.normals.empty()) mesh.triangle_normals = mesh.triangles;
+    if (!mesh.uvs.empty()) mesh.triangle_uvs = mesh.triangles;
+    mesh.material = b.material_for(o);
+    b.scene.meshes.push_back(std::move(mesh));
+}
+
+void read_obj_mesh(const JsonNode& o, JsonSceneBuilder& b, const Transform& t) {
+    o.allow_only({"type", "obj", "material", "transform"});
+    const JsonNode file = o.at("obj");
+    const std::string path = resolve_path(b.base_dir, file.string());
+    ObjImport imp;
+    try {
+        imp = import_obj_file(path);
+    } catch (const UserError& e) {
+        file.fail(e.what());
+    }
+    for (auto& w : imp.warnings) b.scene.warnings.push_back(std::move(w));
+    const bool override_material = o.has("material");
+    const int material = override_material ? b.material_for(o) : -1;
+    const int material_base = static_cast<int>(b.scene.materials.size());
+    if (!override_material) {
+        const int texture_base = static_cast<int>(b.scene.textures.size());
+        for (Texture& tex : imp.textures) b.scene.textures.push_back(std::move(tex));
+        for (Material& m : imp.materials) {
+            if (m.texture >= 0) m.texture += texture_base;
+            b.scene.materials.push_back(std::move(m));
+        }
+    }
+    for (Mesh& mesh : imp.meshes) {
+        transform_mesh(mesh, t);
+        mesh.material = override_material ? material : mesh.material + material_base;
+        b.scene.meshes.push_back(std::move(mesh));
+    }
+}
+
+}  // namespace
+
+void read_json_objects(const JsonNode& objects, JsonSceneBuilder& b) {
+    const std::size_t count = objects.array_size(0, static_cast<std::size_t>(-1));
+    for (std::size_t i = 0; i < count; ++i) {
+        const JsonNode o = objects.element(i);
+        o.expect_object();
+        const std::string type = o.at("type").choice({"sphere", "plane", "triangle", "polygon", "cone", "cylinder", "mesh"});
+        if (type == "sphere") read_sphere(o, b);
+        else if (type == "plane") read_plane(o, b);
+        else if (type == "triangle") read_polygon(o, b, true);
+        else if (type == "polygon") read_polygon(o, b, false);
+        else if (type == "cone") read_cone(o, b, false);
+        else if (type == "cylinder") read_cone(o, b, true);
+        else {
+            const Transform t = read_transform(o.find("transform"));
+            if (o.has("obj")) read_obj_mesh(o, b, t);
+            else read_inline_mesh(o, b, t);
+        }
+    }
+}
+
+}  // namespace luz

@@ -1,0 +1,26 @@
+// Internals of the native JSON loader, shared by its two halves: json_scene.cpp (the scene,
+// camera, textures, materials and lights) and json_objects.cpp (the objects).
+#pragma once
+
+#include "json_reader.h"
+#include "scene.h"
+
+#include <map>
+#include <string>
+
+namespace luz {
+
+struct JsonSceneBuilder {
+    Scene& scene;
+    std::string base_dir;                  // where relative file names resolve
+    std::map<std::string, int> materials;  // name -> index into scene.materials
+    std::map<std::string, int> textures;   // name -> index into scene.textures
+    int default_material = -1;             // the built-in "default", created on first use
+
+    // The material an object names at `node` ("material": "name"), or the default one.
+    int material_for(const JsonNode& object);
+};
+
+void read_json_objects(const JsonNode& objects, JsonSceneBuilder& builder);
+
+}  // namespace luz

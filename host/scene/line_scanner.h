@@ -1,0 +1,35 @@
+// Splitting a text into lines and white-space separated tokens without copying, for the
+// line-oriented formats (OBJ, MTL). Lines end at "\n", "\r\n" or a lone "\r"; a '#' starts a
+// comment that runs to the end of the line.
+#pragma once
+
+#include <string_view>
+
+namespace luz {
+
+class LineScanner {
+public:
+    explicit LineScanner(std::string_view text) : text_(text) {}
+
+    // Advances to the next line; false at the end of the text.
+    bool next_line();
+    int line() const { return line_; }                 // 1-based number of the current line
+    std::string_view rest() const { return rest_; }    // what is left of the line (comment removed)
+    // The next token of the current line, or an empty view when there is none.
+    std::string_view token();
+    // The rest of the line without surrounding white space (names that may contain spaces);
+    // consumes it.
+    std::string_view rest_trimmed();
+    bool had_comment() const { return had_comment_; }  // the current line held a '#'
+
+private:
+    std::string_view text_;
+    std::size_t pos_ = 0;
+    int line_ = 0;
+    std::string_view rest_;
+    bool had_comment_ = false;
+};
+
+inline bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\v' || c == '\f'; }
+
+}  // namespace luz

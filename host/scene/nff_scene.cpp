@@ -1,0 +1,345 @@
+// Eric Haines' Neutral File Format with the SPD conventions (../shared/scenes/spd/README.md;
+// the mapping is documented in docs/scene-format.md, "NFF").
+#include "geometry.h"
+#include "lexing.h"
+#include "limits.h"
+#include "load.h"
+#include "nff_tokens.h"
+#include "polygon.h"
+#include "util/error.h"
+
+#include <array>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+namespace luz {
+
+namespace {
+
+class NffParser {
+public:
+    NffParser(std::string_view text, const std::string& source) : tokens_(text), source_(source) {
+        scene_.source = source;
+    }
+
+    Scene run() {
+        while (const auto t = tokens_.next()) statement(*t);
+        finish();
+        return std::move(scene_);
+    }
+
+private:
+    [[noreturn]] void fail(int line, const std::string& message) const { throw UserError(source_, line, message); }
+
+    // The next token as a number; `what` names it in messages ("s: radius").
+    double number(const NffToken& kw, const char* what) {
+        const auto t = tokens_.next();
+        if (!t) {
+            fail(tokens_.last_line(), std::string(kw.text) + " (line " + std::to_string(kw.line) + "): the file ends where " +
+                                          what + " was expected (truncated?)");
+        }
+        double v = 0.0;
+        const NumberStatus st = parse_double(t->text, v);
+        if (st != NumberStatus::Ok) {
+            fail(t->line, std::string(kw.text) + ": " + what + ": " + quote_token(t->text) + " " + describe(st) +
+                              (st == NumberStatus::NotANumber ? " (too few numbers?)" : ""));
+        }
+        return v;
+    }
+    dvec3 vec3(const NffToken& kw, const char* what) {
+        const double x = number(kw, what), y = number(kw, what), z = number(kw, what);
+        return {x, y, z};
+    }
+    bool number_follows() {
+        const auto t = tokens_.peek();
+        double v;
+        return t && parse_double(t->text, v) != NumberStatus::NotANumber;
+    }
+
+    void require_view(const NffToken& kw) {
+        if (!view_line_) fail(kw.line, std::string(kw.text) + " outside a view: it must follow a 'v' line");
+    }
+
+    void statement(const NffToken& kw) {
+        const std::string_view k = kw.text;
+        if (k == "v") {
+            if (view_line_) fail(kw.line, "a second view (v); the first is at line " + std::to_string(view_line_));
+            view_line_ = kw.line;
+        } else if (k == "from") {
+            require_view(kw);
+            scene_.camera.eye = vec3(kw, "eye position");
+            from_line_ = kw.line;
+        } else if (k == "at") {
+            require_view(kw);
+            scene_.camera.look_at = vec3(kw, "look-at point");
+            at_line_ = kw.line;
+        } else if (k == "up") {
+            require_view(kw);
+            scene_.camera.up = vec3(kw, "up vector");
+            up_line_ = kw.line;
+            const double len = glm::length(scene_.camera.up);
+            if (!(len > 0.0)) fail(kw.line, "up: the up vector must not be zero");
+            scene_.camera.up /= len;
+        } else if (k == "angle") {
+            require_view(kw);
+            const double a = number(kw, "field of view");
+            if (!(a > 0.0 && a < 180.0)) fail(kw.line, "angle: the field of view must be in (0, 180) degrees, not " + num(a));
+            scene_.camera.fov_y_deg = a;
+            angle_line_ = kw.line;
+        } else if (k == "hither") {
+            require_view(kw);
+            number(kw, "hither distance");  // a z-buffer's near plane: a ray tracer ignores it
+        } else if (k == "resolution") {
+            require_view(kw);
+            scene_.camera.width = resolution(kw, "width");
+            scene_.camera.height = resolution(kw, "height");
+        } else if (k == "b") {
+            scene_.background = colour(kw, "background colour");
+        } else if (k == "l") {
+            light(kw);
+        } else if (k == "f") {
+            material(kw);
+        } else if (k == "s") {
+            sphere(kw);
+        } else if (k == "c") {
+            cone(kw);
+        } else if (k == "p" || k == "pp") {
+            polygon(kw, k == "pp");
+        } else {
+            double v;
+            if (parse_double(k, v) != NumberStatus::NotANumber) {
+                fail(kw.line, "a number " + quote_token(k) + " where a keyword was expected (too many numbers in the statement before?)");
+            }
+            fail(kw.line, "unknown keyword " + quote_token(k));
+        }
+    }
+
+    static std::string num(double v) {
+        std::ostringstream s;
+        s << v;
+        return s.str();
+    }
+
+    int resolution(const NffToken& kw, const char* what) {
+        const double v = number(kw, what);
+        if (v != std::floor(v) || v < 1 || v > limits::kMaxImageSide) {
+            fail(kw.line, std::string("resolution: ") + what + " must be an integer in 1.." + std::to_string(limits::kMaxImageSide) +
+                              ", not " + num(v));
+        }
+        return static_cast<int>(v);
+    }
+
+    Color colour(const NffToken& kw, const char* what) {
+        const dvec3 c = vec3(kw, what);
+        if (c.r < 0.0 || c.g < 0.0 || c.b < 0.0) fail(kw.line, std::string(kw.text) + ": " + what + " must not be negative");
+        return c;
+    }
+
+    void light(const NffToken& kw) {
+        Light l;
+        l.kind = LightKind::Point;
+        l.position = vec3(kw, "light position");
+        const bool coloured = number_follows();
+        if (coloured) l.intensity = colour(kw, "light colour");
+        light_has_colour_.push_back(coloured);
+        scene_.lights.push_back(l);
+    }
+
+    void material(const NffToken& kw) {
+        const Color c = colour(kw, "colour");
+        const double kd = number(kw, "Kd"), ks = number(kw, "Ks"), shine = number(kw, "Shine");
+        const double t = number(kw, "T"), ior = number(kw, "index of refraction");
+        if (kd < 0.0 || ks < 0.0) fail(kw.line, "f: Kd and Ks must not be negative");
+        if (shine < 0.0) fail(kw.line, "f: Shine must not be negative, not " + num(shine));
+        if (t < 0.0 || t > 1.0) fail(kw.line, "f: T must be in [0, 1], not " + num(t));
+        if (t > 0.0 && !(ior > 0.0)) fail(kw.line, "f: a transmitting material (T > 0) needs an index of refraction > 0, not " + num(ior));
+        const std::array<double, 8> key{c.r, c.g, c.b, kd, ks, shine, t, t > 0.0 ? ior : 0.0};
+        // Repeated identical f lines (the teapot's checkerboard) share one material.
+        if (const auto it = material_of_.find(key); it != material_of_.end()) {
+            current_material_ = it->second;
+            return;
+        }
+        Material m;
+        m.name = "f@" + std::to_string(kw.line);
+        m.ka = m.kd = c * kd;
+        m.ks = Color(ks);
+        m.kr = Color(ks);
+        m.ns = shine;
+        m.specular = SpecularModel::Phong;
+        m.combine = CombineRule::Spd;
+        m.shading = MeshShading::Phong;
+        if (t > 0.0) {
+            m.transparency = Transparency::Refractive;
+            m.kt = t;
+            m.ior = ior;
+        }
+        current_material_ = static_cast<int>(scene_.materials.size());
+        material_of_[key] = current_material_;
+        scene_.materials.push_back(m);
+    }
+
+    int object_material(const NffToken& kw) {
+        if (current_material_ < 0) {
+            scene_.warnings.push_back(UserError::located(source_, kw.line, "an object before any material (f): using white, Kd 1"));
+            Material m;
+            m.name = "default";
+            m.ka = m.kd = Color(1.0);
+            m.ks = Color(0.0);
+            m.combine = CombineRule::Spd;
+            current_material_ = static_cast<int>(scene_.materials.size());
+            scene_.materials.push_back(m);
+        }
+        return current_material_;
+    }
+
+    void sphere(const NffToken& kw) {
+        Sphere s;
+        s.centre = vec3(kw, "centre");
+        s.radius = number(kw, "radius");
+        if (!(s.radius > 0.0)) {
+            fail(kw.line, "s: the radius must be > 0, not " + num(s.radius) +
+                              (s.radius < 0.0 ? " (NFF's inside-only negative radii are not supported)" : ""));
+        }
+        s.material = object_material(kw);
+        scene_.spheres.push_back(s);
+    }
+
+    void cone(const NffToken& kw) {
+        Cone c;
+        c.base = vec3(kw, "base centre");
+        c.base_radius = number(kw, "base radius");
+        c.apex = vec3(kw, "apex centre");
+        c.apex_radius = number(kw, "apex radius");
+        if (c.base_radius < 0.0 || c.apex_radius < 0.0) {
+            fail(kw.line, "c: radii must not be negative (NFF's inside-only negative radii are not supported)");
+        }
+        if (c.base_radius == 0.0 && c.apex_radius == 0.0) fail(kw.line, "c: the base and apex radii must not both be 0");
+        if (!(glm::length(c.apex - c.base) > 0.0)) fail(kw.line, "c: the base and apex must differ");
+        c.material = object_material(kw);
+        scene_.cones.push_back(c);
+    }
+
+    void polygon(const NffToken& kw, bool patch) {
+        const auto count = tokens_.next();
+        long long n = 0;
+        if (!count || !parse_int(count->text, 0, 1LL << 40, n)) {
+            fail(count ? count->line : kw.line, std::string(kw.text) + ": expected the vertex count" +
+                                                    (count ? ", got " + quote_token(count->text) : std::string(", got the end of the file")));
+        }
+        if (n < 3) fail(kw.line, std::string(kw.text) + ": a polygon needs at least 3 vertices, not " + std::to_string(n));
+        if (static_cast<std::size_t>(n) > limits::kMaxPolygonVertices) {
+            fail(kw.line, std::string(kw.text) + ": " + std::to_string(n) + " vertices; at most " +
+                              std::to_string(limits::kMaxPolygonVertices) + " are supported");
+        }
+        // Each number takes at least two bytes (a digit and a separator): a count the rest of
+        // the file cannot hold is refused before anything is allocated for it.
+        const std::size_t per_vertex = patch ? 6 : 3;
+        if (static_cast<std::size_t>(n) * per_vertex * 2 > tokens_.bytes_left() + 1) {
+            fail(kw.line, std::string(kw.text) + ": declares " + std::to_string(n) + " vertices but the rest of the file is too short to hold them (truncated?)");
+        }
+        std::vector<dvec3> v, nrm;
+        v.reserve(static_cast<std::size_t>(n));
+        for (long long i = 0; i < n; ++i) {
+            v.push_back(vec3(kw, "vertex"));
+            if (patch) nrm.push_back(vec3(kw, "vertex normal"));
+        }
+        const int material = object_material(kw);
+        const Triangulation tri = triangulate_polygon(v, limits::kPlanarity);
+        if (!tri.error.empty()) {
+            if (tri.error.find("no area") == std::string::npos) fail(kw.line, std::string(kw.text) + ": the polygon " + tri.error);
+            if (degenerate_++ == 0) first_degenerate_ = kw.line;
+            return;
+        }
+
+        Mesh& mesh = mesh_for(material, patch);
+        const int base = static_cast<int>(mesh.positions.size());
+        mesh.positions.insert(mesh.positions.end(), v.begin(), v.end());
+        if (patch) {
+            const int nbase = static_cast<int>(mesh.normals.size());
+            std::vector<bool> usable(nrm.size());
+            for (std::size_t i = 0; i < nrm.size(); ++i) {
+                const double len = glm::length(nrm[i]);
+                usable[i] = len > 0.0;
+                mesh.normals.push_back(usable[i] ? nrm[i] / len : dvec3(0.0, 0.0, 1.0));
+            }
+            for (const glm::ivec3& t : tri.triangles) {
+                mesh.triangles.push_back(t + base);
+                if (usable[static_cast<std::size_t>(t.x)] && usable[static_cast<std::size_t>(t.y)] && usable[static_cast<std::size_t>(t.z)]) {
+                    mesh.triangle_normals.push_back(t + nbase);
+                } else {
+                    // A zero-length normal: this triangle is shaded flat with its face normal.
+                    if (zero_normals_++ == 0) first_zero_normal_ = kw.line;
+                    const dvec3 face = glm::normalize(glm::cross(v[static_cast<std::size_t>(t.y)] - v[static_cast<std::size_t>(t.x)],
+                                                                 v[static_cast<std::size_t>(t.z)] - v[static_cast<std::size_t>(t.x)]));
+                    const int fi = static_cast<int>(mesh.normals.size());
+                    mesh.normals.push_back(face);
+                    mesh.triangle_normals.push_back(glm::ivec3(fi));
+                }
+            }
+        } else {
+            for (const glm::ivec3& t : tri.triangles) mesh.triangles.push_back(t + base);
+        }
+    }
+
+    // Polygons of one material go into one mesh, patches (with normals) into another.
+    Mesh& mesh_for(int material, bool patch) {
+        const auto key = std::make_pair(material, patch);
+        auto it = mesh_of_.find(key);
+        if (it == mesh_of_.end()) {
+            it = mesh_of_.emplace(key, scene_.meshes.size()).first;
+            Mesh m;
+            m.name = std::string(patch ? "patches" : "polygons") + " of " + scene_.materials[static_cast<std::size_t>(material)].name;
+            m.material = material;
+            scene_.meshes.push_back(std::move(m));
+        }
+        return scene_.meshes[it->second];
+    }
+
+    void finish() {
+        if (!view_line_) fail(tokens_.last_line(), "no view (v): an NFF scene needs 'v' with from, at, up, angle, hither and resolution");
+        if (!from_line_ || !at_line_ || !up_line_ || !angle_line_) {
+            fail(view_line_, "the view lacks " + std::string(!from_line_ ? "'from'" : !at_line_ ? "'at'" : !up_line_ ? "'up'" : "'angle'"));
+        }
+        const dvec3 d = scene_.camera.look_at - scene_.camera.eye;
+        if (!(glm::length(d) > 0.0)) fail(at_line_, "at: the look-at point must differ from the eye (from)");
+        if (!(glm::length(glm::cross(glm::normalize(d), scene_.camera.up)) >= limits::kMinUpSine)) {
+            fail(up_line_, "up: the up vector must not be parallel to the view direction (at - from)");
+        }
+        // The SPD's suggestion: each of n lights, and the ambient term, sqrt(n)/(2n).
+        const double n = static_cast<double>(std::max<std::size_t>(scene_.lights.size(), 1));
+        const double level = std::sqrt(n) / (2.0 * n);
+        for (std::size_t i = 0; i < scene_.lights.size(); ++i) {
+            if (!light_has_colour_[i]) scene_.lights[i].intensity = Color(level);
+        }
+        scene_.ambient = Color(level);
+        if (degenerate_ > 0) {
+            scene_.warnings.push_back(UserError::located(source_, first_degenerate_,
+                                                         "skipped " + std::to_string(degenerate_) +
+                                                             " degenerate polygon(s) (no area); this is the first"));
+        }
+        if (zero_normals_ > 0) {
+            scene_.warnings.push_back(UserError::located(source_, first_zero_normal_,
+                                                         std::to_string(zero_normals_) +
+                                                             " patch triangle(s) with a zero-length vertex normal shaded flat; this is the first"));
+        }
+        validate_scene(scene_);
+    }
+
+    NffTokens tokens_;
+    const std::string& source_;
+    Scene scene_;
+    int view_line_ = 0, from_line_ = 0, at_line_ = 0, up_line_ = 0, angle_line_ = 0;
+    std::vector<bool> light_has_colour_;
+    std::map<std::array<double, 8>, int> material_of_;
+    int current_material_ = -1;
+    std::map<std::pair<int, bool>, std::size_t> mesh_of_;
+    std::size_t degenerate_ = 0, zero_normals_ = 0;
+    int first_degenerate_ = 0, first_zero_normal_ = 0;
+};
+
+}  // namespace
+
+Scene parse_nff_scene(std::string_view text, const std::string& source) { return NffParser(text, source).run(); }
+
+}  // namespace luz

@@ -1,0 +1,249 @@
+// validate_scene: every rule that scene.h states, for scenes from any loader or built in code.
+// Errors throw; doubtful but renderable values become warnings (docs/scene-format.md lists both).
+#include "geometry.h"
+#include "limits.h"
+#include "load.h"
+#include "util/error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace luz {
+
+namespace {
+
+bool finite(double v) { return std::isfinite(v); }
+bool finite(const dvec3& v) { return finite(v.x) && finite(v.y) && finite(v.z); }
+bool finite(const dvec2& v) { return finite(v.x) && finite(v.y); }
+bool non_negative(const Color& c) { return finite(c) && c.r >= 0.0 && c.g >= 0.0 && c.b >= 0.0; }
+bool unit(const dvec3& v) { return finite(v) && std::abs(glm::length(v) - 1.0) <= limits::kUnitTolerance; }
+bool above_one(const Color& c) { return c.r > 1.0 || c.g > 1.0 || c.b > 1.0; }
+
+std::string str(double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+}
+
+class Validator {
+public:
+    explicit Validator(Scene& s) : s_(s) {}
+
+    void run() {
+        camera();
+        if (!non_negative(s_.background)) fail("background must be finite and not negative");
+        if (!non_negative(s_.ambient)) fail("ambient must be finite and not negative");
+        if (s_.max_depth < 1 || s_.max_depth > limits::kMaxDepth) {
+            fail("max_depth must be in 1.." + std::to_string(limits::kMaxDepth) + " (got " + std::to_string(s_.max_depth) + ")");
+        }
+        if (!(s_.cutoff >= 0.0) || !finite(s_.cutoff)) fail("cutoff must be >= 0 (got " + str(s_.cutoff) + ")");
+        if (s_.cutoff > 1.0) warn("cutoff " + str(s_.cutoff) + " > 1 stops nearly every secondary ray");
+        for (std::size_t i = 0; i < s_.textures.size(); ++i) texture(i);
+        for (std::size_t i = 0; i < s_.materials.size(); ++i) material(i);
+        for (std::size_t i = 0; i < s_.lights.size(); ++i) light(i);
+        for (std::size_t i = 0; i < s_.spheres.size(); ++i) sphere(i);
+        for (std::size_t i = 0; i < s_.planes.size(); ++i) plane(i);
+        for (std::size_t i = 0; i < s_.cones.size(); ++i) cone(i);
+        for (std::size_t i = 0; i < s_.meshes.size(); ++i) mesh(i);
+        if (s_.spheres.empty() && s_.planes.empty() && s_.cones.empty() && s_.triangle_count() == 0) {
+            warn("the scene has no objects: every pixel is the background");
+        }
+        if (s_.lights.empty() && s_.ambient == Color(0.0)) warn("no lights and no ambient light: every object is black");
+    }
+
+private:
+    [[noreturn]] void fail(const std::string& what) const { throw UserError(s_.source + ": " + what); }
+    void warn(const std::string& what) {
+        const std::string line = s_.source + ": " + what;
+        if (std::find(s_.warnings.begin(), s_.warnings.end(), line) == s_.warnings.end()) s_.warnings.push_back(line);
+    }
+
+    void camera() {
+        const Camera& c = s_.camera;
+        if (!finite(c.eye) || !finite(c.look_at) || !finite(c.up)) fail("camera: eye, look_at and up must be finite");
+        const dvec3 d = c.look_at - c.eye;
+        if (!(glm::length(d) > 0.0)) fail("camera: eye and look_at must differ");
+        if (!(glm::length(c.up) > 0.0)) fail("camera: up must not be zero");
+        if (!(glm::length(glm::cross(glm::normalize(d), glm::normalize(c.up))) >= limits::kMinUpSine)) {
+            fail("camera: up must not be parallel to the view direction");
+        }
+        if (!(c.fov_y_deg > 0.0 && c.fov_y_deg < 180.0)) fail("camera: fov must be in (0, 180) degrees (got " + str(c.fov_y_deg) + ")");
+        if (c.width < 1 || c.width > limits::kMaxImageSide || c.height < 1 || c.height > limits::kMaxImageSide) {
+            fail("camera: width and height must be in 1.." + std::to_string(limits::kMaxImageSide) + " (got " +
+                 std::to_string(c.width) + "x" + std::to_string(c.height) + ")");
+        }
+        if (c.sampling == PixelSampling::Stratified) {
+            if (c.samples_per_axis < 1 || c.samples_per_axis > limits::kMaxStratified) {
+                fail("camera: stratified sampling needs N in 1.." + std::to_string(limits::kMaxStratified) + " (got " +
+                     std::to_string(c.samples_per_axis) + ")");
+            }
+        } else if (c.samples_per_axis != 1) {
+            fail("camera: samples_per_axis must be 1 unless sampling is stratified");
+        }
+    }
+
+    void texture(std::size_t i) {
+        const Texture& t = s_.textures[i];
+        const std::string name = "texture " + std::to_string(i) + (t.path.empty() ? "" : " (" + t.path + ")");
+        if (t.kind == TextureKind::Image) {
+            if (t.width < 1 || t.height < 1 || t.width > limits::kMaxTextureSide || t.height > limits::kMaxTextureSide) {
+                fail(name + ": size must be in 1.." + std::to_string(limits::kMaxTextureSide) + " a side");
+            }
+            if (t.texels.size() != static_cast<std::size_t>(t.width) * static_cast<std::size_t>(t.height) * 3) {
+                fail(name + ": texels must hold width*height*3 floats");
+            }
+            for (float v : t.texels) {
+                if (!std::isfinite(v) || v < 0.0f) fail(name + ": texels must be finite and not negative");
+            }
+        } else {
+            if (!(t.scale > 0.0) || !finite(t.scale)) fail(name + ": checker scale must be > 0");
+            if (!non_negative(t.colour_a) || !non_negative(t.colour_b)) fail(name + ": checker colours must be finite and not negative");
+        }
+    }
+
+    void material(std::size_t i) {
+        const Material& m = s_.materials[i];
+        const std::string name = "material " + (m.name.empty() ? std::to_string(i) : "'" + m.name + "'");
+        const std::pair<const char*, const Color*> colours[] = {{"ka", &m.ka}, {"kd", &m.kd}, {"ks", &m.ks}, {"kr", &m.kr}, {"ot", &m.ot}};
+        for (const auto& [field, c] : colours) {
+            if (!non_negative(*c)) fail(name + ": " + field + " must be finite and not negative");
+            if (above_one(*c)) warn(name + ": " + field + " has a channel above 1 (reflects more light than it receives)");
+        }
+        if (!(m.ns >= 0.0) || !finite(m.ns)) fail(name + ": ns must be >= 0 (got " + str(m.ns) + ")");
+        if (!(m.kt >= 0.0 && m.kt <= 1.0)) fail(name + ": kt must be in [0, 1] (got " + str(m.kt) + ")");
+        if (!(m.ior > 0.0) || !finite(m.ior) || !(m.ior_outside > 0.0) || !finite(m.ior_outside)) {
+            fail(name + ": ior and ior_outside must be > 0");
+        }
+        if (m.transparency == Transparency::None && m.kt > 0.0) warn(name + ": kt > 0 without a transparency mode has no effect");
+        if (m.transparency != Transparency::None && m.kt == 0.0) warn(name + ": transparent with kt = 0: drawn opaque");
+        if (m.texture < -1 || m.texture >= static_cast<int>(s_.textures.size())) {
+            fail(name + ": texture index " + std::to_string(m.texture) + " out of range");
+        }
+    }
+
+    void light(std::size_t i) {
+        const Light& l = s_.lights[i];
+        const std::string name = "light " + std::to_string(i);
+        if (!non_negative(l.intensity)) fail(name + ": intensity must be finite and not negative");
+        if (l.intensity == Color(0.0)) warn(name + ": intensity 0 adds nothing");
+        if (!finite(l.position)) fail(name + ": position must be finite");
+        const Attenuation& a = l.attenuation;
+        if (!(a.a0 >= 0.0 && a.a1 >= 0.0 && a.a2 >= 0.0) || !finite(a.a0) || !finite(a.a1) || !finite(a.a2)) {
+            fail(name + ": attenuation coefficients must be finite and not negative");
+        }
+        if (a.a0 == 0.0 && a.a1 == 0.0 && a.a2 == 0.0) fail(name + ": attenuation coefficients must not all be 0");
+        const bool area = l.kind == LightKind::Rectangle || l.kind == LightKind::Sphere;
+        if (area) {
+            if (l.samples < 1 || l.samples > limits::kMaxAreaSamples) {
+                fail(name + ": samples must be in 1.." + std::to_string(limits::kMaxAreaSamples) + " (got " + std::to_string(l.samples) + ")");
+            }
+        } else if (l.samples != 1) {
+            fail(name + ": samples must be 1 for point and directional lights");
+        }
+        switch (l.kind) {
+        case LightKind::Point: break;
+        case LightKind::Directional:
+            if (!unit(l.direction)) fail(name + ": direction must be a unit vector");
+            break;
+        case LightKind::Rectangle:
+            if (!finite(l.edge_u) || !finite(l.edge_v) || !(glm::length(glm::cross(l.edge_u, l.edge_v)) > 0.0)) {
+                fail(name + ": edge_u and edge_v must be finite, non-zero and not parallel");
+            }
+            break;
+        case LightKind::Sphere:
+            if (!(l.radius > 0.0) || !finite(l.radius)) fail(name + ": radius must be > 0");
+            break;
+        }
+    }
+
+    void material_index(int m, const std::string& name) {
+        if (m < 0 || m >= static_cast<int>(s_.materials.size())) {
+            fail(name + ": material index " + std::to_string(m) + " out of range (" + std::to_string(s_.materials.size()) + " materials)");
+        }
+    }
+
+    void sphere(std::size_t i) {
+        const Sphere& s = s_.spheres[i];
+        const std::string name = "sphere " + std::to_string(i);
+        if (!finite(s.centre)) fail(name + ": centre must be finite");
+        if (!(s.radius > 0.0) || !finite(s.radius)) fail(name + ": radius must be > 0 (got " + str(s.radius) + ")");
+        material_index(s.material, name);
+    }
+
+    void plane(std::size_t i) {
+        const Plane& p = s_.planes[i];
+        const std::string name = "plane " + std::to_string(i);
+        if (!finite(p.point)) fail(name + ": point must be finite");
+        if (!unit(p.normal)) fail(name + ": normal must be a unit vector");
+        if (!unit(p.u_axis) || std::abs(glm::dot(p.u_axis, p.normal)) > limits::kUnitTolerance) {
+            fail(name + ": u_axis must be a unit vector perpendicular to the normal");
+        }
+        if (glm::length(p.v_axis - glm::cross(p.normal, p.u_axis)) > limits::kUnitTolerance) {
+            fail(name + ": v_axis must be cross(normal, u_axis)");
+        }
+        material_index(p.material, name);
+    }
+
+    void cone(std::size_t i) {
+        const Cone& c = s_.cones[i];
+        const std::string name = "cone " + std::to_string(i);
+        if (!finite(c.base) || !finite(c.apex)) fail(name + ": base and apex must be finite");
+        if (!(glm::length(c.apex - c.base) > 0.0)) fail(name + ": base and apex must differ");
+        if (!(c.base_radius >= 0.0 && c.apex_radius >= 0.0) || !finite(c.base_radius) || !finite(c.apex_radius)) {
+            fail(name + ": radii must be finite and >= 0");
+        }
+        if (c.base_radius == 0.0 && c.apex_radius == 0.0) fail(name + ": radii must not both be 0");
+        material_index(c.material, name);
+    }
+
+    void mesh(std::size_t i) {
+        const Mesh& m = s_.meshes[i];
+        const std::string name = "mesh " + std::to_string(i) + (m.name.empty() ? "" : " (" + m.name + ")");
+        material_index(m.material, name);
+        for (const dvec3& p : m.positions) {
+            if (!finite(p)) fail(name + ": positions must be finite");
+        }
+        for (const dvec3& n : m.normals) {
+            if (!unit(n)) fail(name + ": normals must be unit vectors");
+        }
+        for (const dvec2& uv : m.uvs) {
+            if (!finite(uv)) fail(name + ": uvs must be finite");
+        }
+        const auto check_indices = [&](const std::vector<glm::ivec3>& tris, std::size_t count, const char* what) {
+            for (std::size_t t = 0; t < tris.size(); ++t) {
+                for (int k = 0; k < 3; ++k) {
+                    if (tris[t][k] < 0 || static_cast<std::size_t>(tris[t][k]) >= count) {
+                        fail(name + ": triangle " + std::to_string(t) + ": " + what + " index " + std::to_string(tris[t][k]) +
+                             " out of range (" + std::to_string(count) + ")");
+                    }
+                }
+            }
+        };
+        check_indices(m.triangles, m.positions.size(), "position");
+        if (!m.triangle_normals.empty()) {
+            if (m.triangle_normals.size() != m.triangles.size()) fail(name + ": triangle_normals must be empty or match triangles");
+            check_indices(m.triangle_normals, m.normals.size(), "normal");
+        }
+        if (!m.triangle_uvs.empty()) {
+            if (m.triangle_uvs.size() != m.triangles.size()) fail(name + ": triangle_uvs must be empty or match triangles");
+            check_indices(m.triangle_uvs, m.uvs.size(), "uv");
+        }
+        for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+            const glm::ivec3& tr = m.triangles[t];
+            if (degenerate_triangle(m.positions[static_cast<std::size_t>(tr.x)], m.positions[static_cast<std::size_t>(tr.y)],
+                                    m.positions[static_cast<std::size_t>(tr.z)])) {
+                fail(name + ": triangle " + std::to_string(t) + " is degenerate (no area)");
+            }
+        }
+        if (m.triangles.empty()) warn(name + ": no triangles");
+    }
+
+    Scene& s_;
+};
+
+}  // namespace
+
+void validate_scene(Scene& scene) { Validator(scene).run(); }
+
+}  // namespace luz
