@@ -1,4 +1,5 @@
 add_subdirectory(scene)
+add_subdirectory(cl)
 
 # luz_image: films written and read through OpenImageIO, and image metrics.
 add_library(luz_image STATIC image/image_io.cpp)

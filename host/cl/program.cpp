@@ -1,0 +1,154 @@
+#include "cl/program.h"
+
+#include "cl/error.h"
+
+#include <cctype>
+#include <chrono>
+#include <cstring>
+#include <system_error>
+
+namespace luz {
+
+namespace {
+
+std::string build_log(cl_program program, cl_device_id device) {
+    std::size_t size = 0;
+    if (clGetProgramBuildInfo(program, device, CL_PROGRAM_BUILD_LOG, 0, nullptr, &size) != CL_SUCCESS || size == 0) return {};
+    std::string log(size, '\0');
+    if (clGetProgramBuildInfo(program, device, CL_PROGRAM_BUILD_LOG, size, log.data(), nullptr) != CL_SUCCESS) return {};
+    log.resize(std::strlen(log.c_str()));
+    // Drivers pad logs with blank lines; keep the text, drop the trailing whitespace.
+    while (!log.empty() && std::isspace(static_cast<unsigned char>(log.back()))) log.pop_back();
+    return log;
+}
+
+std::string device_name(cl_device_id device) {
+    std::size_t size = 0;
+    if (clGetDeviceInfo(device, CL_DEVICE_NAME, 0, nullptr, &size) != CL_SUCCESS || size == 0) return "?";
+    std::string s(size, '\0');
+    if (clGetDeviceInfo(device, CL_DEVICE_NAME, size, s.data(), nullptr) != CL_SUCCESS) return "?";
+    s.resize(std::strlen(s.c_str()));
+    return s;
+}
+
+// The log of every device the program was built for.
+std::vector<DeviceBuildLog> all_logs(cl_program program) {
+    cl_uint count = 0;
+    std::vector<DeviceBuildLog> logs;
+    if (clGetProgramInfo(program, CL_PROGRAM_NUM_DEVICES, sizeof count, &count, nullptr) != CL_SUCCESS || count == 0)
+        return logs;
+    std::vector<cl_device_id> devices(count);
+    if (clGetProgramInfo(program, CL_PROGRAM_DEVICES, count * sizeof(cl_device_id), devices.data(), nullptr) != CL_SUCCESS)
+        return logs;
+    for (cl_device_id d : devices) logs.push_back({device_name(d), build_log(program, d)});
+    return logs;
+}
+
+Program build_from_source(const Context& ctx, const std::string& source, const std::string& options) {
+    const char* text = source.c_str();
+    const std::size_t length = source.size();
+    cl_int err = CL_SUCCESS;
+    Program program(clCreateProgramWithSource(ctx.context(), 1, &text, &length, &err));
+    check(err, "clCreateProgramWithSource");
+    const cl_device_id device = ctx.device();
+    err = clBuildProgram(program.get(), 1, &device, options.c_str(), nullptr, nullptr);
+    if (err != CL_SUCCESS) throw ClBuildError(err, all_logs(program.get()), options.empty() ? std::string() : "options: " + options);
+    return program;
+}
+
+// The binary of a built single-device program; empty when the driver gives none.
+std::vector<unsigned char> program_binary(cl_program program) {
+    std::size_t size = 0;
+    check(clGetProgramInfo(program, CL_PROGRAM_BINARY_SIZES, sizeof size, &size, nullptr), "clGetProgramInfo",
+          "CL_PROGRAM_BINARY_SIZES");
+    std::vector<unsigned char> binary(size);
+    if (size == 0) return binary;
+    unsigned char* data = binary.data();
+    check(clGetProgramInfo(program, CL_PROGRAM_BINARIES, sizeof data, &data, nullptr), "clGetProgramInfo",
+          "CL_PROGRAM_BINARIES");
+    return binary;
+}
+
+// A program from a cached binary, or nothing when the driver will not take it back.
+Program build_from_binary(const Context& ctx, const std::vector<unsigned char>& binary, const std::string& options,
+                          std::string& problem) {
+    const cl_device_id device = ctx.device();
+    const unsigned char* data = binary.data();
+    const std::size_t size = binary.size();
+    cl_int binary_status = CL_SUCCESS;
+    cl_int err = CL_SUCCESS;
+    Program program(clCreateProgramWithBinary(ctx.context(), 1, &device, &size, &data, &binary_status, &err));
+    if (err != CL_SUCCESS || binary_status != CL_SUCCESS) {
+        problem = std::string("the driver rejects it (clCreateProgramWithBinary: ") +
+                  cl_error_name(err != CL_SUCCESS ? err : binary_status) + ")";
+        return {};
+    }
+    err = clBuildProgram(program.get(), 1, &device, options.c_str(), nullptr, nullptr);
+    if (err != CL_SUCCESS) {
+        problem = std::string("the driver cannot build it (clBuildProgram: ") + cl_error_name(err) + ")";
+        return {};
+    }
+    return program;
+}
+
+}  // namespace
+
+BuildResult build_program(const Context& ctx, const std::string& source, const std::string& options,
+                          const CacheOptions& cache) {
+    const auto start = std::chrono::steady_clock::now();
+    BuildResult r;
+    auto finish = [&]() -> BuildResult {
+        r.log = build_log(r.program.get(), ctx.device());
+        r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        return std::move(r);
+    };
+
+    std::string why_not;
+    const std::optional<std::filesystem::path> dir = cache_dir(cache, why_not);
+    // Only a reason worth telling: a folder that cannot be named, not --no-cache.
+    if (!dir && cache.enabled) r.warnings.push_back(why_not);
+
+    Digest key{};
+    if (dir) {
+        const DeviceInfo& d = ctx.device_info();
+        key = cache_key({source, options, d.platform_name, d.platform_version, d.name, d.device_version, d.driver_version});
+        const std::filesystem::path file = cache_entry_path(*dir, key);
+        CacheLoad entry = load_cache_entry(file, key);
+        std::string problem = entry.problem;
+        if (entry.status == CacheLoad::Status::Ok) {
+            r.program = build_from_binary(ctx, entry.binary, options, problem);
+            if (r.program) {
+                r.from_cache = true;
+                r.cache_file = file.string();
+                return finish();
+            }
+        }
+        if (!problem.empty()) {
+            std::error_code ec;
+            std::filesystem::remove(file, ec);
+            r.warnings.push_back("program cache entry " + file.string() + " was bad (" + problem + "); deleted it and rebuilt");
+        }
+    }
+
+    r.program = build_from_source(ctx, source, options);
+    if (dir) {
+        const std::vector<unsigned char> binary = program_binary(r.program.get());
+        if (!binary.empty()) {
+            const std::string trouble = store_cache_entry(*dir, key, binary);
+            if (trouble.empty())
+                r.cache_file = cache_entry_path(*dir, key).string();
+            else
+                r.warnings.push_back(trouble + "; the program is not cached");
+        }
+    }
+    return finish();
+}
+
+Kernel create_kernel(const Program& program, const char* name) {
+    cl_int err = CL_SUCCESS;
+    Kernel kernel(clCreateKernel(program.get(), name, &err));
+    check(err, "clCreateKernel", name);
+    return kernel;
+}
+
+}  // namespace luz
