@@ -20,3 +20,4 @@ endfunction()
 
 add_subdirectory(scene)
 add_subdirectory(reference)
+add_subdirectory(cl)
