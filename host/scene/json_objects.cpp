@@ -59,8 +59,9 @@ std::vector<dvec3> read_vec3_array(const JsonNode& array, std::size_t min) {
 }
 
 std::vector<dvec3> read_normal_array(const JsonNode& array, std::size_t count) {
+    const std::size_t n = array.array_size(0, static_cast<std::size_t>(-1));
+    if (n != count) array.fail("must have one normal per vertex (" + std::to_string(count) + "), not " + std::to_string(n));
     std::vector<dvec3> out = read_vec3_array(array, count);
-    if (out.size() != count) array.fail("must have one normal per vertex (" + std::to_string(count) + "), not " + std::to_string(out.size()));
     for (std::size_t i = 0; i < out.size(); ++i) {
         const double len = glm::length(out[i]);
         if (!(len > 0.0) || !std::isfinite(len)) array.element(i).fail("a normal must be a non-zero vector");
