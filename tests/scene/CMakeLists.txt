@@ -1,1 +1,13 @@
-luz_add_test(test_scene SOURCES test_features.cpp LIBS luz_scene)
+luz_add_test(test_scene
+  SOURCES
+    test_features.cpp
+    test_lexing.cpp
+    test_geometry.cpp
+    test_polygon.cpp
+    test_transform.cpp
+    test_nff.cpp
+    test_json.cpp
+    test_obj.cpp
+    test_validate.cpp
+    test_files.cpp
+  LIBS luz_scene)
