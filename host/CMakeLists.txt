@@ -2,6 +2,33 @@ add_subdirectory(scene)
 add_subdirectory(cl)
 
 # luz_image: films written and read through OpenImageIO, and image metrics.
-add_library(luz_image STATIC image/image_io.cpp)
+add_library(luz_image STATIC image/image_io.cpp image/metrics.cpp)
 target_include_directories(luz_image PUBLIC ${PROJECT_SOURCE_DIR}/host)
 target_link_libraries(luz_image PRIVATE PkgConfig::OIIO)
+
+# luz_engine: the OpenCL renderer's host side: BVH, device layout, upload, kernel build options,
+# tiled rendering.
+add_library(luz_engine STATIC
+  bvh/bvh4.cpp
+  render/build_options.cpp
+  render/device_program.cpp
+  render/device_scene.cpp
+  render/progress.cpp
+  render/renderer.cpp
+  render/scene_buffers.cpp
+)
+target_include_directories(luz_engine PUBLIC ${PROJECT_SOURCE_DIR}/host ${PROJECT_SOURCE_DIR}/kernels)
+target_link_libraries(luz_engine PUBLIC luz_cl luz_scene luz_image glm::glm)
+
+# The `luz` command line tool: build/luz.
+add_executable(luz
+  cli/devices_command.cpp
+  cli/info_command.cpp
+  cli/interrupt.cpp
+  cli/main.cpp
+  cli/render_command.cpp
+  cli/scene_options.cpp
+  cli/verify_command.cpp
+)
+target_link_libraries(luz PRIVATE luz_engine luz_reference nlohmann_json::nlohmann_json CLI11::CLI11)
+set_target_properties(luz PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

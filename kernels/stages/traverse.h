@@ -20,6 +20,7 @@
 typedef struct TraversalRay {
     float4 ox, oy, oz;     // origin, splat
     float4 idx, idy, idz;  // 1/direction, splat (zero components replaced by a tiny value)
+    bool neg_x, neg_y, neg_z;  // the direction's signs: which box plane the ray meets first
 #if LUZ_HAS_TRIANGLES
     TriangleRay tri;
 #endif
@@ -39,22 +40,27 @@ LUZ_INLINE TraversalRay traversal_setup(const Ray* r) {
     t.idx = (float4)(safe_inverse(r->d.x));
     t.idy = (float4)(safe_inverse(r->d.y));
     t.idz = (float4)(safe_inverse(r->d.z));
+    t.neg_x = t.idx.x < 0.0f;
+    t.neg_y = t.idy.x < 0.0f;
+    t.neg_z = t.idz.x < 0.0f;
 #if LUZ_HAS_TRIANGLES
     t.tri = triangle_ray_setup(r->d);
 #endif
     return t;
 }
 
-// int4 of -1 (hit) / 0 per child, and the near distances.
+// int4 of -1 (hit) / 0 per child, and the near distances. The near and far planes of each axis
+// are chosen by the direction's sign, once for all four boxes (no per-lane min/max), which also
+// makes an empty slot (lo = +inf, hi = -inf) come out as tnear = +inf > tfar = -inf: a miss.
 LUZ_INLINE int4 node_intersect(__global const LuzBvhNode* n, const TraversalRay* t, float tmin, float tmax,
                                float4* tnear_out) {
-    const float4 t0x = (n->lo_x - t->ox) * t->idx, t1x = (n->hi_x - t->ox) * t->idx;
-    const float4 t0y = (n->lo_y - t->oy) * t->idy, t1y = (n->hi_y - t->oy) * t->idy;
-    const float4 t0z = (n->lo_z - t->oz) * t->idz, t1z = (n->hi_z - t->oz) * t->idz;
-    // min/max rather than fmin/fmax: no operand can be NaN here (finite origin and inverse
-    // direction; empty slots are ±inf boxes), and min/max map to single instructions.
-    const float4 tnear = max(max(min(t0x, t1x), min(t0y, t1y)), max(min(t0z, t1z), (float4)(tmin)));
-    const float4 tfar = min(min(max(t0x, t1x), max(t0y, t1y)), min(max(t0z, t1z), (float4)(tmax))) * LUZ_BOX_ROBUST;
+    const float4 nx = t->neg_x ? n->hi_x : n->lo_x, fx = t->neg_x ? n->lo_x : n->hi_x;
+    const float4 ny = t->neg_y ? n->hi_y : n->lo_y, fy = t->neg_y ? n->lo_y : n->hi_y;
+    const float4 nz = t->neg_z ? n->hi_z : n->lo_z, fz = t->neg_z ? n->lo_z : n->hi_z;
+    // No operand can be NaN here (finite origin and inverse direction, ±inf planes give ±inf),
+    // so min/max, which map to single instructions, are safe.
+    const float4 tnear = max(max((nx - t->ox) * t->idx, (ny - t->oy) * t->idy), max((nz - t->oz) * t->idz, (float4)(tmin)));
+    const float4 tfar = min(min((fx - t->ox) * t->idx, (fy - t->oy) * t->idy), min((fz - t->oz) * t->idz, (float4)(tmax))) * LUZ_BOX_ROBUST;
     *tnear_out = tnear;
     return tnear <= tfar;
 }
