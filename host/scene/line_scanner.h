@@ -30,6 +30,8 @@ private:
     bool had_comment_ = false;
 };
 
-inline bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\v' || c == '\f'; }
+// Only space and tab separate tokens: tinyobjloader (which reads the same text after the strict
+// scans) knows no other separator, and the two passes must split every line the same way.
+inline bool is_blank(char c) { return c == ' ' || c == '\t'; }
 
 }  // namespace luz

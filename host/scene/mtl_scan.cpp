@@ -101,7 +101,8 @@ private:
         else if (kw == "Ns") numbers(kw, 1, 1, 0.0, 1e308);
         else if (kw == "Ni") numbers(kw, 1, 1, 0.0, 1e308), m->has_ni = true;
         else if (kw == "d") {
-            if (lines_.rest().find("-halo") != std::string_view::npos) lines_.token();
+            // tinyobjloader would read "-halo" as the number 0 (fully transparent).
+            if (lines_.rest().find("-halo") != std::string_view::npos) fail("d: the -halo form is not supported");
             numbers(kw, 1, 1, 0.0, 1.0);
             m->has_dissolve = true;
         } else if (kw == "Tr") {

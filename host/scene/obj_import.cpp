@@ -60,6 +60,8 @@ LoadedMtl load_mtls(const std::vector<MtlSource>& mtls, std::vector<std::string>
     for (const MtlSource& src : mtls) {
         MtlScan scan = scan_mtl(src.text, src.name);
         for (auto& w : scan.warnings) warnings.push_back(std::move(w));
+        // tinyobjloader returns one unnamed material for a text without newmtl.
+        if (scan.materials.empty()) continue;
         const std::string clean = without_comments(src.text);
         ViewBuffer buf(clean);
         std::istream in(&buf);

@@ -212,6 +212,26 @@ TEST(ObjBadInput, BinaryFileAndLineContinuation) {
     EXPECT_USER_ERROR(obj("v 0 0 \\\n0\n"), "t.obj:1: ", "line continuation");
 }
 
+// Found by fuzzing: the strict scan and tinyobjloader must split lines into the same
+// statements, or their counts disagree (an internal error).
+TEST(ObjBadInput, OnlySpaceAndTabSeparate) {
+    EXPECT_USER_ERROR(obj("v\v0 0 0\n"), "t.obj:1: ", "unknown keyword 'v\\x0b0'");
+    // "newmtl\va" is no newmtl to either pass: an unknown statement (a warning in MTL).
+    const Scene s = obj(std::string(kQuad) + "usemtl b\nf 1 2 3\n", "newmtl\va\nKd 1 0 0\nnewmtl b\nKd 0 1 0\n");
+    ASSERT_EQ(s.materials.size(), 1u);
+    EXPECT_EQ(s.materials[0].name, "b");
+    EXPECT_EQ(s.materials[0].kd, Color(0, 1, 0));
+    EXPECT_THAT(s.warnings, ::testing::Contains(::testing::HasSubstr("ignored unknown statements: 'newmtl\\x0ba'")));
+}
+
+TEST(ObjBadInput, MtlWithoutNewmtlDefinesNothing) {
+    const Scene s = obj(std::string(kQuad) + "usemtl m\nf 1 2 3\n", "Kd 1 0 0\n");
+    EXPECT_EQ(s.materials.size(), 1u);
+    EXPECT_EQ(s.materials[0].name, "default");
+    ASSERT_EQ(s.warnings.size(), 2u);
+    EXPECT_EQ(s.warnings[0], "t.obj.mtl:1: statement before any newmtl is ignored");
+}
+
 TEST(ObjBadInput, MtlErrorsNameTheMtlAndItsLine) {
     const std::string faces = std::string(kQuad) + "usemtl m\nf 1 2 3\n";
     EXPECT_USER_ERROR(obj(faces, "newmtl m\nKd 0.5 x 0.5\n"), "t.obj.mtl:2: ", "Kd: 'x' is not a number");
@@ -222,6 +242,7 @@ TEST(ObjBadInput, MtlErrorsNameTheMtlAndItsLine) {
     EXPECT_USER_ERROR(obj(faces, "newmtl m\nillum 12\n"), "t.obj.mtl:2: ", "not an illumination model");
     EXPECT_USER_ERROR(obj(faces, "newmtl m\nKd spectral file.rfl\n"), "t.obj.mtl:2: ", "spectral and xyz colours are not supported");
     EXPECT_USER_ERROR(obj(faces, "newmtl\n"), "t.obj.mtl:1: ", "missing material name");
+    EXPECT_USER_ERROR(obj(faces, "newmtl m\nd -halo 0.5\n"), "t.obj.mtl:2: ", "-halo form is not supported");
     // Unknown MTL statements (vendor extensions are common) are one warning.
     const Scene s = obj(faces, "newmtl m\nKd 0.5\nfoo 1\nbar 2\nfoo 3\n");
     ASSERT_EQ(s.warnings.size(), 1u);
