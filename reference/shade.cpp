@@ -1,0 +1,99 @@
+// Local shading (scene.h, "Materials"): ambient plus every light point that reaches the surface,
+//   local = Ka·Ia + Σ f(d)·Il·[Kd·<N,L> + Ks·spec]
+// with Ka and Kd multiplied by the texture. Flat and Phong triangles evaluate it at the hit with
+// the face normal or the interpolated one; Gouraud triangles at their three vertices, each with
+// its own normal, view direction and shadow rays, and interpolate the three colours with the
+// hit's barycentrics.
+#include "lighting.h"
+#include "materials.h"
+#include "offset.h"
+#include "texture.h"
+#include "world.h"
+
+#include <limits>
+
+namespace luz::ref {
+
+namespace {
+
+// The surface coefficients at the hit (the texture is looked up once, at the hit's uv).
+struct Surface {
+    Color ka, kd;
+    const Material* material;
+};
+
+enum class NormalSource { Geometric, Interpolated, Vertices };
+
+template <class Real> NormalSource normal_source(const World<Real>& w, const Hit<Real>& hit, const Material& m) {
+    if (hit.kind != Kind::Triangle || !w.triangles[static_cast<std::size_t>(hit.index)].has_normals)
+        return NormalSource::Geometric;
+    switch (m.shading) {
+    case MeshShading::Flat: return NormalSource::Geometric;
+    case MeshShading::Gouraud: return NormalSource::Vertices;
+    case MeshShading::Phong: return NormalSource::Interpolated;
+    }
+    return NormalSource::Geometric;
+}
+
+}  // namespace
+
+template <class Real>
+Color Renderer<Real>::shade_local(const Ray<Real>& ray, const Hit<Real>& hit, int px, int py, RayCounts* counts) const {
+    const World<Real>& w = *world_;
+    const Material& m = w.scene.materials[static_cast<std::size_t>(hit.material)];
+    Color tex(1.0);
+    if (m.texture >= 0) tex = texture_colour(w.scene.textures[static_cast<std::size_t>(m.texture)], glm::dvec2(hit.uv));
+    const Color ka = m.ka * tex, kd = m.kd * tex;
+
+    // The lighting model at one point P seen from direction V, with the normal N turned towards
+    // the viewer: <N,V> >= 0 (scene.h: "N is the shading normal turned towards the incoming ray";
+    // at a hit V = −D). Gouraud evaluates it at the vertices with V = the direction from the vertex
+    // to the ray origin, so a vertex normal is turned by its own V, the same for the whole face.
+    // One consequence: <N,L> > 0 can never meet L = −V. `error` is P's rounding-error bound, for
+    // the shadow rays' origins.
+    auto lighting = [&](const Vec3<Real>& p, const Vec3<Real>& error, Vec3<Real> n, const Vec3<Real>& v) {
+        if (glm::dot(n, v) < 0) n = -n;
+        Color sum = ka * w.scene.ambient;
+        for (const LightPoint<Real>& light : w.light_points) {
+            Vec3<Real> l = light.position;
+            Real d = std::numeric_limits<Real>::infinity();
+            if (!light.at_infinity) {
+                const Vec3<Real> to = light.position - p;
+                d = glm::length(to);
+                if (!(d > 0)) continue;  // a light on the surface: no direction to it
+                l = to / d;
+            }
+            const Real n_dot_l = glm::dot(n, l);
+            if (!(n_dot_l > 0)) continue;  // facing away: no shadow ray (scene.h)
+            const Vec3<Real> origin = offset_origin(p, error, hit.geometric_normal, l);
+            const Color through = shadow_transmission(origin, light.position, light.at_infinity, px, py, counts);
+            if (!any_positive(through)) continue;
+            const double f = light.at_infinity ? 1.0 : attenuation(light.attenuation, double(d));
+            const double spec = double(specular(m.specular, n, l, v, m.ns));
+            sum += f * light.intensity * through * (kd * double(n_dot_l) + m.ks * spec);
+        }
+        return sum;
+    };
+
+    const Vec3<Real> v = -ray.direction;
+    switch (normal_source(w, hit, m)) {
+    case NormalSource::Geometric: return lighting(hit.point, hit.error, hit.geometric_normal, v);
+    case NormalSource::Interpolated: return lighting(hit.point, hit.error, hit.shading_normal, v);
+    case NormalSource::Vertices: {
+        const TriangleShape<Real>& tri = w.triangles[static_cast<std::size_t>(hit.index)];
+        const Real b[3] = {Real(1) - hit.u - hit.v, hit.u, hit.v};
+        Color sum(0.0);
+        for (int k = 0; k < 3; ++k) {
+            const Vec3<Real> vk = glm::normalize(ray.origin - tri.p[k]);  // from the vertex to the ray origin
+            sum += double(b[k]) * lighting(tri.p[k], vertex_error(tri.p[k]), tri.n[k], vk);
+        }
+        return sum;
+    }
+    }
+    return Color(0.0);
+}
+
+template Color Renderer<float>::shade_local(const Ray<float>&, const Hit<float>&, int, int, RayCounts*) const;
+template Color Renderer<double>::shade_local(const Ray<double>&, const Hit<double>&, int, int, RayCounts*) const;
+
+}  // namespace luz::ref
