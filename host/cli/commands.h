@@ -1,0 +1,31 @@
+// The `luz` subcommands (shared/CLI.md fixes their spellings). Each returns the exit code:
+// 0 success, 1 user error, 2 internal error, 3 `verify` over its thresholds, 130 interrupted.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+namespace luz::cli {
+
+// Options every rendering command shares.
+struct SceneOptions {
+    std::string scene;  // empty: the embedded default scene
+    int width = 0, height = 0;  // 0: the scene's
+    bool spd = false;
+    std::string device;
+    bool no_cache = false;
+    bool quiet = false, verbose = false;
+};
+
+void add_scene_options(CLI::App& cmd, SceneOptions& o, bool with_scene_argument = true);
+
+// Where a subcommand's callback leaves its exit code for main().
+int& exit_code();
+
+void add_render_command(CLI::App& app);
+void add_info_command(CLI::App& app);
+void add_devices_command(CLI::App& app);
+void add_verify_command(CLI::App& app);
+
+}  // namespace luz::cli

@@ -1,0 +1,52 @@
+// luz info SCENE: what the scene holds, the features it uses and the kernel build options.
+#include "cli/commands.h"
+#include "cli/scene_options.h"
+
+#include "render/build_options.h"
+#include "render/device_scene.h"
+#include "scene/describe.h"
+#include "scene/features.h"
+
+#include <iostream>
+#include <memory>
+
+namespace luz::cli {
+
+namespace {
+
+struct InfoCommand {
+    SceneOptions scene;
+};
+
+int run(const InfoCommand& c) {
+    double load_seconds = 0;
+    const Scene scene = load_scene_for(c.scene, &load_seconds);
+    std::cout << "scene: " << scene.source << " (loaded in " << load_seconds << " s)\n";
+    for (const std::string& line : describe_scene(scene)) std::cout << "  " << line << '\n';
+    const SceneFeatures f = analyse_features(scene);
+    std::cout << "features:\n";
+    for (const std::string& line : f.describe()) std::cout << "  " << line << '\n';
+    // The BVH decides the traversal stack, so the build options need the device layout.
+    const DeviceScene d = make_device_scene(scene);
+    std::cout << "bvh: " << d.bvh.nodes << " nodes, " << d.bvh.leaves << " leaves, depth " << d.bvh.depth << ", SAH cost "
+              << d.bvh.sah_cost << ", built in " << d.bvh.build_seconds << " s\n";
+    std::cout << "device layout: " << d.device_bytes() << " bytes";
+    const std::size_t prims = f.spheres + f.triangles + f.cones + f.planes;
+    if (prims) std::cout << " (" << d.device_bytes() / prims << " per primitive)";
+    std::cout << '\n';
+    KernelConfig config;
+    std::cout << "kernel build options: " << build_options(kernel_defines(f, f.ray_stack_depth, d.bvh_stack, config), config)
+              << '\n';
+    return 0;
+}
+
+}  // namespace
+
+void add_info_command(CLI::App& app) {
+    auto c = std::make_shared<InfoCommand>();
+    CLI::App* cmd = app.add_subcommand("info", "Describe a scene: counts, features, kernel build options");
+    add_scene_options(*cmd, c->scene);
+    cmd->callback([c] { exit_code() = run(*c); });
+}
+
+}  // namespace luz::cli

@@ -1,0 +1,12 @@
+// Ctrl-C during a render: the first SIGINT asks the renderer to stop after the tiles in flight
+// (it still writes what is done); a second one ends the process the default way.
+#pragma once
+
+#include <atomic>
+
+namespace luz::cli {
+
+// Installs the handler; the flag becomes true on the first SIGINT.
+const std::atomic<bool>& install_interrupt_handler();
+
+}  // namespace luz::cli

@@ -1,0 +1,47 @@
+// The `luz` command. Errors end in one line on stderr and an exit code: 1 for the user's
+// (bad input or options), 2 for everything else (OpenCL failures, bugs).
+#include "cli/commands.h"
+
+#include "cl/error.h"
+#include "util/error.h"
+
+#include <iostream>
+
+namespace luz::cli {
+int& exit_code() {
+    static int code = 0;
+    return code;
+}
+}  // namespace luz::cli
+
+int main(int argc, char** argv) {
+    CLI::App app{"luz: an OpenCL Whitted ray tracer (the illumination models of the seed, checked against a double-precision reference)"};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", "luz 0.1.0");
+    luz::cli::add_render_command(app);
+    luz::cli::add_info_command(app);
+    luz::cli::add_devices_command(app);
+    luz::cli::add_verify_command(app);
+    try {
+        app.parse(argc, argv);
+        return luz::cli::exit_code();
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::cerr << "luz: " << e.what() << " (see luz --help)\n";
+        return 1;
+    } catch (const luz::UserError& e) {
+        std::cerr << "luz: " << e.what() << '\n';
+        return 1;
+    } catch (const luz::ClBuildError& e) {
+        std::cerr << "luz: " << e.what() << '\n';
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "luz: internal error: " << e.what() << '\n';
+        return 2;
+    }
+}

@@ -1,0 +1,161 @@
+// luz render [SCENE] [-o FILE] [--width W] [--height H] [--engine kernels|reference]
+//            [--device SPEC] [--spd] [--linear] [--stats] [--quiet] [--verbose] ...
+#include "cli/commands.h"
+#include "cli/interrupt.h"
+#include "cli/scene_options.h"
+
+#include "cl/context.h"
+#include "cl/device.h"
+#include "image/image_io.h"
+#include "reference/reference.h"
+#include "render/renderer.h"
+#include "util/error.h"
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+namespace luz::cli {
+
+namespace {
+
+struct RenderCommand {
+    SceneOptions scene;
+    std::string output = "luz.png";
+    std::string engine = "kernels";
+    bool linear = false;
+    bool stats = false;
+    std::string dump_kernel;
+    bool general = false;
+    bool fast_math = false;
+    int threads = 0;
+};
+
+struct Outcome {
+    std::string engine, device;
+    RayCounts rays;
+    std::uint64_t bad_samples = 0;
+    double load = 0, bvh = 0, build = 0, upload = 0, render = 0;
+    bool cache_hit = false;
+    bool cancelled = false;
+};
+
+void print_stats(const Outcome& o, const Scene& scene) {
+    nlohmann::ordered_json j;
+    j["engine"] = o.engine;
+    j["device"] = o.device;
+    j["width"] = scene.camera.width;
+    j["height"] = scene.camera.height;
+    j["rays"] = {{"eye", o.rays.eye},           {"eye_hit", o.rays.eye_hit},     {"shadow", o.rays.shadow},
+                 {"reflected", o.rays.reflected}, {"refracted", o.rays.refracted}, {"total", o.rays.total()}};
+    j["seconds"] = {{"load", o.load}, {"bvh", o.bvh}, {"build", o.build}, {"upload", o.upload}, {"render", o.render}};
+    j["mrays_per_s"] = o.render > 0 ? static_cast<double>(o.rays.total()) / o.render / 1e6 : 0.0;
+    j["bad_samples"] = o.bad_samples;
+    if (o.engine == "kernels") j["cache_hit"] = o.cache_hit;
+    j["cancelled"] = o.cancelled;
+    std::cout << j.dump() << std::endl;
+}
+
+Image render_with_kernels(const RenderCommand& c, const Scene& scene, Outcome& out) {
+    Context ctx(choose_device(c.scene.device));
+    out.engine = "kernels";
+    out.device = ctx.device_info().name;
+    RenderSettings settings;
+    settings.kernel.specialise = !c.general;
+    settings.kernel.fast_math = c.fast_math;
+    settings.cache.enabled = !c.scene.no_cache;
+    settings.progress = !c.scene.quiet;
+    settings.cancel = &install_interrupt_handler();
+    KernelRenderer renderer(ctx, scene, settings);
+    const DeviceProgram& program = renderer.program();
+    for (const std::string& w : program.build.warnings)
+        if (!c.scene.quiet) std::cerr << "warning: " << w << '\n';
+    if (c.scene.verbose) {
+        std::cerr << "device: " << ctx.device_info().name << " (" << ctx.device_info().platform_name << ")\n";
+        for (const std::string& line : renderer.features().describe()) std::cerr << "features: " << line << '\n';
+        const BvhStats& b = renderer.device_scene().bvh;
+        std::cerr << "bvh: " << b.primitives << " primitives, " << b.nodes << " nodes, " << b.leaves << " leaves, depth "
+                  << b.depth << ", SAH cost " << b.sah_cost << ", " << b.build_seconds << " s\n";
+        std::cerr << "build options: " << program.options << '\n';
+        std::cerr << "program: " << (program.build.from_cache ? "from the binary cache " + program.build.cache_file : "built from source")
+                  << ", " << renderer.build_seconds() << " s\n";
+        if (!program.build.log.empty()) std::cerr << "build log:\n" << program.build.log << '\n';
+        std::cerr << "device memory: " << renderer.device_scene().device_bytes() << " bytes\n";
+    }
+    if (!c.dump_kernel.empty()) {
+        std::ofstream f(c.dump_kernel, std::ios::binary);
+        f << "// luz: kernel source for " << scene.source << "\n// build options: " << program.options << "\n" << program.source;
+        if (!f) throw UserError(c.dump_kernel, 0, "cannot write the kernel source");
+    }
+    KernelRenderStats stats;
+    Image image = renderer.render(&stats);
+    out.rays = stats.rays;
+    out.bad_samples = stats.bad_samples;
+    out.bvh = renderer.device_scene().bvh.build_seconds;
+    out.build = renderer.build_seconds();
+    out.upload = renderer.upload_seconds();
+    out.render = stats.render_seconds;
+    out.cache_hit = program.build.from_cache;
+    out.cancelled = stats.cancelled;
+    if (stats.cancelled && !c.scene.quiet)
+        std::cerr << "interrupted: " << stats.tiles_done << " of " << stats.tiles_total << " tiles rendered\n";
+    return image;
+}
+
+Image render_with_reference(const RenderCommand& c, const Scene& scene, Outcome& out) {
+    const int threads = c.threads > 0 ? c.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    out.engine = "reference";
+    out.device = "reference (double, " + std::to_string(threads) + " threads)";
+    auto t = std::chrono::steady_clock::now();
+    ref::Renderer<double> renderer(scene);
+    out.bvh = seconds_since(t);
+    t = std::chrono::steady_clock::now();
+    ref::RayCounts counts;
+    Image image = renderer.render(&counts, threads);
+    out.render = seconds_since(t);
+    out.rays = RayCounts{counts.eye, counts.eye_hit, counts.shadow, counts.reflected, counts.refracted};
+    out.bad_samples = counts.invalid;
+    return image;
+}
+
+int run(const RenderCommand& c) {
+    Outcome out;
+    const Scene scene = load_scene_for(c.scene, &out.load);
+    const Image image = c.engine == "reference" ? render_with_reference(c, scene, out) : render_with_kernels(c, scene, out);
+    write_image(c.output, image, c.linear);
+    if (!c.scene.quiet) {
+        std::cerr << (c.output == "/dev/null" ? std::string("rendered") : "wrote " + c.output) << " (" << image.width << "x"
+                  << image.height << ", " << out.engine << " on " << out.device << ", " << out.render << " s";
+        if (out.render > 0) std::cerr << ", " << static_cast<double>(out.rays.total()) / out.render / 1e6 << " Mrays/s";
+        std::cerr << ")\n";
+        if (out.bad_samples)
+            std::cerr << "warning: " << out.bad_samples << " samples were NaN or Inf and were written as black\n";
+    }
+    if (c.stats) print_stats(out, scene);
+    return out.cancelled ? 130 : 0;
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app) {
+    auto c = std::make_shared<RenderCommand>();
+    CLI::App* cmd = app.add_subcommand("render", "Render a scene to an image");
+    add_scene_options(*cmd, c->scene);
+    cmd->add_option("-o,--output", c->output, "Output image: .png (8-bit sRGB) or .exr (linear float); /dev/null writes nothing")
+        ->capture_default_str();
+    cmd->add_option("--engine", c->engine, "kernels (OpenCL) or reference (the double-precision oracle)")
+        ->check(CLI::IsMember({"kernels", "reference"}))
+        ->capture_default_str();
+    cmd->add_flag("--linear", c->linear, "PNG holds linear values round(255*clamp(c,0,1)) instead of sRGB-encoded ones");
+    cmd->add_flag("--stats", c->stats, "Print the ray counts and timings as one JSON line on stdout");
+    cmd->add_option("--dump-kernel", c->dump_kernel, "Write the kernel source (with its build options) to this file");
+    cmd->add_flag("--general", c->general, "Compile every feature into the kernel instead of only what the scene uses");
+    cmd->add_flag("--fast-math", c->fast_math, "Build the kernels with -cl-fast-relaxed-math (faster, less accurate)");
+    cmd->add_option("--threads", c->threads, "Reference engine: threads (default: one per core)")->check(CLI::Range(1, 1024));
+    cmd->callback([c] { exit_code() = run(*c); });
+}
+
+}  // namespace luz::cli

@@ -1,0 +1,17 @@
+// Turning the shared scene options into a Scene (load, profile, resolution) and a device.
+#pragma once
+
+#include "cli/commands.h"
+#include "scene/scene.h"
+
+#include <chrono>
+
+namespace luz::cli {
+
+// Loads (or takes the default scene), applies --spd and --width/--height, validates; prints
+// the loader's warnings unless quiet. `seconds` receives the load time.
+Scene load_scene_for(const SceneOptions& o, double* seconds);
+
+double seconds_since(std::chrono::steady_clock::time_point t);
+
+}  // namespace luz::cli

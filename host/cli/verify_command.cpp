@@ -1,0 +1,124 @@
+// luz verify [SCENE] [--device SPEC] [--pixels N]: renders with the kernels on the chosen device,
+// re-renders a seeded random sample of pixels with the double-precision reference, and judges
+// the difference: a one-command check of an OpenCL driver (or of a change to the kernels).
+#include "cli/commands.h"
+#include "cli/scene_options.h"
+
+#include "cl/context.h"
+#include "cl/device.h"
+#include "image/metrics.h"
+#include "reference/reference.h"
+#include "render/renderer.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <numeric>
+#include <random>
+
+namespace luz::cli {
+
+namespace {
+
+struct VerifyCommand {
+    SceneOptions scene;
+    int pixels = 1000;
+    unsigned seed = 1;
+    double min_psnr = 0.0;  // 0: 60 dB, or 50 dB when the scene refracts
+    double max_fraction_over = 0.01;
+    int worst = 5;
+};
+
+struct PixelError {
+    int x, y;
+    double error;
+    float kernel[3], reference[3];
+};
+
+int run(const VerifyCommand& c) {
+    double load_seconds = 0;
+    const Scene scene = load_scene_for(c.scene, &load_seconds);
+    const SceneFeatures features = analyse_features(scene);
+    const double min_psnr = c.min_psnr > 0 ? c.min_psnr : (features.refraction ? 50.0 : 60.0);
+
+    Context ctx(choose_device(c.scene.device));
+    RenderSettings settings;
+    settings.cache.enabled = !c.scene.no_cache;
+    settings.progress = !c.scene.quiet;
+    KernelRenderer renderer(ctx, scene, settings);
+    KernelRenderStats stats;
+    const Image image = renderer.render(&stats);
+
+    // A seeded sample of distinct pixels.
+    const int w = scene.camera.width, h = scene.camera.height;
+    const std::size_t total = static_cast<std::size_t>(w) * h;
+    const std::size_t n = std::min<std::size_t>(static_cast<std::size_t>(c.pixels), total);
+    std::vector<std::size_t> chosen;
+    if (n == total) {
+        chosen.resize(total);
+        std::iota(chosen.begin(), chosen.end(), 0);
+    } else {
+        std::mt19937_64 rng(c.seed);
+        std::vector<std::size_t> all(total);
+        std::iota(all.begin(), all.end(), 0);
+        for (std::size_t i = 0; i < n; ++i) std::swap(all[i], all[i + rng() % (total - i)]);
+        chosen.assign(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(n));
+    }
+
+    const auto t = std::chrono::steady_clock::now();
+    ref::Renderer<double> reference(scene);
+    ErrorAccumulator acc;
+    std::vector<PixelError> errors;
+    for (std::size_t i : chosen) {
+        const int x = static_cast<int>(i % static_cast<std::size_t>(w)), y = static_cast<int>(i / static_cast<std::size_t>(w));
+        const Color r = reference.render_pixel(x, y);
+        const float rf[3] = {static_cast<float>(r.r), static_cast<float>(r.g), static_cast<float>(r.b)};
+        const float* k = image.pixel(x, y);
+        acc.add(x, y, k, rf);
+        double e = 0;
+        for (int ch = 0; ch < 3; ++ch) e = std::max(e, std::fabs(static_cast<double>(k[ch]) - rf[ch]));
+        errors.push_back(PixelError{x, y, e, {k[0], k[1], k[2]}, {rf[0], rf[1], rf[2]}});
+    }
+    const double reference_seconds = seconds_since(t);
+    const ErrorMetrics m = acc.result();
+    std::sort(errors.begin(), errors.end(), [](const PixelError& a, const PixelError& b) { return a.error > b.error; });
+
+    const bool pass = m.non_finite == 0 && stats.bad_samples == 0 && m.psnr >= min_psnr && m.fraction_over <= c.max_fraction_over;
+    std::cout << "scene: " << scene.source << " (" << w << "x" << h << ")\n";
+    std::cout << "device: " << ctx.device_info().name << " (" << ctx.device_info().platform_name << ", driver "
+              << ctx.device_info().driver_version << ")\n";
+    std::cout << "kernels: " << stats.render_seconds << " s; reference: " << n << " pixels in " << reference_seconds << " s\n";
+    std::printf("max abs error: %.3g at (%d, %d)\n", m.max_abs, m.worst_x, m.worst_y);
+    std::printf("RMSE: %.3g  PSNR: %.1f dB (threshold %.0f dB)\n", m.rmse, m.psnr, min_psnr);
+    std::printf("pixels over 1/255: %.2f%% (threshold %.2f%%)\n", 100.0 * m.fraction_over, 100.0 * c.max_fraction_over);
+    if (m.non_finite || stats.bad_samples)
+        std::printf("non-finite: %zu sampled pixels, %llu kernel samples\n", m.non_finite,
+                    static_cast<unsigned long long>(stats.bad_samples));
+    std::printf("worst pixels (kernel vs reference):\n");
+    for (int i = 0; i < c.worst && i < static_cast<int>(errors.size()); ++i) {
+        const PixelError& e = errors[static_cast<std::size_t>(i)];
+        std::printf("  (%d, %d) error %.3g: kernel %.5f %.5f %.5f, reference %.5f %.5f %.5f\n", e.x, e.y, e.error, e.kernel[0],
+                    e.kernel[1], e.kernel[2], e.reference[0], e.reference[1], e.reference[2]);
+    }
+    std::cout << (pass ? "PASS" : "FAIL") << '\n';
+    return pass ? 0 : 3;
+}
+
+}  // namespace
+
+void add_verify_command(CLI::App& app) {
+    auto c = std::make_shared<VerifyCommand>();
+    CLI::App* cmd = app.add_subcommand("verify", "Check the kernels on a device against the double-precision reference");
+    add_scene_options(*cmd, c->scene);
+    cmd->add_option("--pixels", c->pixels, "Pixels re-rendered by the reference (seeded random sample)")
+        ->check(CLI::Range(1, 1 << 26))
+        ->capture_default_str();
+    cmd->add_option("--seed", c->seed, "Seed of the pixel sample")->capture_default_str();
+    cmd->add_option("--min-psnr", c->min_psnr, "PSNR threshold in dB (default 60, or 50 when the scene refracts)");
+    cmd->add_option("--max-over", c->max_fraction_over, "Largest fraction of pixels allowed over 1/255")->capture_default_str();
+    cmd->add_option("--worst", c->worst, "How many of the worst pixels to list")->capture_default_str();
+    cmd->callback([c] { exit_code() = run(*c); });
+}
+
+}  // namespace luz::cli
