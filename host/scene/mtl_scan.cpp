@@ -72,12 +72,12 @@ private:
         return n == 1;
     }
 
+    // The material statements apply to; before any newmtl, a scratch one that is dropped
+    // (as tinyobjloader drops them).
     MtlFacts* current() {
         if (out_.materials.empty()) {
             if (orphan_line_ == 0) orphan_line_ = lines_.line();
-            static thread_local MtlFacts scratch;
-            scratch = MtlFacts{};
-            return &scratch;
+            return &orphan_;
         }
         return &out_.materials.back();
     }
@@ -134,6 +134,7 @@ private:
     const std::string& source_;
     MtlScan out_;
     std::set<std::string> unknown_;
+    MtlFacts orphan_;
     int orphan_line_ = 0;
 };
 

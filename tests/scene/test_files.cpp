@@ -212,6 +212,13 @@ TEST(FilesBadInput, DirectoryFifoAndUnknownFormat) {
     EXPECT_USER_ERROR(load_scene(txt.string()), txt.string() + ": ", "unknown scene format '.txt'; expected .json, .nff or .obj");
 }
 
+TEST(FilesBadInput, PathThroughAFile) {
+    const fs::path file = scratch("plain.json");
+    std::ofstream(file) << "{}";
+    const std::string p = (file / "inner.json").string();  // ENOTDIR, whoever runs the test
+    EXPECT_USER_ERROR(load_scene(p), p + ": ", "cannot read");
+}
+
 TEST(FilesBadInput, UnreadableFile) {
     const fs::path p = scratch("locked.nff");
     std::ofstream(p) << "v\n";
