@@ -1,13 +1,18 @@
 #include "image_io.h"
 
+#include "image/oiio_module.h"
 #include "util/error.h"
 
-#include <OpenImageIO/imageio.h>
+#include <dlfcn.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
+#include <memory>
+#include <mutex>
 
 namespace luz {
 
@@ -23,6 +28,49 @@ float srgb_decode(float c) {
 
 namespace {
 
+constexpr const char* kModuleName = "libluz_oiio.so";
+
+struct Module {
+    luz_oiio_write_fn write = nullptr;
+    luz_oiio_read_fn read = nullptr;
+};
+
+// The module beside the executable (an installed or copied luz), else where this build put it
+// (tests and benchmarks live in other folders of the build tree). Never the working directory.
+std::vector<std::filesystem::path> module_candidates() {
+    std::vector<std::filesystem::path> out;
+    std::error_code ec;
+    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (!ec) out.push_back(exe.parent_path() / kModuleName);
+#ifdef LUZ_OIIO_MODULE_PATH
+    out.emplace_back(LUZ_OIIO_MODULE_PATH);
+#endif
+    return out;
+}
+
+const Module& module() {
+    static Module m;
+    static std::once_flag once;
+    static std::string failure;
+    std::call_once(once, [] {
+        std::string tried;
+        for (const auto& path : module_candidates()) {
+            void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+            if (!handle) {
+                tried += (tried.empty() ? "" : "; ") + std::string(dlerror());
+                continue;
+            }
+            m.write = reinterpret_cast<luz_oiio_write_fn>(dlsym(handle, "luz_oiio_write"));
+            m.read = reinterpret_cast<luz_oiio_read_fn>(dlsym(handle, "luz_oiio_read"));
+            if (m.write && m.read) return;  // kept loaded for the life of the process
+            tried += "; " + path.string() + " lacks the luz_oiio_* functions";
+        }
+        failure = "cannot load the image module " + std::string(kModuleName) + " (" + tried + ")";
+    });
+    if (!m.write) throw InternalError(failure);
+    return m;
+}
+
 std::string lower_extension(const std::string& path) {
     std::string ext = std::filesystem::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -34,48 +82,33 @@ std::string lower_extension(const std::string& path) {
 void write_image(const std::string& path, const Image& image, bool linear_png) {
     if (path == "/dev/null") return;
     const std::string ext = lower_extension(path);
-    auto out = OIIO::ImageOutput::create(path);
-    if (!out) throw UserError(path, 0, "cannot write images of this type (" + OIIO::geterror() + ")");
-
     const bool floating = ext == ".exr" || ext == ".hdr" || ext == ".pfm";
-    OIIO::ImageSpec spec(image.width, image.height, 3, floating ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
-    bool ok = false;
-    if (!out->open(path, spec)) throw UserError(path, 0, "cannot open for writing: " + out->geterror());
+    char error[512] = "";
+    int rc;
     if (floating) {
-        ok = out->write_image(OIIO::TypeDesc::FLOAT, image.rgb.data());
+        rc = module().write(path.c_str(), image.width, image.height, 1, image.rgb.data(), error, sizeof error);
     } else {
         std::vector<std::uint8_t> bytes(image.rgb.size());
         for (std::size_t i = 0; i < bytes.size(); ++i) {
-            const float c = std::clamp(image.rgb[i], 0.0f, 1.0f);
+            const float c = std::clamp(image.rgb[i], 0.0f, 1.0f);  // NaN clamps to 0 on no platform: films hold none
             const float v = linear_png ? c : srgb_encode(c);
             bytes[i] = static_cast<std::uint8_t>(std::lround(255.0f * v));
         }
-        ok = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
+        rc = module().write(path.c_str(), image.width, image.height, 0, bytes.data(), error, sizeof error);
     }
-    if (!ok || !out->close()) throw UserError(path, 0, "cannot write: " + out->geterror());
+    if (rc != 0) throw UserError(path, 0, error);
 }
 
 Image read_image(const std::string& path, bool linear) {
-    auto in = OIIO::ImageInput::open(path);
-    if (!in) throw UserError(path, 0, "cannot read image: " + OIIO::geterror());
-    const OIIO::ImageSpec& spec = in->spec();
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-        throw UserError(path, 0, "image has no pixels");
-    if (static_cast<long long>(spec.width) * spec.height > (1LL << 28))
-        throw UserError(path, 0, "image is too large (" + std::to_string(spec.width) + "x" +
-                                     std::to_string(spec.height) + ")");
-    const int channels = spec.nchannels;
-    std::vector<float> data(static_cast<std::size_t>(spec.width) * spec.height * channels);
-    if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, data.data()))
-        throw UserError(path, 0, "cannot read image: " + in->geterror());
-    const bool decode = !linear && spec.format.basetype == OIIO::TypeDesc::UINT8;
-    Image image(spec.width, spec.height);
-    for (std::size_t p = 0; p < static_cast<std::size_t>(spec.width) * spec.height; ++p) {
-        for (int c = 0; c < 3; ++c) {
-            const float v = data[p * channels + std::min(c, channels - 1)];
-            image.rgb[p * 3 + c] = decode ? srgb_decode(v) : v;
-        }
-    }
+    int w = 0, h = 0, is_8bit = 0;
+    float* pixels = nullptr;
+    char error[512] = "";
+    if (module().read(path.c_str(), 1LL << 28, &w, &h, &is_8bit, &pixels, error, sizeof error) != 0)
+        throw UserError(path, 0, error);
+    std::unique_ptr<float, decltype(&std::free)> owned(pixels, &std::free);
+    Image image(w, h);
+    const bool decode = !linear && is_8bit;
+    for (std::size_t i = 0; i < image.rgb.size(); ++i) image.rgb[i] = decode ? srgb_decode(pixels[i]) : pixels[i];
     return image;
 }
 

@@ -48,7 +48,7 @@ LUZ_INLINE float3 shadow_transmission(const SceneData* s, float3 origin, float3 
         through *= s->materials[sf.material].shadow_trans.xyz;
         if (!(max3(through) > 0.0f)) return make_float3_s(0.0f);
         // Continue behind the surface: past it along the ray, offset to its far side.
-        const float3 next = offset_ray_origin(sf.p, -sf.ng, sf.mag);
+        const float3 next = spawn_origin(sf.p, sf.ng, sf.mag, r.d);
         const float advanced = dot3(next - r.o, r.d);
         r.o = next;
         r.tmax -= advanced;
@@ -79,7 +79,9 @@ LUZ_INLINE float3 light_sample_point(__global const LuzLight* l, int i) {
 LUZ_INLINE float3 illuminate(const SceneData* s, __global const LuzMaterial* m, float3 p, float3 n, float3 ng, float3 mag,
                              float3 v, float3 tex, int px, int py, uint* shadow_rays) {
     float3 colour = m->ka.xyz * tex * s->g.ambient.xyz;
-    const float3 origin = offset_ray_origin(p, ng, mag);
+    // Shadow rays start on the side of ng their light is on (with interpolated normals a lit
+    // point can have its light behind the geometric surface).
+    const float3 front = offset_ray_origin(p, ng, mag), back = offset_ray_origin(p, -ng, mag);
     for (int li = 0; li < LUZ_LIGHTS(s); ++li) {
         __global const LuzLight* l = &s->lights[li];
         for (int si = 0; si < l->samples; ++si) {
@@ -104,6 +106,7 @@ LUZ_INLINE float3 illuminate(const SceneData* s, __global const LuzMaterial* m, 
             }
             const float ndotl = dot3(n, to_light);
             if (!(ndotl > 0.0f)) continue;  // facing away: no shadow ray (the SPD rule)
+            const float3 origin = dot3(to_light, ng) >= 0.0f ? front : back;
             const float3 through = shadow_transmission(s, origin, to_light, dist * LUZ_SHADOW_END, px, py, shadow_rays);
             if (!(max3(through) > 0.0f)) continue;
             float3 term = m->kd.xyz * tex * ndotl;

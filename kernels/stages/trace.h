@@ -76,7 +76,7 @@ LUZ_INLINE float3 trace_eye_ray(const SceneData* s, const Ray* eye, RayCounters*
 #endif
             const float3 w = weight * m->w_trans.xyz;
             if (transmitted && worth_tracing(s, w) && sp < LUZ_RAY_STACK) {
-                stack[sp].o = offset_ray_origin(sf.p, -sf.ng, sf.mag);
+                stack[sp].o = spawn_origin(sf.p, sf.ng, sf.mag, dir);
                 stack[sp].d = dir;
                 stack[sp].weight = w;
                 stack[sp].depth = depth + 1;
@@ -89,8 +89,9 @@ LUZ_INLINE float3 trace_eye_ray(const SceneData* s, const Ray* eye, RayCounters*
         {
             const float3 w = weight * mirror_weight;
             if (worth_tracing(s, w) && sp < LUZ_RAY_STACK) {  // the host sizes the stack: never false
-                stack[sp].o = offset_ray_origin(sf.p, sf.ng, sf.mag);
-                stack[sp].d = reflect_direction(r.d, sf.ns);
+                const float3 dir = reflect_direction(r.d, sf.ns);
+                stack[sp].o = spawn_origin(sf.p, sf.ng, sf.mag, dir);
+                stack[sp].d = dir;
                 stack[sp].weight = w;
                 stack[sp].depth = depth + 1;
                 ++sp;
