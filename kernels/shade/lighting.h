@@ -26,5 +26,9 @@ LUZ_INLINE float specular_term(int model, float ns, float3 n, float3 l, float3 v
         c = dot3(r, v);
     }
     if (!(c > 0.0f)) return 0.0f;
-    return pow(fmin(c, 1.0f), ns);  // pow(x, 0) = 1 and x <= 1: no overflow for any ns
+    // c^ns as exp2(ns·log2 c): PoCL's pow() took 40 % of a render of SPD balls, exp2 and log2
+    // a fraction of that. With c in (0, 1], ns·log2(c) <= 0, so no overflow for any ns (ns = 0
+    // gives exactly 1); the relative error is about ns·|log2 c|·2^-22 (~3e-6 where the term is
+    // still above 2^-24), far below what a 8-bit image or the cross-checks can see.
+    return exp2(ns * log2(fmin(c, 1.0f)));
 }

@@ -10,7 +10,9 @@
 #define LUZ_GLOBAL __global
 #define LUZ_CONSTANT __constant
 #define LUZ_PRIVATE __private
-#define LUZ_INLINE inline
+// Everything inlined into the kernels: PoCL left the traversal and shading functions as calls,
+// which cost 10 % and kept constant flags (mask_active = false) from folding away.
+#define LUZ_INLINE inline __attribute__((always_inline))
 #define make_float2(x, y) ((float2)((x), (y)))
 #define make_float3(x, y, z) ((float3)((x), (y), (z)))
 #define make_float3_s(s) ((float3)(s))

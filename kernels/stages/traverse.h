@@ -20,7 +20,9 @@
 typedef struct TraversalRay {
     float4 ox, oy, oz;     // origin, splat
     float4 idx, idy, idz;  // 1/direction, splat (zero components replaced by a tiny value)
-    bool neg_x, neg_y, neg_z;  // the direction's signs: which box plane the ray meets first
+    int near_x, near_y, near_z;  // which float4 of a node holds the planes the ray meets first
+    int far_x, far_y, far_z;     // and last
+    float dd, inv_dd;            // dot(d, d) and its inverse, for the sphere test
 #if LUZ_HAS_TRIANGLES
     TriangleRay tri;
 #endif
@@ -34,36 +36,48 @@ LUZ_INLINE float safe_inverse(float d) {
 
 LUZ_INLINE TraversalRay traversal_setup(const Ray* r) {
     TraversalRay t;
+    const float ix = safe_inverse(r->d.x), iy = safe_inverse(r->d.y), iz = safe_inverse(r->d.z);
     t.ox = (float4)(r->o.x);
     t.oy = (float4)(r->o.y);
     t.oz = (float4)(r->o.z);
-    t.idx = (float4)(safe_inverse(r->d.x));
-    t.idy = (float4)(safe_inverse(r->d.y));
-    t.idz = (float4)(safe_inverse(r->d.z));
-    t.neg_x = t.idx.x < 0.0f;
-    t.neg_y = t.idy.x < 0.0f;
-    t.neg_z = t.idz.x < 0.0f;
+    t.idx = (float4)(ix);
+    t.idy = (float4)(iy);
+    t.idz = (float4)(iz);
+    // LuzBvhNode as float4s: 0..2 lo_x, lo_y, lo_z; 3..5 hi_x, hi_y, hi_z.
+    t.near_x = ix < 0.0f ? 3 : 0;
+    t.near_y = iy < 0.0f ? 4 : 1;
+    t.near_z = iz < 0.0f ? 5 : 2;
+    t.dd = dot3(r->d, r->d);
+    t.inv_dd = 1.0f / t.dd;
+    t.far_x = 3 - t.near_x;
+    t.far_y = 5 - t.near_y;
+    t.far_z = 7 - t.near_z;
 #if LUZ_HAS_TRIANGLES
     t.tri = triangle_ray_setup(r->d);
 #endif
     return t;
 }
 
-// int4 of -1 (hit) / 0 per child, and the near distances. The near and far planes of each axis
-// are chosen by the direction's sign, once for all four boxes (no per-lane min/max), which also
-// makes an empty slot (lo = +inf, hi = -inf) come out as tnear = +inf > tfar = -inf: a miss.
-LUZ_INLINE int4 node_intersect(__global const LuzBvhNode* n, const TraversalRay* t, float tmin, float tmax,
-                               float4* tnear_out) {
-    const float4 nx = t->neg_x ? n->hi_x : n->lo_x, fx = t->neg_x ? n->lo_x : n->hi_x;
-    const float4 ny = t->neg_y ? n->hi_y : n->lo_y, fy = t->neg_y ? n->lo_y : n->hi_y;
-    const float4 nz = t->neg_z ? n->hi_z : n->lo_z, fz = t->neg_z ? n->lo_z : n->hi_z;
+// The hit children as a 4-bit mask, and their near distances. Each axis' near and far planes are
+// chosen by the direction's sign once per ray (an index, no per-lane min/max or branch), which
+// also makes an empty slot (lo = +inf, hi = -inf) come out as tnear = +inf > tfar = -inf.
+LUZ_INLINE int node_intersect(__global const LuzBvhNode* n, const TraversalRay* t, float tmin, float tmax,
+                              float4* tnear_out) {
+    __global const float4* planes = (__global const float4*)n;
+    const float4 nx = planes[t->near_x], fx = planes[t->far_x];
+    const float4 ny = planes[t->near_y], fy = planes[t->far_y];
+    const float4 nz = planes[t->near_z], fz = planes[t->far_z];
     // No operand can be NaN here (finite origin and inverse direction, ±inf planes give ±inf),
     // so min/max, which map to single instructions, are safe.
     const float4 tnear = max(max((nx - t->ox) * t->idx, (ny - t->oy) * t->idy), max((nz - t->oz) * t->idz, (float4)(tmin)));
     const float4 tfar = min(min((fx - t->ox) * t->idx, (fy - t->oy) * t->idy), min((fz - t->oz) * t->idz, (float4)(tmax))) * LUZ_BOX_ROBUST;
     *tnear_out = tnear;
-    return tnear <= tfar;
+    const int4 hit = tnear <= tfar;
+    return (hit.x & 1) | (hit.y & 2) | (hit.z & 4) | (hit.w & 8);
 }
+
+// Index of the lowest set bit (OpenCL 1.2 has clz but not ctz).
+LUZ_INLINE int lowest_bit(int mask) { return 31 - clz(mask & -mask); }
 
 LUZ_INLINE int primitive_material(const SceneData* s, int kind, int index) {
     switch (kind) {
@@ -108,7 +122,7 @@ LUZ_INLINE bool leaf_intersect(const SceneData* s, const Ray* r, const Traversal
     if (kind == LUZ_KIND_SPHERE) {
         for (int i = first; i < first + count; ++i) {
             float t;
-            if (sphere_intersect(s->spheres[i], r->o, r->d, r->tmin, *tmax, &t)) {
+            if (sphere_intersect(s->spheres[i], r->o, r->d, tr->dd, tr->inv_dd, r->tmin, *tmax, &t)) {
                 if (mask_active && masked_out(s, LUZ_KIND_SPHERE, i, r->px, r->py)) continue;
                 *tmax = t;
                 hit->t = t;
@@ -178,6 +192,9 @@ LUZ_INLINE bool planes_intersect(const SceneData* s, const Ray* r, bool mask_act
 }
 
 // Closest hit in (tmin, tmax). `mask_active`: screen-door surfaces are skipped where dropped.
+// Ordered traversal: of the children a node's box test hits, the nearest is visited next and the
+// others wait on the stack with their distances (popped ones beyond the hit found since are
+// skipped); with one hit child nothing is pushed, with two a single compare orders them.
 LUZ_INLINE bool intersect_closest(const SceneData* s, const Ray* r, bool mask_active, LuzHit* hit) {
     hit->prim = LUZ_NO_HIT;
     if (!ray_is_finite(r)) return false;
@@ -189,49 +206,63 @@ LUZ_INLINE bool intersect_closest(const SceneData* s, const Ray* r, bool mask_ac
     int stack_id[LUZ_BVH_STACK];
     float stack_t[LUZ_BVH_STACK];
     int sp = 0;
-    int node = s->g.root;
+    int cur = s->g.root;
     for (;;) {
-        float4 tn;
-        const int4 m = node_intersect(&s->nodes[node], &tr, r->tmin, tmax, &tn);
-        // Gather the hit children and sort them far to near (at most four: insertion sort).
-        int ids[4];
-        float ds[4];
-        int k = 0;
-        const float tnl[4] = {tn.x, tn.y, tn.z, tn.w};
-        const int ml[4] = {m.x, m.y, m.z, m.w};
-        for (int lane = 0; lane < 4; ++lane) {
-            if (!ml[lane]) continue;
-            const int id = s->nodes[node].child[lane];
-            const float d = tnl[lane];
-            int j = k++;
-            while (j > 0 && ds[j - 1] < d) {
-                ids[j] = ids[j - 1];
-                ds[j] = ds[j - 1];
-                --j;
+        if (cur >= 0) {
+            float4 tn;
+            int mask = node_intersect(&s->nodes[cur], &tr, r->tmin, tmax, &tn);
+            if (mask != 0) {
+                __global const int* child = s->nodes[cur].child;
+                const float d[4] = {tn.x, tn.y, tn.z, tn.w};
+                const int i0 = lowest_bit(mask);
+                mask &= mask - 1;
+                if (mask == 0) {
+                    cur = child[i0];
+                    continue;
+                }
+                const int i1 = lowest_bit(mask);
+                mask &= mask - 1;
+                if (mask == 0) {
+                    const bool first_nearer = d[i0] <= d[i1];
+                    const int near = first_nearer ? i0 : i1, far = first_nearer ? i1 : i0;
+                    stack_id[sp] = child[far];
+                    stack_t[sp] = d[far];
+                    ++sp;
+                    cur = child[near];
+                    continue;
+                }
+                // Three or four: push them sorted far to near, then take the nearest.
+                const int base = sp;
+                int lane = i0;
+                for (;;) {
+                    int j = sp++;
+                    while (j > base && stack_t[j - 1] < d[lane]) {
+                        stack_id[j] = stack_id[j - 1];
+                        stack_t[j] = stack_t[j - 1];
+                        --j;
+                    }
+                    stack_id[j] = child[lane];
+                    stack_t[j] = d[lane];
+                    if (lane == i0) lane = i1;
+                    else if (mask != 0) {
+                        lane = lowest_bit(mask);
+                        mask &= mask - 1;
+                    } else break;
+                }
+                cur = stack_id[--sp];
+                continue;
             }
-            ids[j] = id;
-            ds[j] = d;
+        } else if (leaf_intersect(s, r, &tr, ~cur, mask_active, &tmax, hit)) {
+            found = true;
         }
-        for (int j = 0; j < k; ++j) {
-            stack_id[sp] = ids[j];
-            stack_t[sp] = ds[j];
-            ++sp;
-        }
-        // Pop until an inner node is found; leaves are intersected on the way.
-        node = -1;
-        while (sp > 0) {
+        // Pop the next entry that may still be nearer than the hit found.
+        for (;;) {
+            if (sp == 0) return found;
             --sp;
-            if (stack_t[sp] > tmax) continue;  // farther than the hit found since it was pushed
-            const int id = stack_id[sp];
-            if (id >= 0) {
-                node = id;
-                break;
-            }
-            if (leaf_intersect(s, r, &tr, ~id, mask_active, &tmax, hit)) found = true;
+            if (stack_t[sp] <= tmax) break;
         }
-        if (node < 0) break;
+        cur = stack_id[sp];
     }
-    return found;
 }
 
 // Any hit in (tmin, tmax); *hit receives the primitive that was found (for transparent shadows).
@@ -245,20 +276,25 @@ LUZ_INLINE bool intersect_any(const SceneData* s, const Ray* r, bool mask_active
     const TraversalRay tr = traversal_setup(r);
     int stack_id[LUZ_BVH_STACK];
     int sp = 0;
-    stack_id[sp++] = s->g.root;
-    while (sp > 0) {
-        const int id = stack_id[--sp];
-        if (id < 0) {
-            if (leaf_intersect(s, r, &tr, ~id, mask_active, &tmax, hit)) return true;
-            continue;
+    int cur = s->g.root;
+    for (;;) {
+        if (cur >= 0) {
+            float4 tn;
+            int mask = node_intersect(&s->nodes[cur], &tr, r->tmin, tmax, &tn);
+            if (mask != 0) {
+                __global const int* child = s->nodes[cur].child;
+                cur = child[lowest_bit(mask)];
+                mask &= mask - 1;
+                while (mask != 0) {
+                    stack_id[sp++] = child[lowest_bit(mask)];
+                    mask &= mask - 1;
+                }
+                continue;
+            }
+        } else if (leaf_intersect(s, r, &tr, ~cur, mask_active, &tmax, hit)) {
+            return true;
         }
-        float4 tn;
-        const int4 m = node_intersect(&s->nodes[id], &tr, r->tmin, tmax, &tn);
-        __global const int* child = s->nodes[id].child;
-        if (m.x) stack_id[sp++] = child[0];
-        if (m.y) stack_id[sp++] = child[1];
-        if (m.z) stack_id[sp++] = child[2];
-        if (m.w) stack_id[sp++] = child[3];
+        if (sp == 0) return false;
+        cur = stack_id[--sp];
     }
-    return false;
 }

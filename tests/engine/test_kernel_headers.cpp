@@ -25,12 +25,12 @@ float3 f3(double x, double y, double z) { return make_float3(float(x), float(y),
 TEST(KernelSphere, HitsFromOutsideAndInside) {
     const float4 s = make_float4(0, 0, 0, 1);
     float t = 0;
-    ASSERT_TRUE(sphere_intersect(s, f3(0, 0, -5), f3(0, 0, 1), 0.0f, INFINITY, &t));
+    ASSERT_TRUE(sphere_intersect(s, f3(0, 0, -5), f3(0, 0, 1), 1.0f, 1.0f, 0.0f, INFINITY, &t));
     EXPECT_FLOAT_EQ(t, 4.0f);
-    ASSERT_TRUE(sphere_intersect(s, f3(0, 0, 0), f3(0, 0, 1), 0.0f, INFINITY, &t));
+    ASSERT_TRUE(sphere_intersect(s, f3(0, 0, 0), f3(0, 0, 1), 1.0f, 1.0f, 0.0f, INFINITY, &t));
     EXPECT_FLOAT_EQ(t, 1.0f);
-    EXPECT_FALSE(sphere_intersect(s, f3(0, 2, -5), f3(0, 0, 1), 0.0f, INFINITY, &t));
-    EXPECT_FALSE(sphere_intersect(s, f3(0, 0, -5), f3(0, 0, 1), 0.0f, 3.5f, &t)) << "tmax bounds the hit";
+    EXPECT_FALSE(sphere_intersect(s, f3(0, 2, -5), f3(0, 0, 1), 1.0f, 1.0f, 0.0f, INFINITY, &t));
+    EXPECT_FALSE(sphere_intersect(s, f3(0, 0, -5), f3(0, 0, 1), 1.0f, 1.0f, 0.0f, 3.5f, &t)) << "tmax bounds the hit";
 }
 
 // Double-precision root of the same float inputs, for the error bound.
@@ -62,7 +62,7 @@ TEST_P(KernelSphereScale, StableQuadraticKeepsTRelativeErrorNearEpsilon) {
         const float3 o = f3(x, y, -distance);
         const float3 d = f3(0, 0, 1);
         float t = 0;
-        ASSERT_TRUE(sphere_intersect(s, o, d, 0.0f, INFINITY, &t)) << "x=" << x << " y=" << y;
+        ASSERT_TRUE(sphere_intersect(s, o, d, 1.0f, 1.0f, 0.0f, INFINITY, &t)) << "x=" << x << " y=" << y;
         const double ref = nearest_root(0, 0, 0, s.w, o.x, o.y, o.z, 0, 0, 1);
         EXPECT_NEAR(t, ref, 32.0 * 1.19e-7 * ref) << "x=" << x << " y=" << y;
         ++hits;
@@ -169,16 +169,16 @@ TEST_P(KernelOffset, ReflectedRaysNeverReHitTheirSphere) {
         const float3 dir_in = normalize(make_float3(g(rng), g(rng), g(rng)));
         const float3 o = f4_xyz(s) - dir_in * float(4 * scale);
         float t;
-        if (!sphere_intersect(s, o, dir_in, 0.0f, INFINITY, &t)) continue;
+        if (!sphere_intersect(s, o, dir_in, dot3(dir_in, dir_in), 1.0f / dot3(dir_in, dir_in), 0.0f, INFINITY, &t)) continue;
         const float3 n = normalize(o + dir_in * t - f4_xyz(s));
         const float3 p = f4_xyz(s) + n * s.w;
         float3 out = normalize(make_float3(g(rng), g(rng), g(rng)));
         if (dot3(out, n) < 0) out = -out;
         float t2;
         const float3 mag = fabs(f4_xyz(s)) + make_float3_s(s.w);
-        if (sphere_intersect(s, offset_ray_origin(p, n, mag), out, 0.0f, INFINITY, &t2)) ++rehits;
+        if (sphere_intersect(s, offset_ray_origin(p, n, mag), out, 1.0f, 1.0f, 0.0f, INFINITY, &t2)) ++rehits;
         // Going inwards (a refracted ray), the far side must be hit, not the near one again.
-        if (sphere_intersect(s, offset_ray_origin(p, -n, mag), -out, 0.0f, INFINITY, &t2) && t2 < 1e-3f * s.w) ++rehits;
+        if (sphere_intersect(s, offset_ray_origin(p, -n, mag), -out, 1.0f, 1.0f, 0.0f, INFINITY, &t2) && t2 < 1e-3f * s.w) ++rehits;
     }
     EXPECT_EQ(rehits, 0);
 }
