@@ -115,7 +115,7 @@ __kernel void luz_stage_any(LUZ_SCENE_ARGS, __global const LuzRay* rays, __globa
     const int2 px = pixels ? pixels[i] : (int2)(0, 0);
     const Ray r = ray_from_record(&rays[i], px.x, px.y);
     LuzHit h;
-    occluded[i] = intersect_any(&s, &r, LUZ_HAS_MASK && !s.g.opaque_shadows, &h) ? 1 : 0;
+    occluded[i] = intersect_any(&s, &r, LUZ_HAS_MASK, &h) ? 1 : 0;
 }
 
 // Local shading (ambient + lights with their shadow rays, no secondary rays) of given hits.

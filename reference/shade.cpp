@@ -16,12 +16,6 @@ namespace luz::ref {
 
 namespace {
 
-// The surface coefficients at the hit (the texture is looked up once, at the hit's uv).
-struct Surface {
-    Color ka, kd;
-    const Material* material;
-};
-
 enum class NormalSource { Geometric, Interpolated, Vertices };
 
 template <class Real> NormalSource normal_source(const World<Real>& w, const Hit<Real>& hit, const Material& m) {
@@ -41,18 +35,21 @@ template <class Real>
 Color Renderer<Real>::shade_local(const Ray<Real>& ray, const Hit<Real>& hit, int px, int py, RayCounts* counts) const {
     const World<Real>& w = *world_;
     const Material& m = w.scene.materials[static_cast<std::size_t>(hit.material)];
-    Color tex(1.0);
-    if (m.texture >= 0) tex = texture_colour(w.scene.textures[static_cast<std::size_t>(m.texture)], glm::dvec2(hit.uv));
-    const Color ka = m.ka * tex, kd = m.kd * tex;
+    auto texture_at = [&](const glm::dvec2& uv) {
+        return m.texture >= 0 ? texture_colour(w.scene.textures[static_cast<std::size_t>(m.texture)], uv) : Color(1.0);
+    };
 
-    // The lighting model at one point P seen from direction V, with the normal N turned towards
-    // the viewer: <N,V> >= 0 (scene.h: "N is the shading normal turned towards the incoming ray";
-    // at a hit V = −D). Gouraud evaluates it at the vertices with V = the direction from the vertex
-    // to the ray origin, so a vertex normal is turned by its own V, the same for the whole face.
-    // One consequence: <N,L> > 0 can never meet L = −V. `error` is P's rounding-error bound, for
-    // the shadow rays' origins.
-    auto lighting = [&](const Vec3<Real>& p, const Vec3<Real>& error, Vec3<Real> n, const Vec3<Real>& v) {
-        if (glm::dot(n, v) < 0) n = -n;
+    // Every surface is two-sided, and the geometric side the ray came from decides which way
+    // the normals face (scene.h): where the ray meets the back of the surface, the face normal
+    // and the shading (or vertex) normals are all negated. An interpolated normal is therefore
+    // never turned on its own at a silhouette.
+    const Real side = glm::dot(ray.direction, hit.geometric_normal) > 0 ? Real(-1) : Real(1);
+
+    // The lighting model at one point P seen from direction V with normal N (already turned) and
+    // the texture colour there. `error` is P's rounding-error bound, for the shadow rays' origins.
+    auto lighting = [&](const Vec3<Real>& p, const Vec3<Real>& error, const Vec3<Real>& n, const Vec3<Real>& v,
+                        const Color& tex) {
+        const Color ka = m.ka * tex, kd = m.kd * tex;
         Color sum = ka * w.scene.ambient;
         for (const LightPoint<Real>& light : w.light_points) {
             Vec3<Real> l = light.position;
@@ -77,15 +74,20 @@ Color Renderer<Real>::shade_local(const Ray<Real>& ray, const Hit<Real>& hit, in
 
     const Vec3<Real> v = -ray.direction;
     switch (normal_source(w, hit, m)) {
-    case NormalSource::Geometric: return lighting(hit.point, hit.error, hit.geometric_normal, v);
-    case NormalSource::Interpolated: return lighting(hit.point, hit.error, hit.shading_normal, v);
+    case NormalSource::Geometric: return lighting(hit.point, hit.error, side * hit.geometric_normal, v, texture_at(hit.uv));
+    case NormalSource::Interpolated: return lighting(hit.point, hit.error, side * hit.shading_normal, v, texture_at(hit.uv));
     case NormalSource::Vertices: {
+        // Gouraud: the model at each vertex, with its normal, its own view direction (from the
+        // vertex to the ray origin), its texture coordinates (the triangle's corners (0,0),
+        // (1,0), (0,1) when it has none) and its own shadow rays; then interpolated.
         const TriangleShape<Real>& tri = w.triangles[static_cast<std::size_t>(hit.index)];
         const Real b[3] = {Real(1) - hit.u - hit.v, hit.u, hit.v};
+        const glm::dvec2 corner_uv[3] = {{0.0, 0.0}, {1.0, 0.0}, {0.0, 1.0}};
         Color sum(0.0);
         for (int k = 0; k < 3; ++k) {
-            const Vec3<Real> vk = glm::normalize(ray.origin - tri.p[k]);  // from the vertex to the ray origin
-            sum += double(b[k]) * lighting(tri.p[k], vertex_error(tri.p[k]), tri.n[k], vk);
+            const Vec3<Real> vk = glm::normalize(ray.origin - tri.p[k]);
+            const Color tex = texture_at(tri.has_uvs ? tri.uv[k] : corner_uv[k]);
+            sum += double(b[k]) * lighting(tri.p[k], vertex_error(tri.p[k]), side * tri.n[k], vk, tex);
         }
         return sum;
     }

@@ -16,12 +16,12 @@ template <class Real> Children<Real> Renderer<Real>::children(const Ray<Real>& r
     out.local_weight = weights.local;
 
     // The normal that bends rays: the interpolated one on smooth triangles (Gouraud and Phong),
-    // else the face normal; turned towards the ray like the shading normal (shade.cpp). The
-    // geometric side alone decides entering or leaving (scene.h).
+    // else the face normal; turned to the side the ray came from like the shading normal
+    // (shade.cpp): the geometric side decides, for the turn and for entering or leaving (scene.h).
     const bool flat = hit.kind == Kind::Triangle && m.shading == MeshShading::Flat;
     const bool back_side = glm::dot(ray.direction, hit.geometric_normal) > 0;
     Vec3<Real> n = flat ? hit.geometric_normal : hit.shading_normal;
-    if (glm::dot(n, ray.direction) > 0) n = -n;
+    if (back_side) n = -n;
     const Vec3<Real>& d = ray.direction;
 
     Color mirror = weights.mirror;

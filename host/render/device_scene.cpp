@@ -52,10 +52,10 @@ LuzMaterial device_material(const Material& m, const Scene& scene) {
     Color local(1.0), mirror = m.kr, trans(0.0), shadow(0.0);
     int transmission = LUZ_TRANS_NONE;
     if (m.combine == CombineRule::Spd) {
-        // I = local + kr·I_mirror + kt·I_transmitted
-        if (kt > 0.0 && m.transparency != Transparency::None && m.transparency != Transparency::Mask) {
-            trans = m.transparency == Transparency::Filtered ? kt * m.ot : Color(kt);
-            transmission = m.transparency == Transparency::Refractive ? LUZ_TRANS_REFRACT : LUZ_TRANS_STRAIGHT;
+        // I = local + kr·I_mirror + kt·I_refracted (only refractive materials transmit)
+        if (kt > 0.0 && m.transparency == Transparency::Refractive) {
+            trans = Color(kt);
+            transmission = LUZ_TRANS_REFRACT;
         }
     } else {
         switch (m.transparency) {

@@ -129,7 +129,7 @@ struct Texture {
 //   Refractive:   I = (1 − kt)·(local + kr·I_mirror) + kt·I_refracted      (Snell)
 //   Mask:         I = local + kr·I_mirror where the surface is drawn; where the screen-door
 //                 pattern drops it the surface is absent from the pixel's rays altogether.
-// combine = Spd (NFF materials, the SPD's additive weights):
+// combine = Spd (NFF materials, the SPD's additive weights; only Refractive transmits):
 //   I = local + kr·I_mirror + kt·I_refracted
 // On total internal reflection the transmitted share joins the mirror ray: its weight becomes
 // (weight of the mirror ray) + (weight the refracted ray would have had), one ray.
@@ -144,7 +144,8 @@ struct Texture {
 //
 // Shadows: an opaque occluder blocks a light; a transparent one lets through kt
 // (kt·Ot when Filtered) per surface crossed; a Mask surface is absent where it is dropped.
-// Scene::opaque_shadows makes every occluder opaque.
+// Scene::opaque_shadows makes every occluder opaque (a dropped Mask surface stays absent: it
+// is no occluder).
 // ---------------------------------------------------------------------------------------------
 enum class SpecularModel : std::uint8_t { Phong, Blinn };
 enum class Transparency : std::uint8_t { None, Interpolated, Filtered, Refractive, Mask };

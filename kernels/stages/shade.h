@@ -35,7 +35,9 @@ LUZ_INLINE float3 shadow_transmission(const SceneData* s, float3 origin, float3 
     r.tmax = tmax;
     r.px = px;
     r.py = py;
-    const bool mask_active = LUZ_HAS_MASK && !s->g.opaque_shadows;
+    // A dropped screen-door surface is absent from the pixel's rays, shadow rays included, also
+    // under opaque_shadows (which makes every occluder opaque; a dropped surface is none).
+    const bool mask_active = LUZ_HAS_MASK;
     LuzHit h;
 #if LUZ_HAS_TRANSPARENT_SHADOWS
     // Transparent occluders: walk the segment from occluder to occluder, multiplying what each

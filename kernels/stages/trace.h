@@ -71,6 +71,7 @@ LUZ_INLINE float3 trace_eye_ray(const SceneData* s, const Ray* eye, RayCounters*
                 // ks.w holds ior/ior_outside; η = ηi/ηr.
                 const float eta = sf.entering ? 1.0f / m->ks.w : m->ks.w;
                 transmitted = refract_direction(r.d, sf.ns, eta, &dir);
+                dir = safe_normalize3(dir);  // unit again (rounding), as V = −D assumes
                 if (!transmitted) mirror_weight += m->w_trans.xyz;  // total internal reflection
             }
 #endif
@@ -89,7 +90,7 @@ LUZ_INLINE float3 trace_eye_ray(const SceneData* s, const Ray* eye, RayCounters*
         {
             const float3 w = weight * mirror_weight;
             if (worth_tracing(s, w) && sp < LUZ_RAY_STACK) {  // the host sizes the stack: never false
-                const float3 dir = reflect_direction(r.d, sf.ns);
+                const float3 dir = safe_normalize3(reflect_direction(r.d, sf.ns));
                 stack[sp].o = spawn_origin(sf.p, sf.ng, sf.mag, dir);
                 stack[sp].d = dir;
                 stack[sp].weight = w;

@@ -42,9 +42,10 @@ Scene dome_scene(MeshShading shading, double ns, Color ks = Color(1.0)) {
 }
 
 // The seed's lighting model at one point, written out independently (one white point light,
-// Ka = 0.1, Kd = 0.6, Ks = ks, Phong), with the normal turned towards the viewer: <N,V> >= 0.
-double model(glm::dvec3 p, glm::dvec3 n, glm::dvec3 v, double ns, double ks, glm::dvec3 light = light_pos) {
-    if (glm::dot(n, v) < 0) n = -n;
+// Ka = 0.1, Kd = 0.6, Ks = ks, Phong). `side` is -1 where the ray meets the back of the face:
+// the geometric side turns every normal (scene.h).
+double model(glm::dvec3 p, glm::dvec3 n, glm::dvec3 v, double ns, double ks, glm::dvec3 light = light_pos, double side = 1.0) {
+    n *= side;
     const glm::dvec3 l = glm::normalize(light - p);
     const double nl = glm::dot(n, l);
     if (nl <= 0) return 0.1;
@@ -130,18 +131,20 @@ TEST(GouraudPhong, AllAgreeWithEqualNormalsAndALightAtInfinity) {
     }
 }
 
-TEST(GouraudPhong, NormalsAreTurnedTowardsTheViewerNotByTheWinding) {
-    // Seen and lit from below, every normal (all pointing up) is turned down, towards the viewer.
-    // Reversing the winding (the face normal then disagrees with the vertex normals) changes
-    // nothing: the geometric side does not decide which way a shading normal faces.
+TEST(GouraudPhong, TheGeometricSideTurnsEveryNormal) {
+    // Seen and lit from below. With the winding counter-clockwise from above, the ray meets the
+    // back of the face, so the face normal and all vertex normals (pointing up) are turned down,
+    // towards the viewer, and the face is lit. With the winding reversed the ray meets the front:
+    // no normal is turned, the vertex normals still point up, away from the light below, and
+    // only the ambient term remains. The vertex normals alone never decide the side.
     const Dome d;
     const glm::dvec3 target = 0.5 * d.p[0] + 0.3 * d.p[1] + 0.2 * d.p[2];
     const glm::dvec3 below_eye(0, -4, 0), below_light(0, -4, 0);
     double vertex[3];
     for (int k = 0; k < 3; ++k)
-        vertex[k] = model(d.p[k], d.n[k], glm::normalize(below_eye - d.p[k]), 20.0, 1.0, below_light);
+        vertex[k] = model(d.p[k], d.n[k], glm::normalize(below_eye - d.p[k]), 20.0, 1.0, below_light, -1.0);
     const glm::dvec3 n = glm::normalize(0.5 * d.n[0] + 0.3 * d.n[1] + 0.2 * d.n[2]);
-    const double phong_want = model(target, n, glm::normalize(below_eye - target), 20.0, 1.0, below_light);
+    const double phong_want = model(target, n, glm::normalize(below_eye - target), 20.0, 1.0, below_light, -1.0);
     EXPECT_GT(phong_want, 0.1 + 0.3);  // really lit from below, not just ambient
     for (bool reversed : {false, true}) {
         for (MeshShading shading : {MeshShading::Gouraud, MeshShading::Phong}) {
@@ -151,16 +154,17 @@ TEST(GouraudPhong, NormalsAreTurnedTowardsTheViewerNotByTheWinding) {
                 s.meshes[0].triangles = {{0, 2, 1}};
                 s.meshes[0].triangle_normals = {{0, 2, 1}};
             }
-            const double want = shading == MeshShading::Phong ? phong_want
-                                                              : 0.5 * vertex[0] + 0.3 * vertex[1] + 0.2 * vertex[2];
+            double want = shading == MeshShading::Phong ? phong_want : 0.5 * vertex[0] + 0.3 * vertex[1] + 0.2 * vertex[2];
+            if (reversed) want = 0.1;
             EXPECT_NEAR(shade_at(s, target, nullptr, below_eye), want, 1e-12) << "reversed " << reversed;
         }
     }
 }
 
-TEST(GouraudPhong, AVertexNormalFacingAwayFromTheEyeIsTurnedForTheWholeFace) {
-    // With the eye low and to one side, vertex 0's normal faces away from it: it is turned before
-    // the model is evaluated at vertex 0, whichever point of the face the ray hits.
+TEST(GouraudPhong, AVertexNormalFacingAwayFromTheEyeIsNotTurnedOnItsOwn) {
+    // With the eye low and to one side, vertex 0's normal faces away from it while the eye sees
+    // the front of the face: the vertex normal keeps its direction (the geometric side decides),
+    // whichever point of the face the ray hits.
     const Dome d;
     const glm::dvec3 low_eye(0, 1.5, 3);
     ASSERT_LT(glm::dot(d.n[0], glm::normalize(low_eye - d.p[0])), 0.0);
