@@ -15,6 +15,8 @@ struct KernelConfig {
     bool specialise = true;   // false: every feature compiled in (the general kernel)
     bool fast_math = false;   // -cl-fast-relaxed-math (a named speed/error trade, off by default)
     bool fp64 = false;        // the device has cl_khr_fp64: exact-zero edge fallback in double
+    double fixed_offset = 0;  // > 0: spawned rays offset by this fixed distance instead of the
+                              // robust method (only to measure what the robust method buys)
 };
 
 using Defines = std::vector<std::pair<std::string, std::string>>;

@@ -37,7 +37,19 @@ LUZ_INLINE float3 offset_ray_origin(float3 p, float3 n, float3 mag) {
                        offset_component(p.z, n.z, mag.z));
 }
 
+// The offset the stages use: the robust one above, or, when the host defines LUZ_FIXED_OFFSET
+// (the speed-against-error report compares them), a fixed distance along the normal — the
+// classic epsilon that this method replaces.
+LUZ_INLINE float3 surface_offset(float3 p, float3 n, float3 mag) {
+#ifdef LUZ_FIXED_OFFSET
+    (void)mag;
+    return p + n * (float)(LUZ_FIXED_OFFSET);
+#else
+    return offset_ray_origin(p, n, mag);
+#endif
+}
+
 // The origin of a ray leaving p in direction dir: offset to the side of ng that dir points to.
 LUZ_INLINE float3 spawn_origin(float3 p, float3 ng, float3 mag, float3 dir) {
-    return offset_ray_origin(p, dot3(dir, ng) >= 0.0f ? ng : -ng, mag);
+    return surface_offset(p, dot3(dir, ng) >= 0.0f ? ng : -ng, mag);
 }

@@ -83,7 +83,7 @@ LUZ_INLINE float3 illuminate(const SceneData* s, __global const LuzMaterial* m, 
     float3 colour = m->ka.xyz * tex * s->g.ambient.xyz;
     // Shadow rays start on the side of ng their light is on (with interpolated normals a lit
     // point can have its light behind the geometric surface).
-    const float3 front = offset_ray_origin(p, ng, mag), back = offset_ray_origin(p, -ng, mag);
+    const float3 front = surface_offset(p, ng, mag), back = surface_offset(p, -ng, mag);
     for (int li = 0; li < LUZ_LIGHTS(s); ++li) {
         __global const LuzLight* l = &s->lights[li];
         for (int si = 0; si < l->samples; ++si) {
