@@ -5,17 +5,21 @@ include(GoogleTest)
 set(LUZ_TEST_OUTPUT_DIR "${CMAKE_BINARY_DIR}/test-output")
 file(MAKE_DIRECTORY "${LUZ_TEST_OUTPUT_DIR}")
 
-# luz_add_test(<name> SOURCES <files...> LIBS <libs...>)
-# One executable per area; each GoogleTest case becomes its own ctest entry.
+# luz_add_test(<name> SOURCES <files...> LIBS <libs...> [LABELS <labels...>])
+# One executable per area; each GoogleTest case becomes its own ctest entry, labelled with the
+# folder's name unless LABELS says otherwise (.ci/run selects the sanitized run by label).
 function(luz_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT T_LABELS)
+    get_filename_component(T_LABELS "${CMAKE_CURRENT_SOURCE_DIR}" NAME)
+  endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gmock GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/host ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     LUZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LUZ_TEST_OUTPUT_DIR="${LUZ_TEST_OUTPUT_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 
 add_subdirectory(scene)

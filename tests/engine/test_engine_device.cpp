@@ -21,7 +21,7 @@ const Context& pocl() {
 RenderSettings quiet_settings() {
     RenderSettings s;
     s.progress = false;
-    s.cache.enabled = false;  // tests never touch the user's cache; PoCL's own cache still helps
+    s.cache.dir = LUZ_TEST_OUTPUT_DIR "/kernel-cache";  // never the user's cache
     return s;
 }
 
