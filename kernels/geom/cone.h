@@ -70,12 +70,18 @@ LUZ_INLINE bool cone_intersect(float4 base, float4 apex, float3 o, float3 d, flo
     return false;
 }
 
-// Outward unit normal at a point of the cone's surface: the gradient of |P⊥|² − r(s)².
-LUZ_INLINE float3 cone_normal(float4 base, float4 apex, float3 p) {
+// A hit point put back onto the surface (as for spheres: the error of o + t·d, which grows with
+// t's error, becomes a few roundings of the cone's own size and position) and the outward unit
+// normal there: the gradient of |P⊥| − r(s). Returns the projected point.
+LUZ_INLINE float3 cone_surface(float4 base, float4 apex, float3 p, LUZ_PRIVATE float3* normal) {
     const ConeFrame f = cone_frame(base, apex);
     const float3 w = p - f.base;
-    const float s = dot3(w, f.axis);
+    const float s = clamp(dot3(w, f.axis), 0.0f, f.height);
     const float3 radial = w - f.axis * s;
-    const float r = f.r0 + f.k * s;
-    return safe_normalize3(radial - f.axis * (r * f.k));
+    const float len = length3(radial);
+    // At a pointed apex any direction perpendicular to the axis will do.
+    const float3 helper = fabs(f.axis.x) < 0.9f ? make_float3(1.0f, 0.0f, 0.0f) : make_float3(0.0f, 1.0f, 0.0f);
+    const float3 e = len > 0.0f ? radial * (1.0f / len) : safe_normalize3(cross3(f.axis, helper));
+    *normal = safe_normalize3(e - f.axis * f.k);
+    return f.base + f.axis * s + e * (f.r0 + f.k * s);
 }

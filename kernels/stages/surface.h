@@ -78,9 +78,10 @@ LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const LuzHit* h)
 #endif
 #if LUZ_HAS_CONES
     case LUZ_KIND_CONE: {
-        sf.p = r->o + r->d * h->t;
-        sf.mag = fabs(r->o) + fabs(sf.p);
-        n = cone_normal(s->cones[sf.index].base, s->cones[sf.index].apex, sf.p);
+        const float4 base = s->cones[sf.index].base, apex = s->cones[sf.index].apex;
+        sf.p = cone_surface(base, apex, r->o + r->d * h->t, &n);
+        const float3 b = fabs(base.xyz);
+        sf.mag = (float3)(fmax(b.x, fmax(b.y, b.z)) + length3(apex.xyz - base.xyz) + fmax(base.w, apex.w));
         ns = n;
         sf.material = s->cone_material[sf.index];
         sf.uv = make_float2(0.0f, h->v);

@@ -138,8 +138,10 @@ TEST(KernelCone, CylinderAndConeHitsAndNormals) {
     ASSERT_TRUE(cone_intersect(base, apex, f3(-5, 0, 1), f3(1, 0, 0), 0.0f, INFINITY, &t, &s));
     EXPECT_NEAR(t, 4.0f, 1e-5f);
     EXPECT_NEAR(s, 0.5f, 1e-6f);
-    const float3 n = cone_normal(base, apex, f3(-1, 0, 1));
+    float3 n;
+    const float3 on = cone_surface(base, apex, f3(-1.001, 0, 1), &n);
     EXPECT_NEAR(n.x, -1.0f, 1e-6f);
+    EXPECT_NEAR(on.x, -1.0f, 1e-6f) << "projected back onto the surface";
     EXPECT_FALSE(cone_intersect(base, apex, f3(-5, 0, 3), f3(1, 0, 0), 0.0f, INFINITY, &t, &s)) << "above the top: open, no cap";
     // From inside the open cylinder the far wall is hit.
     ASSERT_TRUE(cone_intersect(base, apex, f3(0, 0, 1), f3(1, 0, 0), 0.0f, INFINITY, &t, &s));
@@ -148,7 +150,8 @@ TEST(KernelCone, CylinderAndConeHitsAndNormals) {
     const float4 tip = make_float4(0, 0, 1, 0);
     ASSERT_TRUE(cone_intersect(base, tip, f3(-5, 0, 0.5), f3(1, 0, 0), 0.0f, INFINITY, &t, &s));
     EXPECT_NEAR(t, 4.5f, 1e-5f);
-    const float3 nc = cone_normal(base, tip, f3(-0.5, 0, 0.5));
+    float3 nc;
+    cone_surface(base, tip, f3(-0.5, 0, 0.5), &nc);
     EXPECT_NEAR(nc.x, -std::sqrt(0.5f), 1e-5f);
     EXPECT_NEAR(nc.z, std::sqrt(0.5f), 1e-5f);
 }
