@@ -25,9 +25,10 @@ if ! command -v clang++ >/dev/null; then
   exit 1
 fi
 
+mkdir -p "$build"
 cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DLUZ_FUZZ=ON -DLUZ_BUILD_TESTS=OFF -DLUZ_BUILD_BENCH=OFF >"$build.configure.log" 2>&1 || {
-  cat "$build.configure.log" >&2
+  -DLUZ_FUZZ=ON -DLUZ_BUILD_TESTS=OFF -DLUZ_BUILD_BENCH=OFF >"$build/configure.log" 2>&1 || {
+  cat "$build/configure.log" >&2
   exit 1
 }
 build_targets=()
