@@ -5,7 +5,9 @@ set -euo pipefail
 
 packages=(
   # toolchain
-  cmake g++ make pkg-config clang
+  cmake g++ make pkg-config
+  # clang with its runtime libraries: libFuzzer and the sanitizers of the fuzz targets
+  clang libclang-rt-14-dev
   # OpenCL: the PoCL CPU device, the ICD loader, headers and C++ bindings
   pocl-opencl-icd ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers clinfo
   # libraries
