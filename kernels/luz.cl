@@ -24,17 +24,29 @@ LUZ_INLINE float3 finite_or_black(float3 c, uint* bad) {
     return make_float3_s(0.0f);
 }
 
+// Per-sample ray counts of a tile, structure of arrays: counts[kind·samples + sample]. Plain
+// stores, summed by the host: atomics on shared counters cost 13 % of a render on PoCL (a locked
+// instruction per counter per work-item), and more where work-items contend.
+LUZ_INLINE void store_counts(__global uint* counts, int samples, int i, const RayCounters* c, uint bad) {
+    counts[LUZ_COUNT_EYE * samples + i] = c->eye;
+    counts[LUZ_COUNT_EYE_HIT * samples + i] = c->eye_hit;
+    counts[LUZ_COUNT_SHADOW * samples + i] = c->shadow;
+    counts[LUZ_COUNT_REFLECTED * samples + i] = c->reflected;
+    counts[LUZ_COUNT_REFRACTED * samples + i] = c->refracted;
+    counts[LUZ_COUNT_BAD_SAMPLES * samples + i] = bad;
+}
+
 // One work-item per sample position of the tile [x0, x_end) × [y0, y_end): a pixel (Centre,
 // Stratified: its N×N samples averaged here) or a pixel corner (SpdCorners: the film then holds
-// (width+1)×(height+1) corners, averaged by luz_resolve_corners). The tile's ray counters go to
-// slot counter_slot of `counters`.
+// (width+1)×(height+1) corners, averaged by luz_resolve_corners). Each sample's ray counts go to
+// the tile's block of `counts` starting at counts_offset (store_counts).
 __kernel void luz_render(LUZ_SCENE_ARGS, int x0, int y0, int x_end, int y_end, int film_width,
-                         __global float4* film, __global uint* counters, int counter_slot) {
+                         __global float4* film, __global uint* counts, int counts_offset) {
     const int x = x0 + (int)get_global_id(0);
     const int y = y0 + (int)get_global_id(1);
     if (x >= x_end || y >= y_end) return;
     LUZ_SCENE_INIT(s);
-    RayCounters counts = {0, 0, 0, 0, 0};
+    RayCounters c = {0, 0, 0, 0, 0};
     uint bad = 0;
     float3 colour;
 #if LUZ_SAMPLING == LUZ_SAMPLING_STRATIFIED
@@ -44,19 +56,19 @@ __kernel void luz_render(LUZ_SCENE_ARGS, int x0, int y0, int x_end, int y_end, i
     for (int j = 0; j < n; ++j) {
         for (int i = 0; i < n; ++i) {
             const Ray r = camera_ray(&s.g, (float)x + ((float)i + 0.5f) * inv, (float)y + ((float)j + 0.5f) * inv, x, y);
-            colour += finite_or_black(trace_eye_ray(&s, &r, &counts), &bad);
+            colour += finite_or_black(trace_eye_ray(&s, &r, &c), &bad);
         }
     }
     colour *= inv * inv;
 #elif LUZ_SAMPLING == LUZ_SAMPLING_CORNERS
     const Ray r = camera_ray(&s.g, (float)x, (float)y, x, y);
-    colour = finite_or_black(trace_eye_ray(&s, &r, &counts), &bad);
+    colour = finite_or_black(trace_eye_ray(&s, &r, &c), &bad);
 #else
     const Ray r = camera_ray(&s.g, (float)x + 0.5f, (float)y + 0.5f, x, y);
-    colour = finite_or_black(trace_eye_ray(&s, &r, &counts), &bad);
+    colour = finite_or_black(trace_eye_ray(&s, &r, &c), &bad);
 #endif
     film[y * film_width + x] = (float4)(colour, 0.0f);
-    add_counts(counters + counter_slot * LUZ_COUNT_KINDS, &counts, bad);
+    store_counts(counts + counts_offset, (x_end - x0) * (y_end - y0), (y - y0) * (x_end - x0) + (x - x0), &c, bad);
 }
 
 // SpdCorners: pixel (x, y) is the mean of corners (x, y), (x+1, y), (x, y+1), (x+1, y+1).

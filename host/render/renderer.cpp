@@ -65,9 +65,9 @@ int KernelRenderer::tile_edge() const {
 void KernelRenderer::warm_up() {
     cl_kernel k = kernel(KernelId::Render);
     DeviceBuffer<float4> film = create_buffer<float4>(ctx_, "warm-up film", CL_MEM_WRITE_ONLY, 1);
-    DeviceBuffer<cl_uint> counters = create_buffer<cl_uint>(ctx_, "warm-up counters", CL_MEM_READ_WRITE, LUZ_COUNT_KINDS);
+    DeviceBuffer<cl_uint> counts = create_buffer<cl_uint>(ctx_, "warm-up counts", CL_MEM_WRITE_ONLY, LUZ_COUNTED_KINDS);
     unsigned a = set_scene_args(k, buffers_);
-    set_args_from(k, a, 0, 0, 0, 0, 1, film, counters, 0);  // x_end = 0: every work-item returns
+    set_args_from(k, a, 0, 0, 0, 0, 1, film, counts, 0);  // x_end = 0: every work-item returns
     const std::size_t global[2] = {kGroup, kGroup}, local[2] = {kGroup, kGroup};
     launch(ctx_, k, "luz_render (warm-up)", 2, global, local, nullptr);
     ctx_.finish();
@@ -89,36 +89,55 @@ Image KernelRenderer::render(KernelRenderStats* stats_out) {
 
     const std::size_t samples = static_cast<std::size_t>(sw) * sh;
     DeviceBuffer<float4> film = create_buffer<float4>(ctx_, "film", CL_MEM_READ_WRITE, samples);
-    DeviceBuffer<cl_uint> counters = create_buffer<cl_uint>(ctx_, "ray counters", CL_MEM_READ_WRITE, tiles.size() * LUZ_COUNT_KINDS);
     const float4 zero4 = make_float4(0, 0, 0, 0);
-    const cl_uint zero = 0;
     LUZ_CL_CHECK(clEnqueueFillBuffer(ctx_.queue(), film.get(), &zero4, sizeof zero4, 0, film.bytes(), 0, nullptr, nullptr));
-    LUZ_CL_CHECK(clEnqueueFillBuffer(ctx_.queue(), counters.get(), &zero, sizeof zero, 0, counters.bytes(), 0, nullptr, nullptr));
+
+    // A few tiles in flight keep the device busy while the host waits on the oldest. Each slot
+    // of the ring holds one tile's per-sample ray counts (kernels/luz.cl, store_counts), read
+    // back behind its kernel on the in-order queue and summed here in 64 bits, so the counts
+    // need memory for the tiles in flight only.
+    constexpr std::size_t kInFlight = 4;
+    const std::size_t slot_size = static_cast<std::size_t>(LUZ_COUNTED_KINDS) * edge * edge;
+    DeviceBuffer<cl_uint> counts = create_buffer<cl_uint>(ctx_, "ray counts", CL_MEM_READ_WRITE, kInFlight * slot_size);
+    std::vector<std::vector<cl_uint>> staging(kInFlight, std::vector<cl_uint>(slot_size));
+    std::uint64_t totals[LUZ_COUNTED_KINDS] = {};
 
     cl_kernel k = kernel(KernelId::Render);
     const unsigned first_tile_arg = set_scene_args(k, buffers_);
     Progress progress(settings_.progress, tiles.size());
-    // A few tiles in flight keep the device busy while the host waits on the oldest.
-    const std::size_t max_in_flight = 4;
-    std::deque<Event> in_flight;
+    struct InFlight {
+        Event read;
+        std::size_t slot, samples;
+    };
+    std::deque<InFlight> in_flight;
     std::size_t next = 0;
     while (next < tiles.size() || !in_flight.empty()) {
         const bool cancelled = settings_.cancel && settings_.cancel->load();
-        if (next < tiles.size() && in_flight.size() < max_in_flight && !cancelled) {
+        if (next < tiles.size() && in_flight.size() < kInFlight && !cancelled) {
             const Tile& t = tiles[next];
-            // Each tile's counters go to their own slot: read once at the end, summed in 64 bits.
-            set_args_from(k, first_tile_arg, t.x0, t.y0, t.x1, t.y1, sw, film, counters, static_cast<int>(next));
+            const std::size_t slot = next % kInFlight;
+            const std::size_t tile_samples = static_cast<std::size_t>(t.x1 - t.x0) * (t.y1 - t.y0);
+            set_args_from(k, first_tile_arg, t.x0, t.y0, t.x1, t.y1, sw, film, counts, static_cast<int>(slot * slot_size));
             const std::size_t global[2] = {round_up(static_cast<std::size_t>(t.x1 - t.x0), kGroup),
                                            round_up(static_cast<std::size_t>(t.y1 - t.y0), kGroup)};
             const std::size_t local[2] = {kGroup, kGroup};
-            in_flight.push_back(launch(ctx_, k, "luz_render", 2, global, local, nullptr));
+            launch(ctx_, k, "luz_render", 2, global, local, nullptr);
+            cl_event read = nullptr;
+            LUZ_CL_CHECK(clEnqueueReadBuffer(ctx_.queue(), counts.get(), CL_FALSE, slot * slot_size * sizeof(cl_uint),
+                                             LUZ_COUNTED_KINDS * tile_samples * sizeof(cl_uint), staging[slot].data(), 0,
+                                             nullptr, &read));
+            in_flight.push_back(InFlight{Event(read), slot, tile_samples});
             ++next;
             continue;
         }
         if (in_flight.empty()) break;  // cancelled with nothing left running
-        const cl_event e = in_flight.front().get();
+        const cl_event e = in_flight.front().read.get();
         LUZ_CL_CHECK(clWaitForEvents(1, &e));
+        const InFlight done = std::move(in_flight.front());
         in_flight.pop_front();
+        const cl_uint* c = staging[done.slot].data();
+        for (int kind = 0; kind < LUZ_COUNTED_KINDS; ++kind)
+            for (std::size_t i = 0; i < done.samples; ++i) totals[kind] += c[static_cast<std::size_t>(kind) * done.samples + i];
         ++stats.tiles_done;
         progress.update(stats.tiles_done);
     }
@@ -145,16 +164,12 @@ Image KernelRenderer::render(KernelRenderStats* stats_out) {
         image.rgb[3 * i + 1] = pixels[i].y;
         image.rgb[3 * i + 2] = pixels[i].z;
     }
-    const std::vector<cl_uint> counts = read_buffer(ctx_, counters);
-    for (std::size_t t = 0; t < tiles.size(); ++t) {
-        const cl_uint* c = &counts[t * LUZ_COUNT_KINDS];
-        stats.rays.eye += c[LUZ_COUNT_EYE];
-        stats.rays.eye_hit += c[LUZ_COUNT_EYE_HIT];
-        stats.rays.shadow += c[LUZ_COUNT_SHADOW];
-        stats.rays.reflected += c[LUZ_COUNT_REFLECTED];
-        stats.rays.refracted += c[LUZ_COUNT_REFRACTED];
-        stats.bad_samples += c[LUZ_COUNT_BAD_SAMPLES];
-    }
+    stats.rays.eye = totals[LUZ_COUNT_EYE];
+    stats.rays.eye_hit = totals[LUZ_COUNT_EYE_HIT];
+    stats.rays.shadow = totals[LUZ_COUNT_SHADOW];
+    stats.rays.reflected = totals[LUZ_COUNT_REFLECTED];
+    stats.rays.refracted = totals[LUZ_COUNT_REFRACTED];
+    stats.bad_samples = totals[LUZ_COUNT_BAD_SAMPLES];
     stats.render_seconds = since(start);
     if (stats_out) *stats_out = stats;
     return image;

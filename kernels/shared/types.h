@@ -137,7 +137,8 @@ typedef struct LuzGlobals {
 #define LUZ_COUNT_REFLECTED 3
 #define LUZ_COUNT_REFRACTED 4
 #define LUZ_COUNT_BAD_SAMPLES 5  // samples whose colour was NaN or Inf (written as black)
-#define LUZ_COUNT_KINDS 8
+#define LUZ_COUNTED_KINDS 6       // the render kernel's per-sample counts
+#define LUZ_COUNT_KINDS 8         // the stage kernels' counter block (room to grow)
 
 // Stage-kernel records (the cross-checks and benchmarks).
 typedef struct LuzRay {
