@@ -24,7 +24,8 @@ typedef struct TraversalRay {
     int far_x, far_y, far_z;     // and last
     float dd, inv_dd;            // dot(d, d) and its inverse, for the sphere test
 #if LUZ_HAS_TRIANGLES
-    TriangleRay tri;
+    TriangleRay tri;  // set up on the first triangle leaf only (tri_ready): most rays of a
+    bool tri_ready;   // scene of spheres and a floor polygon never reach one
 #endif
 } TraversalRay;
 
@@ -53,7 +54,7 @@ LUZ_INLINE TraversalRay traversal_setup(const Ray* r) {
     t.far_y = 5 - t.near_y;
     t.far_z = 7 - t.near_z;
 #if LUZ_HAS_TRIANGLES
-    t.tri = triangle_ray_setup(r->d);
+    t.tri_ready = false;
 #endif
     return t;
 }
@@ -110,7 +111,7 @@ LUZ_INLINE bool masked_out(const SceneData* s, int kind, int index, int px, int 
 
 // Intersects the primitives of one leaf; updates *tmax and *hit with a nearer hit.
 // Returns true when anything was hit (any-hit callers stop there).
-LUZ_INLINE bool leaf_intersect(const SceneData* s, const Ray* r, const TraversalRay* tr, int payload, bool mask_active,
+LUZ_INLINE bool leaf_intersect(const SceneData* s, const Ray* r, TraversalRay* tr, int payload, bool mask_active,
                                float* tmax, LuzHit* hit) {
     const int kind = (payload >> 2) & 3;
     const int count = (payload & 3) + 1;
@@ -136,6 +137,10 @@ LUZ_INLINE bool leaf_intersect(const SceneData* s, const Ray* r, const Traversal
 #endif
 #if LUZ_HAS_TRIANGLES
     if (kind == LUZ_KIND_TRIANGLE) {
+        if (!tr->tri_ready) {
+            tr->tri = triangle_ray_setup(r->d);
+            tr->tri_ready = true;
+        }
         for (int i = first; i < first + count; ++i) {
             __global const LuzTriangle* tri = &s->triangles[i];
             float t, b1, b2;
@@ -202,7 +207,7 @@ LUZ_INLINE bool intersect_closest(const SceneData* s, const Ray* r, bool mask_ac
     bool found = planes_intersect(s, r, mask_active, &tmax, hit);
     if (s->g.root < 0) return found;
 
-    const TraversalRay tr = traversal_setup(r);
+    TraversalRay tr = traversal_setup(r);
     int stack_id[LUZ_BVH_STACK];
     float stack_t[LUZ_BVH_STACK];
     int sp = 0;
@@ -273,7 +278,7 @@ LUZ_INLINE bool intersect_any(const SceneData* s, const Ray* r, bool mask_active
     if (planes_intersect(s, r, mask_active, &tmax, hit)) return true;
     if (s->g.root < 0) return false;
 
-    const TraversalRay tr = traversal_setup(r);
+    TraversalRay tr = traversal_setup(r);
     int stack_id[LUZ_BVH_STACK];
     int sp = 0;
     int cur = s->g.root;
