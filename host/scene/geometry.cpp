@@ -22,6 +22,14 @@ bool degenerate_triangle(const dvec3& a, const dvec3& b, const dvec3& c) {
     return !(twice_area > limits::kDegenerate * longest2) || !std::isfinite(twice_area);
 }
 
+bool normalize_safely(dvec3& v) {
+    const double m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+    if (!(m > 0.0) || !std::isfinite(m)) return false;
+    const dvec3 scaled = v / m;  // largest component ±1: the length cannot overflow
+    v = scaled / glm::length(scaled);
+    return true;
+}
+
 dvec3 newell_normal(std::span<const dvec3> v) {
     dvec3 n(0.0);
     const std::size_t count = v.size();

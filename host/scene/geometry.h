@@ -12,6 +12,10 @@ namespace luz {
 // True when the triangle has no usable normal (see limits::kDegenerate), or a non-finite corner.
 bool degenerate_triangle(const dvec3& a, const dvec3& b, const dvec3& c);
 
+// Scales v to length 1 without overflow or underflow on the way (components near 1e300 or
+// 1e-300 are fine); false, leaving v as it was, when v is zero or not finite.
+bool normalize_safely(dvec3& v);
+
 // Newell's normal of a closed polygon: twice its vector area. Robust for concave polygons and
 // for nearly collinear leading vertices, unlike the normal of the first three.
 dvec3 newell_normal(std::span<const dvec3> vertices);

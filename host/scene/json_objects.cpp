@@ -63,9 +63,7 @@ std::vector<dvec3> read_normal_array(const JsonNode& array, std::size_t count) {
     if (n != count) array.fail("must have one normal per vertex (" + std::to_string(count) + "), not " + std::to_string(n));
     std::vector<dvec3> out = read_vec3_array(array, count);
     for (std::size_t i = 0; i < out.size(); ++i) {
-        const double len = glm::length(out[i]);
-        if (!(len > 0.0) || !std::isfinite(len)) array.element(i).fail("a normal must be a non-zero vector");
-        out[i] /= len;
+        if (!normalize_safely(out[i])) array.element(i).fail("a normal must be a non-zero vector");
     }
     return out;
 }

@@ -1,5 +1,6 @@
 #include "json_reader.h"
 
+#include "geometry.h"
 #include "lexing.h"
 #include "util/error.h"
 
@@ -280,10 +281,9 @@ dvec3 JsonNode::vec3() const {
 }
 
 dvec3 JsonNode::direction() const {
-    const dvec3 v = vec3();
-    const double len = glm::length(v);
-    if (!(len > 0.0) || !std::isfinite(len)) fail("must be a non-zero vector");
-    return v / len;
+    dvec3 v = vec3();
+    if (!normalize_safely(v)) fail("must be a non-zero vector");
+    return v;
 }
 
 dvec2 JsonNode::vec2() const {

@@ -1,6 +1,7 @@
 // The native JSON format (docs/scene-format.md): top level, camera, textures, materials, lights.
 #include "json_scene.h"
 
+#include "geometry.h"
 #include "image_texture.h"
 #include "limits.h"
 #include "load.h"
@@ -30,9 +31,9 @@ void read_camera(const JsonNode& node, Camera& cam) {
             cam.samples_per_axis = 1;
         }
     }
-    const dvec3 d = cam.look_at - cam.eye;
-    if (!(glm::length(d) > 0.0)) node.fail("eye and look_at must differ");
-    const double sine = glm::length(glm::cross(glm::normalize(d), cam.up));
+    dvec3 d = cam.look_at - cam.eye;
+    if (!normalize_safely(d)) node.fail("eye and look_at must differ (and be finite)");
+    const double sine = glm::length(glm::cross(d, cam.up));
     if (!(sine >= limits::kMinUpSine)) node.fail("up must not be parallel to the view direction (look_at - eye)");
 }
 

@@ -78,9 +78,7 @@ private:
             require_view(kw);
             scene_.camera.up = vec3(kw, "up vector");
             up_line_ = kw.line;
-            const double len = glm::length(scene_.camera.up);
-            if (!(len > 0.0)) fail(kw.line, "up: the up vector must not be zero");
-            scene_.camera.up /= len;
+            if (!normalize_safely(scene_.camera.up)) fail(kw.line, "up: the up vector must not be zero");
         } else if (k == "angle") {
             require_view(kw);
             const double a = number(kw, "field of view");
@@ -259,9 +257,9 @@ private:
             const int nbase = static_cast<int>(mesh.normals.size());
             std::vector<bool> usable(nrm.size());
             for (std::size_t i = 0; i < nrm.size(); ++i) {
-                const double len = glm::length(nrm[i]);
-                usable[i] = len > 0.0;
-                mesh.normals.push_back(usable[i] ? nrm[i] / len : dvec3(0.0, 0.0, 1.0));
+                dvec3 n = nrm[i];
+                usable[i] = normalize_safely(n);
+                mesh.normals.push_back(usable[i] ? n : dvec3(0.0, 0.0, 1.0));
             }
             for (const glm::ivec3& t : tri.triangles) {
                 mesh.triangles.push_back(t + base);
@@ -270,8 +268,9 @@ private:
                 } else {
                     // A zero-length normal: this triangle is shaded flat with its face normal.
                     if (zero_normals_++ == 0) first_zero_normal_ = kw.line;
-                    const dvec3 face = glm::normalize(glm::cross(v[static_cast<std::size_t>(t.y)] - v[static_cast<std::size_t>(t.x)],
-                                                                 v[static_cast<std::size_t>(t.z)] - v[static_cast<std::size_t>(t.x)]));
+                    dvec3 face = glm::cross(v[static_cast<std::size_t>(t.y)] - v[static_cast<std::size_t>(t.x)],
+                                            v[static_cast<std::size_t>(t.z)] - v[static_cast<std::size_t>(t.x)]);
+                    normalize_safely(face);  // not degenerate: the triangulation dropped those
                     const int fi = static_cast<int>(mesh.normals.size());
                     mesh.normals.push_back(face);
                     mesh.triangle_normals.push_back(glm::ivec3(fi));
@@ -301,9 +300,9 @@ private:
         if (!from_line_ || !at_line_ || !up_line_ || !angle_line_) {
             fail(view_line_, "the view lacks " + std::string(!from_line_ ? "'from'" : !at_line_ ? "'at'" : !up_line_ ? "'up'" : "'angle'"));
         }
-        const dvec3 d = scene_.camera.look_at - scene_.camera.eye;
-        if (!(glm::length(d) > 0.0)) fail(at_line_, "at: the look-at point must differ from the eye (from)");
-        if (!(glm::length(glm::cross(glm::normalize(d), scene_.camera.up)) >= limits::kMinUpSine)) {
+        dvec3 d = scene_.camera.look_at - scene_.camera.eye;
+        if (!normalize_safely(d)) fail(at_line_, "at: the look-at point must differ from the eye (from)");
+        if (!(glm::length(glm::cross(d, scene_.camera.up)) >= limits::kMinUpSine)) {
             fail(up_line_, "up: the up vector must not be parallel to the view direction (at - from)");
         }
         // The SPD's suggestion: each of n lights, and the ambient term, sqrt(n)/(2n).

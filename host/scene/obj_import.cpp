@@ -146,7 +146,8 @@ public:
         for (Building& b : meshes_) {
             for (Tri& t : b.tris) {
                 for (int k = 0; k < 3; ++k) {
-                    if (t.vn[k] >= 0 && !(glm::length(normal(t.vn[k])) > 0.0)) {
+                    dvec3 n = t.vn[k] >= 0 ? normal(t.vn[k]) : dvec3(0.0);
+                    if (t.vn[k] >= 0 && !normalize_safely(n)) {
                         ++zero_normals;
                         t.vn[0] = t.vn[1] = t.vn[2] = -1;  // the whole triangle takes computed ones
                     }
@@ -194,7 +195,9 @@ public:
                         int& nm = nmap[static_cast<std::size_t>(t.vn[k])];
                         if (nm < 0) {
                             nm = static_cast<int>(mesh.normals.size());
-                            mesh.normals.push_back(glm::normalize(normal(t.vn[k])));
+                            dvec3 given = normal(t.vn[k]);
+                            normalize_safely(given);  // zero-length ones were replaced above
+                            mesh.normals.push_back(given);
                         }
                         n[k] = nm;
                     } else {

@@ -1,5 +1,7 @@
 #include "transform.h"
 
+#include "geometry.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -36,7 +38,9 @@ bool Transform::is_uniform() const {
 
 dvec3 Transform::normal(const dvec3& n) const {
     // (R·S)^-T = R·S^-1 for a rotation R and a diagonal S.
-    return glm::normalize(rotation_ * (n / scale_));
+    dvec3 m = rotation_ * (n / scale_);
+    normalize_safely(m);
+    return m;
 }
 
 double Transform::length_factor() const { return std::abs(scale_.x); }

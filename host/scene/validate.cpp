@@ -62,10 +62,10 @@ private:
     void camera() {
         const Camera& c = s_.camera;
         if (!finite(c.eye) || !finite(c.look_at) || !finite(c.up)) fail("camera: eye, look_at and up must be finite");
-        const dvec3 d = c.look_at - c.eye;
-        if (!(glm::length(d) > 0.0)) fail("camera: eye and look_at must differ");
-        if (!(glm::length(c.up) > 0.0)) fail("camera: up must not be zero");
-        if (!(glm::length(glm::cross(glm::normalize(d), glm::normalize(c.up))) >= limits::kMinUpSine)) {
+        dvec3 d = c.look_at - c.eye, up = c.up;
+        if (!normalize_safely(d)) fail("camera: eye and look_at must differ");
+        if (!normalize_safely(up)) fail("camera: up must not be zero");
+        if (!(glm::length(glm::cross(d, up)) >= limits::kMinUpSine)) {
             fail("camera: up must not be parallel to the view direction");
         }
         if (!(c.fov_y_deg > 0.0 && c.fov_y_deg < 180.0)) fail("camera: fov must be in (0, 180) degrees (got " + str(c.fov_y_deg) + ")");

@@ -18,6 +18,17 @@ TEST(Geometry, DegenerateTriangles) {
     EXPECT_TRUE(degenerate_triangle({0, 0, 0}, {1e300, 0, 0}, {0, 1e300, 0}));  // overflowing products
 }
 
+TEST(Geometry, NormalizeSafelyAvoidsOverflowAndUnderflow) {
+    dvec3 huge(1e200, 0, 1e200), tiny(0, 3e-300, 4e-300), zero(0.0), inf(INFINITY, 0, 0);
+    ASSERT_TRUE(normalize_safely(huge));
+    EXPECT_NEAR(huge.x, std::sqrt(0.5), 1e-15);  // glm::normalize gives 0: the length overflows
+    ASSERT_TRUE(normalize_safely(tiny));
+    EXPECT_NEAR(tiny.z, 0.8, 1e-15);
+    EXPECT_FALSE(normalize_safely(zero));
+    EXPECT_FALSE(normalize_safely(inf));
+    EXPECT_EQ(inf.x, INFINITY);  // untouched
+}
+
 TEST(Geometry, NewellNormalOfAConcavePolygon) {
     const dvec3 l[] = {{0, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}, {1, 2, 0}, {0, 2, 0}};
     const dvec3 n = newell_normal(l);

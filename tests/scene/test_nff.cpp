@@ -144,6 +144,13 @@ TEST(Nff, PatchNormalsAreNormalised) {
     EXPECT_NEAR(glm::length(m.normals[2]), 1.0, 1e-15);
 }
 
+TEST(Nff, HugeAndTinyNormalsAreNormalisedWithoutOverflow) {
+    const Scene s = nff("f 1 1 1 1 0 1 0 0\npp 3\n0 0 0 0 0 1e200\n1 0 0 0 0 1e-200\n0 1 0 0 0 1\nl 0 0 1\n");
+    EXPECT_EQ(s.meshes[0].normals[0], dvec3(0, 0, 1));
+    EXPECT_EQ(s.meshes[0].normals[1], dvec3(0, 0, 1));
+    EXPECT_TRUE(s.warnings.empty());
+}
+
 TEST(Nff, ZeroLengthPatchNormalFallsBackToTheFaceNormalWithOneWarning) {
     const Scene s = nff("f 1 1 1 1 0 1 0 0\n"
                         "pp 3\n0 0 0 0 0 0\n1 0 0 0 0 1\n0 1 0 0 0 1\n"
