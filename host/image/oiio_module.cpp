@@ -50,8 +50,10 @@ extern "C" __attribute__((visibility("default"))) int luz_oiio_read(const char* 
     const std::size_t n = static_cast<std::size_t>(spec.width) * spec.height;
     float* rgb = static_cast<float*>(std::malloc(n * 3 * sizeof(float)));
     if (!rgb) return fail("out of memory", error, error_size);
+    // Grey (and grey + alpha) spreads its one channel to RGB; alpha is never colour.
+    const bool grey = channels < 3;
     for (std::size_t p = 0; p < n; ++p)
-        for (int c = 0; c < 3; ++c) rgb[p * 3 + c] = data[p * channels + std::min(c, channels - 1)];
+        for (int c = 0; c < 3; ++c) rgb[p * 3 + c] = data[p * channels + (grey ? 0 : c)];
     *width = spec.width;
     *height = spec.height;
     *is_8bit = spec.format.basetype == OIIO::TypeDesc::UINT8 ? 1 : 0;

@@ -183,7 +183,7 @@ struct Plane {  // infinite
     dvec3 point{0.0};
     dvec3 normal{0.0, 1.0, 0.0};  // unit
     dvec3 u_axis{1.0, 0.0, 0.0};  // unit, perpendicular to normal: texture coordinates
-    dvec3 v_axis{0.0, 0.0, 1.0};  // unit, = cross(normal, u_axis)
+    dvec3 v_axis{0.0, 0.0, -1.0};  // unit, = cross(normal, u_axis)
     int material = 0;
 };
 

@@ -130,8 +130,13 @@ TEST(Validate, Shapes) {
     expect_error([](Scene& s) { s.spheres[0].material = 3; }, "sphere 0: material index 3 out of range");
     expect_error([](Scene& s) { s.planes.push_back(Plane{{0, 0, 0}, {0, 2, 0}, {1, 0, 0}, {0, 0, -1}, 0}); }, "normal must be a unit vector");
     expect_error([](Scene& s) { s.planes.push_back(Plane{{0, 0, 0}, {0, 1, 0}, {0, 1, 0}, {0, 0, -1}, 0}); }, "u_axis must be a unit vector perpendicular");
-    // scene.h's default Plane has v_axis = (0, 0, 1), which is not cross(normal, u_axis).
-    expect_error([](Scene& s) { s.planes.push_back(Plane{}); }, "v_axis must be cross(normal, u_axis)");
+    // A plane whose v_axis is not cross(normal, u_axis) (the default plane's is).
+    expect_error([](Scene& s) {
+        Plane p;
+        p.v_axis = {0, 0, 1};
+        s.planes.push_back(p);
+    }, "v_axis must be cross(normal, u_axis)");
+    EXPECT_TRUE(warnings_of([](Scene& s) { s.planes.push_back(Plane{}); }).empty());
     expect_error([](Scene& s) { s.cones.push_back(Cone{{0, 0, 0}, 1, {0, 0, 0}, 1, 0}); }, "cone 0: base and apex must differ");
     expect_error([](Scene& s) { s.cones.push_back(Cone{{0, 0, 0}, 0, {0, 1, 0}, 0, 0}); }, "radii must not both be 0");
     expect_error([](Scene& s) { s.cones.push_back(Cone{{0, 0, 0}, -1, {0, 1, 0}, 1, 0}); }, "radii must be finite and >= 0");
