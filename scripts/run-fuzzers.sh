@@ -35,12 +35,12 @@ build_targets=()
 for t in $targets; do build_targets+=("fuzz_$t"); done
 cmake --build "$build" --target "${build_targets[@]}" -j "$jobs"
 
-status=0
-for t in $targets; do
-  work="$build/fuzz-work/$t"
+# The targets run side by side (each for the full time), so three 60 s runs cost about 60 s
+# of wall time rather than 180 on two cores.
+fuzz_one() {
+  local t=$1 work="$build/fuzz-work/$1"
   mkdir -p "$work/corpus"
   rm -f "$work"/crash-* "$work"/leak-* "$work"/timeout-* "$work"/oom-*
-  echo "run-fuzzers: fuzz_$t for ${seconds}s"
   # -timeout: one input may take at most 10 s (a hang is a bug);
   # -rss_limit_mb / -malloc_limit_mb: a huge allocation is a bug too;
   # detect_leaks: a leak fails the run.
@@ -48,12 +48,21 @@ for t in $targets; do
       "$build/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 \
       -print_final_stats=1 -artifact_prefix="$work/" "$work/corpus" "$root/fuzz/corpus/$t" \
       >"$work/log.txt" 2>&1; then
-    status=1
     echo "run-fuzzers: fuzz_$t FAILED; log: $work/log.txt" >&2
     grep -E "ERROR|SUMMARY|Test unit written" "$work/log.txt" | head -n 20 >&2 || true
-  else
-    grep -E "^stat::(number_of_executed_units|peak_rss_mb)|DONE" "$work/log.txt" | tr '\n' ' '
-    echo
+    return 1
   fi
+  echo "run-fuzzers: fuzz_$t passed: $(grep -E "^stat::(number_of_executed_units|peak_rss_mb)|DONE" "$work/log.txt" | tr '\n' ' ')"
+}
+
+echo "run-fuzzers: ${targets} for ${seconds}s each, side by side"
+pids=()
+for t in $targets; do
+  fuzz_one "$t" &
+  pids+=($!)
+done
+status=0
+for pid in "${pids[@]}"; do
+  wait "$pid" || status=1
 done
 exit $status
