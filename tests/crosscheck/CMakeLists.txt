@@ -1,0 +1,12 @@
+# Kernels (on the test device, PoCL in CI) against the double-precision reference: stages, images,
+# ray counts, and the `luz verify` command. Every ctest entry is labelled `crosscheck`.
+
+# The tables of docs/crosscheck.md (scripts/crosscheck-report.sh runs it).
+add_executable(xc_report xc_report.cpp)
+target_link_libraries(xc_report PRIVATE luz_test_util)
+
+# Single samples traced through both engines, and the samples whose ray counts differ.
+add_executable(xc_trace xc_trace.cpp)
+target_link_libraries(xc_trace PRIVATE luz_test_util)
+
+luz_add_test(test_crosscheck_images SOURCES test_images.cpp LIBS luz_test_util)

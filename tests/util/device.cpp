@@ -1,0 +1,25 @@
+#include "util/device.h"
+
+#include "cl/device.h"
+
+#include <cstdlib>
+
+namespace luz::test {
+
+const Context& test_device() {
+    static const Context ctx = [] {
+        const char* spec = std::getenv("LUZ_TEST_DEVICE");
+        return Context(choose_device(spec && *spec ? spec : "cpu"));
+    }();
+    return ctx;
+}
+
+RenderSettings test_settings() {
+    RenderSettings s;
+    s.progress = false;
+    s.cache.enabled = true;
+    s.cache.dir = LUZ_TEST_OUTPUT_DIR "/kernel-cache";
+    return s;
+}
+
+}  // namespace luz::test

@@ -1,0 +1,435 @@
+#include "util/fragility.h"
+
+#include "materials.h"  // reference/: combination(), shadow_filter()
+#include "offset.h"     // reference/: where its shadow rays start and stop
+#include "shapes.h"     // reference/: vertex_error()
+#include "world.h"      // reference/: sample_light()
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <optional>
+#include <vector>
+
+namespace luz::test {
+
+const char* cause_name(Cause c) {
+    switch (c) {
+    case Cause::None: return "none";
+    case Cause::Edge: return "silhouette/edge";
+    case Cause::Texture: return "checker edge";
+    case Cause::Terminator: return "terminator";
+    case Cause::ShadowEdge: return "shadow edge";
+    case Cause::ShadowEnd: return "shadow-ray end";
+    case Cause::Tir: return "TIR boundary";
+    case Cause::Cutoff: return "cut-off";
+    case Cause::IllConditioned: return "ill-conditioned hit";
+    }
+    return "?";
+}
+
+namespace {
+
+using V3 = glm::dvec3;
+using RefRay = ref::Ray<double>;
+using RefHit = ref::Hit<double>;
+
+constexpr double u = 1.0 / 16777216.0;  // 2^-24, the float unit roundoff
+constexpr double gamma(int n) { return n * u / (1 - n * u); }
+// The γ bounds assume every rounding goes the worst way, which covers the first-order model's
+// neglected second-order terms many times over; √2 (below) is geometry, not slack.
+constexpr double kSafety = 1.0;
+
+double max_abs(const V3& v) { return std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)}); }
+
+// Two unit vectors across direction d.
+void across(const V3& d, V3& a, V3& b) {
+    const V3 helper = std::fabs(d.x) < 0.9 ? V3(1, 0, 0) : V3(0, 1, 0);
+    a = glm::normalize(glm::cross(d, helper));
+    b = glm::cross(d, a);
+}
+
+// The kernels' spawned-ray offset (kernels/geom/offset.h): per coordinate 16 ulps of the
+// magnitude (an ulp is at most 2u of it), or 2^-16 where the coordinate and its magnitude are
+// below 1/32 (points near a coordinate plane, at any scale).
+double kernel_offset(const V3& p, double magnitude) {
+    double sum = 0;
+    for (int i = 0; i < 3; ++i) {
+        const double m = std::max(std::fabs(p[i]), magnitude);
+        const double o = m < 1.0 / 32 ? 1.0 / 65536 : 32.0 * u * m;
+        sum += o * o;
+    }
+    return std::sqrt(sum);
+}
+
+// The kernels' camera direction against the reference's (test_stages.cpp derives and checks it).
+constexpr double kCameraAlpha = gamma(12);
+
+struct Error {
+    double eps = 0;    // position
+    double alpha = 0;  // direction (radians)
+};
+
+}  // namespace
+
+struct FragilityProbe::Impl {
+    Scene scene;
+    ref::Renderer<double> ref;
+    std::vector<ref::LightPoint<double>> lights;
+    struct Tri {
+        V3 p[3];
+        V3 n[3];
+        bool normals = false;
+        double curvature = 0, min_edge = 1;
+    };
+    std::vector<Tri> tris;
+    double scene_magnitude = 1;
+
+    explicit Impl(const Scene& s) : scene(s), ref(s) {
+        for (const Light& l : s.lights)
+            for (const auto& p : ref::sample_light<double>(l)) lights.push_back(p);
+        for (const Mesh& m : s.meshes)
+            for (std::size_t i = 0; i < m.triangles.size(); ++i) {
+                Tri t;
+                for (int k = 0; k < 3; ++k) t.p[k] = m.positions[static_cast<std::size_t>(m.triangles[i][k])];
+                t.normals = !m.triangle_normals.empty() && m.triangle_normals[i][0] >= 0;
+                double min_edge = std::numeric_limits<double>::infinity(), curvature = 0;
+                for (int a = 0; a < 3; ++a) {
+                    const int b = (a + 1) % 3;
+                    const double e = glm::length(t.p[a] - t.p[b]);
+                    min_edge = std::min(min_edge, e);
+                    if (t.normals) {
+                        t.n[a] = m.normals[static_cast<std::size_t>(m.triangle_normals[i][a])];
+                        t.n[b] = m.normals[static_cast<std::size_t>(m.triangle_normals[i][b])];
+                        curvature = std::max(curvature, glm::length(t.n[a] - t.n[b]) / e);
+                    }
+                }
+                t.min_edge = min_edge;
+                t.curvature = curvature;
+                tris.push_back(t);
+                for (const V3& p : t.p) scene_magnitude = std::max(scene_magnitude, max_abs(p));
+            }
+        for (const Sphere& sp : s.spheres) scene_magnitude = std::max(scene_magnitude, max_abs(sp.centre) + sp.radius);
+        for (const Cone& c : s.cones)
+            scene_magnitude = std::max(scene_magnitude, std::max(max_abs(c.base), max_abs(c.apex)) + std::max(c.base_radius, c.apex_radius));
+        for (const Plane& p : s.planes) scene_magnitude = std::max(scene_magnitude, max_abs(p.point));
+    }
+
+    int checker_parity(const RefHit& h) const {
+        const Material& m = scene.materials[static_cast<std::size_t>(h.material)];
+        if (m.texture < 0) return 0;
+        const Texture& t = scene.textures[static_cast<std::size_t>(m.texture)];
+        if (t.kind != TextureKind::Checker) return 0;
+        return static_cast<int>((static_cast<long long>(std::floor(h.uv.x * t.scale)) + static_cast<long long>(std::floor(h.uv.y * t.scale))) & 1);
+    }
+
+    // Whether a perturbed ray's hit is the same outcome as the base ray's: the same primitive
+    // (and checker square), or a neighbouring triangle of the same surface — same material, the
+    // same distance and a normal that continues across the edge (the shading is continuous
+    // there, so which of the two the kernels pick does not matter).
+    Cause differs(const std::optional<RefHit>& a, const std::optional<RefHit>& b) const {
+        if (!a || !b) return a.has_value() == b.has_value() ? Cause::None : Cause::Edge;
+        if (a->kind == b->kind && a->index == b->index) return checker_parity(*a) == checker_parity(*b) ? Cause::None : Cause::Texture;
+        if (a->kind != ref::Kind::Triangle || b->kind != ref::Kind::Triangle || a->material != b->material) return Cause::Edge;
+        if (std::fabs(a->t - b->t) > 1e-3 * a->t) return Cause::Edge;
+        const Material& m = scene.materials[static_cast<std::size_t>(a->material)];
+        const V3 na = m.shading == MeshShading::Flat ? a->geometric_normal : a->shading_normal;
+        const V3 nb = m.shading == MeshShading::Flat ? b->geometric_normal : b->shading_normal;
+        if (glm::length(na - nb) > 1e-3) return Cause::Edge;
+        return checker_parity(*a) == checker_parity(*b) ? Cause::None : Cause::Texture;
+    }
+
+    // Where a spawned ray left its surface: its point (before the offset), the point's rounding
+    // bound and the geometric normal. Perturbed spawned rays must leave the same surface: their
+    // origins move along it (and are offset off it as the reference offsets), never through it.
+    struct Spawn {
+        V3 point, error, normal;
+    };
+
+    // The four rays within (eps, alpha) of `ray` that cross any boundary that close: moved by
+    // ±√2·eps along two axes across the ray (along the surface for a spawned ray) with the
+    // direction turned by ±√2·alpha the same way.
+    std::vector<RefRay> perturbed(const RefRay& ray, const std::optional<Spawn>& from, double eps, double alpha) const {
+        V3 a, b;
+        across(ray.direction, a, b);
+        V3 ta = a, tb = b;
+        if (from) across(from->normal, ta, tb);
+        std::vector<RefRay> out;
+        const double s = std::sqrt(2.0) * kSafety;
+        const V3 dirs[4] = {a, -a, b, -b}, moves[4] = {ta, -ta, tb, -tb};
+        for (int i = 0; i < 4; ++i) {
+            RefRay r = ray;
+            r.direction = glm::normalize(ray.direction + s * alpha * dirs[i]);
+            r.origin = from ? ref::offset_origin(from->point + s * eps * moves[i], from->error, from->normal, r.direction)
+                            : ray.origin + s * eps * moves[i];
+            out.push_back(r);
+        }
+        return out;
+    }
+
+    double size_of(const RefHit& h, double* curvature) const {
+        const auto i = static_cast<std::size_t>(h.index);
+        switch (h.kind) {
+        case ref::Kind::Sphere: *curvature = 1.0 / scene.spheres[i].radius; return scene.spheres[i].radius;
+        case ref::Kind::Triangle: {
+            const Material& m = scene.materials[static_cast<std::size_t>(h.material)];
+            *curvature = m.shading == MeshShading::Flat ? 0.0 : tris[i].curvature;
+            return tris[i].min_edge;
+        }
+        case ref::Kind::Cone: {
+            const Cone& c = scene.cones[i];
+            const double r = std::max(std::min(c.base_radius, c.apex_radius), 1e-3 * std::max(c.base_radius, c.apex_radius));
+            *curvature = 1.0 / r;
+            return r;
+        }
+        case ref::Kind::Plane: *curvature = 0; return 1e30;
+        }
+        return 1;
+    }
+
+    // The shadow ray from surface point p (rounding bound `error`, geometric normal ng) towards
+    // light point lp. The kernels' ray starts within eps_t of p along the surface and up to their
+    // offset off it along the normal (never below it: both engines offset to the light's side),
+    // so the perturbed rays start at p moved along two tangents by the bound, and at p lifted by
+    // the kernels' offset, each then offset as the reference offsets it.
+    Verdict shadow(const V3& p, const V3& error, const V3& ng, const ref::LightPoint<double>& lp, double eps_t, double lift, int px,
+                   int py, int depth) const {
+        ref::RayCounts scratch;
+        auto origin_at = [&](const V3& q) {
+            const V3 l = lp.at_infinity ? lp.position : glm::normalize(lp.position - q);
+            return ref::offset_origin(q, error, ng, l);
+        };
+        const V3 origin = origin_at(p);
+        const Color base = ref.shadow_transmission(origin, lp.position, lp.at_infinity, px, py, &scratch);
+        V3 a, b;
+        across(ng, a, b);
+        const double s = std::sqrt(2.0) * kSafety * eps_t;
+        const V3 to_light = lp.at_infinity ? lp.position : lp.position - p;
+        const V3 up = glm::dot(to_light, ng) >= 0 ? ng : -ng;
+        for (const V3& q : {p + s * a, p - s * a, p + s * b, p - s * b, p + kSafety * lift * up}) {
+            const Color t = ref.shadow_transmission(origin_at(q), lp.position, lp.at_infinity, px, py, &scratch);
+            if (t != base) {
+                char buf[160];
+                std::snprintf(buf, sizeof buf, "shadow ray towards (%.6g, %.6g, %.6g) changes within %.3g along the surface, %.3g off it",
+                              lp.position.x, lp.position.y, lp.position.z, s, kSafety * lift);
+                return {Cause::ShadowEdge, depth, buf};
+            }
+        }
+        if (!lp.at_infinity) {
+            // The kernels stop 1e-4 of the distance short of the light (LUZ_SHADOW_END), the
+            // reference a few ulps short: an occluder in between is seen by one of them only.
+            const double d = glm::length(lp.position - origin);
+            RefRay r;
+            r.origin = origin;
+            r.direction = (lp.position - origin) / d;
+            r.tmin = d * (1.0 - 2e-4);
+            r.tmax = ref::shadow_ray_end(d, origin, lp.position);
+            if (r.tmin < r.tmax && ref.intersect(r, px, py))
+                return {Cause::ShadowEnd, depth, "an occluder within 1e-4 of the distance to the light"};
+        }
+        return {};
+    }
+
+    Verdict lighting(const RefRay& ray, const RefHit& hit, const Error& e, double eps_p, double alpha_n, double magnitude, int px,
+                     int py, int depth) const {
+        const Material& m = scene.materials[static_cast<std::size_t>(hit.material)];
+        const double side = glm::dot(ray.direction, hit.geometric_normal) > 0 ? -1.0 : 1.0;
+        const bool triangle = hit.kind == ref::Kind::Triangle;
+        const Tri* tri = triangle ? &tris[static_cast<std::size_t>(hit.index)] : nullptr;
+        const bool gouraud = tri && tri->normals && m.shading == MeshShading::Gouraud;
+        const bool interpolated = tri && tri->normals && m.shading == MeshShading::Phong;
+        (void)e;
+        auto at_point = [&](const V3& p, const V3& n, const V3& error, double eps_point, double alpha_normal, double mag) -> Verdict {
+            for (const auto& lp : lights) {
+                V3 l = lp.position;
+                double d = std::numeric_limits<double>::infinity();
+                if (!lp.at_infinity) {
+                    d = glm::length(lp.position - p);
+                    if (!(d > 0)) continue;
+                    l = (lp.position - p) / d;
+                }
+                const double ndotl = glm::dot(n, l);
+                const double tol = kSafety * (alpha_normal + (std::isinf(d) ? 0.0 : eps_point / d) + gamma(8));
+                if (std::fabs(ndotl) <= tol) {
+                    char buf[96];
+                    std::snprintf(buf, sizeof buf, "<N,L> = %.3g within %.3g", ndotl, tol);
+                    return {Cause::Terminator, depth, buf};
+                }
+                if (!(ndotl > 0)) continue;
+                const double eps_t = eps_point + gamma(2) * (mag + (lp.at_infinity ? 0.0 : max_abs(lp.position)));
+                const Verdict v = shadow(p, error, hit.geometric_normal, lp, eps_t, kernel_offset(p, mag), px, py, depth);
+                if (v.fragile()) return v;
+            }
+            return {};
+        };
+        if (gouraud) {
+            for (int k = 0; k < 3; ++k) {
+                const Verdict v = at_point(tri->p[k], side * tri->n[k], ref::vertex_error(tri->p[k]), 0.0, gamma(4), magnitude);
+                if (v.fragile()) return v;
+            }
+            return {};
+        }
+        const V3 n = side * (interpolated ? hit.shading_normal : hit.geometric_normal);
+        return at_point(hit.point, n, hit.error, eps_p, alpha_n, magnitude);
+    }
+
+    // The kernels' cone test solves NFF's double-cone quadratic qa·t² + 2qb·t + qc = 0 in float
+    // (kernels/geom/cone.h). Its coefficients carry rounding errors δqa, δqb, δqc (γ(16) of the
+    // magnitudes of their terms, bounded generously), and a root moves by
+    //   δt <= (δqa·t² + 2δqb·|t| + δqc) / (2·sqrt(disc)),  and never more than sqrt(N/|qa|),
+    // the derivative of the quadratic at its root being 2·sqrt(disc). Near a pointed apex the
+    // two roots (one per nappe) nearly coincide, disc → 0, and δt grows far beyond γ(n)·t.
+    // The hit is ill-conditioned where the reference's local colour changes visibly for hits
+    // moved by ±δt along the ray (re-projected onto the surface, as both engines do).
+    Verdict cone_conditioning(const RefRay& ray, const RefHit& hit, const Color& weight, int px, int py, int depth) const {
+        const Cone& c = scene.cones[static_cast<std::size_t>(hit.index)];
+        const V3 h = c.apex - c.base;
+        const double height = glm::length(h);
+        const V3 axis = h / height;
+        const double k = (c.apex_radius - c.base_radius) / height;
+        const V3 w = ray.origin - c.base;
+        const double wa = glm::dot(w, axis), da = glm::dot(ray.direction, axis);
+        const V3 wp = w - wa * axis, dp = ray.direction - da * axis;
+        const double rw = c.base_radius + k * wa;
+        const double qa = glm::dot(dp, dp) - k * k * da * da;
+        const double qb = glm::dot(wp, dp) - k * rw * da;
+        const double qc = glm::dot(wp, wp) - rw * rw;
+        const double disc = std::max(qb * qb - qa * qc, 0.0);
+        const double dqa = gamma(16) * (glm::dot(dp, dp) + k * k * da * da);
+        const double dqb = gamma(16) * (glm::length(wp) * glm::length(dp) + std::fabs(k * rw * da) + glm::length(w));
+        const double dqc = gamma(16) * (glm::dot(w, w) + rw * rw);
+        const double n = dqa * hit.t * hit.t + 2 * dqb * std::fabs(hit.t) + dqc;
+        double dt = std::sqrt(n / std::max(std::fabs(qa), 1e-300));
+        if (disc > 0) dt = std::min(dt, n / (2 * std::sqrt(disc)));
+        ref::ConeShape<double> shape;
+        shape.base = c.base;
+        shape.apex = c.apex;
+        shape.base_radius = c.base_radius;
+        shape.apex_radius = c.apex_radius;
+        shape.material = c.material;
+        const Color base = ref.shade_local(ray, hit, px, py, nullptr);
+        const double w_max = std::max({weight.r, weight.g, weight.b});
+        for (const double t : {hit.t - dt, hit.t + dt}) {
+            if (!(t > 0)) continue;
+            ref::Hit<double> moved = ref::cone_hit(shape, ray, ref::Candidate<double>{t});
+            moved.index = hit.index;
+            const Color other = ref.shade_local(ray, moved, px, py, nullptr);
+            const double change = w_max * std::max({std::fabs(other.r - base.r), std::fabs(other.g - base.g), std::fabs(other.b - base.b)});
+            if (change > 1e-3) {
+                char buf[128];
+                std::snprintf(buf, sizeof buf, "cone hit t = %.9g moves by up to %.3g (disc %.3g): colour by %.3g", hit.t, dt, disc, change);
+                return {Cause::IllConditioned, depth, buf};
+            }
+        }
+        return {};
+    }
+
+    Verdict walk(const RefRay& ray, const std::optional<Spawn>& from, int depth, const Color& weight, const Error& e, int px, int py) const {
+        const std::optional<RefHit> base = ref.intersect(ray, px, py);
+        // The intersection tests' own rounding, as a distance across the ray: γ(16) of the distance
+        // travelled (a sphere's γ(16)|o − c| + γ(4)r, a triangle's γ(5..8) of its vertices moved
+        // to the ray origin, docs/crosscheck.md) plus the float rounding of the scene (u|p|, 2×).
+        const double travelled = base ? base->t : max_abs(ray.origin) + scene_magnitude;
+        const double eps = e.eps + gamma(16) * travelled + gamma(2) * (base ? max_abs(base->point) : scene_magnitude);
+        for (const RefRay& r : perturbed(ray, from, eps, e.alpha)) {
+            const std::optional<RefHit> h = ref.intersect(r, px, py);
+            if (const Cause c = differs(base, h); c != Cause::None) {
+                char buf[160];
+                std::snprintf(buf, sizeof buf, "hit changes within (%.3g, %.3g rad): %s -> %s", eps, e.alpha,
+                              base ? (std::to_string(int(base->kind)) + ":" + std::to_string(base->index)).c_str() : "miss",
+                              h ? (std::to_string(int(h->kind)) + ":" + std::to_string(h->index)).c_str() : "miss");
+                return {c, depth, buf};
+            }
+        }
+        if (!base) return {};
+        const RefHit& hit = *base;
+        const double cos_theta = std::fabs(glm::dot(hit.geometric_normal, ray.direction));
+        // The magnitude the kernels offset spawned rays by (surface_at's `mag`: the primitive's
+        // coordinates; a sphere's |c| + r), and that the normal's rounding is relative to.
+        const double hit_magnitude = max_abs(hit.point) + (hit.kind == ref::Kind::Sphere ? scene.spheres[static_cast<std::size_t>(hit.index)].radius : 0.0);
+        const double eps_p = (e.eps + e.alpha * hit.t) / std::max(cos_theta, 1e-12) + gamma(16) * hit.t + gamma(2) * max_abs(hit.point);
+        double curvature = 0;
+        const double size = size_of(hit, &curvature);
+        const double alpha_n = curvature * eps_p + gamma(8) * hit_magnitude / size;
+
+        if (Verdict v = lighting(ray, hit, e, eps_p, alpha_n, hit_magnitude, px, py, depth); v.fragile()) return v;
+        if (hit.kind == ref::Kind::Cone)
+            if (Verdict v = cone_conditioning(ray, hit, weight, px, py, depth); v.fragile()) return v;
+
+        const Material& m = scene.materials[static_cast<std::size_t>(hit.material)];
+        const ref::Children<double> kids = ref.children(ray, hit);
+        const ref::Combination comb = ref::combination(m);
+        const bool back = glm::dot(ray.direction, hit.geometric_normal) > 0;
+        const bool flat = hit.kind == ref::Kind::Triangle && m.shading == MeshShading::Flat;
+        V3 n = flat ? hit.geometric_normal : hit.shading_normal;
+        if (back) n = -n;
+        const double cos_i = -glm::dot(n, ray.direction);
+        double eta = 1, cos_r = 1;
+        if (comb.refracts && ref::any_positive(comb.transmitted)) {
+            eta = back ? m.ior / m.ior_outside : m.ior_outside / m.ior;
+            const double k = 1 - eta * eta * (1 - cos_i * cos_i);
+            const double tol = kSafety * (2 * eta * eta * std::fabs(cos_i) * (e.alpha + alpha_n) + gamma(8));
+            if (std::fabs(k) <= tol) {
+                char buf[96];
+                std::snprintf(buf, sizeof buf, "TIR radicand %.3g within %.3g", k, tol);
+                return {Cause::Tir, depth, buf};
+            }
+            cos_r = std::sqrt(std::max(k, 0.0));
+        }
+        const double eps_child = eps_p + kernel_offset(hit.point, hit_magnitude);
+        auto follow = [&](const std::optional<ref::SecondaryRay<double>>& child, double alpha_child) -> Verdict {
+            if (!child) return {};
+            const Color acc = weight * child->weight;
+            if (depth + 1 > scene.max_depth || !ref::any_positive(acc)) return {};
+            const double w = std::max({acc.r, acc.g, acc.b});
+            if (scene.cutoff > 0) {
+                if (std::fabs(w - scene.cutoff) <= gamma(16) * w) return {Cause::Cutoff, depth, "weight at the cut-off"};
+                if (w < scene.cutoff) return {};
+            }
+            return walk(child->ray, Spawn{hit.point, hit.error, hit.geometric_normal}, depth + 1, acc, Error{eps_child, alpha_child}, px, py);
+        };
+        if (Verdict v = follow(kids.mirror, e.alpha + 2 * alpha_n); v.fragile()) return v;
+        double alpha_t = e.alpha;  // straight on
+        if (comb.refracts)
+            alpha_t = eta * e.alpha + std::fabs(eta * cos_i - cos_r) * alpha_n +
+                      (eta + eta * eta * std::fabs(cos_i) / std::max(cos_r, 1e-12)) * (alpha_n + e.alpha);
+        return follow(kids.transmitted, alpha_t);
+    }
+};
+
+FragilityProbe::FragilityProbe(const Scene& scene) : impl_(std::make_unique<Impl>(scene)) {}
+FragilityProbe::~FragilityProbe() = default;
+
+const ref::Renderer<double>& FragilityProbe::reference() const { return impl_->ref; }
+
+Verdict FragilityProbe::sample(double sx, double sy, int px, int py) const {
+    const RefRay eye = impl_->ref.camera_ray(sx, sy);
+    return impl_->walk(eye, std::nullopt, 1, Color(1.0), Error{u * max_abs(impl_->scene.camera.eye), kCameraAlpha}, px, py);
+}
+
+Verdict FragilityProbe::work_item(int x, int y) const {
+    const Camera& c = impl_->scene.camera;
+    switch (c.sampling) {
+    case PixelSampling::Centre: return sample(x + 0.5, y + 0.5, x, y);
+    case PixelSampling::SpdCorners: return sample(x, y, x, y);
+    case PixelSampling::Stratified: {
+        const int n = c.samples_per_axis;
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i)
+                if (Verdict v = sample(x + (i + 0.5) / n, y + (j + 0.5) / n, x, y); v.fragile()) return v;
+        return {};
+    }
+    }
+    return {};
+}
+
+Verdict FragilityProbe::pixel(int x, int y) const {
+    if (impl_->scene.camera.sampling != PixelSampling::SpdCorners) return work_item(x, y);
+    for (int j = 0; j < 2; ++j)
+        for (int i = 0; i < 2; ++i)
+            if (Verdict v = sample(x + i, y + j, x + i, y + j); v.fragile()) return v;
+    return {};
+}
+
+}  // namespace luz::test

@@ -1,0 +1,174 @@
+#include "util/stages.h"
+
+#include "cl/error.h"
+#include "cl/launch.h"
+#include "render/kernels.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace luz::test {
+
+namespace {
+
+// Launches are waited for: every result is read right after anyway, and a timing or an error
+// then belongs to the launch that caused it.
+void wait_for(const Event& e) {
+    const cl_event raw = e.get();
+    LUZ_CL_CHECK(clWaitForEvents(1, &raw));
+}
+
+std::size_t rounded(std::size_t n) { return (n + 63) / 64 * 64; }
+
+int count_of(std::size_t n) {
+    if (n > static_cast<std::size_t>(1) << 30) throw std::length_error("stage launch too large");
+    return static_cast<int>(n);
+}
+
+}  // namespace
+
+std::vector<LuzRay> StageRunner::generate(const std::vector<float4>& points) const {
+    if (points.empty()) return {};
+    const Context& ctx = r_.context();
+    auto in = create_buffer<float4>(ctx, "points", CL_MEM_READ_ONLY, points);
+    auto out = create_buffer<LuzRay>(ctx, "rays", CL_MEM_WRITE_ONLY, points.size());
+    cl_kernel k = r_.kernel(KernelId::Generate);
+    set_args(k, r_.buffers().globals, in, count_of(points.size()), out);
+    const std::size_t global = rounded(points.size());
+    wait_for(launch(ctx, k, "luz_stage_generate", 1, &global, nullptr, nullptr));
+    return read_buffer(ctx, out);
+}
+
+std::vector<LuzHit> StageRunner::closest(const std::vector<LuzRay>& rays, const std::vector<int2>* pixels) const {
+    if (rays.empty()) return {};
+    const Context& ctx = r_.context();
+    auto in = create_buffer<LuzRay>(ctx, "rays", CL_MEM_READ_ONLY, rays);
+    DeviceBuffer<int2> px;
+    if (pixels) px = create_buffer<int2>(ctx, "pixels", CL_MEM_READ_ONLY, *pixels);
+    auto out = create_buffer<LuzHit>(ctx, "hits", CL_MEM_WRITE_ONLY, rays.size());
+    cl_kernel k = r_.kernel(KernelId::Closest);
+    const unsigned a = set_scene_args(k, r_.buffers());
+    set_arg(k, a, in);
+    set_arg(k, a + 1, pixels ? px.get() : cl_mem{nullptr});
+    set_arg(k, a + 2, count_of(rays.size()));
+    set_arg(k, a + 3, out);
+    const std::size_t global = rounded(rays.size());
+    wait_for(launch(ctx, k, "luz_stage_closest", 1, &global, nullptr, nullptr));
+    return read_buffer(ctx, out);
+}
+
+std::vector<int> StageRunner::any(const std::vector<LuzRay>& rays, const std::vector<int2>* pixels) const {
+    if (rays.empty()) return {};
+    const Context& ctx = r_.context();
+    auto in = create_buffer<LuzRay>(ctx, "rays", CL_MEM_READ_ONLY, rays);
+    DeviceBuffer<int2> px;
+    if (pixels) px = create_buffer<int2>(ctx, "pixels", CL_MEM_READ_ONLY, *pixels);
+    auto out = create_buffer<cl_int>(ctx, "occluded", CL_MEM_WRITE_ONLY, rays.size());
+    cl_kernel k = r_.kernel(KernelId::Any);
+    const unsigned a = set_scene_args(k, r_.buffers());
+    set_arg(k, a, in);
+    set_arg(k, a + 1, pixels ? px.get() : cl_mem{nullptr});
+    set_arg(k, a + 2, count_of(rays.size()));
+    set_arg(k, a + 3, out);
+    const std::size_t global = rounded(rays.size());
+    wait_for(launch(ctx, k, "luz_stage_any", 1, &global, nullptr, nullptr));
+    const std::vector<cl_int> got = read_buffer(ctx, out);
+    return std::vector<int>(got.begin(), got.end());
+}
+
+ShadeResult StageRunner::shade(const std::vector<LuzRay>& rays, const std::vector<LuzHit>& hits,
+                               const std::vector<int2>* pixels) const {
+    ShadeResult res;
+    if (rays.empty()) return res;
+    if (hits.size() != rays.size()) throw std::invalid_argument("shade: one hit per ray");
+    const Context& ctx = r_.context();
+    auto in = create_buffer<LuzRay>(ctx, "rays", CL_MEM_READ_ONLY, rays);
+    auto h = create_buffer<LuzHit>(ctx, "hits", CL_MEM_READ_ONLY, hits);
+    DeviceBuffer<int2> px;
+    if (pixels) px = create_buffer<int2>(ctx, "pixels", CL_MEM_READ_ONLY, *pixels);
+    auto out = create_buffer<float4>(ctx, "colours", CL_MEM_WRITE_ONLY, rays.size());
+    const std::vector<cl_uint> zero(LUZ_COUNT_KINDS, 0u);
+    auto counters = create_buffer<cl_uint>(ctx, "counters", CL_MEM_READ_WRITE, zero);
+    cl_kernel k = r_.kernel(KernelId::Shade);
+    const unsigned a = set_scene_args(k, r_.buffers());
+    set_arg(k, a, in);
+    set_arg(k, a + 1, h);
+    set_arg(k, a + 2, pixels ? px.get() : cl_mem{nullptr});
+    set_arg(k, a + 3, count_of(rays.size()));
+    set_arg(k, a + 4, out);
+    set_arg(k, a + 5, counters);
+    const std::size_t global = rounded(rays.size());
+    wait_for(launch(ctx, k, "luz_stage_shade", 1, &global, nullptr, nullptr));
+    res.colours = read_buffer(ctx, out);
+    const std::vector<cl_uint> c = read_buffer(ctx, counters);
+    for (int i = 0; i < LUZ_COUNT_KINDS; ++i) res.counters[i] = c[static_cast<std::size_t>(i)];
+    return res;
+}
+
+int StageRunner::sample_width() const {
+    const LuzGlobals& g = r_.device_scene().globals;
+    return g.sampling == LUZ_SAMPLING_CORNERS ? g.width + 1 : g.width;
+}
+int StageRunner::sample_height() const {
+    const LuzGlobals& g = r_.device_scene().globals;
+    return g.sampling == LUZ_SAMPLING_CORNERS ? g.height + 1 : g.height;
+}
+
+SampleRegion StageRunner::render_samples(int x0, int y0, int x1, int y1) const {
+    SampleRegion out;
+    out.x0 = x0;
+    out.y0 = y0;
+    out.x1 = x1;
+    out.y1 = y1;
+    if (x1 <= x0 || y1 <= y0) return out;
+    const Context& ctx = r_.context();
+    const int sw = sample_width(), sh = sample_height();
+    auto film = create_buffer<float4>(ctx, "film", CL_MEM_READ_WRITE, static_cast<std::size_t>(sw) * static_cast<std::size_t>(sh));
+    auto counts = create_buffer<cl_uint>(ctx, "counts", CL_MEM_READ_WRITE, out.samples() * LUZ_COUNTED_KINDS);
+    cl_kernel k = r_.kernel(KernelId::Render);
+    const unsigned a = set_scene_args(k, r_.buffers());
+    set_arg(k, a, x0);
+    set_arg(k, a + 1, y0);
+    set_arg(k, a + 2, x1);
+    set_arg(k, a + 3, y1);
+    set_arg(k, a + 4, sw);
+    set_arg(k, a + 5, film);
+    set_arg(k, a + 6, counts);
+    set_arg(k, a + 7, 0);
+    // 8×8 work-groups, as KernelRenderer launches them (PoCL compiles each new size anew).
+    const std::size_t global[2] = {static_cast<std::size_t>((x1 - x0 + 7) / 8 * 8), static_cast<std::size_t>((y1 - y0 + 7) / 8 * 8)};
+    const std::size_t local[2] = {8, 8};
+    wait_for(launch(ctx, k, "luz_render (samples)", 2, global, local, nullptr));
+    const std::vector<cl_uint> c = read_buffer(ctx, counts);
+    out.counts.assign(c.begin(), c.end());
+    const std::vector<float4> f = read_buffer(ctx, film);
+    out.colours.reserve(out.samples());
+    for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) out.colours.push_back(f[static_cast<std::size_t>(y) * static_cast<std::size_t>(sw) + static_cast<std::size_t>(x)]);
+    return out;
+}
+
+ScenePrim StageRunner::scene_prim(const LuzHit& h) const {
+    if (h.prim < 0) return {};
+    const int kind = h.prim & 3, index = h.prim >> 2;
+    if (kind == LUZ_KIND_PLANE) return {kind, index};
+    const std::vector<int>& order = r_.device_scene().order[static_cast<std::size_t>(kind)];
+    if (index < 0 || static_cast<std::size_t>(index) >= order.size()) return {kind, -2};  // a corrupt id
+    return {kind, order[static_cast<std::size_t>(index)]};
+}
+
+int StageRunner::device_prim(int kind, int scene_index) const {
+    if (kind == LUZ_KIND_PLANE) return scene_index * 4 + kind;
+    if (inverse_.empty()) {
+        inverse_.resize(3);
+        for (std::size_t k = 0; k < 3; ++k) {
+            const std::vector<int>& order = r_.device_scene().order[k];
+            inverse_[k].assign(order.size(), -1);
+            for (std::size_t leaf = 0; leaf < order.size(); ++leaf)
+                inverse_[k][static_cast<std::size_t>(order[leaf])] = static_cast<int>(leaf);
+        }
+    }
+    return inverse_[static_cast<std::size_t>(kind)][static_cast<std::size_t>(scene_index)] * 4 + kind;
+}
+
+}  // namespace luz::test
