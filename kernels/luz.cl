@@ -18,10 +18,10 @@ LUZ_INLINE void add_counts(__global uint* out, const RayCounters* c, uint bad) {
 }
 
 // A NaN or Inf colour never reaches the film: it is written as black and counted.
-LUZ_INLINE float3 finite_or_black(float3 c, uint* bad) {
+LUZ_INLINE real3 finite_or_black(real3 c, uint* bad) {
     if (is_finite3(c)) return c;
     ++*bad;
-    return make_float3_s(0.0f);
+    return make_real3_s(0.0f);
 }
 
 // Per-sample ray counts of a tile, structure of arrays: counts[kind·samples + sample]. Plain
@@ -48,26 +48,26 @@ __kernel void luz_render(LUZ_SCENE_ARGS, int x0, int y0, int x_end, int y_end, i
     LUZ_SCENE_INIT(s);
     RayCounters c = {0, 0, 0, 0, 0};
     uint bad = 0;
-    float3 colour;
+    real3 colour;
 #if LUZ_SAMPLING == LUZ_SAMPLING_STRATIFIED
     const int n = s.g.samples_per_axis;
-    const float inv = 1.0f / (float)n;
-    colour = make_float3_s(0.0f);
+    const real inv = 1.0f / (real)n;
+    colour = make_real3_s(0.0f);
     for (int j = 0; j < n; ++j) {
         for (int i = 0; i < n; ++i) {
-            const Ray r = camera_ray(&s.g, (float)x + ((float)i + 0.5f) * inv, (float)y + ((float)j + 0.5f) * inv, x, y);
+            const Ray r = camera_ray(&s.g, (real)x + ((real)i + 0.5f) * inv, (real)y + ((real)j + 0.5f) * inv, x, y);
             colour += finite_or_black(trace_eye_ray(&s, &r, &c), &bad);
         }
     }
     colour *= inv * inv;
 #elif LUZ_SAMPLING == LUZ_SAMPLING_CORNERS
-    const Ray r = camera_ray(&s.g, (float)x, (float)y, x, y);
+    const Ray r = camera_ray(&s.g, (real)x, (real)y, x, y);
     colour = finite_or_black(trace_eye_ray(&s, &r, &c), &bad);
 #else
-    const Ray r = camera_ray(&s.g, (float)x + 0.5f, (float)y + 0.5f, x, y);
+    const Ray r = camera_ray(&s.g, (real)x + 0.5f, (real)y + 0.5f, x, y);
     colour = finite_or_black(trace_eye_ray(&s, &r, &c), &bad);
 #endif
-    film[y * film_width + x] = (float4)(colour, 0.0f);
+    film[y * film_width + x] = (float4)(F3(colour), 0.0f);
     store_counts(counts + counts_offset, (x_end - x0) * (y_end - y0), (y - y0) * (x_end - x0) + (x - x0), &c, bad);
 }
 
@@ -88,16 +88,16 @@ __kernel void luz_stage_generate(__constant LuzGlobals* globals, __global const 
     const int i = (int)get_global_id(0);
     if (i >= count) return;
     const LuzGlobals g = *globals;
-    const float4 p = points[i];
+    const real4 p = R4(points[i]);
     const Ray r = camera_ray(&g, p.x, p.y, (int)p.z, (int)p.w);
-    rays[i].origin = (float4)(r.o, r.tmin);
-    rays[i].direction = (float4)(r.d, r.tmax);
+    rays[i].origin = (float4)(F3(r.o), (float)r.tmin);
+    rays[i].direction = (float4)(F3(r.d), (float)r.tmax);
 }
 
 LUZ_INLINE Ray ray_from_record(__global const LuzRay* rec, int px, int py) {
     Ray r;
-    r.o = rec->origin.xyz;
-    r.d = rec->direction.xyz;
+    r.o = R3(rec->origin.xyz);
+    r.d = R3(rec->direction.xyz);
     r.tmin = rec->origin.w;
     r.tmax = rec->direction.w;
     r.px = px;
@@ -113,9 +113,12 @@ __kernel void luz_stage_closest(LUZ_SCENE_ARGS, __global const LuzRay* rays, __g
     LUZ_SCENE_INIT(s);
     const int2 px = pixels ? pixels[i] : (int2)(0, 0);
     const Ray r = ray_from_record(&rays[i], px.x, px.y);
-    LuzHit h;
+    Hit h;
     intersect_closest(&s, &r, LUZ_HAS_MASK, &h);
-    hits[i] = h;
+    hits[i].t = (float)h.t;
+    hits[i].u = (float)h.u;
+    hits[i].v = (float)h.v;
+    hits[i].prim = h.prim;
 }
 
 // Whether anything blocks each ray (1) or not (0).
@@ -126,7 +129,7 @@ __kernel void luz_stage_any(LUZ_SCENE_ARGS, __global const LuzRay* rays, __globa
     LUZ_SCENE_INIT(s);
     const int2 px = pixels ? pixels[i] : (int2)(0, 0);
     const Ray r = ray_from_record(&rays[i], px.x, px.y);
-    LuzHit h;
+    Hit h;
     occluded[i] = intersect_any(&s, &r, LUZ_HAS_MASK, &h) ? 1 : 0;
 }
 
@@ -139,14 +142,18 @@ __kernel void luz_stage_shade(LUZ_SCENE_ARGS, __global const LuzRay* rays, __glo
     LUZ_SCENE_INIT(s);
     const int2 px = pixels ? pixels[i] : (int2)(0, 0);
     const Ray r = ray_from_record(&rays[i], px.x, px.y);
-    const LuzHit h = hits[i];
+    Hit h;
+    h.t = hits[i].t;
+    h.u = hits[i].u;
+    h.v = hits[i].v;
+    h.prim = hits[i].prim;
     if (h.prim == LUZ_NO_HIT) {
         colours[i] = (float4)(s.g.background.xyz, 0.0f);
         return;
     }
     const Surface sf = surface_at(&s, &r, &h);
     RayCounters counts = {0, 0, 0, 0, 0};
-    colours[i] = (float4)(shade_local(&s, &sf, &r, &counts.shadow), 0.0f);
+    colours[i] = (float4)(F3(shade_local(&s, &sf, &r, &counts.shadow)), 0.0f);
     add_counts(counters, &counts, 0);
 }
 

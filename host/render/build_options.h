@@ -17,6 +17,8 @@ struct KernelConfig {
     bool fp64 = false;        // the device has cl_khr_fp64: exact-zero edge fallback in double
     double fixed_offset = 0;  // > 0: spawned rays offset by this fixed distance instead of the
                               // robust method (only to measure what the robust method buys)
+    bool double_precision = false;  // the kernels compute in double (devices with cl_khr_fp64):
+                                    // to measure what float precision costs against the reference
 };
 
 using Defines = std::vector<std::pair<std::string, std::string>>;

@@ -1,6 +1,7 @@
 #include "render/device_program.h"
 
 #include "cl/kernel_source.h"
+#include "util/error.h"
 
 namespace luz {
 
@@ -9,6 +10,8 @@ DeviceProgram build_device_program(const Context& ctx, const SceneFeatures& feat
     DeviceProgram p;
     KernelConfig cfg = config;
     cfg.fp64 = ctx.device_info().fp64;
+    if (cfg.double_precision && !cfg.fp64)
+        throw UserError("the double-precision kernels need cl_khr_fp64, which " + ctx.device_info().name + " lacks");
     p.defines = kernel_defines(features, ray_stack, bvh_stack, cfg);
     p.options = build_options(p.defines, cfg);
     // The defines travel as build options (one source for every scene: the cache key still

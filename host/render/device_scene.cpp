@@ -105,10 +105,14 @@ LuzGlobals make_globals(const Scene& scene) {
     const glm::dvec3 up = glm::cross(right, forward);
     const double tan_half = std::tan(glm::radians(cam.fov_y_deg) * 0.5);
     const double aspect = static_cast<double>(cam.width) / cam.height;
-    g.eye = f4(cam.eye);
-    g.forward = f4(forward);
-    g.right = f4(right * (aspect * tan_half));
-    g.up = f4(up * tan_half);
+    const auto split = [](const glm::dvec3& v, float4& hi, float4& lo) {
+        hi = f4(v);
+        lo = f4(v - glm::dvec3(hi.x, hi.y, hi.z));
+    };
+    split(cam.eye, g.eye, g.eye_lo);
+    split(forward, g.forward, g.forward_lo);
+    split(right * (aspect * tan_half), g.right, g.right_lo);
+    split(up * tan_half, g.up, g.up_lo);
     g.background = f4(scene.background);
     g.ambient = f4(scene.ambient);
     g.width = cam.width;

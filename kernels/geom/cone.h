@@ -8,13 +8,13 @@
 #include "geom/vec.h"
 
 typedef struct ConeFrame {
-    float3 base, axis;  // axis unit
-    float height, r0, k;
+    real3 base, axis;  // axis unit
+    real height, r0, k;
 } ConeFrame;
 
-LUZ_INLINE ConeFrame cone_frame(float4 base, float4 apex) {
+LUZ_INLINE ConeFrame cone_frame(real4 base, real4 apex) {
     ConeFrame f;
-    const float3 h = f4_xyz(apex) - f4_xyz(base);
+    const real3 h = f4_xyz(apex) - f4_xyz(base);
     f.height = length3(h);
     f.axis = h * (1.0f / f.height);
     f.base = f4_xyz(base);
@@ -24,27 +24,27 @@ LUZ_INLINE ConeFrame cone_frame(float4 base, float4 apex) {
 }
 
 // Nearest hit in (tmin, tmax) within the cone's height; *s_out gets the height fraction (0..1).
-LUZ_INLINE bool cone_intersect(float4 base, float4 apex, float3 o, float3 d, float tmin, float tmax,
-                               LUZ_PRIVATE float* t, LUZ_PRIVATE float* s_out) {
+LUZ_INLINE bool cone_intersect(real4 base, real4 apex, real3 o, real3 d, real tmin, real tmax,
+                               LUZ_PRIVATE real* t, LUZ_PRIVATE real* s_out) {
     const ConeFrame f = cone_frame(base, apex);
-    const float3 w = o - f.base;
-    const float wa = dot3(w, f.axis), da = dot3(d, f.axis);
-    const float3 wp = w - f.axis * wa;  // perpendicular parts
-    const float3 dp = d - f.axis * da;
-    const float rw = f.r0 + f.k * wa;   // radius at the origin's height
-    const float qa = dot3(dp, dp) - f.k * f.k * da * da;
-    const float qb = dot3(wp, dp) - f.k * rw * da;  // half b
-    const float qc = dot3(wp, wp) - rw * rw;
-    float t0, t1;
+    const real3 w = o - f.base;
+    const real wa = dot3(w, f.axis), da = dot3(d, f.axis);
+    const real3 wp = w - f.axis * wa;  // perpendicular parts
+    const real3 dp = d - f.axis * da;
+    const real rw = f.r0 + f.k * wa;   // radius at the origin's height
+    const real qa = dot3(dp, dp) - f.k * f.k * da * da;
+    const real qb = dot3(wp, dp) - f.k * rw * da;  // half b
+    const real qc = dot3(wp, wp) - rw * rw;
+    real t0, t1;
     if (qa == 0.0f) {
         // The ray runs parallel to a line of the surface: the equation is linear. (A merely
         // small qa is fine: the stable form then gives one finite root and one far away.)
         if (qb == 0.0f) return false;
         t0 = t1 = -qc / (2.0f * qb);
     } else {
-        const float disc = qb * qb - qa * qc;
+        const real disc = qb * qb - qa * qc;
         if (!(disc >= 0.0f)) return false;
-        const float q = -(qb + copysign(sqrt(disc), qb));
+        const real q = -(qb + copysign(sqrt(disc), qb));
         if (q == 0.0f) {
             t0 = t1 = 0.0f;
         } else {
@@ -52,15 +52,15 @@ LUZ_INLINE bool cone_intersect(float4 base, float4 apex, float3 o, float3 d, flo
             t1 = q / qa;
         }
         if (t0 > t1) {
-            const float s = t0;
+            const real s = t0;
             t0 = t1;
             t1 = s;
         }
     }
     for (int i = 0; i < 2; ++i) {
-        const float tc = i == 0 ? t0 : t1;
+        const real tc = i == 0 ? t0 : t1;
         if (!(tc > tmin && tc < tmax)) continue;
-        const float s = wa + tc * da;
+        const real s = wa + tc * da;
         if (s < 0.0f || s > f.height) continue;
         if (f.r0 + f.k * s < 0.0f) continue;  // the other nappe of the double cone
         *t = tc;
@@ -73,15 +73,15 @@ LUZ_INLINE bool cone_intersect(float4 base, float4 apex, float3 o, float3 d, flo
 // A hit point put back onto the surface (as for spheres: the error of o + t·d, which grows with
 // t's error, becomes a few roundings of the cone's own size and position) and the outward unit
 // normal there: the gradient of |P⊥| − r(s). Returns the projected point.
-LUZ_INLINE float3 cone_surface(float4 base, float4 apex, float3 p, LUZ_PRIVATE float3* normal) {
+LUZ_INLINE real3 cone_surface(real4 base, real4 apex, real3 p, LUZ_PRIVATE real3* normal) {
     const ConeFrame f = cone_frame(base, apex);
-    const float3 w = p - f.base;
-    const float s = clamp(dot3(w, f.axis), 0.0f, f.height);
-    const float3 radial = w - f.axis * s;
-    const float len = length3(radial);
+    const real3 w = p - f.base;
+    const real s = clamp(dot3(w, f.axis), (real)0, f.height);
+    const real3 radial = w - f.axis * s;
+    const real len = length3(radial);
     // At a pointed apex any direction perpendicular to the axis will do.
-    const float3 helper = fabs(f.axis.x) < 0.9f ? make_float3(1.0f, 0.0f, 0.0f) : make_float3(0.0f, 1.0f, 0.0f);
-    const float3 e = len > 0.0f ? radial * (1.0f / len) : safe_normalize3(cross3(f.axis, helper));
+    const real3 helper = fabs(f.axis.x) < 0.9f ? make_real3(1.0f, 0.0f, 0.0f) : make_real3(0.0f, 1.0f, 0.0f);
+    const real3 e = len > 0.0f ? radial * (1.0f / len) : safe_normalize3(cross3(f.axis, helper));
     *normal = safe_normalize3(e - f.axis * f.k);
     return f.base + f.axis * s + e * (f.r0 + f.k * s);
 }

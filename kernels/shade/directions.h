@@ -6,12 +6,12 @@
 
 #include "geom/vec.h"
 
-LUZ_INLINE float3 reflect_direction(float3 d, float3 n) { return d - n * (2.0f * dot3(n, d)); }
+LUZ_INLINE real3 reflect_direction(real3 d, real3 n) { return d - n * (2.0f * dot3(n, d)); }
 
 // Returns false on total internal reflection.
-LUZ_INLINE bool refract_direction(float3 d, float3 n, float eta, LUZ_PRIVATE float3* t) {
-    const float cos_i = -dot3(n, d);
-    const float k = 1.0f - eta * eta * (1.0f - cos_i * cos_i);
+LUZ_INLINE bool refract_direction(real3 d, real3 n, real eta, LUZ_PRIVATE real3* t) {
+    const real cos_i = -dot3(n, d);
+    const real k = 1.0f - eta * eta * (1.0f - cos_i * cos_i);
     if (k < 0.0f) return false;
     *t = d * eta + n * (eta * cos_i - sqrt(k));
     return true;

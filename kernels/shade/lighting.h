@@ -7,22 +7,22 @@
 #include "shared/types.h"
 
 // f(d) = min(1, 1/(a0 + a1·d + a2·d²)); a denominator of 0 (a0 = 0 at d = 0) gives 1.
-LUZ_INLINE float attenuation_factor(float4 a, float d) {
-    const float denom = a.x + a.y * d + a.z * d * d;
+LUZ_INLINE real attenuation_factor(real4 a, real d) {
+    const real denom = a.x + a.y * d + a.z * d * d;
     return denom > 1.0f ? 1.0f / denom : 1.0f;
 }
 
 // <R,V>^ns with R = 2N<N,L> − L (Phong) or <N,H>^ns with H = (L+V)/|L+V| (Blinn).
 // N, L, V unit; <N,L> > 0 is the caller's precondition.
-LUZ_INLINE float specular_term(int model, float ns, float3 n, float3 l, float3 v) {
-    float c;
+LUZ_INLINE real specular_term(int model, real ns, real3 n, real3 l, real3 v) {
+    real c;
     if (model == LUZ_SPEC_BLINN) {
-        const float3 h = l + v;
-        const float h2 = dot3(h, h);
+        const real3 h = l + v;
+        const real h2 = dot3(h, h);
         if (!(h2 > 1e-30f)) return 0.0f;  // L = −V: no halfway vector, and no highlight
         c = dot3(n, h) / sqrt(h2);
     } else {
-        const float3 r = n * (2.0f * dot3(n, l)) - l;
+        const real3 r = n * (2.0f * dot3(n, l)) - l;
         c = dot3(r, v);
     }
     if (!(c > 0.0f)) return 0.0f;
@@ -30,5 +30,5 @@ LUZ_INLINE float specular_term(int model, float ns, float3 n, float3 l, float3 v
     // a fraction of that. With c in (0, 1], ns·log2(c) <= 0, so no overflow for any ns (ns = 0
     // gives exactly 1); the relative error is about ns·|log2 c|·2^-22 (~3e-6 where the term is
     // still above 2^-24), far below what a 8-bit image or the cross-checks can see.
-    return exp2(ns * log2(fmin(c, 1.0f)));
+    return exp2(ns * log2(fmin(c, (real)1)));
 }

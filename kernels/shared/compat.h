@@ -19,6 +19,47 @@
 #define make_float4(x, y, z, w) ((float4)((x), (y), (z), (w)))
 #define make_int4(x, y, z, w) ((int4)((x), (y), (z), (w)))
 #define f4_xyz(v) ((v).xyz)
+
+// The arithmetic type of the kernels: float, or double where the host asks for the double
+// build (LUZ_DOUBLE, on devices with cl_khr_fp64) to measure what float precision costs.
+// Buffers always hold floats; R2/R3/R4 convert what is read from them, F3/F4 what is written.
+#ifdef LUZ_DOUBLE
+#pragma OPENCL EXTENSION cl_khr_fp64 : enable
+typedef double real;
+typedef double2 real2;
+typedef double3 real3;
+typedef double4 real4;
+typedef long real_bits;  // the integer of the same width (as_real_bits)
+typedef long4 real_mask4;  // what comparing two real4 gives
+#define R2(v) convert_double2(v)
+#define R3(v) convert_double3(v)
+#define R4(v) convert_double4(v)
+#define F3(v) convert_float3(v)
+#define F4(v) convert_float4(v)
+#define as_real_bits(x) as_long(x)
+#define as_real(i) as_double(i)
+#define LUZ_PI M_PI
+#else
+typedef float real;
+typedef float2 real2;
+typedef float3 real3;
+typedef float4 real4;
+typedef int real_bits;
+typedef int4 real_mask4;
+#define R2(v) (v)
+#define R3(v) (v)
+#define R4(v) (v)
+#define F3(v) (v)
+#define F4(v) (v)
+#define as_real_bits(x) as_int(x)
+#define as_real(i) as_float(i)
+#define LUZ_PI M_PI_F
+#endif
+#define make_real2(x, y) ((real2)((x), (y)))
+#define make_real3(x, y, z) ((real3)((x), (y), (z)))
+#define make_real3_s(s) ((real3)(s))
+#define make_real4(x, y, z, w) ((real4)((x), (y), (z), (w)))
+#define r4_xyz(v) ((v).xyz)
 #else
 #include "host_vector.h"
 #define LUZ_GLOBAL
@@ -26,4 +67,23 @@
 #define LUZ_PRIVATE
 #define LUZ_INLINE inline
 inline float3 f4_xyz(float4 v) { return make_float3(v.x, v.y, v.z); }
+// The host compiles the kernels' pure functions in float (see above).
+typedef float real;
+typedef float2 real2;
+typedef float3 real3;
+typedef float4 real4;
+typedef int real_bits;
+#define R2(v) (v)
+#define R3(v) (v)
+#define R4(v) (v)
+#define F3(v) (v)
+#define F4(v) (v)
+#define as_real_bits(x) as_int(x)
+#define as_real(i) as_float(i)
+#define LUZ_PI 3.14159265358979f
+#define make_real2 make_float2
+#define make_real3 make_float3
+#define make_real3_s make_float3_s
+#define make_real4 make_float4
+#define r4_xyz f4_xyz
 #endif

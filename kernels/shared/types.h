@@ -116,6 +116,9 @@ typedef struct LuzGlobals {
     float4 forward;     // unit view direction
     float4 right;       // unit right · aspect · tan(fov/2)
     float4 up;          // unit up · tan(fov/2)
+    // What rounding the four above to float left over (value − float(value)), so that the
+    // double-precision build sees the camera to ~48 bits; the float build ignores them.
+    float4 eye_lo, forward_lo, right_lo, up_lo;
     float4 background;  // rgb
     float4 ambient;     // rgb (Ia)
     int width, height;  // image size in pixels
@@ -166,7 +169,7 @@ static_assert(sizeof(LuzMaterial) == 144 && offsetof(LuzMaterial, specular) == 1
               offsetof(LuzMaterial, mask) == 128);
 static_assert(sizeof(LuzTexture) == 48 && offsetof(LuzTexture, kind) == 32);
 static_assert(sizeof(LuzLight) == 96 && offsetof(LuzLight, kind) == 80);
-static_assert(sizeof(LuzGlobals) == 144 && offsetof(LuzGlobals, width) == 96 &&
-              offsetof(LuzGlobals, cutoff) == 124 && offsetof(LuzGlobals, root) == 128);
+static_assert(sizeof(LuzGlobals) == 208 && offsetof(LuzGlobals, width) == 160 &&
+              offsetof(LuzGlobals, cutoff) == 188 && offsetof(LuzGlobals, root) == 192);
 static_assert(sizeof(LuzRay) == 32 && sizeof(LuzHit) == 16);
 #endif

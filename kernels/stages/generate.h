@@ -6,12 +6,18 @@
 #include "stages/ray.h"
 #include "stages/scene_data.h"
 
-LUZ_INLINE Ray camera_ray(const LuzGlobals* g, float sx, float sy, int px, int py) {
-    const float x = 2.0f * sx / (float)g->width - 1.0f;
-    const float y = 1.0f - 2.0f * sy / (float)g->height;
+LUZ_INLINE Ray camera_ray(const LuzGlobals* g, real sx, real sy, int px, int py) {
+    const real x = 2.0f * sx / (real)g->width - 1.0f;
+    const real y = 1.0f - 2.0f * sy / (real)g->height;
     Ray r;
-    r.o = g->eye.xyz;
-    r.d = safe_normalize3(g->forward.xyz + g->right.xyz * x + g->up.xyz * y);
+#ifdef LUZ_DOUBLE
+#define LUZ_CAMERA(v) (R3(g->v.xyz) + R3(g->v##_lo.xyz))
+#else
+#define LUZ_CAMERA(v) (g->v.xyz)
+#endif
+    r.o = LUZ_CAMERA(eye);
+    r.d = safe_normalize3(LUZ_CAMERA(forward) + LUZ_CAMERA(right) * x + LUZ_CAMERA(up) * y);
+#undef LUZ_CAMERA
     r.tmin = 0.0f;
     r.tmax = INFINITY;
     r.px = px;

@@ -4,10 +4,18 @@
 #include "geom/vec.h"
 
 typedef struct Ray {
-    float3 o, d;  // origin, direction (unit for camera, mirror and refracted rays)
-    float tmin, tmax;
+    real3 o, d;  // origin, direction (unit for camera, mirror and refracted rays)
+    real tmin, tmax;
     int px, py;   // address of the eye sample this ray belongs to (screen-door mask pattern)
 } Ray;
+
+// A hit in the stages' own precision (LuzHit, the float record of the stage kernels' buffers,
+// only at the boundary).
+typedef struct Hit {
+    real t;
+    real u, v;  // barycentrics of p1 and p2 (triangles), or the shape's parameters
+    int prim;   // primitive id (shared/types.h), LUZ_NO_HIT on a miss
+} Hit;
 
 LUZ_INLINE bool ray_is_finite(const Ray* r) {
     return is_finite3(r->o) && is_finite3(r->d) && dot3(r->d, r->d) > 0.0f;

@@ -26,7 +26,7 @@
 #endif
 
 // Light let through along the segment from `origin` towards `dir` (unit) up to tmax.
-LUZ_INLINE float3 shadow_transmission(const SceneData* s, float3 origin, float3 dir, float tmax, int px, int py,
+LUZ_INLINE real3 shadow_transmission(const SceneData* s, real3 origin, real3 dir, real tmax, int px, int py,
                                       uint* shadow_rays) {
     Ray r;
     r.o = origin;
@@ -38,20 +38,20 @@ LUZ_INLINE float3 shadow_transmission(const SceneData* s, float3 origin, float3 
     // A dropped screen-door surface is absent from the pixel's rays, shadow rays included, also
     // under opaque_shadows (which makes every occluder opaque; a dropped surface is none).
     const bool mask_active = LUZ_HAS_MASK;
-    LuzHit h;
+    Hit h;
 #if LUZ_HAS_TRANSPARENT_SHADOWS
     // Transparent occluders: walk the segment from occluder to occluder, multiplying what each
     // surface lets through; each segment is one shadow ray.
-    float3 through = make_float3_s(1.0f);
+    real3 through = make_real3_s(1.0f);
     for (int hop = 0; hop < LUZ_SHADOW_MAX_HOPS; ++hop) {
         ++*shadow_rays;
         if (!intersect_closest(s, &r, mask_active, &h)) return through;
         const Surface sf = surface_at(s, &r, &h);
-        through *= s->materials[sf.material].shadow_trans.xyz;
-        if (!(max3(through) > 0.0f)) return make_float3_s(0.0f);
+        through *= R3(s->materials[sf.material].shadow_trans.xyz);
+        if (!(max3(through) > 0.0f)) return make_real3_s(0.0f);
         // Continue behind the surface: past it along the ray, offset to its far side.
-        const float3 next = spawn_origin(sf.p, sf.ng, sf.mag, r.d);
-        const float advanced = dot3(next - r.o, r.d);
+        const real3 next = spawn_origin(sf.p, sf.ng, sf.mag, r.d);
+        const real advanced = dot3(next - r.o, r.d);
         r.o = next;
         r.tmax -= advanced;
         if (!(r.tmax > 0.0f)) return through;
@@ -59,98 +59,98 @@ LUZ_INLINE float3 shadow_transmission(const SceneData* s, float3 origin, float3 
     return through;
 #else
     ++*shadow_rays;
-    return intersect_any(s, &r, mask_active, &h) ? make_float3_s(0.0f) : make_float3_s(1.0f);
+    return intersect_any(s, &r, mask_active, &h) ? make_real3_s(0.0f) : make_real3_s(1.0f);
 #endif
 }
 
 // The position of sample i of an area light (scene.h: the Hammersley set).
-LUZ_INLINE float3 light_sample_point(__global const LuzLight* l, int i) {
-    const float2 st = hammersley(i, l->samples);
+LUZ_INLINE real3 light_sample_point(__global const LuzLight* l, int i) {
+    const real2 st = hammersley(i, l->samples);
 #if LUZ_HAS_RECTANGLE_LIGHTS
-    if (l->kind == LUZ_LIGHT_RECTANGLE) return l->position.xyz + l->edge_u.xyz * st.x + l->edge_v.xyz * st.y;
+    if (l->kind == LUZ_LIGHT_RECTANGLE) return R3(l->position.xyz) + R3(l->edge_u.xyz) * st.x + R3(l->edge_v.xyz) * st.y;
 #endif
-    const float z = 1.0f - 2.0f * st.x;
-    const float rr = sqrt(fmax(0.0f, 1.0f - z * z));
-    const float phi = 2.0f * M_PI_F * st.y;
-    return l->position.xyz + make_float3(rr * cos(phi), rr * sin(phi), z) * l->position.w;
+    const real z = 1.0f - 2.0f * st.x;
+    const real rr = sqrt(fmax((real)0, 1 - z * z));
+    const real phi = 2.0f * LUZ_PI * st.y;
+    return R3(l->position.xyz) + make_real3(rr * cos(phi), rr * sin(phi), z) * l->position.w;
 }
 
 // The seed's lighting model at point p with unit normal n (facing the viewer), unit view
 // direction v, geometric normal ng (facing the viewer) and magnitude mag (both for the shadow
 // rays' offset) and the texture colour.
-LUZ_INLINE float3 illuminate(const SceneData* s, __global const LuzMaterial* m, float3 p, float3 n, float3 ng, float3 mag,
-                             float3 v, float3 tex, int px, int py, uint* shadow_rays) {
-    float3 colour = m->ka.xyz * tex * s->g.ambient.xyz;
+LUZ_INLINE real3 illuminate(const SceneData* s, __global const LuzMaterial* m, real3 p, real3 n, real3 ng, real3 mag,
+                             real3 v, real3 tex, int px, int py, uint* shadow_rays) {
+    real3 colour = R3(m->ka.xyz) * tex * R3(s->g.ambient.xyz);
     // Shadow rays start on the side of ng their light is on (with interpolated normals a lit
     // point can have its light behind the geometric surface).
-    const float3 front = surface_offset(p, ng, mag), back = surface_offset(p, -ng, mag);
+    const real3 front = surface_offset(p, ng, mag), back = surface_offset(p, -ng, mag);
     for (int li = 0; li < LUZ_LIGHTS(s); ++li) {
         __global const LuzLight* l = &s->lights[li];
         for (int si = 0; si < l->samples; ++si) {
-            float3 to_light;
-            float dist;
+            real3 to_light;
+            real dist;
 #if LUZ_HAS_DIRECTIONAL_LIGHTS
             if (l->kind == LUZ_LIGHT_DIRECTIONAL) {
-                to_light = l->edge_u.xyz;
+                to_light = R3(l->edge_u.xyz);
                 dist = INFINITY;
             } else
 #endif
             {
 #if LUZ_HAS_AREA_LIGHTS
-                const float3 lp = l->kind == LUZ_LIGHT_POINT ? l->position.xyz : light_sample_point(l, si);
+                const real3 lp = l->kind == LUZ_LIGHT_POINT ? R3(l->position.xyz) : light_sample_point(l, si);
 #else
-                const float3 lp = l->position.xyz;
+                const real3 lp = R3(l->position.xyz);
 #endif
                 to_light = lp - p;
                 dist = length3(to_light);
                 if (!(dist > 0.0f)) continue;  // a light on the surface lights nothing
                 to_light = to_light * (1.0f / dist);
             }
-            const float ndotl = dot3(n, to_light);
+            const real ndotl = dot3(n, to_light);
             if (!(ndotl > 0.0f)) continue;  // facing away: no shadow ray (the SPD rule)
-            const float3 origin = dot3(to_light, ng) >= 0.0f ? front : back;
-            const float3 through = shadow_transmission(s, origin, to_light, dist * LUZ_SHADOW_END, px, py, shadow_rays);
+            const real3 origin = dot3(to_light, ng) >= 0.0f ? front : back;
+            const real3 through = shadow_transmission(s, origin, to_light, dist * LUZ_SHADOW_END, px, py, shadow_rays);
             if (!(max3(through) > 0.0f)) continue;
-            float3 term = m->kd.xyz * tex * ndotl;
+            real3 term = R3(m->kd.xyz) * tex * ndotl;
 #if LUZ_HAS_PHONG || LUZ_HAS_BLINN
-            term += m->ks.xyz * specular_term(m->specular, m->ka.w, n, to_light, v);
+            term += R3(m->ks.xyz) * specular_term(m->specular, m->ka.w, n, to_light, v);
 #endif
-            float f = 1.0f;
+            real f = 1.0f;
 #if LUZ_HAS_ATTENUATION
-            if (l->kind != LUZ_LIGHT_DIRECTIONAL) f = attenuation_factor(l->attenuation, dist);
+            if (l->kind != LUZ_LIGHT_DIRECTIONAL) f = attenuation_factor(R4(l->attenuation), dist);
 #endif
-            colour += l->intensity.xyz * through * term * f;
+            colour += R3(l->intensity.xyz) * through * term * f;
         }
     }
     return colour;
 }
 
-LUZ_INLINE float3 texture_colour(const SceneData* s, __global const LuzMaterial* m, float2 uv) {
+LUZ_INLINE real3 texture_colour(const SceneData* s, __global const LuzMaterial* m, real2 uv) {
 #if LUZ_HAS_TEXTURES
     if (m->texture >= 0) return texture_lookup(&s->textures[m->texture], s->texels, uv.x, uv.y);
 #else
     (void)s; (void)m; (void)uv;
 #endif
-    return make_float3_s(1.0f);
+    return make_real3_s(1.0f);
 }
 
 // Local shading of a hit seen from `eye` (the ray's origin).
-LUZ_INLINE float3 shade_local(const SceneData* s, const Surface* sf, const Ray* r, uint* shadow_rays) {
+LUZ_INLINE real3 shade_local(const SceneData* s, const Surface* sf, const Ray* r, uint* shadow_rays) {
     __global const LuzMaterial* m = &s->materials[sf->material];
 #if LUZ_HAS_GOURAUD
     if (sf->kind == LUZ_KIND_TRIANGLE && m->shading == LUZ_SHADE_GOURAUD) {
         __global const LuzTriangleShading* sh = &s->triangle_shading[sf->index];
         if (sh->normal[0] >= 0) {
             __global const LuzTriangle* t = &s->triangles[sf->index];
-            const float3 p[3] = {t->p0.xyz, t->p1.xyz, t->p2.xyz};
-            const float b[3] = {1.0f - sf->b1 - sf->b2, sf->b1, sf->b2};
-            const float2 corner_uv[3] = {make_float2(0.0f, 0.0f), make_float2(1.0f, 0.0f), make_float2(0.0f, 1.0f)};
-            const float side = sf->entering ? 1.0f : -1.0f;
-            float3 colour = make_float3_s(0.0f);
+            const real3 p[3] = {R3(t->p0.xyz), R3(t->p1.xyz), R3(t->p2.xyz)};
+            const real b[3] = {1.0f - sf->b1 - sf->b2, sf->b1, sf->b2};
+            const real2 corner_uv[3] = {make_real2(0.0f, 0.0f), make_real2(1.0f, 0.0f), make_real2(0.0f, 1.0f)};
+            const real side = sf->entering ? 1.0f : -1.0f;
+            real3 colour = make_real3_s(0.0f);
             for (int k = 0; k < 3; ++k) {
-                const float3 nk = s->normals[sh->normal[k]].xyz * side;
-                const float3 vk = safe_normalize3(r->o - p[k]);
-                const float2 uvk = sh->uv[0] >= 0 ? s->uvs[sh->uv[k]] : corner_uv[k];
+                const real3 nk = R3(s->normals[sh->normal[k]].xyz) * side;
+                const real3 vk = safe_normalize3(r->o - p[k]);
+                const real2 uvk = sh->uv[0] >= 0 ? R2(s->uvs[sh->uv[k]]) : corner_uv[k];
                 colour += b[k] * illuminate(s, m, p[k], nk, sf->ng, sf->mag, vk, texture_colour(s, m, uvk), r->px, r->py, shadow_rays);
             }
             return colour;

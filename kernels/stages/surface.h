@@ -8,40 +8,40 @@
 #include "stages/scene_data.h"
 
 typedef struct Surface {
-    float3 p;        // hit point
-    float3 ng;       // geometric normal, unit, facing the incoming ray
-    float3 ns;       // shading normal, unit, facing the incoming ray
-    float3 mag;      // magnitude of what p was computed from, per component (geom/offset.h)
-    float2 uv;       // texture coordinates
+    real3 p;        // hit point
+    real3 ng;       // geometric normal, unit, facing the incoming ray
+    real3 ns;       // shading normal, unit, facing the incoming ray
+    real3 mag;      // magnitude of what p was computed from, per component (geom/offset.h)
+    real2 uv;       // texture coordinates
     int material;
     bool entering;   // the ray met the geometric normal's front side (refraction: entering)
     int kind, index; // the primitive
-    float b1, b2;    // triangle barycentrics of p1 and p2
+    real b1, b2;    // triangle barycentrics of p1 and p2
 } Surface;
 
-LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const LuzHit* h) {
+LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const Hit* h) {
     Surface sf;
     sf.kind = h->prim & 3;
     sf.index = h->prim >> 2;
     sf.b1 = h->u;
     sf.b2 = h->v;
-    sf.uv = make_float2(0.0f, 0.0f);
-    float3 n = make_float3(0.0f, 0.0f, 1.0f);
-    float3 ns;
+    sf.uv = make_real2(0.0f, 0.0f);
+    real3 n = make_real3(0.0f, 0.0f, 1.0f);
+    real3 ns;
     switch (sf.kind) {
 #if LUZ_HAS_SPHERES
     case LUZ_KIND_SPHERE: {
-        const float4 sp = s->spheres[sf.index];
-        const float3 c = sp.xyz;
+        const real4 sp = R4(s->spheres[sf.index]);
+        const real3 c = sp.xyz;
         // Re-project the hit onto the sphere (pbrt does the same): o + t·d carries the error of t
         // times |d| plus that of o; the projection leaves only the error of the sphere itself.
         n = safe_normalize3(r->o + r->d * h->t - c);
         sf.p = c + n * sp.w;
-        sf.mag = fabs(c) + (float3)(sp.w);
+        sf.mag = fabs(c) + (real3)(sp.w);
         ns = n;
         sf.material = s->sphere_material[sf.index];
 #if LUZ_HAS_TEXTURES
-        sf.uv = make_float2(0.5f + atan2(n.x, n.z) * (0.5f / M_PI_F), 0.5f + asin(clamp(n.y, -1.0f, 1.0f)) * (1.0f / M_PI_F));
+        sf.uv = make_real2(0.5f + atan2(n.x, n.z) * (0.5f / LUZ_PI), 0.5f + asin(clamp(n.y, (real)-1, (real)1)) * (1.0f / LUZ_PI));
 #endif
         break;
     }
@@ -50,27 +50,28 @@ LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const LuzHit* h)
     case LUZ_KIND_TRIANGLE: {
         __global const LuzTriangle* t = &s->triangles[sf.index];
         __global const LuzTriangleShading* sh = &s->triangle_shading[sf.index];
-        const float b0 = 1.0f - h->u - h->v;
+        const real b0 = 1.0f - h->u - h->v;
         // From the barycentrics rather than o + t·d: the error is then relative to the vertices.
-        sf.p = t->p0.xyz * b0 + t->p1.xyz * h->u + t->p2.xyz * h->v;
-        sf.mag = fmax(fabs(t->p0.xyz), fmax(fabs(t->p1.xyz), fabs(t->p2.xyz)));
-        n = safe_normalize3(cross3(t->p1.xyz - t->p0.xyz, t->p2.xyz - t->p0.xyz));
+        const real3 p0 = R3(t->p0.xyz), p1 = R3(t->p1.xyz), p2 = R3(t->p2.xyz);
+        sf.p = p0 * b0 + p1 * h->u + p2 * h->v;
+        sf.mag = fmax(fabs(p0), fmax(fabs(p1), fabs(p2)));
+        n = safe_normalize3(cross3(p1 - p0, p2 - p0));
         ns = n;
         sf.material = sh->material;
 #if LUZ_HAS_SMOOTH_NORMALS || LUZ_HAS_GOURAUD
         if (sh->normal[0] >= 0 && s->materials[sf.material].shading != LUZ_SHADE_FLAT) {
-            const float3 n0 = s->normals[sh->normal[0]].xyz, n1 = s->normals[sh->normal[1]].xyz,
-                         n2 = s->normals[sh->normal[2]].xyz;
-            const float3 interpolated = safe_normalize3(n0 * b0 + n1 * h->u + n2 * h->v);
+            const real3 n0 = R3(s->normals[sh->normal[0]].xyz), n1 = R3(s->normals[sh->normal[1]].xyz),
+                        n2 = R3(s->normals[sh->normal[2]].xyz);
+            const real3 interpolated = safe_normalize3(n0 * b0 + n1 * h->u + n2 * h->v);
             if (dot3(interpolated, interpolated) > 0.0f) ns = interpolated;
         }
 #endif
 #if LUZ_HAS_TEXTURES
         if (sh->uv[0] >= 0) {
-            const float2 t0 = s->uvs[sh->uv[0]], t1 = s->uvs[sh->uv[1]], t2 = s->uvs[sh->uv[2]];
+            const real2 t0 = R2(s->uvs[sh->uv[0]]), t1 = R2(s->uvs[sh->uv[1]]), t2 = R2(s->uvs[sh->uv[2]]);
             sf.uv = t0 * b0 + t1 * h->u + t2 * h->v;
         } else {
-            sf.uv = make_float2(h->u, h->v);
+            sf.uv = make_real2(h->u, h->v);
         }
 #endif
         break;
@@ -78,27 +79,27 @@ LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const LuzHit* h)
 #endif
 #if LUZ_HAS_CONES
     case LUZ_KIND_CONE: {
-        const float4 base = s->cones[sf.index].base, apex = s->cones[sf.index].apex;
+        const real4 base = R4(s->cones[sf.index].base), apex = R4(s->cones[sf.index].apex);
         sf.p = cone_surface(base, apex, r->o + r->d * h->t, &n);
-        const float3 b = fabs(base.xyz);
-        sf.mag = (float3)(fmax(b.x, fmax(b.y, b.z)) + length3(apex.xyz - base.xyz) + fmax(base.w, apex.w));
+        const real3 b = fabs(base.xyz);
+        sf.mag = (real3)(fmax(b.x, fmax(b.y, b.z)) + length3(apex.xyz - base.xyz) + fmax(base.w, apex.w));
         ns = n;
         sf.material = s->cone_material[sf.index];
-        sf.uv = make_float2(0.0f, h->v);
+        sf.uv = make_real2(0.0f, h->v);
         break;
     }
 #endif
 #if LUZ_HAS_PLANES
     case LUZ_KIND_PLANE: {
         __global const LuzPlane* pl = &s->planes[sf.index];
-        n = pl->normal.xyz;
-        const float3 p = r->o + r->d * h->t;
+        n = R3(pl->normal.xyz);
+        const real3 p = r->o + r->d * h->t;
         sf.p = p - n * (dot3(n, p) - pl->normal.w);  // onto the plane
         sf.mag = fabs(r->o) + fabs(sf.p);
         ns = n;
         sf.material = pl->material;
 #if LUZ_HAS_TEXTURES
-        sf.uv = make_float2(dot3(sf.p, pl->u_axis.xyz) + pl->u_axis.w, dot3(sf.p, pl->v_axis.xyz) + pl->v_axis.w);
+        sf.uv = make_real2(dot3(sf.p, R3(pl->u_axis.xyz)) + pl->u_axis.w, dot3(sf.p, R3(pl->v_axis.xyz)) + pl->v_axis.w);
 #endif
         break;
     }

@@ -9,7 +9,7 @@
 #include "stages/shade.h"
 
 typedef struct StackRay {
-    float3 o, d, weight;
+    real3 o, d, weight;
     int depth;
 } StackRay;
 
@@ -17,8 +17,8 @@ typedef struct RayCounters {
     uint eye, eye_hit, shadow, reflected, refracted;
 } RayCounters;
 
-LUZ_INLINE bool worth_tracing(const SceneData* s, float3 weight) {
-    const float w = max3(weight);
+LUZ_INLINE bool worth_tracing(const SceneData* s, real3 weight) {
+    const real w = max3(weight);
 #if LUZ_HAS_CUTOFF
     return w > 0.0f && w >= s->g.cutoff;
 #else
@@ -27,16 +27,16 @@ LUZ_INLINE bool worth_tracing(const SceneData* s, float3 weight) {
 #endif
 }
 
-LUZ_INLINE float3 trace_eye_ray(const SceneData* s, const Ray* eye, RayCounters* counts) {
+LUZ_INLINE real3 trace_eye_ray(const SceneData* s, const Ray* eye, RayCounters* counts) {
     ++counts->eye;
     StackRay stack[LUZ_RAY_STACK];
     int sp = 0;
     stack[sp].o = eye->o;
     stack[sp].d = eye->d;
-    stack[sp].weight = make_float3_s(1.0f);
+    stack[sp].weight = make_real3_s(1.0f);
     stack[sp].depth = 1;
     ++sp;
-    float3 colour = make_float3_s(0.0f);
+    real3 colour = make_real3_s(0.0f);
     while (sp > 0) {
         --sp;
         Ray r;
@@ -46,36 +46,36 @@ LUZ_INLINE float3 trace_eye_ray(const SceneData* s, const Ray* eye, RayCounters*
         r.tmax = INFINITY;
         r.px = eye->px;
         r.py = eye->py;
-        const float3 weight = stack[sp].weight;
+        const real3 weight = stack[sp].weight;
         const int depth = stack[sp].depth;
 
-        LuzHit h;
+        Hit h;
         if (!intersect_closest(s, &r, LUZ_HAS_MASK, &h)) {
-            colour += weight * s->g.background.xyz;
+            colour += weight * R3(s->g.background.xyz);
             continue;
         }
         if (depth == 1) ++counts->eye_hit;
         const Surface sf = surface_at(s, &r, &h);
         __global const LuzMaterial* m = &s->materials[sf.material];
-        colour += weight * m->w_local.xyz * shade_local(s, &sf, &r, &counts->shadow);
+        colour += weight * R3(m->w_local.xyz) * shade_local(s, &sf, &r, &counts->shadow);
 
 #if LUZ_HAS_SECONDARY_RAYS
         if (depth >= s->g.max_depth) continue;
-        float3 mirror_weight = m->w_mirror.xyz;
+        real3 mirror_weight = R3(m->w_mirror.xyz);
 #if LUZ_HAS_REFRACTION || LUZ_HAS_STRAIGHT_TRANSMISSION
         if (m->transmission != LUZ_TRANS_NONE) {
-            float3 dir = r.d;
+            real3 dir = r.d;
             bool transmitted = true;
 #if LUZ_HAS_REFRACTION
             if (m->transmission == LUZ_TRANS_REFRACT) {
                 // ks.w holds ior/ior_outside; η = ηi/ηr.
-                const float eta = sf.entering ? 1.0f / m->ks.w : m->ks.w;
+                const real eta = sf.entering ? 1.0f / m->ks.w : m->ks.w;
                 transmitted = refract_direction(r.d, sf.ns, eta, &dir);
                 dir = safe_normalize3(dir);  // unit again (rounding), as V = −D assumes
-                if (!transmitted) mirror_weight += m->w_trans.xyz;  // total internal reflection
+                if (!transmitted) mirror_weight += R3(m->w_trans.xyz);  // total internal reflection
             }
 #endif
-            const float3 w = weight * m->w_trans.xyz;
+            const real3 w = weight * R3(m->w_trans.xyz);
             if (transmitted && worth_tracing(s, w) && sp < LUZ_RAY_STACK) {
                 stack[sp].o = spawn_origin(sf.p, sf.ng, sf.mag, dir);
                 stack[sp].d = dir;
@@ -88,9 +88,9 @@ LUZ_INLINE float3 trace_eye_ray(const SceneData* s, const Ray* eye, RayCounters*
 #endif
 #if LUZ_HAS_REFLECTION
         {
-            const float3 w = weight * mirror_weight;
+            const real3 w = weight * mirror_weight;
             if (worth_tracing(s, w) && sp < LUZ_RAY_STACK) {  // the host sizes the stack: never false
-                const float3 dir = safe_normalize3(reflect_direction(r.d, sf.ns));
+                const real3 dir = safe_normalize3(reflect_direction(r.d, sf.ns));
                 stack[sp].o = spawn_origin(sf.p, sf.ng, sf.mag, dir);
                 stack[sp].d = dir;
                 stack[sp].weight = w;

@@ -18,32 +18,32 @@
 #define LUZ_BOX_ROBUST (1.0f + 2.0f * 3.0f * 5.96046448e-8f / (1.0f - 3.0f * 5.96046448e-8f))
 
 typedef struct TraversalRay {
-    float4 ox, oy, oz;     // origin, splat
-    float4 idx, idy, idz;  // 1/direction, splat (zero components replaced by a tiny value)
-    int near_x, near_y, near_z;  // which float4 of a node holds the planes the ray meets first
+    real4 ox, oy, oz;     // origin, splat
+    real4 idx, idy, idz;  // 1/direction, splat (zero components replaced by a tiny value)
+    int near_x, near_y, near_z;  // which real4 of a node holds the planes the ray meets first
     int far_x, far_y, far_z;     // and last
-    float dd, inv_dd;            // dot(d, d) and its inverse, for the sphere test
+    real dd, inv_dd;            // dot(d, d) and its inverse, for the sphere test
 #if LUZ_HAS_TRIANGLES
     TriangleRay tri;  // set up on the first triangle leaf only (tri_ready): most rays of a
     bool tri_ready;   // scene of spheres and a floor polygon never reach one
 #endif
 } TraversalRay;
 
-LUZ_INLINE float safe_inverse(float d) {
+LUZ_INLINE real safe_inverse(real d) {
     // A direction component of 0 would give inf and then 0·inf = NaN in the slab test.
-    const float tiny = 1e-30f;
+    const real tiny = 1e-30f;
     return 1.0f / (fabs(d) > tiny ? d : copysign(tiny, d));
 }
 
 LUZ_INLINE TraversalRay traversal_setup(const Ray* r) {
     TraversalRay t;
-    const float ix = safe_inverse(r->d.x), iy = safe_inverse(r->d.y), iz = safe_inverse(r->d.z);
-    t.ox = (float4)(r->o.x);
-    t.oy = (float4)(r->o.y);
-    t.oz = (float4)(r->o.z);
-    t.idx = (float4)(ix);
-    t.idy = (float4)(iy);
-    t.idz = (float4)(iz);
+    const real ix = safe_inverse(r->d.x), iy = safe_inverse(r->d.y), iz = safe_inverse(r->d.z);
+    t.ox = (real4)(r->o.x);
+    t.oy = (real4)(r->o.y);
+    t.oz = (real4)(r->o.z);
+    t.idx = (real4)(ix);
+    t.idy = (real4)(iy);
+    t.idz = (real4)(iz);
     // LuzBvhNode as float4s: 0..2 lo_x, lo_y, lo_z; 3..5 hi_x, hi_y, hi_z.
     t.near_x = ix < 0.0f ? 3 : 0;
     t.near_y = iy < 0.0f ? 4 : 1;
@@ -62,18 +62,18 @@ LUZ_INLINE TraversalRay traversal_setup(const Ray* r) {
 // The hit children as a 4-bit mask, and their near distances. Each axis' near and far planes are
 // chosen by the direction's sign once per ray (an index, no per-lane min/max or branch), which
 // also makes an empty slot (lo = +inf, hi = -inf) come out as tnear = +inf > tfar = -inf.
-LUZ_INLINE int node_intersect(__global const LuzBvhNode* n, const TraversalRay* t, float tmin, float tmax,
-                              float4* tnear_out) {
+LUZ_INLINE int node_intersect(__global const LuzBvhNode* n, const TraversalRay* t, real tmin, real tmax,
+                              real4* tnear_out) {
     __global const float4* planes = (__global const float4*)n;
-    const float4 nx = planes[t->near_x], fx = planes[t->far_x];
-    const float4 ny = planes[t->near_y], fy = planes[t->far_y];
-    const float4 nz = planes[t->near_z], fz = planes[t->far_z];
+    const real4 nx = R4(planes[t->near_x]), fx = R4(planes[t->far_x]);
+    const real4 ny = R4(planes[t->near_y]), fy = R4(planes[t->far_y]);
+    const real4 nz = R4(planes[t->near_z]), fz = R4(planes[t->far_z]);
     // No operand can be NaN here (finite origin and inverse direction, ±inf planes give ±inf),
     // so min/max, which map to single instructions, are safe.
-    const float4 tnear = max(max((nx - t->ox) * t->idx, (ny - t->oy) * t->idy), max((nz - t->oz) * t->idz, (float4)(tmin)));
-    const float4 tfar = min(min((fx - t->ox) * t->idx, (fy - t->oy) * t->idy), min((fz - t->oz) * t->idz, (float4)(tmax))) * LUZ_BOX_ROBUST;
+    const real4 tnear = max(max((nx - t->ox) * t->idx, (ny - t->oy) * t->idy), max((nz - t->oz) * t->idz, (real4)(tmin)));
+    const real4 tfar = min(min((fx - t->ox) * t->idx, (fy - t->oy) * t->idy), min((fz - t->oz) * t->idz, (real4)(tmax))) * LUZ_BOX_ROBUST;
     *tnear_out = tnear;
-    const int4 hit = tnear <= tfar;
+    const real_mask4 hit = tnear <= tfar;
     return (hit.x & 1) | (hit.y & 2) | (hit.z & 4) | (hit.w & 8);
 }
 
@@ -112,7 +112,7 @@ LUZ_INLINE bool masked_out(const SceneData* s, int kind, int index, int px, int 
 // Intersects the primitives of one leaf; updates *tmax and *hit with a nearer hit.
 // Returns true when anything was hit (any-hit callers stop there).
 LUZ_INLINE bool leaf_intersect(const SceneData* s, const Ray* r, TraversalRay* tr, int payload, bool mask_active,
-                               float* tmax, LuzHit* hit) {
+                               real* tmax, Hit* hit) {
     const int kind = (payload >> 2) & 3;
     const int count = (payload & 3) + 1;
     const int first = payload >> 4;
@@ -122,8 +122,8 @@ LUZ_INLINE bool leaf_intersect(const SceneData* s, const Ray* r, TraversalRay* t
 #if LUZ_HAS_SPHERES
     if (kind == LUZ_KIND_SPHERE) {
         for (int i = first; i < first + count; ++i) {
-            float t;
-            if (sphere_intersect(s->spheres[i], r->o, r->d, tr->dd, tr->inv_dd, r->tmin, *tmax, &t)) {
+            real t;
+            if (sphere_intersect(R4(s->spheres[i]), r->o, r->d, tr->dd, tr->inv_dd, r->tmin, *tmax, &t)) {
                 if (mask_active && masked_out(s, LUZ_KIND_SPHERE, i, r->px, r->py)) continue;
                 *tmax = t;
                 hit->t = t;
@@ -143,8 +143,8 @@ LUZ_INLINE bool leaf_intersect(const SceneData* s, const Ray* r, TraversalRay* t
         }
         for (int i = first; i < first + count; ++i) {
             __global const LuzTriangle* tri = &s->triangles[i];
-            float t, b1, b2;
-            if (triangle_intersect(&tr->tri, r->o, tri->p0.xyz, tri->p1.xyz, tri->p2.xyz, r->tmin, *tmax, &t, &b1, &b2)) {
+            real t, b1, b2;
+            if (triangle_intersect(&tr->tri, r->o, R3(tri->p0.xyz), R3(tri->p1.xyz), R3(tri->p2.xyz), r->tmin, *tmax, &t, &b1, &b2)) {
                 if (mask_active && masked_out(s, LUZ_KIND_TRIANGLE, i, r->px, r->py)) continue;
                 *tmax = t;
                 hit->t = t;
@@ -159,8 +159,8 @@ LUZ_INLINE bool leaf_intersect(const SceneData* s, const Ray* r, TraversalRay* t
 #if LUZ_HAS_CONES
     if (kind == LUZ_KIND_CONE) {
         for (int i = first; i < first + count; ++i) {
-            float t, frac;
-            if (cone_intersect(s->cones[i].base, s->cones[i].apex, r->o, r->d, r->tmin, *tmax, &t, &frac)) {
+            real t, frac;
+            if (cone_intersect(R4(s->cones[i].base), R4(s->cones[i].apex), r->o, r->d, r->tmin, *tmax, &t, &frac)) {
                 if (mask_active && masked_out(s, LUZ_KIND_CONE, i, r->px, r->py)) continue;
                 *tmax = t;
                 hit->t = t;
@@ -175,12 +175,12 @@ LUZ_INLINE bool leaf_intersect(const SceneData* s, const Ray* r, TraversalRay* t
     return any;
 }
 
-LUZ_INLINE bool planes_intersect(const SceneData* s, const Ray* r, bool mask_active, float* tmax, LuzHit* hit) {
+LUZ_INLINE bool planes_intersect(const SceneData* s, const Ray* r, bool mask_active, real* tmax, Hit* hit) {
     bool any = false;
 #if LUZ_HAS_PLANES
     for (int i = 0; i < s->g.plane_count; ++i) {
-        float t;
-        if (plane_intersect(s->planes[i].normal, r->o, r->d, r->tmin, *tmax, &t)) {
+        real t;
+        if (plane_intersect(R4(s->planes[i].normal), r->o, r->d, r->tmin, *tmax, &t)) {
             if (mask_active && masked_out(s, LUZ_KIND_PLANE, i, r->px, r->py)) continue;
             *tmax = t;
             hit->t = t;
@@ -200,25 +200,25 @@ LUZ_INLINE bool planes_intersect(const SceneData* s, const Ray* r, bool mask_act
 // Ordered traversal: of the children a node's box test hits, the nearest is visited next and the
 // others wait on the stack with their distances (popped ones beyond the hit found since are
 // skipped); with one hit child nothing is pushed, with two a single compare orders them.
-LUZ_INLINE bool intersect_closest(const SceneData* s, const Ray* r, bool mask_active, LuzHit* hit) {
+LUZ_INLINE bool intersect_closest(const SceneData* s, const Ray* r, bool mask_active, Hit* hit) {
     hit->prim = LUZ_NO_HIT;
     if (!ray_is_finite(r)) return false;
-    float tmax = r->tmax;
+    real tmax = r->tmax;
     bool found = planes_intersect(s, r, mask_active, &tmax, hit);
     if (s->g.root < 0) return found;
 
     TraversalRay tr = traversal_setup(r);
     int stack_id[LUZ_BVH_STACK];
-    float stack_t[LUZ_BVH_STACK];
+    real stack_t[LUZ_BVH_STACK];
     int sp = 0;
     int cur = s->g.root;
     for (;;) {
         if (cur >= 0) {
-            float4 tn;
+            real4 tn;
             int mask = node_intersect(&s->nodes[cur], &tr, r->tmin, tmax, &tn);
             if (mask != 0) {
                 __global const int* child = s->nodes[cur].child;
-                const float d[4] = {tn.x, tn.y, tn.z, tn.w};
+                const real d[4] = {tn.x, tn.y, tn.z, tn.w};
                 const int i0 = lowest_bit(mask);
                 mask &= mask - 1;
                 if (mask == 0) {
@@ -271,10 +271,10 @@ LUZ_INLINE bool intersect_closest(const SceneData* s, const Ray* r, bool mask_ac
 }
 
 // Any hit in (tmin, tmax); *hit receives the primitive that was found (for transparent shadows).
-LUZ_INLINE bool intersect_any(const SceneData* s, const Ray* r, bool mask_active, LuzHit* hit) {
+LUZ_INLINE bool intersect_any(const SceneData* s, const Ray* r, bool mask_active, Hit* hit) {
     hit->prim = LUZ_NO_HIT;
     if (!ray_is_finite(r)) return false;
-    float tmax = r->tmax;
+    real tmax = r->tmax;
     if (planes_intersect(s, r, mask_active, &tmax, hit)) return true;
     if (s->g.root < 0) return false;
 
@@ -284,7 +284,7 @@ LUZ_INLINE bool intersect_any(const SceneData* s, const Ray* r, bool mask_active
     int cur = s->g.root;
     for (;;) {
         if (cur >= 0) {
-            float4 tn;
+            real4 tn;
             int mask = node_intersect(&s->nodes[cur], &tr, r->tmin, tmax, &tn);
             if (mask != 0) {
                 __global const int* child = s->nodes[cur].child;
