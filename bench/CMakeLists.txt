@@ -51,6 +51,11 @@ add_executable(luz_bench
 target_link_libraries(luz_bench PRIVATE luz_bench_support benchmark::benchmark)
 set_target_properties(luz_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
+# A/B timing of kernel variants (copies of kernels/) against each other and Embree, one process.
+add_executable(luz_kernel_ab kernel_ab.cpp bench_fixture.cpp)
+target_link_libraries(luz_kernel_ab PRIVATE luz_bench_support benchmark::benchmark)
+set_target_properties(luz_kernel_ab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
 add_executable(luz_report
   report/luz_report.cpp
   report/sweeps.cpp

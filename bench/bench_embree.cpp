@@ -21,6 +21,8 @@ using benchmark::State;
 
 std::string api_name(int packet) { return "Embree" + std::to_string(packet); }
 
+int threads() { return bench_options().threads; }
+
 bool ready(State& state, SceneFixture* f) { return f && require(state, f->embree_construction()); }
 
 void closest(State& state, const std::string& name, int packet) {
@@ -31,12 +33,12 @@ void closest(State& state, const std::string& name, int packet) {
         EmbreeTracer& e = f->embree();
         const std::vector<LuzRay>& rays = f->eye_rays();
         const Check& c = f->once(api_name(packet) + "/closest", [&] {
-            e.closest(rays, packet, 0);
+            e.closest(rays, packet, threads());
             return check_hits(e.last_hits(), f->reference_scene_hits());
         });
         if (!require(state, c)) return;
-        e.closest(rays, packet, 0);
-        for (auto _ : state) e.closest(rays, packet, 0);
+        e.closest(rays, packet, threads());
+        for (auto _ : state) e.closest(rays, packet, threads());
         set_rays(state, rays.size());
     });
 }
@@ -49,27 +51,28 @@ void any(State& state, const std::string& name, int packet) {
         EmbreeTracer& e = f->embree();
         const std::vector<LuzRay>& rays = f->shadow_set().rays;
         const Check& c = f->once(api_name(packet) + "/any", [&] {
-            e.occluded(rays, packet, 0);
+            e.occluded(rays, packet, threads());
             return check_occlusion(e.last_occluded(), f->reference_occlusion());
         });
         if (!require(state, c)) return;
-        e.occluded(rays, packet, 0);
-        for (auto _ : state) e.occluded(rays, packet, 0);
+        e.occluded(rays, packet, threads());
+        for (auto _ : state) e.occluded(rays, packet, threads());
         set_rays(state, rays.size());
     });
 }
 
 // Primary + shadow and Whitted: Embree's counts must match Luz's (and its image Luz's image).
-void render(State& state, const std::string& name, int packet, TraceMode mode) {
+void render(State& state, const std::string& name, int packet, TraceMode mode, bool robust = false) {
     SceneFixture* f = fixture_or_skip(state, name);
     if (!f) return;
     guarded(state, [&] {
         if (!ready(state, f)) return;
-        EmbreeTracer& e = f->embree();
+        EmbreeTracer& e = robust ? f->embree_robust() : f->embree();
         const bool whitted = mode == TraceMode::Whitted;
-        const Check& c = f->once(api_name(packet) + (whitted ? "/whitted" : "/primary+shadow"), [&] {
+        const std::string key = api_name(packet) + (robust ? "-robust" : "") + (whitted ? "/whitted" : "/primary+shadow");
+        const Check& c = f->once(key, [&] {
             RayCounts counts;
-            const Image image = e.render(mode, packet, 0, &counts);
+            const Image image = e.render(mode, packet, threads(), &counts);
             const RayCounts& luz = whitted ? f->luz_whitted_counts() : f->luz_stage_counts();
             const Image& luz_image = whitted ? f->luz_whitted_image() : f->luz_local_image();
             const Check n = check_counts(counts, luz, "Embree vs Luz rays");
@@ -78,8 +81,8 @@ void render(State& state, const std::string& name, int packet, TraceMode mode) {
         });
         if (!require(state, c)) return;
         RayCounts counts;
-        e.render(mode, packet, 0, &counts);
-        for (auto _ : state) benchmark::DoNotOptimize(e.render(mode, packet, 0, &counts));
+        e.render(mode, packet, threads(), &counts);
+        for (auto _ : state) benchmark::DoNotOptimize(e.render(mode, packet, threads(), &counts));
         set_rays(state, whitted ? counts.total() : counts.eye + counts.shadow);
     });
 }
@@ -98,6 +101,11 @@ void register_embree_benchmarks(const std::string& scene) {
         reg("primary+shadow", [scene, packet](State& s) { render(s, scene, packet, TraceMode::PrimaryShadow); });
         reg("whitted", [scene, packet](State& s) { render(s, scene, packet, TraceMode::Whitted); });
     }
+    // The like-for-like robustness point: Embree watertight and conservative, as Luz's traversal is.
+    benchmark::RegisterBenchmark(("Embree1-robust/whitted/" + scene).c_str(),
+                                 [scene](State& s) { render(s, scene, 1, TraceMode::Whitted, true); })
+        ->UseRealTime()
+        ->Unit(benchmark::kMillisecond);
 }
 
 #else

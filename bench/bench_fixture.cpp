@@ -15,9 +15,11 @@ BenchOptions& bench_options() {
     return options;
 }
 
+// The context and the fixtures are deliberately never destroyed: releasing OpenCL objects from
+// static destructors at exit races PoCL's own teardown (a crash in clReleaseKernel).
 const Context& bench_context() {
-    static Context ctx(choose_device("cpu"));
-    return ctx;
+    static const Context* ctx = new Context(choose_device("cpu"));
+    return *ctx;
 }
 
 RenderSettings bench_settings(bool specialise) {
@@ -42,7 +44,7 @@ bool require(benchmark::State& state, const Check& check) {
 }
 
 SceneFixture* SceneFixture::get(const std::string& name, std::string* why_missing) {
-    static std::map<std::string, std::unique_ptr<SceneFixture>> fixtures;
+    static auto& fixtures = *new std::map<std::string, std::unique_ptr<SceneFixture>>;  // never destroyed (above)
     static std::map<std::string, std::string> missing;
     if (auto it = fixtures.find(name); it != fixtures.end()) return it->second.get();
     if (auto it = missing.find(name); it != missing.end()) {
@@ -258,6 +260,12 @@ const Check& SceneFixture::embree_construction() {
 EmbreeTracer& SceneFixture::embree() {
     if (!embree_construction().ok) throw InternalError(embree_check_->what);
     return *embree_;
+}
+
+EmbreeTracer& SceneFixture::embree_robust() {
+    if (!embree_construction().ok) throw InternalError(embree_check_->what);
+    if (!embree_robust_) embree_robust_ = std::make_unique<EmbreeTracer>(scene_, true);
+    return *embree_robust_;
 }
 #endif
 

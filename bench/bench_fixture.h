@@ -29,6 +29,8 @@ struct BenchOptions {
     int resolution = 0;               // > 0: override the image size (quick runs)
     std::vector<std::string> scenes;  // empty: all of bench_scenes()
     std::string cache_dir = LUZ_BENCH_CACHE_DIR;
+    int threads = 0;                  // Embree's threads (0: one per core); PoCL's are set through
+                                      // POCL_MAX_PTHREAD_COUNT by main() from the same option
 };
 BenchOptions& bench_options();
 
@@ -79,6 +81,7 @@ public:
 
 #ifdef LUZ_HAVE_EMBREE
     EmbreeTracer& embree();
+    EmbreeTracer& embree_robust();       // RTC_SCENE_FLAG_ROBUST (watertight, as Luz is)
     const Check& embree_construction();  // ok, or why the tracer cannot take this scene
 #endif
 
@@ -103,7 +106,7 @@ private:
     std::optional<RayCounts> ref_counts_, luz_stage_counts_, luz_counts_;
     std::map<std::string, Check> checks_;
 #ifdef LUZ_HAVE_EMBREE
-    std::unique_ptr<EmbreeTracer> embree_;
+    std::unique_ptr<EmbreeTracer> embree_, embree_robust_;
     std::optional<Check> embree_check_;
 #endif
 };

@@ -1,7 +1,7 @@
 // luz_bench: Luz's Google Benchmark suites with Embree side by side (docs/bench.md).
 //
 //   build-bench/luz_bench [Google Benchmark flags] [--luz_scenes=balls_s4,bunny]
-//                         [--luz_resolution=N] [--luz_cache_dir=DIR]
+//                         [--luz_resolution=N] [--luz_cache_dir=DIR] [--luz_threads=N]
 //                         [--luz_table=FILE.md] [--luz_csv=FILE.csv]
 //
 // Exit status 1 when a validation failed (a benchmark whose output was wrong reports no speed),
@@ -13,6 +13,7 @@
 #include "util/error.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <sstream>
@@ -51,6 +52,11 @@ int main(int argc, char** argv) {
                 bench_options().resolution = std::stoi(value);
             } else if (i > 0 && take(argv[i], "--luz_cache_dir", &value)) {
                 bench_options().cache_dir = value;
+            } else if (i > 0 && take(argv[i], "--luz_threads", &value)) {
+                // Both engines on N threads: Embree's tracer threads, and PoCL's worker threads
+                // (read by PoCL when the first OpenCL call initialises it, which is later).
+                bench_options().threads = std::stoi(value);
+                setenv("POCL_MAX_PTHREAD_COUNT", value.c_str(), 1);
             } else if (i > 0 && take(argv[i], "--luz_table", &value)) {
                 table = value;
             } else if (i > 0 && take(argv[i], "--luz_csv", &value)) {

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -127,8 +128,10 @@ double RatioReporter::counter(const std::string& name, const std::string& key) c
 std::string RatioReporter::tables() const {
     std::ostringstream o;
     o << "Machine: " << machine_description() << "\n";
-    o << "Medians of " << repetitions_ << " repetition" << (repetitions_ == 1 ? "" : "s")
-      << "; Mrays/s over wall-clock time; all threads for every engine.\n\n";
+    const char* pocl_threads = std::getenv("POCL_MAX_PTHREAD_COUNT");
+    o << "Medians of " << repetitions_ << " repetition" << (repetitions_ == 1 ? "" : "s") << "; Mrays/s over wall-clock time; "
+      << (bench_options().threads > 0 ? std::to_string(bench_options().threads) + " thread(s)" : std::string("all threads"))
+      << " for Luz (PoCL" << (pocl_threads ? std::string(", POCL_MAX_PTHREAD_COUNT=") + pocl_threads : std::string()) << ") and Embree.\n\n";
 
     // ---- Luz / Embree ----
     o << "### Luz / Embree\n\n";
@@ -171,6 +174,23 @@ std::string RatioReporter::tables() const {
         };
         o << "| **SPD geometric mean** (" << ls.size() << " scenes) | " << m.label << " | | | **" << geo(ls) << "** | | **"
           << geo(lp) << "** |\n";
+    }
+
+    // ---- robust Embree ----
+    o << "\n### Whitted against Embree in robust mode (RTC_SCENE_FLAG_ROBUST: watertight and conservative, like Luz)\n\n";
+    o << "| scene | Luz Mrays/s | Embree robust 1-ray Mrays/s | Luz / Embree robust |\n|---|---:|---:|---:|\n";
+    std::vector<double> log_robust;
+    for (const std::string& scene : scenes_) {
+        const double luz = rate("Luz/whitted/" + scene), rob = rate("Embree1-robust/whitted/" + scene);
+        if (luz < 0 && rob < 0) continue;
+        o << "| " << scene << " | " << mrays(luz) << " | " << mrays(rob) << " | " << ratio(luz, rob) << " |\n";
+        const BenchSceneInfo* info = find_bench_scene(scene);
+        if (info && info->spd && luz > 0 && rob > 0) log_robust.push_back(std::log(luz / rob));
+    }
+    if (!log_robust.empty()) {
+        double s = 0;
+        for (double x : log_robust) s += x;
+        o << "| **SPD geometric mean** (" << log_robust.size() << " scenes) | | | **" << fmt("%.2f", std::exp(s / static_cast<double>(log_robust.size()))) << "** |\n";
     }
 
     // ---- specialisation ----

@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <string>
 
@@ -160,7 +161,7 @@ void check_device(RTCDevice device, const char* what) {
 
 }  // namespace
 
-BuiltWorld build_world(const Scene& scene, bool robust) {
+BuiltWorld build_world(const Scene& scene, bool robust, bool high_quality) {
     BuiltWorld out;
     out.world = std::make_unique<World>();
     out.memory = std::make_unique<std::atomic<long long>>(0);
@@ -181,11 +182,15 @@ BuiltWorld build_world(const Scene& scene, bool robust) {
     w.cutoff = static_cast<float>(scene.cutoff);
     w.transparent_shadows = analyse_features(scene).transparent_shadows;
 
-    w.device = rtcNewDevice(nullptr);
+    // LUZ_EMBREE_CONFIG: an Embree device configuration for experiments (docs/bench.md), e.g.
+    // "tri_accel=bvh4.triangle4" (4-wide BVH, as Luz's) or "isa=sse4.2"; unset: Embree's defaults.
+    const char* config = std::getenv("LUZ_EMBREE_CONFIG");
+    w.device = rtcNewDevice(config && *config ? config : nullptr);
     if (!w.device) throw InternalError("Embree: rtcNewDevice failed");
     rtcSetDeviceMemoryMonitorFunction(w.device, memory_monitor, out.memory.get());
     w.scene = rtcNewScene(w.device);
-    rtcSetSceneBuildQuality(w.scene, RTC_BUILD_QUALITY_HIGH);
+    const RTCBuildQuality quality = high_quality ? RTC_BUILD_QUALITY_HIGH : RTC_BUILD_QUALITY_MEDIUM;
+    rtcSetSceneBuildQuality(w.scene, quality);
     rtcSetSceneFlags(w.scene, robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE);
 
     if (!scene.spheres.empty()) {
@@ -200,7 +205,7 @@ BuiltWorld build_world(const Scene& scene, bool robust) {
             v[4 * i + 2] = w.spheres.back().centre.z;
             v[4 * i + 3] = w.spheres.back().radius;
         }
-        rtcSetGeometryBuildQuality(g, RTC_BUILD_QUALITY_HIGH);
+        rtcSetGeometryBuildQuality(g, quality);
         rtcCommitGeometry(g);
         rtcAttachGeometryByID(w.scene, g, kGeomSphere);
         rtcReleaseGeometry(g);
@@ -239,7 +244,7 @@ BuiltWorld build_world(const Scene& scene, bool robust) {
             }
             vbase += m.positions.size();
         }
-        rtcSetGeometryBuildQuality(g, RTC_BUILD_QUALITY_HIGH);
+        rtcSetGeometryBuildQuality(g, quality);
         rtcCommitGeometry(g);
         rtcAttachGeometryByID(w.scene, g, kGeomTriangle);
         rtcReleaseGeometry(g);

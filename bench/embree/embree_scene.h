@@ -14,8 +14,9 @@ struct BuiltWorld {
     double build_seconds = 0.0;                      // rtcCommitScene
 };
 
-// RTC_BUILD_QUALITY_HIGH; robust: RTC_SCENE_FLAG_ROBUST. Throws UserError for screen-door masks.
-BuiltWorld build_world(const Scene& scene, bool robust);
+// RTC_BUILD_QUALITY_HIGH (MEDIUM when !high_quality); robust: RTC_SCENE_FLAG_ROBUST. Throws
+// UserError for screen-door masks.
+BuiltWorld build_world(const Scene& scene, bool robust, bool high_quality = true);
 void release_world(World& w);
 
 }  // namespace luz::bench::embree

@@ -55,8 +55,8 @@ SceneHit to_scene_hit(const embree::THit& h) {
 
 }  // namespace
 
-EmbreeTracer::EmbreeTracer(const Scene& scene, bool robust) : camera_(scene.camera) {
-    embree::BuiltWorld built = embree::build_world(scene, robust);
+EmbreeTracer::EmbreeTracer(const Scene& scene, bool robust, bool high_quality) : camera_(scene.camera) {
+    embree::BuiltWorld built = embree::build_world(scene, robust, high_quality);
     world_ = std::move(built.world);
     memory_ = std::move(built.memory);
     build_seconds_ = built.build_seconds;

@@ -36,7 +36,8 @@ class EmbreeTracer {
 public:
     // Throws UserError for what it does not implement (screen-door mask materials).
     // robust: RTC_SCENE_FLAG_ROBUST (watertight, conservative traversal; slower).
-    explicit EmbreeTracer(const Scene& scene, bool robust = false);
+    // high_quality: RTC_BUILD_QUALITY_HIGH (Embree's SAH build with spatial splits), else MEDIUM.
+    explicit EmbreeTracer(const Scene& scene, bool robust = false, bool high_quality = true);
     ~EmbreeTracer();
     EmbreeTracer(const EmbreeTracer&) = delete;
     EmbreeTracer& operator=(const EmbreeTracer&) = delete;
