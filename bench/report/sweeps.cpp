@@ -206,6 +206,13 @@ public:
         KernelConfig fast;
         fast.fast_math = true;
         measure("precision", "-cl-fast-relaxed-math", "fast-math", 2, base_, fast, base_reference(), label);
+        if (ctx_.device_info().fp64) {
+            KernelConfig dbl;
+            dbl.double_precision = true;
+            measure("precision", "double kernels (cl_khr_fp64)", "double", 4, base_, dbl, base_reference(), label);
+        } else {
+            log("precision: the device has no cl_khr_fp64, no double kernels");
+        }
         // The reference in float: what precision alone costs, with no kernel in the way.
         const ref::Renderer<float> rf(base_);
         std::vector<double> times;

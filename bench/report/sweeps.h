@@ -7,7 +7,8 @@
 //   cut-off         off, 1/1024, 1/256, 1/64 at depth 16   vs  depth 16, no cut-off
 //   offset          robust, fixed 1e-3, 1e-4, 1e-5     vs  the scene as given
 //   precision       float kernels (the base point), general kernel, -cl-fast-relaxed-math,
-//                   ref::Renderer<float>               vs  the scene as given
+//                   double kernels (where the device has cl_khr_fp64), ref::Renderer<float>
+//                                                      vs  the scene as given
 //   scaled          the offset methods on the scaled test scenes (scaled_scenes.h): error and
 //                   shadow-mask acne and leaks         vs  each scene's own reference
 // Each knob has its own reference because a joint one would cost the product of them per pixel
