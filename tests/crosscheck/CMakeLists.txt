@@ -10,3 +10,4 @@ add_executable(xc_trace xc_trace.cpp)
 target_link_libraries(xc_trace PRIVATE luz_test_util)
 
 luz_add_test(test_crosscheck_images SOURCES test_images.cpp LIBS luz_test_util)
+luz_add_test(test_crosscheck_stages SOURCES test_stages.cpp test_shading.cpp stage_scenes.cpp LIBS luz_test_util)

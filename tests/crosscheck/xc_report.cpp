@@ -1,20 +1,19 @@
 // xc_report: the tables of docs/crosscheck.md, measured. For every catalogue scene (tests/util/
-// scenes.h) it renders with the kernels (on the test device) and with ref::Renderer<double> and
-// ref::Renderer<float>, and prints, as Markdown:
-//   1. kernels vs double reference: max abs, RMSE, PSNR, pixels over 1/255;
+// scenes.h) it runs the image cross-check (tests/util/crosscheck.h: the kernels on the test
+// device against ref::Renderer<double>, differences sorted into explained and unexplained) and
+// renders ref::Renderer<float> too, and prints as Markdown:
+//   1. kernels vs double reference: max abs, RMSE, PSNR, pixels over 1/255 and their causes;
 //   2. the precision split: ref<float> vs ref<double> beside kernels vs ref<double>;
-//   3. the ray counts of both engines and their differences.
-// Usage: xc_report [--scene SUBSTRING]... [--threads N] [--save]
-//   --save writes the kernel, reference and difference images under LUZ_TEST_OUTPUT_DIR/xc_report/.   (scripts/crosscheck-report.sh runs it)
+//   3. the ray counts: totals of both engines, the work-items whose counts differ and their causes,
+//      and the share of work-items the fragility probe calls fragile (a seeded sample).
+// Usage: xc_report [--scene SUBSTRING]... [--save]   (scripts/crosscheck-report.sh runs it)
+//   --save writes the kernel, reference and difference images under LUZ_TEST_OUTPUT_DIR/xc_report/.
 #include "reference/reference.h"
+#include "util/crosscheck.h"
 #include "util/device.h"
 #include "util/image_check.h"
 #include "util/scenes.h"
 
-#include "image/metrics.h"
-#include "render/renderer.h"
-
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -28,18 +27,10 @@ using namespace luz;
 struct Row {
     std::string name;
     int w = 0, h = 0;
-    ErrorMetrics kernel, precision;
-    RayCounts k;
-    ref::RayCounts r;
-    std::uint64_t bad = 0, invalid = 0;
-    double kernel_s = 0, ref_s = 0;
+    test::CrossCheck x;
+    ErrorMetrics precision;
+    double fragile_share = 0;
 };
-
-double seconds_since(std::chrono::steady_clock::time_point t) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
-
-long long diff(std::uint64_t a, std::uint64_t b) { return static_cast<long long>(a) - static_cast<long long>(b); }
 
 std::string psnr(double p) {
     char b[32];
@@ -48,23 +39,42 @@ std::string psnr(double p) {
     return b;
 }
 
+long long diff(std::uint64_t a, std::uint64_t b) { return static_cast<long long>(a) - static_cast<long long>(b); }
+
+std::size_t over_count(const ErrorMetrics& m) { return static_cast<std::size_t>(std::llround(m.fraction_over * double(m.pixels))); }
+
+// The share of work-items with a fragile decision, over a seeded sample of n.
+double fragile_share(const Scene& scene, int n) {
+    const test::FragilityProbe probe(scene);
+    const bool corners = scene.camera.sampling == PixelSampling::SpdCorners;
+    const int sw = scene.camera.width + (corners ? 1 : 0), sh = scene.camera.height + (corners ? 1 : 0);
+    std::uint64_t state = 12345;
+    int fragile = 0;
+    for (int i = 0; i < n; ++i) {
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        const int x = static_cast<int>((state >> 33) % static_cast<std::uint64_t>(sw));
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        const int y = static_cast<int>((state >> 33) % static_cast<std::uint64_t>(sh));
+        if (probe.work_item(x, y).fragile()) ++fragile;
+    }
+    return double(fragile) / n;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     std::vector<std::string> filters;
-    int threads = 0;
     bool save = false;
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--scene") && i + 1 < argc) filters.push_back(argv[++i]);
         else if (!std::strcmp(argv[i], "--save")) save = true;
-        else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) threads = std::atoi(argv[++i]);
         else {
-            std::fprintf(stderr, "usage: xc_report [--scene SUBSTRING]... [--threads N]\n");
+            std::fprintf(stderr, "usage: xc_report [--scene SUBSTRING]... [--save]\n");
             return 1;
         }
     }
-    std::vector<Row> rows;
     const Context& ctx = test::test_device();
+    std::vector<Row> rows;
     for (const test::CatalogueScene& cs : test::catalogue()) {
         bool wanted = filters.empty();
         for (const std::string& f : filters) wanted |= cs.name.find(f) != std::string::npos;
@@ -74,50 +84,48 @@ int main(int argc, char** argv) {
         row.name = cs.name;
         row.w = scene.camera.width;
         row.h = scene.camera.height;
-        KernelRenderer kr(ctx, scene, test::test_settings());
-        KernelRenderStats ks;
-        auto t = std::chrono::steady_clock::now();
-        const Image ki = kr.render(&ks);
-        row.kernel_s = seconds_since(t);
-        t = std::chrono::steady_clock::now();
-        const ref::Renderer<double> rd(scene);
-        const Image ri = rd.render(&row.r, threads);
-        row.ref_s = seconds_since(t);
+        row.x = test::cross_check(ctx, scene, test::test_settings());
         const ref::Renderer<float> rf(scene);
-        const Image fi = rf.render(nullptr, threads);
-        row.kernel = compare_images(ki, ri);
+        const Image fi = rf.render();
+        row.precision = compare_images(fi, row.x.reference);
+        row.fragile_share = fragile_share(scene, 20000);
         if (save) {
             const std::string stem = test::identifier(cs.name);
-            std::fprintf(stderr, "%s\n", test::save_comparison("xc_report", stem, ki, ri).c_str());
-            test::save_comparison("xc_report", stem + ".float", fi, ri);
+            std::fprintf(stderr, "%s\n", test::save_comparison("xc_report", stem, row.x.kernel, row.x.reference).c_str());
+            test::save_comparison("xc_report", stem + ".float", fi, row.x.reference);
         }
-        row.precision = compare_images(fi, ri);
-        row.k = ks.rays;
-        row.bad = ks.bad_samples;
-        row.invalid = row.r.invalid;
-        if (test::non_finite_values(ki) || test::non_finite_values(ri)) row.bad += 1000000000;
-        std::fprintf(stderr, "%s: %s\n", cs.name.c_str(), row.kernel.summary().c_str());
-        rows.push_back(row);
+        std::fprintf(stderr, "%s: %s\n", cs.name.c_str(), row.x.metrics.summary().c_str());
+        rows.push_back(std::move(row));
     }
 
     std::printf("Device: %s (%s, driver %s)\n\n", ctx.device_info().name.c_str(), ctx.device_info().platform_name.c_str(),
                 ctx.device_info().driver_version.c_str());
-    std::printf("| scene | size | max abs | RMSE | PSNR dB | px > 1/255 | ref<float> max abs | ref<float> RMSE | ref<float> PSNR dB | ref<float> px > 1/255 |\n");
+    std::printf("### Images: kernels against ref::Renderer<double>\n\n");
+    std::printf("| scene | size | max abs | RMSE | PSNR dB | pixels > 1/255 | their causes | unexplained |\n|---|---|---|---|---|---|---|---|\n");
+    for (const Row& r : rows)
+        std::printf("| %s | %dx%d | %.3g | %.3g | %s | %zu (%.3f %%) | %s | %zu |\n", r.name.c_str(), r.w, r.h, r.x.metrics.max_abs, r.x.metrics.rmse,
+                    psnr(r.x.metrics.psnr).c_str(), r.x.over, 100.0 * r.x.metrics.fraction_over, test::format_causes(r.x.over_causes).c_str(),
+                    r.x.unexplained_pixels.size());
+    std::printf("\n### Precision: how much of the error is float\n\n");
+    std::printf("| scene | kernels RMSE | kernels PSNR dB | kernels px > 1/255 | ref<float> RMSE | ref<float> PSNR dB | ref<float> px > 1/255 | ref<float> max abs |\n");
+    std::printf("|---|---|---|---|---|---|---|---|\n");
+    for (const Row& r : rows)
+        std::printf("| %s | %.3g | %s | %zu | %.3g | %s | %zu | %.3g |\n", r.name.c_str(), r.x.metrics.rmse, psnr(r.x.metrics.psnr).c_str(),
+                    r.x.over, r.precision.rmse, psnr(r.precision.psnr).c_str(), over_count(r.precision), r.precision.max_abs);
+    std::printf("\n### Ray counts: kernels against the reference\n\n");
+    std::printf("| scene | eye | eye_hit (k−r) | shadow (k−r) | reflected (k−r) | refracted (k−r) | work-items that differ | their causes | unexplained | fragile work-items |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
-    for (const Row& r : rows)
-        std::printf("| %s | %dx%d | %.3g | %.3g | %s | %.3f %% (%zu) | %.3g | %.3g | %s | %.3f %% (%zu) |\n", r.name.c_str(), r.w, r.h,
-                    r.kernel.max_abs, r.kernel.rmse, psnr(r.kernel.psnr).c_str(), 100 * r.kernel.fraction_over,
-                    static_cast<std::size_t>(std::llround(r.kernel.fraction_over * double(r.kernel.pixels))), r.precision.max_abs,
-                    r.precision.rmse, psnr(r.precision.psnr).c_str(), 100 * r.precision.fraction_over,
-                    static_cast<std::size_t>(std::llround(r.precision.fraction_over * double(r.precision.pixels))));
-    std::printf("\n| scene | eye | eye_hit (k−r) | shadow (k−r) | reflected (k−r) | refracted (k−r) | bad/invalid | kernel s | ref s |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|\n");
-    for (const Row& r : rows)
-        std::printf("| %s | %llu | %llu (%+lld) | %llu (%+lld) | %llu (%+lld) | %llu (%+lld) | %llu/%llu | %.2f | %.2f |\n", r.name.c_str(),
-                    static_cast<unsigned long long>(r.k.eye), static_cast<unsigned long long>(r.k.eye_hit), diff(r.k.eye_hit, r.r.eye_hit),
-                    static_cast<unsigned long long>(r.k.shadow), diff(r.k.shadow, r.r.shadow),
-                    static_cast<unsigned long long>(r.k.reflected), diff(r.k.reflected, r.r.reflected),
-                    static_cast<unsigned long long>(r.k.refracted), diff(r.k.refracted, r.r.refracted),
-                    static_cast<unsigned long long>(r.bad), static_cast<unsigned long long>(r.invalid), r.kernel_s, r.ref_s);
+    for (const Row& r : rows) {
+        const RayCounts& k = r.x.stats.rays;
+        const ref::RayCounts& f = r.x.ref_totals;
+        std::printf("| %s | %llu | %llu (%+lld) | %llu (%+lld) | %llu (%+lld) | %llu (%+lld) | %zu | %s | %zu | %.2f %% |\n", r.name.c_str(),
+                    static_cast<unsigned long long>(k.eye), static_cast<unsigned long long>(k.eye_hit), diff(k.eye_hit, f.eye_hit),
+                    static_cast<unsigned long long>(k.shadow), diff(k.shadow, f.shadow), static_cast<unsigned long long>(k.reflected),
+                    diff(k.reflected, f.reflected), static_cast<unsigned long long>(k.refracted), diff(k.refracted, f.refracted),
+                    r.x.differing_items, test::format_causes(r.x.count_causes).c_str(), r.x.unexplained_counts.size(),
+                    100.0 * r.fragile_share);
+    }
+    std::printf("\n### Time (2 cores, this device)\n\n| scene | kernels render s | reference render s |\n|---|---|---|\n");
+    for (const Row& r : rows) std::printf("| %s | %.2f | %.2f |\n", r.name.c_str(), r.x.kernel_seconds, r.x.reference_seconds);
     return 0;
 }

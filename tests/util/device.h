@@ -15,4 +15,5 @@ const Context& test_device();
 // No progress bar, the tests' own binary cache.
 RenderSettings test_settings();
 
+
 }  // namespace luz::test

@@ -85,6 +85,7 @@ struct FragilityProbe::Impl {
     };
     std::vector<Tri> tris;
     double scene_magnitude = 1;
+    mutable int depth_limit = 1 << 30;  // the probe's own, below the scene's max_depth
 
     explicit Impl(const Scene& s) : scene(s), ref(s) {
         for (const Light& l : s.lights)
@@ -381,7 +382,7 @@ struct FragilityProbe::Impl {
         auto follow = [&](const std::optional<ref::SecondaryRay<double>>& child, double alpha_child) -> Verdict {
             if (!child) return {};
             const Color acc = weight * child->weight;
-            if (depth + 1 > scene.max_depth || !ref::any_positive(acc)) return {};
+            if (depth + 1 > scene.max_depth || depth + 1 > depth_limit || !ref::any_positive(acc)) return {};
             const double w = std::max({acc.r, acc.g, acc.b});
             if (scene.cutoff > 0) {
                 if (std::fabs(w - scene.cutoff) <= gamma(16) * w) return {Cause::Cutoff, depth, "weight at the cut-off"};
@@ -403,8 +404,9 @@ FragilityProbe::~FragilityProbe() = default;
 
 const ref::Renderer<double>& FragilityProbe::reference() const { return impl_->ref; }
 
-Verdict FragilityProbe::sample(double sx, double sy, int px, int py) const {
+Verdict FragilityProbe::sample(double sx, double sy, int px, int py, int max_depth) const {
     const RefRay eye = impl_->ref.camera_ray(sx, sy);
+    impl_->depth_limit = max_depth;
     return impl_->walk(eye, std::nullopt, 1, Color(1.0), Error{u * max_abs(impl_->scene.camera.eye), kCameraAlpha}, px, py);
 }
 

@@ -60,8 +60,9 @@ public:
     explicit FragilityProbe(const Scene& scene);
     ~FragilityProbe();
 
-    // One eye sample through image-plane point (sx, sy), addressed (px, py) for the mask pattern.
-    Verdict sample(double sx, double sy, int px, int py) const;
+    // One eye sample through image-plane point (sx, sy), addressed (px, py) for the mask pattern;
+    // max_depth 1 looks at the eye ray's own decisions only (hit and local shading).
+    Verdict sample(double sx, double sy, int px, int py, int max_depth = 1 << 30) const;
     // Every eye sample of one work-item of luz_render: a pixel (Centre: its centre; Stratified:
     // its N×N samples) or a corner (SpdCorners: corner (x, y)).
     Verdict work_item(int x, int y) const;
