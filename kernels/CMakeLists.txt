@@ -7,7 +7,9 @@ set(LUZ_KERNEL_FILES
   geom/offset.h
   geom/plane.h
   geom/sphere.h
+  geom/sphere4.h
   geom/triangle.h
+  geom/triangle4.h
   geom/vec.h
   shade/directions.h
   shade/lighting.h

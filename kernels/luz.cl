@@ -165,7 +165,9 @@ __kernel void luz_layout_probe(__global int* out) {
     out[k++] = (int)sizeof(LuzBvhNode);
     out[k++] = LUZ_OFFSET(LuzBvhNode, hi_x);
     out[k++] = LUZ_OFFSET(LuzBvhNode, child);
-    out[k++] = (int)sizeof(LuzTriangle);
+    out[k++] = (int)sizeof(LuzSphere4);
+    out[k++] = (int)sizeof(LuzTriangle4);
+    out[k++] = LUZ_OFFSET(LuzTriangle4, p2);
     out[k++] = (int)sizeof(LuzTriangleShading);
     out[k++] = LUZ_OFFSET(LuzTriangleShading, uv);
     out[k++] = (int)sizeof(LuzCone);

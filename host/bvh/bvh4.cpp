@@ -140,7 +140,7 @@ private:
                 n += bin_count[static_cast<std::size_t>(b)];
                 const int nr = right_count[static_cast<std::size_t>(b + 1)];
                 if (n == 0 || nr == 0) continue;
-                const double cost = acc.area() * n + right_area[static_cast<std::size_t>(b + 1)] * nr;
+                const double cost = acc.area() * blocks(n) + right_area[static_cast<std::size_t>(b + 1)] * blocks(nr);
                 if (cost < best_cost) {
                     best_cost = cost;
                     best_axis = axis;
@@ -150,7 +150,7 @@ private:
         }
 
         const double area = box.area();
-        const double leaf_cost = static_cast<double>(count);
+        const double leaf_cost = blocks(count);
         const double split_cost = options_.traversal_cost + (area > 0.0 ? best_cost / area : 0.0);
         if (count <= options_.max_leaf && homogeneous && (best_axis < 0 || leaf_cost <= split_cost))
             return make_leaf(first, count, box);
@@ -172,6 +172,11 @@ private:
         }
         return make_inner(first, mid, end, box);
     }
+
+    // Leaves are tested four primitives at a time (kernels/geom/sphere4.h, triangle4.h), so the
+    // SAH charges a set of n primitives for its ceil(n/4) leaf tests, not for n tests (the
+    // blocked SAH of Wald et al. for SIMD leaves): leaves fill up to four.
+    static double blocks(int n) { return static_cast<double>((n + 3) / 4); }
 
     int bin_of(double c, double lo, double extent) const {
         const int b = static_cast<int>(options_.bins * ((c - lo) / extent));
@@ -280,12 +285,17 @@ private:
         }
     }
 
+    // Spheres and triangles go in blocks of four slots, one block per leaf (empty slots -1);
+    // cones one slot each. The payload's `first` is the block or the first cone.
     int leaf_payload(const BuildNode& leaf) {
         const int kind = prims_[static_cast<std::size_t>(perm_[static_cast<std::size_t>(leaf.first)])].kind;
         std::vector<int>& order = out_.order[static_cast<std::size_t>(kind)];
-        const int first = static_cast<int>(order.size());
+        const bool blocked = kind != LUZ_KIND_CONE;
+        const int first = static_cast<int>(blocked ? order.size() / 4 : order.size());
         for (int i = leaf.first; i < leaf.first + leaf.count; ++i)
             order.push_back(prims_[static_cast<std::size_t>(perm_[static_cast<std::size_t>(i)])].index);
+        if (blocked)
+            while (order.size() % 4 != 0) order.push_back(-1);
         return ~((first << 4) | (kind << 2) | (leaf.count - 1));
     }
 };

@@ -40,7 +40,9 @@ struct BvhStats {
 
 struct Bvh4 {
     std::vector<LuzBvhNode> nodes;           // nodes[0] is the root; empty when no primitives
-    std::array<std::vector<int>, 3> order;   // per kind: leaf-order position -> scene index
+    // Per kind: slot -> scene index. Spheres and triangles: slot = block·4 + lane, -1 for the
+    // empty lanes of a leaf's block; cones: one slot per cone.
+    std::array<std::vector<int>, 3> order;
     BvhStats stats;
 
     // Entries the device's traversal stack needs: each level pushes at most 3 siblings.

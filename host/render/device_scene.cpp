@@ -44,6 +44,12 @@ BvhPrimitive cone_bounds(const Cone& c, int index) {
     return BvhPrimitive{lo - pad, hi + pad, LUZ_KIND_CONE, index};
 }
 
+// The scene index of a slot, or for an empty lane that of the last filled lane before it.
+int last_valid(const std::vector<int>& order, std::size_t slot) {
+    while (order[slot] < 0) --slot;  // lane 0 of a block is never empty
+    return order[slot];
+}
+
 }  // namespace
 
 LuzMaterial device_material(const Material& m, const Scene& scene) {
@@ -167,12 +173,28 @@ DeviceScene make_device_scene(const Scene& scene) {
     d.bvh_stack = bvh.stack_size();
     d.globals.root = d.nodes.empty() ? -1 : 0;
 
-    for (int i : d.order[LUZ_KIND_SPHERE]) {
-        const Sphere& s = scene.spheres[static_cast<std::size_t>(i)];
+    // Slots in leaf order; an empty lane of a block repeats the block's last primitive (never
+    // reported: the leaf's count masks it) so the 4-wide test computes on real numbers.
+    const std::vector<int>& sphere_order = d.order[LUZ_KIND_SPHERE];
+    for (std::size_t slot = 0; slot < sphere_order.size(); ++slot) {
+        const Sphere& s = scene.spheres[static_cast<std::size_t>(last_valid(sphere_order, slot))];
         d.spheres.push_back(f4(s.centre, s.radius));
         d.sphere_material.push_back(s.material);
     }
-    for (int i : d.order[LUZ_KIND_TRIANGLE]) {
+    for (std::size_t b = 0; b < d.spheres.size() / 4; ++b) {
+        LuzSphere4 blk{};
+        for (int lane = 0; lane < 4; ++lane) {
+            const float4& s = d.spheres[4 * b + static_cast<std::size_t>(lane)];
+            (&blk.x.x)[lane] = s.x;
+            (&blk.y.x)[lane] = s.y;
+            (&blk.z.x)[lane] = s.z;
+            (&blk.r.x)[lane] = s.w;
+        }
+        d.sphere_blocks.push_back(blk);
+    }
+    const std::vector<int>& triangle_order = d.order[LUZ_KIND_TRIANGLE];
+    for (std::size_t slot = 0; slot < triangle_order.size(); ++slot) {
+        const int i = last_valid(triangle_order, slot);
         const auto [mi, ti] = tri_source[static_cast<std::size_t>(i)];
         const Mesh& mesh = scene.meshes[static_cast<std::size_t>(mi)];
         const glm::ivec3 t = mesh.triangles[static_cast<std::size_t>(ti)];
@@ -191,6 +213,17 @@ DeviceScene make_device_scene(const Scene& scene) {
             sh.uv[k] = has_uvs ? uv_base[static_cast<std::size_t>(mi)] + mesh.triangle_uvs[static_cast<std::size_t>(ti)][k] : -1;
         }
         d.triangle_shading.push_back(sh);
+    }
+    for (std::size_t b = 0; b < d.triangles.size() / 4; ++b) {
+        LuzTriangle4 blk{};
+        for (int lane = 0; lane < 4; ++lane) {
+            const LuzTriangle& t = d.triangles[4 * b + static_cast<std::size_t>(lane)];
+            const float4* p[3] = {&t.p0, &t.p1, &t.p2};
+            float4* q[3] = {blk.p0, blk.p1, blk.p2};
+            for (int v = 0; v < 3; ++v)
+                for (int k = 0; k < 3; ++k) (&q[v][k].x)[lane] = (&p[v]->x)[k];
+        }
+        d.triangle_blocks.push_back(blk);
     }
     for (int i : d.order[LUZ_KIND_CONE]) {
         const Cone& c = scene.cones[static_cast<std::size_t>(i)];
@@ -238,7 +271,7 @@ DeviceScene make_device_scene(const Scene& scene) {
 
 std::size_t DeviceScene::device_bytes() const {
     auto bytes = [](const auto& v) { return v.size() * sizeof(v[0]); };
-    return sizeof(LuzGlobals) + bytes(nodes) + bytes(spheres) + bytes(sphere_material) + bytes(triangles) +
+    return sizeof(LuzGlobals) + bytes(nodes) + bytes(sphere_blocks) + bytes(sphere_material) + bytes(triangle_blocks) +
            bytes(triangle_shading) + bytes(normals) + bytes(uvs) + bytes(cones) + bytes(cone_material) + bytes(planes) +
            bytes(materials) + bytes(lights) + bytes(textures) + bytes(texels);
 }

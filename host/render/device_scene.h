@@ -15,10 +15,10 @@ namespace luz {
 struct DeviceScene {
     LuzGlobals globals{};
     std::vector<LuzBvhNode> nodes;
-    std::vector<float4> spheres;
-    std::vector<int> sphere_material;
-    std::vector<LuzTriangle> triangles;
-    std::vector<LuzTriangleShading> triangle_shading;
+    std::vector<LuzSphere4> sphere_blocks;      // one per sphere leaf
+    std::vector<int> sphere_material;           // per slot (block·4 + lane)
+    std::vector<LuzTriangle4> triangle_blocks;  // one per triangle leaf
+    std::vector<LuzTriangleShading> triangle_shading;  // per slot
     std::vector<float4> normals;
     std::vector<float2> uvs;
     std::vector<LuzCone> cones;
@@ -29,8 +29,12 @@ struct DeviceScene {
     std::vector<LuzTexture> textures;
     std::vector<float4> texels;
 
-    // Leaf-order position -> scene index, per kind (triangles: over all meshes, flattened).
+    // Slot -> scene index, per kind (triangles: over all meshes, flattened); -1 for an empty lane
+    // of a block. Kernel primitive ids carry slots (shared/types.h).
     std::array<std::vector<int>, 3> order;
+    // The same primitives per slot, unblocked, for the host (tests, benchmarks); not uploaded.
+    std::vector<float4> spheres;         // xyz centre, w radius
+    std::vector<LuzTriangle> triangles;
     BvhStats bvh;
     int bvh_stack = 1;  // entries the traversal stack needs
 

@@ -15,9 +15,9 @@ SceneBuffers upload_scene(const Context& ctx, const DeviceScene& s) {
     SceneBuffers b;
     b.globals = create_buffer<LuzGlobals>(ctx, "globals", ro, std::span<const LuzGlobals>(&s.globals, 1));
     b.nodes = create_buffer(ctx, "bvh nodes", ro, s.nodes);
-    b.spheres = create_buffer(ctx, "spheres", ro, s.spheres);
+    b.sphere_blocks = create_buffer(ctx, "sphere blocks", ro, s.sphere_blocks);
     b.sphere_material = create_buffer(ctx, "sphere materials", ro, s.sphere_material);
-    b.triangles = create_buffer(ctx, "triangles", ro, s.triangles);
+    b.triangle_blocks = create_buffer(ctx, "triangle blocks", ro, s.triangle_blocks);
     b.triangle_shading = create_buffer(ctx, "triangle shading", ro, s.triangle_shading);
     b.normals = create_buffer(ctx, "vertex normals", ro, s.normals);
     b.uvs = create_buffer(ctx, "uvs", ro, s.uvs);
@@ -32,7 +32,7 @@ SceneBuffers upload_scene(const Context& ctx, const DeviceScene& s) {
 }
 
 unsigned set_scene_args(cl_kernel k, const SceneBuffers& b) {
-    set_args(k, b.globals, b.nodes, b.spheres, b.sphere_material, b.triangles, b.triangle_shading, b.normals, b.uvs,
+    set_args(k, b.globals, b.nodes, b.sphere_blocks, b.sphere_material, b.triangle_blocks, b.triangle_shading, b.normals, b.uvs,
              b.cones, b.cone_material, b.planes, b.materials, b.lights, b.textures, b.texels);
     return 15;
 }

@@ -10,9 +10,9 @@ namespace luz {
 struct SceneBuffers {
     DeviceBuffer<LuzGlobals> globals;
     DeviceBuffer<LuzBvhNode> nodes;
-    DeviceBuffer<float4> spheres;
+    DeviceBuffer<LuzSphere4> sphere_blocks;
     DeviceBuffer<int> sphere_material;
-    DeviceBuffer<LuzTriangle> triangles;
+    DeviceBuffer<LuzTriangle4> triangle_blocks;
     DeviceBuffer<LuzTriangleShading> triangle_shading;
     DeviceBuffer<float4> normals;
     DeviceBuffer<float2> uvs;

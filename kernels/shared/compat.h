@@ -59,6 +59,7 @@ typedef int4 real_mask4;
 #define make_real3(x, y, z) ((real3)((x), (y), (z)))
 #define make_real3_s(s) ((real3)(s))
 #define make_real4(x, y, z, w) ((real4)((x), (y), (z), (w)))
+#define make_real4_s(s) ((real4)(s))
 #define r4_xyz(v) ((v).xyz)
 #else
 #include "host_vector.h"
@@ -85,5 +86,16 @@ typedef int real_bits;
 #define make_real3 make_float3
 #define make_real3_s make_float3_s
 #define make_real4 make_float4
+#define make_real4_s make_float4_s
+typedef int4 real_mask4;
 #define r4_xyz f4_xyz
 #endif
+
+// The mask of lanes 0 .. n-1 (a leaf holds n <= 4 primitives).
+#if defined(__OPENCL_VERSION__) && defined(LUZ_DOUBLE)
+#define lanes_below(n) ((long4)(0, 1, 2, 3) < (long4)(n))
+#else
+#define lanes_below(n) (make_int4(0, 1, 2, 3) < make_int4((n), (n), (n), (n)))
+#endif
+// The lanes of a 4-wide comparison (each -1 or 0) as four bits.
+#define lane_bits(m) ((int)(((m).x & 1) | ((m).y & 2) | ((m).z & 4) | ((m).w & 8)))

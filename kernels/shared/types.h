@@ -8,8 +8,10 @@
 
 #include "compat.h"
 
-// Primitive kinds, in the low 2 bits of a primitive id: id = index * 4 + kind. The index is
-// into the kind's array in BVH leaf order (planes: scene order). -1 is "no hit".
+// Primitive kinds, in the low 2 bits of a primitive id: id = index * 4 + kind. The index is the
+// primitive's slot in BVH leaf order: for spheres and triangles block·4 + lane (the leaf's block,
+// the primitive's lane in it), for cones the position in the cone array, for planes the scene
+// order. -1 is "no hit".
 #define LUZ_KIND_SPHERE 0
 #define LUZ_KIND_TRIANGLE 1
 #define LUZ_KIND_CONE 2
@@ -17,7 +19,8 @@
 #define LUZ_NO_HIT (-1)
 
 // BVH leaf payload in a node's child slot: child = ~((first << 4) | (kind << 2) | (count - 1)),
-// always negative; first indexes the kind's primitive array, 1 <= count <= 4. An inner child is
+// always negative, 1 <= count <= 4; first is the leaf's block (spheres, triangles: four slots
+// each, tested together) or its first cone (cones are tested one by one). An inner child is
 // the node's index (> 0). An empty slot has an inverted box (lo = +inf, hi = -inf) that no ray
 // hits, and child 0.
 #define LUZ_LEAF_MAX 4
@@ -34,7 +37,21 @@ typedef struct LuzTriangle {
     float4 p0, p1, p2;  // vertices, counter-clockwise from the front; .w = 0
 } LuzTriangle;
 
-// Per-triangle shading data, in the same (leaf) order as the LuzTriangle array.
+// One BVH leaf of up to four spheres or triangles in structure-of-arrays form, so that the leaf
+// is tested with 4-wide arithmetic (geom/sphere4.h, geom/triangle4.h). Lanes past the leaf's
+// count repeat its last primitive and are masked off.
+typedef struct LuzSphere4 {
+    float4 x, y, z;  // centres, a lane each
+    float4 r;        // radii
+} LuzSphere4;
+
+typedef struct LuzTriangle4 {
+    float4 p0[3];  // p0[k]: coordinate k (x, y, z) of vertex 0 of the four triangles
+    float4 p1[3];
+    float4 p2[3];
+} LuzTriangle4;
+
+// Per-triangle shading data, by slot (block·4 + lane).
 typedef struct LuzTriangleShading {
     int normal[3];  // indices into the vertex-normal array, or -1 (flat)
     int material;
@@ -162,6 +179,7 @@ typedef struct LuzHit {
 static_assert(sizeof(LuzBvhNode) == 112 && alignof(LuzBvhNode) == 16);
 static_assert(offsetof(LuzBvhNode, hi_x) == 48 && offsetof(LuzBvhNode, child) == 96);
 static_assert(sizeof(LuzTriangle) == 48);
+static_assert(sizeof(LuzSphere4) == 64 && sizeof(LuzTriangle4) == 144 && offsetof(LuzTriangle4, p2) == 96);
 static_assert(sizeof(LuzTriangleShading) == 32 && offsetof(LuzTriangleShading, uv) == 16);
 static_assert(sizeof(LuzCone) == 32);
 static_assert(sizeof(LuzPlane) == 64 && offsetof(LuzPlane, material) == 48);

@@ -141,8 +141,8 @@ LUZ_INLINE real3 shade_local(const SceneData* s, const Surface* sf, const Ray* r
     if (sf->kind == LUZ_KIND_TRIANGLE && m->shading == LUZ_SHADE_GOURAUD) {
         __global const LuzTriangleShading* sh = &s->triangle_shading[sf->index];
         if (sh->normal[0] >= 0) {
-            __global const LuzTriangle* t = &s->triangles[sf->index];
-            const real3 p[3] = {R3(t->p0.xyz), R3(t->p1.xyz), R3(t->p2.xyz)};
+            real3 p[3];
+            triangle_at(s, sf->index, &p[0], &p[1], &p[2]);
             const real b[3] = {1.0f - sf->b1 - sf->b2, sf->b1, sf->b2};
             const real2 corner_uv[3] = {make_real2(0.0f, 0.0f), make_real2(1.0f, 0.0f), make_real2(0.0f, 1.0f)};
             const real side = sf->entering ? 1.0f : -1.0f;

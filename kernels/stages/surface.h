@@ -31,7 +31,7 @@ LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const Hit* h) {
     switch (sf.kind) {
 #if LUZ_HAS_SPHERES
     case LUZ_KIND_SPHERE: {
-        const real4 sp = R4(s->spheres[sf.index]);
+        const real4 sp = sphere_at(s, sf.index);
         const real3 c = sp.xyz;
         // Re-project the hit onto the sphere (pbrt does the same): o + t·d carries the error of t
         // times |d| plus that of o; the projection leaves only the error of the sphere itself.
@@ -48,11 +48,11 @@ LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const Hit* h) {
 #endif
 #if LUZ_HAS_TRIANGLES
     case LUZ_KIND_TRIANGLE: {
-        __global const LuzTriangle* t = &s->triangles[sf.index];
         __global const LuzTriangleShading* sh = &s->triangle_shading[sf.index];
         const real b0 = 1.0f - h->u - h->v;
         // From the barycentrics rather than o + t·d: the error is then relative to the vertices.
-        const real3 p0 = R3(t->p0.xyz), p1 = R3(t->p1.xyz), p2 = R3(t->p2.xyz);
+        real3 p0, p1, p2;
+        triangle_at(s, sf.index, &p0, &p1, &p2);
         sf.p = p0 * b0 + p1 * h->u + p2 * h->v;
         sf.mag = fmax(fabs(p0), fmax(fabs(p1), fabs(p2)));
         n = safe_normalize3(cross3(p1 - p0, p2 - p0));

@@ -5,8 +5,8 @@
 
 #include "geom/cone.h"
 #include "geom/plane.h"
-#include "geom/sphere.h"
-#include "geom/triangle.h"
+#include "geom/sphere4.h"
+#include "geom/triangle4.h"
 #include "shade/sampling.h"
 #include "stages/features.h"
 #include "stages/ray.h"
@@ -24,8 +24,8 @@ typedef struct TraversalRay {
     int far_x, far_y, far_z;     // and last
     real dd, inv_dd;            // dot(d, d) and its inverse, for the sphere test
 #if LUZ_HAS_TRIANGLES
-    TriangleRay tri;  // set up on the first triangle leaf only (tri_ready): most rays of a
-    bool tri_ready;   // scene of spheres and a floor polygon never reach one
+    TriangleRay4 tri;  // set up on the first triangle leaf only (tri_ready): most rays of a
+    bool tri_ready;    // scene of spheres and a floor polygon never reach one
 #endif
 } TraversalRay;
 
@@ -109,6 +109,20 @@ LUZ_INLINE bool masked_out(const SceneData* s, int kind, int index, int px, int 
 #endif
 }
 
+// The nearest of the lanes in `bits` (their t in t4), skipping screen-door surfaces where they
+// are dropped; ties go to the lower lane, as a scalar loop over the leaf would. -1 if none.
+LUZ_INLINE int nearest_lane(const SceneData* s, int kind, int slot0, int bits, real4 t4, bool mask_active, const Ray* r) {
+    const real t[4] = {t4.x, t4.y, t4.z, t4.w};
+    int best = -1;
+    for (int l = 0; l < 4; ++l) {
+        if (!(bits & (1 << l))) continue;
+        if (best >= 0 && !(t[l] < t[best])) continue;
+        if (mask_active && masked_out(s, kind, slot0 + l, r->px, r->py)) continue;
+        best = l;
+    }
+    return best;
+}
+
 // Intersects the primitives of one leaf; updates *tmax and *hit with a nearer hit.
 // Returns true when anything was hit (any-hit callers stop there).
 LUZ_INLINE bool leaf_intersect(const SceneData* s, const Ray* r, TraversalRay* tr, int payload, bool mask_active,
@@ -121,39 +135,44 @@ LUZ_INLINE bool leaf_intersect(const SceneData* s, const Ray* r, TraversalRay* t
     (void)mask_active;
 #if LUZ_HAS_SPHERES
     if (kind == LUZ_KIND_SPHERE) {
-        for (int i = first; i < first + count; ++i) {
-            real t;
-            if (sphere_intersect(R4(s->spheres[i]), r->o, r->d, tr->dd, tr->inv_dd, r->tmin, *tmax, &t)) {
-                if (mask_active && masked_out(s, LUZ_KIND_SPHERE, i, r->px, r->py)) continue;
-                *tmax = t;
-                hit->t = t;
-                hit->u = 0.0f;
-                hit->v = 0.0f;
-                hit->prim = i * 4 + LUZ_KIND_SPHERE;
-                any = true;
-            }
-        }
+        __global const LuzSphere4* b = &s->spheres[first];
+        real4 t4;
+        const int bits = sphere4_intersect(R4(b->x), R4(b->y), R4(b->z), R4(b->r), r->o, r->d, tr->dd, tr->inv_dd, r->tmin,
+                                           *tmax, count, &t4);
+        if (bits == 0) return false;
+        const int lane = nearest_lane(s, LUZ_KIND_SPHERE, 4 * first, bits, t4, mask_active, r);
+        if (lane < 0) return false;
+        const real t[4] = {t4.x, t4.y, t4.z, t4.w};
+        *tmax = t[lane];
+        hit->t = t[lane];
+        hit->u = 0.0f;
+        hit->v = 0.0f;
+        hit->prim = (4 * first + lane) * 4 + LUZ_KIND_SPHERE;
+        return true;
     }
 #endif
 #if LUZ_HAS_TRIANGLES
     if (kind == LUZ_KIND_TRIANGLE) {
         if (!tr->tri_ready) {
-            tr->tri = triangle_ray_setup(r->d);
+            tr->tri = triangle4_ray_setup(r->o, r->d);
             tr->tri_ready = true;
         }
-        for (int i = first; i < first + count; ++i) {
-            __global const LuzTriangle* tri = &s->triangles[i];
-            real t, b1, b2;
-            if (triangle_intersect(&tr->tri, r->o, R3(tri->p0.xyz), R3(tri->p1.xyz), R3(tri->p2.xyz), r->tmin, *tmax, &t, &b1, &b2)) {
-                if (mask_active && masked_out(s, LUZ_KIND_TRIANGLE, i, r->px, r->py)) continue;
-                *tmax = t;
-                hit->t = t;
-                hit->u = b1;
-                hit->v = b2;
-                hit->prim = i * 4 + LUZ_KIND_TRIANGLE;
-                any = true;
-            }
-        }
+        __global const LuzTriangle4* b = &s->triangles[first];
+        const real4 p0[3] = {R4(b->p0[0]), R4(b->p0[1]), R4(b->p0[2])};
+        const real4 p1[3] = {R4(b->p1[0]), R4(b->p1[1]), R4(b->p1[2])};
+        const real4 p2[3] = {R4(b->p2[0]), R4(b->p2[1]), R4(b->p2[2])};
+        real4 t4, b14, b24;
+        const int bits = triangle4_intersect(&tr->tri, p0, p1, p2, r->tmin, *tmax, count, &t4, &b14, &b24);
+        if (bits == 0) return false;
+        const int lane = nearest_lane(s, LUZ_KIND_TRIANGLE, 4 * first, bits, t4, mask_active, r);
+        if (lane < 0) return false;
+        const real t[4] = {t4.x, t4.y, t4.z, t4.w}, u[4] = {b14.x, b14.y, b14.z, b14.w}, v[4] = {b24.x, b24.y, b24.z, b24.w};
+        *tmax = t[lane];
+        hit->t = t[lane];
+        hit->u = u[lane];
+        hit->v = v[lane];
+        hit->prim = (4 * first + lane) * 4 + LUZ_KIND_TRIANGLE;
+        return true;
     }
 #endif
 #if LUZ_HAS_CONES

@@ -76,9 +76,15 @@ void check_node(const Bvh4& bvh, const std::vector<BvhPrimitive>& prims, int nod
         const int payload = ~child;
         const int kind = (payload >> 2) & 3, count = (payload & 3) + 1, first = payload >> 4;
         ASSERT_LT(kind, 3);
-        ASSERT_LE(static_cast<std::size_t>(first + count), bvh.order[static_cast<std::size_t>(kind)].size());
-        for (int i = first; i < first + count; ++i) {
-            const int index = bvh.order[static_cast<std::size_t>(kind)][static_cast<std::size_t>(i)];
+        // Spheres and triangles: `first` is a block of four slots; cones: the first slot.
+        const int slot0 = kind == LUZ_KIND_CONE ? first : 4 * first;
+        const auto& order = bvh.order[static_cast<std::size_t>(kind)];
+        ASSERT_LE(static_cast<std::size_t>(slot0 + count), order.size());
+        if (kind != LUZ_KIND_CONE) {
+            for (int i = slot0 + count; i < slot0 + 4; ++i) EXPECT_EQ(order[static_cast<std::size_t>(i)], -1) << "an empty lane";
+        }
+        for (int i = slot0; i < slot0 + count; ++i) {
+            const int index = order[static_cast<std::size_t>(i)];
             const auto it = std::find_if(prims.begin(), prims.end(), [&](const BvhPrimitive& p) { return p.kind == kind && p.index == index; });
             ASSERT_NE(it, prims.end());
             EXPECT_TRUE(contains(box, it->lo, it->hi)) << "a leaf box must contain its primitives";

@@ -45,7 +45,8 @@ TEST(EngineDevice, DeviceSeesTheHostLayouts) {
     const std::vector<cl_int> got = read_buffer(pocl(), out);
     const std::vector<int> expected = {
         int(sizeof(LuzBvhNode)),   int(offsetof(LuzBvhNode, hi_x)),   int(offsetof(LuzBvhNode, child)),
-        int(sizeof(LuzTriangle)),  int(sizeof(LuzTriangleShading)),   int(offsetof(LuzTriangleShading, uv)),
+        int(sizeof(LuzSphere4)),   int(sizeof(LuzTriangle4)),         int(offsetof(LuzTriangle4, p2)),
+        int(sizeof(LuzTriangleShading)), int(offsetof(LuzTriangleShading, uv)),
         int(sizeof(LuzCone)),      int(sizeof(LuzPlane)),             int(offsetof(LuzPlane, material)),
         int(sizeof(LuzMaterial)),  int(offsetof(LuzMaterial, specular)), int(offsetof(LuzMaterial, mask)),
         int(sizeof(LuzTexture)),   int(offsetof(LuzTexture, kind)),   int(sizeof(LuzLight)),

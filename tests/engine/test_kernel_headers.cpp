@@ -4,7 +4,9 @@
 #include "geom/offset.h"
 #include "geom/plane.h"
 #include "geom/sphere.h"
+#include "geom/sphere4.h"
 #include "geom/triangle.h"
+#include "geom/triangle4.h"
 #include "shade/directions.h"
 #include "shade/lighting.h"
 #include "shade/sampling.h"
@@ -128,6 +130,86 @@ TEST(KernelTriangle, WatertightThroughSharedEdgesAndVertices) {
         }
         EXPECT_EQ(escaped, 0) << "centre x = " << cx;
     }
+}
+
+// ---- four at once ----------------------------------------------------------------------------
+// The SIMD leaf tests must compute, lane by lane, exactly what the scalar tests compute: same
+// hits, bit-identical t (and barycentrics), for every leaf size 1..4.
+
+float lane(const float4& v, int i) { return (&v.x)[i]; }
+float4 lanes4(float a, float b, float c, float d) { return make_float4(a, b, c, d); }
+
+TEST(KernelSphere4, AgreesWithTheScalarTestBitForBit) {
+    std::mt19937 rng(21);
+    std::uniform_real_distribution<float> pos(-3.0f, 3.0f), rad(0.05f, 1.5f);
+    std::normal_distribution<float> g;
+    int hits = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+        float4 sph[4];
+        for (auto& s : sph) s = make_float4(pos(rng), pos(rng), pos(rng), rad(rng));
+        const float3 o = make_float3(pos(rng) * 3, pos(rng) * 3, pos(rng) * 3);
+        // Aimed near sphere 0 (grazing ones included), sometimes anywhere.
+        const float3 aim = f4_xyz(sph[0]) + make_float3(g(rng), g(rng), g(rng)) * (0.6f * sph[0].w);
+        const float3 d = trial % 4 == 3 ? normalize(make_float3(g(rng), g(rng), g(rng))) : normalize(aim - o);
+        const float a = dot3(d, d), inv = 1.0f / a;
+        const int count = 1 + trial % 4;
+        float4 t4;
+        const int bits = sphere4_intersect(lanes4(sph[0].x, sph[1].x, sph[2].x, sph[3].x), lanes4(sph[0].y, sph[1].y, sph[2].y, sph[3].y),
+                                           lanes4(sph[0].z, sph[1].z, sph[2].z, sph[3].z), lanes4(sph[0].w, sph[1].w, sph[2].w, sph[3].w),
+                                           o, d, a, inv, 0.0f, INFINITY, count, &t4);
+        for (int i = 0; i < 4; ++i) {
+            float t = 0;
+            const bool scalar = i < count && sphere_intersect(sph[i], o, d, a, inv, 0.0f, INFINITY, &t);
+            ASSERT_EQ(bool(bits & (1 << i)), scalar) << "trial " << trial << " lane " << i;
+            if (scalar) {
+                ASSERT_EQ(lane(t4, i), t) << "trial " << trial << " lane " << i;
+                ++hits;
+            }
+        }
+    }
+    EXPECT_GT(hits, 5000);
+}
+
+TEST(KernelTriangle4, AgreesWithTheScalarTestBitForBit) {
+    std::mt19937 rng(22);
+    std::uniform_real_distribution<float> pos(-2.0f, 2.0f);
+    std::normal_distribution<float> g;
+    int hits = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+        float3 v[4][3];
+        for (auto& tri : v)
+            for (auto& p : tri) p = make_float3(pos(rng), pos(rng), pos(rng));
+        // Some rays aimed exactly at a vertex or an edge midpoint of triangle 0.
+        const float3 o = make_float3(pos(rng) * 4, pos(rng) * 4, pos(rng) * 4);
+        float3 target = v[0][0] * 0.2f + v[0][1] * 0.3f + v[0][2] * 0.5f;
+        if (trial % 3 == 1) target = v[0][1];
+        if (trial % 3 == 2) target = (v[0][0] + v[0][2]) * 0.5f;
+        const float3 d = (trial % 5 == 0) ? normalize(make_float3(g(rng), g(rng), g(rng))) : target - o;
+        const int count = 1 + trial % 4;
+        float4 p0[3], p1[3], p2[3];
+        for (int k = 0; k < 3; ++k) {
+            auto c = [&](int tri, int vert) { const float3& p = v[tri][vert]; return k == 0 ? p.x : k == 1 ? p.y : p.z; };
+            p0[k] = lanes4(c(0, 0), c(1, 0), c(2, 0), c(3, 0));
+            p1[k] = lanes4(c(0, 1), c(1, 1), c(2, 1), c(3, 1));
+            p2[k] = lanes4(c(0, 2), c(1, 2), c(2, 2), c(3, 2));
+        }
+        const TriangleRay4 r4 = triangle4_ray_setup(o, d);
+        const TriangleRay r1 = triangle_ray_setup(d);
+        float4 t4, b14, b24;
+        const int bits = triangle4_intersect(&r4, p0, p1, p2, 0.0f, INFINITY, count, &t4, &b14, &b24);
+        for (int i = 0; i < 4; ++i) {
+            float t = 0, b1 = 0, b2 = 0;
+            const bool scalar = i < count && triangle_intersect(&r1, o, v[i][0], v[i][1], v[i][2], 0.0f, INFINITY, &t, &b1, &b2);
+            ASSERT_EQ(bool(bits & (1 << i)), scalar) << "trial " << trial << " lane " << i;
+            if (scalar) {
+                ASSERT_EQ(lane(t4, i), t);
+                ASSERT_EQ(lane(b14, i), b1);
+                ASSERT_EQ(lane(b24, i), b2);
+                ++hits;
+            }
+        }
+    }
+    EXPECT_GT(hits, 5000);
 }
 
 // ---- cones ----------------------------------------------------------------------------------

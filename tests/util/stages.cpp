@@ -164,8 +164,8 @@ int StageRunner::device_prim(int kind, int scene_index) const {
         for (std::size_t k = 0; k < 3; ++k) {
             const std::vector<int>& order = r_.device_scene().order[k];
             inverse_[k].assign(order.size(), -1);
-            for (std::size_t leaf = 0; leaf < order.size(); ++leaf)
-                inverse_[k][static_cast<std::size_t>(order[leaf])] = static_cast<int>(leaf);
+            for (std::size_t slot = 0; slot < order.size(); ++slot)  // -1: an empty lane of a leaf block
+                if (order[slot] >= 0) inverse_[k][static_cast<std::size_t>(order[slot])] = static_cast<int>(slot);
         }
     }
     return inverse_[static_cast<std::size_t>(kind)][static_cast<std::size_t>(scene_index)] * 4 + kind;

@@ -1,0 +1,82 @@
+// Four triangles at once (one BVH leaf, structure of arrays): the watertight test of
+// geom/triangle.h (Woop, Benthin and Wald, JCGT 2013) lane by lane with 4-wide arithmetic. The
+// ray's permutation (kx, ky, kz) selects which coordinate array plays x, y and z, so it costs
+// nothing per triangle; every lane computes exactly what triangle_intersect computes for its
+// triangle (same operations, same order, no contraction): same hits, same t, still watertight.
+#pragma once
+
+#include "geom/vec.h"
+
+// Per-ray setup: the permutation, the shear and the origin's permuted coordinates.
+typedef struct TriangleRay4 {
+    int kx, ky, kz;
+    real sx, sy, sz;
+    real ox, oy, oz;  // o[kx], o[ky], o[kz]
+} TriangleRay4;
+
+LUZ_INLINE real component(real3 v, int k) { return k == 0 ? v.x : (k == 1 ? v.y : v.z); }
+
+LUZ_INLINE TriangleRay4 triangle4_ray_setup(real3 o, real3 d) {
+    const real ax = fabs(d.x), ay = fabs(d.y), az = fabs(d.z);
+    TriangleRay4 r;
+    r.kz = (ax > ay) ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2);
+    r.kx = r.kz == 2 ? 0 : r.kz + 1;
+    r.ky = r.kx == 2 ? 0 : r.kx + 1;
+    const real dz = component(d, r.kz);
+    if (dz < 0) {  // keep the winding: swap kx and ky
+        const int s = r.kx;
+        r.kx = r.ky;
+        r.ky = s;
+    }
+    r.sx = component(d, r.kx) / dz;
+    r.sy = component(d, r.ky) / dz;
+    r.sz = 1 / dz;
+    r.ox = component(o, r.kx);
+    r.oy = component(o, r.ky);
+    r.oz = component(o, r.kz);
+    return r;
+}
+
+// p0[k], p1[k], p2[k]: coordinate k of the three vertices of the four triangles. Returns the
+// lanes hit in (tmin, tmax) among the first `count` as bits, with t and the barycentrics of p1
+// and p2 per lane.
+LUZ_INLINE int triangle4_intersect(const TriangleRay4* r, const LUZ_PRIVATE real4* p0, const LUZ_PRIVATE real4* p1,
+                                   const LUZ_PRIVATE real4* p2, real tmin, real tmax, int count, LUZ_PRIVATE real4* t4,
+                                   LUZ_PRIVATE real4* b1, LUZ_PRIVATE real4* b2) {
+    const real4 ox = make_real4_s(r->ox), oy = make_real4_s(r->oy), oz = make_real4_s(r->oz);
+    const real4 az_ = p0[r->kz] - oz, bz_ = p1[r->kz] - oz, cz_ = p2[r->kz] - oz;
+    const real4 ax = (p0[r->kx] - ox) - az_ * r->sx, ay = (p0[r->ky] - oy) - az_ * r->sy;
+    const real4 bx = (p1[r->kx] - ox) - bz_ * r->sx, by = (p1[r->ky] - oy) - bz_ * r->sy;
+    const real4 cx = (p2[r->kx] - ox) - cz_ * r->sx, cy = (p2[r->ky] - oy) - cz_ * r->sy;
+    real4 u = cx * by - cy * bx;
+    real4 v = ax * cy - ay * cx;
+    real4 w = bx * ay - by * ax;
+    const real4 zero = make_real4_s(0);
+#if defined(LUZ_FP64) && !defined(LUZ_DOUBLE)
+    // An edge function of exactly zero may be a rounding artefact: redo them in double (the
+    // paper's fallback), so that a ray through a shared edge or vertex hits exactly one side.
+    // Only the lanes with a zero, as the scalar test does per triangle.
+    const int4 zero_lanes = (u == zero) | (v == zero) | (w == zero);
+    if (lane_bits(zero_lanes) != 0) {
+        const double4 dax = convert_double4(ax), day = convert_double4(ay), dbx = convert_double4(bx);
+        const double4 dby = convert_double4(by), dcx = convert_double4(cx), dcy = convert_double4(cy);
+        u = select(u, convert_float4(dcx * dby - dcy * dbx), zero_lanes);
+        v = select(v, convert_float4(dax * dcy - day * dcx), zero_lanes);
+        w = select(w, convert_float4(dbx * day - dby * dax), zero_lanes);
+    }
+#endif
+    const real_mask4 mixed = ((u < zero) | (v < zero) | (w < zero)) & ((u > zero) | (v > zero) | (w > zero));
+    const real4 det = u + v + w;
+    const real4 tt = u * (az_ * r->sz) + v * (bz_ * r->sz) + w * (cz_ * r->sz);
+    // Compare t·det with the bounds scaled by det, each side of the sign: no division for a miss.
+    const real_mask4 pos = det > zero, neg = det < zero;
+    const real4 lo = det * tmin, hi = det * tmax;
+    const real_mask4 in_range = (pos & (tt > lo) & (tt < hi)) | (neg & (tt < lo) & (tt > hi));
+    const int bits = lane_bits(~mixed & in_range & lanes_below(count));
+    if (bits == 0) return 0;
+    const real4 inv = make_real4_s(1) / det;
+    *t4 = tt * inv;
+    *b1 = v * inv;  // v multiplies p1's coordinates in tt: the barycentric of p1
+    *b2 = w * inv;
+    return bits;
+}
