@@ -62,8 +62,10 @@ void write_markdown(const std::string& path, const std::string& png_name, const 
     out << "- scene: " << c.scene_label << " at " << c.width << "×" << c.height << "\n";
     out << "- the scene as given (every sweep changes one knob from here): " << c.base << "\n";
     out << "- device: " << c.device << "\n- machine: " << c.machine << "\n";
-    out << "- time: median of " << o.runs << " renders after a warm-up (kernels: KernelRenderer::render, tiles to film read back; "
-        << "the reference in float: its render, all threads); Mrays/s = rays of one render / that time\n";
+    out << "- time: median of " << o.runs << " renders per setting after a first render, all the settings' renderers timed "
+        << "round-robin so that a change in the machine's load hits every setting alike (kernels: KernelRenderer::render, tiles "
+        << "to film read back; the reference in float: its render on all threads, timed apart); Mrays/s = rays of one render / "
+        << "that time\n";
     out << "- error: against the double reference renderer (reference/), linear values, PSNR with a peak of 1; "
         << "each knob against a reference converged in that knob (the Reference column)\n";
     out << "- **P**: on the Pareto front of time and RMSE over all the settings of this scene\n\n";

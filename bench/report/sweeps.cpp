@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cstdio>
 #include <functional>
+#include <memory>
 
 namespace luz::report {
 
@@ -71,26 +72,37 @@ public:
         return o_.sweeps.empty() || std::find(o_.sweeps.begin(), o_.sweeps.end(), sweep) != o_.sweeps.end();
     }
 
-    // The kernels: one warm-up render (after the program build, not timed), then `runs` timed.
-    Rendered kernels(const Scene& scene, const KernelConfig& config, int runs) {
+    // The kernels: the renderer is built and renders once (its image and ray counts; not timed).
+    // It is kept, and timed later with every other setting's renderer, round-robin (time_all), so
+    // that a change of the machine's load during the report hits every setting alike.
+    Rendered kernels(const Scene& scene, const KernelConfig& config, std::size_t measurement) {
         RenderSettings s;
         s.progress = false;
         s.cache.dir = o_.cache_dir;
         s.cache.enabled = !o_.cache_dir.empty();
         s.kernel = config;
-        KernelRenderer r(ctx_, scene, s);
+        auto r = std::make_unique<KernelRenderer>(ctx_, scene, s);
         KernelRenderStats stats;
         Rendered out;
-        out.image = r.render(&stats);
+        out.image = r->render(&stats);
         if (stats.bad_samples) log("warning: %llu non-finite samples", (unsigned long long)stats.bad_samples);
-        std::vector<double> times;
-        for (int i = 0; i < runs; ++i) {
-            r.render(&stats);
-            times.push_back(stats.render_seconds);
-        }
-        out.seconds = runs > 0 ? median(times) : stats.render_seconds;
+        out.seconds = stats.render_seconds;
         out.rays = stats.rays.total();
+        if (measurement != kNotTimed) timed_.push_back(Timed{std::move(r), measurement, {}});
         return out;
+    }
+
+    // `runs` rounds over every kept renderer; each measurement gets the median of its renders.
+    void time_all() {
+        KernelRenderStats stats;
+        for (int round = 0; round < o_.runs; ++round)
+            for (std::size_t k = 0; k < timed_.size(); ++k) {
+                Timed& t = timed_[(k + static_cast<std::size_t>(round)) % timed_.size()];
+                t.renderer->render(&stats);
+                t.seconds.push_back(stats.render_seconds);
+            }
+        for (Timed& t : timed_) out_[t.measurement].seconds = median(t.seconds);
+        log("timed %zu settings, %d interleaved rounds", timed_.size(), o_.runs);
     }
 
     Image reference(const Scene& scene, const char* what) {
@@ -104,7 +116,7 @@ public:
 
     Measurement measure(const std::string& knob, const std::string& setting, const std::string& label, double x,
                         const Scene& scene, const KernelConfig& config, const Image& ref, const std::string& ref_label) {
-        Rendered r = kernels(scene, config, o_.runs);
+        Rendered r = kernels(scene, config, out_.size());
         Measurement m;
         m.knob = knob;
         m.setting = setting;
@@ -114,7 +126,7 @@ public:
         m.rays = r.rays;
         m.error = compare_images(r.image, ref);
         m.reference = ref_label;
-        log("%s %s: %.2f ms, %.2f Mrays/s, %s", knob.c_str(), setting.c_str(), m.seconds * 1e3, m.mrays(), m.error.summary().c_str());
+        log("%s %s: %s", knob.c_str(), setting.c_str(), m.error.summary().c_str());
         out_.push_back(m);
         return m;
     }
@@ -272,8 +284,8 @@ public:
                 k.fixed_offset = eps;
                 char name[32];
                 std::snprintf(name, sizeof name, "fixed %.0e", eps);
-                Rendered r = kernels(scene, k, std::min(o_.runs, 3));
-                const Rendered rm = kernels(mask, k, 0);
+                Rendered r = kernels(scene, k, out_.size());
+                const Rendered rm = kernels(mask, k, kNotTimed);
                 Measurement m;
                 m.knob = "scaled";
                 m.scene = p.name;
@@ -302,15 +314,23 @@ public:
         if (wanted("offset")) offsets();
         if (wanted("precision")) precision();
         if (wanted("scaled")) scaled();
+        time_all();
         return out_;
     }
 
 private:
+    static constexpr std::size_t kNotTimed = ~std::size_t(0);
+    struct Timed {
+        std::unique_ptr<KernelRenderer> renderer;
+        std::size_t measurement;  // index into out_
+        std::vector<double> seconds;
+    };
     const Context& ctx_;
     const Options& o_;
     const Scene& base_;
     std::optional<Image> base_ref_;
     std::vector<Measurement> out_;
+    std::vector<Timed> timed_;
 };
 
 }  // namespace

@@ -1,6 +1,7 @@
-// The sweeps of the speed-against-error report. Each setting is rendered by the kernels
-// (median time of several renders, after a warm-up) and compared with a high-accuracy image of
-// the double reference renderer, converged in the knob being swept:
+// The sweeps of the speed-against-error report. Each setting is rendered by the kernels and
+// compared with a high-accuracy image of the double reference renderer, converged in the knob
+// being swept; its time is the median of several renders, all settings timed round-robin at the
+// end (a change in the machine's load then hits every setting alike):
 //   light samples   1, 4, 16, 64, 256 per area light   vs  ref_light_samples (1024), same pixels
 //   supersampling   1×1, 2×2, 4×4 stratified           vs  ref_supersampling² (8×8), same lights
 //   depth           1..8, no cut-off                   vs  depth 16, no cut-off
