@@ -10,4 +10,11 @@ add_executable(xc_trace xc_trace.cpp)
 target_link_libraries(xc_trace PRIVATE luz_test_util)
 
 luz_add_test(test_crosscheck_images SOURCES test_images.cpp LIBS luz_test_util)
+luz_add_test(test_crosscheck_verify SOURCES test_verify_cli.cpp LIBS luz_test_util)
+target_compile_definitions(test_crosscheck_verify PRIVATE LUZ_BINARY="$<TARGET_FILE:luz>")
+add_dependencies(test_crosscheck_verify luz)
 luz_add_test(test_crosscheck_stages SOURCES test_stages.cpp test_shading.cpp stage_scenes.cpp LIBS luz_test_util)
+
+# Data for the `luz verify` verdict: candidate verdicts over many seeds, correct and broken kernels.
+add_executable(xc_verify_study xc_verify_study.cpp)
+target_link_libraries(xc_verify_study PRIVATE luz_test_util)

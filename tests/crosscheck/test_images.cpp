@@ -15,6 +15,7 @@
 #include "util/crosscheck.h"
 #include "util/device.h"
 #include "util/image_check.h"
+#include "util/mutations.h"
 #include "util/scenes.h"
 
 #include "scene/features.h"
@@ -135,3 +136,43 @@ TEST(ReferenceSamples, MatchRenderBitForBit) {
 
 }  // namespace
 }  // namespace luz
+
+namespace luz {
+namespace {
+
+// The cross-check must fail on a broken kernel: each deliberate bug (tests/util/mutations.h) on
+// the scene where it shows leaves pixels over 1/255 that no fragile decision explains. This is
+// what keeps the fragility probe from explaining real bugs away.
+class BrokenKernels : public ::testing::TestWithParam<test::Mutation> {};
+
+TEST_P(BrokenKernels, CrossCheckFailsOnThem) {
+    const test::Mutation& m = GetParam();
+    const std::string dir = test::broken_kernels(m);
+    test::CatalogueScene cs;
+    for (const test::CatalogueScene& c : test::catalogue())
+        if (c.name == m.scene) cs = c;
+    ASSERT_FALSE(cs.name.empty()) << m.scene;
+    const Scene scene = test::load_catalogue_scene(cs);
+    ::setenv("LUZ_KERNEL_DIR", dir.c_str(), 1);
+    test::CrossCheck x;
+    try {
+        x = test::cross_check(test::test_device(), scene, test::test_settings());
+    } catch (...) {
+        ::unsetenv("LUZ_KERNEL_DIR");
+        throw;
+    }
+    ::unsetenv("LUZ_KERNEL_DIR");
+    EXPECT_GT(x.unexplained_pixels.size(), 0u) << m.name << " (" << m.what << ") on " << m.scene << ": " << x.metrics.summary();
+    std::printf("%s on %s: %zu pixels over 1/255, %zu unexplained; %s\n", m.name.c_str(), m.scene.c_str(), x.over, x.unexplained_pixels.size(),
+                x.metrics.summary().c_str());
+}
+
+INSTANTIATE_TEST_SUITE_P(Mutations, BrokenKernels, ::testing::ValuesIn(test::mutations()),
+                         [](const ::testing::TestParamInfo<test::Mutation>& p) { return p.param.name; });
+
+}  // namespace
+}  // namespace luz
+
+namespace luz::test {
+void PrintTo(const Mutation& m, std::ostream* os) { *os << m.name; }
+}  // namespace luz::test

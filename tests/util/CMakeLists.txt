@@ -11,6 +11,7 @@ add_library(luz_test_util STATIC
   crosscheck.cpp
   bounds.cpp
   rays.cpp
+  mutations.cpp
 )
 target_include_directories(luz_test_util PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/host ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(luz_test_util PUBLIC luz_engine luz_reference luz_image GTest::gtest)

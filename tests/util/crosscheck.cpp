@@ -28,14 +28,14 @@ std::string format_causes(const std::map<std::string, int>& causes) {
     return s.empty() ? "-" : s;
 }
 
-CrossCheck cross_check(const Context& ctx, const Scene& scene, const RenderSettings& settings) {
+CrossCheck cross_check(const Context& ctx, const Scene& scene, const RenderSettings& settings, ProbeOptions probe_options) {
     CrossCheck out;
     KernelRenderer kr(ctx, scene, settings);
     auto t = std::chrono::steady_clock::now();
     out.kernel = kr.render(&out.stats);
     out.kernel_seconds = since(t);
 
-    const FragilityProbe probe(scene);
+    const FragilityProbe probe(scene, probe_options);
     t = std::chrono::steady_clock::now();
     const ReferenceSamples ref = render_reference_samples(probe.reference());
     out.reference_seconds = since(t);

@@ -35,7 +35,7 @@ struct CrossCheck {
 };
 
 // Renders `scene` with a KernelRenderer on `ctx` and with ref::Renderer<double>, and compares.
-CrossCheck cross_check(const Context& ctx, const Scene& scene, const RenderSettings& settings);
+CrossCheck cross_check(const Context& ctx, const Scene& scene, const RenderSettings& settings, ProbeOptions probe = {});
 
 // "cause: n; cause: n"
 std::string format_causes(const std::map<std::string, int>& causes);

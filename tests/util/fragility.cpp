@@ -66,6 +66,10 @@ double kernel_offset(const V3& p, double magnitude) {
 // The kernels' camera direction against the reference's (test_stages.cpp derives and checks it).
 constexpr double kCameraAlpha = gamma(12);
 
+// The least lift a float engine must give a spawned ray: the bound on its hit point's rounding
+// (pbrt-v4 §6.8.6: γ(7) of the magnitudes for a triangle; γ(8) here, per coordinate).
+double necessary_offset(double magnitude) { return std::sqrt(3.0) * gamma(8) * magnitude; }
+
 struct Error {
     double eps = 0;    // position
     double alpha = 0;  // direction (radians)
@@ -87,7 +91,9 @@ struct FragilityProbe::Impl {
     double scene_magnitude = 1;
     mutable int depth_limit = 1 << 30;  // the probe's own, below the scene's max_depth
 
-    explicit Impl(const Scene& s) : scene(s), ref(s) {
+    ProbeOptions options;
+
+    Impl(const Scene& s, ProbeOptions o) : scene(s), ref(s), options(o) {
         for (const Light& l : s.lights)
             for (const auto& p : ref::sample_light<double>(l)) lights.push_back(p);
         for (const Mesh& m : s.meshes)
@@ -208,7 +214,8 @@ struct FragilityProbe::Impl {
         const double s = std::sqrt(2.0) * kSafety * eps_t;
         const V3 to_light = lp.at_infinity ? lp.position : lp.position - p;
         const V3 up = glm::dot(to_light, ng) >= 0 ? ng : -ng;
-        for (const V3& q : {p + s * a, p - s * a, p + s * b, p - s * b, p + kSafety * lift * up}) {
+        std::vector<V3> starts = {p + s * a, p - s * a, p + s * b, p - s * b, p + kSafety * lift * up};
+        for (const V3& q : starts) {
             const Color t = ref.shadow_transmission(origin_at(q), lp.position, lp.at_infinity, px, py, &scratch);
             if (t != base) {
                 char buf[160];
@@ -259,7 +266,8 @@ struct FragilityProbe::Impl {
                 }
                 if (!(ndotl > 0)) continue;
                 const double eps_t = eps_point + gamma(2) * (mag + (lp.at_infinity ? 0.0 : max_abs(lp.position)));
-                const Verdict v = shadow(p, error, hit.geometric_normal, lp, eps_t, kernel_offset(p, mag), px, py, depth);
+                const double lift = options.explain_kernel_offset ? kernel_offset(p, mag) : necessary_offset(mag);
+                const Verdict v = shadow(p, error, hit.geometric_normal, lp, eps_t, lift, px, py, depth);
                 if (v.fragile()) return v;
             }
             return {};
@@ -378,7 +386,7 @@ struct FragilityProbe::Impl {
             }
             cos_r = std::sqrt(std::max(k, 0.0));
         }
-        const double eps_child = eps_p + kernel_offset(hit.point, hit_magnitude);
+        const double eps_child = eps_p + (options.explain_kernel_offset ? kernel_offset(hit.point, hit_magnitude) : necessary_offset(hit_magnitude));
         auto follow = [&](const std::optional<ref::SecondaryRay<double>>& child, double alpha_child) -> Verdict {
             if (!child) return {};
             const Color acc = weight * child->weight;
@@ -399,7 +407,7 @@ struct FragilityProbe::Impl {
     }
 };
 
-FragilityProbe::FragilityProbe(const Scene& scene) : impl_(std::make_unique<Impl>(scene)) {}
+FragilityProbe::FragilityProbe(const Scene& scene, ProbeOptions options) : impl_(std::make_unique<Impl>(scene, options)) {}
 FragilityProbe::~FragilityProbe() = default;
 
 const ref::Renderer<double>& FragilityProbe::reference() const { return impl_->ref; }

@@ -55,9 +55,19 @@ struct Verdict {
     bool fragile() const { return cause != Cause::None; }
 };
 
+struct ProbeOptions {
+    // The kernels' spawned rays start up to their offset off the surface (16 ulps of the
+    // magnitude, 2⁻¹⁶ near 0), the reference's a few ulps: by default a ray whose answer changes
+    // for an origin lifted that far is fragile. The self-intersection tests turn this off: then
+    // only the lift that float precision forces is excused — the bound on the hit point's own
+    // rounding, γ(8) of its magnitude, what pbrt-v4 offsets by — and what the kernels' larger
+    // offset changes beyond it counts as acne or a leak.
+    bool explain_kernel_offset = true;
+};
+
 class FragilityProbe {
 public:
-    explicit FragilityProbe(const Scene& scene);
+    explicit FragilityProbe(const Scene& scene, ProbeOptions options = {});
     ~FragilityProbe();
 
     // One eye sample through image-plane point (sx, sy), addressed (px, py) for the mask pattern;

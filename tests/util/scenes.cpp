@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <stdexcept>
 
 namespace luz::test {
 
@@ -39,6 +40,12 @@ Scene load_catalogue_scene(const CatalogueScene& s) {
     if (s.height > 0) scene.camera.height = s.height;
     validate_scene(scene);
     return scene;
+}
+
+std::string catalogue_path(const std::string& name) {
+    for (const CatalogueScene& s : catalogue())
+        if (s.name == name) return s.path;
+    throw std::out_of_range("no catalogue scene " + name);
 }
 
 std::string identifier(const std::string& name) {

@@ -24,6 +24,10 @@ std::vector<CatalogueScene> catalogue();
 // Loaded, profiled, resized and validated.
 Scene load_catalogue_scene(const CatalogueScene& s);
 
+// The catalogue entry's file, relative to LUZ_SOURCE_DIR ("seed/08-glass-tir" ->
+// "scenes/seed/08-glass-tir.json"); throws std::out_of_range for an unknown name.
+std::string catalogue_path(const std::string& name);
+
 // A name usable in a ctest/gtest name or a file name ("seed_08_glass_tir").
 std::string identifier(const std::string& name);
 

@@ -1,0 +1,101 @@
+// `luz verify` as a user runs it: build/luz as a subprocess (its path from CMake:
+// $<TARGET_FILE:luz>), on the test device, with its kernel-binary cache under
+// LUZ_TEST_OUTPUT_DIR. Exit codes: 0 when the kernels agree with the reference, 3 when a
+// deliberately broken copy of kernels/ (LUZ_KERNEL_DIR, tests/util/mutations.h) is in use,
+// 1 for a scene that does not exist, a device that does not exist, or a bad option.
+#include "util/mutations.h"
+#include "util/scenes.h"
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace luz {
+namespace {
+
+struct LuzRun {
+    int code = -1;
+    std::string out, err;
+};
+
+std::string quoted(const std::string& s) {
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+std::string slurp(const std::filesystem::path& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// Runs `luz <args>` with the environment additions; stdout and stderr captured.
+LuzRun luz(const std::string& args, const std::string& env = "") {
+    const ::testing::TestInfo* t = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = std::string(t->test_suite_name()) + "." + t->name();
+    for (char& c : name)
+        if (c == '/') c = '_';
+    const std::filesystem::path dir = std::filesystem::path(LUZ_TEST_OUTPUT_DIR) / "verify-cli" / name;
+    std::filesystem::create_directories(dir);
+    const std::string cache = std::string(LUZ_TEST_OUTPUT_DIR) + "/kernel-cache";
+    const std::string cmd = "cd " + quoted(dir.string()) + " && env LUZ_CACHE_DIR=" + quoted(cache) + " " + env + " " + quoted(LUZ_BINARY) + " " +
+                            args + " > out.txt 2> err.txt";
+    const int status = std::system(cmd.c_str());
+    LuzRun r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(dir / "out.txt");
+    r.err = slurp(dir / "err.txt");
+    return r;
+}
+
+std::string scene(const std::string& relative) { return quoted(test::source_path(relative)); }
+
+TEST(VerifyCli, PassesOnTheTestDevice) {
+    const LuzRun r = luz("verify " + scene("scenes/seed/02-diffuse.json") + " --device cpu --pixels 400 --quiet");
+    EXPECT_EQ(r.code, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("PASS"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("max abs error"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("worst pixels"), std::string::npos) << r.out;
+}
+
+class VerifyCliBroken : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(VerifyCliBroken, FailsWithExitCode3) {
+    const test::Mutation& m = test::mutation(GetParam());
+    const std::string dir = test::broken_kernels(m);
+    const LuzRun r = luz("verify " + scene(test::catalogue_path(m.scene)) + " --device cpu --quiet", "LUZ_KERNEL_DIR=" + quoted(dir));
+    EXPECT_EQ(r.code, 3) << m.name << " (" << m.what << ")\n" << r.out << r.err;
+    EXPECT_NE(r.out.find("FAIL"), std::string::npos) << r.out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Mutations, VerifyCliBroken, ::testing::Values("phong_sign", "light_index", "checker_parity"),
+                         [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
+
+TEST(VerifyCli, MissingSceneIsAUserError) {
+    const LuzRun r = luz("verify " + quoted(std::string(LUZ_TEST_OUTPUT_DIR) + "/no-such-scene.json") + " --device cpu --quiet");
+    EXPECT_EQ(r.code, 1) << r.out << r.err;
+    EXPECT_NE(r.err.find("no-such-scene.json"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+}
+
+TEST(VerifyCli, UnknownDeviceIsAUserError) {
+    const LuzRun r = luz("verify " + scene("scenes/seed/02-diffuse.json") + " --device no-such-device --quiet");
+    EXPECT_EQ(r.code, 1) << r.out << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+}
+
+TEST(VerifyCli, BadPixelCountIsAUserError) {
+    const LuzRun r = luz("verify " + scene("scenes/seed/02-diffuse.json") + " --device cpu --pixels 0 --quiet");
+    EXPECT_EQ(r.code, 1) << r.out << r.err;
+}
+
+}  // namespace
+}  // namespace luz

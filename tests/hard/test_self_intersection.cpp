@@ -1,0 +1,280 @@
+// Self-intersection and watertightness, on the device through the stage kernels and on the
+// reference, at scales 1e-4, 1, 1e4, 1e6 and translated 1e5 from the origin.
+//   - Spawned rays never re-hit their own surface (pbrt-v4's test): random hits on spheres,
+//     triangles and a plane; from each, rays in random directions on the side they leave to,
+//     starting where each engine starts them (the kernels' integer-ulp offset of
+//     kernels/geom/offset.h, computed on the host from the kernels' own header; the reference's
+//     error-bound offset); none may hit the primitive it left.
+//   - The same shadow mask as the reference: a scene of spheres resting on a floor, a mesh and a
+//     box lit by a point light, rendered by both engines; every pixel lit in one and dark in the
+//     other must be explained by a geometric decision within the float band — not by the
+//     kernels' offset (the probe is told not to excuse it), so acne and light leaks fail.
+//   - Watertightness: 10^6 rays from inside a closed tetrahedron and a subdivided icosahedron,
+//     aimed at their vertices and along their shared edges: zero escapes, on both engines.
+#include "../crosscheck/stage_scenes.h"
+#include "hard_support.h"
+
+#include "geom/offset.h"  // kernels/: the kernels' spawned-ray origin, compiled as C++
+#include "offset.h"       // reference/: the reference's
+#include "util/fragility.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace luz {
+namespace {
+
+using V3 = glm::dvec3;
+
+struct Scale {
+    const char* name;
+    double scale;
+    double shift;
+};
+
+const Scale kScales[] = {{"scale_1em4", 1e-4, 0}, {"scale_1", 1, 0}, {"scale_1e4", 1e4, 0}, {"scale_1e6", 1e6, 0}, {"shifted_1e5", 1, 1e5}};
+
+V3 place(const Scale& s, V3 p) { return p * s.scale + V3(s.shift); }
+
+// Spheres resting on a floor (contact points), a small icosphere mesh and a box on it.
+Scene contact_scene(const Scale& s) {
+    Scene scene;
+    scene.materials = {test::diffuse(Color(0.7, 0.7, 0.6)), test::diffuse(Color(0.7, 0.3, 0.2)), test::diffuse(Color(0.2, 0.5, 0.7))};
+    scene.ambient = Color(0.15);
+    scene.planes.push_back(test::make_plane(place(s, {0, 0, 0}), {0, 1, 0}, 0));
+    for (const auto& [c, r] : {std::pair{V3(-1.2, 0.5, 0), 0.5}, std::pair{V3(0.1, 0.25, 0.6), 0.25}, std::pair{V3(1.3, 0.8, -0.4), 0.8}}) {
+        Sphere sp;
+        sp.centre = place(s, c);
+        sp.radius = r * s.scale;
+        sp.material = 1;
+        scene.spheres.push_back(sp);
+    }
+    Mesh ico = test::icosphere({0, 0, 0}, 1, 2);
+    for (V3& p : ico.positions) p = place(s, p * 0.35 + V3(0.2, 0.35, -1.0));
+    ico.material = 2;
+    scene.meshes.push_back(ico);
+    Mesh box;  // a unit box on the floor
+    const V3 lo(-0.4, 0, 1.0), hi(0.2, 0.6, 1.6);
+    for (int i = 0; i < 8; ++i) box.positions.push_back(place(s, {i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z}));
+    box.triangles = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4}, {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+    box.material = 2;
+    scene.meshes.push_back(box);
+    scene.lights.push_back(test::point_light(place(s, {2.5, 4, 2}), Color(1.0)));
+    scene.camera.eye = place(s, {0, 2.2, 4.5});
+    scene.camera.look_at = place(s, {0, 0.3, 0});
+    scene.camera.fov_y_deg = 45;
+    scene.camera.width = 128;
+    scene.camera.height = 96;
+    validate_scene(scene);
+    return test::float_exact(scene);
+}
+
+class SelfIntersection : public ::testing::TestWithParam<Scale> {};
+
+void PrintTo(const Scale& s, std::ostream* os) { *os << s.name; }
+
+// The kernels' hit point and magnitude (kernels/stages/surface.h's rules) and their spawned
+// origin for direction dir.
+struct KernelSpawn {
+    V3 point, normal;
+    V3 origin(const V3& mag, const V3& dir) const {
+        const float3 o = spawn_origin(make_float3(float(point.x), float(point.y), float(point.z)),
+                                      make_float3(float(normal.x), float(normal.y), float(normal.z)),
+                                      make_float3(float(mag.x), float(mag.y), float(mag.z)), make_float3(float(dir.x), float(dir.y), float(dir.z)));
+        return {o.x, o.y, o.z};
+    }
+};
+
+TEST_P(SelfIntersection, SpawnedRaysNeverReHitTheirSurface) {
+    const Scale& sc = GetParam();
+    const Scene scene = contact_scene(sc);
+    const KernelRenderer kr(test::test_device(), scene, test::test_settings());
+    const test::StageRunner st(kr);
+    const ref::Renderer<double> rd(scene);
+    const DeviceScene& ds = kr.device_scene();
+    test::Rng rng(7);
+
+    // Rays at the scene from around it: their hits are the starting points.
+    const test::RaySet first = test::random_rays(scene, 20000, 11);
+    std::vector<LuzRay> in;
+    for (const test::TestRay& r : first.rays) in.push_back(r.device());
+    const std::vector<LuzHit> hits = st.closest(in);
+    std::vector<LuzRay> spawned;
+    std::vector<int> from;
+    std::size_t kernel_rehits = 0, reference_rehits = 0, reference_spawned = 0;
+    for (std::size_t i = 0; i < hits.size(); ++i) {
+        const LuzHit& h = hits[i];
+        if (h.prim < 0) continue;
+        const test::TestRay& r = first.rays[i];
+        const int kind = h.prim & 3, idx = h.prim >> 2;
+        // surface_at in float: the point, the geometric normal and the magnitude it came from.
+        float3 p, n, mag;
+        const float3 o = make_float3(float(r.o.x), float(r.o.y), float(r.o.z)), d = make_float3(float(r.d.x), float(r.d.y), float(r.d.z));
+        if (kind == LUZ_KIND_SPHERE) {
+            const float4 s = ds.spheres[std::size_t(idx)];
+            const float3 c = make_float3(s.x, s.y, s.z);
+            n = safe_normalize3(o + d * h.t - c);
+            p = c + n * s.w;
+            mag = fabs(c) + make_float3_s(s.w);
+        } else if (kind == LUZ_KIND_TRIANGLE) {
+            const LuzTriangle& t = ds.triangles[std::size_t(idx)];
+            const float3 p0 = f4_xyz(t.p0), p1 = f4_xyz(t.p1), p2 = f4_xyz(t.p2);
+            p = p0 * (1.0f - h.u - h.v) + p1 * h.u + p2 * h.v;
+            mag = fmax(fabs(p0), fmax(fabs(p1), fabs(p2)));
+            n = safe_normalize3(cross3(p1 - p0, p2 - p0));
+        } else if (kind == LUZ_KIND_PLANE) {
+            const LuzPlane& pl = ds.planes[std::size_t(idx)];
+            n = f4_xyz(pl.normal);
+            const float3 q = o + d * h.t;
+            p = q - n * (dot3(n, q) - pl.normal.w);
+            mag = fabs(o) + fabs(p);
+        } else {
+            continue;
+        }
+        const V3 pn(n.x, n.y, n.z);
+        // A sphere met from inside is met again on its far side by any ray that stays inside:
+        // only hits from outside count there (pbrt's test does the same). Flat primitives can
+        // be left on either side.
+        if (kind == LUZ_KIND_SPHERE && glm::dot(pn, r.d) > 0) continue;
+        const V3 facing = glm::dot(pn, r.d) < 0 ? pn : -pn;  // the side the ray came from
+        for (int k = 0; k < 4; ++k) {
+            V3 dir = test::unit_vector(rng);
+            if (glm::dot(dir, facing) < 0) dir = -dir;  // leaving on the ray's side
+            const KernelSpawn ks{{p.x, p.y, p.z}, pn};
+            const V3 origin = ks.origin({mag.x, mag.y, mag.z}, dir);
+            const test::TestRay t = test::make_ray(origin, dir);
+            spawned.push_back(t.device());
+            from.push_back(h.prim);
+        }
+        // The reference from its own hit on the same ray.
+        const std::optional<ref::Hit<double>> rh = rd.intersect(test::reference_ray(r), 0, 0);
+        if (!rh || (rh->kind == ref::Kind::Sphere && glm::dot(rh->geometric_normal, r.d) > 0)) continue;
+        const V3 rf = glm::dot(rh->geometric_normal, r.d) < 0 ? rh->geometric_normal : -rh->geometric_normal;
+        for (int k = 0; k < 4; ++k) {
+            V3 dir = test::unit_vector(rng);
+            if (glm::dot(dir, rf) < 0) dir = -dir;
+            ref::Ray<double> out;
+            out.origin = ref::offset_origin(rh->point, rh->error, rh->geometric_normal, dir);
+            out.direction = dir;
+            ++reference_spawned;
+            const std::optional<ref::Hit<double>> again = rd.intersect(out, 0, 0);
+            if (again && again->kind == rh->kind && again->index == rh->index) ++reference_rehits;
+        }
+    }
+    const std::vector<LuzHit> second = st.closest(spawned);
+    std::ostringstream bad;
+    for (std::size_t i = 0; i < second.size(); ++i)
+        if (second[i].prim == from[i] && ++kernel_rehits <= 5)
+            bad << "\n  prim " << from[i] << " re-hit at t " << second[i].t << " from (" << spawned[i].origin.x << ", " << spawned[i].origin.y << ", "
+                << spawned[i].origin.z << ")";
+    EXPECT_EQ(kernel_rehits, 0u) << sc.name << ": " << kernel_rehits << " of " << spawned.size() << " spawned rays re-hit:" << bad.str();
+    EXPECT_EQ(reference_rehits, 0u) << sc.name << ": reference, " << reference_rehits << " of " << reference_spawned;
+    std::printf("%s: %zu kernel spawned rays, %zu re-hits; %zu reference spawned rays, %zu re-hits\n", sc.name, spawned.size(), kernel_rehits,
+                reference_spawned, reference_rehits);
+}
+
+// Lit or in shadow, per pixel, in both engines' images: a pixel is lit where its colour exceeds
+// the ambient term of what it shows (Ka·Ia) by more than float noise. Where the masks differ, the
+// reference's tree must have a geometric decision within the float band (the probe without its
+// allowance for the kernels' offset): otherwise the difference is acne (lit in the reference,
+// dark in the kernels) or a leak (the other way).
+TEST_P(SelfIntersection, ShadowMaskMatchesTheReference) {
+    const Scale& sc = GetParam();
+    const Scene scene = contact_scene(sc);
+    KernelRenderer kr(test::test_device(), scene, test::test_settings());
+    const Image k = test::checked_render(kr);
+    test::ProbeOptions strict;
+    strict.explain_kernel_offset = false;
+    const test::FragilityProbe probe(scene, strict);
+    const ref::Renderer<double>& rd = probe.reference();
+    const Image r = test::checked_reference(rd);
+    std::size_t lit = 0, differ = 0, acne = 0, leaks = 0;
+    std::ostringstream list;
+    for (int y = 0; y < k.height; ++y)
+        for (int x = 0; x < k.width; ++x) {
+            const std::optional<ref::Hit<double>> h = rd.intersect(rd.camera_ray(x + 0.5, y + 0.5), x, y);
+            if (!h) continue;
+            const Color ambient = scene.materials[std::size_t(h->material)].ka * scene.ambient;
+            auto is_lit = [&](const float* c) {
+                return std::max({c[0] - ambient.r, c[1] - ambient.g, c[2] - ambient.b}) > 1e-5;
+            };
+            const bool kl = is_lit(k.pixel(x, y)), rl = is_lit(r.pixel(x, y));
+            lit += rl;
+            if (kl == rl) continue;
+            ++differ;
+            if (probe.pixel(x, y).fragile()) continue;
+            (kl ? leaks : acne) += 1;
+            if (acne + leaks <= 8) list << "\n  (" << x << ", " << y << ") " << (kl ? "lit in the kernels only (a leak)" : "dark in the kernels only (acne)");
+        }
+    EXPECT_EQ(acne + leaks, 0u) << sc.name << ": " << acne << " acne and " << leaks << " leak pixels of " << differ << " that differ"
+                                << " (docs/crosscheck.md, \"Self-intersection\", has the cause found so far):" << list.str()
+                                << "\n  " << test::save_comparison("hard", std::string("shadow-mask-") + sc.name, k, r);
+    std::printf("%s: %zu lit pixels; %zu differ, %zu unexplained (%zu acne, %zu leaks)\n", sc.name, lit, differ, acne + leaks, acne, leaks);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scales, SelfIntersection, ::testing::ValuesIn(kScales),
+                         [](const ::testing::TestParamInfo<Scale>& p) { return std::string(p.param.name); });
+
+// ---- watertightness --------------------------------------------------------------------------
+
+struct ClosedMesh {
+    const char* name;
+    std::function<Mesh()> make;
+};
+
+class Watertight : public ::testing::TestWithParam<ClosedMesh> {};
+
+void PrintTo(const ClosedMesh& m, std::ostream* os) { *os << m.name; }
+
+TEST_P(Watertight, RaysFromInsideThroughEdgesAndVerticesAllHit) {
+    Scene scene;
+    scene.materials.push_back(Material{});
+    scene.meshes.push_back(GetParam().make());
+    validate_scene(scene);
+    scene = test::float_exact(scene);
+    const Mesh& m = scene.meshes[0];
+    V3 centre(0);
+    for (const V3& p : m.positions) centre += p;
+    centre /= double(m.positions.size());
+    const KernelRenderer kr(test::test_device(), scene, test::test_settings());
+    const test::StageRunner st(kr);
+    const ref::Renderer<double> rd(scene);
+    test::Rng rng(3);
+    // 10^6 rays from points inside, each aimed at a vertex or at a point of a shared edge
+    // (targets rounded to float along with the rays: exactly on the edge where representable).
+    const std::size_t n = 1000000;
+    std::vector<test::TestRay> rays;
+    rays.reserve(n);
+    while (rays.size() < n) {
+        const glm::ivec3& t = m.triangles[std::uniform_int_distribution<std::size_t>(0, m.triangles.size() - 1)(rng)];
+        const int e = std::uniform_int_distribution<int>(0, 2)(rng);
+        const V3 a = m.positions[std::size_t(t[e])], b = m.positions[std::size_t(t[(e + 1) % 3])];
+        const double s = rays.size() % 3 == 0 ? 0.0 : test::uniform(rng, 0, 1);
+        const V3 target = a + s * (b - a);
+        const V3 origin = centre + (target - centre) * test::uniform(rng, 0.0, 0.9) + test::unit_vector(rng) * 1e-3 * glm::length(target - centre);
+        rays.push_back(test::make_ray(origin, target - origin));
+    }
+    std::vector<LuzRay> dev;
+    dev.reserve(n);
+    for (const test::TestRay& r : rays) dev.push_back(r.device());
+    const std::vector<LuzHit> hits = st.closest(dev);
+    std::size_t kernel_escapes = 0, reference_escapes = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        kernel_escapes += hits[i].prim < 0;
+        if (i % 10 == 0) reference_escapes += !rd.intersect(test::reference_ray(rays[i]), 0, 0).has_value();  // a tenth: time
+    }
+    EXPECT_EQ(kernel_escapes, 0u) << GetParam().name;
+    EXPECT_EQ(reference_escapes, 0u) << GetParam().name;
+    std::printf("%s: %zu rays through vertices and edges, %zu kernel escapes; %zu of them on the reference, %zu escapes\n", GetParam().name, n,
+                kernel_escapes, n / 10, reference_escapes);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Meshes, Watertight,
+    ::testing::Values(ClosedMesh{"tetrahedron", [] { return test::tetrahedron({0.1, -0.2, 0.3}, {3.7, 0.4, -0.9}, {1.3, 4.1, 0.2}, {0.8, 1.1, 3.9}); }},
+                      ClosedMesh{"icosphere_3", [] { return test::icosphere({0.3, -1.7, 2.2}, 2.5, 3); }},
+                      ClosedMesh{"far_icosphere_2", [] { return test::icosphere({3e3, -2e3, 1e3}, 40.0, 2); }}),
+    [](const ::testing::TestParamInfo<ClosedMesh>& p) { return std::string(p.param.name); });
+
+}  // namespace
+}  // namespace luz

@@ -1,0 +1,58 @@
+#include "util/mutations.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace luz::test {
+
+const std::vector<Mutation>& mutations() {
+    static const std::vector<Mutation> m = {
+        {"phong_sign", "shade/lighting.h", "c = dot3(r, v);", "c = -dot3(r, v);", "seed/03-phong-vs-blinn",
+         "the Phong cosine's sign flipped: the highlight moves to the far side"},
+        {"light_index", "stages/shade.h", "&s->lights[li];", "&s->lights[0];", "seed/05-coloured-lights",
+         "every light evaluated as light 0"},
+        {"attenuation", "shade/lighting.h", "a.z * d * d;", "a.z * d;", "seed/04-attenuation",
+         "the quadratic attenuation term linear in d"},
+        {"no_offset", "geom/offset.h", "#define LUZ_OFFSET_INT_SCALE 16.0f", "#define LUZ_OFFSET_INT_SCALE 0.0f", "seed/02-diffuse",
+         "spawned rays not offset (shadow acne)"},
+        {"checker_parity", "shade/texture.h", "return parity ? R3(f4_xyz(tex->colour_b)) : R3(f4_xyz(tex->colour_a));",
+         "return parity ? R3(f4_xyz(tex->colour_a)) : R3(f4_xyz(tex->colour_b));", "seed/13-textures", "the checker's colours swapped"},
+        {"refraction_eta", "stages/trace.h", "const real eta = sf.entering ? 1.0f / m->ks.w : m->ks.w;",
+         "const real eta = sf.entering ? m->ks.w : 1.0f / m->ks.w;", "seed/08-glass-tir", "the relative index inverted on entering and leaving"},
+        {"blinn_half", "shade/lighting.h", "const real3 h = l + v;", "const real3 h = l - v;", "seed/03-phong-vs-blinn",
+         "Blinn's halfway vector from L − V"},
+    };
+    return m;
+}
+
+const Mutation& mutation(const std::string& name) {
+    for (const Mutation& m : mutations())
+        if (m.name == name) return m;
+    throw std::runtime_error("no mutation named " + name);
+}
+
+std::string broken_kernels(const Mutation& m) {
+    namespace fs = std::filesystem;
+    const fs::path root = fs::path(LUZ_TEST_OUTPUT_DIR) / "broken-kernels" / m.name;
+    const fs::path dir = root / "kernels";
+    fs::remove_all(root);
+    fs::create_directories(root);
+    fs::copy(fs::path(LUZ_SOURCE_DIR) / "kernels", dir, fs::copy_options::recursive);
+    const fs::path file = dir / m.file;
+    std::ifstream in(file, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string s = text.str();
+    const std::size_t at = s.find(m.from);
+    if (at == std::string::npos || s.find(m.from, at + 1) != std::string::npos)
+        throw std::runtime_error("mutation " + m.name + ": '" + m.from + "' is not in kernels/" + m.file + " exactly once (the kernels changed: update tests/util/mutations.cpp)");
+    s.replace(at, m.from.size(), m.to);
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    out << s;
+    if (!out) throw std::runtime_error("cannot write " + file.string());
+    return dir.string();
+}
+
+}  // namespace luz::test

@@ -1,0 +1,29 @@
+// Deliberately broken copies of kernels/ (a known bug each), for tests that must fail on a broken
+// kernel: `luz verify` through LUZ_KERNEL_DIR, and the cross-checks themselves. Each mutation
+// names one line of one kernel file and what it becomes; applying it checks that the line is
+// there, so a change to the kernels that moves it fails loudly instead of testing nothing.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace luz::test {
+
+struct Mutation {
+    std::string name;   // e.g. "phong_sign"
+    std::string file;   // under kernels/, e.g. "shade/lighting.h"
+    std::string from;   // text that must occur exactly once
+    std::string to;
+    std::string scene;  // a catalogue scene (tests/util/scenes.h) where it shows
+    std::string what;   // the bug, in words
+};
+
+const std::vector<Mutation>& mutations();
+const Mutation& mutation(const std::string& name);
+
+// A copy of LUZ_SOURCE_DIR/kernels with the mutation applied, under
+// LUZ_TEST_OUTPUT_DIR/broken-kernels/<name>/kernels (made afresh); returns that folder. Throws
+// std::runtime_error when the text to replace is not there exactly once.
+std::string broken_kernels(const Mutation& m);
+
+}  // namespace luz::test
