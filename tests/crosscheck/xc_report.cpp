@@ -3,7 +3,8 @@
 // device against ref::Renderer<double>, differences sorted into explained and unexplained) and
 // renders ref::Renderer<float> too, and prints as Markdown:
 //   1. kernels vs double reference: max abs, RMSE, PSNR, pixels over 1/255 and their causes;
-//   2. the precision split: ref<float> vs ref<double> beside kernels vs ref<double>;
+//   2. the precision split: ref<float> vs ref<double> and the kernels built in double (where the
+//      device has cl_khr_fp64) vs ref<double>, beside kernels vs ref<double>;
 //   3. the ray counts: totals of both engines, the work-items whose counts differ and their causes,
 //      and the share of work-items the fragility probe calls fragile (a seeded sample).
 // Usage: xc_report [--scene SUBSTRING]... [--save]   (scripts/crosscheck-report.sh runs it)
@@ -28,7 +29,9 @@ struct Row {
     std::string name;
     int w = 0, h = 0;
     test::CrossCheck x;
-    ErrorMetrics precision;
+    ErrorMetrics precision;        // ref<float> against ref<double>
+    ErrorMetrics double_kernels;   // the kernels built in double (LUZ_DOUBLE) against ref<double>
+    bool has_double = false;
     double fragile_share = 0;
 };
 
@@ -36,6 +39,12 @@ std::string psnr(double p) {
     char b[32];
     if (std::isinf(p)) return "inf";
     std::snprintf(b, sizeof b, "%.1f", p);
+    return b;
+}
+
+std::string sci(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3g", v);
     return b;
 }
 
@@ -88,6 +97,13 @@ int main(int argc, char** argv) {
         const ref::Renderer<float> rf(scene);
         const Image fi = rf.render();
         row.precision = compare_images(fi, row.x.reference);
+        if (ctx.device_info().fp64) {
+            RenderSettings d = test::test_settings();
+            d.kernel.double_precision = true;
+            KernelRenderer dk(ctx, scene, d);
+            row.double_kernels = compare_images(dk.render(), row.x.reference);
+            row.has_double = true;
+        }
         row.fragile_share = fragile_share(scene, 20000);
         if (save) {
             const std::string stem = test::identifier(cs.name);
@@ -107,11 +123,13 @@ int main(int argc, char** argv) {
                     psnr(r.x.metrics.psnr).c_str(), r.x.over, 100.0 * r.x.metrics.fraction_over, test::format_causes(r.x.over_causes).c_str(),
                     r.x.unexplained_pixels.size());
     std::printf("\n### Precision: how much of the error is float\n\n");
-    std::printf("| scene | kernels RMSE | kernels PSNR dB | kernels px > 1/255 | ref<float> RMSE | ref<float> PSNR dB | ref<float> px > 1/255 | ref<float> max abs |\n");
-    std::printf("|---|---|---|---|---|---|---|---|\n");
+    std::printf("| scene | kernels RMSE | kernels PSNR dB | kernels px > 1/255 | ref<float> RMSE | ref<float> PSNR dB | ref<float> px > 1/255 | double kernels RMSE | double kernels PSNR dB | double kernels px > 1/255 |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
     for (const Row& r : rows)
-        std::printf("| %s | %.3g | %s | %zu | %.3g | %s | %zu | %.3g |\n", r.name.c_str(), r.x.metrics.rmse, psnr(r.x.metrics.psnr).c_str(),
-                    r.x.over, r.precision.rmse, psnr(r.precision.psnr).c_str(), over_count(r.precision), r.precision.max_abs);
+        std::printf("| %s | %.3g | %s | %zu | %.3g | %s | %zu | %s | %s | %s |\n", r.name.c_str(), r.x.metrics.rmse, psnr(r.x.metrics.psnr).c_str(),
+                    r.x.over, r.precision.rmse, psnr(r.precision.psnr).c_str(), over_count(r.precision),
+                    r.has_double ? sci(r.double_kernels.rmse).c_str() : "-", r.has_double ? psnr(r.double_kernels.psnr).c_str() : "-",
+                    r.has_double ? std::to_string(over_count(r.double_kernels)).c_str() : "-");
     std::printf("\n### Ray counts: kernels against the reference\n\n");
     std::printf("| scene | eye | eye_hit (k−r) | shadow (k−r) | reflected (k−r) | refracted (k−r) | work-items that differ | their causes | unexplained | fragile work-items |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
