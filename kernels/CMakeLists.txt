@@ -6,9 +6,7 @@ set(LUZ_KERNEL_FILES
   geom/cone.h
   geom/offset.h
   geom/plane.h
-  geom/sphere.h
   geom/sphere4.h
-  geom/triangle.h
   geom/triangle4.h
   geom/vec.h
   shade/directions.h

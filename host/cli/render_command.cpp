@@ -32,6 +32,7 @@ struct RenderCommand {
     bool general = false;
     bool fast_math = false;
     bool double_precision = false;
+    bool brute_force = false;
     int threads = 0;
 };
 
@@ -68,6 +69,7 @@ Image render_with_kernels(const RenderCommand& c, const Scene& scene, Outcome& o
     settings.kernel.specialise = !c.general;
     settings.kernel.fast_math = c.fast_math;
     settings.kernel.double_precision = c.double_precision;
+    settings.kernel.brute_force = c.brute_force;
     settings.cache.enabled = !c.scene.no_cache;
     settings.progress = !c.scene.quiet;
     settings.cancel = &install_interrupt_handler();
@@ -157,6 +159,7 @@ void add_render_command(CLI::App& app) {
     cmd->add_flag("--general", c->general, "Compile every feature into the kernel instead of only what the scene uses");
     cmd->add_flag("--fast-math", c->fast_math, "Build the kernels with -cl-fast-relaxed-math (faster, less accurate)");
     cmd->add_flag("--double", c->double_precision, "Kernels compute in double (needs cl_khr_fp64): what float precision costs");
+    cmd->add_flag("--brute-force", c->brute_force, "Test every primitive for every ray, no BVH: what the BVH buys");
     cmd->add_option("--threads", c->threads, "Reference engine: threads (default: one per core)")->check(CLI::Range(1, 1024));
     cmd->callback([c] { exit_code() = run(*c); });
 }

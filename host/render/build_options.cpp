@@ -45,6 +45,7 @@ Defines kernel_defines(const SceneFeatures& f, int ray_stack, int bvh_stack, con
     d.emplace_back("LUZ_BVH_STACK", std::to_string(std::max(1, bvh_stack)));
     if (config.fp64) d.emplace_back("LUZ_FP64", "1");
     if (config.double_precision) d.emplace_back("LUZ_DOUBLE", "1");
+    if (config.brute_force) d.emplace_back("LUZ_BRUTE_FORCE", "1");
     if (config.fixed_offset > 0) {
         char value[32];
         std::snprintf(value, sizeof value, "%.9gf", config.fixed_offset);

@@ -19,6 +19,7 @@ struct KernelConfig {
                               // robust method (only to measure what the robust method buys)
     bool double_precision = false;  // the kernels compute in double (devices with cl_khr_fp64):
                                     // to measure what float precision costs against the reference
+    bool brute_force = false;  // every primitive for every ray, no BVH: to measure what the BVH buys
 };
 
 using Defines = std::vector<std::pair<std::string, std::string>>;

@@ -172,6 +172,7 @@ DeviceScene make_device_scene(const Scene& scene) {
     d.bvh = bvh.stats;
     d.bvh_stack = bvh.stack_size();
     d.globals.root = d.nodes.empty() ? -1 : 0;
+    d.globals.node_count = static_cast<int>(d.nodes.size());
 
     // Slots in leaf order; an empty lane of a block repeats the block's last primitive (never
     // reported: the leaf's count masks it) so the 4-wide test computes on real numbers.

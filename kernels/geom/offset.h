@@ -1,7 +1,7 @@
 // Spawned-ray origins: the integer-ULP offset of Wächter and Binder, "A Fast and Robust Method
 // for Avoiding Self-Intersection" (Ray Tracing Gems, ch. 6): the hit point moves off the
-// surface along the normal by a number of real ULPs (near zero, where ULPs vanish, by a small
-// fixed distance), which covers the hit point's rounding error at every scale without a
+// surface along the normal by a number of ULPs (near zero, where ULPs vanish, by a small fixed
+// distance), which covers the hit point's rounding error at every scale without a
 // scene-dependent epsilon.
 //
 // One refinement: the ULPs are those of the *magnitude the hit point was computed from*, not
@@ -17,17 +17,21 @@
 
 #include "geom/vec.h"
 
-#define LUZ_OFFSET_ORIGIN (1.0f / 32.0f)
-#ifdef LUZ_DOUBLE
-#define LUZ_OFFSET_FLOAT_SCALE 0x1p-45  // 2^-16 scaled by double's 2^-29 smaller epsilon
-#else
-#define LUZ_OFFSET_FLOAT_SCALE (1.0f / 65536.0f)
-#endif
-// Wächter and Binder use 256 ULPs for hit points computed as o + t·d; Luz computes them from
+// Wächter and Binder use 256 ULPs for hit points computed as o + t·d. Luz computes them from
 // the primitive (a sphere's point re-projected, a triangle's from its barycentrics), whose error
-// is a few ULPs of the magnitude (pbrt-v4 bounds it by γ7), so 16 suffice. Larger offsets shift
-// every spawned ray and were measured to cost 4 dB of PSNR against the reference on SPD balls.
-#define LUZ_OFFSET_INT_SCALE 16.0f
+// is a few ULPs of the magnitude (pbrt-v4 bounds it by γ7). Four ULPs suffice where the
+// intersection test itself rejects roots within its error of 0 (spheres, geom/sphere4.h); the
+// other shapes scale their magnitude up (stages/surface.h: triangles and cones 16 ULPs, planes 8),
+// since a ray leaving them at a grazing angle re-tests them with a larger error. Larger offsets
+// cost accuracy: 16 ULPs at a translation of 1e5 were 0.125 world units for spheres, light
+// leaking under them (tests/hard); 256 cost 4 dB of PSNR against the reference on SPD balls.
+#define LUZ_OFFSET_INT_SCALE 4.0f
+// Wächter and Binder switch to a fixed offset below 1/32, where a point's own ULPs vanish. Here
+// the ULPs are those of the primitive's magnitude, which vanishes only for a microscopic object
+// at the origin; a fixed 2^-16 below 1/32 was 15 % of the size of a scene built at scale 1e-4
+// (acne and leaks, tests/hard). So the fixed offset is kept for (near-)denormal magnitudes.
+#define LUZ_OFFSET_ORIGIN 1e-30f
+#define LUZ_OFFSET_FLOAT_SCALE 1e-34f
 
 LUZ_INLINE real offset_component(real p, real n, real mag) {
     const real m = fmax(fabs(p), mag);

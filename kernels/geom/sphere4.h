@@ -1,7 +1,11 @@
-// Four spheres at once (one BVH leaf, structure of arrays): the stable quadratic of
-// geom/sphere.h evaluated lane by lane with 4-wide arithmetic. Every lane computes exactly what
-// sphere_intersect computes for that sphere (same operations in the same order, no contraction),
-// so the two agree bit for bit; the leaf test costs about one scalar test.
+// Ray/sphere intersection, four spheres at once (one BVH leaf, structure of arrays, a lane each),
+// with the numerically stable quadratic of Haines, Günther and Akenine-Möller, "Precision
+// Improvements for Ray/Sphere Intersection" (Ray Tracing Gems, ch. 7): the discriminant from the
+// perpendicular offset (not b² − 4ac), and the two roots as c/q and q/a so that neither suffers
+// cancellation. (The plain formula lost up to 2e-3 relative in t on grazing hits of tiny spheres
+// here.) A root is kept only beyond its own rounding error: a ray leaving the surface it starts
+// on (c ≈ 0) gets a spurious root of about δc/|q|, which this rejects — pbrt-v4 does the same
+// with interval arithmetic — so spawned rays need only a small origin offset (geom/offset.h).
 #pragma once
 
 #include "geom/vec.h"
@@ -18,12 +22,17 @@ LUZ_INLINE int sphere4_intersect(real4 cx, real4 cy, real4 cz, real4 r, real3 o,
     const real_mask4 lanes = lanes_below(count);
     const real_mask4 ok = (disc >= make_real4_s(0)) & lanes;
     if (lane_bits(ok) == 0) return 0;
-    const real4 c = ((fx * fx + fy * fy) + fz * fz) - r * r;
+    const real4 ff = (fx * fx + fy * fy) + fz * fz, rr = r * r;
+    const real4 c = ff - rr;
     const real4 q = -(b + copysign(sqrt(max(disc, make_real4_s(0)) * a), b));
     const real4 t0 = c / q, t1 = q * inv_a;
     const real4 tn = min(t0, t1), tf = max(t0, t1);
-    const real_mask4 near_ok = ok & (tn > make_real4_s(tmin)) & (tn < make_real4_s(tmax));
-    const real_mask4 far_ok = ok & (tf > make_real4_s(tmin)) & (tf < make_real4_s(tmax));
+    // c carries at most γ(8)·(|f|² + r²) (f's rounding, the dot product, r², the difference),
+    // hence c/q that over |q|; t1 = q/a is never near 0 when c is. Roots within it are not hits.
+    const real4 dt = LUZ_GAMMA(8) * (ff + rr) / fabs(q);
+    const real4 lo = max(make_real4_s(tmin), dt);
+    const real_mask4 near_ok = ok & (tn > lo) & (tn < make_real4_s(tmax));
+    const real_mask4 far_ok = ok & (tf > lo) & (tf < make_real4_s(tmax));
     *t4 = select(tf, tn, near_ok);
     return lane_bits(near_ok | far_ok);
 }

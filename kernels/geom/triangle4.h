@@ -1,8 +1,12 @@
-// Four triangles at once (one BVH leaf, structure of arrays): the watertight test of
-// geom/triangle.h (Woop, Benthin and Wald, JCGT 2013) lane by lane with 4-wide arithmetic. The
-// ray's permutation (kx, ky, kz) selects which coordinate array plays x, y and z, so it costs
-// nothing per triangle; every lane computes exactly what triangle_intersect computes for its
-// triangle (same operations, same order, no contraction): same hits, same t, still watertight.
+// Watertight ray/triangle intersection, four triangles at once (one BVH leaf, structure of
+// arrays, a lane each): Woop, Benthin and Wald, "Watertight Ray/Triangle Intersection", JCGT
+// 2(1), 2013. The ray is sheared so that it runs along +z; the three edge functions are
+// evaluated in that 2D frame, exactly antisymmetric for an edge two triangles share (hence no
+// ray slips through; FP contraction is off, compat.h, for that reason). The ray's permutation
+// (kx, ky, kz) selects which coordinate array plays x, y and z, so it costs nothing per
+// triangle. (pbrt-v4 also rejects hits within its bound on t's error, δt; for grazing rays that
+// bound exceeds the distance itself — det is tiny — and it dropped clearly valid far hits, so
+// spawned rays rely on the origin offset alone here, geom/offset.h.)
 #pragma once
 
 #include "geom/vec.h"

@@ -25,6 +25,9 @@ LUZ_INLINE real specular_term(int model, real ns, real3 n, real3 l, real3 v) {
         const real3 r = n * (2.0f * dot3(n, l)) - l;
         c = dot3(r, v);
     }
+    // max(0, c)^ns with 0^0 = 1, as pow() defines it (and the reference computes): with ns = 0
+    // the highlight is the constant Ks wherever the light is in front.
+    if (ns == 0.0f) return 1.0f;
     if (!(c > 0.0f)) return 0.0f;
     // c^ns as exp2(ns·log2 c): PoCL's pow() took 40 % of a render of SPD balls, exp2 and log2
     // a fraction of that. With c in (0, 1], ns·log2(c) <= 0, so no overflow for any ns (ns = 0

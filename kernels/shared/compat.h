@@ -39,6 +39,7 @@ typedef long4 real_mask4;  // what comparing two real4 gives
 #define as_real_bits(x) as_long(x)
 #define as_real(i) as_double(i)
 #define LUZ_PI M_PI
+#define LUZ_UNIT_ROUNDOFF 0x1p-53
 #else
 typedef float real;
 typedef float2 real2;
@@ -54,6 +55,7 @@ typedef int4 real_mask4;
 #define as_real_bits(x) as_int(x)
 #define as_real(i) as_float(i)
 #define LUZ_PI M_PI_F
+#define LUZ_UNIT_ROUNDOFF 0x1p-24f
 #endif
 #define make_real2(x, y) ((real2)((x), (y)))
 #define make_real3(x, y, z) ((real3)((x), (y), (z)))
@@ -82,6 +84,7 @@ typedef int real_bits;
 #define as_real_bits(x) as_int(x)
 #define as_real(i) as_float(i)
 #define LUZ_PI 3.14159265358979f
+#define LUZ_UNIT_ROUNDOFF 0x1p-24f
 #define make_real2 make_float2
 #define make_real3 make_float3
 #define make_real3_s make_float3_s
@@ -90,6 +93,9 @@ typedef int real_bits;
 typedef int4 real_mask4;
 #define r4_xyz f4_xyz
 #endif
+
+// Higham's γ(n) = n·u/(1 − n·u): the relative error bound of n roundings.
+#define LUZ_GAMMA(n) (((real)(n) * LUZ_UNIT_ROUNDOFF) / (1 - (real)(n) * LUZ_UNIT_ROUNDOFF))
 
 // The mask of lanes 0 .. n-1 (a leaf holds n <= 4 primitives).
 #if defined(__OPENCL_VERSION__) && defined(LUZ_DOUBLE)

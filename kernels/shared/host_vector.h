@@ -144,3 +144,4 @@ inline float4 select(float4 a, float4 b, int4 c) {
     return {c.x < 0 ? b.x : a.x, c.y < 0 ? b.y : a.y, c.z < 0 ? b.z : a.z, c.w < 0 ? b.w : a.w};
 }
 inline int4 operator<(int4 a, int4 b) { return {a.x < b.x ? -1 : 0, a.y < b.y ? -1 : 0, a.z < b.z ? -1 : 0, a.w < b.w ? -1 : 0}; }
+inline float4 fabs(float4 a) { return {std::fabs(a.x), std::fabs(a.y), std::fabs(a.z), std::fabs(a.w)}; }

@@ -147,7 +147,8 @@ typedef struct LuzGlobals {
     float cutoff;       // 0: off
     int root;           // BVH root node, -1 when the BVH is empty
     int opaque_shadows;
-    int pad[2];
+    int node_count;     // BVH nodes (the brute-force build visits every leaf of every node)
+    int pad;
 } LuzGlobals;
 
 // Ray counters by kind, summed per launch.

@@ -11,7 +11,7 @@ typedef struct Surface {
     real3 p;        // hit point
     real3 ng;       // geometric normal, unit, facing the incoming ray
     real3 ns;       // shading normal, unit, facing the incoming ray
-    real3 mag;      // magnitude of what p was computed from, per component (geom/offset.h)
+    real3 mag;      // the magnitude the spawned rays' offset is taken from (geom/offset.h)
     real2 uv;       // texture coordinates
     int material;
     bool entering;   // the ray met the geometric normal's front side (refraction: entering)
@@ -37,7 +37,7 @@ LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const Hit* h) {
         // times |d| plus that of o; the projection leaves only the error of the sphere itself.
         n = safe_normalize3(r->o + r->d * h->t - c);
         sf.p = c + n * sp.w;
-        sf.mag = fabs(c) + (real3)(sp.w);
+        sf.mag = fabs(c) + (real3)(sp.w);  // 4 ULPs: the sphere test also rejects roots at t ~ 0
         ns = n;
         sf.material = s->sphere_material[sf.index];
 #if LUZ_HAS_TEXTURES
@@ -54,7 +54,12 @@ LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const Hit* h) {
         real3 p0, p1, p2;
         triangle_at(s, sf.index, &p0, &p1, &p2);
         sf.p = p0 * b0 + p1 * h->u + p2 * h->v;
-        sf.mag = fmax(fabs(p0), fmax(fabs(p1), fabs(p2)));
+        // 16 ULPs of the vertices' largest coordinate, in every direction: a ray leaving the plane
+        // re-tests it with an error relative to all the coordinates (the shear mixes them; an
+        // axis-aligned pane at z = 0 has no z error of its own), and at a grazing angle far above
+        // the point's own (the triangle test keeps no t-error margin).
+        const real3 m3 = fmax(fabs(p0), fmax(fabs(p1), fabs(p2)));
+        sf.mag = (real3)(4 * fmax(m3.x, fmax(m3.y, m3.z)));
         n = safe_normalize3(cross3(p1 - p0, p2 - p0));
         ns = n;
         sf.material = sh->material;
@@ -82,7 +87,7 @@ LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const Hit* h) {
         const real4 base = R4(s->cones[sf.index].base), apex = R4(s->cones[sf.index].apex);
         sf.p = cone_surface(base, apex, r->o + r->d * h->t, &n);
         const real3 b = fabs(base.xyz);
-        sf.mag = (real3)(fmax(b.x, fmax(b.y, b.z)) + length3(apex.xyz - base.xyz) + fmax(base.w, apex.w));
+        sf.mag = (real3)(4 * (fmax(b.x, fmax(b.y, b.z)) + length3(apex.xyz - base.xyz) + fmax(base.w, apex.w)));
         ns = n;
         sf.material = s->cone_material[sf.index];
         sf.uv = make_real2(0.0f, h->v);
@@ -95,7 +100,9 @@ LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const Hit* h) {
         n = R3(pl->normal.xyz);
         const real3 p = r->o + r->d * h->t;
         sf.p = p - n * (dot3(n, p) - pl->normal.w);  // onto the plane
-        sf.mag = fabs(r->o) + fabs(sf.p);
+        // The projection leaves the error of <n, p> − w: 8 ULPs of p's largest coordinate.
+        const real3 ap = fabs(sf.p);
+        sf.mag = (real3)(2 * fmax(ap.x, fmax(ap.y, ap.z)));
         ns = n;
         sf.material = pl->material;
 #if LUZ_HAS_TEXTURES

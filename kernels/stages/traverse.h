@@ -215,6 +215,29 @@ LUZ_INLINE bool planes_intersect(const SceneData* s, const Ray* r, bool mask_act
     return any;
 }
 
+#ifdef LUZ_BRUTE_FORCE
+// Every leaf of every node, no box test: what the BVH saves, measured (KernelConfig::brute_force).
+LUZ_INLINE bool intersect_every_leaf(const SceneData* s, const Ray* r, bool mask_active, bool any, Hit* hit) {
+    hit->prim = LUZ_NO_HIT;
+    if (!ray_is_finite(r)) return false;
+    real tmax = r->tmax;
+    bool found = planes_intersect(s, r, mask_active, &tmax, hit);
+    if (found && any) return true;
+    TraversalRay tr = traversal_setup(r);
+    for (int n = 0; n < s->g.node_count; ++n)
+        for (int l = 0; l < 4; ++l) {
+            const int c = s->nodes[n].child[l];
+            if (c < 0 && leaf_intersect(s, r, &tr, ~c, mask_active, &tmax, hit)) {
+                found = true;
+                if (any) return true;
+            }
+        }
+    return found;
+}
+#define intersect_closest(s, r, mask_active, hit) intersect_every_leaf(s, r, mask_active, false, hit)
+#define intersect_any(s, r, mask_active, hit) intersect_every_leaf(s, r, mask_active, true, hit)
+#else
+
 // Closest hit in (tmin, tmax). `mask_active`: screen-door surfaces are skipped where dropped.
 // Ordered traversal: of the children a node's box test hits, the nearest is visited next and the
 // others wait on the stack with their distances (popped ones beyond the hit found since are
@@ -322,3 +345,4 @@ LUZ_INLINE bool intersect_any(const SceneData* s, const Ray* r, bool mask_active
         cur = stack_id[--sp];
     }
 }
+#endif  // LUZ_BRUTE_FORCE

@@ -3,9 +3,7 @@
 #include "geom/cone.h"
 #include "geom/offset.h"
 #include "geom/plane.h"
-#include "geom/sphere.h"
 #include "geom/sphere4.h"
-#include "geom/triangle.h"
 #include "geom/triangle4.h"
 #include "shade/directions.h"
 #include "shade/lighting.h"
@@ -21,6 +19,42 @@
 namespace {
 
 float3 f3(double x, double y, double z) { return make_float3(float(x), float(y), float(z)); }
+float lane(const float4& v, int i) { return (&v.x)[i]; }
+void set_lane(float4& v, int i, float x) { (&v.x)[i] = x; }
+
+// One sphere through the 4-wide test, in lane `at` of an otherwise unused block.
+bool sphere_intersect(float4 s, float3 o, float3 d, float a, float inv_a, float tmin, float tmax, float* t, int at = 0) {
+    float4 c[4] = {make_float4_s(9), make_float4_s(9), make_float4_s(9), make_float4_s(1)};
+    set_lane(c[0], at, s.x);
+    set_lane(c[1], at, s.y);
+    set_lane(c[2], at, s.z);
+    set_lane(c[3], at, s.w);
+    float4 t4;
+    const int bits = sphere4_intersect(c[0], c[1], c[2], c[3], o, d, a, inv_a, tmin, tmax, at + 1, &t4);
+    if (!(bits & (1 << at))) return false;
+    *t = lane(t4, at);
+    return true;
+}
+
+// One triangle through the 4-wide test, in lane `at`.
+bool triangle_intersect(float3 o, float3 d, float3 p0, float3 p1, float3 p2, float tmin, float tmax, float* t, float* b1,
+                        float* b2, int at = 0) {
+    float4 v0[3], v1[3], v2[3];
+    for (int k = 0; k < 3; ++k) {
+        v0[k] = v1[k] = v2[k] = make_float4_s(0);
+        set_lane(v0[k], at, (&p0.x)[k]);
+        set_lane(v1[k], at, (&p1.x)[k]);
+        set_lane(v2[k], at, (&p2.x)[k]);
+    }
+    const TriangleRay4 r = triangle4_ray_setup(o, d);
+    float4 t4, u4, w4;
+    const int bits = triangle4_intersect(&r, v0, v1, v2, tmin, tmax, at + 1, &t4, &u4, &w4);
+    if (!(bits & (1 << at))) return false;
+    *t = lane(t4, at);
+    *b1 = lane(u4, at);
+    *b2 = lane(w4, at);
+    return true;
+}
 
 // ---- spheres --------------------------------------------------------------------------------
 
@@ -80,15 +114,14 @@ INSTANTIATE_TEST_SUITE_P(Scales, KernelSphereScale,
 TEST(KernelTriangle, BarycentricsAndT) {
     const float3 p0 = f3(0, 0, 0), p1 = f3(1, 0, 0), p2 = f3(0, 1, 0);
     const float3 d = f3(0, 0, -1);
-    const TriangleRay r = triangle_ray_setup(d);
     float t, b1, b2;
-    ASSERT_TRUE(triangle_intersect(&r, f3(0.25, 0.5, 2), p0, p1, p2, 0.0f, INFINITY, &t, &b1, &b2));
+    ASSERT_TRUE(triangle_intersect(f3(0.25, 0.5, 2), d, p0, p1, p2, 0.0f, INFINITY, &t, &b1, &b2));
     EXPECT_FLOAT_EQ(t, 2.0f);
     EXPECT_FLOAT_EQ(b1, 0.25f);
     EXPECT_FLOAT_EQ(b2, 0.5f);
-    EXPECT_FALSE(triangle_intersect(&r, f3(0.75, 0.5, 2), p0, p1, p2, 0.0f, INFINITY, &t, &b1, &b2));
-    // Both windings are hit (two-sided).
-    ASSERT_TRUE(triangle_intersect(&r, f3(0.25, 0.5, 2), p0, p2, p1, 0.0f, INFINITY, &t, &b1, &b2));
+    EXPECT_FALSE(triangle_intersect(f3(0.75, 0.5, 2), d, p0, p1, p2, 0.0f, INFINITY, &t, &b1, &b2));
+    // Both windings are hit (two-sided), in any lane.
+    ASSERT_TRUE(triangle_intersect(f3(0.25, 0.5, 2), d, p0, p2, p1, 0.0f, INFINITY, &t, &b1, &b2, 3));
 }
 
 // An octahedron: 6 vertices, 8 faces sharing edges and vertices.
@@ -120,11 +153,10 @@ TEST(KernelTriangle, WatertightThroughSharedEdgesAndVertices) {
         for (const float3& target : targets) {
             const float3 o = f3(cx, 0, 0);
             const float3 d = target - o;
-            const TriangleRay r = triangle_ray_setup(d);
             bool hit = false;
             for (const auto& t : tris) {
                 float tt, b1, b2;
-                if (triangle_intersect(&r, o, t[0], t[1], t[2], 0.0f, INFINITY, &tt, &b1, &b2)) hit = true;
+                if (triangle_intersect(o, d, t[0], t[1], t[2], 0.0f, INFINITY, &tt, &b1, &b2)) hit = true;
             }
             escaped += hit ? 0 : 1;
         }
@@ -133,13 +165,10 @@ TEST(KernelTriangle, WatertightThroughSharedEdgesAndVertices) {
 }
 
 // ---- four at once ----------------------------------------------------------------------------
-// The SIMD leaf tests must compute, lane by lane, exactly what the scalar tests compute: same
-// hits, bit-identical t (and barycentrics), for every leaf size 1..4.
+// A primitive gives the same answer, to the bit, in whichever lane of a block it sits, whatever
+// the other lanes hold; lanes past the leaf's count never report.
 
-float lane(const float4& v, int i) { return (&v.x)[i]; }
-float4 lanes4(float a, float b, float c, float d) { return make_float4(a, b, c, d); }
-
-TEST(KernelSphere4, AgreesWithTheScalarTestBitForBit) {
+TEST(KernelSphere4, LanesAreIndependentAndCountMasks) {
     std::mt19937 rng(21);
     std::uniform_real_distribution<float> pos(-3.0f, 3.0f), rad(0.05f, 1.5f);
     std::normal_distribution<float> g;
@@ -148,21 +177,20 @@ TEST(KernelSphere4, AgreesWithTheScalarTestBitForBit) {
         float4 sph[4];
         for (auto& s : sph) s = make_float4(pos(rng), pos(rng), pos(rng), rad(rng));
         const float3 o = make_float3(pos(rng) * 3, pos(rng) * 3, pos(rng) * 3);
-        // Aimed near sphere 0 (grazing ones included), sometimes anywhere.
         const float3 aim = f4_xyz(sph[0]) + make_float3(g(rng), g(rng), g(rng)) * (0.6f * sph[0].w);
         const float3 d = trial % 4 == 3 ? normalize(make_float3(g(rng), g(rng), g(rng))) : normalize(aim - o);
         const float a = dot3(d, d), inv = 1.0f / a;
         const int count = 1 + trial % 4;
+        float4 c[4];
+        for (int k = 0; k < 4; ++k) c[k] = make_float4((&sph[0].x)[k], (&sph[1].x)[k], (&sph[2].x)[k], (&sph[3].x)[k]);
         float4 t4;
-        const int bits = sphere4_intersect(lanes4(sph[0].x, sph[1].x, sph[2].x, sph[3].x), lanes4(sph[0].y, sph[1].y, sph[2].y, sph[3].y),
-                                           lanes4(sph[0].z, sph[1].z, sph[2].z, sph[3].z), lanes4(sph[0].w, sph[1].w, sph[2].w, sph[3].w),
-                                           o, d, a, inv, 0.0f, INFINITY, count, &t4);
+        const int bits = sphere4_intersect(c[0], c[1], c[2], c[3], o, d, a, inv, 0.0f, INFINITY, count, &t4);
         for (int i = 0; i < 4; ++i) {
             float t = 0;
-            const bool scalar = i < count && sphere_intersect(sph[i], o, d, a, inv, 0.0f, INFINITY, &t);
-            ASSERT_EQ(bool(bits & (1 << i)), scalar) << "trial " << trial << " lane " << i;
-            if (scalar) {
-                ASSERT_EQ(lane(t4, i), t) << "trial " << trial << " lane " << i;
+            const bool alone = sphere_intersect(sph[i], o, d, a, inv, 0.0f, INFINITY, &t, 3 - i);
+            ASSERT_EQ(bool(bits & (1 << i)), alone && i < count) << "trial " << trial << " lane " << i;
+            if (alone && i < count) {
+                ASSERT_EQ(lane(t4, i), t);
                 ++hits;
             }
         }
@@ -170,7 +198,7 @@ TEST(KernelSphere4, AgreesWithTheScalarTestBitForBit) {
     EXPECT_GT(hits, 5000);
 }
 
-TEST(KernelTriangle4, AgreesWithTheScalarTestBitForBit) {
+TEST(KernelTriangle4, LanesAreIndependentAndCountMasks) {
     std::mt19937 rng(22);
     std::uniform_real_distribution<float> pos(-2.0f, 2.0f);
     std::normal_distribution<float> g;
@@ -179,7 +207,7 @@ TEST(KernelTriangle4, AgreesWithTheScalarTestBitForBit) {
         float3 v[4][3];
         for (auto& tri : v)
             for (auto& p : tri) p = make_float3(pos(rng), pos(rng), pos(rng));
-        // Some rays aimed exactly at a vertex or an edge midpoint of triangle 0.
+        // Rays aimed inside triangle 0, exactly at a vertex or at an edge midpoint, or anywhere.
         const float3 o = make_float3(pos(rng) * 4, pos(rng) * 4, pos(rng) * 4);
         float3 target = v[0][0] * 0.2f + v[0][1] * 0.3f + v[0][2] * 0.5f;
         if (trial % 3 == 1) target = v[0][1];
@@ -188,20 +216,19 @@ TEST(KernelTriangle4, AgreesWithTheScalarTestBitForBit) {
         const int count = 1 + trial % 4;
         float4 p0[3], p1[3], p2[3];
         for (int k = 0; k < 3; ++k) {
-            auto c = [&](int tri, int vert) { const float3& p = v[tri][vert]; return k == 0 ? p.x : k == 1 ? p.y : p.z; };
-            p0[k] = lanes4(c(0, 0), c(1, 0), c(2, 0), c(3, 0));
-            p1[k] = lanes4(c(0, 1), c(1, 1), c(2, 1), c(3, 1));
-            p2[k] = lanes4(c(0, 2), c(1, 2), c(2, 2), c(3, 2));
+            auto c = [&](int tri, int vert) { return (&v[tri][vert].x)[k]; };
+            p0[k] = make_float4(c(0, 0), c(1, 0), c(2, 0), c(3, 0));
+            p1[k] = make_float4(c(0, 1), c(1, 1), c(2, 1), c(3, 1));
+            p2[k] = make_float4(c(0, 2), c(1, 2), c(2, 2), c(3, 2));
         }
         const TriangleRay4 r4 = triangle4_ray_setup(o, d);
-        const TriangleRay r1 = triangle_ray_setup(d);
         float4 t4, b14, b24;
         const int bits = triangle4_intersect(&r4, p0, p1, p2, 0.0f, INFINITY, count, &t4, &b14, &b24);
         for (int i = 0; i < 4; ++i) {
             float t = 0, b1 = 0, b2 = 0;
-            const bool scalar = i < count && triangle_intersect(&r1, o, v[i][0], v[i][1], v[i][2], 0.0f, INFINITY, &t, &b1, &b2);
-            ASSERT_EQ(bool(bits & (1 << i)), scalar) << "trial " << trial << " lane " << i;
-            if (scalar) {
+            const bool alone = triangle_intersect(o, d, v[i][0], v[i][1], v[i][2], 0.0f, INFINITY, &t, &b1, &b2, 3 - i);
+            ASSERT_EQ(bool(bits & (1 << i)), alone && i < count) << "trial " << trial << " lane " << i;
+            if (alone && i < count) {
                 ASSERT_EQ(lane(t4, i), t);
                 ASSERT_EQ(lane(b14, i), b1);
                 ASSERT_EQ(lane(b24, i), b2);
@@ -210,6 +237,31 @@ TEST(KernelTriangle4, AgreesWithTheScalarTestBitForBit) {
         }
     }
     EXPECT_GT(hits, 5000);
+}
+
+TEST(KernelTriangle4, ARayLeavingItsOwnTriangleNeverHitsIt) {
+    // Origins on large triangles far from the origin (points from barycentrics, as the kernels
+    // compute them), offset as the kernels offset them (spawn_origin with the triangle's
+    // magnitude), directions into the half space they leave to, grazing ones included: no re-hit.
+    std::mt19937 rng(23);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f), big(-1e4f, 1e4f);
+    std::normal_distribution<float> g;
+    int rehits = 0;
+    for (int i = 0; i < 100000; ++i) {
+        const float3 c = make_float3(big(rng), big(rng), big(rng));
+        const float3 p0 = c + make_float3(g(rng), g(rng), g(rng)) * 50.0f, p1 = c + make_float3(g(rng), g(rng), g(rng)) * 50.0f,
+                     p2 = c + make_float3(g(rng), g(rng), g(rng)) * 50.0f;
+        float b1 = u(rng), b2 = u(rng);
+        if (b1 + b2 > 1) b1 = 1 - b1, b2 = 1 - b2;
+        const float3 p = p0 * (1 - b1 - b2) + p1 * b1 + p2 * b2;
+        const float3 n = normalize(cross3(p1 - p0, p2 - p0));
+        float3 d = normalize(make_float3(g(rng), g(rng), g(rng)));
+        const float3 m3 = fmax(fabs(p0), fmax(fabs(p1), fabs(p2)));
+        const float3 mag = make_float3_s(4.0f * fmax(m3.x, fmax(m3.y, m3.z)));  // as stages/surface.h
+        float t, c1, c2;
+        if (triangle_intersect(spawn_origin(p, n, mag, d), d, p0, p1, p2, 0.0f, INFINITY, &t, &c1, &c2)) ++rehits;
+    }
+    EXPECT_EQ(rehits, 0);
 }
 
 // ---- cones ----------------------------------------------------------------------------------
@@ -262,8 +314,10 @@ TEST_P(KernelOffset, ReflectedRaysNeverReHitTheirSphere) {
         float t2;
         const float3 mag = fabs(f4_xyz(s)) + make_float3_s(s.w);
         if (sphere_intersect(s, offset_ray_origin(p, n, mag), out, 1.0f, 1.0f, 0.0f, INFINITY, &t2)) ++rehits;
-        // Going inwards (a refracted ray), the far side must be hit, not the near one again.
-        if (sphere_intersect(s, offset_ray_origin(p, -n, mag), -out, 1.0f, 1.0f, 0.0f, INFINITY, &t2) && t2 < 1e-3f * s.w) ++rehits;
+        // Going inwards (a refracted ray), the far side must be hit, at about the chord length
+        // 2r·cos θ, not the near side again at t ~ 0.
+        const float chord = 2.0f * s.w * dot3(out, n);
+        if (sphere_intersect(s, offset_ray_origin(p, -n, mag), -out, 1.0f, 1.0f, 0.0f, INFINITY, &t2) && t2 < 0.5f * chord) ++rehits;
     }
     EXPECT_EQ(rehits, 0);
 }

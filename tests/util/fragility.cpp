@@ -50,18 +50,19 @@ void across(const V3& d, V3& a, V3& b) {
     b = glm::cross(d, a);
 }
 
-// The kernels' spawned-ray offset (kernels/geom/offset.h): per coordinate 16 ulps of the
-// magnitude (an ulp is at most 2u of it), or 2^-16 where the coordinate and its magnitude are
-// below 1/32 (points near a coordinate plane, at any scale).
+// The kernels' spawned-ray offset (kernels/geom/offset.h): per coordinate 4 ulps of the
+// magnitude (an ulp is at most 2u of it), or 1e-34 where the magnitude is below 1e-30; the
+// magnitude is the primitive's scaled per kind (kernel_magnitude_scale).
 double kernel_offset(const V3& p, double magnitude) {
     double sum = 0;
     for (int i = 0; i < 3; ++i) {
         const double m = std::max(std::fabs(p[i]), magnitude);
-        const double o = m < 1.0 / 32 ? 1.0 / 65536 : 32.0 * u * m;
+        const double o = m < 1e-30 ? 1e-34 : 8.0 * u * m;
         sum += o * o;
     }
     return std::sqrt(sum);
 }
+
 
 // The kernels' camera direction against the reference's (test_stages.cpp derives and checks it).
 constexpr double kCameraAlpha = gamma(12);
@@ -81,6 +82,23 @@ struct FragilityProbe::Impl {
     Scene scene;
     ref::Renderer<double> ref;
     std::vector<ref::LightPoint<double>> lights;
+    // The magnitude kernels/stages/surface.h offsets a hit's spawned rays by (its `mag`, the
+    // largest of its components): a sphere's |c| + r, 4× a triangle's largest vertex coordinate,
+    // 4× a cone's size and position, 2× a plane point's largest coordinate.
+    double offset_magnitude(const RefHit& hit) const {
+        const std::size_t i = static_cast<std::size_t>(hit.index);
+        switch (hit.kind) {
+        case ref::Kind::Sphere: return max_abs(scene.spheres[i].centre) + scene.spheres[i].radius;
+        case ref::Kind::Triangle: return 4 * std::max({max_abs(tris[i].p[0]), max_abs(tris[i].p[1]), max_abs(tris[i].p[2])});
+        case ref::Kind::Cone: {
+            const Cone& c = scene.cones[i];
+            return 4 * (max_abs(c.base) + glm::length(c.apex - c.base) + std::max(c.base_radius, c.apex_radius));
+        }
+        case ref::Kind::Plane: return 2 * max_abs(hit.point);
+        }
+        return max_abs(hit.point);
+    }
+
     struct Tri {
         V3 p[3];
         V3 n[3];
@@ -266,7 +284,7 @@ struct FragilityProbe::Impl {
                 }
                 if (!(ndotl > 0)) continue;
                 const double eps_t = eps_point + gamma(2) * (mag + (lp.at_infinity ? 0.0 : max_abs(lp.position)));
-                const double lift = options.explain_kernel_offset ? kernel_offset(p, mag) : necessary_offset(mag);
+                const double lift = options.explain_kernel_offset ? kernel_offset(p, offset_magnitude(hit)) : necessary_offset(mag);
                 const Verdict v = shadow(p, error, hit.geometric_normal, lp, eps_t, lift, px, py, depth);
                 if (v.fragile()) return v;
             }
@@ -357,6 +375,7 @@ struct FragilityProbe::Impl {
         // The magnitude the kernels offset spawned rays by (surface_at's `mag`: the primitive's
         // coordinates; a sphere's |c| + r), and that the normal's rounding is relative to.
         const double hit_magnitude = max_abs(hit.point) + (hit.kind == ref::Kind::Sphere ? scene.spheres[static_cast<std::size_t>(hit.index)].radius : 0.0);
+
         const double eps_p = (e.eps + e.alpha * hit.t) / std::max(cos_theta, 1e-12) + gamma(16) * hit.t + gamma(2) * max_abs(hit.point);
         double curvature = 0;
         const double size = size_of(hit, &curvature);
@@ -386,7 +405,7 @@ struct FragilityProbe::Impl {
             }
             cos_r = std::sqrt(std::max(k, 0.0));
         }
-        const double eps_child = eps_p + (options.explain_kernel_offset ? kernel_offset(hit.point, hit_magnitude) : necessary_offset(hit_magnitude));
+        const double eps_child = eps_p + (options.explain_kernel_offset ? kernel_offset(hit.point, offset_magnitude(hit)) : necessary_offset(hit_magnitude));
         auto follow = [&](const std::optional<ref::SecondaryRay<double>>& child, double alpha_child) -> Verdict {
             if (!child) return {};
             const Color acc = weight * child->weight;

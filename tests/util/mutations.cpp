@@ -15,7 +15,7 @@ const std::vector<Mutation>& mutations() {
          "every light evaluated as light 0"},
         {"attenuation", "shade/lighting.h", "a.z * d * d;", "a.z * d;", "seed/04-attenuation",
          "the quadratic attenuation term linear in d"},
-        {"no_offset", "geom/offset.h", "#define LUZ_OFFSET_INT_SCALE 16.0f", "#define LUZ_OFFSET_INT_SCALE 0.0f", "seed/02-diffuse",
+        {"no_offset", "geom/offset.h", "#define LUZ_OFFSET_INT_SCALE 4.0f", "#define LUZ_OFFSET_INT_SCALE 0.0f", "seed/02-diffuse",
          "spawned rays not offset (shadow acne)"},
         {"checker_parity", "shade/texture.h", "return parity ? R3(f4_xyz(tex->colour_b)) : R3(f4_xyz(tex->colour_a));",
          "return parity ? R3(f4_xyz(tex->colour_a)) : R3(f4_xyz(tex->colour_b));", "seed/13-textures", "the checker's colours swapped"},
