@@ -39,5 +39,11 @@ add_executable(luz
   cli/scene_options.cpp
   cli/verify_command.cpp
 )
-target_link_libraries(luz PRIVATE luz_engine luz_reference nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(luz PRIVATE luz_engine luz_reference luz_verify nlohmann_json::nlohmann_json CLI11::CLI11)
 set_target_properties(luz PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# luz_verify: what `luz verify` and the cross-check tests judge kernel images by: the fragility
+# probe (which samples float rounding may legitimately change), on top of the reference.
+add_library(luz_verify STATIC verify/fragility.cpp)
+target_include_directories(luz_verify PUBLIC ${PROJECT_SOURCE_DIR}/host ${PROJECT_SOURCE_DIR} PRIVATE ${PROJECT_SOURCE_DIR}/reference)
+target_link_libraries(luz_verify PUBLIC luz_reference luz_scene)

@@ -1,6 +1,14 @@
 // luz verify [SCENE] [--device SPEC] [--pixels N]: renders with the kernels on the chosen device,
 // re-renders a seeded random sample of pixels with the double-precision reference, and judges
 // the difference: a one-command check of an OpenCL driver (or of a change to the kernels).
+//
+// The verdict (docs/crosscheck.md, "luz verify"): a float kernel legitimately differs from the
+// double reference where a decision of the pixel's ray tree lies within float rounding of its
+// boundary (a silhouette, an edge, a shadow edge, the total-internal-reflection boundary: the
+// fragility probe finds these). So verify FAILS when a sampled pixel over 1/255 has no such
+// decision (an unexplained difference), or when the PSNR over the non-fragile sampled pixels
+// misses 60 dB (50 dB with refraction); a sample PSNR alone failed correct kernels on seeds
+// where one legitimately flipped edge pixel was drawn.
 #include "cli/commands.h"
 #include "cli/scene_options.h"
 
@@ -9,6 +17,7 @@
 #include "image/metrics.h"
 #include "reference/reference.h"
 #include "render/renderer.h"
+#include "verify/fragility.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -26,7 +35,6 @@ struct VerifyCommand {
     int pixels = 1000;
     unsigned seed = 1;
     double min_psnr = 0.0;  // 0: 60 dB, or 50 dB when the scene refracts
-    double max_fraction_over = 0.01;
     int worst = 5;
 };
 
@@ -34,6 +42,7 @@ struct PixelError {
     int x, y;
     double error;
     float kernel[3], reference[3];
+    Verdict why;  // for pixels over 1/255: the fragile decision that explains them, if any
 };
 
 int run(const VerifyCommand& c) {
@@ -67,40 +76,60 @@ int run(const VerifyCommand& c) {
     }
 
     const auto t = std::chrono::steady_clock::now();
-    ref::Renderer<double> reference(scene);
-    ErrorAccumulator acc;
+    const FragilityProbe probe(scene);
+    const ref::Renderer<double>& reference = probe.reference();
+    ErrorAccumulator all, robust;  // every sampled pixel; the non-fragile ones
     std::vector<PixelError> errors;
+    std::size_t fragile = 0, unexplained = 0;
     for (std::size_t i : chosen) {
         const int x = static_cast<int>(i % static_cast<std::size_t>(w)), y = static_cast<int>(i / static_cast<std::size_t>(w));
         const Color r = reference.render_pixel(x, y);
         const float rf[3] = {static_cast<float>(r.r), static_cast<float>(r.g), static_cast<float>(r.b)};
         const float* k = image.pixel(x, y);
-        acc.add(x, y, k, rf);
+        all.add(x, y, k, rf);
         double e = 0;
         for (int ch = 0; ch < 3; ++ch) e = std::max(e, std::fabs(static_cast<double>(k[ch]) - rf[ch]));
-        errors.push_back(PixelError{x, y, e, {k[0], k[1], k[2]}, {rf[0], rf[1], rf[2]}});
+        PixelError pe{x, y, e, {k[0], k[1], k[2]}, {rf[0], rf[1], rf[2]}, {}};
+        pe.why = probe.pixel(x, y);
+        if (pe.why.fragile()) {
+            ++fragile;
+        } else {
+            robust.add(x, y, k, rf);
+            if (!(e <= 1.0 / 255.0)) ++unexplained;  // NaN counts as unexplained
+        }
+        errors.push_back(pe);
     }
     const double reference_seconds = seconds_since(t);
-    const ErrorMetrics m = acc.result();
+    const ErrorMetrics m = all.result(), mr = robust.result();
     std::sort(errors.begin(), errors.end(), [](const PixelError& a, const PixelError& b) { return a.error > b.error; });
 
-    const bool pass = m.non_finite == 0 && stats.bad_samples == 0 && m.psnr >= min_psnr && m.fraction_over <= c.max_fraction_over;
+    const bool pass = m.non_finite == 0 && stats.bad_samples == 0 && unexplained == 0 && mr.psnr >= min_psnr;
+    // A bug that changes a fraction f of the pixels escapes a sample of n with probability
+    // (1 − f)^n: the smallest f caught 99 % of the time.
+    const double caught = 1.0 - std::pow(0.01, 1.0 / static_cast<double>(n));
     std::cout << "scene: " << scene.source << " (" << w << "x" << h << ")\n";
     std::cout << "device: " << ctx.device_info().name << " (" << ctx.device_info().platform_name << ", driver "
               << ctx.device_info().driver_version << ")\n";
     std::cout << "kernels: " << stats.render_seconds << " s; reference: " << n << " pixels in " << reference_seconds << " s\n";
     std::printf("max abs error: %.3g at (%d, %d)\n", m.max_abs, m.worst_x, m.worst_y);
-    std::printf("RMSE: %.3g  PSNR: %.1f dB (threshold %.0f dB)\n", m.rmse, m.psnr, min_psnr);
-    std::printf("pixels over 1/255: %.2f%% (threshold %.2f%%)\n", 100.0 * m.fraction_over, 100.0 * c.max_fraction_over);
+    std::printf("RMSE: %.3g  PSNR: %.1f dB over the sample; %.1f dB over its %zu non-fragile pixels (threshold %.0f dB)\n",
+                m.rmse, m.psnr, mr.psnr, n - fragile, min_psnr);
+    std::printf("pixels over 1/255: %.2f%%; fragile (a decision within float rounding of its boundary): %zu; "
+                "over 1/255 and not fragile: %zu (must be 0)\n",
+                100.0 * m.fraction_over, fragile, unexplained);
     if (m.non_finite || stats.bad_samples)
         std::printf("non-finite: %zu sampled pixels, %llu kernel samples\n", m.non_finite,
                     static_cast<unsigned long long>(stats.bad_samples));
     std::printf("worst pixels (kernel vs reference):\n");
     for (int i = 0; i < c.worst && i < static_cast<int>(errors.size()); ++i) {
         const PixelError& e = errors[static_cast<std::size_t>(i)];
-        std::printf("  (%d, %d) error %.3g: kernel %.5f %.5f %.5f, reference %.5f %.5f %.5f\n", e.x, e.y, e.error, e.kernel[0],
-                    e.kernel[1], e.kernel[2], e.reference[0], e.reference[1], e.reference[2]);
+        std::printf("  (%d, %d) error %.3g: kernel %.5f %.5f %.5f, reference %.5f %.5f %.5f%s%s\n", e.x, e.y, e.error, e.kernel[0],
+                    e.kernel[1], e.kernel[2], e.reference[0], e.reference[1], e.reference[2],
+                    e.why.fragile() ? " — fragile: " : (e.error > 1.0 / 255.0 ? " — UNEXPLAINED" : ""),
+                    e.why.fragile() ? (std::string(cause_name(e.why.cause)) + ", " + e.why.detail).c_str() : "");
     }
+    std::printf("a bug changing more than %.2f%% of the pixels fails this check 99%% of the time (--pixels raises it)\n",
+                100.0 * caught);
     std::cout << (pass ? "PASS" : "FAIL") << '\n';
     return pass ? 0 : 3;
 }
@@ -116,7 +145,6 @@ void add_verify_command(CLI::App& app) {
         ->capture_default_str();
     cmd->add_option("--seed", c->seed, "Seed of the pixel sample")->capture_default_str();
     cmd->add_option("--min-psnr", c->min_psnr, "PSNR threshold in dB (default 60, or 50 when the scene refracts)");
-    cmd->add_option("--max-over", c->max_fraction_over, "Largest fraction of pixels allowed over 1/255")->capture_default_str();
     cmd->add_option("--worst", c->worst, "How many of the worst pixels to list")->capture_default_str();
     cmd->callback([c] { exit_code() = run(*c); });
 }

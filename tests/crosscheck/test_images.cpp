@@ -5,7 +5,7 @@
 //   - no NaN or Inf in either film, no bad kernel sample, no invalid reference sample;
 //   - PSNR over the image >= the target (60 dB, 50 dB with refraction) or the scene's stated
 //     threshold, and the fraction of pixels over 1/255 within the scene's bound;
-//   - every pixel over 1/255 is *fragile* (tests/util/fragility.h): its reference ray tree has a
+//   - every pixel over 1/255 is *fragile* (host/verify/fragility.h): its reference ray tree has a
 //     decision within the float kernels' derived error of its boundary. A pixel over 1/255 that
 //     is not is a kernel bug, whatever the metrics say;
 //   - ray counts: eye and eye_hit identical; shadow, reflected and refracted identical for every

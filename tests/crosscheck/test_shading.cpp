@@ -17,7 +17,7 @@
 #include "stage_scenes.h"
 
 #include "util/device.h"
-#include "util/fragility.h"
+#include "verify/fragility.h"
 #include "util/rays.h"
 #include "util/stages.h"
 
@@ -218,7 +218,7 @@ TEST_P(ShadingCrossCheck, ShadeStageAgreesOnIdenticalHits) {
     const Scene scene = feature_scene(GetParam());
     const KernelRenderer kr(test::test_device(), scene, test::test_settings());
     const test::StageRunner st(kr);
-    const test::FragilityProbe probe(scene);
+    const FragilityProbe probe(scene);
     const ref::Renderer<double>& rd = probe.reference();
     std::vector<ref::LightPoint<double>> lights;
     for (const Light& l : scene.lights)
@@ -250,11 +250,11 @@ TEST_P(ShadingCrossCheck, ShadeStageAgreesOnIdenticalHits) {
             const std::optional<ref::Hit<double>> h = rd.intersect(ray, x, y);
             if (!h) continue;
             Sample s{ray, *h, x, y, false, Color(0.0), 0, 0.0};
-            const test::Verdict v = probe.sample(x + 0.5, y + 0.5, x, y, 1);
+            const Verdict v = probe.sample(x + 0.5, y + 0.5, x, y, 1);
             s.fragile = v.fragile();
             if (s.fragile) {
                 ++fragile;
-                ++causes[test::cause_name(v.cause)];
+                ++causes[cause_name(v.cause)];
             }
             ref::RayCounts counts;
             s.colour = rd.shade_local(ray, *h, x, y, &counts);

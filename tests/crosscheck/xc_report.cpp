@@ -54,7 +54,7 @@ std::size_t over_count(const ErrorMetrics& m) { return static_cast<std::size_t>(
 
 // The share of work-items with a fragile decision, over a seeded sample of n.
 double fragile_share(const Scene& scene, int n) {
-    const test::FragilityProbe probe(scene);
+    const FragilityProbe probe(scene);
     const bool corners = scene.camera.sampling == PixelSampling::SpdCorners;
     const int sw = scene.camera.width + (corners ? 1 : 0), sh = scene.camera.height + (corners ? 1 : 0);
     std::uint64_t state = 12345;

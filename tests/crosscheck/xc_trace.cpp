@@ -11,7 +11,7 @@
 // SCENE is a path (relative to LUZ_SOURCE_DIR unless absolute).
 #include "reference/reference.h"
 #include "util/device.h"
-#include "util/fragility.h"
+#include "verify/fragility.h"
 #include "util/scenes.h"
 #include "util/stages.h"
 
@@ -75,7 +75,7 @@ struct Counts {
 int counts_command(const Scene& scene) {
     const KernelRenderer kr(test::test_device(), scene, test::test_settings());
     const test::StageRunner st(kr);
-    const test::FragilityProbe probe(scene);
+    const FragilityProbe probe(scene);
     const ref::Renderer<double>& rd = probe.reference();
     const int sw = st.sample_width(), sh = st.sample_height();
     int explained = 0;
@@ -94,12 +94,12 @@ int counts_command(const Scene& scene) {
             rtotal.eye_hit += r.eye_hit; rtotal.shadow += r.shadow; rtotal.reflected += r.reflected; rtotal.refracted += r.refracted;
             if (kc == r) continue;
             ++differing;
-            const test::Verdict v = probe.work_item(x, y);
+            const Verdict v = probe.work_item(x, y);
             if (v.fragile()) ++explained;
             std::printf("sample (%d, %d): kernel eye_hit %llu shadow %llu reflected %llu refracted %llu | reference %llu %llu %llu %llu | %s at depth %d: %s\n", x,
                         y, (unsigned long long)kc.eye_hit, (unsigned long long)kc.shadow, (unsigned long long)kc.reflected,
                         (unsigned long long)kc.refracted, (unsigned long long)r.eye_hit, (unsigned long long)r.shadow,
-                        (unsigned long long)r.reflected, (unsigned long long)r.refracted, test::cause_name(v.cause), v.depth, v.detail.c_str());
+                        (unsigned long long)r.reflected, (unsigned long long)r.refracted, cause_name(v.cause), v.depth, v.detail.c_str());
         }
     std::printf("%d samples differ, %d of them fragile; totals kernel %llu %llu %llu %llu, reference %llu %llu %llu %llu\n", differing, explained,
                 (unsigned long long)ktotal.eye_hit, (unsigned long long)ktotal.shadow, (unsigned long long)ktotal.reflected,
@@ -110,7 +110,7 @@ int counts_command(const Scene& scene) {
 
 // The fraction of work-items that are fragile, over a seeded sample of n of them, by cause.
 int fragile_command(const Scene& scene, int n) {
-    const test::FragilityProbe probe(scene);
+    const FragilityProbe probe(scene);
     const int sw = scene.camera.sampling == PixelSampling::SpdCorners ? scene.camera.width + 1 : scene.camera.width;
     const int sh = scene.camera.sampling == PixelSampling::SpdCorners ? scene.camera.height + 1 : scene.camera.height;
     std::uint64_t state = 12345;
@@ -121,11 +121,11 @@ int fragile_command(const Scene& scene, int n) {
         const int x = static_cast<int>((state >> 33) % static_cast<std::uint64_t>(sw));
         state = state * 6364136223846793005ull + 1442695040888963407ull;
         const int y = static_cast<int>((state >> 33) % static_cast<std::uint64_t>(sh));
-        const test::Verdict v = probe.work_item(x, y);
+        const Verdict v = probe.work_item(x, y);
         if (v.fragile()) {
-            if (fragile < 8) std::printf("  (%d, %d) %s at depth %d: %s\n", x, y, test::cause_name(v.cause), v.depth, v.detail.c_str());
+            if (fragile < 8) std::printf("  (%d, %d) %s at depth %d: %s\n", x, y, cause_name(v.cause), v.depth, v.detail.c_str());
             ++fragile;
-            ++causes[test::cause_name(v.cause)];
+            ++causes[cause_name(v.cause)];
         }
     }
     std::printf("%d of %d work-items fragile (%.3f %%)\n", fragile, n, 100.0 * fragile / n);

@@ -4,14 +4,14 @@
 // does) for many seeds, and reports how often each candidate verdict passes:
 //   current:   sample PSNR >= 60 dB (50 with refraction) and <= 1 % of the sample over 1/255;
 //   trimmed:   the same PSNR over the sample without its worst 1 % of pixels, <= 1 % over;
-//   explained: every sampled pixel over 1/255 is fragile (tests/util/fragility.h), and the PSNR
+//   explained: every sampled pixel over 1/255 is fragile (host/verify/fragility.h), and the PSNR
 //              over the sample's other pixels meets the target.
 // It does the same for kernels broken on purpose (tests/util/mutations.h), each on the scene
 // where its bug shows: a good verdict passes every correct run and fails every broken one.
 // Usage: xc_verify_study [--seeds S] [--pixels N] [--scene SUBSTRING]...
 #include "util/crosscheck.h"
 #include "util/device.h"
-#include "util/fragility.h"
+#include "verify/fragility.h"
 #include "util/mutations.h"
 #include "util/scenes.h"
 
@@ -55,7 +55,7 @@ double psnr_of(double sum_sq, std::size_t pixels) {
     return mse > 0 ? 10 * std::log10(1 / mse) : INFINITY;
 }
 
-Verdicts study(const Image& k, const Image& r, const test::FragilityProbe& probe, double target, int seeds, std::size_t n) {
+Verdicts study(const Image& k, const Image& r, const FragilityProbe& probe, double target, int seeds, std::size_t n) {
     Verdicts v;
     const std::size_t total = std::size_t(k.width) * std::size_t(k.height);
     std::vector<double> err(total), sq(total);
@@ -147,7 +147,7 @@ int main(int argc, char** argv) {
         const Scene scene = test::load_catalogue_scene(cs);
         const double target = analyse_features(scene).refraction ? 50.0 : 60.0;
         const test::CrossCheck x = test::cross_check(ctx, scene, test::test_settings());
-        const test::FragilityProbe probe(scene);
+        const FragilityProbe probe(scene);
         row(cs.name, study(x.kernel, x.reference, probe, target, seeds, n));
         std::fflush(stdout);
         for (const test::Mutation& m : test::mutations()) {

@@ -16,7 +16,7 @@
 
 #include "geom/offset.h"  // kernels/: the kernels' spawned-ray origin, compiled as C++
 #include "offset.h"       // reference/: the reference's
-#include "util/fragility.h"
+#include "verify/fragility.h"
 
 #include <cmath>
 #include <sstream>
@@ -183,9 +183,9 @@ TEST_P(SelfIntersection, ShadowMaskMatchesTheReference) {
     const Scene scene = contact_scene(sc);
     KernelRenderer kr(test::test_device(), scene, test::test_settings());
     const Image k = test::checked_render(kr);
-    test::ProbeOptions strict;
+    ProbeOptions strict;
     strict.explain_kernel_offset = false;
-    const test::FragilityProbe probe(scene, strict);
+    const FragilityProbe probe(scene, strict);
     const ref::Renderer<double>& rd = probe.reference();
     const Image r = test::checked_reference(rd);
     std::size_t lit = 0, differ = 0, acne = 0, leaks = 0;

@@ -12,7 +12,7 @@
 #include "lighting.h"         // reference/: specular()
 #include "shade/lighting.h"   // kernels/: specular_term(), compiled as C++
 #include "util/crosscheck.h"
-#include "util/fragility.h"
+#include "verify/fragility.h"
 #include "util/reference_samples.h"
 
 #include "scene/features.h"
@@ -203,7 +203,7 @@ TEST_P(CriticalAngle, BothEnginesDecideAlike) {
         if (offset < 0) EXPECT_GE(o.k.refracted, 1u);  // leaves through the top face
         else EXPECT_EQ(o.k.refracted, 0u);             // reflected totally, face after face
     } else {
-        const test::FragilityProbe probe(s);
+        const FragilityProbe probe(s);
         EXPECT_TRUE(o.k == o.r || probe.pixel(0, 0).fragile());
     }
     std::printf("theta_c %+.0e: kernel reflected %u refracted %u colour %.6g; reference %u %u %.6g\n", offset, o.k.reflected, o.k.refracted,

@@ -6,7 +6,7 @@ add_library(luz_test_util STATIC
   stages.cpp
   image_check.cpp
   scenes.cpp
-  fragility.cpp
+
   reference_samples.cpp
   crosscheck.cpp
   bounds.cpp
@@ -14,7 +14,7 @@ add_library(luz_test_util STATIC
   mutations.cpp
 )
 target_include_directories(luz_test_util PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/host ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(luz_test_util PUBLIC luz_engine luz_reference luz_image GTest::gtest)
+target_link_libraries(luz_test_util PUBLIC luz_verify luz_engine luz_reference luz_image GTest::gtest)
 target_compile_definitions(luz_test_util PUBLIC
   LUZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LUZ_TEST_OUTPUT_DIR="${LUZ_TEST_OUTPUT_DIR}")

@@ -5,7 +5,7 @@
 
 #include "image/metrics.h"
 #include "render/renderer.h"
-#include "util/fragility.h"
+#include "verify/fragility.h"
 #include "util/reference_samples.h"
 
 #include <map>

@@ -1,4 +1,4 @@
-#include "util/fragility.h"
+#include "verify/fragility.h"
 
 #include "materials.h"  // reference/: combination(), shadow_filter()
 #include "offset.h"     // reference/: where its shadow rays start and stop
@@ -12,7 +12,7 @@
 #include <optional>
 #include <vector>
 
-namespace luz::test {
+namespace luz {
 
 const char* cause_name(Cause c) {
     switch (c) {
@@ -461,4 +461,4 @@ Verdict FragilityProbe::pixel(int x, int y) const {
     return {};
 }
 
-}  // namespace luz::test
+}  // namespace luz

@@ -1,4 +1,5 @@
-// Which samples may legitimately differ between the float kernels and the double reference.
+// Which samples may legitimately differ between the float kernels and the double reference
+// (used by `luz verify` and the cross-check tests).
 //
 // A sample is *fragile* when some decision in its reference ray tree lies within the float
 // kernels' error of its boundary: a ray within that distance of a silhouette or an edge (the
@@ -17,7 +18,8 @@
 //               α_n = κ·ε_p + γ(8)·M/size               (curvature κ turns a point error into a
 //                                                       normal error; the normal's own rounding)
 //   mirror:     α' = α + 2α_n      refracted: α' from the derivative of Snell's law
-//   spawned:    ε' = ε_p + the kernels' origin offset (16 ulps of the magnitude, or 2⁻¹⁶ near 0)
+//   spawned:    ε' = ε_p + the kernels' origin offset (4 ulps of the magnitude surface_at gives,
+//                                                       kernels/geom/offset.h)
 // with u = 2⁻²⁴, γ(n) = nu/(1 − nu), M the magnitude of the coordinates involved; the γ bounds
 // take every rounding the worst way, which covers the neglected second-order terms. A decision is
 // fragile when the reference's answer changes for a ray moved by that much (four perturbed rays,
@@ -32,7 +34,7 @@
 #include <memory>
 #include <string>
 
-namespace luz::test {
+namespace luz {
 
 enum class Cause {
     None,
@@ -56,8 +58,8 @@ struct Verdict {
 };
 
 struct ProbeOptions {
-    // The kernels' spawned rays start up to their offset off the surface (16 ulps of the
-    // magnitude, 2⁻¹⁶ near 0), the reference's a few ulps: by default a ray whose answer changes
+    // The kernels' spawned rays start up to their offset off the surface (4 ulps of a magnitude
+    // scaled per kind, kernels/stages/surface.h), the reference's a few ulps: by default a ray whose answer changes
     // for an origin lifted that far is fragile. The self-intersection tests turn this off: then
     // only the lift that float precision forces is excused — the bound on the hit point's own
     // rounding, γ(8) of its magnitude, what pbrt-v4 offsets by — and what the kernels' larger
@@ -86,4 +88,4 @@ private:
     std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace luz::test
+}  // namespace luz
