@@ -53,7 +53,13 @@ int main(int argc, char** argv) {
     app.add_option("--device", o.device, "OpenCL device (as luz --device)")->capture_default_str();
     app.add_flag("--smoke", o.smoke, "the smallest sweep (depth 1..3) at 32×24, one run: a test that the tool works");
     CLI11_PARSE(app, argc, argv);
-    for (int i = 0; i < argc; ++i) o.command_line += (i ? " " : "") + std::string(i ? argv[i] : "luz_report");
+    // Paths inside the source tree are shown relative to it (the report is committed to docs/).
+    const std::string root = std::string(LUZ_SOURCE_DIR) + "/";
+    auto shown = [&](std::string s) {
+        for (std::size_t at; (at = s.find(root)) != std::string::npos;) s.erase(at, root.size());
+        return s;
+    };
+    for (int i = 0; i < argc; ++i) o.command_line += (i ? " " : "") + shown(i ? argv[i] : "luz_report");
     try {
         for (const std::string& s : o.sweeps)
             if (s != "sampling" && s != "depth" && s != "cutoff" && s != "offset" && s != "precision" && s != "scaled")
@@ -77,7 +83,7 @@ int main(int argc, char** argv) {
 
         Context ctx(choose_device(o.device));
         report::ReportContext rc;
-        rc.scene_label = o.scene_path.empty() ? "the default scene" : o.scene_path;
+        rc.scene_label = o.scene_path.empty() ? "the default scene" : shown(std::filesystem::absolute(o.scene_path).lexically_normal().string());
         rc.width = o.width;
         rc.height = o.height;
         rc.device = ctx.device_info().name + " (" + ctx.device_info().platform_version + ")";
