@@ -66,6 +66,14 @@ TEST(VerifyCli, PassesOnTheTestDevice) {
     EXPECT_NE(r.out.find("worst pixels"), std::string::npos) << r.out;
 }
 
+// SPD balls_s4 is where a plain PSNR verdict failed correct kernels (docs/crosscheck.md: 1.2 % of
+// its pixels legitimately differ, deep in the mirror trees); every one of them must be explained.
+TEST(VerifyCli, PassesOnTheChaoticMirrorScene) {
+    const LuzRun r = luz("verify " + scene("tests/scenes/spd/balls_s4.nff") + " --spd --device cpu --pixels 1000 --quiet");
+    EXPECT_EQ(r.code, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("over 1/255 and not fragile: 0"), std::string::npos) << r.out;
+}
+
 class VerifyCliBroken : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(VerifyCliBroken, FailsWithExitCode3) {

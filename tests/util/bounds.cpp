@@ -21,7 +21,7 @@ void check_range(const Ray& r, double t, double dt, Exact& out) {
 
 }  // namespace
 
-// kernels/geom/sphere.h, operation by operation (the bounds follow the same order):
+// kernels/geom/sphere4.h (each lane), operation by operation (the bounds follow the same order):
 //   f = o − c; b = <f, d>; l = f − d·(b·inv_a); disc = r·r − <l, l>; c' = <f, f> − r·r;
 //   q = −(b + copysign(sqrt(a·disc), b)); t0 = c'/q; t1 = q·inv_a.
 Exact sphere(const Ray& r, const V3& centre, double radius) {
@@ -78,7 +78,7 @@ Exact sphere(const Ray& r, const V3& centre, double radius) {
     return out;
 }
 
-// kernels/geom/triangle.h: the ray's dominant axis kz (x and y swapped when d_kz < 0), Sx = dx/dz,
+// kernels/geom/triangle4.h (each lane): the ray's dominant axis kz (x and y swapped when d_kz < 0), Sx = dx/dz,
 // Sy = dy/dz, Sz = 1/dz; per vertex a = p − o, x' = a_kx − Sx·a_kz, y' = a_ky − Sy·a_kz,
 // z' = Sz·a_kz; edge functions u = cx·by − cy·bx (p0's weight), v = ax·cy − ay·cx, w = bx·ay − by·ax;
 // det = u + v + w; t = (u·az + v·bz + w·cz)/det.

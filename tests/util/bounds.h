@@ -37,9 +37,9 @@ struct Exact {
     double b_error = 0;      // ... and the bound on the kernels' error in each
 };
 
-// Haines et al.'s stable quadratic as kernels/geom/sphere.h computes it.
+// Haines et al.'s stable quadratic as kernels/geom/sphere4.h computes it in each lane.
 Exact sphere(const Ray& r, const V3& centre, double radius);
-// Woop, Benthin and Wald's watertight test as kernels/geom/triangle.h computes it; the band is
+// Woop, Benthin and Wald's watertight test as kernels/geom/triangle4.h computes it in each lane; the band is
 // a forward bound on each edge function's error in the sheared frame (pbrt-v4 §6.8.4's δE,
 // per edge rather than from the maxima); t_error pbrt's δT plus the final division.
 Exact triangle(const Ray& r, const V3& p0, const V3& p1, const V3& p2);
