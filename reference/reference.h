@@ -23,6 +23,7 @@
 #include "image/image.h"
 #include "scene/scene.h"
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -125,8 +126,11 @@ public:
 
     // The whole image, as the camera's sampling mode says (SpdCorners: each of the
     // (W+1)·(H+1) corners traced once). threads = 0: one per core. The result does not depend
-    // on the number of threads. `counts` (optional) receives the sum over the image.
-    Image render(RayCounts* counts = nullptr, int threads = 0) const;
+    // on the number of threads. `counts` (optional) receives the sum over the image. `cancel`
+    // (optional, e.g. set by Ctrl-C) stops at the next row: the rows done are kept, the rest stay
+    // black, and *cancelled says whether that happened.
+    Image render(RayCounts* counts = nullptr, int threads = 0, const std::atomic<bool>* cancel = nullptr,
+                 bool* cancelled = nullptr) const;
 
     // One pixel, bit for bit what render() stores for it (after conversion to float). For
     // SpdCorners it traces the pixel's four corners, so it counts 4 eye rays.

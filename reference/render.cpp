@@ -28,13 +28,20 @@ void store(Image& image, int x, int y, const Color& c) {
 }
 
 // Runs row(r, counts) for r in [0, rows) on `threads` threads, each with its own counters.
-template <class Row> void for_each_row(int rows, int threads, RayCounts* counts, Row&& row) {
+// Rows are handed out in order, and every row taken is finished, so the rows done always form a
+// prefix [0, returned). `cancel` (optional) stops handing out rows once it reads true.
+template <class Row> int for_each_row(int rows, int threads, RayCounts* counts, const std::atomic<bool>* cancel, Row&& row) {
     if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     threads = std::max(1, std::min(threads, rows));
     std::vector<RayCounts> per_thread(static_cast<std::size_t>(threads));
     std::atomic<int> next{0};
     auto work = [&](RayCounts* mine) {
-        for (int r = next++; r < rows; r = next++) row(r, mine);
+        for (;;) {
+            if (cancel && cancel->load()) return;
+            const int r = next++;
+            if (r >= rows) return;
+            row(r, mine);
+        }
     };
     std::vector<std::thread> pool;
     for (int t = 1; t < threads; ++t) pool.emplace_back(work, &per_thread[static_cast<std::size_t>(t)]);
@@ -42,6 +49,7 @@ template <class Row> void for_each_row(int rows, int threads, RayCounts* counts,
     for (std::thread& t : pool) t.join();
     if (counts)
         for (const RayCounts& c : per_thread) *counts += c;
+    return std::min(rows, next.load());
 }
 
 }  // namespace
@@ -77,23 +85,28 @@ template <class Real> Color Renderer<Real>::render_pixel(int x, int y, RayCounts
     return Color(0.0);
 }
 
-template <class Real> Image Renderer<Real>::render(RayCounts* counts, int threads) const {
+template <class Real>
+Image Renderer<Real>::render(RayCounts* counts, int threads, const std::atomic<bool>* cancel, bool* cancelled) const {
     const Camera& cam = world_->scene.camera;
     Image image(cam.width, cam.height);
+    if (cancelled) *cancelled = false;
     if (cam.sampling != PixelSampling::SpdCorners) {
-        for_each_row(cam.height, threads, counts, [&](int y, RayCounts* mine) {
+        const int done = for_each_row(cam.height, threads, counts, cancel, [&](int y, RayCounts* mine) {
             for (int x = 0; x < cam.width; ++x) store(image, x, y, render_pixel(x, y, mine));
         });
+        if (cancelled) *cancelled = done < cam.height;
         return image;
     }
     // SpdCorners: the (W+1)·(H+1) corners once each, then four per pixel.
     const int cw = cam.width + 1, ch = cam.height + 1;
     std::vector<Color> corners(static_cast<std::size_t>(cw) * static_cast<std::size_t>(ch));
     auto corner = [&](int i, int j) -> Color& { return corners[static_cast<std::size_t>(j) * cw + static_cast<std::size_t>(i)]; };
-    for_each_row(ch, threads, counts, [&](int j, RayCounts* mine) {
+    const int done = for_each_row(ch, threads, counts, cancel, [&](int j, RayCounts* mine) {
         for (int i = 0; i < cw; ++i) corner(i, j) = trace_eye(i, j, i, j, mine);
     });
-    for (int y = 0; y < cam.height; ++y)
+    if (cancelled) *cancelled = done < ch;
+    // A pixel needs its two corner rows: the pixels below the rows done stay black.
+    for (int y = 0; y < std::min(cam.height, done - 1); ++y)
         for (int x = 0; x < cam.width; ++x)
             store(image, x, y, corner_mean(corner(x, y), corner(x + 1, y), corner(x, y + 1), corner(x + 1, y + 1)));
     return image;
@@ -103,7 +116,7 @@ template Color Renderer<float>::trace_eye(double, double, int, int, RayCounts*) 
 template Color Renderer<double>::trace_eye(double, double, int, int, RayCounts*) const;
 template Color Renderer<float>::render_pixel(int, int, RayCounts*) const;
 template Color Renderer<double>::render_pixel(int, int, RayCounts*) const;
-template Image Renderer<float>::render(RayCounts*, int) const;
-template Image Renderer<double>::render(RayCounts*, int) const;
+template Image Renderer<float>::render(RayCounts*, int, const std::atomic<bool>*, bool*) const;
+template Image Renderer<double>::render(RayCounts*, int, const std::atomic<bool>*, bool*) const;
 
 }  // namespace luz::ref

@@ -1,5 +1,6 @@
 // Ctrl-C during a render: the first SIGINT asks the renderer to stop after the tiles in flight
-// (it still writes what is done); a second one ends the process the default way.
+// (it still writes what is done); a second one, a second or more later, ends the process at once
+// with status 130.
 #pragma once
 
 #include <atomic>

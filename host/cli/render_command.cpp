@@ -105,7 +105,7 @@ Image render_with_kernels(const RenderCommand& c, const Scene& scene, Outcome& o
     out.cache_hit = program.build.from_cache;
     out.cancelled = stats.cancelled;
     if (stats.cancelled && !c.scene.quiet)
-        std::cerr << "interrupted: " << stats.tiles_done << " of " << stats.tiles_total << " tiles rendered\n";
+        std::cerr << "interrupted: " << stats.tiles_done << " of " << stats.tiles_total << " tiles rendered, the rest of the image is black\n";
     return image;
 }
 
@@ -118,8 +118,9 @@ Image render_with_reference(const RenderCommand& c, const Scene& scene, Outcome&
     out.bvh = seconds_since(t);
     t = std::chrono::steady_clock::now();
     ref::RayCounts counts;
-    Image image = renderer.render(&counts, threads);
+    Image image = renderer.render(&counts, threads, &install_interrupt_handler(), &out.cancelled);
     out.render = seconds_since(t);
+    if (out.cancelled && !c.scene.quiet) std::cerr << "interrupted: the rows rendered so far are kept, the rest are black\n";
     out.rays = RayCounts{counts.eye, counts.eye_hit, counts.shadow, counts.reflected, counts.refracted};
     out.bad_samples = counts.invalid;
     return image;

@@ -33,6 +33,26 @@ struct Tile {
     int x0, y0, x1, y1;
 };
 
+// Rows [0, rows) of a width-wide float4 film into the image's RGB, a band at a time, so that the
+// host holds a few MiB besides the image instead of a second copy of the whole film (at
+// 16384×16384 that copy was 4 GiB and most of the time after the last tile).
+void read_rows_into(const Context& ctx, const DeviceBuffer<float4>& film, int width, int rows, Image& image) {
+    const std::size_t w = static_cast<std::size_t>(width);
+    const std::size_t band = std::max<std::size_t>(1, (std::size_t{1} << 20) / w);  // 16 MiB of float4
+    std::vector<float4> staging(band * w);
+    for (std::size_t y = 0; y < static_cast<std::size_t>(rows); y += band) {
+        const std::size_t n = std::min(band, static_cast<std::size_t>(rows) - y) * w;
+        LUZ_CL_CHECK(clEnqueueReadBuffer(ctx.queue(), film.get(), CL_TRUE, y * w * sizeof(float4), n * sizeof(float4),
+                                         staging.data(), 0, nullptr, nullptr));
+        float* out = &image.rgb[y * w * 3];
+        for (std::size_t i = 0; i < n; ++i) {
+            out[3 * i] = staging[i].x;
+            out[3 * i + 1] = staging[i].y;
+            out[3 * i + 2] = staging[i].z;
+        }
+    }
+}
+
 }  // namespace
 
 KernelRenderer::KernelRenderer(const Context& ctx, const Scene& scene, const RenderSettings& settings)
@@ -144,25 +164,27 @@ Image KernelRenderer::render(KernelRenderStats* stats_out) {
     progress.finish();
     stats.cancelled = stats.tiles_done < tiles.size();
 
+    // Every tile launched has finished, so the sample rows down to the last launched tile's band
+    // hold finished tiles (those after it in its band stay as filled: black). A cancelled render
+    // reads only those rows; the image below them stays black.
+    const int sample_rows = next < tiles.size() ? (next == 0 ? 0 : tiles[next - 1].y1) : sh;
     Image image(cam.width, cam.height);
-    std::vector<float4> pixels;
     if (corners) {
-        DeviceBuffer<float4> resolved = create_buffer<float4>(ctx_, "resolved film", CL_MEM_WRITE_ONLY,
-                                                              static_cast<std::size_t>(cam.width) * cam.height);
-        cl_kernel r = kernel(KernelId::ResolveCorners);
-        set_args(r, film, cam.width, cam.height, resolved);
-        const std::size_t global[2] = {round_up(static_cast<std::size_t>(cam.width), kGroup),
-                                       round_up(static_cast<std::size_t>(cam.height), kGroup)};
-        const std::size_t local[2] = {kGroup, kGroup};
-        launch(ctx_, r, "luz_resolve_corners", 2, global, local, nullptr);
-        pixels = read_buffer(ctx_, resolved);
+        // A pixel averages its four corners: it needs its two corner rows.
+        const int pixel_rows = std::clamp(sample_rows - 1, 0, cam.height);
+        if (pixel_rows > 0) {
+            DeviceBuffer<float4> resolved = create_buffer<float4>(ctx_, "resolved film", CL_MEM_WRITE_ONLY,
+                                                                  static_cast<std::size_t>(cam.width) * cam.height);
+            cl_kernel r = kernel(KernelId::ResolveCorners);
+            set_args(r, film, cam.width, cam.height, resolved);
+            const std::size_t global[2] = {round_up(static_cast<std::size_t>(cam.width), kGroup),
+                                           round_up(static_cast<std::size_t>(cam.height), kGroup)};
+            const std::size_t local[2] = {kGroup, kGroup};
+            launch(ctx_, r, "luz_resolve_corners", 2, global, local, nullptr);
+            read_rows_into(ctx_, resolved, cam.width, pixel_rows, image);
+        }
     } else {
-        pixels = read_buffer(ctx_, film);
-    }
-    for (std::size_t i = 0; i < pixels.size(); ++i) {
-        image.rgb[3 * i] = pixels[i].x;
-        image.rgb[3 * i + 1] = pixels[i].y;
-        image.rgb[3 * i + 2] = pixels[i].z;
+        read_rows_into(ctx_, film, cam.width, sample_rows, image);
     }
     stats.rays.eye = totals[LUZ_COUNT_EYE];
     stats.rays.eye_hit = totals[LUZ_COUNT_EYE_HIT];

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 
 namespace luz {
@@ -107,6 +108,9 @@ TEST(EngineDevice, CancelStopsBetweenTilesAndSaysSo) {
     EXPECT_TRUE(stats.cancelled);
     EXPECT_LT(stats.tiles_done, stats.tiles_total);
     EXPECT_EQ(image.width, scene.camera.width) << "an interrupted render still returns the whole film";
+    EXPECT_EQ(stats.tiles_done, 0u);
+    EXPECT_TRUE(std::all_of(image.rgb.begin(), image.rgb.end(), [](float v) { return v == 0.0f; }))
+        << "no tile was rendered, so no pixel may hold anything but black";
 }
 
 TEST(EngineDevice, SpecialisationCompilesOutWhatTheSceneLacks) {

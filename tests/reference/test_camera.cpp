@@ -2,6 +2,8 @@
 // render_pixel() agree bit for bit, the thread count changes nothing, the counters add up.
 #include "builders.h"
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 
 namespace luz {
@@ -116,6 +118,23 @@ TEST_P(PixelLoop, RenderPixelIsRendersPixelAndThreadsChangeNothing) {
             const Color p = r.render_pixel(x, y);
             for (int k = 0; k < 3; ++k) EXPECT_EQ(a.pixel(x, y)[k], float(p[k])) << x << "," << y;
         }
+}
+
+// Ctrl-C: a flag that is already set renders nothing and says so; one that stays clear changes
+// nothing.
+TEST_P(PixelLoop, CancelStopsAtARowAndSaysSo) {
+    const Scene s = busy_scene(GetParam().sampling, GetParam().n);
+    ref::Renderer<double> r(s);
+    std::atomic<bool> stop{true}, go{false};
+    bool cancelled = false;
+    ref::RayCounts counts;
+    const Image none = r.render(&counts, 2, &stop, &cancelled);
+    EXPECT_TRUE(cancelled);
+    EXPECT_EQ(counts.eye, 0u);
+    EXPECT_TRUE(std::all_of(none.rgb.begin(), none.rgb.end(), [](float v) { return v == 0.0f; }));
+    const Image all = r.render(nullptr, 2, &go, &cancelled);
+    EXPECT_FALSE(cancelled);
+    EXPECT_EQ(all.rgb, r.render().rgb);
 }
 
 TEST_P(PixelLoop, PixelsAreTheMeanOfTheirSamples) {
