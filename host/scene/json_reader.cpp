@@ -130,6 +130,9 @@ std::string pointer_step(std::string_view key) {
 }
 
 Json parse_json_text(std::string_view text, const std::string& source) {
+    // nlohmann's lexer takes a NUL byte for the end of the input and would accept "{}\0garbage".
+    if (const auto nul = text.find('\0'); nul != std::string_view::npos)
+        throw UserError(source, line_of(text, nul), "invalid JSON: a NUL byte (is this a binary file?)");
     DuplicateKeyGuard guard{{}, &source};
     try {
         return Json::parse(text.begin(), text.end(), std::ref(guard), /*allow_exceptions=*/true,

@@ -36,8 +36,10 @@ private:
     double number(const NffToken& kw, const char* what) {
         const auto t = tokens_.next();
         if (!t) {
-            fail(tokens_.last_line(), std::string(kw.text) + " (line " + std::to_string(kw.line) + "): the file ends where " +
-                                          what + " was expected (truncated?)");
+            // The statement may have begun lines before the end of the file: say where.
+            const std::string started = kw.line == tokens_.last_line() ? "" : " (line " + std::to_string(kw.line) + ")";
+            fail(tokens_.last_line(), std::string(kw.text) + started + ": the file ends where " + what +
+                                          " was expected (truncated?)");
         }
         double v = 0.0;
         const NumberStatus st = parse_double(t->text, v);
@@ -296,7 +298,7 @@ private:
     }
 
     void finish() {
-        if (!view_line_) fail(tokens_.last_line(), "no view (v): an NFF scene needs 'v' with from, at, up, angle, hither and resolution");
+        if (!view_line_) fail(tokens_.last_line(), "no view (v): an NFF scene needs 'v' with from, at, up, angle and resolution (hither is optional)");
         if (!from_line_ || !at_line_ || !up_line_ || !angle_line_) {
             fail(view_line_, "the view lacks " + std::string(!from_line_ ? "'from'" : !at_line_ ? "'at'" : !up_line_ ? "'up'" : "'angle'"));
         }

@@ -255,6 +255,12 @@ TEST(JsonBadInput, TruncatedFile) {
     EXPECT_USER_ERROR(json(""), "t.json:1: ", "invalid JSON");
 }
 
+// nlohmann's lexer stops at a NUL byte: what follows it must not be ignored.
+TEST(JsonBadInput, NulByteIsAnError) {
+    EXPECT_USER_ERROR(json(std::string("{}\0garbage", 10)), "t.json:1: ", "NUL byte");
+    EXPECT_USER_ERROR(json(std::string("{\n\n  \0}", 7)), "t.json:3: ", "NUL byte");
+}
+
 TEST(JsonBadInput, UnknownKeysAreErrorsWithASuggestion) {
     EXPECT_USER_ERROR(json(R"({"camera": {"fvo": 45}})"), "t.json: /camera/fvo: ", "unknown key 'fvo' (did you mean \"fov\"?)");
     EXPECT_USER_ERROR(json(R"({"lights": [{"type": "point", "position": [0, 0, 0], "samples": 4}]})"), "t.json: /lights/0/samples: ",
