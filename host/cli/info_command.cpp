@@ -22,7 +22,8 @@ int run(const InfoCommand& c) {
     double load_seconds = 0;
     const Scene scene = load_scene_for(c.scene, &load_seconds);
     std::cout << "scene: " << scene.source << " (loaded in " << load_seconds << " s)\n";
-    for (const std::string& line : describe_scene(scene)) std::cout << "  " << line << '\n';
+    for (const std::string& line : describe_scene(scene))
+        if (line.rfind("scene: ", 0) != 0) std::cout << "  " << line << '\n';  // named above
     const SceneFeatures f = analyse_features(scene);
     std::cout << "features:\n";
     for (const std::string& line : f.describe()) std::cout << "  " << line << '\n';
@@ -36,7 +37,7 @@ int run(const InfoCommand& c) {
     std::cout << '\n';
     KernelConfig config;
     std::cout << "kernel build options: " << build_options(kernel_defines(f, f.ray_stack_depth, d.bvh_stack, config), config)
-              << '\n';
+              << "\n  (render adds the device's own, e.g. -DLUZ_FP64=1 where it has cl_khr_fp64: luz render --verbose)\n";
     return 0;
 }
 

@@ -23,6 +23,12 @@ int main(int argc, char** argv) {
     luz::cli::add_devices_command(app);
     luz::cli::add_verify_command(app);
     try {
+        // CLI11 says only "A subcommand is required" for a misspelt one: name it.
+        const std::string first = argc > 1 ? argv[1] : "";
+        if (!first.empty() && first[0] != '-' && first != "render" && first != "info" && first != "devices" &&
+            first != "verify")
+            throw CLI::ParseError("unknown command '" + first + "': expected render, info, devices or verify",
+                                  CLI::ExitCodes::ExtrasError);
         app.parse(argc, argv);
         return luz::cli::exit_code();
     } catch (const CLI::CallForHelp& e) {

@@ -13,6 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -62,6 +64,7 @@ void print_stats(const Outcome& o, const Scene& scene) {
 }
 
 Image render_with_kernels(const RenderCommand& c, const Scene& scene, Outcome& out) {
+    if (!c.scene.quiet && c.threads > 0) std::cerr << "warning: --threads applies to --engine reference only\n";
     Context ctx(choose_device(c.scene.device));
     out.engine = "kernels";
     out.device = ctx.device_info().name;
@@ -92,7 +95,7 @@ Image render_with_kernels(const RenderCommand& c, const Scene& scene, Outcome& o
     if (!c.dump_kernel.empty()) {
         std::ofstream f(c.dump_kernel, std::ios::binary);
         f << "// luz: kernel source for " << scene.source << "\n// build options: " << program.options << "\n" << program.source;
-        if (!f) throw UserError(c.dump_kernel, 0, "cannot write the kernel source");
+        if (!f) throw UserError(c.dump_kernel, 0, std::string("cannot write the kernel source: ") + std::strerror(errno));
     }
     KernelRenderStats stats;
     Image image = renderer.render(&stats);
@@ -110,6 +113,8 @@ Image render_with_kernels(const RenderCommand& c, const Scene& scene, Outcome& o
 }
 
 Image render_with_reference(const RenderCommand& c, const Scene& scene, Outcome& out) {
+    if (!c.scene.quiet && !c.scene.device.empty())
+        std::cerr << "warning: --device is ignored with --engine reference (it runs on the CPU)\n";
     const int threads = c.threads > 0 ? c.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     out.engine = "reference";
     out.device = "reference (double, " + std::to_string(threads) + " threads)";
@@ -129,6 +134,7 @@ Image render_with_reference(const RenderCommand& c, const Scene& scene, Outcome&
 int run(const RenderCommand& c) {
     Outcome out;
     const Scene scene = load_scene_for(c.scene, &out.load);
+    check_output_path(c.output);  // before the render, not after it
     const Image image = c.engine == "reference" ? render_with_reference(c, scene, out) : render_with_kernels(c, scene, out);
     write_image(c.output, image, c.linear);
     if (!c.scene.quiet) {

@@ -18,8 +18,8 @@ void add_scene_options(CLI::App& cmd, SceneOptions& o, bool with_scene_argument)
     cmd.add_flag("--spd", o.spd, "SPD testing profile: 512x512 from 513x513 corner rays, depth 5, no cut-off");
     cmd.add_option("--device", o.device, "OpenCL device: index, name substring, cpu or gpu (default: $LUZ_DEVICE, else the first GPU, else the first device)");
     cmd.add_flag("--no-cache", o.no_cache, "Build the kernels from source, bypassing the binary cache");
-    cmd.add_flag("-q,--quiet", o.quiet, "Nothing on stderr but errors");
-    cmd.add_flag("-v,--verbose", o.verbose, "Print the feature analysis, the build options and timings");
+    CLI::Option* quiet = cmd.add_flag("-q,--quiet", o.quiet, "Nothing on stderr but errors");
+    cmd.add_flag("-v,--verbose", o.verbose, "Print the feature analysis, the build options and timings")->excludes(quiet);
 }
 
 Scene load_scene_for(const SceneOptions& o, double* seconds) {

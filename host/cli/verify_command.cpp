@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <numeric>
@@ -144,7 +145,12 @@ void add_verify_command(CLI::App& app) {
         ->check(CLI::Range(1, 1 << 26))
         ->capture_default_str();
     cmd->add_option("--seed", c->seed, "Seed of the pixel sample")->capture_default_str();
-    cmd->add_option("--min-psnr", c->min_psnr, "PSNR threshold in dB (default 60, or 50 when the scene refracts)");
+    cmd->add_option("--min-psnr", c->min_psnr, "PSNR threshold in dB (default 60, or 50 when the scene refracts)")
+        ->check([](const std::string& s) {
+            char* end = nullptr;
+            const double v = std::strtod(s.c_str(), &end);  // NaN fails v > 0
+            return end != s.c_str() && *end == '\0' && v > 0 ? std::string() : "must be a positive number of dB, not " + s;
+        });
     cmd->add_option("--worst", c->worst, "How many of the worst pixels to list")->capture_default_str();
     cmd->callback([c] { exit_code() = run(*c); });
 }

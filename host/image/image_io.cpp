@@ -79,8 +79,19 @@ std::string lower_extension(const std::string& path) {
 
 }  // namespace
 
+void check_output_path(const std::string& path) {
+    if (path == "/dev/null") return;
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (fs::is_directory(path, ec)) throw UserError(path, 0, "is a directory, not an image file");
+    const fs::path parent = fs::path(path).parent_path();
+    if (!parent.empty() && !fs::is_directory(parent, ec))
+        throw UserError(path, 0, "cannot write: the folder " + parent.string() + " does not exist");
+}
+
 void write_image(const std::string& path, const Image& image, bool linear_png) {
     if (path == "/dev/null") return;
+    check_output_path(path);
     const std::string ext = lower_extension(path);
     const bool floating = ext == ".exr" || ext == ".hdr" || ext == ".pfm";
     char error[512] = "";

@@ -13,6 +13,10 @@ namespace luz {
 float srgb_encode(float linear);
 float srgb_decode(float encoded);
 
+// Throws a UserError when `path` cannot be an output image (a directory, or in a folder that
+// does not exist): the render command checks before it renders.
+void check_output_path(const std::string& path);
+
 // Writes `image`; throws UserError naming the file when it cannot be written.
 // `linear_png`: 8-bit outputs hold round(255·clamp(c, 0, 1)) instead of sRGB-encoded values.
 // Writing to /dev/null writes nothing and succeeds.

@@ -3,58 +3,21 @@
 // LUZ_TEST_OUTPUT_DIR. Exit codes: 0 when the kernels agree with the reference, 3 when a
 // deliberately broken copy of kernels/ (LUZ_KERNEL_DIR, tests/util/mutations.h) is in use,
 // 1 for a scene that does not exist, a device that does not exist, or a bad option.
+#include "util/luz_cli.h"
 #include "util/mutations.h"
 #include "util/scenes.h"
 
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 #include <algorithm>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 
 namespace luz {
 namespace {
 
-struct LuzRun {
-    int code = -1;
-    std::string out, err;
-};
+using test::LuzRun;
+using test::quoted;
 
-std::string quoted(const std::string& s) {
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
-
-std::string slurp(const std::filesystem::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-// Runs `luz <args>` with the environment additions; stdout and stderr captured.
-LuzRun luz(const std::string& args, const std::string& env = "") {
-    const ::testing::TestInfo* t = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string(t->test_suite_name()) + "." + t->name();
-    for (char& c : name)
-        if (c == '/') c = '_';
-    const std::filesystem::path dir = std::filesystem::path(LUZ_TEST_OUTPUT_DIR) / "verify-cli" / name;
-    std::filesystem::create_directories(dir);
-    const std::string cache = std::string(LUZ_TEST_OUTPUT_DIR) + "/kernel-cache";
-    const std::string cmd = "cd " + quoted(dir.string()) + " && env LUZ_CACHE_DIR=" + quoted(cache) + " " + env + " " + quoted(LUZ_BINARY) + " " +
-                            args + " > out.txt 2> err.txt";
-    const int status = std::system(cmd.c_str());
-    LuzRun r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(dir / "out.txt");
-    r.err = slurp(dir / "err.txt");
-    return r;
-}
+LuzRun luz(const std::string& args, const std::string& env = "") { return test::run_luz(LUZ_BINARY, args, env); }
 
 std::string scene(const std::string& relative) { return quoted(test::source_path(relative)); }
 

@@ -12,6 +12,7 @@ add_library(luz_test_util STATIC
   bounds.cpp
   rays.cpp
   mutations.cpp
+  luz_cli.cpp
 )
 target_include_directories(luz_test_util PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/host ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(luz_test_util PUBLIC luz_verify luz_engine luz_reference luz_image GTest::gtest)

@@ -1,0 +1,126 @@
+// `build/luz` as a subprocess: what CLI.md promises scripts (spellings, the --stats JSON, exit
+// codes with one-line messages) and what a user meets on bad options.
+#include "util/luz_cli.h"
+#include "util/scenes.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+namespace luz {
+namespace {
+
+using test::LuzRun;
+using test::quoted;
+
+LuzRun luz(const std::string& args, const std::string& env = "") { return test::run_luz(LUZ_BINARY, args, env); }
+
+std::string scene(const std::string& relative) { return quoted(test::source_path(relative)); }
+
+std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
+
+std::string last_line(const std::string& s) {
+    std::string t = s;
+    while (!t.empty() && t.back() == '\n') t.pop_back();
+    const auto at = t.rfind('\n');
+    return at == std::string::npos ? t : t.substr(at + 1);
+}
+
+TEST(Cli, DevicesListsTheTestDevice) {
+    const LuzRun r = luz("devices");
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("cpu"), std::string::npos) << r.out;  // PoCL's CPU device in CI
+}
+
+// The contract of CLI.md: the last line of stdout is one JSON object with these fields, and
+// mrays_per_s = total / render / 1e6.
+TEST(Cli, StatsIsOneJsonLineWithTheDocumentedFields) {
+    const LuzRun r = luz("render " + scene("tests/scenes/spd/tetra_s4.nff") + " --spd --width 32 --height 24 -o /dev/null --stats --quiet");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.err, "") << "--quiet: nothing on stderr";
+    const nlohmann::json j = nlohmann::json::parse(last_line(r.out));
+    EXPECT_EQ(j.at("engine"), "kernels");
+    EXPECT_TRUE(j.at("device").is_string());
+    EXPECT_EQ(j.at("width"), 32);
+    EXPECT_EQ(j.at("height"), 24);
+    const auto& rays = j.at("rays");
+    EXPECT_EQ(rays.at("eye").get<long>(), 33L * 25L) << "SPD corner rays: (W+1)(H+1)";
+    long sum = 0;
+    for (const char* k : {"eye", "shadow", "reflected", "refracted"}) sum += rays.at(k).get<long>();
+    EXPECT_EQ(rays.at("total").get<long>(), sum);
+    EXPECT_LE(rays.at("eye_hit").get<long>(), rays.at("eye").get<long>());
+    for (const char* k : {"load", "bvh", "build", "render"}) EXPECT_GE(j.at("seconds").at(k).get<double>(), 0.0) << k;
+    const double render = j.at("seconds").at("render").get<double>();
+    ASSERT_GT(render, 0.0);
+    EXPECT_NEAR(j.at("mrays_per_s").get<double>(), static_cast<double>(sum) / render / 1e6, 1e-9 * sum / render);
+}
+
+TEST(Cli, ReferenceEngineCountsTheSameEyeRays) {
+    const LuzRun r = luz("render " + scene("scenes/seed/02-diffuse.json") + " --width 40 --height 30 -o /dev/null --stats --quiet --engine reference");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(last_line(r.out));
+    EXPECT_EQ(j.at("engine"), "reference");
+    EXPECT_EQ(j.at("rays").at("eye").get<long>(), 40L * 30L);
+}
+
+TEST(Cli, RenderWritesThePngItNames) {
+    const LuzRun r = luz("render --width 32 --height 24 -o small.png");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("wrote small.png"), std::string::npos) << r.err;
+    EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(LUZ_TEST_OUTPUT_DIR) / "cli" / "Cli.RenderWritesThePngItNames" / "small.png"));
+}
+
+// A user error: exit 1 and one line on stderr that says what is wrong.
+struct UserErrorCase {
+    const char* name;
+    std::string args;
+    const char* says;
+};
+
+void PrintTo(const UserErrorCase& c, std::ostream* os) { *os << c.name; }
+
+class CliUserError : public ::testing::TestWithParam<UserErrorCase> {};
+
+TEST_P(CliUserError, ExitsWithOneLine) {
+    const UserErrorCase& c = GetParam();
+    const LuzRun r = luz(c.args);
+    EXPECT_EQ(r.code, 1) << r.out << r.err;
+    EXPECT_EQ(lines(r.err), 1u) << r.err;
+    EXPECT_NE(r.err.find(c.says), std::string::npos) << r.err;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, CliUserError,
+    ::testing::Values(UserErrorCase{"unknown_device", "render --device no-such-device -o /dev/null", "no-such-device"},
+                      UserErrorCase{"unknown_command", "rendr", "unknown command 'rendr'"},
+                      UserErrorCase{"quiet_and_verbose", "render --quiet --verbose -o /dev/null", "excludes"},
+                      UserErrorCase{"zero_width", "render --width 0 -o /dev/null", "--width"},
+                      UserErrorCase{"output_is_a_directory", "render -o . --width 8 --height 8", "is a directory"},
+                      UserErrorCase{"output_folder_missing", "render -o no-such-folder/x.png --width 8 --height 8", "does not exist"},
+                      UserErrorCase{"missing_scene", "render no-such-scene.json -o /dev/null", "no-such-scene.json"},
+                      UserErrorCase{"unknown_extension", "info " + quoted(test::source_path("tests/scenes/hard/README.md")), "README.md"},
+                      UserErrorCase{"bad_min_psnr", "verify --min-psnr nan --pixels 10", "positive number"}),
+    [](const ::testing::TestParamInfo<UserErrorCase>& p) { return std::string(p.param.name); });
+
+// A kernel that does not compile: exit 2, and the build log names the file and line of the
+// error (the #line markers of the embedded fragments survive LUZ_KERNEL_DIR).
+TEST(Cli, BrokenKernelPrintsTheBuildLogWithFileAndLine) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::path(LUZ_TEST_OUTPUT_DIR) / "cli" / "broken-kernels";
+    fs::remove_all(dir);
+    fs::copy(test::source_path("kernels"), dir, fs::copy_options::recursive);
+    {
+        std::ofstream f(dir / "shade" / "lighting.h", std::ios::app);
+        f << "\n#error deliberately broken by test_cli\n";
+    }
+    const LuzRun r = luz("render --width 8 --height 8 -o /dev/null --no-cache", "LUZ_KERNEL_DIR=" + quoted(dir.string()));
+    EXPECT_EQ(r.code, 2) << r.out << r.err;
+    EXPECT_NE(r.err.find("kernels/shade/lighting.h:"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("deliberately broken by test_cli"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace luz

@@ -1,0 +1,49 @@
+#include "util/luz_cli.h"
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace luz::test {
+
+namespace {
+
+std::string slurp(const std::filesystem::path& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+}  // namespace
+
+std::string quoted(const std::string& s) {
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+LuzRun run_luz(const std::string& binary, const std::string& args, const std::string& env) {
+    const ::testing::TestInfo* t = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = t ? std::string(t->test_suite_name()) + "." + t->name() : "no-test";
+    for (char& c : name)
+        if (c == '/') c = '_';
+    const std::filesystem::path dir = std::filesystem::path(LUZ_TEST_OUTPUT_DIR) / "cli" / name;
+    std::filesystem::create_directories(dir);
+    const std::string cache = std::string(LUZ_TEST_OUTPUT_DIR) + "/kernel-cache";
+    const std::string cmd = "cd " + quoted(dir.string()) + " && env LUZ_CACHE_DIR=" + quoted(cache) + " " + env + " " +
+                            quoted(binary) + " " + args + " > out.txt 2> err.txt";
+    const int status = std::system(cmd.c_str());
+    LuzRun r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(dir / "out.txt");
+    r.err = slurp(dir / "err.txt");
+    return r;
+}
+
+}  // namespace luz::test

@@ -1,0 +1,21 @@
+// The `luz` command as a user runs it: the built binary as a subprocess, stdout and stderr
+// captured, its kernel-binary cache under LUZ_TEST_OUTPUT_DIR, run in a folder of its own per
+// test (LUZ_TEST_OUTPUT_DIR/cli/<suite>.<test>).
+#pragma once
+
+#include <string>
+
+namespace luz::test {
+
+struct LuzRun {
+    int code = -1;  // the exit status; -1 when killed by a signal
+    std::string out, err;
+};
+
+// Single-quoted for the shell.
+std::string quoted(const std::string& s);
+
+// Runs `binary args` with `env` ("NAME=value ...") added to the environment.
+LuzRun run_luz(const std::string& binary, const std::string& args, const std::string& env = "");
+
+}  // namespace luz::test
