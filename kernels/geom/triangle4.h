@@ -41,9 +41,13 @@ LUZ_INLINE TriangleRay4 triangle4_ray_setup(real3 o, real3 d) {
     return r;
 }
 
+// 1 + 2^-20: more than the relative error of det·tmax and tt/det (a few ulps of float).
+#define LUZ_TRIANGLE_TMAX_SLACK 1.00000095367431640625f
+
 // p0[k], p1[k], p2[k]: coordinate k of the three vertices of the four triangles. Returns the
-// lanes hit in (tmin, tmax) among the first `count` as bits, with t and the barycentrics of p1
-// and p2 per lane.
+// lanes hit in (tmin, tmax] among the first `count` as bits, with t and the barycentrics of p1
+// and p2 per lane. tmax is inclusive so that the caller can break exact ties between surfaces
+// (stages/traverse.h); callers that need the open interval compare t with tmax themselves.
 LUZ_INLINE int triangle4_intersect(const TriangleRay4* r, const LUZ_PRIVATE real4* p0, const LUZ_PRIVATE real4* p1,
                                    const LUZ_PRIVATE real4* p2, real tmin, real tmax, int count, LUZ_PRIVATE real4* t4,
                                    LUZ_PRIVATE real4* b1, LUZ_PRIVATE real4* b2) {
@@ -73,13 +77,17 @@ LUZ_INLINE int triangle4_intersect(const TriangleRay4* r, const LUZ_PRIVATE real
     const real4 det = u + v + w;
     const real4 tt = u * (az_ * r->sz) + v * (bz_ * r->sz) + w * (cz_ * r->sz);
     // Compare t·det with the bounds scaled by det, each side of the sign: no division for a miss.
+    // The far bound is widened by a few ulps (the roundings of det·tmax and of tt/det), and the
+    // hits are then held to t <= tmax exactly, so that a t equal to tmax is never lost to the
+    // rounding of the scaled comparison.
     const real_mask4 pos = det > zero, neg = det < zero;
-    const real4 lo = det * tmin, hi = det * tmax;
-    const real_mask4 in_range = (pos & (tt > lo) & (tt < hi)) | (neg & (tt < lo) & (tt > hi));
-    const int bits = lane_bits(~mixed & in_range & lanes_below(count));
+    const real4 lo = det * tmin, hi = det * (tmax * LUZ_TRIANGLE_TMAX_SLACK);
+    const real_mask4 in_range = (pos & (tt > lo) & (tt <= hi)) | (neg & (tt < lo) & (tt >= hi));
+    int bits = lane_bits(~mixed & in_range & lanes_below(count));
     if (bits == 0) return 0;
     const real4 inv = make_real4_s(1) / det;
     *t4 = tt * inv;
+    bits &= lane_bits(*t4 <= make_real4_s(tmax));
     *b1 = v * inv;  // v multiplies p1's coordinates in tt: the barycentric of p1
     *b2 = w * inv;
     return bits;

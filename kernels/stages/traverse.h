@@ -109,14 +109,41 @@ LUZ_INLINE bool masked_out(const SceneData* s, int kind, int index, int px, int 
 #endif
 }
 
+// Exact ties in t between two surfaces (a ray through an edge two faces share, or exactly
+// through the line where two meshes meet) go to the smaller (kind, scene index), as in the
+// reference (reference/intersect.cpp), whatever order the traversal meets them in. Triangles
+// carry their scene index (LuzTriangleShading::source) and planes are uploaded in scene order;
+// spheres and cones are in BVH order, so a tie of one of them with another primitive keeps
+// whichever was found first.
+LUZ_INLINE bool smaller_triangle(const SceneData* s, int slot, int other_slot) {
+#if LUZ_HAS_TRIANGLES
+    return s->triangle_shading[slot].source < s->triangle_shading[other_slot].source;
+#else
+    (void)s; (void)slot; (void)other_slot;
+    return false;
+#endif
+}
+
+// Whether the triangle in `slot`, at exactly the t of the current hit, takes its place. With no
+// hit yet, t equals the ray's own tmax, which is outside the open interval (tmin, tmax).
+LUZ_INLINE bool triangle_wins_tie(const SceneData* s, int slot, const Hit* hit) {
+    if (hit->prim == LUZ_NO_HIT) return false;
+    const int kind = hit->prim & 3;
+    if (kind == LUZ_KIND_TRIANGLE) return smaller_triangle(s, slot, hit->prim >> 2);
+    return kind == LUZ_KIND_CONE || kind == LUZ_KIND_PLANE;  // the kinds after triangles
+}
+
 // The nearest of the lanes in `bits` (their t in t4), skipping screen-door surfaces where they
-// are dropped; ties go to the lower lane, as a scalar loop over the leaf would. -1 if none.
+// are dropped; ties go to the lower lane, as a scalar loop over the leaf would, except between
+// triangles, where they go to the smaller scene index (above). -1 if none.
 LUZ_INLINE int nearest_lane(const SceneData* s, int kind, int slot0, int bits, real4 t4, bool mask_active, const Ray* r) {
     const real t[4] = {t4.x, t4.y, t4.z, t4.w};
     int best = -1;
     for (int l = 0; l < 4; ++l) {
         if (!(bits & (1 << l))) continue;
-        if (best >= 0 && !(t[l] < t[best])) continue;
+        if (best >= 0 && !(t[l] < t[best]) &&
+            !(kind == LUZ_KIND_TRIANGLE && t[l] == t[best] && smaller_triangle(s, slot0 + l, slot0 + best)))
+            continue;
         if (mask_active && masked_out(s, kind, slot0 + l, r->px, r->py)) continue;
         best = l;
     }
@@ -167,6 +194,8 @@ LUZ_INLINE bool leaf_intersect(const SceneData* s, const Ray* r, TraversalRay* t
         const int lane = nearest_lane(s, LUZ_KIND_TRIANGLE, 4 * first, bits, t4, mask_active, r);
         if (lane < 0) return false;
         const real t[4] = {t4.x, t4.y, t4.z, t4.w}, u[4] = {b14.x, b14.y, b14.z, b14.w}, v[4] = {b24.x, b24.y, b24.z, b24.w};
+        // triangle4_intersect includes t == tmax: a tie with the current hit (or the ray's end).
+        if (t[lane] == *tmax && !triangle_wins_tie(s, 4 * first + lane, hit)) return false;
         *tmax = t[lane];
         hit->t = t[lane];
         hit->u = u[lane];

@@ -39,9 +39,11 @@ struct Limits {
 const std::map<std::string, Limits>& special_limits() {
     static const std::map<std::string, Limits> m = {
         // The eye rays of the image diagonal pass exactly through the floor/right-wall edge (camera
-        // at height 1 and x = 0, the edge at x = 1, y = 0): their hit points are corner points,
-        // and one float ulp puts the kernels' point behind the wall, whose shadow ray the wall
-        // then blocks. 25 pixels of 57,600, each a full-strength error: 38 dB.
+        // at height 1 and x = 0, the edge at x = 1, y = 0): floor and wall are hit at exactly the
+        // same t. Both engines give the tie to the floor (the smaller scene index), but the hit
+        // point is a corner point: where the reference's double point lies one ulp behind the
+        // wall, the wall blocks its shadow ray and the kernels' float point is lit. 23 pixels of
+        // 57,600, each a full-strength error: 38.5 dB.
         {"seed/14-cornell-box", {35.0, 0.001, "diagonal pixels hit the floor/wall corner edge exactly"}},
         // 7,381 spheres, most of them smaller than a pixel, with four levels of inter-reflection:
         // 0.5 % of the corner rays meet a silhouette within the float band at depth 2 to 5.
