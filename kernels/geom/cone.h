@@ -9,7 +9,7 @@
 
 typedef struct ConeFrame {
     real3 base, axis;  // axis unit
-    real height, r0, k;
+    real height, r0, r1, k;
 } ConeFrame;
 
 LUZ_INLINE ConeFrame cone_frame(real4 base, real4 apex) {
@@ -19,8 +19,37 @@ LUZ_INLINE ConeFrame cone_frame(real4 base, real4 apex) {
     f.axis = h * (1.0f / f.height);
     f.base = f4_xyz(base);
     f.r0 = base.w;
+    f.r1 = apex.w;
     f.k = (apex.w - base.w) / f.height;
     return f;
+}
+
+// Where the two roots nearly coincide (a ray through a thin part of the cone, as near a pointed
+// apex: it enters and leaves within a short distance), the quadratic's coefficients, formed
+// relative to the base and the ray's origin, have lost about half their digits to cancellation
+// (seed/02-diffuse: 1e-4 relative in t next to the apex; docs/crosscheck.md, finding 5). Newton
+// steps on F(t) = |P⊥|² − r(s)², evaluated at the point relative to the nearer end of the cone
+// (small numbers, no cancellation), restore them: F is quadratic in t, so from an error e a
+// step leaves about e²/separation, and three steps reach float precision from an error of a
+// tenth of the separation. A step of more than a quarter of the separation would head for the
+// other root, and is not taken.
+LUZ_INLINE real cone_refine_root(const ConeFrame* f, real3 o, real3 d, real t, real separation) {
+    const real da = dot3(d, f->axis);
+    const real3 dp = d - f->axis * da;
+    for (int i = 0; i < 3; ++i) {
+        const real3 p = o + d * t;
+        const bool near_top = dot3(p - f->base, f->axis) > 0.5f * f->height;
+        const real3 q = p - (near_top ? f->base + f->axis * f->height : f->base);
+        const real sq = dot3(q, f->axis);
+        const real3 radial = q - f->axis * sq;
+        const real r = (near_top ? f->r1 : f->r0) + f->k * sq;
+        const real F = dot3(radial, radial) - r * r;
+        const real dF = 2.0f * (dot3(radial, dp) - r * f->k * da);
+        const real step = F / dF;
+        if (!(fabs(step) <= 0.25f * separation)) break;  // also NaN: dF = 0
+        t -= step;
+    }
+    return t;
 }
 
 // Nearest hit in (tmin, tmax) within the cone's height; *s_out gets the height fraction (0..1).
@@ -55,6 +84,11 @@ LUZ_INLINE bool cone_intersect(real4 base, real4 apex, real3 o, real3 d, real tm
             const real s = t0;
             t0 = t1;
             t1 = s;
+        }
+        const real separation = t1 - t0;
+        if (separation < 0.05f * fmax(fabs(t0), fabs(t1))) {
+            t0 = cone_refine_root(&f, o, d, t0, separation);
+            t1 = cone_refine_root(&f, o, d, t1, separation);
         }
     }
     for (int i = 0; i < 2; ++i) {
