@@ -13,12 +13,11 @@
 namespace luz {
 namespace {
 
+using test::luz;
 using test::LuzRun;
 using test::quoted;
 
-LuzRun luz(const std::string& args, const std::string& env = "") { return test::run_luz(LUZ_BINARY, args, env); }
-
-std::string scene(const std::string& relative) { return quoted(test::source_path(relative)); }
+std::string scene(const std::string& relative) { return test::quoted_source(relative); }
 
 std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
 

@@ -14,12 +14,11 @@
 namespace luz {
 namespace {
 
+using test::luz;
 using test::LuzRun;
 using test::quoted;
 
-LuzRun luz(const std::string& args, const std::string& env = "") { return test::run_luz(LUZ_BINARY, args, env); }
-
-std::string scene(const std::string& relative) { return quoted(test::source_path(relative)); }
+std::string scene(const std::string& relative) { return test::quoted_source(relative); }
 
 TEST(VerifyCli, PassesOnTheTestDevice) {
     const LuzRun r = luz("verify " + scene("scenes/seed/02-diffuse.json") + " --device cpu --pixels 400 --quiet");

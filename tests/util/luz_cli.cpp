@@ -1,5 +1,7 @@
 #include "util/luz_cli.h"
 
+#include "util/scenes.h"
+
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -27,6 +29,8 @@ std::string quoted(const std::string& s) {
     for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
     return q + "'";
 }
+
+std::string quoted_source(const std::string& relative) { return quoted(source_path(relative)); }
 
 LuzRun run_luz(const std::string& binary, const std::string& args, const std::string& env) {
     const ::testing::TestInfo* t = ::testing::UnitTest::GetInstance()->current_test_info();

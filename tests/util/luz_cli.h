@@ -18,4 +18,11 @@ std::string quoted(const std::string& s);
 // Runs `binary args` with `env` ("NAME=value ...") added to the environment.
 LuzRun run_luz(const std::string& binary, const std::string& args, const std::string& env = "");
 
+#ifdef LUZ_BINARY  // the test target's $<TARGET_FILE:luz>
+inline LuzRun luz(const std::string& args, const std::string& env = "") { return run_luz(LUZ_BINARY, args, env); }
+#endif
+
+// A file of the source tree (relative to its root), quoted for the shell.
+std::string quoted_source(const std::string& relative);
+
 }  // namespace luz::test
