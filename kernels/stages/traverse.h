@@ -23,6 +23,7 @@ typedef struct TraversalRay {
     int near_x, near_y, near_z;  // which real4 of a node holds the planes the ray meets first
     int far_x, far_y, far_z;     // and last
     real dd, inv_dd;            // dot(d, d) and its inverse, for the sphere test
+    int parallel;               // bit k: direction component k is zero (node_intersect)
 #if LUZ_HAS_TRIANGLES
     TriangleRay4 tri;  // set up on the first triangle leaf only (tri_ready): most rays of a
     bool tri_ready;    // scene of spheres and a floor polygon never reach one
@@ -53,6 +54,7 @@ LUZ_INLINE TraversalRay traversal_setup(const Ray* r) {
     t.far_x = 3 - t.near_x;
     t.far_y = 5 - t.near_y;
     t.far_z = 7 - t.near_z;
+    t.parallel = (r->d.x == 0.0f ? 1 : 0) | (r->d.y == 0.0f ? 2 : 0) | (r->d.z == 0.0f ? 4 : 0);
 #if LUZ_HAS_TRIANGLES
     t.tri_ready = false;
 #endif
@@ -62,6 +64,17 @@ LUZ_INLINE TraversalRay traversal_setup(const Ray* r) {
 // The hit children as a 4-bit mask, and their near distances. Each axis' near and far planes are
 // chosen by the direction's sign once per ray (an index, no per-lane min/max or branch), which
 // also makes an empty slot (lo = +inf, hi = -inf) come out as tnear = +inf > tfar = -inf.
+// A ray with a zero direction component lies in one plane of that axis: the slab holds it for
+// every t when lo <= o <= hi (both faces included), for none otherwise. The 1/tiny inverse
+// alone would give a face through the origin the distance 0, and so lose every box whose far
+// face the ray runs along (the boxes of the triangles on one side of an edge the ray follows,
+// which then never take part in the tie rule of leaf_intersect).
+LUZ_INLINE void parallel_slab(real4 lo, real4 hi, real4 o, LUZ_PRIVATE real4* tn, LUZ_PRIVATE real4* tf) {
+    const real4 inf = (real4)(INFINITY);
+    *tn = select(inf, -inf, lo <= o);
+    *tf = select(-inf, inf, o <= hi);
+}
+
 LUZ_INLINE int node_intersect(__global const LuzBvhNode* n, const TraversalRay* t, real tmin, real tmax,
                               real4* tnear_out) {
     __global const float4* planes = (__global const float4*)n;
@@ -70,8 +83,16 @@ LUZ_INLINE int node_intersect(__global const LuzBvhNode* n, const TraversalRay* 
     const real4 nz = R4(planes[t->near_z]), fz = R4(planes[t->far_z]);
     // No operand can be NaN here (finite origin and inverse direction, ±inf planes give ±inf),
     // so min/max, which map to single instructions, are safe.
-    const real4 tnear = max(max((nx - t->ox) * t->idx, (ny - t->oy) * t->idy), max((nz - t->oz) * t->idz, (real4)(tmin)));
-    const real4 tfar = min(min((fx - t->ox) * t->idx, (fy - t->oy) * t->idy), min((fz - t->oz) * t->idz, (real4)(tmax))) * LUZ_BOX_ROBUST;
+    real4 tnx = (nx - t->ox) * t->idx, tfx = (fx - t->ox) * t->idx;
+    real4 tny = (ny - t->oy) * t->idy, tfy = (fy - t->oy) * t->idy;
+    real4 tnz = (nz - t->oz) * t->idz, tfz = (fz - t->oz) * t->idz;
+    if (t->parallel != 0) {  // rare, and the same for the whole ray: a predictable branch
+        if (t->parallel & 1) parallel_slab(R4(planes[0]), R4(planes[3]), t->ox, &tnx, &tfx);
+        if (t->parallel & 2) parallel_slab(R4(planes[1]), R4(planes[4]), t->oy, &tny, &tfy);
+        if (t->parallel & 4) parallel_slab(R4(planes[2]), R4(planes[5]), t->oz, &tnz, &tfz);
+    }
+    const real4 tnear = max(max(tnx, tny), max(tnz, (real4)(tmin)));
+    const real4 tfar = min(min(tfx, tfy), min(tfz, (real4)(tmax))) * LUZ_BOX_ROBUST;
     *tnear_out = tnear;
     const real_mask4 hit = tnear <= tfar;
     return (hit.x & 1) | (hit.y & 2) | (hit.z & 4) | (hit.w & 8);
@@ -111,10 +132,12 @@ LUZ_INLINE bool masked_out(const SceneData* s, int kind, int index, int px, int 
 
 // Exact ties in t between two surfaces (a ray through an edge two faces share, or exactly
 // through the line where two meshes meet) go to the smaller (kind, scene index), as in the
-// reference (reference/intersect.cpp), whatever order the traversal meets them in. Triangles
-// carry their scene index (LuzTriangleShading::source) and planes are uploaded in scene order;
-// spheres and cones are in BVH order, so a tie of one of them with another primitive keeps
-// whichever was found first.
+// reference (reference/intersect.cpp), whatever order the traversal meets them in, for the ties
+// a triangle decides: triangle against triangle (by LuzTriangleShading::source) and a triangle
+// against a cone or a plane (the triangle wins). Spheres and cones are in BVH order, without
+// their scene index, and are tested with t < tmax: a sphere–triangle tie keeps whichever was
+// found first, and a sphere or cone tied with a plane loses to the plane (tested first), where
+// the reference would choose the sphere or cone.
 LUZ_INLINE bool smaller_triangle(const SceneData* s, int slot, int other_slot) {
 #if LUZ_HAS_TRIANGLES
     return s->triangle_shading[slot].source < s->triangle_shading[other_slot].source;
