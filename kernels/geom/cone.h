@@ -31,9 +31,11 @@ LUZ_INLINE ConeFrame cone_frame(real4 base, real4 apex) {
 // steps on F(t) = |P⊥|² − r(s)², evaluated at the point relative to the nearer end of the cone
 // (small numbers, no cancellation), restore them: F is quadratic in t, so from an error e a
 // step leaves about e²/separation, and three steps reach float precision from an error of a
-// tenth of the separation. A step of more than a quarter of the separation would head for the
-// other root, and is not taken.
-LUZ_INLINE real cone_refine_root(const ConeFrame* f, real3 o, real3 d, real t, real separation) {
+// tenth of the separation. Each iterate must stay on its own root's side of the midpoint,
+// where F' has the sign it has at that root (F = qa·(t − t0)·(t − t1): F'·qa < 0 at the smaller
+// root, > 0 at the larger; `side` is −1 or +1): past the midpoint Newton would head for the
+// other root. A step of more than a quarter of the separation is not taken either.
+LUZ_INLINE real cone_refine_root(const ConeFrame* f, real3 o, real3 d, real t, real separation, real qa, real side) {
     const real da = dot3(d, f->axis);
     const real3 dp = d - f->axis * da;
     for (int i = 0; i < 3; ++i) {
@@ -45,8 +47,9 @@ LUZ_INLINE real cone_refine_root(const ConeFrame* f, real3 o, real3 d, real t, r
         const real r = (near_top ? f->r1 : f->r0) + f->k * sq;
         const real F = dot3(radial, radial) - r * r;
         const real dF = 2.0f * (dot3(radial, dp) - r * f->k * da);
+        if (!(dF * qa * side > 0.0f)) break;  // the other side of the midpoint (or dF = 0, NaN)
         const real step = F / dF;
-        if (!(fabs(step) <= 0.25f * separation)) break;  // also NaN: dF = 0
+        if (!(fabs(step) <= 0.25f * separation)) break;
         t -= step;
     }
     return t;
@@ -87,8 +90,12 @@ LUZ_INLINE bool cone_intersect(real4 base, real4 apex, real3 o, real3 d, real tm
         }
         const real separation = t1 - t0;
         if (separation < 0.05f * fmax(fabs(t0), fabs(t1))) {
-            t0 = cone_refine_root(&f, o, d, t0, separation);
-            t1 = cone_refine_root(&f, o, d, t1, separation);
+            const real r0 = cone_refine_root(&f, o, d, t0, separation, qa, -1.0f);
+            const real r1 = cone_refine_root(&f, o, d, t1, separation, qa, 1.0f);
+            if (r0 <= r1) {  // each kept its side; otherwise the unrefined pair stands
+                t0 = r0;
+                t1 = r1;
+            }
         }
     }
     for (int i = 0; i < 2; ++i) {

@@ -293,13 +293,14 @@ TEST(KernelCone, CylinderAndConeHitsAndNormals) {
 // Next to a pointed apex a ray enters and leaves within a short distance: the two roots nearly
 // coincide and the quadratic alone loses half its digits (seed/02-diffuse pixel (249, 83): t off
 // by 7e-4, ~1,700 ulps). The Newton refinement of geom/cone.h must bring t to a few ulps of the
-// root computed in double from the same float inputs.
+// root computed in double (from the decimal scene values; their float rounding moves the root by
+// 5e-8, far inside the tolerance).
 TEST(KernelCone, RootsNearAPointedApexAreRefined) {
     const float4 base = make_float4(1.9f, 0, 0, 0.7f), apex = make_float4(1.9f, 1.5f, 0, 0);
     const float3 o = f3(0, 2, 7), d = f3(0.260497361f, -0.0707672685f, -0.962877572f);
     float t, s;
     ASSERT_TRUE(cone_intersect(base, apex, o, d, 0.0f, INFINITY, &t, &s));
-    // The nearer root in double (axis +y, base at the origin's height 0, k = -0.7/1.5).
+    // The nearer root in double: axis +y, w = origin − base = (−1.9, 2, 7), k = −0.7/1.5.
     const double k = -0.7 / 1.5, wx = -1.9, wy = 2.0, wz = 7.0;
     const double dx = d.x, dy = d.y, dz = d.z, rw = 0.7 + k * wy;
     const double qa = dx * dx + dz * dz - k * k * dy * dy, qb = wx * dx + wz * dz - k * rw * dy;
