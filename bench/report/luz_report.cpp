@@ -55,10 +55,7 @@ int main(int argc, char** argv) {
     CLI11_PARSE(app, argc, argv);
     // Paths inside the source tree are shown relative to it (the report is committed to docs/).
     const std::string root = std::string(LUZ_SOURCE_DIR) + "/";
-    auto shown = [&](std::string s) {
-        for (std::size_t at; (at = s.find(root)) != std::string::npos;) s.erase(at, root.size());
-        return s;
-    };
+    auto shown = [&](std::string s) { return s.rfind(root, 0) == 0 ? s.substr(root.size()) : s; };
     for (int i = 0; i < argc; ++i) o.command_line += (i ? " " : "") + shown(i ? argv[i] : "luz_report");
     try {
         for (const std::string& s : o.sweeps)

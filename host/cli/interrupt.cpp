@@ -2,31 +2,37 @@
 
 #include <csignal>
 #include <ctime>
-#include <unistd.h>
 
 namespace luz::cli {
 
 namespace {
 
 std::atomic<bool> interrupted{false};
-volatile std::sig_atomic_t first_seconds = 0;
+std::atomic<long long> first_ns{0};  // when the first SIGINT came (CLOCK_MONOTONIC)
+static_assert(std::atomic<long long>::is_always_lock_free, "used in a signal handler");
+static_assert(std::atomic<bool>::is_always_lock_free, "used in a signal handler");
 
-std::sig_atomic_t monotonic_seconds() {
+long long monotonic_ns() {
     timespec ts{};
     clock_gettime(CLOCK_MONOTONIC, &ts);  // async-signal-safe (POSIX)
-    return static_cast<std::sig_atomic_t>(ts.tv_sec);
+    return static_cast<long long>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
 }
 
-// The first SIGINT sets the flag. A later one ends the process at once, but only from the next
-// second on: one Ctrl-C can arrive twice (GNU timeout signals the child and then its process
-// group), and that must not turn a clean stop into a kill.
+// The first SIGINT sets the flag. A later one, a second or more after it, ends the process the
+// default way (death by SIGINT, so that a calling shell loop stops too); one sooner is ignored:
+// a single Ctrl-C can arrive twice (GNU timeout signals the child and then its process group),
+// and that must not turn a clean stop into a kill.
 extern "C" void on_sigint(int) {
-    if (!interrupted.load()) {
-        first_seconds = monotonic_seconds();
+    const long long now = monotonic_ns();
+    long long none = 0;
+    if (first_ns.compare_exchange_strong(none, now)) {
         interrupted.store(true);
         return;
     }
-    if (monotonic_seconds() - first_seconds >= 1) _exit(130);
+    if (now - first_ns.load() >= 1000000000LL) {
+        std::signal(SIGINT, SIG_DFL);
+        std::raise(SIGINT);
+    }
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // Ctrl-C during a render: the first SIGINT asks the renderer to stop after the tiles in flight
-// (it still writes what is done); a second one, a second or more later, ends the process at once
-// with status 130.
+// (it still writes what is done); a second one, a second or more after the first, ends the
+// process at once (death by SIGINT); one sooner is ignored.
 #pragma once
 
 #include <atomic>

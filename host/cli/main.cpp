@@ -25,10 +25,14 @@ int main(int argc, char** argv) {
     try {
         // CLI11 says only "A subcommand is required" for a misspelt one: name it.
         const std::string first = argc > 1 ? argv[1] : "";
-        if (!first.empty() && first[0] != '-' && first != "render" && first != "info" && first != "devices" &&
-            first != "verify")
-            throw CLI::ParseError("unknown command '" + first + "': expected render, info, devices or verify",
-                                  CLI::ExitCodes::ExtrasError);
+        std::string names;
+        bool known = false;
+        for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+            names += (names.empty() ? "" : ", ") + sub->get_name();
+            known = known || sub->get_name() == first;
+        }
+        if (!first.empty() && first[0] != '-' && !known)
+            throw CLI::ParseError("unknown command '" + first + "': expected one of " + names, CLI::ExitCodes::ExtrasError);
         app.parse(argc, argv);
         return luz::cli::exit_code();
     } catch (const CLI::CallForHelp& e) {

@@ -86,7 +86,9 @@ void check_output_path(const std::string& path) {
     if (fs::is_directory(path, ec)) throw UserError(path, 0, "is a directory, not an image file");
     const fs::path parent = fs::path(path).parent_path();
     if (!parent.empty() && !fs::is_directory(parent, ec))
-        throw UserError(path, 0, "cannot write: the folder " + parent.string() + " does not exist");
+        throw UserError(path, 0, "cannot write: the folder " + parent.string() +
+                                     (!ec || ec == std::errc::no_such_file_or_directory ? std::string(" does not exist")
+                                                                                        : ": " + ec.message()));
 }
 
 void write_image(const std::string& path, const Image& image, bool linear_png) {

@@ -39,7 +39,7 @@ struct Tile {
 void read_rows_into(const Context& ctx, const DeviceBuffer<float4>& film, int width, int rows, Image& image) {
     const std::size_t w = static_cast<std::size_t>(width);
     const std::size_t band = std::max<std::size_t>(1, (std::size_t{1} << 20) / w);  // 16 MiB of float4
-    std::vector<float4> staging(band * w);
+    std::vector<float4> staging(std::min(band, static_cast<std::size_t>(rows)) * w);
     for (std::size_t y = 0; y < static_cast<std::size_t>(rows); y += band) {
         const std::size_t n = std::min(band, static_cast<std::size_t>(rows) - y) * w;
         LUZ_CL_CHECK(clEnqueueReadBuffer(ctx.queue(), film.get(), CL_TRUE, y * w * sizeof(float4), n * sizeof(float4),
@@ -166,7 +166,8 @@ Image KernelRenderer::render(KernelRenderStats* stats_out) {
 
     // Every tile launched has finished, so the sample rows down to the last launched tile's band
     // hold finished tiles (those after it in its band stay as filled: black). A cancelled render
-    // reads only those rows; the image below them stays black.
+    // reads only those rows; the image below them stays black (in the SPD corner mode the pixels
+    // next to an unrendered tile average rendered corners with black ones).
     const int sample_rows = next < tiles.size() ? (next == 0 ? 0 : tiles[next - 1].y1) : sh;
     Image image(cam.width, cam.height);
     if (corners) {

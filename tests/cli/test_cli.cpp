@@ -28,10 +28,12 @@ std::string last_line(const std::string& s) {
     return at == std::string::npos ? t : t.substr(at + 1);
 }
 
-TEST(Cli, DevicesListsTheTestDevice) {
+TEST(Cli, DevicesListsEveryDeviceWithItsFields) {
     const LuzRun r = luz("devices");
     EXPECT_EQ(r.code, 0) << r.err;
-    EXPECT_NE(r.out.find("cpu"), std::string::npos) << r.out;  // PoCL's CPU device in CI
+    EXPECT_NE(r.out.find("[0] "), std::string::npos) << r.out;
+    for (const char* field : {"platform", "vendor", "type", "compute units", "global memory", "OpenCL C", "driver version"})
+        EXPECT_NE(r.out.find(field), std::string::npos) << field << "\n" << r.out;
 }
 
 // The contract of CLI.md: the last line of stdout is one JSON object with these fields, and

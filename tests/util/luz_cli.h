@@ -8,7 +8,7 @@
 namespace luz::test {
 
 struct LuzRun {
-    int code = -1;  // the exit status; -1 when killed by a signal
+    int code = -1;  // the exit status (the shell reports death by signal N as 128 + N)
     std::string out, err;
 };
 
