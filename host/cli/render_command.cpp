@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iostream>
@@ -96,6 +97,13 @@ Image render_with_kernels(const RenderCommand& c, const Scene& scene, Outcome& o
         std::ofstream f(c.dump_kernel, std::ios::binary);
         f << "// luz: kernel source for " << scene.source << "\n// build options: " << program.options << "\n" << program.source;
         if (!f) throw UserError(c.dump_kernel, 0, std::string("cannot write the kernel source: ") + std::strerror(errno));
+    }
+    // The one wait a user meets without knowing why: the first render of a new feature set.
+    if (!c.scene.quiet && !c.scene.verbose && !program.build.from_cache && renderer.build_seconds() > 1.0) {
+        char seconds[32];
+        std::snprintf(seconds, sizeof seconds, "%.1f", renderer.build_seconds());
+        std::cerr << "note: built the kernels for this scene's features in " << seconds
+                  << " s; they are cached, so the next such render starts at once\n";
     }
     KernelRenderStats stats;
     Image image = renderer.render(&stats);
