@@ -10,14 +10,8 @@
 #include <filesystem>
 #include <fstream>
 
-namespace luz {
+namespace luz::test {
 namespace {
-
-using test::luz;
-using test::LuzRun;
-using test::quoted;
-
-std::string scene(const std::string& relative) { return test::quoted_source(relative); }
 
 std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
 
@@ -39,7 +33,7 @@ TEST(Cli, DevicesListsEveryDeviceWithItsFields) {
 // The contract of CLI.md: the last line of stdout is one JSON object with these fields, and
 // mrays_per_s = total / render / 1e6.
 TEST(Cli, StatsIsOneJsonLineWithTheDocumentedFields) {
-    const LuzRun r = luz("render " + scene("tests/scenes/spd/tetra_s4.nff") + " --spd --width 32 --height 24 -o /dev/null --stats --quiet");
+    const LuzRun r = luz("render " + quoted_source("tests/scenes/spd/tetra_s4.nff") + " --spd --width 32 --height 24 -o /dev/null --stats --quiet");
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(r.err, "") << "--quiet: nothing on stderr";
     const nlohmann::json j = nlohmann::json::parse(last_line(r.out));
@@ -60,7 +54,7 @@ TEST(Cli, StatsIsOneJsonLineWithTheDocumentedFields) {
 }
 
 TEST(Cli, ReferenceEngineCountsTheSameEyeRays) {
-    const LuzRun r = luz("render " + scene("scenes/seed/02-diffuse.json") + " --width 40 --height 30 -o /dev/null --stats --quiet --engine reference");
+    const LuzRun r = luz("render " + quoted_source("scenes/seed/02-diffuse.json") + " --width 40 --height 30 -o /dev/null --stats --quiet --engine reference");
     ASSERT_EQ(r.code, 0) << r.err;
     const nlohmann::json j = nlohmann::json::parse(last_line(r.out));
     EXPECT_EQ(j.at("engine"), "reference");
@@ -102,7 +96,7 @@ INSTANTIATE_TEST_SUITE_P(
                       UserErrorCase{"output_is_a_directory", "render -o . --width 8 --height 8", "is a directory"},
                       UserErrorCase{"output_folder_missing", "render -o no-such-folder/x.png --width 8 --height 8", "does not exist"},
                       UserErrorCase{"missing_scene", "render no-such-scene.json -o /dev/null", "no-such-scene.json"},
-                      UserErrorCase{"unknown_extension", "info " + quoted(test::source_path("tests/scenes/hard/README.md")), "README.md"},
+                      UserErrorCase{"unknown_extension", "info " + quoted_source("tests/scenes/hard/README.md"), "README.md"},
                       UserErrorCase{"bad_min_psnr", "verify --min-psnr nan --pixels 10", "positive number"}),
     [](const ::testing::TestParamInfo<UserErrorCase>& p) { return std::string(p.param.name); });
 
@@ -112,7 +106,7 @@ TEST(Cli, BrokenKernelPrintsTheBuildLogWithFileAndLine) {
     namespace fs = std::filesystem;
     const fs::path dir = fs::path(LUZ_TEST_OUTPUT_DIR) / "cli" / "broken-kernels";
     fs::remove_all(dir);
-    fs::copy(test::source_path("kernels"), dir, fs::copy_options::recursive);
+    fs::copy(source_path("kernels"), dir, fs::copy_options::recursive);
     {
         std::ofstream f(dir / "shade" / "lighting.h", std::ios::app);
         f << "\n#error deliberately broken by test_cli\n";
@@ -124,4 +118,4 @@ TEST(Cli, BrokenKernelPrintsTheBuildLogWithFileAndLine) {
 }
 
 }  // namespace
-}  // namespace luz
+}  // namespace luz::test
