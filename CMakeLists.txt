@@ -28,6 +28,18 @@ find_package(glm REQUIRED)
 # and on OpenCV's headers, neither of which Luz needs.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# PNG and EXR are written (and PNG textures read) with libpng and OpenEXR themselves: OpenImageIO
+# stays for the other formats only, loaded when one is used (host/image/oiio_codec.h).
+find_package(PNG)
+if(NOT PNG_FOUND)
+  message(FATAL_ERROR "libpng not found: Luz writes PNG images with it (Debian: apt-get install libpng-dev, "
+                      "or run scripts/install-deps.sh)")
+endif()
+find_package(OpenEXR CONFIG QUIET)
+if(NOT OpenEXR_FOUND)
+  message(FATAL_ERROR "OpenEXR (its CMake package) not found: Luz writes EXR images with it (Debian: apt-get install "
+                      "libopenexr-dev, or run scripts/install-deps.sh)")
+endif()
 find_package(nlohmann_json REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(CLI11 REQUIRED)

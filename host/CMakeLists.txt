@@ -1,17 +1,25 @@
 add_subdirectory(scene)
 add_subdirectory(cl)
 
-# luz_image: films written and read (through the OpenImageIO module, loaded on first use), and
-# image metrics. libluz_oiio.so goes beside build/luz.
+# luz_image: films written and read (PNG by libpng, EXR by OpenEXR, other formats through the
+# OpenImageIO module, loaded on first use), and image metrics. libluz_oiio.so goes beside build/luz.
 add_library(luz_oiio MODULE image/oiio_module.cpp)
 target_include_directories(luz_oiio PRIVATE ${PROJECT_SOURCE_DIR}/host)
 target_link_libraries(luz_oiio PRIVATE PkgConfig::OIIO)
 set_target_properties(luz_oiio PROPERTIES PREFIX "lib" OUTPUT_NAME luz_oiio LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
                       CXX_VISIBILITY_PRESET hidden)
-add_library(luz_image STATIC image/image_io.cpp image/metrics.cpp)
+add_library(luz_image STATIC
+  image/encoding.cpp
+  image/exr_file.cpp
+  image/image_io.cpp
+  image/metrics.cpp
+  image/oiio_codec.cpp
+  image/png_file.cpp
+  image/replacing_file.cpp
+)
 target_include_directories(luz_image PUBLIC ${PROJECT_SOURCE_DIR}/host)
 target_compile_definitions(luz_image PRIVATE LUZ_OIIO_MODULE_PATH="$<TARGET_FILE:luz_oiio>")
-target_link_libraries(luz_image PRIVATE ${CMAKE_DL_LIBS})
+target_link_libraries(luz_image PRIVATE PNG::PNG OpenEXR::OpenEXR ${CMAKE_DL_LIBS})
 # Whatever links luz_image can load the module, so building it comes first.
 add_dependencies(luz_image luz_oiio)
 

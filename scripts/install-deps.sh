@@ -11,7 +11,7 @@ packages=(
   # OpenCL: the PoCL CPU device, the ICD loader, headers and C++ bindings
   pocl-opencl-icd ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers clinfo
   # libraries
-  libglm-dev libopenimageio-dev nlohmann-json3-dev libtinyobjloader-dev libcli11-dev libssl-dev
+  libglm-dev libpng-dev libopenexr-dev libopenimageio-dev nlohmann-json3-dev libtinyobjloader-dev libcli11-dev libssl-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev libembree-dev gnuplot-nox
 )

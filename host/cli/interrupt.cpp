@@ -1,5 +1,7 @@
 #include "cli/interrupt.h"
 
+#include "image/replacing_file.h"
+
 #include <csignal>
 #include <ctime>
 
@@ -30,6 +32,7 @@ extern "C" void on_sigint(int) {
         return;
     }
     if (now - first_ns.load() >= 1000000000LL) {
+        remove_unfinished_file();  // an image being written: the old file stays, and no half new one
         std::signal(SIGINT, SIG_DFL);
         std::raise(SIGINT);
     }

@@ -29,7 +29,7 @@ struct RenderCommand {
     SceneOptions scene;
     std::string output = "luz.png";
     std::string engine = "kernels";
-    bool linear = false;
+    WriteOptions image;
     bool stats = false;
     std::string dump_kernel;
     bool general = false;
@@ -142,9 +142,9 @@ Image render_with_reference(const RenderCommand& c, const Scene& scene, Outcome&
 int run(const RenderCommand& c) {
     Outcome out;
     const Scene scene = load_scene_for(c.scene, &out.load);
-    check_output_path(c.output);  // before the render, not after it
+    check_output_path(c.output, c.image);  // before the render, not after it
     const Image image = c.engine == "reference" ? render_with_reference(c, scene, out) : render_with_kernels(c, scene, out);
-    write_image(c.output, image, c.linear);
+    write_image(c.output, image, c.image);
     if (!c.scene.quiet) {
         std::cerr << (c.output == "/dev/null" ? std::string("rendered") : "wrote " + c.output) << " (" << image.width << "x"
                   << image.height << ", " << out.engine << " on " << out.device << ", " << out.render << " s";
@@ -165,10 +165,12 @@ void add_render_command(CLI::App& app) {
     add_scene_options(*cmd, c->scene);
     cmd->add_option("-o,--output", c->output, "Output image: .png (8-bit sRGB) or .exr (linear float); /dev/null writes nothing")
         ->capture_default_str();
+    cmd->add_option("--bit-depth", c->image.bit_depth, "Bits per sample: PNG 8 (default) or 16, EXR 16 (half) or 32 (default)")
+        ->check(CLI::IsMember({8, 16, 32}));
     cmd->add_option("--engine", c->engine, "kernels (OpenCL) or reference (the double-precision oracle)")
         ->check(CLI::IsMember({"kernels", "reference"}))
         ->capture_default_str();
-    cmd->add_flag("--linear", c->linear, "PNG holds linear values round(255*clamp(c,0,1)) instead of sRGB-encoded ones");
+    cmd->add_flag("--linear", c->image.linear, "PNG holds linear values round(255*clamp(c,0,1)) instead of sRGB-encoded ones");
     cmd->add_flag("--stats", c->stats, "Print the ray counts and timings as one JSON line on stdout");
     cmd->add_option("--dump-kernel", c->dump_kernel, "Write the kernel source (with its build options) to this file");
     cmd->add_flag("--general", c->general, "Compile every feature into the kernel instead of only what the scene uses");

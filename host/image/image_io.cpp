@@ -1,85 +1,64 @@
 #include "image_io.h"
 
-#include "image/oiio_module.h"
+#include "image/exr_file.h"
+#include "image/file_error.h"
+#include "image/oiio_codec.h"
+#include "image/png_file.h"
+#include "image/replacing_file.h"
 #include "util/error.h"
 
-#include <dlfcn.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cmath>
 #include <cstdint>
-#include <cstdlib>
 #include <filesystem>
-#include <memory>
-#include <mutex>
 
 namespace luz {
 
-float srgb_encode(float c) {
-    c = std::clamp(c, 0.0f, 1.0f);
-    return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
-}
-
-float srgb_decode(float c) {
-    c = std::clamp(c, 0.0f, 1.0f);
-    return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
-}
-
 namespace {
 
-constexpr const char* kModuleName = "libluz_oiio.so";
+// The largest image read (256 M pixels: 3 GiB of floats).
+constexpr long long kMaxReadPixels = 1LL << 28;
 
-struct Module {
-    luz_oiio_write_fn write = nullptr;
-    luz_oiio_read_fn read = nullptr;
-};
+enum class Format { Png, Exr, OiioFloat, OiioBytes };
 
-// The module beside the executable (an installed or copied luz), else where this build put it
-// (tests and benchmarks live in other folders of the build tree). Never the working directory.
-std::vector<std::filesystem::path> module_candidates() {
-    std::vector<std::filesystem::path> out;
-    std::error_code ec;
-    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-    if (!ec) out.push_back(exe.parent_path() / kModuleName);
-#ifdef LUZ_OIIO_MODULE_PATH
-    out.emplace_back(LUZ_OIIO_MODULE_PATH);
-#endif
-    return out;
-}
-
-const Module& module() {
-    static Module m;
-    static std::once_flag once;
-    static std::string failure;
-    std::call_once(once, [] {
-        std::string tried;
-        for (const auto& path : module_candidates()) {
-            void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-            if (!handle) {
-                tried += (tried.empty() ? "" : "; ") + std::string(dlerror());
-                continue;
-            }
-            m.write = reinterpret_cast<luz_oiio_write_fn>(dlsym(handle, "luz_oiio_write"));
-            m.read = reinterpret_cast<luz_oiio_read_fn>(dlsym(handle, "luz_oiio_read"));
-            if (m.write && m.read) return;  // kept loaded for the life of the process
-            tried += "; " + path.string() + " lacks the luz_oiio_* functions";
-        }
-        failure = "cannot load the image module " + std::string(kModuleName) + " (" + tried + ")";
-    });
-    if (!m.write) throw InternalError(failure);
-    return m;
-}
-
-std::string lower_extension(const std::string& path) {
+Format format_of(const std::string& path) {
     std::string ext = std::filesystem::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-    return ext;
+    if (ext == ".png") return Format::Png;
+    if (ext == ".exr") return Format::Exr;
+    if (ext == ".hdr" || ext == ".pfm") return Format::OiioFloat;
+    return Format::OiioBytes;
+}
+
+// The bit depth the file gets, or a UserError naming what the format takes.
+int bit_depth_for(const std::string& path, const WriteOptions& options) {
+    const Format f = format_of(path);
+    const int asked = options.bit_depth;
+    switch (f) {
+        case Format::Png:
+            if (asked == 0 || asked == 8 || asked == 16) return asked == 0 ? 8 : asked;
+            throw UserError(path, 0, "PNG holds 8 or 16 bits per sample, not " + std::to_string(asked));
+        case Format::Exr:
+            if (asked == 0 || asked == 16 || asked == 32) return asked == 0 ? 32 : asked;
+            throw UserError(path, 0, "EXR holds 16-bit half or 32-bit float samples, not " + std::to_string(asked) + " bits");
+        case Format::OiioFloat:
+            if (asked == 0 || asked == 32) return 32;
+            throw UserError(path, 0, "this format is written as 32-bit float only, not " + std::to_string(asked) + " bits");
+        case Format::OiioBytes:
+            if (asked == 0 || asked == 8) return 8;
+            throw UserError(path, 0, "this format is written with 8 bits per sample only (16: use .png)");
+    }
+    return 8;
+}
+
+void write_with_oiio_as_bytes(const std::string& path, const Image& image, bool linear) {
+    std::vector<std::uint8_t> bytes(image.rgb.size());
+    for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = encode_8bit(image.rgb[i], linear);
+    oiio_write(path, image.width, image.height, false, bytes.data());
 }
 
 }  // namespace
 
-void check_output_path(const std::string& path) {
+void check_output_path(const std::string& path, const WriteOptions& options) {
     if (path == "/dev/null") return;
     namespace fs = std::filesystem;
     std::error_code ec;
@@ -89,39 +68,44 @@ void check_output_path(const std::string& path) {
         throw UserError(path, 0, "cannot write: the folder " + parent.string() +
                                      (!ec || ec == std::errc::no_such_file_or_directory ? std::string(" does not exist")
                                                                                         : ": " + ec.message()));
+    bit_depth_for(path, options);
 }
 
-void write_image(const std::string& path, const Image& image, bool linear_png) {
+void write_image(const std::string& path, const Image& image, const WriteOptions& options) {
     if (path == "/dev/null") return;
-    check_output_path(path);
-    const std::string ext = lower_extension(path);
-    const bool floating = ext == ".exr" || ext == ".hdr" || ext == ".pfm";
-    char error[512] = "";
-    int rc;
-    if (floating) {
-        rc = module().write(path.c_str(), image.width, image.height, 1, image.rgb.data(), error, sizeof error);
-    } else {
-        std::vector<std::uint8_t> bytes(image.rgb.size());
-        for (std::size_t i = 0; i < bytes.size(); ++i) {
-            const float c = std::clamp(image.rgb[i], 0.0f, 1.0f);  // NaN clamps to 0 on no platform: films hold none
-            const float v = linear_png ? c : srgb_encode(c);
-            bytes[i] = static_cast<std::uint8_t>(std::lround(255.0f * v));
+    check_output_path(path, options);
+    const int bits = bit_depth_for(path, options);
+    ReplacingFile file(path);
+    try {
+        switch (format_of(path)) {
+            case Format::Png: write_png(file.temp_path(), image, bits, options.linear); break;
+            case Format::Exr: write_exr(file.temp_path(), image, bits == 16); break;
+            case Format::OiioFloat: oiio_write(file.temp_path(), image.width, image.height, true, image.rgb.data()); break;
+            case Format::OiioBytes: write_with_oiio_as_bytes(file.temp_path(), image, options.linear); break;
         }
-        rc = module().write(path.c_str(), image.width, image.height, 0, bytes.data(), error, sizeof error);
+    } catch (const ImageFileError& e) {
+        throw UserError(path, 0, e.what());
     }
-    if (rc != 0) throw UserError(path, 0, error);
+    file.commit();
 }
 
 Image read_image(const std::string& path, bool linear) {
-    int w = 0, h = 0, is_8bit = 0;
-    float* pixels = nullptr;
-    char error[512] = "";
-    if (module().read(path.c_str(), 1LL << 28, &w, &h, &is_8bit, &pixels, error, sizeof error) != 0)
-        throw UserError(path, 0, error);
-    std::unique_ptr<float, decltype(&std::free)> owned(pixels, &std::free);
-    Image image(w, h);
-    const bool decode = !linear && is_8bit;
-    for (std::size_t i = 0; i < image.rgb.size(); ++i) image.rgb[i] = decode ? srgb_decode(pixels[i]) : pixels[i];
+    Image image;
+    bool decode = false;
+    try {
+        if (has_png_signature(path)) {
+            image = std::move(read_png(path, kMaxReadPixels).image);
+            decode = !linear;
+        } else {
+            OiioContents c = oiio_read(path, kMaxReadPixels);
+            image = std::move(c.image);
+            decode = !linear && c.is_8bit;
+        }
+    } catch (const ImageFileError& e) {
+        throw UserError(path, 0, e.what());
+    }
+    if (decode)
+        for (float& v : image.rgb) v = srgb_decode(v);
     return image;
 }
 

@@ -1,0 +1,41 @@
+#include "image/exr_file.h"
+
+#include "image/file_error.h"
+
+#include <Imath/half.h>
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfOutputFile.h>
+
+#include <exception>
+#include <vector>
+
+namespace luz {
+
+void write_exr(const std::string& path, const Image& image, bool half) {
+    try {
+        Imf::Header header(image.width, image.height);
+        header.compression() = Imf::ZIP_COMPRESSION;
+        const Imf::PixelType type = half ? Imf::HALF : Imf::FLOAT;
+        const char* names[3] = {"R", "G", "B"};
+        for (const char* name : names) header.channels().insert(name, Imf::Channel(type));
+
+        // The film is interleaved RGB floats, which OpenEXR reads in place; halves need a copy.
+        std::vector<Imath::half> halves;
+        if (half) halves.assign(image.rgb.begin(), image.rgb.end());
+        char* base = half ? reinterpret_cast<char*>(halves.data()) : reinterpret_cast<char*>(const_cast<float*>(image.rgb.data()));
+        const std::size_t sample = half ? sizeof(Imath::half) : sizeof(float);
+        Imf::FrameBuffer frame;
+        for (int c = 0; c < 3; ++c)
+            frame.insert(names[c], Imf::Slice(type, base + c * sample, 3 * sample, 3 * sample * static_cast<std::size_t>(image.width)));
+
+        Imf::OutputFile file(path.c_str(), header);
+        file.setFrameBuffer(frame);
+        file.writePixels(image.height);
+    } catch (const std::exception& e) {  // Iex::BaseExc and std::bad_alloc alike
+        throw ImageFileError(std::string("cannot write: ") + e.what());
+    }
+}
+
+}  // namespace luz

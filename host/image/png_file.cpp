@@ -1,0 +1,176 @@
+#include "image/png_file.h"
+
+#include "image/encoding.h"
+#include "image/file_error.h"
+
+#include <png.h>
+#include <zlib.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <vector>
+
+namespace luz {
+
+namespace {
+
+// libpng reports an error by calling on_png_error, which must not return: it longjmps back to
+// the setjmp of the function that made the png struct. Those functions therefore create no
+// object with a destructor after their setjmp (their buffers come from the caller).
+struct PngTrouble {
+    char message[256] = "";
+};
+
+void on_png_error(png_structp png, png_const_charp message) {
+    auto* trouble = static_cast<PngTrouble*>(png_get_error_ptr(png));
+    std::snprintf(trouble->message, sizeof trouble->message, "%s", message);
+    png_longjmp(png, 1);
+}
+
+// Warnings are about ancillary chunks (a bad gamma, a long text): nothing the image depends on.
+void on_png_warning(png_structp, png_const_charp) {}
+
+struct FileCloser {
+    void operator()(std::FILE* f) const { std::fclose(f); }
+};
+using File = std::unique_ptr<std::FILE, FileCloser>;
+
+// Row y of the image as 8-bit samples, or 16-bit ones in PNG's byte order (big-endian).
+void encode_row(const Image& image, int y, int bit_depth, bool linear, unsigned char* out) {
+    const float* in = image.pixel(0, y);
+    const std::size_t n = static_cast<std::size_t>(image.width) * 3;
+    if (bit_depth == 8) {
+        for (std::size_t i = 0; i < n; ++i) out[i] = encode_8bit(in[i], linear);
+        return;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint16_t v = encode_16bit(in[i], linear);
+        out[2 * i] = static_cast<unsigned char>(v >> 8);
+        out[2 * i + 1] = static_cast<unsigned char>(v & 0xff);
+    }
+}
+
+bool write_rows(std::FILE* file, const Image& image, int bit_depth, bool linear, unsigned char* row, PngTrouble& trouble) {
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &trouble, on_png_error, on_png_warning);
+    if (!png) {
+        std::snprintf(trouble.message, sizeof trouble.message, "libpng cannot start");
+        return false;
+    }
+    png_infop info = png_create_info_struct(png);
+    if (!info || setjmp(png_jmpbuf(png))) {
+        png_destroy_write_struct(&png, &info);
+        return false;
+    }
+    png_init_io(png, file);
+    // OpenImageIO's settings, which wrote Luz's PNGs before: zlib level 6 with its default
+    // strategy (libpng's own default for filtered rows, Z_FILTERED, compresses renders worse).
+    png_set_compression_level(png, 6);
+    png_set_compression_strategy(png, Z_DEFAULT_STRATEGY);
+    png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), bit_depth,
+                 PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_write_info(png, info);
+    for (int y = 0; y < image.height; ++y) {
+        encode_row(image, y, bit_depth, linear, row);
+        png_write_row(png, row);
+    }
+    png_write_end(png, info);
+    png_destroy_write_struct(&png, &info);
+    return true;
+}
+
+bool read_rows(std::FILE* file, std::size_t max_pixels, PngContents& out, std::vector<unsigned char>& bytes,
+               std::vector<png_bytep>& rows, PngTrouble& trouble) {
+    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &trouble, on_png_error, on_png_warning);
+    if (!png) {
+        std::snprintf(trouble.message, sizeof trouble.message, "libpng cannot start");
+        return false;
+    }
+    png_infop info = png_create_info_struct(png);
+    if (!info || setjmp(png_jmpbuf(png))) {
+        png_destroy_read_struct(&png, &info, nullptr);
+        return false;
+    }
+    png_init_io(png, file);
+    png_read_info(png, info);
+    const png_uint_32 width = png_get_image_width(png, info), height = png_get_image_height(png, info);
+    const int colour = png_get_color_type(png, info);
+    if (static_cast<std::size_t>(width) * height > max_pixels) {
+        std::snprintf(trouble.message, sizeof trouble.message, "image is too large (%ux%u)", static_cast<unsigned>(width),
+                      static_cast<unsigned>(height));
+        png_destroy_read_struct(&png, &info, nullptr);
+        return false;
+    }
+    if (colour == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
+    if (colour == PNG_COLOR_TYPE_GRAY && png_get_bit_depth(png, info) < 8) png_set_expand_gray_1_2_4_to_8(png);
+    if (colour & PNG_COLOR_MASK_ALPHA) png_set_strip_alpha(png);
+    if (colour == PNG_COLOR_TYPE_GRAY || colour == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_gray_to_rgb(png);
+    png_set_interlace_handling(png);
+    png_read_update_info(png, info);
+    out.bit_depth = png_get_bit_depth(png, info);
+    const std::size_t row_bytes = png_get_rowbytes(png, info);
+    try {
+        bytes.resize(row_bytes * height);
+        rows.resize(height);
+    } catch (...) {
+        png_destroy_read_struct(&png, &info, nullptr);
+        throw;
+    }
+    for (png_uint_32 y = 0; y < height; ++y) rows[y] = bytes.data() + y * row_bytes;
+    png_read_image(png, rows.data());
+    png_read_end(png, nullptr);
+    png_destroy_read_struct(&png, &info, nullptr);
+    out.image.width = static_cast<int>(width);
+    out.image.height = static_cast<int>(height);
+    return true;
+}
+
+}  // namespace
+
+void write_png(const std::string& path, const Image& image, int bit_depth, bool linear) {
+    std::vector<unsigned char> row(static_cast<std::size_t>(image.width) * 3 * (bit_depth / 8));
+    File file(std::fopen(path.c_str(), "wb"));
+    if (!file) throw ImageFileError(std::string("cannot open for writing: ") + std::strerror(errno));
+    PngTrouble trouble;
+    const bool written = write_rows(file.get(), image, bit_depth, linear, row.data(), trouble);
+    // A failed fwrite is what libpng calls a "Write Error": the system's reason says more.
+    const int write_errno = std::ferror(file.get()) ? errno : 0;
+    const bool closed = std::fclose(file.release()) == 0;
+    if (write_errno != 0) throw ImageFileError(std::string("cannot write: ") + std::strerror(write_errno));
+    if (!written) throw ImageFileError(std::string("cannot write: ") + trouble.message);
+    if (!closed) throw ImageFileError(std::string("cannot write: ") + std::strerror(errno));
+}
+
+bool has_png_signature(const std::string& path) {
+    File file(std::fopen(path.c_str(), "rb"));
+    png_byte signature[8];
+    return file && std::fread(signature, 1, sizeof signature, file.get()) == sizeof signature &&
+           png_sig_cmp(signature, 0, sizeof signature) == 0;
+}
+
+PngContents read_png(const std::string& path, std::size_t max_pixels) {
+    File file(std::fopen(path.c_str(), "rb"));
+    if (!file) throw ImageFileError(std::string("cannot read image: ") + std::strerror(errno));
+    PngContents out;
+    std::vector<unsigned char> bytes;
+    std::vector<png_bytep> rows;
+    PngTrouble trouble;
+    if (!read_rows(file.get(), max_pixels, out, bytes, rows, trouble))
+        throw ImageFileError(std::string("cannot read image: ") + trouble.message);
+    Image& image = out.image;
+    image.rgb.resize(static_cast<std::size_t>(image.width) * image.height * 3);
+    // As OpenImageIO converts integers to float (a multiply by the reciprocal, not a division),
+    // so that the texels stay what they were when it read them.
+    if (out.bit_depth == 8) {
+        const float scale = 1.0f / 255.0f;
+        for (std::size_t i = 0; i < image.rgb.size(); ++i) image.rgb[i] = static_cast<float>(bytes[i]) * scale;
+    } else {
+        const float scale = 1.0f / 65535.0f;
+        for (std::size_t i = 0; i < image.rgb.size(); ++i)
+            image.rgb[i] = static_cast<float>((bytes[2 * i] << 8) | bytes[2 * i + 1]) * scale;
+    }
+    return out;
+}
+
+}  // namespace luz
