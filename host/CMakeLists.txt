@@ -39,7 +39,9 @@ target_link_libraries(luz_engine PUBLIC luz_cl luz_scene luz_image glm::glm)
 
 # The `luz` command line tool: build/luz.
 add_executable(luz
+  cli/background_build.cpp
   cli/devices_command.cpp
+  cli/first_render.cpp
   cli/info_command.cpp
   cli/interrupt.cpp
   cli/main.cpp
@@ -49,6 +51,20 @@ add_executable(luz
 )
 target_link_libraries(luz PRIVATE luz_engine luz_reference luz_verify nlohmann_json::nlohmann_json CLI11::CLI11)
 set_target_properties(luz PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The universal kernel built into the binary cache (LUZ_CACHE_DIR, else ~/.cache/luz, and
+# PoCL's own) each time luz is built: a few seconds when the kernels changed, milliseconds
+# otherwise. The first render of a new feature set then renders with it at once while its own
+# kernels build in the background (host/cli/background_build.h). Without an OpenCL device the
+# build goes on, and the first render of each feature set waits for its kernels instead.
+option(LUZ_WARM_KERNEL_CACHE "Build the universal kernel into the binary cache after building luz" ON)
+if(LUZ_WARM_KERNEL_CACHE)
+  add_custom_command(TARGET luz POST_BUILD
+    COMMAND sh -c "\"$0\" render --universal --width 8 --height 8 -o /dev/null --quiet || echo 'luz: no universal \
+kernel cached (no OpenCL device?): the first render of each new feature set will wait for its kernels' >&2" $<TARGET_FILE:luz>
+    COMMENT "Building the universal kernel into the binary cache"
+    VERBATIM)
+endif()
 
 # luz_verify: what `luz verify` and the cross-check tests judge kernel images by: the fragility
 # probe (which samples float rounding may legitimately change), on top of the reference.

@@ -36,6 +36,12 @@ LUZ_INLINE void store_counts(__global uint* counts, int samples, int i, const Ra
     counts[LUZ_COUNT_BAD_SAMPLES * samples + i] = bad;
 }
 
+// The pixel sampling mode: the build option's, a constant the compiler folds, except in the
+// universal kernel (LUZ_SAMPLING_ANY), which serves every scene and reads the scene's.
+LUZ_INLINE bool sampling_is(const LuzGlobals* g, int mode) {
+    return LUZ_SAMPLING == LUZ_SAMPLING_ANY ? g->sampling == mode : LUZ_SAMPLING == mode;
+}
+
 // One work-item per sample position of the tile [x0, x_end) × [y0, y_end): a pixel (Centre,
 // Stratified: its N×N samples averaged here) or a pixel corner (SpdCorners: the film then holds
 // (width+1)×(height+1) corners, averaged by luz_resolve_corners). Each sample's ray counts go to
@@ -48,25 +54,22 @@ __kernel void luz_render(LUZ_SCENE_ARGS, int x0, int y0, int x_end, int y_end, i
     LUZ_SCENE_INIT(s);
     RayCounters c = {0, 0, 0, 0, 0};
     uint bad = 0;
-    real3 colour;
-#if LUZ_SAMPLING == LUZ_SAMPLING_STRATIFIED
-    const int n = s.g.samples_per_axis;
+    // Stratified: n×n samples at ((i + ½)/n, (j + ½)/n), averaged; centre: one at (½, ½); SPD
+    // corners: one at (0, 0). One call site of the tracer: the universal kernel, which cannot fold
+    // the mode away, would otherwise inline it three times and take five times as long to compile.
+    const bool stratified = sampling_is(&s.g, LUZ_SAMPLING_STRATIFIED);
+    const int n = stratified ? s.g.samples_per_axis : 1;
     const real inv = 1.0f / (real)n;
-    colour = make_real3_s(0.0f);
+    const real at = sampling_is(&s.g, LUZ_SAMPLING_CORNERS) ? 0.0f : 0.5f;
+    real3 colour = make_real3_s(0.0f);
     for (int j = 0; j < n; ++j) {
         for (int i = 0; i < n; ++i) {
-            const Ray r = camera_ray(&s.g, (real)x + ((real)i + 0.5f) * inv, (real)y + ((real)j + 0.5f) * inv, x, y);
-            colour += finite_or_black(trace_eye_ray(&s, &r, &c), &bad);
+            const Ray r = camera_ray(&s.g, (real)x + ((real)i + at) * inv, (real)y + ((real)j + at) * inv, x, y);
+            const real3 sample = finite_or_black(trace_eye_ray(&s, &r, &c), &bad);
+            colour = stratified ? colour + sample : sample;
         }
     }
-    colour *= inv * inv;
-#elif LUZ_SAMPLING == LUZ_SAMPLING_CORNERS
-    const Ray r = camera_ray(&s.g, (real)x, (real)y, x, y);
-    colour = finite_or_black(trace_eye_ray(&s, &r, &c), &bad);
-#else
-    const Ray r = camera_ray(&s.g, (real)x + 0.5f, (real)y + 0.5f, x, y);
-    colour = finite_or_black(trace_eye_ray(&s, &r, &c), &bad);
-#endif
+    if (stratified) colour *= inv * inv;
     film[y * film_width + x] = (float4)(F3(colour), 0.0f);
     store_counts(counts + counts_offset, (x_end - x0) * (y_end - y0), (y - y0) * (x_end - x0) + (x - x0), &c, bad);
 }
@@ -81,6 +84,9 @@ __kernel void luz_resolve_corners(__global const float4* corners, int width, int
 }
 
 // ---- Stage kernels -------------------------------------------------------------------------
+// Compiled out of the programs that only render (`luz render`, `luz verify`): the stages and the
+// layout probe would triple the program PoCL compiles on a cold cache and parses on a warm one.
+#if !LUZ_RENDER_ONLY
 
 // Camera rays through the image-plane points `points` (pixel units; z, w = pixel address).
 __kernel void luz_stage_generate(__constant LuzGlobals* globals, __global const float4* points, int count,
@@ -188,3 +194,5 @@ __kernel void luz_layout_probe(__global int* out) {
     out[k++] = (int)sizeof(LuzHit);
     out[k++] = -1;  // end marker
 }
+
+#endif  // !LUZ_RENDER_ONLY

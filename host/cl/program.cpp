@@ -94,7 +94,7 @@ Program build_from_binary(const Context& ctx, const std::vector<unsigned char>& 
 }  // namespace
 
 BuildResult build_program(const Context& ctx, const std::string& source, const std::string& options,
-                          const CacheOptions& cache) {
+                          const CacheOptions& cache, const OnCacheMiss& miss) {
     const auto start = std::chrono::steady_clock::now();
     BuildResult r;
     auto finish = [&]() -> BuildResult {
@@ -126,10 +126,17 @@ BuildResult build_program(const Context& ctx, const std::string& source, const s
         if (!problem.empty()) {
             std::error_code ec;
             std::filesystem::remove(file, ec);
-            r.warnings.push_back("program cache entry " + file.string() + " was bad (" + problem + "); deleted it and rebuilt");
+            r.warnings.push_back("program cache entry " + file.string() + " was bad (" + problem + "); deleted it" +
+                                 (miss.build ? " and rebuilt" : ""));
+        }
+        if (!miss.build) {
+            r.cache_file = file.string();
+            return finish();
         }
     }
+    if (!miss.build) return finish();
 
+    if (miss.before_build) miss.before_build();
     r.program = build_from_source(ctx, source, options);
     if (dir) {
         const std::vector<unsigned char> binary = program_binary(r.program.get());

@@ -7,6 +7,7 @@
 #include "cl/context.h"
 #include "cl/handle.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,13 @@ struct BuildResult {
     std::string log;          // the compiler's messages (warnings) for the device; often empty
     std::vector<std::string> warnings;  // cache trouble worth a line on stderr (unless --quiet):
                                         // a folder that cannot be made, a corrupt entry deleted
-    std::string cache_file;   // the entry used or written; empty when not caching
+    std::string cache_file;   // the entry used, written, or (not built) missing; empty when not caching
+};
+
+// What build_program does when the cache has no good binary for the program.
+struct OnCacheMiss {
+    bool build = true;                   // false: return without a program (BuildResult::program empty)
+    std::function<void()> before_build;  // called just before the build from source (a wait to announce)
 };
 
 // Builds source for the context's device with the given options. A cached binary for exactly
@@ -27,7 +34,7 @@ struct BuildResult {
 // is deleted and the program built from source (and cached again). Cache trouble never fails
 // the build. A failed source build throws ClBuildError holding every device's log.
 BuildResult build_program(const Context& context, const std::string& source, const std::string& options,
-                          const CacheOptions& cache = {});
+                          const CacheOptions& cache = {}, const OnCacheMiss& miss = {});
 
 // A kernel of a built program; a missing name is a ClError naming it.
 Kernel create_kernel(const Program& program, const char* name);

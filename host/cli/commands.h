@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include <string>
+#include <vector>
 
 namespace luz::cli {
 
@@ -22,6 +23,9 @@ void add_scene_options(CLI::App& cmd, SceneOptions& o, bool with_scene_argument 
 
 // Where a subcommand's callback leaves its exit code for main().
 int& exit_code();
+
+// The arguments the process was started with, argv[1..] (main sets them).
+std::vector<std::string>& command_line();
 
 void add_render_command(CLI::App& app);
 void add_info_command(CLI::App& app);

@@ -12,6 +12,10 @@ int& exit_code() {
     static int code = 0;
     return code;
 }
+std::vector<std::string>& command_line() {
+    static std::vector<std::string> args;
+    return args;
+}
 }  // namespace luz::cli
 
 int main(int argc, char** argv) {
@@ -22,6 +26,7 @@ int main(int argc, char** argv) {
     luz::cli::add_info_command(app);
     luz::cli::add_devices_command(app);
     luz::cli::add_verify_command(app);
+    luz::cli::command_line().assign(argv + 1, argv + argc);
     try {
         // CLI11 says only "A subcommand is required" for a misspelt one: name it.
         const std::string first = argc > 1 ? argv[1] : "";

@@ -1,6 +1,8 @@
 // luz render [SCENE] [-o FILE] [--width W] [--height H] [--engine kernels|reference]
 //            [--device SPEC] [--spd] [--linear] [--stats] [--quiet] [--verbose] ...
+#include "cli/background_build.h"
 #include "cli/commands.h"
+#include "cli/first_render.h"
 #include "cli/interrupt.h"
 #include "cli/scene_options.h"
 
@@ -14,7 +16,6 @@
 #include <nlohmann/json.hpp>
 
 #include <cerrno>
-#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iostream>
@@ -36,7 +37,10 @@ struct RenderCommand {
     bool fast_math = false;
     bool double_precision = false;
     bool brute_force = false;
+    bool universal = false;
+    bool wait_for_kernels = false;
     int threads = 0;
+    std::string build_kernels;  // hidden: this process is a background builder (background_build.h)
 };
 
 struct Outcome {
@@ -45,6 +49,7 @@ struct Outcome {
     std::uint64_t bad_samples = 0;
     double load = 0, bvh = 0, build = 0, upload = 0, render = 0;
     bool cache_hit = false;
+    std::string kernel;  // program_kind_name
     bool cancelled = false;
 };
 
@@ -59,9 +64,34 @@ void print_stats(const Outcome& o, const Scene& scene) {
     j["seconds"] = {{"load", o.load}, {"bvh", o.bvh}, {"build", o.build}, {"upload", o.upload}, {"render", o.render}};
     j["mrays_per_s"] = o.render > 0 ? static_cast<double>(o.rays.total()) / o.render / 1e6 : 0.0;
     j["bad_samples"] = o.bad_samples;
-    if (o.engine == "kernels") j["cache_hit"] = o.cache_hit;
+    if (o.engine == "kernels") {
+        j["cache_hit"] = o.cache_hit;
+        j["kernel"] = o.kernel;
+    }
     j["cancelled"] = o.cancelled;
     std::cout << j.dump() << std::endl;
+}
+
+RenderSettings kernel_settings(const RenderCommand& c) {
+    RenderSettings settings;
+    settings.kernel.specialise = !c.general;
+    settings.kernel.fast_math = c.fast_math;
+    settings.kernel.double_precision = c.double_precision;
+    settings.kernel.brute_force = c.brute_force;
+    settings.kernel.render_only = true;
+    settings.kernel.universal = c.universal || c.build_kernels == kBuildUniversal;
+    settings.cache.enabled = !c.scene.no_cache;
+    return settings;
+}
+
+// A background builder: the program through the cache and its warm-up launch, then exit.
+int build_kernels_only(const RenderCommand& c) {
+    lower_build_priority();
+    const Scene scene = load_scene_for(c.scene, nullptr);
+    Context ctx(choose_device(c.scene.device));
+    const KernelRenderer renderer(ctx, scene, kernel_settings(c));
+    release_build_lock(renderer.program().build.cache_file);
+    return 0;
 }
 
 Image render_with_kernels(const RenderCommand& c, const Scene& scene, Outcome& out) {
@@ -69,16 +99,15 @@ Image render_with_kernels(const RenderCommand& c, const Scene& scene, Outcome& o
     Context ctx(choose_device(c.scene.device));
     out.engine = "kernels";
     out.device = ctx.device_info().name;
-    RenderSettings settings;
-    settings.kernel.specialise = !c.general;
-    settings.kernel.fast_math = c.fast_math;
-    settings.kernel.double_precision = c.double_precision;
-    settings.kernel.brute_force = c.brute_force;
-    settings.cache.enabled = !c.scene.no_cache;
+    RenderSettings settings = kernel_settings(c);
     settings.progress = !c.scene.quiet;
     settings.cancel = &install_interrupt_handler();
+    // Without the cache there is nothing to fall back on, nor to build for.
+    const bool wait = wait_for_kernels(c.wait_for_kernels);
+    settings.cold_start = cold_start(c.universal, !c.scene.no_cache && !wait, c.scene.quiet);
     KernelRenderer renderer(ctx, scene, settings);
     const DeviceProgram& program = renderer.program();
+    if (!wait) build_for_next_time(program, c.scene.quiet);
     for (const std::string& w : program.build.warnings)
         if (!c.scene.quiet) std::cerr << "warning: " << w << '\n';
     if (c.scene.verbose) {
@@ -88,8 +117,9 @@ Image render_with_kernels(const RenderCommand& c, const Scene& scene, Outcome& o
         std::cerr << "bvh: " << b.primitives << " primitives, " << b.nodes << " nodes, " << b.leaves << " leaves, depth "
                   << b.depth << ", SAH cost " << b.sah_cost << ", " << b.build_seconds << " s\n";
         std::cerr << "build options: " << program.options << '\n';
-        std::cerr << "program: " << (program.build.from_cache ? "from the binary cache " + program.build.cache_file : "built from source")
-                  << ", " << renderer.build_seconds() << " s\n";
+        std::cerr << "program: the " << program_kind_name(program.kind) << " kernel, "
+                  << (program.build.from_cache ? "from the binary cache " + program.build.cache_file : "built from source") << ", "
+                  << renderer.build_seconds() << " s\n";
         if (!program.build.log.empty()) std::cerr << "build log:\n" << program.build.log << '\n';
         std::cerr << "device memory: " << renderer.device_scene().device_bytes() << " bytes\n";
     }
@@ -97,13 +127,6 @@ Image render_with_kernels(const RenderCommand& c, const Scene& scene, Outcome& o
         std::ofstream f(c.dump_kernel, std::ios::binary);
         f << "// luz: kernel source for " << scene.source << "\n// build options: " << program.options << "\n" << program.source;
         if (!f) throw UserError(c.dump_kernel, 0, std::string("cannot write the kernel source: ") + std::strerror(errno));
-    }
-    // The one wait a user meets without knowing why: the first render of a new feature set.
-    if (!c.scene.quiet && !c.scene.verbose && !program.build.from_cache && renderer.build_seconds() > 1.0) {
-        char seconds[32];
-        std::snprintf(seconds, sizeof seconds, "%.1f", renderer.build_seconds());
-        std::cerr << "note: built the kernels for this scene's features in " << seconds
-                  << " s; they are cached, so the next such render starts at once\n";
     }
     KernelRenderStats stats;
     Image image = renderer.render(&stats);
@@ -114,6 +137,7 @@ Image render_with_kernels(const RenderCommand& c, const Scene& scene, Outcome& o
     out.upload = renderer.upload_seconds();
     out.render = stats.render_seconds;
     out.cache_hit = program.build.from_cache;
+    out.kernel = program_kind_name(program.kind);
     out.cancelled = stats.cancelled;
     if (stats.cancelled && !c.scene.quiet)
         std::cerr << "interrupted: " << stats.tiles_done << " of " << stats.tiles_total << " tiles rendered, the rest of the image is black\n";
@@ -140,6 +164,7 @@ Image render_with_reference(const RenderCommand& c, const Scene& scene, Outcome&
 }
 
 int run(const RenderCommand& c) {
+    if (!c.build_kernels.empty()) return build_kernels_only(c);
     Outcome out;
     const Scene scene = load_scene_for(c.scene, &out.load);
     check_output_path(c.output, c.image);  // before the render, not after it
@@ -177,6 +202,15 @@ void add_render_command(CLI::App& app) {
     cmd->add_flag("--fast-math", c->fast_math, "Build the kernels with -cl-fast-relaxed-math (faster, less accurate)");
     cmd->add_flag("--double", c->double_precision, "Kernels compute in double (needs cl_khr_fp64): what float precision costs");
     cmd->add_flag("--brute-force", c->brute_force, "Test every primitive for every ray, no BVH: what the BVH buys");
+    cmd->add_flag("--universal", c->universal,
+                  "Render with the universal kernel (every feature, any scene), which stands in while a new "
+                  "feature set's own kernels build");
+    cmd->add_flag("--wait-for-kernels", c->wait_for_kernels,
+                  "Render with the scene's own kernels even when they must be built first, and start no background "
+                  "build (for timings; LUZ_WAIT_FOR_KERNELS=1 the same)");
+    cmd->add_option(kBuildKernelsOption, c->build_kernels)
+        ->check(CLI::IsMember({kBuildSpecialised, kBuildUniversal}))
+        ->group("");  // hidden: how a render starts its background builder
     cmd->add_option("--threads", c->threads, "Reference engine: threads (default: one per core)")->check(CLI::Range(1, 1024));
     cmd->callback([c] { exit_code() = run(*c); });
 }

@@ -10,6 +10,7 @@
 // misses 60 dB (50 dB with refraction); a sample PSNR alone failed correct kernels on seeds
 // where one legitimately flipped edge pixel was drawn.
 #include "cli/commands.h"
+#include "cli/first_render.h"
 #include "cli/scene_options.h"
 
 #include "cl/context.h"
@@ -37,6 +38,7 @@ struct VerifyCommand {
     unsigned seed = 1;
     double min_psnr = 0.0;  // 0: 60 dB, or 50 dB when the scene refracts
     int worst = 5;
+    bool universal = false;
 };
 
 struct PixelError {
@@ -54,8 +56,11 @@ int run(const VerifyCommand& c) {
 
     Context ctx(choose_device(c.scene.device));
     RenderSettings settings;
+    settings.kernel.render_only = true;
+    settings.kernel.universal = c.universal;
     settings.cache.enabled = !c.scene.no_cache;
     settings.progress = !c.scene.quiet;
+    settings.cold_start = cold_start(c.universal, false, c.scene.quiet);  // verify judges the kernels it names
     KernelRenderer renderer(ctx, scene, settings);
     KernelRenderStats stats;
     const Image image = renderer.render(&stats);
@@ -152,6 +157,7 @@ void add_verify_command(CLI::App& app) {
             return end != s.c_str() && *end == '\0' && v > 0 ? std::string() : "must be a positive number of dB, not " + s;
         });
     cmd->add_option("--worst", c->worst, "How many of the worst pixels to list")->capture_default_str();
+    cmd->add_flag("--universal", c->universal, "Verify the universal kernel (what renders a new feature set at first)");
     cmd->callback([c] { exit_code() = run(*c); });
 }
 

@@ -1,5 +1,6 @@
 #include "render/build_options.h"
 
+#include "scene/limits.h"
 #include "shared/types.h"
 
 #include <algorithm>
@@ -7,9 +8,25 @@
 
 namespace luz {
 
+namespace {
+
+// The stack sizes of the universal kernel (a 4-wide BVH needs 3 entries a level, plus the root).
+constexpr int kUniversalRayStack = limits::kMaxDepth;
+constexpr int kUniversalBvhStack = 3 * kUniversalBvhDepth + 1;
+
+}  // namespace
+
+bool universal_kernel_fits(int ray_stack, int bvh_stack) {
+    return ray_stack <= kUniversalRayStack && bvh_stack <= kUniversalBvhStack;
+}
+
+bool universal_kernel_can_replace(const KernelConfig& c) {
+    return !c.fast_math && !c.double_precision && !c.brute_force && c.fixed_offset <= 0;
+}
+
 Defines kernel_defines(const SceneFeatures& f, int ray_stack, int bvh_stack, const KernelConfig& config) {
     Defines d;
-    const bool all = !config.specialise;
+    const bool all = !config.specialise || config.universal;
     auto flag = [&](const char* name, bool on) {
         if (all || on) d.emplace_back(name, "1");
     };
@@ -34,18 +51,25 @@ Defines kernel_defines(const SceneFeatures& f, int ray_stack, int bvh_stack, con
     flag("LUZ_HAS_SMOOTH_NORMALS", f.smooth);
     flag("LUZ_HAS_IMAGE_TEXTURES", f.image_textures);
     flag("LUZ_HAS_CHECKER_TEXTURES", f.checker_textures);
-    if (config.specialise) d.emplace_back("LUZ_LIGHT_COUNT", std::to_string(f.lights()));
-    const int sampling = f.sampling == PixelSampling::Centre       ? LUZ_SAMPLING_CENTRE
+    if (!all) d.emplace_back("LUZ_LIGHT_COUNT", std::to_string(f.lights()));
+    const int sampling = config.universal                          ? LUZ_SAMPLING_ANY
+                         : f.sampling == PixelSampling::Centre       ? LUZ_SAMPLING_CENTRE
                          : f.sampling == PixelSampling::SpdCorners ? LUZ_SAMPLING_CORNERS
                                                                    : LUZ_SAMPLING_STRATIFIED;
     d.emplace_back("LUZ_SAMPLING", std::to_string(sampling));
-    // The general kernel still needs a stack deep enough for any material mix at this depth.
-    const int general_stack = 1 + std::max(0, f.max_depth - 1);
-    d.emplace_back("LUZ_RAY_STACK", std::to_string(all ? std::max(ray_stack, general_stack) : ray_stack));
-    d.emplace_back("LUZ_BVH_STACK", std::to_string(std::max(1, bvh_stack)));
+    if (config.universal) {
+        d.emplace_back("LUZ_RAY_STACK", std::to_string(kUniversalRayStack));
+        d.emplace_back("LUZ_BVH_STACK", std::to_string(kUniversalBvhStack));
+    } else {
+        // The general kernel still needs a stack deep enough for any material mix at this depth.
+        const int general_stack = 1 + std::max(0, f.max_depth - 1);
+        d.emplace_back("LUZ_RAY_STACK", std::to_string(all ? std::max(ray_stack, general_stack) : ray_stack));
+        d.emplace_back("LUZ_BVH_STACK", std::to_string(std::max(1, bvh_stack)));
+    }
     if (config.fp64) d.emplace_back("LUZ_FP64", "1");
     if (config.double_precision) d.emplace_back("LUZ_DOUBLE", "1");
     if (config.brute_force) d.emplace_back("LUZ_BRUTE_FORCE", "1");
+    if (config.render_only) d.emplace_back("LUZ_RENDER_ONLY", "1");
     if (config.fixed_offset > 0) {
         char value[32];
         std::snprintf(value, sizeof value, "%.9gf", config.fixed_offset);

@@ -20,10 +20,25 @@ struct KernelConfig {
     bool double_precision = false;  // the kernels compute in double (devices with cl_khr_fp64):
                                     // to measure what float precision costs against the reference
     bool brute_force = false;  // every primitive for every ray, no BVH: to measure what the BVH buys
+    bool render_only = false;  // only the render kernels (KernelId::Render, ResolveCorners), no stage
+                               // kernels: a smaller program to build cold and to load warm
+    bool universal = false;    // the universal kernel (below) instead of one made for the scene
 };
+
+// The universal kernel: every feature, the sampling mode read at run time, and stacks deep enough
+// for any ray tree Luz accepts (limits::kMaxDepth) and any BVH up to kUniversalBvhDepth levels.
+// Its build options depend on the device alone, so one cached binary serves every scene: it
+// renders a new feature set at once while that set's own (faster) kernels build.
+inline constexpr int kUniversalBvhDepth = 32;
+// Whether the universal kernel can render a scene whose stacks need these sizes.
+bool universal_kernel_fits(int ray_stack, int bvh_stack);
+// Whether a configuration computes what the universal kernel computes (no precision or speed
+// experiment: fast math, double, brute force, a fixed offset), so that it may stand in.
+bool universal_kernel_can_replace(const KernelConfig& config);
 
 using Defines = std::vector<std::pair<std::string, std::string>>;
 
+// With config.universal the features and sizes are ignored (only the device's fp64 counts).
 Defines kernel_defines(const SceneFeatures& features, int ray_stack, int bvh_stack, const KernelConfig& config);
 
 // "-D NAME=VALUE ..." plus the math flags.

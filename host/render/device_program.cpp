@@ -5,21 +5,85 @@
 
 namespace luz {
 
-DeviceProgram build_device_program(const Context& ctx, const SceneFeatures& features, int ray_stack, int bvh_stack,
-                                   const KernelConfig& config, const CacheOptions& cache) {
+const char* program_kind_name(ProgramKind kind) {
+    switch (kind) {
+        case ProgramKind::Specialised: return "specialised";
+        case ProgramKind::General: return "general";
+        case ProgramKind::Universal: return "universal";
+    }
+    return "?";
+}
+
+namespace {
+
+ProgramKind kind_of(const KernelConfig& c) {
+    return c.universal ? ProgramKind::Universal : c.specialise ? ProgramKind::Specialised : ProgramKind::General;
+}
+
+// The options and the build (or the cache lookup alone) for one configuration; no kernels yet.
+DeviceProgram program_for(const Context& ctx, const std::string& source, const SceneFeatures& features, int ray_stack,
+                          int bvh_stack, const KernelConfig& cfg, const CacheOptions& cache, const OnCacheMiss& miss) {
     DeviceProgram p;
+    p.kind = kind_of(cfg);
+    p.defines = kernel_defines(features, ray_stack, bvh_stack, cfg);
+    p.options = build_options(p.defines, cfg);
+    p.source = source;
+    p.build = build_program(ctx, source, p.options, cache, miss);
+    return p;
+}
+
+DeviceProgram with_kernels(DeviceProgram p, const KernelConfig& cfg) {
+    for (std::size_t i = 0; i < p.kernels.size(); ++i)
+        if (!cfg.render_only || renders(static_cast<KernelId>(i))) p.kernels[i] = create_kernel(p.build.program, kKernelNames[i]);
+    return p;
+}
+
+}  // namespace
+
+DeviceProgram build_device_program(const Context& ctx, const SceneFeatures& features, int ray_stack, int bvh_stack,
+                                   const KernelConfig& config, const CacheOptions& cache, const ColdStart& cold) {
     KernelConfig cfg = config;
     cfg.fp64 = ctx.device_info().fp64;
     if (cfg.double_precision && !cfg.fp64)
         throw UserError("the double-precision kernels need cl_khr_fp64, which " + ctx.device_info().name + " lacks");
-    p.defines = kernel_defines(features, ray_stack, bvh_stack, cfg);
-    p.options = build_options(p.defines, cfg);
     // The defines travel as build options (one source for every scene: the cache key still
     // changes with them); the source itself carries no preamble.
-    p.source = assemble_kernel_source(kKernelEntryFile, "");
-    p.build = build_program(ctx, p.source, p.options, cache);
-    for (std::size_t i = 0; i < p.kernels.size(); ++i) p.kernels[i] = create_kernel(p.build.program, kKernelNames[i]);
-    return p;
+    const std::string source = assemble_kernel_source(kKernelEntryFile, "");
+    const OnCacheMiss build{true, cold.before_build};
+
+    const bool may_stand_in = cold.universal_fallback && cache.enabled && cfg.specialise && !cfg.universal &&
+                              universal_kernel_can_replace(cfg) && universal_kernel_fits(ray_stack, bvh_stack);
+    if (!may_stand_in) return with_kernels(program_for(ctx, source, features, ray_stack, bvh_stack, cfg, cache, build), cfg);
+
+    const OnCacheMiss lookup_only{false, {}};
+    DeviceProgram own = program_for(ctx, source, features, ray_stack, bvh_stack, cfg, cache, lookup_only);
+    if (own.build.program) return with_kernels(std::move(own), cfg);
+    if (own.build.cache_file.empty())  // no cache folder after all: nothing to defer to
+        return with_kernels(program_for(ctx, source, features, ray_stack, bvh_stack, cfg, cache, build), cfg);
+
+    KernelConfig universal = cfg;
+    universal.universal = true;
+    DeviceProgram stand_in = program_for(ctx, source, features, ray_stack, bvh_stack, universal, cache, lookup_only);
+    std::vector<std::string> warnings = std::move(own.build.warnings);  // e.g. a corrupt entry deleted
+    DeviceProgram p;
+    if (stand_in.build.program) {
+        p = std::move(stand_in);
+        p.deferred_entry = own.build.cache_file;
+    } else {
+        warnings.insert(warnings.end(), stand_in.build.warnings.begin(), stand_in.build.warnings.end());
+        p = program_for(ctx, source, features, ray_stack, bvh_stack, cfg, cache, build);
+        p.universal_entry_missing = stand_in.build.cache_file;
+    }
+    warnings.insert(warnings.end(), p.build.warnings.begin(), p.build.warnings.end());
+    p.build.warnings = std::move(warnings);
+    const KernelConfig made = p.kind == ProgramKind::Universal ? universal : cfg;
+    return with_kernels(std::move(p), made);
+}
+
+cl_kernel DeviceProgram::get(KernelId id) const {
+    const cl_kernel k = kernels[static_cast<std::size_t>(id)].get();
+    if (!k) throw InternalError(std::string("kernel ") + kernel_name(id) + " is not in this program (built render-only)");
+    return k;
 }
 
 }  // namespace luz

@@ -27,4 +27,8 @@ inline constexpr std::array<const char*, static_cast<std::size_t>(KernelId::Coun
 
 inline constexpr const char* kernel_name(KernelId id) { return kKernelNames[static_cast<std::size_t>(id)]; }
 
+// The kernels a render-only program has (KernelConfig::render_only: kernels/luz.cl compiles the
+// others out under LUZ_RENDER_ONLY).
+inline constexpr bool renders(KernelId id) { return id == KernelId::Render || id == KernelId::ResolveCorners; }
+
 }  // namespace luz

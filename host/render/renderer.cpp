@@ -68,7 +68,7 @@ KernelRenderer::KernelRenderer(const Context& ctx, const Scene& scene, const Ren
 
     t = Clock::now();
     program_ = build_device_program(ctx_, features_, features_.ray_stack_depth, device_scene_.bvh_stack,
-                                    settings_.kernel, settings_.cache);
+                                    settings_.kernel, settings_.cache, settings_.cold_start);
     warm_up();
     build_seconds_ = since(t);
 }

@@ -30,6 +30,7 @@ struct RenderSettings {
     bool progress = false;                       // a progress bar on stderr (if a terminal)
     const std::atomic<bool>* cancel = nullptr;   // set (by SIGINT) to stop after the tiles in flight
     int tile = 0;                                // tile edge in samples; 0 picks one for the device
+    ColdStart cold_start;                        // a feature set's first render (device_program.h)
 };
 
 struct KernelRenderStats {

@@ -127,6 +127,7 @@ typedef struct LuzLight {
 #define LUZ_SAMPLING_CENTRE 0
 #define LUZ_SAMPLING_CORNERS 1
 #define LUZ_SAMPLING_STRATIFIED 2
+#define LUZ_SAMPLING_ANY 3  // a build option only: the universal kernel reads LuzGlobals::sampling
 // Scene-wide values, one per render, in constant memory.
 typedef struct LuzGlobals {
     float4 eye;         // xyz, w: 0

@@ -55,6 +55,8 @@ std::filesystem::path make_png(const std::filesystem::path& dir, const Variant& 
     return file;
 }
 
+void PrintTo(const Variant& v, std::ostream* os) { *os << v.name; }
+
 class PngReaderVariant : public ::testing::TestWithParam<Variant> {};
 
 TEST_P(PngReaderVariant, TexelsAreOpenImageIOs) {

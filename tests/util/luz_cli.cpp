@@ -40,7 +40,8 @@ LuzRun run_luz(const std::string& binary, const std::string& args, const std::st
     const std::filesystem::path dir = std::filesystem::path(LUZ_TEST_OUTPUT_DIR) / "cli" / name;
     std::filesystem::create_directories(dir);
     const std::string cache = std::string(LUZ_TEST_OUTPUT_DIR) + "/kernel-cache";
-    const std::string cmd = "cd " + quoted(dir.string()) + " && env LUZ_CACHE_DIR=" + quoted(cache) + " " + env + " " +
+    // No background kernel builds (they would outlive the test), unless `env` asks for them.
+    const std::string cmd = "cd " + quoted(dir.string()) + " && env LUZ_CACHE_DIR=" + quoted(cache) + " LUZ_WAIT_FOR_KERNELS=1 " + env + " " +
                             quoted(binary) + " " + args + " > out.txt 2> err.txt";
     const int status = std::system(cmd.c_str());
     LuzRun r;

@@ -15,7 +15,8 @@ struct LuzRun {
 // Single-quoted for the shell.
 std::string quoted(const std::string& s);
 
-// Runs `binary args` with `env` ("NAME=value ...") added to the environment.
+// Runs `binary args` with `env` ("NAME=value ...") added to the environment; LUZ_WAIT_FOR_KERNELS=1
+// unless `env` says otherwise, so that no background kernel build outlives the test.
 LuzRun run_luz(const std::string& binary, const std::string& args, const std::string& env = "");
 
 #ifdef LUZ_BINARY  // the test target's $<TARGET_FILE:luz>
