@@ -16,6 +16,8 @@ struct SceneOptions {
     std::string device;
     bool no_cache = false;
     bool quiet = false, verbose = false;
+    double crease = -1.0;  // degrees; < 0: the default (LoadOptions)
+    std::string up;        // "y" or "z"; empty: y
 };
 
 void add_scene_options(CLI::App& cmd, SceneOptions& o, bool with_scene_argument = true);

@@ -18,13 +18,44 @@ void add_scene_options(CLI::App& cmd, SceneOptions& o, bool with_scene_argument)
     cmd.add_flag("--spd", o.spd, "SPD testing profile: 512x512 from 513x513 corner rays, depth 5, no cut-off");
     cmd.add_option("--device", o.device, "OpenCL device: index, name substring, cpu or gpu (default: $LUZ_DEVICE, else the first GPU, else the first device)");
     cmd.add_flag("--no-cache", o.no_cache, "Build the kernels from source, bypassing the binary cache");
+    cmd.add_option("--crease", o.crease, "OBJ normals computed: no smoothing across edges sharper than this (default 30)")
+        ->check(CLI::Range(0.0, 180.0));
+    cmd.add_option("--up", o.up, "OBJ scenes: the model's up axis, y (the OBJ convention, default) or z (Blender, CAD)")
+        ->check(CLI::IsMember({"y", "z"}));
     CLI::Option* quiet = cmd.add_flag("-q,--quiet", o.quiet, "Nothing on stderr but errors");
     cmd.add_flag("-v,--verbose", o.verbose, "Print the feature analysis, the build options and timings")->excludes(quiet);
 }
 
+namespace {
+
+// --crease and --up as the loaders take them; the OBJ camera frames for the final image size.
+LoadOptions load_options(const SceneOptions& o) {
+    LoadOptions l;
+    if (o.crease >= 0.0) l.crease_deg = o.crease;
+    if (o.up == "z") l.up = UpAxis::Z;
+    l.width = o.width;
+    l.height = o.height;
+    return l;
+}
+
+// Options that only OBJ geometry reads, given for a scene that has none (NFF, the default
+// scene) or, for --up, no OBJ framing (a JSON scene has its own camera).
+void warn_unused_obj_options(const SceneOptions& o) {
+    const std::string ext = scene_extension(o.scene);
+    if (!o.up.empty() && ext != ".obj")
+        std::cerr << "warning: --up frames OBJ scenes only; " << (o.scene.empty() ? "the default scene" : o.scene)
+                  << " has its own camera\n";
+    if (o.crease >= 0.0 && ext != ".obj" && ext != ".json")
+        std::cerr << "warning: --crease applies to OBJ meshes only; "
+                  << (o.scene.empty() ? "the default scene" : o.scene) << " has none\n";
+}
+
+}  // namespace
+
 Scene load_scene_for(const SceneOptions& o, double* seconds) {
     const auto start = std::chrono::steady_clock::now();
-    Scene scene = o.scene.empty() ? default_scene() : load_scene(o.scene);
+    if (!o.quiet) warn_unused_obj_options(o);
+    Scene scene = o.scene.empty() ? default_scene() : load_scene(o.scene, load_options(o));
     if (o.spd) apply_spd_profile(scene);
     if (o.width > 0) scene.camera.width = o.width;
     if (o.height > 0) scene.camera.height = o.height;

@@ -6,6 +6,7 @@ add_library(luz_scene STATIC
   line_scanner.cpp
   text_file.cpp
   geometry.cpp
+  smooth_normals.cpp
   polygon.cpp
   transform.cpp
   image_texture.cpp

@@ -58,31 +58,4 @@ void assign_plane_axes(Plane& plane, const dvec3& u_hint) {
     plane.v_axis = glm::normalize(glm::cross(n, plane.u_axis));
 }
 
-std::vector<dvec3> area_weighted_normals(const std::vector<dvec3>& positions,
-                                         const std::vector<glm::ivec3>& triangles) {
-    std::vector<dvec3> sum(positions.size(), dvec3(0.0));
-    std::vector<dvec3> first(positions.size(), dvec3(0.0));
-    for (const glm::ivec3& t : triangles) {
-        const dvec3& a = positions[static_cast<std::size_t>(t.x)];
-        const dvec3 c = glm::cross(positions[static_cast<std::size_t>(t.y)] - a,
-                                   positions[static_cast<std::size_t>(t.z)] - a);
-        for (int k = 0; k < 3; ++k) {
-            const auto i = static_cast<std::size_t>(t[k]);
-            if (first[i] == dvec3(0.0)) first[i] = c;  // the first non-zero one
-            sum[i] += c;
-        }
-    }
-    for (std::size_t i = 0; i < sum.size(); ++i) {
-        const double len = glm::length(sum[i]);
-        if (len > 0.0 && std::isfinite(len)) {
-            sum[i] /= len;
-        } else if (const double lf = glm::length(first[i]); lf > 0.0 && std::isfinite(lf)) {
-            sum[i] = first[i] / lf;
-        } else {
-            sum[i] = dvec3(0.0, 0.0, 1.0);
-        }
-    }
-    return sum;
-}
-
 }  // namespace luz

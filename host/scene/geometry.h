@@ -1,11 +1,10 @@
-// Small geometric helpers the loaders share: degeneracy, polygon normals, plane texture axes and
-// vertex normals for meshes that have none.
+// Small geometric helpers the loaders share: degeneracy, polygon normals and plane texture axes
+// (vertex normals for meshes that have none: smooth_normals.h).
 #pragma once
 
 #include "scene.h"
 
 #include <span>
-#include <vector>
 
 namespace luz {
 
@@ -26,12 +25,5 @@ dvec3 newell_normal(std::span<const dvec3> vertices);
 // With `u_hint` (non-zero), u_axis is the hint made perpendicular to the normal instead;
 // a hint (anti)parallel to the normal falls back to the default choice.
 void assign_plane_axes(Plane& plane, const dvec3& u_hint = dvec3(0.0));
-
-// Per-vertex normals for a mesh that has none: each vertex gets the normalised sum of the
-// unnormalised cross products of the triangles around it, i.e. the face normals weighted by
-// face area. A vertex whose sum vanishes takes the normal of its first triangle; a vertex no
-// triangle uses gets (0, 0, 1) (no triangle refers to it, so it is never shaded).
-std::vector<dvec3> area_weighted_normals(const std::vector<dvec3>& positions,
-                                         const std::vector<glm::ivec3>& triangles);
 
 }  // namespace luz

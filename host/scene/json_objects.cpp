@@ -228,12 +228,14 @@ void read_inline_mesh(const JsonNode& o, JsonSceneBuilder& b, const Transform& t
 }
 
 void read_obj_mesh(const JsonNode& o, JsonSceneBuilder& b, const Transform& t) {
-    o.allow_only({"type", "obj", "material", "transform"});
+    o.allow_only({"type", "obj", "material", "transform", "crease_angle"});
     const JsonNode file = o.at("obj");
     const std::string path = resolve_path(b.base_dir, file.string());
+    const auto crease = o.find("crease_angle");
+    const double crease_deg = crease ? crease->number_in(0.0, 180.0) : b.crease_deg;
     ObjImport imp;
     try {
-        imp = import_obj_file(path);
+        imp = import_obj_file(path, crease_deg);
     } catch (const UserError& e) {
         file.fail(e.what());
     }

@@ -182,15 +182,16 @@ int JsonSceneBuilder::material_for(const JsonNode& object) {
     return default_material;
 }
 
-Scene parse_json_scene(std::string_view text, const std::string& source, const std::string& base_dir) {
-    const Json doc = parse_json_text(text, source);
+Scene parse_json_scene(std::string_view text, const std::string& source, const std::string& base_dir,
+                       const LoadOptions& options) {
+    const Json doc = parse_json_text(without_utf8_bom(text), source);
     const JsonNode root(doc, source);
     if (!root.is_object()) root.fail("a scene must be a JSON object {...}");
     root.allow_only({"camera", "background", "ambient", "max_depth", "cutoff", "opaque_shadows", "textures",
                      "materials", "lights", "objects"});
     Scene scene;
     scene.source = source;
-    JsonSceneBuilder b{scene, base_dir, {}, {}, -1};
+    JsonSceneBuilder b{scene, base_dir, {}, {}, -1, options.crease_deg};
     if (auto n = root.find("camera")) read_camera(*n, scene.camera);
     if (auto n = root.find("background")) scene.background = n->colour();
     if (auto n = root.find("ambient")) scene.ambient = n->colour();

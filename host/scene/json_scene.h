@@ -16,6 +16,7 @@ struct JsonSceneBuilder {
     std::map<std::string, int> materials;  // name -> index into scene.materials
     std::map<std::string, int> textures;   // name -> index into scene.textures
     int default_material = -1;             // the built-in "default", created on first use
+    double crease_deg = 30.0;              // OBJ objects without their own "crease_angle"
 
     // The material an object names at `node` ("material": "name"), or the default one.
     int material_for(const JsonNode& object);

@@ -16,12 +16,6 @@ namespace luz {
 
 namespace {
 
-std::string lower_extension(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return ext;
-}
-
 // Messages must stay on one line whatever a library below wrote into them.
 [[noreturn]] void rethrow_one_line(const UserError& e) {
     std::string s = e.what();
@@ -33,12 +27,19 @@ std::string lower_extension(const std::string& path) {
 
 }  // namespace
 
-Scene load_scene(const std::string& path) {
+std::string scene_extension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext;
+}
+
+Scene load_scene(const std::string& path, const LoadOptions& options) {
     try {
-        const std::string ext = lower_extension(path);
-        if (ext == ".json") return parse_json_scene(read_text_file(path), path, parent_folder(path));
+        const std::string ext = scene_extension(path);
+        if (ext == ".json") return parse_json_scene(read_text_file(path), path, parent_folder(path), options);
         if (ext == ".nff") return parse_nff_scene(read_text_file(path), path);
-        if (ext == ".obj") return scene_from_obj(import_obj_file(path), path);
+        if (ext == ".obj") return scene_from_obj(import_obj_file(path, options.crease_deg), path, options);
         throw UserError(path + ": unknown scene format " + (ext.empty() ? std::string("(no extension)") : "'" + ext + "'") +
                         "; expected .json, .nff or .obj");
     } catch (const UserError& e) {

@@ -124,7 +124,10 @@ private:
                 last = t;
             }
             if (last.empty()) fail(std::string(kw) + ": missing file name");
-            if (kw == "map_Kd" && options) m->has_texture_options = true;
+            if (kw == "map_Kd") {
+                m->has_texture_options = options;
+                m->texture_line = lines_.line();
+            }
         } else {
             if (unknown_.size() < 8) unknown_.insert(std::string(kw));
         }

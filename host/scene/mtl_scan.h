@@ -15,6 +15,7 @@ struct MtlFacts {
     int line = 0;  // of its newmtl
     bool has_ka = false, has_ni = false, has_tf = false, has_dissolve = false;
     bool has_texture_options = false;  // map_Kd with -o/-s/... (ignored by Luz)
+    int texture_line = 0;              // of its (last) map_Kd
     // Colours written with one number, to be spread to g and b: Ka, Kd, Ks, Tf, Ke.
     bool grey_ka = false, grey_kd = false, grey_ks = false, grey_tf = false, grey_ke = false;
 };

@@ -6,6 +6,7 @@
 #include "load.h"
 #include "nff_tokens.h"
 #include "polygon.h"
+#include "text_file.h"
 #include "util/error.h"
 
 #include <array>
@@ -341,6 +342,8 @@ private:
 
 }  // namespace
 
-Scene parse_nff_scene(std::string_view text, const std::string& source) { return NffParser(text, source).run(); }
+Scene parse_nff_scene(std::string_view text, const std::string& source) {
+    return NffParser(without_utf8_bom(text), source).run();
+}
 
 }  // namespace luz

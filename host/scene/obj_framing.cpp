@@ -7,7 +7,7 @@
 
 namespace luz {
 
-void frame_obj_scene(Scene& scene) {
+void frame_obj_scene(Scene& scene, UpAxis up_axis, int width, int height) {
     dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
     for (const Mesh& m : scene.meshes) {
         for (const dvec3& p : m.positions) {
@@ -20,17 +20,21 @@ void frame_obj_scene(Scene& scene) {
     const double radius = std::max(0.5 * glm::length(hi - lo), 1e-6);
 
     Camera& cam = scene.camera;
-    cam.width = 640;
-    cam.height = 480;
+    cam.width = width > 0 ? width : 640;
+    cam.height = height > 0 ? height : 480;
     cam.fov_y_deg = 40.0;
     cam.sampling = PixelSampling::Centre;
     cam.samples_per_axis = 1;
-    cam.up = dvec3(0.0, 1.0, 0.0);
+    // Z up (Blender's and most CAD tools' convention) is Y up turned: its front is -Y.
+    const bool z_up = up_axis == UpAxis::Z;
+    cam.up = z_up ? dvec3(0.0, 0.0, 1.0) : dvec3(0.0, 1.0, 0.0);
+    const dvec3 towards_eye = glm::normalize(z_up ? dvec3(0.5, -1.0, 0.35) : dvec3(0.5, 0.35, 1.0));
     // The sphere fits when its angular radius, asin(radius/distance), is at most the half field
-    // of view; the horizontal half field is wider (aspect 4:3), so the vertical one decides.
-    const double half_fov = 0.5 * cam.fov_y_deg * std::numbers::pi / 180.0;
-    const double distance = 1.1 * radius / std::sin(half_fov);
-    const dvec3 towards_eye = glm::normalize(dvec3(0.5, 0.35, 1.0));
+    // of view in both directions: the horizontal one is the narrower for a tall image.
+    const double half_fov_y = 0.5 * cam.fov_y_deg * std::numbers::pi / 180.0;
+    const double aspect = static_cast<double>(cam.width) / cam.height;
+    const double half_fov_x = std::atan(aspect * std::tan(half_fov_y));
+    const double distance = 1.1 * radius / std::sin(std::min(half_fov_y, half_fov_x));
     cam.look_at = centre;
     cam.eye = centre + distance * towards_eye;
 

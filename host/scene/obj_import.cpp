@@ -11,11 +11,14 @@
 #include "mtl_scan.h"
 #include "obj_scan.h"
 #include "polygon.h"
+#include "smooth_normals.h"
 #include "text_file.h"
 #include "util/error.h"
 
 #include <tiny_obj_loader.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <istream>
 #include <map>
 #include <streambuf>
@@ -50,19 +53,35 @@ std::string without_comments(std::string_view text) {
     return s;
 }
 
+struct LoadedMaterial {
+    MappedMaterial mapped;
+    std::string texture_path;   // map_Kd resolved beside its MTL, or ""
+    std::string texture_where;  // its map_Kd line, "box.mtl:7", for messages
+};
+
 struct LoadedMtl {
-    std::vector<MappedMaterial> materials;
+    std::vector<LoadedMaterial> materials;
     std::map<std::string, int> by_name;  // first definition wins, as in tinyobjloader
 };
+
+// A map_Kd file name as the MTL writes it, beside the MTL. Windows exporters write
+// textures\wood.png: where that name is no file, the backslash is read as a folder separator.
+std::string texture_beside(const std::string& folder, std::string name) {
+    const std::string as_written = resolve_path(folder, name);
+    if (name.find('\\') == std::string::npos || std::filesystem::exists(as_written)) return as_written;
+    std::replace(name.begin(), name.end(), '\\', '/');
+    return resolve_path(folder, name);
+}
 
 LoadedMtl load_mtls(const std::vector<MtlSource>& mtls, std::vector<std::string>& warnings) {
     LoadedMtl out;
     for (const MtlSource& src : mtls) {
-        MtlScan scan = scan_mtl(src.text, src.name);
+        const std::string_view text = without_utf8_bom(src.text);
+        MtlScan scan = scan_mtl(text, src.name);
         for (auto& w : scan.warnings) warnings.push_back(std::move(w));
         // tinyobjloader returns one unnamed material for a text without newmtl.
         if (scan.materials.empty()) continue;
-        const std::string clean = without_comments(src.text);
+        const std::string clean = without_comments(text);
         ViewBuffer buf(clean);
         std::istream in(&buf);
         std::map<std::string, int> map;
@@ -82,13 +101,36 @@ LoadedMtl load_mtls(const std::vector<MtlSource>& mtls, std::vector<std::string>
                 continue;
             }
             out.by_name[facts.name] = static_cast<int>(out.materials.size());
-            out.materials.push_back(map_mtl_material(mats[i], facts, where, warnings));
+            LoadedMaterial m{map_mtl_material(mats[i], facts, where, warnings), "", ""};
+            if (!m.mapped.texture_file.empty()) {
+                m.texture_path = texture_beside(src.folder, m.mapped.texture_file);
+                m.texture_where = src.name + ":" + std::to_string(facts.texture_line);
+            }
+            out.materials.push_back(std::move(m));
         }
     }
     return out;
 }
 
-// Builds one mesh per material from tinyobjloader's faces.
+// A material's map_Kd texture: its index in out.textures, or -1 when the file does not exist
+// (models are often shared without their textures): one warning per missing file, and the
+// material is drawn untextured. Any other failure (not an image, too large) is an error.
+int texture_for(const LoadedMaterial& m, std::map<std::string, int>& texture_of_path, ObjImport& out) {
+    const auto [it, inserted] = texture_of_path.try_emplace(m.texture_path, -1);
+    if (!inserted) return it->second;
+    std::error_code ec;
+    if (!std::filesystem::exists(m.texture_path, ec) && !ec) {
+        out.warnings.push_back(m.texture_where + ": map_Kd: texture " + m.texture_path + " not found; material " +
+                               quote_token(m.mapped.material.name) + " is drawn untextured");
+        return -1;
+    }
+    it->second = static_cast<int>(out.textures.size());
+    out.textures.push_back(load_image_texture(m.texture_path, m.texture_where + ": map_Kd"));
+    return it->second;
+}
+
+// Builds the meshes from tinyobjloader's faces: per material, one mesh of the faces that have
+// vertex normals (given or computed) and one of the flat faces (`s off` without `vn`).
 class MeshAssembler {
 public:
     MeshAssembler(const tinyobj::attrib_t& a, const ObjScan& scan, const std::string& source)
@@ -96,8 +138,8 @@ public:
 
     // Faces in file order, with the mesh (slot) each goes to.
     void add_face(std::size_t face, const tinyobj::index_t* idx, int n, int slot) {
-        if (static_cast<std::size_t>(slot) >= meshes_.size()) meshes_.resize(static_cast<std::size_t>(slot) + 1);
-        Building& b = meshes_[static_cast<std::size_t>(slot)];
+        if (static_cast<std::size_t>(slot) >= slots_.size()) slots_.resize(static_cast<std::size_t>(slot) + 1);
+        std::vector<Tri>& tris = slots_[static_cast<std::size_t>(slot)];
         corners_.clear();
         for (int k = 0; k < n; ++k) corners_.push_back(position(idx[k].vertex_index));
         auto emit = [&](int i0, int i1, int i2) {
@@ -108,7 +150,8 @@ public:
                 t.vn[k] = c[k].normal_index;
                 t.vt[k] = c[k].texcoord_index;
             }
-            b.tris.push_back(t);
+            t.group = scan_.face_smoothing[face];
+            tris.push_back(t);
         };
         if (n == 3) {
             if (degenerate_triangle(corners_[0], corners_[1], corners_[2])) return skip_degenerate(face);
@@ -126,7 +169,7 @@ public:
         for (const glm::ivec3& t : tri.triangles) emit(t.x, t.y, t.z);
     }
 
-    void finish(ObjImport& out, const std::vector<int>& slot_material) {
+    void finish(ObjImport& out, const std::vector<int>& slot_material, double crease_deg) {
         if (degenerate_ > 0) {
             out.warnings.push_back(UserError::located(source_, first_degenerate_,
                                                       "skipped " + std::to_string(degenerate_) +
@@ -137,117 +180,138 @@ public:
                                                       "skipped " + std::to_string(self_intersecting_) +
                                                           " self-intersecting face(s); this is the first"));
         }
-        // Normals for faces without them: area-weighted over the whole OBJ, so that a vertex
-        // shared by two materials gets one normal and the seam between them stays smooth.
-        std::vector<dvec3> positions(a_.vertices.size() / 3);
-        for (std::size_t i = 0; i < positions.size(); ++i) positions[i] = position(static_cast<int>(i));
-        bool any_missing = false;
-        std::size_t zero_normals = 0;
-        for (Building& b : meshes_) {
-            for (Tri& t : b.tris) {
-                for (int k = 0; k < 3; ++k) {
-                    dvec3 n = t.vn[k] >= 0 ? normal(t.vn[k]) : dvec3(0.0);
-                    if (t.vn[k] >= 0 && !normalize_safely(n)) {
-                        ++zero_normals;
-                        t.vn[0] = t.vn[1] = t.vn[2] = -1;  // the whole triangle takes computed ones
-                    }
-                }
-                if (t.vn[0] < 0 || t.vn[1] < 0 || t.vn[2] < 0) any_missing = true;
-            }
-        }
-        if (zero_normals > 0) {
-            out.warnings.push_back(source_ + ": " + std::to_string(zero_normals) +
-                                   " zero-length vertex normal(s) replaced by computed ones");
-        }
-        std::vector<dvec3> computed;
-        if (any_missing) {
-            std::vector<glm::ivec3> all;
-            for (const Building& b : meshes_) {
-                for (const Tri& t : b.tris) all.push_back({t.v[0], t.v[1], t.v[2]});
-            }
-            computed = area_weighted_normals(positions, all);
-        }
+        replace_zero_normals(out);
+        compute_missing_normals(crease_deg);
 
-        // Maps from OBJ indices to the current mesh's, reset after each mesh (only the entries
-        // it touched, so that many materials over a big OBJ stay linear).
-        std::vector<int> pmap(positions.size(), -1), nmap(a_.normals.size() / 3, -1), tmap(a_.texcoords.size() / 2, -1);
-        std::vector<int> cmap(any_missing ? positions.size() : 0, -1);  // computed normals
-        for (std::size_t s = 0; s < meshes_.size(); ++s) {
-            Building& b = meshes_[s];
-            if (b.tris.empty()) continue;
-            Mesh mesh;
-            mesh.material = slot_material[s];
-            bool any_uv = false;
-            for (const Tri& t : b.tris) any_uv |= t.vt[0] >= 0 && t.vt[1] >= 0 && t.vt[2] >= 0;
-            int no_uv = -1;
-            for (const Tri& t : b.tris) {
-                glm::ivec3 p(0), n(0), uv(0);
-                const bool has_n = t.vn[0] >= 0 && t.vn[1] >= 0 && t.vn[2] >= 0;
-                const bool has_uv = t.vt[0] >= 0 && t.vt[1] >= 0 && t.vt[2] >= 0;
-                for (int k = 0; k < 3; ++k) {
-                    int& pm = pmap[static_cast<std::size_t>(t.v[k])];
-                    if (pm < 0) {
-                        pm = static_cast<int>(mesh.positions.size());
-                        mesh.positions.push_back(positions[static_cast<std::size_t>(t.v[k])]);
-                    }
-                    p[k] = pm;
-                    if (has_n) {
-                        int& nm = nmap[static_cast<std::size_t>(t.vn[k])];
-                        if (nm < 0) {
-                            nm = static_cast<int>(mesh.normals.size());
-                            dvec3 given = normal(t.vn[k]);
-                            normalize_safely(given);  // zero-length ones were replaced above
-                            mesh.normals.push_back(given);
-                        }
-                        n[k] = nm;
-                    } else {
-                        int& cm = cmap[static_cast<std::size_t>(t.v[k])];
-                        if (cm < 0) {
-                            cm = static_cast<int>(mesh.normals.size());
-                            mesh.normals.push_back(computed[static_cast<std::size_t>(t.v[k])]);
-                        }
-                        n[k] = cm;
-                    }
-                    if (has_uv) {
-                        int& tm = tmap[static_cast<std::size_t>(t.vt[k])];
-                        if (tm < 0) {
-                            tm = static_cast<int>(mesh.uvs.size());
-                            const std::size_t i = static_cast<std::size_t>(t.vt[k]) * 2;
-                            mesh.uvs.push_back({a_.texcoords[i], a_.texcoords[i + 1]});
-                        }
-                        uv[k] = tm;
-                    } else if (any_uv) {
-                        // The mesh has UVs but this face has none: (0, 0), one shared entry.
-                        if (no_uv < 0) {
-                            no_uv = static_cast<int>(mesh.uvs.size());
-                            mesh.uvs.push_back({0.0, 0.0});
-                        }
-                        uv[k] = no_uv;
-                    }
-                }
-                mesh.triangles.push_back(p);
-                mesh.triangle_normals.push_back(n);
-                if (any_uv) mesh.triangle_uvs.push_back(uv);
-            }
-            for (const Tri& t : b.tris) {
-                for (int k = 0; k < 3; ++k) {
-                    pmap[static_cast<std::size_t>(t.v[k])] = -1;
-                    if (!cmap.empty()) cmap[static_cast<std::size_t>(t.v[k])] = -1;
-                    if (t.vn[k] >= 0) nmap[static_cast<std::size_t>(t.vn[k])] = -1;
-                    if (t.vt[k] >= 0) tmap[static_cast<std::size_t>(t.vt[k])] = -1;
-                }
-            }
-            out.meshes.push_back(std::move(mesh));
+        pmap_.assign(a_.vertices.size() / 3, -1);
+        nmap_.assign(a_.normals.size() / 3, -1);
+        tmap_.assign(a_.texcoords.size() / 2, -1);
+        cmap_.assign(computed_.normals.size(), -1);
+        std::vector<const Tri*> shaded, flat;
+        for (std::size_t s = 0; s < slots_.size(); ++s) {
+            shaded.clear();
+            flat.clear();
+            for (const Tri& t : slots_[s]) (t.has_normals() || t.computed >= 0 ? shaded : flat).push_back(&t);
+            emit_mesh(shaded, slot_material[s], out);
+            emit_mesh(flat, slot_material[s], out);
         }
     }
 
 private:
     struct Tri {
         int v[3], vn[3], vt[3];
+        int group;          // smoothing group (ObjScan::face_smoothing)
+        int computed = -1;  // index into computed_.triangles when its normals are computed
+        bool has_normals() const { return vn[0] >= 0 && vn[1] >= 0 && vn[2] >= 0; }
     };
-    struct Building {
-        std::vector<Tri> tris;
-    };
+
+    // A zero-length vn makes the whole triangle take computed normals (or none, when flat).
+    void replace_zero_normals(ObjImport& out) {
+        std::size_t zero_normals = 0;
+        for (std::vector<Tri>& tris : slots_) {
+            for (Tri& t : tris) {
+                for (int k = 0; k < 3; ++k) {
+                    dvec3 n = t.vn[k] >= 0 ? normal(t.vn[k]) : dvec3(0.0);
+                    if (t.vn[k] >= 0 && !normalize_safely(n)) {
+                        ++zero_normals;
+                        t.vn[0] = t.vn[1] = t.vn[2] = -1;
+                    }
+                }
+            }
+        }
+        if (zero_normals > 0) {
+            out.warnings.push_back(source_ + ": " + std::to_string(zero_normals) +
+                                   " zero-length vertex normal(s) replaced by computed ones"
+                                   " (flat where smoothing is off)");
+        }
+    }
+
+    // Over the whole OBJ, so that a vertex shared by two materials gets one normal and the seam
+    // between them stays smooth; faces with their own normals take part in the fans around
+    // their vertices but keep what they have.
+    void compute_missing_normals(double crease_deg) {
+        bool any_missing = false;
+        for (const std::vector<Tri>& tris : slots_)
+            for (const Tri& t : tris) any_missing |= !t.has_normals() && t.group >= 0;
+        if (!any_missing) return;
+        std::vector<dvec3> positions(a_.vertices.size() / 3);
+        for (std::size_t i = 0; i < positions.size(); ++i) positions[i] = position(static_cast<int>(i));
+        std::vector<glm::ivec3> all;
+        std::vector<int> groups;
+        for (std::vector<Tri>& tris : slots_) {
+            for (Tri& t : tris) {
+                if (!t.has_normals() && t.group >= 0) t.computed = static_cast<int>(all.size());
+                all.push_back({t.v[0], t.v[1], t.v[2]});
+                groups.push_back(t.group);
+            }
+        }
+        computed_ = smooth_normals(positions, all, groups, crease_deg);
+    }
+
+    // Maps from OBJ indices to the mesh's, reset after each mesh (only the entries it touched,
+    // so that many materials over a big OBJ stay linear).
+    static int mapped(std::vector<int>& map, int obj_index, std::vector<int>& touched, std::size_t next) {
+        int& m = map[static_cast<std::size_t>(obj_index)];
+        if (m < 0) {
+            m = static_cast<int>(next);
+            touched.push_back(obj_index);
+        }
+        return m;
+    }
+
+    void emit_mesh(const std::vector<const Tri*>& tris, int material, ObjImport& out) {
+        if (tris.empty()) return;
+        Mesh mesh;
+        mesh.material = material;
+        bool any_uv = false;
+        for (const Tri* t : tris) any_uv |= t->vt[0] >= 0 && t->vt[1] >= 0 && t->vt[2] >= 0;
+        const bool shaded = tris.front()->has_normals() || tris.front()->computed >= 0;
+        int no_uv = -1;
+        std::vector<int> touched_p, touched_n, touched_t, touched_c;
+        for (const Tri* t : tris) {
+            glm::ivec3 p(0), n(0), uv(0);
+            const bool has_uv = t->vt[0] >= 0 && t->vt[1] >= 0 && t->vt[2] >= 0;
+            for (int k = 0; k < 3; ++k) {
+                p[k] = mapped(pmap_, t->v[k], touched_p, mesh.positions.size());
+                if (p[k] == static_cast<int>(mesh.positions.size())) mesh.positions.push_back(position(t->v[k]));
+                if (t->has_normals()) {
+                    n[k] = mapped(nmap_, t->vn[k], touched_n, mesh.normals.size());
+                    if (n[k] == static_cast<int>(mesh.normals.size())) {
+                        dvec3 given = normal(t->vn[k]);
+                        normalize_safely(given);  // zero-length ones were replaced
+                        mesh.normals.push_back(given);
+                    }
+                } else if (t->computed >= 0) {
+                    const int c = computed_.triangles[static_cast<std::size_t>(t->computed)][k];
+                    n[k] = mapped(cmap_, c, touched_c, mesh.normals.size());
+                    if (n[k] == static_cast<int>(mesh.normals.size()))
+                        mesh.normals.push_back(computed_.normals[static_cast<std::size_t>(c)]);
+                }
+                if (has_uv) {
+                    uv[k] = mapped(tmap_, t->vt[k], touched_t, mesh.uvs.size());
+                    if (uv[k] == static_cast<int>(mesh.uvs.size())) {
+                        const std::size_t i = static_cast<std::size_t>(t->vt[k]) * 2;
+                        mesh.uvs.push_back({a_.texcoords[i], a_.texcoords[i + 1]});
+                    }
+                } else if (any_uv) {
+                    // The mesh has UVs but this face has none: (0, 0), one shared entry.
+                    if (no_uv < 0) {
+                        no_uv = static_cast<int>(mesh.uvs.size());
+                        mesh.uvs.push_back({0.0, 0.0});
+                    }
+                    uv[k] = no_uv;
+                }
+            }
+            mesh.triangles.push_back(p);
+            if (shaded) mesh.triangle_normals.push_back(n);
+            if (any_uv) mesh.triangle_uvs.push_back(uv);
+        }
+        for (int i : touched_p) pmap_[static_cast<std::size_t>(i)] = -1;
+        for (int i : touched_n) nmap_[static_cast<std::size_t>(i)] = -1;
+        for (int i : touched_t) tmap_[static_cast<std::size_t>(i)] = -1;
+        for (int i : touched_c) cmap_[static_cast<std::size_t>(i)] = -1;
+        out.meshes.push_back(std::move(mesh));
+    }
 
     dvec3 position(int i) const {
         const std::size_t k = static_cast<std::size_t>(i) * 3;
@@ -264,8 +328,10 @@ private:
     const tinyobj::attrib_t& a_;
     const ObjScan& scan_;
     const std::string& source_;
-    std::vector<Building> meshes_;
+    std::vector<std::vector<Tri>> slots_;
     std::vector<dvec3> corners_;
+    CornerNormals computed_;
+    std::vector<int> pmap_, nmap_, tmap_, cmap_;
     std::size_t degenerate_ = 0, self_intersecting_ = 0;
     int first_degenerate_ = 0, first_self_intersecting_ = 0;
 };
@@ -273,8 +339,9 @@ private:
 }  // namespace
 
 ObjImport import_obj(std::string_view obj_text, const std::string& source, const std::vector<MtlSource>& mtls,
-                     const std::string& base_dir) {
+                     double crease_deg) {
     ObjImport out;
+    obj_text = without_utf8_bom(obj_text);
     const ObjScan scan = scan_obj(obj_text, source);
     out.warnings = scan.warnings;
     LoadedMtl lib = load_mtls(mtls, out.warnings);
@@ -317,14 +384,9 @@ ObjImport import_obj(std::string_view obj_text, const std::string& source, const
             if (name >= 0) slot_of_name[static_cast<std::size_t>(name)] = default_slot;
             return default_slot;
         }
-        MappedMaterial& mm = lib.materials[static_cast<std::size_t>(it->second)];
-        Material m = mm.material;
-        if (!mm.texture_file.empty()) {
-            const std::string path = resolve_path(base_dir, mm.texture_file);
-            auto [t, inserted] = texture_of_path.try_emplace(path, static_cast<int>(out.textures.size()));
-            if (inserted) out.textures.push_back(load_image_texture(path, source + ": material " + quote_token(m.name) + ": map_Kd"));
-            m.texture = t->second;
-        }
+        const LoadedMaterial& lm = lib.materials[static_cast<std::size_t>(it->second)];
+        Material m = lm.mapped.material;
+        if (!lm.texture_path.empty()) m.texture = texture_for(lm, texture_of_path, out);
         const int slot = static_cast<int>(slot_material.size());
         slot_material.push_back(static_cast<int>(out.materials.size()));
         out.materials.push_back(std::move(m));
@@ -347,15 +409,16 @@ ObjImport import_obj(std::string_view obj_text, const std::string& source, const
         }
     }
     if (face != scan.face_sizes.size()) throw InternalError(source + ": tinyobjloader and the scan disagree on the face count");
-    assembler.finish(out, slot_material);
+    assembler.finish(out, slot_material, crease_deg);
     if (out.meshes.empty()) {
         throw UserError(source, 0, scan.face_sizes.empty() ? "no faces: nothing to draw" : "every face is degenerate: nothing to draw");
     }
     return out;
 }
 
-ObjImport import_obj_file(const std::string& path) {
-    const std::string text = read_text_file(path);
+ObjImport import_obj_file(const std::string& path, double crease_deg) {
+    const std::string file = read_text_file(path);
+    const std::string_view text = without_utf8_bom(file);
     // mtllib names come from the scan inside import_obj too; a light pass here finds them first.
     std::vector<MtlSource> mtls;
     std::vector<std::string> warnings;
@@ -366,14 +429,14 @@ ObjImport import_obj_file(const std::string& path) {
         for (std::string_view name = lines.token(); !name.empty(); name = lines.token()) {
             const std::string mtl_path = resolve_path(folder, std::string(name));
             try {
-                mtls.push_back({mtl_path, read_text_file(mtl_path)});
+                mtls.push_back({mtl_path, read_text_file(mtl_path), parent_folder(mtl_path)});
             } catch (const UserError& e) {
                 warnings.push_back(UserError::located(path, lines.line(), "mtllib: " + std::string(e.what()) +
                                                                               "; its materials fall back to the default"));
             }
         }
     }
-    ObjImport imp = import_obj(text, path, mtls, folder);
+    ObjImport imp = import_obj(text, path, mtls, crease_deg);
     imp.warnings.insert(imp.warnings.begin(), warnings.begin(), warnings.end());
     return imp;
 }

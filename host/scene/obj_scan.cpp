@@ -7,6 +7,7 @@
 
 #include <array>
 #include <charconv>
+#include <limits>
 #include <unordered_map>
 
 namespace luz {
@@ -110,6 +111,23 @@ private:
         out_.face_lines.push_back(lines_.line());
         out_.face_sizes.push_back(static_cast<std::uint16_t>(n));
         out_.face_material.push_back(current_material_);
+        out_.face_smoothing.push_back(current_smoothing_);
+    }
+
+    // "s N" or "s off"; N = 0 is off too. Group numbers are names: only equal ones smooth together.
+    void smoothing_group() {
+        const std::string_view t = lines_.token();
+        if (t.empty()) fail("s: missing the smoothing group (a number, or off)");
+        long long number = 0;
+        if (t == "off") {
+            current_smoothing_ = -1;
+        } else if (parse_int(t, 0, std::numeric_limits<long long>::max(), number)) {
+            const int next = static_cast<int>(smoothing_index_.size()) + 1;
+            current_smoothing_ = number == 0 ? -1 : smoothing_index_.try_emplace(number, next).first->second;
+        } else {
+            fail("s: " + quote_token(t) + " is not a smoothing group (a number, or off)");
+        }
+        if (!lines_.token().empty()) fail("s: expected one smoothing group");
     }
 
     void statement(std::string_view kw) {
@@ -151,8 +169,10 @@ private:
                 any = true;
             }
             if (!any) fail("mtllib: missing file name");
-        } else if (kw == "g" || kw == "o" || kw == "s") {
-            // names and smoothing groups: nothing to check (Luz computes its own normals)
+        } else if (kw == "s") {
+            smoothing_group();
+        } else if (kw == "g" || kw == "o") {
+            // group and object names: nothing Luz uses
         } else if (one_of(kw, kIgnoredFreeForm)) {
             ignored_free_form_ = true;
         } else if (one_of(kw, kIgnoredDisplay)) {
@@ -167,6 +187,8 @@ private:
     ObjScan out_;
     std::unordered_map<std::string, int> material_index_;
     int current_material_ = -1;
+    std::unordered_map<long long, int> smoothing_index_;  // group number -> index (from 1)
+    int current_smoothing_ = 0;                           // the implicit group before any `s`
     bool ignored_free_form_ = false;
     bool ignored_lines_ = false;
 };

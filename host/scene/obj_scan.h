@@ -4,8 +4,8 @@
 // as (1, 2, 0), reports out-of-range indices once for the whole file with the number of the
 // last line, and its triangulator reads past the vertex array on bad indices. This pass checks
 // every statement with its line number (counts and kinds of numbers, NaN/Inf, indices in
-// range, unknown keywords) and records what the second pass needs: the line, size and material
-// of every face in file order, and the mtllib files.
+// range, unknown keywords) and records what the second pass needs: the line, size, material and
+// smoothing group of every face in file order, and the mtllib files.
 #pragma once
 
 #include <cstdint>
@@ -20,6 +20,10 @@ struct ObjScan {
     std::vector<int> face_lines;              // per face, in file order
     std::vector<std::uint16_t> face_sizes;    // vertex count per face
     std::vector<int> face_material;           // index into material_names, or -1 (no usemtl yet)
+    // Per face, its smoothing group: 0 for the faces before any `s` statement (one group,
+    // smoothed), then one index per group number in order of first use; -1 for `s off` / `s 0`
+    // (flat). Only computed normals follow the groups; faces with `vn` keep theirs.
+    std::vector<int> face_smoothing;
     std::vector<std::string> material_names;  // usemtl names, in order of first use
     std::vector<int> material_lines;          // line of each name's first usemtl
     struct Library {

@@ -41,6 +41,12 @@ std::string read_text_file(const std::string& path) {
     return text;
 }
 
+std::string_view without_utf8_bom(std::string_view text) {
+    constexpr std::string_view kBom = "\xEF\xBB\xBF";
+    if (text.substr(0, kBom.size()) == kBom) text.remove_prefix(kBom.size());
+    return text;
+}
+
 std::string parent_folder(const std::string& path) {
     return fs::path(path).parent_path().string();
 }

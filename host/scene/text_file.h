@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 namespace luz {
 
@@ -9,6 +10,11 @@ namespace luz {
 // unreadable, not a regular file (a directory, a FIFO, /dev/zero: nothing that could hang or
 // never end) or larger than limits::kMaxFileBytes.
 std::string read_text_file(const std::string& path);
+
+// The text without a leading UTF-8 byte-order mark (EF BB BF), which Windows editors and some
+// exporters write: the readers would otherwise take it for part of the first keyword. Line
+// numbers are unaffected (the mark is on line 1).
+std::string_view without_utf8_bom(std::string_view text);
 
 // The folder part of a path ("" for a bare file name).
 std::string parent_folder(const std::string& path);

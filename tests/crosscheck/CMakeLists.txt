@@ -11,7 +11,7 @@ target_link_libraries(xc_trace PRIVATE luz_test_util)
 
 luz_add_test(test_crosscheck_images SOURCES test_images.cpp LIBS luz_test_util)
 luz_add_test(test_crosscheck_ties SOURCES test_ties.cpp LIBS luz_test_util)
-luz_add_test(test_crosscheck_verify SOURCES test_verify_cli.cpp LIBS luz_test_util)
+luz_add_test(test_crosscheck_verify SOURCES test_verify_cli.cpp test_verify_obj.cpp LIBS luz_test_util)
 target_compile_definitions(test_crosscheck_verify PRIVATE LUZ_BINARY="$<TARGET_FILE:luz>")
 add_dependencies(test_crosscheck_verify luz)
 luz_add_test(test_crosscheck_stages SOURCES test_stages.cpp test_shading.cpp stage_scenes.cpp LIBS luz_test_util)

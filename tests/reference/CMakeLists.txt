@@ -12,4 +12,5 @@ luz_add_test(test_reference
     test_spd.cpp
     test_precision.cpp
     test_gallery.cpp
+    test_obj_framing.cpp
   LIBS luz_reference luz_image)

@@ -3,6 +3,7 @@ luz_add_test(test_scene
     test_features.cpp
     test_lexing.cpp
     test_geometry.cpp
+    test_smooth_normals.cpp
     test_polygon.cpp
     test_transform.cpp
     test_nff.cpp

@@ -1,4 +1,4 @@
-// Degeneracy, plane texture axes and computed vertex normals.
+// Degeneracy and plane texture axes (computed vertex normals: test_smooth_normals.cpp).
 #include "scene/geometry.h"
 
 #include <gtest/gtest.h>
@@ -74,27 +74,6 @@ TEST(Geometry, PlaneAxesFollowAHint) {
     q.normal = {0, 0, 1};
     assign_plane_axes(q, {0, 0, 3});  // parallel to the normal: the default choice
     EXPECT_EQ(q.u_axis, dvec3(1, 0, 0));
-}
-
-TEST(Geometry, VertexNormalsAreAreaWeighted) {
-    // Vertex 0 is shared by a large triangle in the z = 0 plane and a small one in the x = 0
-    // plane: its normal leans towards +z in proportion to the areas (4 : 1).
-    const std::vector<dvec3> p = {{0, 0, 0}, {4, 0, 0}, {0, 2, 0}, {0, 0, -1}, {0, 1, 0}, {9, 9, 9}};
-    const std::vector<glm::ivec3> t = {{0, 1, 2}, {0, 3, 4}};
-    const std::vector<dvec3> n = area_weighted_normals(p, t);
-    ASSERT_EQ(n.size(), p.size());
-    const dvec3 expected = glm::normalize(dvec3(0.0, 0.0, 8.0) + dvec3(1.0, 0.0, 0.0));
-    EXPECT_NEAR(glm::length(n[0] - expected), 0.0, 1e-15);
-    EXPECT_NEAR(glm::length(n[1] - dvec3(0, 0, 1)), 0.0, 1e-15);
-    EXPECT_NEAR(glm::length(n[3] - dvec3(1, 0, 0)), 0.0, 1e-15);
-    EXPECT_EQ(n[5], dvec3(0, 0, 1));  // used by no triangle
-}
-
-TEST(Geometry, OpposedFacesFallBackToTheFirstFace) {
-    // A vertex shared by two coincident faces wound opposite ways: the sum vanishes.
-    const std::vector<dvec3> p = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
-    const std::vector<dvec3> n = area_weighted_normals(p, {{0, 1, 2}, {0, 2, 1}});
-    EXPECT_EQ(n[0], dvec3(0, 0, 1));
 }
 
 }  // namespace

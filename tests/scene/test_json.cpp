@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 namespace luz {
 namespace {
@@ -220,6 +221,30 @@ TEST(Json, MeshFromAnObjFileRelativeToTheScene) {
     EXPECT_EQ(lowest(s.meshes[2]), 0.0);   // not
 }
 
+// The normals at the fold of tests/scene/data/fold.obj: 2 where the edge is sharp, 1 where smooth.
+std::size_t normals_at_the_fold(const Scene& s) {
+    std::set<int> at;
+    for (const Mesh& m : s.meshes)
+        for (std::size_t t = 0; t < m.triangles.size(); ++t)
+            for (int k = 0; k < 3; ++k)
+                if (m.positions[static_cast<std::size_t>(m.triangles[t][k])] == dvec3(1, 0, 0)) at.insert(m.triangle_normals[t][k]);
+    return at.size();
+}
+
+TEST(Json, AnObjMeshMayHaveItsOwnCreaseAngle) {
+    const std::string fold = R"({"lights": [{"type": "point", "position": [0, 5, 0]}], "objects": [{"type": "mesh", "obj": "data/fold.obj")";
+    const std::string dir = LUZ_SOURCE_DIR "/tests/scene";
+    EXPECT_EQ(normals_at_the_fold(parse_json_scene(fold + "}]}", "t.json", dir)), 2u) << "the default: 30 degrees";
+    EXPECT_EQ(normals_at_the_fold(parse_json_scene(fold + R"(, "crease_angle": 61}]})", "t.json", dir)), 1u);
+    LoadOptions round;
+    round.crease_deg = 61.0;
+    EXPECT_EQ(normals_at_the_fold(parse_json_scene(fold + "}]}", "t.json", dir, round)), 1u) << "--crease";
+    EXPECT_EQ(normals_at_the_fold(parse_json_scene(fold + R"(, "crease_angle": 30}]})", "t.json", dir, round)), 2u)
+        << "the object's own angle wins over --crease";
+    EXPECT_USER_ERROR(parse_json_scene(fold + R"(, "crease_angle": 181}]})", "t.json", dir), "t.json: /objects/0/crease_angle: ",
+                      "must be in [0, 180]");
+}
+
 TEST(Json, DegenerateMeshTrianglesAreSkippedWithOneWarning) {
     const Scene s = objects(R"([{"type": "mesh", "positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0], [2, 0, 0]],
                                  "triangles": [[0, 1, 3], [0, 1, 2], [1, 1, 2], [0, 3, 1]]}])");
@@ -288,6 +313,10 @@ TEST(JsonBadInput, MissingKeysAndWrongTypes) {
 
 TEST(JsonBadInput, NumbersThatOverflow) {
     EXPECT_USER_ERROR(json("{\n\"ambient\":\n 1e400}"), "t.json:3: ", "number overflow");
+}
+
+TEST(JsonBadInput, AUtf8ByteOrderMarkIsSkipped) {
+    EXPECT_EQ(parse_json_scene("\xEF\xBB\xBF{\"ambient\": 0.5}", "t.json", "").ambient, Color(0.5));
 }
 
 TEST(JsonBadInput, ZeroOrNegativeRadii) {

@@ -218,6 +218,11 @@ TEST(NffBadInput, NanAndInf) {
     EXPECT_USER_ERROR(nff("f 1 1 1 1 0 1 0 0\ns 0 0 0 1e999\n"), "t.nff:9: ", "'1e999' is not finite");
 }
 
+TEST(Nff, AUtf8ByteOrderMarkIsSkipped) {
+    const Scene s = parse_nff_scene("\xEF\xBB\xBF" + std::string(kView) + "f 1 1 1 1 0 1 0 0\ns 0 0 0 1\n", "t.nff");
+    EXPECT_EQ(s.spheres.size(), 1u);
+}
+
 TEST(NffBadInput, ZeroOrNegativeRadius) {
     EXPECT_USER_ERROR(nff("f 1 1 1 1 0 1 0 0\ns 0 0 0 0\n"), "t.nff:9: ", "radius must be > 0");
     EXPECT_USER_ERROR(nff("f 1 1 1 1 0 1 0 0\ns 0 0 0 -2\n"), "t.nff:9: ", "negative radii are not supported");

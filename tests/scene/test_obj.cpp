@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 namespace luz {
 namespace {
@@ -47,8 +48,11 @@ TEST(Obj, ReferenceFormsAndGivenNormals) {
 }
 
 TEST(Obj, MissingNormalsAreAreaWeightedAndShadingIsPhong) {
-    // A tent: two faces meeting along the x axis, one four times the area of the other.
-    const Scene s = obj("v 0 0 0\nv 1 0 0\nv 0 4 0\nv 0 0 1\nf 1 2 3\nf 1 4 2\n");
+    // A tent: two faces meeting at 90° along the x axis, one four times the area of the other.
+    const std::string tent = "v 0 0 0\nv 1 0 0\nv 0 4 0\nv 0 0 1\nf 1 2 3\nf 1 4 2\n";
+    LoadOptions round;
+    round.crease_deg = 91.0;
+    const Scene s = parse_obj_scene(tent, "", "t.obj", "", round);
     const Mesh& m = s.meshes[0];
     ASSERT_EQ(m.triangle_normals.size(), 2u);
     const dvec3 n0 = m.normals[static_cast<std::size_t>(m.triangle_normals[0].x)];
@@ -56,6 +60,11 @@ TEST(Obj, MissingNormalsAreAreaWeightedAndShadingIsPhong) {
     const dvec3 expected = glm::normalize(dvec3(0, 0, 4) + dvec3(0, 1, 0));
     EXPECT_NEAR(glm::length(n0 - expected), 0.0, 1e-12);
     EXPECT_EQ(s.materials[0].shading, MeshShading::Phong);
+    // Under the default crease angle (30°) the edge is sharp: each face keeps its own normal.
+    const Scene sharp = obj(tent);
+    const Mesh& k = sharp.meshes[0];
+    EXPECT_EQ(k.normals[static_cast<std::size_t>(k.triangle_normals[0].x)], dvec3(0, 0, 1));
+    EXPECT_EQ(k.normals[static_cast<std::size_t>(k.triangle_normals[1].x)], dvec3(0, 1, 0));
 }
 
 TEST(Obj, MaterialsMapOneMeshEach) {
@@ -165,6 +174,107 @@ TEST(Obj, FramingLooksAtTheBoundingBoxFromTheDocumentedDirection) {
     for (const Light& l : s.lights) EXPECT_GT(glm::dot(l.position - centre, dir), 0.0);
 }
 
+// A strip of two faces meeting at 10° along the edge 2-3 (well under the default crease).
+const char* kStrip = "v 0 0 0\nv 0 1 0\nv 1 0 0\nv 1 1 0\nv 2 0 0.1763\nv 2 1 0.1763\n";
+
+// The normal of triangle t's corner k.
+dvec3 corner_normal(const Mesh& m, std::size_t t, int k) {
+    return m.normals[static_cast<std::size_t>(m.triangle_normals[t][k])];
+}
+
+// The normals of the corners at `position`, by index.
+std::set<int> normals_at(const Mesh& m, const dvec3& position) {
+    std::set<int> out;
+    for (std::size_t t = 0; t < m.triangles.size(); ++t)
+        for (int k = 0; k < 3; ++k)
+            if (m.positions[static_cast<std::size_t>(m.triangles[t][k])] == position) out.insert(m.triangle_normals[t][k]);
+    return out;
+}
+
+TEST(Obj, FacesOfOneSmoothingGroupShareNormalsAndOfTwoDoNot) {
+    const Scene one = obj(std::string(kStrip) + "s 1\nf 1 3 4 2\nf 3 5 6 4\n");
+    ASSERT_EQ(one.meshes.size(), 1u);
+    EXPECT_EQ(normals_at(one.meshes[0], {1, 0, 0}).size(), 1u) << "vertex 3, on both faces: one normal";
+    const Scene two = obj(std::string(kStrip) + "s 1\nf 1 3 4 2\ns 2\nf 3 5 6 4\n");
+    EXPECT_EQ(normals_at(two.meshes[0], {1, 0, 0}).size(), 2u) << "one normal per group";
+    // A group number used again is the same group: "s 2 ... s 1, s 2" smooths the two faces.
+    const Scene again = obj(std::string(kStrip) + "s 2\nf 1 3 4 2\ns 1\ns 2\nf 3 5 6 4\n");
+    EXPECT_EQ(normals_at(again.meshes[0], {1, 0, 0}).size(), 1u);
+}
+
+TEST(Obj, SmoothingOffIsFlatUnlessTheFaceHasNormals) {
+    for (const char* off : {"s off\n", "s 0\n"}) {
+        const Scene s = obj(std::string(kStrip) + "vn 0 0 1\nf 1 3 4 2\n" + off + "f 3 5 6 4\nf 1//1 3//1 4//1\n");
+        // The flat face is a mesh of its own without normals (flat shading in both engines); the
+        // smooth one and the one with its own vn keep theirs. One material for both meshes.
+        ASSERT_EQ(s.meshes.size(), 2u) << off;
+        EXPECT_EQ(s.meshes[0].triangles.size(), 3u) << off;
+        EXPECT_EQ(s.meshes[0].triangle_normals.size(), 3u) << off;
+        EXPECT_EQ(corner_normal(s.meshes[0], 2, 0), dvec3(0, 0, 1)) << "the given vn is kept";
+        EXPECT_EQ(s.meshes[1].triangles.size(), 2u) << off;
+        EXPECT_TRUE(s.meshes[1].triangle_normals.empty()) << off;
+        EXPECT_EQ(s.meshes[0].material, s.meshes[1].material) << off;
+        EXPECT_TRUE(s.warnings.empty()) << off;
+    }
+}
+
+TEST(Obj, TheCreaseAngleKeepsSharpEdgesSharp) {
+    // The strip folded by 60° along the edge 2-3: sharp under the default 30°, smooth with 61°.
+    const std::string folded =
+        "v 0 0 0\nv 0 1 0\nv 1 0 0\nv 1 1 0\nv 1.5 0 0.8660254\nv 1.5 1 0.8660254\nf 1 3 4 2\nf 3 5 6 4\n";
+    const Scene sharp = obj(folded);
+    const std::set<int> two = normals_at(sharp.meshes[0], {1, 0, 0});
+    ASSERT_EQ(two.size(), 2u);
+    EXPECT_EQ(sharp.meshes[0].normals[static_cast<std::size_t>(*two.begin())], dvec3(0, 0, 1));
+    LoadOptions wide;
+    wide.crease_deg = 61.0;
+    const Scene round = parse_obj_scene(folded, "", "t.obj", "", wide);
+    const std::set<int> one = normals_at(round.meshes[0], {1, 0, 0});
+    ASSERT_EQ(one.size(), 1u);
+    const dvec3 n = round.meshes[0].normals[static_cast<std::size_t>(*one.begin())];
+    EXPECT_GT(glm::dot(n, dvec3(0, 0, 1)), 0.5);  // between the two faces' normals
+    EXPECT_GT(glm::dot(n, dvec3(-0.8660254, 0, 0.5)), 0.5);
+}
+
+TEST(Obj, AUtf8ByteOrderMarkIsSkipped) {
+    const std::string bom = "\xEF\xBB\xBF";
+    const Scene s = obj(bom + std::string(kQuad) + "usemtl red\nf 1 2 3\n", bom + "newmtl red\nKd 1 0 0\n");
+    EXPECT_EQ(s.materials[0].kd, Color(1, 0, 0));
+    EXPECT_TRUE(s.warnings.empty());
+    // Only at the start: elsewhere the bytes are what they are.
+    EXPECT_USER_ERROR(obj(std::string(kQuad) + bom + "f 1 2 3\n"), "t.obj:5: ", "unknown keyword '\\xef\\xbb\\xbff'");
+}
+
+TEST(Obj, ZUpModelsAreFramedFromTheSide) {
+    LoadOptions z_up;
+    z_up.up = UpAxis::Z;
+    const Scene s = parse_obj_scene("v -1 -1 0\nv 1 -1 0\nv 1 1 4\nv -1 1 4\nf 1 2 3 4\n", "", "t.obj", "", z_up);
+    const dvec3 centre(0, 0, 2);
+    EXPECT_EQ(s.camera.look_at, centre);
+    EXPECT_EQ(s.camera.up, dvec3(0, 0, 1));
+    // The Y-up direction (0.5, 0.35, 1) turned to Z up: in front (-Y), to the right, a little above.
+    EXPECT_NEAR(glm::length(glm::normalize(s.camera.eye - centre) - glm::normalize(dvec3(0.5, -1.0, 0.35))), 0.0, 1e-12);
+    for (const Light& l : s.lights) EXPECT_GT(l.position.z, centre.z) << "lights above the model";
+}
+
+TEST(Obj, FramingFitsTheNarrowerFieldOfATallOrWideImage) {
+    const std::string box = "v -1 0 -1\nv 3 0 -1\nv 3 2 1\nv -1 2 1\nf 1 2 3 4\n";
+    const double radius = 0.5 * glm::length(dvec3(4, 2, 2));
+    for (const glm::ivec2 size : {glm::ivec2(300, 900), glm::ivec2(1600, 400), glm::ivec2(640, 480)}) {
+        LoadOptions o;
+        o.width = size.x;
+        o.height = size.y;
+        const Scene s = parse_obj_scene(box, "", "t.obj", "", o);
+        EXPECT_EQ(s.camera.width, size.x);
+        EXPECT_EQ(s.camera.height, size.y);
+        const double half_y = 0.5 * s.camera.fov_y_deg * std::acos(-1.0) / 180.0;
+        const double half_x = std::atan(double(size.x) / size.y * std::tan(half_y));
+        const double angular_radius = std::asin(radius / glm::length(s.camera.eye - s.camera.look_at));
+        // Inside both fields, with the documented 10 % margin and no more: the narrower one decides.
+        EXPECT_NEAR(std::sin(std::min(half_x, half_y)) / std::sin(angular_radius), 1.1, 1e-12) << size.x << "x" << size.y;
+    }
+}
+
 // ---- bad input ----------------------------------------------------------------------------
 
 TEST(ObjBadInput, IndicesOutOfRange) {
@@ -198,6 +308,13 @@ TEST(ObjBadInput, NonNumbersNanAndInf) {
     EXPECT_USER_ERROR(obj("v 1 2 1e999\n"), "t.obj:1: ", "is not finite");
     EXPECT_USER_ERROR(obj(std::string(kQuad) + "f 1 2 3.5\n"), "t.obj:5: ", "'3.5' is not a valid position index");
     EXPECT_USER_ERROR(obj(std::string(kQuad) + "vt 0 0\nvn 0 0 1\nf 1/1/1/1 2 3\n"), "t.obj:7: ", "has too many '/'");
+}
+
+TEST(ObjBadInput, SmoothingGroupsAreANumberOrOff) {
+    EXPECT_USER_ERROR(obj(std::string(kQuad) + "s\n"), "t.obj:5: ", "s: missing the smoothing group");
+    EXPECT_USER_ERROR(obj(std::string(kQuad) + "s on\n"), "t.obj:5: ", "s: 'on' is not a smoothing group (a number, or off)");
+    EXPECT_USER_ERROR(obj(std::string(kQuad) + "s -1\n"), "t.obj:5: ", "'-1' is not a smoothing group");
+    EXPECT_USER_ERROR(obj(std::string(kQuad) + "s 1 2\n"), "t.obj:5: ", "s: expected one smoothing group");
 }
 
 TEST(ObjBadInput, TruncatedOrEmptyFile) {
@@ -249,7 +366,7 @@ TEST(ObjBadInput, MtlErrorsNameTheMtlAndItsLine) {
     EXPECT_EQ(s.warnings[0], "t.obj.mtl: ignored unknown statements: 'bar', 'foo'");
 }
 
-// ---- files: mtllib resolved next to the OBJ ----------------------------------------------
+// ---- files: mtllib resolved next to the OBJ, map_Kd next to the MTL ----------------------
 
 class ObjFiles : public ::testing::Test {
 protected:
@@ -261,8 +378,14 @@ protected:
     }
     void write(const std::string& name, const std::string& text) { std::ofstream(dir_ / name, std::ios::binary) << text; }
     std::string path(const std::string& name) const { return (dir_ / name).string(); }
+    void copy_tiles(const std::string& to) const {
+        std::filesystem::create_directories((dir_ / to).parent_path());
+        std::filesystem::copy_file(LUZ_SOURCE_DIR "/scenes/textures/tiles.png", dir_ / to);
+    }
     std::filesystem::path dir_;
 };
+
+const char* kTexturedQuad = "vt 0 0\nvt 1 0\nvt 1 1\nusemtl t\nf 1/1 2/2 3/3\n";
 
 TEST_F(ObjFiles, MtllibIsReadRelativeToTheObj) {
     write("sub/box.obj", std::string("mtllib box.mtl\n") + kQuad + "usemtl blue\nf 1 2 3 4\n");
@@ -280,6 +403,58 @@ TEST_F(ObjFiles, MissingMtlIsAWarning) {
     EXPECT_THAT(s.warnings[0], ::testing::StartsWith(path("a.obj") + ":1: mtllib: "));
     EXPECT_THAT(s.warnings[0], ::testing::HasSubstr("cannot read"));
     EXPECT_THAT(s.warnings[1], ::testing::HasSubstr("no MTL defines it"));
+}
+
+TEST_F(ObjFiles, TexturesResolveBesideTheMtlNotTheObj) {
+    write("a.obj", std::string("mtllib materials/a.mtl\n") + kQuad + kTexturedQuad);
+    std::filesystem::create_directories(dir_ / "materials");
+    write("materials/a.mtl", "newmtl t\nKd 1 1 1\nmap_Kd tiles.png\n");
+    copy_tiles("materials/tiles.png");
+    const Scene s = load_scene(path("a.obj"));
+    ASSERT_EQ(s.textures.size(), 1u);
+    EXPECT_EQ(s.textures[0].path, path("materials/tiles.png"));
+    EXPECT_EQ(s.materials[0].texture, 0);
+    EXPECT_TRUE(s.warnings.empty());
+}
+
+TEST_F(ObjFiles, AMissingTextureIsAWarningNamingTheMtlLineAndTheMaterialIsUntextured) {
+    // tiles.png beside the OBJ is not beside the MTL: not the texture it names.
+    write("a.obj", std::string("mtllib sub/a.mtl\n") + kQuad + kTexturedQuad + "usemtl u\nf 1/1 3/2 4/3\n");
+    write("sub/a.mtl", "newmtl t\nKd 1 0 0\nmap_Kd tiles.png\nnewmtl u\nKd 0 1 0\nmap_Kd tiles.png\n");
+    copy_tiles("tiles.png");
+    const Scene s = load_scene(path("a.obj"));
+    EXPECT_TRUE(s.textures.empty());
+    ASSERT_EQ(s.materials.size(), 2u);
+    for (const Material& m : s.materials) EXPECT_EQ(m.texture, -1) << m.name;
+    EXPECT_EQ(s.materials[0].kd, Color(1, 0, 0));
+    // One warning per missing file, at the first map_Kd that names it.
+    ASSERT_EQ(s.warnings.size(), 1u);
+    EXPECT_EQ(s.warnings[0], path("sub/a.mtl") + ":3: map_Kd: texture " + path("sub/tiles.png") +
+                                 " not found; material 't' is drawn untextured");
+}
+
+TEST_F(ObjFiles, ATextureThatIsNoImageIsStillAnError) {
+    write("a.obj", std::string("mtllib a.mtl\n") + kQuad + kTexturedQuad);
+    write("a.mtl", "newmtl t\nKd 1 1 1\n\nmap_Kd notes.png\n");
+    write("notes.png", "not a PNG");
+    EXPECT_USER_ERROR(load_scene(path("a.obj")), path("a.mtl") + ":4: map_Kd: ", "notes.png");
+}
+
+TEST_F(ObjFiles, BackslashesInTexturePathsAreFolderSeparators) {
+    write("a.obj", std::string("mtllib a.mtl\n") + kQuad + kTexturedQuad);
+    write("a.mtl", "newmtl t\nKd 1 1 1\nmap_Kd textures\\tiles.png\n");
+    copy_tiles("textures/tiles.png");
+    const Scene s = load_scene(path("a.obj"));
+    ASSERT_EQ(s.textures.size(), 1u);
+    EXPECT_EQ(s.textures[0].path, path("textures/tiles.png"));
+}
+
+TEST_F(ObjFiles, ABomBeforeMtllibIsSkipped) {
+    write("a.obj", "\xEF\xBB\xBFmtllib a.mtl\n" + std::string(kQuad) + "usemtl blue\nf 1 2 3\n");
+    write("a.mtl", "\xEF\xBB\xBFnewmtl blue\nKd 0 0 1\n");
+    const Scene s = load_scene(path("a.obj"));
+    EXPECT_EQ(s.materials[0].kd, Color(0, 0, 1));
+    EXPECT_TRUE(s.warnings.empty());
 }
 
 }  // namespace
