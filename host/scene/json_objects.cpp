@@ -39,21 +39,23 @@ void require_uniform(const Transform& t, const JsonNode& object, const char* kin
 
 // Array readers that build per-element nodes only to report an error: inline meshes can hold
 // hundreds of thousands of numbers.
-double raw_number(const JsonNode& array, std::size_t i, std::size_t k, const Json& v) {
+double raw_number(const JsonNode& array, std::size_t i, std::size_t k, const Json& v, Magnitude magnitude) {
     if (!v.is_number()) array.element(i).element(k).number();  // fails with the right path
     const double d = v.get<double>();
-    if (!std::isfinite(d)) array.element(i).element(k).number();
+    if (!std::isfinite(d) || (magnitude == Magnitude::Float && !limits::within_float_range(d)))
+        array.element(i).element(k).number(magnitude);
     return d;
 }
 
-std::vector<dvec3> read_vec3_array(const JsonNode& array, std::size_t min) {
+std::vector<dvec3> read_vec3_array(const JsonNode& array, std::size_t min, Magnitude magnitude = Magnitude::Float) {
     const std::size_t n = array.array_size(min, static_cast<std::size_t>(-1));
     std::vector<dvec3> out;
     out.reserve(n);
     for (std::size_t i = 0; i < n; ++i) {
         const Json& e = array.raw()[i];
         if (!e.is_array() || e.size() != 3) array.element(i).vec3();
-        out.push_back({raw_number(array, i, 0, e[0]), raw_number(array, i, 1, e[1]), raw_number(array, i, 2, e[2])});
+        out.push_back({raw_number(array, i, 0, e[0], magnitude), raw_number(array, i, 1, e[1], magnitude),
+                       raw_number(array, i, 2, e[2], magnitude)});
     }
     return out;
 }
@@ -61,7 +63,7 @@ std::vector<dvec3> read_vec3_array(const JsonNode& array, std::size_t min) {
 std::vector<dvec3> read_normal_array(const JsonNode& array, std::size_t count) {
     const std::size_t n = array.array_size(0, static_cast<std::size_t>(-1));
     if (n != count) array.fail("must have one normal per vertex (" + std::to_string(count) + "), not " + std::to_string(n));
-    std::vector<dvec3> out = read_vec3_array(array, count);
+    std::vector<dvec3> out = read_vec3_array(array, count, Magnitude::Any);
     for (std::size_t i = 0; i < out.size(); ++i) {
         if (!normalize_safely(out[i])) array.element(i).fail("a normal must be a non-zero vector");
     }
@@ -75,7 +77,8 @@ std::vector<dvec2> read_uv_array(const JsonNode& array, std::size_t count) {
     for (std::size_t i = 0; i < n; ++i) {
         const Json& e = array.raw()[i];
         if (!e.is_array() || e.size() != 2) array.element(i).vec2();
-        out.push_back({raw_number(array, i, 0, e[0]), raw_number(array, i, 1, e[1])});
+        out.push_back({raw_number(array, i, 0, e[0], Magnitude::Float),
+                       raw_number(array, i, 1, e[1], Magnitude::Float)});
     }
     return out;
 }

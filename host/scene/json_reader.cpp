@@ -2,6 +2,7 @@
 
 #include "geometry.h"
 #include "lexing.h"
+#include "limits.h"
 #include "util/error.h"
 
 #include <algorithm>
@@ -220,10 +221,12 @@ std::size_t JsonNode::array_size(std::size_t min, std::size_t max) const {
 
 JsonNode JsonNode::element(std::size_t i) const { return child((*value_)[i], std::to_string(i)); }
 
-double JsonNode::number() const {
+double JsonNode::number(Magnitude magnitude) const {
     if (!value_->is_number()) fail(std::string("must be a number, not ") + value_->type_name());
     const double v = value_->get<double>();
     if (!std::isfinite(v)) fail("must be finite");
+    if (magnitude == Magnitude::Float && !limits::within_float_range(v))
+        fail(format_number(v) + " " + limits::kBeyondFloatRange);
     return v;
 }
 
@@ -284,7 +287,8 @@ dvec3 JsonNode::vec3() const {
 }
 
 dvec3 JsonNode::direction() const {
-    dvec3 v = vec3();
+    array_size(3, 3);
+    dvec3 v(element(0).number(Magnitude::Any), element(1).number(Magnitude::Any), element(2).number(Magnitude::Any));
     if (!normalize_safely(v)) fail("must be a non-zero vector");
     return v;
 }

@@ -3,6 +3,7 @@
 // the field: "scene.json: /objects/3/radius: must be > 0 (got -1)".
 #pragma once
 
+#include "lexing.h"
 #include "scene.h"
 
 #include <nlohmann/json.hpp>
@@ -47,7 +48,7 @@ public:
     JsonNode element(std::size_t i) const;
 
     // Scalars
-    double number() const;                                     // finite
+    double number(Magnitude magnitude = Magnitude::Float) const;  // finite (lexing.h: Magnitude)
     double number_at_least(double lo, bool inclusive) const;
     double number_in(double lo, double hi) const;              // closed interval
     double number_open(double lo, double hi) const;            // open interval

@@ -1,5 +1,7 @@
 #include "lexing.h"
 
+#include "limits.h"
+
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -16,7 +18,7 @@ bool is_special(std::string_view t) {  // nan, inf, infinity in any case, as fro
 
 }  // namespace
 
-NumberStatus parse_double(std::string_view token, double& out) {
+NumberStatus parse_double(std::string_view token, double& out, Magnitude magnitude) {
     // from_chars takes no leading '+', which some writers emit.
     if (token.size() > 1 && token[0] == '+' && token[1] != '-' && token[1] != '+') token.remove_prefix(1);
     const std::string_view unsigned_part = !token.empty() && token[0] == '-' ? token.substr(1) : token;
@@ -36,6 +38,7 @@ NumberStatus parse_double(std::string_view token, double& out) {
         return NumberStatus::NotANumber;
     }
     if (!std::isfinite(value)) return NumberStatus::NotFinite;
+    if (magnitude == Magnitude::Float && !limits::within_float_range(value)) return NumberStatus::BeyondFloat;
     out = value;
     return NumberStatus::Ok;
 }
@@ -74,6 +77,7 @@ const char* describe(NumberStatus status) {
     case NumberStatus::Ok: return "is a number";
     case NumberStatus::NotANumber: return "is not a number";
     case NumberStatus::NotFinite: return "is not finite";
+    case NumberStatus::BeyondFloat: return limits::kBeyondFloatRange;
     }
     return "is not a number";
 }

@@ -11,11 +11,18 @@ enum class NumberStatus {
     Ok,
     NotANumber,  // not entirely a decimal number ("abc", "1.5x", "0x10", "")
     NotFinite,   // nan, inf, or a value that overflows a double
+    BeyondFloat, // finite, but larger in magnitude than a float holds (the kernels compute in float)
 };
 
+// What range a number must lie in. The kernels compute in float, so what they receive as
+// written must fit a float; the components of normals and directions, normalised first (without
+// overflow), may have any finite size.
+enum class Magnitude { Float, Any };
+
 // A decimal floating-point number (an optional sign, digits, '.', exponent), consuming the
-// whole token. Values that underflow become 0 (or the nearest subnormal).
-NumberStatus parse_double(std::string_view token, double& out);
+// whole token. Values that underflow become 0 (or the nearest subnormal); with Magnitude::Float,
+// values beyond float's range (|v| > 3.4e38) are BeyondFloat.
+NumberStatus parse_double(std::string_view token, double& out, Magnitude magnitude = Magnitude::Float);
 
 // A decimal integer consuming the whole token, within [lo, hi]; false otherwise.
 bool parse_int(std::string_view token, long long lo, long long hi, long long& out);

@@ -2,7 +2,9 @@
 // (docs/scene-format.md), the loaders' early checks and the final validation cannot disagree.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
+#include <limits>
 
 namespace luz::limits {
 
@@ -35,5 +37,14 @@ inline constexpr double kDegenerate = 1e-12;
 inline constexpr double kPlanarity = 1e-4;
 // The camera's up vector must make at least this sine with the view direction.
 inline constexpr double kMinUpSine = 1e-6;
+
+// The kernels compute in float: a finite double beyond float's range would reach them as an
+// infinity. Loaders refuse such numbers with their line; validate_scene refuses what transforms
+// or code put there.
+inline bool within_float_range(double v) {
+    return std::abs(v) <= static_cast<double>(std::numeric_limits<float>::max());
+}
+inline constexpr char kBeyondFloatRange[] =
+    "is beyond float's range (magnitude at most 3.4e38), in which the kernels compute";
 
 }  // namespace luz::limits

@@ -40,11 +40,11 @@ private:
     [[noreturn]] void fail(const std::string& message) const { throw UserError(source_, lines_.line(), message); }
 
     // The numbers of the rest of the line: between min and max of them, each in [lo, hi].
-    int numbers(std::string_view kw, int min, int max, double lo, double hi) {
+    int numbers(std::string_view kw, int min, int max, double lo, double hi, Magnitude magnitude = Magnitude::Float) {
         int n = 0;
         for (std::string_view t = lines_.token(); !t.empty(); t = lines_.token()) {
             double v = 0.0;
-            const NumberStatus st = parse_double(t, v);
+            const NumberStatus st = parse_double(t, v, magnitude);
             if (st != NumberStatus::Ok) fail(std::string(kw) + ": " + quote_token(t) + " " + describe(st));
             if (v < lo || v > hi) {
                 std::ostringstream range;
@@ -115,7 +115,7 @@ private:
             if (!lines_.token().empty()) fail("illum: expected one number");
         } else if (kw == "sharpness" || kw == "Pr" || kw == "Pm" || kw == "Ps" || kw == "Pc" || kw == "Pcr" ||
                    kw == "aniso" || kw == "anisor") {
-            numbers(kw, 1, 3, -1e308, 1e308);
+            numbers(kw, 1, 3, -1e308, 1e308, Magnitude::Any);  // ignored
         } else if (is_texture_keyword(kw)) {
             std::string_view last, t;
             bool options = false;

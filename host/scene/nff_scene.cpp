@@ -34,7 +34,7 @@ private:
     [[noreturn]] void fail(int line, const std::string& message) const { throw UserError(source_, line, message); }
 
     // The next token as a number; `what` names it in messages ("s: radius").
-    double number(const NffToken& kw, const char* what) {
+    double number(const NffToken& kw, const char* what, Magnitude magnitude = Magnitude::Float) {
         const auto t = tokens_.next();
         if (!t) {
             // The statement may have begun lines before the end of the file: say where.
@@ -43,15 +43,15 @@ private:
                                           " was expected (truncated?)");
         }
         double v = 0.0;
-        const NumberStatus st = parse_double(t->text, v);
+        const NumberStatus st = parse_double(t->text, v, magnitude);
         if (st != NumberStatus::Ok) {
             fail(t->line, std::string(kw.text) + ": " + what + ": " + quote_token(t->text) + " " + describe(st) +
                               (st == NumberStatus::NotANumber ? " (too few numbers?)" : ""));
         }
         return v;
     }
-    dvec3 vec3(const NffToken& kw, const char* what) {
-        const double x = number(kw, what), y = number(kw, what), z = number(kw, what);
+    dvec3 vec3(const NffToken& kw, const char* what, Magnitude magnitude = Magnitude::Float) {
+        const double x = number(kw, what, magnitude), y = number(kw, what, magnitude), z = number(kw, what, magnitude);
         return {x, y, z};
     }
     bool number_follows() {
@@ -79,7 +79,7 @@ private:
             at_line_ = kw.line;
         } else if (k == "up") {
             require_view(kw);
-            scene_.camera.up = vec3(kw, "up vector");
+            scene_.camera.up = vec3(kw, "up vector", Magnitude::Any);
             up_line_ = kw.line;
             if (!normalize_safely(scene_.camera.up)) fail(kw.line, "up: the up vector must not be zero");
         } else if (k == "angle") {
@@ -243,7 +243,7 @@ private:
         v.reserve(static_cast<std::size_t>(n));
         for (long long i = 0; i < n; ++i) {
             v.push_back(vec3(kw, "vertex"));
-            if (patch) nrm.push_back(vec3(kw, "vertex normal"));
+            if (patch) nrm.push_back(vec3(kw, "vertex normal", Magnitude::Any));
         }
         const int material = object_material(kw);
         const Triangulation tri = triangulate_polygon(v, limits::kPlanarity);

@@ -49,12 +49,12 @@ private:
     void warn(int line, const std::string& message) { out_.warnings.push_back(UserError::located(source_, line, message)); }
 
     // Exactly between min and max numbers, the rest of the line empty.
-    int numbers(std::string_view kw, int min, int max) {
+    int numbers(std::string_view kw, int min, int max, Magnitude magnitude = Magnitude::Float) {
         int n = 0;
         for (std::string_view t = lines_.token(); !t.empty(); t = lines_.token()) {
             if (t == "\\") fail("line continuation with '\\' is not supported");
             double v = 0.0;
-            const NumberStatus st = parse_double(t, v);
+            const NumberStatus st = parse_double(t, v, magnitude);
             if (st != NumberStatus::Ok) fail(std::string(kw) + ": " + quote_token(t) + " " + describe(st));
             ++n;
         }
@@ -135,7 +135,7 @@ private:
             numbers(kw, 3, 7);
             ++out_.positions;
         } else if (kw == "vn") {
-            numbers(kw, 3, 3);
+            numbers(kw, 3, 3, Magnitude::Any);  // normalised on import
             ++out_.normals;
         } else if (kw == "vt") {
             numbers(kw, 1, 3);

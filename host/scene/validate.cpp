@@ -59,9 +59,23 @@ private:
         if (std::find(s_.warnings.begin(), s_.warnings.end(), line) == s_.warnings.end()) s_.warnings.push_back(line);
     }
 
+    // A finite double that float cannot hold would reach the kernels as an infinity. Loaders
+    // refuse such numbers where they are written; these checks catch what a transform (a scale
+    // of 1e30 on a vertex at 1e10) or code put there.
+    void float_range(const std::string& what, double v) {
+        if (std::isfinite(v) && !limits::within_float_range(v)) {
+            fail(what + " " + str(v) + " " + limits::kBeyondFloatRange);
+        }
+    }
+    void float_range(const std::string& what, const dvec3& v) {
+        for (int k = 0; k < 3; ++k) float_range(what, v[k]);
+    }
+
     void camera() {
         const Camera& c = s_.camera;
         if (!finite(c.eye) || !finite(c.look_at) || !finite(c.up)) fail("camera: eye, look_at and up must be finite");
+        float_range("camera: eye", c.eye);
+        float_range("camera: look_at", c.look_at);
         dvec3 d = c.look_at - c.eye, up = c.up;
         if (!normalize_safely(d)) fail("camera: eye and look_at must differ");
         if (!normalize_safely(up)) fail("camera: up must not be zero");
@@ -128,6 +142,7 @@ private:
         if (!non_negative(l.intensity)) fail(name + ": intensity must be finite and not negative");
         if (l.intensity == Color(0.0)) warn(name + ": intensity 0 adds nothing");
         if (!finite(l.position)) fail(name + ": position must be finite");
+        float_range(name + ": position", l.position);
         const Attenuation& a = l.attenuation;
         if (!(a.a0 >= 0.0 && a.a1 >= 0.0 && a.a2 >= 0.0) || !finite(a.a0) || !finite(a.a1) || !finite(a.a2)) {
             fail(name + ": attenuation coefficients must be finite and not negative");
@@ -150,9 +165,12 @@ private:
             if (!finite(l.edge_u) || !finite(l.edge_v) || !(glm::length(glm::cross(l.edge_u, l.edge_v)) > 0.0)) {
                 fail(name + ": edge_u and edge_v must be finite, non-zero and not parallel");
             }
+            float_range(name + ": edge_u", l.edge_u);
+            float_range(name + ": edge_v", l.edge_v);
             break;
         case LightKind::Sphere:
             if (!(l.radius > 0.0) || !finite(l.radius)) fail(name + ": radius must be > 0");
+            float_range(name + ": radius", l.radius);
             break;
         }
     }
@@ -168,6 +186,8 @@ private:
         const std::string name = "sphere " + std::to_string(i);
         if (!finite(s.centre)) fail(name + ": centre must be finite");
         if (!(s.radius > 0.0) || !finite(s.radius)) fail(name + ": radius must be > 0 (got " + str(s.radius) + ")");
+        float_range(name + ": centre", s.centre);
+        float_range(name + ": radius", s.radius);
         material_index(s.material, name);
     }
 
@@ -175,6 +195,7 @@ private:
         const Plane& p = s_.planes[i];
         const std::string name = "plane " + std::to_string(i);
         if (!finite(p.point)) fail(name + ": point must be finite");
+        float_range(name + ": point", p.point);
         if (!unit(p.normal)) fail(name + ": normal must be a unit vector");
         if (!unit(p.u_axis) || std::abs(glm::dot(p.u_axis, p.normal)) > limits::kUnitTolerance) {
             fail(name + ": u_axis must be a unit vector perpendicular to the normal");
@@ -194,6 +215,10 @@ private:
             fail(name + ": radii must be finite and >= 0");
         }
         if (c.base_radius == 0.0 && c.apex_radius == 0.0) fail(name + ": radii must not both be 0");
+        float_range(name + ": base", c.base);
+        float_range(name + ": apex", c.apex);
+        float_range(name + ": base radius", c.base_radius);
+        float_range(name + ": apex radius", c.apex_radius);
         material_index(c.material, name);
     }
 
@@ -203,6 +228,7 @@ private:
         material_index(m.material, name);
         for (const dvec3& p : m.positions) {
             if (!finite(p)) fail(name + ": positions must be finite");
+            float_range(name + ": a position", p);
         }
         for (const dvec3& n : m.normals) {
             if (!unit(n)) fail(name + ": normals must be unit vectors");

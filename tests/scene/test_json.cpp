@@ -315,6 +315,20 @@ TEST(JsonBadInput, NumbersThatOverflow) {
     EXPECT_USER_ERROR(json("{\n\"ambient\":\n 1e400}"), "t.json:3: ", "number overflow");
 }
 
+TEST(JsonBadInput, NumbersBeyondFloatsRange) {
+    EXPECT_USER_ERROR(objects(R"([{"type": "sphere", "centre": [0, 0, 0], "radius": 1e300}])"), "t.json: /objects/0/radius: ",
+                      "1e+300 is beyond float's range (magnitude at most 3.4e38), in which the kernels compute");
+    EXPECT_USER_ERROR(objects(R"([{"type": "mesh", "positions": [[0, 0, 0], [1e39, 0, 0], [0, 1, 0]], "triangles": [[0, 1, 2]]}])"),
+                      "t.json: /objects/0/positions/1/0: ", "1e+39 is beyond float's range");
+    // A transform can carry a vertex out of float's range: validation names the mesh.
+    EXPECT_USER_ERROR(objects(R"([{"type": "triangle", "vertices": [[0, 0, 0], [1e20, 0, 0], [0, 1e20, 0]],
+                                   "transform": {"scale": 1e20}}])"),
+                      "t.json: mesh 0: a position ", "is beyond float's range");
+    // Directions and normals are normalised first: any finite length will do.
+    const Scene s = objects(R"([{"type": "plane", "point": [0, 0, 0], "normal": [0, 1e300, 0]}])");
+    EXPECT_EQ(s.planes[0].normal, dvec3(0, 1, 0));
+}
+
 TEST(JsonBadInput, AUtf8ByteOrderMarkIsSkipped) {
     EXPECT_EQ(parse_json_scene("\xEF\xBB\xBF{\"ambient\": 0.5}", "t.json", "").ambient, Color(0.5));
 }

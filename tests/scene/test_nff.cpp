@@ -218,6 +218,12 @@ TEST(NffBadInput, NanAndInf) {
     EXPECT_USER_ERROR(nff("f 1 1 1 1 0 1 0 0\ns 0 0 0 1e999\n"), "t.nff:9: ", "'1e999' is not finite");
 }
 
+TEST(NffBadInput, NumbersBeyondFloatsRange) {
+    EXPECT_USER_ERROR(nff("f 1 1 1 1 0 1 0 0\ns 0 0 0 1e300\n"), "t.nff:9: ",
+                      "s: radius: '1e300' is beyond float's range (magnitude at most 3.4e38), in which the kernels compute");
+    EXPECT_USER_ERROR(nff("f 1 1 1 1 0 1 0 0\np 3\n0 0 0\n1e39 0 0\n0 1 0\n"), "t.nff:11: ", "'1e39' is beyond float's range");
+}
+
 TEST(Nff, AUtf8ByteOrderMarkIsSkipped) {
     const Scene s = parse_nff_scene("\xEF\xBB\xBF" + std::string(kView) + "f 1 1 1 1 0 1 0 0\ns 0 0 0 1\n", "t.nff");
     EXPECT_EQ(s.spheres.size(), 1u);

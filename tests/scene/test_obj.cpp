@@ -317,6 +317,16 @@ TEST(ObjBadInput, SmoothingGroupsAreANumberOrOff) {
     EXPECT_USER_ERROR(obj(std::string(kQuad) + "s 1 2\n"), "t.obj:5: ", "s: expected one smoothing group");
 }
 
+TEST(ObjBadInput, NumbersBeyondFloatsRange) {
+    EXPECT_USER_ERROR(obj("v 1 2 3\nv 1e39 0 0\n"), "t.obj:2: ", "v: '1e39' is beyond float's range");
+    EXPECT_USER_ERROR(obj(std::string(kQuad) + "vt -4e38 0\n"), "t.obj:5: ", "beyond float's range");
+    const std::string faces = std::string(kQuad) + "usemtl m\nf 1 2 3\n";
+    EXPECT_USER_ERROR(obj(faces, "newmtl m\nNs 1e300\n"), "t.obj.mtl:2: ", "Ns: '1e300' is beyond float's range");
+    // Normals are normalised on import: any finite length will do.
+    const Scene s = obj(std::string(kQuad) + "vn 0 0 1e300\nf 1//1 2//1 3//1\n");
+    EXPECT_EQ(s.meshes[0].normals[0], dvec3(0, 0, 1));
+}
+
 TEST(ObjBadInput, TruncatedOrEmptyFile) {
     EXPECT_USER_ERROR(obj(std::string(kQuad) + "f 1 2"), "t.obj:5: ", "face needs at least 3 vertices");
     EXPECT_USER_ERROR(obj("v 0 0 0\nv 1 0"), "t.obj:2: ", "expected 3 to 7 numbers");

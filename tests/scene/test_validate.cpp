@@ -140,6 +140,13 @@ TEST(Validate, Shapes) {
     expect_error([](Scene& s) { s.cones.push_back(Cone{{0, 0, 0}, 1, {0, 0, 0}, 1, 0}); }, "cone 0: base and apex must differ");
     expect_error([](Scene& s) { s.cones.push_back(Cone{{0, 0, 0}, 0, {0, 1, 0}, 0, 0}); }, "radii must not both be 0");
     expect_error([](Scene& s) { s.cones.push_back(Cone{{0, 0, 0}, -1, {0, 1, 0}, 1, 0}); }, "radii must be finite and >= 0");
+    // Finite in double, infinite in the kernels' float.
+    expect_error([](Scene& s) { s.spheres[0].radius = 1e300; }, "sphere 0: radius 1e+300 is beyond float's range");
+    expect_error([](Scene& s) { s.spheres[0].centre.y = -1e39; }, "sphere 0: centre -1e+39 is beyond float's range");
+    expect_error([](Scene& s) { s.cones.push_back(Cone{{0, 0, 0}, 1, {0, 1e39, 0}, 1, 0}); }, "cone 0: apex 1e+39 is beyond");
+    expect_error([](Scene& s) { s.planes.push_back(Plane{{4e38, 0, 0}, {0, 1, 0}, {1, 0, 0}, {0, 0, -1}, 0}); }, "plane 0: point");
+    expect_error([](Scene& s) { s.lights[0].position.x = 1e39; }, "light 0: position 1e+39 is beyond");
+    expect_error([](Scene& s) { s.camera.eye.z = 1e39; }, "camera: eye 1e+39 is beyond");
 }
 
 Mesh triangle_mesh() {
