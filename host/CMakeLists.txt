@@ -34,6 +34,7 @@ add_executable(luz
   cli/devices_command.cpp
   cli/info_command.cpp
   cli/interrupt.cpp
+  cli/leave_on_interrupt.cpp
   cli/main.cpp
   cli/render_command.cpp
   cli/scene_options.cpp

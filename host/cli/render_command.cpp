@@ -2,6 +2,7 @@
 //            [--device SPEC] [--spd] [--linear] [--stats] [--quiet] [--verbose] ...
 #include "cli/commands.h"
 #include "cli/interrupt.h"
+#include "cli/leave_on_interrupt.h"
 #include "cli/scene_options.h"
 
 #include "cl/context.h"
@@ -64,6 +65,15 @@ void print_stats(const Outcome& o, const Scene& scene) {
     std::cout << j.dump() << std::endl;
 }
 
+// Ctrl-C before the first tile: leave at once, writing nothing (leave_on_interrupt.h).
+LeaveOnInterrupt interrupt_guard(const RenderCommand& c) {
+    return LeaveOnInterrupt(install_interrupt_handler(), c.output, c.scene.quiet, c.scene.verbose);
+}
+
+// Cancelled before any tile (or row) finished: the image is all black, and must not replace
+// the user's file.
+bool nothing_rendered(const Outcome& o) { return o.cancelled && o.rays.eye == 0; }
+
 Image render_with_kernels(const RenderCommand& c, const Scene& scene, Outcome& out) {
     if (!c.scene.quiet && c.threads > 0) std::cerr << "warning: --threads applies to --engine reference only\n";
     Context ctx(choose_device(c.scene.device));
@@ -77,7 +87,9 @@ Image render_with_kernels(const RenderCommand& c, const Scene& scene, Outcome& o
     settings.cache.enabled = !c.scene.no_cache;
     settings.progress = !c.scene.quiet;
     settings.cancel = &install_interrupt_handler();
-    KernelRenderer renderer(ctx, scene, settings);
+    const auto prepared = interrupt_guard(c).run("preparing the device (BVH, upload, kernel build)",
+                                                 [&] { return std::make_unique<KernelRenderer>(ctx, scene, settings); });
+    KernelRenderer& renderer = *prepared;
     const DeviceProgram& program = renderer.program();
     for (const std::string& w : program.build.warnings)
         if (!c.scene.quiet) std::cerr << "warning: " << w << '\n';
@@ -115,7 +127,7 @@ Image render_with_kernels(const RenderCommand& c, const Scene& scene, Outcome& o
     out.render = stats.render_seconds;
     out.cache_hit = program.build.from_cache;
     out.cancelled = stats.cancelled;
-    if (stats.cancelled && !c.scene.quiet)
+    if (stats.cancelled && !nothing_rendered(out) && !c.scene.quiet)
         std::cerr << "interrupted: " << stats.tiles_done << " of " << stats.tiles_total << " tiles rendered, the rest of the image is black\n";
     return image;
 }
@@ -127,23 +139,29 @@ Image render_with_reference(const RenderCommand& c, const Scene& scene, Outcome&
     out.engine = "reference";
     out.device = "reference (double, " + std::to_string(threads) + " threads)";
     auto t = std::chrono::steady_clock::now();
-    ref::Renderer<double> renderer(scene);
+    const ref::Renderer<double> renderer =
+        interrupt_guard(c).run("building the reference's BVH", [&] { return ref::Renderer<double>(scene); });
     out.bvh = seconds_since(t);
     t = std::chrono::steady_clock::now();
     ref::RayCounts counts;
     Image image = renderer.render(&counts, threads, &install_interrupt_handler(), &out.cancelled);
     out.render = seconds_since(t);
-    if (out.cancelled && !c.scene.quiet) std::cerr << "interrupted: the rows rendered so far are kept, the rest are black\n";
     out.rays = RayCounts{counts.eye, counts.eye_hit, counts.shadow, counts.reflected, counts.refracted};
+    if (out.cancelled && !nothing_rendered(out) && !c.scene.quiet)
+        std::cerr << "interrupted: the rows rendered so far are kept, the rest are black\n";
     out.bad_samples = counts.invalid;
     return image;
 }
 
 int run(const RenderCommand& c) {
     Outcome out;
-    const Scene scene = load_scene_for(c.scene, &out.load);
+    const Scene scene = interrupt_guard(c).run("loading the scene", [&] { return load_scene_for(c.scene, &out.load); });
     check_output_path(c.output);  // before the render, not after it
     const Image image = c.engine == "reference" ? render_with_reference(c, scene, out) : render_with_kernels(c, scene, out);
+    if (nothing_rendered(out)) {
+        interrupt_guard(c).say_nothing_rendered("as the render began");
+        return 130;
+    }
     write_image(c.output, image, c.linear);
     if (!c.scene.quiet) {
         std::cerr << (c.output == "/dev/null" ? std::string("rendered") : "wrote " + c.output) << " (" << image.width << "x"
