@@ -4,6 +4,7 @@
 #include "cli/commands.h"
 #include "cli/first_render.h"
 #include "cli/interrupt.h"
+#include "cli/leave_on_interrupt.h"
 #include "cli/scene_options.h"
 
 #include "cl/context.h"
@@ -94,6 +95,15 @@ int build_kernels_only(const RenderCommand& c) {
     return 0;
 }
 
+// Ctrl-C before the first tile: leave at once, writing nothing (leave_on_interrupt.h).
+LeaveOnInterrupt interrupt_guard(const RenderCommand& c) {
+    return LeaveOnInterrupt(install_interrupt_handler(), c.output, c.scene.quiet, c.scene.verbose);
+}
+
+// Cancelled before any tile (or row) finished: the image is all black, and must not replace
+// the user's file.
+bool nothing_rendered(const Outcome& o) { return o.cancelled && o.rays.eye == 0; }
+
 Image render_with_kernels(const RenderCommand& c, const Scene& scene, Outcome& out) {
     if (!c.scene.quiet && c.threads > 0) std::cerr << "warning: --threads applies to --engine reference only\n";
     Context ctx(choose_device(c.scene.device));
@@ -105,7 +115,9 @@ Image render_with_kernels(const RenderCommand& c, const Scene& scene, Outcome& o
     // Without the cache there is nothing to fall back on, nor to build for.
     const bool wait = wait_for_kernels(c.wait_for_kernels);
     settings.cold_start = cold_start(c.universal, !c.scene.no_cache && !wait, c.scene.quiet);
-    KernelRenderer renderer(ctx, scene, settings);
+    const auto prepared = interrupt_guard(c).run("preparing the device (BVH, upload, kernel build)",
+                                                 [&] { return std::make_unique<KernelRenderer>(ctx, scene, settings); });
+    KernelRenderer& renderer = *prepared;
     const DeviceProgram& program = renderer.program();
     if (!wait) build_for_next_time(program, c.scene.quiet);
     for (const std::string& w : program.build.warnings)
@@ -139,7 +151,7 @@ Image render_with_kernels(const RenderCommand& c, const Scene& scene, Outcome& o
     out.cache_hit = program.build.from_cache;
     out.kernel = program_kind_name(program.kind);
     out.cancelled = stats.cancelled;
-    if (stats.cancelled && !c.scene.quiet)
+    if (stats.cancelled && !nothing_rendered(out) && !c.scene.quiet)
         std::cerr << "interrupted: " << stats.tiles_done << " of " << stats.tiles_total << " tiles rendered, the rest of the image is black\n";
     return image;
 }
@@ -151,14 +163,16 @@ Image render_with_reference(const RenderCommand& c, const Scene& scene, Outcome&
     out.engine = "reference";
     out.device = "reference (double, " + std::to_string(threads) + " threads)";
     auto t = std::chrono::steady_clock::now();
-    ref::Renderer<double> renderer(scene);
+    const ref::Renderer<double> renderer =
+        interrupt_guard(c).run("building the reference's BVH", [&] { return ref::Renderer<double>(scene); });
     out.bvh = seconds_since(t);
     t = std::chrono::steady_clock::now();
     ref::RayCounts counts;
     Image image = renderer.render(&counts, threads, &install_interrupt_handler(), &out.cancelled);
     out.render = seconds_since(t);
-    if (out.cancelled && !c.scene.quiet) std::cerr << "interrupted: the rows rendered so far are kept, the rest are black\n";
     out.rays = RayCounts{counts.eye, counts.eye_hit, counts.shadow, counts.reflected, counts.refracted};
+    if (out.cancelled && !nothing_rendered(out) && !c.scene.quiet)
+        std::cerr << "interrupted: the rows rendered so far are kept, the rest are black\n";
     out.bad_samples = counts.invalid;
     return image;
 }
@@ -166,9 +180,13 @@ Image render_with_reference(const RenderCommand& c, const Scene& scene, Outcome&
 int run(const RenderCommand& c) {
     if (!c.build_kernels.empty()) return build_kernels_only(c);
     Outcome out;
-    const Scene scene = load_scene_for(c.scene, &out.load);
+    const Scene scene = interrupt_guard(c).run("loading the scene", [&] { return load_scene_for(c.scene, &out.load); });
     check_output_path(c.output, c.image);  // before the render, not after it
     const Image image = c.engine == "reference" ? render_with_reference(c, scene, out) : render_with_kernels(c, scene, out);
+    if (nothing_rendered(out)) {
+        interrupt_guard(c).say_nothing_rendered("as the render began");
+        return 130;
+    }
     write_image(c.output, image, c.image);
     if (!c.scene.quiet) {
         std::cerr << (c.output == "/dev/null" ? std::string("rendered") : "wrote " + c.output) << " (" << image.width << "x"
