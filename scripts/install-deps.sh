@@ -13,7 +13,7 @@ packages=(
   # libraries
   libglm-dev libpng-dev libopenexr-dev libopenimageio-dev nlohmann-json3-dev libtinyobjloader-dev libcli11-dev libssl-dev
   # tests and benchmarks
-  libgtest-dev libgmock-dev libbenchmark-dev libembree-dev gnuplot-nox
+  libgtest-dev libgmock-dev libbenchmark-dev libembree-dev gnuplot-nox hyperfine
 )
 
 missing=()

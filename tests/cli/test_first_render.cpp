@@ -4,6 +4,7 @@
 // has a binary cache of its own (PoCL's cache stays the shared one, so builds are mostly its hits).
 #include "util/luz_cli.h"
 #include "util/scenes.h"
+#include "util/test_folder.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -50,9 +51,7 @@ std::vector<std::string> processes_with(const std::string& entry) {
 class FirstRender : public ::testing::Test {
 protected:
     void SetUp() override {
-        const ::testing::TestInfo* t = ::testing::UnitTest::GetInstance()->current_test_info();
-        cache = fs::path(LUZ_TEST_OUTPUT_DIR) / "first-render" / t->name();
-        fs::remove_all(cache);
+        cache = fresh_test_folder("first-render");
         env = "LUZ_CACHE_DIR=" + quoted(cache.string()) + " LUZ_WAIT_FOR_KERNELS=0";
     }
     // Waits for this cache's builders (a cold build on a loaded machine takes minutes; normally

@@ -12,11 +12,6 @@
 namespace luz::test {
 namespace {
 
-std::filesystem::path output_dir() {
-    const ::testing::TestInfo* t = ::testing::UnitTest::GetInstance()->current_test_info();
-    return std::filesystem::path(LUZ_TEST_OUTPUT_DIR) / "cli" / (std::string(t->test_suite_name()) + "." + t->name());
-}
-
 std::string bytes_of(const std::filesystem::path& p) {
     std::ifstream in(p, std::ios::binary);
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
@@ -26,7 +21,7 @@ std::string bytes_of(const std::filesystem::path& p) {
 TEST(CliOutputImage, BitDepthSixteenWritesA16BitRgbPng) {
     const LuzRun r = luz("render --width 16 --height 12 --bit-depth 16 -o deep.png --quiet");
     ASSERT_EQ(r.code, 0) << r.err;
-    const std::string png = bytes_of(output_dir() / "deep.png");
+    const std::string png = bytes_of(run_folder() / "deep.png");
     ASSERT_GT(png.size(), 26u);
     EXPECT_EQ(png.substr(1, 3), "PNG");
     EXPECT_EQ(static_cast<int>(png[24]), 16);
@@ -34,11 +29,11 @@ TEST(CliOutputImage, BitDepthSixteenWritesA16BitRgbPng) {
 }
 
 TEST(CliOutputImage, ABitDepthThePngCannotHoldIsAnErrorBeforeTheRender) {
-    std::filesystem::remove(output_dir() / "deep.png");
+    std::filesystem::remove(run_folder() / "deep.png");
     const LuzRun r = luz("render --width 16 --height 12 --bit-depth 32 -o deep.png");
     EXPECT_EQ(r.code, 1);
     EXPECT_EQ(r.err, "luz: deep.png: PNG holds 8 or 16 bits per sample, not 32\n");
-    EXPECT_FALSE(std::filesystem::exists(output_dir() / "deep.png"));
+    EXPECT_FALSE(std::filesystem::exists(run_folder() / "deep.png"));
 }
 
 TEST(CliOutputImage, OnlyEightSixteenAndThirtyTwoAreBitDepths) {

@@ -5,6 +5,7 @@
 #include "render/renderer.h"
 #include "scene/load.h"
 #include "util/error.h"
+#include "util/test_folder.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -25,15 +26,7 @@ const Context& pocl() {
 
 // A fresh, empty binary cache for the running test (PoCL's own cache stays warm: these builds
 // are usually its hits).
-std::string fresh_cache() {
-    const ::testing::TestInfo* t = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string(t->test_suite_name()) + "." + t->name();
-    for (char& c : name)
-        if (c == '/') c = '_';
-    const fs::path dir = fs::path(LUZ_TEST_OUTPUT_DIR) / "cold-start" / name;
-    fs::remove_all(dir);
-    return dir.string();
-}
+std::string fresh_cache() { return test::fresh_test_folder("cold-start").string(); }
 
 RenderSettings settings_with_cache(const std::string& dir) {
     RenderSettings s;

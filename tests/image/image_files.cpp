@@ -1,7 +1,5 @@
 #include "image/image_files.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -10,17 +8,6 @@
 #include <vector>
 
 namespace luz::test {
-
-std::filesystem::path image_test_dir() {
-    const ::testing::TestInfo* t = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string(t->test_suite_name()) + "." + t->name();
-    for (char& c : name)
-        if (c == '/') c = '_';
-    const std::filesystem::path dir = std::filesystem::path(LUZ_TEST_OUTPUT_DIR) / "image" / name;
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    return dir;
-}
 
 Image encoder_film(int width, int height) {
     std::vector<float> values = {-1.0f, -0.0f, 0.0f, 1e-9f, 0.0031308f, std::nextafter(0.0031308f, 1.0f), 0.5f,

@@ -60,7 +60,7 @@ void PrintTo(const Variant& v, std::ostream* os) { *os << v.name; }
 class PngReaderVariant : public ::testing::TestWithParam<Variant> {};
 
 TEST_P(PngReaderVariant, TexelsAreOpenImageIOs) {
-    const auto file = make_png(image_test_dir(), GetParam(), 37, 23);
+    const auto file = make_png(fresh_test_folder("image"), GetParam(), 37, 23);
     const PngContents luz = read_png(file.string(), 1 << 24);
     const OiioContents oiio = oiio_read(file.string(), 1 << 24);
     EXPECT_TRUE(same_floats(luz.image, oiio.image));
@@ -76,7 +76,7 @@ INSTANTIATE_TEST_SUITE_P(Kinds, PngReaderVariant,
 // OpenImageIO premultiplied colour by alpha; a texture's alpha is not colour in Luz (scene-format.md:
 // "alpha is dropped"), so the colour channels are read as stored.
 TEST(PngReader, AlphaIsDroppedNotMultipliedIn) {
-    const auto dir = image_test_dir();
+    const auto dir = fresh_test_folder("image");
     const PngContents rgba = read_png(make_png(dir, {"rgba8", PNG_FORMAT_RGBA}, 37, 23).string(), 1 << 24);
     const PngContents grey_alpha = read_png(make_png(dir, {"ga8", PNG_FORMAT_GA}, 37, 23).string(), 1 << 24);
     // The same seeded bytes as RGB would be a different image: compare against the stored samples.
@@ -106,7 +106,7 @@ TEST(PngReader, TheRepositorysTexturesReadAsOpenImageIOReadThem) {
 
 // A 16-bit PNG is sRGB-encoded like an 8-bit one (and like Luz's own --bit-depth 16 output).
 TEST(PngReader, SixteenBitFilesAreSrgbDecodedToo) {
-    const auto file = make_png(image_test_dir(), {"rgb16", PNG_FORMAT_LINEAR_RGB}, 9, 7);
+    const auto file = make_png(fresh_test_folder("image"), {"rgb16", PNG_FORMAT_LINEAR_RGB}, 9, 7);
     const Image raw = read_png(file.string(), 1 << 24).image;
     const Image decoded = read_image(file.string());
     ASSERT_EQ(decoded.rgb.size(), raw.rgb.size());
@@ -115,7 +115,7 @@ TEST(PngReader, SixteenBitFilesAreSrgbDecodedToo) {
 }
 
 TEST(PngReader, ABrokenFileIsAnErrorNamingIt) {
-    const auto dir = image_test_dir();
+    const auto dir = fresh_test_folder("image");
     const auto file = make_png(dir, {"rgb8", PNG_FORMAT_RGB}, 37, 23);
     const std::string bytes = file_bytes(file);
     write_bytes(dir / "cut.png", bytes.substr(0, bytes.size() / 2));
@@ -128,7 +128,7 @@ TEST(PngReader, ABrokenFileIsAnErrorNamingIt) {
 }
 
 TEST(PngReader, TooManyPixelsIsRefusedBeforeReadingThem) {
-    const auto file = make_png(image_test_dir(), {"rgb8", PNG_FORMAT_RGB}, 37, 23);
+    const auto file = make_png(fresh_test_folder("image"), {"rgb8", PNG_FORMAT_RGB}, 37, 23);
     EXPECT_THROW(read_png(file.string(), 37 * 23 - 1), ImageFileError);
     EXPECT_NO_THROW(read_png(file.string(), 37 * 23));
 }

@@ -43,7 +43,7 @@ class ReplacingFileTest : public ::testing::Test {
 protected:
     void SetUp() override {
         GTEST_FLAG_SET(death_test_style, "threadsafe");
-        dir = image_test_dir();
+        dir = fresh_test_folder("image");
         target = dir / "out.png";
         write_bytes(target, old_contents);
     }

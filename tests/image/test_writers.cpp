@@ -51,7 +51,7 @@ class PngWriter : public ::testing::TestWithParam<bool> {};  // linear or sRGB-e
 TEST_P(PngWriter, EightBitSamplesFollowTheOldRule) {
     const bool linear = GetParam();
     const Image film = encoder_film(61, 37);
-    const auto file = image_test_dir() / "film.png";
+    const auto file = fresh_test_folder("image") / "film.png";
     write_image(file.string(), film, WriteOptions{linear, 0});
     const std::vector<long> got = decoded_samples(file, 255);
     ASSERT_EQ(got.size(), film.rgb.size());
@@ -62,7 +62,7 @@ TEST_P(PngWriter, EightBitSamplesFollowTheOldRule) {
 TEST_P(PngWriter, SixteenBitSamplesFollowTheSameRule) {
     const bool linear = GetParam();
     const Image film = encoder_film(61, 37);
-    const auto file = image_test_dir() / "film.png";
+    const auto file = fresh_test_folder("image") / "film.png";
     write_image(file.string(), film, WriteOptions{linear, 16});
     const std::vector<long> got = decoded_samples(file, 65535);
     ASSERT_EQ(got.size(), film.rgb.size());
@@ -74,7 +74,7 @@ TEST_P(PngWriter, SixteenBitSamplesFollowTheSameRule) {
 TEST_P(PngWriter, FileIsWhatOpenImageIOWroteWithoutItsOffsetChunk) {
     const bool linear = GetParam();
     const Image film = encoder_film(64, 48);
-    const auto dir = image_test_dir();
+    const auto dir = fresh_test_folder("image");
     write_image((dir / "luz.png").string(), film, WriteOptions{linear, 0});
     std::vector<std::uint8_t> bytes(film.rgb.size());
     for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = old_8bit_rule(film.rgb[i], linear);
@@ -100,7 +100,7 @@ TEST(ExrWriter, FloatsAreTheFilmsBitForBit) {
     Image film = encoder_film(61, 37);
     film.rgb[5] = -0.0f;
     film.rgb[6] = std::numeric_limits<float>::denorm_min();
-    const auto file = image_test_dir() / "film.exr";
+    const auto file = fresh_test_folder("image") / "film.exr";
     write_image(file.string(), film);
     const OiioContents c = oiio_read(file.string(), 1 << 24);
     ASSERT_EQ(c.image.width, film.width);
@@ -111,7 +111,7 @@ TEST(ExrWriter, FloatsAreTheFilmsBitForBit) {
 
 TEST(ExrWriter, HalfSamplesAreTheFilmRoundedToHalf) {
     const Image film = encoder_film(61, 37);
-    const auto file = image_test_dir() / "film.exr";
+    const auto file = fresh_test_folder("image") / "film.exr";
     write_image(file.string(), film, WriteOptions{false, 16});
     const OiioContents c = oiio_read(file.string(), 1 << 24);
     ASSERT_EQ(c.image.rgb.size(), film.rgb.size());

@@ -32,12 +32,16 @@ std::string quoted(const std::string& s) {
 
 std::string quoted_source(const std::string& relative) { return quoted(source_path(relative)); }
 
-LuzRun run_luz(const std::string& binary, const std::string& args, const std::string& env) {
+std::filesystem::path run_folder() {
     const ::testing::TestInfo* t = ::testing::UnitTest::GetInstance()->current_test_info();
     std::string name = t ? std::string(t->test_suite_name()) + "." + t->name() : "no-test";
     for (char& c : name)
         if (c == '/') c = '_';
-    const std::filesystem::path dir = std::filesystem::path(LUZ_TEST_OUTPUT_DIR) / "cli" / name;
+    return std::filesystem::path(LUZ_TEST_OUTPUT_DIR) / "cli" / name;
+}
+
+LuzRun run_luz(const std::string& binary, const std::string& args, const std::string& env) {
+    const std::filesystem::path dir = run_folder();
     std::filesystem::create_directories(dir);
     const std::string cache = std::string(LUZ_TEST_OUTPUT_DIR) + "/kernel-cache";
     // No background kernel builds (they would outlive the test), unless `env` asks for them.

@@ -3,6 +3,7 @@
 // test (LUZ_TEST_OUTPUT_DIR/cli/<suite>.<test>).
 #pragma once
 
+#include <filesystem>
 #include <string>
 
 namespace luz::test {
@@ -14,6 +15,9 @@ struct LuzRun {
 
 // Single-quoted for the shell.
 std::string quoted(const std::string& s);
+
+// The folder run_luz runs the running test's commands in (what they write lands there).
+std::filesystem::path run_folder();
 
 // Runs `binary args` with `env` ("NAME=value ...") added to the environment; LUZ_WAIT_FOR_KERNELS=1
 // unless `env` says otherwise, so that no background kernel build outlives the test.
