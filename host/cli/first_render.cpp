@@ -18,10 +18,12 @@ ColdStart cold_start(bool universal, bool fallback, bool quiet) {
     ColdStart cold;
     cold.universal_fallback = fallback;
     if (!quiet) {
-        const char* what = universal ? "the universal kernel (first time on this device"
-                                     : "the kernels for this scene's features (first time for them";
+        const char* line = universal ? "building the universal kernel (first time on this device; it is cached for the next "
+                                       "render) ..."
+                                     : "building the kernels for this scene's features (first time for them; they are cached "
+                                       "for the next render) ...";
         // std::endl: the line must be out before the compiler starts, whatever buffers stderr.
-        cold.before_build = [what] { std::cerr << "building " << what << "; they are cached for the next render) ..." << std::endl; };
+        cold.before_build = [line] { std::cerr << line << std::endl; };
     }
     return cold;
 }
