@@ -2,6 +2,7 @@
 
 #include "util/error.h"
 
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -43,6 +44,14 @@ ReplacingFile::ReplacingFile(const std::string& target) : name_(target), target_
     name.append(real.filename().string()).append(".luz-tmp-").append(std::to_string(::getpid()));
     name.append("-").append(std::to_string(counter.fetch_add(1))).append(real.extension().string());
     temp_ = (real.parent_path() / name).string();
+    // Made here, so that a folder that takes no new file is said as such (the writers open it again).
+    const int fd = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    if (fd < 0) {
+        const fs::path folder = real.parent_path().empty() ? fs::path(".") : real.parent_path();
+        throw UserError(name_, 0, "cannot create a file in the folder " + folder.string() +
+                                      " (images are written beside their file, then renamed over it): " + std::strerror(errno));
+    }
+    ::close(fd);
     const char* none = nullptr;
     unfinished.compare_exchange_strong(none, temp_.c_str());
 }

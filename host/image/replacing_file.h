@@ -15,7 +15,8 @@ public:
     // Names the temporary file (".<name>.luz-tmp-<pid>-<n><extension>" beside the target: the
     // extension stays, for writers that choose the format by it). A symlink is followed, so the
     // file it points to is replaced, not the link. A target that exists and is not a regular file
-    // (a device, a FIFO) cannot be renamed over: it is written directly.
+    // (a device, a FIFO) cannot be renamed over: it is written directly. Creates the temporary
+    // file; a UserError naming the target when its folder takes no new file.
     explicit ReplacingFile(const std::string& target);
     ~ReplacingFile();
     ReplacingFile(const ReplacingFile&) = delete;

@@ -140,5 +140,15 @@ TEST_F(ReplacingFileTest, UncommittedTemporaryFilesAreRemoved) {
     EXPECT_EQ(file_bytes(target), old_contents);
 }
 
+// /proc takes no new file, even from root: the message says why the image cannot be written.
+TEST(ReplacingFileFolder, AFolderThatTakesNoNewFileIsAnErrorNamingTheTarget) {
+    try {
+        ReplacingFile f("/proc/luz-test.png");
+        FAIL() << "a temporary file was made in /proc";
+    } catch (const UserError& e) {
+        EXPECT_THAT(e.what(), ::testing::StartsWith("/proc/luz-test.png: cannot create a file in the folder /proc"));
+    }
+}
+
 }  // namespace
 }  // namespace luz::test
