@@ -25,6 +25,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -128,9 +129,11 @@ public:
     // (W+1)·(H+1) corners traced once). threads = 0: one per core. The result does not depend
     // on the number of threads. `counts` (optional) receives the sum over the image. `cancel`
     // (optional, e.g. set by Ctrl-C) stops at the next row: the rows done are kept, the rest stay
-    // black, and *cancelled says whether that happened.
+    // black, and *cancelled says whether that happened. `row_done` (optional) is called with each
+    // finished row (of corners, for SpdCorners), on the thread that rendered it: several threads
+    // may call it at once.
     Image render(RayCounts* counts = nullptr, int threads = 0, const std::atomic<bool>* cancel = nullptr,
-                 bool* cancelled = nullptr) const;
+                 bool* cancelled = nullptr, const std::function<void(int row)>& row_done = nullptr) const;
 
     // One pixel, bit for bit what render() stores for it (after conversion to float). For
     // SpdCorners it traces the pixel's four corners, so it counts 4 eye rays.

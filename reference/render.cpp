@@ -27,10 +27,13 @@ void store(Image& image, int x, int y, const Color& c) {
     p[2] = float(c.b);
 }
 
-// Runs row(r, counts) for r in [0, rows) on `threads` threads, each with its own counters.
-// Rows are handed out in order, and every row taken is finished, so the rows done always form a
-// prefix [0, returned). `cancel` (optional) stops handing out rows once it reads true.
-template <class Row> int for_each_row(int rows, int threads, RayCounts* counts, const std::atomic<bool>* cancel, Row&& row) {
+// Runs row(r, counts) for r in [0, rows) on `threads` threads, each with its own counters, then
+// row_done(r) when given. Rows are handed out in order, and every row taken is finished, so the
+// rows done always form a prefix [0, returned). `cancel` (optional) stops handing out rows once
+// it reads true.
+template <class Row>
+int for_each_row(int rows, int threads, RayCounts* counts, const std::atomic<bool>* cancel,
+                 const std::function<void(int)>& row_done, Row&& row) {
     if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     threads = std::max(1, std::min(threads, rows));
     std::vector<RayCounts> per_thread(static_cast<std::size_t>(threads));
@@ -41,6 +44,7 @@ template <class Row> int for_each_row(int rows, int threads, RayCounts* counts, 
             const int r = next++;
             if (r >= rows) return;
             row(r, mine);
+            if (row_done) row_done(r);
         }
     };
     std::vector<std::thread> pool;
@@ -86,12 +90,13 @@ template <class Real> Color Renderer<Real>::render_pixel(int x, int y, RayCounts
 }
 
 template <class Real>
-Image Renderer<Real>::render(RayCounts* counts, int threads, const std::atomic<bool>* cancel, bool* cancelled) const {
+Image Renderer<Real>::render(RayCounts* counts, int threads, const std::atomic<bool>* cancel, bool* cancelled,
+                             const std::function<void(int)>& row_done) const {
     const Camera& cam = world_->scene.camera;
     Image image(cam.width, cam.height);
     if (cancelled) *cancelled = false;
     if (cam.sampling != PixelSampling::SpdCorners) {
-        const int done = for_each_row(cam.height, threads, counts, cancel, [&](int y, RayCounts* mine) {
+        const int done = for_each_row(cam.height, threads, counts, cancel, row_done, [&](int y, RayCounts* mine) {
             for (int x = 0; x < cam.width; ++x) store(image, x, y, render_pixel(x, y, mine));
         });
         if (cancelled) *cancelled = done < cam.height;
@@ -101,7 +106,7 @@ Image Renderer<Real>::render(RayCounts* counts, int threads, const std::atomic<b
     const int cw = cam.width + 1, ch = cam.height + 1;
     std::vector<Color> corners(static_cast<std::size_t>(cw) * static_cast<std::size_t>(ch));
     auto corner = [&](int i, int j) -> Color& { return corners[static_cast<std::size_t>(j) * cw + static_cast<std::size_t>(i)]; };
-    const int done = for_each_row(ch, threads, counts, cancel, [&](int j, RayCounts* mine) {
+    const int done = for_each_row(ch, threads, counts, cancel, row_done, [&](int j, RayCounts* mine) {
         for (int i = 0; i < cw; ++i) corner(i, j) = trace_eye(i, j, i, j, mine);
     });
     if (cancelled) *cancelled = done < ch;
@@ -116,7 +121,7 @@ template Color Renderer<float>::trace_eye(double, double, int, int, RayCounts*) 
 template Color Renderer<double>::trace_eye(double, double, int, int, RayCounts*) const;
 template Color Renderer<float>::render_pixel(int, int, RayCounts*) const;
 template Color Renderer<double>::render_pixel(int, int, RayCounts*) const;
-template Image Renderer<float>::render(RayCounts*, int, const std::atomic<bool>*, bool*) const;
-template Image Renderer<double>::render(RayCounts*, int, const std::atomic<bool>*, bool*) const;
+template Image Renderer<float>::render(RayCounts*, int, const std::atomic<bool>*, bool*, const std::function<void(int)>&) const;
+template Image Renderer<double>::render(RayCounts*, int, const std::atomic<bool>*, bool*, const std::function<void(int)>&) const;
 
 }  // namespace luz::ref

@@ -160,6 +160,7 @@ Image KernelRenderer::render(KernelRenderStats* stats_out) {
             for (std::size_t i = 0; i < done.samples; ++i) totals[kind] += c[static_cast<std::size_t>(kind) * done.samples + i];
         ++stats.tiles_done;
         progress.update(stats.tiles_done);
+        if (settings_.on_tile_done) settings_.on_tile_done(stats.tiles_done, tiles.size());
     }
     progress.finish();
     stats.cancelled = stats.tiles_done < tiles.size();

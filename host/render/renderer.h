@@ -30,6 +30,9 @@ struct RenderSettings {
     bool progress = false;                       // a progress bar on stderr (if a terminal)
     const std::atomic<bool>* cancel = nullptr;   // set (by SIGINT) to stop after the tiles in flight
     int tile = 0;                                // tile edge in samples; 0 picks one for the device
+    // Called on the rendering thread after each finished tile with (tiles done, tiles in all):
+    // what a caller watches the render by (the tests stop one part-way through `cancel`).
+    std::function<void(std::size_t done, std::size_t total)> on_tile_done;
 };
 
 struct KernelRenderStats {
