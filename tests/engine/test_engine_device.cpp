@@ -9,7 +9,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstring>
+#include <vector>
 
 namespace luz {
 namespace {
@@ -97,20 +99,73 @@ TEST(EngineDevice, GeneralKernelRendersTheSameImage) {
     EXPECT_EQ(s1.rays.reflected, s2.rays.reflected);
 }
 
+// Ctrl-C's flag, set from the tile hook once the first tile has finished: the tiles in flight
+// then finish and no other starts. The tiles done are the first ones in raster order, each
+// exactly as an uninterrupted render makes it; every other pixel is black.
 TEST(EngineDevice, CancelStopsBetweenTilesAndSaysSo) {
     const Scene scene = small_default_scene();
-    std::atomic<bool> cancel{true};
+    constexpr int kTile = 8;
+    std::atomic<bool> cancel{false};
     RenderSettings s = quiet_settings();
-    s.tile = 8;
+    s.tile = kTile;
     s.cancel = &cancel;
+    std::vector<std::size_t> calls;
+    s.on_tile_done = [&](std::size_t done, std::size_t total) {
+        calls.push_back(done);
+        EXPECT_GT(total, 0u);
+        cancel.store(true);
+    };
+    KernelRenderer r(pocl(), scene, s);
     KernelRenderStats stats;
-    const Image image = KernelRenderer(pocl(), scene, s).render(&stats);
+    const Image image = r.render(&stats);
     EXPECT_TRUE(stats.cancelled);
+    EXPECT_GT(stats.tiles_done, 0u);
     EXPECT_LT(stats.tiles_done, stats.tiles_total);
-    EXPECT_EQ(image.width, scene.camera.width) << "an interrupted render still returns the whole film";
-    EXPECT_EQ(stats.tiles_done, 0u);
-    EXPECT_TRUE(std::all_of(image.rgb.begin(), image.rgb.end(), [](float v) { return v == 0.0f; }))
-        << "no tile was rendered, so no pixel may hold anything but black";
+    EXPECT_EQ(calls.size(), stats.tiles_done) << "one call per finished tile";
+
+    cancel.store(false);
+    s.on_tile_done = nullptr;
+    KernelRenderStats full_stats;
+    const Image full = KernelRenderer(pocl(), scene, s).render(&full_stats);
+    ASSERT_FALSE(full_stats.cancelled);
+    ASSERT_EQ(image.width, full.width) << "an interrupted render still returns the whole film";
+    ASSERT_EQ(image.height, full.height);
+    const int tiles_per_row = (scene.camera.width + kTile - 1) / kTile;
+    std::size_t rendered_pixels = 0, wrong = 0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            const std::size_t tile = static_cast<std::size_t>(y / kTile * tiles_per_row + x / kTile);
+            const bool done = tile < stats.tiles_done;
+            rendered_pixels += done;
+            for (int c = 0; c < 3; ++c) {
+                const float want = done ? full.pixel(x, y)[c] : 0.0f;
+                if (image.pixel(x, y)[c] != want && ++wrong <= 5)
+                    ADD_FAILURE() << "pixel (" << x << ", " << y << ") channel " << c << ": " << image.pixel(x, y)[c] << ", expected "
+                                  << want << (done ? " (a finished tile)" : " (black: not rendered)");
+            }
+        }
+    EXPECT_EQ(wrong, 0u);
+    // The ray counts are those of the finished tiles only.
+    const std::uint64_t eye_per_pixel = full_stats.rays.eye / (static_cast<std::uint64_t>(full.width) * full.height);
+    EXPECT_EQ(stats.rays.eye, rendered_pixels * eye_per_pixel);
+    EXPECT_LT(stats.rays.total(), full_stats.rays.total());
+}
+
+// The tile hook of an uninterrupted render: once per tile, counting up to the total.
+TEST(EngineDevice, TileHookSeesEveryTile) {
+    RenderSettings s = quiet_settings();
+    s.tile = 16;
+    std::vector<std::size_t> calls;
+    std::size_t total_seen = 0;
+    s.on_tile_done = [&](std::size_t done, std::size_t total) {
+        calls.push_back(done);
+        total_seen = total;
+    };
+    KernelRenderStats stats;
+    KernelRenderer(pocl(), small_default_scene(), s).render(&stats);
+    ASSERT_EQ(calls.size(), stats.tiles_total);
+    EXPECT_EQ(total_seen, stats.tiles_total);
+    for (std::size_t i = 0; i < calls.size(); ++i) EXPECT_EQ(calls[i], i + 1);
 }
 
 TEST(EngineDevice, SpecialisationCompilesOutWhatTheSceneLacks) {

@@ -120,21 +120,43 @@ TEST_P(PixelLoop, RenderPixelIsRendersPixelAndThreadsChangeNothing) {
         }
 }
 
-// Ctrl-C: a flag that is already set renders nothing and says so; one that stays clear changes
-// nothing.
+// Ctrl-C's flag, set from the row hook once the first row has finished, on two threads: each
+// thread finishes the row it holds and takes no other. The rows done are the first ones, each
+// exactly as an uninterrupted render makes it; the rows below them are black. A flag that stays
+// clear changes nothing.
 TEST_P(PixelLoop, CancelStopsAtARowAndSaysSo) {
-    const Scene s = busy_scene(GetParam().sampling, GetParam().n);
+    const ModeCase& c = GetParam();
+    const Scene s = busy_scene(c.sampling, c.n);
     ref::Renderer<double> r(s);
-    std::atomic<bool> stop{true}, go{false};
+    const Image full = r.render(nullptr, 2);
+    std::atomic<bool> stop{false};
+    std::atomic<int> rows_finished{0};
     bool cancelled = false;
     ref::RayCounts counts;
-    const Image none = r.render(&counts, 2, &stop, &cancelled);
+    const Image part = r.render(&counts, 2, &stop, &cancelled, [&](int) {
+        ++rows_finished;
+        stop.store(true);
+    });
     EXPECT_TRUE(cancelled);
-    EXPECT_EQ(counts.eye, 0u);
-    EXPECT_TRUE(std::all_of(none.rgb.begin(), none.rgb.end(), [](float v) { return v == 0.0f; }));
+    // Rows of samples: pixel rows, or rows of corners (a pixel needs its two corner rows).
+    const bool corners = c.sampling == PixelSampling::SpdCorners;
+    const int sample_rows = rows_finished.load();
+    const int pixel_rows = corners ? sample_rows - 1 : sample_rows;
+    EXPECT_GE(sample_rows, 1);
+    EXPECT_LE(sample_rows, 2) << "each of the two threads finishes the row it holds, and no other";
+    ASSERT_LT(pixel_rows, s.camera.height);
+    const int w = s.camera.width;
+    const std::uint64_t eye_per_row = corners ? std::uint64_t(w + 1) : std::uint64_t(w) * c.n * c.n;
+    EXPECT_EQ(counts.eye, eye_per_row * std::uint64_t(sample_rows));
+    for (int y = 0; y < s.camera.height; ++y)
+        for (int x = 0; x < w; ++x)
+            for (int k = 0; k < 3; ++k)
+                EXPECT_EQ(part.pixel(x, y)[k], y < pixel_rows ? full.pixel(x, y)[k] : 0.0f) << x << "," << y;
+
+    std::atomic<bool> go{false};
     const Image all = r.render(nullptr, 2, &go, &cancelled);
     EXPECT_FALSE(cancelled);
-    EXPECT_EQ(all.rgb, r.render().rgb);
+    EXPECT_EQ(all.rgb, full.rgb);
 }
 
 TEST_P(PixelLoop, PixelsAreTheMeanOfTheirSamples) {
@@ -160,9 +182,15 @@ TEST_P(PixelLoop, PixelsAreTheMeanOfTheirSamples) {
     }
 }
 
+// Named by mode (GoogleTest would print the struct's bytes).
 INSTANTIATE_TEST_SUITE_P(Modes, PixelLoop,
                          testing::Values(ModeCase{PixelSampling::Centre, 1}, ModeCase{PixelSampling::SpdCorners, 1},
-                                         ModeCase{PixelSampling::Stratified, 1}, ModeCase{PixelSampling::Stratified, 3}));
+                                         ModeCase{PixelSampling::Stratified, 1}, ModeCase{PixelSampling::Stratified, 3}),
+                         [](const testing::TestParamInfo<ModeCase>& p) {
+                             return p.param.sampling == PixelSampling::Centre       ? std::string("centre")
+                                    : p.param.sampling == PixelSampling::SpdCorners ? std::string("spd_corners")
+                                                                                     : "stratified_" + std::to_string(p.param.n);
+                         });
 
 TEST(PixelLoop, ImageRowsRunDownwards) {
     // A ball above the view's centre appears in the top half of the image.
