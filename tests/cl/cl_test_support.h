@@ -4,6 +4,7 @@
 
 #include "cl/context.h"
 #include "cl/kernel_source.h"
+#include "util/test_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -44,17 +45,7 @@ private:
 };
 
 // LUZ_TEST_OUTPUT_DIR/cl/<suite>.<test>[.<tag>], empty.
-inline std::filesystem::path fresh_output_dir(const std::string& tag = "") {
-    const ::testing::TestInfo* t = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string(t->test_suite_name()) + "." + t->name();
-    if (!tag.empty()) name += "." + tag;
-    for (char& c : name)
-        if (c == '/') c = '_';  // parameterised names
-    const std::filesystem::path dir = std::filesystem::path(LUZ_TEST_OUTPUT_DIR) / "cl" / name;
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    return dir;
-}
+inline std::filesystem::path fresh_output_dir(const std::string& tag = "") { return own_test_dir("cl", true, tag); }
 
 inline std::string read_file(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);

@@ -2,6 +2,7 @@
 // codes with one-line messages) and what a user meets on bad options.
 #include "util/luz_cli.h"
 #include "util/scenes.h"
+#include "util/test_dir.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -104,7 +105,7 @@ INSTANTIATE_TEST_SUITE_P(
 // error (the #line markers of the embedded fragments survive LUZ_KERNEL_DIR).
 TEST(Cli, BrokenKernelPrintsTheBuildLogWithFileAndLine) {
     namespace fs = std::filesystem;
-    const fs::path dir = fs::path(LUZ_TEST_OUTPUT_DIR) / "cli" / "broken-kernels";
+    const fs::path dir = own_test_dir("cli", false) / "broken-kernels";
     fs::remove_all(dir);
     fs::copy(source_path("kernels"), dir, fs::copy_options::recursive);
     {

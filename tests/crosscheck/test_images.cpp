@@ -174,7 +174,3 @@ INSTANTIATE_TEST_SUITE_P(Mutations, BrokenKernels, ::testing::ValuesIn(test::mut
 
 }  // namespace
 }  // namespace luz
-
-namespace luz::test {
-void PrintTo(const Mutation& m, std::ostream* os) { *os << m.name; }
-}  // namespace luz::test

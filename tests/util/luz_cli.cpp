@@ -1,6 +1,7 @@
 #include "util/luz_cli.h"
 
 #include "util/scenes.h"
+#include "util/test_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -33,12 +34,7 @@ std::string quoted(const std::string& s) {
 std::string quoted_source(const std::string& relative) { return quoted(source_path(relative)); }
 
 LuzRun run_luz(const std::string& binary, const std::string& args, const std::string& env) {
-    const ::testing::TestInfo* t = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = t ? std::string(t->test_suite_name()) + "." + t->name() : "no-test";
-    for (char& c : name)
-        if (c == '/') c = '_';
-    const std::filesystem::path dir = std::filesystem::path(LUZ_TEST_OUTPUT_DIR) / "cli" / name;
-    std::filesystem::create_directories(dir);
+    const std::filesystem::path dir = own_test_dir("cli", false);
     const std::string cache = std::string(LUZ_TEST_OUTPUT_DIR) + "/kernel-cache";
     const std::string cmd = "cd " + quoted(dir.string()) + " && env LUZ_CACHE_DIR=" + quoted(cache) + " " + env + " " +
                             quoted(binary) + " " + args + " > out.txt 2> err.txt";

@@ -1,5 +1,7 @@
 #include "util/mutations.h"
 
+#include "util/test_dir.h"
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -35,10 +37,9 @@ const Mutation& mutation(const std::string& name) {
 
 std::string broken_kernels(const Mutation& m) {
     namespace fs = std::filesystem;
-    const fs::path root = fs::path(LUZ_TEST_OUTPUT_DIR) / "broken-kernels" / m.name;
-    const fs::path dir = root / "kernels";
-    fs::remove_all(root);
-    fs::create_directories(root);
+    // The running test's own folder: the image cross-check and the verify test both break the
+    // same kernels and may run at once.
+    const fs::path dir = own_test_dir("broken-kernels", true, m.name) / "kernels";
     fs::copy(fs::path(LUZ_SOURCE_DIR) / "kernels", dir, fs::copy_options::recursive);
     const fs::path file = dir / m.file;
     std::ifstream in(file, std::ios::binary);

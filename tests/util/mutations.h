@@ -4,6 +4,7 @@
 // there, so a change to the kernels that moves it fails loudly instead of testing nothing.
 #pragma once
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -19,11 +20,13 @@ struct Mutation {
 };
 
 const std::vector<Mutation>& mutations();
+inline void PrintTo(const Mutation& m, std::ostream* os) { *os << m.name; }  // GoogleTest's name for it
 const Mutation& mutation(const std::string& name);
 
 // A copy of LUZ_SOURCE_DIR/kernels with the mutation applied, under
-// LUZ_TEST_OUTPUT_DIR/broken-kernels/<name>/kernels (made afresh); returns that folder. Throws
-// std::runtime_error when the text to replace is not there exactly once.
+// LUZ_TEST_OUTPUT_DIR/broken-kernels/<Suite>.<Test>.<name>/kernels (made afresh: a folder of the
+// running test's own); returns that folder. Throws std::runtime_error when the text to replace
+// is not there exactly once.
 std::string broken_kernels(const Mutation& m);
 
 }  // namespace luz::test
