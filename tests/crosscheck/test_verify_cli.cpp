@@ -36,18 +36,21 @@ TEST(VerifyCli, PassesOnTheChaoticMirrorScene) {
     EXPECT_NE(r.out.find("over 1/255 and not fragile: 0"), std::string::npos) << r.out;
 }
 
-class VerifyCliBroken : public ::testing::TestWithParam<std::string> {};
+// Every deliberate bug of tests/util/mutations.h, on the scene where it shows, with verify's
+// default 1,000 sampled pixels: docs/crosscheck.md's study found every one caught on 200 of 200
+// seeds at that size.
+class VerifyCliBroken : public ::testing::TestWithParam<test::Mutation> {};
 
 TEST_P(VerifyCliBroken, FailsWithExitCode3) {
-    const test::Mutation& m = test::mutation(GetParam());
+    const test::Mutation& m = GetParam();
     const std::string dir = test::broken_kernels(m);
     const LuzRun r = luz("verify " + scene(test::catalogue_path(m.scene)) + " --device cpu --quiet", "LUZ_KERNEL_DIR=" + quoted(dir));
     EXPECT_EQ(r.code, 3) << m.name << " (" << m.what << ")\n" << r.out << r.err;
     EXPECT_NE(r.out.find("FAIL"), std::string::npos) << r.out;
 }
 
-INSTANTIATE_TEST_SUITE_P(Mutations, VerifyCliBroken, ::testing::Values("phong_sign", "light_index", "checker_parity"),
-                         [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
+INSTANTIATE_TEST_SUITE_P(Mutations, VerifyCliBroken, ::testing::ValuesIn(test::mutations()),
+                         [](const ::testing::TestParamInfo<test::Mutation>& p) { return p.param.name; });
 
 TEST(VerifyCli, MissingSceneIsAUserError) {
     const LuzRun r = luz("verify " + quoted(std::string(LUZ_TEST_OUTPUT_DIR) + "/no-such-scene.json") + " --device cpu --quiet");
