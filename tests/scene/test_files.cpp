@@ -9,7 +9,6 @@
 
 #include <sys/stat.h>
 
-#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -171,11 +170,16 @@ TEST(Files, CopiedModels) {
     EXPECT_EQ(spot.meshes[0].triangle_normals.size(), 5856u);  // computed
 }
 
-// The shared models too large or not licensed to copy: tested where they are available.
+// The shared models too large or not licensed to copy, read from ../shared beside the source
+// tree as the benchmarks read them (LUZ_SHARED_SCENES overrides). CI's clone has a copy of
+// shared/ beside it (.ci/run checks, and fails on any skipped test); elsewhere the test says
+// where it looked and skips.
 TEST(Files, SharedModelsLoad) {
     const char* env = std::getenv("LUZ_SHARED_SCENES");
-    const fs::path dir = fs::path(env ? env : "/work/shared/scenes") / "models";
-    if (!fs::exists(dir / "3dbenchy.obj")) GTEST_SKIP() << "no shared models at " << dir << " (set LUZ_SHARED_SCENES)";
+    const fs::path dir = env && *env ? fs::path(env) : fs::path(LUZ_SOURCE_DIR) / ".." / "shared" / "scenes" / "models";
+    if (!fs::exists(dir / "3dbenchy.obj"))
+        GTEST_SKIP() << "needs ../shared beside the source tree: no 3dbenchy.obj in " << dir.lexically_normal()
+                     << " (set LUZ_SHARED_SCENES to the models folder)";
     const Scene bunny = load_scene((dir / "stanford-bunny.obj").string());
     EXPECT_EQ(bunny.triangle_count(), 69451u);
     const Scene benchy = load_scene((dir / "3dbenchy.obj").string());
@@ -219,16 +223,13 @@ TEST(FilesBadInput, PathThroughAFile) {
     EXPECT_USER_ERROR(load_scene(p), p + ": ", "cannot read");
 }
 
-TEST(FilesBadInput, UnreadableFile) {
-    const fs::path p = scratch("locked.nff");
-    std::ofstream(p) << "v\n";
-    fs::permissions(p, fs::perms::none);
-    if (std::ifstream(p).good()) {
-        fs::permissions(p, fs::perms::owner_all);
-        GTEST_SKIP() << "running as a user who can read any file (root): permissions cannot make one unreadable";
-    }
-    EXPECT_USER_ERROR(load_scene(p.string()), p.string() + ": ", "cannot read");
-    fs::permissions(p, fs::perms::owner_all);
+// A file that exists but cannot be opened, whoever runs the test: permissions would not stop
+// root (CI runs as root), a symbolic link to itself does (ELOOP).
+TEST(FilesBadInput, FileThatCannotBeOpened) {
+    const fs::path p = scratch("loop.nff");
+    fs::remove(p);
+    fs::create_symlink(p.filename(), p);
+    EXPECT_USER_ERROR(load_scene(p.string()), p.string() + ": ", "cannot read: Too many levels of symbolic links");
 }
 
 TEST(FilesBadInput, ExtensionsAreCaseInsensitive) {
