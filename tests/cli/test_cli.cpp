@@ -4,10 +4,13 @@
 #include "util/scenes.h"
 #include "util/test_dir.h"
 
+#include "image/image_io.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -62,11 +65,28 @@ TEST(Cli, ReferenceEngineCountsTheSameEyeRays) {
     EXPECT_EQ(j.at("rays").at("eye").get<long>(), 40L * 30L);
 }
 
+// The PNG holds the film that the same render writes as linear float EXR, sRGB-encoded and
+// rounded to 8 bits (image_io.h), at the size asked for.
 TEST(Cli, RenderWritesThePngItNames) {
-    const LuzRun r = luz("render --width 32 --height 24 -o small.png");
-    ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_NE(r.err.find("wrote small.png"), std::string::npos) << r.err;
-    EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(LUZ_TEST_OUTPUT_DIR) / "cli" / "Cli.RenderWritesThePngItNames" / "small.png"));
+    const LuzRun png = luz("render --width 32 --height 24 -o small.png");
+    ASSERT_EQ(png.code, 0) << png.err;
+    EXPECT_NE(png.err.find("wrote small.png"), std::string::npos) << png.err;
+    const LuzRun exr = luz("render --width 32 --height 24 -o small.exr --quiet");
+    ASSERT_EQ(exr.code, 0) << exr.err;
+    const std::filesystem::path dir = own_test_dir("cli", false);
+    const Image encoded = read_image((dir / "small.png").string(), true);
+    const Image film = read_image((dir / "small.exr").string());
+    ASSERT_EQ(encoded.width, 32);
+    ASSERT_EQ(encoded.height, 24);
+    ASSERT_EQ(film.rgb.size(), encoded.rgb.size());
+    std::size_t wrong = 0, lit = 0;
+    for (std::size_t i = 0; i < film.rgb.size(); ++i) {
+        const long byte = std::lround(255.0f * encoded.rgb[i]);
+        wrong += byte != std::lround(255.0f * srgb_encode(std::clamp(film.rgb[i], 0.0f, 1.0f)));
+        lit += byte > 0;
+    }
+    EXPECT_EQ(wrong, 0u) << "of " << film.rgb.size() << " channel values";
+    EXPECT_GT(lit, film.rgb.size() / 2) << "the default scene fills the frame";
 }
 
 // A user error: exit 1 and one line on stderr that says what is wrong.

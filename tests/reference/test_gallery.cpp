@@ -69,9 +69,54 @@ INSTANTIATE_TEST_SUITE_P(Seed, ExampleScene, testing::ValuesIn(example_scenes())
                              return n;
                          });
 
+// What the default scene's comment (scenes/default.json) promises to show, pixel by pixel
+// through the reference's own eye-ray hits: the sky, the checkered floor in both colours, a red
+// plastic and a gold sphere, a mirror and a glass ball that show the world around them, two
+// lights.
 TEST(ExampleScene, TheDefaultScene) {
-    const Image img = render_checked(default_scene());
+    Scene s = default_scene();
+    s.camera.width = 320;  // half size: the same picture, a quarter of the rays
+    s.camera.height = 240;
+    const ref::Renderer<double> r(s);
+    ref::RayCounts counts;
+    const Image img = render_checked(s, &counts);
     write_image(test::output_path("example-default.png"), img);
+    EXPECT_GT(counts.reflected, 0u);
+    EXPECT_GT(counts.refracted, 0u);
+    EXPECT_GT(counts.shadow, counts.eye_hit) << "two lights: more than one shadow ray per eye hit";
+    // Per object, the mean colour of the pixels whose centre ray hits it.
+    std::vector<Color> sum(s.spheres.size() + 1, Color(0.0));
+    std::vector<int> n(s.spheres.size() + 1, 0);
+    int floor_light = 0, floor_dark = 0, sky = 0, sky_exact = 0;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            const Color c(img.pixel(x, y)[0], img.pixel(x, y)[1], img.pixel(x, y)[2]);
+            const auto h = r.intersect(r.camera_ray(x + 0.5, y + 0.5), x, y);
+            if (!h) {
+                ++sky;
+                sky_exact += glm::length(glm::dvec3(c.r, c.g, c.b) - glm::dvec3(0.55, 0.7, 0.9)) < 1e-6;
+                continue;
+            }
+            const std::size_t k = h->kind == ref::Kind::Plane ? s.spheres.size() : std::size_t(h->index);
+            sum[k] += c;
+            ++n[k];
+            if (k == s.spheres.size()) (c.g > 0.5 ? floor_light : floor_dark) += 1;
+        }
+    auto mean = [&](std::size_t k) { return sum[k] / double(std::max(1, n[k])); };
+    EXPECT_GT(sky, img.width * img.height / 5) << "the upper part of the frame is sky";
+    EXPECT_GT(sky_exact, sky * 9 / 10) << "sky pixels are the background colour (stratified edge pixels aside)";
+    EXPECT_GT(floor_light, n[s.spheres.size()] / 5) << "light checker squares";
+    EXPECT_GT(floor_dark, n[s.spheres.size()] / 5) << "dark checker squares (and shadows)";
+    for (std::size_t k = 0; k < s.spheres.size(); ++k) EXPECT_GT(n[k], 500) << "sphere " << k << " is in view";
+    const Color red = mean(0), mirror = mean(1), glass = mean(2), gold = mean(3);
+    EXPECT_GT(red.r, 3 * red.g) << "red plastic";
+    EXPECT_GT(red.r, 3 * red.b);
+    EXPECT_GT(gold.r, 1.5 * gold.b) << "gold";
+    EXPECT_GT(gold.g, 1.3 * gold.b);
+    // Their own local colour is dark (mirror: Ka 0.02, Kd 0.05; glass: none): what they show is
+    // the world, reflected and refracted.
+    EXPECT_GT(mirror.g, 0.25) << "the mirror reflects the sky and the floor";
+    EXPECT_GT(glass.g, 0.25) << "the glass ball shows what lies behind it";
 }
 
 // ---- gallery: transparency modes ----------------------------------------------------------
@@ -244,9 +289,24 @@ TEST(Gallery, FlatGouraudPhongSideBySide) {
     };
     EXPECT_GT(largest_step(panels[0]), 2 * largest_step(panels[2]));
     EXPECT_GT(largest_step(panels[0]), 2 * largest_step(panels[1]));
-    // Phong keeps the highlight that Gouraud, sampling it at the vertices only, spreads or loses.
+    // Phong keeps the highlight that Gouraud, sampling it at the vertices only, loses. The true
+    // sphere's brightest pixel is the highlight's peak, Ka·Ia + Il·(Kd·<N,L> + Ks) at the mirror
+    // point: interpolated normals come within a pixel's change of normal of it (ns 60: a few %);
+    // the vertices nearest the mirror point are ~10° from it, where <R,V>^60 is below 0.1, so
+    // Gouraud's peak lacks most of Ks·Il = 0.7.
+    Scene truth;
+    truth.camera.eye = {0, 0.5, 3.5};
+    truth.camera.look_at = {0, 0, 0};
+    truth.camera.width = truth.camera.height = 160;
+    truth.camera.fov_y_deg = 35;
+    truth.ambient = Color(0.15);
+    truth.materials = {test::plain(Color(0.2, 0.3, 0.6), Color(0.3, 0.45, 0.85), Color(0.7), 60)};
+    truth.spheres = {Sphere{{0, 0, 0}, 1.0, 0}};
+    truth.lights = {test::point_light({-2, 3, 4}, Color(1.0))};
     auto brightest = [](const Image& i) { return *std::max_element(i.rgb.begin(), i.rgb.end()); };
-    EXPECT_NE(brightest(panels[1]), brightest(panels[2]));
+    const float peak = brightest(render_checked(truth));
+    EXPECT_NEAR(brightest(panels[2]), peak, 0.05f * peak) << "Phong shading keeps the highlight";
+    EXPECT_LT(brightest(panels[1]), peak - 0.5f * 0.7f) << "Gouraud shading loses it";
 }
 
 }  // namespace

@@ -17,20 +17,63 @@ Scene objects(const std::string& list, const std::string& extra = "") {
     return json(R"({"lights": [{"type": "point", "position": [0, 5, 0]}], )" + extra + R"( "objects": )" + list + "}");
 }
 
+// The defaults as docs/scene-format.md states them, written out here: a change to scene.h's
+// initialisers that the documentation does not follow fails this test.
 TEST(Json, EmptyObjectGivesTheDocumentedDefaults) {
     const Scene s = json("{}");
-    const Camera def;
-    EXPECT_EQ(s.camera.eye, def.eye);
-    EXPECT_EQ(s.camera.width, def.width);
-    EXPECT_EQ(s.camera.fov_y_deg, def.fov_y_deg);
+    EXPECT_EQ(s.camera.eye, dvec3(0, 0, 5));
+    EXPECT_EQ(s.camera.look_at, dvec3(0, 0, 0));
+    EXPECT_EQ(s.camera.up, dvec3(0, 1, 0));
+    EXPECT_EQ(s.camera.fov_y_deg, 45.0);
+    EXPECT_EQ(s.camera.width, 512);
+    EXPECT_EQ(s.camera.height, 512);
+    EXPECT_EQ(s.camera.sampling, PixelSampling::Centre);
     EXPECT_EQ(s.max_depth, 5);
     EXPECT_EQ(s.cutoff, 0.0);
     EXPECT_FALSE(s.opaque_shadows);
     EXPECT_EQ(s.background, Color(0.0));
+    EXPECT_EQ(s.ambient, Color(0.0));
     EXPECT_EQ(s.source, "t.json");
     // An empty scene renders (background only) but says so.
     ASSERT_FALSE(s.warnings.empty());
     EXPECT_THAT(s.warnings[0], ::testing::HasSubstr("no objects"));
+}
+
+// Every key left out of a material, a light and a checker texture, against the documented value.
+TEST(Json, OmittedKeysGetTheDocumentedDefaults) {
+    const Scene s = json(R"({
+      "textures": {"t": {"type": "checker"}},
+      "materials": {"m": {}, "g": {"transparency": "refractive", "kt": 1}, "f": {"transparency": "filtered", "kt": 0.5}},
+      "lights": [{"type": "point", "position": [0, 5, 0]},
+                 {"type": "rectangle", "corner": [0, 4, 0], "edge_u": [1, 0, 0], "edge_v": [0, 0, 1]}],
+      "objects": [{"type": "sphere", "centre": [0, 0, 0], "radius": 1, "material": "m"}]})");
+    ASSERT_EQ(s.materials.size(), 3u);
+    const Material& m = s.materials[0];
+    EXPECT_EQ(m.ka, Color(0.1));
+    EXPECT_EQ(m.kd, Color(0.7));
+    EXPECT_EQ(m.ks, Color(0.0));
+    EXPECT_EQ(m.ns, 32.0);
+    EXPECT_EQ(m.specular, SpecularModel::Phong);
+    EXPECT_EQ(m.kr, Color(0.0));
+    EXPECT_EQ(m.transparency, Transparency::None);
+    EXPECT_EQ(m.kt, 0.0);
+    EXPECT_EQ(m.combine, CombineRule::Seed);
+    EXPECT_EQ(m.shading, MeshShading::Phong);
+    EXPECT_EQ(m.texture, -1);
+    EXPECT_EQ(s.materials[1].ior, 1.5);
+    EXPECT_EQ(s.materials[1].ior_outside, 1.0);
+    EXPECT_EQ(s.materials[2].ot, Color(1.0));
+    ASSERT_EQ(s.lights.size(), 2u);
+    EXPECT_EQ(s.lights[0].intensity, Color(1.0));
+    EXPECT_EQ(s.lights[0].attenuation.a0, 1.0);
+    EXPECT_EQ(s.lights[0].attenuation.a1, 0.0);
+    EXPECT_EQ(s.lights[0].attenuation.a2, 0.0);
+    EXPECT_EQ(s.lights[1].intensity, Color(1.0));
+    EXPECT_EQ(s.lights[1].samples, 16);
+    ASSERT_EQ(s.textures.size(), 1u);
+    EXPECT_EQ(s.textures[0].colour_a, Color(1.0));
+    EXPECT_EQ(s.textures[0].colour_b, Color(0.0));
+    EXPECT_EQ(s.textures[0].scale, 1.0);
 }
 
 TEST(Json, CameraAndTopLevelFields) {
@@ -89,10 +132,9 @@ TEST(Json, EveryMaterialField) {
     EXPECT_EQ(g.kt, 1.0);
     EXPECT_EQ(g.ior, 1.33);
     EXPECT_EQ(g.ior_outside, 1.1);
-    // Defaults are scene.h's.
-    const Material def;
-    EXPECT_EQ(g.kd, def.kd);
-    EXPECT_EQ(g.ns, def.ns);
+    // Keys the material leaves out keep the documented defaults.
+    EXPECT_EQ(g.kd, Color(0.7));
+    EXPECT_EQ(g.ns, 32.0);
 }
 
 TEST(Json, MaterialsAreNumberedInFileOrder) {
