@@ -1,5 +1,5 @@
 # The `luz` command line as a user and scripts meet it (../shared/CLI.md): subcommands, the
-# --stats JSON, exit codes and their one-line messages, a broken kernel's build log.
-luz_add_test(test_cli SOURCES test_cli.cpp LIBS luz_test_util)
+# --stats JSON, exit codes and their one-line messages, a broken kernel's build log, Ctrl-C.
+luz_add_test(test_cli SOURCES test_cli.cpp test_interrupt.cpp terminal_process.cpp LIBS luz_test_util)
 target_compile_definitions(test_cli PRIVATE LUZ_BINARY="$<TARGET_FILE:luz>")
 add_dependencies(test_cli luz)
