@@ -1,4 +1,7 @@
 # The OpenCL engine: host-only unit tests (BVH builder, the kernels' pure headers compiled as
 # C++) and tests that run the kernels on the device.
 luz_add_test(test_engine_host SOURCES test_bvh.cpp test_kernel_headers.cpp LIBS luz_engine LABELS engine-host)
-luz_add_test(test_engine_device SOURCES test_engine_device.cpp LIBS luz_engine LABELS engine-device)
+luz_add_test(test_engine_device SOURCES test_engine_device.cpp kernel_reachability.cpp LIBS luz_engine LABELS engine-device)
+# The C preprocessor that expands a built program's source (kernel_reachability.h): the compiler
+# the tests are built with.
+target_compile_definitions(test_engine_device PRIVATE LUZ_PREPROCESSOR="${CMAKE_CXX_COMPILER}")

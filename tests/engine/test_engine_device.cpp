@@ -5,12 +5,17 @@
 #include "cl/launch.h"
 #include "render/renderer.h"
 #include "scene/load.h"
+#include "util/test_dir.h"
+
+#include "kernel_reachability.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cstring>
+#include <map>
+#include <set>
 #include <vector>
 
 namespace luz {
@@ -168,17 +173,82 @@ TEST(EngineDevice, TileHookSeesEveryTile) {
     for (std::size_t i = 0; i < calls.size(); ++i) EXPECT_EQ(calls[i], i + 1);
 }
 
+// A diffuse-only scene (spheres and a plane, point lights, no texture): the program built for
+// it has no path from the render kernel to refraction, texture or cone code, in the source the
+// device compiled, preprocessed with the program's own options. The general program (every
+// feature) reaches all of them, so the check can fail.
 TEST(EngineDevice, SpecialisationCompilesOutWhatTheSceneLacks) {
-    Scene scene = small_default_scene();
-    const std::string full = KernelRenderer(pocl(), scene, quiet_settings()).program().options;
-    EXPECT_NE(full.find("LUZ_HAS_REFRACTION=1"), std::string::npos);
-    for (Material& m : scene.materials) {
-        m.transparency = Transparency::None;
-        m.kt = 0.0;
-    }
-    const std::string opaque = KernelRenderer(pocl(), scene, quiet_settings()).program().options;
-    EXPECT_EQ(opaque.find("LUZ_HAS_REFRACTION"), std::string::npos);
-    EXPECT_EQ(opaque.find("LUZ_HAS_TRANSPARENT_SHADOWS"), std::string::npos);
+    Scene scene;
+    scene.camera.width = 16;
+    scene.camera.height = 12;
+    scene.materials.push_back(Material{});  // the default: diffuse grey
+    scene.spheres.push_back(Sphere{{0, 0, 0}, 1.0, 0});
+    Plane floor;
+    floor.point = {0, -1, 0};
+    floor.normal = {0, 1, 0};
+    floor.u_axis = {1, 0, 0};
+    floor.v_axis = {0, 0, -1};
+    scene.planes.push_back(floor);
+    Light light;
+    light.position = {3, 5, 4};
+    scene.lights.push_back(light);
+    validate_scene(scene);
+    const std::string scratch = test::own_test_dir("engine-device", true).string();
+    const std::map<std::string, std::vector<std::string>> features = {
+        {"refraction", {"refract_direction"}},
+        {"textures", {"texture_lookup", "texel"}},
+        {"cones", {"cone_intersect", "cone_surface", "cone_frame"}},
+    };
+    auto reached_by_render = [&](bool specialise) {
+        RenderSettings s = quiet_settings();
+        s.kernel.specialise = specialise;
+        const KernelRenderer r(pocl(), scene, s);
+        const DeviceProgram& p = r.program();
+        return test::reachable_functions(test::preprocess_kernel(p.source, p.options, scratch), "luz_render");
+    };
+    const std::set<std::string> specialised = reached_by_render(true), general = reached_by_render(false);
+    std::string reached;
+    for (const std::string& f : specialised) reached += " " + f;
+    EXPECT_TRUE(specialised.count("shade_local") && specialised.count("sphere4_intersect")) << "the analysis follows the calls:" << reached;
+    for (const auto& [feature, functions] : features)
+        for (const std::string& f : functions) {
+            EXPECT_EQ(specialised.count(f), 0u) << f << " (" << feature << ") is reachable in the diffuse-only program";
+            EXPECT_EQ(general.count(f), 1u) << f << " (" << feature << ") is not reachable even in the general program";
+        }
+}
+
+// The analysis itself, on a source whose answer is known: the branches a false (or true)
+// constant condition rules out are not followed, everything else is.
+TEST(KernelReachability, FollowsCallsButNotConstantFalseBranches) {
+    const std::string source = R"(
+        #define HAS_A 0
+        #define HAS_B 1
+        struct S { int x; };
+        inline int gated_out(void) { return 1; }
+        inline int kept(void) { return 2; }
+        inline int in_else(void) { return 3; }
+        inline int dead_else(void) { return 4; }
+        inline int unknown_else(void) { return 8; }
+        inline int unused(void) { return 5; }
+        inline int in_condition(void) { return 6; }
+        #if HAS_A
+        inline int removed(void) { return 7; }
+        #endif
+        inline int helper(int v) {
+            if (HAS_A && v > 0) return gated_out();
+            if (!HAS_B) { gated_out(); } else { v += in_else(); }
+            if ((HAS_A || HAS_B) && in_condition()) v += kept(); else v += unknown_else();
+            if (HAS_B || v) v++; else dead_else();
+        #if HAS_A
+            v += removed();
+        #endif
+            return v;
+        }
+        __kernel void entry(__global int* out) { out[0] = helper(out[0]); }
+    )";
+    const std::string scratch = test::own_test_dir("engine-device", true).string();
+    const std::set<std::string> got = test::reachable_functions(test::preprocess_kernel(source, "-DUNUSED=1", scratch), "entry");
+    EXPECT_EQ(got, (std::set<std::string>{"entry", "helper", "in_else", "in_condition", "kept", "unknown_else"}));
 }
 
 }  // namespace
