@@ -14,6 +14,7 @@
 // their 512×512 (513×513 corners), the default scene at 320×240 instead of 640×480.
 #include "util/crosscheck.h"
 #include "util/device.h"
+#include "util/flip_floors.h"
 #include "util/image_check.h"
 #include "util/mutations.h"
 #include "util/scenes.h"
@@ -143,7 +144,9 @@ namespace luz {
 namespace {
 
 // The cross-check must fail on a broken kernel: each deliberate bug (tests/util/mutations.h) on
-// the scene where it shows leaves pixels over 1/255 that no fragile decision explains. This is
+// the scene where it shows leaves pixels over 1/255 that no fragile decision explains, and, by
+// itself, more pixels over 1/255 than half the fragile ones (the band floor of
+// tests/util/flip_floors.h), however many of them the probe would excuse one by one. This is
 // what keeps the fragility probe from explaining real bugs away.
 class BrokenKernels : public ::testing::TestWithParam<test::Mutation> {};
 
@@ -158,15 +161,18 @@ TEST_P(BrokenKernels, CrossCheckFailsOnThem) {
     ::setenv("LUZ_KERNEL_DIR", dir.c_str(), 1);
     test::CrossCheck x;
     try {
-        x = test::cross_check(test::test_device(), scene, test::test_settings());
+        x = test::cross_check(test::test_device(), scene, test::test_settings(), {}, true);
     } catch (...) {
         ::unsetenv("LUZ_KERNEL_DIR");
         throw;
     }
     ::unsetenv("LUZ_KERNEL_DIR");
     EXPECT_GT(x.unexplained_pixels.size(), 0u) << m.name << " (" << m.what << ") on " << m.scene << ": " << x.metrics.summary();
-    std::printf("%s on %s: %zu pixels over 1/255, %zu unexplained; %s\n", m.name.c_str(), m.scene.c_str(), x.over, x.unexplained_pixels.size(),
-                x.metrics.summary().c_str());
+    EXPECT_FALSE(test::within_band_floor(x.over, x.fragile_pixels))
+        << m.name << ": " << x.over << " pixels over 1/255 with " << x.fragile_pixels << " fragile (floor " << test::band_floor(x.fragile_pixels) << ")";
+    std::printf("%s on %s: %zu pixels over 1/255, %zu unexplained, %zu excused one by one; %zu fragile pixels, floor %.0f; %s\n", m.name.c_str(),
+                m.scene.c_str(), x.over, x.unexplained_pixels.size(), x.over - x.unexplained_pixels.size(), x.fragile_pixels,
+                test::band_floor(x.fragile_pixels), x.metrics.summary().c_str());
 }
 
 INSTANTIATE_TEST_SUITE_P(Mutations, BrokenKernels, ::testing::ValuesIn(test::mutations()),

@@ -8,5 +8,6 @@ luz_add_test(test_hard
     test_geometry_cases.cpp
     test_shading_cases.cpp
     ../crosscheck/stage_scenes.cpp
+    ../../bench/report/scaled_scenes.cpp
   LIBS luz_test_util)
-target_include_directories(test_hard PRIVATE ${PROJECT_SOURCE_DIR}/kernels)
+target_include_directories(test_hard PRIVATE ${PROJECT_SOURCE_DIR}/kernels ${PROJECT_SOURCE_DIR}/bench)

@@ -149,22 +149,48 @@ TEST(NonFiniteRays, TerminateAndShadeTheBackground) {
     }
 }
 
-// A scene whose numbers overflow float in the kernels' arithmetic (radius² > FLT_MAX) must still
-// give a finite film with no bad sample; the reference (double) renders it normally.
-TEST(NonFiniteRays, OverflowingSceneGivesAFiniteFilm) {
+// A sphere whose numbers overflow float in the kernels' arithmetic: r² = 6.25e38 and |o − c|² =
+// 9e38, both over FLT_MAX = 3.4e38, though r and c are floats.
+Scene overflowing_scene() {
     Scene s;
     s.materials.push_back(test::diffuse(Color(0.6)));
     Sphere big;
     big.centre = {0, 0, -3e19};
-    big.radius = 2.5e19;  // r² = 6.25e38 > FLT_MAX
+    big.radius = 2.5e19;
     s.spheres.push_back(big);
     s.lights.push_back(test::point_light({1e19, 1e19, 1e19}, Color(1)));
     s.camera.width = 24;
     s.camera.height = 16;
     validate_scene(s);
+    return s;
+}
+
+// The film stays finite with no bad sample (the overflow must not turn into NaN or Inf colours).
+TEST(NonFiniteRays, OverflowingSceneGivesAFiniteFilm) {
+    const Scene s = overflowing_scene();
     KernelRenderer kr(test::test_device(), s, test::test_settings());
     test::checked_render(kr);
     test::checked_reference(ref::Renderer<double>(s));
+}
+
+// What the picture should be: the sphere fills the frame (the reference, in double, sees it in
+// every pixel). The kernels see nothing: their sphere test overflows to Inf − Inf and misses, a
+// silently wrong image. Known failure until the test computes r² − |l|² as (r − |l|)(r + |l|) or
+// validation refuses such a sphere; when the kernels see it, this test fails: remove the mark.
+TEST(NonFiniteRays, OverflowingSphereIsSeen_KNOWN_FAILURE) {
+    const Scene s = overflowing_scene();
+    KernelRenderer kr(test::test_device(), s, test::test_settings());
+    const Image k = test::checked_render(kr), r = test::checked_reference(ref::Renderer<double>(s));
+    std::size_t reference_lit = 0, kernel_lit = 0;
+    for (std::size_t i = 0; i < k.rgb.size(); i += 3) {
+        reference_lit += r.rgb[i] > 0;
+        kernel_lit += k.rgb[i] > 0;
+    }
+    EXPECT_EQ(reference_lit, k.rgb.size() / 3) << "the reference sees the sphere everywhere";
+    EXPECT_EQ(kernel_lit, 0u) << "a known failure now passes: the kernels see the overflowing sphere in " << kernel_lit
+                              << " pixels; check them against the reference and remove the mark";
+    std::printf("KNOWN FAILURE: the kernels see the overflowing sphere in %zu of %zu pixels, the reference in %zu\n", kernel_lit,
+                k.rgb.size() / 3, reference_lit);
 }
 
 }  // namespace

@@ -14,8 +14,10 @@
 #include "../crosscheck/stage_scenes.h"
 #include "hard_support.h"
 
+#include "report/scaled_scenes.h"  // bench/: luz_report's offset scene
 #include "geom/offset.h"  // kernels/: the kernels' spawned-ray origin, compiled as C++
 #include "offset.h"       // reference/: the reference's
+#include "util/flip_floors.h"
 #include "verify/fragility.h"
 
 #include <cmath>
@@ -173,47 +175,159 @@ TEST_P(SelfIntersection, SpawnedRaysNeverReHitTheirSurface) {
                 reference_spawned, reference_rehits);
 }
 
-// Lit or in shadow, per pixel, in both engines' images: a pixel is lit where its colour exceeds
-// the ambient term of what it shows (Ka·Ia) by more than float noise. Where the masks differ, the
-// reference's tree must have a geometric decision within the float band (the probe without its
-// allowance for the kernels' offset): otherwise the difference is acne (lit in the reference,
-// dark in the kernels) or a leak (the other way).
+// Lit or in shadow, per pixel, in an image against the double reference's: a pixel is lit where
+// its colour exceeds the ambient term of what it shows (Ka·Ia) by more than float noise. Where
+// the masks differ, the reference's tree may have a geometric decision within the float band
+// (the probe without its allowance for the kernels' offset): then the difference is fragile;
+// otherwise it is acne (lit in the reference, dark in the image) or a leak (the other way).
+struct MaskFlips {
+    std::size_t hits = 0, lit = 0, fragile = 0, differ = 0, acne = 0, leaks = 0;
+    std::string first;  // the first unexplained pixels, for a failure message
+    std::size_t unexplained() const { return acne + leaks; }
+};
+
+MaskFlips shadow_mask_flips(const Scene& scene, const Image& image, const Image& reference, const FragilityProbe& probe) {
+    const ref::Renderer<double>& rd = probe.reference();
+    MaskFlips m;
+    std::ostringstream list;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            const std::optional<ref::Hit<double>> h = rd.intersect(rd.camera_ray(x + 0.5, y + 0.5), x, y);
+            if (!h) continue;
+            ++m.hits;
+            const bool fragile = probe.pixel(x, y).fragile();
+            m.fragile += fragile;
+            const Color ambient = scene.materials[std::size_t(h->material)].ka * scene.ambient;
+            auto is_lit = [&](const float* c) {
+                return std::max({c[0] - ambient.r, c[1] - ambient.g, c[2] - ambient.b}) > 1e-5;
+            };
+            const bool kl = is_lit(image.pixel(x, y)), rl = is_lit(reference.pixel(x, y));
+            m.lit += rl;
+            if (kl == rl) continue;
+            ++m.differ;
+            if (fragile) continue;
+            (kl ? m.leaks : m.acne) += 1;
+            if (m.unexplained() <= 8) list << "\n  (" << x << ", " << y << ") " << (kl ? "lit only here (a leak)" : "dark only here (acne)");
+        }
+    m.first = list.str();
+    return m;
+}
+
+ProbeOptions without_the_kernels_offset() {
+    ProbeOptions strict;
+    strict.explain_kernel_offset = false;
+    return strict;
+}
+
+// The kernels' mask against the reference's: no acne and no leak pixel, and under both floors of
+// tests/util/flip_floors.h: no more differing pixels than half the fragile ones (unbiased
+// rounding), and no more than the float reference's own (float precision alone).
 TEST_P(SelfIntersection, ShadowMaskMatchesTheReference) {
     const Scale& sc = GetParam();
     const Scene scene = contact_scene(sc);
     KernelRenderer kr(test::test_device(), scene, test::test_settings());
     const Image k = test::checked_render(kr);
-    ProbeOptions strict;
-    strict.explain_kernel_offset = false;
-    const FragilityProbe probe(scene, strict);
-    const ref::Renderer<double>& rd = probe.reference();
-    const Image r = test::checked_reference(rd);
-    std::size_t lit = 0, differ = 0, acne = 0, leaks = 0;
-    std::ostringstream list;
-    for (int y = 0; y < k.height; ++y)
-        for (int x = 0; x < k.width; ++x) {
-            const std::optional<ref::Hit<double>> h = rd.intersect(rd.camera_ray(x + 0.5, y + 0.5), x, y);
-            if (!h) continue;
-            const Color ambient = scene.materials[std::size_t(h->material)].ka * scene.ambient;
-            auto is_lit = [&](const float* c) {
-                return std::max({c[0] - ambient.r, c[1] - ambient.g, c[2] - ambient.b}) > 1e-5;
-            };
-            const bool kl = is_lit(k.pixel(x, y)), rl = is_lit(r.pixel(x, y));
-            lit += rl;
-            if (kl == rl) continue;
-            ++differ;
-            if (probe.pixel(x, y).fragile()) continue;
-            (kl ? leaks : acne) += 1;
-            if (acne + leaks <= 8) list << "\n  (" << x << ", " << y << ") " << (kl ? "lit in the kernels only (a leak)" : "dark in the kernels only (acne)");
-        }
-    EXPECT_EQ(acne + leaks, 0u) << sc.name << ": " << acne << " acne and " << leaks << " leak pixels of " << differ << " that differ"
-                                << " (docs/crosscheck.md, \"Self-intersection\", has the cause found so far):" << list.str()
-                                << "\n  " << test::save_comparison("hard", std::string("shadow-mask-") + sc.name, k, r);
-    std::printf("%s: %zu lit pixels; %zu differ, %zu unexplained (%zu acne, %zu leaks)\n", sc.name, lit, differ, acne + leaks, acne, leaks);
+    const FragilityProbe probe(scene, without_the_kernels_offset());
+    const Image r = test::checked_reference(probe.reference());
+    const MaskFlips m = shadow_mask_flips(scene, k, r, probe);
+    const MaskFlips f = shadow_mask_flips(scene, ref::Renderer<float>(scene).render(), r, probe);
+    auto images = [&] { return test::save_comparison("hard", std::string("shadow-mask-") + sc.name, k, r); };
+    EXPECT_EQ(m.unexplained(), 0u) << sc.name << ": " << m.acne << " acne and " << m.leaks << " leak pixels of " << m.differ << " that differ"
+                                   << " (docs/crosscheck.md, \"Self-intersection\", has the cause found so far):" << m.first << "\n  " << images();
+    EXPECT_TRUE(test::within_band_floor(m.differ, m.fragile))
+        << sc.name << ": " << m.differ << " pixels differ, more than half of the " << m.fragile << " fragile ones allow (" << test::band_floor(m.fragile)
+        << "): a bias, not rounding\n  " << images();
+    EXPECT_TRUE(test::within_precision_floor(m.differ, f.differ))
+        << sc.name << ": " << m.differ << " pixels differ, the float reference's " << f.differ << " (float precision alone)\n  " << images();
+    std::printf("%s: %zu lit pixels, %zu fragile; %zu differ, %zu unexplained (%zu acne, %zu leaks); the float reference: %zu differ\n", sc.name,
+                m.lit, m.fragile, m.differ, m.unexplained(), m.acne, m.leaks, f.differ);
+}
+
+// KernelConfig::fixed_offset (luz_report's knob) moves every spawned origin by a fixed distance
+// instead of the robust offset: the acne and leaks docs/bench.md documents for it. 1e-5 is right
+// at scale 1 only: below a hit point's own float error (γ(2)·|p|, 1e-3 at 1e4, 0.02 at 1e5) a
+// shadow ray can start inside its surface (acne); at 1e-4, where the objects are 2.5e-5 to 8e-5
+// across, it starts past thin occluders (leaks) and inside the thin parts of others (acne).
+TEST_P(SelfIntersection, FixedOffsetHasTheDocumentedAcne) {
+    const Scale& sc = GetParam();
+    const Scene scene = contact_scene(sc);
+    RenderSettings fixed = test::test_settings();
+    fixed.kernel.fixed_offset = 1e-5;
+    KernelRenderer kr(test::test_device(), scene, fixed);
+    const FragilityProbe probe(scene, without_the_kernels_offset());
+    const MaskFlips m = shadow_mask_flips(scene, test::checked_render(kr), test::checked_reference(probe.reference()), probe);
+    if (sc.scale == 1 && sc.shift == 0) {
+        EXPECT_EQ(m.unexplained(), 0u) << "at scale 1 a fixed 1e-5 is as good as the robust offset:" << m.first;
+    } else if (sc.scale < 1) {
+        EXPECT_GT(m.leaks, 0u) << sc.name << ": 1e-5 is a tenth of the objects here";
+    } else {
+        EXPECT_GT(m.acne, 0u) << sc.name << ": 1e-5 is below the hit points' own float error here";
+    }
+    std::printf("%s, fixed offset 1e-5: %zu differ, %zu acne, %zu leaks\n", sc.name, m.differ, m.acne, m.leaks);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scales, SelfIntersection, ::testing::ValuesIn(kScales),
                          [](const ::testing::TestParamInfo<Scale>& p) { return std::string(p.param.name); });
+
+// ---- the report's offset scene ----------------------------------------------------------------
+
+// luz_report's scaled test scene (bench/report/scaled_scenes.h: a floor quad, a flat icosphere
+// and two spheres, stored in float as a user's scene is), whose shadow-mask flips docs/bench.md
+// tabulates against the float reference's. The precision floor (tests/util/flip_floors.h): no
+// more flipped pixels than float precision alone flips, within counting noise.
+struct OffsetPlacement {
+    report::Placement placement;
+    const char* known_failure;  // why the kernels are over the floor here today, or nullptr
+};
+
+void PrintTo(const OffsetPlacement& p, std::ostream* os) { *os << p.placement.name; }
+
+std::vector<OffsetPlacement> offset_placements() {
+    std::vector<OffsetPlacement> out;
+    for (const report::Placement& p : report::standard_placements())
+        out.push_back({p, p.translate.x != 0
+                              ? "the triangles' offset of 16 ulps of their largest coordinate is 0.125 units at 1e5, where the hit "
+                                "point's own error is ~2 ulps: shadow rays start that far off the floor (docs/bench.md, 6). An "
+                                "error bound per primitive (issue 13) is the fix"
+                              : nullptr});
+    return out;
+}
+
+class OffsetScene : public ::testing::TestWithParam<OffsetPlacement> {};
+
+// Acne and leaks as luz_report counts them: pixels of the shadow-mask scene lit (> 0) in one
+// image and not in the other.
+std::size_t mask_flips(const Image& a, const Image& b) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < a.rgb.size(); i += 3)
+        n += (std::max({a.rgb[i], a.rgb[i + 1], a.rgb[i + 2]}) > 0) != (std::max({b.rgb[i], b.rgb[i + 1], b.rgb[i + 2]}) > 0);
+    return n;
+}
+
+TEST_P(OffsetScene, FlipsNoMoreShadowPixelsThanFloatPrecision) {
+    const OffsetPlacement& p = GetParam();
+    const Scene mask = report::shadow_mask_scene(report::offset_test_scene(p.placement, 160, 120));
+    KernelRenderer kr(test::test_device(), mask, test::test_settings());
+    const Image reference = test::checked_reference(ref::Renderer<double>(mask));
+    const std::size_t kernels = mask_flips(test::checked_render(kr), reference);
+    const std::size_t precision = mask_flips(ref::Renderer<float>(mask).render(), reference);
+    const bool within = test::within_precision_floor(kernels, precision);
+    if (p.known_failure) {
+        EXPECT_FALSE(within) << p.placement.name << ": a known failure now passes (" << kernels << " flipped pixels, the float reference "
+                             << precision << "): the cause is fixed, so remove its known_failure mark";
+        std::printf("KNOWN FAILURE %s: %zu flipped shadow-mask pixels against the float reference's %zu: %s\n", p.placement.name.c_str(),
+                    kernels, precision, p.known_failure);
+        return;
+    }
+    EXPECT_TRUE(within) << p.placement.name << ": " << kernels << " flipped shadow-mask pixels, the float reference " << precision;
+    std::printf("%s: %zu flipped shadow-mask pixels, the float reference %zu\n", p.placement.name.c_str(), kernels, precision);
+}
+
+INSTANTIATE_TEST_SUITE_P(Placements, OffsetScene, ::testing::ValuesIn(offset_placements()),
+                         [](const ::testing::TestParamInfo<OffsetPlacement>& p) {
+                             const std::string n = test::identifier(p.param.placement.name);
+                             return p.param.known_failure ? n + "_KNOWN_FAILURE" : n;
+                         });
 
 // ---- watertightness --------------------------------------------------------------------------
 

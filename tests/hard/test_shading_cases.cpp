@@ -11,7 +11,9 @@
 
 #include "lighting.h"         // reference/: specular()
 #include "shade/lighting.h"   // kernels/: specular_term(), compiled as C++
+#include "util/bounds.h"
 #include "util/crosscheck.h"
+#include "util/flip_floors.h"
 #include "verify/fragility.h"
 #include "util/reference_samples.h"
 
@@ -192,7 +194,10 @@ class CriticalAngle : public ::testing::TestWithParam<double> {};
 // dk/dθ = −η²·sin 2θ = −2.24 there, so 1e-6 rad moves k by 2.2e-6, beyond the float band of k
 // (|Δk| <= 2η²·|cos θ|·(α + α_n) + γ(8), ~5e-7 for the camera ray's 1e-7 rad): below θc both
 // engines refract, above both reflect totally, with the same counts and colour. At θc itself
-// the decision is within the band; there the fragility probe must say so.
+// the decision is within the band, and the fragility probe must say so; each engine may take
+// either branch there, but what it gives must be one of the two answers that 1e-6 rad either
+// side give (counts identical, colour within 1e-5): a third answer is a bug the band does not
+// excuse.
 TEST_P(CriticalAngle, BothEnginesDecideAlike) {
     const double theta_c = std::asin(1 / 1.5), offset = GetParam();
     const Scene s = inside_glass(theta_c + offset);
@@ -203,8 +208,14 @@ TEST_P(CriticalAngle, BothEnginesDecideAlike) {
         if (offset < 0) EXPECT_GE(o.k.refracted, 1u);  // leaves through the top face
         else EXPECT_EQ(o.k.refracted, 0u);             // reflected totally, face after face
     } else {
-        const FragilityProbe probe(s);
-        EXPECT_TRUE(o.k == o.r || probe.pixel(0, 0).fragile());
+        EXPECT_TRUE(FragilityProbe(s).pixel(0, 0).fragile()) << "at θc the TIR radicand is within its float band";
+        const OneSample refracts = trace_one(inside_glass(theta_c - 1e-6)), reflects = trace_one(inside_glass(theta_c + 1e-6));
+        auto one_of_the_two = [&](const test::SampleCounts& counts, const Color& colour) {
+            return (counts == refracts.r && max3(glm::abs(colour - refracts.reference)) <= 1e-5) ||
+                   (counts == reflects.r && max3(glm::abs(colour - reflects.reference)) <= 1e-5);
+        };
+        EXPECT_TRUE(one_of_the_two(o.k, o.kernel)) << "kernels: refracted " << o.k.refracted << ", colour " << o.kernel.b;
+        EXPECT_TRUE(one_of_the_two(o.r, o.reference)) << "reference: refracted " << o.r.refracted << ", colour " << o.reference.b;
     }
     std::printf("theta_c %+.0e: kernel reflected %u refracted %u colour %.6g; reference %u %u %.6g\n", offset, o.k.reflected, o.k.refracted,
                 o.kernel.b, o.r.reflected, o.r.refracted, o.reference.b);
@@ -247,14 +258,16 @@ TEST(Refraction, NestedMediaAgreeWithTheReference) {
     s.camera.width = 96;
     s.camera.height = 72;
     validate_scene(s);
-    const test::CrossCheck x = test::cross_check(test::test_device(), s, test::test_settings());
+    const test::CrossCheck x = test::cross_check(test::test_device(), s, test::test_settings(), {}, true);
     EXPECT_EQ(test::non_finite_values(x.kernel), 0u);
     EXPECT_EQ(x.stats.bad_samples, 0u);
     EXPECT_TRUE(x.unexplained_pixels.empty()) << x.unexplained_pixels.size() << " unexplained; " << x.metrics.summary();
+    EXPECT_TRUE(test::within_band_floor(x.over, x.fragile_pixels)) << x.over << " pixels over 1/255, " << x.fragile_pixels << " fragile";
     EXPECT_TRUE(x.unexplained_counts.empty());
     EXPECT_GE(x.metrics.psnr, 50.0) << x.metrics.summary();
     EXPECT_GT(x.stats.rays.refracted, 0u);
-    std::printf("nested media: %s, %zu over (%s)\n", x.metrics.summary().c_str(), x.over, test::format_causes(x.over_causes).c_str());
+    std::printf("nested media: %s, %zu over (%s), %zu fragile\n", x.metrics.summary().c_str(), x.over, test::format_causes(x.over_causes).c_str(),
+                x.fragile_pixels);
 }
 
 // ---- degenerate input ------------------------------------------------------------------------
@@ -262,12 +275,13 @@ TEST(Refraction, NestedMediaAgreeWithTheReference) {
 TEST(Degenerate, LoadersRepairAndBothEnginesRender) {
     for (const char* file : {"tests/scenes/hard/degenerate.json", "tests/scenes/hard/zero_normal_patch.nff"}) {
         const Scene s = load_scene(test::source_path(file));
-        const test::CrossCheck x = test::cross_check(test::test_device(), s, test::test_settings());
+        const test::CrossCheck x = test::cross_check(test::test_device(), s, test::test_settings(), {}, true);
         EXPECT_EQ(test::non_finite_values(x.kernel), 0u) << file;
         EXPECT_EQ(test::non_finite_values(x.reference), 0u) << file;
         EXPECT_EQ(x.stats.bad_samples, 0u) << file;
         EXPECT_EQ(x.ref_totals.invalid, 0u) << file;
         EXPECT_TRUE(x.unexplained_pixels.empty()) << file << ": " << x.metrics.summary();
+        EXPECT_TRUE(test::within_band_floor(x.over, x.fragile_pixels)) << file << ": " << x.over << " over 1/255, " << x.fragile_pixels << " fragile";
         std::printf("%s: %zu triangles, %zu warnings; %s\n", file, s.triangle_count(), s.warnings.size(), x.metrics.summary().c_str());
     }
     const Scene d = load_scene(test::source_path("tests/scenes/hard/degenerate.json"));
@@ -282,9 +296,59 @@ TEST(Degenerate, AllCollinearPolygonIsAUserError) {
 
 class SpecularExponent : public ::testing::TestWithParam<double> {};
 
-// ns = 0, 1, 1e4, 1e6: no overflow in either engine; the colours agree to the derived bound
-// (c^ns turns the cosine's rounding γ(16) into ns·γ(16) relative: at ns = 1e6 the highlight is
-// ill-conditioned in float by nature, the bound says so and the film must still be finite).
+// The float error of the highlight's cosine c at one eye sample, from the error model of
+// host/verify/fragility.h (docs/crosscheck.md, "The fragility probe"): the eye ray is off by
+// (ε, α) = (u·|eye|, γ(12)), its hit point by ε_p = (ε + α·t)/|cos θ| + γ(16)·t + γ(2)·|p|, a
+// sphere's normal by α_n = ε_p/r + γ(8)·|p|/r, the direction to the light by ε_p/d. Phong's
+// R = 2<N,L>N − L is then off by 4α_n + 3ε_p/d, V = −D by α; Blinn's H = (L + V)/|L + V| by
+// (ε_p/d + α)/|L + V|; and computing c itself costs γ(16).
+double cosine_error(const Scene& s, const ref::Hit<double>& h, const V3& d, const V3& eye, SpecularModel model) {
+    const double alpha = test::bounds::gamma(12), eps = kU * std::max({std::fabs(eye.x), std::fabs(eye.y), std::fabs(eye.z)});
+    const double r = s.spheres[std::size_t(h.index)].radius, mag = std::max({std::fabs(h.point.x), std::fabs(h.point.y), std::fabs(h.point.z)});
+    const double cos_theta = std::fabs(glm::dot(d, h.geometric_normal));
+    const double eps_p = (eps + alpha * h.t) / std::max(cos_theta, 1e-3) + 16 * kU * h.t + 2 * kU * mag;
+    const double alpha_n = eps_p / r + 8 * kU * mag / r;
+    const V3 to_light = s.lights[0].position - h.point;
+    const double dist = glm::length(to_light);
+    if (model == SpecularModel::Phong) return 4 * alpha_n + 3 * eps_p / dist + alpha + 16 * kU;
+    const double sum = glm::length(to_light / dist - d);  // |L + V|
+    return alpha_n + (eps_p / dist + alpha) / std::max(sum, 1e-6) + 16 * kU;
+}
+
+// How far the kernels' colour of the eye sample `ray` (pixel (x, y)) may be from the
+// reference's: the highlight Ks·Il·c^ns moves by as much as c^ns does over c's error interval
+// [c − δ, c + δ] (so a sharp highlight is ill-conditioned in float by nature, and its bound says
+// so only where it is sharp), the diffuse term by Kd·Il·(α_n + ε_p/d) <= Kd·Il·δ, and the
+// colour's own arithmetic by γ(64)·M (M = Ka·Ia + Il·(Kd + Ks)). The scene: Kd 0.3, Ks 0.8,
+// Ka·Ia 0.01, one light of intensity 1.
+double colour_bound(const Scene& s, const ref::Renderer<double>& rd, const ref::Ray<double>& ray, int x, int y, double ns) {
+    double bound = 64 * kU * (0.1 * 0.1 + 1.0 * (0.3 + 0.8));
+    const auto h = rd.intersect(ray, x, y);
+    if (!h) return bound;
+    const Material& mat = s.materials[std::size_t(h->material)];
+    const V3 n = h->geometric_normal, l = glm::normalize(s.lights[0].position - h->point), v = -ray.direction;
+    const double c = mat.specular == SpecularModel::Phong ? glm::dot(2 * glm::dot(n, l) * n - l, v) : glm::dot(n, glm::normalize(l + v));
+    const double delta = cosine_error(s, *h, ray.direction, s.camera.eye, mat.specular);
+    const double e = std::max(ns, 1.0), hi = std::pow(std::clamp(c + delta, 0.0, 1.0), e), mid = std::pow(std::clamp(c, 0.0, 1.0), e),
+                 lo = std::pow(std::clamp(c - delta, 0.0, 1.0), e);
+    if (ns > 0) bound += 0.8 * std::max(hi - mid, mid - lo);  // at ns = 0, c^0 = 1 whatever c
+    return bound + 0.3 * delta;
+}
+
+// The point of a sphere where the light's mirror direction points at the eye: the highlight's
+// centre (c = 1 for Phong and Blinn alike, N halfway between L and V).
+V3 highlight_centre(const Sphere& sp, const V3& light, const V3& eye) {
+    V3 n = glm::normalize(glm::normalize(light - sp.centre) + glm::normalize(eye - sp.centre));
+    for (int i = 0; i < 50; ++i) {
+        const V3 p = sp.centre + sp.radius * n;
+        n = glm::normalize(glm::normalize(light - p) + glm::normalize(eye - p));
+    }
+    return sp.centre + sp.radius * n;
+}
+
+// ns = 0, 1, 1e4, 1e6: no overflow in either engine, and at every pixel, and at each
+// highlight's centre (which no pixel of a sharp highlight hits), the colours agree within the
+// derived bound above.
 TEST_P(SpecularExponent, NoOverflowAndAgreement) {
     const double ns = GetParam();
     Scene s;
@@ -308,16 +372,37 @@ TEST_P(SpecularExponent, NoOverflowAndAgreement) {
     validate_scene(s);
     KernelRenderer kr(test::test_device(), s, test::test_settings());
     const Image k = test::checked_render(kr);
-    const Image r = test::checked_reference(ref::Renderer<double>(s));
-    const double tol = 0.8 * std::max(1.0, ns) * 16 * kU + 64 * kU * 1.2;
-    double worst = 0;
-    for (std::size_t i = 0; i < k.rgb.size(); ++i) worst = std::max(worst, std::fabs(double(k.rgb[i]) - double(r.rgb[i])));
-    EXPECT_LE(worst, tol) << "ns " << ns
-                          << (ns == 0 ? ": with ns = 0 the reference takes pow(0, 0) = 1 where <R,V> <= 0 (docs/reference.md, reading 6: "
-                                        "a constant highlight), the kernels return 0 there before the power (kernels/shade/lighting.h, "
-                                        "specular_term: if (!(c > 0)) return 0)"
-                                      : "");
-    std::printf("ns %g: largest difference %.3g (bound %.3g)\n", ns, worst, tol);
+    const ref::Renderer<double> rd(s);
+    const Image r = test::checked_reference(rd);
+    double worst = 0, worst_ratio = 0;
+    std::size_t over = 0;
+    std::ostringstream bad;
+    auto check = [&](const float* kp, const float* rp, double bound, const std::string& where) {
+        for (int c = 0; c < 3; ++c) {
+            const double e = std::fabs(double(kp[c]) - double(rp[c]));
+            worst = std::max(worst, e);
+            worst_ratio = std::max(worst_ratio, e / bound);
+            if (e > bound && ++over <= 5) bad << "\n  " << where << " channel " << c << ": kernel " << kp[c] << ", reference " << rp[c] << ", bound " << bound;
+        }
+    };
+    for (int y = 0; y < k.height; ++y)
+        for (int x = 0; x < k.width; ++x)
+            check(k.pixel(x, y), r.pixel(x, y), colour_bound(s, rd, rd.camera_ray(x + 0.5, y + 0.5), x, y, ns),
+                  (std::ostringstream() << "(" << x << ", " << y << ")").str());
+    std::ostringstream peaks;
+    for (const Sphere& sp : s.spheres) {
+        Scene one = s;
+        one.camera = one_ray(s.camera.eye, highlight_centre(sp, s.lights[0].position, s.camera.eye), {0, 1, 0});
+        const OneSample o = trace_one(one);
+        const ref::Renderer<double> ro(one);
+        const float kc[3] = {float(o.kernel.r), float(o.kernel.g), float(o.kernel.b)};
+        const float rc[3] = {float(o.reference.r), float(o.reference.g), float(o.reference.b)};
+        const double bound = colour_bound(one, ro, ro.camera_ray(0.5, 0.5), 0, 0, ns);
+        check(kc, rc, bound, sp.material ? "Blinn highlight" : "Phong highlight");
+        peaks << (sp.material ? "; Blinn" : "; Phong") << " peak: kernel " << kc[0] << ", reference " << rc[0] << ", bound " << bound;
+    }
+    EXPECT_EQ(over, 0u) << "ns " << ns << ": channels over their bound:" << bad.str();
+    std::printf("ns %g: largest difference %.3g, worst difference/bound %.3g%s\n", ns, worst, worst_ratio, peaks.str().c_str());
 }
 
 INSTANTIATE_TEST_SUITE_P(Exponents, SpecularExponent, ::testing::Values(0.0, 1.0, 1e4, 1e6), [](const ::testing::TestParamInfo<double>& p) {

@@ -28,7 +28,8 @@ std::string format_causes(const std::map<std::string, int>& causes) {
     return s.empty() ? "-" : s;
 }
 
-CrossCheck cross_check(const Context& ctx, const Scene& scene, const RenderSettings& settings, ProbeOptions probe_options) {
+CrossCheck cross_check(const Context& ctx, const Scene& scene, const RenderSettings& settings, ProbeOptions probe_options,
+                       bool count_fragile) {
     CrossCheck out;
     KernelRenderer kr(ctx, scene, settings);
     auto t = std::chrono::steady_clock::now();
@@ -48,9 +49,12 @@ CrossCheck cross_check(const Context& ctx, const Scene& scene, const RenderSetti
             const float *a = out.kernel.pixel(x, y), *b = out.reference.pixel(x, y);
             double e = 0;
             for (int c = 0; c < 3; ++c) e = std::max(e, std::fabs(double(a[c]) - double(b[c])));
-            if (!(e > 1.0 / 255)) continue;  // NaN pixels count as over
-            ++out.over;
+            const bool over = !(e <= 1.0 / 255);  // NaN pixels count as over
+            if (!over && !count_fragile) continue;
             const Verdict v = probe.pixel(x, y);
+            if (count_fragile) out.fragile_pixels += v.fragile();
+            if (!over) continue;
+            ++out.over;
             ++out.over_causes[cause_name(v.cause)];
             if (!v.fragile()) out.unexplained_pixels.push_back({x, y, values(a, b)});
         }

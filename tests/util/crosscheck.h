@@ -25,6 +25,7 @@ struct CrossCheck {
     ref::RayCounts ref_totals;
     ErrorMetrics metrics;
     std::size_t over = 0;                        // pixels over 1/255
+    std::size_t fragile_pixels = 0;              // pixels with a fragile decision (when counted)
     std::map<std::string, int> over_causes;      // their causes (fragility.h)
     std::vector<Unexplained> unexplained_pixels; // over 1/255 without a fragile decision
     std::size_t differing_items = 0;             // work-items whose ray counts differ
@@ -35,7 +36,10 @@ struct CrossCheck {
 };
 
 // Renders `scene` with a KernelRenderer on `ctx` and with ref::Renderer<double>, and compares.
-CrossCheck cross_check(const Context& ctx, const Scene& scene, const RenderSettings& settings, ProbeOptions probe = {});
+// count_fragile: ask the probe about every pixel, not only those over 1/255 (for the floors of
+// tests/util/flip_floors.h; about a second per 100,000 pixels).
+CrossCheck cross_check(const Context& ctx, const Scene& scene, const RenderSettings& settings, ProbeOptions probe = {},
+                       bool count_fragile = false);
 
 // "cause: n; cause: n"
 std::string format_causes(const std::map<std::string, int>& causes);
