@@ -9,6 +9,7 @@ add_library(luz_test_util STATIC
 
   reference_samples.cpp
   crosscheck.cpp
+  catalogue_agreement.cpp
   bounds.cpp
   rays.cpp
   mutations.cpp

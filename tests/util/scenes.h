@@ -5,6 +5,7 @@
 
 #include "scene/scene.h"
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@ struct CatalogueScene {
     int width = 0;     // 0: the scene's own resolution
     int height = 0;
 };
+inline void PrintTo(const CatalogueScene& s, std::ostream* os) { *os << s.name; }  // GoogleTest's name for it
 
 // scenes/default.json, scenes/seed/*.json (sorted), tests/scenes/spd/*.nff (sorted).
 std::vector<CatalogueScene> catalogue();
