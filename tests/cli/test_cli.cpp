@@ -89,6 +89,51 @@ TEST(Cli, RenderWritesThePngItNames) {
     EXPECT_GT(lit, film.rgb.size() / 2) << "the default scene fills the frame";
 }
 
+// --linear: the PNG holds round(255·clamp(c, 0, 1)) of the film instead of its sRGB encoding.
+TEST(Cli, LinearPngHoldsTheLinearValues) {
+    ASSERT_EQ(luz("render --width 16 --height 12 -o linear.png --linear --quiet").code, 0);
+    ASSERT_EQ(luz("render --width 16 --height 12 -o film.exr --quiet").code, 0);
+    const std::filesystem::path dir = own_test_dir("cli", false);
+    const Image png = read_image((dir / "linear.png").string(), true), film = read_image((dir / "film.exr").string());
+    ASSERT_EQ(png.rgb.size(), film.rgb.size());
+    std::size_t wrong = 0;
+    for (std::size_t i = 0; i < film.rgb.size(); ++i)
+        wrong += std::lround(255.0f * png.rgb[i]) != std::lround(255.0f * std::clamp(film.rgb[i], 0.0f, 1.0f));
+    EXPECT_EQ(wrong, 0u) << "of " << film.rgb.size() << " channel values";
+}
+
+// --dump-kernel: the source the device compiled, headed by the scene and the build options that
+// --verbose prints; --general turns every feature on.
+TEST(Cli, DumpKernelWritesTheSourceWithItsOptions) {
+    for (const bool general : {false, true}) {
+        const LuzRun r = luz("render " + quoted_source("scenes/seed/02-diffuse.json") + " --width 8 --height 6 -o /dev/null --verbose --dump-kernel k.cl" +
+                             (general ? " --general" : ""));
+        ASSERT_EQ(r.code, 0) << r.err;
+        std::ifstream in(own_test_dir("cli", false) / "k.cl");
+        std::string scene_line, options_line;
+        std::getline(in, scene_line);
+        std::getline(in, options_line);
+        EXPECT_NE(scene_line.find("02-diffuse.json"), std::string::npos) << scene_line;
+        const std::string options = options_line.substr(options_line.find(": ") + 2);
+        EXPECT_NE(r.err.find("build options: " + options + "\n"), std::string::npos) << options_line << "\n" << r.err;
+        EXPECT_EQ(options.find("LUZ_HAS_REFRACTION") != std::string::npos, general) << options;
+        EXPECT_NE(options.find("LUZ_HAS_CONES=1"), std::string::npos) << options;
+        const std::string source((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        EXPECT_NE(source.find("__kernel void luz_render"), std::string::npos);
+    }
+}
+
+// --engine reference --threads N: the image does not depend on the number of threads.
+TEST(Cli, ReferenceThreadsChangeNothing) {
+    for (const char* t : {"1", "3"})
+        ASSERT_EQ(luz("render " + quoted_source("scenes/seed/07-mirror.json") + " --width 40 --height 30 --engine reference --quiet --threads " + t +
+                      " -o t" + t + ".exr")
+                      .code,
+                  0);
+    const std::filesystem::path dir = own_test_dir("cli", false);
+    EXPECT_EQ(read_image((dir / "t1.exr").string()).rgb, read_image((dir / "t3.exr").string()).rgb);
+}
+
 // A user error: exit 1 and one line on stderr that says what is wrong.
 struct UserErrorCase {
     const char* name;
