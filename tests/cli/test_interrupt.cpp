@@ -4,9 +4,10 @@
 // second SIGINT within a second of the first is ignored (one Ctrl-C can arrive twice); one
 // after that ends the process at once, by SIGINT.
 //
-// The scene is made slow on purpose (256 samples a pixel, a 32-sample area light: about a second
-// a tile on this 2-core machine when idle, more when loaded), so that the tiles still in flight
-// after the first signal outlast the grace period whatever the machine's load.
+// The scene is slow on purpose: 256 samples a pixel and an area light of 4 points (a quarter of a
+// second a tile on this 2-core machine when idle), or of 32 points for the test that needs the
+// tiles still in flight after the first signal (three or four of them, at about a second each)
+// to outlast the one-second grace period whatever the machine's load.
 #include "terminal_process.h"
 #include "util/test_dir.h"
 
@@ -21,6 +22,7 @@
 #include <cstdio>
 #include <fstream>
 #include <regex>
+#include <string>
 #include <thread>
 
 namespace luz::test {
@@ -29,14 +31,19 @@ namespace {
 constexpr int kWidth = 640, kHeight = 256;
 constexpr int kTile = 64;  // the CPU tile edge (host/render/renderer.cpp, tile_edge)
 
-const char* const kSlowScene = R"({
+// 256 samples a pixel, lit by an area light of `light_samples` points; ambient light everywhere,
+// so that every rendered pixel is lit.
+std::string scene_json(int light_samples) {
+    return R"({
   "camera": {"eye": [0, 3, 3], "look_at": [0, 0, 0], "fov": 40, "width": 640, "height": 256, "sampling": {"stratified": 16}},
   "background": [0.2, 0.3, 0.5], "ambient": 0.2,
   "materials": {"floor": {"ka": 0.5, "kd": 0.6}, "ball": {"ka": 0.3, "kd": 0.5, "ks": 0.4, "ns": 40}},
-  "lights": [{"type": "rectangle", "corner": [-1, 3, -1], "edge_u": [2, 0, 0], "edge_v": [0, 0, 2], "samples": 32}],
+  "lights": [{"type": "rectangle", "corner": [-1, 3, -1], "edge_u": [2, 0, 0], "edge_v": [0, 0, 2], "samples": )" +
+           std::to_string(light_samples) + R"(}],
   "objects": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0], "material": "floor"},
               {"type": "sphere", "centre": [0, 0.6, 0], "radius": 0.6, "material": "ball"}]
 })";
+}
 
 // The last "N/M tiles" of the progress bar, or -1.
 long tiles_shown(const std::string& terminal) {
@@ -53,12 +60,12 @@ struct Interrupted {
     long tiles_before_signal = -1;
 };
 
-// Starts the slow render into dir/out.png and returns once its progress bar shows a finished
-// tile (the kernels' first build for this feature set may take a while on a loaded machine).
-Interrupted start_and_wait_for_a_tile() {
+// Starts the render into dir/out.png and returns once its progress bar shows a finished tile
+// (the kernels' first build for this feature set may take a while on a loaded machine).
+Interrupted start_and_wait_for_a_tile(int light_samples) {
     Interrupted r;
     r.dir = own_test_dir("cli", true);
-    std::ofstream(r.dir / "slow.json") << kSlowScene;
+    std::ofstream(r.dir / "slow.json") << scene_json(light_samples);
     r.luz = std::make_unique<TerminalProcess>(LUZ_BINARY, std::vector<std::string>{"render", "slow.json", "--device", "cpu", "-o", "out.png"},
                                               r.dir.string(), std::vector<std::string>{"LUZ_CACHE_DIR=" LUZ_TEST_OUTPUT_DIR "/kernel-cache"});
     const bool shown = r.luz->read_until([](const std::string& t) { return tiles_shown(t) >= 1; }, 300.0);
@@ -95,7 +102,7 @@ void expect_finished_tiles_and_black(const Interrupted& r) {
 }
 
 TEST(Interrupt, FirstSigintWritesTheFinishedTilesAndExits130) {
-    Interrupted r = start_and_wait_for_a_tile();
+    Interrupted r = start_and_wait_for_a_tile(4);
     ASSERT_TRUE(r.luz->signal(SIGINT)) << "the render ended before the signal: make the scene slower";
     const int status = r.luz->wait(300.0);
     ASSERT_TRUE(WIFEXITED(status)) << "ended by signal " << WTERMSIG(status) << "\n" << r.luz->terminal();
@@ -104,7 +111,7 @@ TEST(Interrupt, FirstSigintWritesTheFinishedTilesAndExits130) {
 }
 
 TEST(Interrupt, SecondSigintWithinTheGracePeriodIsIgnored) {
-    Interrupted r = start_and_wait_for_a_tile();
+    Interrupted r = start_and_wait_for_a_tile(4);
     ASSERT_TRUE(r.luz->signal(SIGINT));
     // Apart enough that the two are delivered as two signals, well inside the second of grace.
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
@@ -117,7 +124,7 @@ TEST(Interrupt, SecondSigintWithinTheGracePeriodIsIgnored) {
 }
 
 TEST(Interrupt, SecondSigintAfterTheGracePeriodEndsTheProcess) {
-    Interrupted r = start_and_wait_for_a_tile();
+    Interrupted r = start_and_wait_for_a_tile(32);
     ASSERT_TRUE(r.luz->signal(SIGINT));
     std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // the grace period is one second
     ASSERT_TRUE(r.luz->signal(SIGINT)) << "the tiles in flight finished within 1.5 s: make the scene slower\n" << r.luz->terminal();
