@@ -54,6 +54,8 @@ std::vector<std::string> tokens(const std::string& text) {
     return out;
 }
 
+bool is_identifier(const std::string& token) { return std::isalpha(static_cast<unsigned char>(token[0])) || token[0] == '_'; }
+
 // The index just past the bracket that closes the one at `open` (`(` or `{`).
 std::size_t past_closing(const std::vector<std::string>& t, std::size_t open) {
     const std::string o = t[open], c = o == "(" ? ")" : "}";
@@ -129,7 +131,7 @@ private:
             if (i_ < end_ && t_[i_] != "&&" && t_[i_] != "||") return unknown_operand();
             return v;
         }
-        if (i_ < end_ && std::isdigit(static_cast<unsigned char>(t_[i_][0])) && i_ + 1 <= end_ &&
+        if (i_ < end_ && std::isdigit(static_cast<unsigned char>(t_[i_][0])) &&
             (i_ + 1 == end_ || t_[i_ + 1] == "&&" || t_[i_ + 1] == "||"))
             return std::strtol(t_[i_++].c_str(), nullptr, 0) != 0 ? 1 : 0;
         return unknown_operand();
@@ -157,7 +159,7 @@ void collect_calls(const std::vector<std::string>& t, std::size_t begin, std::si
             i = else_end;
             continue;
         }
-        if ((std::isalpha(static_cast<unsigned char>(t[i][0])) || t[i][0] == '_') && i + 1 < end && t[i + 1] == "(") calls.insert(t[i]);
+        if (is_identifier(t[i]) && i + 1 < end && t[i + 1] == "(") calls.insert(t[i]);
         ++i;
     }
 }
@@ -196,7 +198,7 @@ std::set<std::string> reachable_functions(const std::string& preprocessed, const
             i = past_closing(t, i);
             continue;
         }
-        if (i + 1 < t.size() && t[i + 1] == "(" && (std::isalpha(static_cast<unsigned char>(t[i][0])) || t[i][0] == '_')) {
+        if (i + 1 < t.size() && t[i + 1] == "(" && is_identifier(t[i])) {
             const std::size_t params_end = past_closing(t, i + 1);
             if (params_end < t.size() && t[params_end] == "{") {
                 const std::size_t body_end = past_closing(t, params_end);

@@ -3,7 +3,8 @@
 //     sphere: both hit, t within the derived bound of the exact value (tests/util/bounds.h), the
 //     reference to 1e-12 of it;
 //   - rays with NaN or Inf components terminate: closest and any hit report nothing, shading a
-//     miss gives the (finite) background, the reference's trace() returns black and counts them.
+//     miss gives the (finite) background, the reference's trace() returns black and counts them;
+//   - a sphere whose squares overflow float: a finite film, and (a known failure) the image.
 #include "hard_support.h"
 
 #include "util/bounds.h"

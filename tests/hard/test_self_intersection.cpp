@@ -8,7 +8,10 @@
 //   - The same shadow mask as the reference: a scene of spheres resting on a floor, a mesh and a
 //     box lit by a point light, rendered by both engines; every pixel lit in one and dark in the
 //     other must be explained by a geometric decision within the float band — not by the
-//     kernels' offset (the probe is told not to excuse it), so acne and light leaks fail.
+//     kernels' offset (the probe is told not to excuse it), so acne and light leaks fail — and
+//     their number stay under the floors of tests/util/flip_floors.h. With a fixed offset of
+//     1e-5 instead, the acne and leaks docs/bench.md documents.
+//   - luz_report's offset scene: no more shadow-mask flips than float precision alone makes.
 //   - Watertightness: 10^6 rays from inside a closed tetrahedron and a subdivided icosahedron,
 //     aimed at their vertices and along their shared edges: zero escapes, on both engines.
 #include "../crosscheck/stage_scenes.h"
@@ -259,7 +262,7 @@ TEST_P(SelfIntersection, FixedOffsetHasTheDocumentedAcne) {
     if (sc.scale == 1 && sc.shift == 0) {
         EXPECT_EQ(m.unexplained(), 0u) << "at scale 1 a fixed 1e-5 is as good as the robust offset:" << m.first;
     } else if (sc.scale < 1) {
-        EXPECT_GT(m.leaks, 0u) << sc.name << ": 1e-5 is a tenth of the objects here";
+        EXPECT_GT(m.leaks, 0u) << sc.name << ": 1e-5 is a tenth to a half of the objects here";
     } else {
         EXPECT_GT(m.acne, 0u) << sc.name << ": 1e-5 is below the hit points' own float error here";
     }
