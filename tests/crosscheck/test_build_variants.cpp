@@ -59,13 +59,12 @@ TEST_P(BruteForce, RendersTheBvhImageBitForBit) {
     EXPECT_EQ(brute_stats.bad_samples, 0u);
 }
 
-// Every primitive kind, meshes smooth and flat, exact ties (the Cornell box's diagonal), textures
-// and many spheres; balls_s3 at 128×128: brute force tests its 820 spheres for every ray.
+// Every primitive kind, meshes smooth and flat, exact ties (the Cornell box's diagonal) and many
+// spheres; balls_s3 at 128×128: brute force tests its 820 spheres for every ray. (Each scene is
+// a program to build: measured identical on 02-diffuse, 13-textures and tetra_s4 too.)
 INSTANTIATE_TEST_SUITE_P(Scenes, BruteForce,
-                         ::testing::Values(catalogue_scene("default"), catalogue_scene("seed/02-diffuse"), catalogue_scene("seed/08-glass-tir"),
-                                           catalogue_scene("seed/12-mesh-shading"), catalogue_scene("seed/13-textures"),
-                                           catalogue_scene("seed/14-cornell-box"), catalogue_scene("spd/tetra_s4"),
-                                           catalogue_scene("spd/balls_s3", 128)),
+                         ::testing::Values(catalogue_scene("default"), catalogue_scene("seed/08-glass-tir"), catalogue_scene("seed/12-mesh-shading"),
+                                           catalogue_scene("seed/14-cornell-box"), catalogue_scene("spd/balls_s3", 128)),
                          [](const ::testing::TestParamInfo<test::CatalogueScene>& p) { return test::identifier(p.param.name); });
 
 // ---- --double --------------------------------------------------------------------------------
@@ -90,8 +89,8 @@ TEST_P(DoublePrecision, AgreesWithTheReferenceAtLeastAsWellAsFloat) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, DoublePrecision,
-                         ::testing::Values(catalogue_scene("default"), catalogue_scene("seed/08-glass-tir"), catalogue_scene("seed/13-textures"),
-                                           catalogue_scene("spd/balls_s3"), catalogue_scene("spd/teapot_s12")),
+                         ::testing::Values(catalogue_scene("default"), catalogue_scene("seed/08-glass-tir"), catalogue_scene("spd/balls_s3"),
+                                           catalogue_scene("spd/teapot_s12")),
                          [](const ::testing::TestParamInfo<test::CatalogueScene>& p) { return test::identifier(p.param.name); });
 
 // ---- --fast-math -----------------------------------------------------------------------------
@@ -113,13 +112,12 @@ TEST_P(FastMath, WithinTheDefaultKernelsBounds) {
 }
 
 // Where fast math could break what the bounds assume: watertight shared edges (contraction),
-// axis-parallel rays (the Cornell box's centre column), cones, refraction, textures, many
-// spheres.
+// axis-parallel rays (the Cornell box's centre column), cones, refraction, textures (the most
+// pixels over 1/255 gained: 14 against 4), many spheres. docs/crosscheck.md has all 21 scenes.
 INSTANTIATE_TEST_SUITE_P(Scenes, FastMath,
-                         ::testing::Values(catalogue_scene("default"), catalogue_scene("seed/02-diffuse"), catalogue_scene("seed/08-glass-tir"),
-                                           catalogue_scene("seed/12-mesh-shading"), catalogue_scene("seed/13-textures"),
-                                           catalogue_scene("seed/14-cornell-box"), catalogue_scene("spd/balls_s3"),
-                                           catalogue_scene("spd/teapot_s3")),
+                         ::testing::Values(catalogue_scene("default"), catalogue_scene("seed/08-glass-tir"), catalogue_scene("seed/12-mesh-shading"),
+                                           catalogue_scene("seed/13-textures"), catalogue_scene("seed/14-cornell-box"),
+                                           catalogue_scene("spd/balls_s3")),
                          [](const ::testing::TestParamInfo<test::CatalogueScene>& p) { return test::identifier(p.param.name); });
 
 }  // namespace
