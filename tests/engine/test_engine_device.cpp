@@ -5,11 +5,18 @@
 #include "cl/launch.h"
 #include "render/renderer.h"
 #include "scene/load.h"
+#include "util/test_dir.h"
+
+#include "kernel_reachability.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstring>
+#include <map>
+#include <set>
+#include <vector>
 
 namespace luz {
 namespace {
@@ -97,33 +104,151 @@ TEST(EngineDevice, GeneralKernelRendersTheSameImage) {
     EXPECT_EQ(s1.rays.reflected, s2.rays.reflected);
 }
 
+// Ctrl-C's flag, set from the tile hook once the first tile has finished: the tiles in flight
+// then finish and no other starts. The tiles done are the first ones in raster order, each
+// exactly as an uninterrupted render makes it; every other pixel is black.
 TEST(EngineDevice, CancelStopsBetweenTilesAndSaysSo) {
     const Scene scene = small_default_scene();
-    std::atomic<bool> cancel{true};
+    constexpr int kTile = 8;
+    std::atomic<bool> cancel{false};
     RenderSettings s = quiet_settings();
-    s.tile = 8;
+    s.tile = kTile;
     s.cancel = &cancel;
+    std::vector<std::size_t> calls;
+    s.on_tile_done = [&](std::size_t done, std::size_t total) {
+        calls.push_back(done);
+        EXPECT_GT(total, 0u);
+        cancel.store(true);
+    };
+    KernelRenderer r(pocl(), scene, s);
     KernelRenderStats stats;
-    const Image image = KernelRenderer(pocl(), scene, s).render(&stats);
+    const Image image = r.render(&stats);
     EXPECT_TRUE(stats.cancelled);
+    EXPECT_GT(stats.tiles_done, 0u);
     EXPECT_LT(stats.tiles_done, stats.tiles_total);
-    EXPECT_EQ(image.width, scene.camera.width) << "an interrupted render still returns the whole film";
-    EXPECT_EQ(stats.tiles_done, 0u);
-    EXPECT_TRUE(std::all_of(image.rgb.begin(), image.rgb.end(), [](float v) { return v == 0.0f; }))
-        << "no tile was rendered, so no pixel may hold anything but black";
+    EXPECT_EQ(calls.size(), stats.tiles_done) << "one call per finished tile";
+
+    cancel.store(false);
+    s.on_tile_done = nullptr;
+    KernelRenderStats full_stats;
+    const Image full = KernelRenderer(pocl(), scene, s).render(&full_stats);
+    ASSERT_FALSE(full_stats.cancelled);
+    ASSERT_EQ(image.width, full.width) << "an interrupted render still returns the whole film";
+    ASSERT_EQ(image.height, full.height);
+    const int tiles_per_row = (scene.camera.width + kTile - 1) / kTile;
+    std::size_t rendered_pixels = 0, wrong = 0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            const std::size_t tile = static_cast<std::size_t>(y / kTile * tiles_per_row + x / kTile);
+            const bool done = tile < stats.tiles_done;
+            rendered_pixels += done;
+            for (int c = 0; c < 3; ++c) {
+                const float want = done ? full.pixel(x, y)[c] : 0.0f;
+                if (image.pixel(x, y)[c] != want && ++wrong <= 5)
+                    ADD_FAILURE() << "pixel (" << x << ", " << y << ") channel " << c << ": " << image.pixel(x, y)[c] << ", expected "
+                                  << want << (done ? " (a finished tile)" : " (black: not rendered)");
+            }
+        }
+    EXPECT_EQ(wrong, 0u);
+    // The ray counts are those of the finished tiles only.
+    const std::uint64_t eye_per_pixel = full_stats.rays.eye / (static_cast<std::uint64_t>(full.width) * full.height);
+    EXPECT_EQ(stats.rays.eye, rendered_pixels * eye_per_pixel);
+    EXPECT_LT(stats.rays.total(), full_stats.rays.total());
 }
 
+// The tile hook of an uninterrupted render: once per tile, counting up to the total.
+TEST(EngineDevice, TileHookSeesEveryTile) {
+    RenderSettings s = quiet_settings();
+    s.tile = 16;
+    std::vector<std::size_t> calls;
+    std::size_t total_seen = 0;
+    s.on_tile_done = [&](std::size_t done, std::size_t total) {
+        calls.push_back(done);
+        total_seen = total;
+    };
+    KernelRenderStats stats;
+    KernelRenderer(pocl(), small_default_scene(), s).render(&stats);
+    ASSERT_EQ(calls.size(), stats.tiles_total);
+    EXPECT_EQ(total_seen, stats.tiles_total);
+    for (std::size_t i = 0; i < calls.size(); ++i) EXPECT_EQ(calls[i], i + 1);
+}
+
+// A diffuse-only scene (spheres and a plane, point lights, no texture): the program built for
+// it has no path from the render kernel to refraction, texture or cone code, in the source the
+// device compiled, preprocessed with the program's own options. The general program (every
+// feature) reaches all of them, so the check can fail.
 TEST(EngineDevice, SpecialisationCompilesOutWhatTheSceneLacks) {
-    Scene scene = small_default_scene();
-    const std::string full = KernelRenderer(pocl(), scene, quiet_settings()).program().options;
-    EXPECT_NE(full.find("LUZ_HAS_REFRACTION=1"), std::string::npos);
-    for (Material& m : scene.materials) {
-        m.transparency = Transparency::None;
-        m.kt = 0.0;
-    }
-    const std::string opaque = KernelRenderer(pocl(), scene, quiet_settings()).program().options;
-    EXPECT_EQ(opaque.find("LUZ_HAS_REFRACTION"), std::string::npos);
-    EXPECT_EQ(opaque.find("LUZ_HAS_TRANSPARENT_SHADOWS"), std::string::npos);
+    Scene scene;
+    scene.camera.width = 16;
+    scene.camera.height = 12;
+    scene.materials.push_back(Material{});  // the default: diffuse grey
+    scene.spheres.push_back(Sphere{{0, 0, 0}, 1.0, 0});
+    Plane floor;
+    floor.point = {0, -1, 0};
+    floor.normal = {0, 1, 0};
+    floor.u_axis = {1, 0, 0};
+    floor.v_axis = {0, 0, -1};
+    scene.planes.push_back(floor);
+    Light light;
+    light.position = {3, 5, 4};
+    scene.lights.push_back(light);
+    validate_scene(scene);
+    const std::string scratch = test::own_test_dir("engine-device", true).string();
+    const std::map<std::string, std::vector<std::string>> features = {
+        {"refraction", {"refract_direction"}},
+        {"textures", {"texture_lookup", "texel"}},
+        {"cones", {"cone_intersect", "cone_surface", "cone_frame"}},
+    };
+    auto reached_by_render = [&](bool specialise) {
+        RenderSettings s = quiet_settings();
+        s.kernel.specialise = specialise;
+        const KernelRenderer r(pocl(), scene, s);
+        const DeviceProgram& p = r.program();
+        return test::reachable_functions(test::preprocess_kernel(p.source, p.options, scratch), "luz_render");
+    };
+    const std::set<std::string> specialised = reached_by_render(true), general = reached_by_render(false);
+    std::string reached;
+    for (const std::string& f : specialised) reached += " " + f;
+    EXPECT_TRUE(specialised.count("shade_local") && specialised.count("sphere4_intersect")) << "the analysis follows the calls:" << reached;
+    for (const auto& [feature, functions] : features)
+        for (const std::string& f : functions) {
+            EXPECT_EQ(specialised.count(f), 0u) << f << " (" << feature << ") is reachable in the diffuse-only program";
+            EXPECT_EQ(general.count(f), 1u) << f << " (" << feature << ") is not reachable even in the general program";
+        }
+}
+
+// The analysis itself, on a source whose answer is known: the branches a false (or true)
+// constant condition rules out are not followed, everything else is.
+TEST(KernelReachability, FollowsCallsButNotConstantFalseBranches) {
+    const std::string source = R"(
+        #define HAS_A 0
+        #define HAS_B 1
+        struct S { int x; };
+        inline int gated_out(void) { return 1; }
+        inline int kept(void) { return 2; }
+        inline int in_else(void) { return 3; }
+        inline int dead_else(void) { return 4; }
+        inline int unknown_else(void) { return 8; }
+        inline int unused(void) { return 5; }
+        inline int in_condition(void) { return 6; }
+        #if HAS_A
+        inline int removed(void) { return 7; }
+        #endif
+        inline int helper(int v) {
+            if (HAS_A && v > 0) return gated_out();
+            if (!HAS_B) { gated_out(); } else { v += in_else(); }
+            if ((HAS_A || HAS_B) && in_condition()) v += kept(); else v += unknown_else();
+            if (HAS_B || v) v++; else dead_else();
+        #if HAS_A
+            v += removed();
+        #endif
+            return v;
+        }
+        __kernel void entry(__global int* out) { out[0] = helper(out[0]); }
+    )";
+    const std::string scratch = test::own_test_dir("engine-device", true).string();
+    const std::set<std::string> got = test::reachable_functions(test::preprocess_kernel(source, "-DUNUSED=1", scratch), "entry");
+    EXPECT_EQ(got, (std::set<std::string>{"entry", "helper", "in_else", "in_condition", "kept", "unknown_else"}));
 }
 
 }  // namespace
