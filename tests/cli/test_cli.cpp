@@ -2,11 +2,15 @@
 // codes with one-line messages) and what a user meets on bad options.
 #include "util/luz_cli.h"
 #include "util/scenes.h"
+#include "util/test_dir.h"
+
+#include "image/image_io.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -61,11 +65,73 @@ TEST(Cli, ReferenceEngineCountsTheSameEyeRays) {
     EXPECT_EQ(j.at("rays").at("eye").get<long>(), 40L * 30L);
 }
 
+// The PNG holds the film that the same render writes as linear float EXR, sRGB-encoded and
+// rounded to 8 bits (image_io.h), at the size asked for.
 TEST(Cli, RenderWritesThePngItNames) {
-    const LuzRun r = luz("render --width 32 --height 24 -o small.png");
-    ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_NE(r.err.find("wrote small.png"), std::string::npos) << r.err;
-    EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(LUZ_TEST_OUTPUT_DIR) / "cli" / "Cli.RenderWritesThePngItNames" / "small.png"));
+    const LuzRun png = luz("render --width 32 --height 24 -o small.png");
+    ASSERT_EQ(png.code, 0) << png.err;
+    EXPECT_NE(png.err.find("wrote small.png"), std::string::npos) << png.err;
+    const LuzRun exr = luz("render --width 32 --height 24 -o small.exr --quiet");
+    ASSERT_EQ(exr.code, 0) << exr.err;
+    const std::filesystem::path dir = own_test_dir("cli", false);
+    const Image encoded = read_image((dir / "small.png").string(), true);
+    const Image film = read_image((dir / "small.exr").string());
+    ASSERT_EQ(encoded.width, 32);
+    ASSERT_EQ(encoded.height, 24);
+    ASSERT_EQ(film.rgb.size(), encoded.rgb.size());
+    std::size_t wrong = 0, lit = 0;
+    for (std::size_t i = 0; i < film.rgb.size(); ++i) {
+        const long byte = std::lround(255.0f * encoded.rgb[i]);
+        wrong += byte != std::lround(255.0f * srgb_encode(std::clamp(film.rgb[i], 0.0f, 1.0f)));
+        lit += byte > 0;
+    }
+    EXPECT_EQ(wrong, 0u) << "of " << film.rgb.size() << " channel values";
+    EXPECT_GT(lit, film.rgb.size() / 2) << "the default scene fills the frame";
+}
+
+// --linear: the PNG holds round(255·clamp(c, 0, 1)) of the film instead of its sRGB encoding.
+TEST(Cli, LinearPngHoldsTheLinearValues) {
+    ASSERT_EQ(luz("render --width 16 --height 12 -o linear.png --linear --quiet").code, 0);
+    ASSERT_EQ(luz("render --width 16 --height 12 -o film.exr --quiet").code, 0);
+    const std::filesystem::path dir = own_test_dir("cli", false);
+    const Image png = read_image((dir / "linear.png").string(), true), film = read_image((dir / "film.exr").string());
+    ASSERT_EQ(png.rgb.size(), film.rgb.size());
+    std::size_t wrong = 0;
+    for (std::size_t i = 0; i < film.rgb.size(); ++i)
+        wrong += std::lround(255.0f * png.rgb[i]) != std::lround(255.0f * std::clamp(film.rgb[i], 0.0f, 1.0f));
+    EXPECT_EQ(wrong, 0u) << "of " << film.rgb.size() << " channel values";
+}
+
+// --dump-kernel: the source the device compiled, headed by the scene and the build options that
+// --verbose prints; --general turns every feature on.
+TEST(Cli, DumpKernelWritesTheSourceWithItsOptions) {
+    for (const bool general : {false, true}) {
+        const LuzRun r = luz("render " + quoted_source("scenes/seed/02-diffuse.json") + " --width 8 --height 6 -o /dev/null --verbose --dump-kernel k.cl" +
+                             (general ? " --general" : ""));
+        ASSERT_EQ(r.code, 0) << r.err;
+        std::ifstream in(own_test_dir("cli", false) / "k.cl");
+        std::string scene_line, options_line;
+        std::getline(in, scene_line);
+        std::getline(in, options_line);
+        EXPECT_NE(scene_line.find("02-diffuse.json"), std::string::npos) << scene_line;
+        const std::string options = options_line.substr(options_line.find(": ") + 2);
+        EXPECT_NE(r.err.find("build options: " + options + "\n"), std::string::npos) << options_line << "\n" << r.err;
+        EXPECT_EQ(options.find("LUZ_HAS_REFRACTION") != std::string::npos, general) << options;
+        EXPECT_NE(options.find("LUZ_HAS_CONES=1"), std::string::npos) << options;
+        const std::string source((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        EXPECT_NE(source.find("__kernel void luz_render"), std::string::npos);
+    }
+}
+
+// --engine reference --threads N: the image does not depend on the number of threads.
+TEST(Cli, ReferenceThreadsChangeNothing) {
+    for (const char* t : {"1", "3"})
+        ASSERT_EQ(luz("render " + quoted_source("scenes/seed/07-mirror.json") + " --width 40 --height 30 --engine reference --quiet --threads " + t +
+                      " -o t" + t + ".exr")
+                      .code,
+                  0);
+    const std::filesystem::path dir = own_test_dir("cli", false);
+    EXPECT_EQ(read_image((dir / "t1.exr").string()).rgb, read_image((dir / "t3.exr").string()).rgb);
 }
 
 // A user error: exit 1 and one line on stderr that says what is wrong.
@@ -104,7 +170,7 @@ INSTANTIATE_TEST_SUITE_P(
 // error (the #line markers of the embedded fragments survive LUZ_KERNEL_DIR).
 TEST(Cli, BrokenKernelPrintsTheBuildLogWithFileAndLine) {
     namespace fs = std::filesystem;
-    const fs::path dir = fs::path(LUZ_TEST_OUTPUT_DIR) / "cli" / "broken-kernels";
+    const fs::path dir = own_test_dir("cli", false) / "broken-kernels";
     fs::remove_all(dir);
     fs::copy(source_path("kernels"), dir, fs::copy_options::recursive);
     {

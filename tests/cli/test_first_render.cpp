@@ -4,7 +4,7 @@
 // has a binary cache of its own (PoCL's cache stays the shared one, so builds are mostly its hits).
 #include "util/luz_cli.h"
 #include "util/scenes.h"
-#include "util/test_folder.h"
+#include "util/test_dir.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -51,7 +51,7 @@ std::vector<std::string> processes_with(const std::string& entry) {
 class FirstRender : public ::testing::Test {
 protected:
     void SetUp() override {
-        cache = fresh_test_folder("first-render");
+        cache = own_test_dir("first-render", true);
         env = "LUZ_CACHE_DIR=" + quoted(cache.string()) + " LUZ_WAIT_FOR_KERNELS=0";
     }
     // Waits for this cache's builders (a cold build on a loaded machine takes minutes; normally

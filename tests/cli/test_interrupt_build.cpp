@@ -116,7 +116,8 @@ TEST(CliInterrupt, CtrlCDuringAColdKernelBuildLeavesAtOnceAndKeepsTheOutputFile)
     // Empty caches: the build compiles from source in PoCL (10 s and more on this machine; at
     // least a second anywhere), so the signal below lands inside it.
     Child luz({"render", source_path("scenes/seed/02-diffuse.json"), "-o", output.string(), "--verbose"},
-              {"LUZ_CACHE_DIR=" + (dir / "luz-cache").string(), "POCL_CACHE_DIR=" + (dir / "pocl-cache").string()});
+              {"LUZ_CACHE_DIR=" + (dir / "luz-cache").string(), "POCL_CACHE_DIR=" + (dir / "pocl-cache").string(),
+               "LUZ_WAIT_FOR_KERNELS=1"});
     ASSERT_GT(luz.pid, 0);
     ASSERT_TRUE(luz.wait_for_line("preparing the device (BVH, upload, kernel build) ...", std::chrono::seconds(60)))
         << luz.err_text;

@@ -1,6 +1,7 @@
 // `luz render -o FILE` as a user meets it: the bit depth asked for lands in the file, and a
 // depth the format cannot hold is a one-line error before anything is rendered.
 #include "util/luz_cli.h"
+#include "util/test_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -21,7 +22,7 @@ std::string bytes_of(const std::filesystem::path& p) {
 TEST(CliOutputImage, BitDepthSixteenWritesA16BitRgbPng) {
     const LuzRun r = luz("render --width 16 --height 12 --bit-depth 16 -o deep.png --quiet");
     ASSERT_EQ(r.code, 0) << r.err;
-    const std::string png = bytes_of(run_folder() / "deep.png");
+    const std::string png = bytes_of(own_test_dir("cli", false) / "deep.png");
     ASSERT_GT(png.size(), 26u);
     EXPECT_EQ(png.substr(1, 3), "PNG");
     EXPECT_EQ(static_cast<int>(png[24]), 16);
@@ -29,11 +30,11 @@ TEST(CliOutputImage, BitDepthSixteenWritesA16BitRgbPng) {
 }
 
 TEST(CliOutputImage, ABitDepthThePngCannotHoldIsAnErrorBeforeTheRender) {
-    std::filesystem::remove(run_folder() / "deep.png");
+    std::filesystem::remove(own_test_dir("cli", false) / "deep.png");
     const LuzRun r = luz("render --width 16 --height 12 --bit-depth 32 -o deep.png");
     EXPECT_EQ(r.code, 1);
     EXPECT_EQ(r.err, "luz: deep.png: PNG holds 8 or 16 bits per sample, not 32\n");
-    EXPECT_FALSE(std::filesystem::exists(run_folder() / "deep.png"));
+    EXPECT_FALSE(std::filesystem::exists(own_test_dir("cli", false) / "deep.png"));
 }
 
 TEST(CliOutputImage, OnlyEightSixteenAndThirtyTwoAreBitDepths) {

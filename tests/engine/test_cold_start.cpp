@@ -5,7 +5,7 @@
 #include "render/renderer.h"
 #include "scene/load.h"
 #include "util/error.h"
-#include "util/test_folder.h"
+#include "util/test_dir.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -26,7 +26,7 @@ const Context& pocl() {
 
 // A fresh, empty binary cache for the running test (PoCL's own cache stays warm: these builds
 // are usually its hits).
-std::string fresh_cache() { return test::fresh_test_folder("cold-start").string(); }
+std::string fresh_cache() { return test::own_test_dir("cold-start", true).string(); }
 
 RenderSettings settings_with_cache(const std::string& dir) {
     RenderSettings s;

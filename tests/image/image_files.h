@@ -1,9 +1,9 @@
 // What the image tests share: films with the values that matter to an encoder, and file bytes.
-// Each test writes into fresh_test_folder("image").
+// Each test writes into own_test_dir("image", true).
 #pragma once
 
 #include "image/image.h"
-#include "util/test_folder.h"
+#include "util/test_dir.h"
 
 #include <filesystem>
 #include <string>
