@@ -9,6 +9,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -58,9 +62,23 @@ protected:
     // PoCL's cache makes it seconds), then checks that none is left.
     void TearDown() override { EXPECT_TRUE(no_builder_left()) << "builders still running: " << running(); }
 
+    // A builder holds the flock of its entry's .building file until it exits: a lock held is a
+    // builder at work, even in the moment when /proc does not show it (its exec under way).
+    bool lock_held() {
+        std::error_code ec;
+        for (const auto& e : fs::directory_iterator(cache, ec)) {
+            if (e.path().extension() != ".building") continue;
+            const int fd = ::open(e.path().c_str(), O_RDONLY | O_CLOEXEC);
+            if (fd < 0) continue;  // removed since: its builder has finished
+            const bool held = ::flock(fd, LOCK_EX | LOCK_NB) != 0;
+            ::close(fd);
+            if (held) return true;
+        }
+        return false;
+    }
     bool no_builder_left() {
         const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(20);
-        while (!processes_with("LUZ_CACHE_DIR=" + cache.string()).empty()) {
+        while (lock_held() || !processes_with("LUZ_CACHE_DIR=" + cache.string()).empty()) {
             if (std::chrono::steady_clock::now() > deadline) return false;
             std::this_thread::sleep_for(std::chrono::milliseconds(100));
         }
