@@ -5,14 +5,15 @@
 // scene.h's table by the host's device_material), the depth limit, the weight cut-off, total
 // internal reflection folding the transmitted weight into the mirror ray, and spawned rays
 // offset off the surface by Wächter and Binder's integer-ULP rule on the magnitude the hit was
-// computed from (the rule kernels/geom/offset.h states, written again here so the comparison
-// does not compile the kernels' code). Intersection is Embree's: triangles and spheres
+// computed from (kernels/geom/offset.h itself, through support/float_offset.h, with the
+// magnitudes per kind of kernels/stages/surface.h). Intersection is Embree's: triangles and spheres
 // (RTC_GEOMETRY_TYPE_SPHERE_POINT) natively, cones as user geometry, infinite planes tested
 // outside Embree as Luz tests them outside its BVH.
 #pragma once
 
 #include "scene/scene.h"
 #include "shared/types.h"
+#include "geom/cone.h"  // kernels/: cone_surface, compiled as C++
 #include "support/float_offset.h"
 
 #include <embree3/rtcore.h>
@@ -193,13 +194,7 @@ struct Surface {
     float b1 = 0.0f, b2 = 0.0f;
 };
 
-inline v3 cone_normal(const ConeData& c, v3 p) {
-    const v3 w = p - c.base;
-    const float s = glm::dot(w, c.axis);
-    const v3 radial = w - c.axis * s;
-    const float r = c.r0 + c.k * s;
-    return safe_normalize(radial - c.axis * (r * c.k));
-}
+inline float3 to_float3(v3 v) { return make_float3(v.x, v.y, v.z); }
 
 inline Surface surface_at(const World& w, v3 o, v3 d, const THit& h) {
     Surface sf;
@@ -213,7 +208,7 @@ inline Surface surface_at(const World& w, v3 o, v3 d, const THit& h) {
         const SphereData& s = w.spheres[static_cast<std::size_t>(h.index)];
         n = safe_normalize(o + d * h.t - s.centre);  // re-projected, as Luz does
         sf.p = s.centre + n * s.radius;
-        sf.mag = glm::abs(s.centre) + v3(s.radius);
+        sf.mag = sphere_offset_mag(s.centre, s.radius);
         ns = n;
         sf.material = s.material;
         break;
@@ -222,7 +217,7 @@ inline Surface surface_at(const World& w, v3 o, v3 d, const THit& h) {
         const TriangleData& t = w.triangles[static_cast<std::size_t>(h.index)];
         const float b0 = 1.0f - h.u - h.v;
         sf.p = t.p0 * b0 + t.p1 * h.u + t.p2 * h.v;
-        sf.mag = glm::max(glm::abs(t.p0), glm::max(glm::abs(t.p1), glm::abs(t.p2)));
+        sf.mag = triangle_offset_mag(t.p0, t.p1, t.p2);
         n = safe_normalize(glm::cross(t.p1 - t.p0, t.p2 - t.p0));
         ns = n;
         sf.material = t.material;
@@ -236,9 +231,13 @@ inline Surface surface_at(const World& w, v3 o, v3 d, const THit& h) {
     }
     case LUZ_KIND_CONE: {
         const ConeData& c = w.cones[static_cast<std::size_t>(h.index)];
-        sf.p = o + d * h.t;
-        sf.mag = glm::abs(o) + glm::abs(sf.p);
-        n = cone_normal(c, sf.p);
+        // Put back onto the cone as the kernels do (geom/cone.h, compiled as C++).
+        float3 cn;
+        const float3 q = ::cone_surface(make_float4(c.base.x, c.base.y, c.base.z, c.base_radius),
+                                        make_float4(c.apex.x, c.apex.y, c.apex.z, c.apex_radius), to_float3(o + d * h.t), &cn);
+        sf.p = v3(q.x, q.y, q.z);
+        sf.mag = cone_offset_mag(c.base, c.apex, c.base_radius, c.apex_radius);
+        n = v3(cn.x, cn.y, cn.z);
         ns = n;
         sf.material = c.material;
         break;
@@ -248,7 +247,7 @@ inline Surface surface_at(const World& w, v3 o, v3 d, const THit& h) {
         n = pl.normal;
         const v3 p = o + d * h.t;
         sf.p = p - n * (glm::dot(n, p) - pl.offset);
-        sf.mag = glm::abs(o) + glm::abs(sf.p);
+        sf.mag = plane_offset_mag(sf.p);
         ns = n;
         sf.material = pl.material;
         break;

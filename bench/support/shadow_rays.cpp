@@ -30,14 +30,13 @@ ShadowRaySet shadow_rays(const ref::Renderer<double>& ref, const std::vector<Luz
     std::vector<ref::LightPoint<double>> lights;
     for (const Light& l : scene.lights)
         for (const auto& p : ref::sample_light<double>(l)) lights.push_back(p);
-    // Per triangle (flattened), the largest vertex coordinates: the magnitude its hit points are
-    // computed from, for the float offset.
+    // Per triangle (flattened), the magnitude its hit points' offset is taken from, as the
+    // kernels take it from the float vertices they were uploaded as.
     std::vector<glm::vec3> triangle_mag;
     for (const Mesh& mesh : scene.meshes)
         for (const glm::ivec3& t : mesh.triangles) {
-            glm::dvec3 m(0.0);
-            for (int k = 0; k < 3; ++k) m = glm::max(m, glm::abs(mesh.positions[static_cast<std::size_t>(t[k])]));
-            triangle_mag.push_back(glm::vec3(m));
+            const auto vertex = [&](int k) { return glm::vec3(mesh.positions[static_cast<std::size_t>(t[k])]); };
+            triangle_mag.push_back(triangle_offset_mag(vertex(0), vertex(1), vertex(2)));
         }
     ShadowRaySet set;
     for (std::size_t i = 0; i < hits.size(); ++i) {
@@ -55,11 +54,17 @@ ShadowRaySet shadow_rays(const ref::Renderer<double>& ref, const std::vector<Luz
         switch (h.kind) {
         case ref::Kind::Sphere: {
             const Sphere& s = scene.spheres[static_cast<std::size_t>(h.index)];
-            mag = glm::abs(glm::vec3(s.centre)) + glm::vec3(static_cast<float>(s.radius));
+            mag = sphere_offset_mag(glm::vec3(s.centre), static_cast<float>(s.radius));
             break;
         }
         case ref::Kind::Triangle: mag = triangle_mag[static_cast<std::size_t>(h.index)]; break;
-        default: mag = glm::abs(glm::vec3(eye.origin)) + glm::abs(p); break;
+        case ref::Kind::Cone: {
+            const Cone& c = scene.cones[static_cast<std::size_t>(h.index)];
+            mag = cone_offset_mag(glm::vec3(c.base), glm::vec3(c.apex), static_cast<float>(c.base_radius),
+                                  static_cast<float>(c.apex_radius));
+            break;
+        }
+        case ref::Kind::Plane: mag = plane_offset_mag(p); break;
         }
         for (const auto& light : lights) {
             glm::dvec3 l = light.position;
