@@ -14,6 +14,9 @@ packages=(
   libglm-dev libpng-dev libopenexr-dev libopenimageio-dev nlohmann-json3-dev libtinyobjloader-dev libcli11-dev libssl-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev libembree-dev gnuplot-nox hyperfine
+  # scripts/speed-table.sh: the Embree anchor (../shared/tools/embree_anchor: TBB, stb_image_write)
+  # and POV-Ray 3.7, the peer renderer of its table
+  libtbb-dev libstb-dev povray
 )
 
 missing=()
