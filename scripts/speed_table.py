@@ -235,32 +235,30 @@ def scaling(raw, meta, out_md, out_csv, plot_prefix):
     L.append("")
     L.append("### Render time and BVH build against scene size (the same surface, its triangles split 4^k times)")
     L.append("")
-    L.append("| series | triangles | size | Luz render s | Luz Mrays/s | Luz BVH s | Luz BVH Mprims/s | Embree build s | Embree Mprims/s |")
-    L.append("|---|---:|---|---:|---:|---:|---:|---:|---:|")
+    L.append("| series | triangles | size | rays | Luz render s | Luz Mrays/s | Luz BVH ms | Luz BVH Mprims/s | Embree build ms | Embree Mprims/s |")
+    L.append("|---|---:|---|---:|---:|---:|---:|---:|---:|---:|")
     for r in sorted(prim, key=lambda r: (r["series"], r["primitives"])):
         n = r["primitives"]
         bvh, eb = r["luz_bvh_seconds"], r["anchor_build_seconds"]
-        L.append(f"| {r['series']} | {n:,} | {size_name((r['width'], r['height']))} | {r['luz_seconds']:.3f} | {r['luz_mrays']:.2f} | "
-                 f"{f(bvh, '{:.3f}')} | {f(n / bvh / 1e6 if bvh else None)} | {f(eb, '{:.3f}')} | "
+        L.append(f"| {r['series']} | {n:,} | {size_name((r['width'], r['height']))} | {r['luz_rays']:,} | {r['luz_seconds']:.3f} | "
+                 f"{r['luz_mrays']:.2f} | {f(bvh * 1e3 if bvh else None, '{:.1f}')} | {f(n / bvh / 1e6 if bvh else None)} | "
+                 f"{f(eb * 1e3 if eb else None, '{:.1f}')} | "
                  f"{f(n / eb / 1e6 if eb else None)} |")
     L.append("")
     L.append(f"![render time against image size and scene size]({os.path.basename(plot_prefix)}.png)")
     open(out_md, "w").write("\n".join(L) + "\n")
 
-    # gnuplot data: one block per series, blank-line separated, for `index`.
+    # gnuplot data: one block per series (sorted by name), two blank lines between blocks (not
+    # after the last: gnuplot would count an empty block), for `index`.
+    def blocks(rows, key, line):
+        return "\n\n".join(f"# {s}\n" + "".join(line(r) + "\n" for r in sorted((r for r in rows if r["series"] == s), key=key))
+                           for s in sorted({r["series"] for r in rows}))
     with open(plot_prefix + "-pixels.dat", "w") as fh:
-        for s in sorted({r["series"] for r in img}):
-            fh.write(f"# {s}\n")
-            for r in sorted((r for r in img if r["series"] == s), key=lambda r: r["pixels"]):
-                fh.write(f"{r['pixels']} {r['luz_seconds']} {r['anchor_seconds'] or 'NaN'}\n")
-            fh.write("\n\n")
+        fh.write(blocks(img, lambda r: r["pixels"], lambda r: f"{r['pixels']} {r['luz_seconds']} {r['anchor_seconds'] or 'NaN'}"))
     with open(plot_prefix + "-prims.dat", "w") as fh:
-        for s in sorted({r["series"] for r in prim}):
-            fh.write(f"# {s}\n")
-            for r in sorted((r for r in prim if r["series"] == s), key=lambda r: r["primitives"]):
-                fh.write(f"{r['primitives']} {r['luz_seconds']} {r['anchor_seconds'] or 'NaN'} "
-                         f"{r['luz_bvh_seconds'] or 'NaN'} {r['anchor_build_seconds'] or 'NaN'}\n")
-            fh.write("\n\n")
+        fh.write(blocks(prim, lambda r: r["primitives"],
+                        lambda r: f"{r['primitives']} {r['luz_seconds']} {r['anchor_seconds'] or 'NaN'} "
+                                  f"{r['luz_bvh_seconds'] or 'NaN'} {r['anchor_build_seconds'] or 'NaN'}"))
     return 0
 
 
