@@ -77,5 +77,9 @@ if(LUZ_BUILD_TESTS)
   add_test(NAME bench.report_smoke
            COMMAND luz_report --smoke --out ${LUZ_BENCH_TEST_OUTPUT}/report
                    --cache-dir ${LUZ_BENCH_TEST_OUTPUT}/kernel-cache)
-  set_tests_properties(bench.smoke bench.report_smoke PROPERTIES LABELS bench TIMEOUT 600)
+  # scripts/speed-table.sh's own pieces (the scene splitter, the table maker): a few seconds.
+  add_test(NAME bench.speed_scripts
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_speed_scripts.sh $<TARGET_FILE:luz> ${PROJECT_SOURCE_DIR}
+                   ${LUZ_BENCH_TEST_OUTPUT}/speed-scripts)
+  set_tests_properties(bench.smoke bench.report_smoke bench.speed_scripts PROPERTIES LABELS bench TIMEOUT 600)
 endif()

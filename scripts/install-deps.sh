@@ -15,8 +15,8 @@ packages=(
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev libembree-dev gnuplot-nox hyperfine
   # scripts/speed-table.sh: the Embree anchor (../shared/tools/embree_anchor: TBB, stb_image_write)
-  # and POV-Ray 3.7, the peer renderer of its table
-  libtbb-dev libstb-dev povray
+  # and POV-Ray 3.7, the peer renderer of its table; Python for its scene and table tools
+  libtbb-dev libstb-dev povray python3
 )
 
 missing=()
