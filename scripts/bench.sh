@@ -7,7 +7,11 @@
 #
 #   scripts/bench.sh [--build-dir DIR] [--repetitions N] [--min-time S] [--scenes a,b]
 #                    [--filter REGEX] [--threads N] [--name NAME] [--out-dir DIR] [--no-build]
+#                    [--speed-table]
 #
+# --speed-table then runs scripts/speed-table.sh in the same build folder: whole `luz render`
+# processes against the independent Embree anchor and POV-Ray (docs/speed-table.{md,csv};
+# docs/bench.md, "The anchor").
 # --threads N runs both engines on N threads (PoCL's workers and Embree's); --name NAME writes
 # docs/report-bench-NAME.* instead (for a second table, e.g. --threads 1 --name 1thread).
 #
@@ -29,6 +33,7 @@ out="$here/docs"
 do_build=1
 threads=""
 name="bench"
+speed_table=0
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --build-dir) build="$2"; shift 2 ;;
@@ -40,7 +45,8 @@ while [[ $# -gt 0 ]]; do
     --threads) threads="$2"; shift 2 ;;
     --name) name="bench-$2"; shift 2 ;;
     --no-build) do_build=0; shift ;;
-    -h|--help) sed -n '2,23p' "$0"; exit 0 ;;
+    --speed-table) speed_table=1; shift ;;
+    -h|--help) sed -n '2,22p' "$0"; exit 0 ;;
     *) echo "bench.sh: unknown option $1" >&2; exit 1 ;;
   esac
 done
@@ -101,3 +107,10 @@ POCL_KERNEL_CACHE=0 "$bin" "${scene_args[@]}" \
   echo "column is the everyday case, both caches on)."
 } > "$out/report-$name.md"
 echo "wrote $out/report-$name.md and $out/report-$name.csv" >&2
+
+if [[ $speed_table -eq 1 ]]; then
+  echo "== scripts/speed-table.sh: luz render against the Embree anchor" >&2
+  speed_args=(--build-dir "$build" --out-dir "$out")
+  [[ $do_build -eq 1 ]] || speed_args+=(--no-build)
+  "$here/scripts/speed-table.sh" "${speed_args[@]}"
+fi

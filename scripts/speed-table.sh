@@ -65,7 +65,7 @@ while [[ $# -gt 0 ]]; do
     --scaling-max-level) max_level="$2"; shift 2 ;;
     --quick) quick=1; shift ;;
     --out-dir) out="$(realpath -m "$2")"; shift 2 ;;
-    -h|--help) sed -n '2,36p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,34p' "$0"; exit 0 ;;
     *) echo "speed-table.sh: unknown option $1 (--help lists them)" >&2; exit 1 ;;
   esac
 done

@@ -50,6 +50,12 @@ template <class R> void set_lane(R& r, int i, v3 o, v3 d, float tmax) {
     r.flags[i] = 0;
 }
 
+// A lane the valid mask leaves out still gets a well-formed (empty) ray: on CPUs without
+// AVX-512, Embree 3.13.5 runs the 16-wide calls through its 8-wide code, which (in Debian's
+// build, assertions on) checked the left-out lanes too and aborted on stale data in them
+// (bench.smoke on an AMD EPYC with AVX2: `all(valid, ray.valid())` in rtcOccluded16).
+template <class R> void set_idle_lane(R& r, int i) { set_lane(r, i, v3(0.0f), v3(0.0f, 0.0f, 1.0f), 0.0f); }
+
 struct QRay {
     v3 o, d, weight;
     int depth;
@@ -108,6 +114,7 @@ template <int N> struct alignas(64) PacketTracer {
                 set_lane(rh.ray, i, o, d, tmax);
                 valid[i] = -1;
             } else {
+                set_idle_lane(rh.ray, i);
                 valid[i] = 0;
             }
             rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
@@ -138,6 +145,7 @@ template <int N> struct alignas(64) PacketTracer {
         bool any = false;
         for (int i = 0; i < N; ++i) {
             valid[i] = 0;
+            set_idle_lane(sr, i);
             if (static_cast<std::size_t>(i) >= n) continue;
             v3 o, d;
             float tmax;
