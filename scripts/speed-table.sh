@@ -190,6 +190,7 @@ meta() {  # title -> the Markdown header with the machine and the run
 }
 
 load_start="$(cut -d' ' -f1-3 /proc/loadavg)"
+status=0
 
 # ---- the table ---------------------------------------------------------------------------------
 if [[ $do_table -eq 1 ]]; then
@@ -236,7 +237,7 @@ if [[ $do_table -eq 1 ]]; then
   [[ $rc -eq 0 || $rc -eq 4 ]] || die "making the table failed"
   cat "$out/speed-table.md"
   echo "wrote $out/speed-table.md and $out/speed-table.csv" >&2
-  [[ $rc -eq 4 ]] && { echo "speed-table.sh: ray counts of Luz and the anchor disagree (see the table)" >&2; exit 4; }
+  [[ $rc -eq 4 ]] && { echo "speed-table.sh: ray counts of Luz and the anchor disagree (see the table)" >&2; status=4; }
 fi
 
 # ---- the scaling run ---------------------------------------------------------------------------
@@ -276,3 +277,4 @@ if [[ $do_scaling -eq 1 ]]; then
   cat "$out/speed-scaling.md"
   echo "wrote $out/speed-scaling.md, .csv and .png" >&2
 fi
+exit $status
