@@ -26,6 +26,7 @@ add_dependencies(luz_image luz_oiio)
 # luz_engine: the OpenCL renderer's host side: BVH, device layout, upload, kernel build options,
 # tiled rendering.
 add_library(luz_engine STATIC
+  bvh/binned_builder.cpp
   bvh/bvh4.cpp
   render/build_options.cpp
   render/device_program.cpp
@@ -35,7 +36,10 @@ add_library(luz_engine STATIC
   render/scene_buffers.cpp
 )
 target_include_directories(luz_engine PUBLIC ${PROJECT_SOURCE_DIR}/host ${PROJECT_SOURCE_DIR}/kernels)
-target_link_libraries(luz_engine PUBLIC luz_cl luz_scene luz_image glm::glm)
+target_link_libraries(luz_engine PUBLIC luz_cl luz_scene luz_image glm::glm Threads::Threads)
+# The BVH builder bins and partitions by the same centroid arithmetic: no fused multiply-adds
+# that one loop might contract and another not.
+set_source_files_properties(bvh/binned_builder.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 # The `luz` command line tool: build/luz.
 add_executable(luz

@@ -1,4 +1,4 @@
-// The BVH the kernels traverse: binned SAH over the bounded primitives (spheres, triangles,
+// The BVH the kernels traverse: parallel binned SAH (binned_builder.h) over the bounded primitives (spheres, triangles,
 // cones; infinite planes stay outside), built as a binary tree and collapsed into 4-wide nodes
 // whose child boxes are tested together with float4 slab arithmetic on the device.
 //
@@ -27,6 +27,8 @@ struct BvhBuildOptions {
     int bins = 16;                  // SAH bins per axis
     int max_leaf = LUZ_LEAF_MAX;    // primitives per leaf
     double traversal_cost = 1.0;    // SAH cost of visiting a node, relative to one intersection
+    int threads = 0;                // build threads; 0: one per hardware thread (the tree is the
+                                    // same for any number)
 };
 
 struct BvhStats {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstring>
 #include <random>
 #include <set>
 
@@ -112,6 +113,43 @@ TEST_P(BvhStructure, EveryPrimitiveOnceInAContainingLeafOfItsKind) {
 
 INSTANTIATE_TEST_SUITE_P(Sizes, BvhStructure,
                          ::testing::Combine(::testing::Values(1, 2, 3, 4, 5, 17, 100, 5000), ::testing::Bool()));
+
+// The parallel build forks only where a thread is spare, so a different thread count forks
+// elsewhere: the tree must not notice. 150,000 primitives exceed both the parallel binning and
+// the parallel subtree thresholds (binned_builder.cpp), and clusters make uneven splits.
+class BvhThreads : public ::testing::TestWithParam<bool> {};
+
+TEST_P(BvhThreads, TheSameTreeByteForByteForAnyThreadCount) {
+    const bool mixed = GetParam();
+    auto prims = random_primitives(150000, 99u, mixed);
+    for (std::size_t i = 0; i < prims.size(); i += 7) {  // a dense cluster among the scatter
+        prims[i].lo *= 0.01;
+        prims[i].hi *= 0.01;
+    }
+    BvhBuildOptions one;
+    one.threads = 1;
+    const Bvh4 serial = build_bvh4(prims, one);
+    for (int threads : {2, 3, 8}) {
+        BvhBuildOptions many;
+        many.threads = threads;
+        const Bvh4 parallel = build_bvh4(prims, many);
+        ASSERT_EQ(parallel.nodes.size(), serial.nodes.size()) << threads << " threads";
+        EXPECT_EQ(std::memcmp(parallel.nodes.data(), serial.nodes.data(), serial.nodes.size() * sizeof(LuzBvhNode)), 0)
+            << threads << " threads: the node arrays differ";
+        for (int k = 0; k < 3; ++k)
+            EXPECT_EQ(parallel.order[static_cast<std::size_t>(k)], serial.order[static_cast<std::size_t>(k)]) << threads << " threads, kind " << k;
+        EXPECT_EQ(parallel.stats.sah_cost, serial.stats.sah_cost);
+        EXPECT_EQ(parallel.stats.depth, serial.stats.depth);
+    }
+    // And the tree is a sound one (the structure checks above, on a tree this size, cost
+    // seconds in the linear primitive look-up; the counts suffice here).
+    std::size_t slots = 0;
+    for (int k = 0; k < 3; ++k)
+        for (int index : serial.order[static_cast<std::size_t>(k)]) slots += index >= 0;
+    EXPECT_EQ(slots, prims.size());
+}
+
+INSTANTIATE_TEST_SUITE_P(Kinds, BvhThreads, ::testing::Bool(), [](const auto& info) { return info.param ? "Mixed" : "Triangles"; });
 
 TEST(Bvh, EmptyInputGivesEmptyTree) {
     const Bvh4 bvh = build_bvh4({});

@@ -1,0 +1,369 @@
+#include "bvh/binned_builder.h"
+
+#include "bvh/thread_budget.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+
+namespace luz::bvh {
+
+namespace {
+
+constexpr int kMaxBins = 32;
+// Ranges at least this long are binned in chunks on spare threads (below it a thread's start
+// costs more than the pass).
+constexpr int kParallelBinning = 1 << 16;
+// Subtrees at least this large are built on a spare thread when one is free.
+constexpr int kParallelSubtree = 1 << 12;
+
+float round_down(double v) {
+    float f = static_cast<float>(v);
+    if (static_cast<double>(f) > v) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+    return f;
+}
+
+float round_up(double v) {
+    float f = static_cast<float>(v);
+    if (static_cast<double>(f) < v) f = std::nextafter(f, std::numeric_limits<float>::infinity());
+    return f;
+}
+
+// What a node needs to know of its range before it splits it.
+struct RangeInfo {
+    FloatBox box;       // of the primitives
+    FloatBox centroids; // of their centroids
+    unsigned kinds = 0; // bit k: a primitive of kind k is in the range
+
+    void merge(const RangeInfo& o) {
+        box.grow(o.box);
+        centroids.grow(o.centroids);
+        kinds |= o.kinds;
+    }
+    void add(const PrimRef& p) {
+        box.grow(p.box);
+        centroids.grow(p.centroid());
+        kinds |= 1u << p.kind();
+    }
+    bool homogeneous() const { return (kinds & (kinds - 1)) == 0; }
+};
+
+// Where a centroid falls among the bins, on the three axes at once. One function for binning
+// and partitioning, so that both put every primitive on the same side.
+struct Binning {
+    f4 lo{}, scale{};  // per axis; scale 0: the axis has no extent (everything in bin 0, no split)
+    f4 top{};          // the last bin
+    int bins;
+
+    Binning(const FloatBox& centroids, int bins_) : bins(bins_) {
+        const float nb = static_cast<float>(bins);
+        top = f4{nb - 1.0f, nb - 1.0f, nb - 1.0f, 0.0f};
+        for (int a = 0; a < 3; ++a) {
+            lo[a] = centroids.lo[a];
+            const float extent = centroids.hi[a] - centroids.lo[a];
+            const float s = nb / extent;
+            scale[a] = extent > 0.0f && std::isfinite(s) ? s : 0.0f;
+        }
+    }
+    // Clamped as floats, then truncated: the same bins as clamping the truncated integers.
+    i4 bins_of(const PrimRef& p) const {
+        const f4 t = vmin(vmax((p.centroid() - lo) * scale, f4{}), top);
+        return __builtin_convertvector(t, i4);
+    }
+    int bin(const PrimRef& p, int axis) const { return bins_of(p)[axis]; }
+};
+
+struct Bins {
+    // Plain vectors, and only the first `bins` of each axis set: the small nodes, most of the
+    // tree, would otherwise spend their time clearing bins they never use.
+    f4 lo[3][kMaxBins], hi[3][kMaxBins];
+    int count[3][kMaxBins];
+    unsigned kinds[3][kMaxBins];
+
+    explicit Bins(int bins) {
+        const FloatBox empty;
+        for (int a = 0; a < 3; ++a)
+            for (int b = 0; b < bins; ++b) {
+                lo[a][b] = empty.lo;
+                hi[a][b] = empty.hi;
+                count[a][b] = 0;
+                kinds[a][b] = 0;
+            }
+    }
+    FloatBox box(int a, int b) const {
+        FloatBox r;
+        r.lo = lo[a][b];
+        r.hi = hi[a][b];
+        return r;
+    }
+
+    // Kinds: whether to record the kinds per bin (a scene of one kind needs not).
+    template <bool Kinds>
+    void add(const Binning& g, const PrimRef* p, const PrimRef* end) {
+        for (; p != end; ++p) {
+            const i4 b = g.bins_of(*p);
+            for (int a = 0; a < 3; ++a) {
+                lo[a][b[a]] = vmin(lo[a][b[a]], p->box.lo);
+                hi[a][b[a]] = vmax(hi[a][b[a]], p->box.hi);
+                ++count[a][b[a]];
+                if (Kinds) kinds[a][b[a]] |= 1u << p->kind();
+            }
+        }
+    }
+    void add(const Binning& g, const PrimRef* p, const PrimRef* end, bool kinds) {
+        if (kinds) add<true>(g, p, end);
+        else add<false>(g, p, end);
+    }
+    void merge(const Bins& o, int bins) {
+        for (int a = 0; a < 3; ++a)
+            for (int b = 0; b < bins; ++b) {
+                lo[a][b] = vmin(lo[a][b], o.lo[a][b]);
+                hi[a][b] = vmax(hi[a][b], o.hi[a][b]);
+                count[a][b] += o.count[a][b];
+                kinds[a][b] |= o.kinds[a][b];
+            }
+    }
+};
+
+// The surface area of a box that is not empty, in float.
+inline float area_of(f4 lo, f4 hi) {
+    const f4 e = hi - lo;
+    const f4 r = f4{e[1], e[2], e[0], 0.0f};
+    const f4 p = e * r;
+    return 2.0f * (p[0] + p[1] + p[2]);
+}
+
+// Leaves are tested four primitives at a time (kernels/geom/sphere4.h, triangle4.h), so the
+// SAH charges a set of n primitives for its ceil(n/4) leaf tests, not for n tests (the blocked
+// SAH of Wald et al. for SIMD leaves): leaves fill up to four.
+double blocks(int n) { return static_cast<double>((n + 3) / 4); }
+
+class Builder {
+public:
+    Builder(std::vector<PrimRef>& prims, const BvhBuildOptions& o, ThreadBudget& budget, bool mixed)
+        : prims_(prims), options_(o), budget_(budget), mixed_(mixed) {}
+
+    std::unique_ptr<BuildNode> build(int first, int count, const RangeInfo& info) {
+        const int end = first + count;
+        const bool homogeneous = info.homogeneous();
+        if (count == 1) return leaf(first, count, info);
+
+        // Small mixed sets: separate the kinds (leaves must hold one kind).
+        if (count <= options_.max_leaf && !homogeneous) return split_by_kind(first, end, info);
+        // A leaf that costs no more than one node visit: no split can beat it (the split's
+        // cost below is the visit plus a non-negative sum), so it needs no binning.
+        if (count <= options_.max_leaf && blocks(count) <= options_.traversal_cost) return leaf(first, count, info);
+
+        const Binning g(info.centroids, options_.bins);
+        Bins bins(options_.bins);
+        bin(g, first, end, bins);
+
+        // The cheapest plane between bins on any axis (ties: the first axis, the first plane).
+        const int nb = options_.bins;
+        // Areas in float (the sweep is most of a small node's time); an empty side is skipped by
+        // its count before its area is used.
+        double best_cost = std::numeric_limits<double>::infinity();
+        int best_axis = -1, best_split = -1;
+        std::array<float, kMaxBins> right_area;
+        std::array<int, kMaxBins> right_count;
+        for (int axis = 0; axis < 3; ++axis) {
+            if (g.scale[axis] == 0.0f) continue;
+            f4 lo = bins.lo[axis][nb - 1], hi = bins.hi[axis][nb - 1];
+            int n = bins.count[axis][nb - 1];
+            right_area[nb - 1] = area_of(lo, hi);
+            right_count[nb - 1] = n;
+            for (int b = nb - 2; b > 0; --b) {
+                lo = vmin(lo, bins.lo[axis][b]);
+                hi = vmax(hi, bins.hi[axis][b]);
+                n += bins.count[axis][b];
+                right_area[b] = area_of(lo, hi);
+                right_count[b] = n;
+            }
+            lo = bins.lo[axis][0];
+            hi = bins.hi[axis][0];
+            n = 0;
+            for (int b = 0; b < nb - 1; ++b) {  // the plane between bin b and b+1
+                if (b > 0) {
+                    lo = vmin(lo, bins.lo[axis][b]);
+                    hi = vmax(hi, bins.hi[axis][b]);
+                }
+                n += bins.count[axis][b];
+                const int nr = right_count[b + 1];
+                if (n == 0 || nr == 0) continue;
+                const double cost = static_cast<double>(area_of(lo, hi)) * blocks(n) +
+                                    static_cast<double>(right_area[b + 1]) * blocks(nr);
+                if (cost < best_cost) {
+                    best_cost = cost;
+                    best_axis = axis;
+                    best_split = b;
+                }
+            }
+        }
+
+        const double area = info.box.area();
+        const double leaf_cost = blocks(count);
+        const double split_cost = options_.traversal_cost + (area > 0.0 ? best_cost / area : 0.0);
+        if (count <= options_.max_leaf && homogeneous && (best_axis < 0 || leaf_cost <= split_cost))
+            return leaf(first, count, info);
+
+        if (best_axis < 0) {
+            if (!homogeneous) return split_by_kind(first, end, info);
+            // Every centroid coincides: any split is as good.
+            const int mid = first + count / 2;
+            return inner(first, mid, end, info, range_info(first, mid), range_info(mid, end));
+        }
+
+        // The children's boxes and kinds are the bins' on either side of the plane; their
+        // centroid boxes come from the partition pass.
+        RangeInfo left, right;
+        for (int b = 0; b < nb; ++b) {
+            RangeInfo& side = b <= best_split ? left : right;
+            side.box.grow(bins.box(best_axis, b));
+            side.kinds |= mixed_ ? bins.kinds[best_axis][b] : info.kinds;
+        }
+        const int mid = partition(g, best_axis, best_split, first, end, left.centroids, right.centroids);
+        return inner(first, mid, end, info, left, right);
+    }
+
+    RangeInfo range_info(int first, int end) const {
+        RangeInfo r;
+        for (int i = first; i < end; ++i) r.add(prims_[static_cast<std::size_t>(i)]);
+        return r;
+    }
+
+private:
+    std::vector<PrimRef>& prims_;
+    const BvhBuildOptions& options_;
+    ThreadBudget& budget_;
+    bool mixed_;  // more than one kind: the bins record kinds (otherwise every range has the root's)
+
+    std::unique_ptr<BuildNode> leaf(int first, int count, const RangeInfo& info) {
+        auto n = std::make_unique<BuildNode>();
+        n->box = info.box;
+        n->area = info.box.area();
+        n->first = first;
+        n->count = count;
+        return n;
+    }
+
+    std::unique_ptr<BuildNode> inner(int first, int mid, int end, const RangeInfo& info, const RangeInfo& left,
+                                     const RangeInfo& right) {
+        auto n = std::make_unique<BuildNode>();
+        n->box = info.box;
+        n->area = info.box.area();
+        const int nl = mid - first, nr = end - mid;
+        if (std::min(nl, nr) >= kParallelSubtree && budget_.acquire(1) == 1) {
+            // The left subtree on a spare thread: its own range of the array, its own nodes.
+            ParallelTask task([&] { n->left = build(first, nl, left); }, budget_);
+            n->right = build(mid, nr, right);
+            task.join();
+        } else {
+            n->left = build(first, nl, left);
+            n->right = build(mid, nr, right);
+        }
+        return n;
+    }
+
+    // The kind of the range's first primitive first, the rest after (order kept).
+    std::unique_ptr<BuildNode> split_by_kind(int first, int end, const RangeInfo& info) {
+        auto begin = prims_.begin();
+        const int k = prims_[static_cast<std::size_t>(first)].kind();
+        auto it = std::stable_partition(begin + first, begin + end, [&](const PrimRef& p) { return p.kind() == k; });
+        const int mid = static_cast<int>(it - begin);
+        return inner(first, mid, end, info, range_info(first, mid), range_info(mid, end));
+    }
+
+    void bin(const Binning& g, int first, int end, Bins& out) {
+        const PrimRef* base = prims_.data();
+        const int count = end - first;
+        const int extra = count >= kParallelBinning ? budget_.acquire(std::min(count / kParallelBinning, 64) - 1) : 0;
+        if (extra == 0) {
+            out.add(g, base + first, base + end, mixed_);
+            return;
+        }
+        // Chunks on the spare threads, merged exactly: the same bins for any number of chunks.
+        const int chunks = extra + 1;
+        std::vector<Bins> part(static_cast<std::size_t>(extra), Bins(g.bins));
+        {
+            std::deque<ParallelTask> tasks;
+            const auto chunk_begin = [&](int c) { return first + static_cast<int>(static_cast<long long>(count) * c / chunks); };
+            for (int c = 1; c < chunks; ++c) {
+                Bins* b = &part[static_cast<std::size_t>(c - 1)];
+                const int lo = chunk_begin(c), hi = chunk_begin(c + 1);
+                tasks.emplace_back([this, b, &g, base, lo, hi] { b->add(g, base + lo, base + hi, mixed_); }, budget_);
+            }
+            out.add(g, base + first, base + chunk_begin(1), mixed_);
+            for (ParallelTask& t : tasks) t.join();
+        }
+        for (const Bins& b : part) out.merge(b, g.bins);
+    }
+
+    // Hoare partition by the plane after bin `split`, growing each side's centroid box.
+    int partition(const Binning& g, int axis, int split, int first, int end, FloatBox& left, FloatBox& right) {
+        PrimRef* p = prims_.data();
+        int i = first, j = end - 1;
+        for (;;) {
+            while (i <= j && g.bin(p[i], axis) <= split) left.grow(p[i++].centroid());
+            while (i <= j && g.bin(p[j], axis) > split) right.grow(p[j--].centroid());
+            if (i > j) break;
+            std::swap(p[i], p[j]);  // now p[i] belongs left and p[j] right
+            left.grow(p[i++].centroid());
+            right.grow(p[j--].centroid());
+        }
+        return i;
+    }
+};
+
+// The builder's form of the input, and the root's range information, in parallel chunks.
+RangeInfo convert(const std::vector<BvhPrimitive>& in, std::vector<PrimRef>& out, ThreadBudget& budget) {
+    const int n = static_cast<int>(in.size());
+    out.resize(in.size());
+    const auto run = [&](int lo, int hi, RangeInfo& info) {
+        for (int i = lo; i < hi; ++i) {
+            const BvhPrimitive& p = in[static_cast<std::size_t>(i)];
+            FloatBox b;
+            b.lo = f4{round_down(p.lo.x), round_down(p.lo.y), round_down(p.lo.z), 0.0f};
+            b.hi = f4{round_up(p.hi.x), round_up(p.hi.y), round_up(p.hi.z), 0.0f};
+            out[static_cast<std::size_t>(i)] = PrimRef::make(b, p.kind, i);
+            info.add(out[static_cast<std::size_t>(i)]);
+        }
+    };
+    const int extra = n >= kParallelBinning ? budget.acquire(std::min(n / kParallelBinning, 64) - 1) : 0;
+    const int chunks = extra + 1;
+    std::vector<RangeInfo> part(static_cast<std::size_t>(chunks));
+    {
+        std::deque<ParallelTask> tasks;
+        const auto chunk_begin = [&](int c) { return static_cast<int>(static_cast<long long>(n) * c / chunks); };
+        for (int c = 1; c < chunks; ++c) {
+            const int lo = chunk_begin(c), hi = chunk_begin(c + 1);
+            RangeInfo* info = &part[static_cast<std::size_t>(c)];
+            tasks.emplace_back([&run, lo, hi, info] { run(lo, hi, *info); }, budget);
+        }
+        run(0, chunk_begin(1), part[0]);
+        for (ParallelTask& t : tasks) t.join();
+    }
+    RangeInfo root;
+    for (const RangeInfo& r : part) root.merge(r);
+    return root;
+}
+
+}  // namespace
+
+BinaryTree build_binary(const std::vector<BvhPrimitive>& primitives, const BvhBuildOptions& options) {
+    if (options.bins < 2 || options.bins > kMaxBins) throw std::invalid_argument("BVH bins must be 2 to 32");
+    if (primitives.size() > static_cast<std::size_t>(PrimRef::kPayloadMask))
+        throw std::invalid_argument("too many primitives for the BVH builder");
+    BinaryTree tree;
+    if (primitives.empty()) return tree;
+    ThreadBudget budget(options.threads);
+    const RangeInfo root = convert(primitives, tree.prims, budget);
+    Builder builder(tree.prims, options, budget, !root.homogeneous());
+    tree.root = builder.build(0, static_cast<int>(primitives.size()), root);
+    return tree;
+}
+
+}  // namespace luz::bvh
