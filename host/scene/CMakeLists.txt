@@ -14,6 +14,7 @@ add_library(luz_scene STATIC
   json_reader.cpp
   json_scene.cpp
   json_objects.cpp
+  obj_cache.cpp
   # NFF
   nff_tokens.cpp
   nff_scene.cpp

@@ -8,6 +8,7 @@
 #include "text_file.h"
 #include "transform.h"
 #include "util/error.h"
+#include "util/work_progress.h"
 
 #include <cmath>
 
@@ -236,13 +237,20 @@ void read_obj_mesh(const JsonNode& o, JsonSceneBuilder& b, const Transform& t) {
     const std::string path = resolve_path(b.base_dir, file.string());
     const auto crease = o.find("crease_angle");
     const double crease_deg = crease ? crease->number_in(0.0, 180.0) : b.crease_deg;
+    // A copy of the cached import: copying is a fraction of parsing, and each object bakes its
+    // own transform into its meshes.
     ObjImport imp;
+    bool first_use = false;
     try {
-        imp = import_obj_file(path, crease_deg);
+        const ObjImport& cached = b.obj_files.get(ObjCache::file(path, crease_deg), &first_use);
+        imp.meshes = cached.meshes;
+        imp.materials = cached.materials;
+        imp.textures = cached.textures;
     } catch (const UserError& e) {
         file.fail(e.what());
     }
-    for (auto& w : imp.warnings) b.scene.warnings.push_back(std::move(w));
+    if (first_use)  // a file's warnings once, however many objects place it
+        for (const std::string& w : b.obj_files.get(ObjCache::file(path, crease_deg)).warnings) b.scene.warnings.push_back(w);
     const bool override_material = o.has("material");
     const int material = override_material ? b.material_for(o) : -1;
     const int material_base = static_cast<int>(b.scene.materials.size());
@@ -261,10 +269,30 @@ void read_obj_mesh(const JsonNode& o, JsonSceneBuilder& b, const Transform& t) {
     }
 }
 
+// The OBJ files the objects name, imported on parallel threads before the objects are read in
+// order. Lenient: an object this pass cannot read is left to the ordered pass, which reports it.
+void prefetch_obj_files(const JsonNode& objects, std::size_t count, JsonSceneBuilder& b) {
+    std::vector<ObjCache::File> files;
+    for (std::size_t i = 0; i < count; ++i) {
+        try {
+            const JsonNode o = objects.element(i);
+            if (!o.raw().is_object() || !o.has("obj")) continue;
+            const auto crease = o.find("crease_angle");
+            files.push_back(ObjCache::file(resolve_path(b.base_dir, o.at("obj").string()),
+                                           crease ? crease->number_in(0.0, 180.0) : b.crease_deg));
+        } catch (const UserError&) {
+        }
+    }
+    b.obj_files.prefetch(files);
+}
+
 }  // namespace
 
 void read_json_objects(const JsonNode& objects, JsonSceneBuilder& b) {
     const std::size_t count = objects.array_size(0, static_cast<std::size_t>(-1));
+    WorkProgress::global().begin("reading the OBJ files", 0);  // no count: the pass below has one
+    prefetch_obj_files(objects, count, b);
+    WorkProgress::global().begin("reading the scene's objects", count);
     for (std::size_t i = 0; i < count; ++i) {
         const JsonNode o = objects.element(i);
         o.expect_object();
@@ -280,7 +308,9 @@ void read_json_objects(const JsonNode& objects, JsonSceneBuilder& b) {
             if (o.has("obj")) read_obj_mesh(o, b, t);
             else read_inline_mesh(o, b, t);
         }
+        WorkProgress::global().advance(1);
     }
+    WorkProgress::global().end();
 }
 
 }  // namespace luz

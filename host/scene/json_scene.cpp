@@ -191,7 +191,7 @@ Scene parse_json_scene(std::string_view text, const std::string& source, const s
                      "materials", "lights", "objects"});
     Scene scene;
     scene.source = source;
-    JsonSceneBuilder b{scene, base_dir, {}, {}, -1, options.crease_deg};
+    JsonSceneBuilder b{scene, base_dir, {}, {}, -1, options.crease_deg, {}};
     if (auto n = root.find("camera")) read_camera(*n, scene.camera);
     if (auto n = root.find("background")) scene.background = n->colour();
     if (auto n = root.find("ambient")) scene.ambient = n->colour();

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "json_reader.h"
+#include "obj_cache.h"
 #include "scene.h"
 
 #include <map>
@@ -17,6 +18,7 @@ struct JsonSceneBuilder {
     std::map<std::string, int> textures;   // name -> index into scene.textures
     int default_material = -1;             // the built-in "default", created on first use
     double crease_deg = 30.0;              // OBJ objects without their own "crease_angle"
+    ObjCache obj_files;                    // each OBJ file read once
 
     // The material an object names at `node` ("material": "name"), or the default one.
     int material_for(const JsonNode& object);

@@ -11,4 +11,5 @@ luz_add_test(test_scene
     test_obj.cpp
     test_validate.cpp
     test_files.cpp
+    test_obj_cache.cpp
   LIBS luz_scene)
