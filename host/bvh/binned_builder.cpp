@@ -1,6 +1,7 @@
 #include "bvh/binned_builder.h"
 
 #include "bvh/thread_budget.h"
+#include "util/work_progress.h"
 
 #include <algorithm>
 #include <array>
@@ -20,6 +21,8 @@ constexpr int kMaxBins = 32;
 constexpr int kParallelBinning = 1 << 16;
 // Subtrees at least this large are built on a spare thread when one is free.
 constexpr int kParallelSubtree = 1 << 12;
+// Primitives reported to WorkProgress in subtrees of about this many.
+constexpr int kProgressGrain = 1 << 14;
 
 float round_down(double v) {
     float f = static_cast<float>(v);
@@ -265,6 +268,12 @@ private:
             n->left = build(first, nl, left);
             n->right = build(mid, nr, right);
         }
+        // Progress: each primitive counted once, by the largest subtree under the grain.
+        const int count = end - first;
+        if (count >= kProgressGrain) {
+            if (nl < kProgressGrain) WorkProgress::global().advance(static_cast<std::size_t>(nl));
+            if (nr < kProgressGrain) WorkProgress::global().advance(static_cast<std::size_t>(nr));
+        }
         return n;
     }
 
@@ -362,7 +371,9 @@ BinaryTree build_binary(const std::vector<BvhPrimitive>& primitives, const BvhBu
     ThreadBudget budget(options.threads);
     const RangeInfo root = convert(primitives, tree.prims, budget);
     Builder builder(tree.prims, options, budget, !root.homogeneous());
+    WorkProgress::global().begin("building the BVH", primitives.size());
     tree.root = builder.build(0, static_cast<int>(primitives.size()), root);
+    WorkProgress::global().end();
     return tree;
 }
 

@@ -26,8 +26,13 @@ public:
         const std::string when = std::string("while ") + doing;
         if (interrupted_.load()) leave(when);
         auto done = std::async(std::launch::async, std::forward<Step>(step));
-        while (done.wait_for(std::chrono::milliseconds(20)) != std::future_status::ready)
+        const auto start = std::chrono::steady_clock::now();
+        bool shown = false;
+        while (done.wait_for(std::chrono::milliseconds(20)) != std::future_status::ready) {
             if (interrupted_.load()) leave(when);
+            shown |= show_progress(start);
+        }
+        if (shown) clear_progress();
         if (interrupted_.load()) leave(when);
         return done.get();
     }
@@ -43,6 +48,10 @@ public:
 
 private:
     void say(const std::string& line) const;
+    // After a second, on a terminal and unless quiet: the step's WorkProgress on one line of
+    // stderr (util/work_progress.h); returns whether it printed.
+    bool show_progress(std::chrono::steady_clock::time_point start) const;
+    void clear_progress() const;
 
     const std::atomic<bool>& interrupted_;
     std::string output_;

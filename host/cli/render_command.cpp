@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cerrno>
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <iostream>
@@ -49,6 +50,8 @@ struct Outcome {
     RayCounts rays;
     std::uint64_t bad_samples = 0;
     double load = 0, bvh = 0, build = 0, upload = 0, render = 0;
+    double parse = 0;   // of load: reading and converting the files (the rest validates)
+    double layout = 0;  // the device layout around the BVH (kernels only)
     bool cache_hit = false;
     std::string kernel;  // program_kind_name
     bool cancelled = false;
@@ -62,7 +65,9 @@ void print_stats(const Outcome& o, const Scene& scene) {
     j["height"] = scene.camera.height;
     j["rays"] = {{"eye", o.rays.eye},           {"eye_hit", o.rays.eye_hit},     {"shadow", o.rays.shadow},
                  {"reflected", o.rays.reflected}, {"refracted", o.rays.refracted}, {"total", o.rays.total()}};
-    j["seconds"] = {{"load", o.load}, {"bvh", o.bvh}, {"build", o.build}, {"upload", o.upload}, {"render", o.render}};
+    // The keys of docs (CLI.md) first; then where the load and the preparation went.
+    j["seconds"] = {{"load", o.load},     {"bvh", o.bvh},      {"build", o.build},  {"upload", o.upload},
+                    {"render", o.render}, {"parse", o.parse}, {"validate", o.load - o.parse}, {"layout", o.layout}};
     j["mrays_per_s"] = o.render > 0 ? static_cast<double>(o.rays.total()) / o.render / 1e6 : 0.0;
     j["bad_samples"] = o.bad_samples;
     if (o.engine == "kernels") {
@@ -145,6 +150,7 @@ Image render_with_kernels(const RenderCommand& c, const Scene& scene, Outcome& o
     out.rays = stats.rays;
     out.bad_samples = stats.bad_samples;
     out.bvh = renderer.device_scene().bvh.build_seconds;
+    out.layout = std::max(0.0, renderer.prepare_seconds() - out.bvh);
     out.build = renderer.build_seconds();
     out.upload = renderer.upload_seconds();
     out.render = stats.render_seconds;
@@ -180,7 +186,7 @@ Image render_with_reference(const RenderCommand& c, const Scene& scene, Outcome&
 int run(const RenderCommand& c) {
     if (!c.build_kernels.empty()) return build_kernels_only(c);
     Outcome out;
-    const Scene scene = interrupt_guard(c).run("loading the scene", [&] { return load_scene_for(c.scene, &out.load); });
+    const Scene scene = interrupt_guard(c).run("loading the scene", [&] { return load_scene_for(c.scene, &out.load, &out.parse); });
     check_output_path(c.output, c.image);  // before the render, not after it
     const Image image = c.engine == "reference" ? render_with_reference(c, scene, out) : render_with_kernels(c, scene, out);
     if (nothing_rendered(out)) {

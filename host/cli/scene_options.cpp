@@ -52,10 +52,11 @@ void warn_unused_obj_options(const SceneOptions& o) {
 
 }  // namespace
 
-Scene load_scene_for(const SceneOptions& o, double* seconds) {
+Scene load_scene_for(const SceneOptions& o, double* seconds, double* parse_seconds) {
     const auto start = std::chrono::steady_clock::now();
     if (!o.quiet) warn_unused_obj_options(o);
     Scene scene = o.scene.empty() ? default_scene() : load_scene(o.scene, load_options(o));
+    if (parse_seconds) *parse_seconds = seconds_since(start);
     if (o.spd) apply_spd_profile(scene);
     if (o.width > 0) scene.camera.width = o.width;
     if (o.height > 0) scene.camera.height = o.height;

@@ -9,8 +9,9 @@
 namespace luz::cli {
 
 // Loads (or takes the default scene), applies --spd and --width/--height, validates; prints
-// the loader's warnings unless quiet. `seconds` receives the load time.
-Scene load_scene_for(const SceneOptions& o, double* seconds);
+// the loader's warnings unless quiet. `seconds` receives the load time, `parse_seconds` the part
+// of it spent reading and converting the files (the rest: the profile and validation).
+Scene load_scene_for(const SceneOptions& o, double* seconds, double* parse_seconds = nullptr);
 
 double seconds_since(std::chrono::steady_clock::time_point t);
 
