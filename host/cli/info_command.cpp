@@ -35,6 +35,11 @@ int run(const InfoCommand& c) {
     const std::size_t prims = f.spheres + f.triangles + f.cones + f.planes;
     if (prims) std::cout << " (" << d.device_bytes() / prims << " per primitive)";
     std::cout << '\n';
+    // Host memory after loading: the Scene, and the device layout the renderer keeps beside it.
+    const std::size_t scene_bytes = scene_host_bytes(scene), layout_bytes = d.host_bytes();
+    std::cout << "host memory: scene " << scene_bytes << " bytes, device layout " << layout_bytes << " bytes";
+    if (prims) std::cout << " (" << scene_bytes / prims << " + " << layout_bytes / prims << " per primitive)";
+    std::cout << '\n';
     KernelConfig config;
     std::cout << "kernel build options: " << build_options(kernel_defines(f, f.ray_stack_depth, d.bvh_stack, config), config)
               << "\n  (render adds the device's own, e.g. -DLUZ_FP64=1 where it has cl_khr_fp64: luz render --verbose)\n";

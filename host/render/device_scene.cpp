@@ -175,35 +175,40 @@ DeviceScene make_device_scene(const Scene& scene) {
     d.globals.node_count = static_cast<int>(d.nodes.size());
 
     // Slots in leaf order; an empty lane of a block repeats the block's last primitive (never
-    // reported: the leaf's count masks it) so the 4-wide test computes on real numbers.
+    // reported: the leaf's count masks it) so the 4-wide test computes on real numbers. Built
+    // straight into the blocks: a per-slot copy would cost 48 bytes a triangle in every render
+    // (the tests read slots back through DeviceScene::triangle).
     const std::vector<int>& sphere_order = d.order[LUZ_KIND_SPHERE];
+    d.sphere_blocks.resize(sphere_order.size() / 4);
+    d.sphere_material.resize(sphere_order.size());
     for (std::size_t slot = 0; slot < sphere_order.size(); ++slot) {
         const Sphere& s = scene.spheres[static_cast<std::size_t>(last_valid(sphere_order, slot))];
-        d.spheres.push_back(f4(s.centre, s.radius));
-        d.sphere_material.push_back(s.material);
-    }
-    for (std::size_t b = 0; b < d.spheres.size() / 4; ++b) {
-        LuzSphere4 blk{};
-        for (int lane = 0; lane < 4; ++lane) {
-            const float4& s = d.spheres[4 * b + static_cast<std::size_t>(lane)];
-            (&blk.x.x)[lane] = s.x;
-            (&blk.y.x)[lane] = s.y;
-            (&blk.z.x)[lane] = s.z;
-            (&blk.r.x)[lane] = s.w;
-        }
-        d.sphere_blocks.push_back(blk);
+        const float4 c = f4(s.centre, s.radius);
+        LuzSphere4& blk = d.sphere_blocks[slot / 4];
+        const std::size_t lane = slot % 4;
+        (&blk.x.x)[lane] = c.x;
+        (&blk.y.x)[lane] = c.y;
+        (&blk.z.x)[lane] = c.z;
+        (&blk.r.x)[lane] = c.w;
+        d.sphere_material[slot] = s.material;
     }
     const std::vector<int>& triangle_order = d.order[LUZ_KIND_TRIANGLE];
+    d.triangle_blocks.resize(triangle_order.size() / 4);
+    d.triangle_shading.resize(triangle_order.size());
     for (std::size_t slot = 0; slot < triangle_order.size(); ++slot) {
         const int i = last_valid(triangle_order, slot);
         const auto [mi, ti] = tri_source[static_cast<std::size_t>(i)];
         const Mesh& mesh = scene.meshes[static_cast<std::size_t>(mi)];
         const glm::ivec3 t = mesh.triangles[static_cast<std::size_t>(ti)];
-        LuzTriangle tri;
-        tri.p0 = f4(mesh.positions[static_cast<std::size_t>(t.x)]);
-        tri.p1 = f4(mesh.positions[static_cast<std::size_t>(t.y)]);
-        tri.p2 = f4(mesh.positions[static_cast<std::size_t>(t.z)]);
-        d.triangles.push_back(tri);
+        LuzTriangle4& blk = d.triangle_blocks[slot / 4];
+        const std::size_t lane = slot % 4;
+        float4* q[3] = {blk.p0, blk.p1, blk.p2};
+        for (int v = 0; v < 3; ++v) {
+            const float4 p = f4(mesh.positions[static_cast<std::size_t>(t[v])]);
+            (&q[v][0].x)[lane] = p.x;
+            (&q[v][1].x)[lane] = p.y;
+            (&q[v][2].x)[lane] = p.z;
+        }
         LuzTriangleShading sh{};
         sh.material = mesh.material;
         sh.source = i;
@@ -213,18 +218,7 @@ DeviceScene make_device_scene(const Scene& scene) {
             sh.normal[k] = has_normals ? normal_base[static_cast<std::size_t>(mi)] + mesh.triangle_normals[static_cast<std::size_t>(ti)][k] : -1;
             sh.uv[k] = has_uvs ? uv_base[static_cast<std::size_t>(mi)] + mesh.triangle_uvs[static_cast<std::size_t>(ti)][k] : -1;
         }
-        d.triangle_shading.push_back(sh);
-    }
-    for (std::size_t b = 0; b < d.triangles.size() / 4; ++b) {
-        LuzTriangle4 blk{};
-        for (int lane = 0; lane < 4; ++lane) {
-            const LuzTriangle& t = d.triangles[4 * b + static_cast<std::size_t>(lane)];
-            const float4* p[3] = {&t.p0, &t.p1, &t.p2};
-            float4* q[3] = {blk.p0, blk.p1, blk.p2};
-            for (int v = 0; v < 3; ++v)
-                for (int k = 0; k < 3; ++k) (&q[v][k].x)[lane] = (&p[v]->x)[k];
-        }
-        d.triangle_blocks.push_back(blk);
+        d.triangle_shading[slot] = sh;
     }
     for (int i : d.order[LUZ_KIND_CONE]) {
         const Cone& c = scene.cones[static_cast<std::size_t>(i)];
@@ -268,6 +262,30 @@ DeviceScene make_device_scene(const Scene& scene) {
         d.textures.push_back(dt);
     }
     return d;
+}
+
+float4 DeviceScene::sphere(std::size_t slot) const {
+    const LuzSphere4& b = sphere_blocks[slot / 4];
+    const std::size_t lane = slot % 4;
+    return make_float4((&b.x.x)[lane], (&b.y.x)[lane], (&b.z.x)[lane], (&b.r.x)[lane]);
+}
+
+LuzTriangle DeviceScene::triangle(std::size_t slot) const {
+    const LuzTriangle4& b = triangle_blocks[slot / 4];
+    const std::size_t lane = slot % 4;
+    const float4* q[3] = {b.p0, b.p1, b.p2};
+    float4 p[3];
+    for (int v = 0; v < 3; ++v) p[v] = make_float4((&q[v][0].x)[lane], (&q[v][1].x)[lane], (&q[v][2].x)[lane], 0.0f);
+    return LuzTriangle{p[0], p[1], p[2]};
+}
+
+std::size_t DeviceScene::host_bytes() const {
+    auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+    std::size_t order_bytes = 0;
+    for (const auto& o : order) order_bytes += bytes(o);
+    return sizeof(*this) + bytes(nodes) + bytes(sphere_blocks) + bytes(sphere_material) + bytes(triangle_blocks) +
+           bytes(triangle_shading) + bytes(normals) + bytes(uvs) + bytes(cones) + bytes(cone_material) + bytes(planes) +
+           bytes(materials) + bytes(lights) + bytes(textures) + bytes(texels) + order_bytes;
 }
 
 std::size_t DeviceScene::device_bytes() const {

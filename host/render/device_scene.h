@@ -32,13 +32,17 @@ struct DeviceScene {
     // Slot -> scene index, per kind (triangles: over all meshes, flattened); -1 for an empty lane
     // of a block. Kernel primitive ids carry slots (shared/types.h).
     std::array<std::vector<int>, 3> order;
-    // The same primitives per slot, unblocked, for the host (tests, benchmarks); not uploaded.
-    std::vector<float4> spheres;         // xyz centre, w radius
-    std::vector<LuzTriangle> triangles;
     BvhStats bvh;
     int bvh_stack = 1;  // entries the traversal stack needs
 
+    // One slot's primitive, read back from its block (tests, benchmarks): xyz centre, w radius.
+    float4 sphere(std::size_t slot) const;
+    LuzTriangle triangle(std::size_t slot) const;
+    std::size_t sphere_slots() const { return 4 * sphere_blocks.size(); }
+    std::size_t triangle_slots() const { return 4 * triangle_blocks.size(); }
+
     std::size_t device_bytes() const;  // what the upload occupies on the device
+    std::size_t host_bytes() const;    // what these arrays occupy on the host
 };
 
 // The device material for a scene material: the combination table of scene.h as weights.

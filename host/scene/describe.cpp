@@ -67,4 +67,15 @@ std::vector<std::string> describe_scene(const Scene& scene) {
     return out;
 }
 
+std::size_t scene_host_bytes(const Scene& scene) {
+    auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+    std::size_t n = sizeof(Scene) + bytes(scene.lights) + bytes(scene.materials) + bytes(scene.textures) +
+                    bytes(scene.spheres) + bytes(scene.planes) + bytes(scene.cones) + bytes(scene.meshes);
+    for (const Texture& t : scene.textures) n += bytes(t.texels);
+    for (const Mesh& m : scene.meshes)
+        n += bytes(m.positions) + bytes(m.normals) + bytes(m.uvs) + bytes(m.triangles) + bytes(m.triangle_normals) +
+             bytes(m.triangle_uvs);
+    return n;
+}
+
 }  // namespace luz

@@ -12,4 +12,7 @@ namespace luz {
 // materials, textures, ray-tree settings, and the number of loader warnings.
 std::vector<std::string> describe_scene(const Scene& scene);
 
+// The bytes the scene's arrays hold on the host (capacities: what was allocated).
+std::size_t scene_host_bytes(const Scene& scene);
+
 }  // namespace luz

@@ -158,9 +158,9 @@ struct Exactly {
     test::bounds::Exact operator()(int prim, const test::bounds::Ray& r) const {
         const int kind = prim & 3, i = prim >> 2;
         switch (kind) {
-        case LUZ_KIND_SPHERE: return test::bounds::sphere(r, xyz(ds.spheres[std::size_t(i)]), ds.spheres[std::size_t(i)].w);
+        case LUZ_KIND_SPHERE: return test::bounds::sphere(r, xyz(ds.sphere(std::size_t(i))), ds.sphere(std::size_t(i)).w);
         case LUZ_KIND_TRIANGLE: {
-            const LuzTriangle& t = ds.triangles[std::size_t(i)];
+            const LuzTriangle t = ds.triangle(std::size_t(i));
             return test::bounds::triangle(r, xyz(t.p0), xyz(t.p1), xyz(t.p2));
         }
         case LUZ_KIND_CONE: {

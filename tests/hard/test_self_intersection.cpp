@@ -116,13 +116,13 @@ TEST_P(SelfIntersection, SpawnedRaysNeverReHitTheirSurface) {
         float3 p, n, mag;
         const float3 o = make_float3(float(r.o.x), float(r.o.y), float(r.o.z)), d = make_float3(float(r.d.x), float(r.d.y), float(r.d.z));
         if (kind == LUZ_KIND_SPHERE) {
-            const float4 s = ds.spheres[std::size_t(idx)];
+            const float4 s = ds.sphere(std::size_t(idx));
             const float3 c = make_float3(s.x, s.y, s.z);
             n = safe_normalize3(o + d * h.t - c);
             p = c + n * s.w;
             mag = fabs(c) + make_float3_s(s.w);
         } else if (kind == LUZ_KIND_TRIANGLE) {
-            const LuzTriangle& t = ds.triangles[std::size_t(idx)];
+            const LuzTriangle t = ds.triangle(std::size_t(idx));
             const float3 p0 = f4_xyz(t.p0), p1 = f4_xyz(t.p1), p2 = f4_xyz(t.p2);
             p = p0 * (1.0f - h.u - h.v) + p1 * h.u + p2 * h.v;
             mag = fmax(fabs(p0), fmax(fabs(p1), fabs(p2)));
