@@ -37,9 +37,6 @@ add_library(luz_engine STATIC
 )
 target_include_directories(luz_engine PUBLIC ${PROJECT_SOURCE_DIR}/host ${PROJECT_SOURCE_DIR}/kernels)
 target_link_libraries(luz_engine PUBLIC luz_cl luz_scene luz_image glm::glm Threads::Threads)
-# The BVH builder bins and partitions by the same centroid arithmetic: no fused multiply-adds
-# that one loop might contract and another not.
-set_source_files_properties(bvh/binned_builder.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 # The `luz` command line tool: build/luz.
 add_executable(luz
