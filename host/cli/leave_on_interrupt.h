@@ -29,7 +29,10 @@ public:
         const auto start = std::chrono::steady_clock::now();
         bool shown = false;
         while (done.wait_for(std::chrono::milliseconds(20)) != std::future_status::ready) {
-            if (interrupted_.load()) leave(when);
+            if (interrupted_.load()) {
+                if (shown) clear_progress();  // the message below gets a line of its own
+                leave(when);
+            }
             shown |= show_progress(start);
         }
         if (shown) clear_progress();
