@@ -17,6 +17,8 @@ set(LUZ_KERNEL_FILES
   shared/types.h
   stages/features.h
   stages/generate.h
+  stages/packet.h
+  stages/packet_trace.h
   stages/ray.h
   stages/scene_data.h
   stages/shade.h

@@ -7,6 +7,9 @@
 
 #include "stages/generate.h"
 #include "stages/trace.h"
+#if LUZ_PACKETS
+#include "stages/packet_trace.h"
+#endif
 
 LUZ_INLINE void add_counts(__global uint* out, const RayCounters* c, uint bad) {
     if (c->eye) atomic_add(&out[LUZ_COUNT_EYE], c->eye);
@@ -42,6 +45,7 @@ LUZ_INLINE bool sampling_is(const LuzGlobals* g, int mode) {
     return LUZ_SAMPLING == LUZ_SAMPLING_ANY ? g->sampling == mode : LUZ_SAMPLING == mode;
 }
 
+#if !LUZ_PACKETS
 // One work-item per sample position of the tile [x0, x_end) × [y0, y_end): a pixel (Centre,
 // Stratified: its N×N samples averaged here) or a pixel corner (SpdCorners: the film then holds
 // (width+1)×(height+1) corners, averaged by luz_resolve_corners). Each sample's ray counts go to
@@ -73,6 +77,61 @@ __kernel void luz_render(LUZ_SCENE_ARGS, int x0, int y0, int x_end, int y_end, i
     film[y * film_width + x] = (float4)(F3(colour), 0.0f);
     store_counts(counts + counts_offset, (x_end - x0) * (y_end - y0), (y - y0) * (x_end - x0) + (x - x0), &c, bad);
 }
+
+#else  // LUZ_PACKETS
+
+// One work-item per 4×4 block of sample positions of the tile [x0, x_end) × [y0, y_end) (CPU
+// devices, KernelConfig::packets): its 16 samples are traced together (stages/packet_trace.h),
+// sample i of each pixel at a time, and averaged as luz_render above averages them, so that the
+// film and each sample's ray counts are the per-pixel kernel's bit for bit.
+__kernel void luz_render(LUZ_SCENE_ARGS, int x0, int y0, int x_end, int y_end, int film_width,
+                         __global float4* film, __global uint* counts, int counts_offset) {
+    const int bx = x0 + 4 * (int)get_global_id(0);
+    const int by = y0 + 4 * (int)get_global_id(1);
+    if (bx >= x_end || by >= y_end) return;
+    LUZ_SCENE_INIT(s);
+    int lanes = 0;
+    for (int l = 0; l < LUZ_LANES; ++l)
+        if (bx + (l & 3) < x_end && by + (l >> 2) < y_end) lanes |= 1 << l;
+    RayCounters c[LUZ_LANES];
+    uint bad[LUZ_LANES];
+    real3 colour[LUZ_LANES];
+    for (int l = 0; l < LUZ_LANES; ++l) {
+        c[l].eye = c[l].eye_hit = c[l].shadow = c[l].reflected = c[l].refracted = 0;
+        bad[l] = 0;
+        colour[l] = make_real3_s(0.0f);
+    }
+    const bool stratified = sampling_is(&s.g, LUZ_SAMPLING_STRATIFIED);
+    const int n = stratified ? s.g.samples_per_axis : 1;
+    const real inv = 1.0f / (real)n;
+    const real at = sampling_is(&s.g, LUZ_SAMPLING_CORNERS) ? 0.0f : 0.5f;
+    for (int j = 0; j < n; ++j) {
+        for (int i = 0; i < n; ++i) {
+            Ray eyes[LUZ_LANES];
+            for (int l = 0; l < LUZ_LANES; ++l) {
+                const int x = bx + (l & 3), y = by + (l >> 2);
+                if (lanes & (1 << l))
+                    eyes[l] = camera_ray(&s.g, (real)x + ((real)i + at) * inv, (real)y + ((real)j + at) * inv, x, y);
+            }
+            real3 sample[LUZ_LANES];
+            trace_eye_packet(&s, eyes, lanes, sample, c);
+            for (int l = 0; l < LUZ_LANES; ++l) {
+                if (!(lanes & (1 << l))) continue;
+                const real3 v = finite_or_black(sample[l], &bad[l]);
+                colour[l] = stratified ? colour[l] + v : v;
+            }
+        }
+    }
+    const int tile_width = x_end - x0, tile_samples = tile_width * (y_end - y0);
+    for (int l = 0; l < LUZ_LANES; ++l) {
+        if (!(lanes & (1 << l))) continue;
+        const int x = bx + (l & 3), y = by + (l >> 2);
+        const real3 v = stratified ? colour[l] * (inv * inv) : colour[l];
+        film[y * film_width + x] = (float4)(F3(v), 0.0f);
+        store_counts(counts + counts_offset, tile_samples, (y - y0) * tile_width + (x - x0), &c[l], bad[l]);
+    }
+}
+#endif  // LUZ_PACKETS
 
 // SpdCorners: pixel (x, y) is the mean of corners (x, y), (x+1, y), (x, y+1), (x+1, y+1).
 __kernel void luz_resolve_corners(__global const float4* corners, int width, int height, __global float4* film) {

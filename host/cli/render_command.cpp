@@ -39,6 +39,9 @@ struct RenderCommand {
     bool double_precision = false;
     bool brute_force = false;
     bool universal = false;
+    std::string packets = "auto";
+    bool primary_only = false;
+    int tile = 0;
     bool wait_for_kernels = false;
     int threads = 0;
     std::string build_kernels;  // hidden: this process is a background builder (background_build.h)
@@ -81,6 +84,9 @@ RenderSettings kernel_settings(const RenderCommand& c) {
     settings.kernel.brute_force = c.brute_force;
     settings.kernel.render_only = true;
     settings.kernel.universal = c.universal || c.build_kernels == kBuildUniversal;
+    settings.kernel.primary_only = c.primary_only;
+    settings.tile = c.tile;
+    settings.kernel.packet_mode = c.packets == "on" ? PacketMode::On : c.packets == "off" ? PacketMode::Off : PacketMode::Auto;
     settings.cache.enabled = !c.scene.no_cache;
     return settings;
 }
@@ -223,6 +229,16 @@ void add_render_command(CLI::App& app) {
     cmd->add_flag("--universal", c->universal,
                   "Render with the universal kernel (every feature, any scene), which stands in while a new "
                   "feature set's own kernels build");
+    cmd->add_option("--packets", c->packets,
+                    "Trace 4x4 blocks of samples together, SIMD across rays: auto (CPU devices), on, off; the "
+                    "same image either way")
+        ->check(CLI::IsMember({"auto", "on", "off"}))
+        ->capture_default_str();
+    cmd->add_option("--tile", c->tile, "Tile edge in samples, one kernel launch each (default: 128 on CPUs, 512 on GPUs)")
+        ->check(CLI::Range(4, 16384));
+    cmd->add_flag("--primary-only", c->primary_only,
+                  "Benchmarking: trace the eye rays only, each pixel the diffuse colour of what it hits (as "
+                  "embree_anchor --mode primary)");
     cmd->add_flag("--wait-for-kernels", c->wait_for_kernels,
                   "Render with the scene's own kernels even when they must be built first, and start no background "
                   "build (for timings; LUZ_WAIT_FOR_KERNELS=1 the same)");

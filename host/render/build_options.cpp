@@ -21,7 +21,13 @@ bool universal_kernel_fits(int ray_stack, int bvh_stack) {
 }
 
 bool universal_kernel_can_replace(const KernelConfig& c) {
-    return !c.fast_math && !c.double_precision && !c.brute_force && c.fixed_offset <= 0;
+    return !c.fast_math && !c.double_precision && !c.brute_force && c.fixed_offset <= 0 && !c.primary_only;
+}
+
+bool packets_for(const KernelConfig& c, const std::string& device_type) {
+    if (c.double_precision || c.universal) return false;  // packets are float16 lanes; the
+    // universal kernel keeps its single code path (its compile time is what it is for)
+    return c.packet_mode == PacketMode::On || (c.packet_mode == PacketMode::Auto && device_type == "cpu");
 }
 
 Defines kernel_defines(const SceneFeatures& f, int ray_stack, int bvh_stack, const KernelConfig& config) {
@@ -70,6 +76,8 @@ Defines kernel_defines(const SceneFeatures& f, int ray_stack, int bvh_stack, con
     if (config.double_precision) d.emplace_back("LUZ_DOUBLE", "1");
     if (config.brute_force) d.emplace_back("LUZ_BRUTE_FORCE", "1");
     if (config.render_only) d.emplace_back("LUZ_RENDER_ONLY", "1");
+    if (config.packets) d.emplace_back("LUZ_PACKETS", "1");
+    if (config.primary_only) d.emplace_back("LUZ_PRIMARY_ONLY", "1");
     if (config.fixed_offset > 0) {
         char value[32];
         std::snprintf(value, sizeof value, "%.9gf", config.fixed_offset);

@@ -11,6 +11,11 @@
 
 namespace luz {
 
+// Packet tracing (kernels/stages/packet.h): a work-item traces the 16 rays of a 4×4 block of
+// samples together. Auto: on CPU devices (SIMD across rays), off on GPUs (one ray per
+// work-item fills them better) and for the double-precision kernels. Same image either way.
+enum class PacketMode { Auto, Off, On };
+
 struct KernelConfig {
     bool specialise = true;   // false: every feature compiled in (the general kernel)
     bool fast_math = false;   // -cl-fast-relaxed-math (a named speed/error trade, off by default)
@@ -23,7 +28,14 @@ struct KernelConfig {
     bool render_only = false;  // only the render kernels (KernelId::Render, ResolveCorners), no stage
                                // kernels: a smaller program to build cold and to load warm
     bool universal = false;    // the universal kernel (below) instead of one made for the scene
+    PacketMode packet_mode = PacketMode::Auto;
+    bool primary_only = false;  // eye rays only, no shading: to measure traversal against other
+                                // tracers' primary-ray modes (luz render --primary-only)
+    bool packets = false;      // resolved from packet_mode for the device (build_device_program)
 };
+
+// Whether a configuration traces packets on a device of this type ("cpu", "gpu", ...).
+bool packets_for(const KernelConfig& config, const std::string& device_type);
 
 // The universal kernel: every feature, the sampling mode read at run time, and stacks deep enough
 // for any ray tree Luz accepts (limits::kMaxDepth) and any BVH up to kUniversalBvhDepth levels.

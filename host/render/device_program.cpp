@@ -25,6 +25,7 @@ DeviceProgram program_for(const Context& ctx, const std::string& source, const S
                           int bvh_stack, const KernelConfig& cfg, const CacheOptions& cache, const OnCacheMiss& miss) {
     DeviceProgram p;
     p.kind = kind_of(cfg);
+    p.packets = cfg.packets;
     p.defines = kernel_defines(features, ray_stack, bvh_stack, cfg);
     p.options = build_options(p.defines, cfg);
     p.source = source;
@@ -44,6 +45,7 @@ DeviceProgram build_device_program(const Context& ctx, const SceneFeatures& feat
                                    const KernelConfig& config, const CacheOptions& cache, const ColdStart& cold) {
     KernelConfig cfg = config;
     cfg.fp64 = ctx.device_info().fp64;
+    cfg.packets = packets_for(cfg, ctx.device_info().type);
     if (cfg.double_precision && !cfg.fp64)
         throw UserError("the double-precision kernels need cl_khr_fp64, which " + ctx.device_info().name + " lacks");
     // The defines travel as build options (one source for every scene: the cache key still
@@ -63,6 +65,7 @@ DeviceProgram build_device_program(const Context& ctx, const SceneFeatures& feat
 
     KernelConfig universal = cfg;
     universal.universal = true;
+    universal.packets = packets_for(universal, ctx.device_info().type);
     DeviceProgram stand_in = program_for(ctx, source, features, ray_stack, bvh_stack, universal, cache, lookup_only);
     std::vector<std::string> warnings = std::move(own.build.warnings);  // e.g. a corrupt entry deleted
     DeviceProgram p;

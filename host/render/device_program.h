@@ -28,6 +28,7 @@ const char* program_kind_name(ProgramKind kind);  // "specialised", "general", "
 
 struct DeviceProgram {
     ProgramKind kind = ProgramKind::Specialised;
+    bool packets = false;  // luz_render traces 4×4 blocks of samples (KernelConfig::packets)
     Defines defines;
     std::string options;  // what clBuildProgram got
     std::string source;   // the assembled source (--dump-kernel writes it)

@@ -17,8 +17,11 @@ using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 // Work-group size: 8×8 measured within a few percent of the best on PoCL, and a safe size on
-// GPUs; the global size is rounded up to it and the kernel ignores the overhang.
+// GPUs; the global size is rounded up to it and the kernel ignores the overhang. A packet
+// work-item covers a 4×4 block of samples: 4×4 of them make the same 16×16 samples a group.
 constexpr std::size_t kGroup = 8;
+constexpr std::size_t kPacketGroup = 4;
+constexpr std::size_t kPacketBlock = 4;
 
 std::size_t round_up(std::size_t v, std::size_t m) { return (v + m - 1) / m * m; }
 
@@ -88,7 +91,8 @@ void KernelRenderer::warm_up() {
     DeviceBuffer<cl_uint> counts = create_buffer<cl_uint>(ctx_, "warm-up counts", CL_MEM_WRITE_ONLY, LUZ_COUNTED_KINDS);
     unsigned a = set_scene_args(k, buffers_);
     set_args_from(k, a, 0, 0, 0, 0, 1, film, counts, 0);  // x_end = 0: every work-item returns
-    const std::size_t global[2] = {kGroup, kGroup}, local[2] = {kGroup, kGroup};
+    const std::size_t group = program_.packets ? kPacketGroup : kGroup;
+    const std::size_t global[2] = {group, group}, local[2] = {group, group};
     launch(ctx_, k, "luz_render (warm-up)", 2, global, local, nullptr);
     ctx_.finish();
 }
@@ -118,6 +122,10 @@ Image KernelRenderer::render(KernelRenderStats* stats_out) {
     // need memory for the tiles in flight only.
     constexpr std::size_t kInFlight = 4;
     const std::size_t slot_size = static_cast<std::size_t>(LUZ_COUNTED_KINDS) * edge * edge;
+    // A packet work-item covers a block×block square of samples.
+    const std::size_t block = program_.packets ? kPacketBlock : 1;
+    const std::size_t group = program_.packets ? kPacketGroup : kGroup;
+    const auto items = [block](int samples) { return (static_cast<std::size_t>(samples) + block - 1) / block; };
     DeviceBuffer<cl_uint> counts = create_buffer<cl_uint>(ctx_, "ray counts", CL_MEM_READ_WRITE, kInFlight * slot_size);
     std::vector<std::vector<cl_uint>> staging(kInFlight, std::vector<cl_uint>(slot_size));
     std::uint64_t totals[LUZ_COUNTED_KINDS] = {};
@@ -138,9 +146,8 @@ Image KernelRenderer::render(KernelRenderStats* stats_out) {
             const std::size_t slot = next % kInFlight;
             const std::size_t tile_samples = static_cast<std::size_t>(t.x1 - t.x0) * (t.y1 - t.y0);
             set_args_from(k, first_tile_arg, t.x0, t.y0, t.x1, t.y1, sw, film, counts, static_cast<int>(slot * slot_size));
-            const std::size_t global[2] = {round_up(static_cast<std::size_t>(t.x1 - t.x0), kGroup),
-                                           round_up(static_cast<std::size_t>(t.y1 - t.y0), kGroup)};
-            const std::size_t local[2] = {kGroup, kGroup};
+            const std::size_t global[2] = {round_up(items(t.x1 - t.x0), group), round_up(items(t.y1 - t.y0), group)};
+            const std::size_t local[2] = {group, group};
             launch(ctx_, k, "luz_render", 2, global, local, nullptr);
             cl_event read = nullptr;
             LUZ_CL_CHECK(clEnqueueReadBuffer(ctx_.queue(), counts.get(), CL_FALSE, slot * slot_size * sizeof(cl_uint),

@@ -75,6 +75,14 @@
 #define LUZ_HAS_SECONDARY_RAYS (LUZ_HAS_REFLECTION || LUZ_HAS_REFRACTION || LUZ_HAS_STRAIGHT_TRANSMISSION)
 #define LUZ_HAS_AREA_LIGHTS (LUZ_HAS_RECTANGLE_LIGHTS || LUZ_HAS_SPHERE_LIGHTS)
 
+// Benchmarking: eye rays only (KernelConfig::primary_only)
+#ifndef LUZ_PRIMARY_ONLY
+#define LUZ_PRIMARY_ONLY 0
+#endif
+#ifndef LUZ_PACKETS
+#define LUZ_PACKETS 0
+#endif
+
 // Sizes (required)
 #ifndef LUZ_RAY_STACK
 #error "LUZ_RAY_STACK (entries of the explicit ray stack) must be set by the host"

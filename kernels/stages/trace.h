@@ -27,8 +27,86 @@ LUZ_INLINE bool worth_tracing(const SceneData* s, real3 weight) {
 #endif
 }
 
+// Pushes the mirror and transmitted children of a shaded hit (ray r, surface sf, material m,
+// the ray's weight and depth) while the depth limit allows and their weight is worth it.
+LUZ_INLINE void spawn_children(const SceneData* s, const Ray* r, const Surface* sf, __global const LuzMaterial* m,
+                               real3 weight, int depth, StackRay* stack, int* sp_io, RayCounters* counts) {
+#if LUZ_HAS_SECONDARY_RAYS
+    if (depth >= s->g.max_depth) return;
+    int sp = *sp_io;
+    real3 mirror_weight = R3(m->w_mirror.xyz);
+#if LUZ_HAS_REFRACTION || LUZ_HAS_STRAIGHT_TRANSMISSION
+    if (m->transmission != LUZ_TRANS_NONE) {
+        real3 dir = r->d;
+        bool transmitted = true;
+#if LUZ_HAS_REFRACTION
+        if (m->transmission == LUZ_TRANS_REFRACT) {
+            // ks.w holds ior/ior_outside; η = ηi/ηr.
+            const real eta = sf->entering ? 1.0f / m->ks.w : m->ks.w;
+            transmitted = refract_direction(r->d, sf->ns, eta, &dir);
+            dir = safe_normalize3(dir);  // unit again (rounding), as V = −D assumes
+            if (!transmitted) mirror_weight += R3(m->w_trans.xyz);  // total internal reflection
+        }
+#endif
+        const real3 w = weight * R3(m->w_trans.xyz);
+        if (transmitted && worth_tracing(s, w) && sp < LUZ_RAY_STACK) {
+            stack[sp].o = spawn_origin(sf->p, sf->ng, sf->mag, dir);
+            stack[sp].d = dir;
+            stack[sp].weight = w;
+            stack[sp].depth = depth + 1;
+            ++sp;
+            ++counts->refracted;
+        }
+    }
+#endif
+#if LUZ_HAS_REFLECTION
+    {
+        const real3 w = weight * mirror_weight;
+        if (worth_tracing(s, w) && sp < LUZ_RAY_STACK) {  // the host sizes the stack: never false
+            const real3 dir = safe_normalize3(reflect_direction(r->d, sf->ns));
+            stack[sp].o = spawn_origin(sf->p, sf->ng, sf->mag, dir);
+            stack[sp].d = dir;
+            stack[sp].weight = w;
+            stack[sp].depth = depth + 1;
+            ++sp;
+            ++counts->reflected;
+        }
+    }
+#else
+    (void)mirror_weight;
+#endif
+    *sp_io = sp;
+#else
+    (void)s; (void)r; (void)sf; (void)m; (void)weight; (void)depth; (void)stack; (void)sp_io; (void)counts;
+#endif
+}
+
+// The ray on top of a stack, for the pixel of `eye`.
+LUZ_INLINE Ray stack_ray(const StackRay* e, const Ray* eye) {
+    Ray r;
+    r.o = e->o;
+    r.d = e->d;
+    r.tmin = 0.0f;
+    r.tmax = INFINITY;
+    r.px = eye->px;
+    r.py = eye->py;
+    return r;
+}
+
+// KernelConfig::primary_only (luz render --primary-only, a benchmark of the eye rays alone):
+// a hit shows its material's diffuse colour, a miss the background.
+LUZ_INLINE real3 primary_colour(const SceneData* s, const Hit* h) {
+    if (h->prim == LUZ_NO_HIT) return R3(s->g.background.xyz);
+    return R3(s->materials[primitive_material(s, h->prim & 3, h->prim >> 2)].kd.xyz);
+}
+
 LUZ_INLINE real3 trace_eye_ray(const SceneData* s, const Ray* eye, RayCounters* counts) {
     ++counts->eye;
+#if LUZ_PRIMARY_ONLY
+    Hit eye_hit;
+    if (intersect_closest(s, eye, LUZ_HAS_MASK, &eye_hit)) ++counts->eye_hit;
+    return primary_colour(s, &eye_hit);
+#endif
     StackRay stack[LUZ_RAY_STACK];
     int sp = 0;
     stack[sp].o = eye->o;
@@ -39,13 +117,7 @@ LUZ_INLINE real3 trace_eye_ray(const SceneData* s, const Ray* eye, RayCounters* 
     real3 colour = make_real3_s(0.0f);
     while (sp > 0) {
         --sp;
-        Ray r;
-        r.o = stack[sp].o;
-        r.d = stack[sp].d;
-        r.tmin = 0.0f;
-        r.tmax = INFINITY;
-        r.px = eye->px;
-        r.py = eye->py;
+        const Ray r = stack_ray(&stack[sp], eye);
         const real3 weight = stack[sp].weight;
         const int depth = stack[sp].depth;
 
@@ -58,51 +130,7 @@ LUZ_INLINE real3 trace_eye_ray(const SceneData* s, const Ray* eye, RayCounters* 
         const Surface sf = surface_at(s, &r, &h);
         __global const LuzMaterial* m = &s->materials[sf.material];
         colour += weight * R3(m->w_local.xyz) * shade_local(s, &sf, &r, &counts->shadow);
-
-#if LUZ_HAS_SECONDARY_RAYS
-        if (depth >= s->g.max_depth) continue;
-        real3 mirror_weight = R3(m->w_mirror.xyz);
-#if LUZ_HAS_REFRACTION || LUZ_HAS_STRAIGHT_TRANSMISSION
-        if (m->transmission != LUZ_TRANS_NONE) {
-            real3 dir = r.d;
-            bool transmitted = true;
-#if LUZ_HAS_REFRACTION
-            if (m->transmission == LUZ_TRANS_REFRACT) {
-                // ks.w holds ior/ior_outside; η = ηi/ηr.
-                const real eta = sf.entering ? 1.0f / m->ks.w : m->ks.w;
-                transmitted = refract_direction(r.d, sf.ns, eta, &dir);
-                dir = safe_normalize3(dir);  // unit again (rounding), as V = −D assumes
-                if (!transmitted) mirror_weight += R3(m->w_trans.xyz);  // total internal reflection
-            }
-#endif
-            const real3 w = weight * R3(m->w_trans.xyz);
-            if (transmitted && worth_tracing(s, w) && sp < LUZ_RAY_STACK) {
-                stack[sp].o = spawn_origin(sf.p, sf.ng, sf.mag, dir);
-                stack[sp].d = dir;
-                stack[sp].weight = w;
-                stack[sp].depth = depth + 1;
-                ++sp;
-                ++counts->refracted;
-            }
-        }
-#endif
-#if LUZ_HAS_REFLECTION
-        {
-            const real3 w = weight * mirror_weight;
-            if (worth_tracing(s, w) && sp < LUZ_RAY_STACK) {  // the host sizes the stack: never false
-                const real3 dir = safe_normalize3(reflect_direction(r.d, sf.ns));
-                stack[sp].o = spawn_origin(sf.p, sf.ng, sf.mag, dir);
-                stack[sp].d = dir;
-                stack[sp].weight = w;
-                stack[sp].depth = depth + 1;
-                ++sp;
-                ++counts->reflected;
-            }
-        }
-#else
-        (void)mirror_weight;
-#endif
-#endif
+        spawn_children(s, &r, &sf, m, weight, depth, stack, &sp, counts);
     }
     return colour;
 }

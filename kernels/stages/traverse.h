@@ -290,26 +290,25 @@ LUZ_INLINE bool intersect_every_leaf(const SceneData* s, const Ray* r, bool mask
 #define intersect_any(s, r, mask_active, hit) intersect_every_leaf(s, r, mask_active, true, hit)
 #else
 
-// Closest hit in (tmin, tmax). `mask_active`: screen-door surfaces are skipped where dropped.
+// The closest hit in the subtree under node `start` (an inner node or a leaf, ~leaf payload),
+// for a ray whose nearest hit so far is at *tmax (updated with *hit). The whole-scene query
+// below starts it at the root; the packet traversal (stages/packet.h) hands a lane over to it
+// where too few lanes of a packet remain to share the node tests.
 // Ordered traversal: of the children a node's box test hits, the nearest is visited next and the
 // others wait on the stack with their distances (popped ones beyond the hit found since are
 // skipped); with one hit child nothing is pushed, with two a single compare orders them.
-LUZ_INLINE bool intersect_closest(const SceneData* s, const Ray* r, bool mask_active, Hit* hit) {
-    hit->prim = LUZ_NO_HIT;
-    if (!ray_is_finite(r)) return false;
-    real tmax = r->tmax;
-    bool found = planes_intersect(s, r, mask_active, &tmax, hit);
-    if (s->g.root < 0) return found;
-
-    TraversalRay tr = traversal_setup(r);
+LUZ_INLINE bool subtree_closest(const SceneData* s, const Ray* r, TraversalRay* tr, int start, bool mask_active,
+                                real* tmax_io, Hit* hit) {
+    real tmax = *tmax_io;
+    bool found = false;
     int stack_id[LUZ_BVH_STACK];
     real stack_t[LUZ_BVH_STACK];
     int sp = 0;
-    int cur = s->g.root;
+    int cur = start;
     for (;;) {
         if (cur >= 0) {
             real4 tn;
-            int mask = node_intersect(&s->nodes[cur], &tr, r->tmin, tmax, &tn);
+            int mask = node_intersect(&s->nodes[cur], tr, r->tmin, tmax, &tn);
             if (mask != 0) {
                 __global const int* child = s->nodes[cur].child;
                 const real d[4] = {tn.x, tn.y, tn.z, tn.w};
@@ -351,12 +350,15 @@ LUZ_INLINE bool intersect_closest(const SceneData* s, const Ray* r, bool mask_ac
                 cur = stack_id[--sp];
                 continue;
             }
-        } else if (leaf_intersect(s, r, &tr, ~cur, mask_active, &tmax, hit)) {
+        } else if (leaf_intersect(s, r, tr, ~cur, mask_active, &tmax, hit)) {
             found = true;
         }
         // Pop the next entry that may still be nearer than the hit found.
         for (;;) {
-            if (sp == 0) return found;
+            if (sp == 0) {
+                *tmax_io = tmax;
+                return found;
+            }
             --sp;
             if (stack_t[sp] <= tmax) break;
         }
@@ -364,22 +366,16 @@ LUZ_INLINE bool intersect_closest(const SceneData* s, const Ray* r, bool mask_ac
     }
 }
 
-// Any hit in (tmin, tmax); *hit receives the primitive that was found (for transparent shadows).
-LUZ_INLINE bool intersect_any(const SceneData* s, const Ray* r, bool mask_active, Hit* hit) {
-    hit->prim = LUZ_NO_HIT;
-    if (!ray_is_finite(r)) return false;
-    real tmax = r->tmax;
-    if (planes_intersect(s, r, mask_active, &tmax, hit)) return true;
-    if (s->g.root < 0) return false;
-
-    TraversalRay tr = traversal_setup(r);
+// Whether anything in the subtree under `start` blocks the ray before tmax.
+LUZ_INLINE bool subtree_any(const SceneData* s, const Ray* r, TraversalRay* tr, int start, bool mask_active, real tmax,
+                            Hit* hit) {
     int stack_id[LUZ_BVH_STACK];
     int sp = 0;
-    int cur = s->g.root;
+    int cur = start;
     for (;;) {
         if (cur >= 0) {
             real4 tn;
-            int mask = node_intersect(&s->nodes[cur], &tr, r->tmin, tmax, &tn);
+            int mask = node_intersect(&s->nodes[cur], tr, r->tmin, tmax, &tn);
             if (mask != 0) {
                 __global const int* child = s->nodes[cur].child;
                 cur = child[lowest_bit(mask)];
@@ -390,11 +386,33 @@ LUZ_INLINE bool intersect_any(const SceneData* s, const Ray* r, bool mask_active
                 }
                 continue;
             }
-        } else if (leaf_intersect(s, r, &tr, ~cur, mask_active, &tmax, hit)) {
+        } else if (leaf_intersect(s, r, tr, ~cur, mask_active, &tmax, hit)) {
             return true;
         }
         if (sp == 0) return false;
         cur = stack_id[--sp];
     }
+}
+
+// Closest hit in (tmin, tmax). `mask_active`: screen-door surfaces are skipped where dropped.
+LUZ_INLINE bool intersect_closest(const SceneData* s, const Ray* r, bool mask_active, Hit* hit) {
+    hit->prim = LUZ_NO_HIT;
+    if (!ray_is_finite(r)) return false;
+    real tmax = r->tmax;
+    const bool found = planes_intersect(s, r, mask_active, &tmax, hit);
+    if (s->g.root < 0) return found;
+    TraversalRay tr = traversal_setup(r);
+    return subtree_closest(s, r, &tr, s->g.root, mask_active, &tmax, hit) || found;
+}
+
+// Any hit in (tmin, tmax); *hit receives the primitive that was found (for transparent shadows).
+LUZ_INLINE bool intersect_any(const SceneData* s, const Ray* r, bool mask_active, Hit* hit) {
+    hit->prim = LUZ_NO_HIT;
+    if (!ray_is_finite(r)) return false;
+    real tmax = r->tmax;
+    if (planes_intersect(s, r, mask_active, &tmax, hit)) return true;
+    if (s->g.root < 0) return false;
+    TraversalRay tr = traversal_setup(r);
+    return subtree_any(s, r, &tr, s->g.root, mask_active, tmax, hit);
 }
 #endif  // LUZ_BRUTE_FORCE

@@ -15,6 +15,7 @@ luz_add_test(test_crosscheck_verify SOURCES test_verify_cli.cpp test_verify_obj.
 target_compile_definitions(test_crosscheck_verify PRIVATE LUZ_BINARY="$<TARGET_FILE:luz>")
 add_dependencies(test_crosscheck_verify luz)
 luz_add_test(test_crosscheck_variants SOURCES test_build_variants.cpp test_cutoff.cpp LIBS luz_test_util)
+luz_add_test(test_crosscheck_packets SOURCES test_packets.cpp LIBS luz_test_util)
 luz_add_test(test_crosscheck_stages SOURCES test_stages.cpp test_shading.cpp stage_scenes.cpp LIBS luz_test_util)
 
 # Data for the `luz verify` verdict: candidate verdicts over many seeds, correct and broken kernels.

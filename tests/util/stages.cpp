@@ -135,9 +135,15 @@ SampleRegion StageRunner::render_samples(int x0, int y0, int x1, int y1) const {
     set_arg(k, a + 5, film);
     set_arg(k, a + 6, counts);
     set_arg(k, a + 7, 0);
-    // 8×8 work-groups, as KernelRenderer launches them (PoCL compiles each new size anew).
-    const std::size_t global[2] = {static_cast<std::size_t>((x1 - x0 + 7) / 8 * 8), static_cast<std::size_t>((y1 - y0 + 7) / 8 * 8)};
-    const std::size_t local[2] = {8, 8};
+    // The work-groups KernelRenderer launches (PoCL compiles each new size anew): 8×8 pixels, or
+    // 4×4 packet work-items of 4×4 samples each.
+    const std::size_t block = r_.program().packets ? 4 : 1, group = r_.program().packets ? 4 : 8;
+    const auto global_size = [&](int samples) {
+        const std::size_t items = (static_cast<std::size_t>(samples) + block - 1) / block;
+        return (items + group - 1) / group * group;
+    };
+    const std::size_t global[2] = {global_size(x1 - x0), global_size(y1 - y0)};
+    const std::size_t local[2] = {group, group};
     wait_for(launch(ctx, k, "luz_render (samples)", 2, global, local, nullptr));
     const std::vector<cl_uint> c = read_buffer(ctx, counts);
     out.counts.assign(c.begin(), c.end());

@@ -1,0 +1,520 @@
+// Packet traversal for CPU devices: the 16 rays of a 4×4 block of samples go through the BVH
+// together, one lane of a float16 each, so that a node's four boxes are loaded once for sixteen
+// rays and tested sixteen wide (PoCL maps float16 to two AVX2 or one AVX-512 register), the way
+// Embree's packet API traces coherent rays (Wald et al., "Interactive Rendering with Coherent
+// Ray Tracing", 2001; Embree's rtcIntersect16).
+//
+// Every lane computes exactly what the single-ray code computes for it: the box test is
+// node_intersect's arithmetic lane by lane (the near plane chosen by the lane's own direction
+// sign, the parallel-axis rule, the robust far bound), the triangle and sphere tests are
+// triangle4_intersect's and sphere4_intersect's per lane, and a leaf's hits are reduced with
+// nearest_lane's order and the tie rule of leaf_intersect. A lane visits every node whose box
+// it would visit alone (its current tmax only shrinks), so each lane ends with the same closest
+// hit, hence the same image and ray counts as the per-pixel kernel (tests/crosscheck checks
+// both, bit for bit). Where a node is reached by too few lanes to share its tests, those lanes
+// finish that subtree alone (subtree_closest / subtree_any in stages/traverse.h).
+//
+// Only the float kernels without screen-door masks or brute force use it (LUZ_PACKET_TRAVERSAL):
+// the mask's per-pixel pattern and the brute-force loop stay in the single-ray code.
+#pragma once
+
+#include "stages/traverse.h"
+
+// Every packet function is inlined (LUZ_INLINE), so the x86 calling convention of 16-wide
+// vectors without AVX-512, which clang warns about for each signature, never applies.
+#ifdef __clang__
+#pragma clang diagnostic ignored "-Wpsabi"
+#endif
+
+#define LUZ_LANES 16
+// A node reached by at most this many lanes is finished lane by lane (measured: 2 is the best
+// of 1..4 on balls, teapot and the bunny; below it the packet's setup is not repaid).
+#define LUZ_PACKET_SINGLE_LANES 2
+
+typedef float16 lanef;
+typedef int16 lanei;
+
+// One lane of a packet vector, read or written (private vectors are addressable).
+#define LUZ_LANE_OF(v, l) (((LUZ_PRIVATE float*)&(v))[l])
+#define LUZ_ILANE_OF(v, l) (((LUZ_PRIVATE int*)&(v))[l])
+
+// The lanes of a 16-wide comparison (each -1 or 0) as 16 bits. An OR tree: PoCL expands any()
+// and a per-lane loop into long scalar chains.
+LUZ_INLINE int packet_bits(lanei m) {
+    const lanei w = (lanei)(1, 2, 4, 8, 16, 32, 64, 128, 256, 512, 1024, 2048, 4096, 8192, 16384, 32768);
+    const lanei b = m & w;
+    const int8 b8 = b.lo | b.hi;
+    const int4 b4 = b8.lo | b8.hi;
+    const int2 b2 = b4.lo | b4.hi;
+    return b2.x | b2.y;
+}
+
+// The mask of the lanes in `bits`.
+LUZ_INLINE lanei packet_mask(int bits) {
+    const lanei w = (lanei)(1, 2, 4, 8, 16, 32, 64, 128, 256, 512, 1024, 2048, 4096, 8192, 16384, 32768);
+    return ((lanei)(bits) & w) != (lanei)(0);
+}
+
+LUZ_INLINE real packet_min(lanef v) {
+    const float8 m8 = fmin(v.lo, v.hi);
+    const float4 m4 = fmin(m8.lo, m8.hi);
+    const float2 m2 = fmin(m4.lo, m4.hi);
+    return fmin(m2.x, m2.y);
+}
+
+// The rays of a packet, structure of arrays, with node_intersect's and the leaf tests' per-ray
+// set-up done per lane.
+typedef struct PacketRays {
+    lanef ox, oy, oz, dx, dy, dz;
+    lanef idx, idy, idz;     // safe_inverse of the direction
+    lanei negx, negy, negz;  // the lanes whose inverse is negative: near plane = hi
+    lanei parx, pary, parz;  // the lanes with a zero direction component (parallel_slab)
+    int parallel;            // bit k: some lane is parallel to axis k
+    lanef tmin;
+    lanef dd, inv_dd;        // dot(d, d) and its inverse (spheres)
+    int lanes;               // the lanes set up (the others copy one of them)
+#if LUZ_HAS_TRIANGLES
+    lanei kx, ky, kz;        // triangle4_ray_setup per lane
+    lanef sx, sy, sz, tox, toy, toz;
+    bool tri_ready;
+#endif
+} PacketRays;
+
+LUZ_INLINE PacketRays packet_setup(const Ray* rays, int lanes) {
+    float ox[LUZ_LANES], oy[LUZ_LANES], oz[LUZ_LANES], dx[LUZ_LANES], dy[LUZ_LANES], dz[LUZ_LANES], tmin[LUZ_LANES];
+    for (int l = 0; l < LUZ_LANES; ++l) {
+        // Idle lanes trace a copy of an active one: finite, and their results are never read.
+        const Ray* r = (lanes & (1 << l)) ? &rays[l] : &rays[lowest_bit(lanes)];
+        ox[l] = r->o.x;
+        oy[l] = r->o.y;
+        oz[l] = r->o.z;
+        dx[l] = r->d.x;
+        dy[l] = r->d.y;
+        dz[l] = r->d.z;
+        tmin[l] = r->tmin;
+    }
+    PacketRays p;
+    p.ox = vload16(0, ox);
+    p.oy = vload16(0, oy);
+    p.oz = vload16(0, oz);
+    p.dx = vload16(0, dx);
+    p.dy = vload16(0, dy);
+    p.dz = vload16(0, dz);
+    p.tmin = vload16(0, tmin);
+    const lanef tiny = (lanef)(1e-30f);
+    p.idx = (lanef)(1.0f) / select(copysign(tiny, p.dx), p.dx, fabs(p.dx) > tiny);
+    p.idy = (lanef)(1.0f) / select(copysign(tiny, p.dy), p.dy, fabs(p.dy) > tiny);
+    p.idz = (lanef)(1.0f) / select(copysign(tiny, p.dz), p.dz, fabs(p.dz) > tiny);
+    p.negx = p.idx < (lanef)(0.0f);
+    p.negy = p.idy < (lanef)(0.0f);
+    p.negz = p.idz < (lanef)(0.0f);
+    p.parx = p.dx == (lanef)(0.0f);
+    p.pary = p.dy == (lanef)(0.0f);
+    p.parz = p.dz == (lanef)(0.0f);
+    p.parallel = (packet_bits(p.parx) ? 1 : 0) | (packet_bits(p.pary) ? 2 : 0) | (packet_bits(p.parz) ? 4 : 0);
+    p.dd = p.dx * p.dx + p.dy * p.dy + p.dz * p.dz;  // dot3's order
+    p.inv_dd = (lanef)(1.0f) / p.dd;
+    p.lanes = lanes;
+#if LUZ_HAS_TRIANGLES
+    p.tri_ready = false;
+#endif
+    return p;
+}
+
+#if LUZ_HAS_TRIANGLES
+// Done at the first triangle leaf (most packets of a sphere scene never reach one), for every
+// lane of the packet: later leaves may be reached by other lanes than the first.
+LUZ_INLINE void packet_triangle_setup(PacketRays* p, const Ray* rays) {
+    const int lanes = p->lanes;
+    int kx[LUZ_LANES], ky[LUZ_LANES], kz[LUZ_LANES];
+    float sx[LUZ_LANES], sy[LUZ_LANES], sz[LUZ_LANES], ox[LUZ_LANES], oy[LUZ_LANES], oz[LUZ_LANES];
+    for (int l = 0; l < LUZ_LANES; ++l) {
+        const Ray* r = (lanes & (1 << l)) ? &rays[l] : &rays[lowest_bit(lanes)];
+        const TriangleRay4 t = triangle4_ray_setup(r->o, r->d);
+        kx[l] = t.kx;
+        ky[l] = t.ky;
+        kz[l] = t.kz;
+        sx[l] = t.sx;
+        sy[l] = t.sy;
+        sz[l] = t.sz;
+        ox[l] = t.ox;
+        oy[l] = t.oy;
+        oz[l] = t.oz;
+    }
+    p->kx = vload16(0, kx);
+    p->ky = vload16(0, ky);
+    p->kz = vload16(0, kz);
+    p->sx = vload16(0, sx);
+    p->sy = vload16(0, sy);
+    p->sz = vload16(0, sz);
+    p->tox = vload16(0, ox);
+    p->toy = vload16(0, oy);
+    p->toz = vload16(0, oz);
+    p->tri_ready = true;
+}
+
+// Coordinate k (per lane) of a vertex.
+LUZ_INLINE lanef packet_pick(lanei k, real x, real y, real z) {
+    return select(select((lanef)(x), (lanef)(y), k == (lanei)(1)), (lanef)(z), k == (lanei)(2));
+}
+
+// triangle4_intersect, one triangle against the packet's lanes; returns the lanes hit in
+// (tmin, tmax] with t and the barycentrics of p1 and p2.
+LUZ_INLINE lanei packet_triangle(const PacketRays* r, real3 p0, real3 p1, real3 p2, lanef tmax, lanei active,
+                                 lanef* t_out, lanef* b1_out, lanef* b2_out) {
+    const lanef az_ = packet_pick(r->kz, p0.x, p0.y, p0.z) - r->toz;
+    const lanef bz_ = packet_pick(r->kz, p1.x, p1.y, p1.z) - r->toz;
+    const lanef cz_ = packet_pick(r->kz, p2.x, p2.y, p2.z) - r->toz;
+    const lanef ax = (packet_pick(r->kx, p0.x, p0.y, p0.z) - r->tox) - az_ * r->sx;
+    const lanef ay = (packet_pick(r->ky, p0.x, p0.y, p0.z) - r->toy) - az_ * r->sy;
+    const lanef bx = (packet_pick(r->kx, p1.x, p1.y, p1.z) - r->tox) - bz_ * r->sx;
+    const lanef by = (packet_pick(r->ky, p1.x, p1.y, p1.z) - r->toy) - bz_ * r->sy;
+    const lanef cx = (packet_pick(r->kx, p2.x, p2.y, p2.z) - r->tox) - cz_ * r->sx;
+    const lanef cy = (packet_pick(r->ky, p2.x, p2.y, p2.z) - r->toy) - cz_ * r->sy;
+    lanef u = cx * by - cy * bx;
+    lanef v = ax * cy - ay * cx;
+    lanef w = bx * ay - by * ax;
+    const lanef zero = (lanef)(0.0f);
+#if defined(LUZ_FP64) && !defined(LUZ_DOUBLE)
+    // The exact-zero edge fallback in double, lane by lane, as triangle4_intersect does it.
+    const int zero_lanes = packet_bits(((u == zero) | (v == zero) | (w == zero)) & active);
+    if (zero_lanes != 0) {
+        for (int l = 0; l < LUZ_LANES; ++l) {
+            if (!(zero_lanes & (1 << l))) continue;
+            const double dax = LUZ_LANE_OF(ax, l), day = LUZ_LANE_OF(ay, l), dbx = LUZ_LANE_OF(bx, l);
+            const double dby = LUZ_LANE_OF(by, l), dcx = LUZ_LANE_OF(cx, l), dcy = LUZ_LANE_OF(cy, l);
+            LUZ_LANE_OF(u, l) = (float)(dcx * dby - dcy * dbx);
+            LUZ_LANE_OF(v, l) = (float)(dax * dcy - day * dcx);
+            LUZ_LANE_OF(w, l) = (float)(dbx * day - dby * dax);
+        }
+    }
+#endif
+    const lanei mixed = ((u < zero) | (v < zero) | (w < zero)) & ((u > zero) | (v > zero) | (w > zero));
+    const lanef det = u + v + w;
+    const lanef tt = u * (az_ * r->sz) + v * (bz_ * r->sz) + w * (cz_ * r->sz);
+    const lanei pos = det > zero, neg = det < zero;
+    const lanef lo = det * r->tmin, hi = det * (tmax * LUZ_TRIANGLE_TMAX_SLACK);
+    const lanei in_range = (pos & (tt > lo) & (tt <= hi)) | (neg & (tt < lo) & (tt >= hi));
+    lanei hit = ~mixed & in_range & active;
+    if (packet_bits(hit) == 0) return hit;
+    const lanef inv = (lanef)(1.0f) / det;
+    *t_out = tt * inv;
+    hit &= *t_out <= tmax;
+    *b1_out = v * inv;
+    *b2_out = w * inv;
+    return hit;
+}
+#endif
+
+#if LUZ_HAS_SPHERES
+// sphere4_intersect, one sphere against the packet's lanes: the lanes hit in (tmin, tmax), with
+// the nearest root.
+LUZ_INLINE lanei packet_sphere(const PacketRays* p, real cx, real cy, real cz, real radius, lanef tmax, lanei active,
+                               lanef* t_out) {
+    const lanef fx = p->ox - (lanef)(cx), fy = p->oy - (lanef)(cy), fz = p->oz - (lanef)(cz);
+    const lanef b = (fx * p->dx + fy * p->dy) + fz * p->dz;
+    const lanef k = b * p->inv_dd;
+    const lanef lx = fx - k * p->dx, ly = fy - k * p->dy, lz = fz - k * p->dz;
+    const lanef r = (lanef)(radius);
+    const lanef disc = r * r - ((lx * lx + ly * ly) + lz * lz);
+    const lanei ok = (disc >= (lanef)(0.0f)) & active;
+    if (packet_bits(ok) == 0) return ok;
+    const lanef ff = (fx * fx + fy * fy) + fz * fz, rr = r * r;
+    const lanef c = ff - rr;
+    const lanef q = -(b + copysign(sqrt(fmax(disc, (lanef)(0.0f)) * p->dd), b));
+    const lanef t0 = c / q, t1 = q * p->inv_dd;
+    const lanef tn = fmin(t0, t1), tf = fmax(t0, t1);
+    const lanef dt = LUZ_GAMMA(8) * (ff + rr) / fabs(q);
+    const lanef lo = fmax(p->tmin, dt);
+    const lanei near_ok = ok & (tn > lo) & (tn < tmax);
+    const lanei far_ok = ok & (tf > lo) & (tf < tmax);
+    *t_out = select(tf, tn, near_ok);
+    return near_ok | far_ok;
+}
+#endif
+
+// node_intersect for child `c` of a node, all lanes: near distances, hit lanes in *hit.
+LUZ_INLINE lanef packet_box(LUZ_GLOBAL const LuzBvhNode* n, int c, const PacketRays* p, lanef tmax, lanei* hit) {
+    LUZ_GLOBAL const float* planes = (LUZ_GLOBAL const float*)n;  // 6 float4: lo xyz, hi xyz
+    const real lox = planes[c], loy = planes[4 + c], loz = planes[8 + c];
+    const real hix = planes[12 + c], hiy = planes[16 + c], hiz = planes[20 + c];
+    const lanef nx = select((lanef)(lox), (lanef)(hix), p->negx), fx = select((lanef)(hix), (lanef)(lox), p->negx);
+    const lanef ny = select((lanef)(loy), (lanef)(hiy), p->negy), fy = select((lanef)(hiy), (lanef)(loy), p->negy);
+    const lanef nz = select((lanef)(loz), (lanef)(hiz), p->negz), fz = select((lanef)(hiz), (lanef)(loz), p->negz);
+    lanef tnx = (nx - p->ox) * p->idx, tfx = (fx - p->ox) * p->idx;
+    lanef tny = (ny - p->oy) * p->idy, tfy = (fy - p->oy) * p->idy;
+    lanef tnz = (nz - p->oz) * p->idz, tfz = (fz - p->oz) * p->idz;
+    if (p->parallel != 0) {
+        const lanef inf = (lanef)(INFINITY);
+        if (p->parallel & 1) {
+            tnx = select(tnx, select(inf, -inf, (lanef)(lox) <= p->ox), p->parx);
+            tfx = select(tfx, select(-inf, inf, p->ox <= (lanef)(hix)), p->parx);
+        }
+        if (p->parallel & 2) {
+            tny = select(tny, select(inf, -inf, (lanef)(loy) <= p->oy), p->pary);
+            tfy = select(tfy, select(-inf, inf, p->oy <= (lanef)(hiy)), p->pary);
+        }
+        if (p->parallel & 4) {
+            tnz = select(tnz, select(inf, -inf, (lanef)(loz) <= p->oz), p->parz);
+            tfz = select(tfz, select(-inf, inf, p->oz <= (lanef)(hiz)), p->parz);
+        }
+    }
+    const lanef tnear = fmax(fmax(tnx, tny), fmax(tnz, p->tmin));
+    const lanef tfar = fmin(fmin(tfx, tfy), fmin(tfz, tmax)) * LUZ_BOX_ROBUST;
+    *hit = tnear <= tfar;
+    return tnear;
+}
+
+// The closest hit of each lane of `lanes` in one leaf (leaf_intersect per lane).
+LUZ_INLINE void packet_leaf_closest(const SceneData* s, const Ray* rays, PacketRays* p, int payload, int lanes,
+                                    lanef* tmax, Hit* hits) {
+    const int kind = (payload >> 2) & 3;
+    const int count = (payload & 3) + 1;
+    const int first = payload >> 4;
+    const lanei active = packet_mask(lanes);
+#if LUZ_HAS_SPHERES
+    if (kind == LUZ_KIND_SPHERE) {
+        LUZ_GLOBAL const LuzSphere4* b = &s->spheres[first];
+        lanei found = (lanei)(0), best_k = (lanei)(0);
+        lanef best_t = (lanef)(0.0f);
+        for (int k = 0; k < count; ++k) {
+            lanef t;
+            const lanei hit = packet_sphere(p, LUZ_LANE(b->x, k), LUZ_LANE(b->y, k), LUZ_LANE(b->z, k), LUZ_LANE(b->r, k),
+                                            *tmax, active, &t);
+            const lanei better = hit & (~found | (t < best_t));  // ties: the lower slot (nearest_lane)
+            best_t = select(best_t, t, better);
+            best_k = select(best_k, (lanei)(k), better);
+            found |= hit;
+        }
+        const int bits = packet_bits(found);
+        for (int l = 0; l < LUZ_LANES; ++l) {
+            if (!(bits & (1 << l))) continue;
+            hits[l].t = LUZ_LANE_OF(best_t, l);
+            hits[l].u = 0.0f;
+            hits[l].v = 0.0f;
+            hits[l].prim = (4 * first + LUZ_ILANE_OF(best_k, l)) * 4 + LUZ_KIND_SPHERE;
+        }
+        *tmax = select(*tmax, best_t, found);
+        return;
+    }
+#endif
+#if LUZ_HAS_TRIANGLES
+    if (kind == LUZ_KIND_TRIANGLE) {
+        if (!p->tri_ready) packet_triangle_setup(p, rays);
+        LUZ_GLOBAL const LuzTriangle4* b = &s->triangles[first];
+        lanei found = (lanei)(0), best_k = (lanei)(0), best_source = (lanei)(0);
+        lanef best_t = (lanef)(0.0f), best_u = (lanef)(0.0f), best_v = (lanef)(0.0f);
+        for (int k = 0; k < count; ++k) {
+            const real3 p0 = make_real3(LUZ_LANE(b->p0[0], k), LUZ_LANE(b->p0[1], k), LUZ_LANE(b->p0[2], k));
+            const real3 p1 = make_real3(LUZ_LANE(b->p1[0], k), LUZ_LANE(b->p1[1], k), LUZ_LANE(b->p1[2], k));
+            const real3 p2 = make_real3(LUZ_LANE(b->p2[0], k), LUZ_LANE(b->p2[1], k), LUZ_LANE(b->p2[2], k));
+            lanef t, u, v;
+            const lanei hit = packet_triangle(p, p0, p1, p2, *tmax, active, &t, &u, &v);
+            if (packet_bits(hit) == 0) continue;
+            const int source = s->triangle_shading[4 * first + k].source;
+            // nearest_lane's order: nearer, or as near with the smaller scene index.
+            const lanei better = hit & (~found | (t < best_t) | ((t == best_t) & ((lanei)(source) < best_source)));
+            best_t = select(best_t, t, better);
+            best_u = select(best_u, u, better);
+            best_v = select(best_v, v, better);
+            best_k = select(best_k, (lanei)(k), better);
+            best_source = select(best_source, (lanei)(source), better);
+            found |= hit;
+        }
+        const int bits = packet_bits(found);
+        for (int l = 0; l < LUZ_LANES; ++l) {
+            if (!(bits & (1 << l))) continue;
+            const real t = LUZ_LANE_OF(best_t, l);
+            const int slot = 4 * first + LUZ_ILANE_OF(best_k, l);
+            // A t equal to the lane's tmax ties with its current hit (leaf_intersect's rule).
+            if (t == LUZ_LANE_OF(*tmax, l) && !triangle_wins_tie(s, slot, &hits[l])) continue;
+            LUZ_LANE_OF(*tmax, l) = t;
+            hits[l].t = t;
+            hits[l].u = LUZ_LANE_OF(best_u, l);
+            hits[l].v = LUZ_LANE_OF(best_v, l);
+            hits[l].prim = slot * 4 + LUZ_KIND_TRIANGLE;
+        }
+        return;
+    }
+#endif
+    // Cones: the single-ray leaf test per lane.
+    for (int l = 0; l < LUZ_LANES; ++l) {
+        if (!(lanes & (1 << l))) continue;
+        TraversalRay tr = traversal_setup(&rays[l]);
+        leaf_intersect(s, &rays[l], &tr, payload, false, &LUZ_LANE_OF(*tmax, l), &hits[l]);
+    }
+}
+
+// The lanes of `lanes` that something in one leaf blocks before their tmax.
+LUZ_INLINE int packet_leaf_any(const SceneData* s, const Ray* rays, PacketRays* p, int payload, int lanes, lanef tmax) {
+    const int kind = (payload >> 2) & 3;
+    const int count = (payload & 3) + 1;
+    const int first = payload >> 4;
+    const lanei active = packet_mask(lanes);
+    lanei blocked = (lanei)(0);
+#if LUZ_HAS_SPHERES
+    if (kind == LUZ_KIND_SPHERE) {
+        LUZ_GLOBAL const LuzSphere4* b = &s->spheres[first];
+        for (int k = 0; k < count; ++k) {
+            lanef t;
+            blocked |= packet_sphere(p, LUZ_LANE(b->x, k), LUZ_LANE(b->y, k), LUZ_LANE(b->z, k), LUZ_LANE(b->r, k), tmax,
+                                     active & ~blocked, &t);
+        }
+        return packet_bits(blocked);
+    }
+#endif
+#if LUZ_HAS_TRIANGLES
+    if (kind == LUZ_KIND_TRIANGLE) {
+        if (!p->tri_ready) packet_triangle_setup(p, rays);
+        LUZ_GLOBAL const LuzTriangle4* b = &s->triangles[first];
+        for (int k = 0; k < count; ++k) {
+            const real3 p0 = make_real3(LUZ_LANE(b->p0[0], k), LUZ_LANE(b->p0[1], k), LUZ_LANE(b->p0[2], k));
+            const real3 p1 = make_real3(LUZ_LANE(b->p1[0], k), LUZ_LANE(b->p1[1], k), LUZ_LANE(b->p1[2], k));
+            const real3 p2 = make_real3(LUZ_LANE(b->p2[0], k), LUZ_LANE(b->p2[1], k), LUZ_LANE(b->p2[2], k));
+            lanef t, u, v;
+            const lanei hit = packet_triangle(p, p0, p1, p2, tmax, active & ~blocked, &t, &u, &v);
+            // With no hit yet a t equal to tmax ties with the ray's end and loses (leaf_intersect).
+            blocked |= hit & (t < tmax);
+        }
+        return packet_bits(blocked);
+    }
+#endif
+    int bits = 0;
+    for (int l = 0; l < LUZ_LANES; ++l) {
+        if (!(lanes & (1 << l))) continue;
+        TraversalRay tr = traversal_setup(&rays[l]);
+        real t = LUZ_LANE_OF(tmax, l);
+        Hit h;
+        h.prim = LUZ_NO_HIT;
+        if (leaf_intersect(s, &rays[l], &tr, payload, false, &t, &h)) bits |= 1 << l;
+    }
+    return bits;
+}
+
+// The closest hit of each lane of `lanes` (finite rays; the planes already tested: *tmax and
+// hits hold their result) in the BVH. Ordered like subtree_closest: the children a node's
+// boxes pass are visited nearest first by their nearest lane; a popped entry keeps only the
+// lanes whose box distance is still within their hit.
+LUZ_INLINE void packet_closest(const SceneData* s, const Ray* rays, int lanes, real* tmax_lanes, Hit* hits) {
+    PacketRays p = packet_setup(rays, lanes);
+    lanef tmax = vload16(0, tmax_lanes);
+    int stack_id[LUZ_BVH_STACK];
+    lanef stack_t[LUZ_BVH_STACK];
+    int sp = 0;
+    int cur = s->g.root;
+    int bits = lanes;
+    for (;;) {
+        if (popcount(bits) <= LUZ_PACKET_SINGLE_LANES) {
+            for (int l = 0; l < LUZ_LANES; ++l) {
+                if (!(bits & (1 << l))) continue;
+                TraversalRay tr = traversal_setup(&rays[l]);
+                subtree_closest(s, &rays[l], &tr, cur, false, &LUZ_LANE_OF(tmax, l), &hits[l]);
+            }
+        } else if (cur >= 0) {
+            LUZ_GLOBAL const LuzBvhNode* n = &s->nodes[cur];
+            const lanei active = packet_mask(bits);
+            lanef tn[4];
+            int child_bits[4];
+            real key[4];
+            int order[4];
+            int hit_count = 0;
+            for (int c = 0; c < 4; ++c) {
+                lanei hit;
+                tn[c] = packet_box(n, c, &p, tmax, &hit);
+                hit &= active;
+                child_bits[c] = packet_bits(hit);
+                if (child_bits[c] == 0) continue;
+                tn[c] = select((lanef)(NAN), tn[c], hit);  // idle lanes never pass a pop
+                key[c] = packet_min(select((lanef)(INFINITY), tn[c], hit));
+                // Insertion by key, nearest first.
+                int j = hit_count++;
+                while (j > 0 && key[order[j - 1]] > key[c]) {
+                    order[j] = order[j - 1];
+                    --j;
+                }
+                order[j] = c;
+            }
+            if (hit_count > 0) {
+                for (int j = hit_count - 1; j > 0; --j) {  // far ones wait, nearest taken now
+                    stack_id[sp] = n->child[order[j]];
+                    stack_t[sp] = tn[order[j]];
+                    ++sp;
+                }
+                cur = n->child[order[0]];
+                bits = child_bits[order[0]];
+                continue;
+            }
+        } else {
+            packet_leaf_closest(s, rays, &p, ~cur, bits, &tmax, hits);
+        }
+        // Pop the next entry with a lane whose box distance is still within its hit.
+        for (;;) {
+            if (sp == 0) {
+                vstore16(tmax, 0, tmax_lanes);
+                return;
+            }
+            --sp;
+            bits = packet_bits(stack_t[sp] <= tmax);
+            if (bits != 0) break;
+        }
+        cur = stack_id[sp];
+    }
+}
+
+// The lanes of `lanes` (finite rays, planes already tested) that something in the BVH blocks
+// before their tmax.
+LUZ_INLINE int packet_any(const SceneData* s, const Ray* rays, int lanes, const real* tmax_lanes) {
+    PacketRays p = packet_setup(rays, lanes);
+    const lanef tmax = vload16(0, tmax_lanes);
+    int stack_id[LUZ_BVH_STACK], stack_bits[LUZ_BVH_STACK];
+    int sp = 0;
+    int cur = s->g.root;
+    int bits = lanes;
+    int blocked = 0;
+    for (;;) {
+        bits &= ~blocked;
+        if (bits == 0) {
+            // nothing to do here
+        } else if (popcount(bits) <= LUZ_PACKET_SINGLE_LANES) {
+            for (int l = 0; l < LUZ_LANES; ++l) {
+                if (!(bits & (1 << l))) continue;
+                TraversalRay tr = traversal_setup(&rays[l]);
+                Hit h;
+                h.prim = LUZ_NO_HIT;
+                if (subtree_any(s, &rays[l], &tr, cur, false, tmax_lanes[l], &h)) blocked |= 1 << l;
+            }
+        } else if (cur >= 0) {
+            LUZ_GLOBAL const LuzBvhNode* n = &s->nodes[cur];
+            const lanei active = packet_mask(bits);
+            int next = 0, next_bits = 0;  // a child id (a leaf's is negative) and its lanes
+            for (int c = 3; c >= 0; --c) {  // the lowest slot is taken now, the others pushed
+                lanei hit;
+                packet_box(n, c, &p, tmax, &hit);
+                const int b = packet_bits(hit & active);
+                if (b == 0) continue;
+                if (next_bits != 0) {
+                    stack_id[sp] = next;
+                    stack_bits[sp] = next_bits;
+                    ++sp;
+                }
+                next = n->child[c];
+                next_bits = b;
+            }
+            if (next_bits != 0) {
+                cur = next;
+                bits = next_bits;
+                continue;
+            }
+        } else {
+            blocked |= packet_leaf_any(s, rays, &p, ~cur, bits, tmax);
+            if ((lanes & ~blocked) == 0) return blocked;
+        }
+        for (;;) {
+            if (sp == 0) return blocked;
+            --sp;
+            bits = stack_bits[sp] & ~blocked;
+            if (bits != 0) break;
+        }
+        cur = stack_id[sp];
+    }
+}
