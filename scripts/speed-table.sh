@@ -18,8 +18,8 @@
 #     and `embree_anchor --mode whitted --cutoff 0 --no-image --width W --height H SCENE`, N
 #     rounds (default 3), Luz and the anchor alternating, so that a change in the machine's load
 #     hits both; the best of the rounds counts, and the two ray counts must agree within 1 %;
-#   - at the first size: the anchor's --packets primary mode (and Luz's primary-only render,
-#     when --luz-primary-args names the option: Luz has none yet, the column says n/a), and
+#   - at the first size: the anchor's --packets primary mode beside Luz's primary-only render
+#     (`luz render --primary-only`; --luz-primary-args "" leaves the column n/a), and
 #     POV-Ray on balls_s4 and teapot_s12 through ../shared/tools/nff2pov.py with the settings
 #     its README gives (its "Trace Time");
 #   - each Luz figure's error against the double reference: `luz verify` on --pixels (default
@@ -42,7 +42,7 @@ reps=3
 scenes="balls_s4,teapot_s12,tetra_s6,bunny,benchy"
 sizes="512x512,1920x1080"
 pixels=1000
-luz_primary_args="${LUZ_PRIMARY_ARGS:-}"
+luz_primary_args="${LUZ_PRIMARY_ARGS:---primary-only}"
 do_pov=1
 do_build=1
 do_table=1
@@ -208,8 +208,7 @@ if [[ $do_table -eq 1 ]]; then
         anchor_render anchor "$s" "$f" "$w" "$h" "$rep" whitted
         if [[ "$size" == "$first" ]]; then
           anchor_render anchorprim "$s" "$f" "$w" "$h" "$rep" primary --packets
-          # The hook for Luz's primary-only figure: the option the integrator adds (e.g.
-          # --luz-primary-args "--max-depth 1 --no-shadows"); without it the column is n/a.
+          # Luz's primary-only figure (--luz-primary-args; empty: the column is n/a).
           # shellcheck disable=SC2086
           [[ -n "$luz_primary_args" ]] && luz_render luzprim "$s" "$f" "$w" "$h" "$rep" $luz_primary_args
           if [[ $do_pov -eq 1 && ( "$s" == balls_s4 || "$s" == teapot_s12 ) ]]; then

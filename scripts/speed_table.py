@@ -6,7 +6,7 @@ usage: speed_table.py table   RAW_DIR META_FILE OUT.md OUT.csv
 
 RAW_DIR holds one file per process run, named TOOL__SCENE__WxH__REP.out, where TOOL is
   luz          `luz render ... --stats` (Whitted): the last stdout line is the --stats JSON
-  luzprim      the same with Luz's primary-only option (absent while Luz has none)
+  luzprim      the same with `luz render --primary-only` (eye rays only)
   anchor       `embree_anchor --mode whitted`: the last line `mode=... rays=... seconds=...`
   anchorprim   `embree_anchor --mode primary --packets`
   pov          `povray ...`: its "Trace Time" line
