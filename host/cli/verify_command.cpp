@@ -8,7 +8,9 @@
 // fragility probe finds these). So verify FAILS when a sampled pixel over 1/255 has no such
 // decision (an unexplained difference), or when the PSNR over the non-fragile sampled pixels
 // misses 60 dB (50 dB with refraction); a sample PSNR alone failed correct kernels on seeds
-// where one legitimately flipped edge pixel was drawn.
+// where one legitimately flipped edge pixel was drawn. Under the excuses, two floors nothing
+// excuses (verify/sample_floors.h): the share of sampled pixels over 1/255, explained or not,
+// and the PSNR over all of them.
 #include "cli/commands.h"
 #include "cli/first_render.h"
 #include "cli/scene_options.h"
@@ -19,9 +21,11 @@
 #include "reference/reference.h"
 #include "render/renderer.h"
 #include "verify/fragility.h"
+#include "verify/sample_floors.h"
 
 #include <algorithm>
 #include <cstdio>
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
@@ -109,7 +113,10 @@ int run(const VerifyCommand& c) {
     const ErrorMetrics m = all.result(), mr = robust.result();
     std::sort(errors.begin(), errors.end(), [](const PixelError& a, const PixelError& b) { return a.error > b.error; });
 
-    const bool pass = m.non_finite == 0 && stats.bad_samples == 0 && unexplained == 0 && mr.psnr >= min_psnr;
+    const std::size_t over = static_cast<std::size_t>(std::llround(m.fraction_over * static_cast<double>(n)));
+    const double over_floor = share_floor_count(n), sample_psnr_floor = psnr_floor(n);
+    const bool within_floors = static_cast<double>(over) <= over_floor && m.psnr >= sample_psnr_floor;  // NaN PSNR fails
+    const bool pass = m.non_finite == 0 && stats.bad_samples == 0 && unexplained == 0 && mr.psnr >= min_psnr && within_floors;
     // A bug that changes a fraction f of the pixels escapes a sample of n with probability
     // (1 − f)^n: the smallest f caught 99 % of the time.
     const double caught = 1.0 - std::pow(0.01, 1.0 / static_cast<double>(n));
@@ -118,11 +125,15 @@ int run(const VerifyCommand& c) {
               << ctx.device_info().driver_version << ")\n";
     std::cout << "kernels: " << stats.render_seconds << " s; reference: " << n << " pixels in " << reference_seconds << " s\n";
     std::printf("max abs error: %.3g at (%d, %d)\n", m.max_abs, m.worst_x, m.worst_y);
-    std::printf("RMSE: %.3g  PSNR: %.1f dB over the sample; %.1f dB over its %zu non-fragile pixels (threshold %.0f dB)\n",
-                m.rmse, m.psnr, mr.psnr, n - fragile, min_psnr);
-    std::printf("pixels over 1/255: %.2f%%; fragile (a decision within float rounding of its boundary): %zu; "
-                "over 1/255 and not fragile: %zu (must be 0)\n",
-                100.0 * m.fraction_over, fragile, unexplained);
+    std::printf("RMSE: %.3g  PSNR: %.1f dB over the sample (floor %.1f dB); %.1f dB over its %zu non-fragile pixels (threshold %.0f dB)\n",
+                m.rmse, m.psnr, sample_psnr_floor, mr.psnr, n - fragile, min_psnr);
+    std::printf("pixels over 1/255: %.2f%% (%zu, floor %.2f%%, explained or not); fragile (a decision within float rounding of its "
+                "boundary): %zu; over 1/255 and not fragile: %zu (must be 0)\n",
+                100.0 * m.fraction_over, over, 100.0 * over_floor / static_cast<double>(n), fragile, unexplained);
+    if (!within_floors)
+        std::printf("over a floor no fragile decision excuses: %s\n",
+                    static_cast<double>(over) > over_floor ? "too many pixels differ for float rounding to explain"
+                                                           : "the sample's PSNR is under what legitimately flipped pixels can cost");
     if (m.non_finite || stats.bad_samples)
         std::printf("non-finite: %zu sampled pixels, %llu kernel samples\n", m.non_finite,
                     static_cast<unsigned long long>(stats.bad_samples));

@@ -66,11 +66,7 @@ class BrokenKernels : public ::testing::TestWithParam<test::Mutation> {};
 TEST_P(BrokenKernels, CrossCheckFailsOnThem) {
     const test::Mutation& m = GetParam();
     const std::string dir = test::broken_kernels(m);
-    test::CatalogueScene cs;
-    for (const test::CatalogueScene& c : test::catalogue())
-        if (c.name == m.scene) cs = c;
-    ASSERT_FALSE(cs.name.empty()) << m.scene;
-    const Scene scene = test::load_catalogue_scene(cs);
+    const Scene scene = test::load_mutation_scene(m);
     ::setenv("LUZ_KERNEL_DIR", dir.c_str(), 1);
     test::CrossCheck x;
     try {

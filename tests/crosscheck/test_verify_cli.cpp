@@ -6,10 +6,12 @@
 #include "util/luz_cli.h"
 #include "util/mutations.h"
 #include "util/scenes.h"
+#include "util/test_dir.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
 
 namespace luz {
 namespace {
@@ -26,6 +28,9 @@ TEST(VerifyCli, PassesOnTheTestDevice) {
     EXPECT_NE(r.out.find("PASS"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("max abs error"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("worst pixels"), std::string::npos) << r.out;
+    // both floors printed (host/verify/sample_floors.h)
+    EXPECT_NE(r.out.find("over the sample (floor "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(", explained or not)"), std::string::npos) << r.out;
 }
 
 // SPD balls_s4 is where a plain PSNR verdict failed correct kernels (docs/crosscheck.md: 1.2 % of
@@ -44,13 +49,32 @@ class VerifyCliBroken : public ::testing::TestWithParam<test::Mutation> {};
 TEST_P(VerifyCliBroken, FailsWithExitCode3) {
     const test::Mutation& m = GetParam();
     const std::string dir = test::broken_kernels(m);
-    const LuzRun r = luz("verify " + scene(test::catalogue_path(m.scene)) + " --device cpu --quiet", "LUZ_KERNEL_DIR=" + quoted(dir));
+    const LuzRun r = luz("verify " + scene(test::mutation_scene_path(m)) + " --device cpu --quiet", "LUZ_KERNEL_DIR=" + quoted(dir));
     EXPECT_EQ(r.code, 3) << m.name << " (" << m.what << ")\n" << r.out << r.err;
     EXPECT_NE(r.out.find("FAIL"), std::string::npos) << r.out;
 }
 
 INSTANTIATE_TEST_SUITE_P(Mutations, VerifyCliBroken, ::testing::ValuesIn(test::mutations()),
                          [](const ::testing::TestParamInfo<test::Mutation>& p) { return p.param.name; });
+
+// The floors no explanation excuses (host/verify/sample_floors.h). A ground sphere of radius
+// 1e20 under a unit scene (issue 13): the kernels lose the ground in two thirds of the pixels and
+// the fragility probe finds a decision within float rounding under nearly every one of them (the
+// float ground is nowhere near its double place), so the probe-backed verdict alone said PASS.
+TEST(VerifyCli, FloorsFailWhatTheProbeWouldExplainAway) {
+    const std::string file = (test::own_test_dir("cli", true) / "ground-sphere-1e20.json").string();
+    std::ofstream(file) << R"({
+  "camera": {"eye": [0, 1.5, 5], "look_at": [0, 0.5, 0], "fov": 40, "width": 160, "height": 120},
+  "background": 0.05, "ambient": 0.1,
+  "materials": {"ground": {"ka": 0.6, "kd": 0.6, "ks": 0}, "clay": {"ka": [0.8, 0.5, 0.3], "kd": [0.8, 0.5, 0.3], "ks": 0}},
+  "lights": [{"type": "point", "position": [-3, 5, 3], "intensity": 1.0}],
+  "objects": [{"type": "sphere", "centre": [0, -1e20, 0], "radius": 1e20, "material": "ground"},
+              {"type": "sphere", "centre": [0, 0.7, 0], "radius": 0.7, "material": "clay"}]
+})";
+    const LuzRun r = luz("verify " + quoted(file) + " --device cpu --quiet");
+    EXPECT_EQ(r.code, 3) << r.out << r.err;
+    EXPECT_NE(r.out.find("over a floor no fragile decision excuses"), std::string::npos) << r.out;
+}
 
 TEST(VerifyCli, MissingSceneIsAUserError) {
     const LuzRun r = luz("verify " + quoted(std::string(LUZ_TEST_OUTPUT_DIR) + "/no-such-scene.json") + " --device cpu --quiet");

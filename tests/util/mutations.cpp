@@ -1,6 +1,9 @@
 #include "util/mutations.h"
 
+#include "util/scenes.h"
 #include "util/test_dir.h"
+
+#include "scene/load.h"
 
 #include <filesystem>
 #include <fstream>
@@ -25,6 +28,11 @@ const std::vector<Mutation>& mutations() {
          "const real eta = sf.entering ? m->ks.w : 1.0f / m->ks.w;", "seed/08-glass-tir", "the relative index inverted on entering and leaving"},
         {"blinn_half", "shade/lighting.h", "const real3 h = l + v;", "const real3 h = l - v;", "seed/03-phong-vs-blinn",
          "Blinn's halfway vector from L − V"},
+        // An offset scaled by the object's size rather than by the hit point's error: harmless at
+        // unit scale (64 × 4 ulps of 1 is 3e-5), half a unit on a ground sphere of radius 1e4,
+        // where the small sphere's shadow detaches from it.
+        {"sphere_offset_scale", "stages/surface.h", "sf.mag = fabs(c) + (real3)(sp.w);", "sf.mag = (fabs(c) + (real3)(sp.w)) * 64.0f;",
+         "tests/scenes/hard/ground-sphere-1e4.json", "the spheres' spawned-ray offset 64 times too large (wrong at large scale only)"},
     };
     return m;
 }
@@ -33,6 +41,21 @@ const Mutation& mutation(const std::string& name) {
     for (const Mutation& m : mutations())
         if (m.name == name) return m;
     throw std::runtime_error("no mutation named " + name);
+}
+
+std::string mutation_scene_path(const Mutation& m) {
+    for (const CatalogueScene& c : catalogue())
+        if (c.name == m.scene) return c.path;
+    if (m.scene.size() > 5 && m.scene.compare(m.scene.size() - 5, 5, ".json") == 0) return m.scene;
+    throw std::runtime_error("mutation " + m.name + ": " + m.scene + " is neither a catalogue scene nor a .json file");
+}
+
+Scene load_mutation_scene(const Mutation& m) {
+    for (const CatalogueScene& c : catalogue())
+        if (c.name == m.scene) return load_catalogue_scene(c);
+    Scene scene = load_scene(source_path(mutation_scene_path(m)));
+    validate_scene(scene);
+    return scene;
 }
 
 std::string broken_kernels(const Mutation& m) {

@@ -4,6 +4,8 @@
 // there, so a change to the kernels that moves it fails loudly instead of testing nothing.
 #pragma once
 
+#include "scene/scene.h"
+
 #include <ostream>
 #include <string>
 #include <vector>
@@ -15,13 +17,20 @@ struct Mutation {
     std::string file;   // under kernels/, e.g. "shade/lighting.h"
     std::string from;   // text that must occur exactly once
     std::string to;
-    std::string scene;  // a catalogue scene (tests/util/scenes.h) where it shows
+    std::string scene;  // where it shows: a catalogue scene (tests/util/scenes.h), or a .json file
+                        // relative to LUZ_SOURCE_DIR (a bug that shows only on a scene the
+                        // catalogue does not hold, as a ground sphere of radius 1e4)
     std::string what;   // the bug, in words
 };
 
 const std::vector<Mutation>& mutations();
 inline void PrintTo(const Mutation& m, std::ostream* os) { *os << m.name; }  // GoogleTest's name for it
 const Mutation& mutation(const std::string& name);
+
+// The mutation's scene: its file relative to LUZ_SOURCE_DIR, and the scene loaded as the
+// catalogue loads it.
+std::string mutation_scene_path(const Mutation& m);
+Scene load_mutation_scene(const Mutation& m);
 
 // A copy of LUZ_SOURCE_DIR/kernels with the mutation applied, under
 // LUZ_TEST_OUTPUT_DIR/broken-kernels/<Suite>.<Test>.<name>/kernels (made afresh: a folder of the
