@@ -77,7 +77,7 @@ template <class Real> struct Hit {
                     // in order, flattened (mesh 0's triangles first)
     Vec3<Real> point{0};
     Vec3<Real> geometric_normal{0};  // unit; spheres and cones outward, planes their normal,
-                                     // triangles normalize(cross(p1 − p0, p2 − p0))
+                                     // triangles ±normalize(cross(p1 − p0, p2 − p0)) (triangle.cpp)
     Vec3<Real> shading_normal{0};    // unit; the interpolated vertex normal for triangles that
                                      // have vertex normals, else the geometric normal
     Real u = 0, v = 0;  // triangles: barycentrics of p1 and p2; spheres, cones and planes: uv

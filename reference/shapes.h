@@ -40,6 +40,9 @@ template <class Real> struct TriangleShape {
     Vec3<Real> p[3];
     bool has_normals = false;
     Vec3<Real> n[3];  // unit vertex normals, when has_normals
+    // The vertex normals shade it (has_normals and a material that is not flat): the face normal
+    // is then turned to the interpolated normal's side (triangle.cpp, pbrt's rule).
+    bool smooth = false;
     bool has_uvs = false;
     glm::dvec2 uv[3]{};  // when has_uvs
     int material = 0;

@@ -84,6 +84,10 @@ Hit<Real> triangle_hit(const TriangleShape<Real>& tri, const Ray<Real>& ray, con
         const Vec3<Real> n = b0 * tri.n[0] + c.b1 * tri.n[1] + c.b2 * tri.n[2];
         // Opposite vertex normals can cancel; keep the face normal rather than divide by 0.
         if (glm::dot(n, n) > 0) h.shading_normal = glm::normalize(n);
+        // Normals are trusted over the winding (pbrt's rule): where they shade, the face normal is
+        // turned to the shading normal's side before shading's two-sided flip, so a clockwise
+        // face with outward normals is lit like a counter-clockwise one (scene.h).
+        if (tri.smooth && glm::dot(h.geometric_normal, h.shading_normal) < 0) h.geometric_normal = -h.geometric_normal;
     }
     h.u = c.b1;
     h.v = c.b2;

@@ -52,6 +52,7 @@ World<Real>::World(const Scene& s, Options opts) : scene(s), options(opts), came
                 t.has_normals = true;
                 for (int k = 0; k < 3; ++k)
                     t.n[k] = to_real<Real>(m.normals.at(static_cast<std::size_t>(m.triangle_normals[i][k])));
+                t.smooth = s.materials.at(static_cast<std::size_t>(m.material)).shading != MeshShading::Flat;
             }
             if (!m.triangle_uvs.empty() && m.triangle_uvs[i][0] >= 0) {
                 t.has_uvs = true;

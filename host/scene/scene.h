@@ -116,9 +116,9 @@ struct Texture {
 //   local = Ka·Ia + Σ_lights f(d)·Il·[Kd·<N,L> + Ks·spec],
 //   spec  = <R,V>^ns with R = 2N<N,L> − L (Phong) or <N,H>^ns with H = (L+V)/|L+V| (Blinn).
 // N is the shading normal turned towards the incoming ray (every surface is two-sided): the
-// geometric normal decides the side — where <Ng, D> > 0 (the ray meets the back) both Ng and the
-// shading normal are negated, so an interpolated normal never flips alone at a silhouette — and
-// the same geometric side decides entering or leaving a refractive surface.
+// geometric normal Ng decides the side (where vertex normals shade a triangle, Ng is first turned
+// to their side: pbrt's rule, normals over winding) — where <Ng, D> > 0 both Ng and N are negated,
+// so N never flips alone at a silhouette — and the same side decides entering or leaving.
 // Textures are looked up where the lighting is evaluated: at the hit, or for Gouraud at each of
 // the three vertices (with the vertex's uv).
 //

@@ -263,6 +263,30 @@ private:
             }
         }
         if (m.triangles.empty()) warn(name + ": no triangles");
+        winding_against_normals(m, name);
+    }
+
+    // Exporters often write clockwise faces around outward normals (or the reverse). Both engines
+    // trust the normals over the winding (scene.h), so this renders right; the warning says the
+    // file is inconsistent, once per mesh, when most faces with normals disagree.
+    void winding_against_normals(const Mesh& m, const std::string& name) {
+        if (m.triangle_normals.empty()) return;
+        std::size_t with_normals = 0, against = 0;
+        for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+            const glm::ivec3& tn = m.triangle_normals[t];
+            if (tn[0] < 0) continue;
+            const glm::ivec3& tr = m.triangles[t];
+            const dvec3 p0 = m.positions[static_cast<std::size_t>(tr.x)], p1 = m.positions[static_cast<std::size_t>(tr.y)],
+                        p2 = m.positions[static_cast<std::size_t>(tr.z)];
+            const dvec3 sum = m.normals[static_cast<std::size_t>(tn.x)] + m.normals[static_cast<std::size_t>(tn.y)] +
+                              m.normals[static_cast<std::size_t>(tn.z)];
+            ++with_normals;
+            against += glm::dot(glm::cross(p1 - p0, p2 - p0), sum) < 0;
+        }
+        if (with_normals > 0 && 2 * against > with_normals) {
+            warn(name + ": the vertex normals point against the winding on " + std::to_string(against) + " of " +
+                 std::to_string(with_normals) + " faces; the normals decide which side is the front");
+        }
     }
 
     Scene& s_;

@@ -69,6 +69,11 @@ LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const Hit* h) {
                         n2 = R3(s->normals[sh->normal[2]].xyz);
             const real3 interpolated = safe_normalize3(n0 * b0 + n1 * h->u + n2 * h->v);
             if (dot3(interpolated, interpolated) > 0.0f) ns = interpolated;
+            // The normals are trusted over the winding (pbrt's rule): the face normal is turned to
+            // the shading normal's side before the two-sided flip below, so a clockwise face with
+            // outward normals (or a counter-clockwise one with inward normals) is lit, not turned
+            // away from the light with its shading normal.
+            if (dot3(n, ns) < 0.0f) n = -n;
         }
 #endif
 #if LUZ_HAS_TEXTURES
@@ -119,7 +124,8 @@ LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const Hit* h) {
         break;
     }
     // Every surface is two-sided: the geometric side the ray came from turns both normals
-    // towards it (scene.h), so an interpolated normal never flips on its own at a silhouette.
+    // towards it (scene.h), so an interpolated normal never flips on its own at a silhouette
+    // (on smooth triangles n is already on the shading normal's side, above).
     sf.entering = dot3(n, r->d) < 0.0f;
     sf.ng = sf.entering ? n : -n;
     sf.ns = sf.entering ? ns : -ns;

@@ -134,9 +134,10 @@ TEST(GouraudPhong, AllAgreeWithEqualNormalsAndALightAtInfinity) {
 TEST(GouraudPhong, TheGeometricSideTurnsEveryNormal) {
     // Seen and lit from below. With the winding counter-clockwise from above, the ray meets the
     // back of the face, so the face normal and all vertex normals (pointing up) are turned down,
-    // towards the viewer, and the face is lit. With the winding reversed the ray meets the front:
-    // no normal is turned, the vertex normals still point up, away from the light below, and
-    // only the ambient term remains. The vertex normals alone never decide the side.
+    // towards the viewer, and the face is lit. With the winding reversed (clockwise around the
+    // normals, as exporters often write) the face normal is first turned to the vertex normals'
+    // side (pbrt's rule, scene.h), so the same: lit, not ambient only as when the winding decided.
+    // The vertex normals never turn alone: the side is still one for all of them.
     const Dome d;
     const glm::dvec3 target = 0.5 * d.p[0] + 0.3 * d.p[1] + 0.2 * d.p[2];
     const glm::dvec3 below_eye(0, -4, 0), below_light(0, -4, 0);
@@ -155,7 +156,6 @@ TEST(GouraudPhong, TheGeometricSideTurnsEveryNormal) {
                 s.meshes[0].triangle_normals = {{0, 2, 1}};
             }
             double want = shading == MeshShading::Phong ? phong_want : 0.5 * vertex[0] + 0.3 * vertex[1] + 0.2 * vertex[2];
-            if (reversed) want = 0.1;
             EXPECT_NEAR(shade_at(s, target, nullptr, below_eye), want, 1e-12) << "reversed " << reversed;
         }
     }
