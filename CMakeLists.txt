@@ -22,6 +22,12 @@ if(LUZ_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Executables and tests built here find the OpenImageIO module (libluz_oiio.so, build/) through
+# their run path; `cmake --install` replaces it with the installed layout's, relative to
+# $ORIGIN (host/CMakeLists.txt), so an installed luz holds no build-tree path.
+set(CMAKE_BUILD_RPATH "${PROJECT_BINARY_DIR}")
+include(GNUInstallDirs)
+
 find_package(OpenCL REQUIRED)
 find_package(glm REQUIRED)
 # OpenImageIO through pkg-config: Debian's CMake config for it insists on its command-line tools
@@ -50,11 +56,17 @@ add_subdirectory(kernels)
 add_subdirectory(scenes)
 add_subdirectory(host)
 add_subdirectory(reference)
+# libluz.so (host/CMakeLists.txt) links these static libraries into itself.
+set_target_properties(luz_cl luz_scene luz_image luz_engine luz_verify luz_reference luz_embedded_kernels luz_embedded_scenes
+                      PROPERTIES POSITION_INDEPENDENT_CODE ON)
+include(cmake/Install.cmake)
+
 
 if(LUZ_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+  add_subdirectory(tests/install)
 endif()
 if(LUZ_BUILD_BENCH)
   find_package(benchmark REQUIRED)

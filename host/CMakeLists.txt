@@ -2,7 +2,8 @@ add_subdirectory(scene)
 add_subdirectory(cl)
 
 # luz_image: films written and read (PNG by libpng, EXR by OpenEXR, other formats through the
-# OpenImageIO module, loaded on first use), and image metrics. libluz_oiio.so goes beside build/luz.
+# OpenImageIO module, loaded on first use), and image metrics. libluz_oiio.so goes beside build/luz
+# (installed: in lib/luz/, found through the run paths set in cmake/Install.cmake).
 add_library(luz_oiio MODULE image/oiio_module.cpp)
 target_include_directories(luz_oiio PRIVATE ${PROJECT_SOURCE_DIR}/host)
 target_link_libraries(luz_oiio PRIVATE PkgConfig::OIIO)
@@ -18,7 +19,6 @@ add_library(luz_image STATIC
   image/replacing_file.cpp
 )
 target_include_directories(luz_image PUBLIC ${PROJECT_SOURCE_DIR}/host)
-target_compile_definitions(luz_image PRIVATE LUZ_OIIO_MODULE_PATH="$<TARGET_FILE:luz_oiio>")
 target_link_libraries(luz_image PRIVATE PNG::PNG OpenEXR::OpenEXR ${CMAKE_DL_LIBS})
 # Whatever links luz_image can load the module, so building it comes first.
 add_dependencies(luz_image luz_oiio)
@@ -37,9 +37,28 @@ add_library(luz_engine STATIC
 target_include_directories(luz_engine PUBLIC ${PROJECT_SOURCE_DIR}/host ${PROJECT_SOURCE_DIR}/kernels)
 target_link_libraries(luz_engine PUBLIC luz_cl luz_scene luz_image glm::glm)
 
+# luz_api: the C++ API of include/luz/luz.h over the engine, the reference and the verifier: what
+# libluz.so (Luz::luz) exports, and what the `luz` command links in itself.
+add_library(luz_api OBJECT api/render.cpp api/scene.cpp api/settings.cpp)
+target_include_directories(luz_api PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/host)
+target_compile_definitions(luz_api PRIVATE LUZ_VERSION="${PROJECT_VERSION}")
+target_link_libraries(luz_api PUBLIC luz_engine luz_verify luz_reference)
+set_target_properties(luz_api PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+# libluz.so: the API and everything under it in one shared library whose only exported symbols
+# are luz::api's (--exclude-libs keeps the static libraries' symbols inside).
+add_library(luz_library SHARED $<TARGET_OBJECTS:luz_api>)
+target_include_directories(luz_library PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(luz_library PRIVATE luz_engine luz_verify luz_reference)
+target_link_options(luz_library PRIVATE "LINKER:--exclude-libs,ALL")
+set_target_properties(luz_library PROPERTIES OUTPUT_NAME luz EXPORT_NAME luz VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+                      LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+add_library(Luz::luz ALIAS luz_library)
+
 # The `luz` command line tool: build/luz.
 add_executable(luz
   cli/background_build.cpp
+  cli/crop.cpp
   cli/devices_command.cpp
   cli/first_render.cpp
   cli/info_command.cpp
@@ -48,8 +67,11 @@ add_executable(luz
   cli/main.cpp
   cli/render_command.cpp
   cli/scene_options.cpp
+  cli/stdout_image.cpp
   cli/verify_command.cpp
+  $<TARGET_OBJECTS:luz_api>
 )
+target_include_directories(luz PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(luz PRIVATE luz_engine luz_reference luz_verify nlohmann_json::nlohmann_json CLI11::CLI11)
 set_target_properties(luz PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
@@ -69,6 +91,6 @@ endif()
 
 # luz_verify: what `luz verify` and the cross-check tests judge kernel images by: the fragility
 # probe (which samples float rounding may legitimately change), on top of the reference.
-add_library(luz_verify STATIC verify/fragility.cpp)
+add_library(luz_verify STATIC verify/fragility.cpp verify/judge.cpp)
 target_include_directories(luz_verify PUBLIC ${PROJECT_SOURCE_DIR}/host ${PROJECT_SOURCE_DIR} PRIVATE ${PROJECT_SOURCE_DIR}/reference)
 target_link_libraries(luz_verify PUBLIC luz_reference luz_scene)

@@ -18,7 +18,13 @@ struct SceneOptions {
     bool no_cache = false;
     bool quiet = false, verbose = false;
     double crease = -1.0;  // degrees; < 0: the default (LoadOptions)
-    std::string up;        // "y" or "z"; empty: y
+    std::string up;        // "y" or "z" (OBJ framing), or "X,Y,Z" (the camera's up); empty: y
+    // Camera and ray-tree overrides (empty or 0: the scene's), applied by the API's
+    // apply_settings (host/api/scene_impl.h), as luz::api::Settings applies them.
+    std::string eye, look_at;  // "X,Y,Z"
+    double fov = 0.0;          // vertical degrees
+    int samples = 0, max_depth = 0;
+    double cutoff = -1.0;      // < 0: the scene's
 };
 
 void add_scene_options(CLI::App& cmd, SceneOptions& o, bool with_scene_argument = true);

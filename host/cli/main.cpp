@@ -18,6 +18,21 @@ std::vector<std::string>& command_line() {
 }
 }  // namespace luz::cli
 
+namespace {
+
+// A parse error's line, the option first: CLI11 says "The following argument was not expected:
+// --colour red" for an unknown option; its other messages already start with the option.
+std::string parse_error_line(const CLI::ParseError& e) {
+    const std::string what = e.what();
+    const auto colon = what.find(": ");
+    if (!dynamic_cast<const CLI::ExtrasError*>(&e) || colon == std::string::npos) return what;
+    const std::string rest = what.substr(colon + 2);
+    const std::string first = rest.substr(0, rest.find(' '));
+    return first + (first.rfind('-', 0) == 0 ? ": unknown option" : ": unexpected argument");
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
     CLI::App app{"luz: an OpenCL Whitted ray tracer (the illumination models of the seed, checked against a double-precision reference)"};
     app.require_subcommand(1);
@@ -47,7 +62,7 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        std::cerr << "luz: " << e.what() << " (see luz --help)\n";
+        std::cerr << "luz: " << parse_error_line(e) << " (see luz --help)\n";
         return 1;
     } catch (const luz::UserError& e) {
         std::cerr << "luz: " << e.what() << '\n';

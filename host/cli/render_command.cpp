@@ -2,10 +2,12 @@
 //            [--device SPEC] [--spd] [--linear] [--stats] [--quiet] [--verbose] ...
 #include "cli/background_build.h"
 #include "cli/commands.h"
+#include "cli/crop.h"
 #include "cli/first_render.h"
 #include "cli/interrupt.h"
 #include "cli/leave_on_interrupt.h"
 #include "cli/scene_options.h"
+#include "cli/stdout_image.h"
 
 #include "cl/context.h"
 #include "cl/device.h"
@@ -30,6 +32,8 @@ namespace {
 struct RenderCommand {
     SceneOptions scene;
     std::string output = "luz.png";
+    std::string format;  // -o -: the format on standard output
+    std::string crop;    // "X0,Y0,X1,Y1" of the full frame
     std::string engine = "kernels";
     WriteOptions image;
     bool stats = false;
@@ -177,19 +181,40 @@ Image render_with_reference(const RenderCommand& c, const Scene& scene, Outcome&
     return image;
 }
 
+// -o (a file, /dev/null, or - with --format) and --crop, checked before anything renders.
+void check_output(const RenderCommand& c, const Scene& scene) {
+    if (c.output == "-") {
+        if (c.stats) throw UserError("--stats: prints on standard output, which -o - holds for the image");
+        check_stdout_image(c.format, c.image);
+    } else {
+        if (!c.format.empty()) throw UserError("--format: applies to -o - only (a file's extension names its format)");
+        check_output_path(c.output, c.image);
+    }
+    Crop crop;
+    if (parse_crop(c.crop, crop)) check_crop(crop, scene.camera.width, scene.camera.height);
+}
+
 int run(const RenderCommand& c) {
     if (!c.build_kernels.empty()) return build_kernels_only(c);
     Outcome out;
     const Scene scene = interrupt_guard(c).run("loading the scene", [&] { return load_scene_for(c.scene, &out.load); });
-    check_output_path(c.output, c.image);  // before the render, not after it
-    const Image image = c.engine == "reference" ? render_with_reference(c, scene, out) : render_with_kernels(c, scene, out);
+    check_output(c, scene);  // before the render, not after it
+    Image image = c.engine == "reference" ? render_with_reference(c, scene, out) : render_with_kernels(c, scene, out);
     if (nothing_rendered(out)) {
         interrupt_guard(c).say_nothing_rendered("as the render began");
         return 130;
     }
-    write_image(c.output, image, c.image);
+    Crop crop;
+    if (parse_crop(c.crop, crop)) image = crop_image(image, crop);
+    if (c.output == "-")
+        write_image_to_stdout(c.format, image, c.image);
+    else
+        write_image(c.output, image, c.image);
     if (!c.scene.quiet) {
-        std::cerr << (c.output == "/dev/null" ? std::string("rendered") : "wrote " + c.output) << " (" << image.width << "x"
+        std::cerr << (c.output == "/dev/null" ? std::string("rendered")
+                      : c.output == "-"       ? "wrote " + c.format + " to standard output"
+                                              : "wrote " + c.output)
+                  << " (" << image.width << "x"
                   << image.height << ", " << out.engine << " on " << out.device << ", " << out.render << " s";
         if (out.render > 0) std::cerr << ", " << static_cast<double>(out.rays.total()) / out.render / 1e6 << " Mrays/s";
         std::cerr << ")\n";
@@ -208,6 +233,9 @@ void add_render_command(CLI::App& app) {
     add_scene_options(*cmd, c->scene);
     cmd->add_option("-o,--output", c->output, "Output image: .png (8-bit sRGB) or .exr (linear float); /dev/null writes nothing")
         ->capture_default_str();
+    cmd->add_option("--format", c->format, "With -o -: the format on standard output (png, exr, or another image extension)");
+    cmd->add_option("--crop", c->crop, "Keep the pixels [X0,X1)x[Y0,Y1) of the full frame")
+        ->check(CLI::Validator(check_crop_text, "X0,Y0,X1,Y1"));
     cmd->add_option("--bit-depth", c->image.bit_depth, "Bits per sample: PNG 8 (default) or 16, EXR 16 (half) or 32 (default)")
         ->check(CLI::IsMember({8, 16, 32}));
     cmd->add_option("--engine", c->engine, "kernels (OpenCL) or reference (the double-precision oracle)")

@@ -2,13 +2,17 @@
 #pragma once
 
 #include "cli/commands.h"
+#include "luz/luz.h"
 #include "scene/scene.h"
 
 #include <chrono>
 
 namespace luz::cli {
 
-// Loads (or takes the default scene), applies --spd and --width/--height, validates; prints
+// The overrides the options ask for, as the API takes them (--spd, --width, --samples, --eye, ...).
+api::Settings settings_for(const SceneOptions& o);
+
+// Loads (or takes the default scene), applies settings_for(o) as the API does, validates; prints
 // the loader's warnings unless quiet. `seconds` receives the load time.
 Scene load_scene_for(const SceneOptions& o, double* seconds);
 

@@ -18,7 +18,7 @@
 #include "image/metrics.h"
 #include "reference/reference.h"
 #include "render/renderer.h"
-#include "verify/fragility.h"
+#include "verify/judge.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -41,19 +41,9 @@ struct VerifyCommand {
     bool universal = false;
 };
 
-struct PixelError {
-    int x, y;
-    double error;
-    float kernel[3], reference[3];
-    Verdict why;  // for pixels over 1/255: the fragile decision that explains them, if any
-};
-
 int run(const VerifyCommand& c) {
     double load_seconds = 0;
     const Scene scene = load_scene_for(c.scene, &load_seconds);
-    const SceneFeatures features = analyse_features(scene);
-    const double min_psnr = c.min_psnr > 0 ? c.min_psnr : (features.refraction ? 50.0 : 60.0);
-
     Context ctx(choose_device(c.scene.device));
     RenderSettings settings;
     settings.kernel.render_only = true;
@@ -65,51 +55,13 @@ int run(const VerifyCommand& c) {
     KernelRenderStats stats;
     const Image image = renderer.render(&stats);
 
-    // A seeded sample of distinct pixels.
     const int w = scene.camera.width, h = scene.camera.height;
-    const std::size_t total = static_cast<std::size_t>(w) * h;
-    const std::size_t n = std::min<std::size_t>(static_cast<std::size_t>(c.pixels), total);
-    std::vector<std::size_t> chosen;
-    if (n == total) {
-        chosen.resize(total);
-        std::iota(chosen.begin(), chosen.end(), 0);
-    } else {
-        std::mt19937_64 rng(c.seed);
-        std::vector<std::size_t> all(total);
-        std::iota(all.begin(), all.end(), 0);
-        for (std::size_t i = 0; i < n; ++i) std::swap(all[i], all[i + rng() % (total - i)]);
-        chosen.assign(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(n));
-    }
-
-    const auto t = std::chrono::steady_clock::now();
-    const FragilityProbe probe(scene);
-    const ref::Renderer<double>& reference = probe.reference();
-    ErrorAccumulator all, robust;  // every sampled pixel; the non-fragile ones
-    std::vector<PixelError> errors;
-    std::size_t fragile = 0, unexplained = 0;
-    for (std::size_t i : chosen) {
-        const int x = static_cast<int>(i % static_cast<std::size_t>(w)), y = static_cast<int>(i / static_cast<std::size_t>(w));
-        const Color r = reference.render_pixel(x, y);
-        const float rf[3] = {static_cast<float>(r.r), static_cast<float>(r.g), static_cast<float>(r.b)};
-        const float* k = image.pixel(x, y);
-        all.add(x, y, k, rf);
-        double e = 0;
-        for (int ch = 0; ch < 3; ++ch) e = std::max(e, std::fabs(static_cast<double>(k[ch]) - rf[ch]));
-        PixelError pe{x, y, e, {k[0], k[1], k[2]}, {rf[0], rf[1], rf[2]}, {}};
-        pe.why = probe.pixel(x, y);
-        if (pe.why.fragile()) {
-            ++fragile;
-        } else {
-            robust.add(x, y, k, rf);
-            if (!(e <= 1.0 / 255.0)) ++unexplained;  // NaN counts as unexplained
-        }
-        errors.push_back(pe);
-    }
-    const double reference_seconds = seconds_since(t);
-    const ErrorMetrics m = all.result(), mr = robust.result();
-    std::sort(errors.begin(), errors.end(), [](const PixelError& a, const PixelError& b) { return a.error > b.error; });
-
-    const bool pass = m.non_finite == 0 && stats.bad_samples == 0 && unexplained == 0 && mr.psnr >= min_psnr;
+    const Judgement j = judge_kernel_image(scene, image, stats.bad_samples, c.pixels, c.seed, c.min_psnr);
+    const std::size_t n = j.sampled, fragile = j.fragile, unexplained = j.unexplained;
+    const ErrorMetrics &m = j.all, &mr = j.robust;
+    const double min_psnr = j.min_psnr, reference_seconds = j.reference_seconds;
+    const bool pass = j.pass;
+    const std::vector<JudgedPixel>& errors = j.pixels;
     // A bug that changes a fraction f of the pixels escapes a sample of n with probability
     // (1 − f)^n: the smallest f caught 99 % of the time.
     const double caught = 1.0 - std::pow(0.01, 1.0 / static_cast<double>(n));
@@ -128,7 +80,7 @@ int run(const VerifyCommand& c) {
                     static_cast<unsigned long long>(stats.bad_samples));
     std::printf("worst pixels (kernel vs reference):\n");
     for (int i = 0; i < c.worst && i < static_cast<int>(errors.size()); ++i) {
-        const PixelError& e = errors[static_cast<std::size_t>(i)];
+        const JudgedPixel& e = errors[static_cast<std::size_t>(i)];
         std::printf("  (%d, %d) error %.3g: kernel %.5f %.5f %.5f, reference %.5f %.5f %.5f%s%s\n", e.x, e.y, e.error, e.kernel[0],
                     e.kernel[1], e.kernel[2], e.reference[0], e.reference[1], e.reference[2],
                     e.why.fragile() ? " — fragile: " : (e.error > 1.0 / 255.0 ? " — UNEXPLAINED" : ""),

@@ -6,6 +6,7 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
@@ -23,16 +24,27 @@ struct Module {
     luz_oiio_read_fn read = nullptr;
 };
 
-// The module beside the executable (an installed or copied luz), else where this build put it
-// (tests and benchmarks live in other folders of the build tree). Never the working directory.
-std::vector<std::filesystem::path> module_candidates() {
-    std::vector<std::filesystem::path> out;
+// Where the module is looked for, in order (never the working directory):
+//  1. beside the binary that holds this code: a luz copied with its module, build/luz and
+//     build/libluz.so (the build puts the module beside them);
+//  2. by name, which the dynamic loader resolves through the caller's run path: the installed
+//     bin/luz and lib/libluz.so ($ORIGIN/../lib/luz, $ORIGIN/luz: cmake/Install.cmake), and the
+//     tests and benchmarks of the build tree (the build folder).
+std::vector<std::string> module_candidates() {
+    std::vector<std::string> out;
+    auto beside = [&out](const std::filesystem::path& binary) {
+        const std::string path = (binary.parent_path() / kModuleName).string();
+        if (std::find(out.begin(), out.end(), path) == out.end()) out.push_back(path);
+    };
+    // The library this code is linked into (libluz.so); for the executable itself dladdr may
+    // give argv[0], a relative name, so only absolute paths count and /proc/self/exe names it.
+    Dl_info info{};
+    static const int here = 0;
+    if (dladdr(&here, &info) != 0 && info.dli_fname && info.dli_fname[0] == '/') beside(info.dli_fname);
     std::error_code ec;
     const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-    if (!ec) out.push_back(exe.parent_path() / kModuleName);
-#ifdef LUZ_OIIO_MODULE_PATH
-    out.emplace_back(LUZ_OIIO_MODULE_PATH);
-#endif
+    if (!ec) beside(exe);
+    out.emplace_back(kModuleName);
     return out;
 }
 
@@ -51,7 +63,7 @@ const Module& module() {
             m.write = reinterpret_cast<luz_oiio_write_fn>(dlsym(handle, "luz_oiio_write"));
             m.read = reinterpret_cast<luz_oiio_read_fn>(dlsym(handle, "luz_oiio_read"));
             if (m.write && m.read) return;  // kept loaded for the life of the process
-            tried += "; " + path.string() + " lacks the luz_oiio_* functions";
+            tried += "; " + path + " lacks the luz_oiio_* functions";
         }
         failure = "cannot load the image module " + std::string(kModuleName) + " (" + tried + ")";
     });

@@ -1,0 +1,36 @@
+// The verdict of `luz verify` (and of luz::api::verify): a seeded sample of a kernel image's
+// pixels re-rendered by the double reference, each difference over 1/255 explained by the
+// fragility probe or not (docs/crosscheck.md, "luz verify").
+#pragma once
+
+#include "image/image.h"
+#include "image/metrics.h"
+#include "scene/scene.h"
+#include "verify/fragility.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace luz {
+
+struct JudgedPixel {
+    int x, y;
+    double error;  // largest channel difference
+    float kernel[3], reference[3];
+    Verdict why;  // the fragile decision that explains the pixel, if any
+};
+
+struct Judgement {
+    bool pass = false;
+    std::size_t sampled = 0, fragile = 0, unexplained = 0;
+    ErrorMetrics all, robust;  // every sampled pixel; the non-fragile ones
+    double min_psnr = 0;       // the threshold applied
+    double reference_seconds = 0;
+    std::vector<JudgedPixel> pixels;  // the sample, worst first
+};
+
+// min_psnr 0: 60 dB, or 50 dB when the scene refracts. `bad_samples`: the kernels' NaN/Inf count.
+Judgement judge_kernel_image(const Scene& scene, const Image& image, std::uint64_t bad_samples, int pixels, unsigned seed,
+                             double min_psnr);
+
+}  // namespace luz
