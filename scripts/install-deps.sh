@@ -12,6 +12,8 @@ packages=(
   pocl-opencl-icd ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers clinfo
   # libraries
   libglm-dev libpng-dev libopenexr-dev libopenimageio-dev nlohmann-json3-dev libtinyobjloader-dev libcli11-dev libssl-dev
+  # the Python module (pybind11) and its tests; pip install --no-build-isolation . uses setuptools
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-setuptools python3-pip
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev libembree-dev gnuplot-nox hyperfine
 )

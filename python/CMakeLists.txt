@@ -1,0 +1,21 @@
+# `import luz` (python/luz_module.cpp): built when Python's headers and pybind11 are found
+# (Debian: python3-dev, pybind11-dev; scripts/install-deps.sh installs them). The module holds the
+# API and the engine itself. build/python/luz/ is the package: __init__.py, the extension _luz and a
+# copy of the image module beside it (found there: host/image/oiio_codec.cpp), which is also what
+# setup.py installs (`pip install --no-build-isolation .`).
+find_package(pybind11 CONFIG QUIET)
+if(NOT pybind11_FOUND)
+  message(STATUS "pybind11 not found: no Python module (Debian: apt-get install pybind11-dev python3-dev)")
+  return()
+endif()
+pybind11_add_module(luz_python MODULE luz_module.cpp $<TARGET_OBJECTS:luz_api>)
+target_include_directories(luz_python PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(luz_python PRIVATE luz_engine luz_verify luz_reference)
+set(LUZ_PYTHON_DIR ${PROJECT_BINARY_DIR}/python)
+set_target_properties(luz_python PROPERTIES OUTPUT_NAME _luz LIBRARY_OUTPUT_DIRECTORY ${LUZ_PYTHON_DIR}/luz)
+add_custom_command(TARGET luz_python POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different $<TARGET_FILE:luz_oiio> ${CMAKE_CURRENT_SOURCE_DIR}/luz/__init__.py
+          ${LUZ_PYTHON_DIR}/luz/
+  COMMENT "The package's __init__.py and the image module beside the Python module")
+add_dependencies(luz_python luz_oiio)
+set(LUZ_PYTHON_DIR ${LUZ_PYTHON_DIR} PARENT_SCOPE)

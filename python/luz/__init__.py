@@ -1,0 +1,14 @@
+"""Luz: an OpenCL Whitted ray tracer checked against a double-precision reference.
+
+    import luz
+    luz.devices()                                   # the OpenCL devices, as dicts
+    img = luz.render("scene.json", width=640, height=480)   # float32 (480, 640, 4), linear RGBA
+    img, stats = luz.render(scene_dict, samples=2, return_stats=True)
+    luz.verify("scene.json", pixels=1000)["passed"]
+
+Scenes are a file name (.json, .nff, .obj), a dict in the JSON format (docs/scene-format.md),
+a luz.Scene, or None (the default scene). Bad input raises luz.Error naming the file and line.
+"""
+from ._luz import Error, Scene, __version__, devices, render, verify
+
+__all__ = ["Error", "Scene", "__version__", "devices", "render", "verify"]

@@ -1,0 +1,164 @@
+// `import luz`: the C++ API (include/luz/luz.h) for Python. Images are NumPy float32 arrays of
+// shape (height, width, 4), linear RGBA, row 0 at the top; scenes are a file name, a dict in the
+// native JSON format, or a luz.Scene. Bad input raises luz.Error (a RuntimeError) whose message
+// names the file and, for NFF and OBJ, the line.
+#include "luz/luz.h"
+
+#include <pybind11/functional.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cstring>
+
+namespace py = pybind11;
+using namespace luz::api;
+
+namespace {
+
+// None (the default scene), a path, a dict (the JSON format; relative paths inside resolve against the working
+// directory, as Python's own open() would) or a luz.Scene.
+Scene scene_of(const py::object& s) {
+    if (s.is_none()) return Scene::default_scene();
+    if (py::isinstance<Scene>(s)) return s.cast<Scene>();
+    if (py::isinstance<py::dict>(s)) {
+        const std::string text = py::module_::import("json").attr("dumps")(s).cast<std::string>();
+        const std::string cwd = py::module_::import("os").attr("getcwd")().cast<std::string>();
+        return Scene::from_json(text, "<dict>", cwd);
+    }
+    if (py::isinstance<py::str>(s) || py::hasattr(s, "__fspath__"))
+        return Scene::from_file(py::module_::import("os").attr("fspath")(s).cast<std::string>());
+    throw py::type_error("scene: expected a file name, a dict or a luz.Scene");
+}
+
+std::optional<Vec3> vec3_of(const py::object& o, const char* name) {
+    if (o.is_none()) return std::nullopt;
+    const auto v = o.cast<std::vector<double>>();
+    if (v.size() != 3) throw py::value_error(std::string(name) + ": expected three numbers (x, y, z)");
+    return Vec3{v[0], v[1], v[2]};
+}
+
+Settings settings_of(const py::kwargs& kw) {
+    Settings s;
+    for (const auto& [key, value] : kw) {
+        const std::string k = key.cast<std::string>();
+        if (k == "width") s.width = value.cast<int>();
+        else if (k == "height") s.height = value.cast<int>();
+        else if (k == "samples") s.samples = value.cast<int>();
+        else if (k == "max_depth") s.max_depth = value.cast<int>();
+        else if (k == "cutoff") { if (!value.is_none()) s.cutoff = value.cast<double>(); }
+        else if (k == "eye") s.eye = vec3_of(py::reinterpret_borrow<py::object>(value), "eye");
+        else if (k == "look_at") s.look_at = vec3_of(py::reinterpret_borrow<py::object>(value), "look_at");
+        else if (k == "up") s.up = vec3_of(py::reinterpret_borrow<py::object>(value), "up");
+        else if (k == "fov") { if (!value.is_none()) s.fov_deg = value.cast<double>(); }
+        else if (k == "spd") s.spd = value.cast<bool>();
+        else if (k == "device") s.device = value.is_none() ? "" : py::str(value).cast<std::string>();
+        else if (k == "use_cache") s.use_cache = value.cast<bool>();
+        else if (k == "progress") {
+            if (!value.is_none()) {
+                auto fn = py::reinterpret_borrow<py::function>(value);
+                // None or anything true goes on; False cancels.
+                s.progress = [fn](std::size_t done, std::size_t total) {
+                    py::gil_scoped_acquire gil;
+                    const py::object r = fn(done, total);
+                    return r.is_none() || r.cast<bool>();
+                };
+            }
+        } else
+            throw py::type_error("unexpected keyword argument '" + k + "'");
+    }
+    return s;
+}
+
+py::dict stats_dict(const Stats& s) {
+    py::dict rays;
+    rays["eye"] = s.eye, rays["eye_hit"] = s.eye_hit, rays["shadow"] = s.shadow;
+    rays["reflected"] = s.reflected, rays["refracted"] = s.refracted, rays["total"] = s.total();
+    py::dict seconds;
+    seconds["bvh"] = s.bvh_seconds, seconds["build"] = s.build_seconds, seconds["upload"] = s.upload_seconds;
+    seconds["render"] = s.render_seconds;
+    py::dict d;
+    d["engine"] = s.engine, d["device"] = s.device, d["rays"] = rays, d["seconds"] = seconds;
+    d["mrays_per_s"] = s.mrays_per_s(), d["bad_samples"] = s.bad_samples, d["kernel"] = s.kernel;
+    d["cache_hit"] = s.cache_hit, d["cancelled"] = s.cancelled;
+    return d;
+}
+
+py::array_t<float> array_of(Image&& image) {
+    py::array_t<float> out({image.height, image.width, 4});
+    std::memcpy(out.mutable_data(), image.rgba.data(), image.rgba.size() * sizeof(float));
+    return out;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_luz, m) {
+    m.doc() = "Luz: an OpenCL Whitted ray tracer checked against a double-precision reference";
+    m.attr("__version__") = version();
+    static py::exception<Error> error(m, "Error", PyExc_RuntimeError);
+    py::register_exception_translator([](std::exception_ptr p) {
+        try {
+            if (p) std::rethrow_exception(p);
+        } catch (const Error& e) {
+            error(e.what());
+        }
+    });
+
+    py::class_<Scene>(m, "Scene", "A loaded, validated scene")
+        .def(py::init([](const py::object& s) { return scene_of(s); }), py::arg("scene"),
+             "From a file name (.json, .nff, .obj) or a dict in the JSON format")
+        .def_static("from_json", &Scene::from_json, py::arg("json"), py::arg("name") = "<json>", py::arg("base_dir") = ".")
+        .def_static("default", &Scene::default_scene, "The scene `luz render` draws when given none")
+        .def_property_readonly("source", &Scene::source)
+        .def_property_readonly("width", &Scene::width)
+        .def_property_readonly("height", &Scene::height)
+        .def_property_readonly("warnings", &Scene::warnings);
+
+    m.def("devices", [] {
+        py::list out;
+        for (const Device& d : devices()) {
+            py::dict e;
+            e["index"] = d.index, e["name"] = d.name, e["platform"] = d.platform, e["type"] = d.type;
+            e["compute_units"] = d.compute_units, e["global_memory"] = d.global_memory, e["fp64"] = d.fp64;
+            out.append(e);
+        }
+        return out;
+    }, "Every OpenCL device, as dicts (index, name, platform, type, compute_units, global_memory, fp64)");
+
+    m.def("render", [](const py::object& scene, const std::string& engine, bool return_stats, int threads, const py::kwargs& kw) -> py::object {
+        const Scene s = scene_of(scene);
+        const Settings settings = settings_of(kw);
+        if (engine != "kernels" && engine != "reference") throw py::value_error("engine: expected 'kernels' or 'reference', not '" + engine + "'");
+        Stats stats;
+        Image image;
+        {
+            py::gil_scoped_release release;  // the reference's threads call progress, which takes the GIL
+            image = engine == "reference" ? render_reference(s, settings, &stats, threads) : render(s, settings, &stats);
+        }
+        py::array_t<float> a = array_of(std::move(image));
+        if (return_stats) return py::make_tuple(a, stats_dict(stats));
+        return a;
+    }, py::arg("scene") = py::none(), py::kw_only(), py::arg("engine") = "kernels", py::arg("return_stats") = false,
+       py::arg("threads") = 0,
+       "Renders to a float32 array (height, width, 4). Keywords: width, height, samples, max_depth, cutoff, eye, "
+       "look_at, up, fov, spd, device, use_cache, progress(done, total) -> False cancels; engine 'kernels' or "
+       "'reference'; return_stats=True returns (image, stats)");
+
+    m.def("verify", [](const py::object& scene, int pixels, unsigned seed, double min_psnr, const py::kwargs& kw) {
+        const Scene s = scene_of(scene);
+        const Settings settings = settings_of(kw);
+        VerifyOptions o;
+        o.pixels = pixels, o.seed = seed, o.min_psnr = min_psnr;
+        VerifyResult v;
+        {
+            py::gil_scoped_release release;
+            v = verify(s, settings, o);
+        }
+        py::dict d;
+        d["passed"] = v.pass, d["sampled"] = v.sampled, d["fragile"] = v.fragile, d["unexplained"] = v.unexplained;
+        d["non_finite"] = v.non_finite, d["max_abs"] = v.max_abs, d["rmse"] = v.rmse, d["psnr"] = v.psnr;
+        d["robust_psnr"] = v.robust_psnr, d["min_psnr"] = v.min_psnr, d["summary"] = v.summary;
+        return d;
+    }, py::arg("scene") = py::none(), py::kw_only(), py::arg("pixels") = 1000, py::arg("seed") = 1u, py::arg("min_psnr") = 0.0,
+       "`luz verify`: the kernels' image against the reference on a sample of pixels; a dict with 'passed'");
+}

@@ -1,0 +1,8 @@
+# pytest on `import luz` (tests/python/test_luz.py), run by ctest with the build's module first
+# on the path and build/luz for the comparisons with the CLI (which waits for its kernels and so
+# leaves no background build behind).
+add_test(NAME Python.pytest
+         COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(Python.pytest PROPERTIES LABELS python TIMEOUT 300
+  ENVIRONMENT "LUZ_WAIT_FOR_KERNELS=1;PYTHONPATH=${LUZ_PYTHON_DIR};LUZ_BINARY=$<TARGET_FILE:luz>;LUZ_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
