@@ -2,7 +2,9 @@
 
 The extension (python/luz_module.cpp) holds the engine itself; the package is python/luz/ with
 the extension and the OpenImageIO module (libluz_oiio.so) copied beside it. CMake builds only
-those two targets, without tests or benchmarks, in setuptools' temporary build folder.
+those two targets, without tests or benchmarks, in setuptools' temporary build folder; with
+LUZ_BUILD_DIR=build it builds them in that already configured folder instead (no second build
+of the engine).
 """
 import os
 import shutil
@@ -17,7 +19,8 @@ ROOT = os.path.dirname(os.path.abspath(__file__))
 
 class CMakeBuild(build_ext):
     def build_extension(self, ext):
-        build = os.path.abspath(os.path.join(self.build_temp, "cmake"))
+        existing = os.environ.get("LUZ_BUILD_DIR")
+        build = os.path.abspath(existing or os.path.join(self.build_temp, "cmake"))
         configure = [
             "cmake", "-S", ROOT, "-B", build, "-DCMAKE_BUILD_TYPE=Release",
             "-DLUZ_BUILD_TESTS=OFF", "-DLUZ_BUILD_BENCH=OFF", "-DLUZ_WARM_KERNEL_CACHE=OFF",
@@ -25,7 +28,8 @@ class CMakeBuild(build_ext):
         ]
         if shutil.which("ccache"):
             configure.append("-DCMAKE_CXX_COMPILER_LAUNCHER=ccache")
-        subprocess.run(configure, check=True)
+        if not existing:
+            subprocess.run(configure, check=True)
         jobs = os.environ.get("CMAKE_BUILD_PARALLEL_LEVEL", str(os.cpu_count() or 2))
         subprocess.run(["cmake", "--build", build, "--target", "luz_python", "-j", jobs], check=True)
         target = os.path.dirname(os.path.abspath(self.get_ext_fullpath(ext.name)))

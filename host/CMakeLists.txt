@@ -8,7 +8,7 @@ add_library(luz_oiio MODULE image/oiio_module.cpp)
 target_include_directories(luz_oiio PRIVATE ${PROJECT_SOURCE_DIR}/host)
 target_link_libraries(luz_oiio PRIVATE PkgConfig::OIIO)
 set_target_properties(luz_oiio PROPERTIES PREFIX "lib" OUTPUT_NAME luz_oiio LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
-                      CXX_VISIBILITY_PRESET hidden)
+                      CXX_VISIBILITY_PRESET hidden SKIP_BUILD_RPATH ON)  # its libraries are the system's; copied (pip) as it is
 add_library(luz_image STATIC
   image/encoding.cpp
   image/exr_file.cpp

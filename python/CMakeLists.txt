@@ -12,7 +12,9 @@ pybind11_add_module(luz_python MODULE luz_module.cpp $<TARGET_OBJECTS:luz_api>)
 target_include_directories(luz_python PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(luz_python PRIVATE luz_engine luz_verify luz_reference)
 set(LUZ_PYTHON_DIR ${PROJECT_BINARY_DIR}/python)
-set_target_properties(luz_python PROPERTIES OUTPUT_NAME _luz LIBRARY_OUTPUT_DIRECTORY ${LUZ_PYTHON_DIR}/luz)
+# No run path: the image module is found beside the extension, and pip copies the extension as
+# it is, so a build-tree path in it would outlive the build folder.
+set_target_properties(luz_python PROPERTIES OUTPUT_NAME _luz LIBRARY_OUTPUT_DIRECTORY ${LUZ_PYTHON_DIR}/luz SKIP_BUILD_RPATH ON)
 add_custom_command(TARGET luz_python POST_BUILD
   COMMAND ${CMAKE_COMMAND} -E copy_if_different $<TARGET_FILE:luz_oiio> ${CMAKE_CURRENT_SOURCE_DIR}/luz/__init__.py
           ${LUZ_PYTHON_DIR}/luz/
