@@ -22,6 +22,12 @@ if(LUZ_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Executables and tests built here find the OpenImageIO module (libluz_oiio.so, build/) through
+# their run path; `cmake --install` replaces it with the installed layout's, relative to
+# $ORIGIN (host/CMakeLists.txt), so an installed luz holds no build-tree path.
+set(CMAKE_BUILD_RPATH "${PROJECT_BINARY_DIR}")
+include(GNUInstallDirs)
+
 find_package(OpenCL REQUIRED)
 find_package(glm REQUIRED)
 # OpenImageIO through pkg-config: Debian's CMake config for it insists on its command-line tools
@@ -50,11 +56,35 @@ add_subdirectory(kernels)
 add_subdirectory(scenes)
 add_subdirectory(host)
 add_subdirectory(reference)
+# libluz.so (host/CMakeLists.txt) links these static libraries into itself.
+set_target_properties(luz_cl luz_scene luz_image luz_engine luz_verify luz_reference luz_embedded_kernels luz_embedded_scenes
+                      PROPERTIES POSITION_INDEPENDENT_CODE ON)
+include(cmake/Install.cmake)
+
+# Python: Debian's interpreter, whose pybind11, NumPy and pytest install-deps.sh installs, unless
+# another one is named (-DPython3_EXECUTABLE=..., as setup.py does for the pip that runs it).
+option(LUZ_BUILD_PYTHON "Build the Python module (needs pybind11 and Python's headers)" ON)
+if(LUZ_BUILD_PYTHON)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  if(Python3_FOUND)
+    set(PYBIND11_FINDPYTHON ON)
+    add_subdirectory(python)
+  else()
+    message(STATUS "Python 3 headers not found: no Python module (Debian: apt-get install python3-dev)")
+  endif()
+endif()
 
 if(LUZ_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+  add_subdirectory(tests/install)
+  if(TARGET luz_python)
+    add_subdirectory(tests/python)
+  endif()
 endif()
 if(LUZ_BUILD_BENCH)
   find_package(benchmark REQUIRED)
