@@ -85,11 +85,10 @@ LUZ_INLINE int occluded_lanes(const SceneData* s, const Ray* rays, int lanes) {
 // in the same order per lane, with each light sample's shadow rays traced as one packet.
 LUZ_INLINE void illuminate_packet(const SceneData* s, const Surface* sf, const Ray* r, int lanes, real3* out,
                                   RayCounters* counts) {
-    real3 front[LUZ_LANES], back[LUZ_LANES], tex[LUZ_LANES], lifted[LUZ_LANES];
+    real3 front[LUZ_LANES], back[LUZ_LANES], tex[LUZ_LANES];
     for (int l = 0; l < LUZ_LANES; ++l) {
         if (!(lanes & (1 << l))) continue;
         __global const LuzMaterial* m = &s->materials[sf[l].material];
-        lifted[l] = lifted_point(s, &sf[l], m);
         tex[l] = texture_colour(s, m, sf[l].uv);
         out[l] = R3(m->ka.xyz) * tex[l] * R3(s->g.ambient.xyz);
         front[l] = surface_offset(sf[l].p, sf[l].ng, sf[l].mag);
@@ -124,10 +123,7 @@ LUZ_INLINE void illuminate_packet(const SceneData* s, const Surface* sf, const R
                 }
                 ndotl[l] = dot3(sf[l].ns, to_light[l]);
                 if (!(ndotl[l] > 0.0f)) continue;
-                const real3 p_l = sf[l].p, lifted_l = lifted[l];
-                const bool smooth = lifted_l.x != p_l.x || lifted_l.y != p_l.y || lifted_l.z != p_l.z;
-                shadow[l].o = shadow_origin(s, p_l, lifted_l, smooth, (sf[l].index << 2) | sf[l].kind, sf[l].ng, sf[l].mag,
-                                            front[l], back[l], ndotl[l], to_light[l], dist[l], r[l].px, r[l].py);
+                shadow[l].o = dot3(to_light[l], sf[l].ng) >= 0.0f ? front[l] : back[l];
                 shadow[l].d = to_light[l];
                 shadow[l].tmin = 0.0f;
                 shadow[l].tmax = dist[l] * LUZ_SHADOW_END;

@@ -80,26 +80,6 @@ LUZ_INLINE real3 past_own_facet(const SceneData* s, real3 origin, real3 dir, rea
     return spawn_origin(sf.p, sf.ng, sf.mag, dir);
 }
 
-// Where the shadow ray towards `to_light` (at `dist`) of a point p starts: on the side of ng
-// its light is on (front or back, p offset each way). The shadow terminator (geom/terminator.h):
-// near it, the ray starts from the smooth surface (`lifted`, when `smooth`), above the facet,
-// and passes its own facet if it crosses it (the light below the facet's plane), as Cycles'
-// shadow rays never hit the primitive they leave. (illuminate and, per lane,
-// stages/packet_trace.h share it.)
-LUZ_INLINE real3 shadow_origin(const SceneData* s, real3 p, real3 lifted, bool smooth, int own, real3 ng, real3 mag,
-                               real3 front, real3 back, real ndotl, real3 to_light, real dist, int px, int py) {
-    const real ngdotl = dot3(to_light, ng);
-    real3 origin = ngdotl >= 0.0f ? front : back;
-    if (smooth) {
-        const real amount = terminator_amount(ndotl, ngdotl);
-        if (amount > 0.0f) {
-            origin = surface_offset(p + (lifted - p) * amount, ng, mag);
-            if (ngdotl < 0.0f) origin = past_own_facet(s, origin, to_light, dist, own, px, py);
-        }
-    }
-    return origin;
-}
-
 // The position of sample i of an area light (scene.h: the Hammersley set).
 LUZ_INLINE real3 light_sample_point(__global const LuzLight* l, int i) {
     const real2 st = hammersley(i, l->samples);
@@ -148,7 +128,18 @@ LUZ_INLINE real3 illuminate(const SceneData* s, __global const LuzMaterial* m, r
             }
             const real ndotl = dot3(n, to_light);
             if (!(ndotl > 0.0f)) continue;  // facing away: no shadow ray (the SPD rule)
-            const real3 origin = shadow_origin(s, p, lifted, smooth, own, ng, mag, front, back, ndotl, to_light, dist, px, py);
+            const real ngdotl = dot3(to_light, ng);
+            real3 origin = ngdotl >= 0.0f ? front : back;
+            // The shadow terminator (geom/terminator.h): near it, the ray starts from the smooth
+            // surface, above the facet, and passes its own facet if it crosses it (the light
+            // below the facet's plane), as Cycles' shadow rays never hit the primitive they leave.
+            if (smooth) {
+                const real amount = terminator_amount(ndotl, ngdotl);
+                if (amount > 0.0f) {
+                    origin = surface_offset(p + (lifted - p) * amount, ng, mag);
+                    if (ngdotl < 0.0f) origin = past_own_facet(s, origin, to_light, dist, own, px, py);
+                }
+            }
             const real3 through = shadow_transmission(s, origin, to_light, dist * LUZ_SHADOW_END, px, py, shadow_rays);
             if (!(max3(through) > 0.0f)) continue;
             real3 term = R3(m->kd.xyz) * tex * ndotl;
@@ -174,27 +165,6 @@ LUZ_INLINE real3 texture_colour(const SceneData* s, __global const LuzMaterial* 
     return make_real3_s(1.0f);
 }
 
-// The hit point moved onto the smooth surface its triangle's vertex normals describe
-// (geom/terminator.h; Phong-shaded triangles with normals), the point itself otherwise.
-LUZ_INLINE real3 lifted_point(const SceneData* s, const Surface* sf, __global const LuzMaterial* m) {
-    real3 lifted = sf->p;
-#if LUZ_HAS_SMOOTH_NORMALS
-    if (sf->kind == LUZ_KIND_TRIANGLE && m->shading == LUZ_SHADE_PHONG) {
-        __global const LuzTriangleShading* sh = &s->triangle_shading[sf->index];
-        if (sh->normal[0] >= 0) {
-            real3 p0, p1, p2;
-            triangle_at(s, sf->index, &p0, &p1, &p2);
-            const real side = sf->entering ? 1.0f : -1.0f;  // the normals on the viewer's side, as ns
-            lifted = terminator_lift(sf->p, p0, p1, p2, R3(s->normals[sh->normal[0]].xyz) * side, R3(s->normals[sh->normal[1]].xyz) * side,
-                                     R3(s->normals[sh->normal[2]].xyz) * side, 1.0f - sf->b1 - sf->b2, sf->b1, sf->b2);
-        }
-    }
-#else
-    (void)s; (void)m;
-#endif
-    return lifted;
-}
-
 // Local shading of a hit seen from `eye` (the ray's origin).
 LUZ_INLINE real3 shade_local(const SceneData* s, const Surface* sf, const Ray* r, uint* shadow_rays) {
     __global const LuzMaterial* m = &s->materials[sf->material];
@@ -218,5 +188,18 @@ LUZ_INLINE real3 shade_local(const SceneData* s, const Surface* sf, const Ray* r
         }
     }
 #endif
-    return illuminate(s, m, sf->p, lifted_point(s, sf, m), (sf->index << 2) | sf->kind, sf->ns, sf->ng, sf->mag, -r->d, texture_colour(s, m, sf->uv), r->px, r->py, shadow_rays);
+    real3 lifted = sf->p;
+#if LUZ_HAS_SMOOTH_NORMALS
+    if (sf->kind == LUZ_KIND_TRIANGLE && m->shading == LUZ_SHADE_PHONG) {
+        __global const LuzTriangleShading* sh = &s->triangle_shading[sf->index];
+        if (sh->normal[0] >= 0) {
+            real3 p0, p1, p2;
+            triangle_at(s, sf->index, &p0, &p1, &p2);
+            const real side = sf->entering ? 1.0f : -1.0f;  // the normals on the viewer's side, as ns
+            lifted = terminator_lift(sf->p, p0, p1, p2, R3(s->normals[sh->normal[0]].xyz) * side, R3(s->normals[sh->normal[1]].xyz) * side,
+                                     R3(s->normals[sh->normal[2]].xyz) * side, 1.0f - sf->b1 - sf->b2, sf->b1, sf->b2);
+        }
+    }
+#endif
+    return illuminate(s, m, sf->p, lifted, (sf->index << 2) | sf->kind, sf->ns, sf->ng, sf->mag, -r->d, texture_colour(s, m, sf->uv), r->px, r->py, shadow_rays);
 }
