@@ -7,7 +7,6 @@ set(LUZ_KERNEL_FILES
   geom/offset.h
   geom/plane.h
   geom/sphere4.h
-  geom/terminator.h
   geom/triangle4.h
   geom/vec.h
   shade/directions.h

@@ -2,7 +2,6 @@
 
 #include "materials.h"  // reference/: combination(), shadow_filter()
 #include "offset.h"     // reference/: where its shadow rays start and stop
-#include "terminator.h" // reference/: where shadow rays near a smooth mesh's terminator start
 #include "shapes.h"     // reference/: vertex_error()
 #include "world.h"      // reference/: sample_light()
 
@@ -219,22 +218,12 @@ struct FragilityProbe::Impl {
     // offset off it along the normal (never below it: both engines offset to the light's side),
     // so the perturbed rays start at p moved along two tangents by the bound, and at p lifted by
     // the kernels' offset, each then offset as the reference offsets it.
-    // `lifted`: p is a shadow-terminator start above a smooth triangle's facet (reference/
-    // terminator.h), offset to that side (`up`) and passing its own facet, as both engines do.
-    struct LiftedStart {
-        V3 up;
-        int triangle;
-    };
     Verdict shadow(const V3& p, const V3& error, const V3& ng, const ref::LightPoint<double>& lp, double eps_t, double lift, int px,
-                   int py, int depth, const LiftedStart* lifted = nullptr) const {
+                   int py, int depth) const {
         ref::RayCounts scratch;
         auto origin_at = [&](const V3& q) {
             const V3 l = lp.at_infinity ? lp.position : glm::normalize(lp.position - q);
-            if (!lifted) return ref::offset_origin(q, error, ng, l);
-            const V3 o = ref::offset_origin(q, error, ng, lifted->up);
-            if (glm::dot(lifted->up, l) >= 0) return o;
-            const double tmax = lp.at_infinity ? std::numeric_limits<double>::infinity() : glm::length(lp.position - q);
-            return ref::past_own_facet(ref, o, l, tmax, lifted->triangle, px, py);
+            return ref::offset_origin(q, error, ng, l);
         };
         const V3 origin = origin_at(p);
         const Color base = ref.shadow_transmission(origin, lp.position, lp.at_infinity, px, py, &scratch);
@@ -277,15 +266,6 @@ struct FragilityProbe::Impl {
         const bool gouraud = tri && tri->normals && m.shading == MeshShading::Gouraud;
         const bool interpolated = tri && tri->normals && m.shading == MeshShading::Phong;
         (void)e;
-        // Phong triangles start their shadow rays near the terminator from the smooth surface
-        // (reference/terminator.h), as both engines do.
-        V3 lifted(0), lift_error(0);
-        if (interpolated) {
-            const V3 normals[3] = {side * tri->n[0], side * tri->n[1], side * tri->n[2]};
-            const double b[3] = {1.0 - hit.u - hit.v, hit.u, hit.v};
-            lifted = ref::terminator_lift(hit.point, tri->p, normals, b);
-            lift_error = ref::terminator_error(hit.point, tri->p);
-        }
         auto at_point = [&](const V3& p, const V3& n, const V3& error, double eps_point, double alpha_normal, double mag) -> Verdict {
             for (const auto& lp : lights) {
                 V3 l = lp.position;
@@ -305,10 +285,7 @@ struct FragilityProbe::Impl {
                 if (!(ndotl > 0)) continue;
                 const double eps_t = eps_point + gamma(2) * (mag + (lp.at_infinity ? 0.0 : max_abs(lp.position)));
                 const double lift = options.explain_kernel_offset ? kernel_offset(p, offset_magnitude(hit)) : necessary_offset(mag);
-                const V3 start = interpolated ? ref::terminator_start(p, lifted, side * hit.geometric_normal, n, l) : p;
-                const LiftedStart ls{side * hit.geometric_normal, hit.index};
-                const Verdict v = start == p ? shadow(p, error, hit.geometric_normal, lp, eps_t, lift, px, py, depth)
-                                             : shadow(start, error + lift_error, hit.geometric_normal, lp, eps_t, lift, px, py, depth, &ls);
+                const Verdict v = shadow(p, error, hit.geometric_normal, lp, eps_t, lift, px, py, depth);
                 if (v.fragile()) return v;
             }
             return {};

@@ -6,7 +6,6 @@
 #pragma once
 
 #include "geom/offset.h"
-#include "geom/terminator.h"
 #include "shade/lighting.h"
 #include "shade/sampling.h"
 #include "shade/texture.h"
@@ -64,22 +63,6 @@ LUZ_INLINE real3 shadow_transmission(const SceneData* s, real3 origin, real3 dir
 #endif
 }
 
-// Where a shadow ray from `origin` (lifted above facet `own`, geom/terminator.h) towards a light
-// below the facet's plane goes on from: past the facet when it meets it first.
-LUZ_INLINE real3 past_own_facet(const SceneData* s, real3 origin, real3 dir, real tmax, int own, int px, int py) {
-    Ray r;
-    r.o = origin;
-    r.d = dir;
-    r.tmin = 0.0f;
-    r.tmax = tmax;
-    r.px = px;
-    r.py = py;
-    Hit h;
-    if (!intersect_closest(s, &r, LUZ_HAS_MASK, &h) || h.prim != own) return origin;
-    const Surface sf = surface_at(s, &r, &h);
-    return spawn_origin(sf.p, sf.ng, sf.mag, dir);
-}
-
 // The position of sample i of an area light (scene.h: the Hammersley set).
 LUZ_INLINE real3 light_sample_point(__global const LuzLight* l, int i) {
     const real2 st = hammersley(i, l->samples);
@@ -94,12 +77,9 @@ LUZ_INLINE real3 light_sample_point(__global const LuzLight* l, int i) {
 
 // The seed's lighting model at point p with unit normal n (facing the viewer), unit view
 // direction v, geometric normal ng (facing the viewer) and magnitude mag (both for the shadow
-// rays' offset) and the texture colour. `lifted` is p moved onto the smooth surface the vertex
-// normals describe (geom/terminator.h), p itself where there is none; `own` the primitive
-// (Hit.prim) p lies on, which shadow rays from `lifted` pass.
-LUZ_INLINE real3 illuminate(const SceneData* s, __global const LuzMaterial* m, real3 p, real3 lifted, int own, real3 n, real3 ng,
-                             real3 mag, real3 v, real3 tex, int px, int py, uint* shadow_rays) {
-    const bool smooth = lifted.x != p.x || lifted.y != p.y || lifted.z != p.z;
+// rays' offset) and the texture colour.
+LUZ_INLINE real3 illuminate(const SceneData* s, __global const LuzMaterial* m, real3 p, real3 n, real3 ng, real3 mag,
+                             real3 v, real3 tex, int px, int py, uint* shadow_rays) {
     real3 colour = R3(m->ka.xyz) * tex * R3(s->g.ambient.xyz);
     // Shadow rays start on the side of ng their light is on (with interpolated normals a lit
     // point can have its light behind the geometric surface).
@@ -128,18 +108,7 @@ LUZ_INLINE real3 illuminate(const SceneData* s, __global const LuzMaterial* m, r
             }
             const real ndotl = dot3(n, to_light);
             if (!(ndotl > 0.0f)) continue;  // facing away: no shadow ray (the SPD rule)
-            const real ngdotl = dot3(to_light, ng);
-            real3 origin = ngdotl >= 0.0f ? front : back;
-            // The shadow terminator (geom/terminator.h): near it, the ray starts from the smooth
-            // surface, above the facet, and passes its own facet if it crosses it (the light
-            // below the facet's plane), as Cycles' shadow rays never hit the primitive they leave.
-            if (smooth) {
-                const real amount = terminator_amount(ndotl, ngdotl);
-                if (amount > 0.0f) {
-                    origin = surface_offset(p + (lifted - p) * amount, ng, mag);
-                    if (ngdotl < 0.0f) origin = past_own_facet(s, origin, to_light, dist, own, px, py);
-                }
-            }
+            const real3 origin = dot3(to_light, ng) >= 0.0f ? front : back;
             const real3 through = shadow_transmission(s, origin, to_light, dist * LUZ_SHADOW_END, px, py, shadow_rays);
             if (!(max3(through) > 0.0f)) continue;
             real3 term = R3(m->kd.xyz) * tex * ndotl;
@@ -182,24 +151,11 @@ LUZ_INLINE real3 shade_local(const SceneData* s, const Surface* sf, const Ray* r
                 const real3 nk = R3(s->normals[sh->normal[k]].xyz) * side;
                 const real3 vk = safe_normalize3(r->o - p[k]);
                 const real2 uvk = sh->uv[0] >= 0 ? R2(s->uvs[sh->uv[k]]) : corner_uv[k];
-                colour += b[k] * illuminate(s, m, p[k], p[k], -1, nk, sf->ng, sf->mag, vk, texture_colour(s, m, uvk), r->px, r->py, shadow_rays);
+                colour += b[k] * illuminate(s, m, p[k], nk, sf->ng, sf->mag, vk, texture_colour(s, m, uvk), r->px, r->py, shadow_rays);
             }
             return colour;
         }
     }
 #endif
-    real3 lifted = sf->p;
-#if LUZ_HAS_SMOOTH_NORMALS
-    if (sf->kind == LUZ_KIND_TRIANGLE && m->shading == LUZ_SHADE_PHONG) {
-        __global const LuzTriangleShading* sh = &s->triangle_shading[sf->index];
-        if (sh->normal[0] >= 0) {
-            real3 p0, p1, p2;
-            triangle_at(s, sf->index, &p0, &p1, &p2);
-            const real side = sf->entering ? 1.0f : -1.0f;  // the normals on the viewer's side, as ns
-            lifted = terminator_lift(sf->p, p0, p1, p2, R3(s->normals[sh->normal[0]].xyz) * side, R3(s->normals[sh->normal[1]].xyz) * side,
-                                     R3(s->normals[sh->normal[2]].xyz) * side, 1.0f - sf->b1 - sf->b2, sf->b1, sf->b2);
-        }
-    }
-#endif
-    return illuminate(s, m, sf->p, lifted, (sf->index << 2) | sf->kind, sf->ns, sf->ng, sf->mag, -r->d, texture_colour(s, m, sf->uv), r->px, r->py, shadow_rays);
+    return illuminate(s, m, sf->p, sf->ns, sf->ng, sf->mag, -r->d, texture_colour(s, m, sf->uv), r->px, r->py, shadow_rays);
 }

@@ -7,8 +7,6 @@ luz_add_test(test_hard
     test_self_intersection.cpp
     test_geometry_cases.cpp
     test_shading_cases.cpp
-    test_normals_winding.cpp
-    test_terminator.cpp
     ../crosscheck/stage_scenes.cpp
     ../../bench/report/scaled_scenes.cpp
   LIBS luz_test_util)
