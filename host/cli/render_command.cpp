@@ -268,7 +268,7 @@ void add_render_command(CLI::App& app) {
                     "same image either way")
         ->check(CLI::IsMember({"auto", "on", "off"}))
         ->capture_default_str();
-    cmd->add_option("--tile", c->tile, "Tile edge in samples, one kernel launch each (default: 128 on CPUs, 512 on GPUs)")
+    cmd->add_option("--tile", c->tile, "Tile edge in samples, one kernel launch each (default: 64 on CPUs, 512 on GPUs)")
         ->check(CLI::Range(4, 16384));
     cmd->add_flag("--primary-only", c->primary_only,
                   "Benchmarking: trace the eye rays only, each pixel the diffuse colour of what it hits (as "

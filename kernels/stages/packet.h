@@ -391,6 +391,9 @@ LUZ_INLINE int packet_leaf_any(const SceneData* s, const Ray* rays, PacketRays* 
     return bits;
 }
 
+// The packet walks start from any node where lanes go alone (subtree_closest/_any), which the
+// brute-force kernels do not have: they keep the single-ray queries (packet_trace.h).
+#ifndef LUZ_BRUTE_FORCE
 // The closest hit of each lane of `lanes` (finite rays; the planes already tested: *tmax and
 // hits hold their result) in the BVH. Ordered like subtree_closest: the children a node's
 // boxes pass are visited nearest first by their nearest lane; a popped entry keeps only the
@@ -518,3 +521,4 @@ LUZ_INLINE int packet_any(const SceneData* s, const Ray* rays, int lanes, const 
         cur = stack_id[sp];
     }
 }
+#endif  // !LUZ_BRUTE_FORCE

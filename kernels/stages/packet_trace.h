@@ -95,7 +95,7 @@ LUZ_INLINE void illuminate_packet(const SceneData* s, const Surface* sf, const R
         back[l] = surface_offset(sf[l].p, -sf[l].ng, sf[l].mag);
     }
     for (int li = 0; li < LUZ_LIGHTS(s); ++li) {
-        __global const LuzLight* light = &s->lights[li];
+        __global const LuzLight* light = scene_light(s, li);
         for (int si = 0; si < light->samples; ++si) {
             Ray shadow[LUZ_LANES];
             real3 to_light[LUZ_LANES];

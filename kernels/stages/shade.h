@@ -63,6 +63,9 @@ LUZ_INLINE real3 shadow_transmission(const SceneData* s, real3 origin, real3 dir
 #endif
 }
 
+// Light li (illuminate and, per packet, stages/packet_trace.h take their lights from here).
+LUZ_INLINE __global const LuzLight* scene_light(const SceneData* s, int li) { return &s->lights[li]; }
+
 // The position of sample i of an area light (scene.h: the Hammersley set).
 LUZ_INLINE real3 light_sample_point(__global const LuzLight* l, int i) {
     const real2 st = hammersley(i, l->samples);
@@ -85,7 +88,7 @@ LUZ_INLINE real3 illuminate(const SceneData* s, __global const LuzMaterial* m, r
     // point can have its light behind the geometric surface).
     const real3 front = surface_offset(p, ng, mag), back = surface_offset(p, -ng, mag);
     for (int li = 0; li < LUZ_LIGHTS(s); ++li) {
-        __global const LuzLight* l = &s->lights[li];
+        __global const LuzLight* l = scene_light(s, li);
         for (int si = 0; si < l->samples; ++si) {
             real3 to_light;
             real dist;

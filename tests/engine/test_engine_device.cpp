@@ -209,7 +209,10 @@ TEST(EngineDevice, SpecialisationCompilesOutWhatTheSceneLacks) {
     const std::set<std::string> specialised = reached_by_render(true), general = reached_by_render(false);
     std::string reached;
     for (const std::string& f : specialised) reached += " " + f;
-    EXPECT_TRUE(specialised.count("shade_local") && specialised.count("sphere4_intersect")) << "the analysis follows the calls:" << reached;
+    // The local shading is shade_local in the per-pixel kernel, shade_local_lanes in the packet
+    // kernel (the default on CPU devices), and reaching it shows the analysis follows the calls.
+    const bool shades = specialised.count("shade_local") || specialised.count("shade_local_lanes");
+    EXPECT_TRUE(shades && specialised.count("sphere4_intersect")) << "the analysis follows the calls:" << reached;
     for (const auto& [feature, functions] : features)
         for (const std::string& f : functions) {
             EXPECT_EQ(specialised.count(f), 0u) << f << " (" << feature << ") is reachable in the diffuse-only program";

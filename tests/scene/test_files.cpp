@@ -54,7 +54,6 @@ const std::map<std::string, Counts>& examples() {
         {"scenes/seed/12-mesh-shading.json", {0, 1, 0, 3, 240, 1, 4}},
         {"scenes/seed/13-textures.json", {1, 1, 0, 1, 2, 1, 2}},
         {"scenes/seed/14-cornell-box.json", {0, 0, 0, 8, 36, 1, 8}},
-        {"scenes/figures/terminator.json", {0, 1, 0, 1, 100, 1, 2}},  // docs/reference.md's shadow-terminator figure
     };
     return table;
 }

@@ -16,7 +16,7 @@ const std::vector<Mutation>& mutations() {
     static const std::vector<Mutation> m = {
         {"phong_sign", "shade/lighting.h", "c = dot3(r, v);", "c = -dot3(r, v);", "seed/03-phong-vs-blinn",
          "the Phong cosine's sign flipped: the highlight moves to the far side"},
-        {"light_index", "stages/shade.h", "&s->lights[li];", "&s->lights[0];", "seed/05-coloured-lights",
+        {"light_index", "stages/shade.h", "return &s->lights[li];", "return &s->lights[0];", "seed/05-coloured-lights",
          "every light evaluated as light 0"},
         {"attenuation", "shade/lighting.h", "a.z * d * d;", "a.z * d;", "seed/04-attenuation",
          "the quadratic attenuation term linear in d"},
@@ -24,8 +24,8 @@ const std::vector<Mutation>& mutations() {
          "spawned rays not offset (shadow acne)"},
         {"checker_parity", "shade/texture.h", "return parity ? R3(f4_xyz(tex->colour_b)) : R3(f4_xyz(tex->colour_a));",
          "return parity ? R3(f4_xyz(tex->colour_a)) : R3(f4_xyz(tex->colour_b));", "seed/13-textures", "the checker's colours swapped"},
-        {"refraction_eta", "stages/trace.h", "const real eta = sf.entering ? 1.0f / m->ks.w : m->ks.w;",
-         "const real eta = sf.entering ? m->ks.w : 1.0f / m->ks.w;", "seed/08-glass-tir", "the relative index inverted on entering and leaving"},
+        {"refraction_eta", "stages/trace.h", "const real eta = sf->entering ? 1.0f / m->ks.w : m->ks.w;",
+         "const real eta = sf->entering ? m->ks.w : 1.0f / m->ks.w;", "seed/08-glass-tir", "the relative index inverted on entering and leaving"},
         {"blinn_half", "shade/lighting.h", "const real3 h = l + v;", "const real3 h = l - v;", "seed/03-phong-vs-blinn",
          "Blinn's halfway vector from L − V"},
         // An offset scaled by the object's size rather than by the hit point's error: harmless at
