@@ -19,7 +19,15 @@ function(luz_add_test name)
   target_compile_definitions(${name} PRIVATE
     LUZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LUZ_TEST_OUTPUT_DIR="${LUZ_TEST_OUTPUT_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
+  if(LUZ_SANITIZE)
+    # AddressSanitizer intercepts dlopen, which then searches the sanitizer runtime's run path
+    # instead of the test binary's: the image module (libluz_oiio.so, found through the build
+    # run path otherwise) is named by LD_LIBRARY_PATH for the sanitized tests.
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}"
+                         ENVIRONMENT "LD_LIBRARY_PATH=${PROJECT_BINARY_DIR}")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
+  endif()
 endfunction()
 
 add_subdirectory(scene)
