@@ -51,7 +51,8 @@ LUZ_INLINE bool sampling_is(const LuzGlobals* g, int mode) {
 // (width+1)×(height+1) corners, averaged by luz_resolve_corners). Each sample's ray counts go to
 // the tile's block of `counts` starting at counts_offset (store_counts).
 __kernel void luz_render(LUZ_SCENE_ARGS, int x0, int y0, int x_end, int y_end, int film_width,
-                         __global float4* film, __global uint* counts, int counts_offset) {
+                         __global float4* film, __global uint* counts, int counts_offset, int per_sample_counts) {
+    (void)per_sample_counts;  // a work-item is one sample here: its record is the sample's
     const int x = x0 + (int)get_global_id(0);
     const int y = y0 + (int)get_global_id(1);
     if (x >= x_end || y >= y_end) return;
@@ -83,9 +84,11 @@ __kernel void luz_render(LUZ_SCENE_ARGS, int x0, int y0, int x_end, int y_end, i
 // One work-item per 4×4 block of sample positions of the tile [x0, x_end) × [y0, y_end) (CPU
 // devices, KernelConfig::packets): its 16 samples are traced together (stages/packet_trace.h),
 // sample i of each pixel at a time, and averaged as luz_render above averages them, so that the
-// film and each sample's ray counts are the per-pixel kernel's bit for bit.
+// film and each sample's ray counts are the per-pixel kernel's bit for bit. The counts go out
+// per sample when per_sample_counts is set (the tests' sample regions), else as one record per
+// work-item.
 __kernel void luz_render(LUZ_SCENE_ARGS, int x0, int y0, int x_end, int y_end, int film_width,
-                         __global float4* film, __global uint* counts, int counts_offset) {
+                         __global float4* film, __global uint* counts, int counts_offset, int per_sample_counts) {
     const int bx = x0 + 4 * (int)get_global_id(0);
     const int by = y0 + 4 * (int)get_global_id(1);
     if (bx >= x_end || by >= y_end) return;
@@ -123,12 +126,30 @@ __kernel void luz_render(LUZ_SCENE_ARGS, int x0, int y0, int x_end, int y_end, i
         }
     }
     const int tile_width = x_end - x0, tile_samples = tile_width * (y_end - y0);
+    RayCounters item = {0, 0, 0, 0, 0};
+    uint item_bad = 0;
     for (int l = 0; l < LUZ_LANES; ++l) {
         if (!(lanes & (1 << l))) continue;
         const int x = bx + (l & 3), y = by + (l >> 2);
         const real3 v = stratified ? colour[l] * (inv * inv) : colour[l];
         film[y * film_width + x] = (float4)(F3(v), 0.0f);
-        store_counts(counts + counts_offset, tile_samples, (y - y0) * tile_width + (x - x0), &c[l], bad[l]);
+        if (per_sample_counts) {
+            store_counts(counts + counts_offset, tile_samples, (y - y0) * tile_width + (x - x0), &c[l], bad[l]);
+        } else {
+            item.eye += c[l].eye;
+            item.eye_hit += c[l].eye_hit;
+            item.shadow += c[l].shadow;
+            item.reflected += c[l].reflected;
+            item.refracted += c[l].refracted;
+            item_bad += bad[l];
+        }
+    }
+    // One record per work-item (its 16 samples summed) unless the caller wants each sample's:
+    // the renderer only sums them, and 96 scattered stores an item cost 9 % of a primary-ray
+    // render.
+    if (!per_sample_counts) {
+        const int items_x = (tile_width + 3) / 4, items = items_x * ((y_end - y0 + 3) / 4);
+        store_counts(counts + counts_offset, items, (int)get_global_id(1) * items_x + (int)get_global_id(0), &item, item_bad);
     }
 }
 #endif  // LUZ_PACKETS

@@ -38,22 +38,28 @@ struct Tile {
 
 // Rows [0, rows) of a width-wide float4 film into the image's RGB, a band at a time, so that the
 // host holds a few MiB besides the image instead of a second copy of the whole film (at
-// 16384×16384 that copy was 4 GiB and most of the time after the last tile).
+// 16384×16384 that copy was 4 GiB and most of the time after the last tile). Each band is
+// mapped, not read: on a CPU device the map is the buffer's own memory (no staging copy, whose
+// fresh pages cost 4 ms of a 512×512 render), elsewhere the driver copies the band as a read would.
 void read_rows_into(const Context& ctx, const DeviceBuffer<float4>& film, int width, int rows, Image& image) {
     const std::size_t w = static_cast<std::size_t>(width);
     const std::size_t band = std::max<std::size_t>(1, (std::size_t{1} << 20) / w);  // 16 MiB of float4
-    std::vector<float4> staging(std::min(band, static_cast<std::size_t>(rows)) * w);
     for (std::size_t y = 0; y < static_cast<std::size_t>(rows); y += band) {
         const std::size_t n = std::min(band, static_cast<std::size_t>(rows) - y) * w;
-        LUZ_CL_CHECK(clEnqueueReadBuffer(ctx.queue(), film.get(), CL_TRUE, y * w * sizeof(float4), n * sizeof(float4),
-                                         staging.data(), 0, nullptr, nullptr));
+        cl_int err = CL_SUCCESS;
+        void* mapped = clEnqueueMapBuffer(ctx.queue(), film.get(), CL_TRUE, CL_MAP_READ, y * w * sizeof(float4),
+                                          n * sizeof(float4), 0, nullptr, nullptr, &err);
+        if (err != CL_SUCCESS) throw ClError("clEnqueueMapBuffer", err, "\"" + film.name() + "\", rows from " + std::to_string(y));
+        const float4* in = static_cast<const float4*>(mapped);
         float* out = &image.rgb[y * w * 3];
         for (std::size_t i = 0; i < n; ++i) {
-            out[3 * i] = staging[i].x;
-            out[3 * i + 1] = staging[i].y;
-            out[3 * i + 2] = staging[i].z;
+            out[3 * i] = in[i].x;
+            out[3 * i + 1] = in[i].y;
+            out[3 * i + 2] = in[i].z;
         }
+        LUZ_CL_CHECK(clEnqueueUnmapMemObject(ctx.queue(), film.get(), mapped, 0, nullptr, nullptr));
     }
+    LUZ_CL_CHECK(clFinish(ctx.queue()));  // the unmaps done before the film is released
 }
 
 }  // namespace
@@ -90,7 +96,7 @@ void KernelRenderer::warm_up() {
     DeviceBuffer<float4> film = create_buffer<float4>(ctx_, "warm-up film", CL_MEM_WRITE_ONLY, 1);
     DeviceBuffer<cl_uint> counts = create_buffer<cl_uint>(ctx_, "warm-up counts", CL_MEM_WRITE_ONLY, LUZ_COUNTED_KINDS);
     unsigned a = set_scene_args(k, buffers_);
-    set_args_from(k, a, 0, 0, 0, 0, 1, film, counts, 0);  // x_end = 0: every work-item returns
+    set_args_from(k, a, 0, 0, 0, 0, 1, film, counts, 0, 0);  // x_end = 0: every work-item returns
     const std::size_t group = program_.packets ? kPacketGroup : kGroup;
     const std::size_t global[2] = {group, group}, local[2] = {group, group};
     launch(ctx_, k, "luz_render (warm-up)", 2, global, local, nullptr);
@@ -117,15 +123,16 @@ Image KernelRenderer::render(KernelRenderStats* stats_out) {
     LUZ_CL_CHECK(clEnqueueFillBuffer(ctx_.queue(), film.get(), &zero4, sizeof zero4, 0, film.bytes(), 0, nullptr, nullptr));
 
     // A few tiles in flight keep the device busy while the host waits on the oldest. Each slot
-    // of the ring holds one tile's per-sample ray counts (kernels/luz.cl, store_counts), read
-    // back behind its kernel on the in-order queue and summed here in 64 bits, so the counts
-    // need memory for the tiles in flight only.
+    // of the ring holds one tile's ray counts, a record per work-item (kernels/luz.cl,
+    // store_counts: a sample's, or a packet item's 16 samples summed), read back behind its
+    // kernel on the in-order queue and summed here in 64 bits, so the counts need memory for
+    // the tiles in flight only.
     constexpr std::size_t kInFlight = 4;
-    const std::size_t slot_size = static_cast<std::size_t>(LUZ_COUNTED_KINDS) * edge * edge;
     // A packet work-item covers a block×block square of samples.
     const std::size_t block = program_.packets ? kPacketBlock : 1;
     const std::size_t group = program_.packets ? kPacketGroup : kGroup;
     const auto items = [block](int samples) { return (static_cast<std::size_t>(samples) + block - 1) / block; };
+    const std::size_t slot_size = static_cast<std::size_t>(LUZ_COUNTED_KINDS) * items(edge) * items(edge);
     DeviceBuffer<cl_uint> counts = create_buffer<cl_uint>(ctx_, "ray counts", CL_MEM_READ_WRITE, kInFlight * slot_size);
     std::vector<std::vector<cl_uint>> staging(kInFlight, std::vector<cl_uint>(slot_size));
     std::uint64_t totals[LUZ_COUNTED_KINDS] = {};
@@ -135,7 +142,7 @@ Image KernelRenderer::render(KernelRenderStats* stats_out) {
     Progress progress(settings_.progress, tiles.size());
     struct InFlight {
         Event read;
-        std::size_t slot, samples;
+        std::size_t slot, records;
     };
     std::deque<InFlight> in_flight;
     std::size_t next = 0;
@@ -144,16 +151,16 @@ Image KernelRenderer::render(KernelRenderStats* stats_out) {
         if (next < tiles.size() && in_flight.size() < kInFlight && !cancelled) {
             const Tile& t = tiles[next];
             const std::size_t slot = next % kInFlight;
-            const std::size_t tile_samples = static_cast<std::size_t>(t.x1 - t.x0) * (t.y1 - t.y0);
-            set_args_from(k, first_tile_arg, t.x0, t.y0, t.x1, t.y1, sw, film, counts, static_cast<int>(slot * slot_size));
+            const std::size_t tile_records = items(t.x1 - t.x0) * items(t.y1 - t.y0);
+            set_args_from(k, first_tile_arg, t.x0, t.y0, t.x1, t.y1, sw, film, counts, static_cast<int>(slot * slot_size), 0);
             const std::size_t global[2] = {round_up(items(t.x1 - t.x0), group), round_up(items(t.y1 - t.y0), group)};
             const std::size_t local[2] = {group, group};
             launch(ctx_, k, "luz_render", 2, global, local, nullptr);
             cl_event read = nullptr;
             LUZ_CL_CHECK(clEnqueueReadBuffer(ctx_.queue(), counts.get(), CL_FALSE, slot * slot_size * sizeof(cl_uint),
-                                             LUZ_COUNTED_KINDS * tile_samples * sizeof(cl_uint), staging[slot].data(), 0,
+                                             LUZ_COUNTED_KINDS * tile_records * sizeof(cl_uint), staging[slot].data(), 0,
                                              nullptr, &read));
-            in_flight.push_back(InFlight{Event(read), slot, tile_samples});
+            in_flight.push_back(InFlight{Event(read), slot, tile_records});
             ++next;
             continue;
         }
@@ -164,7 +171,7 @@ Image KernelRenderer::render(KernelRenderStats* stats_out) {
         in_flight.pop_front();
         const cl_uint* c = staging[done.slot].data();
         for (int kind = 0; kind < LUZ_COUNTED_KINDS; ++kind)
-            for (std::size_t i = 0; i < done.samples; ++i) totals[kind] += c[static_cast<std::size_t>(kind) * done.samples + i];
+            for (std::size_t i = 0; i < done.records; ++i) totals[kind] += c[static_cast<std::size_t>(kind) * done.records + i];
         ++stats.tiles_done;
         progress.update(stats.tiles_done);
         if (settings_.on_tile_done) settings_.on_tile_done(stats.tiles_done, tiles.size());

@@ -38,8 +38,17 @@ typedef int16 lanei;
 #define LUZ_LANE_OF(v, l) (((LUZ_PRIVATE float*)&(v))[l])
 #define LUZ_ILANE_OF(v, l) (((LUZ_PRIVATE int*)&(v))[l])
 
-// The lanes of a 16-wide comparison (each -1 or 0) as 16 bits. An OR tree: PoCL expands any()
-// and a per-lane loop into long scalar chains.
+// The lanes of a 16-wide comparison (each -1 or 0) as 16 bits. On x86 with AVX, two
+// vmovmskps (the sign bits of each half); elsewhere an OR tree (PoCL expands any() and a
+// per-lane loop into long scalar chains).
+#if defined(__AVX__)
+typedef float luz_v8sf __attribute__((vector_size(32)));
+LUZ_INLINE int packet_bits(lanei m) {
+    const int lo = __builtin_ia32_movmskps256((luz_v8sf)as_float8(m.lo));
+    const int hi = __builtin_ia32_movmskps256((luz_v8sf)as_float8(m.hi));
+    return lo | (hi << 8);
+}
+#else
 LUZ_INLINE int packet_bits(lanei m) {
     const lanei w = (lanei)(1, 2, 4, 8, 16, 32, 64, 128, 256, 512, 1024, 2048, 4096, 8192, 16384, 32768);
     const lanei b = m & w;
@@ -48,6 +57,7 @@ LUZ_INLINE int packet_bits(lanei m) {
     const int2 b2 = b4.lo | b4.hi;
     return b2.x | b2.y;
 }
+#endif
 
 // The mask of the lanes in `bits`.
 LUZ_INLINE lanei packet_mask(int bits) {
@@ -122,34 +132,36 @@ LUZ_INLINE PacketRays packet_setup(const Ray* rays, int lanes) {
 }
 
 #if LUZ_HAS_TRIANGLES
-// Done at the first triangle leaf (most packets of a sphere scene never reach one), for every
-// lane of the packet: later leaves may be reached by other lanes than the first.
-LUZ_INLINE void packet_triangle_setup(PacketRays* p, const Ray* rays) {
-    const int lanes = p->lanes;
-    int kx[LUZ_LANES], ky[LUZ_LANES], kz[LUZ_LANES];
-    float sx[LUZ_LANES], sy[LUZ_LANES], sz[LUZ_LANES], ox[LUZ_LANES], oy[LUZ_LANES], oz[LUZ_LANES];
-    for (int l = 0; l < LUZ_LANES; ++l) {
-        const Ray* r = (lanes & (1 << l)) ? &rays[l] : &rays[lowest_bit(lanes)];
-        const TriangleRay4 t = triangle4_ray_setup(r->o, r->d);
-        kx[l] = t.kx;
-        ky[l] = t.ky;
-        kz[l] = t.kz;
-        sx[l] = t.sx;
-        sy[l] = t.sy;
-        sz[l] = t.sz;
-        ox[l] = t.ox;
-        oy[l] = t.oy;
-        oz[l] = t.oz;
-    }
-    p->kx = vload16(0, kx);
-    p->ky = vload16(0, ky);
-    p->kz = vload16(0, kz);
-    p->sx = vload16(0, sx);
-    p->sy = vload16(0, sy);
-    p->sz = vload16(0, sz);
-    p->tox = vload16(0, ox);
-    p->toy = vload16(0, oy);
-    p->toz = vload16(0, oz);
+// Coordinate k (per lane) of a vector given by its three lane vectors.
+LUZ_INLINE lanef packet_pick_lanes(lanei k, lanef x, lanef y, lanef z) {
+    return select(select(x, y, k == (lanei)(1)), z, k == (lanei)(2));
+}
+
+// triangle4_ray_setup for every lane at once, done at the first triangle leaf (most packets of
+// a sphere scene never reach one): the same comparisons, the same swap and the same divisions
+// per lane (IEEE division is exact per lane, vector or scalar), so every lane gets the values
+// the single-ray set-up gives its ray. The idle lanes hold a copy of an active one (packet_setup).
+LUZ_INLINE void packet_triangle_setup(PacketRays* p) {
+    const lanef ax = fabs(p->dx), ay = fabs(p->dy), az = fabs(p->dz);
+    const lanei zero = (lanei)(0), one = (lanei)(1), two = (lanei)(2);
+    // kz = (ax > ay) ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2)
+    const lanei kz = select(select(two, one, ay > az), select(two, zero, ax > az), ax > ay);
+    lanei kx = select(kz + one, zero, kz == two);
+    lanei ky = select(kx + one, zero, kx == two);
+    const lanef dz = packet_pick_lanes(kz, p->dx, p->dy, p->dz);
+    const lanei swap = dz < (lanef)(0.0f);  // keep the winding: swap kx and ky
+    const lanei kx0 = kx;
+    kx = select(kx, ky, swap);
+    ky = select(ky, kx0, swap);
+    p->kx = kx;
+    p->ky = ky;
+    p->kz = kz;
+    p->sx = packet_pick_lanes(kx, p->dx, p->dy, p->dz) / dz;
+    p->sy = packet_pick_lanes(ky, p->dx, p->dy, p->dz) / dz;
+    p->sz = (lanef)(1.0f) / dz;
+    p->tox = packet_pick_lanes(kx, p->ox, p->oy, p->oz);
+    p->toy = packet_pick_lanes(ky, p->ox, p->oy, p->oz);
+    p->toz = packet_pick_lanes(kz, p->ox, p->oy, p->oz);
     p->tri_ready = true;
 }
 
@@ -300,7 +312,7 @@ LUZ_INLINE void packet_leaf_closest(const SceneData* s, const Ray* rays, PacketR
 #endif
 #if LUZ_HAS_TRIANGLES
     if (kind == LUZ_KIND_TRIANGLE) {
-        if (!p->tri_ready) packet_triangle_setup(p, rays);
+        if (!p->tri_ready) packet_triangle_setup(p);
         LUZ_GLOBAL const LuzTriangle4* b = &s->triangles[first];
         lanei found = (lanei)(0), best_k = (lanei)(0), best_source = (lanei)(0);
         lanef best_t = (lanef)(0.0f), best_u = (lanef)(0.0f), best_v = (lanef)(0.0f);
@@ -365,7 +377,7 @@ LUZ_INLINE int packet_leaf_any(const SceneData* s, const Ray* rays, PacketRays* 
 #endif
 #if LUZ_HAS_TRIANGLES
     if (kind == LUZ_KIND_TRIANGLE) {
-        if (!p->tri_ready) packet_triangle_setup(p, rays);
+        if (!p->tri_ready) packet_triangle_setup(p);
         LUZ_GLOBAL const LuzTriangle4* b = &s->triangles[first];
         for (int k = 0; k < count; ++k) {
             const real3 p0 = make_real3(LUZ_LANE(b->p0[0], k), LUZ_LANE(b->p0[1], k), LUZ_LANE(b->p0[2], k));

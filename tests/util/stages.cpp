@@ -135,6 +135,7 @@ SampleRegion StageRunner::render_samples(int x0, int y0, int x1, int y1) const {
     set_arg(k, a + 5, film);
     set_arg(k, a + 6, counts);
     set_arg(k, a + 7, 0);
+    set_arg(k, a + 8, 1);  // each sample's counts
     // The work-groups KernelRenderer launches (PoCL compiles each new size anew): 8×8 pixels, or
     // 4×4 packet work-items of 4×4 samples each.
     const std::size_t block = r_.program().packets ? 4 : 1, group = r_.program().packets ? 4 : 8;
