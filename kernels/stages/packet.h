@@ -91,26 +91,29 @@ typedef struct PacketRays {
 } PacketRays;
 
 LUZ_INLINE PacketRays packet_setup(const Ray* rays, int lanes) {
+    // Every lane's record is read without a branch (an idle lane's may be stale: it is replaced
+    // below), then the idle lanes take a copy of the lowest active lane: finite, and their
+    // results are never read.
     float ox[LUZ_LANES], oy[LUZ_LANES], oz[LUZ_LANES], dx[LUZ_LANES], dy[LUZ_LANES], dz[LUZ_LANES], tmin[LUZ_LANES];
     for (int l = 0; l < LUZ_LANES; ++l) {
-        // Idle lanes trace a copy of an active one: finite, and their results are never read.
-        const Ray* r = (lanes & (1 << l)) ? &rays[l] : &rays[lowest_bit(lanes)];
-        ox[l] = r->o.x;
-        oy[l] = r->o.y;
-        oz[l] = r->o.z;
-        dx[l] = r->d.x;
-        dy[l] = r->d.y;
-        dz[l] = r->d.z;
-        tmin[l] = r->tmin;
+        ox[l] = rays[l].o.x;
+        oy[l] = rays[l].o.y;
+        oz[l] = rays[l].o.z;
+        dx[l] = rays[l].d.x;
+        dy[l] = rays[l].d.y;
+        dz[l] = rays[l].d.z;
+        tmin[l] = rays[l].tmin;
     }
+    const lanei active = packet_mask(lanes);
+    const Ray* first = &rays[lowest_bit(lanes)];
     PacketRays p;
-    p.ox = vload16(0, ox);
-    p.oy = vload16(0, oy);
-    p.oz = vload16(0, oz);
-    p.dx = vload16(0, dx);
-    p.dy = vload16(0, dy);
-    p.dz = vload16(0, dz);
-    p.tmin = vload16(0, tmin);
+    p.ox = select((lanef)(first->o.x), vload16(0, ox), active);
+    p.oy = select((lanef)(first->o.y), vload16(0, oy), active);
+    p.oz = select((lanef)(first->o.z), vload16(0, oz), active);
+    p.dx = select((lanef)(first->d.x), vload16(0, dx), active);
+    p.dy = select((lanef)(first->d.y), vload16(0, dy), active);
+    p.dz = select((lanef)(first->d.z), vload16(0, dz), active);
+    p.tmin = select((lanef)(first->tmin), vload16(0, tmin), active);
     const lanef tiny = (lanef)(1e-30f);
     p.idx = (lanef)(1.0f) / select(copysign(tiny, p.dx), p.dx, fabs(p.dx) > tiny);
     p.idy = (lanef)(1.0f) / select(copysign(tiny, p.dy), p.dy, fabs(p.dy) > tiny);
