@@ -111,11 +111,7 @@ __kernel void luz_render(LUZ_SCENE_ARGS, int x0, int y0, int x_end, int y_end, i
     for (int j = 0; j < n; ++j) {
         for (int i = 0; i < n; ++i) {
             Ray eyes[LUZ_LANES];
-            for (int l = 0; l < LUZ_LANES; ++l) {
-                const int x = bx + (l & 3), y = by + (l >> 2);
-                if (lanes & (1 << l))
-                    eyes[l] = camera_ray(&s.g, (real)x + ((real)i + at) * inv, (real)y + ((real)j + at) * inv, x, y);
-            }
+            camera_packet(&s.g, bx, by, ((real)i + at) * inv, ((real)j + at) * inv, eyes);
             real3 sample[LUZ_LANES];
             trace_eye_packet(&s, eyes, lanes, sample, c);
             for (int l = 0; l < LUZ_LANES; ++l) {

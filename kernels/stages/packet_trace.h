@@ -18,6 +18,41 @@
 // Fewer lanes than this trace alone from the root (a packet's set-up is not repaid).
 #define LUZ_PACKET_MIN_LANES 3
 
+#ifndef LUZ_DOUBLE
+// camera_ray for the 16 samples of a 4×4 block at sub-pixel offset (ox, oy): lane l is pixel
+// (bx + l % 4, by + l / 4). The same operations per lane in the same order, sixteen wide (IEEE
+// division and square root are exact per lane, vector or scalar, and FP contraction is off),
+// so each ray is camera_ray's bit for bit; the scalar code's four divisions and square root
+// per ray cost 7 % of a render of SPD tetra.
+LUZ_INLINE void camera_packet(const LuzGlobals* g, int bx, int by, real ox, real oy, Ray* eyes) {
+    const lanef col = (lanef)(0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3);
+    const lanef row = (lanef)(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3);
+    const lanef sx = ((lanef)((real)bx) + col) + (lanef)(ox);  // (real)x + offset
+    const lanef sy = ((lanef)((real)by) + row) + (lanef)(oy);
+    const lanef x = (lanef)(2.0f) * sx / (lanef)((real)g->width) - (lanef)(1.0f);
+    const lanef y = (lanef)(1.0f) - (lanef)(2.0f) * sy / (lanef)((real)g->height);
+    const real3 f = g->forward.xyz, rt = g->right.xyz, up = g->up.xyz;
+    lanef dx = ((lanef)(f.x) + (lanef)(rt.x) * x) + (lanef)(up.x) * y;
+    lanef dy = ((lanef)(f.y) + (lanef)(rt.y) * x) + (lanef)(up.y) * y;
+    lanef dz = ((lanef)(f.z) + (lanef)(rt.z) * x) + (lanef)(up.z) * y;
+    const lanef l2 = (dx * dx + dy * dy) + dz * dz;  // safe_normalize3
+    const lanei positive = l2 > (lanef)(0.0f);
+    const lanef inv = (lanef)(1.0f) / sqrt(l2);
+    dx = select(dx, dx * inv, positive);
+    dy = select(dy, dy * inv, positive);
+    dz = select(dz, dz * inv, positive);
+    const real3 eye = g->eye.xyz;
+    for (int l = 0; l < LUZ_LANES; ++l) {
+        eyes[l].o = eye;
+        eyes[l].d = make_real3(LUZ_LANE_OF(dx, l), LUZ_LANE_OF(dy, l), LUZ_LANE_OF(dz, l));
+        eyes[l].tmin = 0.0f;
+        eyes[l].tmax = INFINITY;
+        eyes[l].px = bx + (l & 3);
+        eyes[l].py = by + (l >> 2);
+    }
+}
+#endif
+
 // intersect_closest for the lanes of `lanes`: hits[l] for each (LUZ_NO_HIT on a miss).
 LUZ_INLINE void closest_hits(const SceneData* s, const Ray* rays, int lanes, Hit* hits) {
 #if LUZ_PACKET_TRAVERSAL
