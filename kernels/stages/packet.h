@@ -80,6 +80,8 @@ typedef struct PacketRays {
     lanei negx, negy, negz;  // the lanes whose inverse is negative: near plane = hi
     lanei parx, pary, parz;  // the lanes with a zero direction component (parallel_slab)
     int parallel;            // bit k: some lane is parallel to axis k
+    int sign;                // bit k: every lane's inverse on axis k is negative; bit 3: all lanes
+                             // share their signs (the near planes are the same for the packet)
     lanef tmin;
     lanef dd, inv_dd;        // dot(d, d) and its inverse (spheres)
     int lanes;               // the lanes set up (the others copy one of them)
@@ -125,6 +127,11 @@ LUZ_INLINE PacketRays packet_setup(const Ray* rays, int lanes) {
     p.pary = p.dy == (lanef)(0.0f);
     p.parz = p.dz == (lanef)(0.0f);
     p.parallel = (packet_bits(p.parx) ? 1 : 0) | (packet_bits(p.pary) ? 2 : 0) | (packet_bits(p.parz) ? 4 : 0);
+    {
+        const int nx = packet_bits(p.negx), ny = packet_bits(p.negy), nz = packet_bits(p.negz);
+        const bool same = (nx == 0 || nx == 0xffff) && (ny == 0 || ny == 0xffff) && (nz == 0 || nz == 0xffff);
+        p.sign = (nx ? 1 : 0) | (ny ? 2 : 0) | (nz ? 4 : 0) | (same ? 8 : 0);
+    }
     p.dd = p.dx * p.dx + p.dy * p.dy + p.dz * p.dz;  // dot3's order
     p.inv_dd = (lanef)(1.0f) / p.dd;
     p.lanes = lanes;
@@ -253,9 +260,17 @@ LUZ_INLINE lanef packet_box(LUZ_GLOBAL const LuzBvhNode* n, int c, const PacketR
     LUZ_GLOBAL const float* planes = (LUZ_GLOBAL const float*)n;  // 6 float4: lo xyz, hi xyz
     const real lox = planes[c], loy = planes[4 + c], loz = planes[8 + c];
     const real hix = planes[12 + c], hiy = planes[16 + c], hiz = planes[20 + c];
-    const lanef nx = select((lanef)(lox), (lanef)(hix), p->negx), fx = select((lanef)(hix), (lanef)(lox), p->negx);
-    const lanef ny = select((lanef)(loy), (lanef)(hiy), p->negy), fy = select((lanef)(hiy), (lanef)(loy), p->negy);
-    const lanef nz = select((lanef)(loz), (lanef)(hiz), p->negz), fz = select((lanef)(hiz), (lanef)(loz), p->negz);
+    lanef nx, fx, ny, fy, nz, fz;
+    if (p->sign & 8) {  // coherent rays: the planes picked once for the packet, not per lane
+        const int sg = p->sign;
+        nx = (lanef)((sg & 1) ? hix : lox), fx = (lanef)((sg & 1) ? lox : hix);
+        ny = (lanef)((sg & 2) ? hiy : loy), fy = (lanef)((sg & 2) ? loy : hiy);
+        nz = (lanef)((sg & 4) ? hiz : loz), fz = (lanef)((sg & 4) ? loz : hiz);
+    } else {
+        nx = select((lanef)(lox), (lanef)(hix), p->negx), fx = select((lanef)(hix), (lanef)(lox), p->negx);
+        ny = select((lanef)(loy), (lanef)(hiy), p->negy), fy = select((lanef)(hiy), (lanef)(loy), p->negy);
+        nz = select((lanef)(loz), (lanef)(hiz), p->negz), fz = select((lanef)(hiz), (lanef)(loz), p->negz);
+    }
     lanef tnx = (nx - p->ox) * p->idx, tfx = (fx - p->ox) * p->idx;
     lanef tny = (ny - p->oy) * p->idy, tfy = (fy - p->oy) * p->idy;
     lanef tnz = (nz - p->oz) * p->idz, tfz = (fz - p->oz) * p->idz;
