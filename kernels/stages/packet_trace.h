@@ -138,24 +138,7 @@ LUZ_INLINE void illuminate_packet(const SceneData* s, const Surface* sf, const R
             int wanted = 0;
             for (int l = 0; l < LUZ_LANES; ++l) {
                 if (!(lanes & (1 << l))) continue;
-                const real3 p = sf[l].p;
-#if LUZ_HAS_DIRECTIONAL_LIGHTS
-                if (light->kind == LUZ_LIGHT_DIRECTIONAL) {
-                    to_light[l] = R3(light->edge_u.xyz);
-                    dist[l] = INFINITY;
-                } else
-#endif
-                {
-#if LUZ_HAS_AREA_LIGHTS
-                    const real3 lp = light->kind == LUZ_LIGHT_POINT ? R3(light->position.xyz) : light_sample_point(light, si);
-#else
-                    const real3 lp = R3(light->position.xyz);
-#endif
-                    to_light[l] = lp - p;
-                    dist[l] = length3(to_light[l]);
-                    if (!(dist[l] > 0.0f)) continue;
-                    to_light[l] = to_light[l] * (1.0f / dist[l]);
-                }
+                if (!light_direction(light, si, sf[l].p, &to_light[l], &dist[l])) continue;
                 ndotl[l] = dot3(sf[l].ns, to_light[l]);
                 if (!(ndotl[l] > 0.0f)) continue;
                 shadow[l].o = dot3(to_light[l], sf[l].ng) >= 0.0f ? front[l] : back[l];
@@ -172,16 +155,8 @@ LUZ_INLINE void illuminate_packet(const SceneData* s, const Surface* sf, const R
             for (int l = 0; l < LUZ_LANES; ++l) {
                 if (!(lit & (1 << l))) continue;
                 __global const LuzMaterial* m = &s->materials[sf[l].material];
-                const real3 through = make_real3_s(1.0f);
-                real3 term = R3(m->kd.xyz) * tex[l] * ndotl[l];
-#if LUZ_HAS_PHONG || LUZ_HAS_BLINN
-                term += R3(m->ks.xyz) * specular_term(m->specular, m->ka.w, sf[l].ns, to_light[l], -r[l].d);
-#endif
-                real f = 1.0f;
-#if LUZ_HAS_ATTENUATION
-                if (light->kind != LUZ_LIGHT_DIRECTIONAL) f = attenuation_factor(R4(light->attenuation), dist[l]);
-#endif
-                out[l] += R3(light->intensity.xyz) * through * term * f;
+                out[l] += light_contribution(m, light, tex[l], sf[l].ns, to_light[l], -r[l].d, ndotl[l], dist[l],
+                                             make_real3_s(1.0f));
             }
         }
     }

@@ -78,6 +78,50 @@ LUZ_INLINE real3 light_sample_point(__global const LuzLight* l, int i) {
     return R3(l->position.xyz) + make_real3(rr * cos(phi), rr * sin(phi), z) * l->position.w;
 }
 
+// The unit direction from p to sample si of light l and its distance (INFINITY for a
+// directional light); false when the light lies on p and lights nothing. Shared by illuminate
+// and the packet shading (stages/packet_trace.h), which must give each lane the same bits.
+LUZ_INLINE bool light_direction(__global const LuzLight* l, int si, real3 p, LUZ_PRIVATE real3* to_light,
+                                LUZ_PRIVATE real* dist) {
+#if LUZ_HAS_DIRECTIONAL_LIGHTS
+    if (l->kind == LUZ_LIGHT_DIRECTIONAL) {
+        *to_light = R3(l->edge_u.xyz);
+        *dist = INFINITY;
+        return true;
+    }
+#endif
+#if LUZ_HAS_AREA_LIGHTS
+    const real3 lp = l->kind == LUZ_LIGHT_POINT ? R3(l->position.xyz) : light_sample_point(l, si);
+#else
+    (void)si;
+    const real3 lp = R3(l->position.xyz);
+#endif
+    const real3 d = lp - p;
+    *dist = length3(d);
+    if (!(*dist > 0.0f)) return false;  // a light on the surface lights nothing
+    *to_light = d * (1.0f / *dist);
+    return true;
+}
+
+// What light l adds through `through` (the shadow ray's transmission): diffuse and specular
+// terms, distance attenuation, the light's intensity. Shared like light_direction.
+LUZ_INLINE real3 light_contribution(__global const LuzMaterial* m, __global const LuzLight* l, real3 tex, real3 n,
+                                    real3 to_light, real3 v, real ndotl, real dist, real3 through) {
+    real3 term = R3(m->kd.xyz) * tex * ndotl;
+#if LUZ_HAS_PHONG || LUZ_HAS_BLINN
+    term += R3(m->ks.xyz) * specular_term(m->specular, m->ka.w, n, to_light, v);
+#else
+    (void)n; (void)to_light; (void)v;
+#endif
+    real f = 1.0f;
+#if LUZ_HAS_ATTENUATION
+    if (l->kind != LUZ_LIGHT_DIRECTIONAL) f = attenuation_factor(R4(l->attenuation), dist);
+#else
+    (void)dist;
+#endif
+    return R3(l->intensity.xyz) * through * term * f;
+}
+
 // The seed's lighting model at point p with unit normal n (facing the viewer), unit view
 // direction v, geometric normal ng (facing the viewer) and magnitude mag (both for the shadow
 // rays' offset) and the texture colour.
@@ -92,37 +136,13 @@ LUZ_INLINE real3 illuminate(const SceneData* s, __global const LuzMaterial* m, r
         for (int si = 0; si < l->samples; ++si) {
             real3 to_light;
             real dist;
-#if LUZ_HAS_DIRECTIONAL_LIGHTS
-            if (l->kind == LUZ_LIGHT_DIRECTIONAL) {
-                to_light = R3(l->edge_u.xyz);
-                dist = INFINITY;
-            } else
-#endif
-            {
-#if LUZ_HAS_AREA_LIGHTS
-                const real3 lp = l->kind == LUZ_LIGHT_POINT ? R3(l->position.xyz) : light_sample_point(l, si);
-#else
-                const real3 lp = R3(l->position.xyz);
-#endif
-                to_light = lp - p;
-                dist = length3(to_light);
-                if (!(dist > 0.0f)) continue;  // a light on the surface lights nothing
-                to_light = to_light * (1.0f / dist);
-            }
+            if (!light_direction(l, si, p, &to_light, &dist)) continue;
             const real ndotl = dot3(n, to_light);
             if (!(ndotl > 0.0f)) continue;  // facing away: no shadow ray (the SPD rule)
             const real3 origin = dot3(to_light, ng) >= 0.0f ? front : back;
             const real3 through = shadow_transmission(s, origin, to_light, dist * LUZ_SHADOW_END, px, py, shadow_rays);
             if (!(max3(through) > 0.0f)) continue;
-            real3 term = R3(m->kd.xyz) * tex * ndotl;
-#if LUZ_HAS_PHONG || LUZ_HAS_BLINN
-            term += R3(m->ks.xyz) * specular_term(m->specular, m->ka.w, n, to_light, v);
-#endif
-            real f = 1.0f;
-#if LUZ_HAS_ATTENUATION
-            if (l->kind != LUZ_LIGHT_DIRECTIONAL) f = attenuation_factor(R4(l->attenuation), dist);
-#endif
-            colour += R3(l->intensity.xyz) * through * term * f;
+            colour += light_contribution(m, l, tex, n, to_light, v, ndotl, dist, through);
         }
     }
     return colour;
