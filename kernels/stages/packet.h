@@ -83,7 +83,9 @@ typedef struct PacketRays {
     int sign;                // bit k: every lane's inverse on axis k is negative; bit 3: all lanes
                              // share their signs (the near planes are the same for the packet)
     lanef tmin;
+#if LUZ_HAS_SPHERES
     lanef dd, inv_dd;        // dot(d, d) and its inverse (spheres)
+#endif
     int lanes;               // the lanes set up (the others copy one of them)
 #if LUZ_HAS_TRIANGLES
     lanei kx, ky, kz;        // triangle4_ray_setup per lane
@@ -132,8 +134,10 @@ LUZ_INLINE PacketRays packet_setup(const Ray* rays, int lanes) {
         const bool same = (nx == 0 || nx == 0xffff) && (ny == 0 || ny == 0xffff) && (nz == 0 || nz == 0xffff);
         p.sign = (nx ? 1 : 0) | (ny ? 2 : 0) | (nz ? 4 : 0) | (same ? 8 : 0);
     }
+#if LUZ_HAS_SPHERES  // a division of 16 lanes, for every packet of a mesh scene otherwise
     p.dd = p.dx * p.dx + p.dy * p.dy + p.dz * p.dz;  // dot3's order
     p.inv_dd = (lanef)(1.0f) / p.dd;
+#endif
     p.lanes = lanes;
 #if LUZ_HAS_TRIANGLES
     p.tri_ready = false;
