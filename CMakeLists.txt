@@ -52,6 +52,20 @@ find_package(CLI11 REQUIRED)
 find_package(OpenSSL REQUIRED)
 find_package(Threads REQUIRED)
 
+# MPI (OpenMPI: Debian's libopenmpi-dev): one image across `mpirun -np N luz render` ranks
+# (docs/scale-out.md). Found automatically; -DLUZ_MPI=OFF builds without it even when present.
+option(LUZ_MPI "Build luz render with MPI when an MPI is found" ON)
+set(LUZ_WITH_MPI OFF)
+if(LUZ_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
+  if(MPI_CXX_FOUND)
+    set(LUZ_WITH_MPI ON)
+    message(STATUS "MPI found (${MPIEXEC_EXECUTABLE}): luz render runs across mpirun ranks")
+  else()
+    message(STATUS "MPI not found: luz is built without it (install libopenmpi-dev for mpirun -np N luz render)")
+  endif()
+endif()
+
 add_subdirectory(kernels)
 add_subdirectory(scenes)
 add_subdirectory(host)

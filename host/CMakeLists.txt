@@ -30,10 +30,13 @@ add_library(luz_engine STATIC
   bvh/bvh4.cpp
   render/build_options.cpp
   render/device_program.cpp
+  render/device_set.cpp
   render/device_scene.cpp
   render/progress.cpp
   render/renderer.cpp
   render/scene_buffers.cpp
+  render/tile_loop.cpp
+  render/tile_pool.cpp
 )
 target_include_directories(luz_engine PUBLIC ${PROJECT_SOURCE_DIR}/host ${PROJECT_SOURCE_DIR}/kernels)
 target_link_libraries(luz_engine PUBLIC luz_cl luz_scene luz_image glm::glm Threads::Threads)
@@ -70,10 +73,19 @@ add_executable(luz
   cli/scene_options.cpp
   cli/stdout_image.cpp
   cli/verify_command.cpp
+  mpi/launch.cpp
   $<TARGET_OBJECTS:luz_api>
 )
 target_include_directories(luz PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(luz PRIVATE luz_engine luz_reference luz_verify nlohmann_json::nlohmann_json CLI11::CLI11)
+# The MPI render (mpi/render.h): rank 0's coordinator and the workers, over luz_engine.
+if(LUZ_WITH_MPI)
+  add_library(luz_mpi STATIC mpi/coordinator.cpp mpi/session.cpp mpi/worker.cpp)
+  target_include_directories(luz_mpi PUBLIC ${PROJECT_SOURCE_DIR}/host)
+  target_link_libraries(luz_mpi PUBLIC luz_engine MPI::MPI_CXX PRIVATE nlohmann_json::nlohmann_json)
+  target_link_libraries(luz PRIVATE luz_mpi)
+  target_compile_definitions(luz PRIVATE LUZ_WITH_MPI)
+endif()
 set_target_properties(luz PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # The universal kernel built into the binary cache (LUZ_CACHE_DIR, else ~/.cache/luz, and

@@ -14,6 +14,8 @@ packages=(
   libglm-dev libpng-dev libopenexr-dev libopenimageio-dev nlohmann-json3-dev libtinyobjloader-dev libcli11-dev libssl-dev
   # the Python module (pybind11) and its tests; pip install --no-build-isolation . uses setuptools
   pybind11-dev python3-dev python3-numpy python3-pytest python3-setuptools python3-pip
+  # MPI: one image across `mpirun -np N luz render` ranks (found by CMake when present)
+  libopenmpi-dev openmpi-bin
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev libembree-dev gnuplot-nox hyperfine
   # scripts/speed-table.sh: the Embree anchor (../shared/tools/embree_anchor: TBB, stb_image_write)

@@ -5,11 +5,11 @@ include(GoogleTest)
 set(LUZ_TEST_OUTPUT_DIR "${CMAKE_BINARY_DIR}/test-output")
 file(MAKE_DIRECTORY "${LUZ_TEST_OUTPUT_DIR}")
 
-# luz_add_test(<name> SOURCES <files...> LIBS <libs...> [LABELS <labels...>])
+# luz_add_test(<name> SOURCES <files...> LIBS <libs...> [LABELS <labels...>] [ENVIRONMENT <NAME=value...>])
 # One executable per area; each GoogleTest case becomes its own ctest entry, labelled with the
 # folder's name unless LABELS says otherwise (.ci/run selects the sanitized run by label).
 function(luz_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS;ENVIRONMENT" ${ARGN})
   if(NOT T_LABELS)
     get_filename_component(T_LABELS "${CMAKE_CURRENT_SOURCE_DIR}" NAME)
   endif()
@@ -24,7 +24,9 @@ function(luz_add_test name)
     # instead of the test binary's: the image module (libluz_oiio.so, found through the build
     # run path otherwise) is named by LD_LIBRARY_PATH for the sanitized tests.
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}"
-                         ENVIRONMENT "LD_LIBRARY_PATH=${PROJECT_BINARY_DIR}")
+                         ENVIRONMENT "LD_LIBRARY_PATH=${PROJECT_BINARY_DIR};${T_ENVIRONMENT}")
+  elseif(T_ENVIRONMENT)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "${T_ENVIRONMENT}")
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
   endif()
@@ -39,3 +41,4 @@ add_subdirectory(util)
 add_subdirectory(crosscheck)
 add_subdirectory(hard)
 add_subdirectory(cli)
+add_subdirectory(scale)

@@ -5,6 +5,7 @@
 #include "cl/context.h"
 #include "cl/device.h"
 #include "reference/reference.h"
+#include "render/device_set.h"
 #include "render/renderer.h"
 #include "verify/judge.h"
 
@@ -67,27 +68,32 @@ struct KernelResult {
 };
 
 KernelResult render_kernels(const luz::Scene& scene, const Settings& settings, Watcher& watch) {
-    Context ctx(choose_device(settings.device));
     RenderSettings rs;
     rs.kernel.render_only = true;
     rs.cache.enabled = settings.use_cache;
     rs.cancel = watch.cancel();
     rs.on_tile_done = [&](std::size_t done, std::size_t total) { watch(done, total); };
-    KernelRenderer renderer(ctx, scene, rs);
+    DeviceSet set(choose_devices(settings.device), scene, rs);
+    const KernelRenderer& renderer = set.device(0);
     KernelRenderStats ks;
-    KernelResult r{renderer.render(&ks), {}};
+    KernelResult r{set.render(&ks), {}};
     Stats& s = r.stats;
     s.eye = ks.rays.eye, s.eye_hit = ks.rays.eye_hit, s.shadow = ks.rays.shadow;
     s.reflected = ks.rays.reflected, s.refracted = ks.rays.refracted;
     s.bad_samples = ks.bad_samples;
     s.bvh_seconds = renderer.device_scene().bvh.build_seconds;
-    s.build_seconds = renderer.build_seconds();
-    s.upload_seconds = renderer.upload_seconds();
     s.render_seconds = ks.render_seconds;
     s.engine = "kernels";
-    s.device = ctx.device_info().name;
     s.kernel = program_kind_name(renderer.program().kind);
-    s.cache_hit = renderer.program().build.from_cache;
+    s.cache_hit = true;
+    for (const KernelRenderer* d : set.devices()) {
+        s.build_seconds += d->build_seconds();
+        s.upload_seconds += d->upload_seconds();
+        s.device += (s.device.empty() ? "" : ", ") + d->context().device_info().name;
+        s.cache_hit = s.cache_hit && d->program().build.from_cache;
+    }
+    if (set.size() > 1)
+        for (const DeviceTally& t : ks.devices) s.devices.push_back(DeviceShare{t.index, t.name, t.tiles, t.rays.total(), t.seconds, t.failed});
     s.cancelled = ks.cancelled;
     return r;
 }

@@ -42,6 +42,13 @@ DeviceInfo choose_device(const std::string& spec);
 // The same choice among given devices, ignoring the environment (what the tests exercise).
 DeviceInfo choose_device_among(const std::vector<DeviceInfo>& devices, const std::string& spec);
 
+// The devices a spec naming one or several means: "all" (every device), or a comma-separated
+// list of the specs above ("0,1", "gpu,cpu"); a single spec is the one device choose_device
+// gives. A device named twice is used once, in the order first named. An entry that matches no
+// device is the UserError above, which lists the devices; an empty entry ("0,,1") is one too.
+std::vector<DeviceInfo> choose_devices(const std::string& spec);
+std::vector<DeviceInfo> choose_devices_among(const std::vector<DeviceInfo>& devices, const std::string& spec);
+
 // `luz devices`: one block per device, or a line saying there is none.
 std::string format_device_table(const std::vector<DeviceInfo>& devices);
 

@@ -58,7 +58,52 @@ DeviceInfo choose(const std::vector<DeviceInfo>& devices, const std::string& raw
     throw UserError("no OpenCL device matches \"" + spec + "\"" + origin + " (devices: " + describe_devices(devices) + ")");
 }
 
+std::vector<DeviceInfo> choose_list(const std::vector<DeviceInfo>& devices, const std::string& raw_spec,
+                                    const std::string& origin) {
+    const std::string spec = trim(raw_spec);
+    if (lower(spec) == "all") {
+        if (devices.empty()) throw UserError("no OpenCL device found (is an OpenCL driver such as PoCL installed?)");
+        return devices;
+    }
+    if (spec.find(',') == std::string::npos) return {choose(devices, spec, origin)};
+    std::vector<DeviceInfo> chosen;
+    std::size_t begin = 0;
+    while (begin <= spec.size()) {
+        const std::size_t comma = std::min(spec.find(',', begin), spec.size());
+        const std::string entry = trim(spec.substr(begin, comma - begin));
+        // An empty entry would silently mean "the default device": say it instead.
+        if (entry.empty())
+            throw UserError("empty entry in the device list \"" + spec + "\"" + origin + " (devices: " + describe_devices(devices) + ")");
+        const DeviceInfo d = choose(devices, entry, origin);
+        if (std::none_of(chosen.begin(), chosen.end(), [&](const DeviceInfo& c) { return c.index == d.index; }))
+            chosen.push_back(d);
+        begin = comma + 1;
+    }
+    return chosen;
+}
+
+// The spec itself, or LUZ_DEVICE when it is empty; origin says which, for the messages.
+std::string spec_or_environment(const std::string& spec, std::string& origin) {
+    if (spec.empty()) {
+        if (const char* env = std::getenv("LUZ_DEVICE"); env && !trim(env).empty()) {
+            origin = " (from LUZ_DEVICE)";
+            return env;
+        }
+    }
+    return spec;
+}
+
 }  // namespace
+
+std::vector<DeviceInfo> choose_devices_among(const std::vector<DeviceInfo>& devices, const std::string& spec) {
+    return choose_list(devices, spec, "");
+}
+
+std::vector<DeviceInfo> choose_devices(const std::string& spec) {
+    std::string origin;
+    const std::string used = spec_or_environment(spec, origin);
+    return choose_list(list_devices(), used, origin);
+}
 
 std::string describe_devices(const std::vector<DeviceInfo>& devices) {
     if (devices.empty()) return "none";
@@ -70,20 +115,22 @@ std::string describe_devices(const std::vector<DeviceInfo>& devices) {
     return s;
 }
 
+// What uses one device only (verify, bench, the API's single device) says so of a list.
+static DeviceInfo choose_one(const std::vector<DeviceInfo>& devices, const std::string& spec, const std::string& origin) {
+    if (spec.find(',') != std::string::npos || lower(trim(spec)) == "all")
+        throw UserError("\"" + trim(spec) + "\"" + origin + " names several devices; this uses one (devices: " +
+                        describe_devices(devices) + ")");
+    return choose(devices, spec, origin);
+}
+
 DeviceInfo choose_device_among(const std::vector<DeviceInfo>& devices, const std::string& spec) {
-    return choose(devices, spec, "");
+    return choose_one(devices, spec, "");
 }
 
 DeviceInfo choose_device(const std::string& spec) {
-    std::string used = spec;
     std::string origin;
-    if (used.empty()) {
-        if (const char* env = std::getenv("LUZ_DEVICE"); env && !trim(env).empty()) {
-            used = env;
-            origin = " (from LUZ_DEVICE)";
-        }
-    }
-    return choose(list_devices(), used, origin);
+    const std::string used = spec_or_environment(spec, origin);
+    return choose_one(list_devices(), used, origin);
 }
 
 }  // namespace luz

@@ -11,10 +11,17 @@
 
 #include "cl/context.h"
 #include "cl/device.h"
+#include "cl/error.h"
 #include "image/image_io.h"
+#include "mpi/launch.h"
 #include "reference/reference.h"
+#include "render/device_set.h"
 #include "render/renderer.h"
 #include "util/error.h"
+
+#ifdef LUZ_WITH_MPI
+#include "mpi/render.h"
+#endif
 
 #include <nlohmann/json.hpp>
 
@@ -22,6 +29,7 @@
 #include <algorithm>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <thread>
@@ -62,6 +70,7 @@ struct Outcome {
     bool cache_hit = false;
     std::string kernel;  // program_kind_name
     bool cancelled = false;
+    std::vector<DeviceTally> devices;  // several devices (or ranks): each one's share
 };
 
 void print_stats(const Outcome& o, const Scene& scene) {
@@ -82,6 +91,20 @@ void print_stats(const Outcome& o, const Scene& scene) {
         j["kernel"] = o.kernel;
     }
     j["cancelled"] = o.cancelled;
+    if (!o.devices.empty()) {
+        nlohmann::ordered_json list = nlohmann::ordered_json::array();
+        for (const DeviceTally& d : o.devices) {
+            nlohmann::ordered_json e = {{"name", d.name}, {"index", d.index}, {"rank", d.rank}};
+            if (!d.host.empty()) e["host"] = d.host;  // MPI ranks
+            e["tiles"] = d.tiles;
+            e["rays"] = d.rays.total();
+            e["seconds"] = d.seconds;
+            if (d.rank != 0) e["mpi_seconds"] = d.mpi_seconds;
+            e["failed"] = d.failed;
+            list.push_back(e);
+        }
+        j["devices"] = list;
+    }
     std::cout << j.dump() << std::endl;
 }
 
@@ -100,14 +123,21 @@ RenderSettings kernel_settings(const RenderCommand& c) {
     return settings;
 }
 
-// A background builder: the program through the cache and its warm-up launch, then exit.
+// A background builder: the program through the cache and its warm-up launch, then exit. For
+// a device list, every device's (those already cached cost a look-up).
 int build_kernels_only(const RenderCommand& c) {
     lower_build_priority();
     const Scene scene = load_scene_for(c.scene, nullptr);
-    Context ctx(choose_device(c.scene.device));
-    const KernelRenderer renderer(ctx, scene, kernel_settings(c));
-    release_build_lock(renderer.program().build.cache_file);
+    const DeviceSet set(choose_devices(c.scene.device), scene, kernel_settings(c));
+    for (const KernelRenderer* d : set.devices()) release_build_lock(d->program().build.cache_file);
     return 0;
+}
+
+// "pthread-skylake" or, for several devices, "pthread-skylake, NVIDIA H100".
+std::string device_names(const DeviceSet& set) {
+    std::string names;
+    for (const KernelRenderer* d : set.devices()) names += (names.empty() ? "" : ", ") + d->context().device_info().name;
+    return names;
 }
 
 // Ctrl-C before the first tile: leave at once, writing nothing (leave_on_interrupt.h).
@@ -119,11 +149,16 @@ LeaveOnInterrupt interrupt_guard(const RenderCommand& c) {
 // the user's file.
 bool nothing_rendered(const Outcome& o) { return o.cancelled && o.rays.eye == 0; }
 
-Image render_with_kernels(const RenderCommand& c, const Scene& scene, Outcome& out) {
+// How the prepared devices render the image: by themselves (DeviceSet::render), or as one MPI
+// rank among several (run_mpi).
+using RenderOn = std::function<Image(const DeviceSet& set, KernelRenderStats& stats)>;
+
+Image render_alone(const DeviceSet& set, KernelRenderStats& stats) { return set.render(&stats); }
+
+Image render_with_kernels(const RenderCommand& c, const Scene& scene, Outcome& out, const RenderOn& render_on = render_alone) {
     if (!c.scene.quiet && c.threads > 0) std::cerr << "warning: --threads applies to --engine reference only\n";
-    Context ctx(choose_device(c.scene.device));
+    const std::vector<DeviceInfo> chosen = choose_devices(c.scene.device);
     out.engine = "kernels";
-    out.device = ctx.device_info().name;
     RenderSettings settings = kernel_settings(c);
     settings.progress = !c.scene.quiet;
     settings.cancel = &install_interrupt_handler();
@@ -131,24 +166,34 @@ Image render_with_kernels(const RenderCommand& c, const Scene& scene, Outcome& o
     const bool wait = wait_for_kernels(c.wait_for_kernels);
     settings.cold_start = cold_start(c.universal, !c.scene.no_cache && !wait, c.scene.quiet);
     const auto prepared = interrupt_guard(c).run("preparing the device (BVH, upload, kernel build)",
-                                                 [&] { return std::make_unique<KernelRenderer>(ctx, scene, settings); });
-    KernelRenderer& renderer = *prepared;
+                                                 [&] { return std::make_unique<DeviceSet>(chosen, scene, settings); });
+    DeviceSet& set = *prepared;
+    out.device = device_names(set);
+    const KernelRenderer& renderer = set.device(0);
     const DeviceProgram& program = renderer.program();
-    if (!wait) build_for_next_time(program, c.scene.quiet);
-    for (const std::string& w : program.build.warnings)
-        if (!c.scene.quiet) std::cerr << "warning: " << w << '\n';
+    for (const KernelRenderer* d : set.devices()) {
+        if (!wait) build_for_next_time(d->program(), c.scene.quiet);
+        for (const std::string& w : d->program().build.warnings)
+            if (!c.scene.quiet) std::cerr << "warning: " << w << '\n';
+    }
     if (c.scene.verbose) {
-        std::cerr << "device: " << ctx.device_info().name << " (" << ctx.device_info().platform_name << ")\n";
+        for (const KernelRenderer* d : set.devices())
+            std::cerr << "device: " << d->context().device_info().name << " (" << d->context().device_info().platform_name << ")\n";
         for (const std::string& line : renderer.features().describe()) std::cerr << "features: " << line << '\n';
         const BvhStats& b = renderer.device_scene().bvh;
         std::cerr << "bvh: " << b.primitives << " primitives, " << b.nodes << " nodes, " << b.leaves << " leaves, depth "
                   << b.depth << ", SAH cost " << b.sah_cost << ", " << b.build_seconds << " s\n";
         std::cerr << "build options: " << program.options << '\n';
-        std::cerr << "program: the " << program_kind_name(program.kind) << " kernel, "
-                  << (program.build.from_cache ? "from the binary cache " + program.build.cache_file : "built from source") << ", "
-                  << renderer.build_seconds() << " s\n";
-        if (!program.build.log.empty()) std::cerr << "build log:\n" << program.build.log << '\n';
-        std::cerr << "device memory: " << renderer.device_scene().device_bytes() << " bytes\n";
+        for (const KernelRenderer* d : set.devices()) {
+            const DeviceProgram& p = d->program();
+            std::cerr << "program: the " << program_kind_name(p.kind) << " kernel"
+                      << (set.size() > 1 ? " on " + d->context().device_info().name : std::string()) << ", "
+                      << (p.build.from_cache ? "from the binary cache " + p.build.cache_file : "built from source") << ", "
+                      << d->build_seconds() << " s\n";
+            if (!p.build.log.empty()) std::cerr << "build log:\n" << p.build.log << '\n';
+        }
+        std::cerr << "device memory: " << renderer.device_scene().device_bytes() << " bytes"
+                  << (set.size() > 1 ? " per device" : "") << "\n";
     }
     if (!c.dump_kernel.empty()) {
         std::ofstream f(c.dump_kernel, std::ios::binary);
@@ -156,17 +201,26 @@ Image render_with_kernels(const RenderCommand& c, const Scene& scene, Outcome& o
         if (!f) throw UserError(c.dump_kernel, 0, std::string("cannot write the kernel source: ") + std::strerror(errno));
     }
     KernelRenderStats stats;
-    Image image = renderer.render(&stats);
+    Image image = render_on(set, stats);
+    for (const std::string& w : stats.warnings)
+        if (!c.scene.quiet) std::cerr << "warning: " << w << '\n';
     out.rays = stats.rays;
     out.bad_samples = stats.bad_samples;
     out.bvh = renderer.device_scene().bvh.build_seconds;
     out.layout = std::max(0.0, renderer.prepare_seconds() - out.bvh);
-    out.build = renderer.build_seconds();
-    out.upload = renderer.upload_seconds();
+    for (const KernelRenderer* d : set.devices()) {
+        out.build += d->build_seconds();
+        out.upload += d->upload_seconds();
+    }
     out.render = stats.render_seconds;
-    out.cache_hit = program.build.from_cache;
+    out.cache_hit = true;
+    for (const KernelRenderer* d : set.devices()) out.cache_hit = out.cache_hit && d->program().build.from_cache;
     out.kernel = program_kind_name(program.kind);
     out.cancelled = stats.cancelled;
+    if (stats.devices.size() > 1) out.devices = stats.devices;
+    int ranks = 1;
+    for (const DeviceTally& d : stats.devices) ranks = std::max(ranks, d.rank + 1);
+    if (ranks > 1) out.device += " (rank 0) and " + std::to_string(ranks - 1) + " more MPI rank" + (ranks > 2 ? "s" : "");
     if (stats.cancelled && !nothing_rendered(out) && !c.scene.quiet)
         std::cerr << "interrupted: " << stats.tiles_done << " of " << stats.tiles_total << " tiles rendered, the rest of the image is black\n";
     return image;
@@ -206,12 +260,12 @@ void check_output(const RenderCommand& c, const Scene& scene) {
     if (parse_crop(c.crop, crop)) check_crop(crop, scene.camera.width, scene.camera.height);
 }
 
-int run(const RenderCommand& c) {
-    if (!c.build_kernels.empty()) return build_kernels_only(c);
+// The render and what follows it: the image written, the summary line, the stats.
+int render_and_write(const RenderCommand& c, const RenderOn& render_on) {
     Outcome out;
     const Scene scene = interrupt_guard(c).run("loading the scene", [&] { return load_scene_for(c.scene, &out.load, &out.parse); });
     check_output(c, scene);  // before the render, not after it
-    Image image = c.engine == "reference" ? render_with_reference(c, scene, out) : render_with_kernels(c, scene, out);
+    Image image = c.engine == "reference" ? render_with_reference(c, scene, out) : render_with_kernels(c, scene, out, render_on);
     if (nothing_rendered(out)) {
         interrupt_guard(c).say_nothing_rendered("as the render began");
         return 130;
@@ -235,6 +289,58 @@ int run(const RenderCommand& c) {
     }
     if (c.stats) print_stats(out, scene);
     return out.cancelled ? 130 : 0;
+}
+
+#ifdef LUZ_WITH_MPI
+// One rank of `mpirun -np N luz render`: rank 0 renders and writes as a single process would,
+// with the other ranks' tiles; they load the scene, prepare their devices and render what rank
+// 0 hands them, silently. An error on a worker goes to rank 0, which names the rank and host;
+// an error on rank 0 ends every rank. Neither leaves anything over the output file.
+int run_mpi(const RenderCommand& c) {
+    mpi::Session session;
+    try {
+        if (c.engine == "reference") throw UserError("--engine reference: renders in one process, not across MPI ranks");
+        if (session.rank() == 0) {
+            const int code = render_and_write(c, [&](const DeviceSet& set, KernelRenderStats& stats) {
+                return mpi::render_coordinator(session, set, set.settings(), &stats);
+            });
+            return code;
+        }
+        RenderCommand worker = c;
+        worker.scene.quiet = true;
+        worker.stats = false;
+        worker.dump_kernel.clear();
+        Outcome out;
+        const Scene scene = load_scene_for(worker.scene, &out.load, &out.parse);
+        render_with_kernels(worker, scene, out, [&](const DeviceSet& set, KernelRenderStats&) {
+            mpi::render_worker(session, set, set.settings());
+            return Image();
+        });
+        return 0;
+    } catch (const std::exception& e) {
+        const int code = dynamic_cast<const UserError*>(&e) ? 1 : 2;
+        if (session.rank() != 0) session.fail(e.what());
+        // As main() words it; a failed rank's message names the rank and host itself.
+        const bool plain = code == 1 || dynamic_cast<const ClBuildError*>(&e) || dynamic_cast<const mpi::RankFailure*>(&e);
+        std::cerr << "luz: " << (plain ? "" : "internal error: ") << e.what() << std::endl;
+        session.abort(code);
+    }
+}
+#endif
+
+int run(const RenderCommand& c) {
+    if (!c.build_kernels.empty()) return build_kernels_only(c);
+    const mpi::Launch launch = mpi::launched();
+    if (launch.size > 1) {
+#ifdef LUZ_WITH_MPI
+        return run_mpi(c);
+#else
+        if (launch.rank != 0) return 1;  // rank 0 says why
+        throw UserError("this luz was built without MPI, so each of the " + std::to_string(launch.size) +
+                        " mpirun ranks would render the whole image (install libopenmpi-dev and configure again: README)");
+#endif
+    }
+    return render_and_write(c, render_alone);
 }
 
 }  // namespace

@@ -101,12 +101,23 @@ struct Settings {
     std::optional<double> fov_deg;    // vertical, in (0, 180)
     bool spd = false;                 // the SPD testing profile (512×512 from corner rays, depth 5)
 
-    std::string device;               // index, name substring, "cpu" or "gpu"; "": LUZ_DEVICE, else the first GPU, else the first device
+    std::string device;               // index, name substring, "cpu" or "gpu"; "": LUZ_DEVICE, else the first GPU, else the first device;
+                                      // "all" or a comma-separated list ("0,1", "gpu,cpu"): render() uses every device named
     bool use_cache = true;            // the kernels' binary cache (~/.cache/luz, LUZ_CACHE_DIR)
     // Called on the rendering thread after each finished tile (kernels) or row (reference) with
     // (done, total); returning false cancels: the render stops after the work in flight, the
     // rest of the image stays black and Stats::cancelled is set.
     std::function<bool(std::size_t done, std::size_t total)> progress;
+};
+
+// One device's share of a render on several (Stats::devices).
+struct DeviceShare {
+    unsigned index = 0;  // as Device::index
+    std::string name;
+    std::size_t tiles = 0;
+    std::uint64_t rays = 0;  // every ray its tiles traced
+    double seconds = 0;      // from the render's start to its last tile
+    bool failed = false;     // an OpenCL error mid-render: its unfinished tiles were re-run on the others
 };
 
 struct Stats {
@@ -116,7 +127,8 @@ struct Stats {
     double bvh_seconds = 0, build_seconds = 0, upload_seconds = 0, render_seconds = 0;
     double mrays_per_s() const { return render_seconds > 0 ? static_cast<double>(total()) / render_seconds / 1e6 : 0.0; }
     std::string engine;  // "kernels" or "reference"
-    std::string device;  // the device's name
+    std::string device;  // the device's name (several: their names, ", " between them)
+    std::vector<DeviceShare> devices;  // several devices: each one's share (empty for one)
     std::string kernel;  // "specialised", "general" or "universal"
     bool cache_hit = false;
     bool cancelled = false;

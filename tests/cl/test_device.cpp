@@ -100,6 +100,62 @@ TEST(ChooseDevice, NoDevicesAtAll) {
 }
 
 // The real machine: PoCL is always there in CI.
+std::vector<unsigned> indices(const std::vector<DeviceInfo>& devices) {
+    std::vector<unsigned> out;
+    for (const DeviceInfo& d : devices) out.push_back(d.index);
+    return out;
+}
+
+std::string list_error_of(const std::vector<DeviceInfo>& devices, const std::string& spec) {
+    try {
+        choose_devices_among(devices, spec);
+    } catch (const UserError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+TEST(ChooseDevices, AllIsEveryDeviceInOrder) {
+    EXPECT_EQ(indices(choose_devices_among(machine(), "all")), (std::vector<unsigned>{0, 1, 2, 3}));
+    EXPECT_EQ(indices(choose_devices_among(machine(), " ALL ")), (std::vector<unsigned>{0, 1, 2, 3}));
+}
+
+TEST(ChooseDevices, ListOfEveryFormInTheOrderNamed) {
+    EXPECT_EQ(indices(choose_devices_among(machine(), "2,0")), (std::vector<unsigned>{2, 0}));
+    EXPECT_EQ(indices(choose_devices_among(machine(), "gpu,cpu")), (std::vector<unsigned>{1, 0}));
+    EXPECT_EQ(indices(choose_devices_among(machine(), "rtx, fpga")), (std::vector<unsigned>{2, 3}));
+}
+
+TEST(ChooseDevices, SingleSpecIsTheOneDeviceChooseDeviceGives) {
+    EXPECT_EQ(indices(choose_devices_among(machine(), "")), (std::vector<unsigned>{1}));
+    EXPECT_EQ(indices(choose_devices_among(machine(), "cpu")), (std::vector<unsigned>{0}));
+}
+
+TEST(ChooseDevices, ADeviceNamedTwiceIsUsedOnce) {
+    EXPECT_EQ(indices(choose_devices_among(machine(), "1,gpu,h100,0")), (std::vector<unsigned>{1, 0}));
+}
+
+TEST(ChooseDevices, AMissingDeviceInTheListNamesItAndListsTheDevices) {
+    const std::string e = list_error_of(machine(), "0,7");
+    EXPECT_THAT(e, HasSubstr("no OpenCL device matches \"7\""));
+    EXPECT_THAT(e, HasSubstr("0 pthread-skylake-avx512 [cpu], 1 NVIDIA H100 80GB HBM3 [gpu]"));
+    EXPECT_EQ(e.find('\n'), std::string::npos) << "one line";
+}
+
+TEST(ChooseDevices, AnEmptyEntryIsAUserError) {
+    EXPECT_THAT(list_error_of(machine(), "0,,1"), HasSubstr("empty entry in the device list \"0,,1\""));
+    EXPECT_THAT(list_error_of(machine(), "0,"), HasSubstr("empty entry"));
+}
+
+TEST(ChooseDevices, AllWithoutDevicesIsAUserError) {
+    EXPECT_THAT(list_error_of({}, "all"), HasSubstr("no OpenCL device found"));
+}
+
+TEST(ChooseDevice, AListWhereOneDeviceIsUsedSaysSo) {
+    EXPECT_THAT(user_error_of(machine(), "0,1"), HasSubstr("names several devices; this uses one"));
+    EXPECT_THAT(user_error_of(machine(), "all"), HasSubstr("names several devices"));
+}
+
 TEST(ListDevices, FindsAtLeastOneDeviceWithItsProperties) {
     const std::vector<DeviceInfo> devices = list_devices();
     ASSERT_FALSE(devices.empty()) << "no OpenCL device: PoCL should be installed (scripts/install-deps.sh)";

@@ -1,0 +1,232 @@
+#include "render/device_set.h"
+
+#include "cl/error.h"
+#include "cl/launch.h"
+#include "render/progress.h"
+#include "render/tile_loop.h"
+#include "render/tile_pool.h"
+
+#include <algorithm>
+#include <chrono>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+namespace luz {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr std::size_t kGroup = 8;  // the resolve kernel's work-group edge
+
+std::size_t round_up(std::size_t v, std::size_t m) { return (v + m - 1) / m * m; }
+
+// Rows [0, rows) of a width-wide float4 film into the image's RGB, a band at a time, so that the
+// host holds a few MiB besides the image instead of a second copy of the whole film (at
+// 16384×16384 that copy was 4 GiB and most of the time after the last tile).
+void read_rows_into(const Context& ctx, const DeviceBuffer<float4>& film, int width, int rows, Image& image) {
+    const std::size_t w = static_cast<std::size_t>(width);
+    const std::size_t band = std::max<std::size_t>(1, (std::size_t{1} << 20) / w);  // 16 MiB of float4
+    std::vector<float4> staging(std::min(band, static_cast<std::size_t>(rows)) * w);
+    for (std::size_t y = 0; y < static_cast<std::size_t>(rows); y += band) {
+        const std::size_t n = std::min(band, static_cast<std::size_t>(rows) - y) * w;
+        LUZ_CL_CHECK(clEnqueueReadBuffer(ctx.queue(), film.get(), CL_TRUE, y * w * sizeof(float4), n * sizeof(float4),
+                                         staging.data(), 0, nullptr, nullptr));
+        float* out = &image.rgb[y * w * 3];
+        for (std::size_t i = 0; i < n; ++i) {
+            out[3 * i] = staging[i].x;
+            out[3 * i + 1] = staging[i].y;
+            out[3 * i + 2] = staging[i].z;
+        }
+    }
+}
+
+std::string device_label(const DeviceInfo& d) { return "device " + std::to_string(d.index) + " (" + d.name + ")"; }
+
+std::string what(const std::exception_ptr& e) {
+    try {
+        std::rethrow_exception(e);
+    } catch (const std::exception& x) {
+        return x.what();
+    }
+}
+
+}  // namespace
+
+int shared_tile_edge(const std::vector<const KernelRenderer*>& devices, const RenderSettings& settings) {
+    if (settings.tile > 0) return settings.tile;
+    int edge = devices.front()->tile_edge();
+    for (const KernelRenderer* d : devices) edge = std::min(edge, d->tile_edge());
+    return edge;
+}
+
+Image finish_film(const KernelRenderer& device, const DeviceBuffer<float4>& film, const std::vector<float4>* host_film) {
+    const Context& ctx = device.context();
+    const Camera& cam = device.scene().camera;
+    if (host_film)
+        LUZ_CL_CHECK(clEnqueueWriteBuffer(ctx.queue(), film.get(), CL_TRUE, 0, film.bytes(), host_film->data(), 0, nullptr, nullptr));
+    Image image(cam.width, cam.height);
+    if (cam.sampling == PixelSampling::SpdCorners) {
+        // A pixel averages its four corners (an unrendered tile's corners are black).
+        DeviceBuffer<float4> resolved = create_buffer<float4>(ctx, "resolved film", CL_MEM_WRITE_ONLY,
+                                                              static_cast<std::size_t>(cam.width) * cam.height);
+        cl_kernel r = device.kernel(KernelId::ResolveCorners);
+        set_args(r, film, cam.width, cam.height, resolved);
+        const std::size_t global[2] = {round_up(static_cast<std::size_t>(cam.width), kGroup),
+                                       round_up(static_cast<std::size_t>(cam.height), kGroup)};
+        const std::size_t local[2] = {kGroup, kGroup};
+        launch(ctx, r, "luz_resolve_corners", 2, global, local, nullptr);
+        read_rows_into(ctx, resolved, cam.width, cam.height, image);
+    } else {
+        read_rows_into(ctx, film, cam.width, cam.height, image);
+    }
+    return image;
+}
+
+Image render_on_devices(const std::vector<const KernelRenderer*>& devices, const RenderSettings& settings,
+                        KernelRenderStats* stats_out, const Helpers* helpers) {
+    KernelRenderStats stats;
+    TileLoopJob job;
+    job.start = Clock::now();
+    const Camera& cam = devices.front()->scene().camera;
+    const bool corners = cam.sampling == PixelSampling::SpdCorners;
+    const int sw = corners ? cam.width + 1 : cam.width;  // sample grid
+    const int sh = corners ? cam.height + 1 : cam.height;
+    job.tile_edge = shared_tile_edge(devices, settings);
+    const std::vector<Tile> tiles = cut_tiles(sw, sh, job.tile_edge);
+    stats.tiles_total = tiles.size();
+    job.tiles = &tiles;
+    job.film_width = sw;
+
+    // Each device renders into a full film of its own (the kernel addresses the film by sample
+    // position); with several, each tile comes back into the host's film, whole on any device
+    // that survives, and is finished on one of them.
+    const std::size_t samples = static_cast<std::size_t>(sw) * sh;
+    const bool several = devices.size() > 1 || helpers;
+    std::vector<float4> host_film(several ? samples : 0, make_float4(0, 0, 0, 0));
+    job.host_film = several ? host_film.data() : nullptr;
+    std::vector<DeviceBuffer<float4>> films;
+    for (const KernelRenderer* d : devices) {
+        films.push_back(create_buffer<float4>(d->context(), "film", CL_MEM_READ_WRITE, samples));
+        const float4 zero4 = make_float4(0, 0, 0, 0);
+        LUZ_CL_CHECK(clEnqueueFillBuffer(d->context().queue(), films.back().get(), &zero4, sizeof zero4, 0,
+                                         films.back().bytes(), 0, nullptr, nullptr));
+    }
+
+    TilePool pool(tiles.size(), settings.cancel);
+    Progress progress(settings.progress, tiles.size());
+    std::mutex finished_mutex;
+    std::size_t finished = 0;
+    std::array<std::uint64_t, LUZ_COUNTED_KINDS> totals{};  // of every tile finished, wherever
+    job.finished = [&](const TileResult& r) {
+        std::lock_guard lock(finished_mutex);
+        for (int k = 0; k < LUZ_COUNTED_KINDS; ++k) totals[k] += r.counts[k];
+        ++finished;
+        progress.update(finished);
+        if (settings.on_tile_done) settings.on_tile_done(finished, tiles.size());
+    };
+
+    std::vector<TileLoopOutcome> outcomes(devices.size());
+    std::vector<DeviceTally> helped;
+    if (!several) {
+        outcomes[0] = run_tile_loop(*devices[0], films[0], pool, job);
+    } else {
+        // One host thread per device: each waits on its own queue; the helpers on one more. An
+        // error other than a device's own OpenCL failure (the host out of memory, a failed MPI
+        // rank) ends the whole render.
+        std::vector<std::exception_ptr> fatal(devices.size() + 1);
+        std::vector<std::thread> threads;
+        for (std::size_t i = 0; i < devices.size(); ++i)
+            threads.emplace_back([&, i] {
+                try {
+                    outcomes[i] = run_tile_loop(*devices[i], films[i], pool, job);
+                } catch (...) {
+                    fatal[i] = std::current_exception();
+                    pool.stop();
+                }
+            });
+        if (helpers)
+            threads.emplace_back([&] {
+                try {
+                    helped = (*helpers)(pool, job);
+                } catch (...) {
+                    fatal.back() = std::current_exception();
+                    pool.stop();
+                }
+            });
+        for (std::thread& t : threads) t.join();
+        // The helpers' error first: a failed rank is why the devices stopped.
+        if (fatal.back()) std::rethrow_exception(fatal.back());
+        for (const std::exception_ptr& e : fatal)
+            if (e) std::rethrow_exception(e);
+    }
+    progress.finish();
+
+    for (std::size_t i = 0; i < devices.size(); ++i) {
+        const TileLoopOutcome& o = outcomes[i];
+        DeviceTally tally;
+        tally.index = devices[i]->context().device_info().index;
+        tally.name = devices[i]->context().device_info().name;
+        tally.tiles = o.tiles;
+        tally.rays = ray_counts(o.counts);
+        tally.seconds = o.seconds;
+        if (o.failure) {
+            tally.failed = true;
+            tally.failure = what(o.failure);
+            stats.warnings.push_back(device_label(devices[i]->context().device_info()) + " failed mid-render (" +
+                                     tally.failure + "); its unfinished tiles were rendered on the other devices");
+        }
+        stats.devices.push_back(tally);
+    }
+    stats.devices.insert(stats.devices.end(), helped.begin(), helped.end());
+    stats.tiles_done = pool.done_count();
+    stats.cancelled = stats.tiles_done < tiles.size();
+
+    // Finished on the first device that still works; with none left, the last error stands.
+    std::exception_ptr last_failure;
+    std::optional<Image> image;
+    for (std::size_t i = 0; i < devices.size() && !image; ++i) {
+        if (outcomes[i].failure) {
+            last_failure = outcomes[i].failure;
+            continue;
+        }
+        try {
+            image = finish_film(*devices[i], films[i], several ? &host_film : nullptr);
+        } catch (const ClError&) {
+            if (!several) throw;
+            last_failure = std::current_exception();
+            stats.devices[i].failed = true;
+            stats.devices[i].failure = what(last_failure);
+            stats.warnings.push_back(device_label(devices[i]->context().device_info()) + " failed finishing the image (" +
+                                     stats.devices[i].failure + "); another device finished it");
+        }
+    }
+    if (!image) {
+        if (several) stats.warnings.clear();  // the error says it
+        std::rethrow_exception(last_failure);
+    }
+    stats.rays = ray_counts(totals);
+    stats.bad_samples = totals[LUZ_COUNT_BAD_SAMPLES];
+    stats.render_seconds = std::chrono::duration<double>(Clock::now() - job.start).count();
+    if (stats_out) *stats_out = stats;
+    return std::move(*image);
+}
+
+DeviceSet::DeviceSet(const std::vector<DeviceInfo>& devices, const Scene& scene, const RenderSettings& settings)
+    : prepared_(prepare_scene(scene)), settings_(settings) {
+    for (const DeviceInfo& d : devices) {
+        contexts_.push_back(std::make_unique<Context>(d));
+        renderers_.push_back(std::make_unique<KernelRenderer>(*contexts_.back(), prepared_, settings_));
+    }
+}
+
+std::vector<const KernelRenderer*> DeviceSet::devices() const {
+    std::vector<const KernelRenderer*> out;
+    for (const auto& r : renderers_) out.push_back(r.get());
+    return out;
+}
+
+Image DeviceSet::render(KernelRenderStats* stats) const { return render_on_devices(devices(), settings_, stats); }
+
+}  // namespace luz
