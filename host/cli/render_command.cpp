@@ -27,6 +27,7 @@
 
 #include <cerrno>
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <functional>
@@ -322,7 +323,11 @@ int run_mpi(const RenderCommand& c) {
         if (session.rank() != 0) session.fail(e.what());
         // As main() words it; a failed rank's message names the rank and host itself.
         const bool plain = code == 1 || dynamic_cast<const ClBuildError*>(&e) || dynamic_cast<const mpi::RankFailure*>(&e);
-        std::cerr << "luz: " << (plain ? "" : "internal error: ") << e.what() << std::endl;
+        // One write: mpirun forwards rank 0's stderr in the pieces it was written in, and its
+        // own abort banner may land between them.
+        const std::string line = std::string("luz: ") + (plain ? "" : "internal error: ") + e.what() + "\n";
+        std::fwrite(line.data(), 1, line.size(), stderr);
+        std::fflush(stderr);
         session.abort(code);
     }
 }

@@ -7,6 +7,7 @@
 #include <mpi.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <thread>
@@ -46,27 +47,35 @@ std::vector<DeviceTally> serve(const Session& session, TilePool& pool, const Til
     std::vector<DeviceTally> shares;
     int finished = 0;
     const std::vector<Tile>& tiles = *job.tiles;
+    int idle = 0;  // probes in a row that found nothing
     while (finished < session.size() - 1) {
         int flag = 0;
         MPI_Status st;
         MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
         if (!flag) {
-            // Nothing waiting: a short sleep rather than a blocking receive, so that this
-            // thread never holds MPI while the process is asked to stop.
-            std::this_thread::sleep_for(std::chrono::microseconds(100));
+            // Nothing waiting: nap rather than block (OpenMPI's blocking probe spins a core,
+            // which rank 0's own devices need), longer the longer it stays quiet, up to 200 µs:
+            // a worker asks with tiles still in flight, so the wait costs it nothing.
+            idle = std::min(idle + 1, 10);
+            std::this_thread::sleep_for(std::chrono::microseconds(20 * idle));
             continue;
         }
+        idle = 0;
         const int from = st.MPI_SOURCE;
         switch (st.MPI_TAG) {
             case kRequest: {
-                int ignored = 0;
-                MPI_Recv(&ignored, 1, MPI_INT, from, kRequest, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-                int answer[2] = {kNoneNow, job.tile_edge};
-                if (const std::optional<std::size_t> t = pool.take(false))
-                    answer[0] = static_cast<int>(*t);
-                else if (pool.settled())
-                    answer[0] = kStop;
-                MPI_Send(answer, 2, MPI_INT, from, kTile, MPI_COMM_WORLD);
+                int want = 0;
+                MPI_Recv(&want, 1, MPI_INT, from, kRequest, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+                // The edge, then how many tiles (or kStop: none ever again), then the tiles.
+                std::vector<int> answer = {job.tile_edge, 0};
+                while (static_cast<int>(answer.size()) - 2 < want)
+                    if (const std::optional<std::size_t> t = pool.take(false))
+                        answer.push_back(static_cast<int>(*t));
+                    else
+                        break;
+                answer[1] = static_cast<int>(answer.size()) - 2;
+                if (answer[1] == 0 && pool.settled()) answer[1] = kStop;
+                MPI_Send(answer.data(), static_cast<int>(answer.size()), MPI_INT, from, kTile, MPI_COMM_WORLD);
                 break;
             }
             case kResult: {

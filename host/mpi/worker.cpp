@@ -22,37 +22,55 @@ namespace luz::mpi {
 
 namespace {
 
-// Rank 0 as a TileSource. The device threads take turns at MPI (serialized): no call waits for
-// anything but rank 0's immediate answer, so none holds the others up for longer than that.
+// A blocking MPI wait spins a core in OpenMPI: with ranks beside each other on a machine, that
+// core is a device's. Test and nap instead (rank 0 answers within a fraction of a millisecond,
+// while this rank's other tiles are in flight).
+void wait_napping(MPI_Request& request) {
+    for (int done = 0;;) {
+        MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+        if (done) return;
+        std::this_thread::sleep_for(std::chrono::microseconds(20));
+    }
+}
+
+// Rank 0 as a TileSource. A few tiles are kept at hand, asked for before they run out, and
+// results go out without waiting for rank 0 to take them: the device threads never wait for a
+// round trip to rank 0 while they have work (rank 0's coordinator shares its cores with rank 0's
+// devices and may answer late). The device threads take turns at MPI (serialized).
 class RemoteSource : public TileSource {
 public:
-    RemoteSource(const std::vector<Tile>& tiles, int die_after) : tiles_(tiles), die_after_(die_after) {}
+    // want: tiles to keep at hand (a few per device).
+    RemoteSource(const std::vector<Tile>& tiles, int die_after, int want)
+        : tiles_(tiles), die_after_(die_after), want_(want), reply_(2 + static_cast<std::size_t>(want)) {}
 
-    // The first exchange, before the loops start: the tile edge, and maybe a first tile.
+    // The first exchange, before the loops start: the tile edge, and the first tiles. (Not in
+    // mpi_seconds: it waits for rank 0 to have prepared its own devices.)
     int hello() {
-        const int edge = ask();
-        return edge;
+        std::lock_guard lock(mutex_);
+        ask_locked();
+        wait_napping(reply_request_);
+        asking_ = false;
+        mpi_seconds_.clear();
+        take_reply_locked();
+        return reply_[0];
     }
 
     std::optional<std::size_t> take(bool wait) override {
         for (;;) {
             {
                 std::lock_guard lock(mutex_);
-                if (!first_.empty()) {
-                    const std::size_t t = first_.front();
-                    first_.pop_front();
+                progress_locked();
+                if (!at_hand_.empty()) {
+                    const std::size_t t = at_hand_.front();
+                    at_hand_.pop_front();
+                    ask_if_low_locked();
                     return t;
                 }
                 if (stopped_) return std::nullopt;
+                ask_if_low_locked();
+                if (!wait) return std::nullopt;
             }
-            {
-                std::lock_guard lock(mutex_);
-                ask_locked();
-                if (!first_.empty()) continue;
-                if (stopped_ || !wait) return std::nullopt;
-            }
-            // Rank 0 has none now but may get some back (a failed device): ask again soon.
-            std::this_thread::sleep_for(std::chrono::milliseconds(2));
+            std::this_thread::sleep_for(std::chrono::microseconds(50));
         }
     }
 
@@ -61,18 +79,37 @@ public:
         ResultHeader h{};
         h.tile = r.tile;
         std::memcpy(h.counts, r.counts, sizeof h.counts);
-        std::vector<char> bytes(sizeof h + t.samples() * sizeof(float4));
-        std::memcpy(bytes.data(), &h, sizeof h);
-        std::memcpy(bytes.data() + sizeof h, r.samples, t.samples() * sizeof(float4));
+        Sending out;
+        out.bytes.resize(sizeof h + t.samples() * sizeof(float4));
+        std::memcpy(out.bytes.data(), &h, sizeof h);
+        std::memcpy(out.bytes.data() + sizeof h, r.samples, t.samples() * sizeof(float4));
         std::lock_guard lock(mutex_);
-        timed([&] { MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, 0, kResult, MPI_COMM_WORLD); });
-        if (++sent_ == die_after_) std::raise(SIGKILL);
+        sending_.push_back(std::move(out));
+        Sending& s = sending_.back();
+        timed([&] { MPI_Isend(s.bytes.data(), static_cast<int>(s.bytes.size()), MPI_BYTE, 0, kResult, MPI_COMM_WORLD, &s.request); });
+        progress_locked();
+        // A bound on what waits to go out (memory: 64 KiB a 64×64 tile).
+        while (sending_.size() > kMaxSending) {
+            timed([&] { wait_napping(sending_.front().request); });
+            sending_.pop_front();
+        }
+        if (++sent_ == die_after_) {
+            timed([&] { wait_napping(sending_.back().request); });
+            std::raise(SIGKILL);
+        }
     }
 
     void give_back(const std::vector<std::size_t>& tiles) override {
         std::vector<int> ints(tiles.begin(), tiles.end());
         std::lock_guard lock(mutex_);
         MPI_Send(ints.data(), static_cast<int>(ints.size()), MPI_INT, 0, kGiveBack, MPI_COMM_WORLD);
+    }
+
+    // Every result out (before the rank reports it is finished).
+    void flush() {
+        std::lock_guard lock(mutex_);
+        for (Sending& s : sending_) timed([&] { wait_napping(s.request); });
+        sending_.clear();
     }
 
     // Seconds the calling thread has spent in MPI calls (docs/scale-out.md: the per-tile cost).
@@ -82,9 +119,25 @@ public:
     }
 
 private:
+    static constexpr std::size_t kMaxSending = 16;
+    struct Sending {
+        std::vector<char> bytes;
+        MPI_Request request = MPI_REQUEST_NULL;
+    };
+
     const std::vector<Tile>& tiles_;
     const int die_after_;
-    std::map<std::thread::id, double> mpi_seconds_;  // under mutex_
+    const int want_;
+    std::mutex mutex_;  // everything below, and every MPI call
+    std::deque<std::size_t> at_hand_;
+    std::deque<Sending> sending_;
+    std::vector<int> reply_;  // rank 0's answer: the edge, then a count (or kStop), then the tiles
+    MPI_Request reply_request_ = MPI_REQUEST_NULL;
+    bool asking_ = false;
+    bool stopped_ = false;
+    std::chrono::steady_clock::time_point quiet_until_;  // after an empty answer, ask again later
+    int sent_ = 0;
+    std::map<std::thread::id, double> mpi_seconds_;
 
     // Runs an MPI call (mutex_ held) and counts its time to the calling thread.
     template <typename F>
@@ -93,27 +146,49 @@ private:
         call();
         mpi_seconds_[std::this_thread::get_id()] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
     }
-    int sent_ = 0;
-    std::mutex mutex_;
-    std::deque<std::size_t> first_;  // a tile received but not yet handed to a device
-    bool stopped_ = false;
 
-    int ask() {
-        std::lock_guard lock(mutex_);
-        return ask_locked();
-    }
-    int ask_locked() {
-        int request = 0;
-        int answer[2] = {0, 0};
+    void ask_locked() {
+        int request = want_ - static_cast<int>(at_hand_.size());
         timed([&] {
-            MPI_Send(&request, 1, MPI_INT, 0, kRequest, MPI_COMM_WORLD);
-            MPI_Recv(answer, 2, MPI_INT, 0, kTile, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+            MPI_Send(&request, 1, MPI_INT, 0, kRequest, MPI_COMM_WORLD);  // 4 bytes: sent at once
+            MPI_Irecv(reply_.data(), static_cast<int>(reply_.size()), MPI_INT, 0, kTile, MPI_COMM_WORLD, &reply_request_);
         });
-        if (answer[0] >= 0)
-            first_.push_back(static_cast<std::size_t>(answer[0]));
-        else if (answer[0] == kStop)
+        asking_ = true;
+    }
+
+    void ask_if_low_locked() {
+        if (asking_ || stopped_ || static_cast<int>(at_hand_.size()) * 2 > want_) return;
+        if (std::chrono::steady_clock::now() < quiet_until_) return;
+        ask_locked();
+    }
+
+    void take_reply_locked() {
+        const int count = reply_[1];
+        if (count == kStop) {
             stopped_ = true;
-        return answer[1];
+        } else {
+            for (int i = 0; i < count; ++i) at_hand_.push_back(static_cast<std::size_t>(reply_[2 + i]));
+            // None now: rank 0 may get some back (a failed device); ask again in 2 ms.
+            if (count == 0) quiet_until_ = std::chrono::steady_clock::now() + std::chrono::milliseconds(2);
+        }
+    }
+
+    // An answer come in, results gone out.
+    void progress_locked() {
+        if (asking_) {
+            int done = 0;
+            timed([&] { MPI_Test(&reply_request_, &done, MPI_STATUS_IGNORE); });
+            if (done) {
+                asking_ = false;
+                take_reply_locked();
+            }
+        }
+        while (!sending_.empty()) {
+            int done = 0;
+            timed([&] { MPI_Test(&sending_.front().request, &done, MPI_STATUS_IGNORE); });
+            if (!done) break;
+            sending_.pop_front();
+        }
     }
 };
 
@@ -160,10 +235,10 @@ void render_worker(const Session& session, const DeviceSet& set, const RenderSet
     const int sw = corners ? cam.width + 1 : cam.width;
     const int sh = corners ? cam.height + 1 : cam.height;
     std::vector<Tile> tiles;
-    RemoteSource source(tiles, tiles_before_death(session.rank()));
+    RemoteSource source(tiles, tiles_before_death(session.rank()), 4 * static_cast<int>(set.size()));
     TileLoopJob job;
-    job.start = std::chrono::steady_clock::now();
     job.tile_edge = source.hello();
+    job.start = std::chrono::steady_clock::now();  // rank 0 has begun
     tiles = cut_tiles(sw, sh, job.tile_edge);  // before any device reads it
     job.tiles = &tiles;
     job.film_width = sw;
@@ -189,6 +264,7 @@ void render_worker(const Session& session, const DeviceSet& set, const RenderSet
     for (std::thread& t : threads) t.join();
     for (const std::exception_ptr& e : fatal)
         if (e) session.fail(what(e));
+    source.flush();
     std::vector<DeviceTally> shares;
     bool any_left = false;
     for (std::size_t i = 0; i < devices.size(); ++i) {
