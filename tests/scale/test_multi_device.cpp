@@ -53,12 +53,22 @@ struct Case {
 };
 void PrintTo(const Case& c, std::ostream* os) { *os << c.scene.name << " tile " << c.tile; }
 
+// Every catalogue scene at 96×72 (SPD: 96×96): 12 tiles of 24 and 4 of 64 to share between
+// the devices, every feature's code on both, at a twentieth of the catalogue sizes' cost (the
+// full sizes made this suite 12 minutes of the CI's budget; the one-device cross-checks keep
+// them).
+test::CatalogueScene small(test::CatalogueScene s) {
+    s.width = 96;
+    s.height = s.spd ? 96 : 72;
+    return s;
+}
+
 std::vector<Case> cases() {
     std::vector<Case> out;
     // 24: tiles that cut the packet kernel's 4×4 blocks and the SPD film's odd edge; 64: the
     // CPU default.
     for (const test::CatalogueScene& s : test::catalogue())
-        for (int tile : {24, 64}) out.push_back(Case{s, tile});
+        for (int tile : {24, 64}) out.push_back(Case{small(s), tile});
     return out;
 }
 

@@ -99,10 +99,15 @@ struct MpiCase {
 };
 void PrintTo(const MpiCase& c, std::ostream* os) { *os << c.scene.name << " tile " << c.tile; }
 
+// Every catalogue scene at 96×72 (SPD: 96×96), as tests/scale/test_multi_device.cpp renders
+// them: 12 tiles of 24 and 4 of 64 among three ranks, at a fraction of the full sizes' cost.
 std::vector<MpiCase> mpi_cases() {
     std::vector<MpiCase> out;
-    for (const test::CatalogueScene& s : test::catalogue())
+    for (test::CatalogueScene s : test::catalogue()) {
+        s.width = 96;
+        s.height = s.spd ? 96 : 72;
         for (int tile : {24, 64}) out.push_back(MpiCase{s, tile});
+    }
     return out;
 }
 
