@@ -47,8 +47,9 @@ private:
     DeviceBuffer<cl_int> occluded_;
 };
 
-// Work-group size of the stage launches: the ARCHITECTURE.md probe found sizes 8×8 to 64×1
-// within 7 % of each other and leaving it to PoCL 4–15 % slower.
+// Work-group size of the stage launches: a probe on PoCL (before this repository kept its
+// measurements in docs/bench.md) found sizes 8×8 to 64×1 within 7 % of each other and leaving it
+// to PoCL 4–15 % slower.
 inline constexpr std::size_t kStageGroup = 64;
 
 }  // namespace luz::bench

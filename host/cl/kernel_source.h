@@ -52,7 +52,7 @@ private:
     std::filesystem::path dir_;
 };
 
-// The program source for entry (e.g. "kernels/render.cl"), files from the environment.
+// The program source for entry (e.g. "kernels/luz.cl"), files from the environment.
 std::string assemble_kernel_source(const std::string& entry, const std::string& preamble);
 std::string assemble_kernel_source(const std::string& entry, const std::string& preamble, const KernelFiles& files);
 

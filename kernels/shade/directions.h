@@ -1,4 +1,4 @@
-// Directions of the secondary rays: mirror reflection and Snell refraction (MODEL.md):
+// Directions of the secondary rays: mirror reflection and Snell refraction (docs/model.md):
 //   R = D − 2<N,D>N;   with V = −D, η = ηi/ηr, cos θi = <N,V>,
 //   cos θr = sqrt(1 − η²(1 − cos²θi)),  T = −η·V + (η·cos θi − cos θr)·N,
 // where N faces the incoming ray. A negative radicand is total internal reflection.

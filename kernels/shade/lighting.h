@@ -1,4 +1,4 @@
-// The seed's local illumination terms (MODEL.md): Lambert, Phong and Blinn highlights and the
+// The seed's local illumination terms (docs/model.md): Lambert, Phong and Blinn highlights and the
 // distance attenuation f(d). Pure functions; dot products are clamped to max(0, ·) where they
 // multiply light.
 #pragma once

@@ -26,7 +26,7 @@
 #define LUZ_LEAF_MAX 4
 
 // A 4-wide BVH node: the four child boxes in structure-of-arrays form, so one float4 slab test
-// checks all four (the measured win on PoCL, see ARCHITECTURE.md).
+// checks all four (the measured win on PoCL: docs/bench.md).
 typedef struct LuzBvhNode {
     float4 lo_x, lo_y, lo_z;  // lower corners of the four child boxes, a lane each
     float4 hi_x, hi_y, hi_z;  // upper corners

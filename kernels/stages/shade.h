@@ -1,4 +1,4 @@
-// Local shading of a surface point (MODEL.md): ambient, then for every light sample point a
+// Local shading of a surface point (docs/model.md): ambient, then for every light sample point a
 // shadow ray and the diffuse and specular terms,
 //   local = Ka·Ia + Σ f(d)·Il·T·[Kd·<N,L> + Ks·spec]
 // where T is what the occluders on the shadow ray let through (0 or 1 for opaque scenes).
@@ -36,7 +36,8 @@ LUZ_INLINE real3 shadow_transmission(const SceneData* s, real3 origin, real3 dir
     r.px = px;
     r.py = py;
     // A dropped screen-door surface is absent from the pixel's rays, shadow rays included, also
-    // under opaque_shadows (which makes every occluder opaque; a dropped surface is none).
+    // under the scene's opaque_shadows (which makes every occluder opaque, folded by the host into
+    // LuzMaterial::shadow_trans; a dropped surface is none).
     const bool mask_active = LUZ_HAS_MASK;
     Hit h;
 #if LUZ_HAS_TRANSPARENT_SHADOWS

@@ -1,4 +1,4 @@
-// Intersection, seeded and adversarial (ARCHITECTURE.md, example 11): the BVH agrees exactly with
+// Intersection, seeded and adversarial: the BVH agrees exactly with
 // brute force; spawned rays never re-hit their own surface from 1e-8 to 1e8; rays from inside a
 // closed mesh all hit, even through its vertices and edges; NaN and Inf rays terminate.
 #include "builders.h"

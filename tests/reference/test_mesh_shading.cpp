@@ -1,4 +1,4 @@
-// Flat, Gouraud and Phong shading of a triangle with vertex normals (MODEL.md "Shading
+// Flat, Gouraud and Phong shading of a triangle with vertex normals (docs/model.md "Shading
 // polygonal surfaces"): Gouraud evaluates the model at the three vertices and interpolates the
 // colours, so it misses a highlight inside the face that Phong (interpolated normals, the model
 // at the hit) shows; with equal normals and a light at infinity all three agree.

@@ -1,4 +1,4 @@
-// Transparency without refraction (MODEL.md): a layer in front of a lit sphere.
+// Transparency without refraction (docs/model.md): a layer in front of a lit sphere.
 //   Interpolated  I = (1 − kt)·I1 + kt·I2      (kt = 0.5: the mean of the two colours)
 //   Filtered      I = I1 + kt·Ot·I2
 //   Mask          I = I1 or I2 pixel by pixel, the ordered pattern's density following kt

@@ -1,4 +1,4 @@
-// Image comparisons as ARCHITECTURE.md asks for them: stated metrics (max abs, RMSE, PSNR, the
+// Image comparisons with stated metrics (max abs, RMSE, PSNR, the
 // fraction of pixels over 1/255), thresholds a test asserts, and on failure the two images and a
 // difference image written under LUZ_TEST_OUTPUT_DIR, their paths in the failure message.
 #pragma once
