@@ -40,10 +40,9 @@ Defines kernel_defines(const SceneFeatures& f, int ray_stack, int bvh_stack, con
     flag("LUZ_HAS_TRIANGLES", f.triangles > 0);
     flag("LUZ_HAS_CONES", f.cones > 0);
     flag("LUZ_HAS_PLANES", f.planes > 0);
-    flag("LUZ_HAS_POINT_LIGHTS", f.point_lights > 0);
     flag("LUZ_HAS_DIRECTIONAL_LIGHTS", f.directional_lights > 0);
     flag("LUZ_HAS_RECTANGLE_LIGHTS", f.rectangle_lights > 0);
-    flag("LUZ_HAS_SPHERE_LIGHTS", f.sphere_lights > 0);
+    flag("LUZ_HAS_AREA_LIGHTS", f.rectangle_lights > 0 || f.sphere_lights > 0);
     flag("LUZ_HAS_ATTENUATION", f.attenuation);
     flag("LUZ_HAS_PHONG", f.phong);
     flag("LUZ_HAS_BLINN", f.blinn);
@@ -55,8 +54,7 @@ Defines kernel_defines(const SceneFeatures& f, int ray_stack, int bvh_stack, con
     flag("LUZ_HAS_CUTOFF", f.cutoff);
     flag("LUZ_HAS_GOURAUD", f.gouraud);
     flag("LUZ_HAS_SMOOTH_NORMALS", f.smooth);
-    flag("LUZ_HAS_IMAGE_TEXTURES", f.image_textures);
-    flag("LUZ_HAS_CHECKER_TEXTURES", f.checker_textures);
+    flag("LUZ_HAS_TEXTURES", f.image_textures || f.checker_textures);
     if (!all) d.emplace_back("LUZ_LIGHT_COUNT", std::to_string(f.lights()));
     const int sampling = config.universal                          ? LUZ_SAMPLING_ANY
                          : f.sampling == PixelSampling::Centre       ? LUZ_SAMPLING_CENTRE
@@ -72,6 +70,9 @@ Defines kernel_defines(const SceneFeatures& f, int ray_stack, int bvh_stack, con
         d.emplace_back("LUZ_RAY_STACK", std::to_string(all ? std::max(ray_stack, general_stack) : ray_stack));
         d.emplace_back("LUZ_BVH_STACK", std::to_string(std::max(1, bvh_stack)));
     }
+    // Two different things: LUZ_FP64, the device *can* compute in double (the triangle test's
+    // exact fallback uses it in the float kernels); LUZ_DOUBLE, the kernels *do* (real = double,
+    // kernels/shared/compat.h).
     if (config.fp64) d.emplace_back("LUZ_FP64", "1");
     if (config.double_precision) d.emplace_back("LUZ_DOUBLE", "1");
     if (config.brute_force) d.emplace_back("LUZ_BRUTE_FORCE", "1");

@@ -132,7 +132,6 @@ LuzGlobals make_globals(const Scene& scene) {
     g.max_depth = scene.max_depth;
     g.cutoff = static_cast<float>(scene.cutoff);
     g.root = -1;
-    g.opaque_shadows = scene.opaque_shadows ? 1 : 0;
     return g;
 }
 

@@ -147,9 +147,8 @@ typedef struct LuzGlobals {
     int max_depth;      // eye ray = 1
     float cutoff;       // 0: off
     int root;           // BVH root node, -1 when the BVH is empty
-    int opaque_shadows;
     int node_count;     // BVH nodes (the brute-force build visits every leaf of every node)
-    int pad;
+    int pad[2];
 } LuzGlobals;
 
 // Ray counters by kind, summed per launch.

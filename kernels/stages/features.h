@@ -16,18 +16,18 @@
 #ifndef LUZ_HAS_PLANES
 #define LUZ_HAS_PLANES 0
 #endif
-// Lights (LUZ_LIGHT_COUNT, when defined, makes the light loop's bound a constant)
-#ifndef LUZ_HAS_POINT_LIGHTS
-#define LUZ_HAS_POINT_LIGHTS 0
-#endif
+// Lights (LUZ_LIGHT_COUNT, when defined, makes the light loop's bound a constant). Point lights
+// are the path every light takes unless a flag below sends it elsewhere: they have no flag.
 #ifndef LUZ_HAS_DIRECTIONAL_LIGHTS
 #define LUZ_HAS_DIRECTIONAL_LIGHTS 0
 #endif
 #ifndef LUZ_HAS_RECTANGLE_LIGHTS
 #define LUZ_HAS_RECTANGLE_LIGHTS 0
 #endif
-#ifndef LUZ_HAS_SPHERE_LIGHTS
-#define LUZ_HAS_SPHERE_LIGHTS 0
+// Rectangle or sphere lights: light_sample_point's sphere case is the area lights' default, so
+// sphere lights have no flag of their own.
+#ifndef LUZ_HAS_AREA_LIGHTS
+#define LUZ_HAS_AREA_LIGHTS 0
 #endif
 #ifndef LUZ_HAS_ATTENUATION
 #define LUZ_HAS_ATTENUATION 0
@@ -65,15 +65,11 @@
 #ifndef LUZ_HAS_SMOOTH_NORMALS
 #define LUZ_HAS_SMOOTH_NORMALS 0
 #endif
-#ifndef LUZ_HAS_IMAGE_TEXTURES
-#define LUZ_HAS_IMAGE_TEXTURES 0
+// Image or checker textures (texture_lookup tells the two apart at run time).
+#ifndef LUZ_HAS_TEXTURES
+#define LUZ_HAS_TEXTURES 0
 #endif
-#ifndef LUZ_HAS_CHECKER_TEXTURES
-#define LUZ_HAS_CHECKER_TEXTURES 0
-#endif
-#define LUZ_HAS_TEXTURES (LUZ_HAS_IMAGE_TEXTURES || LUZ_HAS_CHECKER_TEXTURES)
 #define LUZ_HAS_SECONDARY_RAYS (LUZ_HAS_REFLECTION || LUZ_HAS_REFRACTION || LUZ_HAS_STRAIGHT_TRANSMISSION)
-#define LUZ_HAS_AREA_LIGHTS (LUZ_HAS_RECTANGLE_LIGHTS || LUZ_HAS_SPHERE_LIGHTS)
 
 // Benchmarking: eye rays only (KernelConfig::primary_only)
 #ifndef LUZ_PRIMARY_ONLY
