@@ -31,6 +31,7 @@ add_library(luz_engine STATIC
   render/build_options.cpp
   render/device_program.cpp
   render/device_scene.cpp
+  render/launch_args.cpp
   render/progress.cpp
   render/renderer.cpp
   render/scene_buffers.cpp

@@ -14,6 +14,8 @@ set(LUZ_KERNEL_FILES
   shade/sampling.h
   shade/texture.h
   shared/compat.h
+  shared/kernel_args.h
+  shared/scene_arrays.h
   shared/types.h
   stages/features.h
   stages/generate.h

@@ -1,10 +1,14 @@
 // Entry points. The per-pixel render kernel runs the whole seed algorithm for its samples; the
 // thin stage kernels run one stage over ray/hit buffers built from the same functions, for the
-// cross-check tests and the benchmarks. The host lists them once (host/render/kernels.h).
+// cross-check tests and the benchmarks. The host lists them once (host/render/kernels.h). Their
+// parameters come from lists the host expands too: the scene's (LUZ_SCENE_ARGS,
+// shared/scene_arrays.h) and each kernel's own (LUZ_KERNEL_PARAMS, shared/kernel_args.h);
+// docs/architecture.md.
 #ifdef LUZ_FP64
 #pragma OPENCL EXTENSION cl_khr_fp64 : enable
 #endif
 
+#include "shared/kernel_args.h"
 #include "stages/generate.h"
 #include "stages/trace.h"
 #if LUZ_PACKETS
@@ -50,8 +54,7 @@ LUZ_INLINE bool sampling_is(const LuzGlobals* g, int mode) {
 // Stratified: its N×N samples averaged here) or a pixel corner (SpdCorners: the film then holds
 // (width+1)×(height+1) corners, averaged by luz_resolve_corners). Each sample's ray counts go to
 // the tile's block of `counts` starting at counts_offset (store_counts).
-__kernel void luz_render(LUZ_SCENE_ARGS, int x0, int y0, int x_end, int y_end, int film_width,
-                         __global float4* film, __global uint* counts, int counts_offset) {
+__kernel void luz_render(LUZ_SCENE_ARGS LUZ_KERNEL_PARAMS(LUZ_RENDER_ARGS)) {
     const int x = x0 + (int)get_global_id(0);
     const int y = y0 + (int)get_global_id(1);
     if (x >= x_end || y >= y_end) return;
@@ -84,8 +87,7 @@ __kernel void luz_render(LUZ_SCENE_ARGS, int x0, int y0, int x_end, int y_end, i
 // devices, KernelConfig::packets): its 16 samples are traced together (stages/packet_trace.h),
 // sample i of each pixel at a time, and averaged as luz_render above averages them, so that the
 // film and each sample's ray counts are the per-pixel kernel's bit for bit.
-__kernel void luz_render(LUZ_SCENE_ARGS, int x0, int y0, int x_end, int y_end, int film_width,
-                         __global float4* film, __global uint* counts, int counts_offset) {
+__kernel void luz_render(LUZ_SCENE_ARGS LUZ_KERNEL_PARAMS(LUZ_RENDER_ARGS)) {
     const int bx = x0 + 4 * (int)get_global_id(0);
     const int by = y0 + 4 * (int)get_global_id(1);
     if (bx >= x_end || by >= y_end) return;
@@ -148,8 +150,7 @@ __kernel void luz_resolve_corners(__global const float4* corners, int width, int
 #if !LUZ_RENDER_ONLY
 
 // Camera rays through the image-plane points `points` (pixel units; z, w = pixel address).
-__kernel void luz_stage_generate(__constant LuzGlobals* globals, __global const float4* points, int count,
-                                 __global LuzRay* rays) {
+__kernel void luz_stage_generate(__constant LuzGlobals* globals LUZ_KERNEL_PARAMS(LUZ_GENERATE_ARGS)) {
     const int i = (int)get_global_id(0);
     if (i >= count) return;
     const LuzGlobals g = *globals;
@@ -171,8 +172,7 @@ LUZ_INLINE Ray ray_from_record(__global const LuzRay* rec, int px, int py) {
 }
 
 // Closest hit of each ray (the mask pattern uses pixel (0, 0) unless `pixels` is given).
-__kernel void luz_stage_closest(LUZ_SCENE_ARGS, __global const LuzRay* rays, __global const int2* pixels, int count,
-                                __global LuzHit* hits) {
+__kernel void luz_stage_closest(LUZ_SCENE_ARGS LUZ_KERNEL_PARAMS(LUZ_CLOSEST_ARGS)) {
     const int i = (int)get_global_id(0);
     if (i >= count) return;
     LUZ_SCENE_INIT(s);
@@ -187,8 +187,7 @@ __kernel void luz_stage_closest(LUZ_SCENE_ARGS, __global const LuzRay* rays, __g
 }
 
 // Whether anything blocks each ray (1) or not (0).
-__kernel void luz_stage_any(LUZ_SCENE_ARGS, __global const LuzRay* rays, __global const int2* pixels, int count,
-                            __global int* occluded) {
+__kernel void luz_stage_any(LUZ_SCENE_ARGS LUZ_KERNEL_PARAMS(LUZ_ANY_ARGS)) {
     const int i = (int)get_global_id(0);
     if (i >= count) return;
     LUZ_SCENE_INIT(s);
@@ -199,9 +198,7 @@ __kernel void luz_stage_any(LUZ_SCENE_ARGS, __global const LuzRay* rays, __globa
 }
 
 // Local shading (ambient + lights with their shadow rays, no secondary rays) of given hits.
-__kernel void luz_stage_shade(LUZ_SCENE_ARGS, __global const LuzRay* rays, __global const LuzHit* hits,
-                              __global const int2* pixels, int count, __global float4* colours,
-                              __global uint* counters) {
+__kernel void luz_stage_shade(LUZ_SCENE_ARGS LUZ_KERNEL_PARAMS(LUZ_SHADE_ARGS)) {
     const int i = (int)get_global_id(0);
     if (i >= count) return;
     LUZ_SCENE_INIT(s);
@@ -222,35 +219,14 @@ __kernel void luz_stage_shade(LUZ_SCENE_ARGS, __global const LuzRay* rays, __glo
     add_counts(counters, &counts, 0);
 }
 
-// The device's view of the shared layouts (tests compare it with the host's static_asserts).
-#define LUZ_OFFSET(type, field) ((int)(size_t)&(((type*)0)->field))
+// The device's view of the shared layouts, in the order of LUZ_LAYOUTS (kernels/shared/types.h):
+// EngineDevice.DeviceSeesTheHostLayouts compares it with the host's numbers.
+#define LUZ_PROBE_SIZE(type, bytes) out[k++] = (int)sizeof(type);
+#define LUZ_PROBE_FIELD(type, field, bytes) out[k++] = (int)(size_t)&(((type*)0)->field);
 __kernel void luz_layout_probe(__global int* out) {
     if (get_global_id(0) != 0) return;
     int k = 0;
-    out[k++] = (int)sizeof(LuzBvhNode);
-    out[k++] = LUZ_OFFSET(LuzBvhNode, hi_x);
-    out[k++] = LUZ_OFFSET(LuzBvhNode, child);
-    out[k++] = (int)sizeof(LuzSphere4);
-    out[k++] = (int)sizeof(LuzTriangle4);
-    out[k++] = LUZ_OFFSET(LuzTriangle4, p2);
-    out[k++] = (int)sizeof(LuzTriangleShading);
-    out[k++] = LUZ_OFFSET(LuzTriangleShading, uv);
-    out[k++] = (int)sizeof(LuzCone);
-    out[k++] = (int)sizeof(LuzPlane);
-    out[k++] = LUZ_OFFSET(LuzPlane, material);
-    out[k++] = (int)sizeof(LuzMaterial);
-    out[k++] = LUZ_OFFSET(LuzMaterial, specular);
-    out[k++] = LUZ_OFFSET(LuzMaterial, mask);
-    out[k++] = (int)sizeof(LuzTexture);
-    out[k++] = LUZ_OFFSET(LuzTexture, kind);
-    out[k++] = (int)sizeof(LuzLight);
-    out[k++] = LUZ_OFFSET(LuzLight, kind);
-    out[k++] = (int)sizeof(LuzGlobals);
-    out[k++] = LUZ_OFFSET(LuzGlobals, width);
-    out[k++] = LUZ_OFFSET(LuzGlobals, cutoff);
-    out[k++] = LUZ_OFFSET(LuzGlobals, root);
-    out[k++] = (int)sizeof(LuzRay);
-    out[k++] = (int)sizeof(LuzHit);
+    LUZ_LAYOUTS(LUZ_PROBE_SIZE, LUZ_PROBE_FIELD)
     out[k++] = -1;  // end marker
 }
 

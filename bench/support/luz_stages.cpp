@@ -3,6 +3,7 @@
 #include "cl/error.h"
 #include "cl/launch.h"
 #include "render/kernels.h"
+#include "render/launch_args.h"
 
 namespace luz::bench {
 
@@ -20,7 +21,7 @@ void launch_1d(const Context& ctx, cl_kernel k, const char* name, std::size_t co
 }  // namespace
 
 LuzStages::LuzStages(const KernelRenderer& renderer) : r_(renderer) {
-    counters_ = create_buffer<cl_uint>(r_.context(), "stage counters", CL_MEM_READ_WRITE, LUZ_COUNT_KINDS);
+    counters_ = create_buffer<cl_uint>(r_.context(), "stage counters", CL_MEM_READ_WRITE, LUZ_STAGE_COUNTERS);
 }
 
 void LuzStages::generate(const std::vector<float4>& points) {
@@ -35,7 +36,7 @@ void LuzStages::generate(const std::vector<float4>& points) {
     eye_pixels_ = create_buffer(ctx, "eye pixels", CL_MEM_READ_ONLY, pixels);
 
     cl_kernel k = r_.kernel(KernelId::Generate);
-    set_args(k, r_.buffers().globals, pts, static_cast<cl_int>(eye_count_), eye_rays_);
+    set_generate_args(k, r_.buffers(), GenerateArgs{.points = pts, .count = static_cast<cl_int>(eye_count_), .rays = eye_rays_});
     launch_1d(ctx, k, "luz_stage_generate", eye_count_);
 }
 
@@ -43,11 +44,8 @@ std::vector<LuzRay> LuzStages::eye_rays() const { return read_buffer(r_.context(
 
 void LuzStages::closest() {
     cl_kernel k = r_.kernel(KernelId::Closest);
-    const unsigned a = set_scene_args(k, r_.buffers());
-    set_arg(k, a, eye_rays_);
-    set_arg(k, a + 1, eye_pixels_);
-    set_arg(k, a + 2, static_cast<cl_int>(eye_count_));
-    set_arg(k, a + 3, hits_);
+    set_closest_args(k, r_.buffers(),
+                     ClosestArgs{.rays = eye_rays_, .pixels = eye_pixels_, .count = static_cast<cl_int>(eye_count_), .hits = hits_});
     launch_1d(r_.context(), k, "luz_stage_closest", eye_count_);
 }
 
@@ -58,13 +56,9 @@ void LuzStages::shade(RayCounts* counts) {
     const cl_uint zero = 0;
     LUZ_CL_CHECK(clEnqueueFillBuffer(ctx.queue(), counters_.get(), &zero, sizeof zero, 0, counters_.bytes(), 0, nullptr, nullptr));
     cl_kernel k = r_.kernel(KernelId::Shade);
-    const unsigned a = set_scene_args(k, r_.buffers());
-    set_arg(k, a, eye_rays_);
-    set_arg(k, a + 1, hits_);
-    set_arg(k, a + 2, eye_pixels_);
-    set_arg(k, a + 3, static_cast<cl_int>(eye_count_));
-    set_arg(k, a + 4, colours_);
-    set_arg(k, a + 5, counters_);
+    set_shade_args(k, r_.buffers(),
+                   ShadeArgs{.rays = eye_rays_, .hits = hits_, .pixels = eye_pixels_, .count = static_cast<cl_int>(eye_count_),
+                             .colours = colours_, .counters = counters_});
     launch_1d(ctx, k, "luz_stage_shade", eye_count_);
     if (counts) {
         const std::vector<cl_uint> c = read_buffer(ctx, counters_);
@@ -85,11 +79,9 @@ void LuzStages::set_shadow_rays(const std::vector<LuzRay>& rays, const std::vect
 
 void LuzStages::any() {
     cl_kernel k = r_.kernel(KernelId::Any);
-    const unsigned a = set_scene_args(k, r_.buffers());
-    set_arg(k, a, shadow_rays_);
-    set_arg(k, a + 1, shadow_pixels_);
-    set_arg(k, a + 2, static_cast<cl_int>(shadow_count_));
-    set_arg(k, a + 3, occluded_);
+    set_any_args(k, r_.buffers(),
+                 AnyArgs{.rays = shadow_rays_, .pixels = shadow_pixels_, .count = static_cast<cl_int>(shadow_count_),
+                         .occluded = occluded_});
     launch_1d(r_.context(), k, "luz_stage_any", shadow_count_);
 }
 

@@ -50,6 +50,16 @@ int last_valid(const std::vector<int>& order, std::size_t slot) {
     return order[slot];
 }
 
+// The sum of bytes(array) over the scene arrays.
+template <typename Bytes>
+std::size_t scene_array_bytes(const DeviceScene& d, Bytes bytes) {
+    std::size_t total = 0;
+#define LUZ_SCENE_ARRAY(type, name, what) total += bytes(d.name);
+    LUZ_SCENE_ARRAYS(LUZ_SCENE_ARRAY)
+#undef LUZ_SCENE_ARRAY
+    return total;
+}
+
 }  // namespace
 
 LuzMaterial device_material(const Material& m, const Scene& scene) {
@@ -178,12 +188,12 @@ DeviceScene make_device_scene(const Scene& scene) {
     // straight into the blocks: a per-slot copy would cost 48 bytes a triangle in every render
     // (the tests read slots back through DeviceScene::triangle).
     const std::vector<int>& sphere_order = d.order[LUZ_KIND_SPHERE];
-    d.sphere_blocks.resize(sphere_order.size() / 4);
+    d.spheres.resize(sphere_order.size() / 4);
     d.sphere_material.resize(sphere_order.size());
     for (std::size_t slot = 0; slot < sphere_order.size(); ++slot) {
         const Sphere& s = scene.spheres[static_cast<std::size_t>(last_valid(sphere_order, slot))];
         const float4 c = f4(s.centre, s.radius);
-        LuzSphere4& blk = d.sphere_blocks[slot / 4];
+        LuzSphere4& blk = d.spheres[slot / 4];
         const std::size_t lane = slot % 4;
         (&blk.x.x)[lane] = c.x;
         (&blk.y.x)[lane] = c.y;
@@ -192,14 +202,14 @@ DeviceScene make_device_scene(const Scene& scene) {
         d.sphere_material[slot] = s.material;
     }
     const std::vector<int>& triangle_order = d.order[LUZ_KIND_TRIANGLE];
-    d.triangle_blocks.resize(triangle_order.size() / 4);
+    d.triangles.resize(triangle_order.size() / 4);
     d.triangle_shading.resize(triangle_order.size());
     for (std::size_t slot = 0; slot < triangle_order.size(); ++slot) {
         const int i = last_valid(triangle_order, slot);
         const auto [mi, ti] = tri_source[static_cast<std::size_t>(i)];
         const Mesh& mesh = scene.meshes[static_cast<std::size_t>(mi)];
         const glm::ivec3 t = mesh.triangles[static_cast<std::size_t>(ti)];
-        LuzTriangle4& blk = d.triangle_blocks[slot / 4];
+        LuzTriangle4& blk = d.triangles[slot / 4];
         const std::size_t lane = slot % 4;
         float4* q[3] = {blk.p0, blk.p1, blk.p2};
         for (int v = 0; v < 3; ++v) {
@@ -264,13 +274,13 @@ DeviceScene make_device_scene(const Scene& scene) {
 }
 
 float4 DeviceScene::sphere(std::size_t slot) const {
-    const LuzSphere4& b = sphere_blocks[slot / 4];
+    const LuzSphere4& b = spheres[slot / 4];
     const std::size_t lane = slot % 4;
     return make_float4((&b.x.x)[lane], (&b.y.x)[lane], (&b.z.x)[lane], (&b.r.x)[lane]);
 }
 
 LuzTriangle DeviceScene::triangle(std::size_t slot) const {
-    const LuzTriangle4& b = triangle_blocks[slot / 4];
+    const LuzTriangle4& b = triangles[slot / 4];
     const std::size_t lane = slot % 4;
     const float4* q[3] = {b.p0, b.p1, b.p2};
     float4 p[3];
@@ -279,19 +289,13 @@ LuzTriangle DeviceScene::triangle(std::size_t slot) const {
 }
 
 std::size_t DeviceScene::host_bytes() const {
-    auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
     std::size_t order_bytes = 0;
-    for (const auto& o : order) order_bytes += bytes(o);
-    return sizeof(*this) + bytes(nodes) + bytes(sphere_blocks) + bytes(sphere_material) + bytes(triangle_blocks) +
-           bytes(triangle_shading) + bytes(normals) + bytes(uvs) + bytes(cones) + bytes(cone_material) + bytes(planes) +
-           bytes(materials) + bytes(lights) + bytes(textures) + bytes(texels) + order_bytes;
+    for (const auto& o : order) order_bytes += o.capacity() * sizeof(int);
+    return sizeof(*this) + order_bytes + scene_array_bytes(*this, [](const auto& v) { return v.capacity() * sizeof(v[0]); });
 }
 
 std::size_t DeviceScene::device_bytes() const {
-    auto bytes = [](const auto& v) { return v.size() * sizeof(v[0]); };
-    return sizeof(LuzGlobals) + bytes(nodes) + bytes(sphere_blocks) + bytes(sphere_material) + bytes(triangle_blocks) +
-           bytes(triangle_shading) + bytes(normals) + bytes(uvs) + bytes(cones) + bytes(cone_material) + bytes(planes) +
-           bytes(materials) + bytes(lights) + bytes(textures) + bytes(texels);
+    return sizeof(LuzGlobals) + scene_array_bytes(*this, [](const auto& v) { return v.size() * sizeof(v[0]); });
 }
 
 }  // namespace luz

@@ -5,6 +5,7 @@
 
 #include "bvh/bvh4.h"
 #include "scene/scene.h"
+#include "shared/scene_arrays.h"
 #include "shared/types.h"
 
 #include <array>
@@ -14,20 +15,10 @@ namespace luz {
 
 struct DeviceScene {
     LuzGlobals globals{};
-    std::vector<LuzBvhNode> nodes;
-    std::vector<LuzSphere4> sphere_blocks;      // one per sphere leaf
-    std::vector<int> sphere_material;           // per slot (block·4 + lane)
-    std::vector<LuzTriangle4> triangle_blocks;  // one per triangle leaf
-    std::vector<LuzTriangleShading> triangle_shading;  // per slot
-    std::vector<float4> normals;
-    std::vector<float2> uvs;
-    std::vector<LuzCone> cones;
-    std::vector<int> cone_material;
-    std::vector<LuzPlane> planes;
-    std::vector<LuzMaterial> materials;
-    std::vector<LuzLight> lights;
-    std::vector<LuzTexture> textures;
-    std::vector<float4> texels;
+    // The scene arrays of kernels/shared/scene_arrays.h, by the same names.
+#define LUZ_SCENE_ARRAY(type, name, what) std::vector<type> name;
+    LUZ_SCENE_ARRAYS(LUZ_SCENE_ARRAY)
+#undef LUZ_SCENE_ARRAY
 
     // Slot -> scene index, per kind (triangles: over all meshes, flattened); -1 for an empty lane
     // of a block. Kernel primitive ids carry slots (shared/types.h).
@@ -38,8 +29,8 @@ struct DeviceScene {
     // One slot's primitive, read back from its block (tests, benchmarks): xyz centre, w radius.
     float4 sphere(std::size_t slot) const;
     LuzTriangle triangle(std::size_t slot) const;
-    std::size_t sphere_slots() const { return 4 * sphere_blocks.size(); }
-    std::size_t triangle_slots() const { return 4 * triangle_blocks.size(); }
+    std::size_t sphere_slots() const { return 4 * spheres.size(); }
+    std::size_t triangle_slots() const { return 4 * triangles.size(); }
 
     std::size_t device_bytes() const;  // what the upload occupies on the device
     std::size_t host_bytes() const;    // what these arrays occupy on the host

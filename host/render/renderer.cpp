@@ -2,6 +2,7 @@
 
 #include "cl/error.h"
 #include "cl/launch.h"
+#include "render/launch_args.h"
 #include "render/progress.h"
 
 #include <algorithm>
@@ -24,13 +25,6 @@ constexpr std::size_t kPacketGroup = 4;
 constexpr std::size_t kPacketBlock = 4;
 
 std::size_t round_up(std::size_t v, std::size_t m) { return (v + m - 1) / m * m; }
-
-// Arguments first, first + 1, ... of a kernel.
-template <typename... Args>
-void set_args_from(cl_kernel kernel, unsigned first, const Args&... args) {
-    unsigned index = first;
-    (set_arg(kernel, index++, args), ...);
-}
 
 struct Tile {
     int x0, y0, x1, y1;
@@ -89,8 +83,9 @@ void KernelRenderer::warm_up() {
     cl_kernel k = kernel(KernelId::Render);
     DeviceBuffer<float4> film = create_buffer<float4>(ctx_, "warm-up film", CL_MEM_WRITE_ONLY, 1);
     DeviceBuffer<cl_uint> counts = create_buffer<cl_uint>(ctx_, "warm-up counts", CL_MEM_WRITE_ONLY, LUZ_COUNTED_KINDS);
-    unsigned a = set_scene_args(k, buffers_);
-    set_args_from(k, a, 0, 0, 0, 0, 1, film, counts, 0);  // x_end = 0: every work-item returns
+    // x_end = 0: every work-item returns
+    set_render_args(k, buffers_, RenderArgs{.x0 = 0, .y0 = 0, .x_end = 0, .y_end = 0, .film_width = 1, .film = film,
+                                            .counts = counts, .counts_offset = 0});
     const std::size_t group = program_.packets ? kPacketGroup : kGroup;
     const std::size_t global[2] = {group, group}, local[2] = {group, group};
     launch(ctx_, k, "luz_render (warm-up)", 2, global, local, nullptr);
@@ -145,7 +140,9 @@ Image KernelRenderer::render(KernelRenderStats* stats_out) {
             const Tile& t = tiles[next];
             const std::size_t slot = next % kInFlight;
             const std::size_t tile_samples = static_cast<std::size_t>(t.x1 - t.x0) * (t.y1 - t.y0);
-            set_args_from(k, first_tile_arg, t.x0, t.y0, t.x1, t.y1, sw, film, counts, static_cast<int>(slot * slot_size));
+            set_render_args(k, first_tile_arg, RenderArgs{.x0 = t.x0, .y0 = t.y0, .x_end = t.x1, .y_end = t.y1, .film_width = sw,
+                                                          .film = film, .counts = counts,
+                                                          .counts_offset = static_cast<int>(slot * slot_size)});
             const std::size_t global[2] = {round_up(items(t.x1 - t.x0), group), round_up(items(t.y1 - t.y0), group)};
             const std::size_t local[2] = {group, group};
             launch(ctx_, k, "luz_render", 2, global, local, nullptr);
@@ -185,7 +182,7 @@ Image KernelRenderer::render(KernelRenderStats* stats_out) {
             DeviceBuffer<float4> resolved = create_buffer<float4>(ctx_, "resolved film", CL_MEM_WRITE_ONLY,
                                                                   static_cast<std::size_t>(cam.width) * cam.height);
             cl_kernel r = kernel(KernelId::ResolveCorners);
-            set_args(r, film, cam.width, cam.height, resolved);
+            set_resolve_corners_args(r, film, cam.width, cam.height, resolved);
             const std::size_t global[2] = {round_up(static_cast<std::size_t>(cam.width), kGroup),
                                            round_up(static_cast<std::size_t>(cam.height), kGroup)};
             const std::size_t local[2] = {kGroup, kGroup};

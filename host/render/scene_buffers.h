@@ -9,26 +9,16 @@ namespace luz {
 
 struct SceneBuffers {
     DeviceBuffer<LuzGlobals> globals;
-    DeviceBuffer<LuzBvhNode> nodes;
-    DeviceBuffer<LuzSphere4> sphere_blocks;
-    DeviceBuffer<int> sphere_material;
-    DeviceBuffer<LuzTriangle4> triangle_blocks;
-    DeviceBuffer<LuzTriangleShading> triangle_shading;
-    DeviceBuffer<float4> normals;
-    DeviceBuffer<float2> uvs;
-    DeviceBuffer<LuzCone> cones;
-    DeviceBuffer<int> cone_material;
-    DeviceBuffer<LuzPlane> planes;
-    DeviceBuffer<LuzMaterial> materials;
-    DeviceBuffer<LuzLight> lights;
-    DeviceBuffer<LuzTexture> textures;
-    DeviceBuffer<float4> texels;
+#define LUZ_SCENE_ARRAY(type, name, what) DeviceBuffer<type> name;
+    LUZ_SCENE_ARRAYS(LUZ_SCENE_ARRAY)
+#undef LUZ_SCENE_ARRAY
 };
 
 // Checks the total against the device's global memory (a UserError saying what does not fit).
 SceneBuffers upload_scene(const Context& ctx, const DeviceScene& scene);
 
-// Arguments 0..14 of a scene kernel; returns the index of the next argument.
+// The leading arguments of a scene kernel (LUZ_SCENE_ARGS: globals, then the scene arrays);
+// returns the index of the next argument.
 unsigned set_scene_args(cl_kernel kernel, const SceneBuffers& b);
 
 }  // namespace luz

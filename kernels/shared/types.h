@@ -26,7 +26,7 @@
 #define LUZ_LEAF_MAX 4
 
 // A 4-wide BVH node: the four child boxes in structure-of-arrays form, so one float4 slab test
-// checks all four (the measured win on PoCL: docs/bench.md).
+// checks all four (a win measured on PoCL when the layout was chosen).
 typedef struct LuzBvhNode {
     float4 lo_x, lo_y, lo_z;  // lower corners of the four child boxes, a lane each
     float4 hi_x, hi_y, hi_z;  // upper corners
@@ -158,8 +158,9 @@ typedef struct LuzGlobals {
 #define LUZ_COUNT_REFLECTED 3
 #define LUZ_COUNT_REFRACTED 4
 #define LUZ_COUNT_BAD_SAMPLES 5  // samples whose colour was NaN or Inf (written as black)
-#define LUZ_COUNTED_KINDS 6       // the render kernel's per-sample counts
-#define LUZ_COUNT_KINDS 8         // the stage kernels' counter block (room to grow)
+#define LUZ_COUNTED_KINDS 6       // the render kernel's per-sample counts: the kinds above
+#define LUZ_STAGE_COUNTERS 8      // the size of the stage kernels' counter block, indexed by the
+                                  // same kinds (room to grow)
 
 // Stage-kernel records (the cross-checks and benchmarks).
 typedef struct LuzRay {
@@ -173,22 +174,33 @@ typedef struct LuzHit {
     int prim;    // primitive id (see above), LUZ_NO_HIT on a miss
 } LuzHit;
 
+// The layouts above, listed once: each struct's size and the offsets that pin it (a member after
+// a change of type or of padding). Expanded into the host's static_asserts (below), the device's
+// probe (luz_layout_probe, kernels/luz.cl) and the test that compares the two
+// (EngineDevice.DeviceSeesTheHostLayouts), so a change on either side fails loudly.
+#define LUZ_LAYOUTS(SIZE, FIELD)                                                                     \
+    SIZE(LuzBvhNode, 112) FIELD(LuzBvhNode, hi_x, 48) FIELD(LuzBvhNode, child, 96)                   \
+    SIZE(LuzTriangle, 48)                                                                            \
+    SIZE(LuzSphere4, 64)                                                                             \
+    SIZE(LuzTriangle4, 144) FIELD(LuzTriangle4, p2, 96)                                              \
+    SIZE(LuzTriangleShading, 32) FIELD(LuzTriangleShading, uv, 16)                                   \
+    SIZE(LuzCone, 32)                                                                                \
+    SIZE(LuzPlane, 64) FIELD(LuzPlane, material, 48)                                                 \
+    SIZE(LuzMaterial, 144) FIELD(LuzMaterial, specular, 112) FIELD(LuzMaterial, mask, 128)           \
+    SIZE(LuzTexture, 48) FIELD(LuzTexture, kind, 32)                                                 \
+    SIZE(LuzLight, 96) FIELD(LuzLight, kind, 80)                                                     \
+    SIZE(LuzGlobals, 208) FIELD(LuzGlobals, width, 160) FIELD(LuzGlobals, cutoff, 188)               \
+        FIELD(LuzGlobals, root, 192)                                                                 \
+    SIZE(LuzRay, 32)                                                                                 \
+    SIZE(LuzHit, 16)
+
 #ifndef __OPENCL_VERSION__
 #include <cstddef>
-// The host's view of the layout; the device's view is checked against these numbers by the
-// layout-probe test, so a change on either side fails loudly.
-static_assert(sizeof(LuzBvhNode) == 112 && alignof(LuzBvhNode) == 16);
-static_assert(offsetof(LuzBvhNode, hi_x) == 48 && offsetof(LuzBvhNode, child) == 96);
-static_assert(sizeof(LuzTriangle) == 48);
-static_assert(sizeof(LuzSphere4) == 64 && sizeof(LuzTriangle4) == 144 && offsetof(LuzTriangle4, p2) == 96);
-static_assert(sizeof(LuzTriangleShading) == 32 && offsetof(LuzTriangleShading, uv) == 16);
-static_assert(sizeof(LuzCone) == 32);
-static_assert(sizeof(LuzPlane) == 64 && offsetof(LuzPlane, material) == 48);
-static_assert(sizeof(LuzMaterial) == 144 && offsetof(LuzMaterial, specular) == 112 &&
-              offsetof(LuzMaterial, mask) == 128);
-static_assert(sizeof(LuzTexture) == 48 && offsetof(LuzTexture, kind) == 32);
-static_assert(sizeof(LuzLight) == 96 && offsetof(LuzLight, kind) == 80);
-static_assert(sizeof(LuzGlobals) == 208 && offsetof(LuzGlobals, width) == 160 &&
-              offsetof(LuzGlobals, cutoff) == 188 && offsetof(LuzGlobals, root) == 192);
-static_assert(sizeof(LuzRay) == 32 && sizeof(LuzHit) == 16);
+// The host's view of the layouts.
+#define LUZ_ASSERT_SIZE(type, bytes) static_assert(sizeof(type) == (bytes), #type " changed size");
+#define LUZ_ASSERT_FIELD(type, field, bytes) static_assert(offsetof(type, field) == (bytes), #type "::" #field " moved");
+LUZ_LAYOUTS(LUZ_ASSERT_SIZE, LUZ_ASSERT_FIELD)
+#undef LUZ_ASSERT_SIZE
+#undef LUZ_ASSERT_FIELD
+static_assert(alignof(LuzBvhNode) == 16);
 #endif

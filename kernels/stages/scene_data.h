@@ -2,54 +2,30 @@
 // stage functions take, so each stage's signature stays short.
 #pragma once
 
+#include "shared/scene_arrays.h"
 #include "shared/types.h"
 
 typedef struct SceneData {
     LuzGlobals g;  // a private copy: read in every stage, so it lives in registers/stack
-    LUZ_GLOBAL const LuzBvhNode* nodes;
-    LUZ_GLOBAL const LuzSphere4* spheres;      // a block per leaf
-    LUZ_GLOBAL const int* sphere_material;     // per slot (block·4 + lane)
-    LUZ_GLOBAL const LuzTriangle4* triangles;  // a block per leaf
-    LUZ_GLOBAL const LuzTriangleShading* triangle_shading;
-    LUZ_GLOBAL const float4* normals;  // vertex normals, xyz
-    LUZ_GLOBAL const float2* uvs;
-    LUZ_GLOBAL const LuzCone* cones;
-    LUZ_GLOBAL const int* cone_material;
-    LUZ_GLOBAL const LuzPlane* planes;
-    LUZ_GLOBAL const LuzMaterial* materials;
-    LUZ_GLOBAL const LuzLight* lights;
-    LUZ_GLOBAL const LuzTexture* textures;
-    LUZ_GLOBAL const float4* texels;
+#define LUZ_SCENE_ARRAY(type, name, what) LUZ_GLOBAL const type* name;
+    LUZ_SCENE_ARRAYS(LUZ_SCENE_ARRAY)
+#undef LUZ_SCENE_ARRAY
 } SceneData;
 
-// Every kernel that needs the scene takes these arguments first, in this order (the host sets
-// them with one function, host/render/device_scene.cpp).
-#define LUZ_SCENE_ARGS                                                                            \
-    __constant LuzGlobals *globals, __global const LuzBvhNode *nodes,                            \
-        __global const LuzSphere4 *spheres, __global const int *sphere_material,                 \
-        __global const LuzTriangle4 *triangles, __global const LuzTriangleShading *triangle_shading, \
-        __global const float4 *normals, __global const float2 *uvs, __global const LuzCone *cones, \
-        __global const int *cone_material, __global const LuzPlane *planes,                      \
-        __global const LuzMaterial *materials, __global const LuzLight *lights,                  \
-        __global const LuzTexture *textures, __global const float4 *texels
+// Every kernel that needs the scene takes these arguments first, in this order: LuzGlobals, then
+// the scene arrays (the host sets them with one function, host/render/scene_buffers.cpp).
+#define LUZ_SCENE_ARRAY_ARG(type, name, what) , __global const type* name
+#define LUZ_SCENE_ARGS __constant LuzGlobals* globals LUZ_SCENE_ARRAYS(LUZ_SCENE_ARRAY_ARG)
 
-#define LUZ_SCENE_INIT(s)                  \
-    SceneData s;                           \
-    s.g = *globals;                        \
-    s.nodes = nodes;                       \
-    s.spheres = spheres;                   \
-    s.sphere_material = sphere_material;   \
-    s.triangles = triangles;               \
-    s.triangle_shading = triangle_shading; \
-    s.normals = normals;                   \
-    s.uvs = uvs;                           \
-    s.cones = cones;                       \
-    s.cone_material = cone_material;       \
-    s.planes = planes;                     \
-    s.materials = materials;               \
-    s.lights = lights;                     \
-    s.textures = textures;                 \
-    s.texels = texels
+// Declares SceneData s from those arguments, in a kernel's body.
+#define LUZ_SCENE_ARRAY_INIT(type, name, what) luz_scene_->name = name;
+#define LUZ_SCENE_INIT(s)                            \
+    SceneData s;                                     \
+    s.g = *globals;                                  \
+    {                                                \
+        SceneData* const luz_scene_ = &s;            \
+        LUZ_SCENE_ARRAYS(LUZ_SCENE_ARRAY_INIT)       \
+    }
 
 // One lane of a block's float4 field.
 #define LUZ_LANE(field, lane) (((__global const float*)&(field))[lane])

@@ -159,10 +159,13 @@ TEST(LayoutProbe, DeviceSizesMatchTheHost) {
     const std::string source = assemble_kernel_source("kernels/test/layout_probe.cl", "", test::test_kernel_files());
     const BuildResult b = build_program(ctx, source, "", {false, ""});
     const Kernel k = create_kernel(b.program, "layout_probe");
-    const std::vector<int> host = {
-        sizeof(LuzBvhNode), sizeof(LuzTriangle), sizeof(LuzTriangleShading), sizeof(LuzCone),
-        sizeof(LuzPlane),   sizeof(LuzMaterial), sizeof(LuzTexture),         sizeof(LuzLight),
-        sizeof(LuzGlobals), sizeof(LuzRay),      sizeof(LuzHit),             -12345};
+    std::vector<int> host;
+#define HOST_SIZE(type, bytes) host.push_back(int(sizeof(type)));
+#define HOST_NO_FIELD(type, field, bytes)
+    LUZ_LAYOUTS(HOST_SIZE, HOST_NO_FIELD)
+#undef HOST_SIZE
+#undef HOST_NO_FIELD
+    host.push_back(-12345);
     const auto out = create_buffer<int>(ctx, "sizes", CL_MEM_WRITE_ONLY, 64);
     set_args(k.get(), out);
     const std::size_t one = 1;

@@ -3,6 +3,7 @@
 // specialisation, stoppable between tiles).
 #include "cl/device.h"
 #include "cl/launch.h"
+#include "render/launch_args.h"
 #include "render/renderer.h"
 #include "scene/load.h"
 #include "util/test_dir.h"
@@ -16,6 +17,7 @@
 #include <cstring>
 #include <map>
 #include <set>
+#include <string>
 #include <vector>
 
 namespace luz {
@@ -47,21 +49,22 @@ bool identical(const Image& a, const Image& b) {
 TEST(EngineDevice, DeviceSeesTheHostLayouts) {
     KernelRenderer r(pocl(), small_default_scene(), quiet_settings());
     auto out = create_buffer<cl_int>(pocl(), "layout", CL_MEM_WRITE_ONLY, 64);
-    set_args(r.kernel(KernelId::LayoutProbe), out);
+    set_layout_probe_args(r.kernel(KernelId::LayoutProbe), out);
     const std::size_t one = 1;
     launch(pocl(), r.kernel(KernelId::LayoutProbe), "luz_layout_probe", 1, &one, nullptr, nullptr);
     const std::vector<cl_int> got = read_buffer(pocl(), out);
-    const std::vector<int> expected = {
-        int(sizeof(LuzBvhNode)),   int(offsetof(LuzBvhNode, hi_x)),   int(offsetof(LuzBvhNode, child)),
-        int(sizeof(LuzSphere4)),   int(sizeof(LuzTriangle4)),         int(offsetof(LuzTriangle4, p2)),
-        int(sizeof(LuzTriangleShading)), int(offsetof(LuzTriangleShading, uv)),
-        int(sizeof(LuzCone)),      int(sizeof(LuzPlane)),             int(offsetof(LuzPlane, material)),
-        int(sizeof(LuzMaterial)),  int(offsetof(LuzMaterial, specular)), int(offsetof(LuzMaterial, mask)),
-        int(sizeof(LuzTexture)),   int(offsetof(LuzTexture, kind)),   int(sizeof(LuzLight)),
-        int(offsetof(LuzLight, kind)), int(sizeof(LuzGlobals)),       int(offsetof(LuzGlobals, width)),
-        int(offsetof(LuzGlobals, cutoff)), int(offsetof(LuzGlobals, root)), int(sizeof(LuzRay)),
-        int(sizeof(LuzHit)),       -1};
-    for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_EQ(got[i], expected[i]) << "entry " << i;
+    // The host's numbers, in the probe's order (LUZ_LAYOUTS, kernels/shared/types.h).
+    std::vector<int> expected;
+    std::vector<std::string> names;
+#define LUZ_EXPECT_SIZE(type, bytes) expected.push_back(int(sizeof(type))), names.push_back("sizeof " #type);
+#define LUZ_EXPECT_FIELD(type, field, bytes) \
+    expected.push_back(int(offsetof(type, field))), names.push_back("offsetof " #type "::" #field);
+    LUZ_LAYOUTS(LUZ_EXPECT_SIZE, LUZ_EXPECT_FIELD)
+#undef LUZ_EXPECT_SIZE
+#undef LUZ_EXPECT_FIELD
+    expected.push_back(-1), names.push_back("end marker");
+    ASSERT_LE(expected.size(), got.size());
+    for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_EQ(got[i], expected[i]) << "entry " << i << ": " << names[i];
 }
 
 TEST(EngineDevice, SameSceneTwiceIsBitwiseIdentical) {

@@ -3,6 +3,7 @@
 #include "cl/error.h"
 #include "cl/launch.h"
 #include "render/kernels.h"
+#include "render/launch_args.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -25,6 +26,27 @@ int count_of(std::size_t n) {
     return static_cast<int>(n);
 }
 
+// One work-item per input, waited for.
+void run_1d(const Context& ctx, cl_kernel k, const char* name, std::size_t count) {
+    const std::size_t global = rounded(count);
+    wait_for(launch(ctx, k, name, 1, &global, nullptr, nullptr));
+}
+
+// A stage kernel's rays and their optional pixels, uploaded.
+struct RayInput {
+    DeviceBuffer<LuzRay> rays;
+    DeviceBuffer<int2> pixels;
+    bool has_pixels = false;
+    int count = 0;
+
+    RayInput(const Context& ctx, const std::vector<LuzRay>& r, const std::vector<int2>* px)
+        : rays(create_buffer<LuzRay>(ctx, "rays", CL_MEM_READ_ONLY, r)), has_pixels(px != nullptr), count(count_of(r.size())) {
+        if (px) pixels = create_buffer<int2>(ctx, "pixels", CL_MEM_READ_ONLY, *px);
+    }
+    // None: the kernel then uses pixel (0, 0).
+    BufferArg<int2> pixel_arg() const { return has_pixels ? BufferArg<int2>(pixels) : BufferArg<int2>(nullptr); }
+};
+
 }  // namespace
 
 std::vector<LuzRay> StageRunner::generate(const std::vector<float4>& points) const {
@@ -33,45 +55,30 @@ std::vector<LuzRay> StageRunner::generate(const std::vector<float4>& points) con
     auto in = create_buffer<float4>(ctx, "points", CL_MEM_READ_ONLY, points);
     auto out = create_buffer<LuzRay>(ctx, "rays", CL_MEM_WRITE_ONLY, points.size());
     cl_kernel k = r_.kernel(KernelId::Generate);
-    set_args(k, r_.buffers().globals, in, count_of(points.size()), out);
-    const std::size_t global = rounded(points.size());
-    wait_for(launch(ctx, k, "luz_stage_generate", 1, &global, nullptr, nullptr));
+    set_generate_args(k, r_.buffers(), GenerateArgs{.points = in, .count = count_of(points.size()), .rays = out});
+    run_1d(ctx, k, "luz_stage_generate", points.size());
     return read_buffer(ctx, out);
 }
 
 std::vector<LuzHit> StageRunner::closest(const std::vector<LuzRay>& rays, const std::vector<int2>* pixels) const {
     if (rays.empty()) return {};
     const Context& ctx = r_.context();
-    auto in = create_buffer<LuzRay>(ctx, "rays", CL_MEM_READ_ONLY, rays);
-    DeviceBuffer<int2> px;
-    if (pixels) px = create_buffer<int2>(ctx, "pixels", CL_MEM_READ_ONLY, *pixels);
+    const RayInput in(ctx, rays, pixels);
     auto out = create_buffer<LuzHit>(ctx, "hits", CL_MEM_WRITE_ONLY, rays.size());
     cl_kernel k = r_.kernel(KernelId::Closest);
-    const unsigned a = set_scene_args(k, r_.buffers());
-    set_arg(k, a, in);
-    set_arg(k, a + 1, pixels ? px.get() : cl_mem{nullptr});
-    set_arg(k, a + 2, count_of(rays.size()));
-    set_arg(k, a + 3, out);
-    const std::size_t global = rounded(rays.size());
-    wait_for(launch(ctx, k, "luz_stage_closest", 1, &global, nullptr, nullptr));
+    set_closest_args(k, r_.buffers(), ClosestArgs{.rays = in.rays, .pixels = in.pixel_arg(), .count = in.count, .hits = out});
+    run_1d(ctx, k, "luz_stage_closest", rays.size());
     return read_buffer(ctx, out);
 }
 
 std::vector<int> StageRunner::any(const std::vector<LuzRay>& rays, const std::vector<int2>* pixels) const {
     if (rays.empty()) return {};
     const Context& ctx = r_.context();
-    auto in = create_buffer<LuzRay>(ctx, "rays", CL_MEM_READ_ONLY, rays);
-    DeviceBuffer<int2> px;
-    if (pixels) px = create_buffer<int2>(ctx, "pixels", CL_MEM_READ_ONLY, *pixels);
+    const RayInput in(ctx, rays, pixels);
     auto out = create_buffer<cl_int>(ctx, "occluded", CL_MEM_WRITE_ONLY, rays.size());
     cl_kernel k = r_.kernel(KernelId::Any);
-    const unsigned a = set_scene_args(k, r_.buffers());
-    set_arg(k, a, in);
-    set_arg(k, a + 1, pixels ? px.get() : cl_mem{nullptr});
-    set_arg(k, a + 2, count_of(rays.size()));
-    set_arg(k, a + 3, out);
-    const std::size_t global = rounded(rays.size());
-    wait_for(launch(ctx, k, "luz_stage_any", 1, &global, nullptr, nullptr));
+    set_any_args(k, r_.buffers(), AnyArgs{.rays = in.rays, .pixels = in.pixel_arg(), .count = in.count, .occluded = out});
+    run_1d(ctx, k, "luz_stage_any", rays.size());
     const std::vector<cl_int> got = read_buffer(ctx, out);
     return std::vector<int>(got.begin(), got.end());
 }
@@ -82,26 +89,19 @@ ShadeResult StageRunner::shade(const std::vector<LuzRay>& rays, const std::vecto
     if (rays.empty()) return res;
     if (hits.size() != rays.size()) throw std::invalid_argument("shade: one hit per ray");
     const Context& ctx = r_.context();
-    auto in = create_buffer<LuzRay>(ctx, "rays", CL_MEM_READ_ONLY, rays);
+    const RayInput in(ctx, rays, pixels);
     auto h = create_buffer<LuzHit>(ctx, "hits", CL_MEM_READ_ONLY, hits);
-    DeviceBuffer<int2> px;
-    if (pixels) px = create_buffer<int2>(ctx, "pixels", CL_MEM_READ_ONLY, *pixels);
     auto out = create_buffer<float4>(ctx, "colours", CL_MEM_WRITE_ONLY, rays.size());
-    const std::vector<cl_uint> zero(LUZ_COUNT_KINDS, 0u);
+    const std::vector<cl_uint> zero(LUZ_STAGE_COUNTERS, 0u);
     auto counters = create_buffer<cl_uint>(ctx, "counters", CL_MEM_READ_WRITE, zero);
     cl_kernel k = r_.kernel(KernelId::Shade);
-    const unsigned a = set_scene_args(k, r_.buffers());
-    set_arg(k, a, in);
-    set_arg(k, a + 1, h);
-    set_arg(k, a + 2, pixels ? px.get() : cl_mem{nullptr});
-    set_arg(k, a + 3, count_of(rays.size()));
-    set_arg(k, a + 4, out);
-    set_arg(k, a + 5, counters);
-    const std::size_t global = rounded(rays.size());
-    wait_for(launch(ctx, k, "luz_stage_shade", 1, &global, nullptr, nullptr));
+    set_shade_args(k, r_.buffers(),
+                   ShadeArgs{.rays = in.rays, .hits = h, .pixels = in.pixel_arg(), .count = in.count, .colours = out,
+                             .counters = counters});
+    run_1d(ctx, k, "luz_stage_shade", rays.size());
     res.colours = read_buffer(ctx, out);
     const std::vector<cl_uint> c = read_buffer(ctx, counters);
-    for (int i = 0; i < LUZ_COUNT_KINDS; ++i) res.counters[i] = c[static_cast<std::size_t>(i)];
+    for (int i = 0; i < LUZ_STAGE_COUNTERS; ++i) res.counters[i] = c[static_cast<std::size_t>(i)];
     return res;
 }
 
@@ -126,15 +126,8 @@ SampleRegion StageRunner::render_samples(int x0, int y0, int x1, int y1) const {
     auto film = create_buffer<float4>(ctx, "film", CL_MEM_READ_WRITE, static_cast<std::size_t>(sw) * static_cast<std::size_t>(sh));
     auto counts = create_buffer<cl_uint>(ctx, "counts", CL_MEM_READ_WRITE, out.samples() * LUZ_COUNTED_KINDS);
     cl_kernel k = r_.kernel(KernelId::Render);
-    const unsigned a = set_scene_args(k, r_.buffers());
-    set_arg(k, a, x0);
-    set_arg(k, a + 1, y0);
-    set_arg(k, a + 2, x1);
-    set_arg(k, a + 3, y1);
-    set_arg(k, a + 4, sw);
-    set_arg(k, a + 5, film);
-    set_arg(k, a + 6, counts);
-    set_arg(k, a + 7, 0);
+    set_render_args(k, r_.buffers(), RenderArgs{.x0 = x0, .y0 = y0, .x_end = x1, .y_end = y1, .film_width = sw, .film = film,
+                                                .counts = counts, .counts_offset = 0});
     // The work-groups KernelRenderer launches (PoCL compiles each new size anew): 8×8 pixels, or
     // 4×4 packet work-items of 4×4 samples each.
     const std::size_t block = r_.program().packets ? 4 : 1, group = r_.program().packets ? 4 : 8;

@@ -21,7 +21,7 @@ struct ScenePrim {
 
 struct ShadeResult {
     std::vector<float4> colours;
-    std::uint32_t counters[LUZ_COUNT_KINDS] = {};  // summed over the launch
+    std::uint32_t counters[LUZ_STAGE_COUNTERS] = {};  // summed over the launch
 };
 
 // What the full tracer (luz_render) gives for a rectangle of samples [x0, x1) × [y0, y1):

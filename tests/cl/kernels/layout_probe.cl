@@ -1,21 +1,13 @@
 // The device's sizes of the structs in kernels/shared/types.h, compared with the host's by the
 // test. Its main job is to prove that the real embedded headers assemble (types.h includes
 // compat.h beside it) and compile for the device; the field-by-field layout check belongs to the
-// kernels' own tests.
+// kernels' own probe (luz_layout_probe). Both take their list from LUZ_LAYOUTS.
 #include "shared/types.h"
 
+#define PROBE_SIZE(type, bytes) out[i++] = (int)sizeof(type);
+#define PROBE_NO_FIELD(type, field, bytes)
 __kernel void layout_probe(__global int* out) {
     int i = 0;
-    out[i++] = (int)sizeof(LuzBvhNode);
-    out[i++] = (int)sizeof(LuzTriangle);
-    out[i++] = (int)sizeof(LuzTriangleShading);
-    out[i++] = (int)sizeof(LuzCone);
-    out[i++] = (int)sizeof(LuzPlane);
-    out[i++] = (int)sizeof(LuzMaterial);
-    out[i++] = (int)sizeof(LuzTexture);
-    out[i++] = (int)sizeof(LuzLight);
-    out[i++] = (int)sizeof(LuzGlobals);
-    out[i++] = (int)sizeof(LuzRay);
-    out[i++] = (int)sizeof(LuzHit);
+    LUZ_LAYOUTS(PROBE_SIZE, PROBE_NO_FIELD)
     out[i++] = -12345;  // end marker: the host checks that the list has the length it expects
 }
