@@ -1,5 +1,6 @@
 #include "render/build_options.h"
 
+#include "render/device_scene.h"
 #include "scene/limits.h"
 #include "shared/types.h"
 
@@ -56,10 +57,7 @@ Defines kernel_defines(const SceneFeatures& f, int ray_stack, int bvh_stack, con
     flag("LUZ_HAS_SMOOTH_NORMALS", f.smooth);
     flag("LUZ_HAS_TEXTURES", f.image_textures || f.checker_textures);
     if (!all) d.emplace_back("LUZ_LIGHT_COUNT", std::to_string(f.lights()));
-    const int sampling = config.universal                          ? LUZ_SAMPLING_ANY
-                         : f.sampling == PixelSampling::Centre       ? LUZ_SAMPLING_CENTRE
-                         : f.sampling == PixelSampling::SpdCorners ? LUZ_SAMPLING_CORNERS
-                                                                   : LUZ_SAMPLING_STRATIFIED;
+    const int sampling = config.universal ? LUZ_SAMPLING_ANY : device_sampling(f.sampling);
     d.emplace_back("LUZ_SAMPLING", std::to_string(sampling));
     if (config.universal) {
         d.emplace_back("LUZ_RAY_STACK", std::to_string(kUniversalRayStack));

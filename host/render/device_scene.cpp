@@ -113,6 +113,15 @@ LuzMaterial device_material(const Material& m, const Scene& scene) {
     return d;
 }
 
+int device_sampling(PixelSampling sampling) {
+    switch (sampling) {
+        case PixelSampling::Centre: return LUZ_SAMPLING_CENTRE;
+        case PixelSampling::SpdCorners: return LUZ_SAMPLING_CORNERS;
+        case PixelSampling::Stratified: return LUZ_SAMPLING_STRATIFIED;
+    }
+    return LUZ_SAMPLING_STRATIFIED;
+}
+
 LuzGlobals make_globals(const Scene& scene) {
     const Camera& cam = scene.camera;
     LuzGlobals g{};
@@ -133,9 +142,7 @@ LuzGlobals make_globals(const Scene& scene) {
     g.ambient = f4(scene.ambient);
     g.width = cam.width;
     g.height = cam.height;
-    g.sampling = cam.sampling == PixelSampling::Centre       ? LUZ_SAMPLING_CENTRE
-                 : cam.sampling == PixelSampling::SpdCorners ? LUZ_SAMPLING_CORNERS
-                                                             : LUZ_SAMPLING_STRATIFIED;
+    g.sampling = device_sampling(cam.sampling);
     g.samples_per_axis = cam.sampling == PixelSampling::Stratified ? cam.samples_per_axis : 1;
     g.light_count = static_cast<int>(scene.lights.size());
     g.plane_count = static_cast<int>(scene.planes.size());

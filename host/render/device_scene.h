@@ -39,6 +39,10 @@ struct DeviceScene {
 // The device material for a scene material: the combination table of scene.h as weights.
 LuzMaterial device_material(const Material& m, const Scene& scene);
 
+// The LUZ_SAMPLING_* of a pixel sampling mode (LuzGlobals::sampling and the LUZ_SAMPLING build
+// option).
+int device_sampling(PixelSampling sampling);
+
 DeviceScene make_device_scene(const Scene& scene);
 
 // Camera and scene-wide values (also used alone when only the resolution changes).

@@ -1,6 +1,16 @@
 #include "line_scanner.h"
 
+#include "util/error.h"
+
 namespace luz {
+
+void reject_nul_bytes(std::string_view text, const std::string& source) {
+    const std::size_t nul = text.find('\0');
+    if (nul == std::string_view::npos) return;
+    int line = 1;
+    for (std::size_t i = 0; i < nul; ++i) line += text[i] == '\n';
+    throw UserError(source, line, "NUL byte: not a text file");
+}
 
 bool LineScanner::next_line() {
     if (pos_ >= text_.size()) return false;

@@ -3,6 +3,7 @@
 // comment that runs to the end of the line.
 #pragma once
 
+#include <string>
 #include <string_view>
 
 namespace luz {
@@ -29,6 +30,10 @@ private:
     std::string_view rest_;
     bool had_comment_ = false;
 };
+
+// A UserError "SOURCE:LINE: NUL byte: not a text file" at the first NUL byte: a binary file
+// given as OBJ or MTL is named as such instead of failing on its first garbled keyword.
+void reject_nul_bytes(std::string_view text, const std::string& source);
 
 // Only space and tab separate tokens: tinyobjloader (which reads the same text after the strict
 // scans) knows no other separator, and the two passes must split every line the same way.

@@ -144,11 +144,7 @@ private:
 }  // namespace
 
 MtlScan scan_mtl(std::string_view text, const std::string& source) {
-    if (const auto nul = text.find('\0'); nul != std::string_view::npos) {
-        int line = 1;
-        for (std::size_t i = 0; i < nul; ++i) line += text[i] == '\n';
-        throw UserError(source, line, "NUL byte: not a text file");
-    }
+    reject_nul_bytes(text, source);
     return Scanner(text, source).run();
 }
 
