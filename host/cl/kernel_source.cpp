@@ -218,20 +218,16 @@ private:
 
 }  // namespace
 
-std::string assemble_kernel_source(const std::string& entry, const std::string& preamble, const KernelFiles& files) {
+std::string assemble_kernel_source(const std::string& entry, const KernelFiles& files) {
     const std::optional<std::string> name = normalise(entry);
     if (!name) throw InternalError("kernel entry \"" + entry + "\" is not a path under kernels/");
     std::string out;
-    if (!preamble.empty()) {
-        out.append("#line 1 \"luz-preamble\"\n").append(preamble);
-        if (!out.ends_with('\n')) out.push_back('\n');
-    }
     Assembler(files).entry(*name, out);
     return out;
 }
 
-std::string assemble_kernel_source(const std::string& entry, const std::string& preamble) {
-    return assemble_kernel_source(entry, preamble, KernelFiles::from_environment());
+std::string assemble_kernel_source(const std::string& entry) {
+    return assemble_kernel_source(entry, KernelFiles::from_environment());
 }
 
 }  // namespace luz

@@ -1,5 +1,6 @@
-// One OpenCL program source from the kernel files: the preamble (the -D style #defines a render
-// needs), then the entry file with its #include "..." lines replaced by the files they name.
+// One OpenCL program source from the kernel files: the entry file with its #include "..." lines
+// replaced by the files they name. What specialises it travels as build options (-D), so one
+// source serves every scene.
 //
 // Rules (what a C preprocessor with -I kernels/ would do, plus markers for the build log):
 // - an include is looked up beside the including file, then under kernels/ (the root);
@@ -9,7 +10,6 @@
 // - each inserted fragment starts with `#line 1 "kernels/x/y.h"` and is followed by
 //   `#line N "kernels/parent.cl"`, so compiler messages name the right file and line;
 // - #pragma once lines become blank lines (clang warns about them in a main file);
-// - the preamble is marked `#line 1 "luz-preamble"`;
 // - an include that names no file is an error, unless it sits inside an #if block (then the
 //   line is passed through: the compiler reports it if that block is taken);
 // - includes inside /* */ comments are left alone; <...> and macro includes are passed through.
@@ -53,8 +53,8 @@ private:
 };
 
 // The program source for entry (e.g. "kernels/luz.cl"), files from the environment.
-std::string assemble_kernel_source(const std::string& entry, const std::string& preamble);
-std::string assemble_kernel_source(const std::string& entry, const std::string& preamble, const KernelFiles& files);
+std::string assemble_kernel_source(const std::string& entry);
+std::string assemble_kernel_source(const std::string& entry, const KernelFiles& files);
 
 // The embedded kernel table as a span.
 std::span<const EmbeddedFile> embedded_kernels();

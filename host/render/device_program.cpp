@@ -49,8 +49,8 @@ DeviceProgram build_device_program(const Context& ctx, const SceneFeatures& feat
     if (cfg.double_precision && !cfg.fp64)
         throw UserError("the double-precision kernels need cl_khr_fp64, which " + ctx.device_info().name + " lacks");
     // The defines travel as build options (one source for every scene: the cache key still
-    // changes with them); the source itself carries no preamble.
-    const std::string source = assemble_kernel_source(kKernelEntryFile, "");
+    // changes with them).
+    const std::string source = assemble_kernel_source(kKernelEntryFile);
     const OnCacheMiss build{true, cold.before_build};
 
     const bool may_stand_in = cold.universal_fallback && cache.enabled && cfg.specialise && !cfg.universal &&

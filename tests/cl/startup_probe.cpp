@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
         std::vector<luz::EmbeddedFile> table(luz_test_cl_kernels, luz_test_cl_kernels + luz_test_cl_kernels_count);
         for (const luz::EmbeddedFile& f : luz::embedded_kernels()) table.push_back(f);
         const std::string source = luz::assemble_kernel_source(medium ? "kernels/test/medium.cl" : "kernels/test/vector_add.cl",
-                                                               "", luz::KernelFiles::embedded(table));
+                                                               luz::KernelFiles::embedded(table));
         const double t_source = since(start);
 
         const luz::CacheOptions cache{cache_arg != "off", cache_arg == "off" ? "" : cache_arg};

@@ -44,7 +44,7 @@ TEST(EmbeddedKernels, EveryEntryPointAssembles) {
     for (const EmbeddedFile& f : embedded_kernels()) {
         const std::string name = f.name;
         if (!name.ends_with(".cl")) continue;
-        EXPECT_NO_THROW(assemble_kernel_source(name, "", KernelFiles::embedded(embedded_kernels()))) << name;
+        EXPECT_NO_THROW(assemble_kernel_source(name, KernelFiles::embedded(embedded_kernels()))) << name;
     }
 }
 

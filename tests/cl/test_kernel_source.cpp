@@ -78,7 +78,7 @@ std::vector<Place> claimed_places(const std::string& source) {
 void expect_true_places(const std::string& source, const std::map<std::string, std::string>& files) {
     for (const Place& p : claimed_places(source)) {
         const auto it = files.find(p.file);
-        if (it == files.end()) continue;  // the preamble, or the assembler's guards
+        if (it == files.end()) continue;  // the assembler's guards
         const std::vector<std::string> original = lines(it->second);
         ASSERT_GE(p.line, 1u) << p.file;
         if (p.text.starts_with("#ifndef LUZ_ONCE_") || p.text.starts_with("#define LUZ_ONCE_") || p.text == "#endif") {
@@ -117,7 +117,7 @@ const std::map<std::string, std::string> basic = {
 
 TEST(AssembleKernelSource, ResolvesIncludesAndInlinesEachFileOnce) {
     const Tree tree(basic);
-    const std::string s = assemble_kernel_source("kernels/main.cl", "", tree.files());
+    const std::string s = assemble_kernel_source("kernels/main.cl", tree.files());
     EXPECT_EQ(count(s, "inline int sphere(void)"), 1u);
     EXPECT_EQ(count(s, "inline int vec(void)"), 1u);
     EXPECT_EQ(count(s, "typedef int Types;"), 1u);
@@ -133,7 +133,7 @@ TEST(AssembleKernelSource, ResolvesIncludesAndInlinesEachFileOnce) {
 
 TEST(AssembleKernelSource, LineMarkersNameTheRightFileAndLine) {
     const Tree tree(basic);
-    const std::string s = assemble_kernel_source("kernels/main.cl", "", tree.files());
+    const std::string s = assemble_kernel_source("kernels/main.cl", tree.files());
     ASSERT_TRUE(s.starts_with("#line 1 \"kernels/main.cl\"\n")) << s;
     EXPECT_THAT(s, HasSubstr("#line 1 \"kernels/geom/sphere.h\"\n"));
     EXPECT_THAT(s, HasSubstr("#line 1 \"kernels/geom/vec.h\"\n"));
@@ -148,12 +148,6 @@ TEST(AssembleKernelSource, LineMarkersNameTheRightFileAndLine) {
         }
 }
 
-TEST(AssembleKernelSource, PreambleComesFirstUnderItsOwnName) {
-    const Tree tree(basic);
-    const std::string s = assemble_kernel_source("kernels/main.cl", "#define LUZ_A 1\n#define LUZ_B 2", tree.files());
-    EXPECT_TRUE(s.starts_with("#line 1 \"luz-preamble\"\n#define LUZ_A 1\n#define LUZ_B 2\n#line 1 \"kernels/main.cl\"\n")) << s;
-}
-
 TEST(AssembleKernelSource, ParentRelativeAndDotPaths) {
     const std::map<std::string, std::string> files = {
         {"kernels/stages/a.cl", "#include \"../geom/b.h\"\n#include \"./c.h\"\nA\n"},
@@ -161,7 +155,7 @@ TEST(AssembleKernelSource, ParentRelativeAndDotPaths) {
         {"kernels/stages/c.h", "C\n"},
     };
     const Tree tree(files);
-    const std::string s = assemble_kernel_source("kernels/stages/a.cl", "", tree.files());
+    const std::string s = assemble_kernel_source("kernels/stages/a.cl", tree.files());
     EXPECT_THAT(s, HasSubstr("#line 1 \"kernels/geom/b.h\"\nB\n"));
     EXPECT_THAT(s, HasSubstr("#line 1 \"kernels/stages/c.h\"\nC\n"));
     expect_true_places(s, files);
@@ -175,7 +169,7 @@ TEST(AssembleKernelSource, BesideTheIncluderWinsOverTheRoot) {
         {"kernels/y.h", "ROOT\n"},
     };
     const Tree tree(files);
-    const std::string s = assemble_kernel_source("kernels/main.cl", "", tree.files());
+    const std::string s = assemble_kernel_source("kernels/main.cl", tree.files());
     EXPECT_THAT(s, HasSubstr("BESIDE"));
     EXPECT_THAT(s, Not(HasSubstr("ROOT")));
 }
@@ -187,7 +181,7 @@ TEST(AssembleKernelSource, IncludeCyclesEnd) {
         {"kernels/c.h", "#include \"b.h\"\n#include \"a.cl\"\nC\n"},
     };
     const Tree tree(files);
-    const std::string s = assemble_kernel_source("kernels/a.cl", "", tree.files());
+    const std::string s = assemble_kernel_source("kernels/a.cl", tree.files());
     EXPECT_EQ(count(s, "\nA\n"), 1u);
     EXPECT_EQ(count(s, "\nB\n"), 1u);
     EXPECT_EQ(count(s, "\nC\n"), 1u);
@@ -207,7 +201,7 @@ TEST(AssembleKernelSource, ConditionalIncludeIsGuardedAndRepeatedWhereItCouldBeH
         {"kernels/cone.h", "#pragma once\nCONE\n"},
     };
     const Tree tree(files);
-    const std::string s = assemble_kernel_source("kernels/main.cl", "", tree.files());
+    const std::string s = assemble_kernel_source("kernels/main.cl", tree.files());
     EXPECT_EQ(count(s, "\nCONE\n"), 2u);  // inside the #ifdef, and at the first unconditional include
     EXPECT_EQ(count(s, "#ifndef LUZ_ONCE_kernels_cone_h\n#define LUZ_ONCE_kernels_cone_h\n"), 2u);
     EXPECT_EQ(count(s, "// #include \"cone.h\" (already included)"), 1u);
@@ -225,7 +219,7 @@ TEST(AssembleKernelSource, MissingConditionalIncludeIsLeftToTheCompiler) {
          "MAIN\n"},
     };
     const Tree tree(files);
-    const std::string s = assemble_kernel_source("kernels/main.cl", "", tree.files());
+    const std::string s = assemble_kernel_source("kernels/main.cl", tree.files());
     EXPECT_THAT(s, HasSubstr("#ifndef __OPENCL_VERSION__\n#include \"host_only.h\"\n#include <cmath>\n#endif\nMAIN\n"));
 }
 
@@ -242,7 +236,7 @@ TEST(AssembleKernelSource, IncludesInBlockCommentsAreLeftAlone) {
         {"kernels/real2.h", "REAL2\n"},
     };
     const Tree tree(files);
-    const std::string s = assemble_kernel_source("kernels/main.cl", "", tree.files());
+    const std::string s = assemble_kernel_source("kernels/main.cl", tree.files());
     EXPECT_THAT(s, HasSubstr("#include \"nowhere.h\"\n"));
     EXPECT_THAT(s, HasSubstr("\nREAL\n"));
     EXPECT_THAT(s, HasSubstr("\nREAL2\n"));
@@ -254,14 +248,14 @@ TEST(AssembleKernelSource, BlockCommentOpenedOnAnIncludeLineIsRefused) {
     const Files files = {{"kernels/main.cl", "#include \"a.h\" /* starts here\n   and goes on */\n"}, {"kernels/a.h", "A\n"}};
     const Tree tree(files);
     try {
-        assemble_kernel_source("kernels/main.cl", "", tree.files());
+        assemble_kernel_source("kernels/main.cl", tree.files());
         ADD_FAILURE() << "no throw";
     } catch (const InternalError& e) {
         EXPECT_THAT(e.what(), HasSubstr("kernels/main.cl:1: a block comment opens on an #include line"));
     }
     // Closed on the same line, it is harmless.
     const Tree closed(Files{{"kernels/main.cl", "#include \"a.h\" /* fine */\nMAIN\n"}, {"kernels/a.h", "A\n"}});
-    EXPECT_THAT(assemble_kernel_source("kernels/main.cl", "", closed.files()), HasSubstr("\nA\n"));
+    EXPECT_THAT(assemble_kernel_source("kernels/main.cl", closed.files()), HasSubstr("\nA\n"));
 }
 
 TEST(AssembleKernelSource, SpacingAndTrailingCommentsInDirectives) {
@@ -271,7 +265,7 @@ TEST(AssembleKernelSource, SpacingAndTrailingCommentsInDirectives) {
         {"kernels/b.h", "B"},  // no final newline
     };
     const Tree tree(files);
-    const std::string s = assemble_kernel_source("kernels/main.cl", "", tree.files());
+    const std::string s = assemble_kernel_source("kernels/main.cl", tree.files());
     EXPECT_THAT(s, HasSubstr("#line 1 \"kernels/a.h\"\nA\n"));
     EXPECT_THAT(s, HasSubstr("#line 1 \"kernels/b.h\"\nB\n#endif\n#line 4 \"kernels/main.cl\"\nEND\n"));
     EXPECT_THAT(s, Not(HasSubstr("#pragma once")));
@@ -279,7 +273,7 @@ TEST(AssembleKernelSource, SpacingAndTrailingCommentsInDirectives) {
 
 UserError user_error(const std::string& entry, const KernelFiles& files) {
     try {
-        assemble_kernel_source(entry, "", files);
+        assemble_kernel_source(entry, files);
     } catch (const UserError& e) {
         return e;
     }
@@ -289,7 +283,7 @@ UserError user_error(const std::string& entry, const KernelFiles& files) {
 
 InternalError internal_error(const std::string& entry, const KernelFiles& files) {
     try {
-        assemble_kernel_source(entry, "", files);
+        assemble_kernel_source(entry, files);
     } catch (const UserError& e) {
         ADD_FAILURE() << "UserError where an InternalError was expected: " << e.what();
     } catch (const InternalError& e) {
@@ -331,7 +325,7 @@ protected:
 
 TEST_F(KernelDir, EnvironmentVariableLoadsFromDisk) {
     test::ScopedEnv env("LUZ_KERNEL_DIR", root_.string());
-    const std::string s = assemble_kernel_source("kernels/main.cl", "");
+    const std::string s = assemble_kernel_source("kernels/main.cl");
     EXPECT_EQ(s, "#line 1 \"kernels/main.cl\"\n"
                  "#ifndef LUZ_ONCE_kernels_geom_a_h\n#define LUZ_ONCE_kernels_geom_a_h\n"
                  "#line 1 \"kernels/geom/a.h\"\n\nA_ON_DISK\n#endif\n#line 2 \"kernels/main.cl\"\nMAIN_ON_DISK\n");
@@ -342,20 +336,20 @@ TEST_F(KernelDir, WithoutTheVariableTheEmbeddedTableIsUsed) {
     test::ScopedEnv env("LUZ_KERNEL_DIR", std::nullopt);
     EXPECT_FALSE(KernelFiles::from_environment().on_disk());
     // main.cl exists only on disk.
-    EXPECT_THROW(assemble_kernel_source("kernels/main.cl", ""), InternalError);
+    EXPECT_THROW(assemble_kernel_source("kernels/main.cl"), InternalError);
 }
 
 TEST_F(KernelDir, EditsOnDiskAreSeenAtOnce) {
     test::ScopedEnv env("LUZ_KERNEL_DIR", root_.string());
     test::write_file(root_ / "geom/a.h", "A_EDITED\n");
-    EXPECT_THAT(assemble_kernel_source("kernels/main.cl", ""), HasSubstr("A_EDITED"));
+    EXPECT_THAT(assemble_kernel_source("kernels/main.cl"), HasSubstr("A_EDITED"));
 }
 
 TEST_F(KernelDir, MissingIncludeIsAUserErrorNamingThePath) {
     test::write_file(root_ / "bad.cl", "\n\n#include \"geom/missing.h\"\n");
     test::ScopedEnv env("LUZ_KERNEL_DIR", root_.string());
     try {
-        assemble_kernel_source("kernels/bad.cl", "");
+        assemble_kernel_source("kernels/bad.cl");
         ADD_FAILURE() << "no throw";
     } catch (const UserError& e) {
         const std::string what = e.what();
@@ -382,7 +376,7 @@ TEST_F(KernelDir, RelativeFolderIsResolvedFromTheExecutable) {
     std::string s;
     EXPECT_NO_THROW({
         test::ScopedEnv env("LUZ_KERNEL_DIR", relative.string());
-        s = assemble_kernel_source("kernels/main.cl", "");
+        s = assemble_kernel_source("kernels/main.cl");
     });
     std::filesystem::current_path(old_cwd);
     EXPECT_THAT(s, HasSubstr("MAIN_ON_DISK"));
@@ -394,8 +388,8 @@ TEST_F(KernelDir, SameSourceAsEmbeddedForTheSameFiles) {
     const std::string main = test::read_file(root_ / "main.cl");
     const std::string a = test::read_file(root_ / "geom/a.h");
     const Tree tree(Files{{"kernels/main.cl", main}, {"kernels/geom/a.h", a}});
-    EXPECT_EQ(assemble_kernel_source("kernels/main.cl", "#define P 1", KernelFiles::directory(root_)),
-              assemble_kernel_source("kernels/main.cl", "#define P 1", tree.files()));
+    EXPECT_EQ(assemble_kernel_source("kernels/main.cl", KernelFiles::directory(root_)),
+              assemble_kernel_source("kernels/main.cl", tree.files()));
 }
 
 }  // namespace

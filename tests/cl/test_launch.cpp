@@ -19,7 +19,7 @@ namespace {
 class Launch : public ::testing::Test {
 protected:
     void SetUp() override {
-        const std::string source = assemble_kernel_source("kernels/test/vector_add.cl", "", test::test_kernel_files());
+        const std::string source = assemble_kernel_source("kernels/test/vector_add.cl", test::test_kernel_files());
         program_ = build_program(ctx_, source, "", {true, test::fresh_output_dir().string()}).program;
         kernel_ = create_kernel(program_, "vector_add");
     }
@@ -156,7 +156,7 @@ TEST_F(Launch, OutOfRangeReadsAndWritesAreInternalErrors) {
 // device, and the device agrees with the host on every struct's size.
 TEST(LayoutProbe, DeviceSizesMatchTheHost) {
     const Context ctx = test::test_context();
-    const std::string source = assemble_kernel_source("kernels/test/layout_probe.cl", "", test::test_kernel_files());
+    const std::string source = assemble_kernel_source("kernels/test/layout_probe.cl", test::test_kernel_files());
     const BuildResult b = build_program(ctx, source, "", {false, ""});
     const Kernel k = create_kernel(b.program, "layout_probe");
     std::vector<int> host;

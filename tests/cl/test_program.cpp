@@ -19,8 +19,8 @@ using ::testing::IsEmpty;
 namespace luz {
 namespace {
 
-std::string test_source(const std::string& name, const std::string& preamble = "") {
-    return assemble_kernel_source("kernels/test/" + name, preamble, test::test_kernel_files());
+std::string test_source(const std::string& name) {
+    return assemble_kernel_source("kernels/test/" + name, test::test_kernel_files());
 }
 
 std::string test_kernel_text(const std::string& name) {
@@ -59,7 +59,7 @@ TEST(BuildProgram, BrokenKernelLogNamesTheFileAndLine) {
     ASSERT_GT(line, 0u);
     const std::filesystem::path dir = test::fresh_output_dir();
     try {
-        build_program(ctx, test_source("broken.cl", "#define SOMETHING 1"), "", {true, dir.string()});
+        build_program(ctx, test_source("broken.cl"), "", {true, dir.string()});
         ADD_FAILURE() << "the broken kernel built";
     } catch (const ClBuildError& e) {
         const std::string what = e.what();
