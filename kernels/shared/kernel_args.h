@@ -8,11 +8,12 @@
 //   VALUE(T, name): a T passed by value
 #pragma once
 
-// luz_render: the tile [x0, x_end) × [y0, y_end) of a film_width-wide sample grid; each sample's
-// ray counts in counts from counts_offset (kernels/luz.cl, store_counts).
+// luz_render: the tile [x0, x_end) × [y0, y_end) of a film_width-wide sample grid; the ray
+// counts in counts from counts_offset (kernels/luz.cl, store_counts), a record per work-item, or
+// per sample when per_sample_counts is set (the tests' sample regions).
 #define LUZ_RENDER_ARGS(IN, OUT, VALUE)                                                      \
     VALUE(int, x0) VALUE(int, y0) VALUE(int, x_end) VALUE(int, y_end) VALUE(int, film_width) \
-    OUT(float4, film) OUT(unsigned int, counts) VALUE(int, counts_offset)
+    OUT(float4, film) OUT(unsigned int, counts) VALUE(int, counts_offset) VALUE(int, per_sample_counts)
 
 // luz_stage_generate (after LuzGlobals): camera rays through count image-plane points.
 #define LUZ_GENERATE_ARGS(IN, OUT, VALUE) IN(float4, points) VALUE(int, count) OUT(LuzRay, rays)

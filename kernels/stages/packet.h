@@ -38,8 +38,17 @@ typedef int16 lanei;
 #define LUZ_LANE_OF(v, l) (((LUZ_PRIVATE float*)&(v))[l])
 #define LUZ_ILANE_OF(v, l) (((LUZ_PRIVATE int*)&(v))[l])
 
-// The lanes of a 16-wide comparison (each -1 or 0) as 16 bits. An OR tree: PoCL expands any()
-// and a per-lane loop into long scalar chains.
+// The lanes of a 16-wide comparison (each -1 or 0) as 16 bits. On x86 with AVX, two
+// vmovmskps (the sign bits of each half); elsewhere an OR tree (PoCL expands any() and a
+// per-lane loop into long scalar chains).
+#if defined(__AVX__)
+typedef float luz_v8sf __attribute__((vector_size(32)));
+LUZ_INLINE int packet_bits(lanei m) {
+    const int lo = __builtin_ia32_movmskps256((luz_v8sf)as_float8(m.lo));
+    const int hi = __builtin_ia32_movmskps256((luz_v8sf)as_float8(m.hi));
+    return lo | (hi << 8);
+}
+#else
 LUZ_INLINE int packet_bits(lanei m) {
     const lanei w = (lanei)(1, 2, 4, 8, 16, 32, 64, 128, 256, 512, 1024, 2048, 4096, 8192, 16384, 32768);
     const lanei b = m & w;
@@ -48,6 +57,7 @@ LUZ_INLINE int packet_bits(lanei m) {
     const int2 b2 = b4.lo | b4.hi;
     return b2.x | b2.y;
 }
+#endif
 
 // The mask of the lanes in `bits`.
 LUZ_INLINE lanei packet_mask(int bits) {
@@ -70,8 +80,12 @@ typedef struct PacketRays {
     lanei negx, negy, negz;  // the lanes whose inverse is negative: near plane = hi
     lanei parx, pary, parz;  // the lanes with a zero direction component (parallel_slab)
     int parallel;            // bit k: some lane is parallel to axis k
+    int sign;                // bit k: every lane's inverse on axis k is negative; bit 3: all lanes
+                             // share their signs (the near planes are the same for the packet)
     lanef tmin;
+#if LUZ_HAS_SPHERES
     lanef dd, inv_dd;        // dot(d, d) and its inverse (spheres)
+#endif
     int lanes;               // the lanes set up (the others copy one of them)
 #if LUZ_HAS_TRIANGLES
     lanei kx, ky, kz;        // triangle4_ray_setup per lane
@@ -81,26 +95,29 @@ typedef struct PacketRays {
 } PacketRays;
 
 LUZ_INLINE PacketRays packet_setup(const Ray* rays, int lanes) {
+    // Every lane's record is read without a branch (an idle lane's may be stale: it is replaced
+    // below), then the idle lanes take a copy of the lowest active lane: finite, and their
+    // results are never read.
     float ox[LUZ_LANES], oy[LUZ_LANES], oz[LUZ_LANES], dx[LUZ_LANES], dy[LUZ_LANES], dz[LUZ_LANES], tmin[LUZ_LANES];
     for (int l = 0; l < LUZ_LANES; ++l) {
-        // Idle lanes trace a copy of an active one: finite, and their results are never read.
-        const Ray* r = (lanes & (1 << l)) ? &rays[l] : &rays[lowest_bit(lanes)];
-        ox[l] = r->o.x;
-        oy[l] = r->o.y;
-        oz[l] = r->o.z;
-        dx[l] = r->d.x;
-        dy[l] = r->d.y;
-        dz[l] = r->d.z;
-        tmin[l] = r->tmin;
+        ox[l] = rays[l].o.x;
+        oy[l] = rays[l].o.y;
+        oz[l] = rays[l].o.z;
+        dx[l] = rays[l].d.x;
+        dy[l] = rays[l].d.y;
+        dz[l] = rays[l].d.z;
+        tmin[l] = rays[l].tmin;
     }
+    const lanei active = packet_mask(lanes);
+    const Ray* first = &rays[lowest_bit(lanes)];
     PacketRays p;
-    p.ox = vload16(0, ox);
-    p.oy = vload16(0, oy);
-    p.oz = vload16(0, oz);
-    p.dx = vload16(0, dx);
-    p.dy = vload16(0, dy);
-    p.dz = vload16(0, dz);
-    p.tmin = vload16(0, tmin);
+    p.ox = select((lanef)(first->o.x), vload16(0, ox), active);
+    p.oy = select((lanef)(first->o.y), vload16(0, oy), active);
+    p.oz = select((lanef)(first->o.z), vload16(0, oz), active);
+    p.dx = select((lanef)(first->d.x), vload16(0, dx), active);
+    p.dy = select((lanef)(first->d.y), vload16(0, dy), active);
+    p.dz = select((lanef)(first->d.z), vload16(0, dz), active);
+    p.tmin = select((lanef)(first->tmin), vload16(0, tmin), active);
     const lanef tiny = (lanef)(1e-30f);
     p.idx = (lanef)(1.0f) / select(copysign(tiny, p.dx), p.dx, fabs(p.dx) > tiny);
     p.idy = (lanef)(1.0f) / select(copysign(tiny, p.dy), p.dy, fabs(p.dy) > tiny);
@@ -112,8 +129,15 @@ LUZ_INLINE PacketRays packet_setup(const Ray* rays, int lanes) {
     p.pary = p.dy == (lanef)(0.0f);
     p.parz = p.dz == (lanef)(0.0f);
     p.parallel = (packet_bits(p.parx) ? 1 : 0) | (packet_bits(p.pary) ? 2 : 0) | (packet_bits(p.parz) ? 4 : 0);
+    {
+        const int nx = packet_bits(p.negx), ny = packet_bits(p.negy), nz = packet_bits(p.negz);
+        const bool same = (nx == 0 || nx == 0xffff) && (ny == 0 || ny == 0xffff) && (nz == 0 || nz == 0xffff);
+        p.sign = (nx ? 1 : 0) | (ny ? 2 : 0) | (nz ? 4 : 0) | (same ? 8 : 0);
+    }
+#if LUZ_HAS_SPHERES  // a division of 16 lanes, for every packet of a mesh scene otherwise
     p.dd = p.dx * p.dx + p.dy * p.dy + p.dz * p.dz;  // dot3's order
     p.inv_dd = (lanef)(1.0f) / p.dd;
+#endif
     p.lanes = lanes;
 #if LUZ_HAS_TRIANGLES
     p.tri_ready = false;
@@ -122,34 +146,36 @@ LUZ_INLINE PacketRays packet_setup(const Ray* rays, int lanes) {
 }
 
 #if LUZ_HAS_TRIANGLES
-// Done at the first triangle leaf (most packets of a sphere scene never reach one), for every
-// lane of the packet: later leaves may be reached by other lanes than the first.
-LUZ_INLINE void packet_triangle_setup(PacketRays* p, const Ray* rays) {
-    const int lanes = p->lanes;
-    int kx[LUZ_LANES], ky[LUZ_LANES], kz[LUZ_LANES];
-    float sx[LUZ_LANES], sy[LUZ_LANES], sz[LUZ_LANES], ox[LUZ_LANES], oy[LUZ_LANES], oz[LUZ_LANES];
-    for (int l = 0; l < LUZ_LANES; ++l) {
-        const Ray* r = (lanes & (1 << l)) ? &rays[l] : &rays[lowest_bit(lanes)];
-        const TriangleRay4 t = triangle4_ray_setup(r->o, r->d);
-        kx[l] = t.kx;
-        ky[l] = t.ky;
-        kz[l] = t.kz;
-        sx[l] = t.sx;
-        sy[l] = t.sy;
-        sz[l] = t.sz;
-        ox[l] = t.ox;
-        oy[l] = t.oy;
-        oz[l] = t.oz;
-    }
-    p->kx = vload16(0, kx);
-    p->ky = vload16(0, ky);
-    p->kz = vload16(0, kz);
-    p->sx = vload16(0, sx);
-    p->sy = vload16(0, sy);
-    p->sz = vload16(0, sz);
-    p->tox = vload16(0, ox);
-    p->toy = vload16(0, oy);
-    p->toz = vload16(0, oz);
+// Coordinate k (per lane) of a vector given by its three lane vectors.
+LUZ_INLINE lanef packet_pick_lanes(lanei k, lanef x, lanef y, lanef z) {
+    return select(select(x, y, k == (lanei)(1)), z, k == (lanei)(2));
+}
+
+// triangle4_ray_setup for every lane at once, done at the first triangle leaf (most packets of
+// a sphere scene never reach one): the same comparisons, the same swap and the same divisions
+// per lane (IEEE division rounds correctly in every lane, vector or scalar), so every lane gets
+// the values the single-ray set-up gives its ray. The idle lanes hold a copy of an active one (packet_setup).
+LUZ_INLINE void packet_triangle_setup(PacketRays* p) {
+    const lanef ax = fabs(p->dx), ay = fabs(p->dy), az = fabs(p->dz);
+    const lanei zero = (lanei)(0), one = (lanei)(1), two = (lanei)(2);
+    // kz = (ax > ay) ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2)
+    const lanei kz = select(select(two, one, ay > az), select(two, zero, ax > az), ax > ay);
+    lanei kx = select(kz + one, zero, kz == two);
+    lanei ky = select(kx + one, zero, kx == two);
+    const lanef dz = packet_pick_lanes(kz, p->dx, p->dy, p->dz);
+    const lanei swap = dz < (lanef)(0.0f);  // keep the winding: swap kx and ky
+    const lanei kx0 = kx;
+    kx = select(kx, ky, swap);
+    ky = select(ky, kx0, swap);
+    p->kx = kx;
+    p->ky = ky;
+    p->kz = kz;
+    p->sx = packet_pick_lanes(kx, p->dx, p->dy, p->dz) / dz;
+    p->sy = packet_pick_lanes(ky, p->dx, p->dy, p->dz) / dz;
+    p->sz = (lanef)(1.0f) / dz;
+    p->tox = packet_pick_lanes(kx, p->ox, p->oy, p->oz);
+    p->toy = packet_pick_lanes(ky, p->ox, p->oy, p->oz);
+    p->toz = packet_pick_lanes(kz, p->ox, p->oy, p->oz);
     p->tri_ready = true;
 }
 
@@ -238,9 +264,17 @@ LUZ_INLINE lanef packet_box(LUZ_GLOBAL const LuzBvhNode* n, int c, const PacketR
     LUZ_GLOBAL const float* planes = (LUZ_GLOBAL const float*)n;  // 6 float4: lo xyz, hi xyz
     const real lox = planes[c], loy = planes[4 + c], loz = planes[8 + c];
     const real hix = planes[12 + c], hiy = planes[16 + c], hiz = planes[20 + c];
-    const lanef nx = select((lanef)(lox), (lanef)(hix), p->negx), fx = select((lanef)(hix), (lanef)(lox), p->negx);
-    const lanef ny = select((lanef)(loy), (lanef)(hiy), p->negy), fy = select((lanef)(hiy), (lanef)(loy), p->negy);
-    const lanef nz = select((lanef)(loz), (lanef)(hiz), p->negz), fz = select((lanef)(hiz), (lanef)(loz), p->negz);
+    lanef nx, fx, ny, fy, nz, fz;
+    if (p->sign & 8) {  // coherent rays: the planes picked once for the packet, not per lane
+        const int sg = p->sign;
+        nx = (lanef)((sg & 1) ? hix : lox), fx = (lanef)((sg & 1) ? lox : hix);
+        ny = (lanef)((sg & 2) ? hiy : loy), fy = (lanef)((sg & 2) ? loy : hiy);
+        nz = (lanef)((sg & 4) ? hiz : loz), fz = (lanef)((sg & 4) ? loz : hiz);
+    } else {
+        nx = select((lanef)(lox), (lanef)(hix), p->negx), fx = select((lanef)(hix), (lanef)(lox), p->negx);
+        ny = select((lanef)(loy), (lanef)(hiy), p->negy), fy = select((lanef)(hiy), (lanef)(loy), p->negy);
+        nz = select((lanef)(loz), (lanef)(hiz), p->negz), fz = select((lanef)(hiz), (lanef)(loz), p->negz);
+    }
     lanef tnx = (nx - p->ox) * p->idx, tfx = (fx - p->ox) * p->idx;
     lanef tny = (ny - p->oy) * p->idy, tfy = (fy - p->oy) * p->idy;
     lanef tnz = (nz - p->oz) * p->idz, tfz = (fz - p->oz) * p->idz;
@@ -300,7 +334,7 @@ LUZ_INLINE void packet_leaf_closest(const SceneData* s, const Ray* rays, PacketR
 #endif
 #if LUZ_HAS_TRIANGLES
     if (kind == LUZ_KIND_TRIANGLE) {
-        if (!p->tri_ready) packet_triangle_setup(p, rays);
+        if (!p->tri_ready) packet_triangle_setup(p);
         LUZ_GLOBAL const LuzTriangle4* b = &s->triangles[first];
         lanei found = (lanei)(0), best_k = (lanei)(0), best_source = (lanei)(0);
         lanef best_t = (lanef)(0.0f), best_u = (lanef)(0.0f), best_v = (lanef)(0.0f);
@@ -365,7 +399,7 @@ LUZ_INLINE int packet_leaf_any(const SceneData* s, const Ray* rays, PacketRays* 
 #endif
 #if LUZ_HAS_TRIANGLES
     if (kind == LUZ_KIND_TRIANGLE) {
-        if (!p->tri_ready) packet_triangle_setup(p, rays);
+        if (!p->tri_ready) packet_triangle_setup(p);
         LUZ_GLOBAL const LuzTriangle4* b = &s->triangles[first];
         for (int k = 0; k < count; ++k) {
             const real3 p0 = make_real3(LUZ_LANE(b->p0[0], k), LUZ_LANE(b->p0[1], k), LUZ_LANE(b->p0[2], k));

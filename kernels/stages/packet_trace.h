@@ -18,6 +18,42 @@
 // Fewer lanes than this trace alone from the root (a packet's set-up is not repaid).
 #define LUZ_PACKET_MIN_LANES 3
 
+#ifndef LUZ_DOUBLE
+// camera_ray for the 16 samples of a 4×4 block at sub-pixel offset (ox, oy): lane l is pixel
+// (bx + l % 4, by + l / 4). The same operations per lane in the same order, sixteen wide (IEEE
+// division and square root round correctly in every lane, vector or scalar, and FP contraction
+// is off),
+// so each ray is camera_ray's bit for bit; the scalar code's four divisions and square root
+// per ray cost 7 % of a render of SPD tetra.
+LUZ_INLINE void camera_packet(const LuzGlobals* g, int bx, int by, real ox, real oy, Ray* eyes) {
+    const lanef col = (lanef)(0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3);
+    const lanef row = (lanef)(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3);
+    const lanef sx = ((lanef)((real)bx) + col) + (lanef)(ox);  // (real)x + offset
+    const lanef sy = ((lanef)((real)by) + row) + (lanef)(oy);
+    const lanef x = (lanef)(2.0f) * sx / (lanef)((real)g->width) - (lanef)(1.0f);
+    const lanef y = (lanef)(1.0f) - (lanef)(2.0f) * sy / (lanef)((real)g->height);
+    const real3 f = g->forward.xyz, rt = g->right.xyz, up = g->up.xyz;
+    lanef dx = ((lanef)(f.x) + (lanef)(rt.x) * x) + (lanef)(up.x) * y;
+    lanef dy = ((lanef)(f.y) + (lanef)(rt.y) * x) + (lanef)(up.y) * y;
+    lanef dz = ((lanef)(f.z) + (lanef)(rt.z) * x) + (lanef)(up.z) * y;
+    const lanef l2 = (dx * dx + dy * dy) + dz * dz;  // safe_normalize3
+    const lanei positive = l2 > (lanef)(0.0f);
+    const lanef inv = (lanef)(1.0f) / sqrt(l2);
+    dx = select(dx, dx * inv, positive);
+    dy = select(dy, dy * inv, positive);
+    dz = select(dz, dz * inv, positive);
+    const real3 eye = g->eye.xyz;
+    for (int l = 0; l < LUZ_LANES; ++l) {
+        eyes[l].o = eye;
+        eyes[l].d = make_real3(LUZ_LANE_OF(dx, l), LUZ_LANE_OF(dy, l), LUZ_LANE_OF(dz, l));
+        eyes[l].tmin = 0.0f;
+        eyes[l].tmax = INFINITY;
+        eyes[l].px = bx + (l & 3);
+        eyes[l].py = by + (l >> 2);
+    }
+}
+#endif
+
 // intersect_closest for the lanes of `lanes`: hits[l] for each (LUZ_NO_HIT on a miss).
 LUZ_INLINE void closest_hits(const SceneData* s, const Ray* rays, int lanes, Hit* hits) {
 #if LUZ_PACKET_TRAVERSAL
@@ -103,24 +139,7 @@ LUZ_INLINE void illuminate_packet(const SceneData* s, const Surface* sf, const R
             int wanted = 0;
             for (int l = 0; l < LUZ_LANES; ++l) {
                 if (!(lanes & (1 << l))) continue;
-                const real3 p = sf[l].p;
-#if LUZ_HAS_DIRECTIONAL_LIGHTS
-                if (light->kind == LUZ_LIGHT_DIRECTIONAL) {
-                    to_light[l] = R3(light->edge_u.xyz);
-                    dist[l] = INFINITY;
-                } else
-#endif
-                {
-#if LUZ_HAS_AREA_LIGHTS
-                    const real3 lp = light->kind == LUZ_LIGHT_POINT ? R3(light->position.xyz) : light_sample_point(light, si);
-#else
-                    const real3 lp = R3(light->position.xyz);
-#endif
-                    to_light[l] = lp - p;
-                    dist[l] = length3(to_light[l]);
-                    if (!(dist[l] > 0.0f)) continue;
-                    to_light[l] = to_light[l] * (1.0f / dist[l]);
-                }
+                if (!light_direction(light, si, sf[l].p, &to_light[l], &dist[l])) continue;
                 ndotl[l] = dot3(sf[l].ns, to_light[l]);
                 if (!(ndotl[l] > 0.0f)) continue;
                 shadow[l].o = dot3(to_light[l], sf[l].ng) >= 0.0f ? front[l] : back[l];
@@ -137,16 +156,8 @@ LUZ_INLINE void illuminate_packet(const SceneData* s, const Surface* sf, const R
             for (int l = 0; l < LUZ_LANES; ++l) {
                 if (!(lit & (1 << l))) continue;
                 __global const LuzMaterial* m = &s->materials[sf[l].material];
-                const real3 through = make_real3_s(1.0f);
-                real3 term = R3(m->kd.xyz) * tex[l] * ndotl[l];
-#if LUZ_HAS_PHONG || LUZ_HAS_BLINN
-                term += R3(m->ks.xyz) * specular_term(m->specular, m->ka.w, sf[l].ns, to_light[l], -r[l].d);
-#endif
-                real f = 1.0f;
-#if LUZ_HAS_ATTENUATION
-                if (light->kind != LUZ_LIGHT_DIRECTIONAL) f = attenuation_factor(R4(light->attenuation), dist[l]);
-#endif
-                out[l] += R3(light->intensity.xyz) * through * term * f;
+                out[l] += light_contribution(m, light, tex[l], sf[l].ns, to_light[l], -r[l].d, ndotl[l], dist[l],
+                                             make_real3_s(1.0f));
             }
         }
     }

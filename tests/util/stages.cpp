@@ -127,7 +127,8 @@ SampleRegion StageRunner::render_samples(int x0, int y0, int x1, int y1) const {
     auto counts = create_buffer<cl_uint>(ctx, "counts", CL_MEM_READ_WRITE, out.samples() * LUZ_COUNTED_KINDS);
     cl_kernel k = r_.kernel(KernelId::Render);
     set_render_args(k, r_.buffers(), RenderArgs{.x0 = x0, .y0 = y0, .x_end = x1, .y_end = y1, .film_width = sw, .film = film,
-                                                .counts = counts, .counts_offset = 0});
+                                                .counts = counts, .counts_offset = 0,
+                                                .per_sample_counts = 1});  // each sample's counts
     // The work-groups KernelRenderer launches (PoCL compiles each new size anew): 8×8 pixels, or
     // 4×4 packet work-items of 4×4 samples each.
     const std::size_t block = r_.program().packets ? 4 : 1, group = r_.program().packets ? 4 : 8;
