@@ -2,6 +2,7 @@
 
 #include "cl/error.h"
 #include "cl/launch.h"
+#include "render/launch_args.h"
 #include "render/progress.h"
 #include "render/tile_loop.h"
 #include "render/tile_pool.h"
@@ -78,7 +79,7 @@ Image finish_film(const KernelRenderer& device, const DeviceBuffer<float4>& film
         DeviceBuffer<float4> resolved = create_buffer<float4>(ctx, "resolved film", CL_MEM_WRITE_ONLY,
                                                               static_cast<std::size_t>(cam.width) * cam.height);
         cl_kernel r = device.kernel(KernelId::ResolveCorners);
-        set_args(r, film, cam.width, cam.height, resolved);
+        set_resolve_corners_args(r, film, cam.width, cam.height, resolved);
         const std::size_t global[2] = {round_up(static_cast<std::size_t>(cam.width), kGroup),
                                        round_up(static_cast<std::size_t>(cam.height), kGroup)};
         const std::size_t local[2] = {kGroup, kGroup};

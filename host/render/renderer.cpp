@@ -3,6 +3,7 @@
 #include "cl/error.h"
 #include "cl/launch.h"
 #include "render/device_set.h"
+#include "render/launch_args.h"
 
 #include <chrono>
 
@@ -17,13 +18,6 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 // The warm-up launch's work-group edge (tile_loop.cpp launches with the same).
 constexpr std::size_t kGroup = 8;
 constexpr std::size_t kPacketGroup = 4;
-
-// Arguments first, first + 1, ... of a kernel.
-template <typename... Args>
-void set_args_from(cl_kernel kernel, unsigned first, const Args&... args) {
-    unsigned index = first;
-    (set_arg(kernel, index++, args), ...);
-}
 
 }  // namespace
 
@@ -67,8 +61,9 @@ void KernelRenderer::warm_up() {
     cl_kernel k = kernel(KernelId::Render);
     DeviceBuffer<float4> film = create_buffer<float4>(ctx_, "warm-up film", CL_MEM_WRITE_ONLY, 1);
     DeviceBuffer<cl_uint> counts = create_buffer<cl_uint>(ctx_, "warm-up counts", CL_MEM_WRITE_ONLY, LUZ_COUNTED_KINDS);
-    unsigned a = set_scene_args(k, buffers_);
-    set_args_from(k, a, 0, 0, 0, 0, 1, film, counts, 0, 0);  // x_end = 0: every work-item returns
+    // x_end = 0: every work-item returns
+    set_render_args(k, buffers_, RenderArgs{.x0 = 0, .y0 = 0, .x_end = 0, .y_end = 0, .film_width = 1, .film = film,
+                                            .counts = counts, .counts_offset = 0, .per_sample_counts = 0});
     const std::size_t group = program_.packets ? kPacketGroup : kGroup;
     const std::size_t global[2] = {group, group}, local[2] = {group, group};
     launch(ctx_, k, "luz_render (warm-up)", 2, global, local, nullptr);

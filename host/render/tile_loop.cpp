@@ -2,6 +2,7 @@
 
 #include "cl/error.h"
 #include "cl/launch.h"
+#include "render/launch_args.h"
 
 #include <cstring>
 #include <deque>
@@ -21,12 +22,6 @@ constexpr std::size_t kPacketBlock = 4;
 constexpr std::size_t kInFlight = 4;
 
 std::size_t round_up(std::size_t v, std::size_t m) { return (v + m - 1) / m * m; }
-
-template <typename... Args>
-void set_args_from(cl_kernel kernel, unsigned first, const Args&... args) {
-    unsigned index = first;
-    (set_arg(kernel, index++, args), ...);
-}
 
 int largest_edge(const std::vector<Tile>& tiles) {
     int edge = 1;
@@ -82,8 +77,11 @@ TileLoopOutcome run_tile_loop(const KernelRenderer& device, const DeviceBuffer<f
                     const Tile& t = tiles[*next];
                     const std::size_t slot = in_flight.back().slot;
                     if (device.settings().before_tile) device.settings().before_tile(ctx, *next);
-                    set_args_from(k, first_tile_arg, t.x0, t.y0, t.x1, t.y1, job.film_width, film, counts,
-                                  static_cast<int>(slot * slot_size), 0);
+                    set_render_args(k, first_tile_arg,
+                                    RenderArgs{.x0 = t.x0, .y0 = t.y0, .x_end = t.x1, .y_end = t.y1,
+                                               .film_width = job.film_width, .film = film, .counts = counts,
+                                               .counts_offset = static_cast<int>(slot * slot_size),
+                                               .per_sample_counts = 0});
                     const std::size_t global[2] = {round_up(items(t.x1 - t.x0), group), round_up(items(t.y1 - t.y0), group)};
                     const std::size_t local[2] = {group, group};
                     launch(ctx, k, "luz_render", 2, global, local, nullptr);

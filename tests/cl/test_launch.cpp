@@ -19,7 +19,7 @@ namespace {
 class Launch : public ::testing::Test {
 protected:
     void SetUp() override {
-        const std::string source = assemble_kernel_source("kernels/test/vector_add.cl", "", test::test_kernel_files());
+        const std::string source = assemble_kernel_source("kernels/test/vector_add.cl", test::test_kernel_files());
         program_ = build_program(ctx_, source, "", {true, test::fresh_output_dir().string()}).program;
         kernel_ = create_kernel(program_, "vector_add");
     }
@@ -156,13 +156,16 @@ TEST_F(Launch, OutOfRangeReadsAndWritesAreInternalErrors) {
 // device, and the device agrees with the host on every struct's size.
 TEST(LayoutProbe, DeviceSizesMatchTheHost) {
     const Context ctx = test::test_context();
-    const std::string source = assemble_kernel_source("kernels/test/layout_probe.cl", "", test::test_kernel_files());
+    const std::string source = assemble_kernel_source("kernels/test/layout_probe.cl", test::test_kernel_files());
     const BuildResult b = build_program(ctx, source, "", {false, ""});
     const Kernel k = create_kernel(b.program, "layout_probe");
-    const std::vector<int> host = {
-        sizeof(LuzBvhNode), sizeof(LuzTriangle), sizeof(LuzTriangleShading), sizeof(LuzCone),
-        sizeof(LuzPlane),   sizeof(LuzMaterial), sizeof(LuzTexture),         sizeof(LuzLight),
-        sizeof(LuzGlobals), sizeof(LuzRay),      sizeof(LuzHit),             -12345};
+    std::vector<int> host;
+#define HOST_SIZE(type, bytes) host.push_back(int(sizeof(type)));
+#define HOST_NO_FIELD(type, field, bytes)
+    LUZ_LAYOUTS(HOST_SIZE, HOST_NO_FIELD)
+#undef HOST_SIZE
+#undef HOST_NO_FIELD
+    host.push_back(-12345);
     const auto out = create_buffer<int>(ctx, "sizes", CL_MEM_WRITE_ONLY, 64);
     set_args(k.get(), out);
     const std::size_t one = 1;
