@@ -5,6 +5,7 @@ set(LUZ_KERNEL_FILES
   luz.cl
   geom/cone.h
   geom/offset.h
+  geom/sphere_fp64.h
   geom/plane.h
   geom/sphere4.h
   geom/triangle4.h

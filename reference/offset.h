@@ -6,8 +6,12 @@
 // error box onto the normal, and then each coordinate is rounded one more ulp away so the push
 // survives its own rounding. The distance scales with the magnitudes that entered the point, so
 // it works from 1e-8 to 1e8 alike; there is no fixed epsilon. Spawned rays then use tmin = 0.
+// The rule itself (the projection and the extra ulp) is kernels/geom/offset.h's, which the
+// kernels, the fragility probe and the benchmarks use too: only the error bounds are the
+// reference's own.
 #pragma once
 
+#include "geom/offset.h"  // kernels/: offset_distance, offset_coordinate
 #include "vec.h"
 
 #include <cmath>
@@ -18,15 +22,11 @@ namespace luz::ref {
 template <class Real>
 Vec3<Real> offset_origin(const Vec3<Real>& point, const Vec3<Real>& error, const Vec3<Real>& normal,
                          const Vec3<Real>& direction) {
-    const Real distance = glm::dot(glm::abs(normal), error);
-    Vec3<Real> offset = distance * normal;
-    if (glm::dot(direction, normal) < 0) offset = -offset;
-    Vec3<Real> origin = point + offset;
-    const Real inf = std::numeric_limits<Real>::infinity();
-    for (int i = 0; i < 3; ++i) {
-        if (offset[i] > 0) origin[i] = std::nextafter(origin[i], inf);
-        else if (offset[i] < 0) origin[i] = std::nextafter(origin[i], -inf);
-    }
+    // kernels/geom/offset.h's rule on the reference's own error bounds (the shapes' *_hit).
+    const Real distance = offset_distance<Real>(normal.x, normal.y, normal.z, error.x, error.y, error.z);
+    const Real side = glm::dot(direction, normal) < 0 ? Real(-1) : Real(1);
+    Vec3<Real> origin;
+    for (int i = 0; i < 3; ++i) origin[i] = offset_coordinate<Real>(point[i], side * distance * normal[i]);
     return origin;
 }
 

@@ -4,9 +4,8 @@
 // with a shadow ray only where <N,L> > 0, the combination weights (LuzMaterial, resolved from
 // scene.h's table by the host's device_material), the depth limit, the weight cut-off, total
 // internal reflection folding the transmitted weight into the mirror ray, and spawned rays
-// offset off the surface by Wächter and Binder's integer-ULP rule on the magnitude the hit was
-// computed from (kernels/geom/offset.h itself, through support/float_offset.h, with the
-// magnitudes per kind of kernels/stages/surface.h). Intersection is Embree's: triangles and spheres
+// offset off the surface by the hit point's error bound (pbrt-v4's rule and the kernels' bounds
+// per kind: kernels/geom/offset.h itself, through support/float_offset.h). Intersection is Embree's: triangles and spheres
 // (RTC_GEOMETRY_TYPE_SPHERE_POINT) natively, cones as user geometry, infinite planes tested
 // outside Embree as Luz tests them outside its BVH.
 #pragma once
@@ -106,7 +105,7 @@ inline float max3(v3 v) { return std::fmax(v.x, std::fmax(v.y, v.z)); }
 
 using luz::bench::offset_origin;
 
-inline v3 spawn_origin(v3 p, v3 ng, v3 mag, v3 dir) { return offset_origin(p, glm::dot(dir, ng) >= 0.0f ? ng : -ng, mag); }
+inline v3 spawn_origin(v3 p, v3 ng, v3 err, v3 dir) { return offset_origin(p, glm::dot(dir, ng) >= 0.0f ? ng : -ng, err); }
 
 inline void init_ray(RTCRay& r, v3 o, v3 d, float tmax) {
     r.org_x = o.x;
@@ -187,7 +186,7 @@ inline bool occluded1(const World& w, RTCIntersectContext* ctx, v3 o, v3 d, floa
 // ---- surfaces -----------------------------------------------------------------------------
 
 struct Surface {
-    v3 p, ng, ns, mag;
+    v3 p, ng, ns, err;  // err: p's error bound (geom/offset.h)
     int material = 0;
     bool entering = true;
     int kind = 0, index = 0;
@@ -208,7 +207,7 @@ inline Surface surface_at(const World& w, v3 o, v3 d, const THit& h) {
         const SphereData& s = w.spheres[static_cast<std::size_t>(h.index)];
         n = safe_normalize(o + d * h.t - s.centre);  // re-projected, as Luz does
         sf.p = s.centre + n * s.radius;
-        sf.mag = sphere_offset_mag(s.centre, s.radius);
+        sf.err = sphere_point_error(sf.p, n, s.radius);
         ns = n;
         sf.material = s.material;
         break;
@@ -217,7 +216,7 @@ inline Surface surface_at(const World& w, v3 o, v3 d, const THit& h) {
         const TriangleData& t = w.triangles[static_cast<std::size_t>(h.index)];
         const float b0 = 1.0f - h.u - h.v;
         sf.p = t.p0 * b0 + t.p1 * h.u + t.p2 * h.v;
-        sf.mag = triangle_offset_mag(t.p0, t.p1, t.p2);
+        sf.err = triangle_point_error(t.p0, t.p1, t.p2);
         n = safe_normalize(glm::cross(t.p1 - t.p0, t.p2 - t.p0));
         ns = n;
         sf.material = t.material;
@@ -236,7 +235,7 @@ inline Surface surface_at(const World& w, v3 o, v3 d, const THit& h) {
         const float3 q = ::cone_surface(make_float4(c.base.x, c.base.y, c.base.z, c.base_radius),
                                         make_float4(c.apex.x, c.apex.y, c.apex.z, c.apex_radius), to_float3(o + d * h.t), &cn);
         sf.p = v3(q.x, q.y, q.z);
-        sf.mag = cone_offset_mag(c.base, c.apex, c.base_radius, c.apex_radius);
+        sf.err = cone_point_error(c.base, c.apex, c.base_radius, c.apex_radius);
         n = v3(cn.x, cn.y, cn.z);
         ns = n;
         sf.material = c.material;
@@ -247,7 +246,7 @@ inline Surface surface_at(const World& w, v3 o, v3 d, const THit& h) {
         n = pl.normal;
         const v3 p = o + d * h.t;
         sf.p = p - n * (glm::dot(n, p) - pl.offset);
-        sf.mag = plane_offset_mag(sf.p);
+        sf.err = plane_point_error(sf.p);
         ns = n;
         sf.material = pl.material;
         break;
@@ -289,7 +288,7 @@ inline v3 shadow_walk(const World& w, RTCIntersectContext* ctx, v3 o, v3 d, floa
         const Surface sf = surface_at(w, o, d, h);
         through *= xyz(w.materials[static_cast<std::size_t>(sf.material)].shadow_trans);
         if (!(max3(through) > 0.0f)) return v3(0.0f);
-        const v3 next = spawn_origin(sf.p, sf.ng, sf.mag, d);
+        const v3 next = spawn_origin(sf.p, sf.ng, sf.err, d);
         tmax -= glm::dot(next - o, d);
         o = next;
         if (!(tmax > 0.0f)) return through;
@@ -302,9 +301,9 @@ inline v3 shadow_walk(const World& w, RTCIntersectContext* ctx, v3 o, v3 d, floa
 // it with its unblocked contribution for a packet query later.
 //   struct Sink { static constexpr bool kImmediate; v3 trace(o, d, tmax); void defer(o, d, tmax, v3 c); };
 template <class Sink>
-inline v3 illuminate(const World& w, const LuzMaterial& m, v3 p, v3 n, v3 ng, v3 mag, v3 v, v3 scale, Sink& sink) {
+inline v3 illuminate(const World& w, const LuzMaterial& m, v3 p, v3 n, v3 ng, v3 err, v3 v, v3 scale, Sink& sink) {
     const v3 colour = xyz(m.ka) * w.ambient * scale;
-    const v3 front = offset_origin(p, ng, mag), back = offset_origin(p, -ng, mag);
+    const v3 front = offset_origin(p, ng, err), back = offset_origin(p, -ng, err);
     const bool specular = m.ks.x > 0.0f || m.ks.y > 0.0f || m.ks.z > 0.0f;
     for (const LightPoint& l : w.lights) {
         v3 to_light;
@@ -355,12 +354,12 @@ inline v3 shade_local(const World& w, const Surface& sf, v3 ray_o, v3 ray_d, v3 
             v3 colour(0.0f);
             for (int k = 0; k < 3; ++k) {
                 const v3 nk = w.normals[static_cast<std::size_t>(t.normal[k])] * side;
-                colour += illuminate(w, m, p[k], nk, sf.ng, sf.mag, safe_normalize(ray_o - p[k]), scale * b[k], sink);
+                colour += illuminate(w, m, p[k], nk, sf.ng, sf.err, safe_normalize(ray_o - p[k]), scale * b[k], sink);
             }
             return colour;
         }
     }
-    return illuminate(w, m, sf.p, sf.ns, sf.ng, sf.mag, -ray_d, scale, sink);
+    return illuminate(w, m, sf.p, sf.ns, sf.ng, sf.err, -ray_d, scale, sink);
 }
 
 // ---- the ray tree -------------------------------------------------------------------------
@@ -394,14 +393,14 @@ inline void spawn_children(const World& w, const Surface& sf, v3 d, v3 weight, P
         }
         const v3 wt = weight * xyz(m.w_trans);
         if (transmitted && worth_tracing(w, wt)) {
-            push(Child{spawn_origin(sf.p, sf.ng, sf.mag, dir), dir, wt});
+            push(Child{spawn_origin(sf.p, sf.ng, sf.err, dir), dir, wt});
             ++*refracted;
         }
     }
     const v3 wm = weight * mirror_weight;
     if (worth_tracing(w, wm)) {
         const v3 dir = safe_normalize(d - sf.ns * (2.0f * glm::dot(sf.ns, d)));
-        push(Child{spawn_origin(sf.p, sf.ng, sf.mag, dir), dir, wm});
+        push(Child{spawn_origin(sf.p, sf.ng, sf.err, dir), dir, wm});
         ++*reflected;
     }
 }

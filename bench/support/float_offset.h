@@ -1,17 +1,15 @@
 // Spawned-ray origins in float for the benchmarks (the shadow-ray set, the Embree tracer's
-// spawned rays): the kernels' own rule, kernels/geom/offset.h compiled as C++ (as tests/hard
-// does), behind glm types, so the benchmarks cannot drift from it again. An earlier copy here
-// kept a rule the kernels had left (16 ULPs everywhere, a fixed 1/65536 below 1/32), and the
-// Embree tracer no longer traced Luz's ray tree as it said (issue 15).
+// spawned rays): the kernels' own rule and error bounds, kernels/geom/offset.h compiled as C++
+// (as tests/hard does), behind glm types, so the benchmarks cannot drift from the kernels. An
+// earlier copy here kept a rule the kernels had left (16 ULPs everywhere, a fixed 1/65536 below
+// 1/32), and the Embree tracer no longer traced Luz's ray tree as it said (issue 15); the
+// per-kind magnitudes restated here after that have moved into offset.h too.
 //
-// The magnitudes each kind of primitive offsets by are those of kernels/stages/surface.h, which
-// is OpenCL-only for now and cannot be included here; the functions below restate them, one
-// line each, next to the rule they feed. A change to surface.h's `sf.mag` lines must be made
-// here too (the Embree tracer's ray counts, asserted equal to Luz's within 0.2 % in every
-// benchmark run and in the bench.smoke test, are what notices a mismatch).
+// The Embree tracer computes in float throughout: for the scenes whose spheres the kernels
+// compute in double (LUZ_SPHERE_FP64, scene/features.h) it traces the float kernels' tree.
 #pragma once
 
-#include "geom/offset.h"  // kernels/: offset_ray_origin
+#include "geom/offset.h"  // kernels/: offset_ray_origin and the error bounds per kind
 
 #include <glm/glm.hpp>
 
@@ -19,33 +17,26 @@
 
 namespace luz::bench {
 
-inline glm::vec3 offset_origin(glm::vec3 p, glm::vec3 n, glm::vec3 mag) {
-    const float3 o = ::offset_ray_origin(make_float3(p.x, p.y, p.z), make_float3(n.x, n.y, n.z),
-                                         make_float3(mag.x, mag.y, mag.z));
-    return glm::vec3(o.x, o.y, o.z);
+inline float3 to_f3(glm::vec3 v) { return make_float3(v.x, v.y, v.z); }
+inline glm::vec3 to_glm(float3 v) { return glm::vec3(v.x, v.y, v.z); }
+
+// The origin of a ray leaving p (error bound err) on the side of the unit normal n.
+inline glm::vec3 offset_origin(glm::vec3 p, glm::vec3 n, glm::vec3 err) {
+    return to_glm(::offset_ray_origin(to_f3(p), to_f3(n), to_f3(err)));
 }
 
-// ---- the magnitude a hit point was computed from, per kind (kernels/stages/surface.h) ------
+// ---- the hit point's error bound, per kind (kernels/stages/surface.h calls the same) ---------
 
-inline float max_component(glm::vec3 v) { return std::fmax(v.x, std::fmax(v.y, v.z)); }
-
-// A sphere's point is re-projected from its centre: |c| + r (4 ULPs; its test rejects roots near 0).
-inline glm::vec3 sphere_offset_mag(glm::vec3 centre, float radius) { return glm::abs(centre) + glm::vec3(radius); }
-
-// A triangle's point comes from its barycentrics: 4x its vertices' largest coordinate (16 ULPs) in
-// every direction.
-inline glm::vec3 triangle_offset_mag(glm::vec3 p0, glm::vec3 p1, glm::vec3 p2) {
-    const glm::vec3 m = glm::max(glm::abs(p0), glm::max(glm::abs(p1), glm::abs(p2)));
-    return glm::vec3(4.0f * max_component(m));
+inline glm::vec3 sphere_point_error(glm::vec3 p, glm::vec3 n, float radius) {
+    return to_glm(::sphere_point_error(to_f3(p), to_f3(n), radius));
 }
-
-// A cone's: 4x (its base's largest coordinate + its length + its larger radius).
-inline glm::vec3 cone_offset_mag(glm::vec3 base, glm::vec3 apex, float base_radius, float apex_radius) {
-    return glm::vec3(4.0f * (max_component(glm::abs(base)) + glm::length(apex - base) + std::fmax(base_radius, apex_radius)));
+inline glm::vec3 triangle_point_error(glm::vec3 p0, glm::vec3 p1, glm::vec3 p2) {
+    return to_glm(::triangle_point_error(to_f3(p0), to_f3(p1), to_f3(p2)));
 }
-
-// A plane's point is projected onto it: 2x the point's largest coordinate (8 ULPs).
-inline glm::vec3 plane_offset_mag(glm::vec3 p) { return glm::vec3(2.0f * max_component(glm::abs(p))); }
+inline glm::vec3 cone_point_error(glm::vec3 base, glm::vec3 apex, float base_radius, float apex_radius) {
+    return to_glm(::cone_point_error(to_f3(base), to_f3(apex), base_radius, apex_radius));
+}
+inline glm::vec3 plane_point_error(glm::vec3 p) { return to_glm(::plane_point_error(to_f3(p))); }
 
 // Shadow rays stop this fraction short of the light (LUZ_SHADOW_END of kernels/stages/shade.h,
 // another OpenCL-only header).

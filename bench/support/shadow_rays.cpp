@@ -30,13 +30,13 @@ ShadowRaySet shadow_rays(const ref::Renderer<double>& ref, const std::vector<Luz
     std::vector<ref::LightPoint<double>> lights;
     for (const Light& l : scene.lights)
         for (const auto& p : ref::sample_light<double>(l)) lights.push_back(p);
-    // Per triangle (flattened), the magnitude its hit points' offset is taken from, as the
-    // kernels take it from the float vertices they were uploaded as.
-    std::vector<glm::vec3> triangle_mag;
+    // Per triangle (flattened), its hit points' error bound, as the kernels take it from the
+    // float vertices they were uploaded as.
+    std::vector<glm::vec3> triangle_err;
     for (const Mesh& mesh : scene.meshes)
         for (const glm::ivec3& t : mesh.triangles) {
             const auto vertex = [&](int k) { return glm::vec3(mesh.positions[static_cast<std::size_t>(t[k])]); };
-            triangle_mag.push_back(triangle_offset_mag(vertex(0), vertex(1), vertex(2)));
+            triangle_err.push_back(triangle_point_error(vertex(0), vertex(1), vertex(2)));
         }
     ShadowRaySet set;
     for (std::size_t i = 0; i < hits.size(); ++i) {
@@ -50,21 +50,21 @@ ShadowRaySet shadow_rays(const ref::Renderer<double>& ref, const std::vector<Luz
         // The origin in float, off the surface by the float rule (the reference's own offsets are
         // ~1e-14 relative: in float they would round back onto the surface).
         const glm::vec3 p(h.point), ng(side * h.geometric_normal);
-        glm::vec3 mag;
+        glm::vec3 err;
         switch (h.kind) {
         case ref::Kind::Sphere: {
             const Sphere& s = scene.spheres[static_cast<std::size_t>(h.index)];
-            mag = sphere_offset_mag(glm::vec3(s.centre), static_cast<float>(s.radius));
+            err = sphere_point_error(p, glm::vec3(h.geometric_normal), static_cast<float>(s.radius));
             break;
         }
-        case ref::Kind::Triangle: mag = triangle_mag[static_cast<std::size_t>(h.index)]; break;
+        case ref::Kind::Triangle: err = triangle_err[static_cast<std::size_t>(h.index)]; break;
         case ref::Kind::Cone: {
             const Cone& c = scene.cones[static_cast<std::size_t>(h.index)];
-            mag = cone_offset_mag(glm::vec3(c.base), glm::vec3(c.apex), static_cast<float>(c.base_radius),
-                                  static_cast<float>(c.apex_radius));
+            err = cone_point_error(glm::vec3(c.base), glm::vec3(c.apex), static_cast<float>(c.base_radius),
+                                   static_cast<float>(c.apex_radius));
             break;
         }
-        case ref::Kind::Plane: mag = plane_offset_mag(p); break;
+        case ref::Kind::Plane: err = plane_point_error(p); break;
         }
         for (const auto& light : lights) {
             glm::dvec3 l = light.position;
@@ -76,7 +76,7 @@ ShadowRaySet shadow_rays(const ref::Renderer<double>& ref, const std::vector<Luz
                 l = to / d;
             }
             if (!(glm::dot(n, l) > 0)) continue;
-            const glm::vec3 o = offset_origin(p, glm::dot(l, h.geometric_normal * side) >= 0.0 ? ng : -ng, mag);
+            const glm::vec3 o = offset_origin(p, glm::dot(l, h.geometric_normal * side) >= 0.0 ? ng : -ng, err);
             const glm::vec3 lf(l);
             const float tmax = light.at_infinity ? std::numeric_limits<float>::infinity()
                                                  : glm::length(glm::vec3(light.position) - o) * kShadowEnd;

@@ -41,8 +41,39 @@ DeviceProgram with_kernels(DeviceProgram p, const KernelConfig& cfg) {
 
 }  // namespace
 
+namespace {
+
+// What float and double cannot hold (scene/features.h), said with the object's name: never
+// silently wrong.
+std::vector<std::string> precision_warnings(const SceneFeatures& f, const KernelConfig& cfg, const std::string& device) {
+    std::vector<std::string> w;
+    if (!f.sphere_fp64 || cfg.double_precision) return w;
+    if (!cfg.fp64)
+        w.push_back(f.precision_object + " needs more precision than float holds, and " + device +
+                    " lacks cl_khr_fp64: its surface, shadows and contacts may be misplaced (docs/error-bounds.md)");
+    else if (f.beyond_double)
+        w.push_back(f.precision_object + " needs more precision than even double holds: its surface may be misplaced");
+    return w;
+}
+
+DeviceProgram build_program_for_scene(const Context& ctx, const SceneFeatures& features, int ray_stack, int bvh_stack,
+                                      const KernelConfig& config, const CacheOptions& cache, const ColdStart& cold);
+
+}  // namespace
+
 DeviceProgram build_device_program(const Context& ctx, const SceneFeatures& features, int ray_stack, int bvh_stack,
                                    const KernelConfig& config, const CacheOptions& cache, const ColdStart& cold) {
+    DeviceProgram p = build_program_for_scene(ctx, features, ray_stack, bvh_stack, config, cache, cold);
+    KernelConfig cfg = config;
+    cfg.fp64 = ctx.device_info().fp64;
+    for (std::string& w : precision_warnings(features, cfg, ctx.device_info().name)) p.build.warnings.push_back(std::move(w));
+    return p;
+}
+
+namespace {
+
+DeviceProgram build_program_for_scene(const Context& ctx, const SceneFeatures& features, int ray_stack, int bvh_stack,
+                                      const KernelConfig& config, const CacheOptions& cache, const ColdStart& cold) {
     KernelConfig cfg = config;
     cfg.fp64 = ctx.device_info().fp64;
     cfg.packets = packets_for(cfg, ctx.device_info().type);
@@ -54,7 +85,8 @@ DeviceProgram build_device_program(const Context& ctx, const SceneFeatures& feat
     const OnCacheMiss build{true, cold.before_build};
 
     const bool may_stand_in = cold.universal_fallback && cache.enabled && cfg.specialise && !cfg.universal &&
-                              universal_kernel_can_replace(cfg) && universal_kernel_fits(ray_stack, bvh_stack);
+                              universal_kernel_can_replace(cfg) && universal_kernel_fits(ray_stack, bvh_stack) &&
+                              !(features.sphere_fp64 && cfg.fp64);  // the universal kernel's spheres are float
     if (!may_stand_in) return with_kernels(program_for(ctx, source, features, ray_stack, bvh_stack, cfg, cache, build), cfg);
 
     const OnCacheMiss lookup_only{false, {}};
@@ -82,6 +114,8 @@ DeviceProgram build_device_program(const Context& ctx, const SceneFeatures& feat
     const KernelConfig made = p.kind == ProgramKind::Universal ? universal : cfg;
     return with_kernels(std::move(p), made);
 }
+
+}  // namespace
 
 cl_kernel DeviceProgram::get(KernelId id) const {
     const cl_kernel k = kernels[static_cast<std::size_t>(id)].get();

@@ -1,6 +1,8 @@
 #include "features.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace luz {
@@ -40,6 +42,84 @@ RayWeights secondary_rays(const Material& m) {
         break;
     }
     return w;
+}
+
+double max_abs3(const dvec3& v) { return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}); }
+
+// Higham's γ(n) at unit roundoff u.
+double gamma_u(int n, double u) { return n * u / (1 - n * u); }
+
+// The smallest features of the scene: the length whose 1e-3 a sphere's hit point must be placed
+// within (features.h). Infinity when there is none. Per sphere, the smallest other than itself.
+struct SmallestFeatures {
+    double shapes = std::numeric_limits<double>::infinity();  // cones and triangles
+    double radius[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};  // the two smallest
+    std::size_t smallest_sphere = 0;
+
+    explicit SmallestFeatures(const Scene& scene) {
+        for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
+            const double r = scene.spheres[i].radius;
+            if (r < radius[0]) {
+                radius[1] = radius[0];
+                radius[0] = r;
+                smallest_sphere = i;
+            } else if (r < radius[1]) {
+                radius[1] = r;
+            }
+        }
+        for (const Cone& c : scene.cones)
+            shapes = std::min(shapes, std::max({glm::length(c.apex - c.base), c.base_radius, c.apex_radius}));
+        for (const Mesh& m : scene.meshes)
+            for (const glm::ivec3& t : m.triangles) {
+                const dvec3& a = m.positions[static_cast<std::size_t>(t.x)];
+                const dvec3& b = m.positions[static_cast<std::size_t>(t.y)];
+                const dvec3& c = m.positions[static_cast<std::size_t>(t.z)];
+                shapes = std::min(shapes, std::max({glm::length(b - a), glm::length(c - b), glm::length(a - c)}));
+            }
+    }
+    double other_than(std::size_t sphere) const { return std::min(shapes, radius[sphere == smallest_sphere ? 1 : 0]); }
+};
+
+// Whether the spheres need more than float holds: a sphere's float hit point is off by up to
+// about γ(12)·(|c| + r) per coordinate (kernels/geom/offset.h, sphere_point_error, with the
+// test's own rounding), which a radius of 1e6 under a unit scene makes 0.7 units.
+//
+// Or the sphere test's squares overflow float: |o − c|² and r² for any ray the scene can cast
+// (from the eye, a light, or another sphere), over FLT_MAX / 16 (a radius of 2.5e19 at 3e19:
+// Inf − Inf, the sphere missed everywhere). Double holds them.
+void analyse_precision(const Scene& scene, SceneFeatures& f) {
+    double extent = max_abs3(scene.camera.eye);
+    for (const Light& l : scene.lights) extent = std::max(extent, max_abs3(l.position));
+    for (const Sphere& s : scene.spheres) extent = std::max(extent, max_abs3(s.centre) + s.radius);
+    const double square_limit = double(std::numeric_limits<float>::max()) / 16;
+    // The sphere to name: one beyond double first, then one whose squares overflow, then the
+    // largest need.
+    const SmallestFeatures smallest(scene);
+    double worst = -1;
+    for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
+        const Sphere& s = scene.spheres[i];
+        const double magnitude = max_abs3(s.centre) + s.radius;
+        const double reach = magnitude + extent;
+        const bool overflows = 3 * reach * reach > square_limit;
+        // Alone in the scene, a sphere is its own smallest feature.
+        const double feature = std::min(smallest.other_than(i), s.radius);
+        const double need = magnitude / feature;  // float's error is γ(12)·need of the feature
+        const bool imprecise = gamma_u(12, 0x1p-24) * need > kPrecisionShare;
+        if (!overflows && !imprecise) continue;
+        f.sphere_fp64 = true;
+        const bool beyond = gamma_u(12, 0x1p-53) * need > kPrecisionShare;
+        f.beyond_double = f.beyond_double || beyond;
+        const double score = beyond ? 2e300 : overflows ? 1e300 : need;  // need < 1e300 (float-range scenes)
+        if (score <= worst) continue;
+        worst = score;
+        std::ostringstream o;
+        o.precision(3);
+        o << scene.source << ": sphere " << i << " (centre (" << s.centre.x << ", " << s.centre.y << ", " << s.centre.z
+          << "), radius " << s.radius << ": ";
+        if (overflows && !beyond) o << "the sphere test's squares, up to " << 3 * reach * reach << ", overflow float)";
+        else o << "|c| + r is " << need << " times the scene's smallest feature, " << feature << ")";
+        f.precision_object = o.str();
+    }
 }
 
 }  // namespace
@@ -116,6 +196,7 @@ SceneFeatures analyse_features(const Scene& scene) {
     // ray even when no material has kr > 0.
     if (f.refraction) f.reflection = true;
     f.cutoff = scene.cutoff > 0.0 && f.max_branching > 0;
+    analyse_precision(scene, f);
     if (f.max_branching <= 1) f.ray_stack_depth = 1;
     else f.ray_stack_depth = 1 + (scene.max_depth - 1) * (f.max_branching - 1);
     return f;
@@ -149,6 +230,11 @@ std::vector<std::string> SceneFeatures::describe() const {
     const char* sampling_name = sampling == PixelSampling::Centre       ? "centre"
                                 : sampling == PixelSampling::SpdCorners ? "spd-corners"
                                                                         : "stratified";
+    s << "precision: spheres in "
+      << (sphere_fp64 ? (beyond_double ? "double, and beyond what double holds: " : "double where the device has fp64: ") + precision_object
+                      : std::string("float"));
+    out.push_back(s.str());
+    s.str("");
     s << "ray tree: depth " << max_depth << ", branching " << max_branching << ", stack "
       << ray_stack_depth << "; sampling " << sampling_name;
     out.push_back(s.str());

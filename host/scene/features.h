@@ -30,6 +30,13 @@ struct SceneFeatures {
     bool image_textures = false, checker_textures = false;
     bool spd_combine = false;           // some material uses the SPD's additive weights
 
+    // precision (docs/error-bounds.md): some sphere's float hit point would be off by more than
+    // kPrecisionShare of the scene's smallest feature, so its kernels test and re-project
+    // spheres in double (LUZ_SPHERE_FP64, on devices with cl_khr_fp64)
+    bool sphere_fp64 = false;
+    std::string precision_object;   // "<source>: sphere 3 (radius 1e+06, ...)": the worst sphere
+    bool beyond_double = false;     // not even double places it within that share
+
     PixelSampling sampling = PixelSampling::Centre;
     int max_depth = 1;
     int max_branching = 0;    // secondary rays one hit can spawn (0, 1 or 2)
@@ -44,5 +51,10 @@ struct SceneFeatures {
 };
 
 SceneFeatures analyse_features(const Scene& scene);
+
+// The share of the scene's smallest feature (a sphere's radius, a cone's size, a triangle's
+// longest edge) that a sphere's hit point may be off by before its kernels need double: 1e-3
+// keeps a shadow's edge within a pixel of a 1000-pixel view of that feature.
+inline constexpr double kPrecisionShare = 1e-3;
 
 }  // namespace luz

@@ -1,5 +1,8 @@
 #include "verify/fragility.h"
 
+#include "geom/offset.h"  // kernels/: the kernels' error bounds per kind and their offset rule
+#include "scene/features.h"
+
 #include "materials.h"  // reference/: combination(), shadow_filter()
 #include "offset.h"     // reference/: where its shadow rays start and stop
 #include "shapes.h"     // reference/: vertex_error()
@@ -50,19 +53,8 @@ void across(const V3& d, V3& a, V3& b) {
     b = glm::cross(d, a);
 }
 
-// The kernels' spawned-ray offset (kernels/geom/offset.h): per coordinate 4 ulps of the
-// magnitude (an ulp is at most 2u of it), or 1e-34 where the magnitude is below 1e-30; the
-// magnitude is the primitive's scaled per kind (kernel_magnitude_scale).
-double kernel_offset(const V3& p, double magnitude) {
-    double sum = 0;
-    for (int i = 0; i < 3; ++i) {
-        const double m = std::max(std::fabs(p[i]), magnitude);
-        const double o = m < 1e-30 ? 1e-34 : 8.0 * u * m;
-        sum += o * o;
-    }
-    return std::sqrt(sum);
-}
-
+float3 f3(const V3& v) { return make_float3(float(v.x), float(v.y), float(v.z)); }
+V3 v3(float3 v) { return V3(v.x, v.y, v.z); }
 
 // The kernels' camera direction against the reference's (test_stages.cpp derives and checks it).
 constexpr double kCameraAlpha = gamma(12);
@@ -82,22 +74,34 @@ struct FragilityProbe::Impl {
     Scene scene;
     ref::Renderer<double> ref;
     std::vector<ref::LightPoint<double>> lights;
-    // The magnitude kernels/stages/surface.h offsets a hit's spawned rays by (its `mag`, the
-    // largest of its components): a sphere's |c| + r, 4× a triangle's largest vertex coordinate,
-    // 4× a cone's size and position, 2× a plane point's largest coordinate.
-    double offset_magnitude(const RefHit& hit) const {
+    // The kernels' bound on this hit's point, from kernels/geom/offset.h itself (what
+    // kernels/stages/surface.h computes per kind, on the float scene): spheres computed in
+    // double where the scene's features ask for it (sphere_fp64) and in float otherwise.
+    V3 kernel_error(const RefHit& hit) const {
         const std::size_t i = static_cast<std::size_t>(hit.index);
         switch (hit.kind) {
-        case ref::Kind::Sphere: return max_abs(scene.spheres[i].centre) + scene.spheres[i].radius;
-        case ref::Kind::Triangle: return 4 * std::max({max_abs(tris[i].p[0]), max_abs(tris[i].p[1]), max_abs(tris[i].p[2])});
+        case ref::Kind::Sphere: {
+            const float r = float(scene.spheres[i].radius);
+            const float3 p = f3(hit.point), n = f3(hit.geometric_normal);
+            return v3(sphere_fp64 ? ::sphere_fp64_point_error(p, n, r) : ::sphere_point_error(p, n, r));
+        }
+        case ref::Kind::Triangle: return v3(::triangle_point_error(f3(tris[i].p[0]), f3(tris[i].p[1]), f3(tris[i].p[2])));
         case ref::Kind::Cone: {
             const Cone& c = scene.cones[i];
-            return 4 * (max_abs(c.base) + glm::length(c.apex - c.base) + std::max(c.base_radius, c.apex_radius));
+            return v3(::cone_point_error(f3(c.base), f3(c.apex), float(c.base_radius), float(c.apex_radius)));
         }
-        case ref::Kind::Plane: return 2 * max_abs(hit.point);
+        case ref::Kind::Plane: return v3(::plane_point_error(f3(hit.point)));
         }
-        return max_abs(hit.point);
+        return V3(gamma(8) * max_abs(hit.point));
     }
+    // How far the kernels' spawned origin at p lies from it (geom/offset.h: the error box
+    // projected onto the normal, then one more ulp per coordinate).
+    double kernel_offset(const RefHit& hit, const V3& p) const {
+        const V3 e = kernel_error(hit), n = hit.geometric_normal;
+        const double d = offset_distance<double>(n.x, n.y, n.z, e.x, e.y, e.z);
+        return d + std::sqrt(3.0) * 2 * u * (max_abs(p) + d);
+    }
+    bool sphere_fp64 = false;
 
     struct Tri {
         V3 p[3];
@@ -112,6 +116,7 @@ struct FragilityProbe::Impl {
     ProbeOptions options;
 
     Impl(const Scene& s, ProbeOptions o) : scene(s), ref(s), options(o) {
+        sphere_fp64 = o.kernel_sphere_fp64 && analyse_features(s).sphere_fp64;
         for (const Light& l : s.lights)
             for (const auto& p : ref::sample_light<double>(l)) lights.push_back(p);
         for (const Mesh& m : s.meshes)
@@ -284,7 +289,7 @@ struct FragilityProbe::Impl {
                 }
                 if (!(ndotl > 0)) continue;
                 const double eps_t = eps_point + gamma(2) * (mag + (lp.at_infinity ? 0.0 : max_abs(lp.position)));
-                const double lift = options.explain_kernel_offset ? kernel_offset(p, offset_magnitude(hit)) : necessary_offset(mag);
+                const double lift = options.explain_kernel_offset ? kernel_offset(hit, p) : necessary_offset(mag);
                 const Verdict v = shadow(p, error, hit.geometric_normal, lp, eps_t, lift, px, py, depth);
                 if (v.fragile()) return v;
             }
@@ -405,7 +410,7 @@ struct FragilityProbe::Impl {
             }
             cos_r = std::sqrt(std::max(k, 0.0));
         }
-        const double eps_child = eps_p + (options.explain_kernel_offset ? kernel_offset(hit.point, offset_magnitude(hit)) : necessary_offset(hit_magnitude));
+        const double eps_child = eps_p + (options.explain_kernel_offset ? kernel_offset(hit, hit.point) : necessary_offset(hit_magnitude));
         auto follow = [&](const std::optional<ref::SecondaryRay<double>>& child, double alpha_child) -> Verdict {
             if (!child) return {};
             const Color acc = weight * child->weight;

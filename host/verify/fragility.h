@@ -58,13 +58,17 @@ struct Verdict {
 };
 
 struct ProbeOptions {
-    // The kernels' spawned rays start up to their offset off the surface (4 ulps of a magnitude
-    // scaled per kind, kernels/stages/surface.h), the reference's a few ulps: by default a ray whose answer changes
+    // The kernels' spawned rays start up to their offset off the surface (their error bound per
+    // kind, kernels/geom/offset.h), the reference's a few ulps: by default a ray whose answer changes
     // for an origin lifted that far is fragile. The self-intersection tests turn this off: then
     // only the lift that float precision forces is excused — the bound on the hit point's own
     // rounding, γ(8) of its magnitude, what pbrt-v4 offsets by — and what the kernels' larger
     // offset changes beyond it counts as acne or a leak.
     bool explain_kernel_offset = true;
+    // The kernels compute spheres in double where the scene's features ask for it
+    // (LUZ_SPHERE_FP64: a device with cl_khr_fp64, such as PoCL's CPU device); false: the float
+    // kernels' bounds, as on a device without fp64.
+    bool kernel_sphere_fp64 = true;
 };
 
 class FragilityProbe {

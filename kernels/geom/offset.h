@@ -1,63 +1,121 @@
-// Spawned-ray origins: the integer-ULP offset of Wächter and Binder, "A Fast and Robust Method
-// for Avoiding Self-Intersection" (Ray Tracing Gems, ch. 6): the hit point moves off the
-// surface along the normal by a number of ULPs (near zero, where ULPs vanish, by a small fixed
-// distance), which covers the hit point's rounding error at every scale without a
-// scene-dependent epsilon.
+// Spawned-ray origins from error bounds carried with each hit: the one rule of the kernels, the
+// reference (reference/offset.h), the fragility probe (host/verify/fragility.cpp) and the
+// benchmarks' tracers (bench/support/float_offset.h, bench/embree/embree_world.h). Compiles as
+// OpenCL C and as C++ (docs/error-bounds.md).
 //
-// One refinement: the ULPs are those of the *magnitude the hit point was computed from*, not
-// of the point itself. A sphere of radius 1e4 centred at x = 3000 has points with x ≈ 0 whose
-// error is that of 3000 + 1e4·n.x, far above ULP(x); pbrt-v4's error bounds make the same
-// observation (the error is relative to the operands). Callers pass `mag` >= |p| per component
-// (for a sphere |centre| + radius, for a triangle its largest vertex coordinates); with
-// mag = |p| this is exactly Wächter and Binder's method.
+// The method is pbrt-v4's (src/pbrt/interaction.h and ray.h, OffsetRayOrigin; §6.8.6 of the
+// book): every hit point carries a conservative bound on its rounding error per coordinate,
+// from the shape's own error analysis (below, one function per kind). The origin of a new ray
+// moves along the geometric normal, to the side the ray leaves on, by the projection of that
+// error box onto the normal, d = Σ|n_k|·err_k; each coordinate then moves one more ulp away,
+// so that the push survives its own rounding. The distance scales with the magnitudes that
+// entered the point, not with the scene: there is no epsilon.
 //
-// The side is that of the new ray's direction (as pbrt does): a mirror ray off an interpolated
-// normal can point below the geometric surface, and then it must start below it.
+// This replaces Wächter and Binder's integer-ULP offset (Ray Tracing Gems ch. 6), which took
+// 4 ulps of |c| + r for a sphere: half a unit on a ground sphere of radius 1e6 under a unit
+// scene (issue 13), where the re-projected point's own error near the camera is about γ(2)|p|.
 #pragma once
 
 #include "geom/vec.h"
 
-// Wächter and Binder use 256 ULPs for hit points computed as o + t·d. Luz computes them from
-// the primitive (a sphere's point re-projected, a triangle's from its barycentrics), whose error
-// is a few ULPs of the magnitude (pbrt-v4 bounds it by γ7). Four ULPs suffice where the
-// intersection test itself rejects roots within its error of 0 (spheres, geom/sphere4.h); the
-// other shapes scale their magnitude up (stages/surface.h: triangles and cones 16 ULPs, planes 8),
-// since a ray leaving them at a grazing angle re-tests them with a larger error. Larger offsets
-// cost accuracy: 16 ULPs at a translation of 1e5 were 0.125 world units for spheres, light
-// leaking under them (tests/hard); 256 cost 4 dB of PSNR against the reference on SPD balls.
-#define LUZ_OFFSET_INT_SCALE 4.0f
-// Wächter and Binder switch to a fixed offset below 1/32, where a point's own ULPs vanish. Here
-// the ULPs are those of the primitive's magnitude, which vanishes only for a microscopic object
-// at the origin; a fixed 2^-16 below 1/32 was 15 % of the size of a scene built at scale 1e-4
-// (acne and leaks, tests/hard). So the fixed offset is kept for (near-)denormal magnitudes.
-#define LUZ_OFFSET_ORIGIN 1e-30f
-#define LUZ_OFFSET_FLOAT_SCALE 1e-34f
+// ---- the rule, on scalars (C++: any floating type, for the reference's double and float) ----
 
-LUZ_INLINE real offset_component(real p, real n, real mag) {
-    const real m = fmax(fabs(p), mag);
-    if (m < LUZ_OFFSET_ORIGIN) return p + LUZ_OFFSET_FLOAT_SCALE * n;
-    const real ulp = as_real(as_real_bits(m) + 1) - m;
-    return p + n * (LUZ_OFFSET_INT_SCALE * ulp);
+#ifdef __OPENCL_VERSION__
+typedef real luz_scalar;
+#define LUZ_SCALAR_FN LUZ_INLINE
+#define LUZ_NEXT_UP(x) nextafter((x), (luz_scalar)INFINITY)
+#define LUZ_NEXT_DOWN(x) nextafter((x), -(luz_scalar)INFINITY)
+#else
+#include <cmath>
+#include <limits>
+#define LUZ_SCALAR_FN template <class luz_scalar> inline
+#define LUZ_NEXT_UP(x) std::nextafter((x), std::numeric_limits<luz_scalar>::infinity())
+#define LUZ_NEXT_DOWN(x) std::nextafter((x), -std::numeric_limits<luz_scalar>::infinity())
+#endif
+
+// How far the origin moves along the unit normal n: the error box projected onto n.
+LUZ_SCALAR_FN luz_scalar offset_distance(luz_scalar nx, luz_scalar ny, luz_scalar nz, luz_scalar ex, luz_scalar ey,
+                                         luz_scalar ez) {
+    return (nx < 0 ? -nx : nx) * ex + (ny < 0 ? -ny : ny) * ey + (nz < 0 ? -nz : nz) * ez;
 }
 
-LUZ_INLINE real3 offset_ray_origin(real3 p, real3 n, real3 mag) {
-    return make_real3(offset_component(p.x, n.x, mag.x), offset_component(p.y, n.y, mag.y),
-                       offset_component(p.z, n.z, mag.z));
+// One coordinate of the new origin: p pushed by `push`, then one ulp further the same way
+// (pbrt-v4's NextFloatUp/NextFloatDown), so that rounding p + push cannot undo the push.
+LUZ_SCALAR_FN luz_scalar offset_coordinate(luz_scalar p, luz_scalar push) {
+    const luz_scalar o = p + push;
+    return push > 0 ? LUZ_NEXT_UP(o) : push < 0 ? LUZ_NEXT_DOWN(o) : o;
+}
+
+// ---- the kernels' error bounds, per kind (float; used by stages/surface.h and, compiled as
+// C++, by the probe, the benchmarks and the tests, so none of them restates a rule) ----------
+
+// A sphere's hit re-projected onto it (stages/surface.h, as pbrt-v4's Sphere::Intersect does):
+// n = normalize(o + t·d − c), p = c + r·n. Whatever error o + t·d had only moves the point along
+// the surface; what remains is that of n (the dot product γ(3), sqrt 3 ulps, the division 2.5,
+// the product 1: within γ(9) of each component, OpenCL's accuracy limits), of r·n (u) and of the
+// sum c + r·n (u of |p|): γ(10)·r·|n_k| + γ(2)·|p_k| per coordinate, pbrt-v4's γ(5)|p| in object
+// space plus its translation's γ(3), here derived for the kernels' operations. The sphere test
+// itself rejects roots within its error of t = 0 (geom/sphere4.h), so the origin needs only to
+// be on the right side of the surface, not beyond the test's own rounding.
+LUZ_INLINE real3 sphere_point_error(real3 p, real3 n, real radius) {
+    return fabs(n) * (radius * LUZ_GAMMA(10)) + fabs(p) * LUZ_GAMMA(2);
+}
+
+// The same point computed in double (LUZ_SPHERE_FP64, geom/sphere_fp64.h) and rounded to float
+// once: u·|p_k| for the rounding, plus the double computation's γ(10)·r·|n_k| + γ(2)·|p_k| at
+// u = 2^-53 (written with float's γ scaled by 2^-29: representable, and larger than the exact
+// value, so still a bound).
+LUZ_INLINE real3 sphere_fp64_point_error(real3 p, real3 n, real radius) {
+    return fabs(p) * LUZ_GAMMA(1) + (fabs(n) * (radius * LUZ_GAMMA(10)) + fabs(p) * LUZ_GAMMA(2)) * 0x1p-29f;
+}
+
+// Triangles, cones and planes keep the sizes they were offset by since 0090a46 (16 ulps of the
+// triangle's largest vertex coordinate, and so on), written as roundings of that magnitude in
+// every direction: their tests keep no t-error margin, so a ray leaving at a grazing angle
+// re-tests them with an error relative to every coordinate (the shear mixes them). A point's own
+// error is smaller (pbrt-v4: γ(7) of Σ|b_i·p_i|); using it needs pbrt's conservative-t check
+// (IntersectTriangle's deltaT) in the triangle test first (docs/error-bounds.md).
+// Triangle: 16 roundings of its vertices' largest coordinate.
+LUZ_INLINE real3 triangle_point_error(real3 p0, real3 p1, real3 p2) {
+    const real3 m3 = fmax(fabs(p0), fmax(fabs(p1), fabs(p2)));
+    return make_real3_s(LUZ_GAMMA(16) * fmax(m3.x, fmax(m3.y, m3.z)));
+}
+
+// Cone (projected back onto its surface): 16 of its base's largest coordinate, length and larger radius.
+LUZ_INLINE real3 cone_point_error(real3 base, real3 apex, real base_radius, real apex_radius) {
+    const real3 b = fabs(base);
+    return make_real3_s(LUZ_GAMMA(16) * (fmax(b.x, fmax(b.y, b.z)) + length3(apex - base) + fmax(base_radius, apex_radius)));
+}
+
+// Plane (o + t·d projected onto it: the error of <n, p> − w): 8 of the point's largest coordinate.
+LUZ_INLINE real3 plane_point_error(real3 p) {
+    const real3 a = fabs(p);
+    return make_real3_s(LUZ_GAMMA(8) * fmax(a.x, fmax(a.y, a.z)));
+}
+
+// ---- the rule on the kernels' vectors ----------------------------------------------------------
+
+// The origin of a ray leaving p (error err) on the side of the unit normal n.
+LUZ_INLINE real3 offset_ray_origin(real3 p, real3 n, real3 err) {
+    const real d = offset_distance(n.x, n.y, n.z, err.x, err.y, err.z);
+    return make_real3(offset_coordinate(p.x, d * n.x), offset_coordinate(p.y, d * n.y), offset_coordinate(p.z, d * n.z));
 }
 
 // The offset the stages use: the robust one above, or, when the host defines LUZ_FIXED_OFFSET
 // (the speed-against-error report compares them), a fixed distance along the normal — the
 // classic epsilon that this method replaces.
-LUZ_INLINE real3 surface_offset(real3 p, real3 n, real3 mag) {
+LUZ_INLINE real3 surface_offset(real3 p, real3 n, real3 err) {
 #ifdef LUZ_FIXED_OFFSET
-    (void)mag;
+    (void)err;
     return p + n * (real)(LUZ_FIXED_OFFSET);
 #else
-    return offset_ray_origin(p, n, mag);
+    return offset_ray_origin(p, n, err);
 #endif
 }
 
-// The origin of a ray leaving p in direction dir: offset to the side of ng that dir points to.
-LUZ_INLINE real3 spawn_origin(real3 p, real3 ng, real3 mag, real3 dir) {
-    return surface_offset(p, dot3(dir, ng) >= 0.0f ? ng : -ng, mag);
+// The origin of a ray leaving p in direction dir: offset to the side of ng that dir points to
+// (as pbrt does: a mirror ray off an interpolated normal can point below the geometric surface,
+// and then it must start below it).
+LUZ_INLINE real3 spawn_origin(real3 p, real3 ng, real3 err, real3 dir) {
+    return surface_offset(p, dot3(dir, ng) >= 0.0f ? ng : -ng, err);
 }

@@ -211,6 +211,23 @@ LUZ_INLINE lanei packet_triangle(const PacketRays* r, real3 p0, real3 p1, real3 
 // the nearest root.
 LUZ_INLINE lanei packet_sphere(const PacketRays* p, real cx, real cy, real cz, real radius, lanef tmax, lanei active,
                                lanef* t_out) {
+#if LUZ_SPHERE_FP64 && !defined(LUZ_DOUBLE)
+    // Lane by lane in double, as sphere4_intersect does for these scenes (geom/sphere_fp64.h).
+    lanef t = (lanef)(0.0f);
+    lanei hit = (lanei)(0);
+    const PacketRays q = *p;
+    const lanef tm = tmax;
+    const int on = packet_bits(active);
+    for (int l = 0; l < LUZ_LANES; ++l) {
+        if (!(on & (1 << l))) continue;
+        const float3 o = make_float3(LUZ_LANE_OF(q.ox, l), LUZ_LANE_OF(q.oy, l), LUZ_LANE_OF(q.oz, l));
+        const float3 d = make_float3(LUZ_LANE_OF(q.dx, l), LUZ_LANE_OF(q.dy, l), LUZ_LANE_OF(q.dz, l));
+        if (sphere_root_fp64(cx, cy, cz, radius, o, d, LUZ_LANE_OF(q.tmin, l), LUZ_LANE_OF(tm, l), &LUZ_LANE_OF(t, l)))
+            LUZ_ILANE_OF(hit, l) = -1;
+    }
+    *t_out = t;
+    return hit;
+#else
     const lanef fx = p->ox - (lanef)(cx), fy = p->oy - (lanef)(cy), fz = p->oz - (lanef)(cz);
     const lanef b = (fx * p->dx + fy * p->dy) + fz * p->dz;
     const lanef k = b * p->inv_dd;
@@ -230,6 +247,7 @@ LUZ_INLINE lanei packet_sphere(const PacketRays* p, real cx, real cy, real cz, r
     const lanei far_ok = ok & (tf > lo) & (tf < tmax);
     *t_out = select(tf, tn, near_ok);
     return near_ok | far_ok;
+#endif
 }
 #endif
 

@@ -91,8 +91,8 @@ LUZ_INLINE void illuminate_packet(const SceneData* s, const Surface* sf, const R
         __global const LuzMaterial* m = &s->materials[sf[l].material];
         tex[l] = texture_colour(s, m, sf[l].uv);
         out[l] = R3(m->ka.xyz) * tex[l] * R3(s->g.ambient.xyz);
-        front[l] = surface_offset(sf[l].p, sf[l].ng, sf[l].mag);
-        back[l] = surface_offset(sf[l].p, -sf[l].ng, sf[l].mag);
+        front[l] = surface_offset(sf[l].p, sf[l].ng, sf[l].err);
+        back[l] = surface_offset(sf[l].p, -sf[l].ng, sf[l].err);
     }
     for (int li = 0; li < LUZ_LIGHTS(s); ++li) {
         __global const LuzLight* light = scene_light(s, li);

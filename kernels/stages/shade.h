@@ -50,7 +50,7 @@ LUZ_INLINE real3 shadow_transmission(const SceneData* s, real3 origin, real3 dir
         through *= R3(s->materials[sf.material].shadow_trans.xyz);
         if (!(max3(through) > 0.0f)) return make_real3_s(0.0f);
         // Continue behind the surface: past it along the ray, offset to its far side.
-        const real3 next = spawn_origin(sf.p, sf.ng, sf.mag, r.d);
+        const real3 next = spawn_origin(sf.p, sf.ng, sf.err, r.d);
         const real advanced = dot3(next - r.o, r.d);
         r.o = next;
         r.tmax -= advanced;
@@ -79,14 +79,14 @@ LUZ_INLINE real3 light_sample_point(__global const LuzLight* l, int i) {
 }
 
 // The seed's lighting model at point p with unit normal n (facing the viewer), unit view
-// direction v, geometric normal ng (facing the viewer) and magnitude mag (both for the shadow
-// rays' offset) and the texture colour.
-LUZ_INLINE real3 illuminate(const SceneData* s, __global const LuzMaterial* m, real3 p, real3 n, real3 ng, real3 mag,
+// direction v, geometric normal ng (facing the viewer) and the point's error bound err (both for
+// the shadow rays' offset, geom/offset.h) and the texture colour.
+LUZ_INLINE real3 illuminate(const SceneData* s, __global const LuzMaterial* m, real3 p, real3 n, real3 ng, real3 err,
                              real3 v, real3 tex, int px, int py, uint* shadow_rays) {
     real3 colour = R3(m->ka.xyz) * tex * R3(s->g.ambient.xyz);
     // Shadow rays start on the side of ng their light is on (with interpolated normals a lit
     // point can have its light behind the geometric surface).
-    const real3 front = surface_offset(p, ng, mag), back = surface_offset(p, -ng, mag);
+    const real3 front = surface_offset(p, ng, err), back = surface_offset(p, -ng, err);
     for (int li = 0; li < LUZ_LIGHTS(s); ++li) {
         __global const LuzLight* l = scene_light(s, li);
         for (int si = 0; si < l->samples; ++si) {
@@ -154,11 +154,11 @@ LUZ_INLINE real3 shade_local(const SceneData* s, const Surface* sf, const Ray* r
                 const real3 nk = R3(s->normals[sh->normal[k]].xyz) * side;
                 const real3 vk = safe_normalize3(r->o - p[k]);
                 const real2 uvk = sh->uv[0] >= 0 ? R2(s->uvs[sh->uv[k]]) : corner_uv[k];
-                colour += b[k] * illuminate(s, m, p[k], nk, sf->ng, sf->mag, vk, texture_colour(s, m, uvk), r->px, r->py, shadow_rays);
+                colour += b[k] * illuminate(s, m, p[k], nk, sf->ng, sf->err, vk, texture_colour(s, m, uvk), r->px, r->py, shadow_rays);
             }
             return colour;
         }
     }
 #endif
-    return illuminate(s, m, sf->p, sf->ns, sf->ng, sf->mag, -r->d, texture_colour(s, m, sf->uv), r->px, r->py, shadow_rays);
+    return illuminate(s, m, sf->p, sf->ns, sf->ng, sf->err, -r->d, texture_colour(s, m, sf->uv), r->px, r->py, shadow_rays);
 }

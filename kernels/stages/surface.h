@@ -3,6 +3,8 @@
 #pragma once
 
 #include "geom/cone.h"
+#include "geom/offset.h"
+#include "geom/sphere_fp64.h"
 #include "stages/features.h"
 #include "stages/ray.h"
 #include "stages/scene_data.h"
@@ -11,7 +13,7 @@ typedef struct Surface {
     real3 p;        // hit point
     real3 ng;       // geometric normal, unit, facing the incoming ray
     real3 ns;       // shading normal, unit, facing the incoming ray
-    real3 mag;      // the magnitude the spawned rays' offset is taken from (geom/offset.h)
+    real3 err;      // the bound on p's rounding error, per coordinate (geom/offset.h: spawned rays)
     real2 uv;       // texture coordinates
     int material;
     bool entering;   // the ray met the geometric normal's front side (refraction: entering)
@@ -35,9 +37,14 @@ LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const Hit* h) {
         const real3 c = sp.xyz;
         // Re-project the hit onto the sphere (pbrt does the same): o + t·d carries the error of t
         // times |d| plus that of o; the projection leaves only the error of the sphere itself.
+#if defined(__OPENCL_VERSION__) && LUZ_SPHERE_FP64 && !defined(LUZ_DOUBLE)
+        sf.p = sphere_point_fp64(sp, r->o, r->d, h->t, &n);  // in double: scenes float cannot place
+        sf.err = sphere_fp64_point_error(sf.p, n, sp.w);
+#else
         n = safe_normalize3(r->o + r->d * h->t - c);
         sf.p = c + n * sp.w;
-        sf.mag = fabs(c) + (real3)(sp.w);  // 4 ULPs: the sphere test also rejects roots at t ~ 0
+        sf.err = sphere_point_error(sf.p, n, sp.w);
+#endif
         ns = n;
         sf.material = s->sphere_material[sf.index];
 #if LUZ_HAS_TEXTURES
@@ -54,12 +61,9 @@ LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const Hit* h) {
         real3 p0, p1, p2;
         triangle_at(s, sf.index, &p0, &p1, &p2);
         sf.p = p0 * b0 + p1 * h->u + p2 * h->v;
-        // 16 ULPs of the vertices' largest coordinate, in every direction: a ray leaving the plane
-        // re-tests it with an error relative to all the coordinates (the shear mixes them; an
-        // axis-aligned pane at z = 0 has no z error of its own), and at a grazing angle far above
-        // the point's own (the triangle test keeps no t-error margin).
-        const real3 m3 = fmax(fabs(p0), fmax(fabs(p1), fabs(p2)));
-        sf.mag = (real3)(4 * fmax(m3.x, fmax(m3.y, m3.z)));
+        // Relative to the vertices' largest coordinate, in every direction (geom/offset.h: the
+        // triangle test keeps no t-error margin, so the re-test's error is what must be cleared).
+        sf.err = triangle_point_error(p0, p1, p2);
         n = safe_normalize3(cross3(p1 - p0, p2 - p0));
         ns = n;
         sf.material = sh->material;
@@ -91,8 +95,7 @@ LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const Hit* h) {
     case LUZ_KIND_CONE: {
         const real4 base = R4(s->cones[sf.index].base), apex = R4(s->cones[sf.index].apex);
         sf.p = cone_surface(base, apex, r->o + r->d * h->t, &n);
-        const real3 b = fabs(base.xyz);
-        sf.mag = (real3)(4 * (fmax(b.x, fmax(b.y, b.z)) + length3(apex.xyz - base.xyz) + fmax(base.w, apex.w)));
+        sf.err = cone_point_error(base.xyz, apex.xyz, base.w, apex.w);
         ns = n;
         sf.material = s->cone_material[sf.index];
         sf.uv = make_real2(0.0f, h->v);
@@ -105,9 +108,7 @@ LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const Hit* h) {
         n = R3(pl->normal.xyz);
         const real3 p = r->o + r->d * h->t;
         sf.p = p - n * (dot3(n, p) - pl->normal.w);  // onto the plane
-        // The projection leaves the error of <n, p> − w: 8 ULPs of p's largest coordinate.
-        const real3 ap = fabs(sf.p);
-        sf.mag = (real3)(2 * fmax(ap.x, fmax(ap.y, ap.z)));
+        sf.err = plane_point_error(sf.p);  // the projection leaves the error of <n, p> − w
         ns = n;
         sf.material = pl->material;
 #if LUZ_HAS_TEXTURES
@@ -118,7 +119,7 @@ LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const Hit* h) {
 #endif
     default:
         sf.p = r->o + r->d * h->t;
-        sf.mag = fabs(r->o) + fabs(sf.p);
+        sf.err = (fabs(r->o) + fabs(sf.p)) * LUZ_GAMMA(8);
         ns = n;
         sf.material = 0;
         break;

@@ -50,7 +50,7 @@ LUZ_INLINE void spawn_children(const SceneData* s, const Ray* r, const Surface* 
 #endif
         const real3 w = weight * R3(m->w_trans.xyz);
         if (transmitted && worth_tracing(s, w) && sp < LUZ_RAY_STACK) {
-            stack[sp].o = spawn_origin(sf->p, sf->ng, sf->mag, dir);
+            stack[sp].o = spawn_origin(sf->p, sf->ng, sf->err, dir);
             stack[sp].d = dir;
             stack[sp].weight = w;
             stack[sp].depth = depth + 1;
@@ -64,7 +64,7 @@ LUZ_INLINE void spawn_children(const SceneData* s, const Ray* r, const Surface* 
         const real3 w = weight * mirror_weight;
         if (worth_tracing(s, w) && sp < LUZ_RAY_STACK) {  // the host sizes the stack: never false
             const real3 dir = safe_normalize3(reflect_direction(r->d, sf->ns));
-            stack[sp].o = spawn_origin(sf->p, sf->ng, sf->mag, dir);
+            stack[sp].o = spawn_origin(sf->p, sf->ng, sf->err, dir);
             stack[sp].d = dir;
             stack[sp].weight = w;
             stack[sp].depth = depth + 1;

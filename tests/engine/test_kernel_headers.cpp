@@ -242,7 +242,7 @@ TEST(KernelTriangle4, LanesAreIndependentAndCountMasks) {
 TEST(KernelTriangle4, ARayLeavingItsOwnTriangleNeverHitsIt) {
     // Origins on large triangles far from the origin (points from barycentrics, as the kernels
     // compute them), offset as the kernels offset them (spawn_origin with the triangle's
-    // magnitude), directions into the half space they leave to, grazing ones included: no re-hit.
+    // error bound), directions into the half space they leave to, grazing ones included: no re-hit.
     std::mt19937 rng(23);
     std::uniform_real_distribution<float> u(0.0f, 1.0f), big(-1e4f, 1e4f);
     std::normal_distribution<float> g;
@@ -256,10 +256,9 @@ TEST(KernelTriangle4, ARayLeavingItsOwnTriangleNeverHitsIt) {
         const float3 p = p0 * (1 - b1 - b2) + p1 * b1 + p2 * b2;
         const float3 n = normalize(cross3(p1 - p0, p2 - p0));
         float3 d = normalize(make_float3(g(rng), g(rng), g(rng)));
-        const float3 m3 = fmax(fabs(p0), fmax(fabs(p1), fabs(p2)));
-        const float3 mag = make_float3_s(4.0f * fmax(m3.x, fmax(m3.y, m3.z)));  // as stages/surface.h
+        const float3 err = triangle_point_error(p0, p1, p2);  // as stages/surface.h
         float t, c1, c2;
-        if (triangle_intersect(spawn_origin(p, n, mag, d), d, p0, p1, p2, 0.0f, INFINITY, &t, &c1, &c2)) ++rehits;
+        if (triangle_intersect(spawn_origin(p, n, err, d), d, p0, p1, p2, 0.0f, INFINITY, &t, &c1, &c2)) ++rehits;
     }
     EXPECT_EQ(rehits, 0);
 }
@@ -315,7 +314,7 @@ TEST(KernelCone, RootsNearAPointedApexAreRefined) {
 class KernelOffset : public ::testing::TestWithParam<double> {};
 
 TEST_P(KernelOffset, ReflectedRaysNeverReHitTheirSphere) {
-    // Hit points computed in float on a sphere of the given scale, offset by Wächter-Binder,
+    // Hit points computed in float on a sphere of the given scale, offset by their error bound,
     // shoot a ray into the outer hemisphere: it must not meet the sphere again.
     const double scale = GetParam();
     const float4 s = make_float4(float(0.3 * scale), float(-0.2 * scale), float(scale), float(scale));
@@ -332,12 +331,12 @@ TEST_P(KernelOffset, ReflectedRaysNeverReHitTheirSphere) {
         float3 out = normalize(make_float3(g(rng), g(rng), g(rng)));
         if (dot3(out, n) < 0) out = -out;
         float t2;
-        const float3 mag = fabs(f4_xyz(s)) + make_float3_s(s.w);
-        if (sphere_intersect(s, offset_ray_origin(p, n, mag), out, 1.0f, 1.0f, 0.0f, INFINITY, &t2)) ++rehits;
+        const float3 err = sphere_point_error(p, n, s.w);  // as stages/surface.h
+        if (sphere_intersect(s, offset_ray_origin(p, n, err), out, 1.0f, 1.0f, 0.0f, INFINITY, &t2)) ++rehits;
         // Going inwards (a refracted ray), the far side must be hit, at about the chord length
         // 2r·cos θ, not the near side again at t ~ 0.
         const float chord = 2.0f * s.w * dot3(out, n);
-        if (sphere_intersect(s, offset_ray_origin(p, -n, mag), -out, 1.0f, 1.0f, 0.0f, INFINITY, &t2) && t2 < 0.5f * chord) ++rehits;
+        if (sphere_intersect(s, offset_ray_origin(p, -n, err), -out, 1.0f, 1.0f, 0.0f, INFINITY, &t2) && t2 < 0.5f * chord) ++rehits;
     }
     EXPECT_EQ(rehits, 0);
 }

@@ -5,6 +5,7 @@
 luz_add_test(test_hard
   SOURCES
     test_self_intersection.cpp
+    test_ground_spheres.cpp
     test_geometry_cases.cpp
     test_shading_cases.cpp
     ../crosscheck/stage_scenes.cpp

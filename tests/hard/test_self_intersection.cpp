@@ -78,14 +78,14 @@ class SelfIntersection : public ::testing::TestWithParam<Scale> {};
 
 void PrintTo(const Scale& s, std::ostream* os) { *os << s.name; }
 
-// The kernels' hit point and magnitude (kernels/stages/surface.h's rules) and their spawned
+// The kernels' hit point and error bound (kernels/stages/surface.h's rules) and their spawned
 // origin for direction dir.
 struct KernelSpawn {
     V3 point, normal;
-    V3 origin(const V3& mag, const V3& dir) const {
+    V3 origin(const V3& err, const V3& dir) const {
         const float3 o = spawn_origin(make_float3(float(point.x), float(point.y), float(point.z)),
                                       make_float3(float(normal.x), float(normal.y), float(normal.z)),
-                                      make_float3(float(mag.x), float(mag.y), float(mag.z)), make_float3(float(dir.x), float(dir.y), float(dir.z)));
+                                      make_float3(float(err.x), float(err.y), float(err.z)), make_float3(float(dir.x), float(dir.y), float(dir.z)));
         return {o.x, o.y, o.z};
     }
 };
@@ -97,6 +97,8 @@ TEST_P(SelfIntersection, SpawnedRaysNeverReHitTheirSurface) {
     const test::StageRunner st(kr);
     const ref::Renderer<double> rd(scene);
     const DeviceScene& ds = kr.device_scene();
+    // Spheres in double (geom/sphere_fp64.h) where the scene needs it and the device has fp64.
+    const bool sphere_fp64 = kr.program().options.find("LUZ_SPHERE_FP64") != std::string::npos;
     test::Rng rng(7);
 
     // Rays at the scene from around it: their hits are the starting points.
@@ -112,27 +114,36 @@ TEST_P(SelfIntersection, SpawnedRaysNeverReHitTheirSurface) {
         if (h.prim < 0) continue;
         const test::TestRay& r = first.rays[i];
         const int kind = h.prim & 3, idx = h.prim >> 2;
-        // surface_at in float: the point, the geometric normal and the magnitude it came from.
-        float3 p, n, mag;
+        // surface_at: the point, the geometric normal and the point's error bound (geom/offset.h).
+        float3 p, n, err;
         const float3 o = make_float3(float(r.o.x), float(r.o.y), float(r.o.z)), d = make_float3(float(r.d.x), float(r.d.y), float(r.d.z));
         if (kind == LUZ_KIND_SPHERE) {
             const float4 s = ds.sphere(std::size_t(idx));
             const float3 c = make_float3(s.x, s.y, s.z);
-            n = safe_normalize3(o + d * h.t - c);
-            p = c + n * s.w;
-            mag = fabs(c) + make_float3_s(s.w);
+            if (sphere_fp64) {  // geom/sphere_fp64.h's sphere_point_fp64, in double
+                const V3 cd(c.x, c.y, c.z);
+                const V3 v = V3(o.x, o.y, o.z) + V3(d.x, d.y, d.z) * double(h.t) - cd;
+                const V3 nd = v * (1.0 / std::sqrt(glm::dot(v, v))), pd = cd + nd * double(s.w);
+                n = make_float3(float(nd.x), float(nd.y), float(nd.z));
+                p = make_float3(float(pd.x), float(pd.y), float(pd.z));
+                err = sphere_fp64_point_error(p, n, s.w);
+            } else {
+                n = safe_normalize3(o + d * h.t - c);
+                p = c + n * s.w;
+                err = sphere_point_error(p, n, s.w);
+            }
         } else if (kind == LUZ_KIND_TRIANGLE) {
             const LuzTriangle t = ds.triangle(std::size_t(idx));
             const float3 p0 = f4_xyz(t.p0), p1 = f4_xyz(t.p1), p2 = f4_xyz(t.p2);
             p = p0 * (1.0f - h.u - h.v) + p1 * h.u + p2 * h.v;
-            mag = fmax(fabs(p0), fmax(fabs(p1), fabs(p2)));
+            err = triangle_point_error(p0, p1, p2);
             n = safe_normalize3(cross3(p1 - p0, p2 - p0));
         } else if (kind == LUZ_KIND_PLANE) {
             const LuzPlane& pl = ds.planes[std::size_t(idx)];
             n = f4_xyz(pl.normal);
             const float3 q = o + d * h.t;
             p = q - n * (dot3(n, q) - pl.normal.w);
-            mag = fabs(o) + fabs(p);
+            err = plane_point_error(p);
         } else {
             continue;
         }
@@ -146,7 +157,7 @@ TEST_P(SelfIntersection, SpawnedRaysNeverReHitTheirSurface) {
             V3 dir = test::unit_vector(rng);
             if (glm::dot(dir, facing) < 0) dir = -dir;  // leaving on the ray's side
             const KernelSpawn ks{{p.x, p.y, p.z}, pn};
-            const V3 origin = ks.origin({mag.x, mag.y, mag.z}, dir);
+            const V3 origin = ks.origin({err.x, err.y, err.z}, dir);
             const test::TestRay t = test::make_ray(origin, dir);
             spawned.push_back(t.device());
             from.push_back(h.prim);

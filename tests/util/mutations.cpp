@@ -20,7 +20,8 @@ const std::vector<Mutation>& mutations() {
          "every light evaluated as light 0"},
         {"attenuation", "shade/lighting.h", "a.z * d * d;", "a.z * d;", "seed/04-attenuation",
          "the quadratic attenuation term linear in d"},
-        {"no_offset", "geom/offset.h", "#define LUZ_OFFSET_INT_SCALE 4.0f", "#define LUZ_OFFSET_INT_SCALE 0.0f", "seed/02-diffuse",
+        {"no_offset", "geom/offset.h", "const real d = offset_distance(n.x, n.y, n.z, err.x, err.y, err.z);",
+         "const real d = 0.0f * offset_distance(n.x, n.y, n.z, err.x, err.y, err.z);", "seed/02-diffuse",
          "spawned rays not offset (shadow acne)"},
         {"checker_parity", "shade/texture.h", "return parity ? R3(f4_xyz(tex->colour_b)) : R3(f4_xyz(tex->colour_a));",
          "return parity ? R3(f4_xyz(tex->colour_a)) : R3(f4_xyz(tex->colour_b));", "seed/13-textures", "the checker's colours swapped"},
@@ -28,11 +29,13 @@ const std::vector<Mutation>& mutations() {
          "const real eta = sf->entering ? m->ks.w : 1.0f / m->ks.w;", "seed/08-glass-tir", "the relative index inverted on entering and leaving"},
         {"blinn_half", "shade/lighting.h", "const real3 h = l + v;", "const real3 h = l - v;", "seed/03-phong-vs-blinn",
          "Blinn's halfway vector from L − V"},
-        // An offset scaled by the object's size rather than by the hit point's error: harmless at
-        // unit scale (64 × 4 ulps of 1 is 3e-5), half a unit on a ground sphere of radius 1e4,
-        // where the small sphere's shadow detaches from it.
-        {"sphere_offset_scale", "stages/surface.h", "sf.mag = fabs(c) + (real3)(sp.w);", "sf.mag = (fabs(c) + (real3)(sp.w)) * 64.0f;",
-         "tests/scenes/hard/ground-sphere-1e4.json", "the spheres' spawned-ray offset 64 times too large (wrong at large scale only)"},
+        // The offset rule before the error bounds (4 ulps of |c| + r per coordinate, Wächter and
+        // Binder's on the sphere's magnitude) on the ground sphere of radius 1e6 the kernels compute
+        // in double: harmless at unit scale (4 ulps of 1), half a unit there, where the small
+        // sphere's shadow detaches from it (issue 13: 27 dB).
+        {"sphere_offset_old_rule", "stages/surface.h", "sf.err = sphere_fp64_point_error(sf.p, n, sp.w);",
+         "sf.err = (fabs(c) + (real3)(sp.w)) * LUZ_GAMMA(8);", "tests/scenes/hard/ground-sphere-1e6.json",
+         "the spheres' spawned-ray offset by the old rule, 4 ulps of |c| + r (wrong at large scale only)"},
     };
     return m;
 }
