@@ -55,6 +55,10 @@ int run(const VerifyCommand& c) {
     settings.progress = !c.scene.quiet;
     settings.cold_start = cold_start(c.universal, false, c.scene.quiet);  // verify judges the kernels it names
     KernelRenderer renderer(ctx, scene, settings);
+    // What the program build has to say (a sphere float or double cannot place, a corrupt cache
+    // entry), as luz render says it.
+    for (const std::string& w : renderer.program().build.warnings)
+        if (!c.scene.quiet) std::cerr << "warning: " << w << '\n';
     KernelRenderStats stats;
     const Image image = renderer.render(&stats);
 

@@ -102,6 +102,14 @@ struct FragilityProbe::Impl {
         return d + std::sqrt(3.0) * 2 * u * (max_abs(p) + d);
     }
     bool sphere_fp64 = false;
+    double sphere_scale() const { return sphere_fp64 ? 0x1p-29 : 1.0; }
+    // The rounding of a triangle hit's point from its barycentrics, the largest coordinate's.
+    double barycentric_error(const RefHit& hit) const {
+        if (hit.kind != ref::Kind::Triangle) return 0;
+        const Tri& t = tris[static_cast<std::size_t>(hit.index)];
+        const V3 s = glm::abs((1 - hit.u - hit.v) * t.p[0]) + glm::abs(hit.u * t.p[1]) + glm::abs(hit.v * t.p[2]);
+        return gamma(8) * max_abs(s);
+    }
 
     struct Tri {
         V3 p[3];
@@ -140,7 +148,11 @@ struct FragilityProbe::Impl {
                 tris.push_back(t);
                 for (const V3& p : t.p) scene_magnitude = std::max(scene_magnitude, max_abs(p));
             }
-        for (const Sphere& sp : s.spheres) scene_magnitude = std::max(scene_magnitude, max_abs(sp.centre) + sp.radius);
+        // Spheres the kernels compute in double (sphere_fp64) round at 2^-53, not 2^-24: their
+        // magnitude enters the float model 2^-29 as large (a ground of radius 1e6 would otherwise
+        // make every ray near its horizon "fragile" by γ(16)·2e6 = 2 units).
+        for (const Sphere& sp : s.spheres)
+            scene_magnitude = std::max(scene_magnitude, sphere_scale() * (max_abs(sp.centre) + sp.radius));
         for (const Cone& c : s.cones)
             scene_magnitude = std::max(scene_magnitude, std::max(max_abs(c.base), max_abs(c.apex)) + std::max(c.base_radius, c.apex_radius));
         for (const Plane& p : s.planes) scene_magnitude = std::max(scene_magnitude, max_abs(p.point));
@@ -379,9 +391,15 @@ struct FragilityProbe::Impl {
         const double cos_theta = std::fabs(glm::dot(hit.geometric_normal, ray.direction));
         // The magnitude the kernels offset spawned rays by (surface_at's `mag`: the primitive's
         // coordinates; a sphere's |c| + r), and that the normal's rounding is relative to.
-        const double hit_magnitude = max_abs(hit.point) + (hit.kind == ref::Kind::Sphere ? scene.spheres[static_cast<std::size_t>(hit.index)].radius : 0.0);
+        const double hit_magnitude =
+            max_abs(hit.point) + (hit.kind == ref::Kind::Sphere ? sphere_scale() * scene.spheres[static_cast<std::size_t>(hit.index)].radius : 0.0);
 
-        const double eps_p = (e.eps + e.alpha * hit.t) / std::max(cos_theta, 1e-12) + gamma(16) * hit.t + gamma(2) * max_abs(hit.point);
+        // A triangle's point comes from its barycentrics (stages/surface.h), whose rounding is
+        // relative to the vertices, not to the point: γ(8)·Σ|b_i·p_i| (pbrt-v4 §6.8.5's γ(7)),
+        // 5e-6 along SPD balls' floor (vertices at ±12) where γ(2)·|p| is 1e-7 (a shadow ray
+        // grazing a sphere of radius 0.006 at corner (29, 449) of balls_s4 flips within it).
+        const double eps_p = (e.eps + e.alpha * hit.t) / std::max(cos_theta, 1e-12) + gamma(16) * hit.t + gamma(2) * max_abs(hit.point) +
+                             barycentric_error(hit);
         double curvature = 0;
         const double size = size_of(hit, &curvature);
         const double alpha_n = curvature * eps_p + gamma(8) * hit_magnitude / size;

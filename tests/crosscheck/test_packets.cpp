@@ -52,6 +52,8 @@ TEST_P(Packets, RenderThePerPixelImageAndCountsBitForBit) {
     KernelRenderer packet(test::test_device(), scene, packets(PacketMode::On, GetParam().tile));
     ASSERT_FALSE(per_pixel.program().packets);
     ASSERT_TRUE(packet.program().packets) << "the float kernels trace packets when asked";
+    if (GetParam().scene.name.rfind("hard/ground-sphere", 0) == 0)
+        ASSERT_NE(packet.program().options.find("LUZ_SPHERE_FP64"), std::string::npos) << packet.program().options;
     const Image one = per_pixel.render(&one_stats);
     const Image many = packet.render(&packet_stats);
     ASSERT_EQ(one.rgb.size(), many.rgb.size());
@@ -76,7 +78,9 @@ INSTANTIATE_TEST_SUITE_P(
                       PacketCase{catalogue_scene("seed/11-mask-transparency", 96)},
                       PacketCase{catalogue_scene("seed/12-mesh-shading", 96)}, PacketCase{catalogue_scene("seed/13-textures", 96)},
                       PacketCase{catalogue_scene("seed/14-cornell-box", 96)}, PacketCase{catalogue_scene("spd/balls_s3", 130), 30},
-                      PacketCase{catalogue_scene("spd/teapot_s3", 128)}, PacketCase{catalogue_scene("spd/tetra_s4", 128)}),
+                      PacketCase{catalogue_scene("spd/teapot_s3", 128)}, PacketCase{catalogue_scene("spd/tetra_s4", 128)},
+                      // spheres in double (LUZ_SPHERE_FP64): packet_sphere lane by lane through the same helper
+                      PacketCase{test::CatalogueScene{"hard/ground-sphere-1e6", "tests/scenes/hard/ground-sphere-1e6.json"}}),
     [](const ::testing::TestParamInfo<PacketCase>& p) {
         return test::identifier(p.param.scene.name) + (p.param.tile > 0 ? "_tile" + std::to_string(p.param.tile) : "");
     });
