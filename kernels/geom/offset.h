@@ -13,7 +13,7 @@
 //
 // This replaces Wächter and Binder's integer-ULP offset (Ray Tracing Gems ch. 6), which took
 // 4 ulps of |c| + r for a sphere: half a unit on a ground sphere of radius 1e6 under a unit
-// scene (issue 13), where the re-projected point's own error near the camera is about γ(2)|p|.
+// scene (issue 13), where that point, computed in double (geom/sphere_fp64.h), is off by u·|p|.
 #pragma once
 
 #include "geom/vec.h"

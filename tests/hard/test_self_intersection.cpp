@@ -300,9 +300,9 @@ std::vector<OffsetPlacement> offset_placements() {
     std::vector<OffsetPlacement> out;
     for (const report::Placement& p : report::standard_placements())
         out.push_back({p, p.translate.x != 0
-                              ? "the triangles' offset of 16 ulps of their largest coordinate is 0.125 units at 1e5, where the hit "
-                                "point's own error is ~2 ulps: shadow rays start that far off the floor (docs/bench.md, 6). An "
-                                "error bound per primitive (issue 13) is the fix"
+                              ? "the triangles' error bound, γ(16) of their largest coordinate, is 0.1 units at 1e5, where the hit "
+                                "point's own error is ~2 ulps: shadow rays start that far off the floor (docs/bench.md, 6). Their own "
+                                "bound needs pbrt-v4's conservative-t check in the triangle test first (docs/error-bounds.md)"
                               : nullptr});
     return out;
 }
