@@ -1,5 +1,8 @@
 #include "verify/fragility.h"
 
+#include "geom/offset.h"  // kernels/: the kernels' error bounds per kind and their offset rule
+#include "scene/features.h"
+
 #include "materials.h"  // reference/: combination(), shadow_filter()
 #include "offset.h"     // reference/: where its shadow rays start and stop
 #include "shapes.h"     // reference/: vertex_error()
@@ -50,19 +53,8 @@ void across(const V3& d, V3& a, V3& b) {
     b = glm::cross(d, a);
 }
 
-// The kernels' spawned-ray offset (kernels/geom/offset.h): per coordinate 4 ulps of the
-// magnitude (an ulp is at most 2u of it), or 1e-34 where the magnitude is below 1e-30; the
-// magnitude is the primitive's scaled per kind (kernel_magnitude_scale).
-double kernel_offset(const V3& p, double magnitude) {
-    double sum = 0;
-    for (int i = 0; i < 3; ++i) {
-        const double m = std::max(std::fabs(p[i]), magnitude);
-        const double o = m < 1e-30 ? 1e-34 : 8.0 * u * m;
-        sum += o * o;
-    }
-    return std::sqrt(sum);
-}
-
+float3 f3(const V3& v) { return make_float3(float(v.x), float(v.y), float(v.z)); }
+V3 v3(float3 v) { return V3(v.x, v.y, v.z); }
 
 // The kernels' camera direction against the reference's (test_stages.cpp derives and checks it).
 constexpr double kCameraAlpha = gamma(12);
@@ -82,21 +74,41 @@ struct FragilityProbe::Impl {
     Scene scene;
     ref::Renderer<double> ref;
     std::vector<ref::LightPoint<double>> lights;
-    // The magnitude kernels/stages/surface.h offsets a hit's spawned rays by (its `mag`, the
-    // largest of its components): a sphere's |c| + r, 4× a triangle's largest vertex coordinate,
-    // 4× a cone's size and position, 2× a plane point's largest coordinate.
-    double offset_magnitude(const RefHit& hit) const {
+    // The kernels' bound on this hit's point, from kernels/geom/offset.h itself (what
+    // kernels/stages/surface.h computes per kind, on the float scene): spheres computed in
+    // double where the scene's features ask for it (sphere_fp64) and in float otherwise.
+    V3 kernel_error(const RefHit& hit) const {
         const std::size_t i = static_cast<std::size_t>(hit.index);
         switch (hit.kind) {
-        case ref::Kind::Sphere: return max_abs(scene.spheres[i].centre) + scene.spheres[i].radius;
-        case ref::Kind::Triangle: return 4 * std::max({max_abs(tris[i].p[0]), max_abs(tris[i].p[1]), max_abs(tris[i].p[2])});
+        case ref::Kind::Sphere: {
+            const float r = float(scene.spheres[i].radius);
+            const float3 p = f3(hit.point), n = f3(hit.geometric_normal);
+            return v3(sphere_fp64 ? ::sphere_fp64_point_error(p, n, r) : ::sphere_point_error(p, n, r));
+        }
+        case ref::Kind::Triangle: return v3(::triangle_point_error(f3(tris[i].p[0]), f3(tris[i].p[1]), f3(tris[i].p[2])));
         case ref::Kind::Cone: {
             const Cone& c = scene.cones[i];
-            return 4 * (max_abs(c.base) + glm::length(c.apex - c.base) + std::max(c.base_radius, c.apex_radius));
+            return v3(::cone_point_error(f3(c.base), f3(c.apex), float(c.base_radius), float(c.apex_radius)));
         }
-        case ref::Kind::Plane: return 2 * max_abs(hit.point);
+        case ref::Kind::Plane: return v3(::plane_point_error(f3(hit.point)));
         }
-        return max_abs(hit.point);
+        return V3(gamma(8) * max_abs(hit.point));
+    }
+    // How far the kernels' spawned origin at p lies from it (geom/offset.h: the error box
+    // projected onto the normal, then one more ulp per coordinate).
+    double kernel_offset(const RefHit& hit, const V3& p) const {
+        const V3 e = kernel_error(hit), n = hit.geometric_normal;
+        const double d = offset_distance<double>(n.x, n.y, n.z, e.x, e.y, e.z);
+        return d + std::sqrt(3.0) * 2 * u * (max_abs(p) + d);
+    }
+    bool sphere_fp64 = false;
+    double sphere_scale() const { return sphere_fp64 ? 0x1p-29 : 1.0; }
+    // The rounding of a triangle hit's point from its barycentrics, the largest coordinate's.
+    double barycentric_error(const RefHit& hit) const {
+        if (hit.kind != ref::Kind::Triangle) return 0;
+        const Tri& t = tris[static_cast<std::size_t>(hit.index)];
+        const V3 s = glm::abs((1 - hit.u - hit.v) * t.p[0]) + glm::abs(hit.u * t.p[1]) + glm::abs(hit.v * t.p[2]);
+        return gamma(8) * max_abs(s);
     }
 
     struct Tri {
@@ -112,6 +124,7 @@ struct FragilityProbe::Impl {
     ProbeOptions options;
 
     Impl(const Scene& s, ProbeOptions o) : scene(s), ref(s), options(o) {
+        sphere_fp64 = o.kernel_sphere_fp64 && analyse_features(s).sphere_fp64;
         for (const Light& l : s.lights)
             for (const auto& p : ref::sample_light<double>(l)) lights.push_back(p);
         for (const Mesh& m : s.meshes)
@@ -135,7 +148,11 @@ struct FragilityProbe::Impl {
                 tris.push_back(t);
                 for (const V3& p : t.p) scene_magnitude = std::max(scene_magnitude, max_abs(p));
             }
-        for (const Sphere& sp : s.spheres) scene_magnitude = std::max(scene_magnitude, max_abs(sp.centre) + sp.radius);
+        // Spheres the kernels compute in double (sphere_fp64) round at 2^-53, not 2^-24: their
+        // magnitude enters the float model 2^-29 as large (a ground of radius 1e6 would otherwise
+        // make every ray near its horizon "fragile" by γ(16)·2e6 = 2 units).
+        for (const Sphere& sp : s.spheres)
+            scene_magnitude = std::max(scene_magnitude, sphere_scale() * (max_abs(sp.centre) + sp.radius));
         for (const Cone& c : s.cones)
             scene_magnitude = std::max(scene_magnitude, std::max(max_abs(c.base), max_abs(c.apex)) + std::max(c.base_radius, c.apex_radius));
         for (const Plane& p : s.planes) scene_magnitude = std::max(scene_magnitude, max_abs(p.point));
@@ -284,7 +301,7 @@ struct FragilityProbe::Impl {
                 }
                 if (!(ndotl > 0)) continue;
                 const double eps_t = eps_point + gamma(2) * (mag + (lp.at_infinity ? 0.0 : max_abs(lp.position)));
-                const double lift = options.explain_kernel_offset ? kernel_offset(p, offset_magnitude(hit)) : necessary_offset(mag);
+                const double lift = options.explain_kernel_offset ? kernel_offset(hit, p) : necessary_offset(mag);
                 const Verdict v = shadow(p, error, hit.geometric_normal, lp, eps_t, lift, px, py, depth);
                 if (v.fragile()) return v;
             }
@@ -374,9 +391,15 @@ struct FragilityProbe::Impl {
         const double cos_theta = std::fabs(glm::dot(hit.geometric_normal, ray.direction));
         // The magnitude the kernels offset spawned rays by (surface_at's `mag`: the primitive's
         // coordinates; a sphere's |c| + r), and that the normal's rounding is relative to.
-        const double hit_magnitude = max_abs(hit.point) + (hit.kind == ref::Kind::Sphere ? scene.spheres[static_cast<std::size_t>(hit.index)].radius : 0.0);
+        const double hit_magnitude =
+            max_abs(hit.point) + (hit.kind == ref::Kind::Sphere ? sphere_scale() * scene.spheres[static_cast<std::size_t>(hit.index)].radius : 0.0);
 
-        const double eps_p = (e.eps + e.alpha * hit.t) / std::max(cos_theta, 1e-12) + gamma(16) * hit.t + gamma(2) * max_abs(hit.point);
+        // A triangle's point comes from its barycentrics (stages/surface.h), whose rounding is
+        // relative to the vertices, not to the point: γ(8)·Σ|b_i·p_i| (pbrt-v4 §6.8.5's γ(7)),
+        // 5e-6 along SPD balls' floor (vertices at ±12) where γ(2)·|p| is 1e-7 (a shadow ray
+        // grazing a sphere of radius 0.006 at corner (29, 449) of balls_s4 flips within it).
+        const double eps_p = (e.eps + e.alpha * hit.t) / std::max(cos_theta, 1e-12) + gamma(16) * hit.t + gamma(2) * max_abs(hit.point) +
+                             barycentric_error(hit);
         double curvature = 0;
         const double size = size_of(hit, &curvature);
         const double alpha_n = curvature * eps_p + gamma(8) * hit_magnitude / size;
@@ -405,7 +428,7 @@ struct FragilityProbe::Impl {
             }
             cos_r = std::sqrt(std::max(k, 0.0));
         }
-        const double eps_child = eps_p + (options.explain_kernel_offset ? kernel_offset(hit.point, offset_magnitude(hit)) : necessary_offset(hit_magnitude));
+        const double eps_child = eps_p + (options.explain_kernel_offset ? kernel_offset(hit, hit.point) : necessary_offset(hit_magnitude));
         auto follow = [&](const std::optional<ref::SecondaryRay<double>>& child, double alpha_child) -> Verdict {
             if (!child) return {};
             const Color acc = weight * child->weight;
