@@ -154,7 +154,8 @@ LUZ_INLINE lanef packet_pick_lanes(lanei k, lanef x, lanef y, lanef z) {
 // triangle4_ray_setup for every lane at once, done at the first triangle leaf (most packets of
 // a sphere scene never reach one): the same comparisons, the same swap and the same divisions
 // per lane (IEEE division rounds correctly in every lane, vector or scalar), so every lane gets
-// the values the single-ray set-up gives its ray. The idle lanes hold a copy of an active one (packet_setup).
+// the values the single-ray set-up gives its ray. The idle lanes hold a copy of an active one
+// (packet_setup).
 LUZ_INLINE void packet_triangle_setup(PacketRays* p) {
     const lanef ax = fabs(p->dx), ay = fabs(p->dy), az = fabs(p->dz);
     const lanei zero = (lanei)(0), one = (lanei)(1), two = (lanei)(2);

@@ -22,9 +22,8 @@
 // camera_ray for the 16 samples of a 4×4 block at sub-pixel offset (ox, oy): lane l is pixel
 // (bx + l % 4, by + l / 4). The same operations per lane in the same order, sixteen wide (IEEE
 // division and square root round correctly in every lane, vector or scalar, and FP contraction
-// is off),
-// so each ray is camera_ray's bit for bit; the scalar code's four divisions and square root
-// per ray cost 7 % of a render of SPD tetra.
+// is off), so each ray is camera_ray's bit for bit; the scalar code's four divisions and square
+// root per ray cost 7 % of a render of SPD tetra.
 LUZ_INLINE void camera_packet(const LuzGlobals* g, int bx, int by, real ox, real oy, Ray* eyes) {
     const lanef col = (lanef)(0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3);
     const lanef row = (lanef)(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3);
