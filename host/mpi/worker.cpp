@@ -4,6 +4,7 @@
 #include "mpi/protocol.h"
 #include "mpi/render.h"
 #include "render/tile_loop.h"
+#include "util/error.h"
 
 #include <mpi.h>
 #include <nlohmann/json.hpp>
@@ -219,14 +220,6 @@ int tiles_before_death(int rank) {
     return n;
 }
 
-std::string what(const std::exception_ptr& e) {
-    try {
-        std::rethrow_exception(e);
-    } catch (const std::exception& x) {
-        return x.what();
-    }
-}
-
 }  // namespace
 
 void render_worker(const Session& session, const DeviceSet& set, const RenderSettings&) {
@@ -263,7 +256,7 @@ void render_worker(const Session& session, const DeviceSet& set, const RenderSet
         });
     for (std::thread& t : threads) t.join();
     for (const std::exception_ptr& e : fatal)
-        if (e) session.fail(what(e));
+        if (e) session.fail(exception_message(e));
     source.flush();
     std::vector<DeviceTally> shares;
     bool any_left = false;
@@ -280,7 +273,7 @@ void render_worker(const Session& session, const DeviceSet& set, const RenderSet
         any_left = any_left || !t.failed;
         shares.push_back(t);
     }
-    if (!any_left) session.fail("every device failed; the last: " + what(outcomes.back().failure));
+    if (!any_left) session.fail("every device failed; the last: " + exception_message(outcomes.back().failure));
     const std::string text = shares_json(shares);
     MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, 0, kFinished, MPI_COMM_WORLD);
 }

@@ -3,9 +3,11 @@
 #include "cl/error.h"
 #include "cl/launch.h"
 #include "render/launch_args.h"
+#include "render/launch_geometry.h"
 #include "render/progress.h"
 #include "render/tile_loop.h"
 #include "render/tile_pool.h"
+#include "util/error.h"
 
 #include <algorithm>
 #include <chrono>
@@ -19,7 +21,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr std::size_t kGroup = 8;  // the resolve kernel's work-group edge
 
 std::size_t round_up(std::size_t v, std::size_t m) { return (v + m - 1) / m * m; }
 
@@ -51,14 +52,6 @@ void read_rows_into(const Context& ctx, const DeviceBuffer<float4>& film, int wi
 
 std::string device_label(const DeviceInfo& d) { return "device " + std::to_string(d.index) + " (" + d.name + ")"; }
 
-std::string what(const std::exception_ptr& e) {
-    try {
-        std::rethrow_exception(e);
-    } catch (const std::exception& x) {
-        return x.what();
-    }
-}
-
 }  // namespace
 
 int shared_tile_edge(const std::vector<const KernelRenderer*>& devices, const RenderSettings& settings) {
@@ -80,9 +73,9 @@ Image finish_film(const KernelRenderer& device, const DeviceBuffer<float4>& film
                                                               static_cast<std::size_t>(cam.width) * cam.height);
         cl_kernel r = device.kernel(KernelId::ResolveCorners);
         set_resolve_corners_args(r, film, cam.width, cam.height, resolved);
-        const std::size_t global[2] = {round_up(static_cast<std::size_t>(cam.width), kGroup),
-                                       round_up(static_cast<std::size_t>(cam.height), kGroup)};
-        const std::size_t local[2] = {kGroup, kGroup};
+        const std::size_t global[2] = {round_up(static_cast<std::size_t>(cam.width), kPixelGroup),
+                                       round_up(static_cast<std::size_t>(cam.height), kPixelGroup)};
+        const std::size_t local[2] = {kPixelGroup, kPixelGroup};
         launch(ctx, r, "luz_resolve_corners", 2, global, local, nullptr);
         read_rows_into(ctx, resolved, cam.width, cam.height, image);
     } else {
@@ -180,7 +173,7 @@ Image render_on_devices(const std::vector<const KernelRenderer*>& devices, const
         tally.seconds = o.seconds;
         if (o.failure) {
             tally.failed = true;
-            tally.failure = what(o.failure);
+            tally.failure = exception_message(o.failure);
             stats.warnings.push_back(device_label(devices[i]->context().device_info()) + " failed mid-render (" +
                                      tally.failure + "); its unfinished tiles were rendered on the other devices");
         }
@@ -204,7 +197,7 @@ Image render_on_devices(const std::vector<const KernelRenderer*>& devices, const
             if (!several) throw;
             last_failure = std::current_exception();
             stats.devices[i].failed = true;
-            stats.devices[i].failure = what(last_failure);
+            stats.devices[i].failure = exception_message(last_failure);
             stats.warnings.push_back(device_label(devices[i]->context().device_info()) + " failed finishing the image (" +
                                      stats.devices[i].failure + "); another device finished it");
         }

@@ -4,6 +4,7 @@
 #include "cl/launch.h"
 #include "render/device_set.h"
 #include "render/launch_args.h"
+#include "render/launch_geometry.h"
 
 #include <chrono>
 
@@ -14,10 +15,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-// The warm-up launch's work-group edge (tile_loop.cpp launches with the same).
-constexpr std::size_t kGroup = 8;
-constexpr std::size_t kPacketGroup = 4;
 
 }  // namespace
 
@@ -64,7 +61,7 @@ void KernelRenderer::warm_up() {
     // x_end = 0: every work-item returns
     set_render_args(k, buffers_, RenderArgs{.x0 = 0, .y0 = 0, .x_end = 0, .y_end = 0, .film_width = 1, .film = film,
                                             .counts = counts, .counts_offset = 0, .per_sample_counts = 0});
-    const std::size_t group = program_.packets ? kPacketGroup : kGroup;
+    const std::size_t group = render_group(program_.packets);
     const std::size_t global[2] = {group, group}, local[2] = {group, group};
     launch(ctx_, k, "luz_render (warm-up)", 2, global, local, nullptr);
     ctx_.finish();

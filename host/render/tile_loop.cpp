@@ -3,6 +3,7 @@
 #include "cl/error.h"
 #include "cl/launch.h"
 #include "render/launch_args.h"
+#include "render/launch_geometry.h"
 
 #include <cstring>
 #include <deque>
@@ -10,13 +11,6 @@
 namespace luz {
 
 namespace {
-
-// Work-group size: 8×8 measured within a few percent of the best on PoCL, and a safe size on
-// GPUs; the global size is rounded up to it and the kernel ignores the overhang. A packet
-// work-item covers a 4×4 block of samples: 4×4 of them make the same 16×16 samples a group.
-constexpr std::size_t kGroup = 8;
-constexpr std::size_t kPacketGroup = 4;
-constexpr std::size_t kPacketBlock = 4;
 
 // A few tiles in flight keep the device busy while the host waits on the oldest.
 constexpr std::size_t kInFlight = 4;
@@ -49,8 +43,8 @@ TileLoopOutcome run_tile_loop(const KernelRenderer& device, const DeviceBuffer<f
     // its samples: read back behind its kernel on the in-order queue, so the loop needs memory
     // for the tiles in flight only.
     const bool packets = device.program().packets;
-    const std::size_t block = packets ? kPacketBlock : 1;  // a packet work-item covers block×block samples
-    const std::size_t group = packets ? kPacketGroup : kGroup;
+    const std::size_t block = render_block(packets);  // a work-item covers block×block samples
+    const std::size_t group = render_group(packets);
     const auto items = [block](int samples) { return (static_cast<std::size_t>(samples) + block - 1) / block; };
     const auto records = [&items](const Tile& t) { return items(t.x1 - t.x0) * items(t.y1 - t.y0); };
     const std::size_t slot_size = static_cast<std::size_t>(LUZ_COUNTED_KINDS) * items(edge) * items(edge);

@@ -4,6 +4,7 @@
 //   InternalError (exit 2): something that is not the user's fault (an OpenCL failure, a bug).
 #pragma once
 
+#include <exception>
 #include <stdexcept>
 #include <string>
 
@@ -28,5 +29,15 @@ class InternalError : public std::runtime_error {
 public:
     explicit InternalError(const std::string& message) : std::runtime_error(message) {}
 };
+
+// The message of a captured exception (a failed device's or rank's, reported on), which must be
+// a std::exception.
+inline std::string exception_message(const std::exception_ptr& e) {
+    try {
+        std::rethrow_exception(e);
+    } catch (const std::exception& x) {
+        return x.what();
+    }
+}
 
 }  // namespace luz

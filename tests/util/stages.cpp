@@ -4,6 +4,7 @@
 #include "cl/launch.h"
 #include "render/kernels.h"
 #include "render/launch_args.h"
+#include "render/launch_geometry.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -131,7 +132,7 @@ SampleRegion StageRunner::render_samples(int x0, int y0, int x1, int y1) const {
                                                 .per_sample_counts = 1});  // each sample's counts
     // The work-groups KernelRenderer launches (PoCL compiles each new size anew): 8×8 pixels, or
     // 4×4 packet work-items of 4×4 samples each.
-    const std::size_t block = r_.program().packets ? 4 : 1, group = r_.program().packets ? 4 : 8;
+    const std::size_t block = render_block(r_.program().packets), group = render_group(r_.program().packets);
     const auto global_size = [&](int samples) {
         const std::size_t items = (static_cast<std::size_t>(samples) + block - 1) / block;
         return (items + group - 1) / group * group;
