@@ -29,9 +29,10 @@ mkdir -p "$work"
 export POCL_EXTRA_BUILD_FLAGS="-g" LUZ_CACHE_DIR="$work/luz-cache" POCL_CACHE_DIR="$work/pocl-cache" LUZ_WAIT_FOR_KERNELS=1
 "$build/luz" render "$@" -o /dev/null --quiet > /dev/null  # builds (and caches) the scene's kernel
 perf record -q -e cpu-clock -o "$work/perf.data" "$build/luz" render "$@" -o /dev/null --stats --quiet > "$work/stats.json"
-# The mapping of the luz_render shared object PoCL loaded for the launch (not the 0-0-0 probe).
+# The mapping of the luz_render shared object PoCL loaded for the launch (the binary's 0-0-0 one:
+# host/cl/driver_settings.cpp turns off its per-launch-shape variants).
 map=$(perf script -i "$work/perf.data" --show-mmap-events 2> /dev/null |
-      grep -E "MMAP.*r-xp .*luz_render/[1-9][^ ]*/luz_render.so" | tail -n 1)
+      grep -E "MMAP.*r-xp .*luz_render/[^ /]+/luz_render.so" | tail -n 1)
 [[ -n "$map" ]] || { echo "kernel-profile.sh: no luz_render kernel was sampled (not a PoCL CPU device?)" >&2; exit 1; }
 so=$(grep -oE "/[^ ]*/luz_render\.so" <<< "$map")
 start=$(grep -oE "\[0x[0-9a-f]+" <<< "$map" | tr -d '[')

@@ -8,6 +8,7 @@ add_library(luz_cl STATIC
   device.cpp
   device_choice.cpp
   device_table.cpp
+  driver_settings.cpp
   error.cpp
   kernel_files.cpp
   kernel_source.cpp

@@ -1,6 +1,7 @@
 // Querying the platforms and devices.
 #include "cl/device.h"
 
+#include "cl/driver_settings.h"
 #include "cl/error.h"
 
 #include <CL/cl_ext.h>
@@ -60,6 +61,7 @@ bool has_extension(const std::string& extensions, const char* name) {
 }  // namespace
 
 std::vector<DeviceInfo> list_devices() {
+    apply_driver_settings();
     cl_uint platform_count = 0;
     // The ICD loader answers CL_PLATFORM_NOT_FOUND_KHR when no driver is installed: no devices.
     cl_int err = clGetPlatformIDs(0, nullptr, &platform_count);

@@ -1,0 +1,25 @@
+#include "cl/driver_settings.h"
+
+#include <cstdlib>
+#include <mutex>
+
+namespace luz {
+
+void apply_driver_settings() {
+    static std::once_flag once;
+    std::call_once(once, [] {
+        // PoCL compiles a kernel's work-group function twice: once for any local size (which
+        // clGetProgramInfo(CL_PROGRAM_BINARIES) needs for the binary cache, so it is always
+        // built) and again at the first launch of each local size, global offset and grid
+        // size. The second compile is as long as the first (8 s of 18 for the packet kernel on
+        // the 2-core build machine, 4.5 s of 10 per pixel) and gains nothing for Luz's kernels:
+        // their work-items branch too much for PoCL to vectorise across them, and the render's
+        // CPU time is the same either way (teapot_s12 and balls_s4, packets on and off, within
+        // the noise; docs/bench.md, "Kernel build time"). Without it, every launch uses the
+        // binary's work-group function: half the first-build time, and no new compile when the
+        // tiles' offsets or sizes change. PoCL's own name; other drivers ignore it.
+        setenv("POCL_WORK_GROUP_SPECIALIZATION", "0", /*overwrite=*/0);
+    });
+}
+
+}  // namespace luz
