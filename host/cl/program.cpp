@@ -2,7 +2,12 @@
 
 #include "cl/error.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <cctype>
+#include <cerrno>
 #include <chrono>
 #include <cstring>
 #include <system_error>
@@ -91,6 +96,49 @@ Program build_from_binary(const Context& ctx, const std::vector<unsigned char>& 
     return program;
 }
 
+// The right to build one cache entry: an flock on <entry>.lock, held until destroyed. Several
+// processes that miss the same entry at once (ctest -j, the MPI ranks of one node, a render
+// beside a background builder) would each spend the whole build on the same binary; with the
+// lock one builds and the others wait for it and load its binary. The lock files stay (a few
+// empty files beside the entries): removing one while another process waits on it would let a
+// third lock a new file of the same name and build beside it. No lock (a read-only cache
+// folder) means building without one, as before.
+class EntryBuildLock {
+public:
+    explicit EntryBuildLock(const std::filesystem::path& entry) {
+        const std::string path = entry.string() + ".lock";
+        std::error_code ec;
+        std::filesystem::create_directories(entry.parent_path(), ec);  // a first entry makes its folder
+        fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+        if (fd_ < 0) return;
+        if (::flock(fd_, LOCK_EX | LOCK_NB) == 0) return;
+        if (errno != EWOULDBLOCK) {
+            release();
+            return;
+        }
+        waited_ = true;
+        while (::flock(fd_, LOCK_EX) != 0)
+            if (errno != EINTR) {
+                release();
+                return;
+            }
+    }
+    ~EntryBuildLock() { release(); }
+    EntryBuildLock(const EntryBuildLock&) = delete;
+    EntryBuildLock& operator=(const EntryBuildLock&) = delete;
+
+    // Another process held the lock first: the entry may be in the cache now.
+    bool waited() const { return waited_; }
+
+private:
+    void release() {
+        if (fd_ >= 0) ::close(fd_);
+        fd_ = -1;
+    }
+    int fd_ = -1;
+    bool waited_ = false;
+};
+
 }  // namespace
 
 BuildResult build_program(const Context& ctx, const std::string& source, const std::string& options,
@@ -109,20 +157,24 @@ BuildResult build_program(const Context& ctx, const std::string& source, const s
     if (!dir && cache.enabled) r.warnings.push_back(why_not);
 
     Digest key{};
+    std::filesystem::path file;
+    // The cached binary, when there is a good one; a bad one is deleted and reported.
+    auto load_cached = [&](std::string& problem) -> bool {
+        CacheLoad entry = load_cache_entry(file, key);
+        problem = entry.problem;
+        if (entry.status != CacheLoad::Status::Ok) return false;
+        r.program = build_from_binary(ctx, entry.binary, options, problem);
+        if (!r.program) return false;
+        r.from_cache = true;
+        r.cache_file = file.string();
+        return true;
+    };
     if (dir) {
         const DeviceInfo& d = ctx.device_info();
         key = cache_key({source, options, d.platform_name, d.platform_version, d.name, d.device_version, d.driver_version});
-        const std::filesystem::path file = cache_entry_path(*dir, key);
-        CacheLoad entry = load_cache_entry(file, key);
-        std::string problem = entry.problem;
-        if (entry.status == CacheLoad::Status::Ok) {
-            r.program = build_from_binary(ctx, entry.binary, options, problem);
-            if (r.program) {
-                r.from_cache = true;
-                r.cache_file = file.string();
-                return finish();
-            }
-        }
+        file = cache_entry_path(*dir, key);
+        std::string problem;
+        if (load_cached(problem)) return finish();
         if (!problem.empty()) {
             std::error_code ec;
             std::filesystem::remove(file, ec);
@@ -137,6 +189,12 @@ BuildResult build_program(const Context& ctx, const std::string& source, const s
     if (!miss.build) return finish();
 
     if (miss.before_build) miss.before_build();
+    std::optional<EntryBuildLock> lock;
+    if (dir) {
+        lock.emplace(file);
+        std::string ignored;  // what another process wrote is checked like any entry
+        if (lock->waited() && load_cached(ignored)) return finish();
+    }
     r.program = build_from_source(ctx, source, options);
     if (dir) {
         const std::vector<unsigned char> binary = program_binary(r.program.get());

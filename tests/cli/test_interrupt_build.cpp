@@ -136,7 +136,10 @@ TEST(CliInterrupt, CtrlCDuringAColdKernelBuildLeavesAtOnceAndKeepsTheOutputFile)
               std::string::npos)
         << luz.err_text;
     EXPECT_EQ(slurp(output), before);
-    EXPECT_TRUE(fs::is_empty(dir / "luz-cache")) << "the build finished before the signal: the test proved nothing";
+    // The build's lock file (<entry>.lock) may be there; an entry may not.
+    std::error_code ec;
+    for (const fs::directory_entry& e : fs::directory_iterator(dir / "luz-cache", ec))
+        EXPECT_NE(e.path().extension(), ".clbin") << e.path() << ": the build finished before the signal: the test proved nothing";
 }
 
 }  // namespace
