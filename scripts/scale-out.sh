@@ -5,13 +5,14 @@
 # against one worker on one core and against one process using every core; and the MPI path's
 # per-tile cost (the workers' time in MPI calls per tile, from --stats).
 #
-#   scripts/scale-out.sh [--build-dir DIR] [--reps N] [--scenes a,b] [--size WxH] [--tile N]
+#   scripts/scale-out.sh [--build-dir DIR] [--reps N] [--scenes a,b] [--size WxH] [--tile N] [--plot PNG]
 #
 # Every configuration renders `luz render SCENE --width W --height H --tile N --stats -o
 # /dev/null` (the SPD files as written: one ray per pixel centre, depth 5), N rounds (default 3)
 # with the configurations alternating, so that a change in the machine's load hits all of them;
 # the best round's render seconds count. The ray counts of every configuration must equal the
-# single worker's (exit 4 otherwise). Prints a Markdown table on stdout.
+# single worker's (exit 4 otherwise). Prints a Markdown table on stdout; --plot draws speed-up
+# against workers (devices and MPI ranks, per scene, beside the ideal) into PNG with gnuplot.
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -20,6 +21,7 @@ reps=3
 scenes="balls_s4,teapot_s12"
 size="1920x1080"
 tile=64
+plot=""
 while (($#)); do
   case "$1" in
     --build-dir) build="$(cd "$2" && pwd)"; shift 2 ;;
@@ -27,6 +29,7 @@ while (($#)); do
     --scenes) scenes="$2"; shift 2 ;;
     --size) size="$2"; shift 2 ;;
     --tile) tile="$2"; shift 2 ;;
+    --plot) plot="$(realpath -m "$2")"; shift 2 ;;
     *) echo "scale-out.sh: unknown argument $1" >&2; exit 1 ;;
   esac
 done
@@ -86,11 +89,17 @@ for scene in "${scene_list[@]}"; do
     [[ "$name" =~ ^([0-9]+)\  ]] && n="${BASH_REMATCH[1]}"
     [[ "$name" == *"every core"* ]] && n="$(nproc)"
     ((n > $(nproc))) && n="$(nproc)"  # oversubscribed: efficiency over the cores there are
-    python3 - "$scene" "$name" "${best[$i]}" "${best[0]}" "${best[3]}" "$n" <<'PY'
-import sys
+    python3 - "$scene" "$name" "${best[$i]}" "${best[0]}" "${best[3]}" "$n" "$tmp/plot.dat" <<'PY'
+import re, sys
 scene, name, t, t1, tall, n = sys.argv[1], sys.argv[2], float(sys.argv[3]), float(sys.argv[4]), float(sys.argv[5]), int(sys.argv[6])
 speedup = t1 / t
 print(f"| {scene} | {name} | {t:.3f} | {speedup:.2f} | {100 * speedup / n:.0f} % | {t / tall:.2f}× |")
+# For the plot: workers (devices or ranks) and speed-up.
+m = re.match(r"(\d+) (device|MPI)", name)
+if m:
+    kind = "devices" if m.group(2) == "device" else "MPI ranks"
+    with open(sys.argv[7], "a") as f:
+        f.write(f"{scene}\t{kind}\t{m.group(1)}\t{speedup:.4f}\n")
 PY
   done
   for i in "${!configs[@]}"; do
@@ -98,3 +107,27 @@ PY
   done
   unset best rays overhead
 done
+
+if [[ -n "$plot" ]]; then
+  command -v gnuplot >/dev/null || { echo "scale-out.sh: gnuplot not found (install gnuplot-nox)" >&2; exit 1; }
+  series=()
+  while IFS=$'\t' read -r sc kind; do
+    awk -F'\t' -v s="$sc" -v k="$kind" '$1 == s && $2 == k {print $3, $4}' "$tmp/plot.dat" | sort -n > "$tmp/$sc-${kind// /_}.dat"
+    series+=("'$tmp/$sc-${kind// /_}.dat' using 1:2 with linespoints title '$sc, $kind'")
+  done < <(cut -f1,2 "$tmp/plot.dat" | sort -u)
+  cores="$(nproc)"
+  gnuplot <<GP
+set terminal pngcairo size 800,520 font ",11" noenhanced
+set output '$plot'
+set title "Speed-up of one image over one single-threaded worker ($w×$h, $cores cores)"
+set xlabel "workers (PoCL devices of one thread, or MPI ranks)"
+set ylabel "speed-up"
+set xrange [0.8:4.2]
+set yrange [0:$cores + 0.4]
+set xtics (1, 2, 4)
+set key left top
+set grid
+plot $(IFS=,; echo "${series[*]}"), (x < $cores ? x : $cores) with lines dashtype 2 lc rgb "gray" title "ideal ($cores cores)"
+GP
+  echo "wrote $plot" >&2
+fi
