@@ -20,17 +20,32 @@ ProgramKind kind_of(const KernelConfig& c) {
     return c.universal ? ProgramKind::Universal : c.specialise ? ProgramKind::Specialised : ProgramKind::General;
 }
 
-// The options and the build (or the cache lookup alone) for one configuration; no kernels yet.
-DeviceProgram program_for(const Context& ctx, const std::string& source, const SceneFeatures& features, int ray_stack,
-                          int bvh_stack, const KernelConfig& cfg, const CacheOptions& cache, const OnCacheMiss& miss) {
+// What one configuration's program is (options, source), before any build.
+DeviceProgram unbuilt_program(const std::string& source, const SceneFeatures& features, int ray_stack, int bvh_stack,
+                              const KernelConfig& cfg) {
     DeviceProgram p;
     p.kind = kind_of(cfg);
     p.packets = cfg.packets;
     p.defines = kernel_defines(features, ray_stack, bvh_stack, cfg);
     p.options = build_options(p.defines, cfg);
     p.source = source;
+    return p;
+}
+
+// The options and the build (or the cache lookup alone) for one configuration; no kernels yet.
+DeviceProgram program_for(const Context& ctx, const std::string& source, const SceneFeatures& features, int ray_stack,
+                          int bvh_stack, const KernelConfig& cfg, const CacheOptions& cache, const OnCacheMiss& miss) {
+    DeviceProgram p = unbuilt_program(source, features, ray_stack, bvh_stack, cfg);
     p.build = build_program(ctx, source, p.options, cache, miss);
     return p;
+}
+
+// The configuration a device gets: its fp64 and its packet mode.
+KernelConfig config_for(const KernelConfig& config, const DeviceInfo& device) {
+    KernelConfig cfg = config;
+    cfg.fp64 = device.fp64;
+    cfg.packets = packets_for(cfg, device.type);
+    return cfg;
 }
 
 DeviceProgram with_kernels(DeviceProgram p, const KernelConfig& cfg) {
@@ -61,6 +76,12 @@ DeviceProgram build_program_for_scene(const Context& ctx, const SceneFeatures& f
 
 }  // namespace
 
+DeviceProgram describe_device_program(const DeviceInfo& device, const SceneFeatures& features, int ray_stack,
+                                      int bvh_stack, const KernelConfig& config) {
+    return unbuilt_program(assemble_kernel_source(kKernelEntryFile), features, ray_stack, bvh_stack,
+                           config_for(config, device));
+}
+
 DeviceProgram build_device_program(const Context& ctx, const SceneFeatures& features, int ray_stack, int bvh_stack,
                                    const KernelConfig& config, const CacheOptions& cache, const ColdStart& cold) {
     DeviceProgram p = build_program_for_scene(ctx, features, ray_stack, bvh_stack, config, cache, cold);
@@ -74,9 +95,7 @@ namespace {
 
 DeviceProgram build_program_for_scene(const Context& ctx, const SceneFeatures& features, int ray_stack, int bvh_stack,
                                       const KernelConfig& config, const CacheOptions& cache, const ColdStart& cold) {
-    KernelConfig cfg = config;
-    cfg.fp64 = ctx.device_info().fp64;
-    cfg.packets = packets_for(cfg, ctx.device_info().type);
+    const KernelConfig cfg = config_for(config, ctx.device_info());
     if (cfg.double_precision && !cfg.fp64)
         throw UserError("the double-precision kernels need cl_khr_fp64, which " + ctx.device_info().name + " lacks");
     // The defines travel as build options (one source for every scene: the cache key still

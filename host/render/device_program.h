@@ -46,4 +46,9 @@ struct DeviceProgram {
 DeviceProgram build_device_program(const Context& ctx, const SceneFeatures& features, int ray_stack, int bvh_stack,
                                    const KernelConfig& config, const CacheOptions& cache, const ColdStart& cold = {});
 
+// The scene's own program as build_device_program builds it for this device (its kind, packet
+// mode, defines, options and source), without building it: for analyses of what a program holds.
+DeviceProgram describe_device_program(const DeviceInfo& device, const SceneFeatures& features, int ray_stack,
+                                      int bvh_stack, const KernelConfig& config);
+
 }  // namespace luz

@@ -52,8 +52,9 @@ int KernelRenderer::tile_edge() const {
     return ctx_.device_info().type == "cpu" ? 64 : 512;
 }
 
-// PoCL (and some GPU drivers) finish compiling a kernel for its work-group size at the first
-// launch. An empty launch here moves that cost into the build, out of the render time.
+// Some drivers finish compiling a kernel for its work-group size at the first launch (PoCL did
+// until host/cl/driver_settings.cpp turned that off, and still does if the user turns it back on).
+// An empty launch here moves that cost into the build, out of the render time.
 void KernelRenderer::warm_up() {
     cl_kernel k = kernel(KernelId::Render);
     DeviceBuffer<float4> film = create_buffer<float4>(ctx_, "warm-up film", CL_MEM_WRITE_ONLY, 1);

@@ -180,6 +180,19 @@ TEST(EngineDevice, TileHookSeesEveryTile) {
 // it has no path from the render kernel to refraction, texture or cone code, in the source the
 // device compiled, preprocessed with the program's own options. The general program (every
 // feature) reaches all of them, so the check can fail.
+// describe_device_program is what the renderer builds: the same options, source, kind and packet
+// mode (the analyses below rely on it).
+TEST(EngineDevice, TheDescribedProgramIsTheOneARenderBuilds) {
+    const RenderSettings s = quiet_settings();
+    const KernelRenderer r(pocl(), small_default_scene(), s);
+    const DeviceProgram d = describe_device_program(pocl().device_info(), r.features(), r.features().ray_stack_depth,
+                                                    r.device_scene().bvh_stack, s.kernel);
+    EXPECT_EQ(d.options, r.program().options);
+    EXPECT_TRUE(d.source == r.program().source);
+    EXPECT_EQ(d.kind, r.program().kind);
+    EXPECT_EQ(d.packets, r.program().packets);
+}
+
 TEST(EngineDevice, SpecialisationCompilesOutWhatTheSceneLacks) {
     Scene scene;
     scene.camera.width = 16;
@@ -202,11 +215,15 @@ TEST(EngineDevice, SpecialisationCompilesOutWhatTheSceneLacks) {
         {"textures", {"texture_lookup", "texel"}},
         {"cones", {"cone_intersect", "cone_surface", "cone_frame"}},
     };
+    // The program a render on this device compiles, described without compiling it (the general
+    // packet kernel is a long build, and only its source and options are analysed).
+    const std::shared_ptr<const PreparedScene> prepared = prepare_scene(scene);
     auto reached_by_render = [&](bool specialise) {
         RenderSettings s = quiet_settings();
         s.kernel.specialise = specialise;
-        const KernelRenderer r(pocl(), scene, s);
-        const DeviceProgram& p = r.program();
+        const DeviceProgram p = describe_device_program(pocl().device_info(), prepared->features,
+                                                        prepared->features.ray_stack_depth,
+                                                        prepared->device_scene.bvh_stack, s.kernel);
         return test::reachable_functions(test::preprocess_kernel(p.source, p.options, scratch), "luz_render");
     };
     const std::set<std::string> specialised = reached_by_render(true), general = reached_by_render(false);
