@@ -106,8 +106,9 @@ TEST(Cli, LinearPngHoldsTheLinearValues) {
 // --verbose prints; --general turns every feature on.
 TEST(Cli, DumpKernelWritesTheSourceWithItsOptions) {
     for (const bool general : {false, true}) {
+        // The general kernel per pixel: a third of the packet kernel's cold build, the same dump.
         const LuzRun r = luz("render " + quoted_source("scenes/seed/02-diffuse.json") + " --width 8 --height 6 -o /dev/null --verbose --dump-kernel k.cl" +
-                             (general ? " --general" : ""));
+                             (general ? " --general --packets off" : ""));
         ASSERT_EQ(r.code, 0) << r.err;
         std::ifstream in(own_test_dir("cli", false) / "k.cl");
         std::string scene_line, options_line;
