@@ -43,6 +43,13 @@ LUZ_INLINE void store_counts(__global uint* counts, int samples, int i, const Ra
     counts[LUZ_COUNT_BAD_SAMPLES * samples + i] = bad;
 }
 
+// The film's 4th channel: the fraction of a sample position's n×n eye rays that hit a surface
+// (luz render --alpha; 0 where only the background was seen). The RGB and the ray counts do not
+// depend on it, and the host reads it out only when asked, so it is written always: one lane of
+// the store that wrote 0 before, no build option, no second program to build. A correctly
+// rounded float division, which the reference's double quotient rounded to float equals.
+LUZ_INLINE float coverage(uint eye_hits, int n) { return (float)eye_hits / (float)(n * n); }
+
 // The pixel sampling mode: the build option's, a constant the compiler folds, except in the
 // universal kernel (LUZ_SAMPLING_ANY), which serves every scene and reads the scene's.
 LUZ_INLINE bool sampling_is(const LuzGlobals* g, int mode) {
@@ -78,7 +85,7 @@ __kernel void luz_render(LUZ_SCENE_ARGS LUZ_KERNEL_PARAMS(LUZ_RENDER_ARGS)) {
         }
     }
     if (stratified) colour *= inv * inv;
-    film[y * film_width + x] = (float4)(F3(colour), 0.0f);
+    film[y * film_width + x] = (float4)(F3(colour), coverage(c.eye_hit, n));
     store_counts(counts + counts_offset, (x_end - x0) * (y_end - y0), (y - y0) * (x_end - x0) + (x - x0), &c, bad);
 }
 
@@ -130,7 +137,7 @@ __kernel void luz_render(LUZ_SCENE_ARGS LUZ_KERNEL_PARAMS(LUZ_RENDER_ARGS)) {
         if (!(lanes & (1 << l))) continue;
         const int x = bx + (l & 3), y = by + (l >> 2);
         const real3 v = stratified ? colour[l] * (inv * inv) : colour[l];
-        film[y * film_width + x] = (float4)(F3(v), 0.0f);
+        film[y * film_width + x] = (float4)(F3(v), coverage(c[l].eye_hit, n));
         if (per_sample_counts) {
             store_counts(counts + counts_offset, tile_samples, (y - y0) * tile_width + (x - x0), &c[l], bad[l]);
         } else {

@@ -52,6 +52,7 @@ Settings settings_of(const py::kwargs& kw) {
         else if (k == "up") s.up = vec3_of(py::reinterpret_borrow<py::object>(value), "up");
         else if (k == "fov") { if (!value.is_none()) s.fov_deg = value.cast<double>(); }
         else if (k == "spd") s.spd = value.cast<bool>();
+        else if (k == "alpha") s.alpha = value.cast<bool>();
         else if (k == "device") s.device = value.is_none() ? "" : py::str(value).cast<std::string>();
         else if (k == "use_cache") s.use_cache = value.cast<bool>();
         else if (k == "progress") {
@@ -141,7 +142,7 @@ PYBIND11_MODULE(_luz, m) {
     }, py::arg("scene") = py::none(), py::kw_only(), py::arg("engine") = "kernels", py::arg("return_stats") = false,
        py::arg("threads") = 0,
        "Renders to a float32 array (height, width, 4). Keywords: width, height, samples, max_depth, cutoff, eye, "
-       "look_at, up, fov, spd, device, use_cache, progress(done, total) -> False cancels; engine 'kernels' or "
+       "look_at, up, fov, spd, alpha (the 4th channel: coverage, else 1), device, use_cache, progress(done, total) -> False cancels; engine 'kernels' or "
        "'reference'; return_stats=True returns (image, stats)");
 
     m.def("verify", [](const py::object& scene, int pixels, unsigned seed, double min_psnr, const py::kwargs& kw) {

@@ -112,6 +112,9 @@ enum class Acceleration : std::uint8_t {
 
 struct Options {
     Acceleration acceleration = Acceleration::Bvh;
+    // render() also fills Image::alpha with each pixel's coverage: the fraction of its eye rays
+    // that hit a surface (SpdCorners: the mean of its four corners'), as the kernels' film holds it.
+    bool alpha = false;
 };
 
 template <class Real> class World;  // the scene converted to Real, with its BVH (world.h)

@@ -89,15 +89,27 @@ template <class Real> Color Renderer<Real>::render_pixel(int x, int y, RayCounts
     return Color(0.0);
 }
 
+// A pixel's coverage from the eye rays it cast and those that hit, as the kernels compute it
+// (kernels/luz.cl, coverage): the double quotient rounded to float is float's own division.
+static float coverage(const RayCounts& before, const RayCounts& after) {
+    return float(double(after.eye_hit - before.eye_hit) / double(after.eye - before.eye));
+}
+
 template <class Real>
 Image Renderer<Real>::render(RayCounts* counts, int threads, const std::atomic<bool>* cancel, bool* cancelled,
                              const std::function<void(int)>& row_done) const {
     const Camera& cam = world_->scene.camera;
     Image image(cam.width, cam.height);
+    const bool alpha = world_->options.alpha;
+    if (alpha) image.add_alpha();
     if (cancelled) *cancelled = false;
     if (cam.sampling != PixelSampling::SpdCorners) {
         const int done = for_each_row(cam.height, threads, counts, cancel, row_done, [&](int y, RayCounts* mine) {
-            for (int x = 0; x < cam.width; ++x) store(image, x, y, render_pixel(x, y, mine));
+            for (int x = 0; x < cam.width; ++x) {
+                const RayCounts before = *mine;
+                store(image, x, y, render_pixel(x, y, mine));
+                if (alpha) image.alpha[static_cast<std::size_t>(y) * cam.width + x] = coverage(before, *mine);
+            }
         });
         if (cancelled) *cancelled = done < cam.height;
         return image;
@@ -105,15 +117,25 @@ Image Renderer<Real>::render(RayCounts* counts, int threads, const std::atomic<b
     // SpdCorners: the (W+1)·(H+1) corners once each, then four per pixel.
     const int cw = cam.width + 1, ch = cam.height + 1;
     std::vector<Color> corners(static_cast<std::size_t>(cw) * static_cast<std::size_t>(ch));
-    auto corner = [&](int i, int j) -> Color& { return corners[static_cast<std::size_t>(j) * cw + static_cast<std::size_t>(i)]; };
+    std::vector<float> corner_hits(alpha ? corners.size() : 0);  // each corner's coverage, 0 or 1
+    auto at = [&](int i, int j) { return static_cast<std::size_t>(j) * cw + static_cast<std::size_t>(i); };
+    auto corner = [&](int i, int j) -> Color& { return corners[at(i, j)]; };
     const int done = for_each_row(ch, threads, counts, cancel, row_done, [&](int j, RayCounts* mine) {
-        for (int i = 0; i < cw; ++i) corner(i, j) = trace_eye(i, j, i, j, mine);
+        for (int i = 0; i < cw; ++i) {
+            const RayCounts before = *mine;
+            corner(i, j) = trace_eye(i, j, i, j, mine);
+            if (alpha) corner_hits[at(i, j)] = coverage(before, *mine);
+        }
     });
     if (cancelled) *cancelled = done < ch;
     // A pixel needs its two corner rows: the pixels below the rows done stay black.
     for (int y = 0; y < std::min(cam.height, done - 1); ++y)
-        for (int x = 0; x < cam.width; ++x)
+        for (int x = 0; x < cam.width; ++x) {
             store(image, x, y, corner_mean(corner(x, y), corner(x + 1, y), corner(x, y + 1), corner(x + 1, y + 1)));
+            if (alpha)  // as luz_resolve_corners averages the film's 4th channel (exact: sixteenths)
+                image.alpha[static_cast<std::size_t>(y) * cam.width + x] =
+                    (corner_hits[at(x, y)] + corner_hits[at(x + 1, y)] + corner_hits[at(x, y + 1)] + corner_hits[at(x + 1, y + 1)]) * 0.25f;
+        }
     return image;
 }
 

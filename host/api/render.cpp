@@ -30,7 +30,7 @@ Image rgba(const luz::Image& film) {
     out.rgba.resize(static_cast<std::size_t>(film.width) * film.height * 4);
     for (std::size_t p = 0, n = static_cast<std::size_t>(film.width) * film.height; p < n; ++p) {
         for (int c = 0; c < 3; ++c) out.rgba[p * 4 + c] = film.rgb[p * 3 + c];
-        out.rgba[p * 4 + 3] = 1.0f;
+        out.rgba[p * 4 + 3] = film.has_alpha() ? film.alpha[p] : 1.0f;
     }
     return out;
 }
@@ -71,6 +71,7 @@ KernelResult render_kernels(const luz::Scene& scene, const Settings& settings, W
     RenderSettings rs;
     rs.kernel.render_only = true;
     rs.cache.enabled = settings.use_cache;
+    rs.alpha = settings.alpha;
     rs.cancel = watch.cancel();
     rs.on_tile_done = [&](std::size_t done, std::size_t total) { watch(done, total); };
     DeviceSet set(choose_devices(settings.device), scene, rs);
@@ -117,7 +118,9 @@ Image render_reference(const Scene& scene, const Settings& settings, Stats* stat
         const luz::Scene s = prepared(scene, settings);
         if (threads < 0) throw UserError("render_reference: threads must be >= 0 (0: one per core)");
         auto t = std::chrono::steady_clock::now();
-        const ref::Renderer<double> renderer(s);
+        ref::Options options;
+        options.alpha = settings.alpha;
+        const ref::Renderer<double> renderer(s, options);
         const double bvh = std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
         // Rows finish on several threads at once: one at a time into the caller's callback.
         std::mutex mutex;

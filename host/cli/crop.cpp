@@ -33,8 +33,13 @@ void check_crop(const Crop& c, int width, int height) {
 
 Image crop_image(const Image& full, const Crop& c) {
     Image out(c.x1 - c.x0, c.y1 - c.y0);
-    for (int y = c.y0; y < c.y1; ++y)
+    if (full.has_alpha()) out.add_alpha();
+    for (int y = c.y0; y < c.y1; ++y) {
         std::copy(full.pixel(c.x0, y), full.pixel(c.x0, y) + 3 * out.width, out.pixel(0, y - c.y0));
+        if (full.has_alpha())
+            std::copy_n(&full.alpha[static_cast<std::size_t>(y) * full.width + c.x0], out.width,
+                        &out.alpha[static_cast<std::size_t>(y - c.y0) * out.width]);
+    }
     return out;
 }
 

@@ -44,6 +44,7 @@ struct RenderCommand {
     std::string output = "luz.png";
     std::string format;  // -o -: the format on standard output
     std::string crop;    // "X0,Y0,X1,Y1" of the full frame
+    bool alpha = false;  // an alpha channel: each pixel's coverage (0 where only the background was seen)
     std::string engine = "kernels";
     WriteOptions image;
     bool stats = false;
@@ -119,6 +120,7 @@ RenderSettings kernel_settings(const RenderCommand& c) {
     settings.kernel.universal = c.universal || c.build_kernels == kBuildUniversal;
     settings.kernel.primary_only = c.primary_only;
     settings.tile = c.tile;
+    settings.alpha = c.alpha;
     settings.kernel.packet_mode = c.packets == "on" ? PacketMode::On : c.packets == "off" ? PacketMode::Off : PacketMode::Auto;
     settings.cache.enabled = !c.scene.no_cache;
     return settings;
@@ -234,8 +236,10 @@ Image render_with_reference(const RenderCommand& c, const Scene& scene, Outcome&
     out.engine = "reference";
     out.device = "reference (double, " + std::to_string(threads) + " threads)";
     auto t = std::chrono::steady_clock::now();
+    ref::Options options;
+    options.alpha = c.alpha;
     const ref::Renderer<double> renderer =
-        interrupt_guard(c).run("building the reference's BVH", [&] { return ref::Renderer<double>(scene); });
+        interrupt_guard(c).run("building the reference's BVH", [&] { return ref::Renderer<double>(scene, options); });
     out.bvh = seconds_since(t);
     t = std::chrono::steady_clock::now();
     ref::RayCounts counts;
@@ -248,14 +252,18 @@ Image render_with_reference(const RenderCommand& c, const Scene& scene, Outcome&
     return image;
 }
 
-// -o (a file, /dev/null, or - with --format) and --crop, checked before anything renders.
+// -o (a file, /dev/null, or - with --format), --alpha and --crop, checked before anything renders.
 void check_output(const RenderCommand& c, const Scene& scene) {
     if (c.output == "-") {
         if (c.stats) throw UserError("--stats: prints on standard output, which -o - holds for the image");
         check_stdout_image(c.format, c.image);
+        if (c.alpha && !format_holds_alpha(stdout_image_name(c.format)))
+            throw UserError("--alpha: the format " + c.format + " cannot hold an alpha channel (png, exr and tiff can)");
     } else {
         if (!c.format.empty()) throw UserError("--format: applies to -o - only (a file's extension names its format)");
         check_output_path(c.output, c.image);
+        if (c.alpha && c.output != "/dev/null" && !format_holds_alpha(c.output))
+            throw UserError("--alpha: " + c.output + " cannot hold an alpha channel (.png, .exr and .tif can)");
     }
     Crop crop;
     if (parse_crop(c.crop, crop)) check_crop(crop, scene.camera.width, scene.camera.height);
@@ -359,6 +367,9 @@ void add_render_command(CLI::App& app) {
     cmd->add_option("--format", c->format, "With -o -: the format on standard output (png, exr, or another image extension)");
     cmd->add_option("--crop", c->crop, "Keep the pixels [X0,X1)x[Y0,Y1) of the full frame")
         ->check(CLI::Validator(check_crop_text, "X0,Y0,X1,Y1"));
+    cmd->add_flag("--alpha", c->alpha,
+                  "An alpha channel: the fraction of each pixel's eye rays that hit a surface (0 on the background); "
+                  "PNG (RGBA), EXR and TIFF only");
     cmd->add_option("--bit-depth", c->image.bit_depth, "Bits per sample: PNG 8 (default) or 16, EXR 16 (half) or 32 (default)")
         ->check(CLI::IsMember({8, 16, 32}));
     cmd->add_option("--engine", c->engine, "kernels (OpenCL) or reference (the double-precision oracle)")

@@ -20,9 +20,10 @@ constexpr long long kMaxReadPixels = 1LL << 28;
 
 enum class Format { Png, Exr, OiioFloat, OiioBytes };
 
+std::string lower_extension(const std::string& path);
+
 Format format_of(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    const std::string ext = lower_extension(path);
     if (ext == ".png") return Format::Png;
     if (ext == ".exr") return Format::Exr;
     if (ext == ".hdr" || ext == ".pfm") return Format::OiioFloat;
@@ -50,13 +51,30 @@ int bit_depth_for(const std::string& path, const WriteOptions& options) {
     return 8;
 }
 
+// With alpha (a TIFF), RGBA: the alpha linear, as PNG's.
 void write_with_oiio_as_bytes(const std::string& path, const Image& image, bool linear) {
-    std::vector<std::uint8_t> bytes(image.rgb.size());
-    for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = encode_8bit(image.rgb[i], linear);
-    oiio_write(path, image.width, image.height, false, bytes.data());
+    const std::size_t pixels = static_cast<std::size_t>(image.width) * image.height;
+    const std::size_t channels = image.has_alpha() ? 4 : 3;
+    std::vector<std::uint8_t> bytes(pixels * channels);
+    for (std::size_t p = 0; p < pixels; ++p) {
+        for (std::size_t c = 0; c < 3; ++c) bytes[p * channels + c] = encode_8bit(image.rgb[p * 3 + c], linear);
+        if (channels == 4) bytes[p * 4 + 3] = encode_8bit(image.alpha[p], true);
+    }
+    oiio_write(path, image.width, image.height, static_cast<int>(channels), false, bytes.data());
+}
+
+std::string lower_extension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    return ext;
 }
 
 }  // namespace
+
+bool format_holds_alpha(const std::string& path) {
+    const std::string ext = lower_extension(path);
+    return ext == ".png" || ext == ".exr" || ext == ".tif" || ext == ".tiff";
+}
 
 void check_output_path(const std::string& path, const WriteOptions& options) {
     if (path == "/dev/null") return;
@@ -80,7 +98,10 @@ void write_image(const std::string& path, const Image& image, const WriteOptions
         switch (format_of(path)) {
             case Format::Png: write_png(file.temp_path(), image, bits, options.linear); break;
             case Format::Exr: write_exr(file.temp_path(), image, bits == 16); break;
-            case Format::OiioFloat: oiio_write(file.temp_path(), image.width, image.height, true, image.rgb.data()); break;
+            case Format::OiioFloat:
+                if (image.has_alpha()) throw ImageFileError("this format cannot hold an alpha channel (PNG, EXR and TIFF can)");
+                oiio_write(file.temp_path(), image.width, image.height, 3, true, image.rgb.data());
+                break;
             case Format::OiioBytes: write_with_oiio_as_bytes(file.temp_path(), image, options.linear); break;
         }
     } catch (const ImageFileError& e) {

@@ -73,22 +73,24 @@ const Module& module() {
 
 }  // namespace
 
-void oiio_write(const std::string& path, int width, int height, bool floating, const void* samples) {
+void oiio_write(const std::string& path, int width, int height, int channels, bool floating, const void* samples) {
     char error[512] = "";
-    if (module().write(path.c_str(), width, height, floating ? 1 : 0, samples, error, sizeof error) != 0)
+    if (module().write(path.c_str(), width, height, channels, floating ? 1 : 0, samples, error, sizeof error) != 0)
         throw ImageFileError(error);
 }
 
 OiioContents oiio_read(const std::string& path, long long max_pixels) {
     int w = 0, h = 0, is_8bit = 0;
     float* pixels = nullptr;
+    float* alpha = nullptr;
     char error[512] = "";
-    if (module().read(path.c_str(), max_pixels, &w, &h, &is_8bit, &pixels, error, sizeof error) != 0)
+    if (module().read(path.c_str(), max_pixels, &w, &h, &is_8bit, &pixels, &alpha, error, sizeof error) != 0)
         throw ImageFileError(error);
-    std::unique_ptr<float, decltype(&std::free)> owned(pixels, &std::free);
+    std::unique_ptr<float, decltype(&std::free)> owned(pixels, &std::free), owned_alpha(alpha, &std::free);
     OiioContents out;
     out.image = Image(w, h);
     out.image.rgb.assign(pixels, pixels + out.image.rgb.size());
+    if (alpha) out.image.alpha.assign(alpha, alpha + static_cast<std::size_t>(w) * h);
     out.is_8bit = is_8bit != 0;
     return out;
 }

@@ -8,12 +8,13 @@
 
 namespace luz {
 
-// Writes width·height·3 samples: floats when `floating`, else bytes. The format follows the
-// extension of `path`. Throws ImageFileError; InternalError when the module cannot be loaded.
-void oiio_write(const std::string& path, int width, int height, bool floating, const void* samples);
+// Writes width·height·channels samples (3: RGB, 4: RGBA): floats when `floating`, else bytes. The
+// format follows the extension of `path`. Throws ImageFileError; InternalError when the module
+// cannot be loaded.
+void oiio_write(const std::string& path, int width, int height, int channels, bool floating, const void* samples);
 
 struct OiioContents {
-    Image image;         // RGB floats, integer formats scaled to [0, 1]
+    Image image;         // RGB floats (and alpha, when the file has it), integer formats scaled to [0, 1]
     bool is_8bit = false;
 };
 OiioContents oiio_read(const std::string& path, long long max_pixels);

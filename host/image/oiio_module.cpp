@@ -23,20 +23,25 @@ int fail(const std::string& message, char* error, std::size_t size) {
 
 }  // namespace
 
-extern "C" __attribute__((visibility("default"))) int luz_oiio_write(const char* path, int width, int height, int floating,
-                                                                     const void* pixels, char* error, std::size_t error_size) {
+extern "C" __attribute__((visibility("default"))) int luz_oiio_write(const char* path, int width, int height, int channels,
+                                                                     int floating, const void* pixels, char* error,
+                                                                     std::size_t error_size) {
     auto out = OIIO::ImageOutput::create(path);
     if (!out) return fail("cannot write images of this type (" + OIIO::geterror() + ")", error, error_size);
     const OIIO::TypeDesc type = floating ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8;
-    OIIO::ImageSpec spec(width, height, 3, type);
+    OIIO::ImageSpec spec(width, height, channels, type);
+    if (channels == 4) {
+        if (!out->supports("alpha")) return fail("this format cannot hold an alpha channel", error, error_size);
+        spec.alpha_channel = 3;
+    }
     if (!out->open(path, spec)) return fail("cannot open for writing: " + out->geterror(), error, error_size);
     if (!out->write_image(type, pixels) || !out->close()) return fail("cannot write: " + out->geterror(), error, error_size);
     return 0;
 }
 
 extern "C" __attribute__((visibility("default"))) int luz_oiio_read(const char* path, long long max_pixels, int* width,
-                                                                    int* height, int* is_8bit, float** pixels, char* error,
-                                                                    std::size_t error_size) {
+                                                                    int* height, int* is_8bit, float** pixels, float** alpha,
+                                                                    char* error, std::size_t error_size) {
     auto in = OIIO::ImageInput::open(path);
     if (!in) return fail("cannot read image: " + OIIO::geterror(), error, error_size);
     const OIIO::ImageSpec& spec = in->spec();
@@ -54,6 +59,15 @@ extern "C" __attribute__((visibility("default"))) int luz_oiio_read(const char* 
     const bool grey = channels < 3;
     for (std::size_t p = 0; p < n; ++p)
         for (int c = 0; c < 3; ++c) rgb[p * 3 + c] = data[p * channels + (grey ? 0 : c)];
+    *alpha = nullptr;
+    if (spec.alpha_channel >= 0 && spec.alpha_channel < channels) {
+        *alpha = static_cast<float*>(std::malloc(n * sizeof(float)));
+        if (!*alpha) {
+            std::free(rgb);
+            return fail("out of memory", error, error_size);
+        }
+        for (std::size_t p = 0; p < n; ++p) (*alpha)[p] = data[p * channels + spec.alpha_channel];
+    }
     *width = spec.width;
     *height = spec.height;
     *is_8bit = spec.format.basetype == OIIO::TypeDesc::UINT8 ? 1 : 0;

@@ -8,13 +8,15 @@
 
 extern "C" {
 
-// Writes width·height·3 values (floats when `floating`, else bytes). Returns 0 on success, else
-// writes a message into `error` (at most error_size bytes, terminated).
-typedef int (*luz_oiio_write_fn)(const char* path, int width, int height, int floating, const void* pixels,
+// Writes width·height·channels values (floats when `floating`, else bytes): channels 3 (RGB) or
+// 4 (RGBA, the 4th the alpha). Returns 0 on success, else writes a message into `error` (at most
+// error_size bytes, terminated).
+typedef int (*luz_oiio_write_fn)(const char* path, int width, int height, int channels, int floating, const void* pixels,
                                  char* error, std::size_t error_size);
 
-// Reads an image as float RGB: *pixels receives malloc'd width·height·3 floats (the caller
-// frees them), *is_8bit whether the file holds 8-bit data. At most max_pixels pixels.
+// Reads an image as float RGB: *pixels receives malloc'd width·height·3 floats, and *alpha
+// width·height floats when the file has an alpha channel, else null (the caller frees both),
+// *is_8bit whether the file holds 8-bit data. At most max_pixels pixels.
 typedef int (*luz_oiio_read_fn)(const char* path, long long max_pixels, int* width, int* height, int* is_8bit,
-                                float** pixels, char* error, std::size_t error_size);
+                                float** pixels, float** alpha, char* error, std::size_t error_size);
 }

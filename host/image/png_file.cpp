@@ -37,18 +37,25 @@ struct FileCloser {
 };
 using File = std::unique_ptr<std::FILE, FileCloser>;
 
-// Row y of the image as 8-bit samples, or 16-bit ones in PNG's byte order (big-endian).
+// Row y of the image as 8-bit samples, or 16-bit ones in PNG's byte order (big-endian): RGB, or
+// RGBA when the image has alpha. Alpha is a coverage, never sRGB-encoded (PNG's rule).
 void encode_row(const Image& image, int y, int bit_depth, bool linear, unsigned char* out) {
     const float* in = image.pixel(0, y);
-    const std::size_t n = static_cast<std::size_t>(image.width) * 3;
-    if (bit_depth == 8) {
-        for (std::size_t i = 0; i < n; ++i) out[i] = encode_8bit(in[i], linear);
-        return;
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::uint16_t v = encode_16bit(in[i], linear);
-        out[2 * i] = static_cast<unsigned char>(v >> 8);
-        out[2 * i + 1] = static_cast<unsigned char>(v & 0xff);
+    const float* alpha = image.has_alpha() ? &image.alpha[static_cast<std::size_t>(y) * image.width] : nullptr;
+    const std::size_t channels = alpha ? 4 : 3;
+    for (std::size_t x = 0; x < static_cast<std::size_t>(image.width); ++x) {
+        for (std::size_t c = 0; c < channels; ++c) {
+            const std::size_t i = x * channels + c;
+            const float v = c < 3 ? in[x * 3 + c] : alpha[x];
+            const bool lin = linear || c == 3;
+            if (bit_depth == 8) {
+                out[i] = encode_8bit(v, lin);
+            } else {
+                const std::uint16_t e = encode_16bit(v, lin);
+                out[2 * i] = static_cast<unsigned char>(e >> 8);
+                out[2 * i + 1] = static_cast<unsigned char>(e & 0xff);
+            }
+        }
     }
 }
 
@@ -69,7 +76,7 @@ bool write_rows(std::FILE* file, const Image& image, int bit_depth, bool linear,
     png_set_compression_level(png, 6);
     png_set_compression_strategy(png, Z_DEFAULT_STRATEGY);
     png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), bit_depth,
-                 PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+                 image.has_alpha() ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_write_info(png, info);
     for (int y = 0; y < image.height; ++y) {
         encode_row(image, y, bit_depth, linear, row);
@@ -104,7 +111,7 @@ bool read_rows(std::FILE* file, std::size_t max_pixels, PngContents& out, std::v
     }
     if (colour == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
     if (colour == PNG_COLOR_TYPE_GRAY && png_get_bit_depth(png, info) < 8) png_set_expand_gray_1_2_4_to_8(png);
-    if (colour & PNG_COLOR_MASK_ALPHA) png_set_strip_alpha(png);
+    out.has_alpha = (colour & PNG_COLOR_MASK_ALPHA) != 0;  // kept: split off into Image::alpha below
     if (colour == PNG_COLOR_TYPE_GRAY || colour == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_gray_to_rgb(png);
     png_set_interlace_handling(png);
     png_read_update_info(png, info);
@@ -129,7 +136,7 @@ bool read_rows(std::FILE* file, std::size_t max_pixels, PngContents& out, std::v
 }  // namespace
 
 void write_png(const std::string& path, const Image& image, int bit_depth, bool linear) {
-    std::vector<unsigned char> row(static_cast<std::size_t>(image.width) * 3 * (bit_depth / 8));
+    std::vector<unsigned char> row(static_cast<std::size_t>(image.width) * (image.has_alpha() ? 4 : 3) * (bit_depth / 8));
     File file(std::fopen(path.c_str(), "wb"));
     if (!file) throw ImageFileError(std::string("cannot open for writing: ") + std::strerror(errno));
     PngTrouble trouble;
@@ -159,16 +166,19 @@ PngContents read_png(const std::string& path, std::size_t max_pixels) {
     if (!read_rows(file.get(), max_pixels, out, bytes, rows, trouble))
         throw ImageFileError(std::string("cannot read image: ") + trouble.message);
     Image& image = out.image;
-    image.rgb.resize(static_cast<std::size_t>(image.width) * image.height * 3);
+    const std::size_t pixels = static_cast<std::size_t>(image.width) * image.height;
+    image.rgb.resize(pixels * 3);
+    if (out.has_alpha) image.add_alpha();
+    const std::size_t channels = out.has_alpha ? 4 : 3;
     // As OpenImageIO converts integers to float (a multiply by the reciprocal, not a division),
     // so that the texels stay what they were when it read them.
-    if (out.bit_depth == 8) {
-        const float scale = 1.0f / 255.0f;
-        for (std::size_t i = 0; i < image.rgb.size(); ++i) image.rgb[i] = static_cast<float>(bytes[i]) * scale;
-    } else {
-        const float scale = 1.0f / 65535.0f;
-        for (std::size_t i = 0; i < image.rgb.size(); ++i)
-            image.rgb[i] = static_cast<float>((bytes[2 * i] << 8) | bytes[2 * i + 1]) * scale;
+    const float scale = out.bit_depth == 8 ? 1.0f / 255.0f : 1.0f / 65535.0f;
+    auto sample = [&](std::size_t i) {
+        return static_cast<float>(out.bit_depth == 8 ? bytes[i] : (bytes[2 * i] << 8) | bytes[2 * i + 1]) * scale;
+    };
+    for (std::size_t p = 0; p < pixels; ++p) {
+        for (std::size_t c = 0; c < 3; ++c) image.rgb[p * 3 + c] = sample(p * channels + c);
+        if (out.has_alpha) image.alpha[p] = sample(p * channels + 3);
     }
     return out;
 }

@@ -24,7 +24,8 @@ using Clock = std::chrono::steady_clock;
 
 std::size_t round_up(std::size_t v, std::size_t m) { return (v + m - 1) / m * m; }
 
-// Rows [0, rows) of a width-wide float4 film into the image's RGB, a band at a time, so that the
+// Rows [0, rows) of a width-wide float4 film into the image's RGB (and its alpha, when the image
+// has one), a band at a time, so that the
 // host holds a few MiB besides the image instead of a second copy of the whole film (at
 // 16384×16384 that copy was 4 GiB and most of the time after the last tile). Each band is
 // mapped, not read: on a CPU device the map is the buffer's own memory (no staging copy, whose
@@ -45,6 +46,8 @@ void read_rows_into(const Context& ctx, const DeviceBuffer<float4>& film, int wi
             out[3 * i + 1] = in[i].y;
             out[3 * i + 2] = in[i].z;
         }
+        if (image.has_alpha())  // the kernels' coverage (kernels/luz.cl, coverage)
+            for (std::size_t i = 0; i < n; ++i) image.alpha[y * w + i] = in[i].w;
         LUZ_CL_CHECK(clEnqueueUnmapMemObject(ctx.queue(), film.get(), mapped, 0, nullptr, nullptr));
     }
     LUZ_CL_CHECK(clFinish(ctx.queue()));  // the unmaps done before the film is released
@@ -67,6 +70,7 @@ Image finish_film(const KernelRenderer& device, const DeviceBuffer<float4>& film
     if (host_film)
         LUZ_CL_CHECK(clEnqueueWriteBuffer(ctx.queue(), film.get(), CL_TRUE, 0, film.bytes(), host_film->data(), 0, nullptr, nullptr));
     Image image(cam.width, cam.height);
+    if (device.settings().alpha) image.add_alpha();
     if (cam.sampling == PixelSampling::SpdCorners) {
         // A pixel averages its four corners (an unrendered tile's corners are black).
         DeviceBuffer<float4> resolved = create_buffer<float4>(ctx, "resolved film", CL_MEM_WRITE_ONLY,

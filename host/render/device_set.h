@@ -54,8 +54,8 @@ Image render_on_devices(const std::vector<const KernelRenderer*>& devices, const
 int shared_tile_edge(const std::vector<const KernelRenderer*>& devices, const RenderSettings& settings);
 
 // The film of samples (samples_wide × samples_high float4) made into the camera's image on this
-// device: SPD corners averaged four per pixel by its resolve kernel, RGB read out. A host film,
-// when given, is first written into `film`.
+// device: SPD corners averaged four per pixel by its resolve kernel, RGB read out (and, with
+// settings.alpha, the coverage). A host film, when given, is first written into `film`.
 Image finish_film(const KernelRenderer& device, const DeviceBuffer<float4>& film, const std::vector<float4>* host_film);
 
 }  // namespace luz

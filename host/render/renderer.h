@@ -34,6 +34,7 @@ struct RenderSettings {
     bool progress = false;                       // a progress bar on stderr (if a terminal)
     const std::atomic<bool>* cancel = nullptr;   // set (by SIGINT) to stop after the tiles in flight
     int tile = 0;                                // tile edge in samples; 0 picks one for the device
+    bool alpha = false;                          // the image gets the film's coverage as its alpha (Image::alpha)
     ColdStart cold_start;                        // a feature set's first render (device_program.h)
     // Called on the rendering thread after each finished tile with (tiles done, tiles in all):
     // what a caller watches the render by (the tests stop one part-way through `cancel`).

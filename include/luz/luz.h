@@ -100,6 +100,7 @@ struct Settings {
     std::optional<Vec3> eye, look_at, up;
     std::optional<double> fov_deg;    // vertical, in (0, 180)
     bool spd = false;                 // the SPD testing profile (512×512 from corner rays, depth 5)
+    bool alpha = false;               // Image's alpha: each pixel's coverage (the fraction of its eye rays that hit a surface), else 1
 
     std::string device;               // index, name substring, "cpu" or "gpu"; "": LUZ_DEVICE, else the first GPU, else the first device;
                                       // "all" or a comma-separated list ("0,1", "gpu,cpu"): render() uses every device named
@@ -135,7 +136,9 @@ struct Stats {
 };
 
 // Linear RGBA floats, width·height·4, row 0 at the top. Alpha is 1 (every pixel is rendered
-// opaque; the background colour is the scene's).
+// opaque; the background colour is the scene's) unless Settings::alpha asks for the coverage:
+// 0 where a pixel's eye rays saw only the background, 1 where all hit a surface. RGB is never
+// premultiplied.
 struct Image {
     int width = 0, height = 0;
     std::vector<float> rgba;

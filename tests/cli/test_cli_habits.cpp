@@ -138,6 +138,10 @@ INSTANTIATE_TEST_SUITE_P(
                       BadValue{"dash_without_format", "-o -", "-o -"},
                       BadValue{"format_with_a_file", "-o x.png --format exr", "--format"},
                       BadValue{"dash_with_stats", "-o - --format png --stats", "--stats"},
+                      BadValue{"alpha_jpeg", "--alpha -o x.jpg", "--alpha"},
+                      BadValue{"alpha_ppm", "--alpha -o x.ppm", "--alpha"},
+                      BadValue{"alpha_hdr", "--alpha -o x.hdr", "--alpha"},
+                      BadValue{"alpha_dash_jpeg", "--alpha -o - --format jpg", "--alpha"},
                       BadValue{"unknown_option", "--colour red -o /dev/null", "--colour"}),
     [](const ::testing::TestParamInfo<BadValue>& p) { return std::string(p.param.name); });
 

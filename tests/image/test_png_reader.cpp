@@ -74,8 +74,9 @@ INSTANTIATE_TEST_SUITE_P(Kinds, PngReaderVariant,
                          [](const auto& info) { return std::string(info.param.name); });
 
 // OpenImageIO premultiplied colour by alpha; a texture's alpha is not colour in Luz (scene-format.md:
-// "alpha is dropped"), so the colour channels are read as stored.
-TEST(PngReader, AlphaIsDroppedNotMultipliedIn) {
+// "alpha is dropped"), so the colour channels are read as stored, and the alpha apart from them
+// (Image::alpha, what the tests of luz render --alpha read).
+TEST(PngReader, AlphaIsReadApartNotMultipliedIn) {
     const auto dir = own_test_dir("image", true);
     const PngContents rgba = read_png(make_png(dir, {"rgba8", PNG_FORMAT_RGBA}, 37, 23).string(), 1 << 24);
     const PngContents grey_alpha = read_png(make_png(dir, {"ga8", PNG_FORMAT_GA}, 37, 23).string(), 1 << 24);
@@ -85,11 +86,15 @@ TEST(PngReader, AlphaIsDroppedNotMultipliedIn) {
     for (png_byte& b : stored) b = static_cast<png_byte>(rng());
     for (std::size_t p = 0; p < 37 * 23; ++p)
         for (int c = 0; c < 3; ++c) ASSERT_EQ(rgba.image.rgb[p * 3 + c], stored[p * 4 + c] * (1.0f / 255.0f)) << p;
+    ASSERT_TRUE(rgba.has_alpha && rgba.image.has_alpha());
+    for (std::size_t p = 0; p < 37 * 23; ++p) ASSERT_EQ(rgba.image.alpha[p], stored[p * 4 + 3] * (1.0f / 255.0f)) << p;
     rng.seed(11);
     std::vector<png_byte> stored_ga(37 * 23 * 2);
     for (png_byte& b : stored_ga) b = static_cast<png_byte>(rng());
     for (std::size_t p = 0; p < 37 * 23; ++p)
         for (int c = 0; c < 3; ++c) ASSERT_EQ(grey_alpha.image.rgb[p * 3 + c], stored_ga[p * 2] * (1.0f / 255.0f)) << p;
+    ASSERT_TRUE(grey_alpha.image.has_alpha());
+    for (std::size_t p = 0; p < 37 * 23; ++p) ASSERT_EQ(grey_alpha.image.alpha[p], stored_ga[p * 2 + 1] * (1.0f / 255.0f)) << p;
 }
 
 TEST(PngReader, TheRepositorysTexturesReadAsOpenImageIOReadThem) {

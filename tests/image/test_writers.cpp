@@ -78,7 +78,7 @@ TEST_P(PngWriter, FileIsWhatOpenImageIOWroteWithoutItsOffsetChunk) {
     write_image((dir / "luz.png").string(), film, WriteOptions{linear, 0});
     std::vector<std::uint8_t> bytes(film.rgb.size());
     for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = old_8bit_rule(film.rgb[i], linear);
-    oiio_write((dir / "oiio.png").string(), film.width, film.height, false, bytes.data());
+    oiio_write((dir / "oiio.png").string(), film.width, film.height, 3, false, bytes.data());
 
     const std::string old_file = file_bytes(dir / "oiio.png");
     std::string without_offset = old_file.substr(0, 8);
@@ -119,6 +119,38 @@ TEST(ExrWriter, HalfSamplesAreTheFilmRoundedToHalf) {
         const float expected = static_cast<float>(Imath::half(film.rgb[i]));
         ASSERT_EQ(c.image.rgb[i], expected) << "sample " << i << " of value " << film.rgb[i];  // 1e30 -> inf
     }
+}
+
+// An alpha channel (luz render --alpha's coverage): linear in every format, beside RGB that is
+// what it is without one. PNG and TIFF as 8 (PNG also 16) bits, EXR the floats bit for bit.
+TEST(AlphaChannel, IsWrittenLinearBesideUnchangedRgb) {
+    Image film = encoder_film(29, 17);
+    film.add_alpha();
+    for (std::size_t p = 0; p < film.alpha.size(); ++p) film.alpha[p] = static_cast<float>(p % 10) / 9.0f;
+    Image opaque = film;
+    opaque.alpha.clear();
+    const auto dir = own_test_dir("image", true);
+    for (const char* name : {"a.png", "a16.png", "a.exr", "a.tif"}) {
+        const std::string with = (dir / name).string(), without = (dir / (std::string("no_") + name)).string();
+        const WriteOptions options{true, std::string(name) == "a16.png" ? 16 : 0};
+        write_image(with, film, options);
+        write_image(without, opaque, options);
+        const Image a = read_image(with, true), b = read_image(without, true);
+        EXPECT_FALSE(b.has_alpha()) << name;
+        ASSERT_TRUE(a.has_alpha()) << name;
+        EXPECT_EQ(a.rgb, b.rgb) << name;
+        const bool exr = std::string(name) == "a.exr";
+        const float levels = std::string(name) == "a16.png" ? 65535.0f : 255.0f;
+        for (std::size_t p = 0; p < film.alpha.size(); ++p) {
+            const float expected = exr ? film.alpha[p] : std::round(film.alpha[p] * levels) / levels;
+            ASSERT_NEAR(a.alpha[p], expected, exr ? 0.0f : 1e-7f) << name << " pixel " << p;
+        }
+    }
+}
+
+TEST(AlphaChannel, FormatsThatCannotHoldItAreNamed) {
+    for (const char* ok : {"x.png", "x.EXR", "x.tif", "x.tiff"}) EXPECT_TRUE(format_holds_alpha(ok)) << ok;
+    for (const char* no : {"x.jpg", "x.jpeg", "x.ppm", "x.hdr", "x.bmp", "x"}) EXPECT_FALSE(format_holds_alpha(no)) << no;
 }
 
 TEST(WriteOptions, BitDepthsAFormatCannotHoldAreRefusedNamingTheFile) {
