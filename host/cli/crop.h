@@ -1,6 +1,7 @@
-// `luz render --crop X0,Y0,X1,Y1`: the pixels [X0,X1)×[Y0,Y1) of the full frame. The engines
-// render whole frames (a region of the camera is not yet a render of its own), so the crop is cut
-// from the full render: the same pixels, bit for bit, at the full frame's cost.
+// `luz render --crop X0,Y0,X1,Y1`: the pixels [X0,X1)×[Y0,Y1) of the full frame. The kernels
+// render only the tiles that cover them (RenderSettings::region, the camera the full frame's),
+// the same pixels bit for bit; the reference engine renders the whole frame, which crop_image
+// cuts.
 #pragma once
 
 #include "image/image.h"

@@ -33,6 +33,7 @@
 #include <functional>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <thread>
 
 namespace luz::cli {
@@ -65,6 +66,7 @@ struct RenderCommand {
 struct Outcome {
     std::string engine, device;
     RayCounts rays;
+    std::size_t pixels = 0;  // of the frame, those rendered (the kernels render only --crop's)
     std::uint64_t bad_samples = 0;
     double load = 0, bvh = 0, build = 0, upload = 0, render = 0;
     double parse = 0;   // of load: reading and converting the files (the rest validates)
@@ -75,12 +77,14 @@ struct Outcome {
     std::vector<DeviceTally> devices;  // several devices (or ranks): each one's share
 };
 
-void print_stats(const Outcome& o, const Scene& scene) {
+void print_stats(const Outcome& o, const Scene& scene, const std::optional<Crop>& crop) {
     nlohmann::ordered_json j;
     j["engine"] = o.engine;
     j["device"] = o.device;
-    j["width"] = scene.camera.width;
+    j["width"] = scene.camera.width;  // the frame's, --crop or not
     j["height"] = scene.camera.height;
+    if (crop) j["crop"] = {crop->x0, crop->y0, crop->x1, crop->y1};
+    j["pixels_rendered"] = o.pixels;
     j["rays"] = {{"eye", o.rays.eye},           {"eye_hit", o.rays.eye_hit},     {"shadow", o.rays.shadow},
                  {"reflected", o.rays.reflected}, {"refracted", o.rays.refracted}, {"total", o.rays.total()}};
     // The keys of docs (CLI.md) first; then where the load and the preparation went.
@@ -121,6 +125,8 @@ RenderSettings kernel_settings(const RenderCommand& c) {
     settings.kernel.primary_only = c.primary_only;
     settings.tile = c.tile;
     settings.alpha = c.alpha;
+    Crop crop;
+    if (parse_crop(c.crop, crop)) settings.region = PixelRegion{crop.x0, crop.y0, crop.x1, crop.y1};
     settings.kernel.packet_mode = c.packets == "on" ? PacketMode::On : c.packets == "off" ? PacketMode::Off : PacketMode::Auto;
     settings.cache.enabled = !c.scene.no_cache;
     return settings;
@@ -208,6 +214,7 @@ Image render_with_kernels(const RenderCommand& c, const Scene& scene, Outcome& o
     for (const std::string& w : stats.warnings)
         if (!c.scene.quiet) std::cerr << "warning: " << w << '\n';
     out.rays = stats.rays;
+    out.pixels = stats.pixels;
     out.bad_samples = stats.bad_samples;
     out.bvh = renderer.device_scene().bvh.build_seconds;
     out.layout = std::max(0.0, renderer.prepare_seconds() - out.bvh);
@@ -246,6 +253,7 @@ Image render_with_reference(const RenderCommand& c, const Scene& scene, Outcome&
     Image image = renderer.render(&counts, threads, &install_interrupt_handler(), &out.cancelled);
     out.render = seconds_since(t);
     out.rays = RayCounts{counts.eye, counts.eye_hit, counts.shadow, counts.reflected, counts.refracted};
+    out.pixels = static_cast<std::size_t>(image.width) * image.height;  // the whole frame: --crop cuts it afterwards
     if (out.cancelled && !nothing_rendered(out) && !c.scene.quiet)
         std::cerr << "interrupted: the rows rendered so far are kept, the rest are black\n";
     out.bad_samples = counts.invalid;
@@ -279,8 +287,10 @@ int render_and_write(const RenderCommand& c, const RenderOn& render_on) {
         interrupt_guard(c).say_nothing_rendered("as the render began");
         return 130;
     }
-    Crop crop;
-    if (parse_crop(c.crop, crop)) image = crop_image(image, crop);
+    // The kernels rendered the region alone (RenderSettings::region); the reference, the frame.
+    std::optional<Crop> crop;
+    if (Crop r; parse_crop(c.crop, r)) crop = r;
+    if (crop && c.engine == "reference") image = crop_image(image, *crop);
     if (c.output == "-")
         write_image_to_stdout(c.format, image, c.image);
     else
@@ -296,7 +306,7 @@ int render_and_write(const RenderCommand& c, const RenderOn& render_on) {
         if (out.bad_samples)
             std::cerr << "warning: " << out.bad_samples << " samples were NaN or Inf and were written as black\n";
     }
-    if (c.stats) print_stats(out, scene);
+    if (c.stats) print_stats(out, scene, crop);
     return out.cancelled ? 130 : 0;
 }
 
@@ -365,7 +375,9 @@ void add_render_command(CLI::App& app) {
     cmd->add_option("-o,--output", c->output, "Output image: .png (8-bit sRGB) or .exr (linear float); /dev/null writes nothing")
         ->capture_default_str();
     cmd->add_option("--format", c->format, "With -o -: the format on standard output (png, exr, or another image extension)");
-    cmd->add_option("--crop", c->crop, "Keep the pixels [X0,X1)x[Y0,Y1) of the full frame")
+    cmd->add_option("--crop", c->crop,
+                    "Render and write only the pixels [X0,X1)x[Y0,Y1) of the full frame (the same pixels as the full "
+                    "render; --engine reference renders the frame and cuts them)")
         ->check(CLI::Validator(check_crop_text, "X0,Y0,X1,Y1"));
     cmd->add_flag("--alpha", c->alpha,
                   "An alpha channel: the fraction of each pixel's eye rays that hit a surface (0 on the background); "

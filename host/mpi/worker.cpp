@@ -232,7 +232,7 @@ void render_worker(const Session& session, const DeviceSet& set, const RenderSet
     TileLoopJob job;
     job.tile_edge = source.hello();
     job.start = std::chrono::steady_clock::now();  // rank 0 has begun
-    tiles = cut_tiles(sw, sh, job.tile_edge);  // before any device reads it
+    tiles = frame_tiles(cam, set.settings().region, job.tile_edge);  // rank 0's tiles; before any device reads it
     job.tiles = &tiles;
     job.film_width = sw;
     job.read_samples = true;

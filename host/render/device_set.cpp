@@ -24,30 +24,34 @@ using Clock = std::chrono::steady_clock;
 
 std::size_t round_up(std::size_t v, std::size_t m) { return (v + m - 1) / m * m; }
 
-// Rows [0, rows) of a width-wide float4 film into the image's RGB (and its alpha, when the image
-// has one), a band at a time, so that the
+// The pixels `r` of a width-wide float4 film into the image's RGB (and its alpha, when the image
+// has one; the image is r's size), a band of rows at a time, so that the
 // host holds a few MiB besides the image instead of a second copy of the whole film (at
 // 16384×16384 that copy was 4 GiB and most of the time after the last tile). Each band is
 // mapped, not read: on a CPU device the map is the buffer's own memory (no staging copy, whose
 // fresh pages cost 4 ms of a 512×512 render), elsewhere the driver copies the band as a read would.
-void read_rows_into(const Context& ctx, const DeviceBuffer<float4>& film, int width, int rows, Image& image) {
-    const std::size_t w = static_cast<std::size_t>(width);
+void read_region_into(const Context& ctx, const DeviceBuffer<float4>& film, int width, const PixelRegion& r, Image& image) {
+    const std::size_t w = static_cast<std::size_t>(width), out_w = static_cast<std::size_t>(r.x1 - r.x0);
+    const std::size_t y1 = static_cast<std::size_t>(r.y1);
     const std::size_t band = std::max<std::size_t>(1, (std::size_t{1} << 20) / w);  // 16 MiB of float4
-    for (std::size_t y = 0; y < static_cast<std::size_t>(rows); y += band) {
-        const std::size_t n = std::min(band, static_cast<std::size_t>(rows) - y) * w;
+    for (std::size_t y = static_cast<std::size_t>(r.y0); y < y1; y += band) {
+        const std::size_t rows = std::min(band, y1 - y);
         cl_int err = CL_SUCCESS;
         void* mapped = clEnqueueMapBuffer(ctx.queue(), film.get(), CL_TRUE, CL_MAP_READ, y * w * sizeof(float4),
-                                          n * sizeof(float4), 0, nullptr, nullptr, &err);
+                                          rows * w * sizeof(float4), 0, nullptr, nullptr, &err);
         if (err != CL_SUCCESS) throw ClError("clEnqueueMapBuffer", err, "\"" + film.name() + "\", rows from " + std::to_string(y));
-        const float4* in = static_cast<const float4*>(mapped);
-        float* out = &image.rgb[y * w * 3];
-        for (std::size_t i = 0; i < n; ++i) {
-            out[3 * i] = in[i].x;
-            out[3 * i + 1] = in[i].y;
-            out[3 * i + 2] = in[i].z;
+        for (std::size_t j = 0; j < rows; ++j) {
+            const float4* in = static_cast<const float4*>(mapped) + j * w + static_cast<std::size_t>(r.x0);
+            const std::size_t at = (y + j - static_cast<std::size_t>(r.y0)) * out_w;
+            float* out = &image.rgb[at * 3];
+            for (std::size_t i = 0; i < out_w; ++i) {
+                out[3 * i] = in[i].x;
+                out[3 * i + 1] = in[i].y;
+                out[3 * i + 2] = in[i].z;
+            }
+            if (image.has_alpha())  // the kernels' coverage (kernels/luz.cl, coverage)
+                for (std::size_t i = 0; i < out_w; ++i) image.alpha[at + i] = in[i].w;
         }
-        if (image.has_alpha())  // the kernels' coverage (kernels/luz.cl, coverage)
-            for (std::size_t i = 0; i < n; ++i) image.alpha[y * w + i] = in[i].w;
         LUZ_CL_CHECK(clEnqueueUnmapMemObject(ctx.queue(), film.get(), mapped, 0, nullptr, nullptr));
     }
     LUZ_CL_CHECK(clFinish(ctx.queue()));  // the unmaps done before the film is released
@@ -69,7 +73,8 @@ Image finish_film(const KernelRenderer& device, const DeviceBuffer<float4>& film
     const Camera& cam = device.scene().camera;
     if (host_film)
         LUZ_CL_CHECK(clEnqueueWriteBuffer(ctx.queue(), film.get(), CL_TRUE, 0, film.bytes(), host_film->data(), 0, nullptr, nullptr));
-    Image image(cam.width, cam.height);
+    const PixelRegion region = device.settings().region.value_or(PixelRegion{0, 0, cam.width, cam.height});
+    Image image(region.x1 - region.x0, region.y1 - region.y0);
     if (device.settings().alpha) image.add_alpha();
     if (cam.sampling == PixelSampling::SpdCorners) {
         // A pixel averages its four corners (an unrendered tile's corners are black).
@@ -81,9 +86,9 @@ Image finish_film(const KernelRenderer& device, const DeviceBuffer<float4>& film
                                        round_up(static_cast<std::size_t>(cam.height), kPixelGroup)};
         const std::size_t local[2] = {kPixelGroup, kPixelGroup};
         launch(ctx, r, "luz_resolve_corners", 2, global, local, nullptr);
-        read_rows_into(ctx, resolved, cam.width, cam.height, image);
+        read_region_into(ctx, resolved, cam.width, region, image);
     } else {
-        read_rows_into(ctx, film, cam.width, cam.height, image);
+        read_region_into(ctx, film, cam.width, region, image);
     }
     return image;
 }
@@ -98,8 +103,9 @@ Image render_on_devices(const std::vector<const KernelRenderer*>& devices, const
     const int sw = corners ? cam.width + 1 : cam.width;  // sample grid
     const int sh = corners ? cam.height + 1 : cam.height;
     job.tile_edge = shared_tile_edge(devices, settings);
-    const std::vector<Tile> tiles = cut_tiles(sw, sh, job.tile_edge);
+    const std::vector<Tile> tiles = frame_tiles(cam, settings.region, job.tile_edge);
     stats.tiles_total = tiles.size();
+    stats.pixels = settings.region ? settings.region->pixels() : static_cast<std::size_t>(cam.width) * cam.height;
     job.tiles = &tiles;
     job.film_width = sw;
 

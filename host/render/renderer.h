@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,12 @@ struct RayCounts {
     std::uint64_t total() const { return eye + shadow + reflected + refracted; }
 };
 
+// Pixels [x0, x1) × [y0, y1) of the camera's frame.
+struct PixelRegion {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    std::size_t pixels() const { return static_cast<std::size_t>(x1 - x0) * static_cast<std::size_t>(y1 - y0); }
+};
+
 struct RenderSettings {
     KernelConfig kernel;
     CacheOptions cache;
@@ -35,6 +42,10 @@ struct RenderSettings {
     const std::atomic<bool>* cancel = nullptr;   // set (by SIGINT) to stop after the tiles in flight
     int tile = 0;                                // tile edge in samples; 0 picks one for the device
     bool alpha = false;                          // the image gets the film's coverage as its alpha (Image::alpha)
+    // Only the tiles covering this region are rendered (luz render --crop), the camera still the
+    // full frame's, and the image is the region's: its pixels are those of the full render, bit
+    // for bit. Must lie inside the frame (the CLI checks).
+    std::optional<PixelRegion> region;
     ColdStart cold_start;                        // a feature set's first render (device_program.h)
     // Called on the rendering thread after each finished tile with (tiles done, tiles in all):
     // what a caller watches the render by (the tests stop one part-way through `cancel`).
@@ -64,6 +75,7 @@ struct KernelRenderStats {
     std::uint64_t bad_samples = 0;  // NaN/Inf colours written as black
     double render_seconds = 0.0;    // enqueue of the first tile to the film read back
     std::size_t tiles_done = 0, tiles_total = 0;
+    std::size_t pixels = 0;         // of the frame, those rendered: the region's (settings.region) or all
     bool cancelled = false;
     std::vector<DeviceTally> devices;   // one entry per device, in the order given
     std::vector<std::string> warnings;  // a device that failed mid-render, by name

@@ -5,12 +5,21 @@
 
 namespace luz {
 
-std::vector<Tile> cut_tiles(int samples_wide, int samples_high, int edge) {
+std::vector<Tile> cut_tiles(int x0, int y0, int x1, int y1, int edge) {
     std::vector<Tile> tiles;
-    for (int y = 0; y < samples_high; y += edge)
-        for (int x = 0; x < samples_wide; x += edge)
-            tiles.push_back(Tile{x, y, std::min(x + edge, samples_wide), std::min(y + edge, samples_high)});
+    for (int y = y0; y < y1; y += edge)
+        for (int x = x0; x < x1; x += edge) tiles.push_back(Tile{x, y, std::min(x + edge, x1), std::min(y + edge, y1)});
     return tiles;
+}
+
+std::vector<Tile> cut_tiles(int samples_wide, int samples_high, int edge) { return cut_tiles(0, 0, samples_wide, samples_high, edge); }
+
+std::vector<Tile> frame_tiles(const Camera& camera, const std::optional<PixelRegion>& region, int edge) {
+    // A pixel of SpdCorners is the mean of its four corners: the region's pixels need one more
+    // row and column of them.
+    const int extra = camera.sampling == PixelSampling::SpdCorners ? 1 : 0;
+    const PixelRegion r = region.value_or(PixelRegion{0, 0, camera.width, camera.height});
+    return cut_tiles(r.x0, r.y0, r.x1 + extra, r.y1 + extra, edge);
 }
 
 TilePool::TilePool(std::size_t tiles, const std::atomic<bool>* cancel) : total_(tiles), cancel_(cancel) {}

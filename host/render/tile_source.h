@@ -21,6 +21,13 @@ struct Tile {
 
 // The image's tiles in raster order: edge×edge samples each, cut at the right and bottom.
 std::vector<Tile> cut_tiles(int samples_wide, int samples_high, int edge);
+// The same over the samples [x0, x1) × [y0, y1) alone, cut from (x0, y0).
+std::vector<Tile> cut_tiles(int x0, int y0, int x1, int y1, int edge);
+
+// The tiles a render of this camera draws: the whole sample grid ((width+1)×(height+1) corners
+// for SpdCorners, else a sample position per pixel), or only the samples the region's pixels
+// are made of. Every process of a render (devices, MPI ranks) cuts the same ones.
+std::vector<Tile> frame_tiles(const Camera& camera, const std::optional<PixelRegion>& region, int edge);
 
 // A finished tile: its samples, row by row (tile width × height float4, as the film holds them),
 // and its ray counts by kind (kernels/shared/types.h, LUZ_COUNTED_KINDS).

@@ -2,6 +2,7 @@
 // hit a surface. Checked on a sphere against the background (0 off it, 1 on it, fractions on its
 // rim with --samples), the per-pixel and packet kernels and the reference agreeing bit for bit,
 // and the RGB and ray counts of a render unchanged by asking for it.
+#include "sphere_scene.h"
 #include "util/luz_cli.h"
 #include "util/test_dir.h"
 
@@ -12,23 +13,13 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 
 namespace luz::test {
 namespace {
 
 std::filesystem::path dir() { return own_test_dir("cli", false); }
 
-// A sphere in front of the background, filling the middle of a 48×32 frame; a mirror so that
-// secondary rays (which must not count as coverage) leave it too.
-std::string sphere_scene() {
-    std::ofstream(dir() / "sphere.json") << R"({"camera": {"eye": [0, 0, 6], "look_at": [0, 0, 0], "fov": 30, "width": 48, "height": 32},
-      "background": [0.2, 0.3, 0.4], "ambient": 0.1,
-      "materials": {"m": {"kd": 0.6, "ks": 0.4, "ns": 20, "kr": 0.3}},
-      "lights": [{"type": "point", "position": [-3, 5, 4], "intensity": 1}],
-      "objects": [{"type": "sphere", "centre": [0, 0, 0], "radius": 1, "material": "m"}]})";
-    return "sphere.json";
-}
+std::string sphere_scene() { return write_sphere_scene(dir()); }
 
 Image rendered(const std::string& args, const std::string& name) {
     const LuzRun r = luz("render " + sphere_scene() + " " + args + " --quiet -o " + name);
@@ -60,7 +51,7 @@ TEST(Alpha, IsZeroOnTheBackgroundAndOneOnTheSphere) {
 
 TEST(Alpha, LeavesTheRgbAndTheRayCountsAsTheyWere) {
     for (const char* packets : {"on", "off"}) {
-        const std::string p = std::string(" --packets ") + packets + " --samples 2";
+        const std::string p = std::string(" --packets ") + packets + " --samples 3";
         const Image plain = rendered(p, std::string("plain_") + packets + ".exr");
         const Image with = rendered(p + " --alpha", std::string("alpha_") + packets + ".exr");
         EXPECT_FALSE(plain.has_alpha()) << "no alpha channel unless asked for";

@@ -1,7 +1,9 @@
 // The options users of other renderers reach for first (shared/CLI.md): camera overrides,
-// --samples, --max-depth, --cutoff, --crop, `-o -` with --format, and the closing line. Each
+// --samples, --max-depth, --cutoff, --crop (rendering only its region), `-o -` with --format, and
+// the closing line. Each
 // is checked by its effect on an image or on the ray counts, and each bad value is a one-line
 // error, exit 1, that names the option first.
+#include "sphere_scene.h"
 #include "util/luz_cli.h"
 #include "util/scenes.h"
 #include "util/test_dir.h"
@@ -86,6 +88,59 @@ TEST(CliHabits, CropIsTheSameRegionOfTheFullRenderBitForBit) {
     for (int y = 0; y < crop.height; ++y)
         for (int x = 0; x < crop.width; ++x)
             for (int c = 0; c < 3; ++c) ASSERT_EQ(crop.pixel(x, y)[c], full.pixel(x + 5, y + 7)[c]) << x << "," << y;
+}
+
+// The kernels render only the tiles covering the region: each sampling mode (corners need a row
+// and column more), both kernels, tiles that straddle the region's edges and a packet's 4×4
+// blocks cut at odd offsets; the pixels (and coverage) those of the full render bit for bit.
+TEST(CliHabits, CropRendersOnlyItsRegionAndGivesTheFullRendersPixels) {
+    for (const std::string& mode : {std::string(" --packets on"), std::string(" --packets off"), std::string(" --spd"),
+                                    std::string(" --samples 3")}) {
+        const std::string frame = write_sphere_scene(dir()) + " --width 40 --height 30 --tile 8 --alpha" + mode;
+        const Image full = rendered(frame, "full.exr");
+        const Image crop = rendered(frame + " --crop 5,7,29,21", "crop.exr");
+        ASSERT_EQ(crop.width, 24) << mode;
+        ASSERT_EQ(crop.height, 14) << mode;
+        ASSERT_TRUE(crop.has_alpha()) << mode;
+        for (int y = 0; y < crop.height; ++y)
+            for (int x = 0; x < crop.width; ++x) {
+                for (int c = 0; c < 3; ++c) ASSERT_EQ(crop.pixel(x, y)[c], full.pixel(x + 5, y + 7)[c]) << mode << " " << x << "," << y;
+                ASSERT_EQ(crop.alpha[y * crop.width + x], full.alpha[(y + 7) * full.width + x + 5]) << mode << " " << x << "," << y;
+            }
+    }
+}
+
+// Only the region is traced: --stats says how many pixels, its eye rays are the region's, and two
+// crops that split the frame cast every kind of ray the full render casts, to the ray.
+TEST(CliHabits, CropsRayCountsAreTheRegionsAndSumToTheFullFrames) {
+    const std::string frame = write_sphere_scene(dir()) + " --width 40 --height 30 --samples 3";
+    const nlohmann::json full = stats_of(frame);
+    const nlohmann::json left = stats_of(frame + " --crop 0,0,13,30");
+    const nlohmann::json right = stats_of(frame + " --crop 13,0,40,30");
+    EXPECT_EQ(full.at("pixels_rendered").get<long>(), 40 * 30);
+    EXPECT_EQ(left.at("pixels_rendered").get<long>(), 13 * 30);
+    EXPECT_EQ(left.at("crop"), nlohmann::json::parse("[0, 0, 13, 30]"));
+    EXPECT_EQ(left.at("width").get<int>(), 40) << "width and height stay the frame's";
+    EXPECT_EQ(left.at("rays").at("eye").get<long>(), 13L * 30L * 9L);
+    for (const char* kind : {"eye", "eye_hit", "shadow", "reflected", "refracted", "total"})
+        EXPECT_EQ(left.at("rays").at(kind).get<long>() + right.at("rays").at(kind).get<long>(), full.at("rays").at(kind).get<long>())
+            << kind;
+}
+
+// Two devices (PoCL's CPU twice) share the region's tiles: one device's crop, file and counts.
+TEST(CliHabits, CropOnTwoDevicesIsOneDevicesCrop) {
+    const std::string crop = write_sphere_scene(dir()) + " --crop 3,5,45,26 --alpha --tile 8 --quiet --stats";
+    const std::string two = "POCL_DEVICES='pthread pthread'";
+    const LuzRun one = luz("render " + crop + " --device 0 -o one.png", two);
+    const LuzRun both = luz("render " + crop + " --device all -o both.png", two);
+    ASSERT_EQ(one.code, 0) << one.err;
+    ASSERT_EQ(both.code, 0) << both.err;
+    EXPECT_EQ(bytes_of(dir() / "one.png"), bytes_of(dir() / "both.png"));
+    const nlohmann::json a = nlohmann::json::parse(one.out.substr(one.out.find('{'))),
+                         b = nlohmann::json::parse(both.out.substr(both.out.find('{')));
+    EXPECT_EQ(a.at("rays"), b.at("rays"));
+    EXPECT_EQ(b.at("pixels_rendered").get<long>(), 42 * 21);
+    EXPECT_EQ(b.at("devices").size(), 2u);
 }
 
 TEST(CliHabits, DashWritesTheFormatToStandardOutput) {
