@@ -61,8 +61,16 @@ set_target_properties(luz_library PROPERTIES OUTPUT_NAME luz EXPORT_NAME luz VER
 add_library(Luz::luz ALIAS luz_library)
 
 # The `luz` command line tool: build/luz.
+# luz bench's standard scenes, embedded under their source-tree names (host/cli/bench_scenes.h).
+include(${PROJECT_SOURCE_DIR}/cmake/Embed.cmake)
+luz_embed(TARGET luz_bench_scenes SYMBOL luz_bench_scenes BASE ${PROJECT_SOURCE_DIR} PREFIX ""
+          FILES tests/scenes/spd/balls_s3.nff tests/scenes/spd/teapot_s3.nff tests/scenes/spd/tetra_s4.nff
+                tests/scenes/models/CornellBox-Original.obj tests/scenes/models/CornellBox-Original.mtl)
+
 add_executable(luz
   cli/background_build.cpp
+  cli/bench_command.cpp
+  cli/bench_scenes.cpp
   cli/crop.cpp
   cli/devices_command.cpp
   cli/first_render.cpp
@@ -76,6 +84,7 @@ add_executable(luz
   cli/verify_command.cpp
   mpi/launch.cpp
   $<TARGET_OBJECTS:luz_api>
+  $<TARGET_OBJECTS:luz_bench_scenes>
 )
 target_include_directories(luz PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(luz PRIVATE luz_engine luz_reference luz_verify nlohmann_json::nlohmann_json CLI11::CLI11)

@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
     luz::cli::add_info_command(app);
     luz::cli::add_devices_command(app);
     luz::cli::add_verify_command(app);
+    luz::cli::add_bench_command(app);
     luz::cli::command_line().assign(argv + 1, argv + argc);
     try {
         // CLI11 says only "A subcommand is required" for a misspelt one: name it.

@@ -3,6 +3,6 @@
 # mid-render and during a cold kernel build, output images (--alpha's coverage too), the first render of a
 # feature set.
 luz_add_test(test_cli SOURCES test_cli.cpp test_first_render.cpp test_interrupt.cpp test_interrupt_build.cpp
-             test_output_image.cpp test_cli_habits.cpp test_alpha.cpp terminal_process.cpp LIBS luz_test_util)
+             test_output_image.cpp test_cli_habits.cpp test_alpha.cpp test_bench.cpp terminal_process.cpp LIBS luz_test_util)
 target_compile_definitions(test_cli PRIVATE LUZ_BINARY="$<TARGET_FILE:luz>")
 add_dependencies(test_cli luz)
