@@ -42,9 +42,10 @@ def source(path):
     return os.path.join(SOURCE, path)
 
 
-def read_exr(path):
-    """The EXR files Luz writes (host/image/exr_file.cpp): scanlines of float R, G, B, ZIP-compressed
-    in blocks of 16 lines. Read here with zlib alone, so that the comparison needs no EXR package."""
+def read_exr(path, alpha=False):
+    """The EXR files Luz writes (host/image/exr_file.cpp): scanlines of float R, G, B (and A with
+    --alpha), ZIP-compressed in blocks of 16 lines. Read here with zlib alone, so that the
+    comparison needs no EXR package."""
     with open(path, "rb") as f:
         data = f.read()
     assert data[:4] == b"\x76\x2f\x31\x01", "not an OpenEXR file"
@@ -81,7 +82,7 @@ def read_exr(path):
         rows = bytes_.view("<f4").reshape(lines, len(channels), width)
         image[y - y0:y - y0 + lines] = rows.transpose(0, 2, 1)
     order = [name for name, _ in channels]  # alphabetical in the file: B, G, R
-    return image[..., [order.index("R"), order.index("G"), order.index("B")]]
+    return image[..., [order.index(c) for c in ("RGBA" if alpha else "RGB")]]
 
 
 def test_devices_lists_each_device_with_its_fields():
@@ -102,6 +103,20 @@ def test_render_gives_a_float_rgba_array_equal_to_the_cli_image(tmp_path):
     subprocess.run([LUZ, "render", scene, "--width", "40", "--height", "30", "-o", str(out), "--quiet"], check=True)
     cli = read_exr(out)
     assert np.array_equal(image[..., :3], cli), f"max difference {np.max(np.abs(image[..., :3] - cli))}"
+
+
+def test_alpha_is_the_coverage_the_cli_writes(tmp_path):
+    scene = source("scenes/seed/07-mirror.json")
+    image = luz.render(scene, width=40, height=30, samples=2, alpha=True)
+    out = tmp_path / "cli.exr"
+    subprocess.run([LUZ, "render", scene, "--width", "40", "--height", "30", "--samples", "2", "--alpha", "-o", str(out),
+                    "--quiet"], check=True)
+    assert np.array_equal(image, read_exr(out, alpha=True))
+    coverage = image[..., 3]
+    assert set(np.unique(coverage)) <= {0.0, 0.25, 0.5, 0.75, 1.0}
+    assert np.any(coverage == 0.0) and np.any(coverage == 1.0), "the mirror scene shows background and geometry"
+    reference = luz.render(scene, width=40, height=30, samples=2, alpha=True, engine="reference")
+    assert np.array_equal(reference[..., 3], coverage)
 
 
 def test_render_with_stats_counts_the_eye_rays():
