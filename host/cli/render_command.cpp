@@ -33,6 +33,7 @@
 #include <functional>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <thread>
 
 namespace luz::cli {
@@ -44,6 +45,7 @@ struct RenderCommand {
     std::string output = "luz.png";
     std::string format;  // -o -: the format on standard output
     std::string crop;    // "X0,Y0,X1,Y1" of the full frame
+    bool alpha = false;  // an alpha channel: each pixel's coverage (0 where only the background was seen)
     std::string engine = "kernels";
     WriteOptions image;
     bool stats = false;
@@ -64,6 +66,7 @@ struct RenderCommand {
 struct Outcome {
     std::string engine, device;
     RayCounts rays;
+    std::size_t pixels = 0;  // of the frame, those rendered (the kernels render only --crop's)
     std::uint64_t bad_samples = 0;
     double load = 0, bvh = 0, build = 0, upload = 0, render = 0;
     double parse = 0;   // of load: reading and converting the files (the rest validates)
@@ -74,12 +77,14 @@ struct Outcome {
     std::vector<DeviceTally> devices;  // several devices (or ranks): each one's share
 };
 
-void print_stats(const Outcome& o, const Scene& scene) {
+void print_stats(const Outcome& o, const Scene& scene, const std::optional<Crop>& crop) {
     nlohmann::ordered_json j;
     j["engine"] = o.engine;
     j["device"] = o.device;
-    j["width"] = scene.camera.width;
+    j["width"] = scene.camera.width;  // the frame's, --crop or not
     j["height"] = scene.camera.height;
+    if (crop) j["crop"] = {crop->x0, crop->y0, crop->x1, crop->y1};
+    j["pixels_rendered"] = o.pixels;
     j["rays"] = {{"eye", o.rays.eye},           {"eye_hit", o.rays.eye_hit},     {"shadow", o.rays.shadow},
                  {"reflected", o.rays.reflected}, {"refracted", o.rays.refracted}, {"total", o.rays.total()}};
     // The keys of docs (CLI.md) first; then where the load and the preparation went.
@@ -119,6 +124,9 @@ RenderSettings kernel_settings(const RenderCommand& c) {
     settings.kernel.universal = c.universal || c.build_kernels == kBuildUniversal;
     settings.kernel.primary_only = c.primary_only;
     settings.tile = c.tile;
+    settings.alpha = c.alpha;
+    Crop crop;
+    if (parse_crop(c.crop, crop)) settings.region = PixelRegion{crop.x0, crop.y0, crop.x1, crop.y1};
     settings.kernel.packet_mode = c.packets == "on" ? PacketMode::On : c.packets == "off" ? PacketMode::Off : PacketMode::Auto;
     settings.cache.enabled = !c.scene.no_cache;
     return settings;
@@ -206,6 +214,7 @@ Image render_with_kernels(const RenderCommand& c, const Scene& scene, Outcome& o
     for (const std::string& w : stats.warnings)
         if (!c.scene.quiet) std::cerr << "warning: " << w << '\n';
     out.rays = stats.rays;
+    out.pixels = stats.pixels;
     out.bad_samples = stats.bad_samples;
     out.bvh = renderer.device_scene().bvh.build_seconds;
     out.layout = std::max(0.0, renderer.prepare_seconds() - out.bvh);
@@ -234,28 +243,35 @@ Image render_with_reference(const RenderCommand& c, const Scene& scene, Outcome&
     out.engine = "reference";
     out.device = "reference (double, " + std::to_string(threads) + " threads)";
     auto t = std::chrono::steady_clock::now();
+    ref::Options options;
+    options.alpha = c.alpha;
     const ref::Renderer<double> renderer =
-        interrupt_guard(c).run("building the reference's BVH", [&] { return ref::Renderer<double>(scene); });
+        interrupt_guard(c).run("building the reference's BVH", [&] { return ref::Renderer<double>(scene, options); });
     out.bvh = seconds_since(t);
     t = std::chrono::steady_clock::now();
     ref::RayCounts counts;
     Image image = renderer.render(&counts, threads, &install_interrupt_handler(), &out.cancelled);
     out.render = seconds_since(t);
     out.rays = RayCounts{counts.eye, counts.eye_hit, counts.shadow, counts.reflected, counts.refracted};
+    out.pixels = static_cast<std::size_t>(image.width) * image.height;  // the whole frame: --crop cuts it afterwards
     if (out.cancelled && !nothing_rendered(out) && !c.scene.quiet)
         std::cerr << "interrupted: the rows rendered so far are kept, the rest are black\n";
     out.bad_samples = counts.invalid;
     return image;
 }
 
-// -o (a file, /dev/null, or - with --format) and --crop, checked before anything renders.
+// -o (a file, /dev/null, or - with --format), --alpha and --crop, checked before anything renders.
 void check_output(const RenderCommand& c, const Scene& scene) {
     if (c.output == "-") {
         if (c.stats) throw UserError("--stats: prints on standard output, which -o - holds for the image");
         check_stdout_image(c.format, c.image);
+        if (c.alpha && !format_holds_alpha(stdout_image_name(c.format)))
+            throw UserError("--alpha: the format " + c.format + " cannot hold an alpha channel (png, exr and tiff can)");
     } else {
         if (!c.format.empty()) throw UserError("--format: applies to -o - only (a file's extension names its format)");
         check_output_path(c.output, c.image);
+        if (c.alpha && c.output != "/dev/null" && !format_holds_alpha(c.output))
+            throw UserError("--alpha: " + c.output + " cannot hold an alpha channel (.png, .exr and .tif can)");
     }
     Crop crop;
     if (parse_crop(c.crop, crop)) check_crop(crop, scene.camera.width, scene.camera.height);
@@ -271,8 +287,10 @@ int render_and_write(const RenderCommand& c, const RenderOn& render_on) {
         interrupt_guard(c).say_nothing_rendered("as the render began");
         return 130;
     }
-    Crop crop;
-    if (parse_crop(c.crop, crop)) image = crop_image(image, crop);
+    // The kernels rendered the region alone (RenderSettings::region); the reference, the frame.
+    std::optional<Crop> crop;
+    if (Crop r; parse_crop(c.crop, r)) crop = r;
+    if (crop && c.engine == "reference") image = crop_image(image, *crop);
     if (c.output == "-")
         write_image_to_stdout(c.format, image, c.image);
     else
@@ -288,7 +306,7 @@ int render_and_write(const RenderCommand& c, const RenderOn& render_on) {
         if (out.bad_samples)
             std::cerr << "warning: " << out.bad_samples << " samples were NaN or Inf and were written as black\n";
     }
-    if (c.stats) print_stats(out, scene);
+    if (c.stats) print_stats(out, scene, crop);
     return out.cancelled ? 130 : 0;
 }
 
@@ -357,8 +375,13 @@ void add_render_command(CLI::App& app) {
     cmd->add_option("-o,--output", c->output, "Output image: .png (8-bit sRGB) or .exr (linear float); /dev/null writes nothing")
         ->capture_default_str();
     cmd->add_option("--format", c->format, "With -o -: the format on standard output (png, exr, or another image extension)");
-    cmd->add_option("--crop", c->crop, "Keep the pixels [X0,X1)x[Y0,Y1) of the full frame")
+    cmd->add_option("--crop", c->crop,
+                    "Render and write only the pixels [X0,X1)x[Y0,Y1) of the full frame (the same pixels as the full "
+                    "render; --engine reference renders the frame and cuts them)")
         ->check(CLI::Validator(check_crop_text, "X0,Y0,X1,Y1"));
+    cmd->add_flag("--alpha", c->alpha,
+                  "An alpha channel: the fraction of each pixel's eye rays that hit a surface (0 on the background); "
+                  "PNG (RGBA), EXR and TIFF only");
     cmd->add_option("--bit-depth", c->image.bit_depth, "Bits per sample: PNG 8 (default) or 16, EXR 16 (half) or 32 (default)")
         ->check(CLI::IsMember({8, 16, 32}));
     cmd->add_option("--engine", c->engine, "kernels (OpenCL) or reference (the double-precision oracle)")
