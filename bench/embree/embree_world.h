@@ -216,7 +216,7 @@ inline Surface surface_at(const World& w, v3 o, v3 d, const THit& h) {
         const TriangleData& t = w.triangles[static_cast<std::size_t>(h.index)];
         const float b0 = 1.0f - h.u - h.v;
         sf.p = t.p0 * b0 + t.p1 * h.u + t.p2 * h.v;
-        sf.err = triangle_margin_free_error(t.p0, t.p1, t.p2);  // Embree's test has no conservative t
+        sf.err = triangle_point_error(t.p0, t.p1, t.p2);
         n = safe_normalize(glm::cross(t.p1 - t.p0, t.p2 - t.p0));
         ns = n;
         sf.material = t.material;

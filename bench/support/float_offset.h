@@ -30,9 +30,8 @@ inline glm::vec3 offset_origin(glm::vec3 p, glm::vec3 n, glm::vec3 err) {
 inline glm::vec3 sphere_point_error(glm::vec3 p, glm::vec3 n, float radius) {
     return to_glm(::sphere_point_error(to_f3(p), to_f3(n), radius));
 }
-// Tracers whose triangle test has no conservative t (Embree's; geom/offset.h).
-inline glm::vec3 triangle_margin_free_error(glm::vec3 p0, glm::vec3 p1, glm::vec3 p2) {
-    return to_glm(::triangle_margin_free_error(to_f3(p0), to_f3(p1), to_f3(p2)));
+inline glm::vec3 triangle_point_error(glm::vec3 p0, glm::vec3 p1, glm::vec3 p2) {
+    return to_glm(::triangle_point_error(to_f3(p0), to_f3(p1), to_f3(p2)));
 }
 inline glm::vec3 cone_point_error(glm::vec3 base, glm::vec3 apex, float base_radius, float apex_radius) {
     return to_glm(::cone_point_error(to_f3(base), to_f3(apex), base_radius, apex_radius));

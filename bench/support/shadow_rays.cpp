@@ -36,7 +36,7 @@ ShadowRaySet shadow_rays(const ref::Renderer<double>& ref, const std::vector<Luz
     for (const Mesh& mesh : scene.meshes)
         for (const glm::ivec3& t : mesh.triangles) {
             const auto vertex = [&](int k) { return glm::vec3(mesh.positions[static_cast<std::size_t>(t[k])]); };
-            triangle_err.push_back(triangle_margin_free_error(vertex(0), vertex(1), vertex(2)));  // per triangle, not per hit: the larger bound
+            triangle_err.push_back(triangle_point_error(vertex(0), vertex(1), vertex(2)));
         }
     ShadowRaySet set;
     for (std::size_t i = 0; i < hits.size(); ++i) {

@@ -85,10 +85,7 @@ struct FragilityProbe::Impl {
             const float3 p = f3(hit.point), n = f3(hit.geometric_normal);
             return v3(sphere_fp64 ? ::sphere_fp64_point_error(p, n, r) : ::sphere_point_error(p, n, r));
         }
-        case ref::Kind::Triangle: {  // from the reference hit's barycentrics, rounded as the kernels' are
-            const float b1 = float(hit.u), b2 = float(hit.v);
-            return v3(::triangle_point_error(f3(tris[i].p[0]), f3(tris[i].p[1]), f3(tris[i].p[2]), 1.0f - b1 - b2, b1, b2));
-        }
+        case ref::Kind::Triangle: return v3(::triangle_point_error(f3(tris[i].p[0]), f3(tris[i].p[1]), f3(tris[i].p[2])));
         case ref::Kind::Cone: {
             const Cone& c = scene.cones[i];
             return v3(::cone_point_error(f3(c.base), f3(c.apex), float(c.base_radius), float(c.apex_radius)));
@@ -99,12 +96,8 @@ struct FragilityProbe::Impl {
     }
     // How far the kernels' spawned origin at p lies from it (geom/offset.h: the error box
     // projected onto the normal, then one more ulp per coordinate).
-    // `vertex`: a Gouraud surface's shadow ray from a vertex, which the kernels lift by the
-    // triangle's margin-free bound (stages/shade.h, shade_local).
-    double kernel_offset(const RefHit& hit, const V3& p, bool vertex = false) const {
-        const std::size_t i = static_cast<std::size_t>(hit.index);
-        const V3 e = vertex ? v3(::triangle_margin_free_error(f3(tris[i].p[0]), f3(tris[i].p[1]), f3(tris[i].p[2]))) : kernel_error(hit);
-        const V3 n = hit.geometric_normal;
+    double kernel_offset(const RefHit& hit, const V3& p) const {
+        const V3 e = kernel_error(hit), n = hit.geometric_normal;
         const double d = offset_distance<double>(n.x, n.y, n.z, e.x, e.y, e.z);
         return d + std::sqrt(3.0) * 2 * u * (max_abs(p) + d);
     }
@@ -308,7 +301,7 @@ struct FragilityProbe::Impl {
                 }
                 if (!(ndotl > 0)) continue;
                 const double eps_t = eps_point + gamma(2) * (mag + (lp.at_infinity ? 0.0 : max_abs(lp.position)));
-                const double lift = options.explain_kernel_offset ? kernel_offset(hit, p, gouraud) : necessary_offset(mag);
+                const double lift = options.explain_kernel_offset ? kernel_offset(hit, p) : necessary_offset(mag);
                 const Verdict v = shadow(p, error, hit.geometric_normal, lp, eps_t, lift, px, py, depth);
                 if (v.fragile()) return v;
             }

@@ -69,33 +69,18 @@ LUZ_INLINE real3 sphere_fp64_point_error(real3 p, real3 n, real radius) {
     return fabs(p) * LUZ_GAMMA(1) + (fabs(n) * (radius * LUZ_GAMMA(10)) + fabs(p) * LUZ_GAMMA(2)) * 0x1p-29f;
 }
 
-// A triangle's hit point from its barycentrics, p = b0·p0 + b1·p1 + b2·p2 (stages/surface.h),
-// bounded as pbrt-v4 bounds it (Triangle::Intersect, §6.8.5: γ(n) of Σ|b_i·p_i| per
-// coordinate), with n derived for the kernels' operations. Only the error across the plane
-// matters (the offset projects the box onto the normal, and the triangle test drops hits within
-// their t-error of 0: geom/triangle4.h's conservative t, relative to the vertices' distances
-// from the new origin, so the origin has only to clear this). pbrt's γ(7) counts the rounding
-// of each b_i = e_i/det as well; here b1 and b2 are such quotients but b0 = 1 − b1 − b2, so the
-// weights sum to 1 + δ with |δ| <= 2u whatever b1 and b2's errors, which only slide the point
-// within the plane. The exact Σ b_i·p_i then lies within δ·|p_k| <= γ(2)·Σ|b_i·p_ik| of the plane,
-// and the products and two sums round each term at most three times (γ(3)): γ(5) in all. At 1e5
-// from the origin that is ~3 ulps where the margin-free bound (below) is 12.
-LUZ_INLINE real3 triangle_point_error(real3 p0, real3 p1, real3 p2, real b0, real b1, real b2) {
-    return (fabs(p0 * b0) + fabs(p1 * b1) + fabs(p2 * b2)) * LUZ_GAMMA(5);
-}
-
-// What a tracer whose triangle test keeps no t-error margin must clear instead (the benchmarks'
-// Embree tracer, bench/embree/embree_world.h; the kernels before the conservative t): a ray
-// leaving at a grazing angle re-tests the triangle with an error relative to every coordinate
-// (the shear mixes them), so 16 roundings of the vertices' largest coordinate, in every
-// direction, the size the kernels offset by from 0090a46 to the conservative t.
-LUZ_INLINE real3 triangle_margin_free_error(real3 p0, real3 p1, real3 p2) {
+// Triangles, cones and planes keep the sizes they were offset by since 0090a46 (16 ulps of the
+// triangle's largest vertex coordinate, and so on), written as roundings of that magnitude in
+// every direction: their tests keep no t-error margin, so a ray leaving at a grazing angle
+// re-tests them with an error relative to every coordinate (the shear mixes them). A point's own
+// error is smaller (pbrt-v4: γ(7) of Σ|b_i·p_i|); using it needs pbrt's conservative-t check
+// (IntersectTriangle's deltaT) in the triangle test first (docs/error-bounds.md).
+// Triangle: 16 roundings of its vertices' largest coordinate.
+LUZ_INLINE real3 triangle_point_error(real3 p0, real3 p1, real3 p2) {
     const real3 m3 = fmax(fabs(p0), fmax(fabs(p1), fabs(p2)));
     return make_real3_s(LUZ_GAMMA(16) * fmax(m3.x, fmax(m3.y, m3.z)));
 }
 
-// Cones and planes keep the sizes they were offset by since 0090a46, written as roundings of a
-// magnitude in every direction: their tests keep no t-error margin either.
 // Cone (projected back onto its surface): 16 of its base's largest coordinate, length and larger radius.
 LUZ_INLINE real3 cone_point_error(real3 base, real3 apex, real base_radius, real apex_radius) {
     const real3 b = fabs(base);

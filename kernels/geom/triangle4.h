@@ -4,9 +4,9 @@
 // evaluated in that 2D frame, exactly antisymmetric for an edge two triangles share (hence no
 // ray slips through; FP contraction is off, compat.h, for that reason). The ray's permutation
 // (kx, ky, kz) selects which coordinate array plays x, y and z, so it costs nothing per
-// triangle. Hits whose t lies within its own rounding error of 0 are dropped (pbrt-v4's
-// conservative t, below), so that a ray spawned off a triangle by its hit point's own error
-// (geom/offset.h) never meets that triangle again.
+// triangle. (pbrt-v4 also rejects hits within its bound on t's error, δt; for grazing rays that
+// bound exceeds the distance itself — det is tiny — and it dropped clearly valid far hits, so
+// spawned rays rely on the origin offset alone here, geom/offset.h.)
 #pragma once
 
 #include "geom/vec.h"
@@ -44,40 +44,8 @@ LUZ_INLINE TriangleRay4 triangle4_ray_setup(real3 o, real3 d) {
 // 1 + 2^-20: more than the relative error of det·tmax and tt/det (a few ulps of float).
 #define LUZ_TRIANGLE_TMAX_SLACK 1.00000095367431640625f
 
-// A bound on the rounding error of a hit's t, after pbrt-v4's conservative t (Triangle::Intersect,
-// δt; Physically Based Rendering, 4th ed., §6.8.4), for the watertight test's own operations
-// (pbrt's, in the same order, no contraction): from the sheared vertex coordinates x, y (ax ...),
-// the scaled z (az = sz·(p0_kz − o_kz) ...), the edge functions u, v, w (e_i), 1/det and the
-// computed t. pbrt's δx, δy, δz and δe bound the errors of the sheared coordinates and of each
-// e_i; its δt = 3·(γ(3)·max|e|·max|z| + δe·max|z| + δz·max|e|)/|det|. One change: t = Σ e_i·z_i / Σ e_i
-// divides by the same (rounded) e_i, so their errors move t by Σ δe_i·(z_i − t)/det, not by
-// Σ δe_i·z_i/det (the identity Σ e_i·(z_i − t) = 0); the δe term takes max|z_i − t| where pbrt
-// takes max|z_i| (first order: t is the computed t). Near the ray's origin, where the check
-// matters (a spawned ray re-testing the triangle it leaves, whose true t is <= 0), the two are
-// the same; for a far hit pbrt's grows as distance²/(size·angle) and dropped clear grazing hits
-// (KernelTriangle4.TheConservativeTDropsNoClearHit: 97 of 88,678), this one does not. Every term
-// is relative to the vertices' distances from the origin, so for a ray leaving a triangle it is as
-// small as the triangle, wherever the triangle is. A t within it of 0 is not a hit. Only the lanes
-// already hit need it (the callers compute it there, never per candidate). Defined for any vector
-// type T with scalar S: the leaf's real4 here, the packet's sixteen lanes in stages/packet.h, so
-// both drop the same hits.
-#define LUZ_DEFINE_TRIANGLE_T_ERROR(name, T, S)                                                                 \
-    LUZ_INLINE T name(T ax, T ay, T bx, T by, T cx, T cy, T az, T bz, T cz, T u, T v, T w, T inv, T t) {    \
-        const T max_x = max(fabs(ax), max(fabs(bx), fabs(cx)));                                               \
-        const T max_y = max(fabs(ay), max(fabs(by), fabs(cy)));                                               \
-        const T max_z = max(fabs(az), max(fabs(bz), fabs(cz)));                                               \
-        const T spread = max(fabs(az - t), max(fabs(bz - t), fabs(cz - t)));                                  \
-        const T delta_z = max_z * (S)LUZ_GAMMA(3);                                                            \
-        const T delta_x = (max_x + max_z) * (S)LUZ_GAMMA(5), delta_y = (max_y + max_z) * (S)LUZ_GAMMA(5);     \
-        const T delta_e = (max_x * max_y * (S)LUZ_GAMMA(2) + delta_y * max_x + delta_x * max_y) * (S)2;        \
-        const T max_e = max(fabs(u), max(fabs(v), fabs(w)));                                                   \
-        return (max_e * max_z * (S)LUZ_GAMMA(3) + delta_e * spread + delta_z * max_e) * (S)3 * fabs(inv);      \
-    }
-
-LUZ_DEFINE_TRIANGLE_T_ERROR(triangle4_t_error, real4, real)
-
 // p0[k], p1[k], p2[k]: coordinate k of the three vertices of the four triangles. Returns the
-// lanes hit in (tmin, tmax] among the first `count` as bits (and beyond t's error bound), with t and the barycentrics of p1
+// lanes hit in (tmin, tmax] among the first `count` as bits, with t and the barycentrics of p1
 // and p2 per lane. tmax is inclusive so that the caller can break exact ties between surfaces
 // (stages/traverse.h); callers that need the open interval compare t with tmax themselves.
 LUZ_INLINE int triangle4_intersect(const TriangleRay4* r, const LUZ_PRIVATE real4* p0, const LUZ_PRIVATE real4* p1,
@@ -119,8 +87,7 @@ LUZ_INLINE int triangle4_intersect(const TriangleRay4* r, const LUZ_PRIVATE real
     if (bits == 0) return 0;
     const real4 inv = make_real4_s(1) / det;
     *t4 = tt * inv;
-    const real4 t_error = triangle4_t_error(ax, ay, bx, by, cx, cy, az_ * r->sz, bz_ * r->sz, cz_ * r->sz, u, v, w, inv, *t4);
-    bits &= lane_bits((*t4 <= make_real4_s(tmax)) & (*t4 > t_error));
+    bits &= lane_bits(*t4 <= make_real4_s(tmax));
     *b1 = v * inv;  // v multiplies p1's coordinates in tt: the barycentric of p1
     *b2 = w * inv;
     return bits;

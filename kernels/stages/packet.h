@@ -185,10 +185,8 @@ LUZ_INLINE lanef packet_pick(lanei k, real x, real y, real z) {
     return select(select((lanef)(x), (lanef)(y), k == (lanei)(1)), (lanef)(z), k == (lanei)(2));
 }
 
-LUZ_DEFINE_TRIANGLE_T_ERROR(packet_triangle_t_error, lanef, float)
-
 // triangle4_intersect, one triangle against the packet's lanes; returns the lanes hit in
-// (tmin, tmax] (and beyond t's error bound) with t and the barycentrics of p1 and p2.
+// (tmin, tmax] with t and the barycentrics of p1 and p2.
 LUZ_INLINE lanei packet_triangle(const PacketRays* r, real3 p0, real3 p1, real3 p2, lanef tmax, lanei active,
                                  lanef* t_out, lanef* b1_out, lanef* b2_out) {
     const lanef az_ = packet_pick(r->kz, p0.x, p0.y, p0.z) - r->toz;
@@ -228,9 +226,7 @@ LUZ_INLINE lanei packet_triangle(const PacketRays* r, real3 p0, real3 p1, real3 
     if (packet_bits(hit) == 0) return hit;
     const lanef inv = (lanef)(1.0f) / det;
     *t_out = tt * inv;
-    // geom/triangle4.h's conservative t, lane for lane (the same function on sixteen lanes).
-    const lanef t_error = packet_triangle_t_error(ax, ay, bx, by, cx, cy, az_ * r->sz, bz_ * r->sz, cz_ * r->sz, u, v, w, inv, *t_out);
-    hit &= (*t_out <= tmax) & (*t_out > t_error);
+    hit &= *t_out <= tmax;
     *b1_out = v * inv;
     *b2_out = w * inv;
     return hit;

@@ -170,19 +170,12 @@ LUZ_INLINE real3 shade_local(const SceneData* s, const Surface* sf, const Ray* r
             const real b[3] = {1.0f - sf->b1 - sf->b2, sf->b1, sf->b2};
             const real2 corner_uv[3] = {make_real2(0.0f, 0.0f), make_real2(1.0f, 0.0f), make_real2(0.0f, 1.0f)};
             const real side = sf->entering ? 1.0f : -1.0f;
-            // The shadow rays start at the vertices, which the neighbouring facets share: their
-            // hits a hair from the vertex are the Gouraud model's shadows (the reference's
-            // notched terminator), but lie within the triangle test's conservative t of 0, which
-            // would drop them (geom/triangle4.h). So these rays take the margin-free lift
-            // (geom/offset.h), as the kernels did before the conservative t, and meet them
-            // well beyond it.
-            const real3 vertex_err = triangle_margin_free_error(p[0], p[1], p[2]);
             real3 colour = make_real3_s(0.0f);
             for (int k = 0; k < 3; ++k) {
                 const real3 nk = R3(s->normals[sh->normal[k]].xyz) * side;
                 const real3 vk = safe_normalize3(r->o - p[k]);
                 const real2 uvk = sh->uv[0] >= 0 ? R2(s->uvs[sh->uv[k]]) : corner_uv[k];
-                colour += b[k] * illuminate(s, m, p[k], nk, sf->ng, vertex_err, vk, texture_colour(s, m, uvk), r->px, r->py, shadow_rays);
+                colour += b[k] * illuminate(s, m, p[k], nk, sf->ng, sf->err, vk, texture_colour(s, m, uvk), r->px, r->py, shadow_rays);
             }
             return colour;
         }

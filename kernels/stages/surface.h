@@ -61,9 +61,9 @@ LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const Hit* h) {
         real3 p0, p1, p2;
         triangle_at(s, sf.index, &p0, &p1, &p2);
         sf.p = p0 * b0 + p1 * h->u + p2 * h->v;
-        // The point's own error (geom/offset.h): the triangle test's conservative t
-        // (geom/triangle4.h) drops what a spawned ray's re-test of this triangle could add.
-        sf.err = triangle_point_error(p0, p1, p2, b0, h->u, h->v);
+        // Relative to the vertices' largest coordinate, in every direction (geom/offset.h: the
+        // triangle test keeps no t-error margin, so the re-test's error is what must be cleared).
+        sf.err = triangle_point_error(p0, p1, p2);
         n = safe_normalize3(cross3(p1 - p0, p2 - p0));
         ns = n;
         sf.material = sh->material;

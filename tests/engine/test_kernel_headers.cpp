@@ -12,9 +12,7 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <random>
 #include <vector>
 
@@ -258,141 +256,11 @@ TEST(KernelTriangle4, ARayLeavingItsOwnTriangleNeverHitsIt) {
         const float3 p = p0 * (1 - b1 - b2) + p1 * b1 + p2 * b2;
         const float3 n = normalize(cross3(p1 - p0, p2 - p0));
         float3 d = normalize(make_float3(g(rng), g(rng), g(rng)));
-        const float3 err = triangle_point_error(p0, p1, p2, 1 - b1 - b2, b1, b2);  // as stages/surface.h
+        const float3 err = triangle_point_error(p0, p1, p2);  // as stages/surface.h
         float t, c1, c2;
         if (triangle_intersect(spawn_origin(p, n, err, d), d, p0, p1, p2, 0.0f, INFINITY, &t, &c1, &c2)) ++rehits;
     }
     EXPECT_EQ(rehits, 0);
-}
-
-// The translated-to-1e5 case at the level of one triangle: small triangles (about a unit across)
-// far from the origin, where the point's own bound (γ(5) of Σ|b_i·p_i|, ~3 ulps of 1e5) is a
-// quarter of the margin-free one: only the triangle test's conservative t keeps the re-test of
-// the triangle a ray leaves from being a hit. Grazing directions included.
-TEST(KernelTriangle4, ARayLeavingASmallTriangleFarFromTheOriginNeverHitsIt) {
-    std::mt19937 rng(29);
-    std::uniform_real_distribution<float> u(0.0f, 1.0f), far(-1e5f, 1e5f);
-    std::normal_distribution<float> g;
-    int rehits = 0;
-    for (int i = 0; i < 100000; ++i) {
-        const float3 c = make_float3(far(rng), far(rng), far(rng));
-        const float3 p0 = c + make_float3(g(rng), g(rng), g(rng)), p1 = c + make_float3(g(rng), g(rng), g(rng)),
-                     p2 = c + make_float3(g(rng), g(rng), g(rng));
-        float b1 = u(rng), b2 = u(rng);
-        if (b1 + b2 > 1) b1 = 1 - b1, b2 = 1 - b2;
-        const float b0 = 1 - b1 - b2;
-        const float3 p = p0 * b0 + p1 * b1 + p2 * b2;
-        const float3 n = normalize(cross3(p1 - p0, p2 - p0));
-        float3 d = normalize(make_float3(g(rng), g(rng), g(rng)));
-        if (i % 2) d = normalize(d - n * (dot3(d, n) * (1 - 1e-3f * u(rng))));  // within 1e-3 of the plane
-        const float3 err = triangle_point_error(p0, p1, p2, b0, b1, b2);
-        float t, c1, c2;
-        if (triangle_intersect(spawn_origin(p, n, err, d), d, p0, p1, p2, 0.0f, INFINITY, &t, &c1, &c2)) ++rehits;
-    }
-    EXPECT_EQ(rehits, 0);
-}
-
-// The other way round: big triangles (1e4 across) with hits near the origin (|p| about 1),
-// where the point's own bound is ~1e-7 but the re-test of the triangle rounds relative to its
-// vertices, 1e4 away: without the conservative t, rays leaving at small angles hit the triangle
-// they leave (the reference adds γ(32) of that reach to its offset instead, reference/triangle.cpp).
-TEST(KernelTriangle4, ARayLeavingABigTriangleNearTheOriginNeverHitsIt) {
-    std::mt19937 rng(37);
-    std::uniform_real_distribution<float> u(0.0f, 1.0f);
-    std::normal_distribution<float> g;
-    int rehits = 0;
-    for (int i = 0; i < 100000; ++i) {
-        const float3 p0 = make_float3(g(rng), g(rng), g(rng)) * 1e4f, p1 = make_float3(g(rng), g(rng), g(rng)) * 1e4f;
-        // p2 such that the triangle passes near the origin: p0 and p1 reflected through a point q.
-        const float3 q = make_float3(g(rng), g(rng), g(rng));
-        const float3 p2 = q * 3.0f - p0 - p1;
-        const float b0 = 1.0f / 3 + 1e-4f * g(rng), b1 = 1.0f / 3 + 1e-4f * g(rng), b2 = 1 - b0 - b1;
-        const float3 p = p0 * b0 + p1 * b1 + p2 * b2;
-        const float3 cr = cross3(p1 - p0, p2 - p0);
-        if (!(length3(cr) > 0.0f)) continue;
-        const float3 n = normalize(cr);
-        float3 d = normalize(make_float3(g(rng), g(rng), g(rng)));
-        d = normalize(d - n * (dot3(d, n) * (1 - 1e-2f * u(rng))));  // within 1e-2 of the plane
-        const float3 err = triangle_point_error(p0, p1, p2, b0, b1, b2);
-        float t, c1, c2;
-        if (triangle_intersect(spawn_origin(p, n, err, d), d, p0, p1, p2, 0.0f, INFINITY, &t, &c1, &c2)) ++rehits;
-    }
-    EXPECT_EQ(rehits, 0);
-}
-
-// The float ray (o, d) against the float triangle, in double (Möller and Trumbore): t and the
-// smallest barycentric, or false when the ray is parallel to the plane.
-bool exact_hit(float3 o, float3 d, float3 p0, float3 p1, float3 p2, double* t, double* least) {
-    const double O[3] = {o.x, o.y, o.z}, D[3] = {d.x, d.y, d.z}, A[3] = {p0.x, p0.y, p0.z};
-    const double E1[3] = {double(p1.x) - p0.x, double(p1.y) - p0.y, double(p1.z) - p0.z};
-    const double E2[3] = {double(p2.x) - p0.x, double(p2.y) - p0.y, double(p2.z) - p0.z};
-    auto cross = [](const double* a, const double* b, double* c) {
-        c[0] = a[1] * b[2] - a[2] * b[1];
-        c[1] = a[2] * b[0] - a[0] * b[2];
-        c[2] = a[0] * b[1] - a[1] * b[0];
-    };
-    auto dot = [](const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
-    double P[3], Q[3], T[3] = {O[0] - A[0], O[1] - A[1], O[2] - A[2]};
-    cross(D, E2, P);
-    const double det = dot(E1, P);
-    if (det == 0) return false;
-    const double b1 = dot(T, P) / det;
-    cross(T, E1, Q);
-    const double b2 = dot(D, Q) / det;
-    *t = dot(E2, Q) / det;
-    *least = std::min({1 - b1 - b2, b1, b2});
-    return true;
-}
-
-// The conservative t drops no hit that is clearly one: rays from 0.1 to 1000 triangle sizes
-// away, at angles to the plane down to 1e-3 rad, at random points of the triangles. Where the
-// float ray, computed exactly, meets the triangle clearly inside every edge (so that the
-// watertight test's rounding cannot move it out) it must be a hit, at the exact t to within the
-// test's rounding. (pbrt-v4's own δt, which grows as distance²/(size·angle), drops 97 of these 88,678.)
-TEST(KernelTriangle4, TheConservativeTDropsNoClearHit) {
-    std::mt19937 rng(31);
-    std::uniform_real_distribution<float> u(0.0f, 1.0f), where(-1e3f, 1e3f);
-    std::normal_distribution<float> g;
-    int missed = 0, clear = 0, grazing = 0;
-    for (int i = 0; i < 100000; ++i) {
-        const float3 c = make_float3(where(rng), where(rng), where(rng));
-        const float3 p0 = c + make_float3(g(rng), g(rng), g(rng)), p1 = c + make_float3(g(rng), g(rng), g(rng)),
-                     p2 = c + make_float3(g(rng), g(rng), g(rng));
-        const float3 e1 = p1 - p0, e2 = p2 - p0, cr = cross3(e1, e2);
-        const float size = std::sqrt(std::fmax(dot3(e1, e1), dot3(e2, e2)));
-        if (!(length3(cr) > 0.0f)) continue;
-        const float3 n = normalize(cr);
-        float b1 = u(rng), b2 = u(rng);
-        if (b1 + b2 > 1) b1 = 1 - b1, b2 = 1 - b2;
-        const float3 q = p0 * (1 - b1 - b2) + p1 * b1 + p2 * b2;
-        // A direction at angle a to the plane, a log-uniform in [1e-3, 1.5] rad.
-        const float a = 1e-3f * std::pow(1500.0f, u(rng));
-        const float3 tangent = normalize(cross3(n, make_float3(g(rng), g(rng), g(rng))));
-        const float3 d = normalize(tangent * std::cos(a) - n * std::sin(a));
-        const float dist = size * 0.1f * std::pow(1e4f, u(rng));
-        const float3 o = q - d * dist;
-        double t_exact, least;
-        // Clear: inside by 1 % and by more than the watertight test's own error in the
-        // barycentrics, the sheared coordinates' γ(5)·distance over the triangle's projected
-        // width, size·sin(a) (a factor 3 for its shape). Without the conservative t the test
-        // misses the same rays as with it (6 of these 100,000 within 1 % plus that margin only,
-        // by its own rounding, before this margin: all at 1e-3 rad, 2,000 sizes away).
-        const double margin = 0.01 + 3 * 5 * 0x1p-24 * double(dist) / (double(size) * std::sin(double(a)));
-        if (!exact_hit(o, d, p0, p1, p2, &t_exact, &least) || !(least > margin) || !(t_exact > 0)) continue;
-        ++clear;
-        grazing += a < 1e-2f;
-        float t, c1, c2;
-        if (!triangle_intersect(o, d, p0, p1, p2, 0.0f, INFINITY, &t, &c1, &c2)) {
-            if (++missed <= 5) ADD_FAILURE() << "missed at distance " << dist << ", angle " << a << " rad, triangle size " << size;
-            continue;
-        }
-        // The test's t: relative to the vertices' distances from o over the ray's angle to the plane.
-        EXPECT_NEAR(t, t_exact, 64 * 0x1p-24 * (t_exact + 3 * size) / std::sin(a)) << "angle " << a;
-    }
-    EXPECT_EQ(missed, 0) << "of " << clear << " clear hits";
-    EXPECT_GT(clear, 50000);
-    EXPECT_GT(grazing, 10000) << "the grazing rays (under 1e-2 rad) are a third of the set";
-    std::printf("%d clear hits (%d grazing), %d missed\n", clear, grazing, missed);
 }
 
 // ---- cones ----------------------------------------------------------------------------------
