@@ -52,8 +52,9 @@ TEST_P(Packets, RenderThePerPixelImageAndCountsBitForBit) {
     KernelRenderer packet(test::test_device(), scene, packets(PacketMode::On, GetParam().tile));
     ASSERT_FALSE(per_pixel.program().packets);
     ASSERT_TRUE(packet.program().packets) << "the float kernels trace packets when asked";
-    if (GetParam().scene.name.rfind("hard/ground-sphere", 0) == 0)
+    if (GetParam().scene.name.rfind("hard/ground-sphere", 0) == 0) {
         ASSERT_NE(packet.program().options.find("LUZ_SPHERE_FP64"), std::string::npos) << packet.program().options;
+    }
     const Image one = per_pixel.render(&one_stats);
     const Image many = packet.render(&packet_stats);
     ASSERT_EQ(one.rgb.size(), many.rgb.size());
