@@ -9,6 +9,7 @@ add_library(luz_scene STATIC
   smooth_normals.cpp
   polygon.cpp
   transform.cpp
+  instances.cpp
   image_texture.cpp
   # native JSON
   json_reader.cpp

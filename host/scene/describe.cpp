@@ -48,6 +48,14 @@ std::vector<std::string> describe_scene(const Scene& scene) {
     }
     s << "triangles: " << scene.triangle_count() << " (" << with_normals << " with vertex normals, " << with_uvs << " with uvs)";
     line();
+    if (!scene.instances.empty()) {
+        std::size_t stored = 0;
+        for (const Prototype& p : scene.prototypes)
+            for (const Mesh& m : p.meshes) stored += m.triangles.size();
+        s << "instances: " << scene.instances.size() << " of " << scene.prototypes.size() << " meshes stored once ("
+          << stored << " triangles stored, " << scene.instanced_triangle_count() << " drawn)";
+        line();
+    }
     std::size_t kinds[4] = {0, 0, 0, 0};
     for (const Light& l : scene.lights) ++kinds[static_cast<int>(l.kind)];
     s << "lights: " << scene.lights.size() << " (" << kinds[0] << " point, " << kinds[1] << " directional, " << kinds[2]
@@ -72,9 +80,14 @@ std::size_t scene_host_bytes(const Scene& scene) {
     std::size_t n = sizeof(Scene) + bytes(scene.lights) + bytes(scene.materials) + bytes(scene.textures) +
                     bytes(scene.spheres) + bytes(scene.planes) + bytes(scene.cones) + bytes(scene.meshes);
     for (const Texture& t : scene.textures) n += bytes(t.texels);
-    for (const Mesh& m : scene.meshes)
-        n += bytes(m.positions) + bytes(m.normals) + bytes(m.uvs) + bytes(m.triangles) + bytes(m.triangle_normals) +
-             bytes(m.triangle_uvs);
+    n += bytes(scene.prototypes) + bytes(scene.instances);
+    std::vector<const Mesh*> meshes;
+    for (const Mesh& m : scene.meshes) meshes.push_back(&m);
+    for (const Prototype& p : scene.prototypes)
+        for (const Mesh& m : p.meshes) meshes.push_back(&m);
+    for (const Mesh* mp : meshes)
+        n += bytes(mp->positions) + bytes(mp->normals) + bytes(mp->uvs) + bytes(mp->triangles) + bytes(mp->triangle_normals) +
+             bytes(mp->triangle_uvs);
     return n;
 }
 

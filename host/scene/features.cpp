@@ -131,6 +131,14 @@ SceneFeatures analyse_features(const Scene& scene) {
     f.cones = scene.cones.size();
     f.triangles = scene.triangle_count();
     f.meshes = scene.meshes.size();
+    f.instances = scene.instances.size();
+    f.instanced_triangles = scene.instanced_triangle_count();
+    std::vector<bool> drawn(scene.prototypes.size(), false);  // prototypes some instance draws
+    for (const Instance& i : scene.instances) drawn[static_cast<std::size_t>(i.prototype)] = true;
+    for (std::size_t p = 0; p < scene.prototypes.size(); ++p)
+        if (drawn[p])
+            for (const Mesh& m : scene.prototypes[p].meshes) f.prototype_triangles += m.triangles.size();
+    f.triangles += f.prototype_triangles;
     f.materials = scene.materials.size();
     f.textures = scene.textures.size();
     f.sampling = scene.camera.sampling;
@@ -154,7 +162,13 @@ SceneFeatures analyse_features(const Scene& scene) {
     for (const auto& s : scene.spheres) use(s.material);
     for (const auto& p : scene.planes) use(p.material);
     for (const auto& c : scene.cones) use(c.material);
-    for (const auto& mesh : scene.meshes) {
+    std::vector<const Mesh*> meshes;
+    for (const auto& mesh : scene.meshes) meshes.push_back(&mesh);
+    for (std::size_t p = 0; p < scene.prototypes.size(); ++p)
+        if (drawn[p])
+            for (const Mesh& m : scene.prototypes[p].meshes) meshes.push_back(&m);
+    for (const Mesh* mp : meshes) {
+        const Mesh& mesh = *mp;
         if (mesh.triangles.empty()) continue;
         use(mesh.material);
         const Material& m = scene.materials.at(static_cast<std::size_t>(mesh.material));
@@ -208,6 +222,9 @@ std::vector<std::string> SceneFeatures::describe() const {
     std::ostringstream s;
     s << "shapes: " << spheres << " spheres, " << planes << " planes, " << cones << " cones, "
       << triangles << " triangles in " << meshes << " meshes";
+    if (instances > 0)
+        s << "; instances: " << instances << " drawing " << instanced_triangles << " triangles from " << prototype_triangles
+          << " stored (a two-level BVH, traced per pixel: the packet kernel walks one level)";
     out.push_back(s.str());
     s.str("");
     s << "lights: " << point_lights << " point, " << directional_lights << " directional, "

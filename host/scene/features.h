@@ -13,6 +13,9 @@ namespace luz {
 struct SceneFeatures {
     // counts
     std::size_t spheres = 0, planes = 0, cones = 0, triangles = 0, meshes = 0;
+    // instancing (LUZ_HAS_INSTANCES): instances of prototypes, the triangles stored once for them
+    // (in `triangles` too) and those the instances draw (as if flattened)
+    std::size_t instances = 0, prototype_triangles = 0, instanced_triangles = 0;
     std::size_t point_lights = 0, directional_lights = 0, rectangle_lights = 0, sphere_lights = 0;
     std::size_t materials = 0, textures = 0;
 

@@ -16,9 +16,34 @@ namespace luz {
 
 namespace {
 
+// "matrix": four rows of four numbers, as written on paper (p' = M·[p, 1]); affine and invertible.
+Transform read_matrix(const JsonNode& node) {
+    node.array_size(4, 4);
+    glm::dmat4 m(1.0);
+    for (int r = 0; r < 4; ++r) {
+        const JsonNode row = node.element(static_cast<std::size_t>(r));
+        row.array_size(4, 4);
+        for (int c = 0; c < 4; ++c) m[c][r] = row.element(static_cast<std::size_t>(c)).number();
+    }
+    if (m[0][3] != 0.0 || m[1][3] != 0.0 || m[2][3] != 0.0 || m[3][3] != 1.0)
+        node.element(3).fail("the last row must be [0, 0, 0, 1] (an affine transform)");
+    // Singular, or so near it that its inverse (normals, an instance's object-space rays) has no
+    // float digits left: |det| against the product of the column lengths (1 for a rotation).
+    const glm::dmat3 l(m);
+    const double scale = glm::length(l[0]) * glm::length(l[1]) * glm::length(l[2]);
+    if (!(std::abs(glm::determinant(l)) > 1e-9 * scale))
+        node.fail("the matrix is singular (its 3x3 part has determinant " + std::to_string(glm::determinant(l)) +
+                  "): it would flatten the object");
+    return Transform(m);
+}
+
 Transform read_transform(const std::optional<JsonNode>& node) {
     if (!node) return {};
-    node->allow_only({"translate", "rotate", "scale"});
+    if (node->is_object() && node->has("matrix")) {
+        node->allow_only({"matrix"});
+        return read_matrix(node->at("matrix"));
+    }
+    node->allow_only({"translate", "rotate", "scale", "matrix"});
     dvec3 t(0.0), r(0.0), s(1.0);
     if (auto n = node->find("translate")) t = n->vec3();
     if (auto n = node->find("rotate")) r = n->vec3();
@@ -32,7 +57,8 @@ Transform read_transform(const std::optional<JsonNode>& node) {
 // Spheres and cones stay spheres and cones only under uniform scaling.
 void require_uniform(const Transform& t, const JsonNode& object, const char* kind) {
     if (!t.is_uniform()) {
-        object.at("transform").at("scale").fail(std::string("a ") + kind +
+        const JsonNode transform = object.at("transform");
+        (transform.has("scale") ? transform.at("scale") : transform).fail(std::string("a ") + kind +
                                                 " cannot be scaled non-uniformly (it would no longer be a " + kind +
                                                 "); use the same factor on every axis");
     }
@@ -105,19 +131,6 @@ std::vector<glm::ivec3> read_index_array(const JsonNode& array, std::size_t vert
         out.push_back(t);
     }
     return out;
-}
-
-// Bakes the transform into a mesh: positions, normals (inverse transpose) and, for mirroring
-// transforms, the winding.
-void transform_mesh(Mesh& mesh, const Transform& t) {
-    if (t.is_identity()) return;
-    for (dvec3& p : mesh.positions) p = t.point(p);
-    for (dvec3& n : mesh.normals) n = t.normal(n);
-    if (t.mirrors()) {
-        for (auto& tri : mesh.triangles) std::swap(tri.y, tri.z);
-        for (auto& tri : mesh.triangle_normals) std::swap(tri.y, tri.z);
-        for (auto& tri : mesh.triangle_uvs) std::swap(tri.y, tri.z);
-    }
 }
 
 void read_sphere(const JsonNode& o, JsonSceneBuilder& b) {
@@ -197,8 +210,10 @@ void read_polygon(const JsonNode& o, JsonSceneBuilder& b, bool triangle) {
     b.scene.meshes.push_back(std::move(mesh));
 }
 
-void read_inline_mesh(const JsonNode& o, JsonSceneBuilder& b, const Transform& t) {
-    o.allow_only({"type", "name", "positions", "triangles", "normals", "uvs", "material", "transform"});
+// An inline mesh's triangles, its transform baked in (identity for a prototype).
+std::vector<Mesh> read_inline_mesh(const JsonNode& o, JsonSceneBuilder& b, const Transform& t, bool definition) {
+    if (definition) o.allow_only({"type", "positions", "triangles", "normals", "uvs", "material", "transform"});
+    else o.allow_only({"type", "name", "positions", "triangles", "normals", "uvs", "material", "transform"});
     Mesh mesh;
     if (auto n = o.find("name")) mesh.name = n->string();
     mesh.positions = read_vec3_array(o.at("positions"), 3);
@@ -228,15 +243,24 @@ void read_inline_mesh(const JsonNode& o, JsonSceneBuilder& b, const Transform& t
     if (!mesh.normals.empty()) mesh.triangle_normals = mesh.triangles;
     if (!mesh.uvs.empty()) mesh.triangle_uvs = mesh.triangles;
     mesh.material = b.material_for(o);
-    b.scene.meshes.push_back(std::move(mesh));
+    std::vector<Mesh> out;
+    out.push_back(std::move(mesh));
+    return out;
 }
 
-void read_obj_mesh(const JsonNode& o, JsonSceneBuilder& b, const Transform& t) {
+double crease_of(const JsonNode& o, const JsonSceneBuilder& b) {
+    const auto crease = o.find("crease_angle");
+    return crease ? crease->number_in(0.0, 180.0) : b.crease_deg;
+}
+
+// An OBJ object's meshes, its transform baked in (identity for a prototype). Without a
+// "material" the file's own materials and textures join the scene (once per call).
+std::vector<Mesh> read_obj_mesh(const JsonNode& o, JsonSceneBuilder& b, const Transform& t, bool definition) {
+    (void)definition;  // the same keys either way
     o.allow_only({"type", "obj", "material", "transform", "crease_angle"});
     const JsonNode file = o.at("obj");
     const std::string path = resolve_path(b.base_dir, file.string());
-    const auto crease = o.find("crease_angle");
-    const double crease_deg = crease ? crease->number_in(0.0, 180.0) : b.crease_deg;
+    const double crease_deg = crease_of(o, b);
     // A copy of the cached import: copying is a fraction of parsing, and each object bakes its
     // own transform into its meshes.
     ObjImport imp;
@@ -265,21 +289,115 @@ void read_obj_mesh(const JsonNode& o, JsonSceneBuilder& b, const Transform& t) {
     for (Mesh& mesh : imp.meshes) {
         transform_mesh(mesh, t);
         mesh.material = override_material ? material : mesh.material + material_base;
-        b.scene.meshes.push_back(std::move(mesh));
+    }
+    return std::move(imp.meshes);
+}
+
+std::vector<Mesh> read_mesh_body(const JsonNode& o, JsonSceneBuilder& b, const Transform& t, bool definition) {
+    return o.has("obj") ? read_obj_mesh(o, b, t, definition) : read_inline_mesh(o, b, t, definition);
+}
+
+// The key that makes repeated "obj" objects one prototype: the file (canonical), its load
+// settings and the material it is drawn with. Empty when the object cannot be keyed (the
+// ordered pass reports why).
+std::string obj_instance_key(const JsonNode& o, const JsonSceneBuilder& b) {
+    try {
+        if (!o.raw().is_object() || !o.has("obj") || o.has("type") == false) return {};
+        if (!o.at("type").raw().is_string() || o.at("type").string() != "mesh") return {};
+        const ObjCache::File f = ObjCache::file(resolve_path(b.base_dir, o.at("obj").string()), crease_of(o, b));
+        std::string key = "obj\x1f" + f.key.path + "\x1f" + std::to_string(f.key.crease_deg) + "\x1f";
+        if (auto m = o.find("material")) key += m->raw().is_string() ? "=" + m->string() : "?";
+        return key;
+    } catch (const UserError&) {
+        return {};
     }
 }
 
-// The OBJ files the objects name, imported on parallel threads before the objects are read in
-// order. Lenient: an object this pass cannot read is left to the ordered pass, which reports it.
+// The prototype under `key`, made by `make` on first use.
+template <typename Make>
+int prototype_for(JsonSceneBuilder& b, const std::string& key, const std::string& name, Make make) {
+    const auto it = b.prototypes.find(key);
+    if (it != b.prototypes.end()) return it->second;
+    Prototype p;
+    p.name = name;
+    p.meshes = make();
+    const int index = static_cast<int>(b.scene.prototypes.size());
+    b.scene.prototypes.push_back(std::move(p));
+    b.prototypes.emplace(key, index);
+    return index;
+}
+
+void add_instance(JsonSceneBuilder& b, int prototype, const Transform& t) {
+    Instance inst;
+    inst.prototype = prototype;
+    inst.to_world = t.matrix();
+    b.scene.instances.push_back(inst);
+}
+
+// {"type": "instance", "mesh": "name", "transform": {...}, "material": "m"}: the mesh defined once
+// in the top-level "meshes", drawn with this transform (and material, when given).
+void read_instance(const JsonNode& o, JsonSceneBuilder& b) {
+    o.allow_only({"type", "mesh", "material", "transform"});
+    const JsonNode ref = o.at("mesh");
+    const std::string name = ref.string();
+    const auto def = b.mesh_definitions.find(name);
+    if (def == b.mesh_definitions.end()) {
+        std::string known;
+        for (const auto& [n, node] : b.mesh_definitions) known += (known.empty() ? "" : ", ") + ("\"" + n + "\"");
+        ref.fail("no mesh named \"" + name + "\" in the top-level \"meshes\"" +
+                 (known.empty() ? std::string(" (there is none)") : " (defined: " + known + ")"));
+    }
+    b.used_definitions.insert(name);
+    const Transform t = read_transform(o.find("transform"));
+    std::string key = "def\x1f" + name + "\x1f";
+    int material = -1;
+    if (o.has("material")) {
+        material = b.material_for(o);
+        key += std::to_string(material);
+    }
+    const JsonNode body = def->second;
+    const int p = prototype_for(b, key, name, [&] {
+        std::vector<Mesh> meshes = read_mesh_body(body, b, Transform(), true);
+        if (material >= 0)
+            for (Mesh& m : meshes) m.material = material;
+        return meshes;
+    });
+    add_instance(b, p, t);
+}
+
+// A "mesh" object: an OBJ file placed more than once (with the same load settings and
+// material) becomes an instance of one prototype; anything else is baked into world space.
+void read_mesh_object(const JsonNode& o, JsonSceneBuilder& b) {
+    const Transform t = read_transform(o.find("transform"));
+    const std::string key = b.instancing ? obj_instance_key(o, b) : std::string();
+    const auto uses = key.empty() ? b.obj_uses.end() : b.obj_uses.find(key);
+    if (uses == b.obj_uses.end() || uses->second < 2) {
+        for (Mesh& m : read_mesh_body(o, b, t, false)) b.scene.meshes.push_back(std::move(m));
+        return;
+    }
+    const int p = prototype_for(b, key, o.at("obj").string(), [&] { return read_mesh_body(o, b, Transform(), false); });
+    add_instance(b, p, t);
+}
+
+// The OBJ files the objects and mesh definitions name, imported on parallel threads before the
+// objects are read in order, and how often each OBJ object's key recurs. Lenient: an object this
+// pass cannot read is left to the ordered pass, which reports it.
 void prefetch_obj_files(const JsonNode& objects, std::size_t count, JsonSceneBuilder& b) {
     std::vector<ObjCache::File> files;
+    const auto add = [&](const JsonNode& o) {
+        try {
+            if (!o.raw().is_object() || !o.has("obj")) return;
+            files.push_back(ObjCache::file(resolve_path(b.base_dir, o.at("obj").string()), crease_of(o, b)));
+        } catch (const UserError&) {
+        }
+    };
+    for (const auto& [name, def] : b.mesh_definitions) add(def);
     for (std::size_t i = 0; i < count; ++i) {
         try {
             const JsonNode o = objects.element(i);
-            if (!o.raw().is_object() || !o.has("obj")) continue;
-            const auto crease = o.find("crease_angle");
-            files.push_back(ObjCache::file(resolve_path(b.base_dir, o.at("obj").string()),
-                                           crease ? crease->number_in(0.0, 180.0) : b.crease_deg));
+            add(o);
+            const std::string key = obj_instance_key(o, b);
+            if (!key.empty()) ++b.obj_uses[key];
         } catch (const UserError&) {
         }
     }
@@ -287,6 +405,18 @@ void prefetch_obj_files(const JsonNode& objects, std::size_t count, JsonSceneBui
 }
 
 }  // namespace
+
+void read_json_mesh_definitions(const JsonNode& meshes, JsonSceneBuilder& b) {
+    meshes.expect_object();
+    for (const auto& [name, value] : meshes.raw().items()) {
+        const JsonNode def = meshes.at(name);
+        def.expect_object();
+        if (name.empty()) def.fail("a mesh needs a non-empty name");
+        if (auto type = def.find("type")) type->choice({"mesh"});
+        if (!def.has("obj") && !def.has("positions")) def.fail("a mesh is an \"obj\" file or inline \"positions\" and \"triangles\"");
+        b.mesh_definitions.emplace(name, def);
+    }
+}
 
 void read_json_objects(const JsonNode& objects, JsonSceneBuilder& b) {
     const std::size_t count = objects.array_size(0, static_cast<std::size_t>(-1));
@@ -296,21 +426,21 @@ void read_json_objects(const JsonNode& objects, JsonSceneBuilder& b) {
     for (std::size_t i = 0; i < count; ++i) {
         const JsonNode o = objects.element(i);
         o.expect_object();
-        const std::string type = o.at("type").choice({"sphere", "plane", "triangle", "polygon", "cone", "cylinder", "mesh"});
+        const std::string type =
+            o.at("type").choice({"sphere", "plane", "triangle", "polygon", "cone", "cylinder", "mesh", "instance"});
         if (type == "sphere") read_sphere(o, b);
         else if (type == "plane") read_plane(o, b);
         else if (type == "triangle") read_polygon(o, b, true);
         else if (type == "polygon") read_polygon(o, b, false);
         else if (type == "cone") read_cone(o, b, false);
         else if (type == "cylinder") read_cone(o, b, true);
-        else {
-            const Transform t = read_transform(o.find("transform"));
-            if (o.has("obj")) read_obj_mesh(o, b, t);
-            else read_inline_mesh(o, b, t);
-        }
+        else if (type == "instance") read_instance(o, b);
+        else read_mesh_object(o, b);
         WorkProgress::global().advance(1);
     }
     WorkProgress::global().end();
+    for (const auto& [name, def] : b.mesh_definitions)
+        if (!b.used_definitions.count(name)) b.scene.warnings.push_back(def.where() + ": mesh \"" + name + "\" is defined but no instance draws it");
 }
 
 }  // namespace luz

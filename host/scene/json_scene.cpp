@@ -1,5 +1,6 @@
 // The native JSON format (docs/scene-format.md): top level, camera, textures, materials, lights.
 #include "json_scene.h"
+#include "instances.h"
 
 #include "geometry.h"
 #include "image_texture.h"
@@ -188,10 +189,10 @@ Scene parse_json_scene(std::string_view text, const std::string& source, const s
     const JsonNode root(doc, source);
     if (!root.is_object()) root.fail("a scene must be a JSON object {...}");
     root.allow_only({"camera", "background", "ambient", "max_depth", "cutoff", "opaque_shadows", "textures",
-                     "materials", "lights", "objects"});
+                     "materials", "lights", "meshes", "objects", "instancing"});
     Scene scene;
     scene.source = source;
-    JsonSceneBuilder b{scene, base_dir, {}, {}, -1, options.crease_deg, {}};
+    JsonSceneBuilder b{scene, base_dir, {}, {}, -1, options.crease_deg, {}, true, {}, {}, {}, {}};
     if (auto n = root.find("camera")) read_camera(*n, scene.camera);
     if (auto n = root.find("background")) scene.background = n->colour();
     if (auto n = root.find("ambient")) scene.ambient = n->colour();
@@ -204,7 +205,10 @@ Scene parse_json_scene(std::string_view text, const std::string& source, const s
         const std::size_t count = n->array_size(0, static_cast<std::size_t>(-1));
         for (std::size_t i = 0; i < count; ++i) scene.lights.push_back(read_light(n->element(i)));
     }
+    if (auto n = root.find("instancing")) b.instancing = n->boolean();
+    if (auto n = root.find("meshes")) read_json_mesh_definitions(*n, b);
     if (auto n = root.find("objects")) read_json_objects(*n, b);
+    if (!b.instancing) flatten_instances(scene);
     validate_scene(scene);
     return scene;
 }

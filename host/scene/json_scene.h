@@ -7,6 +7,7 @@
 #include "scene.h"
 
 #include <map>
+#include <set>
 #include <string>
 
 namespace luz {
@@ -19,11 +20,18 @@ struct JsonSceneBuilder {
     int default_material = -1;             // the built-in "default", created on first use
     double crease_deg = 30.0;              // OBJ objects without their own "crease_angle"
     ObjCache obj_files;                    // each OBJ file read once
+    // Instancing (docs/scene-format.md, "Instances")
+    bool instancing = true;                          // "instancing": false flattens every instance
+    std::map<std::string, JsonNode> mesh_definitions;  // the top-level "meshes", by name
+    std::set<std::string> used_definitions;          // names some instance draws
+    std::map<std::string, int> prototypes;           // prototype key -> index into scene.prototypes
+    std::map<std::string, int> obj_uses;             // "obj" objects per prototype key
 
     // The material an object names at `node` ("material": "name"), or the default one.
     int material_for(const JsonNode& object);
 };
 
+void read_json_mesh_definitions(const JsonNode& meshes, JsonSceneBuilder& builder);
 void read_json_objects(const JsonNode& objects, JsonSceneBuilder& builder);
 
 }  // namespace luz

@@ -210,6 +210,21 @@ struct Mesh {
     int material = 0;
 };
 
+// Instancing: a group of meshes stored once in its own (object) space and drawn at the transform
+// of each of its instances, as if each instance were a copy of the meshes with the transform
+// baked in (positions by to_world, normals by its inverse transpose, windings swapped where it
+// mirrors): both engines must give that image and those ray counts. The JSON loader makes one
+// prototype per mesh definition (or OBJ file and load settings) and material override.
+struct Prototype {
+    std::string name;          // for messages
+    std::vector<Mesh> meshes;  // in object space
+};
+
+struct Instance {
+    int prototype = 0;              // index into Scene::prototypes
+    glm::dmat4 to_world{1.0};       // object -> world: affine (last row 0 0 0 1), invertible
+};
+
 // ---------------------------------------------------------------------------------------------
 // The ray tree and its counters (both engines count the same rays the same way)
 //
@@ -246,7 +261,9 @@ struct Scene {
     std::vector<Sphere> spheres;
     std::vector<Plane> planes;
     std::vector<Cone> cones;
-    std::vector<Mesh> meshes;
+    std::vector<Mesh> meshes;  // in world space
+    std::vector<Prototype> prototypes;
+    std::vector<Instance> instances;
 
     // The ray tree: depth limit counts the eye ray as 1; a ray past it contributes black.
     int max_depth = 5;
@@ -260,6 +277,13 @@ struct Scene {
     std::size_t triangle_count() const {
         std::size_t n = 0;
         for (const auto& m : meshes) n += m.triangles.size();
+        return n;
+    }
+    // The triangles the instances draw, as if flattened (each instance counts its prototype's).
+    std::size_t instanced_triangle_count() const {
+        std::size_t n = 0;
+        for (const auto& i : instances)
+            for (const auto& m : prototypes[static_cast<std::size_t>(i.prototype)].meshes) n += m.triangles.size();
         return n;
     }
 };

@@ -46,7 +46,11 @@ public:
         for (std::size_t i = 0; i < s_.planes.size(); ++i) plane(i);
         for (std::size_t i = 0; i < s_.cones.size(); ++i) cone(i);
         for (std::size_t i = 0; i < s_.meshes.size(); ++i) mesh(i);
-        if (s_.spheres.empty() && s_.planes.empty() && s_.cones.empty() && s_.triangle_count() == 0) {
+        for (std::size_t p = 0; p < s_.prototypes.size(); ++p)
+            for (std::size_t i = 0; i < s_.prototypes[p].meshes.size(); ++i) prototype_mesh(p, i);
+        for (std::size_t i = 0; i < s_.instances.size(); ++i) instance(i);
+        if (s_.spheres.empty() && s_.planes.empty() && s_.cones.empty() && s_.triangle_count() == 0 &&
+            s_.instanced_triangle_count() == 0) {
             warn("the scene has no objects: every pixel is the background");
         }
         if (s_.lights.empty() && s_.ambient == Color(0.0)) warn("no lights and no ambient light: every object is black");
@@ -224,7 +228,45 @@ private:
 
     void mesh(std::size_t i) {
         const Mesh& m = s_.meshes[i];
-        const std::string name = "mesh " + std::to_string(i) + (m.name.empty() ? "" : " (" + m.name + ")");
+        mesh(m, "mesh " + std::to_string(i) + (m.name.empty() ? "" : " (" + m.name + ")"));
+    }
+
+    void prototype_mesh(std::size_t p, std::size_t i) {
+        const Prototype& proto = s_.prototypes[p];
+        const Mesh& m = proto.meshes[i];
+        mesh(m, "instanced mesh \"" + proto.name + "\" part " + std::to_string(i) + (m.name.empty() ? "" : " (" + m.name + ")"));
+    }
+
+    // An instance's transform: finite, affine, invertible, and its mesh's corners in float range.
+    void instance(std::size_t i) {
+        const Instance& inst = s_.instances[i];
+        const std::string name = "instance " + std::to_string(i);
+        if (inst.prototype < 0 || static_cast<std::size_t>(inst.prototype) >= s_.prototypes.size())
+            fail(name + ": mesh index " + std::to_string(inst.prototype) + " out of range");
+        const glm::dmat4& m = inst.to_world;
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r)
+                if (!finite(m[c][r])) fail(name + ": the transform must be finite");
+        if (m[0][3] != 0.0 || m[1][3] != 0.0 || m[2][3] != 0.0 || m[3][3] != 1.0) fail(name + ": the transform must be affine");
+        const glm::dmat3 l(m);
+        const double scale = glm::length(l[0]) * glm::length(l[1]) * glm::length(l[2]);
+        if (!(std::abs(glm::determinant(l)) > 1e-9 * scale)) fail(name + ": the transform is singular");
+        // The corners of the mesh's box bound where its points go (the box of an affine image is
+        // spanned by the images of the corners).
+        dvec3 lo(INFINITY), hi(-INFINITY);
+        for (const Mesh& mesh : s_.prototypes[static_cast<std::size_t>(inst.prototype)].meshes)
+            for (const dvec3& p : mesh.positions) {
+                lo = glm::min(lo, p);
+                hi = glm::max(hi, p);
+            }
+        if (!(lo.x <= hi.x)) return;
+        for (int c = 0; c < 8; ++c) {
+            const dvec3 corner(c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z);
+            float_range(name + ": a corner of its mesh", dvec3(m * glm::dvec4(corner, 1.0)));
+        }
+    }
+
+    void mesh(const Mesh& m, const std::string& name) {
         material_index(m.material, name);
         for (const dvec3& p : m.positions) {
             if (!finite(p)) fail(name + ": positions must be finite");

@@ -12,4 +12,5 @@ luz_add_test(test_scene
     test_validate.cpp
     test_files.cpp
     test_obj_cache.cpp
+    test_instances.cpp
   LIBS luz_scene)

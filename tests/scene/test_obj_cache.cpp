@@ -62,7 +62,10 @@ TEST(ObjCache, CopiesOfAFileAreTheSameAsOneCopyEach) {
     const std::string b = R"({"type": "mesh", "obj": "data/fold.obj", "transform": {"rotate": [0, 90, 0]}})";
     const std::string c = R"({"type": "mesh", "obj": "data/two-quads.obj", "transform": {"scale": 2}})";
     const std::string d = R"({"type": "mesh", "obj": "data/fold.obj", "crease_angle": 61})";
-    const Scene all = scene("[" + a + ", " + b + ", " + c + ", " + d + "]");
+    // "instancing": false keeps the copies (two-quads.obj is placed twice: instances otherwise).
+    const Scene all = parse_json_scene(R"({"instancing": false, "lights": [{"type": "point", "position": [0, 5, 0]}], "objects": [)" +
+                                           a + ", " + b + ", " + c + ", " + d + "]}",
+                                       "t.json", kDir);
     std::size_t next = 0;
     for (const std::string& one : {a, b, c, d}) {
         const Scene alone = scene("[" + one + "]");
