@@ -4,6 +4,7 @@ include(${PROJECT_SOURCE_DIR}/cmake/Embed.cmake)
 set(LUZ_KERNEL_FILES
   luz.cl
   geom/cone.h
+  geom/instance.h
   geom/offset.h
   geom/sphere_fp64.h
   geom/plane.h
@@ -20,6 +21,7 @@ set(LUZ_KERNEL_FILES
   shared/types.h
   stages/features.h
   stages/generate.h
+  stages/instances.h
   stages/packet.h
   stages/packet_trace.h
   stages/ray.h

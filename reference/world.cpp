@@ -43,24 +43,39 @@ World<Real>::World(const Scene& s, Options opts) : scene(s), options(opts), came
                           to_real<Real>(p.v_axis), p.material});
     for (const Cone& c : s.cones)
         cones.push_back({to_real<Real>(c.base), to_real<Real>(c.apex), Real(c.base_radius), Real(c.apex_radius), c.material});
-    for (const Mesh& m : s.meshes) {
+    // World meshes as they are; an instance's meshes flattened into world triangles here, with
+    // the reference's own transform in double (scene.h: Instance): points by to_world, normals by
+    // its inverse transpose (normalised per vertex), the winding swapped where it mirrors.
+    const auto add_mesh = [&](const Mesh& m, const glm::dmat4& to_world, bool transformed) {
+        const glm::dmat3 normal_matrix = glm::transpose(glm::inverse(glm::dmat3(to_world)));
+        const bool mirrors = glm::determinant(glm::dmat3(to_world)) < 0.0;
+        const auto point = [&](const glm::dvec3& p) { return transformed ? glm::dvec3(to_world * glm::dvec4(p, 1.0)) : p; };
+        const auto normal = [&](const glm::dvec3& n) { return transformed ? glm::normalize(normal_matrix * n) : n; };
         for (std::size_t i = 0; i < m.triangles.size(); ++i) {
             TriangleShape<Real> t;
             t.material = m.material;
-            for (int k = 0; k < 3; ++k) t.p[k] = to_real<Real>(m.positions.at(static_cast<std::size_t>(m.triangles[i][k])));
+            for (int k = 0; k < 3; ++k) t.p[k] = to_real<Real>(point(m.positions.at(static_cast<std::size_t>(m.triangles[i][k]))));
             if (!m.triangle_normals.empty() && m.triangle_normals[i][0] >= 0) {
                 t.has_normals = true;
                 for (int k = 0; k < 3; ++k)
-                    t.n[k] = to_real<Real>(m.normals.at(static_cast<std::size_t>(m.triangle_normals[i][k])));
+                    t.n[k] = to_real<Real>(normal(m.normals.at(static_cast<std::size_t>(m.triangle_normals[i][k]))));
                 t.smooth = s.materials.at(static_cast<std::size_t>(m.material)).shading != MeshShading::Flat;
             }
             if (!m.triangle_uvs.empty() && m.triangle_uvs[i][0] >= 0) {
                 t.has_uvs = true;
                 for (int k = 0; k < 3; ++k) t.uv[k] = m.uvs.at(static_cast<std::size_t>(m.triangle_uvs[i][k]));
             }
+            if (mirrors) {
+                std::swap(t.p[1], t.p[2]);
+                std::swap(t.n[1], t.n[2]);
+                std::swap(t.uv[1], t.uv[2]);
+            }
             triangles.push_back(t);
         }
-    }
+    };
+    for (const Mesh& m : s.meshes) add_mesh(m, glm::dmat4(1.0), false);
+    for (const Instance& inst : s.instances)
+        for (const Mesh& m : s.prototypes.at(static_cast<std::size_t>(inst.prototype)).meshes) add_mesh(m, inst.to_world, true);
     for (const Light& l : s.lights)
         for (const LightPoint<Real>& p : sample_light<Real>(l)) light_points.push_back(p);
     for (const Material& m : s.materials)

@@ -41,6 +41,7 @@ Defines kernel_defines(const SceneFeatures& f, int ray_stack, int bvh_stack, con
     flag("LUZ_HAS_TRIANGLES", f.triangles > 0);
     flag("LUZ_HAS_CONES", f.cones > 0);
     flag("LUZ_HAS_PLANES", f.planes > 0);
+    flag("LUZ_HAS_INSTANCES", f.instances > 0);
     flag("LUZ_HAS_DIRECTIONAL_LIGHTS", f.directional_lights > 0);
     flag("LUZ_HAS_RECTANGLE_LIGHTS", f.rectangle_lights > 0);
     flag("LUZ_HAS_AREA_LIGHTS", f.rectangle_lights > 0 || f.sphere_lights > 0);

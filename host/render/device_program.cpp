@@ -76,7 +76,11 @@ DeviceProgram build_program_for_scene(const Context& ctx, const SceneFeatures& f
                                       const KernelConfig& config, const CacheOptions& cache, const ColdStart& cold) {
     KernelConfig cfg = config;
     cfg.fp64 = ctx.device_info().fp64;
-    cfg.packets = packets_for(cfg, ctx.device_info().type);
+    // The packet walk knows one BVH level: scenes with instances trace per pixel (docs/packets.md).
+    cfg.packets = packets_for(cfg, ctx.device_info().type) && features.instances == 0;
+    if (cfg.brute_force && features.instances > 0)
+        throw UserError("--brute-force tests the world's primitives without a BVH and cannot walk instances; "
+                        "render this scene with the BVH, or with \"instancing\": false in the scene");
     if (cfg.double_precision && !cfg.fp64)
         throw UserError("the double-precision kernels need cl_khr_fp64, which " + ctx.device_info().name + " lacks");
     // The defines travel as build options (one source for every scene: the cache key still
@@ -97,7 +101,7 @@ DeviceProgram build_program_for_scene(const Context& ctx, const SceneFeatures& f
 
     KernelConfig universal = cfg;
     universal.universal = true;
-    universal.packets = packets_for(universal, ctx.device_info().type);
+    universal.packets = packets_for(universal, ctx.device_info().type) && features.instances == 0;
     DeviceProgram stand_in = program_for(ctx, source, features, ray_stack, bvh_stack, universal, cache, lookup_only);
     std::vector<std::string> warnings = std::move(own.build.warnings);  // e.g. a corrupt entry deleted
     DeviceProgram p;

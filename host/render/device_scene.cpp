@@ -60,6 +60,161 @@ std::size_t scene_array_bytes(const DeviceScene& d, Bytes bytes) {
     return total;
 }
 
+
+// A leaf payload of the node array with its first block (or cone-kind slot) moved by `by`.
+int moved_leaf(int child, int by) {
+    const int payload = ~child;
+    const int first = (payload >> 4) + by;
+    return ~((first << 4) | (payload & 15));
+}
+
+// Appends a BVH's nodes to the node array: inner children by the nodes before them, triangle
+// leaves by the triangle blocks before them. Returns the index of its root.
+int append_nodes(DeviceScene& d, const Bvh4& bvh, int triangle_blocks_before) {
+    const int base = static_cast<int>(d.nodes.size());
+    for (LuzBvhNode n : bvh.nodes) {
+        for (int& c : n.child) {
+            if (c > 0) c += base;
+            else if (c < 0 && ((~c >> 2) & 3) == LUZ_KIND_TRIANGLE) c = moved_leaf(c, triangle_blocks_before);
+        }
+        d.nodes.push_back(n);
+    }
+    return base;
+}
+
+void merge_stats(BvhStats& into, const BvhStats& s) {
+    into.primitives += s.primitives;
+    into.nodes += s.nodes;
+    into.leaves += s.leaves;
+    into.depth = std::max(into.depth, s.depth);
+    into.build_seconds += s.build_seconds;
+}
+
+glm::dmat4 to_float_and_back(const glm::dmat4& m) {
+    glm::dmat4 f;
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) f[c][r] = static_cast<float>(m[c][r]);
+    return f;
+}
+
+// The rows of a 4x4 (affine) matrix's top three rows, as the kernels read them.
+void matrix_rows(const glm::dmat4& m, float4* rows) {
+    for (int r = 0; r < 3; ++r)
+        rows[r] = make_float4(static_cast<float>(m[0][r]), static_cast<float>(m[1][r]), static_cast<float>(m[2][r]),
+                              static_cast<float>(m[3][r]));
+}
+
+// The two-level form of the instances (kernels/stages/instances.h): each drawn prototype's
+// triangles once, in object space, under its own bottom-level BVH (their slots follow the
+// world's, their `source` numbers follow the world's triangles); then a top-level BVH over the
+// instances' world boxes, whose leaves (the cone kind's payload) index the instance array in
+// its leaf order.
+void add_instances(const Scene& scene, int world_triangles, DeviceScene& d) {
+    if (scene.instances.empty()) return;
+    std::vector<bool> drawn(scene.prototypes.size(), false);
+    for (const Instance& i : scene.instances) drawn[static_cast<std::size_t>(i.prototype)] = true;
+    std::vector<int> root(scene.prototypes.size(), -1);
+    std::vector<std::pair<glm::dvec3, glm::dvec3>> box(scene.prototypes.size());
+    int source = world_triangles;
+    for (std::size_t pi = 0; pi < scene.prototypes.size(); ++pi) {
+        if (!drawn[pi]) continue;
+        const Prototype& proto = scene.prototypes[pi];
+        std::vector<std::pair<int, int>> tris;  // (mesh, triangle) of the prototype
+        std::vector<int> normal_base, uv_base;
+        std::vector<BvhPrimitive> prims;
+        glm::dvec3 lo(INFINITY), hi(-INFINITY);
+        for (std::size_t mi = 0; mi < proto.meshes.size(); ++mi) {
+            const Mesh& mesh = proto.meshes[mi];
+            normal_base.push_back(static_cast<int>(d.normals.size()));
+            uv_base.push_back(static_cast<int>(d.uvs.size()));
+            for (const auto& n : mesh.normals) d.normals.push_back(f4(n));
+            for (const auto& t : mesh.uvs) d.uvs.push_back(make_float2(static_cast<float>(t.x), static_cast<float>(t.y)));
+            for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+                const glm::ivec3 v = mesh.triangles[t];
+                const auto pos = [&](int k) { return mesh.positions[static_cast<std::size_t>(v[k])]; };
+                prims.push_back(triangle_bounds(pos(0), pos(1), pos(2), static_cast<int>(tris.size())));
+                lo = glm::min(lo, prims.back().lo);
+                hi = glm::max(hi, prims.back().hi);
+                tris.emplace_back(static_cast<int>(mi), static_cast<int>(t));
+            }
+        }
+        if (tris.empty()) continue;
+        if (tris.size() >= (std::size_t(1) << 27))
+            throw UserError(scene.source, 0, "too many triangles in one instanced mesh for the device layout (" +
+                                                 std::to_string(tris.size()) + ", at most 134217727)");
+        Bvh4 bvh = build_bvh4(prims);
+        merge_stats(d.bvh, bvh.stats);
+        d.bvh_stack = std::max(d.bvh_stack, bvh.stack_size());
+        const int block_base = static_cast<int>(d.triangles.size());
+        root[pi] = append_nodes(d, bvh, block_base);
+        box[pi] = {lo, hi};
+        const std::vector<int>& order = bvh.order[LUZ_KIND_TRIANGLE];
+        d.triangles.resize(static_cast<std::size_t>(block_base) + order.size() / 4);
+        for (std::size_t slot = 0; slot < order.size(); ++slot) {
+            const int i = last_valid(order, slot);
+            const auto [mi, ti] = tris[static_cast<std::size_t>(i)];
+            const Mesh& mesh = proto.meshes[static_cast<std::size_t>(mi)];
+            const glm::ivec3 t = mesh.triangles[static_cast<std::size_t>(ti)];
+            LuzTriangle4& blk = d.triangles[static_cast<std::size_t>(block_base) + slot / 4];
+            const std::size_t lane = slot % 4;
+            float4* q[3] = {blk.p0, blk.p1, blk.p2};
+            for (int v = 0; v < 3; ++v) {
+                const float4 p = f4(mesh.positions[static_cast<std::size_t>(t[v])]);
+                (&q[v][0].x)[lane] = p.x;
+                (&q[v][1].x)[lane] = p.y;
+                (&q[v][2].x)[lane] = p.z;
+            }
+            LuzTriangleShading sh{};
+            sh.material = mesh.material;
+            sh.source = source + i;
+            const bool has_normals = !mesh.triangle_normals.empty() && mesh.triangle_normals[static_cast<std::size_t>(ti)].x >= 0;
+            const bool has_uvs = !mesh.triangle_uvs.empty() && mesh.triangle_uvs[static_cast<std::size_t>(ti)].x >= 0;
+            for (int k = 0; k < 3; ++k) {
+                sh.normal[k] = has_normals ? normal_base[static_cast<std::size_t>(mi)] + mesh.triangle_normals[static_cast<std::size_t>(ti)][k] : -1;
+                sh.uv[k] = has_uvs ? uv_base[static_cast<std::size_t>(mi)] + mesh.triangle_uvs[static_cast<std::size_t>(ti)][k] : -1;
+            }
+            d.triangle_shading.push_back(sh);
+            d.order[LUZ_KIND_TRIANGLE].push_back(order[slot] < 0 ? -1 : source + order[slot]);
+        }
+        source += static_cast<int>(tris.size());
+    }
+
+    // The top level: each instance's box is its mesh's float box carried to world space (the
+    // eight corners' images span it), padded for the rounding of the kernels' transforms.
+    std::vector<BvhPrimitive> prims;
+    std::vector<int> which;  // top-level primitive -> instance
+    for (std::size_t ii = 0; ii < scene.instances.size(); ++ii) {
+        const Instance& inst = scene.instances[ii];
+        const std::size_t pi = static_cast<std::size_t>(inst.prototype);
+        if (root[pi] < 0) continue;
+        const glm::dmat4 m = to_float_and_back(inst.to_world);
+        glm::dvec3 lo(INFINITY), hi(-INFINITY);
+        for (int c = 0; c < 8; ++c) {
+            const glm::dvec3 corner(c & 1 ? box[pi].second.x : box[pi].first.x, c & 2 ? box[pi].second.y : box[pi].first.y,
+                                    c & 4 ? box[pi].second.z : box[pi].first.z);
+            const glm::dvec3 w(m * glm::dvec4(corner, 1.0));
+            lo = glm::min(lo, w);
+            hi = glm::max(hi, w);
+        }
+        const glm::dvec3 pad = 1e-5 * (glm::abs(hi - lo) + glm::abs(lo) + glm::abs(hi));
+        prims.push_back(BvhPrimitive{lo - pad, hi + pad, LUZ_KIND_CONE, static_cast<int>(prims.size())});
+        which.push_back(static_cast<int>(ii));
+    }
+    if (prims.empty()) return;
+    Bvh4 top = build_bvh4(prims);
+    merge_stats(d.bvh, top.stats);
+    d.bvh_stack = std::max(d.bvh_stack, top.stack_size());
+    d.globals.instance_root = append_nodes(d, top, 0);
+    for (int slot : top.order[LUZ_KIND_CONE]) {
+        const Instance& inst = scene.instances[static_cast<std::size_t>(which[static_cast<std::size_t>(slot)])];
+        LuzInstance li{};
+        matrix_rows(inst.to_world, li.to_world);
+        matrix_rows(glm::inverse(inst.to_world), li.to_object);
+        li.root = root[static_cast<std::size_t>(inst.prototype)];
+        li.mirrors = glm::determinant(glm::dmat3(inst.to_world)) < 0.0 ? 1 : 0;
+        d.instances.push_back(li);
+    }
+}
 }  // namespace
 
 LuzMaterial device_material(const Material& m, const Scene& scene) {
@@ -188,7 +343,8 @@ DeviceScene make_device_scene(const Scene& scene) {
     d.bvh = bvh.stats;
     d.bvh_stack = bvh.stack_size();
     d.globals.root = d.nodes.empty() ? -1 : 0;
-    d.globals.node_count = static_cast<int>(d.nodes.size());
+    d.globals.node_count = static_cast<int>(d.nodes.size());  // the world's own (instances follow)
+    d.globals.instance_root = -1;
 
     // Slots in leaf order; an empty lane of a block repeats the block's last primitive (never
     // reported: the leaf's count masks it) so the 4-wide test computes on real numbers. Built
@@ -236,6 +392,7 @@ DeviceScene make_device_scene(const Scene& scene) {
         }
         d.triangle_shading[slot] = sh;
     }
+    add_instances(scene, static_cast<int>(tri_source.size()), d);
     for (int i : d.order[LUZ_KIND_CONE]) {
         const Cone& c = scene.cones[static_cast<std::size_t>(i)];
         d.cones.push_back(LuzCone{f4(c.base, c.base_radius), f4(c.apex, c.apex_radius)});

@@ -1,5 +1,6 @@
 #include "verify/fragility.h"
 
+#include "scene/instances.h"
 #include "geom/offset.h"  // kernels/: the kernels' error bounds per kind and their offset rule
 #include "scene/features.h"
 
@@ -123,7 +124,9 @@ struct FragilityProbe::Impl {
 
     ProbeOptions options;
 
-    Impl(const Scene& s, ProbeOptions o) : scene(s), ref(s), options(o) {
+    // The probe reads world triangles: instances flattened (scene/instances.h).
+    Impl(const Scene& original, ProbeOptions o) : scene(flattened(original)), ref(scene), options(o) {
+        const Scene& s = scene;
         sphere_fp64 = o.kernel_sphere_fp64 && analyse_features(s).sphere_fp64;
         for (const Light& l : s.lights)
             for (const auto& p : ref::sample_light<double>(l)) lights.push_back(p);

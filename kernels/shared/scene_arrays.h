@@ -24,4 +24,5 @@
     LUZ_SCENE_ARRAY(LuzMaterial, materials, "materials")                                          \
     LUZ_SCENE_ARRAY(LuzLight, lights, "lights")                                                   \
     LUZ_SCENE_ARRAY(LuzTexture, textures, "textures")                                             \
-    LUZ_SCENE_ARRAY(float4, texels, "texels")                    /* every image's, rgb, w: 0 */
+    LUZ_SCENE_ARRAY(float4, texels, "texels")                    /* every image's, rgb, w: 0 */   \
+    LUZ_SCENE_ARRAY(LuzInstance, instances, "instances")         /* in top-level leaf order */

@@ -59,6 +59,20 @@ typedef struct LuzTriangleShading {
     int source;     // index of the triangle in the scene (meshes flattened in order)
 } LuzTriangleShading;
 
+// An instance of a mesh stored once (scene.h: Prototype, Instance): its bottom-level BVH is a
+// subtree of the node array whose leaves hold its triangles in object space; the top-level BVH
+// (LuzGlobals::instance_root) holds instances in its leaves (the cone kind's payload: first
+// instance, count). A ray enters an instance in object space (o' = to_object·[o, 1],
+// d' = to_object·[d, 0], the same t along both); its hit goes back by to_world.
+typedef struct LuzInstance {
+    float4 to_object[3];  // rows of the world -> object matrix: xyz its 3x3 part, w the translation
+    float4 to_world[3];   // rows of object -> world
+    int root;             // the bottom-level BVH's root node
+    int mirrors;          // 1: to_world has a negative determinant (the flattened copy's winding
+                          // is swapped, so its face normal is the object's turned round)
+    int pad[2];
+} LuzInstance;
+
 typedef struct LuzCone {
     float4 base;  // xyz base centre, w base radius
     float4 apex;  // xyz apex centre, w apex radius
@@ -148,7 +162,8 @@ typedef struct LuzGlobals {
     float cutoff;       // 0: off
     int root;           // BVH root node, -1 when the BVH is empty
     int node_count;     // BVH nodes (the brute-force build visits every leaf of every node)
-    int pad[2];
+    int instance_root;  // the top-level BVH over instances, -1 when there are none
+    int pad;
 } LuzGlobals;
 
 // Ray counters by kind, summed per launch.
@@ -184,13 +199,14 @@ typedef struct LuzHit {
     SIZE(LuzSphere4, 64)                                                                             \
     SIZE(LuzTriangle4, 144) FIELD(LuzTriangle4, p2, 96)                                              \
     SIZE(LuzTriangleShading, 32) FIELD(LuzTriangleShading, uv, 16)                                   \
+    SIZE(LuzInstance, 112) FIELD(LuzInstance, to_world, 48) FIELD(LuzInstance, root, 96)          \
     SIZE(LuzCone, 32)                                                                                \
     SIZE(LuzPlane, 64) FIELD(LuzPlane, material, 48)                                                 \
     SIZE(LuzMaterial, 144) FIELD(LuzMaterial, specular, 112) FIELD(LuzMaterial, mask, 128)           \
     SIZE(LuzTexture, 48) FIELD(LuzTexture, kind, 32)                                                 \
     SIZE(LuzLight, 96) FIELD(LuzLight, kind, 80)                                                     \
     SIZE(LuzGlobals, 208) FIELD(LuzGlobals, width, 160) FIELD(LuzGlobals, cutoff, 188)               \
-        FIELD(LuzGlobals, root, 192)                                                                 \
+        FIELD(LuzGlobals, root, 192) FIELD(LuzGlobals, instance_root, 200)                           \
     SIZE(LuzRay, 32)                                                                                 \
     SIZE(LuzHit, 16)
 

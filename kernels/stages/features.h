@@ -16,6 +16,10 @@
 #ifndef LUZ_HAS_PLANES
 #define LUZ_HAS_PLANES 0
 #endif
+// Meshes stored once and drawn by instances (a two-level BVH: stages/instances.h)
+#ifndef LUZ_HAS_INSTANCES
+#define LUZ_HAS_INSTANCES 0
+#endif
 // Lights (LUZ_LIGHT_COUNT, when defined, makes the light loop's bound a constant). Point lights
 // are the path every light takes unless a flag below sends it elsewhere: they have no flag.
 #ifndef LUZ_HAS_DIRECTIONAL_LIGHTS

@@ -15,6 +15,9 @@ typedef struct Hit {
     real t;
     real u, v;  // barycentrics of p1 and p2 (triangles), or the shape's parameters
     int prim;   // primitive id (shared/types.h), LUZ_NO_HIT on a miss
+#if defined(LUZ_HAS_INSTANCES) && LUZ_HAS_INSTANCES
+    int instance;  // the instance the triangle was met in (LuzInstance), -1: world geometry
+#endif
 } Hit;
 
 LUZ_INLINE bool ray_is_finite(const Ray* r) {

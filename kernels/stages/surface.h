@@ -3,6 +3,7 @@
 #pragma once
 
 #include "geom/cone.h"
+#include "geom/instance.h"
 #include "geom/offset.h"
 #include "geom/sphere_fp64.h"
 #include "stages/features.h"
@@ -60,17 +61,31 @@ LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const Hit* h) {
         // From the barycentrics rather than o + t·d: the error is then relative to the vertices.
         real3 p0, p1, p2;
         triangle_at(s, sf.index, &p0, &p1, &p2);
+#if LUZ_HAS_INSTANCES
+        // An instance's triangle: its vertices in world space, as the flattened copy has them.
+        __global const LuzInstance* inst = h->instance >= 0 ? &s->instances[h->instance] : 0;
+        if (inst) instance_triangle_to_world(inst, &p0, &p1, &p2);
+#endif
         sf.p = p0 * b0 + p1 * h->u + p2 * h->v;
         // Relative to the vertices' largest coordinate, in every direction (geom/offset.h: the
         // triangle test keeps no t-error margin, so the re-test's error is what must be cleared).
         sf.err = triangle_point_error(p0, p1, p2);
         n = safe_normalize3(cross3(p1 - p0, p2 - p0));
+#if LUZ_HAS_INSTANCES
+        if (inst) {
+            sf.err += instance_point_error(inst, sf.p);
+            if (inst->mirrors) n = -n;  // the flattened copy's winding is swapped
+        }
+#endif
         ns = n;
         sf.material = sh->material;
 #if LUZ_HAS_SMOOTH_NORMALS || LUZ_HAS_GOURAUD
         if (sh->normal[0] >= 0 && s->materials[sf.material].shading != LUZ_SHADE_FLAT) {
-            const real3 n0 = R3(s->normals[sh->normal[0]].xyz), n1 = R3(s->normals[sh->normal[1]].xyz),
-                        n2 = R3(s->normals[sh->normal[2]].xyz);
+            real3 n0 = R3(s->normals[sh->normal[0]].xyz), n1 = R3(s->normals[sh->normal[1]].xyz),
+                  n2 = R3(s->normals[sh->normal[2]].xyz);
+#if LUZ_HAS_INSTANCES
+            if (inst) instance_normals_to_world(inst, &n0, &n1, &n2);  // each as the flattened copy's
+#endif
             const real3 interpolated = safe_normalize3(n0 * b0 + n1 * h->u + n2 * h->v);
             if (dot3(interpolated, interpolated) > 0.0f) ns = interpolated;
             // The normals are trusted over the winding (pbrt's rule): the face normal is turned to

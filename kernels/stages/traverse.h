@@ -394,25 +394,52 @@ LUZ_INLINE bool subtree_any(const SceneData* s, const Ray* r, TraversalRay* tr, 
     }
 }
 
+#if LUZ_HAS_INSTANCES
+#include "stages/instances.h"
+#endif
+
 // Closest hit in (tmin, tmax). `mask_active`: screen-door surfaces are skipped where dropped.
 LUZ_INLINE bool intersect_closest(const SceneData* s, const Ray* r, bool mask_active, Hit* hit) {
     hit->prim = LUZ_NO_HIT;
+#if LUZ_HAS_INSTANCES
+    hit->instance = -1;
+#endif
     if (!ray_is_finite(r)) return false;
     real tmax = r->tmax;
-    const bool found = planes_intersect(s, r, mask_active, &tmax, hit);
+    bool found = planes_intersect(s, r, mask_active, &tmax, hit);
+#if LUZ_HAS_INSTANCES
+    // The world's own geometry first, then the instances (a nearer hit there replaces it).
+    if (s->g.root >= 0 || s->g.instance_root >= 0) {
+        TraversalRay tr = traversal_setup(r);
+        if (s->g.root >= 0) found = subtree_closest(s, r, &tr, s->g.root, mask_active, &tmax, hit) || found;
+        if (s->g.instance_root >= 0) found = instances_closest(s, r, &tr, mask_active, &tmax, hit) || found;
+    }
+    return found;
+#else
     if (s->g.root < 0) return found;
     TraversalRay tr = traversal_setup(r);
     return subtree_closest(s, r, &tr, s->g.root, mask_active, &tmax, hit) || found;
+#endif
 }
 
 // Any hit in (tmin, tmax); *hit receives the primitive that was found (for transparent shadows).
 LUZ_INLINE bool intersect_any(const SceneData* s, const Ray* r, bool mask_active, Hit* hit) {
     hit->prim = LUZ_NO_HIT;
+#if LUZ_HAS_INSTANCES
+    hit->instance = -1;
+#endif
     if (!ray_is_finite(r)) return false;
     real tmax = r->tmax;
     if (planes_intersect(s, r, mask_active, &tmax, hit)) return true;
+#if LUZ_HAS_INSTANCES
+    if (s->g.root < 0 && s->g.instance_root < 0) return false;
+    TraversalRay tr = traversal_setup(r);
+    if (s->g.root >= 0 && subtree_any(s, r, &tr, s->g.root, mask_active, tmax, hit)) return true;
+    return s->g.instance_root >= 0 && instances_any(s, r, &tr, mask_active, tmax, hit);
+#else
     if (s->g.root < 0) return false;
     TraversalRay tr = traversal_setup(r);
     return subtree_any(s, r, &tr, s->g.root, mask_active, tmax, hit);
+#endif
 }
 #endif  // LUZ_BRUTE_FORCE

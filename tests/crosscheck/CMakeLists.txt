@@ -16,6 +16,7 @@ target_compile_definitions(test_crosscheck_verify PRIVATE LUZ_BINARY="$<TARGET_F
 add_dependencies(test_crosscheck_verify luz)
 luz_add_test(test_crosscheck_variants SOURCES test_build_variants.cpp test_cutoff.cpp LIBS luz_test_util)
 luz_add_test(test_crosscheck_packets SOURCES test_packets.cpp LIBS luz_test_util)
+luz_add_test(test_crosscheck_instances SOURCES test_instances.cpp LIBS luz_test_util)
 luz_add_test(test_crosscheck_stages SOURCES test_stages.cpp test_shading.cpp stage_scenes.cpp LIBS luz_test_util)
 
 # Data for the `luz verify` verdict: candidate verdicts over many seeds, correct and broken kernels.
