@@ -171,7 +171,8 @@ struct Material {
 };
 
 // ---------------------------------------------------------------------------------------------
-// Geometry (already in world space: loaders apply transforms)
+// Geometry (already in world space: loaders apply transforms; Prototype and Instance below are
+// the one exception, meshes kept in their own space and drawn by a transform)
 // ---------------------------------------------------------------------------------------------
 struct Sphere {
     dvec3 centre{0.0};
