@@ -162,6 +162,8 @@ void check_device(RTCDevice device, const char* what) {
 }  // namespace
 
 BuiltWorld build_world(const Scene& scene, bool robust, bool high_quality) {
+    if (!scene.instances.empty())
+        throw UserError(scene.source, 0, "the Embree tracer reads world-space meshes: give it the scene with \"instancing\": false");
     BuiltWorld out;
     out.world = std::make_unique<World>();
     out.memory = std::make_unique<std::atomic<long long>>(0);

@@ -1,6 +1,7 @@
 #include "support/shadow_rays.h"
 
 #include "support/float_offset.h"
+#include "util/error.h"
 #include "world.h"
 
 #include <limits>
@@ -27,6 +28,8 @@ std::vector<std::optional<ref::Hit<double>>> reference_hits(const ref::Renderer<
 ShadowRaySet shadow_rays(const ref::Renderer<double>& ref, const std::vector<LuzRay>& eye_rays,
                          const std::vector<std::optional<ref::Hit<double>>>& hits, const std::vector<float4>& points) {
     const Scene& scene = ref.scene();
+    if (!scene.instances.empty())  // the error bounds below are per world triangle
+        throw UserError(scene.source, 0, "the shadow-ray sets read world-space meshes: load the scene with \"instancing\": false");
     std::vector<ref::LightPoint<double>> lights;
     for (const Light& l : scene.lights)
         for (const auto& p : ref::sample_light<double>(l)) lights.push_back(p);

@@ -357,7 +357,8 @@ void read_instance(const JsonNode& o, JsonSceneBuilder& b) {
     }
     const JsonNode body = def->second;
     const int p = prototype_for(b, key, name, [&] {
-        std::vector<Mesh> meshes = read_mesh_body(body, b, Transform(), true);
+        // The definition's own transform is baked into the stored mesh; the instance's goes on top.
+        std::vector<Mesh> meshes = read_mesh_body(body, b, read_transform(body.find("transform")), true);
         if (material >= 0)
             for (Mesh& m : meshes) m.material = material;
         return meshes;

@@ -13,4 +13,5 @@ luz_add_test(test_reference
     test_precision.cpp
     test_gallery.cpp
     test_obj_framing.cpp
+    test_instances.cpp
   LIBS luz_reference luz_image)

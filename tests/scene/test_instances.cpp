@@ -57,6 +57,14 @@ TEST(Instances, AnInstanceFlattensLikeTheBakedMesh) {
     expect_flattens_like_inline(R"({"matrix": [[1, 0.5, 0, 2], [0, 2, 0, 0], [0, 0, 1, -1], [0, 0, 0, 1]]})");  // a shear
 }
 
+TEST(Instances, ADefinitionsTransformIsBakedBeneathTheInstances) {
+    const Scene s = json(R"("meshes": {"tri": {"positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "triangles": [[0, 1, 2]],
+                                        "transform": {"scale": 2}}},
+                           "objects": [{"type": "instance", "mesh": "tri", "transform": {"translate": [10, 0, 0]}}])");
+    EXPECT_EQ(s.prototypes[0].meshes[0].positions[1], dvec3(2, 0, 0));
+    EXPECT_EQ(flattened(s).meshes[0].positions[1], dvec3(12, 0, 0));
+}
+
 TEST(Instances, NonUniformScaleTurnsNormalsByTheInverseTranspose) {
     const Scene s = flattened(json(std::string(kTriangleMesh) +
                                    R"(, "objects": [{"type": "instance", "mesh": "tri", "transform": {"scale": [2, 1, 1]}}])"));
