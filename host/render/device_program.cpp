@@ -40,11 +40,12 @@ DeviceProgram program_for(const Context& ctx, const std::string& source, const S
     return p;
 }
 
-// The configuration a device gets: its fp64 and its packet mode.
-KernelConfig config_for(const KernelConfig& config, const DeviceInfo& device) {
+// The configuration a device gets for a scene: its fp64 and its packet mode.
+KernelConfig config_for(const KernelConfig& config, const DeviceInfo& device, const SceneFeatures& features) {
     KernelConfig cfg = config;
     cfg.fp64 = device.fp64;
-    cfg.packets = packets_for(cfg, device.type);
+    // The packet walk knows one BVH level: scenes with instances trace per pixel (docs/packets.md).
+    cfg.packets = packets_for(cfg, device.type) && features.instances == 0;
     return cfg;
 }
 
@@ -79,7 +80,7 @@ DeviceProgram build_program_for_scene(const Context& ctx, const SceneFeatures& f
 DeviceProgram describe_device_program(const DeviceInfo& device, const SceneFeatures& features, int ray_stack,
                                       int bvh_stack, const KernelConfig& config) {
     return unbuilt_program(assemble_kernel_source(kKernelEntryFile), features, ray_stack, bvh_stack,
-                           config_for(config, device));
+                           config_for(config, device, features));
 }
 
 DeviceProgram build_device_program(const Context& ctx, const SceneFeatures& features, int ray_stack, int bvh_stack,
@@ -95,7 +96,10 @@ namespace {
 
 DeviceProgram build_program_for_scene(const Context& ctx, const SceneFeatures& features, int ray_stack, int bvh_stack,
                                       const KernelConfig& config, const CacheOptions& cache, const ColdStart& cold) {
-    const KernelConfig cfg = config_for(config, ctx.device_info());
+    const KernelConfig cfg = config_for(config, ctx.device_info(), features);
+    if (cfg.brute_force && features.instances > 0)
+        throw UserError("--brute-force tests the world's primitives without a BVH and cannot walk instances; "
+                        "render this scene with the BVH, or with \"instancing\": false in the scene");
     if (cfg.double_precision && !cfg.fp64)
         throw UserError("the double-precision kernels need cl_khr_fp64, which " + ctx.device_info().name + " lacks");
     // The defines travel as build options (one source for every scene: the cache key still
@@ -116,7 +120,7 @@ DeviceProgram build_program_for_scene(const Context& ctx, const SceneFeatures& f
 
     KernelConfig universal = cfg;
     universal.universal = true;
-    universal.packets = packets_for(universal, ctx.device_info().type);
+    universal.packets = packets_for(universal, ctx.device_info().type) && features.instances == 0;
     DeviceProgram stand_in = program_for(ctx, source, features, ray_stack, bvh_stack, universal, cache, lookup_only);
     std::vector<std::string> warnings = std::move(own.build.warnings);  // e.g. a corrupt entry deleted
     DeviceProgram p;
