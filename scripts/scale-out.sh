@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Scale-out on this machine (docs/scale-out.md): speed-up and parallel efficiency of one image
-# on 1, 2 and 4 PoCL devices in one process and on 1, 2 and 4 MPI ranks, each worker limited to
-# one thread (POCL_MAX_PTHREAD_COUNT=1: PoCL 3.1's name; PoCL 4 calls it POCL_CPU_MAX_CU_NUM),
-# against one worker on one core and against one process using every core; and the MPI path's
+# on 1, 2 and 4 PoCL devices in one process (under PoCL's one pool of min(N, cores) threads) and
+# on 1, 2 and 4 MPI ranks of one thread each (POCL_MAX_PTHREAD_COUNT=1: PoCL 3.1's name; PoCL 4
+# calls it POCL_CPU_MAX_CU_NUM), against one worker on one core and against one process using every core; and the MPI path's
 # per-tile cost (the workers' time in MPI calls per tile, from --stats).
 #
 #   scripts/scale-out.sh [--build-dir DIR] [--reps N] [--scenes a,b] [--size WxH] [--tile N] [--plot PNG]
@@ -39,11 +39,15 @@ command -v mpirun >/dev/null || { echo "scale-out.sh: mpirun not found (install 
 export LUZ_WAIT_FOR_KERNELS=1
 one="POCL_MAX_PTHREAD_COUNT=1"
 
-# name|environment|launcher (the luz command follows it)
+# name|environment|launcher (the luz command follows it). PoCL's pthread devices in one process
+# share one pool of worker threads (POCL_MAX_PTHREAD_COUNT is its size, not a device's): two
+# devices under a pool of one thread render together as slowly as one device on it (measured:
+# balls_s4 1080p 1.16 s against 1.13), so N devices get a pool of min(N, cores) threads, a
+# thread a device where there are cores for it.
 configs=(
   "1 device, 1 thread|POCL_DEVICES=pthread $one|"
-  "2 devices, 1 thread each|POCL_DEVICES='pthread pthread' $one|DEVICE_ALL"
-  "4 devices, 1 thread each|POCL_DEVICES='pthread pthread pthread pthread' $one|DEVICE_ALL"
+  "2 devices, a thread each|POCL_DEVICES='pthread pthread' POCL_MAX_PTHREAD_COUNT=2|DEVICE_ALL"
+  "4 devices, 2 threads in all|POCL_DEVICES='pthread pthread pthread pthread' POCL_MAX_PTHREAD_COUNT=2|DEVICE_ALL"
   "1 process, every core|POCL_DEVICES=pthread|"
   "1 MPI rank|POCL_DEVICES=pthread $one|mpirun --allow-run-as-root -np 1"
   "2 MPI ranks|POCL_DEVICES=pthread $one|mpirun --allow-run-as-root -np 2"
@@ -120,7 +124,7 @@ if [[ -n "$plot" ]]; then
 set terminal pngcairo size 800,520 font ",11" noenhanced
 set output '$plot'
 set title "Speed-up of one image over one single-threaded worker ($w×$h, $cores cores)"
-set xlabel "workers (PoCL devices of one thread, or MPI ranks)"
+set xlabel "workers (PoCL devices sharing min(N, cores) threads, or MPI ranks of one thread)"
 set ylabel "speed-up"
 set xrange [0.8:4.2]
 set yrange [0:$cores + 0.4]
