@@ -11,13 +11,13 @@ void apply_driver_settings() {
         // PoCL compiles a kernel's work-group function twice: once for any local size (which
         // clGetProgramInfo(CL_PROGRAM_BINARIES) needs for the binary cache, so it is always
         // built) and again at the first launch of each local size, global offset and grid
-        // size. The second compile is as long as the first (8 s of 18 for the packet kernel on
-        // the 2-core build machine, 4.5 s of 10 per pixel) and gains nothing for Luz's kernels:
-        // their work-items branch too much for PoCL to vectorise across them, and the render's
-        // CPU time is the same either way (teapot_s12 and balls_s4, packets on and off, within
-        // the noise; docs/bench.md, "Kernel build time"). Without it, every launch uses the
-        // binary's work-group function: half the first-build time, and no new compile when the
-        // tiles' offsets or sizes change. PoCL's own name; other drivers ignore it.
+        // size. The second compile gains nothing for Luz's kernels: their work-items branch too
+        // much for PoCL to vectorise across them, and the render's CPU time is the same either
+        // way (teapot_s12 and balls_s4, packets on and off, within the noise). Without it,
+        // every launch uses the binary's work-group function, and a cold build takes 9.5 s of
+        // CPU instead of 15.1 for the packet kernel, 3.2 instead of 4.7 per pixel, on the 2-core
+        // build machine (docs/bench.md, "Kernel build time"); nor does a new tile offset or
+        // size compile again. PoCL's own name; other drivers ignore it.
         setenv("POCL_WORK_GROUP_SPECIALIZATION", "0", /*overwrite=*/0);
     });
 }
