@@ -116,7 +116,6 @@ public:
             release();
             return;
         }
-        waited_ = true;
         while (::flock(fd_, LOCK_EX) != 0)
             if (errno != EINTR) {
                 release();
@@ -127,16 +126,12 @@ public:
     EntryBuildLock(const EntryBuildLock&) = delete;
     EntryBuildLock& operator=(const EntryBuildLock&) = delete;
 
-    // Another process held the lock first: the entry may be in the cache now.
-    bool waited() const { return waited_; }
-
 private:
     void release() {
         if (fd_ >= 0) ::close(fd_);
         fd_ = -1;
     }
     int fd_ = -1;
-    bool waited_ = false;
 };
 
 }  // namespace
@@ -192,8 +187,10 @@ BuildResult build_program(const Context& ctx, const std::string& source, const s
     std::optional<EntryBuildLock> lock;
     if (dir) {
         lock.emplace(file);
+        // Another process may have built the entry since the miss above, whether this one had to
+        // wait for its lock or took it just after it was let go: look once more.
         std::string ignored;  // what another process wrote is checked like any entry
-        if (lock->waited() && load_cached(ignored)) return finish();
+        if (load_cached(ignored)) return finish();
     }
     r.program = build_from_source(ctx, source, options);
     if (dir) {

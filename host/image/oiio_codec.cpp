@@ -60,10 +60,12 @@ const Module& module() {
                 tried += (tried.empty() ? "" : "; ") + std::string(dlerror());
                 continue;
             }
-            m.write = reinterpret_cast<luz_oiio_write_fn>(dlsym(handle, "luz_oiio_write"));
-            m.read = reinterpret_cast<luz_oiio_read_fn>(dlsym(handle, "luz_oiio_read"));
+            // The _v2 names carry the channel count and the alpha plane: a module of an older
+            // luz, with the first signatures, is refused here instead of called wrongly.
+            m.write = reinterpret_cast<luz_oiio_write_fn>(dlsym(handle, "luz_oiio_write_v2"));
+            m.read = reinterpret_cast<luz_oiio_read_fn>(dlsym(handle, "luz_oiio_read_v2"));
             if (m.write && m.read) return;  // kept loaded for the life of the process
-            tried += "; " + path + " lacks the luz_oiio_* functions";
+            tried += "; " + path + " lacks the luz_oiio_*_v2 functions (a module of another luz version?)";
         }
         failure = "cannot load the image module " + std::string(kModuleName) + " (" + tried + ")";
     });

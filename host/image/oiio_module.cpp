@@ -23,7 +23,7 @@ int fail(const std::string& message, char* error, std::size_t size) {
 
 }  // namespace
 
-extern "C" __attribute__((visibility("default"))) int luz_oiio_write(const char* path, int width, int height, int channels,
+extern "C" __attribute__((visibility("default"))) int luz_oiio_write_v2(const char* path, int width, int height, int channels,
                                                                      int floating, const void* pixels, char* error,
                                                                      std::size_t error_size) {
     auto out = OIIO::ImageOutput::create(path);
@@ -39,7 +39,7 @@ extern "C" __attribute__((visibility("default"))) int luz_oiio_write(const char*
     return 0;
 }
 
-extern "C" __attribute__((visibility("default"))) int luz_oiio_read(const char* path, long long max_pixels, int* width,
+extern "C" __attribute__((visibility("default"))) int luz_oiio_read_v2(const char* path, long long max_pixels, int* width,
                                                                     int* height, int* is_8bit, float** pixels, float** alpha,
                                                                     char* error, std::size_t error_size) {
     auto in = OIIO::ImageInput::open(path);

@@ -19,9 +19,8 @@ struct Tile {
     std::size_t samples() const { return static_cast<std::size_t>(x1 - x0) * static_cast<std::size_t>(y1 - y0); }
 };
 
-// The image's tiles in raster order: edge×edge samples each, cut at the right and bottom.
-std::vector<Tile> cut_tiles(int samples_wide, int samples_high, int edge);
-// The same over the samples [x0, x1) × [y0, y1) alone, cut from (x0, y0).
+// The tiles of the samples [x0, x1) × [y0, y1) in raster order: edge×edge samples each, cut
+// from (x0, y0) and at the right and bottom.
 std::vector<Tile> cut_tiles(int x0, int y0, int x1, int y1, int edge);
 
 // The tiles a render of this camera draws: the whole sample grid ((width+1)×(height+1) corners
