@@ -62,6 +62,31 @@ std::size_t scene_array_bytes(const DeviceScene& d, Bytes bytes) {
 
 
 // A leaf payload of the node array with its first block (or cone-kind slot) moved by `by`.
+// Triangle ti of a mesh into lane `lane` of a 4-wide block, and its shading record: the
+// material, the scene index `source` (the tie rule's) and its normals' and uvs' indices into the
+// device arrays, where this mesh's start at normal_base and uv_base.
+LuzTriangleShading pack_triangle(const Mesh& mesh, std::size_t ti, LuzTriangle4& blk, std::size_t lane,
+                                 int normal_base, int uv_base, int source) {
+    const glm::ivec3 t = mesh.triangles[ti];
+    float4* q[3] = {blk.p0, blk.p1, blk.p2};
+    for (int v = 0; v < 3; ++v) {
+        const float4 p = f4(mesh.positions[static_cast<std::size_t>(t[v])]);
+        (&q[v][0].x)[lane] = p.x;
+        (&q[v][1].x)[lane] = p.y;
+        (&q[v][2].x)[lane] = p.z;
+    }
+    LuzTriangleShading sh{};
+    sh.material = mesh.material;
+    sh.source = source;
+    const bool has_normals = !mesh.triangle_normals.empty() && mesh.triangle_normals[ti].x >= 0;
+    const bool has_uvs = !mesh.triangle_uvs.empty() && mesh.triangle_uvs[ti].x >= 0;
+    for (int k = 0; k < 3; ++k) {
+        sh.normal[k] = has_normals ? normal_base + mesh.triangle_normals[ti][k] : -1;
+        sh.uv[k] = has_uvs ? uv_base + mesh.triangle_uvs[ti][k] : -1;
+    }
+    return sh;
+}
+
 int moved_leaf(int child, int by) {
     const int payload = ~child;
     const int first = (payload >> 4) + by;
@@ -153,27 +178,10 @@ void add_instances(const Scene& scene, int world_triangles, DeviceScene& d) {
         for (std::size_t slot = 0; slot < order.size(); ++slot) {
             const int i = last_valid(order, slot);
             const auto [mi, ti] = tris[static_cast<std::size_t>(i)];
-            const Mesh& mesh = proto.meshes[static_cast<std::size_t>(mi)];
-            const glm::ivec3 t = mesh.triangles[static_cast<std::size_t>(ti)];
-            LuzTriangle4& blk = d.triangles[static_cast<std::size_t>(block_base) + slot / 4];
-            const std::size_t lane = slot % 4;
-            float4* q[3] = {blk.p0, blk.p1, blk.p2};
-            for (int v = 0; v < 3; ++v) {
-                const float4 p = f4(mesh.positions[static_cast<std::size_t>(t[v])]);
-                (&q[v][0].x)[lane] = p.x;
-                (&q[v][1].x)[lane] = p.y;
-                (&q[v][2].x)[lane] = p.z;
-            }
-            LuzTriangleShading sh{};
-            sh.material = mesh.material;
-            sh.source = source + i;
-            const bool has_normals = !mesh.triangle_normals.empty() && mesh.triangle_normals[static_cast<std::size_t>(ti)].x >= 0;
-            const bool has_uvs = !mesh.triangle_uvs.empty() && mesh.triangle_uvs[static_cast<std::size_t>(ti)].x >= 0;
-            for (int k = 0; k < 3; ++k) {
-                sh.normal[k] = has_normals ? normal_base[static_cast<std::size_t>(mi)] + mesh.triangle_normals[static_cast<std::size_t>(ti)][k] : -1;
-                sh.uv[k] = has_uvs ? uv_base[static_cast<std::size_t>(mi)] + mesh.triangle_uvs[static_cast<std::size_t>(ti)][k] : -1;
-            }
-            d.triangle_shading.push_back(sh);
+            const std::size_t m = static_cast<std::size_t>(mi);
+            d.triangle_shading.push_back(pack_triangle(proto.meshes[m], static_cast<std::size_t>(ti),
+                                                       d.triangles[static_cast<std::size_t>(block_base) + slot / 4], slot % 4,
+                                                       normal_base[m], uv_base[m], source + i));
             d.order[LUZ_KIND_TRIANGLE].push_back(order[slot] < 0 ? -1 : source + order[slot]);
         }
         source += static_cast<int>(tris.size());
@@ -370,27 +378,9 @@ DeviceScene make_device_scene(const Scene& scene) {
     for (std::size_t slot = 0; slot < triangle_order.size(); ++slot) {
         const int i = last_valid(triangle_order, slot);
         const auto [mi, ti] = tri_source[static_cast<std::size_t>(i)];
-        const Mesh& mesh = scene.meshes[static_cast<std::size_t>(mi)];
-        const glm::ivec3 t = mesh.triangles[static_cast<std::size_t>(ti)];
-        LuzTriangle4& blk = d.triangles[slot / 4];
-        const std::size_t lane = slot % 4;
-        float4* q[3] = {blk.p0, blk.p1, blk.p2};
-        for (int v = 0; v < 3; ++v) {
-            const float4 p = f4(mesh.positions[static_cast<std::size_t>(t[v])]);
-            (&q[v][0].x)[lane] = p.x;
-            (&q[v][1].x)[lane] = p.y;
-            (&q[v][2].x)[lane] = p.z;
-        }
-        LuzTriangleShading sh{};
-        sh.material = mesh.material;
-        sh.source = i;
-        const bool has_normals = !mesh.triangle_normals.empty() && mesh.triangle_normals[static_cast<std::size_t>(ti)].x >= 0;
-        const bool has_uvs = !mesh.triangle_uvs.empty() && mesh.triangle_uvs[static_cast<std::size_t>(ti)].x >= 0;
-        for (int k = 0; k < 3; ++k) {
-            sh.normal[k] = has_normals ? normal_base[static_cast<std::size_t>(mi)] + mesh.triangle_normals[static_cast<std::size_t>(ti)][k] : -1;
-            sh.uv[k] = has_uvs ? uv_base[static_cast<std::size_t>(mi)] + mesh.triangle_uvs[static_cast<std::size_t>(ti)][k] : -1;
-        }
-        d.triangle_shading[slot] = sh;
+        const std::size_t m = static_cast<std::size_t>(mi);
+        d.triangle_shading[slot] = pack_triangle(scene.meshes[m], static_cast<std::size_t>(ti), d.triangles[slot / 4],
+                                                 slot % 4, normal_base[m], uv_base[m], i);
     }
     add_instances(scene, static_cast<int>(tri_source.size()), d);
     for (int i : d.order[LUZ_KIND_CONE]) {
