@@ -23,8 +23,28 @@
 #ifdef __OPENCL_VERSION__
 typedef real luz_scalar;
 #define LUZ_SCALAR_FN LUZ_INLINE
-#define LUZ_NEXT_UP(x) nextafter((x), (luz_scalar)INFINITY)
-#define LUZ_NEXT_DOWN(x) nextafter((x), -(luz_scalar)INFINITY)
+#define LUZ_NEXT_UP(x) luz_next_up(x)
+#define LUZ_NEXT_DOWN(x) luz_next_down(x)
+// pbrt-v4's NextFloatUp and NextFloatDown, on the bits: the same values as nextafter() towards
+// ±INFINITY for every input, but PoCL's nextafter() is a call into its library that is neither
+// inlined nor vectorised (6 % of a Whitted render of SPD teapot_s12, docs/bench.md).
+#ifdef LUZ_DOUBLE
+#define LUZ_AS_BITS as_ulong
+#define LUZ_FROM_BITS as_double
+#else
+#define LUZ_AS_BITS as_uint
+#define LUZ_FROM_BITS as_float
+#endif
+LUZ_INLINE real luz_next_up(real v) {
+    if (isinf(v) && v > 0) return v;
+    if (v == 0) v = 0;  // -0 becomes +0, whose successor is the smallest denormal
+    return LUZ_FROM_BITS(v >= 0 ? LUZ_AS_BITS(v) + 1 : LUZ_AS_BITS(v) - 1);
+}
+LUZ_INLINE real luz_next_down(real v) {
+    if (isinf(v) && v < 0) return v;
+    if (v == 0) v = -(real)0;  // +0 becomes -0, whose predecessor is minus the smallest denormal
+    return LUZ_FROM_BITS(v > 0 ? LUZ_AS_BITS(v) - 1 : LUZ_AS_BITS(v) + 1);
+}
 #else
 #include <cmath>
 #include <limits>

@@ -12,6 +12,51 @@ LUZ_INLINE real attenuation_factor(real4 a, real d) {
     return denom > 1.0f ? 1.0f / denom : 1.0f;
 }
 
+// c^ns for c in (0, 1] and ns > 0, as exp2(ns·log2 c). PoCL's pow() took 40 % of a render of SPD
+// balls; its exp2() and log2() are calls into its library that are neither inlined nor
+// vectorised, and still took 6-7 % of a Whitted render of teapot_s12 (docs/bench.md). Written
+// out below as a few multiply-adds on the bits, they are the same operations scalar or
+// vectorised, so the packet and per-pixel kernels still agree bit for bit. With c <= 1,
+// ns·log2 c <= 0: no overflow for any ns. The relative error is about ns·|log2 c|·2^-23 from
+// the rounding of the product (as with the library's functions) plus a few ulps from the
+// polynomials (tests/engine/test_kernel_headers.cpp checks it against pow in double).
+#if defined(__OPENCL_VERSION__) && defined(LUZ_DOUBLE)
+LUZ_INLINE real unit_power(real c, real ns) { return exp2(ns * log2(c)); }
+#else
+// log2 x for x in (0, 1]: x = m·2^e with m in [√½, √2), log2 m = (2/ln 2)·atanh(t) with
+// t = (m − 1)/(m + 1), |t| <= 0.172, whose series to t^9 leaves 1e-9.
+LUZ_INLINE real unit_log2(real x) {
+    int e = 0;
+    if (x < 0x1p-126f) {  // a denormal: scaled into the normal range first
+        x *= 0x1p24f;
+        e = -24;
+    }
+    const int bits = as_int(x);
+    e += ((bits >> 23) & 0xff) - 127;
+    real m = as_float((bits & 0x007fffff) | 0x3f800000);  // in [1, 2)
+    if (m > 1.41421356f) {
+        m *= 0.5f;
+        e += 1;
+    }
+    const real t = (m - 1.0f) / (m + 1.0f), t2 = t * t;
+    const real series = 2.88539008f + t2 * (0.961796694f + t2 * (0.577078016f + t2 * (0.412198583f + t2 * 0.320598898f)));
+    return (real)e + t * series;
+}
+// 2^y for y <= 0: y = n + f with n an integer and |f| <= 1/2, 2^f by its Taylor series to f^6
+// (1.2e-7, evaluated in Estrin's order: the highlight is latency-bound, one lane at a time), 2^n
+// on the bits. Below 2^-126 (y < -126) it gives 0: at most 1.2e-38 from the exact value, where
+// the highlight's term no longer shows in any image.
+LUZ_INLINE real nonpositive_exp2(real y) {
+    if (!(y >= -126.0f)) return 0.0f;
+    const int n = (int)(y - 0.5f);  // rounds toward 0, so n = ceil(y − 1/2); floor() is a library call
+    const real f = y - (real)n, f2 = f * f;
+    const real p = (1.0f + f * 0.693147181f) +
+                   f2 * ((0.240226507f + f * 0.0555041087f) + f2 * ((0.00961812911f + f * 0.00133335581f) + f2 * 0.000154035304f));
+    return p * as_float((n + 127) << 23);
+}
+LUZ_INLINE real unit_power(real c, real ns) { return nonpositive_exp2(ns * unit_log2(c)); }
+#endif
+
 // <R,V>^ns with R = 2N<N,L> − L (Phong) or <N,H>^ns with H = (L+V)/|L+V| (Blinn).
 // N, L, V unit; <N,L> > 0 is the caller's precondition.
 LUZ_INLINE real specular_term(int model, real ns, real3 n, real3 l, real3 v) {
@@ -29,9 +74,5 @@ LUZ_INLINE real specular_term(int model, real ns, real3 n, real3 l, real3 v) {
     // the highlight is the constant Ks wherever the light is in front.
     if (ns == 0.0f) return 1.0f;
     if (!(c > 0.0f)) return 0.0f;
-    // c^ns as exp2(ns·log2 c): PoCL's pow() took 40 % of a render of SPD balls, exp2 and log2
-    // a fraction of that. With c in (0, 1], ns·log2(c) <= 0, so no overflow for any ns (ns = 0
-    // gives exactly 1); the relative error is about ns·|log2 c|·2^-22 (~3e-6 where the term is
-    // still above 2^-24), far below what a 8-bit image or the cross-checks can see.
-    return exp2(ns * log2(fmin(c, (real)1)));
+    return unit_power(fmin(c, (real)1), ns);
 }

@@ -359,6 +359,35 @@ TEST(KernelLighting, SpecularExtremesStayFinite) {
     EXPECT_EQ(specular_term(LUZ_SPEC_BLINN, 10.0f, n, l, -l), 0.0f) << "L = -V has no halfway vector";
 }
 
+// The highlight's power c^ns (shade/lighting.h, unit_power: exp2 and log2 written out as
+// polynomials) against pow in double, over c from the smallest denormal to 1 and the exponents
+// scenes use. The bound is what the method allows: the rounding of y = ns·log2 c (a few ulps of
+// |y|, with log2's own 1e-9) moves 2^y by ln 2 times that, and the series and the final products
+// add a few ulps of the result; results below 2^-126 may be 0 (documented).
+TEST(KernelLighting, UnitPowerFollowsPowInDouble) {
+    const double u = std::ldexp(1.0, -24);
+    int checked = 0;
+    for (float ns : {0.1f, 0.5f, 1.0f, 2.0f, 3.07f, 10.0f, 20.0f, 64.0f, 100.0f, 1000.0f, 1e4f}) {
+        for (double lc = -149.0; lc <= 0.0; lc += 0.0137) {
+            for (float c : {static_cast<float>(std::exp2(lc)), std::nextafter(static_cast<float>(std::exp2(lc)), 1.0f)}) {
+                if (!(c > 0.0f) || c > 1.0f) continue;
+                const double exact = std::pow(static_cast<double>(c), static_cast<double>(ns));
+                const float got = unit_power(c, ns);
+                if (exact < std::ldexp(1.0, -126)) {
+                    EXPECT_LE(got, std::ldexp(1.0, -125)) << c << "^" << ns;
+                    continue;
+                }
+                const double y = std::fabs(static_cast<double>(ns) * std::log2(static_cast<double>(c)));
+                const double bound = std::log(2.0) * (y * 4 * u + ns * 2e-9) + 8 * u;
+                ASSERT_LE(std::fabs(got - exact) / exact, bound) << c << "^" << ns << " = " << exact << ", got " << got;
+                ++checked;
+            }
+        }
+    }
+    EXPECT_EQ(unit_power(1.0f, 37.5f), 1.0f) << "1^ns is exactly 1";
+    EXPECT_GT(checked, 50000);  // the sweep ran (80,330 pairs above 2^-126)
+}
+
 TEST(KernelLighting, AttenuationFollowsTheSeedFormula) {
     const float4 a = make_float4(1.0f, 0.5f, 0.25f, 0);
     EXPECT_FLOAT_EQ(attenuation_factor(a, 2.0f), 1.0f / (1.0f + 1.0f + 1.0f));
