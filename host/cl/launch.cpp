@@ -37,14 +37,19 @@ std::string launch_detail(const char* name, cl_uint dims, const std::size_t* glo
 
 Event launch(const Context& ctx, cl_kernel kernel, const char* name, cl_uint dims, const std::size_t* global,
              const std::size_t* local, const std::size_t* offset) {
+    return launch(ctx.queue(), kernel, name, dims, global, local, offset);
+}
+
+Event launch(cl_command_queue queue, cl_kernel kernel, const char* name, cl_uint dims, const std::size_t* global,
+             const std::size_t* local, const std::size_t* offset) {
     if (dims < 1 || dims > 3 || !global)
         throw InternalError(std::string("launch of ") + name + ": " + std::to_string(dims) + " dimensions (1 to 3, with a global size)");
     cl_event raw = nullptr;
-    const cl_int err = clEnqueueNDRangeKernel(ctx.queue(), kernel, dims, offset, global, local, 0, nullptr, &raw);
+    const cl_int err = clEnqueueNDRangeKernel(queue, kernel, dims, offset, global, local, 0, nullptr, &raw);
     if (err != CL_SUCCESS) throw ClError("clEnqueueNDRangeKernel", err, launch_detail(name, dims, global, local, offset));
     Event event(raw);
 #ifndef NDEBUG
-    check(clFinish(ctx.queue()), "clFinish", std::string("after ") + name);
+    check(clFinish(queue), "clFinish", std::string("after ") + name);
     cl_int status = CL_COMPLETE;
     check(clGetEventInfo(event.get(), CL_EVENT_COMMAND_EXECUTION_STATUS, sizeof status, &status, nullptr), "clGetEventInfo");
     if (status < 0) throw ClError("kernel execution", status, launch_detail(name, dims, global, local, offset));

@@ -17,6 +17,9 @@ namespace luz {
 // Enqueues an NDRange of dims (1 to 3) dimensions; local and offset may be null.
 Event launch(const Context& ctx, cl_kernel kernel, const char* name, cl_uint dims, const std::size_t* global,
              const std::size_t* local, const std::size_t* offset);
+// The same on another queue of the context (the tile loop's own: render/tile_loop.cpp).
+Event launch(cl_command_queue queue, cl_kernel kernel, const char* name, cl_uint dims, const std::size_t* global,
+             const std::size_t* local, const std::size_t* offset);
 
 // The profiled run time of a finished (or running: it waits) command, in seconds.
 double event_seconds(const Event& event);

@@ -14,6 +14,14 @@ namespace {
 
 // A few tiles in flight keep the device busy while the host waits on the oldest.
 constexpr std::size_t kInFlight = 4;
+// Tiles go round-robin to this many in-order queues of the loop's own, so that one tile's
+// kernel can start while the previous one finishes. A driver runs one queue's commands one
+// after the other: PoCL's CPU device deals a launch's work-groups to its threads in chunks
+// (the first half of them to the first thread), and on one queue a thread that finishes its
+// chunk early waits idle for the launch's last work-group; with two queues it takes the next
+// tile's work-groups meanwhile. Tiles write disjoint parts of the film and of the counts, so
+// they may run in any order and at once.
+constexpr std::size_t kQueues = 2;
 
 std::size_t round_up(std::size_t v, std::size_t m) { return (v + m - 1) / m * m; }
 
@@ -54,6 +62,15 @@ TileLoopOutcome run_tile_loop(const KernelRenderer& device, const DeviceBuffer<f
     const bool read_samples = job.host_film || job.read_samples;
     std::vector<std::vector<float4>> samples(read_samples ? kInFlight : 0, std::vector<float4>(slot_samples));
 
+    std::array<Queue, kQueues> queues;
+    for (Queue& q : queues) {
+        cl_int err = CL_SUCCESS;
+        q = Queue(clCreateCommandQueue(ctx.context(), ctx.device(), 0, &err));
+        check(err, "clCreateCommandQueue", "tile queue");
+    }
+    // What the context's queue holds (the cleared film, uploads) comes before any tile.
+    ctx.finish();
+
     cl_kernel k = device.kernel(KernelId::Render);
     const unsigned first_tile_arg = set_scene_args(k, device.buffers());
     struct InFlight {
@@ -78,17 +95,18 @@ TileLoopOutcome run_tile_loop(const KernelRenderer& device, const DeviceBuffer<f
                                                .per_sample_counts = 0});
                     const std::size_t global[2] = {round_up(items(t.x1 - t.x0), group), round_up(items(t.y1 - t.y0), group)};
                     const std::size_t local[2] = {group, group};
-                    launch(ctx, k, "luz_render", 2, global, local, nullptr);
+                    cl_command_queue queue = queues[(launched - 1) % kQueues].get();
+                    launch(queue, k, "luz_render", 2, global, local, nullptr);
                     if (read_samples) {
                         const std::size_t origin[3] = {static_cast<std::size_t>(t.x0) * sizeof(float4), static_cast<std::size_t>(t.y0), 0};
                         const std::size_t region[3] = {static_cast<std::size_t>(t.x1 - t.x0) * sizeof(float4),
                                                        static_cast<std::size_t>(t.y1 - t.y0), 1};
                         const std::size_t host_origin[3] = {0, 0, 0};
-                        LUZ_CL_CHECK(clEnqueueReadBufferRect(ctx.queue(), film.get(), CL_FALSE, origin, host_origin, region, job.film_width * sizeof(float4), 0, region[0], 0,
+                        LUZ_CL_CHECK(clEnqueueReadBufferRect(queue, film.get(), CL_FALSE, origin, host_origin, region, job.film_width * sizeof(float4), 0, region[0], 0,
                                                              samples[slot].data(), 0, nullptr, nullptr));
                     }
                     cl_event read = nullptr;
-                    LUZ_CL_CHECK(clEnqueueReadBuffer(ctx.queue(), counts.get(), CL_FALSE, slot * slot_size * sizeof(cl_uint),
+                    LUZ_CL_CHECK(clEnqueueReadBuffer(queue, counts.get(), CL_FALSE, slot * slot_size * sizeof(cl_uint),
                                                      LUZ_COUNTED_KINDS * records(t) * sizeof(cl_uint), staging[slot].data(), 0,
                                                      nullptr, &read));
                     in_flight.back().read = Event(read);
@@ -96,7 +114,7 @@ TileLoopOutcome run_tile_loop(const KernelRenderer& device, const DeviceBuffer<f
                 }
                 if (in_flight.empty()) break;  // nothing left, or cancelled with nothing running
             }
-            // The in-order queue finishes the oldest tile first; its counts' read is its last command.
+            // The oldest tile's counts' read is the last command of that tile on its queue.
             const cl_event e = in_flight.front().read.get();
             LUZ_CL_CHECK(clWaitForEvents(1, &e));
             const InFlight done = std::move(in_flight.front());
@@ -126,7 +144,7 @@ TileLoopOutcome run_tile_loop(const KernelRenderer& device, const DeviceBuffer<f
         out.failure = std::current_exception();
         // The device may still be writing into this loop's staging: let it stop first (its own
         // errors no longer matter), then its unfinished tiles go to the others.
-        clFinish(ctx.queue());
+        for (const Queue& q : queues) clFinish(q.get());
         std::vector<std::size_t> unfinished;
         for (const InFlight& f : in_flight) unfinished.push_back(f.tile);
         source.give_back(unfinished);
