@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <future>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -40,21 +41,60 @@ void read_region_into(const Context& ctx, const DeviceBuffer<float4>& film, int 
         void* mapped = clEnqueueMapBuffer(ctx.queue(), film.get(), CL_TRUE, CL_MAP_READ, y * w * sizeof(float4),
                                           rows * w * sizeof(float4), 0, nullptr, nullptr, &err);
         if (err != CL_SUCCESS) throw ClError("clEnqueueMapBuffer", err, "\"" + film.name() + "\", rows from " + std::to_string(y));
-        for (std::size_t j = 0; j < rows; ++j) {
-            const float4* in = static_cast<const float4*>(mapped) + j * w + static_cast<std::size_t>(r.x0);
-            const std::size_t at = (y + j - static_cast<std::size_t>(r.y0)) * out_w;
-            float* out = &image.rgb[at * 3];
-            for (std::size_t i = 0; i < out_w; ++i) {
-                out[3 * i] = in[i].x;
-                out[3 * i + 1] = in[i].y;
-                out[3 * i + 2] = in[i].z;
+        const auto convert = [&](std::size_t j0, std::size_t j1) {
+            for (std::size_t j = j0; j < j1; ++j) {
+                const float4* in = static_cast<const float4*>(mapped) + j * w + static_cast<std::size_t>(r.x0);
+                const std::size_t at = (y + j - static_cast<std::size_t>(r.y0)) * out_w;
+                float* out = &image.rgb[at * 3];
+                for (std::size_t i = 0; i < out_w; ++i) {
+                    out[3 * i] = in[i].x;
+                    out[3 * i + 1] = in[i].y;
+                    out[3 * i + 2] = in[i].z;
+                }
+                if (image.has_alpha())  // the kernels' coverage (kernels/luz.cl, coverage)
+                    for (std::size_t i = 0; i < out_w; ++i) image.alpha[at + i] = in[i].w;
             }
-            if (image.has_alpha())  // the kernels' coverage (kernels/luz.cl, coverage)
-                for (std::size_t i = 0; i < out_w; ++i) image.alpha[at + i] = in[i].w;
-        }
+        };
+        // Large bands are converted on every core: the device is idle by now, and one thread
+        // took 2.7 ms a Mpixel here.
+        const std::size_t threads = rows * out_w < (std::size_t{1} << 17)
+                                        ? 1
+                                        : std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 8);
+        std::vector<std::thread> helpers;
+        for (std::size_t t = 1; t < threads; ++t) helpers.emplace_back(convert, rows * t / threads, rows * (t + 1) / threads);
+        convert(0, rows / threads);
+        for (std::thread& t : helpers) t.join();
         LUZ_CL_CHECK(clEnqueueUnmapMemObject(ctx.queue(), film.get(), mapped, 0, nullptr, nullptr));
     }
     LUZ_CL_CHECK(clFinish(ctx.queue()));  // the unmaps done before the film is released
+}
+
+// The image a render fills, all zero: made while the tiles render (in a VM its fresh pages cost
+// 9 ms a Mpixel to fault in, on one thread, after the last tile otherwise).
+Image blank_image(const Camera& cam, const RenderSettings& settings) {
+    const PixelRegion region = settings.region.value_or(PixelRegion{0, 0, cam.width, cam.height});
+    Image image(region.x1 - region.x0, region.y1 - region.y0);
+    if (settings.alpha) image.add_alpha();
+    return image;
+}
+
+// Zeros over the tiles a cancelled render did not finish: the image shows them black.
+void clear_unfinished_tiles(const Context& ctx, const DeviceBuffer<float4>& film, int film_width, const std::vector<Tile>& tiles,
+                            const std::vector<char>& finished) {
+    std::vector<float4> zeros;
+    for (std::size_t i = 0; i < tiles.size(); ++i) {
+        if (finished[i]) continue;
+        const Tile& t = tiles[i];
+        const std::size_t w = static_cast<std::size_t>(t.x1 - t.x0), h = static_cast<std::size_t>(t.y1 - t.y0);
+        if (zeros.size() < w * h) zeros.assign(w * h, make_float4(0, 0, 0, 0));
+        const std::size_t origin[3] = {static_cast<std::size_t>(t.x0) * sizeof(float4), static_cast<std::size_t>(t.y0), 0};
+        const std::size_t region[3] = {w * sizeof(float4), h, 1};
+        const std::size_t host_origin[3] = {0, 0, 0};
+        LUZ_CL_CHECK(clEnqueueWriteBufferRect(ctx.queue(), film.get(), CL_FALSE, origin, host_origin, region,
+                                              static_cast<std::size_t>(film_width) * sizeof(float4), 0, region[0], 0,
+                                              zeros.data(), 0, nullptr, nullptr));
+    }
+    ctx.finish();  // before `zeros` goes
 }
 
 std::string device_label(const DeviceInfo& d) { return "device " + std::to_string(d.index) + " (" + d.name + ")"; }
@@ -68,14 +108,13 @@ int shared_tile_edge(const std::vector<const KernelRenderer*>& devices, const Re
     return edge;
 }
 
-Image finish_film(const KernelRenderer& device, const DeviceBuffer<float4>& film, const std::vector<float4>* host_film) {
+Image finish_film(const KernelRenderer& device, const DeviceBuffer<float4>& film, const std::vector<float4>* host_film,
+                  Image image) {
     const Context& ctx = device.context();
     const Camera& cam = device.scene().camera;
     if (host_film)
         LUZ_CL_CHECK(clEnqueueWriteBuffer(ctx.queue(), film.get(), CL_TRUE, 0, film.bytes(), host_film->data(), 0, nullptr, nullptr));
     const PixelRegion region = device.settings().region.value_or(PixelRegion{0, 0, cam.width, cam.height});
-    Image image(region.x1 - region.x0, region.y1 - region.y0);
-    if (device.settings().alpha) image.add_alpha();
     if (cam.sampling == PixelSampling::SpdCorners) {
         // A pixel averages its four corners (an unrendered tile's corners are black).
         DeviceBuffer<float4> resolved = create_buffer<float4>(ctx, "resolved film", CL_MEM_WRITE_ONLY,
@@ -116,21 +155,25 @@ Image render_on_devices(const std::vector<const KernelRenderer*>& devices, const
     const bool several = devices.size() > 1 || helpers;
     std::vector<float4> host_film(several ? samples : 0, make_float4(0, 0, 0, 0));
     job.host_film = several ? host_film.data() : nullptr;
+    // The films are not cleared: the tiles write every sample that is read back (a crop's tiles
+    // cover its region), with several devices the host's film, zero where no tile came back,
+    // replaces the finishing device's, and a cancelled render clears what it did not reach
+    // (clear_unfinished_tiles). Clearing 16 MB a Mpixel cost a memset and the buffer's page
+    // faults on one thread before the first tile (10 ms a Mpixel here); the tiles now fault the
+    // pages in on every core.
     std::vector<DeviceBuffer<float4>> films;
-    for (const KernelRenderer* d : devices) {
-        films.push_back(create_buffer<float4>(d->context(), "film", CL_MEM_READ_WRITE, samples));
-        const float4 zero4 = make_float4(0, 0, 0, 0);
-        LUZ_CL_CHECK(clEnqueueFillBuffer(d->context().queue(), films.back().get(), &zero4, sizeof zero4, 0,
-                                         films.back().bytes(), 0, nullptr, nullptr));
-    }
+    for (const KernelRenderer* d : devices) films.push_back(create_buffer<float4>(d->context(), "film", CL_MEM_READ_WRITE, samples));
+    std::future<Image> blank = std::async(std::launch::async, blank_image, std::cref(cam), std::cref(settings));
 
     TilePool pool(tiles.size(), settings.cancel);
     Progress progress(settings.progress, tiles.size());
     std::mutex finished_mutex;
     std::size_t finished = 0;
     std::array<std::uint64_t, LUZ_COUNTED_KINDS> totals{};  // of every tile finished, wherever
+    std::vector<char> tile_finished(tiles.size(), 0);
     job.finished = [&](const TileResult& r) {
         std::lock_guard lock(finished_mutex);
+        tile_finished[r.tile] = 1;
         for (int k = 0; k < LUZ_COUNTED_KINDS; ++k) totals[k] += r.counts[k];
         ++finished;
         progress.update(finished);
@@ -193,18 +236,24 @@ Image render_on_devices(const std::vector<const KernelRenderer*>& devices, const
     stats.tiles_done = pool.done_count();
     stats.cancelled = stats.tiles_done < tiles.size();
 
+    if (!several && finished < tiles.size() && !outcomes[0].failure)
+        clear_unfinished_tiles(devices[0]->context(), films[0], sw, tiles, tile_finished);
+
     // Finished on the first device that still works; with none left, the last error stands.
+
     std::exception_ptr last_failure;
     std::optional<Image> image;
+    Image blank_film = blank.get();
     for (std::size_t i = 0; i < devices.size() && !image; ++i) {
         if (outcomes[i].failure) {
             last_failure = outcomes[i].failure;
             continue;
         }
         try {
-            image = finish_film(*devices[i], films[i], several ? &host_film : nullptr);
+            image = finish_film(*devices[i], films[i], several ? &host_film : nullptr, std::move(blank_film));
         } catch (const ClError&) {
             if (!several) throw;
+            blank_film = blank_image(cam, settings);  // for the next device: this one had it
             last_failure = std::current_exception();
             stats.devices[i].failed = true;
             stats.devices[i].failure = exception_message(last_failure);

@@ -55,8 +55,10 @@ int shared_tile_edge(const std::vector<const KernelRenderer*>& devices, const Re
 
 // The film of samples (samples_wide × samples_high float4) made into the camera's image on this
 // device: SPD corners averaged four per pixel by its resolve kernel, RGB read out (and, with
-// settings.alpha, the coverage); with settings.region, that region's pixels alone. A host film,
-// when given, is first written into `film`.
-Image finish_film(const KernelRenderer& device, const DeviceBuffer<float4>& film, const std::vector<float4>* host_film);
+// settings.alpha, the coverage); with settings.region, that region's pixels alone, into `image`
+// (zero, of the region's size, with alpha when asked). A host film, when given, is first
+// written into `film`.
+Image finish_film(const KernelRenderer& device, const DeviceBuffer<float4>& film, const std::vector<float4>* host_film,
+                  Image image);
 
 }  // namespace luz

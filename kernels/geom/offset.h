@@ -26,8 +26,8 @@ typedef real luz_scalar;
 #define LUZ_NEXT_UP(x) luz_next_up(x)
 #define LUZ_NEXT_DOWN(x) luz_next_down(x)
 // pbrt-v4's NextFloatUp and NextFloatDown, on the bits: the same values as nextafter() towards
-// ±INFINITY for every input, but PoCL's nextafter() is a call into its library that is neither
-// inlined nor vectorised (6 % of a Whitted render of SPD teapot_s12, docs/bench.md).
+// ±INFINITY for every input. PoCL inlines its general nextafter(), but that handles any pair
+// of arguments and took 6 % of a Whitted render of SPD teapot_s12 (docs/bench.md).
 #ifdef LUZ_DOUBLE
 #define LUZ_AS_BITS as_ulong
 #define LUZ_FROM_BITS as_double

@@ -13,10 +13,11 @@ LUZ_INLINE real attenuation_factor(real4 a, real d) {
 }
 
 // c^ns for c in (0, 1] and ns > 0, as exp2(ns·log2 c). PoCL's pow() took 40 % of a render of SPD
-// balls; its exp2() and log2() are calls into its library that are neither inlined nor
-// vectorised, and still took 6-7 % of a Whitted render of teapot_s12 (docs/bench.md). Written
-// out below as a few multiply-adds on the bits, they are the same operations scalar or
-// vectorised, so the packet and per-pixel kernels still agree bit for bit. With c <= 1,
+// balls; its exp2() and log2() (inlined, but general: every input range and special case, and
+// a vector form that rounds differently from the scalar one) still took 7 % of a Whitted render
+// of teapot_s12 (docs/bench.md). Written out below for this one range as a few multiply-adds on
+// the bits, they are the same operations scalar or vectorised, so the packet and per-pixel
+// kernels still agree bit for bit. With c <= 1,
 // ns·log2 c <= 0: no overflow for any ns. The relative error is about ns·|log2 c|·2^-23 from
 // the rounding of the product (as with the library's functions) plus a few ulps from the
 // polynomials (tests/engine/test_kernel_headers.cpp checks it against pow in double).
@@ -48,7 +49,7 @@ LUZ_INLINE real unit_log2(real x) {
 // the highlight's term no longer shows in any image.
 LUZ_INLINE real nonpositive_exp2(real y) {
     if (!(y >= -126.0f)) return 0.0f;
-    const int n = (int)(y - 0.5f);  // rounds toward 0, so n = ceil(y − 1/2); floor() is a library call
+    const int n = (int)(y - 0.5f);  // rounds toward 0, so n = ceil(y − 1/2) (PoCL's floor() cost 2 % here)
     const real f = y - (real)n, f2 = f * f;
     const real p = (1.0f + f * 0.693147181f) +
                    f2 * ((0.240226507f + f * 0.0555041087f) + f2 * ((0.00961812911f + f * 0.00133335581f) + f2 * 0.000154035304f));

@@ -109,33 +109,37 @@ TEST(EngineDevice, GeneralKernelRendersTheSameImage) {
 
 // Ctrl-C's flag, set from the tile hook once the first tile has finished: the tiles in flight
 // then finish and no other starts. The tiles done are the first ones in raster order, each
-// exactly as an uninterrupted render makes it; every other pixel is black.
+// exactly as an uninterrupted render makes it; every other pixel is black. The same renderer
+// renders the whole image first, so the cancelled render's film is likely to reuse memory that
+// holds it: the films are not cleared before the tiles (render/device_set.cpp), and black must
+// come from clearing what the cancelled render did not reach.
 TEST(EngineDevice, CancelStopsBetweenTilesAndSaysSo) {
     const Scene scene = small_default_scene();
     constexpr int kTile = 8;
     std::atomic<bool> cancel{false};
+    bool armed = false;
     RenderSettings s = quiet_settings();
     s.tile = kTile;
     s.cancel = &cancel;
     std::vector<std::size_t> calls;
     s.on_tile_done = [&](std::size_t done, std::size_t total) {
+        if (!armed) return;
         calls.push_back(done);
         EXPECT_GT(total, 0u);
         cancel.store(true);
     };
     KernelRenderer r(pocl(), scene, s);
+    KernelRenderStats full_stats;
+    const Image full = r.render(&full_stats);
+    ASSERT_FALSE(full_stats.cancelled);
+
+    armed = true;
     KernelRenderStats stats;
     const Image image = r.render(&stats);
     EXPECT_TRUE(stats.cancelled);
     EXPECT_GT(stats.tiles_done, 0u);
     EXPECT_LT(stats.tiles_done, stats.tiles_total);
     EXPECT_EQ(calls.size(), stats.tiles_done) << "one call per finished tile";
-
-    cancel.store(false);
-    s.on_tile_done = nullptr;
-    KernelRenderStats full_stats;
-    const Image full = KernelRenderer(pocl(), scene, s).render(&full_stats);
-    ASSERT_FALSE(full_stats.cancelled);
     ASSERT_EQ(image.width, full.width) << "an interrupted render still returns the whole film";
     ASSERT_EQ(image.height, full.height);
     const int tiles_per_row = (scene.camera.width + kTile - 1) / kTile;
