@@ -12,6 +12,9 @@ float srgb_decode(float encoded);
 
 // round(255·v) and round(65535·v), v = clamp(c, 0, 1), sRGB-encoded unless `linear`.
 std::uint8_t encode_8bit(float c, bool linear);
+// encode_8bit computed by the rule itself (encode_8bit reads sRGB codes from a table made by it:
+// the tests compare the two).
+std::uint8_t encode_8bit_by_rule(float c, bool linear);
 std::uint16_t encode_16bit(float c, bool linear);
 
 }  // namespace luz

@@ -7,14 +7,24 @@
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfThreading.h>
 
+#include <algorithm>
 #include <exception>
+#include <thread>
 #include <vector>
 
 namespace luz {
 
 void write_exr(const std::string& path, const Image& image, bool half) {
     try {
+        // ZIP compresses blocks of 16 lines apart: OpenEXR's threads do them on every core (one
+        // thread took 320 ms for a 1024² float image here, as long as two renders of it).
+        static const bool threaded = [] {
+            Imf::setGlobalThreadCount(static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 16u)));
+            return true;
+        }();
+        (void)threaded;
         Imf::Header header(image.width, image.height);
         header.compression() = Imf::ZIP_COMPRESSION;
         const Imf::PixelType type = half ? Imf::HALF : Imf::FLOAT;

@@ -71,9 +71,11 @@ bool write_rows(std::FILE* file, const Image& image, int bit_depth, bool linear,
         return false;
     }
     png_init_io(png, file);
-    // OpenImageIO's settings, which wrote Luz's PNGs before: zlib level 6 with its default
-    // strategy (libpng's own default for filtered rows, Z_FILTERED, compresses renders worse).
-    png_set_compression_level(png, 6);
+    // zlib level 2 with its default strategy (libpng's own default for filtered rows,
+    // Z_FILTERED, compresses renders worse). OpenImageIO's level 6, which Luz used before, took
+    // 136 ms of a 1024² render's PNG (as long as the render); level 2 took 35 ms for a file 31 %
+    // larger; on five renders, 2–4.6× faster for files 10–41 % larger (docs/bench.md, start-up).
+    png_set_compression_level(png, 2);
     png_set_compression_strategy(png, Z_DEFAULT_STRATEGY);
     png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), bit_depth,
                  image.has_alpha() ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);

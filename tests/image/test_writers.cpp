@@ -70,8 +70,11 @@ TEST_P(PngWriter, SixteenBitSamplesFollowTheSameRule) {
         ASSERT_EQ(got[i], rule_16bit(film.rgb[i], linear)) << "sample " << i << " of value " << film.rgb[i];
 }
 
-// Byte for byte what OpenImageIO wrote, but for the oFFs chunk it adds (an image offset of 0, 0).
-TEST_P(PngWriter, FileIsWhatOpenImageIOWroteWithoutItsOffsetChunk) {
+// What OpenImageIO wrote, decoded: the same samples and the same header (size, depth, colour
+// type), the file's chunks those of OpenImageIO's but for the oFFs chunk it adds (an image
+// offset of 0, 0). The compressed data differ: Luz writes with zlib level 2 where OpenImageIO
+// used 6 (png_file.cpp says why).
+TEST_P(PngWriter, DecodesToWhatOpenImageIOWroteWithItsChunksButOffset) {
     const bool linear = GetParam();
     const Image film = encoder_film(64, 48);
     const auto dir = own_test_dir("image", true);
@@ -80,17 +83,20 @@ TEST_P(PngWriter, FileIsWhatOpenImageIOWroteWithoutItsOffsetChunk) {
     for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = old_8bit_rule(film.rgb[i], linear);
     oiio_write((dir / "oiio.png").string(), film.width, film.height, 3, false, bytes.data());
 
-    const std::string old_file = file_bytes(dir / "oiio.png");
-    std::string without_offset = old_file.substr(0, 8);
-    for (std::size_t at = 8; at + 12 <= old_file.size();) {
-        const auto* p = reinterpret_cast<const unsigned char*>(old_file.data() + at);
-        const std::size_t length = (std::size_t{p[0]} << 24) | (p[1] << 16) | (p[2] << 8) | p[3];
-        if (old_file.compare(at + 4, 4, "oFFs") != 0) without_offset += old_file.substr(at, 12 + length);
-        at += 12 + length;
-    }
+    // The chunk types in order, with IHDR's 13 bytes (IDAT's data aside).
+    const auto chunks = [](const std::string& file) {
+        std::vector<std::string> out;
+        for (std::size_t at = 8; at + 12 <= file.size();) {
+            const auto* p = reinterpret_cast<const unsigned char*>(file.data() + at);
+            const std::size_t length = (std::size_t{p[0]} << 24) | (p[1] << 16) | (p[2] << 8) | p[3];
+            const std::string type = file.substr(at + 4, 4);
+            if (type != "oFFs" && (out.empty() || out.back() != type)) out.push_back(type == "IHDR" ? type + file.substr(at + 8, 13) : type);
+            at += 12 + length;
+        }
+        return out;
+    };
     EXPECT_EQ(decoded_samples(dir / "luz.png", 255), decoded_samples(dir / "oiio.png", 255));
-    EXPECT_TRUE(file_bytes(dir / "luz.png") == without_offset)
-        << "luz.png is " << file_bytes(dir / "luz.png").size() << " bytes, OpenImageIO's without oFFs " << without_offset.size();
+    EXPECT_EQ(chunks(file_bytes(dir / "luz.png")), chunks(file_bytes(dir / "oiio.png")));
 }
 
 INSTANTIATE_TEST_SUITE_P(Encodings, PngWriter, ::testing::Values(false, true),
