@@ -21,5 +21,5 @@ typedef struct Hit {
 } Hit;
 
 LUZ_INLINE bool ray_is_finite(const Ray* r) {
-    return is_finite3(r->o) && is_finite3(r->d) && dot3(r->d, r->d) > 0.0f;
+    return is_finite3(r->o) & is_finite3(r->d) & (dot3(r->d, r->d) > 0.0f);  // no branches (geom/vec.h)
 }
