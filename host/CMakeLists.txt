@@ -44,7 +44,7 @@ target_link_libraries(luz_engine PUBLIC luz_cl luz_scene luz_image glm::glm Thre
 
 # luz_api: the C++ API of include/luz/luz.h over the engine, the reference and the verifier: what
 # libluz.so (Luz::luz) exports, and what the `luz` command links in itself.
-add_library(luz_api OBJECT api/render.cpp api/scene.cpp api/settings.cpp)
+add_library(luz_api OBJECT api/crop.cpp api/render.cpp api/renderer.cpp api/scene.cpp api/settings.cpp)
 target_include_directories(luz_api PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/host)
 target_compile_definitions(luz_api PRIVATE LUZ_VERSION="${PROJECT_VERSION}")
 target_link_libraries(luz_api PUBLIC luz_engine luz_verify luz_reference)
@@ -68,6 +68,7 @@ luz_embed(TARGET luz_bench_scenes SYMBOL luz_bench_scenes BASE ${PROJECT_SOURCE_
                 tests/scenes/models/CornellBox-Original.obj tests/scenes/models/CornellBox-Original.mtl)
 
 add_executable(luz
+  cli/api_image.cpp
   cli/background_build.cpp
   cli/bench_command.cpp
   cli/bench_scenes.cpp

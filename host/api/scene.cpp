@@ -22,6 +22,8 @@ luz::LoadOptions load_options(const LoadOptions& o) {
     luz::LoadOptions l;
     l.crease_deg = o.crease_deg;
     l.up = o.z_up ? UpAxis::Z : UpAxis::Y;
+    l.width = o.frame_width;
+    l.height = o.frame_height;
     return l;
 }
 }  // namespace
@@ -30,6 +32,8 @@ Scene Scene::from_file(const std::string& path, const LoadOptions& options) {
     return guarded([&] {
         if (!(options.crease_deg >= 0.0 && options.crease_deg <= 180.0))
             throw UserError(path + ": the crease angle must be 0 to 180 degrees");
+        if (options.frame_width < 0 || options.frame_height < 0)
+            throw UserError(path + ": the frame size must be >= 0 (0: 640x480)");
         return Scene(std::make_shared<const Impl>(Impl{load_scene(path, load_options(options))}));
     });
 }

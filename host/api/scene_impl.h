@@ -12,7 +12,13 @@ namespace luz::api {
 
 struct Scene::Impl {
     luz::Scene scene;
+    // An api::Scene of a scene the engine's own code made (the CLI's load, its overrides applied
+    // with its option names).
+    static Scene wrap(luz::Scene scene) { return Scene(std::make_shared<const Impl>(Impl{std::move(scene)})); }
 };
+
+// Whether the settings override anything of the scene (else it renders as it is, not copied).
+bool overrides_scene(const Settings& settings);
 
 // The scene with the settings applied and validated again. A setting out of range is a UserError
 // naming it as `name(field)` calls it ("--samples" for the CLI, "settings.samples" for the API).

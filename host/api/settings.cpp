@@ -29,6 +29,11 @@ dvec3 point(const Namer& name, const char* field, const Vec3& v) {
 
 }  // namespace
 
+bool overrides_scene(const Settings& s) {
+    return s.spd || s.width != 0 || s.height != 0 || s.samples != 0 || s.max_depth != 0 || s.cutoff || s.eye || s.look_at ||
+           s.up || s.fov_deg;
+}
+
 luz::Scene apply_settings(const luz::Scene& original, const Settings& s, const Namer& name) {
     luz::Scene scene = original;
     if (s.spd) apply_spd_profile(scene);

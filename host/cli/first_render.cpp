@@ -28,18 +28,18 @@ ColdStart cold_start(bool universal, bool fallback, bool quiet) {
     return cold;
 }
 
-void build_for_next_time(const DeviceProgram& program, bool quiet) {
+void build_for_next_time(const api::PreparedDevice& device, bool quiet) {
     auto start = [quiet](const char* kind, const std::string& entry) {
         const std::string trouble = start_background_build(command_line(), kind, entry);
         if (!trouble.empty() && !quiet) std::cerr << "warning: " << trouble << '\n';
     };
-    if (!program.deferred_entry.empty()) {
+    if (!device.deferred_entry.empty()) {
         if (!quiet)
             std::cerr << "note: rendering with the universal kernel; this scene's own, faster kernels are being built in "
                          "the background for the next render\n";
-        start(kBuildSpecialised, program.deferred_entry);
+        start(kBuildSpecialised, device.deferred_entry);
     }
-    if (!program.universal_entry_missing.empty()) start(kBuildUniversal, program.universal_entry_missing);
+    if (!device.universal_entry_missing.empty()) start(kBuildUniversal, device.universal_entry_missing);
 }
 
 }  // namespace luz::cli

@@ -3,6 +3,7 @@
 // next such render start at once (background_build.h).
 #pragma once
 
+#include "luz/luz.h"
 #include "render/device_program.h"
 
 namespace luz::cli {
@@ -16,8 +17,8 @@ bool wait_for_kernels(bool flag);
 // `fallback`: the cached universal kernel may stand in for the scene's own.
 ColdStart cold_start(bool universal, bool fallback, bool quiet);
 
-// Starts the builds a render left to do: its own kernels when the universal kernel stood in,
-// the universal kernel when it was missing. Says so on stderr unless `quiet`.
-void build_for_next_time(const DeviceProgram& program, bool quiet);
+// Starts the builds a render left to do on a device: its own kernels when the universal kernel
+// stood in, the universal kernel when it was missing. Says so on stderr unless `quiet`.
+void build_for_next_time(const api::PreparedDevice& device, bool quiet);
 
 }  // namespace luz::cli

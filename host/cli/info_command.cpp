@@ -2,6 +2,8 @@
 #include "cli/commands.h"
 #include "cli/scene_options.h"
 
+#include "api/scene_impl.h"
+
 #include "render/build_options.h"
 #include "render/device_scene.h"
 #include "scene/describe.h"
@@ -20,7 +22,8 @@ struct InfoCommand {
 
 int run(const InfoCommand& c) {
     double load_seconds = 0;
-    const Scene scene = load_scene_for(c.scene, &load_seconds);
+    const api::Scene loaded = load_scene_for(c.scene, &load_seconds);
+    const Scene& scene = loaded.impl().scene;
     std::cout << "scene: " << scene.source << " (loaded in " << load_seconds << " s)\n";
     for (const std::string& line : describe_scene(scene))
         if (line.rfind("scene: ", 0) != 0) std::cout << "  " << line << '\n';  // named above

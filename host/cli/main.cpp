@@ -1,6 +1,7 @@
 // The `luz` command. Errors end in one line on stderr and an exit code: 1 for the user's
 // (bad input or options), 2 for everything else (OpenCL failures, bugs).
 #include "cli/commands.h"
+#include "cli/engine_errors.h"
 
 #include "cl/error.h"
 #include "util/error.h"
@@ -54,7 +55,7 @@ int main(int argc, char** argv) {
         }
         if (!first.empty() && first[0] != '-' && !known)
             throw CLI::ParseError("unknown command '" + first + "': expected one of " + names, CLI::ExitCodes::ExtrasError);
-        app.parse(argc, argv);
+        luz::cli::engine_errors([&] { app.parse(argc, argv); });
         return luz::cli::exit_code();
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
@@ -71,6 +72,9 @@ int main(int argc, char** argv) {
     } catch (const luz::ClBuildError& e) {
         std::cerr << "luz: " << e.what() << '\n';
         return 2;
+    } catch (const luz::api::Error& e) {  // one of the API's own (nothing nested)
+        std::cerr << "luz: " << (e.user() ? "" : "internal error: ") << e.what() << '\n';
+        return e.user() ? 1 : 2;
     } catch (const std::exception& e) {
         std::cerr << "luz: internal error: " << e.what() << '\n';
         return 2;

@@ -1,22 +1,20 @@
 // luz render [SCENE] [-o FILE] [--width W] [--height H] [--engine kernels|reference]
 //            [--device SPEC] [--spd] [--linear] [--stats] [--quiet] [--verbose] ...
+#include "cli/api_image.h"
 #include "cli/background_build.h"
 #include "cli/commands.h"
 #include "cli/crop.h"
+#include "cli/engine_errors.h"
 #include "cli/first_render.h"
 #include "cli/interrupt.h"
 #include "cli/leave_on_interrupt.h"
 #include "cli/scene_options.h"
 #include "cli/stdout_image.h"
 
-#include "cl/context.h"
-#include "cl/device.h"
+#include "api/renderer_impl.h"
 #include "cl/error.h"
 #include "image/image_io.h"
 #include "mpi/launch.h"
-#include "reference/reference.h"
-#include "render/device_set.h"
-#include "render/renderer.h"
 #include "util/error.h"
 
 #ifdef LUZ_WITH_MPI
@@ -63,47 +61,47 @@ struct RenderCommand {
     std::string build_kernels;  // hidden: this process is a background builder (background_build.h)
 };
 
+// What a render reports: the API's stats, and the load the command timed itself.
 struct Outcome {
-    std::string engine, device;
-    RayCounts rays;
-    std::size_t pixels = 0;  // of the frame, those rendered (the kernels render only --crop's)
-    std::uint64_t bad_samples = 0;
-    double load = 0, bvh = 0, build = 0, upload = 0, render = 0;
-    double parse = 0;   // of load: reading and converting the files (the rest validates)
-    double layout = 0;  // the device layout around the BVH (kernels only)
-    bool cache_hit = false;
-    std::string kernel;  // program_kind_name
-    bool cancelled = false;
-    std::vector<DeviceTally> devices;  // several devices (or ranks): each one's share
+    double load = 0;
+    double parse = 0;  // of load: reading and converting the files (the rest validates)
+    api::Stats stats;
 };
 
-void print_stats(const Outcome& o, const Scene& scene, const std::optional<Crop>& crop) {
+void print_stats(const Outcome& o, const api::Scene& scene, const std::optional<api::Crop>& crop) {
+    const api::Stats& s = o.stats;
     nlohmann::ordered_json j;
-    j["engine"] = o.engine;
-    j["device"] = o.device;
-    j["width"] = scene.camera.width;  // the frame's, --crop or not
-    j["height"] = scene.camera.height;
+    j["engine"] = s.engine;
+    j["device"] = s.device;
+    j["width"] = scene.width();  // the frame's, --crop or not
+    j["height"] = scene.height();
     if (crop) j["crop"] = {crop->x0, crop->y0, crop->x1, crop->y1};
-    j["pixels_rendered"] = o.pixels;
-    j["rays"] = {{"eye", o.rays.eye},           {"eye_hit", o.rays.eye_hit},     {"shadow", o.rays.shadow},
-                 {"reflected", o.rays.reflected}, {"refracted", o.rays.refracted}, {"total", o.rays.total()}};
+    j["pixels_rendered"] = s.pixels;
+    j["rays"] = {{"eye", s.eye},           {"eye_hit", s.eye_hit},     {"shadow", s.shadow},
+                 {"reflected", s.reflected}, {"refracted", s.refracted}, {"total", s.total()}};
     // The keys of docs (CLI.md) first; then where the load and the preparation went.
-    j["seconds"] = {{"load", o.load},     {"bvh", o.bvh},      {"build", o.build},  {"upload", o.upload},
-                    {"render", o.render}, {"parse", o.parse}, {"validate", o.load - o.parse}, {"layout", o.layout}};
-    j["mrays_per_s"] = o.render > 0 ? static_cast<double>(o.rays.total()) / o.render / 1e6 : 0.0;
-    j["bad_samples"] = o.bad_samples;
-    if (o.engine == "kernels") {
-        j["cache_hit"] = o.cache_hit;
-        j["kernel"] = o.kernel;
+    j["seconds"] = {{"load", o.load},
+                    {"bvh", s.bvh_seconds},
+                    {"build", s.build_seconds},
+                    {"upload", s.upload_seconds},
+                    {"render", s.render_seconds},
+                    {"parse", o.parse},
+                    {"validate", o.load - o.parse},
+                    {"layout", s.layout_seconds}};
+    j["mrays_per_s"] = s.mrays_per_s();
+    j["bad_samples"] = s.bad_samples;
+    if (s.engine == "kernels") {
+        j["cache_hit"] = s.cache_hit;
+        j["kernel"] = s.kernel;
     }
-    j["cancelled"] = o.cancelled;
-    if (!o.devices.empty()) {
+    j["cancelled"] = s.cancelled;
+    if (!s.devices.empty()) {
         nlohmann::ordered_json list = nlohmann::ordered_json::array();
-        for (const DeviceTally& d : o.devices) {
+        for (const api::DeviceShare& d : s.devices) {
             nlohmann::ordered_json e = {{"name", d.name}, {"index", d.index}, {"rank", d.rank}};
             if (!d.host.empty()) e["host"] = d.host;  // MPI ranks
             e["tiles"] = d.tiles;
-            e["rays"] = d.rays.total();
+            e["rays"] = d.rays;
             e["seconds"] = d.seconds;
             if (d.rank != 0) e["mpi_seconds"] = d.mpi_seconds;
             e["failed"] = d.failed;
@@ -114,39 +112,35 @@ void print_stats(const Outcome& o, const Scene& scene, const std::optional<Crop>
     std::cout << j.dump() << std::endl;
 }
 
-RenderSettings kernel_settings(const RenderCommand& c) {
-    RenderSettings settings;
-    settings.kernel.specialise = !c.general;
-    settings.kernel.fast_math = c.fast_math;
-    settings.kernel.double_precision = c.double_precision;
-    settings.kernel.brute_force = c.brute_force;
-    settings.kernel.render_only = true;
-    settings.kernel.universal = c.universal || c.build_kernels == kBuildUniversal;
-    settings.kernel.primary_only = c.primary_only;
-    settings.tile = c.tile;
-    settings.alpha = c.alpha;
-    Crop crop;
-    if (parse_crop(c.crop, crop)) settings.region = PixelRegion{crop.x0, crop.y0, crop.x1, crop.y1};
-    settings.kernel.packet_mode = c.packets == "on" ? PacketMode::On : c.packets == "off" ? PacketMode::Off : PacketMode::Auto;
-    settings.cache.enabled = !c.scene.no_cache;
-    return settings;
+// The command's options as the API's settings. The scene's overrides (--width, --samples, ...)
+// are not among them: load_scene_for has applied them, naming the options in its errors.
+api::Settings render_settings(const RenderCommand& c) {
+    api::Settings s;
+    s.engine = c.engine == "reference" ? api::Engine::Reference : api::Engine::Kernels;
+    s.device = c.scene.device;
+    s.use_cache = !c.scene.no_cache;
+    s.alpha = c.alpha;
+    if (api::Crop crop; parse_crop(c.crop, crop)) s.crop = crop;
+    s.threads = c.threads;
+    s.kernel.general = c.general;
+    s.kernel.fast_math = c.fast_math;
+    s.kernel.double_precision = c.double_precision;
+    s.kernel.brute_force = c.brute_force;
+    s.kernel.universal = c.universal || c.build_kernels == kBuildUniversal;
+    s.kernel.primary_only = c.primary_only;
+    s.kernel.packets = c.packets == "on" ? api::Packets::On : c.packets == "off" ? api::Packets::Off : api::Packets::Auto;
+    s.kernel.tile = c.tile;
+    return s;
 }
 
 // A background builder: the program through the cache and its warm-up launch, then exit. For
 // a device list, every device's (those already cached cost a look-up).
 int build_kernels_only(const RenderCommand& c) {
     lower_build_priority();
-    const Scene scene = load_scene_for(c.scene, nullptr);
-    const DeviceSet set(choose_devices(c.scene.device), scene, kernel_settings(c));
-    for (const KernelRenderer* d : set.devices()) release_build_lock(d->program().build.cache_file);
+    const api::Scene scene = load_scene_for(c.scene, nullptr);
+    const api::Renderer renderer(scene, render_settings(c));
+    for (const api::PreparedDevice& d : renderer.preparation().devices) release_build_lock(d.cache_file);
     return 0;
-}
-
-// "pthread-skylake" or, for several devices, "pthread-skylake, NVIDIA H100".
-std::string device_names(const DeviceSet& set) {
-    std::string names;
-    for (const KernelRenderer* d : set.devices()) names += (names.empty() ? "" : ", ") + d->context().device_info().name;
-    return names;
 }
 
 // Ctrl-C before the first tile: leave at once, writing nothing (leave_on_interrupt.h).
@@ -156,112 +150,82 @@ LeaveOnInterrupt interrupt_guard(const RenderCommand& c) {
 
 // Cancelled before any tile (or row) finished: the image is all black, and must not replace
 // the user's file.
-bool nothing_rendered(const Outcome& o) { return o.cancelled && o.rays.eye == 0; }
+bool nothing_rendered(const api::Stats& s) { return s.cancelled && s.eye == 0; }
 
-// How the prepared devices render the image: by themselves (DeviceSet::render), or as one MPI
-// rank among several (run_mpi).
-using RenderOn = std::function<Image(const DeviceSet& set, KernelRenderStats& stats)>;
-
-Image render_alone(const DeviceSet& set, KernelRenderStats& stats) { return set.render(&stats); }
-
-Image render_with_kernels(const RenderCommand& c, const Scene& scene, Outcome& out, const RenderOn& render_on = render_alone) {
-    if (!c.scene.quiet && c.threads > 0) std::cerr << "warning: --threads applies to --engine reference only\n";
-    const std::vector<DeviceInfo> chosen = choose_devices(c.scene.device);
-    out.engine = "kernels";
-    RenderSettings settings = kernel_settings(c);
-    settings.progress = !c.scene.quiet;
-    settings.cancel = &install_interrupt_handler();
-    // Without the cache there is nothing to fall back on, nor to build for.
-    const bool wait = wait_for_kernels(c.wait_for_kernels);
-    settings.cold_start = cold_start(c.universal, !c.scene.no_cache && !wait, c.scene.quiet);
-    const auto prepared = interrupt_guard(c).run("preparing the device (BVH, upload, kernel build)",
-                                                 [&] { return std::make_unique<DeviceSet>(chosen, scene, settings); });
-    DeviceSet& set = *prepared;
-    out.device = device_names(set);
-    const KernelRenderer& renderer = set.device(0);
-    const DeviceProgram& program = renderer.program();
-    for (const KernelRenderer* d : set.devices()) {
-        if (!wait) build_for_next_time(d->program(), c.scene.quiet);
-        for (const std::string& w : d->program().build.warnings)
+// What --verbose and --dump-kernel show of the prepared devices, the builds started for next
+// time and the builds' warnings.
+void report_preparation(const RenderCommand& c, const api::Scene& scene, const api::Preparation& p, bool wait) {
+    for (const api::PreparedDevice& d : p.devices) {
+        if (!wait) build_for_next_time(d, c.scene.quiet);
+        for (const std::string& w : d.warnings)
             if (!c.scene.quiet) std::cerr << "warning: " << w << '\n';
     }
+    const bool several = p.devices.size() > 1;
     if (c.scene.verbose) {
-        for (const KernelRenderer* d : set.devices())
-            std::cerr << "device: " << d->context().device_info().name << " (" << d->context().device_info().platform_name << ")\n";
-        for (const std::string& line : renderer.features().describe()) std::cerr << "features: " << line << '\n';
-        const BvhStats& b = renderer.device_scene().bvh;
-        std::cerr << "bvh: " << b.primitives << " primitives, " << b.nodes << " nodes, " << b.leaves << " leaves, depth "
-                  << b.depth << ", SAH cost " << b.sah_cost << ", " << b.build_seconds << " s\n";
-        std::cerr << "build options: " << program.options << '\n';
-        for (const KernelRenderer* d : set.devices()) {
-            const DeviceProgram& p = d->program();
-            std::cerr << "program: the " << program_kind_name(p.kind) << " kernel"
-                      << (set.size() > 1 ? " on " + d->context().device_info().name : std::string()) << ", "
-                      << (p.build.from_cache ? "from the binary cache " + p.build.cache_file : "built from source") << ", "
-                      << d->build_seconds() << " s\n";
-            if (!p.build.log.empty()) std::cerr << "build log:\n" << p.build.log << '\n';
+        for (const api::PreparedDevice& d : p.devices) std::cerr << "device: " << d.name << " (" << d.platform << ")\n";
+        for (const std::string& line : p.features) std::cerr << "features: " << line << '\n';
+        std::cerr << "bvh: " << p.bvh_primitives << " primitives, " << p.bvh_nodes << " nodes, " << p.bvh_leaves
+                  << " leaves, depth " << p.bvh_depth << ", SAH cost " << p.bvh_sah_cost << ", " << p.bvh_seconds << " s\n";
+        std::cerr << "build options: " << p.build_options << '\n';
+        for (const api::PreparedDevice& d : p.devices) {
+            std::cerr << "program: the " << d.kernel << " kernel" << (several ? " on " + d.name : std::string()) << ", "
+                      << (d.from_cache ? "from the binary cache " + d.cache_file : "built from source") << ", "
+                      << d.build_seconds << " s\n";
+            if (!d.build_log.empty()) std::cerr << "build log:\n" << d.build_log << '\n';
         }
-        std::cerr << "device memory: " << renderer.device_scene().device_bytes() << " bytes"
-                  << (set.size() > 1 ? " per device" : "") << "\n";
+        std::cerr << "device memory: " << p.device_bytes << " bytes" << (several ? " per device" : "") << "\n";
     }
     if (!c.dump_kernel.empty()) {
         std::ofstream f(c.dump_kernel, std::ios::binary);
-        f << "// luz: kernel source for " << scene.source << "\n// build options: " << program.options << "\n" << program.source;
+        f << "// luz: kernel source for " << scene.source() << "\n// build options: " << p.build_options << "\n"
+          << p.kernel_source;
         if (!f) throw UserError(c.dump_kernel, 0, std::string("cannot write the kernel source: ") + std::strerror(errno));
     }
-    KernelRenderStats stats;
-    Image image = render_on(set, stats);
-    for (const std::string& w : stats.warnings)
-        if (!c.scene.quiet) std::cerr << "warning: " << w << '\n';
-    out.rays = stats.rays;
-    out.pixels = stats.pixels;
-    out.bad_samples = stats.bad_samples;
-    out.bvh = renderer.device_scene().bvh.build_seconds;
-    out.layout = std::max(0.0, renderer.prepare_seconds() - out.bvh);
-    for (const KernelRenderer* d : set.devices()) {
-        out.build += d->build_seconds();
-        out.upload += d->upload_seconds();
-    }
-    out.render = stats.render_seconds;
-    out.cache_hit = true;
-    for (const KernelRenderer* d : set.devices()) out.cache_hit = out.cache_hit && d->program().build.from_cache;
-    out.kernel = program_kind_name(program.kind);
-    out.cancelled = stats.cancelled;
-    if (stats.devices.size() > 1) out.devices = stats.devices;
-    int ranks = 1;
-    for (const DeviceTally& d : stats.devices) ranks = std::max(ranks, d.rank + 1);
-    if (ranks > 1) out.device += " (rank 0) and " + std::to_string(ranks - 1) + " more MPI rank" + (ranks > 2 ? "s" : "");
-    if (stats.cancelled && !nothing_rendered(out) && !c.scene.quiet)
-        std::cerr << "interrupted: " << stats.tiles_done << " of " << stats.tiles_total << " tiles rendered, the rest of the image is black\n";
-    return image;
 }
 
-Image render_with_reference(const RenderCommand& c, const Scene& scene, Outcome& out) {
-    if (!c.scene.quiet && !c.scene.device.empty())
-        std::cerr << "warning: --device is ignored with --engine reference (it runs on the CPU)\n";
-    const int threads = c.threads > 0 ? c.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    out.engine = "reference";
-    out.device = "reference (double, " + std::to_string(threads) + " threads)";
-    auto t = std::chrono::steady_clock::now();
-    ref::Options options;
-    options.alpha = c.alpha;
-    const ref::Renderer<double> renderer =
-        interrupt_guard(c).run("building the reference's BVH", [&] { return ref::Renderer<double>(scene, options); });
-    out.bvh = seconds_since(t);
-    t = std::chrono::steady_clock::now();
-    ref::RayCounts counts;
-    Image image = renderer.render(&counts, threads, &install_interrupt_handler(), &out.cancelled);
-    out.render = seconds_since(t);
-    out.rays = RayCounts{counts.eye, counts.eye_hit, counts.shadow, counts.reflected, counts.refracted};
-    out.pixels = static_cast<std::size_t>(image.width) * image.height;  // the whole frame: --crop cuts it afterwards
-    if (out.cancelled && !nothing_rendered(out) && !c.scene.quiet)
-        std::cerr << "interrupted: the rows rendered so far are kept, the rest are black\n";
-    out.bad_samples = counts.invalid;
+// The scene prepared through the API (a worker thread under the Ctrl-C guard: a kernel build
+// cannot be stopped half-way) and rendered: by the prepared devices themselves, or, given
+// `distribute`, as one MPI rank among several.
+Image render_scene(const RenderCommand& c, const api::Scene& scene, Outcome& out,
+                   const api::TileDistribution* distribute = nullptr) {
+    api::Settings settings = render_settings(c);
+    settings.cancel = &install_interrupt_handler();
+    std::unique_ptr<api::Renderer> renderer;
+    if (settings.engine == api::Engine::Reference) {
+        if (!c.scene.quiet && !c.scene.device.empty())
+            std::cerr << "warning: --device is ignored with --engine reference (it runs on the CPU)\n";
+        renderer = interrupt_guard(c).run("building the reference's BVH", [&] { return std::make_unique<api::Renderer>(scene, settings); });
+    } else {
+        if (!c.scene.quiet && c.threads > 0) std::cerr << "warning: --threads applies to --engine reference only\n";
+        settings.progress_bar = !c.scene.quiet;
+        // Without the cache there is nothing to fall back on, nor to build for.
+        const bool wait = wait_for_kernels(c.wait_for_kernels);
+        const ColdStart cold = cold_start(c.universal, !c.scene.no_cache && !wait, c.scene.quiet);
+        settings.universal_fallback = cold.universal_fallback;
+        settings.before_build = cold.before_build;
+        renderer = interrupt_guard(c).run("preparing the device (BVH, upload, kernel build)",
+                                          [&] { return std::make_unique<api::Renderer>(scene, settings); });
+        report_preparation(c, scene, renderer->preparation(), wait);
+    }
+    api::Stats& stats = out.stats;
+    Image image = distribute ? renderer->impl().film(&stats, distribute) : image_of(renderer->render(&stats), c.alpha);
+    for (const std::string& w : stats.warnings)
+        if (!c.scene.quiet) std::cerr << "warning: " << w << '\n';
+    int ranks = 1;
+    for (const api::DeviceShare& d : stats.devices) ranks = std::max(ranks, d.rank + 1);
+    if (ranks > 1) stats.device += " (rank 0) and " + std::to_string(ranks - 1) + " more MPI rank" + (ranks > 2 ? "s" : "");
+    if (stats.cancelled && !nothing_rendered(stats) && !c.scene.quiet) {
+        if (settings.engine == api::Engine::Reference)
+            std::cerr << "interrupted: the rows rendered so far are kept, the rest are black\n";
+        else
+            std::cerr << "interrupted: " << stats.tiles_done << " of " << stats.tiles_total
+                      << " tiles rendered, the rest of the image is black\n";
+    }
     return image;
 }
 
 // -o (a file, /dev/null, or - with --format), --alpha and --crop, checked before anything renders.
-void check_output(const RenderCommand& c, const Scene& scene) {
+void check_output(const RenderCommand& c, const api::Scene& scene) {
     if (c.output == "-") {
         if (c.stats) throw UserError("--stats: prints on standard output, which -o - holds for the image");
         check_stdout_image(c.format, c.image);
@@ -273,24 +237,21 @@ void check_output(const RenderCommand& c, const Scene& scene) {
         if (c.alpha && c.output != "/dev/null" && !format_holds_alpha(c.output))
             throw UserError("--alpha: " + c.output + " cannot hold an alpha channel (.png, .exr and .tif can)");
     }
-    Crop crop;
-    if (parse_crop(c.crop, crop)) check_crop(crop, scene.camera.width, scene.camera.height);
+    api::Crop crop;
+    if (parse_crop(c.crop, crop)) check_crop(crop, scene.width(), scene.height());
 }
 
 // The render and what follows it: the image written, the summary line, the stats.
-int render_and_write(const RenderCommand& c, const RenderOn& render_on) {
+int render_and_write(const RenderCommand& c, const api::TileDistribution* distribute = nullptr) {
     Outcome out;
-    const Scene scene = interrupt_guard(c).run("loading the scene", [&] { return load_scene_for(c.scene, &out.load, &out.parse); });
+    const api::Scene scene = interrupt_guard(c).run("loading the scene", [&] { return load_scene_for(c.scene, &out.load, &out.parse); });
     check_output(c, scene);  // before the render, not after it
-    Image image = c.engine == "reference" ? render_with_reference(c, scene, out) : render_with_kernels(c, scene, out, render_on);
-    if (nothing_rendered(out)) {
+    const Image image = render_scene(c, scene, out, distribute);
+    const api::Stats& s = out.stats;
+    if (nothing_rendered(s)) {
         interrupt_guard(c).say_nothing_rendered("as the render began");
         return 130;
     }
-    // The kernels rendered the region alone (RenderSettings::region); the reference, the frame.
-    std::optional<Crop> crop;
-    if (Crop r; parse_crop(c.crop, r)) crop = r;
-    if (crop && c.engine == "reference") image = crop_image(image, *crop);
     if (c.output == "-")
         write_image_to_stdout(c.format, image, c.image);
     else
@@ -300,14 +261,15 @@ int render_and_write(const RenderCommand& c, const RenderOn& render_on) {
                       : c.output == "-"       ? "wrote " + c.format + " to standard output"
                                               : "wrote " + c.output)
                   << " (" << image.width << "x"
-                  << image.height << ", " << out.engine << " on " << out.device << ", " << out.render << " s";
-        if (out.render > 0) std::cerr << ", " << static_cast<double>(out.rays.total()) / out.render / 1e6 << " Mrays/s";
+                  << image.height << ", " << s.engine << " on " << s.device << ", " << s.render_seconds << " s";
+        if (s.render_seconds > 0) std::cerr << ", " << s.mrays_per_s() << " Mrays/s";
         std::cerr << ")\n";
-        if (out.bad_samples)
-            std::cerr << "warning: " << out.bad_samples << " samples were NaN or Inf and were written as black\n";
+        if (s.bad_samples) std::cerr << "warning: " << s.bad_samples << " samples were NaN or Inf and were written as black\n";
     }
+    std::optional<api::Crop> crop;
+    if (api::Crop r; parse_crop(c.crop, r)) crop = r;
     if (c.stats) print_stats(out, scene, crop);
-    return out.cancelled ? 130 : 0;
+    return s.cancelled ? 130 : 0;
 }
 
 #ifdef LUZ_WITH_MPI
@@ -318,24 +280,27 @@ int render_and_write(const RenderCommand& c, const RenderOn& render_on) {
 int run_mpi(const RenderCommand& c) {
     mpi::Session session;
     try {
+      return engine_errors([&] {
         if (c.engine == "reference") throw UserError("--engine reference: renders in one process, not across MPI ranks");
         if (session.rank() == 0) {
-            const int code = render_and_write(c, [&](const DeviceSet& set, KernelRenderStats& stats) {
+            const api::TileDistribution coordinate = [&](const DeviceSet& set, KernelRenderStats& stats) {
                 return mpi::render_coordinator(session, set, set.settings(), &stats);
-            });
-            return code;
+            };
+            return render_and_write(c, &coordinate);
         }
         RenderCommand worker = c;
         worker.scene.quiet = true;
         worker.stats = false;
         worker.dump_kernel.clear();
         Outcome out;
-        const Scene scene = load_scene_for(worker.scene, &out.load, &out.parse);
-        render_with_kernels(worker, scene, out, [&](const DeviceSet& set, KernelRenderStats&) {
+        const api::Scene scene = load_scene_for(worker.scene, &out.load, &out.parse);
+        const api::TileDistribution serve = [&](const DeviceSet& set, KernelRenderStats&) {
             mpi::render_worker(session, set, set.settings());
             return Image();
-        });
+        };
+        render_scene(worker, scene, out, &serve);
         return 0;
+      });
     } catch (const std::exception& e) {
         const int code = dynamic_cast<const UserError*>(&e) ? 1 : 2;
         if (session.rank() != 0) session.fail(e.what());
@@ -363,7 +328,7 @@ int run(const RenderCommand& c) {
                         " mpirun ranks would render the whole image (install libopenmpi-dev and configure again: README)");
 #endif
     }
-    return render_and_write(c, render_alone);
+    return render_and_write(c);
 }
 
 }  // namespace

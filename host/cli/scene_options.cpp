@@ -93,12 +93,12 @@ void add_scene_options(CLI::App& cmd, SceneOptions& o, bool with_scene_argument)
 namespace {
 
 // --crease and --up as the loaders take them; the OBJ camera frames for the final image size.
-LoadOptions load_options(const SceneOptions& o) {
-    LoadOptions l;
+api::LoadOptions load_options(const SceneOptions& o) {
+    api::LoadOptions l;
     if (o.crease >= 0.0) l.crease_deg = o.crease;
-    if (o.up == "z") l.up = UpAxis::Z;
-    l.width = o.width;
-    l.height = o.height;
+    l.z_up = o.up == "z";
+    l.frame_width = o.width;
+    l.frame_height = o.height;
     return l;
 }
 
@@ -131,18 +131,18 @@ api::Settings settings_for(const SceneOptions& o) {
     return s;
 }
 
-Scene load_scene_for(const SceneOptions& o, double* seconds, double* parse_seconds) {
+api::Scene load_scene_for(const SceneOptions& o, double* seconds, double* parse_seconds) {
     const auto start = std::chrono::steady_clock::now();
     if (!o.quiet) warn_unused_obj_options(o);
-    Scene scene = o.scene.empty() ? default_scene() : load_scene(o.scene, load_options(o));
+    const api::Scene loaded = o.scene.empty() ? api::Scene::default_scene() : api::Scene::from_file(o.scene, load_options(o));
     if (parse_seconds) *parse_seconds = seconds_since(start);
-    scene = api::apply_settings(scene, settings_for(o), [](const char* field) {
+    api::Scene scene = api::Scene::Impl::wrap(api::apply_settings(loaded.impl().scene, settings_for(o), [](const char* field) {
         std::string option = std::string("--") + field;
         std::replace(option.begin(), option.end(), '_', '-');
         return option;
-    });
+    }));
     if (!o.quiet)
-        for (const std::string& w : scene.warnings) std::cerr << "warning: " << w << '\n';
+        for (const std::string& w : scene.warnings()) std::cerr << "warning: " << w << '\n';
     if (seconds) *seconds = seconds_since(start);
     return scene;
 }

@@ -15,6 +15,8 @@
 #include "cli/first_render.h"
 #include "cli/scene_options.h"
 
+#include "api/scene_impl.h"
+
 #include "cl/context.h"
 #include "cl/device.h"
 #include "image/metrics.h"
@@ -46,7 +48,8 @@ struct VerifyCommand {
 
 int run(const VerifyCommand& c) {
     double load_seconds = 0;
-    const Scene scene = load_scene_for(c.scene, &load_seconds);
+    const api::Scene loaded = load_scene_for(c.scene, &load_seconds);
+    const Scene& scene = loaded.impl().scene;
     Context ctx(choose_device(c.scene.device));
     RenderSettings settings;
     settings.kernel.render_only = true;

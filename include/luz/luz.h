@@ -14,6 +14,7 @@
 // failure naming the call).
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -55,6 +56,9 @@ LUZ_API std::vector<Device> devices();
 struct LoadOptions {
     double crease_deg = 30.0;  // OBJ: no smoothing of computed normals across sharper edges
     bool z_up = false;         // OBJ: the model's up axis is z (Blender, CAD) instead of y
+    // OBJ: the image size its framing camera is made for (0: 640×480); give the size you will
+    // render at (Settings::width, height), so that the model fills that frame.
+    int frame_width = 0, frame_height = 0;
 };
 
 struct Settings;
@@ -91,6 +95,27 @@ struct Vec3 {
     double x = 0, y = 0, z = 0;
 };
 
+// Pixels [x0, x1) × [y0, y1) of the full frame (Settings::crop).
+struct Crop {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+enum class Engine { Kernels, Reference };
+enum class Packets { Auto, On, Off };
+
+// How the kernels are built and launched. The defaults are what a render should use; the others
+// measure what a part of the design buys (the CLI's --general, --fast-math, ...; README).
+struct KernelOptions {
+    bool general = false;           // every feature compiled in, not only the scene's
+    bool fast_math = false;         // -cl-fast-relaxed-math
+    bool double_precision = false;  // the kernels compute in double (cl_khr_fp64)
+    bool brute_force = false;       // every primitive for every ray, no BVH
+    bool universal = false;         // the universal kernel (every feature, sized for any scene)
+    bool primary_only = false;      // eye rays only, each pixel the diffuse colour of what it hits
+    Packets packets = Packets::Auto;  // 4×4 sample packets: Auto = on CPU devices with float kernels
+    int tile = 0;                   // tile edge in samples, one launch each; 0: the device's (64 CPU, 512 GPU)
+};
+
 // What overrides the scene's own values; every field left empty keeps the scene's.
 struct Settings {
     int width = 0, height = 0;        // 0: the scene's (the vertical field of view stays)
@@ -109,12 +134,34 @@ struct Settings {
     // (done, total); returning false cancels: the render stops after the work in flight, the
     // rest of the image stays black and Stats::cancelled is set.
     std::function<bool(std::size_t done, std::size_t total)> progress;
+
+    // Render only these pixels of the full frame (the camera stays the frame's): the Image is the
+    // region's, its pixels those of the full render bit for bit. The kernels trace only the tiles
+    // that cover it (Stats's rays are the region's); the reference renders the frame and cuts it.
+    std::optional<Crop> crop;
+    Engine engine = Engine::Kernels;  // what render() and Renderer render with
+    int threads = 0;                  // the reference engine's threads (0: one per core)
+    KernelOptions kernel;
+    // Set (from a signal handler, another thread) to cancel as `progress` returning false does;
+    // with a progress callback as well, it is looked at after each tile or row.
+    const std::atomic<bool>* cancel = nullptr;
+    bool progress_bar = false;        // a progress bar on stderr, when stderr is a terminal (the CLI's)
+    // The first render of a feature set: when the scene's own kernels are not in the cache and
+    // the cached universal kernel can stand in, render with it (the same image, somewhat slower)
+    // instead of waiting for the build; Preparation says which cache entries are left to build
+    // (the `luz` command builds them in a background process for the next render).
+    bool universal_fallback = false;
+    // Called just before kernels are compiled from source (seconds on PoCL): the wait to announce.
+    std::function<void()> before_build;
 };
 
 // One device's share of a render on several (Stats::devices).
 struct DeviceShare {
-    unsigned index = 0;  // as Device::index
+    unsigned index = 0;  // as Device::index (on its MPI rank's machine)
     std::string name;
+    int rank = 0;        // the MPI rank it ran in (`mpirun luz render`; 0 otherwise)
+    std::string host;    // that rank's host (MPI only)
+    double mpi_seconds = 0;  // an MPI worker's device: of `seconds`, the time in MPI calls
     std::size_t tiles = 0;
     std::uint64_t rays = 0;  // every ray its tiles traced
     double seconds = 0;      // from the render's start to its last tile
@@ -133,6 +180,10 @@ struct Stats {
     std::string kernel;  // "specialised", "general" or "universal"
     bool cache_hit = false;
     bool cancelled = false;
+    std::size_t pixels = 0;  // those traced: Settings::crop's with the kernels, else the frame's
+    std::size_t tiles_done = 0, tiles_total = 0;  // the kernels' tiles (or the reference's rows)
+    double layout_seconds = 0;  // preparing the device layout around the BVH (kernels)
+    std::vector<std::string> warnings;  // e.g. a device that failed mid-render, by name
 };
 
 // Linear RGBA floats, width·height·4, row 0 at the top. Alpha is 1 (every pixel is rendered
@@ -144,15 +195,66 @@ struct Image {
     std::vector<float> rgba;
 };
 
+// ---- a render prepared, then run ----------------------------------------------------------
+// What Renderer prepared: for logs and diagnostics (`luz render --verbose`); the wording of the
+// text fields is not part of the API.
+struct PreparedDevice {
+    unsigned index = 0;
+    std::string name, platform;
+    std::string kernel;            // "specialised", "general" or "universal"
+    bool from_cache = false;       // the program came from the binary cache
+    std::string cache_file;        // its cache entry
+    double build_seconds = 0, upload_seconds = 0;
+    std::string build_log;
+    std::vector<std::string> warnings;  // the build's (e.g. no fp64 for a sphere that needs it)
+    // Cache entries left to build for the next render (Settings::universal_fallback): the
+    // scene's own kernels when the universal kernel stood in, the universal kernel when it was
+    // looked for and missing.
+    std::string deferred_entry, universal_entry_missing;
+};
+
+struct Preparation {
+    std::vector<std::string> features;  // the feature analysis, one line each (kernels)
+    std::size_t bvh_primitives = 0, bvh_nodes = 0, bvh_leaves = 0;
+    int bvh_depth = 0;
+    double bvh_sah_cost = 0, bvh_seconds = 0;
+    double layout_seconds = 0;           // the device layout around the BVH
+    std::string build_options;           // the first device's program: what the compiler got
+    std::string kernel_source;           // and its assembled source
+    std::uint64_t device_bytes = 0;      // the scene's device memory, per device
+    std::vector<PreparedDevice> devices; // empty for the reference engine
+};
+
+// A scene prepared to render with Settings::engine: the kernels' BVH, device upload and program
+// (built or from the cache) on every device named, or the reference's BVH. render() may be
+// called again (the same image); render(scene, settings) is Renderer(scene, settings).render().
+class LUZ_API Renderer {
+public:
+    Renderer(const Scene& scene, const Settings& settings = {});
+    ~Renderer();
+    Renderer(Renderer&&) noexcept;
+    Renderer& operator=(Renderer&&) noexcept;
+
+    Image render(Stats* stats = nullptr) const;
+    const Preparation& preparation() const;
+
+    struct Impl;
+    const Impl& impl() const { return *impl_; }
+
+private:
+    std::unique_ptr<Impl> impl_;
+};
+
 // The scene with the settings applied, as both engines would render it: its resolution, sampling
 // and camera (for checking the settings, and for the reference engine).
 LUZ_API Scene apply(const Scene& scene, const Settings& settings);
 
 // Renders with the OpenCL kernels on the chosen device, compiled for the scene's features
-// (through the binary cache; the first render of a feature set builds them, seconds on PoCL).
+// (through the binary cache; the first render of a feature set builds them, seconds on PoCL),
+// or with the reference when Settings::engine says so.
 LUZ_API Image render(const Scene& scene, const Settings& settings = {}, Stats* stats = nullptr);
 // Renders with the scalar double-precision reference (the oracle) on `threads` CPU threads
-// (0: one per core); Settings::device and use_cache do not apply.
+// (0: Settings::threads, else one per core); Settings::device, use_cache and kernel do not apply.
 LUZ_API Image render_reference(const Scene& scene, const Settings& settings = {}, Stats* stats = nullptr, int threads = 0);
 
 // ---- verification ---------------------------------------------------------------------------
@@ -172,8 +274,9 @@ struct VerifyResult {
     std::string summary;                     // one line
 };
 
-// `luz verify`: renders with the kernels (settings as render()), re-renders a sample of pixels
-// with the reference and judges the difference (docs/crosscheck.md, "luz verify").
+// `luz verify`: renders with the kernels (settings as render(); the whole frame, so no crop),
+// re-renders a sample of pixels with the reference and judges the difference
+// (docs/crosscheck.md, "luz verify").
 LUZ_API VerifyResult verify(const Scene& scene, const Settings& settings = {}, const VerifyOptions& options = {},
                             Stats* stats = nullptr);
 
