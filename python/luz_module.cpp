@@ -9,6 +9,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cstring>
 
 namespace py = pybind11;
@@ -17,8 +18,9 @@ using namespace luz::api;
 namespace {
 
 // None (the default scene), a path, a dict (the JSON format; relative paths inside resolve against the working
-// directory, as Python's own open() would) or a luz.Scene.
-Scene scene_of(const py::object& s) {
+// directory, as Python's own open() would) or a luz.Scene. A path's OBJ camera frames the model for the
+// size about to be rendered (`luz render x.obj --width W` alike).
+Scene scene_of(const py::object& s, const py::kwargs& kw = {}) {
     if (s.is_none()) return Scene::default_scene();
     if (py::isinstance<Scene>(s)) return s.cast<Scene>();
     if (py::isinstance<py::dict>(s)) {
@@ -26,8 +28,14 @@ Scene scene_of(const py::object& s) {
         const std::string cwd = py::module_::import("os").attr("getcwd")().cast<std::string>();
         return Scene::from_json(text, "<dict>", cwd);
     }
-    if (py::isinstance<py::str>(s) || py::hasattr(s, "__fspath__"))
-        return Scene::from_file(py::module_::import("os").attr("fspath")(s).cast<std::string>());
+    if (py::isinstance<py::str>(s) || py::hasattr(s, "__fspath__")) {
+        // A bad size is left to the settings' own check, which names it.
+        auto size = [&](const char* key) { return kw.contains(key) && !kw[key].is_none() ? std::max(0, kw[key].cast<int>()) : 0; };
+        LoadOptions options;
+        options.frame_width = size("width");
+        options.frame_height = size("height");
+        return Scene::from_file(py::module_::import("os").attr("fspath")(s).cast<std::string>(), options);
+    }
     throw py::type_error("scene: expected a file name, a dict or a luz.Scene");
 }
 
@@ -53,6 +61,13 @@ Settings settings_of(const py::kwargs& kw) {
         else if (k == "fov") { if (!value.is_none()) s.fov_deg = value.cast<double>(); }
         else if (k == "spd") s.spd = value.cast<bool>();
         else if (k == "alpha") s.alpha = value.cast<bool>();
+        else if (k == "crop") {
+            if (!value.is_none()) {
+                const auto v = value.cast<std::vector<int>>();
+                if (v.size() != 4) throw py::value_error("crop: expected four integers (x0, y0, x1, y1)");
+                s.crop = Crop{v[0], v[1], v[2], v[3]};
+            }
+        }
         else if (k == "device") s.device = value.is_none() ? "" : py::str(value).cast<std::string>();
         else if (k == "use_cache") s.use_cache = value.cast<bool>();
         else if (k == "progress") {
@@ -81,7 +96,7 @@ py::dict stats_dict(const Stats& s) {
     py::dict d;
     d["engine"] = s.engine, d["device"] = s.device, d["rays"] = rays, d["seconds"] = seconds;
     d["mrays_per_s"] = s.mrays_per_s(), d["bad_samples"] = s.bad_samples, d["kernel"] = s.kernel;
-    d["cache_hit"] = s.cache_hit, d["cancelled"] = s.cancelled;
+    d["cache_hit"] = s.cache_hit, d["cancelled"] = s.cancelled, d["pixels_rendered"] = s.pixels;
     return d;
 }
 
@@ -127,7 +142,7 @@ PYBIND11_MODULE(_luz, m) {
     }, "Every OpenCL device, as dicts (index, name, platform, type, compute_units, global_memory, fp64)");
 
     m.def("render", [](const py::object& scene, const std::string& engine, bool return_stats, int threads, const py::kwargs& kw) -> py::object {
-        const Scene s = scene_of(scene);
+        const Scene s = scene_of(scene, kw);
         const Settings settings = settings_of(kw);
         if (engine != "kernels" && engine != "reference") throw py::value_error("engine: expected 'kernels' or 'reference', not '" + engine + "'");
         Stats stats;
@@ -142,11 +157,12 @@ PYBIND11_MODULE(_luz, m) {
     }, py::arg("scene") = py::none(), py::kw_only(), py::arg("engine") = "kernels", py::arg("return_stats") = false,
        py::arg("threads") = 0,
        "Renders to a float32 array (height, width, 4). Keywords: width, height, samples, max_depth, cutoff, eye, "
-       "look_at, up, fov, spd, alpha (the 4th channel: coverage, else 1), device, use_cache, progress(done, total) -> False cancels; engine 'kernels' or "
+       "look_at, up, fov, spd, alpha (the 4th channel: coverage, else 1), crop=(x0, y0, x1, y1) (that region of the "
+       "full frame, the same pixels), device, use_cache, progress(done, total) -> False cancels; engine 'kernels' or "
        "'reference'; return_stats=True returns (image, stats)");
 
     m.def("verify", [](const py::object& scene, int pixels, unsigned seed, double min_psnr, const py::kwargs& kw) {
-        const Scene s = scene_of(scene);
+        const Scene s = scene_of(scene, kw);
         const Settings settings = settings_of(kw);
         VerifyOptions o;
         o.pixels = pixels, o.seed = seed, o.min_psnr = min_psnr;

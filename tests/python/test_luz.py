@@ -119,6 +119,34 @@ def test_alpha_is_the_coverage_the_cli_writes(tmp_path):
     assert np.array_equal(reference[..., 3], coverage)
 
 
+def same_bits(a, b):
+    return a.shape == b.shape and np.array_equal(a.view(np.uint32), b.view(np.uint32))
+
+
+def test_crop_is_the_full_renders_region_bit_for_bit_and_the_cli_crop(tmp_path):
+    scene = source("scenes/seed/07-mirror.json")
+    full = luz.render(scene, width=40, height=30, samples=2, alpha=True)
+    region, stats = luz.render(scene, width=40, height=30, samples=2, alpha=True, crop=(7, 5, 33, 26), return_stats=True)
+    assert region.shape == (21, 26, 4)
+    assert same_bits(region, full[5:26, 7:33])
+    assert stats["pixels_rendered"] == 21 * 26
+    out = tmp_path / "cli.exr"
+    subprocess.run([LUZ, "render", scene, "--width", "40", "--height", "30", "--samples", "2", "--alpha",
+                    "--crop", "7,5,33,26", "-o", str(out), "--quiet"], check=True)
+    assert same_bits(region, read_exr(out, alpha=True))
+    reference = luz.render(scene, width=40, height=30, engine="reference")
+    assert same_bits(luz.render(scene, width=40, height=30, engine="reference", crop=(7, 5, 33, 26)), reference[5:26, 7:33])
+
+
+def test_a_bad_crop_raises_naming_it():
+    with pytest.raises(luz.Error, match=r"settings\.crop: the region 0,0,50,10 leaves the 40x30 frame"):
+        luz.render(None, width=40, height=30, crop=(0, 0, 50, 10))
+    with pytest.raises(luz.Error, match=r"settings\.crop: the region 5,5,5,9 is empty"):
+        luz.render(None, width=40, height=30, crop=(5, 5, 5, 9))
+    with pytest.raises(ValueError, match="crop: expected four integers"):
+        luz.render(None, width=40, height=30, crop=(0, 0, 10))
+
+
 def test_render_with_stats_counts_the_eye_rays():
     image, stats = luz.render(None, width=24, height=16, samples=2, return_stats=True)
     assert image.shape == (16, 24, 4)
