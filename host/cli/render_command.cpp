@@ -32,7 +32,6 @@
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <thread>
 
 namespace luz::cli {
 
