@@ -4,6 +4,7 @@
     luz.devices()                                   # the OpenCL devices, as dicts
     img = luz.render("scene.json", width=640, height=480)   # float32 (480, 640, 4), linear RGBA
     img, stats = luz.render(scene_dict, samples=2, return_stats=True)
+    part = luz.render("scene.json", crop=(x0, y0, x1, y1))   # those pixels of the full frame, bit for bit
     luz.verify("scene.json", pixels=1000)["passed"]
 
 Scenes are a file name (.json, .nff, .obj), a dict in the JSON format (docs/scene-format.md),
