@@ -8,6 +8,7 @@
 #include <cmath>
 #include <deque>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
 #include <utility>
 
@@ -16,6 +17,8 @@ namespace luz::bvh {
 namespace {
 
 constexpr int kMaxBins = 32;
+// Ranges at least this long are binned into two sets of bins at once (Bins::add).
+constexpr int kTwoWayBinning = 256;
 // Ranges at least this long are binned in chunks on spare threads (below it a thread's start
 // costs more than the pass).
 constexpr int kParallelBinning = 1 << 16;
@@ -106,16 +109,31 @@ struct Bins {
 
     // Kinds: whether to record the kinds per bin (a scene of one kind needs not).
     template <bool Kinds>
-    void add(const Binning& g, const PrimRef* p, const PrimRef* end) {
-        for (; p != end; ++p) {
-            const i4 b = g.bins_of(*p);
-            for (int a = 0; a < 3; ++a) {
-                lo[a][b[a]] = vmin(lo[a][b[a]], p->box.lo);
-                hi[a][b[a]] = vmax(hi[a][b[a]], p->box.hi);
-                ++count[a][b[a]];
-                if (Kinds) kinds[a][b[a]] |= 1u << p->kind();
-            }
+    void add_one(const Binning& g, const PrimRef& p) {
+        const i4 b = g.bins_of(p);
+        for (int a = 0; a < 3; ++a) {
+            lo[a][b[a]] = vmin(lo[a][b[a]], p.box.lo);
+            hi[a][b[a]] = vmax(hi[a][b[a]], p.box.hi);
+            ++count[a][b[a]];
+            if (Kinds) kinds[a][b[a]] |= 1u << p.kind();
         }
+    }
+    // A long range alternates between this and a second set of bins, merged at the end:
+    // neighbouring primitives of a mesh mostly fall in the same bins, and one set makes each
+    // update wait for the previous one's store.
+    template <bool Kinds>
+    void add(const Binning& g, const PrimRef* p, const PrimRef* end) {
+        if (end - p < kTwoWayBinning) {
+            for (; p != end; ++p) add_one<Kinds>(g, *p);
+            return;
+        }
+        Bins other(g.bins);
+        for (; end - p >= 2; p += 2) {
+            add_one<Kinds>(g, p[0]);
+            other.add_one<Kinds>(g, p[1]);
+        }
+        if (p != end) add_one<Kinds>(g, *p);
+        merge(other, g.bins);
     }
     void add(const Binning& g, const PrimRef* p, const PrimRef* end, bool kinds) {
         if (kinds) add<true>(g, p, end);
@@ -147,19 +165,19 @@ double blocks(int n) { return static_cast<double>((n + 3) / 4); }
 
 class Builder {
 public:
-    Builder(std::vector<PrimRef>& prims, const BvhBuildOptions& o, ThreadBudget& budget, bool mixed)
-        : prims_(prims), options_(o), budget_(budget), mixed_(mixed) {}
+    Builder(BinaryTree& tree, const BvhBuildOptions& o, ThreadBudget& budget, bool mixed)
+        : tree_(tree), prims_(tree.prims), options_(o), budget_(budget), mixed_(mixed) {}
 
-    std::unique_ptr<BuildNode> build(int first, int count, const RangeInfo& info) {
+    BuildNode* build(int first, int count, const RangeInfo& info, NodeArena& arena) {
         const int end = first + count;
         const bool homogeneous = info.homogeneous();
-        if (count == 1) return leaf(first, count, info);
+        if (count == 1) return leaf(first, count, info, arena);
 
         // Small mixed sets: separate the kinds (leaves must hold one kind).
-        if (count <= options_.max_leaf && !homogeneous) return split_by_kind(first, end, info);
+        if (count <= options_.max_leaf && !homogeneous) return split_by_kind(first, end, info, arena);
         // A leaf that costs no more than one node visit: no split can beat it (the split's
         // cost below is the visit plus a non-negative sum), so it needs no binning.
-        if (count <= options_.max_leaf && blocks(count) <= options_.traversal_cost) return leaf(first, count, info);
+        if (count <= options_.max_leaf && blocks(count) <= options_.traversal_cost) return leaf(first, count, info, arena);
 
         const Binning g(info.centroids, options_.bins);
         Bins bins(options_.bins);
@@ -169,36 +187,48 @@ public:
         const int nb = options_.bins;
         // Areas in float (the sweep is most of a small node's time); an empty side is skipped by
         // its count before its area is used.
+        //
+        // Only the planes right after a non-empty bin are evaluated: a plane after an empty bin
+        // splits the same sets as the one before it, at the same cost, and the first of equal
+        // planes is the one kept. A small node fills few of its bins, so this skips most of
+        // its sweep, and the tree is the one a sweep over every plane gives.
         double best_cost = std::numeric_limits<double>::infinity();
         int best_axis = -1, best_split = -1;
         std::array<float, kMaxBins> right_area;
         std::array<int, kMaxBins> right_count;
+        std::array<int, kMaxBins> used;  // the non-empty bins, in order
         for (int axis = 0; axis < 3; ++axis) {
             if (g.scale[axis] == 0.0f) continue;
-            f4 lo = bins.lo[axis][nb - 1], hi = bins.hi[axis][nb - 1];
-            int n = bins.count[axis][nb - 1];
-            right_area[nb - 1] = area_of(lo, hi);
-            right_count[nb - 1] = n;
-            for (int b = nb - 2; b > 0; --b) {
+            int m = 0;
+            for (int b = 0; b < nb; ++b)
+                if (bins.count[axis][b] != 0) used[static_cast<std::size_t>(m++)] = b;
+            if (m < 2) continue;
+            // right_*[k]: the union of the used bins k..m-1.
+            f4 lo = bins.lo[axis][used[static_cast<std::size_t>(m - 1)]], hi = bins.hi[axis][used[static_cast<std::size_t>(m - 1)]];
+            int n = bins.count[axis][used[static_cast<std::size_t>(m - 1)]];
+            right_area[static_cast<std::size_t>(m - 1)] = area_of(lo, hi);
+            right_count[static_cast<std::size_t>(m - 1)] = n;
+            for (int k = m - 2; k > 0; --k) {
+                const int b = used[static_cast<std::size_t>(k)];
                 lo = vmin(lo, bins.lo[axis][b]);
                 hi = vmax(hi, bins.hi[axis][b]);
                 n += bins.count[axis][b];
-                right_area[b] = area_of(lo, hi);
-                right_count[b] = n;
+                right_area[static_cast<std::size_t>(k)] = area_of(lo, hi);
+                right_count[static_cast<std::size_t>(k)] = n;
             }
-            lo = bins.lo[axis][0];
-            hi = bins.hi[axis][0];
+            lo = bins.lo[axis][used[0]];
+            hi = bins.hi[axis][used[0]];
             n = 0;
-            for (int b = 0; b < nb - 1; ++b) {  // the plane between bin b and b+1
-                if (b > 0) {
+            for (int k = 0; k < m - 1; ++k) {  // the plane after used bin k
+                const int b = used[static_cast<std::size_t>(k)];
+                if (k > 0) {
                     lo = vmin(lo, bins.lo[axis][b]);
                     hi = vmax(hi, bins.hi[axis][b]);
                 }
                 n += bins.count[axis][b];
-                const int nr = right_count[b + 1];
-                if (n == 0 || nr == 0) continue;
+                const int nr = right_count[static_cast<std::size_t>(k + 1)];
                 const double cost = static_cast<double>(area_of(lo, hi)) * blocks(n) +
-                                    static_cast<double>(right_area[b + 1]) * blocks(nr);
+                                    static_cast<double>(right_area[static_cast<std::size_t>(k + 1)]) * blocks(nr);
                 if (cost < best_cost) {
                     best_cost = cost;
                     best_axis = axis;
@@ -211,13 +241,13 @@ public:
         const double leaf_cost = blocks(count);
         const double split_cost = options_.traversal_cost + (area > 0.0 ? best_cost / area : 0.0);
         if (count <= options_.max_leaf && homogeneous && (best_axis < 0 || leaf_cost <= split_cost))
-            return leaf(first, count, info);
+            return leaf(first, count, info, arena);
 
         if (best_axis < 0) {
-            if (!homogeneous) return split_by_kind(first, end, info);
+            if (!homogeneous) return split_by_kind(first, end, info, arena);
             // Every centroid coincides: any split is as good.
             const int mid = first + count / 2;
-            return inner(first, mid, end, info, range_info(first, mid), range_info(mid, end));
+            return inner(first, mid, end, info, range_info(first, mid), range_info(mid, end), arena);
         }
 
         // The children's boxes and kinds are the bins' on either side of the plane; their
@@ -229,7 +259,7 @@ public:
             side.kinds |= mixed_ ? bins.kinds[best_axis][b] : info.kinds;
         }
         const int mid = partition(g, best_axis, best_split, first, end, left.centroids, right.centroids);
-        return inner(first, mid, end, info, left, right);
+        return inner(first, mid, end, info, left, right, arena);
     }
 
     RangeInfo range_info(int first, int end) const {
@@ -239,13 +269,15 @@ public:
     }
 
 private:
+    BinaryTree& tree_;
+    std::mutex arenas_mutex_;  // tree_.arenas, which the subtree threads add to
     std::vector<PrimRef>& prims_;
     const BvhBuildOptions& options_;
     ThreadBudget& budget_;
     bool mixed_;  // more than one kind: the bins record kinds (otherwise every range has the root's)
 
-    std::unique_ptr<BuildNode> leaf(int first, int count, const RangeInfo& info) {
-        auto n = std::make_unique<BuildNode>();
+    BuildNode* leaf(int first, int count, const RangeInfo& info, NodeArena& arena) {
+        BuildNode* n = arena.make();
         n->box = info.box;
         n->area = info.box.area();
         n->first = first;
@@ -253,20 +285,23 @@ private:
         return n;
     }
 
-    std::unique_ptr<BuildNode> inner(int first, int mid, int end, const RangeInfo& info, const RangeInfo& left,
-                                     const RangeInfo& right) {
-        auto n = std::make_unique<BuildNode>();
+    BuildNode* inner(int first, int mid, int end, const RangeInfo& info, const RangeInfo& left, const RangeInfo& right,
+                     NodeArena& arena) {
+        BuildNode* n = arena.make();
         n->box = info.box;
         n->area = info.box.area();
+        n->first = first;
+        n->count = end - first;  // the collapse cuts the tree by it (bvh4.cpp)
         const int nl = mid - first, nr = end - mid;
         if (std::min(nl, nr) >= kParallelSubtree && budget_.acquire(1) == 1) {
             // The left subtree on a spare thread: its own range of the array, its own nodes.
-            ParallelTask task([&] { n->left = build(first, nl, left); }, budget_);
-            n->right = build(mid, nr, right);
+            NodeArena* own = new_arena();
+            ParallelTask task([&, own] { n->left = build(first, nl, left, *own); }, budget_);
+            n->right = build(mid, nr, right, arena);
             task.join();
         } else {
-            n->left = build(first, nl, left);
-            n->right = build(mid, nr, right);
+            n->left = build(first, nl, left, arena);
+            n->right = build(mid, nr, right, arena);
         }
         // Progress: each primitive counted once, by the largest subtree under the grain.
         const int count = end - first;
@@ -277,13 +312,19 @@ private:
         return n;
     }
 
+    NodeArena* new_arena() {
+        const std::lock_guard<std::mutex> lock(arenas_mutex_);
+        tree_.arenas.push_back(std::make_unique<NodeArena>());
+        return tree_.arenas.back().get();
+    }
+
     // The kind of the range's first primitive first, the rest after (order kept).
-    std::unique_ptr<BuildNode> split_by_kind(int first, int end, const RangeInfo& info) {
+    BuildNode* split_by_kind(int first, int end, const RangeInfo& info, NodeArena& arena) {
         auto begin = prims_.begin();
         const int k = prims_[static_cast<std::size_t>(first)].kind();
         auto it = std::stable_partition(begin + first, begin + end, [&](const PrimRef& p) { return p.kind() == k; });
         const int mid = static_cast<int>(it - begin);
-        return inner(first, mid, end, info, range_info(first, mid), range_info(mid, end));
+        return inner(first, mid, end, info, range_info(first, mid), range_info(mid, end), arena);
     }
 
     void bin(const Binning& g, int first, int end, Bins& out) {
@@ -370,9 +411,10 @@ BinaryTree build_binary(const std::vector<BvhPrimitive>& primitives, const BvhBu
     if (primitives.empty()) return tree;
     ThreadBudget budget(options.threads);
     const RangeInfo root = convert(primitives, tree.prims, budget);
-    Builder builder(tree.prims, options, budget, !root.homogeneous());
+    Builder builder(tree, options, budget, !root.homogeneous());
+    tree.arenas.push_back(std::make_unique<NodeArena>());
     WorkProgress::global().begin("building the BVH", primitives.size());
-    tree.root = builder.build(0, static_cast<int>(primitives.size()), root);
+    tree.root = builder.build(0, static_cast<int>(primitives.size()), root, *tree.arenas.front());
     WorkProgress::global().end();
     return tree;
 }

@@ -19,14 +19,33 @@ namespace luz::bvh {
 struct BuildNode {
     FloatBox box;
     double area = 0.0;  // of box (the collapse compares it often)
-    std::unique_ptr<BuildNode> left, right;
-    int first = 0, count = 0;  // a leaf: its range of the permuted primitive list
+    BuildNode *left = nullptr, *right = nullptr;  // owned by the tree's arenas
+    int first = 0, count = 0;  // its range of the permuted primitive list (a leaf's are its primitives)
     bool leaf() const { return !left; }
 };
 
+// The nodes of one build thread, in chunks: a node is a pointer bump, not a malloc, and the
+// tree is freed chunk by chunk (millions of nodes freed one by one took longer than the collapse).
+class NodeArena {
+public:
+    BuildNode* make() {
+        if (used_ == kChunk) {
+            chunks_.push_back(std::make_unique<BuildNode[]>(kChunk));
+            used_ = 0;
+        }
+        return &chunks_.back()[used_++];
+    }
+
+private:
+    static constexpr std::size_t kChunk = 1 << 12;
+    std::vector<std::unique_ptr<BuildNode[]>> chunks_;
+    std::size_t used_ = kChunk;
+};
+
 struct BinaryTree {
-    std::unique_ptr<BuildNode> root;  // null when there are no primitives
-    std::vector<PrimRef> prims;       // permuted: leaves are ranges of it
+    BuildNode* root = nullptr;   // null when there are no primitives
+    std::vector<PrimRef> prims;  // permuted: leaves are ranges of it
+    std::vector<std::unique_ptr<NodeArena>> arenas;  // every node's storage
 };
 
 // `threads` <= 0: one per hardware thread.

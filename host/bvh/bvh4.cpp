@@ -3,6 +3,10 @@
 #include "bvh/binned_builder.h"
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <thread>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -22,53 +26,58 @@ void set_lane(float4& v, int lane, float x) {
     (lane == 0 ? v.x : lane == 1 ? v.y : lane == 2 ? v.z : v.w) = x;
 }
 
-class Collapser {
-public:
-    Collapser(const std::vector<BvhPrimitive>& prims, const std::vector<PrimRef>& perm, Bvh4& out)
-        : prims_(prims), perm_(perm), out_(out) {}
+// One part of the 4-wide tree, emitted on its own: its nodes depth-first from index 0 (inner
+// children by their index in `nodes`), its leaves' primitives in `order` (leaf payloads count
+// from the start of this part's order arrays), and its share of the statistics.
+struct Fragment {
+    std::vector<LuzBvhNode> nodes;
+    std::array<std::vector<int>, 3> order;
+    double sah_cost = 0.0;
+    std::size_t leaves = 0;
+    int depth = 0;  // the deepest level, counted from the whole tree's root
+};
 
-    void run(const BuildNode& root) {
-        root_area_ = root.area;
-        out_.nodes.push_back(LuzBvhNode{});
-        emit(root, 0, 1);
+// The binary children that become one 4-wide node's lanes: the node's two, then repeatedly the
+// inner child with the largest surface area opened, up to four.
+std::array<const BuildNode*, 4> gather_children(const BuildNode& node, std::size_t& count) {
+    std::array<const BuildNode*, 4> children{};
+    count = 0;
+    if (node.leaf()) {
+        children[count++] = &node;  // a root that is a leaf: one slot
+        return children;
     }
-
-private:
-    const std::vector<BvhPrimitive>& prims_;
-    const std::vector<PrimRef>& perm_;
-    Bvh4& out_;
-    double root_area_ = 0.0;
-
-    double relative_area(const BuildNode& n) const { return root_area_ > 0.0 ? n.area / root_area_ : 1.0; }
-
-    // Fills nodes[slot] with up to four children gathered from `node`'s binary subtree.
-    void emit(const BuildNode& node, std::size_t slot, int depth) {
-        out_.stats.depth = std::max(out_.stats.depth, depth);
-        out_.stats.sah_cost += relative_area(node);  // one visit of this 4-wide node
-
-        std::array<const BuildNode*, 4> children{};
-        std::size_t child_count = 0;
-        if (node.leaf()) {
-            children[child_count++] = &node;  // a root that is a leaf: one slot
-        } else {
-            children[child_count++] = node.left.get();
-            children[child_count++] = node.right.get();
-            while (child_count < 4) {
-                // Open the inner child with the largest surface area.
-                int widest = -1;
-                double widest_area = -1.0;
-                for (std::size_t i = 0; i < child_count; ++i) {
-                    if (!children[i]->leaf() && children[i]->area > widest_area) {
-                        widest_area = children[i]->area;
-                        widest = static_cast<int>(i);
-                    }
-                }
-                if (widest < 0) break;
-                const BuildNode* open = children[static_cast<std::size_t>(widest)];
-                children[static_cast<std::size_t>(widest)] = open->left.get();
-                children[child_count++] = open->right.get();
+    children[count++] = node.left;
+    children[count++] = node.right;
+    while (count < 4) {
+        int widest = -1;
+        double widest_area = -1.0;
+        for (std::size_t i = 0; i < count; ++i) {
+            if (!children[i]->leaf() && children[i]->area > widest_area) {
+                widest_area = children[i]->area;
+                widest = static_cast<int>(i);
             }
         }
+        if (widest < 0) break;
+        const BuildNode* open = children[static_cast<std::size_t>(widest)];
+        children[static_cast<std::size_t>(widest)] = open->left;
+        children[count++] = open->right;
+    }
+    return children;
+}
+
+// Writes one 4-wide node's lane boxes and leaf payloads (leaves appended to out.order); returns
+// the inner children by lane.
+class Collapser {
+public:
+    Collapser(const std::vector<BvhPrimitive>& prims, const std::vector<PrimRef>& perm, double root_area)
+        : prims_(prims), perm_(perm), root_area_(root_area) {}
+
+    // The node `node` becomes nodes[slot] of `out`; inner lanes are left 0 for the caller.
+    std::array<const BuildNode*, 4> make_node(const BuildNode& node, Fragment& out, std::size_t slot, int depth) const {
+        out.depth = std::max(out.depth, depth);
+        out.sah_cost += relative_area(node);  // one visit of this 4-wide node
+        std::size_t child_count = 0;
+        const std::array<const BuildNode*, 4> children = gather_children(node, child_count);
 
         LuzBvhNode n{};
         const float inf = std::numeric_limits<float>::infinity();
@@ -81,8 +90,7 @@ private:
             set_lane(n.hi_z, lane, -inf);
             n.child[lane] = 0;
         }
-        std::array<std::pair<int, const BuildNode*>, 4> inner;
-        std::size_t inner_count = 0;
+        std::array<const BuildNode*, 4> inner{};
         for (std::size_t i = 0; i < child_count; ++i) {
             const BuildNode* c = children[i];
             const int lane = static_cast<int>(i);
@@ -94,29 +102,41 @@ private:
             set_lane(n.hi_y, lane, c->box.hi[1]);
             set_lane(n.hi_z, lane, c->box.hi[2]);
             if (c->leaf()) {
-                n.child[lane] = leaf_payload(*c);
-                ++out_.stats.leaves;
-                out_.stats.sah_cost += relative_area(*c) * c->count;
+                n.child[lane] = leaf_payload(*c, out);
+                ++out.leaves;
+                out.sah_cost += relative_area(*c) * c->count;
             } else {
-                inner[inner_count++] = {lane, c};
+                inner[i] = c;
             }
         }
-        out_.nodes[slot] = n;
-        // Depth-first: each inner child's subtree follows it in the array.
-        for (std::size_t i = 0; i < inner_count; ++i) {
-            const auto [lane, c] = inner[i];
-            const std::size_t child_slot = out_.nodes.size();
-            out_.nodes.push_back(LuzBvhNode{});
-            out_.nodes[slot].child[lane] = static_cast<int>(child_slot);
-            emit(*c, child_slot, depth + 1);
+        out.nodes[slot] = n;
+        return inner;
+    }
+
+    // `node`'s whole subtree, depth-first: each inner child's subtree follows it in the array.
+    void emit(const BuildNode& node, Fragment& out, std::size_t slot, int depth) const {
+        const std::array<const BuildNode*, 4> inner = make_node(node, out, slot, depth);
+        for (int lane = 0; lane < 4; ++lane) {
+            if (!inner[static_cast<std::size_t>(lane)]) continue;
+            const std::size_t child_slot = out.nodes.size();
+            out.nodes.push_back(LuzBvhNode{});
+            out.nodes[slot].child[lane] = static_cast<int>(child_slot);
+            emit(*inner[static_cast<std::size_t>(lane)], out, child_slot, depth + 1);
         }
     }
 
+private:
+    const std::vector<BvhPrimitive>& prims_;
+    const std::vector<PrimRef>& perm_;
+    double root_area_;
+
+    double relative_area(const BuildNode& n) const { return root_area_ > 0.0 ? n.area / root_area_ : 1.0; }
+
     // Spheres and triangles go in blocks of four slots, one block per leaf (empty slots -1);
     // cones one slot each. The payload's `first` is the block or the first cone.
-    int leaf_payload(const BuildNode& leaf) {
+    int leaf_payload(const BuildNode& leaf, Fragment& out) const {
         const int kind = perm_[static_cast<std::size_t>(leaf.first)].kind();
-        std::vector<int>& order = out_.order[static_cast<std::size_t>(kind)];
+        std::vector<int>& order = out.order[static_cast<std::size_t>(kind)];
         const bool blocked = kind != LUZ_KIND_CONE;
         const int first = static_cast<int>(blocked ? order.size() / 4 : order.size());
         for (int i = leaf.first; i < leaf.first + leaf.count; ++i)
@@ -124,6 +144,139 @@ private:
         if (blocked)
             while (order.size() % 4 != 0) order.push_back(-1);
         return ~((first << 4) | (kind << 2) | (leaf.count - 1));
+    }
+};
+
+// Subtrees under this many primitives are collapsed as one fragment each, on the build's
+// threads; the nodes above them one by one. A fixed cut, so that the fragments, and the sum of
+// the SAH cost in their order, are the same for any thread count.
+constexpr int kFragment = 1 << 14;
+// Trees under this many primitives are collapsed on the calling thread alone.
+constexpr std::size_t kParallelCollapse = 1 << 16;
+
+// The collapse in parts: the nodes above the cut, in the order the depth-first emission meets
+// them, each a one-node fragment, and the subtrees below it, each a fragment emitted on any
+// thread; then the parts concatenated in that order, their indices moved by what precedes them.
+// The result is the array one depth-first emission writes.
+class ParallelCollapse {
+public:
+    ParallelCollapse(const Collapser& c, int threads) : collapser_(c), threads_(threads) {}
+
+    void run(const BuildNode& root, std::size_t primitives, Bvh4& out) {
+        plan(root, 1);
+        emit_jobs(primitives);
+        concatenate(out);
+    }
+
+private:
+    struct Part {
+        const BuildNode* job = nullptr;      // a subtree below the cut (else a node above it)
+        int depth = 0;
+        std::array<int, 4> lane_part{-1, -1, -1, -1};  // a node above the cut: its inner lanes' parts
+        Fragment fragment;
+    };
+    const Collapser& collapser_;
+    int threads_;
+    std::vector<Part> parts_;
+
+    void plan(const BuildNode& node, int depth) {
+        const std::size_t self = parts_.size();
+        parts_.emplace_back();
+        parts_[self].fragment.nodes.resize(1);
+        const std::array<const BuildNode*, 4> inner = collapser_.make_node(node, parts_[self].fragment, 0, depth);
+        for (int lane = 0; lane < 4; ++lane) {
+            const BuildNode* c = inner[static_cast<std::size_t>(lane)];
+            if (!c) continue;
+            parts_[self].lane_part[static_cast<std::size_t>(lane)] = static_cast<int>(parts_.size());
+            if (c->count >= kFragment) {
+                plan(*c, depth + 1);
+            } else {
+                Part job;
+                job.job = c;
+                job.depth = depth + 1;
+                parts_.push_back(std::move(job));
+            }
+        }
+    }
+
+    void emit_job(Part& p) const {
+        p.fragment.nodes.resize(1);
+        collapser_.emit(*p.job, p.fragment, 0, p.depth);
+    }
+
+    void emit_jobs(std::size_t primitives) {
+        int threads = threads_ > 0 ? threads_ : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+        if (primitives < kParallelCollapse) threads = 1;
+        std::atomic<std::size_t> next{0};
+        const auto work = [&] {
+            for (std::size_t i; (i = next.fetch_add(1)) < parts_.size();)
+                if (parts_[i].job) emit_job(parts_[i]);
+        };
+        std::vector<std::thread> helpers;
+        std::exception_ptr error;
+        std::mutex error_mutex;
+        for (int t = 1; t < threads; ++t)
+            helpers.emplace_back([&] {
+                try {
+                    work();
+                } catch (...) {
+                    const std::lock_guard<std::mutex> lock(error_mutex);
+                    error = std::current_exception();
+                }
+            });
+        try {
+            work();
+        } catch (...) {
+            const std::lock_guard<std::mutex> lock(error_mutex);
+            error = std::current_exception();
+        }
+        for (std::thread& h : helpers) h.join();
+        if (error) std::rethrow_exception(error);
+    }
+
+    void concatenate(Bvh4& out) {
+        std::vector<std::size_t> base(parts_.size());
+        std::size_t nodes = 0;
+        std::array<std::size_t, 3> order_size{};
+        for (std::size_t i = 0; i < parts_.size(); ++i) {
+            base[i] = nodes;
+            nodes += parts_[i].fragment.nodes.size();
+            for (std::size_t k = 0; k < 3; ++k) order_size[k] += parts_[i].fragment.order[k].size();
+        }
+        out.nodes.resize(nodes);
+        for (std::size_t k = 0; k < 3; ++k) out.order[k].reserve(order_size[k]);
+        for (std::size_t i = 0; i < parts_.size(); ++i) {
+            Part& p = parts_[i];
+            // A leaf's first block (spheres, triangles) or slot (cones) moves by what the parts
+            // before this one put in its kind's order.
+            std::array<int, 3> leaf_shift{};
+            for (std::size_t k = 0; k < 3; ++k) {
+                const std::size_t before = out.order[k].size();
+                leaf_shift[k] = static_cast<int>(k == LUZ_KIND_CONE ? before : before / 4);
+            }
+            for (std::size_t n = 0; n < p.fragment.nodes.size(); ++n) {
+                LuzBvhNode node = p.fragment.nodes[n];
+                for (int lane = 0; lane < 4; ++lane) {
+                    int& c = node.child[lane];
+                    if (!p.job && p.lane_part[static_cast<std::size_t>(lane)] >= 0) {
+                        c = static_cast<int>(base[static_cast<std::size_t>(p.lane_part[static_cast<std::size_t>(lane)])]);
+                    } else if (c > 0) {
+                        c += static_cast<int>(base[i]);
+                    } else if (c < 0) {
+                        const int payload = ~c;
+                        const int kind = (payload >> 2) & 3;
+                        c = ~((((payload >> 4) + leaf_shift[static_cast<std::size_t>(kind)]) << 4) | (payload & 15));
+                    }
+                }
+                out.nodes[base[i] + n] = node;
+            }
+            for (std::size_t k = 0; k < 3; ++k)
+                out.order[k].insert(out.order[k].end(), p.fragment.order[k].begin(), p.fragment.order[k].end());
+            out.stats.sah_cost += p.fragment.sah_cost;
+            out.stats.leaves += p.fragment.leaves;
+            out.stats.depth = std::max(out.stats.depth, p.fragment.depth);
+            p.fragment = Fragment{};  // freed as it goes: the parts would double the peak
+        }
     }
 };
 
@@ -135,7 +288,8 @@ Bvh4 build_bvh4(const std::vector<BvhPrimitive>& primitives, const BvhBuildOptio
     bvh.stats.primitives = primitives.size();
     if (!primitives.empty()) {
         const bvh::BinaryTree tree = bvh::build_binary(primitives, options);
-        Collapser(primitives, tree.prims, bvh).run(*tree.root);
+        const Collapser collapser(primitives, tree.prims, tree.root->area);
+        ParallelCollapse(collapser, options.threads).run(*tree.root, primitives.size(), bvh);
     }
     bvh.stats.nodes = bvh.nodes.size();
     bvh.stats.build_seconds =

@@ -1,5 +1,6 @@
 #include "render/device_scene.h"
 
+#include "bvh/parallel_for.h"
 #include "util/error.h"
 
 #include <algorithm>
@@ -375,13 +376,19 @@ DeviceScene make_device_scene(const Scene& scene) {
     const std::vector<int>& triangle_order = d.order[LUZ_KIND_TRIANGLE];
     d.triangles.resize(triangle_order.size() / 4);
     d.triangle_shading.resize(triangle_order.size());
-    for (std::size_t slot = 0; slot < triangle_order.size(); ++slot) {
-        const int i = last_valid(triangle_order, slot);
-        const auto [mi, ti] = tri_source[static_cast<std::size_t>(i)];
-        const std::size_t m = static_cast<std::size_t>(mi);
-        d.triangle_shading[slot] = pack_triangle(scene.meshes[m], static_cast<std::size_t>(ti), d.triangles[slot / 4],
-                                                 slot % 4, normal_base[m], uv_base[m], i);
-    }
+    // Each slot writes its own lane and record; chunks hold whole blocks.
+    parallel_for(
+        triangle_order.size(),
+        [&](std::size_t lo, std::size_t hi) {
+            for (std::size_t slot = lo; slot < hi; ++slot) {
+                const int i = last_valid(triangle_order, slot);
+                const auto [mi, ti] = tri_source[static_cast<std::size_t>(i)];
+                const std::size_t m = static_cast<std::size_t>(mi);
+                d.triangle_shading[slot] = pack_triangle(scene.meshes[m], static_cast<std::size_t>(ti), d.triangles[slot / 4],
+                                                         slot % 4, normal_base[m], uv_base[m], i);
+            }
+        },
+        4);
     add_instances(scene, static_cast<int>(tri_source.size()), d);
     for (int i : d.order[LUZ_KIND_CONE]) {
         const Cone& c = scene.cones[static_cast<std::size_t>(i)];
