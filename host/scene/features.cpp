@@ -136,8 +136,10 @@ SceneFeatures analyse_features(const Scene& scene) {
     std::vector<bool> drawn(scene.prototypes.size(), false);  // prototypes some instance draws
     for (const Instance& i : scene.instances) drawn[static_cast<std::size_t>(i.prototype)] = true;
     for (std::size_t p = 0; p < scene.prototypes.size(); ++p)
-        if (drawn[p])
+        if (drawn[p]) {
+            f.meshes += scene.prototypes[p].meshes.size();  // stored once, drawn by instances
             for (const Mesh& m : scene.prototypes[p].meshes) f.prototype_triangles += m.triangles.size();
+        }
     f.triangles += f.prototype_triangles;
     f.materials = scene.materials.size();
     f.textures = scene.textures.size();

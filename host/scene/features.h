@@ -12,6 +12,7 @@ namespace luz {
 
 struct SceneFeatures {
     // counts
+    // triangles and meshes count those stored: the world's, and once each the meshes instances draw
     std::size_t spheres = 0, planes = 0, cones = 0, triangles = 0, meshes = 0;
     // instancing (LUZ_HAS_INSTANCES): instances of prototypes, the triangles stored once for them
     // (in `triangles` too) and those the instances draw (as if flattened)

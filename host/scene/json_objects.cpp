@@ -440,8 +440,12 @@ void read_json_objects(const JsonNode& objects, JsonSceneBuilder& b) {
         WorkProgress::global().advance(1);
     }
     WorkProgress::global().end();
-    for (const auto& [name, def] : b.mesh_definitions)
-        if (!b.used_definitions.count(name)) b.scene.warnings.push_back(def.where() + ": mesh \"" + name + "\" is defined but no instance draws it");
+    for (const auto& [name, def] : b.mesh_definitions) {
+        if (b.used_definitions.count(name)) continue;
+        // Read and dropped, so that a mistake in it is reported like one in a drawn mesh.
+        (void)read_mesh_body(def, b, read_transform(def.find("transform")), true);
+        b.scene.warnings.push_back(def.where() + ": mesh \"" + name + "\" is defined but no instance draws it");
+    }
 }
 
 }  // namespace luz

@@ -2,6 +2,7 @@
 // "instance" objects, repeated "obj" objects made instances on their own, "matrix" transforms,
 // and the errors. The flattened form (scene/instances.h) is what an instance must mean: the
 // same scene written with the copies baked in.
+#include "scene/features.h"
 #include "scene/instances.h"
 #include "scene/load.h"
 #include "user_error.h"
@@ -85,6 +86,19 @@ TEST(Instances, OneMeshStoredOnceForEveryInstance) {
     EXPECT_EQ(s.instances[2].to_world[3], glm::dvec4(4, 0, 0, 1));
 }
 
+TEST(Instances, FeaturesCountTheDrawnMeshOnceAndAnUndrawnOneNot) {
+    const Scene s = json(std::string(R"("meshes": {"tri": {"positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "triangles": [[0, 1, 2]]},
+        "spare": {"positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "triangles": [[0, 1, 2]]}}, "objects": [
+        {"type": "instance", "mesh": "tri"},
+        {"type": "instance", "mesh": "tri", "transform": {"translate": [2, 0, 0]}},
+        {"type": "mesh", "positions": [[0, 0, 1], [1, 0, 1], [0, 1, 1]], "triangles": [[0, 1, 2]]}])"));
+    const SceneFeatures f = analyse_features(s);
+    EXPECT_EQ(f.meshes, 2u);     // the world's mesh and "tri", stored once; "spare" is drawn by none
+    EXPECT_EQ(f.triangles, 2u);  // stored
+    EXPECT_EQ(f.instanced_triangles, 2u);
+    EXPECT_NE(f.describe().front().find("2 triangles in 2 meshes"), std::string::npos) << f.describe().front();
+}
+
 TEST(Instances, AMaterialOfTheInstanceMakesItsOwnPrototype) {
     const Scene s = json(std::string(kTriangleMesh) + R"(, "materials": {"red": {"kd": [1, 0, 0]}}, "objects": [
         {"type": "instance", "mesh": "tri"},
@@ -153,6 +167,13 @@ TEST(Instances, AMeshNoInstanceDrawsIsAWarning) {
     bool warned = false;
     for (const std::string& w : s.warnings) warned = warned || w.find("\"tri\" is defined but no instance draws it") != std::string::npos;
     EXPECT_TRUE(warned);
+}
+
+TEST(Instances, AMistakeInAMeshNoInstanceDrawsIsStillAnError) {
+    // Not drawn, but read: its error names the file and the field, as in a drawn mesh.
+    EXPECT_USER_ERROR(json(R"("meshes": {"spare": {"positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "triangles": [[0, 1, 7]]}},
+                           "objects": [{"type": "sphere", "centre": [0, 0, 0], "radius": 1}])"),
+                      "t.json: /meshes/spare/triangles", "");
 }
 
 TEST(Instances, AMatrixPlacesASphereWhenItIsASimilarity) {
