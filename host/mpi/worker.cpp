@@ -223,7 +223,7 @@ int tiles_before_death(int rank) {
 }  // namespace
 
 void render_worker(const Session& session, const DeviceSet& set, const RenderSettings&) {
-    const Camera& cam = set.prepared().scene.camera;
+    const Camera& cam = set.prepared().camera;
     const bool corners = cam.sampling == PixelSampling::SpdCorners;
     const int sw = corners ? cam.width + 1 : cam.width;
     const int sh = corners ? cam.height + 1 : cam.height;

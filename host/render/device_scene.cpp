@@ -455,7 +455,17 @@ std::size_t DeviceScene::host_bytes() const {
     return sizeof(*this) + order_bytes + scene_array_bytes(*this, [](const auto& v) { return v.capacity() * sizeof(v[0]); });
 }
 
+void DeviceScene::release_arrays() {
+    if (released()) return;
+    released_bytes_ = device_bytes();
+#define LUZ_SCENE_ARRAY(type, name, what) std::vector<type>().swap(name);
+    LUZ_SCENE_ARRAYS(LUZ_SCENE_ARRAY)
+#undef LUZ_SCENE_ARRAY
+    for (auto& o : order) std::vector<int>().swap(o);
+}
+
 std::size_t DeviceScene::device_bytes() const {
+    if (released()) return released_bytes_;
     return sizeof(LuzGlobals) + scene_array_bytes(*this, [](const auto& v) { return v.size() * sizeof(v[0]); });
 }
 

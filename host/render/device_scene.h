@@ -34,6 +34,16 @@ struct DeviceScene {
 
     std::size_t device_bytes() const;  // what the upload occupies on the device
     std::size_t host_bytes() const;    // what these arrays occupy on the host
+
+    // Frees the arrays once they are uploaded (a large scene's layout is twice its Scene's
+    // host memory); the globals, the BVH's figures and device_bytes() stay. Slots cannot be read
+    // back after it (the tests that do keep their KernelRenderer's layout: only DeviceSet
+    // releases it).
+    void release_arrays();
+    bool released() const { return released_bytes_ != 0; }
+
+private:
+    std::size_t released_bytes_ = 0;  // device_bytes() when released
 };
 
 // The device material for a scene material: the combination table of scene.h as weights.

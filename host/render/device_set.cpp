@@ -70,7 +70,7 @@ int shared_tile_edge(const std::vector<const KernelRenderer*>& devices, const Re
 
 Image finish_film(const KernelRenderer& device, const DeviceBuffer<float4>& film, const std::vector<float4>* host_film) {
     const Context& ctx = device.context();
-    const Camera& cam = device.scene().camera;
+    const Camera& cam = device.camera();
     if (host_film)
         LUZ_CL_CHECK(clEnqueueWriteBuffer(ctx.queue(), film.get(), CL_TRUE, 0, film.bytes(), host_film->data(), 0, nullptr, nullptr));
     const PixelRegion region = device.settings().region.value_or(PixelRegion{0, 0, cam.width, cam.height});
@@ -98,7 +98,7 @@ Image render_on_devices(const std::vector<const KernelRenderer*>& devices, const
     KernelRenderStats stats;
     TileLoopJob job;
     job.start = Clock::now();
-    const Camera& cam = devices.front()->scene().camera;
+    const Camera& cam = devices.front()->camera();
     const bool corners = cam.sampling == PixelSampling::SpdCorners;
     const int sw = corners ? cam.width + 1 : cam.width;  // sample grid
     const int sh = corners ? cam.height + 1 : cam.height;
@@ -229,6 +229,8 @@ DeviceSet::DeviceSet(const std::vector<DeviceInfo>& devices, const Scene& scene,
         contexts_.push_back(std::make_unique<Context>(d));
         renderers_.push_back(std::make_unique<KernelRenderer>(*contexts_.back(), prepared_, settings_));
     }
+    // Every device has its copy: the host's is not needed to render (its figures are kept).
+    prepared_->device_scene.release_arrays();
 }
 
 std::vector<const KernelRenderer*> DeviceSet::devices() const {

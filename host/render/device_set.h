@@ -30,7 +30,7 @@ public:
     const RenderSettings& settings() const { return settings_; }
 
 private:
-    std::shared_ptr<const PreparedScene> prepared_;
+    std::shared_ptr<PreparedScene> prepared_;
     std::vector<std::unique_ptr<Context>> contexts_;
     std::vector<std::unique_ptr<KernelRenderer>> renderers_;
     RenderSettings settings_;

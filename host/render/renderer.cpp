@@ -18,12 +18,12 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 
 }  // namespace
 
-std::shared_ptr<const PreparedScene> prepare_scene(const Scene& scene) {
+std::shared_ptr<PreparedScene> prepare_scene(const Scene& scene) {
     auto p = std::make_shared<PreparedScene>();
-    p->scene = scene;
+    p->camera = scene.camera;
     const auto t = Clock::now();
-    p->features = analyse_features(p->scene);
-    p->device_scene = make_device_scene(p->scene);
+    p->features = analyse_features(scene);
+    p->device_scene = make_device_scene(scene);
     p->seconds = since(t);
     return p;
 }

@@ -82,14 +82,16 @@ struct KernelRenderStats {
 };
 
 // What every device's copy of a scene is made from, prepared once: the feature analysis and the
-// device layout with its BVH (host memory; each device uploads its own copy).
+// device layout with its BVH (host memory; each device uploads its own copy). Of the scene
+// itself only the camera is kept: the layout is all the devices need, and a copy of the
+// scene's arrays would double the host memory of a large scene.
 struct PreparedScene {
-    Scene scene;
+    Camera camera;
     SceneFeatures features;
-    DeviceScene device_scene;
+    DeviceScene device_scene;  // DeviceSet releases its arrays once every device has uploaded them
     double seconds = 0.0;  // analysis + layout + BVH
 };
-std::shared_ptr<const PreparedScene> prepare_scene(const Scene& scene);
+std::shared_ptr<PreparedScene> prepare_scene(const Scene& scene);
 
 class KernelRenderer {
 public:
@@ -100,7 +102,7 @@ public:
     Image render(KernelRenderStats* stats = nullptr);
 
     const Context& context() const { return ctx_; }
-    const Scene& scene() const { return prepared_->scene; }
+    const Camera& camera() const { return prepared_->camera; }
     const RenderSettings& settings() const { return settings_; }
     const SceneFeatures& features() const { return prepared_->features; }
     const DeviceScene& device_scene() const { return prepared_->device_scene; }
