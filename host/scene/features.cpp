@@ -80,13 +80,28 @@ struct SmallestFeatures {
     double other_than(std::size_t sphere) const { return std::min(shapes, radius[sphere == smallest_sphere ? 1 : 0]); }
 };
 
-// Whether the spheres need more than float holds: a sphere's float hit point is off by up to
-// about γ(12)·(|c| + r) per coordinate (kernels/geom/offset.h, sphere_point_error, with the
-// test's own rounding), which a radius of 1e6 under a unit scene makes 0.7 units.
-//
-// Or the sphere test's squares overflow float: |o − c|² and r² for any ray the scene can cast
-// (from the eye, a light, or another sphere), over FLT_MAX / 16 (a radius of 2.5e19 at 3e19:
-// Inf − Inf, the sphere missed everywhere). Double holds them.
+// How far a sphere's hit point may be off, as multiples of the scene's smallest feature: per
+// coordinate about γ(12)·(|c| + r) at the unit roundoff of its arithmetic (kernels/geom/offset.h,
+// sphere_point_error, with the test's own rounding), which a radius of 1e6 under a unit scene
+// makes 0.7 units in float.
+struct SphereNeed {
+    double magnitude;  // |c| + r
+    double feature;    // the smallest feature other than itself, at most its own radius
+    double ratio() const { return magnitude / feature; }
+    // Whether arithmetic at unit roundoff u places the surface within kPrecisionShare of the feature.
+    bool placed_at(double u) const { return !(gamma_u(12, u) * ratio() > kPrecisionShare); }
+};
+
+SphereNeed sphere_need(const Sphere& s, const SmallestFeatures& smallest, std::size_t i) {
+    return {max_abs3(s.centre) + s.radius, std::min(smallest.other_than(i), s.radius)};
+}
+
+constexpr double kFloatU = 0x1p-24, kDoubleU = 0x1p-53;
+
+// Whether the spheres need more than float holds (SphereNeed), or the sphere test's squares
+// overflow float: |o − c|² and r² for any ray the scene can cast (from the eye, a light, or
+// another sphere), over FLT_MAX / 16 (a radius of 2.5e19 at 3e19: Inf − Inf, the sphere missed
+// everywhere). Double holds them.
 void analyse_precision(const Scene& scene, SceneFeatures& f) {
     double extent = max_abs3(scene.camera.eye);
     for (const Light& l : scene.lights) extent = std::max(extent, max_abs3(l.position));
@@ -98,18 +113,15 @@ void analyse_precision(const Scene& scene, SceneFeatures& f) {
     double worst = -1;
     for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
         const Sphere& s = scene.spheres[i];
-        const double magnitude = max_abs3(s.centre) + s.radius;
-        const double reach = magnitude + extent;
+        const SphereNeed need = sphere_need(s, smallest, i);
+        const double reach = need.magnitude + extent;
         const bool overflows = 3 * reach * reach > square_limit;
-        // Alone in the scene, a sphere is its own smallest feature.
-        const double feature = std::min(smallest.other_than(i), s.radius);
-        const double need = magnitude / feature;  // float's error is γ(12)·need of the feature
-        const bool imprecise = gamma_u(12, 0x1p-24) * need > kPrecisionShare;
+        const bool imprecise = !need.placed_at(kFloatU);
         if (!overflows && !imprecise) continue;
         f.sphere_fp64 = true;
-        const bool beyond = gamma_u(12, 0x1p-53) * need > kPrecisionShare;
+        const bool beyond = !need.placed_at(kDoubleU);
         f.beyond_double = f.beyond_double || beyond;
-        const double score = beyond ? 2e300 : overflows ? 1e300 : need;  // need < 1e300 (float-range scenes)
+        const double score = beyond ? 2e300 : overflows ? 1e300 : need.ratio();  // need < 1e300 (float-range scenes)
         if (score <= worst) continue;
         worst = score;
         std::ostringstream o;
@@ -117,12 +129,22 @@ void analyse_precision(const Scene& scene, SceneFeatures& f) {
         o << scene.source << ": sphere " << i << " (centre (" << s.centre.x << ", " << s.centre.y << ", " << s.centre.z
           << "), radius " << s.radius << ": ";
         if (overflows && !beyond) o << "the sphere test's squares, up to " << 3 * reach * reach << ", overflow float)";
-        else o << "|c| + r is " << need << " times the scene's smallest feature, " << feature << ")";
+        else o << "|c| + r is " << need.ratio() << " times the scene's smallest feature, " << need.feature << ")";
         f.precision_object = o.str();
     }
 }
 
 }  // namespace
+
+std::optional<SphereBeyondDouble> sphere_beyond_double(const Scene& scene) {
+    const SmallestFeatures smallest(scene);
+    for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
+        const SphereNeed need = sphere_need(scene.spheres[i], smallest, i);
+        if (need.placed_at(kDoubleU)) continue;
+        return SphereBeyondDouble{i, need.magnitude, need.feature, need.ratio(), kPrecisionShare / gamma_u(12, kDoubleU)};
+    }
+    return std::nullopt;
+}
 
 SceneFeatures analyse_features(const Scene& scene) {
     SceneFeatures f;

@@ -5,6 +5,7 @@
 #include "scene.h"
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,7 +39,8 @@ struct SceneFeatures {
     // spheres in double (LUZ_SPHERE_FP64, on devices with cl_khr_fp64)
     bool sphere_fp64 = false;
     std::string precision_object;   // "<source>: sphere 3 (radius 1e+06, ...)": the worst sphere
-    bool beyond_double = false;     // not even double places it within that share
+    bool beyond_double = false;     // not even double places it within that share (validation
+                                    // refuses such a scene: sphere_beyond_double below)
 
     PixelSampling sampling = PixelSampling::Centre;
     int max_depth = 1;
@@ -59,5 +61,19 @@ SceneFeatures analyse_features(const Scene& scene);
 // longest edge) that a sphere's hit point may be off by before its kernels need double: 1e-3
 // keeps a shadow's edge within a pixel of a 1000-pixel view of that feature.
 inline constexpr double kPrecisionShare = 1e-3;
+
+// A sphere that not even double places within kPrecisionShare of the scene's smallest feature
+// (a ground of radius 1e20 under a unit scene: double rounds o − c by u·1e20 = 1e4 units). The
+// kernels and the reference would both render it wrong, so validation refuses the scene with
+// what this says (host/scene/validate.cpp).
+struct SphereBeyondDouble {
+    std::size_t index = 0;
+    double magnitude = 0;  // |c| + r
+    double feature = 0;    // the scene's smallest feature other than the sphere itself
+    double ratio = 0;      // magnitude / feature
+    double max_ratio = 0;  // the largest ratio double places within kPrecisionShare
+};
+// The first such sphere, or none.
+std::optional<SphereBeyondDouble> sphere_beyond_double(const Scene& scene);
 
 }  // namespace luz

@@ -143,6 +143,7 @@ void read_sphere(const JsonNode& o, JsonSceneBuilder& b) {
     s.centre = t.point(s.centre);
     s.radius *= t.length_factor();
     s.material = b.material_for(o);
+    s.where = o.where();
     b.scene.spheres.push_back(s);
 }
 

@@ -203,6 +203,7 @@ private:
                               (s.radius < 0.0 ? " (NFF's inside-only negative radii are not supported)" : ""));
         }
         s.material = object_material(kw);
+        s.where = source_ + ":" + std::to_string(kw.line);
         scene_.spheres.push_back(s);
     }
 

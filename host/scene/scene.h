@@ -178,6 +178,8 @@ struct Sphere {
     dvec3 centre{0.0};
     double radius = 1.0;  // > 0
     int material = 0;
+    std::string where{};  // where a loader read it ("scene.nff:12", "scene.json: /objects/3"), for
+                          // validation's messages; empty for spheres made in code
 };
 
 struct Plane {  // infinite

@@ -1,5 +1,6 @@
 // validate_scene: every rule that scene.h states, for scenes from any loader or built in code.
 // Errors throw; doubtful but renderable values become warnings (docs/scene-format.md lists both).
+#include "features.h"
 #include "geometry.h"
 #include "limits.h"
 #include "load.h"
@@ -49,6 +50,7 @@ public:
         for (std::size_t p = 0; p < s_.prototypes.size(); ++p)
             for (std::size_t i = 0; i < s_.prototypes[p].meshes.size(); ++i) prototype_mesh(p, i);
         for (std::size_t i = 0; i < s_.instances.size(); ++i) instance(i);
+        beyond_double();  // last: it reads every shape, checked above
         if (s_.spheres.empty() && s_.planes.empty() && s_.cones.empty() && s_.triangle_count() == 0 &&
             s_.instanced_triangle_count() == 0) {
             warn("the scene has no objects: every pixel is the background");
@@ -193,6 +195,24 @@ private:
         float_range(name + ": centre", s.centre);
         float_range(name + ": radius", s.radius);
         material_index(s.material, name);
+    }
+
+    // A sphere so large against the scene's smallest feature that not even double places its
+    // surface (scene/features.h): both engines would render it wrong, the kernels with a warning
+    // only. Refused, saying by how much and what would work.
+    void beyond_double() {
+        const std::optional<SphereBeyondDouble> b = sphere_beyond_double(s_);
+        if (!b) return;
+        const Sphere& sp = s_.spheres[b->index];
+        std::ostringstream o;
+        o.precision(3);
+        o << "sphere " << b->index << " (centre (" << sp.centre.x << ", " << sp.centre.y << ", " << sp.centre.z << "), radius "
+          << sp.radius << ") is beyond what double precision can place: |c| + r is " << b->ratio
+          << " times the scene's smallest feature (" << b->feature << "), and even double rounds its surface by about "
+          << b->magnitude * 12 * 0x1p-53 << " units; at most " << b->max_ratio << " times (|c| + r up to "
+          << b->max_ratio * b->feature << " here) renders right, or make the ground a plane";
+        if (sp.where.empty()) fail(o.str());
+        throw UserError(sp.where + ": " + o.str());
     }
 
     void plane(std::size_t i) {

@@ -57,23 +57,46 @@ TEST_P(VerifyCliBroken, FailsWithExitCode3) {
 INSTANTIATE_TEST_SUITE_P(Mutations, VerifyCliBroken, ::testing::ValuesIn(test::mutations()),
                          [](const ::testing::TestParamInfo<test::Mutation>& p) { return p.param.name; });
 
-// The floors no explanation excuses (host/verify/sample_floors.h). A ground sphere of radius
-// 1e20 under a unit scene (issue 13): the kernels lose the ground in two thirds of the pixels and
-// the fragility probe finds a decision within float rounding under nearly every one of them (the
-// float ground is nowhere near its double place), so the probe-backed verdict alone said PASS.
+// The floors no explanation excuses (host/verify/sample_floors.h). A unit scene on a ground
+// polygon 2e8 across (what a mesh user writes where a POV-Ray user writes a ground sphere, issue
+// 13): the kernels test triangles in float, whose edge functions cannot hold vertices at 1e8
+// around a ray from near the origin, and lose the ground in about half its pixels and the
+// shadow in all of them; the fragility probe finds a decision within float rounding under
+// nearly every pixel (the float ground is nowhere near its double place), so the probe-backed
+// verdict alone said PASS. (The same scene on a ground sphere of radius 1e20 was this test's
+// case before validation refused spheres beyond double: SpherePrecision.BeyondDoubleIsRefused.)
 TEST(VerifyCli, FloorsFailWhatTheProbeWouldExplainAway) {
-    const std::string file = (test::own_test_dir("cli", true) / "ground-sphere-1e20.json").string();
+    const std::string file = (test::own_test_dir("cli", true) / "ground-polygon-1e8.json").string();
     std::ofstream(file) << R"({
   "camera": {"eye": [0, 1.5, 5], "look_at": [0, 0.5, 0], "fov": 40, "width": 160, "height": 120},
   "background": 0.05, "ambient": 0.1,
   "materials": {"ground": {"ka": 0.6, "kd": 0.6, "ks": 0}, "clay": {"ka": [0.8, 0.5, 0.3], "kd": [0.8, 0.5, 0.3], "ks": 0}},
   "lights": [{"type": "point", "position": [-3, 5, 3], "intensity": 1.0}],
-  "objects": [{"type": "sphere", "centre": [0, -1e20, 0], "radius": 1e20, "material": "ground"},
+  "objects": [{"type": "polygon", "vertices": [[-1e8, 0, -1e8], [-1e8, 0, 1e8], [1e8, 0, 1e8], [1e8, 0, -1e8]], "material": "ground"},
               {"type": "sphere", "centre": [0, 0.7, 0], "radius": 0.7, "material": "clay"}]
 })";
     const LuzRun r = luz("verify " + quoted(file) + " --device cpu --quiet");
     EXPECT_EQ(r.code, 3) << r.out << r.err;
     EXPECT_NE(r.out.find("over a floor no fragile decision excuses"), std::string::npos) << r.out;
+    // What the old verdict went by: nothing over 1/255 that the probe does not explain.
+    EXPECT_NE(r.out.find("over 1/255 and not fragile: 0 "), std::string::npos) << r.out;
+}
+
+// A ground sphere of radius 1e20 under a unit scene is beyond what double places: refused
+// before anything renders, naming the file, the object and what would work (exit 1).
+TEST(VerifyCli, SphereBeyondDoubleIsRefused) {
+    const std::string file = (test::own_test_dir("cli", true) / "ground-sphere-1e20.json").string();
+    std::ofstream(file) << R"({
+  "camera": {"eye": [0, 1.5, 5], "look_at": [0, 0.5, 0], "fov": 40, "width": 160, "height": 120},
+  "lights": [{"type": "point", "position": [-3, 5, 3], "intensity": 1.0}],
+  "objects": [{"type": "sphere", "centre": [0, -1e20, 0], "radius": 1e20},
+              {"type": "sphere", "centre": [0, 0.7, 0], "radius": 0.7}]
+})";
+    const LuzRun r = luz("verify " + quoted(file) + " --device cpu --quiet");
+    EXPECT_EQ(r.code, 1) << r.out << r.err;
+    EXPECT_NE(r.err.find("ground-sphere-1e20.json: /objects/0: sphere 0 "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("beyond what double precision can place"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
 }
 
 TEST(VerifyCli, MissingSceneIsAUserError) {

@@ -11,6 +11,7 @@
 
 #include "render/build_options.h"
 #include "scene/features.h"
+#include "util/error.h"
 
 #include <cstdio>
 
@@ -109,8 +110,47 @@ TEST(SpherePrecision, OnlyDevicesWithFp64GetTheDoublePath) {
     EXPECT_TRUE(said) << ::testing::PrintToString(f.describe());
 }
 
-// Radius 1e20 under a unit scene: not even double places the ground (u·r = 1e4 units); the
-// analysis says so, naming the sphere (the device program turns it into a warning).
+// Radius 1e20 under a unit scene: not even double places the ground (u·r = 1e4 units), so both
+// engines would render it wrong. Validation refuses it, naming the file, where in it, the ratio
+// and what would work; the analysis itself still says it (for scenes made in code).
+std::string refusal(const std::string& text, bool nff) {
+    try {
+        nff ? parse_nff_scene(text, "ground.nff") : parse_json_scene(text, "ground.json", ".");
+    } catch (const UserError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(SpherePrecision, BeyondDoubleIsRefused) {
+    const std::string json = R"({
+  "camera": {"eye": [0, 1.5, 5], "look_at": [0, 0.5, 0], "fov": 40, "width": 16, "height": 12},
+  "lights": [{"type": "point", "position": [-3, 5, 3], "intensity": 1.0}],
+  "objects": [{"type": "sphere", "centre": [0, 0.7, 0], "radius": 0.7},
+              {"type": "sphere", "centre": [0, -1e20, 0], "radius": 1e20}]
+})";
+    const std::string e = refusal(json, false);
+    EXPECT_EQ(e.find("ground.json: /objects/1: sphere 1 (centre (0, -1e+20, 0), radius 1e+20) is beyond what double"), 0u) << e;
+    EXPECT_NE(e.find("is 2.86e+20 times the scene's smallest feature (0.7)"), std::string::npos) << e;
+    EXPECT_NE(e.find("at most 7.51e+11 times (|c| + r up to 5.25e+11 here)"), std::string::npos) << e;
+
+    // NFF names the line of the sphere's statement.
+    const std::string nff = "v\nfrom 0 1.5 5\nat 0 0.5 0\nup 0 1 0\nangle 40\nhither 1\nresolution 16 12\n"
+                            "l -3 5 3\nf 0.6 0.6 0.6 0.6 0 0 0 1\ns 0 0.7 0 0.7\ns 0 -1e20 0 1e20\n";
+    const std::string n = refusal(nff, true);
+    EXPECT_EQ(n.find("ground.nff:11: sphere 1 "), 0u) << n;
+
+    // Up to the ratio it names, the scene loads and gets spheres in double.
+    std::string placed = json;
+    const std::string ground = "[0, -1e20, 0], \"radius\": 1e20";
+    placed.replace(placed.find(ground), ground.size(), "[0, -2e11, 0], \"radius\": 2e11");
+    EXPECT_EQ(refusal(placed, false), "") << placed;
+    const SceneFeatures f = analyse_features(parse_json_scene(placed, "ground.json", "."));
+    EXPECT_TRUE(f.sphere_fp64);
+    EXPECT_FALSE(f.beyond_double) << f.precision_object;
+}
+
+// A scene made in code is not validated on the way to the analysis: the analysis says it.
 TEST(SpherePrecision, BeyondDoubleIsSaid) {
     Scene scene = load_hard("ground-sphere-1e4.json");
     scene.spheres[0].centre.y = -1e20;
@@ -119,6 +159,9 @@ TEST(SpherePrecision, BeyondDoubleIsSaid) {
     EXPECT_TRUE(f.sphere_fp64);
     EXPECT_TRUE(f.beyond_double);
     EXPECT_NE(f.precision_object.find("ground-sphere-1e4.json: sphere 0"), std::string::npos) << f.precision_object;
+    ASSERT_TRUE(sphere_beyond_double(scene).has_value());
+    EXPECT_EQ(sphere_beyond_double(scene)->index, 0u);
+    EXPECT_THROW(validate_scene(scene), UserError);
 }
 
 }  // namespace
