@@ -100,6 +100,17 @@ LUZ_INLINE bool light_direction(__global const LuzLight* l, int si, real3 p, LUZ
     const real3 d = lp - p;
     *dist = length3(d);
     if (!(*dist > 0.0f)) return false;  // a light on the surface lights nothing
+    if (isinf(*dist) && is_finite3(d)) {
+        // |d|² overflows float though d does not (a light 2e19 away: validation admits every
+        // float, docs/error-bounds.md): the length of d scaled by its largest coordinate, scaled
+        // back. Only such lights take this branch, so every other scene's numbers are unchanged.
+        const real m = max3(fabs(d));
+        const real3 unit = d * (1.0f / m);
+        const real l = length3(unit);
+        *dist = l * m;
+        *to_light = unit * (1.0f / l);
+        return true;
+    }
     *to_light = d * (1.0f / *dist);
     return true;
 }

@@ -4,11 +4,13 @@
 //     reference to 1e-12 of it;
 //   - rays with NaN or Inf components terminate: closest and any hit report nothing, shading a
 //     miss gives the (finite) background, the reference's trace() returns black and counts them;
-//   - a sphere whose squares overflow float: a finite film, and (a known failure) the image.
+//   - a sphere whose squares overflow float: a finite film, and the reference's image.
 #include "hard_support.h"
 
+#include "scene/features.h"
 #include "util/bounds.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -174,24 +176,31 @@ TEST(NonFiniteRays, OverflowingSceneGivesAFiniteFilm) {
     test::checked_reference(ref::Renderer<double>(s));
 }
 
-// What the picture should be: the sphere fills the frame (the reference, in double, sees it in
-// every pixel). The kernels see nothing: their sphere test overflows to Inf − Inf and misses, a
-// silently wrong image. Known failure until the test computes r² − |l|² as (r − |l|)(r + |l|) or
-// validation refuses such a sphere; when the kernels see it, this test fails: remove the mark.
-TEST(NonFiniteRays, OverflowingSphereIsSeen_KNOWN_FAILURE) {
+// The sphere fills the frame (the reference, in double, sees it in every pixel), and the kernels
+// render it as the reference does. Their squares overflow float (Inf − Inf), so the feature
+// analysis gives the scene spheres in double (scene/features.h, geom/sphere_fp64.h); and the
+// light, 2e19 away, is found by a length that does not square 2e19 in float (light_direction,
+// stages/shade.h: before, |d|² overflowed, the light was at an infinite distance and nothing
+// was lit: a known failure until then).
+TEST(NonFiniteRays, OverflowingSphereIsSeen) {
     const Scene s = overflowing_scene();
+    ASSERT_TRUE(analyse_features(s).sphere_fp64) << "the analysis must see the overflowing squares";
     KernelRenderer kr(test::test_device(), s, test::test_settings());
     const Image k = test::checked_render(kr), r = test::checked_reference(ref::Renderer<double>(s));
     std::size_t reference_lit = 0, kernel_lit = 0;
+    float worst = 0;
     for (std::size_t i = 0; i < k.rgb.size(); i += 3) {
         reference_lit += r.rgb[i] > 0;
         kernel_lit += k.rgb[i] > 0;
+        for (int c = 0; c < 3; ++c) worst = std::max(worst, std::fabs(k.rgb[i + c] - r.rgb[i + c]));
     }
     EXPECT_EQ(reference_lit, k.rgb.size() / 3) << "the reference sees the sphere everywhere";
-    EXPECT_EQ(kernel_lit, 0u) << "a known failure now passes: the kernels see the overflowing sphere in " << kernel_lit
-                              << " pixels; check them against the reference and remove the mark";
-    std::printf("KNOWN FAILURE: the kernels see the overflowing sphere in %zu of %zu pixels, the reference in %zu\n", kernel_lit,
-                k.rgb.size() / 3, reference_lit);
+    EXPECT_EQ(kernel_lit, reference_lit);
+    // A diffuse sphere under one light, no edge, no shadow and no fragile decision in the frame:
+    // the kernels' float shading is within 1/255 of the double reference, as everywhere else.
+    EXPECT_LE(worst, 1.0f / 255) << "the largest difference from the reference";
+    std::printf("the kernels see the overflowing sphere in %zu of %zu pixels, the reference in %zu; largest difference %g\n",
+                kernel_lit, k.rgb.size() / 3, reference_lit, double(worst));
 }
 
 }  // namespace
