@@ -211,8 +211,10 @@ std::string shares_json(const std::vector<DeviceTally>& shares) {
     return list.dump();
 }
 
-// LUZ_TEST_MPI_KILL="R:N": rank R dies by SIGKILL once it has sent N tiles: how the tests kill a
-// rank mid-render (nothing else reads it).
+// LUZ_TEST_MPI_KILL="R:N": rank R dies by SIGKILL once it has sent N tiles, or, when the other
+// ranks finished the frame before it sent that many (it was still loading its kernels), just
+// before it reports: how the tests kill a rank mid-job (nothing else reads it), whatever the
+// ranks' relative speed.
 int tiles_before_death(int rank) {
     const char* v = std::getenv("LUZ_TEST_MPI_KILL");
     int r = -1, n = -1;
@@ -275,6 +277,7 @@ void render_worker(const Session& session, const DeviceSet& set, const RenderSet
     }
     if (!any_left) session.fail("every device failed; the last: " + exception_message(outcomes.back().failure));
     const std::string text = shares_json(shares);
+    if (tiles_before_death(session.rank()) >= 0) std::raise(SIGKILL);  // the test's rank, still alive
     MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, 0, kFinished, MPI_COMM_WORLD);
 }
 

@@ -155,8 +155,10 @@ void write_file(const std::filesystem::path& p, const std::string& bytes) {
     out << bytes;
 }
 
-// Rank 2 dies (SIGKILL) after sending three tiles: the job ends with an error naming rank 2, in
-// seconds, and the file that was there is still there, byte for byte.
+// Rank 2 dies (SIGKILL) after sending three tiles (or before it reports, when ranks 0 and 1 render
+// the frame while it still loads its kernels: it failed so once on a loaded machine with a cold
+// kernel cache): the job ends with an error naming rank 2, in seconds, and the file that was
+// there is still there, byte for byte.
 TEST(MpiFailure, AKilledRankEndsTheJobAndLeavesTheOutputFile) {
     const std::filesystem::path dir = cli_dir();
     const std::string before = "not an image: what was here before the render";
