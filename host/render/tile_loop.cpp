@@ -68,7 +68,7 @@ TileLoopOutcome run_tile_loop(const KernelRenderer& device, const DeviceBuffer<f
         q = Queue(clCreateCommandQueue(ctx.context(), ctx.device(), 0, &err));
         check(err, "clCreateCommandQueue", "tile queue");
     }
-    // What the context's queue holds (the cleared film, uploads) comes before any tile.
+    // What the context's queue holds (the scene's uploads) comes before any tile.
     ctx.finish();
 
     cl_kernel k = device.kernel(KernelId::Render);
