@@ -1,5 +1,6 @@
 #include "render/device_set.h"
 
+#include "bvh/parallel_for.h"
 #include "cl/error.h"
 #include "cl/launch.h"
 #include "render/launch_args.h"
@@ -55,15 +56,9 @@ void read_region_into(const Context& ctx, const DeviceBuffer<float4>& film, int 
                     for (std::size_t i = 0; i < out_w; ++i) image.alpha[at + i] = in[i].w;
             }
         };
-        // Large bands are converted on every core: the device is idle by now, and one thread
-        // took 2.7 ms a Mpixel here.
-        const std::size_t threads = rows * out_w < (std::size_t{1} << 17)
-                                        ? 1
-                                        : std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 8);
-        std::vector<std::thread> helpers;
-        for (std::size_t t = 1; t < threads; ++t) helpers.emplace_back(convert, rows * t / threads, rows * (t + 1) / threads);
-        convert(0, rows / threads);
-        for (std::thread& t : helpers) t.join();
+        // Bands of 128k pixels or more are converted on every core: the device is idle by now,
+        // and one thread took 2.7 ms a Mpixel here.
+        parallel_for(rows, convert, 1, std::max<std::size_t>(1, (std::size_t{1} << 17) / std::max<std::size_t>(1, out_w)));
         LUZ_CL_CHECK(clEnqueueUnmapMemObject(ctx.queue(), film.get(), mapped, 0, nullptr, nullptr));
     }
     LUZ_CL_CHECK(clFinish(ctx.queue()));  // the unmaps done before the film is released
