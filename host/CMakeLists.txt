@@ -68,7 +68,6 @@ luz_embed(TARGET luz_bench_scenes SYMBOL luz_bench_scenes BASE ${PROJECT_SOURCE_
                 tests/scenes/models/CornellBox-Original.obj tests/scenes/models/CornellBox-Original.mtl)
 
 add_executable(luz
-  cli/api_image.cpp
   cli/background_build.cpp
   cli/bench_command.cpp
   cli/bench_scenes.cpp

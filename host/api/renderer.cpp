@@ -170,11 +170,13 @@ Renderer::~Renderer() = default;
 Renderer::Renderer(Renderer&&) noexcept = default;
 Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 
-Image Renderer::render(Stats* stats) const {
-    Image image = guarded([&] { return rgba(impl_->film(stats)); });
-    impl_->watch->rethrow();
-    return image;
+luz::Image render_film(const Renderer& renderer, Stats* stats) {
+    luz::Image film = guarded([&] { return renderer.impl().film(stats); });
+    renderer.impl().watch->rethrow();
+    return film;
 }
+
+Image Renderer::render(Stats* stats) const { return rgba(render_film(*this, stats)); }
 
 const Preparation& Renderer::preparation() const { return impl_->preparation; }
 

@@ -43,4 +43,10 @@ struct Renderer::Impl {
 // The engine's film as the API's RGBA image (alpha 1 where the film has none).
 Image rgba(const luz::Image& film);
 
+// What Renderer::render makes before it becomes RGBA: the engine's film, its errors as
+// api::Error and a callback's exception rethrown. `luz render` writes this film as it is: going
+// through RGBA and back cost two more copies of the image (58 MB of fresh pages at 1080p, more
+// than a tetra_s6 render's kernel time spends in its own page faults).
+luz::Image render_film(const Renderer& renderer, Stats* stats);
+
 }  // namespace luz::api

@@ -1,6 +1,7 @@
 #include "cl/buffer.h"
 
 #include "cl/error.h"
+#include "util/large_memory.h"
 
 #include <cstdio>
 #include <limits>
@@ -26,6 +27,14 @@ std::size_t buffer_bytes(const std::string& name, std::size_t count, std::size_t
         throw UserError("buffer \"" + name + "\" of " + std::to_string(count) + " elements of " +
                         std::to_string(element_size) + " bytes is larger than memory can address");
     return count * element_size;
+}
+
+DeviceBuffer<std::byte> create_written_buffer_bytes(const Context& ctx, std::string name, cl_mem_flags flags, std::size_t bytes) {
+    if (ctx.device_info().type != "cpu" || !is_large_allocation(bytes))
+        return DeviceBuffer<std::byte>(create_buffer_bytes(ctx, name, flags, bytes, nullptr), bytes, name);
+    std::shared_ptr<void> memory(allocate_large(bytes), [bytes](void* p) { free_large(p, bytes); });
+    Mem mem = create_buffer_bytes(ctx, name, flags | CL_MEM_USE_HOST_PTR, bytes, memory.get());
+    return DeviceBuffer<std::byte>(std::move(memory), std::move(mem), bytes, std::move(name));
 }
 
 void check_buffer_range(const std::string& name, std::size_t first, std::size_t count, std::size_t size) {

@@ -9,6 +9,8 @@
 #include "cl/context.h"
 #include "cl/handle.h"
 
+#include <cstddef>
+#include <memory>
 #include <span>
 #include <string>
 #include <type_traits>
@@ -24,13 +26,20 @@ public:
     DeviceBuffer() = default;
     DeviceBuffer(Mem mem, std::size_t count, std::string name)
         : mem_(std::move(mem)), count_(count), name_(std::move(name)) {}
+    // A buffer over host memory it keeps (CL_MEM_USE_HOST_PTR), freed after the cl_mem is
+    // released. The caller sees to it that no command still uses the buffer by then.
+    DeviceBuffer(std::shared_ptr<void> host_memory, Mem mem, std::size_t count, std::string name)
+        : host_memory_(std::move(host_memory)), mem_(std::move(mem)), count_(count), name_(std::move(name)) {}
 
     cl_mem get() const { return mem_.get(); }
     std::size_t size() const { return count_; }  // elements (0 is allowed: see create_buffer_bytes)
     std::size_t bytes() const { return count_ * sizeof(T); }
     const std::string& name() const { return name_; }
+    const std::shared_ptr<void>& host_memory() const { return host_memory_; }
+    Mem take() { return std::move(mem_); }
 
 private:
+    std::shared_ptr<void> host_memory_;  // before mem_: released after it
     Mem mem_;
     std::size_t count_ = 0;
     std::string name_;
@@ -56,6 +65,18 @@ template <typename T>
 DeviceBuffer<T> create_buffer(const Context& ctx, std::string name, cl_mem_flags flags, std::size_t count) {
     Mem mem = create_buffer_bytes(ctx, name, flags, buffer_bytes(name, count, sizeof(T)), nullptr);
     return DeviceBuffer<T>(std::move(mem), count, std::move(name));
+}
+
+// An uninitialised buffer of count elements that the device writes once from end to end (a
+// film): on a CPU device it lives in huge-page-advised host memory of its own
+// (util/large_memory.h; CL_MEM_USE_HOST_PTR, the device's memory being the host's), whose first
+// touch costs a page fault per 2 MiB instead of per 4 KiB; elsewhere create_buffer's. No command
+// may still use it when it goes.
+DeviceBuffer<std::byte> create_written_buffer_bytes(const Context& ctx, std::string name, cl_mem_flags flags, std::size_t bytes);
+template <typename T>
+DeviceBuffer<T> create_written_buffer(const Context& ctx, std::string name, cl_mem_flags flags, std::size_t count) {
+    DeviceBuffer<std::byte> b = create_written_buffer_bytes(ctx, name, flags, buffer_bytes(name, count, sizeof(T)));
+    return DeviceBuffer<T>(b.host_memory(), b.take(), count, std::move(name));
 }
 
 // A buffer holding a copy of data.

@@ -1,6 +1,5 @@
 // luz render [SCENE] [-o FILE] [--width W] [--height H] [--engine kernels|reference]
 //            [--device SPEC] [--spd] [--linear] [--stats] [--quiet] [--verbose] ...
-#include "cli/api_image.h"
 #include "cli/background_build.h"
 #include "cli/commands.h"
 #include "cli/crop.h"
@@ -207,7 +206,7 @@ Image render_scene(const RenderCommand& c, const api::Scene& scene, Outcome& out
         report_preparation(c, scene, renderer->preparation(), wait);
     }
     api::Stats& stats = out.stats;
-    Image image = distribute ? renderer->impl().film(&stats, distribute) : image_of(renderer->render(&stats), c.alpha);
+    Image image = distribute ? renderer->impl().film(&stats, distribute) : api::render_film(*renderer, &stats);
     for (const std::string& w : stats.warnings)
         if (!c.scene.quiet) std::cerr << "warning: " << w << '\n';
     int ranks = 1;

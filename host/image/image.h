@@ -2,6 +2,8 @@
 // EXR linear float) and compared with another (the metrics the cross-checks assert on).
 #pragma once
 
+#include "util/large_memory.h"
+
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -11,11 +13,12 @@ namespace luz {
 struct Image {
     int width = 0;
     int height = 0;
-    std::vector<float> rgb;  // width·height·3, row 0 at the top
+    // Large vectors (util/large_memory.h): a 1080p image is 25 MB a render fills once.
+    LargeVector<float> rgb;  // width·height·3, row 0 at the top
     // Coverage (luz render --alpha): width·height values, the fraction of each pixel's eye rays
     // that hit a surface (0: background only). Empty unless asked for; the writers add an alpha
     // channel when it is not.
-    std::vector<float> alpha;
+    LargeVector<float> alpha;
 
     Image() = default;
     Image(int w, int h) : width(w), height(h), rgb(static_cast<std::size_t>(w) * h * 3, 0.0f) {}

@@ -155,9 +155,10 @@ Image render_on_devices(const std::vector<const KernelRenderer*>& devices, const
     // replaces the finishing device's, and a cancelled render clears what it did not reach
     // (clear_unfinished_tiles). Clearing 16 MB a Mpixel cost a memset and the buffer's page
     // faults on one thread before the first tile (10 ms a Mpixel here); the tiles now fault the
-    // pages in on every core.
+    // pages in on every core, on a CPU device a huge page at a time (create_written_buffer).
     std::vector<DeviceBuffer<float4>> films;
-    for (const KernelRenderer* d : devices) films.push_back(create_buffer<float4>(d->context(), "film", CL_MEM_READ_WRITE, samples));
+    for (const KernelRenderer* d : devices)
+        films.push_back(create_written_buffer<float4>(d->context(), "film", CL_MEM_READ_WRITE, samples));
     std::future<Image> blank = std::async(std::launch::async, blank_image, std::cref(cam), std::cref(settings));
 
     TilePool pool(tiles.size(), settings.cancel);

@@ -68,6 +68,14 @@ TileLoopOutcome run_tile_loop(const KernelRenderer& device, const DeviceBuffer<f
         q = Queue(clCreateCommandQueue(ctx.context(), ctx.device(), 0, &err));
         check(err, "clCreateCommandQueue", "tile queue");
     }
+    // However the loop ends, nothing of it is still running when it returns: the film may be
+    // host memory that goes with it (create_written_buffer).
+    struct FinishOnExit {
+        const std::array<Queue, kQueues>& queues;
+        ~FinishOnExit() {
+            for (const Queue& q : queues) clFinish(q.get());
+        }
+    } finish_on_exit{queues};
     // What the context's queue holds (the scene's uploads) comes before any tile.
     ctx.finish();
 

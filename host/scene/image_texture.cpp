@@ -34,7 +34,7 @@ Texture load_image_texture(const std::string& path, const std::string& where) {
     t.path = path;
     t.width = image.width;
     t.height = image.height;
-    t.texels = std::move(image.rgb);
+    t.texels.assign(image.rgb.begin(), image.rgb.end());
     return t;
 }
 
