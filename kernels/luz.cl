@@ -56,6 +56,18 @@ LUZ_INLINE bool sampling_is(const LuzGlobals* g, int mode) {
     return LUZ_SAMPLING == LUZ_SAMPLING_ANY ? g->sampling == mode : LUZ_SAMPLING == mode;
 }
 
+// The film is written once here and read only by the host: a non-temporal store does not read
+// each cache line in before writing it (measured: 2.5–4 % of the kernel time of a 1400² tetra_s6
+// render, whose eye rays mostly miss). Compilers without the builtin store plainly.
+#if defined(__has_builtin)
+#if __has_builtin(__builtin_nontemporal_store)
+#define LUZ_FILM_STORE(at, v) __builtin_nontemporal_store((v), (at))
+#endif
+#endif
+#ifndef LUZ_FILM_STORE
+#define LUZ_FILM_STORE(at, v) (*(at) = (v))
+#endif
+
 #if !LUZ_PACKETS
 // One work-item per sample position of the tile [x0, x_end) × [y0, y_end): a pixel (Centre,
 // Stratified: its N×N samples averaged here) or a pixel corner (SpdCorners: the film then holds
@@ -85,7 +97,7 @@ __kernel void luz_render(LUZ_SCENE_ARGS LUZ_KERNEL_PARAMS(LUZ_RENDER_ARGS)) {
         }
     }
     if (stratified) colour *= inv * inv;
-    film[y * film_width + x] = (float4)(F3(colour), coverage(c.eye_hit, n));
+    LUZ_FILM_STORE(&film[y * film_width + x], (float4)(F3(colour), coverage(c.eye_hit, n)));
     store_counts(counts + counts_offset, (x_end - x0) * (y_end - y0), (y - y0) * (x_end - x0) + (x - x0), &c, bad);
 }
 
@@ -137,7 +149,7 @@ __kernel void luz_render(LUZ_SCENE_ARGS LUZ_KERNEL_PARAMS(LUZ_RENDER_ARGS)) {
         if (!(lanes & (1 << l))) continue;
         const int x = bx + (l & 3), y = by + (l >> 2);
         const real3 v = stratified ? colour[l] * (inv * inv) : colour[l];
-        film[y * film_width + x] = (float4)(F3(v), coverage(c[l].eye_hit, n));
+        LUZ_FILM_STORE(&film[y * film_width + x], (float4)(F3(v), coverage(c[l].eye_hit, n)));
         if (per_sample_counts) {
             store_counts(counts + counts_offset, tile_samples, (y - y0) * tile_width + (x - x0), &c[l], bad[l]);
         } else {

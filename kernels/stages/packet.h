@@ -91,6 +91,8 @@ typedef struct PacketRays {
     lanei kx, ky, kz;        // triangle4_ray_setup per lane
     lanef sx, sy, sz, tox, toy, toz;
     bool tri_ready;
+    bool k_same;             // every lane has lane 0's kx, ky, kz (kx0, ky0, kz0): coherent rays
+    int kx0, ky0, kz0;
 #endif
 } PacketRays;
 
@@ -177,8 +179,15 @@ LUZ_INLINE void packet_triangle_setup(PacketRays* p) {
     p->tox = packet_pick_lanes(kx, p->ox, p->oy, p->oz);
     p->toy = packet_pick_lanes(ky, p->ox, p->oy, p->oz);
     p->toz = packet_pick_lanes(kz, p->ox, p->oy, p->oz);
+    p->kx0 = kx.s0;
+    p->ky0 = ky.s0;
+    p->kz0 = kz.s0;
+    p->k_same = packet_bits((kx == (lanei)(p->kx0)) & (ky == (lanei)(p->ky0)) & (kz == (lanei)(p->kz0))) == 0xffff;
     p->tri_ready = true;
 }
+
+// Coordinate k of a vertex.
+LUZ_INLINE real pick_axis(int k, real3 v) { return k == 0 ? v.x : (k == 1 ? v.y : v.z); }
 
 // Coordinate k (per lane) of a vertex.
 LUZ_INLINE lanef packet_pick(lanei k, real x, real y, real z) {
@@ -189,15 +198,28 @@ LUZ_INLINE lanef packet_pick(lanei k, real x, real y, real z) {
 // (tmin, tmax] with t and the barycentrics of p1 and p2.
 LUZ_INLINE lanei packet_triangle(const PacketRays* r, real3 p0, real3 p1, real3 p2, lanef tmax, lanei active,
                                  lanef* t_out, lanef* b1_out, lanef* b2_out) {
-    const lanef az_ = packet_pick(r->kz, p0.x, p0.y, p0.z) - r->toz;
-    const lanef bz_ = packet_pick(r->kz, p1.x, p1.y, p1.z) - r->toz;
-    const lanef cz_ = packet_pick(r->kz, p2.x, p2.y, p2.z) - r->toz;
-    const lanef ax = (packet_pick(r->kx, p0.x, p0.y, p0.z) - r->tox) - az_ * r->sx;
-    const lanef ay = (packet_pick(r->ky, p0.x, p0.y, p0.z) - r->toy) - az_ * r->sy;
-    const lanef bx = (packet_pick(r->kx, p1.x, p1.y, p1.z) - r->tox) - bz_ * r->sx;
-    const lanef by = (packet_pick(r->ky, p1.x, p1.y, p1.z) - r->toy) - bz_ * r->sy;
-    const lanef cx = (packet_pick(r->kx, p2.x, p2.y, p2.z) - r->tox) - cz_ * r->sx;
-    const lanef cy = (packet_pick(r->ky, p2.x, p2.y, p2.z) - r->toy) - cz_ * r->sy;
+    // The vertices in each lane's axes (kx, ky, kz): chosen once for the packet when its lanes
+    // share them, as coherent rays do: the same values as the lane-by-lane choice, without its
+    // 36 blends a triangle on AVX2 (measured: 3 % of the kernel time of a 512² 3dbenchy render).
+    lanef p0x, p0y, p0z, p1x, p1y, p1z, p2x, p2y, p2z;
+    if (r->k_same) {
+        p0x = (lanef)(pick_axis(r->kx0, p0)), p0y = (lanef)(pick_axis(r->ky0, p0)), p0z = (lanef)(pick_axis(r->kz0, p0));
+        p1x = (lanef)(pick_axis(r->kx0, p1)), p1y = (lanef)(pick_axis(r->ky0, p1)), p1z = (lanef)(pick_axis(r->kz0, p1));
+        p2x = (lanef)(pick_axis(r->kx0, p2)), p2y = (lanef)(pick_axis(r->ky0, p2)), p2z = (lanef)(pick_axis(r->kz0, p2));
+    } else {
+        p0x = packet_pick(r->kx, p0.x, p0.y, p0.z), p0y = packet_pick(r->ky, p0.x, p0.y, p0.z), p0z = packet_pick(r->kz, p0.x, p0.y, p0.z);
+        p1x = packet_pick(r->kx, p1.x, p1.y, p1.z), p1y = packet_pick(r->ky, p1.x, p1.y, p1.z), p1z = packet_pick(r->kz, p1.x, p1.y, p1.z);
+        p2x = packet_pick(r->kx, p2.x, p2.y, p2.z), p2y = packet_pick(r->ky, p2.x, p2.y, p2.z), p2z = packet_pick(r->kz, p2.x, p2.y, p2.z);
+    }
+    const lanef az_ = p0z - r->toz;
+    const lanef bz_ = p1z - r->toz;
+    const lanef cz_ = p2z - r->toz;
+    const lanef ax = (p0x - r->tox) - az_ * r->sx;
+    const lanef ay = (p0y - r->toy) - az_ * r->sy;
+    const lanef bx = (p1x - r->tox) - bz_ * r->sx;
+    const lanef by = (p1y - r->toy) - bz_ * r->sy;
+    const lanef cx = (p2x - r->tox) - cz_ * r->sx;
+    const lanef cy = (p2y - r->toy) - cz_ * r->sy;
     lanef u = cx * by - cy * bx;
     lanef v = ax * cy - ay * cx;
     lanef w = bx * ay - by * ax;
