@@ -53,6 +53,10 @@ inline float3& operator-=(float3& a, float3 b) { return a = a - b; }
 inline float3& operator*=(float3& a, float3 b) { return a = a * b; }
 inline float3& operator*=(float3& a, float s) { return a = a * s; }
 
+// float2 arithmetic (texture coordinates)
+inline float2 operator+(float2 a, float2 b) { return {a.x + b.x, a.y + b.y}; }
+inline float2 operator*(float2 a, float s) { return {a.x * s, a.y * s}; }
+
 // float4 arithmetic
 inline float4 operator+(float4 a, float4 b) { return {a.x + b.x, a.y + b.y, a.z + b.z, a.w + b.w}; }
 inline float4 operator-(float4 a, float4 b) { return {a.x - b.x, a.y - b.y, a.z - b.z, a.w - b.w}; }
@@ -96,6 +100,9 @@ inline float3 fmin(float3 a, float3 b) { return make_float3(fmin(a.x, b.x), fmin
 inline float3 fmax(float3 a, float3 b) { return make_float3(fmax(a.x, b.x), fmax(a.y, b.y), fmax(a.z, b.z)); }
 inline float3 fabs(float3 a) { return make_float3(std::fabs(a.x), std::fabs(a.y), std::fabs(a.z)); }
 inline float3 mix(float3 a, float3 b, float t) { return a + (b - a) * t; }
+
+// Leading zero bits, 32 for 0 (OpenCL's clz; the traversal's lowest_bit).
+inline int clz(int x) { return x == 0 ? 32 : __builtin_clz(static_cast<unsigned>(x)); }
 
 inline int as_int(float f) {
     int i;

@@ -13,7 +13,7 @@ LUZ_INLINE Ray camera_ray(const LuzGlobals* g, real sx, real sy, int px, int py)
 #ifdef LUZ_DOUBLE
 #define LUZ_CAMERA(v) (R3(g->v.xyz) + R3(g->v##_lo.xyz))
 #else
-#define LUZ_CAMERA(v) (g->v.xyz)
+#define LUZ_CAMERA(v) f4_xyz(g->v)
 #endif
     r.o = LUZ_CAMERA(eye);
     r.d = safe_normalize3(LUZ_CAMERA(forward) + LUZ_CAMERA(right) * x + LUZ_CAMERA(up) * y);

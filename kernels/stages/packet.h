@@ -94,6 +94,22 @@ typedef struct PacketRays {
 #endif
 } PacketRays;
 
+// The shapes' per-lane set-up, on members that exist only in kernels with that shape.
+#if LUZ_HAS_SPHERES
+// A division of 16 lanes, for every packet of a mesh scene otherwise.
+LUZ_INLINE void packet_sphere_setup(PacketRays* p) {
+    p->dd = p->dx * p->dx + p->dy * p->dy + p->dz * p->dz;  // dot3's order
+    p->inv_dd = (lanef)(1.0f) / p->dd;
+}
+#else
+LUZ_INLINE void packet_sphere_setup(PacketRays* p) { (void)p; }
+#endif
+#if LUZ_HAS_TRIANGLES
+LUZ_INLINE void packet_triangle_clear(PacketRays* p) { p->tri_ready = false; }
+#else
+LUZ_INLINE void packet_triangle_clear(PacketRays* p) { (void)p; }
+#endif
+
 LUZ_INLINE PacketRays packet_setup(const Ray* rays, int lanes) {
     // Every lane's record is read without a branch (an idle lane's may be stale: it is replaced
     // below), then the idle lanes take a copy of the lowest active lane: finite, and their
@@ -134,14 +150,9 @@ LUZ_INLINE PacketRays packet_setup(const Ray* rays, int lanes) {
         const bool same = (nx == 0 || nx == 0xffff) && (ny == 0 || ny == 0xffff) && (nz == 0 || nz == 0xffff);
         p.sign = (nx ? 1 : 0) | (ny ? 2 : 0) | (nz ? 4 : 0) | (same ? 8 : 0);
     }
-#if LUZ_HAS_SPHERES  // a division of 16 lanes, for every packet of a mesh scene otherwise
-    p.dd = p.dx * p.dx + p.dy * p.dy + p.dz * p.dz;  // dot3's order
-    p.inv_dd = (lanef)(1.0f) / p.dd;
-#endif
+    packet_sphere_setup(&p);
     p.lanes = lanes;
-#if LUZ_HAS_TRIANGLES
-    p.tri_ready = false;
-#endif
+    packet_triangle_clear(&p);
     return p;
 }
 

@@ -123,14 +123,14 @@ LUZ_INLINE void illuminate_packet(const SceneData* s, const Surface* sf, const R
     real3 front[LUZ_LANES], back[LUZ_LANES], tex[LUZ_LANES];
     for (int l = 0; l < LUZ_LANES; ++l) {
         if (!(lanes & (1 << l))) continue;
-        __global const LuzMaterial* m = &s->materials[sf[l].material];
+        LUZ_GLOBAL const LuzMaterial* m = &s->materials[sf[l].material];
         tex[l] = texture_colour(s, m, sf[l].uv);
         out[l] = R3(m->ka.xyz) * tex[l] * R3(s->g.ambient.xyz);
         front[l] = surface_offset(sf[l].p, sf[l].ng, sf[l].err);
         back[l] = surface_offset(sf[l].p, -sf[l].ng, sf[l].err);
     }
     for (int li = 0; li < LUZ_LIGHTS(s); ++li) {
-        __global const LuzLight* light = scene_light(s, li);
+        LUZ_GLOBAL const LuzLight* light = scene_light(s, li);
         for (int si = 0; si < light->samples; ++si) {
             Ray shadow[LUZ_LANES];
             real3 to_light[LUZ_LANES];
@@ -154,7 +154,7 @@ LUZ_INLINE void illuminate_packet(const SceneData* s, const Surface* sf, const R
             const int lit = wanted & ~occluded_lanes(s, shadow, wanted);
             for (int l = 0; l < LUZ_LANES; ++l) {
                 if (!(lit & (1 << l))) continue;
-                __global const LuzMaterial* m = &s->materials[sf[l].material];
+                LUZ_GLOBAL const LuzMaterial* m = &s->materials[sf[l].material];
                 out[l] += light_contribution(m, light, tex[l], sf[l].ns, to_light[l], -r[l].d, ndotl[l], dist[l],
                                              make_real3_s(1.0f));
             }
@@ -172,16 +172,14 @@ LUZ_INLINE void shade_local_lanes(const SceneData* s, const Surface* sf, const R
         if (lanes & (1 << l)) out[l] = shade_local(s, &sf[l], &r[l], &counts[l].shadow);
 #else
     int together = lanes;
-#if LUZ_HAS_GOURAUD
-    for (int l = 0; l < LUZ_LANES; ++l) {
+    for (int l = 0; LUZ_HAS_GOURAUD && l < LUZ_LANES; ++l) {
         if (!(lanes & (1 << l))) continue;
-        __global const LuzMaterial* m = &s->materials[sf[l].material];
+        LUZ_GLOBAL const LuzMaterial* m = &s->materials[sf[l].material];
         if (sf[l].kind == LUZ_KIND_TRIANGLE && m->shading == LUZ_SHADE_GOURAUD) {
             out[l] = shade_local(s, &sf[l], &r[l], &counts[l].shadow);
             together &= ~(1 << l);
         }
     }
-#endif
     if (together != 0) illuminate_packet(s, sf, r, together, out, counts);
 #endif
 }
@@ -201,16 +199,16 @@ LUZ_INLINE void trace_eye_packet(const SceneData* s, const Ray* eyes, int lanes,
         stack[l][0].depth = 1;
         sp[l] = 1;
     }
-#if LUZ_PRIMARY_ONLY
-    Hit eye_hits[LUZ_LANES];
-    closest_hits(s, eyes, lanes, eye_hits);
-    for (int l = 0; l < LUZ_LANES; ++l) {
-        if (!(lanes & (1 << l))) continue;
-        if (eye_hits[l].prim != LUZ_NO_HIT) ++counts[l].eye_hit;
-        colour[l] = primary_colour(s, &eye_hits[l]);
+    if (LUZ_PRIMARY_ONLY) {
+        Hit eye_hits[LUZ_LANES];
+        closest_hits(s, eyes, lanes, eye_hits);
+        for (int l = 0; l < LUZ_LANES; ++l) {
+            if (!(lanes & (1 << l))) continue;
+            if (eye_hits[l].prim != LUZ_NO_HIT) ++counts[l].eye_hit;
+            colour[l] = primary_colour(s, &eye_hits[l]);
+        }
+        return;
     }
-    return;
-#endif
     int live = lanes;
     while (live != 0) {
         Ray r[LUZ_LANES];
@@ -242,7 +240,7 @@ LUZ_INLINE void trace_eye_packet(const SceneData* s, const Ray* eyes, int lanes,
         live = 0;
         for (int l = 0; l < LUZ_LANES; ++l) {
             if (hit & (1 << l)) {
-                __global const LuzMaterial* m = &s->materials[sf[l].material];
+                LUZ_GLOBAL const LuzMaterial* m = &s->materials[sf[l].material];
                 colour[l] += weight[l] * R3(m->w_local.xyz) * local_colour[l];
                 spawn_children(s, &r[l], &sf[l], m, weight[l], depth[l], stack[l], &sp[l], &counts[l]);
             }

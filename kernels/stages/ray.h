@@ -20,6 +20,16 @@ typedef struct Hit {
 #endif
 } Hit;
 
+// The instance of a hit, read and written through these so that code which sets it needs no
+// `#if` of its own: without instances there is no member and every hit is world geometry.
+#if defined(LUZ_HAS_INSTANCES) && LUZ_HAS_INSTANCES
+LUZ_INLINE int hit_instance(const Hit* h) { return h->instance; }
+LUZ_INLINE void set_hit_instance(Hit* h, int instance) { h->instance = instance; }
+#else
+LUZ_INLINE int hit_instance(const Hit* h) { return (void)h, -1; }
+LUZ_INLINE void set_hit_instance(Hit* h, int instance) { (void)h, (void)instance; }
+#endif
+
 LUZ_INLINE bool ray_is_finite(const Ray* r) {
     return is_finite3(r->o) & is_finite3(r->d) & (dot3(r->d, r->d) > 0.0f);  // no branches (geom/vec.h)
 }

@@ -40,63 +40,54 @@ LUZ_INLINE real3 shadow_transmission(const SceneData* s, real3 origin, real3 dir
     // LuzMaterial::shadow_trans; a dropped surface is none).
     const bool mask_active = LUZ_HAS_MASK;
     Hit h;
-#if LUZ_HAS_TRANSPARENT_SHADOWS
-    // Transparent occluders: walk the segment from occluder to occluder, multiplying what each
-    // surface lets through; each segment is one shadow ray.
-    real3 through = make_real3_s(1.0f);
-    for (int hop = 0; hop < LUZ_SHADOW_MAX_HOPS; ++hop) {
-        ++*shadow_rays;
-        if (!intersect_closest(s, &r, mask_active, &h)) return through;
-        const Surface sf = surface_at(s, &r, &h);
-        through *= R3(s->materials[sf.material].shadow_trans.xyz);
-        if (!(max3(through) > 0.0f)) return make_real3_s(0.0f);
-        // Continue behind the surface: past it along the ray, offset to its far side.
-        const real3 next = spawn_origin(sf.p, sf.ng, sf.err, r.d);
-        const real advanced = dot3(next - r.o, r.d);
-        r.o = next;
-        r.tmax -= advanced;
-        if (!(r.tmax > 0.0f)) return through;
+    if (LUZ_HAS_TRANSPARENT_SHADOWS) {
+        // Transparent occluders: walk the segment from occluder to occluder, multiplying what each
+        // surface lets through; each segment is one shadow ray.
+        real3 through = make_real3_s(1.0f);
+        for (int hop = 0; hop < LUZ_SHADOW_MAX_HOPS; ++hop) {
+            ++*shadow_rays;
+            if (!intersect_closest(s, &r, mask_active, &h)) return through;
+            const Surface sf = surface_at(s, &r, &h);
+            through *= R3(f4_xyz(s->materials[sf.material].shadow_trans));
+            if (!(max3(through) > 0.0f)) return make_real3_s(0.0f);
+            // Continue behind the surface: past it along the ray, offset to its far side.
+            const real3 next = spawn_origin(sf.p, sf.ng, sf.err, r.d);
+            const real advanced = dot3(next - r.o, r.d);
+            r.o = next;
+            r.tmax -= advanced;
+            if (!(r.tmax > 0.0f)) return through;
+        }
+        return through;
     }
-    return through;
-#else
     ++*shadow_rays;
     return intersect_any(s, &r, mask_active, &h) ? make_real3_s(0.0f) : make_real3_s(1.0f);
-#endif
 }
 
 // Light li (illuminate and, per packet, stages/packet_trace.h take their lights from here).
-LUZ_INLINE __global const LuzLight* scene_light(const SceneData* s, int li) { return &s->lights[li]; }
+LUZ_INLINE LUZ_GLOBAL const LuzLight* scene_light(const SceneData* s, int li) { return &s->lights[li]; }
 
 // The position of sample i of an area light (scene.h: the Hammersley set).
-LUZ_INLINE real3 light_sample_point(__global const LuzLight* l, int i) {
+LUZ_INLINE real3 light_sample_point(LUZ_GLOBAL const LuzLight* l, int i) {
     const real2 st = hammersley(i, l->samples);
-#if LUZ_HAS_RECTANGLE_LIGHTS
-    if (l->kind == LUZ_LIGHT_RECTANGLE) return R3(l->position.xyz) + R3(l->edge_u.xyz) * st.x + R3(l->edge_v.xyz) * st.y;
-#endif
+    if (LUZ_HAS_RECTANGLE_LIGHTS && l->kind == LUZ_LIGHT_RECTANGLE)
+        return R3(f4_xyz(l->position)) + R3(f4_xyz(l->edge_u)) * st.x + R3(f4_xyz(l->edge_v)) * st.y;
     const real z = 1.0f - 2.0f * st.x;
     const real rr = sqrt(fmax((real)0, 1 - z * z));
     const real phi = 2.0f * LUZ_PI * st.y;
-    return R3(l->position.xyz) + make_real3(rr * cos(phi), rr * sin(phi), z) * l->position.w;
+    return R3(f4_xyz(l->position)) + make_real3(rr * cos(phi), rr * sin(phi), z) * l->position.w;
 }
 
 // The unit direction from p to sample si of light l and its distance (INFINITY for a
 // directional light); false when the light lies on p and lights nothing. Shared by illuminate
 // and the packet shading (stages/packet_trace.h), which must give each lane the same bits.
-LUZ_INLINE bool light_direction(__global const LuzLight* l, int si, real3 p, LUZ_PRIVATE real3* to_light,
+LUZ_INLINE bool light_direction(LUZ_GLOBAL const LuzLight* l, int si, real3 p, LUZ_PRIVATE real3* to_light,
                                 LUZ_PRIVATE real* dist) {
-#if LUZ_HAS_DIRECTIONAL_LIGHTS
-    if (l->kind == LUZ_LIGHT_DIRECTIONAL) {
-        *to_light = R3(l->edge_u.xyz);
+    if (LUZ_HAS_DIRECTIONAL_LIGHTS && l->kind == LUZ_LIGHT_DIRECTIONAL) {
+        *to_light = R3(f4_xyz(l->edge_u));
         *dist = INFINITY;
         return true;
     }
-#endif
-#if LUZ_HAS_AREA_LIGHTS
-    const real3 lp = l->kind == LUZ_LIGHT_POINT ? R3(l->position.xyz) : light_sample_point(l, si);
-#else
-    (void)si;
-    const real3 lp = R3(l->position.xyz);
-#endif
+    const real3 lp = LUZ_HAS_AREA_LIGHTS && l->kind != LUZ_LIGHT_POINT ? light_sample_point(l, si) : R3(f4_xyz(l->position));
     const real3 d = lp - p;
     *dist = length3(d);
     if (!(*dist > 0.0f)) return false;  // a light on the surface lights nothing
@@ -117,34 +108,26 @@ LUZ_INLINE bool light_direction(__global const LuzLight* l, int si, real3 p, LUZ
 
 // What light l adds through `through` (the shadow ray's transmission): diffuse and specular
 // terms, distance attenuation, the light's intensity. Shared like light_direction.
-LUZ_INLINE real3 light_contribution(__global const LuzMaterial* m, __global const LuzLight* l, real3 tex, real3 n,
+LUZ_INLINE real3 light_contribution(LUZ_GLOBAL const LuzMaterial* m, LUZ_GLOBAL const LuzLight* l, real3 tex, real3 n,
                                     real3 to_light, real3 v, real ndotl, real dist, real3 through) {
-    real3 term = R3(m->kd.xyz) * tex * ndotl;
-#if LUZ_HAS_PHONG || LUZ_HAS_BLINN
-    term += R3(m->ks.xyz) * specular_term(m->specular, m->ka.w, n, to_light, v);
-#else
-    (void)n; (void)to_light; (void)v;
-#endif
+    real3 term = R3(f4_xyz(m->kd)) * tex * ndotl;
+    if (LUZ_HAS_PHONG || LUZ_HAS_BLINN) term += R3(f4_xyz(m->ks)) * specular_term(m->specular, m->ka.w, n, to_light, v);
     real f = 1.0f;
-#if LUZ_HAS_ATTENUATION
-    if (l->kind != LUZ_LIGHT_DIRECTIONAL) f = attenuation_factor(R4(l->attenuation), dist);
-#else
-    (void)dist;
-#endif
-    return R3(l->intensity.xyz) * through * term * f;
+    if (LUZ_HAS_ATTENUATION && l->kind != LUZ_LIGHT_DIRECTIONAL) f = attenuation_factor(R4(l->attenuation), dist);
+    return R3(f4_xyz(l->intensity)) * through * term * f;
 }
 
 // The seed's lighting model at point p with unit normal n (facing the viewer), unit view
 // direction v, geometric normal ng (facing the viewer) and the point's error bound err (both for
 // the shadow rays' offset, geom/offset.h) and the texture colour.
-LUZ_INLINE real3 illuminate(const SceneData* s, __global const LuzMaterial* m, real3 p, real3 n, real3 ng, real3 err,
+LUZ_INLINE real3 illuminate(const SceneData* s, LUZ_GLOBAL const LuzMaterial* m, real3 p, real3 n, real3 ng, real3 err,
                              real3 v, real3 tex, int px, int py, uint* shadow_rays) {
-    real3 colour = R3(m->ka.xyz) * tex * R3(s->g.ambient.xyz);
+    real3 colour = R3(f4_xyz(m->ka)) * tex * R3(f4_xyz(s->g.ambient));
     // Shadow rays start on the side of ng their light is on (with interpolated normals a lit
     // point can have its light behind the geometric surface).
     const real3 front = surface_offset(p, ng, err), back = surface_offset(p, -ng, err);
     for (int li = 0; li < LUZ_LIGHTS(s); ++li) {
-        __global const LuzLight* l = scene_light(s, li);
+        LUZ_GLOBAL const LuzLight* l = scene_light(s, li);
         for (int si = 0; si < l->samples; ++si) {
             real3 to_light;
             real dist;
@@ -160,21 +143,16 @@ LUZ_INLINE real3 illuminate(const SceneData* s, __global const LuzMaterial* m, r
     return colour;
 }
 
-LUZ_INLINE real3 texture_colour(const SceneData* s, __global const LuzMaterial* m, real2 uv) {
-#if LUZ_HAS_TEXTURES
-    if (m->texture >= 0) return texture_lookup(&s->textures[m->texture], s->texels, uv.x, uv.y);
-#else
-    (void)s; (void)m; (void)uv;
-#endif
+LUZ_INLINE real3 texture_colour(const SceneData* s, LUZ_GLOBAL const LuzMaterial* m, real2 uv) {
+    if (LUZ_HAS_TEXTURES && m->texture >= 0) return texture_lookup(&s->textures[m->texture], s->texels, uv.x, uv.y);
     return make_real3_s(1.0f);
 }
 
 // Local shading of a hit seen from `eye` (the ray's origin).
 LUZ_INLINE real3 shade_local(const SceneData* s, const Surface* sf, const Ray* r, uint* shadow_rays) {
-    __global const LuzMaterial* m = &s->materials[sf->material];
-#if LUZ_HAS_GOURAUD
-    if (sf->kind == LUZ_KIND_TRIANGLE && m->shading == LUZ_SHADE_GOURAUD) {
-        __global const LuzTriangleShading* sh = &s->triangle_shading[sf->index];
+    LUZ_GLOBAL const LuzMaterial* m = &s->materials[sf->material];
+    if (LUZ_HAS_GOURAUD && sf->kind == LUZ_KIND_TRIANGLE && m->shading == LUZ_SHADE_GOURAUD) {
+        LUZ_GLOBAL const LuzTriangleShading* sh = &s->triangle_shading[sf->index];
         if (sh->normal[0] >= 0) {
             real3 p[3];
             triangle_at(s, sf->index, &p[0], &p[1], &p[2]);
@@ -183,7 +161,7 @@ LUZ_INLINE real3 shade_local(const SceneData* s, const Surface* sf, const Ray* r
             const real side = sf->entering ? 1.0f : -1.0f;
             real3 colour = make_real3_s(0.0f);
             for (int k = 0; k < 3; ++k) {
-                const real3 nk = R3(s->normals[sh->normal[k]].xyz) * side;
+                const real3 nk = R3(f4_xyz(s->normals[sh->normal[k]])) * side;
                 const real3 vk = safe_normalize3(r->o - p[k]);
                 const real2 uvk = sh->uv[0] >= 0 ? R2(s->uvs[sh->uv[k]]) : corner_uv[k];
                 colour += b[k] * illuminate(s, m, p[k], nk, sf->ng, sf->err, vk, texture_colour(s, m, uvk), r->px, r->py, shadow_rays);
@@ -191,6 +169,5 @@ LUZ_INLINE real3 shade_local(const SceneData* s, const Surface* sf, const Ray* r
             return colour;
         }
     }
-#endif
     return illuminate(s, m, sf->p, sf->ns, sf->ng, sf->err, -r->d, texture_colour(s, m, sf->uv), r->px, r->py, shadow_rays);
 }

@@ -19,36 +19,28 @@ typedef struct RayCounters {
 
 LUZ_INLINE bool worth_tracing(const SceneData* s, real3 weight) {
     const real w = max3(weight);
-#if LUZ_HAS_CUTOFF
-    return w > 0.0f && w >= s->g.cutoff;
-#else
-    (void)s;
+    if (LUZ_HAS_CUTOFF && !(w >= s->g.cutoff)) return false;
     return w > 0.0f;
-#endif
 }
 
 // Pushes the mirror and transmitted children of a shaded hit (ray r, surface sf, material m,
 // the ray's weight and depth) while the depth limit allows and their weight is worth it.
-LUZ_INLINE void spawn_children(const SceneData* s, const Ray* r, const Surface* sf, __global const LuzMaterial* m,
+LUZ_INLINE void spawn_children(const SceneData* s, const Ray* r, const Surface* sf, LUZ_GLOBAL const LuzMaterial* m,
                                real3 weight, int depth, StackRay* stack, int* sp_io, RayCounters* counts) {
-#if LUZ_HAS_SECONDARY_RAYS
-    if (depth >= s->g.max_depth) return;
+    if (!LUZ_HAS_SECONDARY_RAYS || depth >= s->g.max_depth) return;
     int sp = *sp_io;
-    real3 mirror_weight = R3(m->w_mirror.xyz);
-#if LUZ_HAS_REFRACTION || LUZ_HAS_STRAIGHT_TRANSMISSION
-    if (m->transmission != LUZ_TRANS_NONE) {
+    real3 mirror_weight = R3(f4_xyz(m->w_mirror));
+    if ((LUZ_HAS_REFRACTION || LUZ_HAS_STRAIGHT_TRANSMISSION) && m->transmission != LUZ_TRANS_NONE) {
         real3 dir = r->d;
         bool transmitted = true;
-#if LUZ_HAS_REFRACTION
-        if (m->transmission == LUZ_TRANS_REFRACT) {
+        if (LUZ_HAS_REFRACTION && m->transmission == LUZ_TRANS_REFRACT) {
             // ks.w holds ior/ior_outside; η = ηi/ηr.
             const real eta = sf->entering ? 1.0f / m->ks.w : m->ks.w;
             transmitted = refract_direction(r->d, sf->ns, eta, &dir);
             dir = safe_normalize3(dir);  // unit again (rounding), as V = −D assumes
-            if (!transmitted) mirror_weight += R3(m->w_trans.xyz);  // total internal reflection
+            if (!transmitted) mirror_weight += R3(f4_xyz(m->w_trans));  // total internal reflection
         }
-#endif
-        const real3 w = weight * R3(m->w_trans.xyz);
+        const real3 w = weight * R3(f4_xyz(m->w_trans));
         if (transmitted && worth_tracing(s, w) && sp < LUZ_RAY_STACK) {
             stack[sp].o = spawn_origin(sf->p, sf->ng, sf->err, dir);
             stack[sp].d = dir;
@@ -58,9 +50,7 @@ LUZ_INLINE void spawn_children(const SceneData* s, const Ray* r, const Surface* 
             ++counts->refracted;
         }
     }
-#endif
-#if LUZ_HAS_REFLECTION
-    {
+    if (LUZ_HAS_REFLECTION) {
         const real3 w = weight * mirror_weight;
         if (worth_tracing(s, w) && sp < LUZ_RAY_STACK) {  // the host sizes the stack: never false
             const real3 dir = safe_normalize3(reflect_direction(r->d, sf->ns));
@@ -72,13 +62,7 @@ LUZ_INLINE void spawn_children(const SceneData* s, const Ray* r, const Surface* 
             ++counts->reflected;
         }
     }
-#else
-    (void)mirror_weight;
-#endif
     *sp_io = sp;
-#else
-    (void)s; (void)r; (void)sf; (void)m; (void)weight; (void)depth; (void)stack; (void)sp_io; (void)counts;
-#endif
 }
 
 // The ray on top of a stack, for the pixel of `eye`.
@@ -96,17 +80,17 @@ LUZ_INLINE Ray stack_ray(const StackRay* e, const Ray* eye) {
 // KernelConfig::primary_only (luz render --primary-only, a benchmark of the eye rays alone):
 // a hit shows its material's diffuse colour, a miss the background.
 LUZ_INLINE real3 primary_colour(const SceneData* s, const Hit* h) {
-    if (h->prim == LUZ_NO_HIT) return R3(s->g.background.xyz);
-    return R3(s->materials[primitive_material(s, h->prim & 3, h->prim >> 2)].kd.xyz);
+    if (h->prim == LUZ_NO_HIT) return R3(f4_xyz(s->g.background));
+    return R3(f4_xyz(s->materials[primitive_material(s, h->prim & 3, h->prim >> 2)].kd));
 }
 
 LUZ_INLINE real3 trace_eye_ray(const SceneData* s, const Ray* eye, RayCounters* counts) {
     ++counts->eye;
-#if LUZ_PRIMARY_ONLY
-    Hit eye_hit;
-    if (intersect_closest(s, eye, LUZ_HAS_MASK, &eye_hit)) ++counts->eye_hit;
-    return primary_colour(s, &eye_hit);
-#endif
+    if (LUZ_PRIMARY_ONLY) {
+        Hit eye_hit;
+        if (intersect_closest(s, eye, LUZ_HAS_MASK, &eye_hit)) ++counts->eye_hit;
+        return primary_colour(s, &eye_hit);
+    }
     StackRay stack[LUZ_RAY_STACK];
     int sp = 0;
     stack[sp].o = eye->o;
@@ -123,13 +107,13 @@ LUZ_INLINE real3 trace_eye_ray(const SceneData* s, const Ray* eye, RayCounters* 
 
         Hit h;
         if (!intersect_closest(s, &r, LUZ_HAS_MASK, &h)) {
-            colour += weight * R3(s->g.background.xyz);
+            colour += weight * R3(f4_xyz(s->g.background));
             continue;
         }
         if (depth == 1) ++counts->eye_hit;
         const Surface sf = surface_at(s, &r, &h);
-        __global const LuzMaterial* m = &s->materials[sf.material];
-        colour += weight * R3(m->w_local.xyz) * shade_local(s, &sf, &r, &counts->shadow);
+        LUZ_GLOBAL const LuzMaterial* m = &s->materials[sf.material];
+        colour += weight * R3(f4_xyz(m->w_local)) * shade_local(s, &sf, &r, &counts->shadow);
         spawn_children(s, &r, &sf, m, weight, depth, stack, &sp, counts);
     }
     return colour;

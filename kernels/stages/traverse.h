@@ -30,6 +30,25 @@ typedef struct TraversalRay {
 #endif
 } TraversalRay;
 
+// The triangle test's per-ray set-up, made at the ray's first triangle leaf (the members exist
+// only in kernels with triangles: without, nothing calls the second function).
+#if LUZ_HAS_TRIANGLES
+LUZ_INLINE void triangle_setup_clear(TraversalRay* t) { t->tri_ready = false; }
+LUZ_INLINE const TriangleRay4* triangle_setup_once(TraversalRay* t, const Ray* r) {
+    if (!t->tri_ready) {
+        t->tri = triangle4_ray_setup(r->o, r->d);
+        t->tri_ready = true;
+    }
+    return &t->tri;
+}
+#else
+LUZ_INLINE void triangle_setup_clear(TraversalRay* t) { (void)t; }
+LUZ_INLINE const TriangleRay4* triangle_setup_once(TraversalRay* t, const Ray* r) {
+    (void)t, (void)r;
+    return 0;
+}
+#endif
+
 LUZ_INLINE real safe_inverse(real d) {
     // A direction component of 0 would give inf and then 0·inf = NaN in the slab test.
     const real tiny = 1e-30f;
@@ -39,12 +58,12 @@ LUZ_INLINE real safe_inverse(real d) {
 LUZ_INLINE TraversalRay traversal_setup(const Ray* r) {
     TraversalRay t;
     const real ix = safe_inverse(r->d.x), iy = safe_inverse(r->d.y), iz = safe_inverse(r->d.z);
-    t.ox = (real4)(r->o.x);
-    t.oy = (real4)(r->o.y);
-    t.oz = (real4)(r->o.z);
-    t.idx = (real4)(ix);
-    t.idy = (real4)(iy);
-    t.idz = (real4)(iz);
+    t.ox = make_real4_s(r->o.x);
+    t.oy = make_real4_s(r->o.y);
+    t.oz = make_real4_s(r->o.z);
+    t.idx = make_real4_s(ix);
+    t.idy = make_real4_s(iy);
+    t.idz = make_real4_s(iz);
     // LuzBvhNode as float4s: 0..2 lo_x, lo_y, lo_z; 3..5 hi_x, hi_y, hi_z.
     t.near_x = ix < 0.0f ? 3 : 0;
     t.near_y = iy < 0.0f ? 4 : 1;
@@ -55,9 +74,7 @@ LUZ_INLINE TraversalRay traversal_setup(const Ray* r) {
     t.far_y = 5 - t.near_y;
     t.far_z = 7 - t.near_z;
     t.parallel = (r->d.x == 0.0f ? 1 : 0) | (r->d.y == 0.0f ? 2 : 0) | (r->d.z == 0.0f ? 4 : 0);
-#if LUZ_HAS_TRIANGLES
-    t.tri_ready = false;
-#endif
+    triangle_setup_clear(&t);
     return t;
 }
 
@@ -70,14 +87,14 @@ LUZ_INLINE TraversalRay traversal_setup(const Ray* r) {
 // face the ray runs along (the boxes of the triangles on one side of an edge the ray follows,
 // which then never take part in the tie rule of leaf_intersect).
 LUZ_INLINE void parallel_slab(real4 lo, real4 hi, real4 o, LUZ_PRIVATE real4* tn, LUZ_PRIVATE real4* tf) {
-    const real4 inf = (real4)(INFINITY);
+    const real4 inf = make_real4_s(INFINITY);
     *tn = select(inf, -inf, lo <= o);
     *tf = select(-inf, inf, o <= hi);
 }
 
-LUZ_INLINE int node_intersect(__global const LuzBvhNode* n, const TraversalRay* t, real tmin, real tmax,
+LUZ_INLINE int node_intersect(LUZ_GLOBAL const LuzBvhNode* n, const TraversalRay* t, real tmin, real tmax,
                               real4* tnear_out) {
-    __global const float4* planes = (__global const float4*)n;
+    LUZ_GLOBAL const float4* planes = (LUZ_GLOBAL const float4*)n;
     const real4 nx = R4(planes[t->near_x]), fx = R4(planes[t->far_x]);
     const real4 ny = R4(planes[t->near_y]), fy = R4(planes[t->far_y]);
     const real4 nz = R4(planes[t->near_z]), fz = R4(planes[t->far_z]);
@@ -91,8 +108,8 @@ LUZ_INLINE int node_intersect(__global const LuzBvhNode* n, const TraversalRay* 
         if (t->parallel & 2) parallel_slab(R4(planes[1]), R4(planes[4]), t->oy, &tny, &tfy);
         if (t->parallel & 4) parallel_slab(R4(planes[2]), R4(planes[5]), t->oz, &tnz, &tfz);
     }
-    const real4 tnear = max(max(tnx, tny), max(tnz, (real4)(tmin)));
-    const real4 tfar = min(min(tfx, tfy), min(tfz, (real4)(tmax))) * LUZ_BOX_ROBUST;
+    const real4 tnear = max(max(tnx, tny), max(tnz, make_real4_s(tmin)));
+    const real4 tfar = min(min(tfx, tfy), min(tfz, make_real4_s(tmax))) * LUZ_BOX_ROBUST;
     *tnear_out = tnear;
     const real_mask4 hit = tnear <= tfar;
     return (hit.x & 1) | (hit.y & 2) | (hit.z & 4) | (hit.w & 8);
@@ -102,32 +119,18 @@ LUZ_INLINE int node_intersect(__global const LuzBvhNode* n, const TraversalRay* 
 LUZ_INLINE int lowest_bit(int mask) { return 31 - clz(mask & -mask); }
 
 LUZ_INLINE int primitive_material(const SceneData* s, int kind, int index) {
-    switch (kind) {
-#if LUZ_HAS_SPHERES
-    case LUZ_KIND_SPHERE: return s->sphere_material[index];
-#endif
-#if LUZ_HAS_TRIANGLES
-    case LUZ_KIND_TRIANGLE: return s->triangle_shading[index].material;
-#endif
-#if LUZ_HAS_CONES
-    case LUZ_KIND_CONE: return s->cone_material[index];
-#endif
-#if LUZ_HAS_PLANES
-    case LUZ_KIND_PLANE: return s->planes[index].material;
-#endif
-    default: return 0;
-    }
+    if (LUZ_HAS_SPHERES && kind == LUZ_KIND_SPHERE) return s->sphere_material[index];
+    if (LUZ_HAS_TRIANGLES && kind == LUZ_KIND_TRIANGLE) return s->triangle_shading[index].material;
+    if (LUZ_HAS_CONES && kind == LUZ_KIND_CONE) return s->cone_material[index];
+    if (LUZ_HAS_PLANES && kind == LUZ_KIND_PLANE) return s->planes[index].material;
+    return 0;
 }
 
 // Screen-door transparency: the primitive is absent from this pixel's rays.
 LUZ_INLINE bool masked_out(const SceneData* s, int kind, int index, int px, int py) {
-#if LUZ_HAS_MASK
-    __global const LuzMaterial* m = &s->materials[primitive_material(s, kind, index)];
+    if (!LUZ_HAS_MASK) return false;
+    LUZ_GLOBAL const LuzMaterial* m = &s->materials[primitive_material(s, kind, index)];
     return m->mask && mask_drops(px, py, m->kd.w);
-#else
-    (void)s; (void)kind; (void)index; (void)px; (void)py;
-    return false;
-#endif
 }
 
 // Exact ties in t between two surfaces (a ray through an edge two faces share, or exactly
@@ -139,12 +142,7 @@ LUZ_INLINE bool masked_out(const SceneData* s, int kind, int index, int px, int 
 // found first, and a sphere or cone tied with a plane loses to the plane (tested first), where
 // the reference would choose the sphere or cone.
 LUZ_INLINE bool smaller_triangle(const SceneData* s, int slot, int other_slot) {
-#if LUZ_HAS_TRIANGLES
-    return s->triangle_shading[slot].source < s->triangle_shading[other_slot].source;
-#else
-    (void)s; (void)slot; (void)other_slot;
-    return false;
-#endif
+    return LUZ_HAS_TRIANGLES && s->triangle_shading[slot].source < s->triangle_shading[other_slot].source;
 }
 
 // Whether the triangle in `slot`, at exactly the t of the current hit, takes its place. With no
@@ -181,11 +179,8 @@ LUZ_INLINE bool leaf_intersect(const SceneData* s, const Ray* r, TraversalRay* t
     const int count = (payload & 3) + 1;
     const int first = payload >> 4;
     bool any = false;
-    (void)tr;
-    (void)mask_active;
-#if LUZ_HAS_SPHERES
-    if (kind == LUZ_KIND_SPHERE) {
-        __global const LuzSphere4* b = &s->spheres[first];
+    if (LUZ_HAS_SPHERES && kind == LUZ_KIND_SPHERE) {
+        LUZ_GLOBAL const LuzSphere4* b = &s->spheres[first];
         real4 t4;
         const int bits = sphere4_intersect(R4(b->x), R4(b->y), R4(b->z), R4(b->r), r->o, r->d, tr->dd, tr->inv_dd, r->tmin,
                                            *tmax, count, &t4);
@@ -200,19 +195,14 @@ LUZ_INLINE bool leaf_intersect(const SceneData* s, const Ray* r, TraversalRay* t
         hit->prim = (4 * first + lane) * 4 + LUZ_KIND_SPHERE;
         return true;
     }
-#endif
-#if LUZ_HAS_TRIANGLES
-    if (kind == LUZ_KIND_TRIANGLE) {
-        if (!tr->tri_ready) {
-            tr->tri = triangle4_ray_setup(r->o, r->d);
-            tr->tri_ready = true;
-        }
-        __global const LuzTriangle4* b = &s->triangles[first];
+    if (LUZ_HAS_TRIANGLES && kind == LUZ_KIND_TRIANGLE) {
+        const TriangleRay4* tri = triangle_setup_once(tr, r);
+        LUZ_GLOBAL const LuzTriangle4* b = &s->triangles[first];
         const real4 p0[3] = {R4(b->p0[0]), R4(b->p0[1]), R4(b->p0[2])};
         const real4 p1[3] = {R4(b->p1[0]), R4(b->p1[1]), R4(b->p1[2])};
         const real4 p2[3] = {R4(b->p2[0]), R4(b->p2[1]), R4(b->p2[2])};
         real4 t4, b14, b24;
-        const int bits = triangle4_intersect(&tr->tri, p0, p1, p2, r->tmin, *tmax, count, &t4, &b14, &b24);
+        const int bits = triangle4_intersect(tri, p0, p1, p2, r->tmin, *tmax, count, &t4, &b14, &b24);
         if (bits == 0) return false;
         const int lane = nearest_lane(s, LUZ_KIND_TRIANGLE, 4 * first, bits, t4, mask_active, r);
         if (lane < 0) return false;
@@ -226,9 +216,7 @@ LUZ_INLINE bool leaf_intersect(const SceneData* s, const Ray* r, TraversalRay* t
         hit->prim = (4 * first + lane) * 4 + LUZ_KIND_TRIANGLE;
         return true;
     }
-#endif
-#if LUZ_HAS_CONES
-    if (kind == LUZ_KIND_CONE) {
+    if (LUZ_HAS_CONES && kind == LUZ_KIND_CONE) {
         for (int i = first; i < first + count; ++i) {
             real t, frac;
             if (cone_intersect(R4(s->cones[i].base), R4(s->cones[i].apex), r->o, r->d, r->tmin, *tmax, &t, &frac)) {
@@ -242,13 +230,12 @@ LUZ_INLINE bool leaf_intersect(const SceneData* s, const Ray* r, TraversalRay* t
             }
         }
     }
-#endif
     return any;
 }
 
 LUZ_INLINE bool planes_intersect(const SceneData* s, const Ray* r, bool mask_active, real* tmax, Hit* hit) {
     bool any = false;
-#if LUZ_HAS_PLANES
+    if (!LUZ_HAS_PLANES) return false;
     for (int i = 0; i < s->g.plane_count; ++i) {
         real t;
         if (plane_intersect(R4(s->planes[i].normal), r->o, r->d, r->tmin, *tmax, &t)) {
@@ -261,9 +248,6 @@ LUZ_INLINE bool planes_intersect(const SceneData* s, const Ray* r, bool mask_act
             any = true;
         }
     }
-#else
-    (void)s; (void)r; (void)mask_active; (void)tmax; (void)hit;
-#endif
     return any;
 }
 
@@ -310,7 +294,7 @@ LUZ_INLINE bool subtree_closest(const SceneData* s, const Ray* r, TraversalRay* 
             real4 tn;
             int mask = node_intersect(&s->nodes[cur], tr, r->tmin, tmax, &tn);
             if (mask != 0) {
-                __global const int* child = s->nodes[cur].child;
+                LUZ_GLOBAL const int* child = s->nodes[cur].child;
                 const real d[4] = {tn.x, tn.y, tn.z, tn.w};
                 const int i0 = lowest_bit(mask);
                 mask &= mask - 1;
@@ -377,7 +361,7 @@ LUZ_INLINE bool subtree_any(const SceneData* s, const Ray* r, TraversalRay* tr, 
             real4 tn;
             int mask = node_intersect(&s->nodes[cur], tr, r->tmin, tmax, &tn);
             if (mask != 0) {
-                __global const int* child = s->nodes[cur].child;
+                LUZ_GLOBAL const int* child = s->nodes[cur].child;
                 cur = child[lowest_bit(mask)];
                 mask &= mask - 1;
                 while (mask != 0) {
@@ -396,50 +380,44 @@ LUZ_INLINE bool subtree_any(const SceneData* s, const Ray* r, TraversalRay* tr, 
 
 #if LUZ_HAS_INSTANCES
 #include "stages/instances.h"
+#else
+// Without instances the top level is empty; the calls below are folded away unreached.
+LUZ_INLINE bool instances_closest(const SceneData* s, const Ray* r, const TraversalRay* tr, bool mask_active, real* tmax,
+                                  Hit* hit) {
+    return (void)s, (void)r, (void)tr, (void)mask_active, (void)tmax, (void)hit, false;
+}
+LUZ_INLINE bool instances_any(const SceneData* s, const Ray* r, const TraversalRay* tr, bool mask_active, real tmax, Hit* hit) {
+    return (void)s, (void)r, (void)tr, (void)mask_active, (void)tmax, (void)hit, false;
+}
 #endif
 
 // Closest hit in (tmin, tmax). `mask_active`: screen-door surfaces are skipped where dropped.
 LUZ_INLINE bool intersect_closest(const SceneData* s, const Ray* r, bool mask_active, Hit* hit) {
     hit->prim = LUZ_NO_HIT;
-#if LUZ_HAS_INSTANCES
-    hit->instance = -1;
-#endif
+    set_hit_instance(hit, -1);
     if (!ray_is_finite(r)) return false;
     real tmax = r->tmax;
     bool found = planes_intersect(s, r, mask_active, &tmax, hit);
-#if LUZ_HAS_INSTANCES
+    const bool instances = LUZ_HAS_INSTANCES && s->g.instance_root >= 0;
+    if (!instances && s->g.root < 0) return found;
     // The world's own geometry first, then the instances (a nearer hit there replaces it).
-    if (s->g.root >= 0 || s->g.instance_root >= 0) {
-        TraversalRay tr = traversal_setup(r);
-        if (s->g.root >= 0) found = subtree_closest(s, r, &tr, s->g.root, mask_active, &tmax, hit) || found;
-        if (s->g.instance_root >= 0) found = instances_closest(s, r, &tr, mask_active, &tmax, hit) || found;
-    }
-    return found;
-#else
-    if (s->g.root < 0) return found;
     TraversalRay tr = traversal_setup(r);
-    return subtree_closest(s, r, &tr, s->g.root, mask_active, &tmax, hit) || found;
-#endif
+    if (s->g.root >= 0) found = subtree_closest(s, r, &tr, s->g.root, mask_active, &tmax, hit) || found;
+    if (instances) found = instances_closest(s, r, &tr, mask_active, &tmax, hit) || found;
+    return found;
 }
 
 // Any hit in (tmin, tmax); *hit receives the primitive that was found (for transparent shadows).
 LUZ_INLINE bool intersect_any(const SceneData* s, const Ray* r, bool mask_active, Hit* hit) {
     hit->prim = LUZ_NO_HIT;
-#if LUZ_HAS_INSTANCES
-    hit->instance = -1;
-#endif
+    set_hit_instance(hit, -1);
     if (!ray_is_finite(r)) return false;
     real tmax = r->tmax;
     if (planes_intersect(s, r, mask_active, &tmax, hit)) return true;
-#if LUZ_HAS_INSTANCES
-    if (s->g.root < 0 && s->g.instance_root < 0) return false;
+    const bool instances = LUZ_HAS_INSTANCES && s->g.instance_root >= 0;
+    if (!instances && s->g.root < 0) return false;
     TraversalRay tr = traversal_setup(r);
     if (s->g.root >= 0 && subtree_any(s, r, &tr, s->g.root, mask_active, tmax, hit)) return true;
-    return s->g.instance_root >= 0 && instances_any(s, r, &tr, mask_active, tmax, hit);
-#else
-    if (s->g.root < 0) return false;
-    TraversalRay tr = traversal_setup(r);
-    return subtree_any(s, r, &tr, s->g.root, mask_active, tmax, hit);
-#endif
+    return instances && instances_any(s, r, &tr, mask_active, tmax, hit);
 }
 #endif  // LUZ_BRUTE_FORCE
