@@ -233,9 +233,7 @@ __kernel void luz_stage_shade(LUZ_SCENE_ARGS LUZ_KERNEL_PARAMS(LUZ_SHADE_ARGS)) 
     h.u = hits[i].u;
     h.v = hits[i].v;
     h.prim = hits[i].prim;
-#if LUZ_HAS_INSTANCES
-    h.instance = -1;  // LuzHit carries no instance: the stage kernels shade world geometry
-#endif
+    set_hit_instance(&h, -1);  // LuzHit carries no instance: the stage kernels shade world geometry
     if (h.prim == LUZ_NO_HIT) {
         colours[i] = (float4)(s.g.background.xyz, 0.0f);
         return;
