@@ -19,6 +19,8 @@ namespace {
 constexpr int kMaxBins = 32;
 // Ranges at least this long are binned into two sets of bins at once (Bins::add).
 constexpr int kTwoWayBinning = 256;
+// ... and at least this long into four (the merges cost less than the waits they save).
+constexpr int kFourWayBinning = 2048;
 // Ranges at least this long are binned in chunks on spare threads (below it a thread's start
 // costs more than the pass).
 constexpr int kParallelBinning = 1 << 16;
@@ -127,13 +129,27 @@ struct Bins {
             for (; p != end; ++p) add_one<Kinds>(g, *p);
             return;
         }
-        Bins other(g.bins);
-        for (; end - p >= 2; p += 2) {
-            add_one<Kinds>(g, p[0]);
-            other.add_one<Kinds>(g, p[1]);
+        if (end - p < kFourWayBinning) {
+            Bins other(g.bins);
+            for (; end - p >= 2; p += 2) {
+                add_one<Kinds>(g, p[0]);
+                other.add_one<Kinds>(g, p[1]);
+            }
+            if (p != end) add_one<Kinds>(g, *p);
+            merge(other, g.bins);
+            return;
         }
-        if (p != end) add_one<Kinds>(g, *p);
-        merge(other, g.bins);
+        Bins b1(g.bins), b2(g.bins), b3(g.bins);
+        for (; end - p >= 4; p += 4) {
+            add_one<Kinds>(g, p[0]);
+            b1.add_one<Kinds>(g, p[1]);
+            b2.add_one<Kinds>(g, p[2]);
+            b3.add_one<Kinds>(g, p[3]);
+        }
+        for (; p != end; ++p) add_one<Kinds>(g, *p);
+        merge(b1, g.bins);
+        merge(b2, g.bins);
+        merge(b3, g.bins);
     }
     void add(const Binning& g, const PrimRef* p, const PrimRef* end, bool kinds) {
         if (kinds) add<true>(g, p, end);
@@ -199,9 +215,12 @@ public:
         std::array<int, kMaxBins> used;  // the non-empty bins, in order
         for (int axis = 0; axis < 3; ++axis) {
             if (g.scale[axis] == 0.0f) continue;
+            // Without a branch: which bins are empty is as good as random to the predictor.
             int m = 0;
-            for (int b = 0; b < nb; ++b)
-                if (bins.count[axis][b] != 0) used[static_cast<std::size_t>(m++)] = b;
+            for (int b = 0; b < nb; ++b) {
+                used[static_cast<std::size_t>(m)] = b;
+                m += bins.count[axis][b] != 0;
+            }
             if (m < 2) continue;
             // right_*[k]: the union of the used bins k..m-1.
             f4 lo = bins.lo[axis][used[static_cast<std::size_t>(m - 1)]], hi = bins.hi[axis][used[static_cast<std::size_t>(m - 1)]];
@@ -271,7 +290,7 @@ public:
 private:
     BinaryTree& tree_;
     std::mutex arenas_mutex_;  // tree_.arenas, which the subtree threads add to
-    std::vector<PrimRef>& prims_;
+    HugeVector<PrimRef>& prims_;
     const BvhBuildOptions& options_;
     ThreadBudget& budget_;
     bool mixed_;  // more than one kind: the bins record kinds (otherwise every range has the root's)
@@ -369,7 +388,7 @@ private:
 };
 
 // The builder's form of the input, and the root's range information, in parallel chunks.
-RangeInfo convert(const std::vector<BvhPrimitive>& in, std::vector<PrimRef>& out, ThreadBudget& budget) {
+RangeInfo convert(const std::vector<BvhPrimitive>& in, HugeVector<PrimRef>& out, ThreadBudget& budget) {
     const int n = static_cast<int>(in.size());
     out.resize(in.size());
     const auto run = [&](int lo, int hi, RangeInfo& info) {

@@ -10,7 +10,9 @@
 
 #include "bvh/bvh4.h"
 #include "bvh/float_box.h"
+#include "bvh/huge_pages.h"
 
+#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -26,25 +28,29 @@ struct BuildNode {
 
 // The nodes of one build thread, in chunks: a node is a pointer bump, not a malloc, and the
 // tree is freed chunk by chunk (millions of nodes freed one by one took longer than the collapse).
+// Chunks grow from 256 KB to 2 MB: a small subtree's arena stays small, and a large one's
+// chunks are huge pages (huge_pages.h).
 class NodeArena {
 public:
     BuildNode* make() {
-        if (used_ == kChunk) {
-            chunks_.push_back(std::make_unique<BuildNode[]>(kChunk));
+        if (used_ == size_) {
+            size_ = chunks_.empty() ? kFirstChunk : std::min(2 * size_, kLargestChunk);
+            chunks_.emplace_back(size_);
             used_ = 0;
         }
         return &chunks_.back()[used_++];
     }
 
 private:
-    static constexpr std::size_t kChunk = 1 << 12;
-    std::vector<std::unique_ptr<BuildNode[]>> chunks_;
-    std::size_t used_ = kChunk;
+    static constexpr std::size_t kFirstChunk = 1 << 12;
+    static constexpr std::size_t kLargestChunk = 1 << 15;  // 2 MB of 64-byte nodes
+    std::vector<HugeVector<BuildNode>> chunks_;
+    std::size_t used_ = 0, size_ = 0;
 };
 
 struct BinaryTree {
     BuildNode* root = nullptr;   // null when there are no primitives
-    std::vector<PrimRef> prims;  // permuted: leaves are ranges of it
+    HugeVector<PrimRef> prims;   // permuted: leaves are ranges of it
     std::vector<std::unique_ptr<NodeArena>> arenas;  // every node's storage
 };
 
