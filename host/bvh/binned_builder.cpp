@@ -92,15 +92,20 @@ struct Bins {
     int count[3][kMaxBins];
     unsigned kinds[3][kMaxBins];
 
-    explicit Bins(int bins) {
-        const FloatBox empty;
+    explicit Bins(int bins) { clear(bins); }
+    // Bins left unset: a small range clears only the bins it fills (Builder::bin_small).
+    struct Unset {};
+    explicit Bins(Unset) {}
+    void clear(int bins) {
         for (int a = 0; a < 3; ++a)
-            for (int b = 0; b < bins; ++b) {
-                lo[a][b] = empty.lo;
-                hi[a][b] = empty.hi;
-                count[a][b] = 0;
-                kinds[a][b] = 0;
-            }
+            for (int b = 0; b < bins; ++b) clear(a, b);
+    }
+    void clear(int a, int b) {
+        const FloatBox empty;
+        lo[a][b] = empty.lo;
+        hi[a][b] = empty.hi;
+        count[a][b] = 0;
+        kinds[a][b] = 0;
     }
     FloatBox box(int a, int b) const {
         FloatBox r;
@@ -112,7 +117,10 @@ struct Bins {
     // Kinds: whether to record the kinds per bin (a scene of one kind needs not).
     template <bool Kinds>
     void add_one(const Binning& g, const PrimRef& p) {
-        const i4 b = g.bins_of(p);
+        add_at<Kinds>(g.bins_of(p), p);
+    }
+    template <bool Kinds>
+    void add_at(const i4 b, const PrimRef& p) {
         for (int a = 0; a < 3; ++a) {
             lo[a][b[a]] = vmin(lo[a][b[a]], p.box.lo);
             hi[a][b[a]] = vmax(hi[a][b[a]], p.box.hi);
@@ -166,6 +174,16 @@ struct Bins {
     }
 };
 
+// Ranges at most this long keep their primitives' bins (Builder::bin_small); bins fit a mask.
+constexpr int kSmallNode = 32;
+static_assert(kMaxBins <= 32);
+
+// Per axis, the non-empty bins in order.
+struct Used {
+    int bin[3][kMaxBins];
+    int count[3];
+};
+
 // The surface area of a box that is not empty, in float.
 inline float area_of(f4 lo, f4 hi) {
     const f4 e = hi - lo;
@@ -196,11 +214,23 @@ public:
         if (count <= options_.max_leaf && blocks(count) <= options_.traversal_cost) return leaf(first, count, info, arena);
 
         const Binning g(info.centroids, options_.bins);
-        Bins bins(options_.bins);
-        bin(g, first, end, bins);
+        // Per axis, the non-empty bins in order (the sweep evaluates only the planes after them).
+        Used used;
+        // A small range keeps each primitive's bins for its partition (it is most of the tree's
+        // nodes, and clearing all the bins, gathering the non-empty ones and binning again in
+        // the partition were most of their time).
+        const bool small = count <= kSmallNode;
+        i4 small_bins[kSmallNode];
+        Bins bins(Bins::Unset{});
+        if (small) {
+            bin_small(g, first, end, bins, used, small_bins);
+        } else {
+            bins.clear(options_.bins);
+            bin(g, first, end, bins);
+            gather_used(bins, used);
+        }
 
         // The cheapest plane between bins on any axis (ties: the first axis, the first plane).
-        const int nb = options_.bins;
         // Areas in float (the sweep is most of a small node's time); an empty side is skipped by
         // its count before its area is used.
         //
@@ -212,34 +242,29 @@ public:
         int best_axis = -1, best_split = -1;
         std::array<float, kMaxBins> right_area;
         std::array<int, kMaxBins> right_count;
-        std::array<int, kMaxBins> used;  // the non-empty bins, in order
         for (int axis = 0; axis < 3; ++axis) {
             if (g.scale[axis] == 0.0f) continue;
-            // Without a branch: which bins are empty is as good as random to the predictor.
-            int m = 0;
-            for (int b = 0; b < nb; ++b) {
-                used[static_cast<std::size_t>(m)] = b;
-                m += bins.count[axis][b] != 0;
-            }
+            const int m = used.count[axis];
+            const int* const u = used.bin[axis];
             if (m < 2) continue;
             // right_*[k]: the union of the used bins k..m-1.
-            f4 lo = bins.lo[axis][used[static_cast<std::size_t>(m - 1)]], hi = bins.hi[axis][used[static_cast<std::size_t>(m - 1)]];
-            int n = bins.count[axis][used[static_cast<std::size_t>(m - 1)]];
+            f4 lo = bins.lo[axis][u[m - 1]], hi = bins.hi[axis][u[m - 1]];
+            int n = bins.count[axis][u[m - 1]];
             right_area[static_cast<std::size_t>(m - 1)] = area_of(lo, hi);
             right_count[static_cast<std::size_t>(m - 1)] = n;
             for (int k = m - 2; k > 0; --k) {
-                const int b = used[static_cast<std::size_t>(k)];
+                const int b = u[k];
                 lo = vmin(lo, bins.lo[axis][b]);
                 hi = vmax(hi, bins.hi[axis][b]);
                 n += bins.count[axis][b];
                 right_area[static_cast<std::size_t>(k)] = area_of(lo, hi);
                 right_count[static_cast<std::size_t>(k)] = n;
             }
-            lo = bins.lo[axis][used[0]];
-            hi = bins.hi[axis][used[0]];
+            lo = bins.lo[axis][u[0]];
+            hi = bins.hi[axis][u[0]];
             n = 0;
             for (int k = 0; k < m - 1; ++k) {  // the plane after used bin k
-                const int b = used[static_cast<std::size_t>(k)];
+                const int b = u[k];
                 if (k > 0) {
                     lo = vmin(lo, bins.lo[axis][b]);
                     hi = vmax(hi, bins.hi[axis][b]);
@@ -271,13 +296,16 @@ public:
 
         // The children's boxes and kinds are the bins' on either side of the plane; their
         // centroid boxes come from the partition pass.
+        // (The empty bins add nothing, and a small range's are unset: the used ones only.)
         RangeInfo left, right;
-        for (int b = 0; b < nb; ++b) {
+        for (int k = 0; k < used.count[best_axis]; ++k) {
+            const int b = used.bin[best_axis][k];
             RangeInfo& side = b <= best_split ? left : right;
             side.box.grow(bins.box(best_axis, b));
             side.kinds |= mixed_ ? bins.kinds[best_axis][b] : info.kinds;
         }
-        const int mid = partition(g, best_axis, best_split, first, end, left.centroids, right.centroids);
+        const int mid = small ? partition_small(small_bins, best_axis, best_split, first, end, left.centroids, right.centroids)
+                              : partition(g, best_axis, best_split, first, end, left.centroids, right.centroids);
         return inner(first, mid, end, info, left, right, arena);
     }
 
@@ -369,6 +397,60 @@ private:
             for (ParallelTask& t : tasks) t.join();
         }
         for (const Bins& b : part) out.merge(b, g.bins);
+    }
+
+    void gather_used(const Bins& bins, Used& used) const {
+        for (int axis = 0; axis < 3; ++axis) {
+            // Without a branch: which bins are empty is as good as random to the predictor.
+            int m = 0;
+            for (int b = 0; b < options_.bins; ++b) {
+                used.bin[axis][m] = b;
+                m += bins.count[axis][b] != 0;
+            }
+            used.count[axis] = m;
+        }
+    }
+
+    // A small range: each primitive's bins computed once (kept in `pb` for the partition), a
+    // mask of the bins they fill per axis, only those bins cleared and binned into: the same
+    // bins as Bins::add, and the same non-empty bins in order as gather_used.
+    void bin_small(const Binning& g, int first, int end, Bins& bins, Used& used, i4* pb) const {
+        const PrimRef* p = prims_.data() + first;
+        const int n = end - first;
+        unsigned filled[3] = {0, 0, 0};
+        for (int i = 0; i < n; ++i) {
+            pb[i] = g.bins_of(p[i]);
+            for (int a = 0; a < 3; ++a) filled[a] |= 1u << pb[i][a];
+        }
+        for (int a = 0; a < 3; ++a) {
+            int m = 0;
+            for (unsigned f = filled[a]; f != 0; f &= f - 1) {
+                const int b = __builtin_ctz(f);
+                bins.clear(a, b);
+                used.bin[a][m++] = b;
+            }
+            used.count[a] = m;
+        }
+        if (mixed_)
+            for (int i = 0; i < n; ++i) bins.add_at<true>(pb[i], p[i]);
+        else
+            for (int i = 0; i < n; ++i) bins.add_at<false>(pb[i], p[i]);
+    }
+
+    // partition() with the bins bin_small kept, moved along with their primitives.
+    int partition_small(i4* pb, int axis, int split, int first, int end, FloatBox& left, FloatBox& right) {
+        PrimRef* p = prims_.data() + first;
+        int i = 0, j = end - first - 1;
+        for (;;) {
+            while (i <= j && pb[i][axis] <= split) left.grow(p[i++].centroid());
+            while (i <= j && pb[j][axis] > split) right.grow(p[j--].centroid());
+            if (i > j) break;
+            std::swap(p[i], p[j]);
+            std::swap(pb[i], pb[j]);
+            left.grow(p[i++].centroid());
+            right.grow(p[j--].centroid());
+        }
+        return first + i;
     }
 
     // Hoare partition by the plane after bin `split`, growing each side's centroid box.
