@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <deque>
 #include <limits>
 #include <mutex>
@@ -29,16 +30,27 @@ constexpr int kParallelSubtree = 1 << 12;
 // Primitives reported to WorkProgress in subtrees of about this many.
 constexpr int kProgressGrain = 1 << 14;
 
-float round_down(double v) {
-    float f = static_cast<float>(v);
-    if (static_cast<double>(f) > v) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+// The next float towards -inf (down) or +inf (up) of a float that is not NaN and not already
+// the infinity it moves to: std::nextafter's result by the bit pattern, without its libm call
+// (the conversion of millions of boxes calls it for nearly every coordinate).
+float float_step(float f, bool up) {
+    std::uint32_t bits;
+    __builtin_memcpy(&bits, &f, sizeof bits);
+    if (f == 0.0f) bits = up ? 0x00000001u : 0x80000001u;  // the smallest denormal of that side
+    else if ((f > 0.0f) == up) ++bits;                      // away from zero: the magnitude grows
+    else --bits;                                            // towards zero: it shrinks
+    __builtin_memcpy(&f, &bits, sizeof f);
     return f;
 }
 
+float round_down(double v) {
+    const float f = static_cast<float>(v);
+    return static_cast<double>(f) > v ? float_step(f, false) : f;
+}
+
 float round_up(double v) {
-    float f = static_cast<float>(v);
-    if (static_cast<double>(f) < v) f = std::nextafter(f, std::numeric_limits<float>::infinity());
-    return f;
+    const float f = static_cast<float>(v);
+    return static_cast<double>(f) < v ? float_step(f, true) : f;
 }
 
 // What a node needs to know of its range before it splits it.
