@@ -187,7 +187,7 @@ struct Bins {
 };
 
 // Ranges at most this long keep their primitives' bins (Builder::bin_small); bins fit a mask.
-constexpr int kSmallNode = 32;
+constexpr int kSmallNode = 128;
 static_assert(kMaxBins <= 32);
 
 // Per axis, the non-empty bins in order.
