@@ -21,6 +21,7 @@ set(LUZ_KERNEL_FILES
   shared/types.h
   stages/features.h
   stages/generate.h
+  stages/instance_lanes.h
   stages/instances.h
   stages/packet.h
   stages/packet_trace.h

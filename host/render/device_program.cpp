@@ -41,11 +41,12 @@ DeviceProgram program_for(const Context& ctx, const std::string& source, const S
 }
 
 // The configuration a device gets for a scene: its fp64 and its packet mode.
-KernelConfig config_for(const KernelConfig& config, const DeviceInfo& device, const SceneFeatures& features) {
+KernelConfig config_for(const KernelConfig& config, const DeviceInfo& device, const SceneFeatures& /*features*/) {
     KernelConfig cfg = config;
     cfg.fp64 = device.fp64;
-    // The packet walk knows one BVH level: scenes with instances trace per pixel (docs/packets.md).
-    cfg.packets = packets_for(cfg, device.type) && features.instances == 0;
+    // Scenes with instances too: the packet walks the world's BVH, each lane the instances
+    // (kernels/stages/instances.h, docs/packets.md).
+    cfg.packets = packets_for(cfg, device.type);
     return cfg;
 }
 
@@ -120,7 +121,7 @@ DeviceProgram build_program_for_scene(const Context& ctx, const SceneFeatures& f
 
     KernelConfig universal = cfg;
     universal.universal = true;
-    universal.packets = packets_for(universal, ctx.device_info().type) && features.instances == 0;
+    universal.packets = packets_for(universal, ctx.device_info().type);
     DeviceProgram stand_in = program_for(ctx, source, features, ray_stack, bvh_stack, universal, cache, lookup_only);
     std::vector<std::string> warnings = std::move(own.build.warnings);  // e.g. a corrupt entry deleted
     DeviceProgram p;

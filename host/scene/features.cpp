@@ -248,7 +248,7 @@ std::vector<std::string> SceneFeatures::describe() const {
       << triangles << " triangles in " << meshes << " meshes";
     if (instances > 0)
         s << "; instances: " << instances << " drawing " << instanced_triangles << " triangles from " << prototype_triangles
-          << " stored (a two-level BVH, traced per pixel: the packet kernel walks one level)";
+          << " stored (a two-level BVH; packets walk the world's level, each ray the instances)";
     out.push_back(s.str());
     s.str("");
     s << "lights: " << point_lights << " point, " << directional_lights << " directional, "

@@ -9,6 +9,9 @@
 
 #include "stages/packet.h"
 #include "stages/trace.h"
+#if LUZ_HAS_INSTANCES
+#include "stages/instance_lanes.h"
+#endif
 
 #if !LUZ_HAS_MASK && !defined(LUZ_BRUTE_FORCE)
 #define LUZ_PACKET_TRAVERSAL 1
@@ -60,21 +63,40 @@ LUZ_INLINE void closest_hits(const SceneData* s, const Ray* rays, int lanes, Hit
     int traced = 0;
     for (int l = 0; l < LUZ_LANES; ++l) {
         hits[l].prim = LUZ_NO_HIT;
+#if LUZ_HAS_INSTANCES
+        hits[l].instance = -1;
+#endif
         if (!(lanes & (1 << l)) || !ray_is_finite(&rays[l])) continue;
         tmax[l] = rays[l].tmax;
         planes_intersect(s, &rays[l], false, &tmax[l], &hits[l]);
         traced |= 1 << l;
     }
+#if LUZ_HAS_INSTANCES
+    // The world's geometry by the walk below, then the instances lane by lane (instances.h).
+    if (s->g.root < 0 || traced == 0) {
+        instance_lanes_closest(s, rays, traced, tmax, hits);
+        return;
+    }
+    if (popcount(traced) >= LUZ_PACKET_MIN_LANES) {
+        packet_closest(s, rays, traced, tmax, hits);
+        instance_lanes_closest(s, rays, traced, tmax, hits);
+        return;
+    }
+#else
     if (s->g.root < 0 || traced == 0) return;
     if (popcount(traced) >= LUZ_PACKET_MIN_LANES) {
         packet_closest(s, rays, traced, tmax, hits);
         return;
     }
+#endif
     for (int l = 0; l < LUZ_LANES; ++l) {
         if (!(traced & (1 << l))) continue;
         TraversalRay tr = traversal_setup(&rays[l]);
         subtree_closest(s, &rays[l], &tr, s->g.root, false, &tmax[l], &hits[l]);
     }
+#if LUZ_HAS_INSTANCES
+    instance_lanes_closest(s, rays, traced, tmax, hits);
+#endif
 #else
     for (int l = 0; l < LUZ_LANES; ++l) {
         hits[l].prim = LUZ_NO_HIT;
@@ -97,8 +119,17 @@ LUZ_INLINE int occluded_lanes(const SceneData* s, const Ray* rays, int lanes) {
         if (planes_intersect(s, &rays[l], false, &tmax[l], &h)) blocked |= 1 << l;
         else traced |= 1 << l;
     }
+#if LUZ_HAS_INSTANCES
+    // The lanes the world's geometry leaves unblocked ask the instances (instances.h).
+    if (s->g.root < 0 || traced == 0) return blocked | instance_lanes_any(s, rays, traced, tmax);
+    if (popcount(traced) >= LUZ_PACKET_MIN_LANES) {
+        const int world = packet_any(s, rays, traced, tmax);
+        return blocked | world | instance_lanes_any(s, rays, traced & ~world, tmax);
+    }
+#else
     if (s->g.root < 0 || traced == 0) return blocked;
     if (popcount(traced) >= LUZ_PACKET_MIN_LANES) return blocked | packet_any(s, rays, traced, tmax);
+#endif
     for (int l = 0; l < LUZ_LANES; ++l) {
         if (!(traced & (1 << l))) continue;
         TraversalRay tr = traversal_setup(&rays[l]);
@@ -106,6 +137,9 @@ LUZ_INLINE int occluded_lanes(const SceneData* s, const Ray* rays, int lanes) {
         h.prim = LUZ_NO_HIT;
         if (subtree_any(s, &rays[l], &tr, s->g.root, false, tmax[l], &h)) blocked |= 1 << l;
     }
+#if LUZ_HAS_INSTANCES
+    blocked |= instance_lanes_any(s, rays, traced & ~blocked, tmax);
+#endif
 #else
     for (int l = 0; l < LUZ_LANES; ++l) {
         Hit h;

@@ -15,6 +15,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 namespace luz {
 namespace {
 
@@ -66,11 +68,45 @@ TEST(Instances, KernelsAgreeWithTheReference) {
                 x.over, test::format_causes(x.over_causes).c_str(), x.differing_items, test::format_causes(x.count_causes).c_str());
 }
 
-TEST(Instances, ThePacketKernelHandsInstancedScenesToThePerPixelKernel) {
-    RenderSettings s = test::test_settings();
-    s.kernel.packet_mode = PacketMode::On;
-    KernelRenderer r(test::test_device(), instanced_scene(), s);
-    EXPECT_FALSE(r.program().packets);
+// The packet kernel walks the world's BVH as a packet and the instances lane by lane
+// (kernels/stages/instances.h): the per-pixel kernel's film bit for bit and its ray counts, and
+// the flattened copies' counts. (A hit's instance, which shading transforms its normals by, is
+// what the packet path once left unset.)
+TEST(Instances, ThePacketKernelRendersThePerPixelImageAndTheFlattenedRayCounts) {
+    const Scene scene = instanced_scene();
+    RenderSettings on = test::test_settings(), off = test::test_settings();
+    on.kernel.packet_mode = PacketMode::On;
+    off.kernel.packet_mode = PacketMode::Off;
+    KernelRenderer packet(test::test_device(), scene, on);
+    KernelRenderer per_pixel(test::test_device(), scene, off);
+    KernelRenderer flat(test::test_device(), flattened(scene), on);
+    ASSERT_TRUE(packet.program().packets) << "instanced scenes trace packets when asked";
+    ASSERT_FALSE(per_pixel.program().packets);
+    EXPECT_NE(packet.program().options.find("LUZ_HAS_INSTANCES=1"), std::string::npos) << packet.program().options;
+    KernelRenderStats sp, so, sf;
+    const Image many = packet.render(&sp);
+    const Image one = per_pixel.render(&so);
+    const Image copies = flat.render(&sf);
+    ASSERT_EQ(one.rgb.size(), many.rgb.size());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < one.rgb.size(); ++i) differ += std::memcmp(&one.rgb[i], &many.rgb[i], sizeof(float)) != 0;
+    EXPECT_EQ(differ, 0u) << "of " << one.rgb.size() << " channel values\n  "
+                          << test::save_comparison("crosscheck", "instances-packets", many, one);
+    for (const KernelRenderStats* s : {&so, &sf}) {
+        EXPECT_EQ(sp.rays.eye, s->rays.eye);
+        EXPECT_EQ(sp.rays.eye_hit, s->rays.eye_hit);
+        EXPECT_EQ(sp.rays.shadow, s->rays.shadow);
+        EXPECT_EQ(sp.rays.reflected, s->rays.reflected);
+        EXPECT_EQ(sp.rays.refracted, s->rays.refracted);
+    }
+    EXPECT_EQ(sp.bad_samples, 0u);
+    EXPECT_GT(sp.rays.reflected, 0u);
+    EXPECT_GT(sp.rays.refracted, 0u);
+    // The flattened copies through the packet kernel: the bounds of the per-pixel comparison above.
+    test::ImageThresholds t;
+    t.min_psnr = 50.0;
+    t.max_fraction_over = 0.01;
+    EXPECT_TRUE(test::images_agree("crosscheck", "instances-packets-vs-flattened", many, copies, t));
 }
 
 }  // namespace
