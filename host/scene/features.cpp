@@ -103,6 +103,9 @@ constexpr double kFloatU = 0x1p-24, kDoubleU = 0x1p-53;
 // another sphere), over FLT_MAX / 16 (a radius of 2.5e19 at 3e19: Inf − Inf, the sphere missed
 // everywhere). Double holds them.
 void analyse_precision(const Scene& scene, SceneFeatures& f) {
+    // Only spheres are judged, and the smallest feature is a pass over every triangle (3.6 M
+    // for 16 benchies: a tenth of a second of loading, twice).
+    if (scene.spheres.empty()) return;
     double extent = max_abs3(scene.camera.eye);
     for (const Light& l : scene.lights) extent = std::max(extent, max_abs3(l.position));
     for (const Sphere& s : scene.spheres) extent = std::max(extent, max_abs3(s.centre) + s.radius);
@@ -137,6 +140,7 @@ void analyse_precision(const Scene& scene, SceneFeatures& f) {
 }  // namespace
 
 std::optional<SphereBeyondDouble> sphere_beyond_double(const Scene& scene) {
+    if (scene.spheres.empty()) return std::nullopt;  // (analyse_precision's reason)
     const SmallestFeatures smallest(scene);
     for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
         const SphereNeed need = sphere_need(scene.spheres[i], smallest, i);
