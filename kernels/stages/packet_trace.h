@@ -72,7 +72,7 @@ LUZ_INLINE void closest_hits(const SceneData* s, const Ray* rays, int lanes, Hit
         traced |= 1 << l;
     }
 #if LUZ_HAS_INSTANCES
-    // The world's geometry by the walk below, then the instances lane by lane (instances.h).
+    // The world's geometry by the walk below, then the instances lane by lane (instance_lanes.h).
     if (s->g.root < 0 || traced == 0) {
         instance_lanes_closest(s, rays, traced, tmax, hits);
         return;
@@ -120,7 +120,7 @@ LUZ_INLINE int occluded_lanes(const SceneData* s, const Ray* rays, int lanes) {
         else traced |= 1 << l;
     }
 #if LUZ_HAS_INSTANCES
-    // The lanes the world's geometry leaves unblocked ask the instances (instances.h).
+    // The lanes the world's geometry leaves unblocked ask the instances (instance_lanes.h).
     if (s->g.root < 0 || traced == 0) return blocked | instance_lanes_any(s, rays, traced, tmax);
     if (popcount(traced) >= LUZ_PACKET_MIN_LANES) {
         const int world = packet_any(s, rays, traced, tmax);

@@ -69,11 +69,22 @@ TEST(Instances, KernelsAgreeWithTheReference) {
 }
 
 // The packet kernel walks the world's BVH as a packet and the instances lane by lane
-// (kernels/stages/instances.h): the per-pixel kernel's film bit for bit and its ray counts, and
-// the flattened copies' counts. (A hit's instance, which shading transforms its normals by, is
-// what the packet path once left unset.)
-TEST(Instances, ThePacketKernelRendersThePerPixelImageAndTheFlattenedRayCounts) {
-    const Scene scene = instanced_scene();
+// (kernels/stages/instance_lanes.h): the per-pixel kernel's film bit for bit and its ray counts,
+// and the flattened copies' counts. (A hit's instance, which shading transforms its normals by,
+// is what the packet path once left unset.) Twice: as it is, whose refractive material makes
+// shadows transparent (each lane's shadow rays traced alone), and with that material opaque,
+// so that shadow rays go as packets (occluded_lanes) and must see the instances too.
+class InstancePackets : public ::testing::TestWithParam<bool> {};
+
+TEST_P(InstancePackets, RenderThePerPixelImageAndTheFlattenedRayCounts) {
+    const bool opaque = GetParam();
+    Scene scene = instanced_scene();
+    if (opaque)
+        for (Material& m : scene.materials)
+            if (m.transparency == Transparency::Refractive) {
+                m.transparency = Transparency::None;
+                m.kt = 0.0;
+            }
     RenderSettings on = test::test_settings(), off = test::test_settings();
     on.kernel.packet_mode = PacketMode::On;
     off.kernel.packet_mode = PacketMode::Off;
@@ -82,7 +93,9 @@ TEST(Instances, ThePacketKernelRendersThePerPixelImageAndTheFlattenedRayCounts) 
     KernelRenderer flat(test::test_device(), flattened(scene), on);
     ASSERT_TRUE(packet.program().packets) << "instanced scenes trace packets when asked";
     ASSERT_FALSE(per_pixel.program().packets);
-    EXPECT_NE(packet.program().options.find("LUZ_HAS_INSTANCES=1"), std::string::npos) << packet.program().options;
+    const std::string& options = packet.program().options;
+    EXPECT_NE(options.find("LUZ_HAS_INSTANCES=1"), std::string::npos) << options;
+    EXPECT_EQ(options.find("LUZ_HAS_TRANSPARENT_SHADOWS") == std::string::npos, opaque) << options;
     KernelRenderStats sp, so, sf;
     const Image many = packet.render(&sp);
     const Image one = per_pixel.render(&so);
@@ -91,7 +104,7 @@ TEST(Instances, ThePacketKernelRendersThePerPixelImageAndTheFlattenedRayCounts) 
     std::size_t differ = 0;
     for (std::size_t i = 0; i < one.rgb.size(); ++i) differ += std::memcmp(&one.rgb[i], &many.rgb[i], sizeof(float)) != 0;
     EXPECT_EQ(differ, 0u) << "of " << one.rgb.size() << " channel values\n  "
-                          << test::save_comparison("crosscheck", "instances-packets", many, one);
+                          << test::save_comparison("crosscheck", opaque ? "instances-packets-opaque" : "instances-packets", many, one);
     for (const KernelRenderStats* s : {&so, &sf}) {
         EXPECT_EQ(sp.rays.eye, s->rays.eye);
         EXPECT_EQ(sp.rays.eye_hit, s->rays.eye_hit);
@@ -101,13 +114,17 @@ TEST(Instances, ThePacketKernelRendersThePerPixelImageAndTheFlattenedRayCounts) 
     }
     EXPECT_EQ(sp.bad_samples, 0u);
     EXPECT_GT(sp.rays.reflected, 0u);
-    EXPECT_GT(sp.rays.refracted, 0u);
+    EXPECT_EQ(sp.rays.refracted > 0u, !opaque);
     // The flattened copies through the packet kernel: the bounds of the per-pixel comparison above.
     test::ImageThresholds t;
     t.min_psnr = 50.0;
     t.max_fraction_over = 0.01;
-    EXPECT_TRUE(test::images_agree("crosscheck", "instances-packets-vs-flattened", many, copies, t));
+    EXPECT_TRUE(test::images_agree("crosscheck", opaque ? "instances-packets-opaque-vs-flattened" : "instances-packets-vs-flattened",
+                                   many, copies, t));
 }
+
+INSTANTIATE_TEST_SUITE_P(Shadows, InstancePackets, ::testing::Bool(),
+                         [](const auto& info) { return info.param ? "Opaque" : "Transparent"; });
 
 }  // namespace
 }  // namespace luz
