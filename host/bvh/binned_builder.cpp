@@ -330,7 +330,7 @@ public:
 private:
     BinaryTree& tree_;
     std::mutex arenas_mutex_;  // tree_.arenas, which the subtree threads add to
-    HugeVector<PrimRef>& prims_;
+    LargeVector<PrimRef>& prims_;
     const BvhBuildOptions& options_;
     ThreadBudget& budget_;
     bool mixed_;  // more than one kind: the bins record kinds (otherwise every range has the root's)
@@ -482,7 +482,7 @@ private:
 };
 
 // The builder's form of the input, and the root's range information, in parallel chunks.
-RangeInfo convert(const std::vector<BvhPrimitive>& in, HugeVector<PrimRef>& out, ThreadBudget& budget) {
+RangeInfo convert(const std::vector<BvhPrimitive>& in, LargeVector<PrimRef>& out, ThreadBudget& budget) {
     const int n = static_cast<int>(in.size());
     out.resize(in.size());
     const auto run = [&](int lo, int hi, RangeInfo& info) {

@@ -10,7 +10,7 @@
 
 #include "bvh/bvh4.h"
 #include "bvh/float_box.h"
-#include "bvh/huge_pages.h"
+#include "util/large_memory.h"
 
 #include <algorithm>
 #include <memory>
@@ -29,7 +29,7 @@ struct BuildNode {
 // The nodes of one build thread, in chunks: a node is a pointer bump, not a malloc, and the
 // tree is freed chunk by chunk (millions of nodes freed one by one took longer than the collapse).
 // Chunks grow from 256 KB to 2 MB: a small subtree's arena stays small, and a large one's
-// chunks are huge pages (huge_pages.h).
+// chunks are huge pages (util/large_memory.h).
 class NodeArena {
 public:
     BuildNode* make() {
@@ -44,13 +44,13 @@ public:
 private:
     static constexpr std::size_t kFirstChunk = 1 << 12;
     static constexpr std::size_t kLargestChunk = 1 << 15;  // 2 MB of 64-byte nodes
-    std::vector<HugeVector<BuildNode>> chunks_;
+    std::vector<LargeVector<BuildNode>> chunks_;
     std::size_t used_ = 0, size_ = 0;
 };
 
 struct BinaryTree {
     BuildNode* root = nullptr;   // null when there are no primitives
-    HugeVector<PrimRef> prims;   // permuted: leaves are ranges of it
+    LargeVector<PrimRef> prims;   // permuted: leaves are ranges of it
     std::vector<std::unique_ptr<NodeArena>> arenas;  // every node's storage
 };
 

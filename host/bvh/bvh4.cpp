@@ -69,7 +69,7 @@ std::array<const BuildNode*, 4> gather_children(const BuildNode& node, std::size
 // the inner children by lane.
 class Collapser {
 public:
-    Collapser(const std::vector<BvhPrimitive>& prims, const bvh::HugeVector<PrimRef>& perm, double root_area)
+    Collapser(const std::vector<BvhPrimitive>& prims, const LargeVector<PrimRef>& perm, double root_area)
         : prims_(prims), perm_(perm), root_area_(root_area) {}
 
     // The node `node` becomes nodes[slot] of `out`; inner lanes are left 0 for the caller.
@@ -127,7 +127,7 @@ public:
 
 private:
     const std::vector<BvhPrimitive>& prims_;
-    const bvh::HugeVector<PrimRef>& perm_;
+    const LargeVector<PrimRef>& perm_;
     double root_area_;
 
     double relative_area(const BuildNode& n) const { return root_area_ > 0.0 ? n.area / root_area_ : 1.0; }

@@ -1,9 +1,12 @@
-// Memory for the large buffers a render writes once from end to end (the film the kernels write,
-// the image it is read back into): 2 MiB-aligned and, on Linux, advised for transparent huge
-// pages, so that touching it the first time costs one page fault per 2 MiB instead of one per
-// 4 KiB. Measured in the build machine's VM (Linux 6.18, THP "madvise"): the 33 MB film of a
-// 1920×1080 render took 45 ms of page faults in 4 KiB pages and 3–7 ms in huge pages, about a
-// fifth of that render's CPU time. Where the kernel gives no huge pages the advice does nothing.
+// Memory for large arrays written from end to end soon after they are made (the film the kernels
+// write, the image it is read back into, the BVH builder's primitive references and nodes):
+// 2 MiB-aligned and, on Linux, advised for transparent huge pages, so that touching it the first
+// time costs one page fault per 2 MiB instead of one per 4 KiB (Debian's THP default, "madvise",
+// gives huge pages only to ranges that ask). Measured in the build machine's VM (Linux 6.18): the
+// 33 MB film of a 1920×1080 render took 45 ms of page faults in 4 KiB pages and 3–7 ms in huge
+// pages, about a fifth of that render's CPU time; the 115 MB of PrimRefs for 3.6 M triangles
+// were 28,000 faults, a tenth of the build's CPU. Where the kernel gives no huge pages the
+// advice does nothing.
 #pragma once
 
 #include <cstddef>

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 
 using ::testing::HasSubstr;
 
@@ -51,6 +52,38 @@ TEST_F(Launch, VectorAddEndToEnd) {
     const std::vector<float> c = read_buffer(ctx_, dc);
     ASSERT_EQ(c.size(), a.size());
     for (int i = 0; i < n; ++i) ASSERT_EQ(c[i], a[i] + b[i]) << i;
+}
+
+// A film's buffer (create_written_buffer): on a CPU device, host memory of its own on a huge
+// page boundary that the device writes in place; elsewhere an ordinary buffer. Either way what
+// the kernel writes reads back, and a small one is always an ordinary buffer.
+TEST_F(Launch, WrittenBufferIsTheDevicesOwnOrHugePageHostMemory) {
+    const int n = 1 << 20;  // 4 MiB of floats
+    const DeviceBuffer<float> da = create_buffer(ctx_, "a", CL_MEM_READ_ONLY, std::vector<float>(n, 1.5f));
+    const DeviceBuffer<float> dc = create_written_buffer<float>(ctx_, "c", CL_MEM_READ_WRITE, n);
+    EXPECT_EQ(dc.size(), static_cast<std::size_t>(n));
+    EXPECT_EQ(dc.name(), "c");
+    cl_mem_flags flags = 0;
+    void* host = nullptr;
+    ASSERT_EQ(clGetMemObjectInfo(dc.get(), CL_MEM_FLAGS, sizeof flags, &flags, nullptr), CL_SUCCESS);
+    ASSERT_EQ(clGetMemObjectInfo(dc.get(), CL_MEM_HOST_PTR, sizeof host, &host, nullptr), CL_SUCCESS);
+    if (ctx_.device_info().type == "cpu") {
+        EXPECT_TRUE(flags & CL_MEM_USE_HOST_PTR);
+        EXPECT_EQ(reinterpret_cast<std::uintptr_t>(host) % (std::size_t{2} << 20), 0u);
+        EXPECT_EQ(host, dc.host_memory().get());
+    } else {
+        EXPECT_FALSE(flags & CL_MEM_USE_HOST_PTR);
+    }
+    set_args(kernel_.get(), da, da, dc, n);
+    const std::size_t global = static_cast<std::size_t>(n), local = 64;
+    launch(ctx_, kernel_.get(), "vector_add (written buffer)", 1, &global, &local, nullptr);
+    const std::vector<float> c = read_buffer(ctx_, dc);
+    for (int i = 0; i < n; ++i) ASSERT_EQ(c[i], 3.0f) << i;
+
+    const DeviceBuffer<float> small = create_written_buffer<float>(ctx_, "small", CL_MEM_READ_WRITE, 256);
+    ASSERT_EQ(clGetMemObjectInfo(small.get(), CL_MEM_FLAGS, sizeof flags, &flags, nullptr), CL_SUCCESS);
+    EXPECT_FALSE(flags & CL_MEM_USE_HOST_PTR);
+    EXPECT_EQ(small.host_memory(), nullptr);
 }
 
 TEST_F(Launch, OffsetAndPartialWritesAndReads) {

@@ -1,5 +1,6 @@
 # Image files: the PNG and EXR writers against the old (OpenImageIO) encoding and the film, PNG
-# reading against OpenImageIO's, the 8-bit sRGB table against its rule, and the write-beside-and-rename rule.
+# reading against OpenImageIO's, the 8-bit sRGB table against its rule, the write-beside-and-rename rule, and
+# the huge-page memory the image lives in.
 luz_add_test(test_image
   SOURCES
     image_files.cpp
@@ -7,4 +8,5 @@ luz_add_test(test_image
     test_encoding.cpp
     test_png_reader.cpp
     test_replacing_file.cpp
+    test_large_memory.cpp
   LIBS luz_image PNG::PNG OpenEXR::OpenEXR)
