@@ -42,9 +42,18 @@ add_library(luz_engine STATIC
 target_include_directories(luz_engine PUBLIC ${PROJECT_SOURCE_DIR}/host ${PROJECT_SOURCE_DIR}/kernels)
 target_link_libraries(luz_engine PUBLIC luz_cl luz_scene luz_image glm::glm Threads::Threads)
 
+# luz bench's standard scenes, embedded under their source-tree names in the API
+# (luz::api::bench_scenes, host/api/bench_scenes.cpp).
+include(${PROJECT_SOURCE_DIR}/cmake/Embed.cmake)
+luz_embed(TARGET luz_bench_scenes SYMBOL luz_bench_scenes BASE ${PROJECT_SOURCE_DIR} PREFIX ""
+          FILES tests/scenes/spd/balls_s3.nff tests/scenes/spd/teapot_s3.nff tests/scenes/spd/tetra_s4.nff
+                tests/scenes/models/CornellBox-Original.obj tests/scenes/models/CornellBox-Original.mtl)
+set_target_properties(luz_bench_scenes PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden)
+
 # luz_api: the C++ API of include/luz/luz.h over the engine, the reference and the verifier: what
 # libluz.so (Luz::luz) exports, and what the `luz` command links in itself.
-add_library(luz_api OBJECT api/crop.cpp api/render.cpp api/renderer.cpp api/scene.cpp api/settings.cpp)
+add_library(luz_api OBJECT api/bench.cpp api/bench_scenes.cpp api/crop.cpp api/info.cpp api/render.cpp api/renderer.cpp
+            api/scene.cpp api/settings.cpp api/verdict.cpp)
 target_include_directories(luz_api PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/host)
 target_compile_definitions(luz_api PRIVATE LUZ_VERSION="${PROJECT_VERSION}")
 target_link_libraries(luz_api PUBLIC luz_engine luz_verify luz_reference)
@@ -52,7 +61,7 @@ set_target_properties(luz_api PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBI
 
 # libluz.so: the API and everything under it in one shared library whose only exported symbols
 # are luz::api's (--exclude-libs keeps the static libraries' symbols inside).
-add_library(luz_library SHARED $<TARGET_OBJECTS:luz_api>)
+add_library(luz_library SHARED $<TARGET_OBJECTS:luz_api> $<TARGET_OBJECTS:luz_bench_scenes>)
 target_include_directories(luz_library PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(luz_library PRIVATE luz_engine luz_verify luz_reference)
 target_link_options(luz_library PRIVATE "LINKER:--exclude-libs,ALL")
@@ -61,17 +70,10 @@ set_target_properties(luz_library PROPERTIES OUTPUT_NAME luz EXPORT_NAME luz VER
 add_library(Luz::luz ALIAS luz_library)
 
 # The `luz` command line tool: build/luz.
-# luz bench's standard scenes, embedded under their source-tree names (host/cli/bench_scenes.h).
-include(${PROJECT_SOURCE_DIR}/cmake/Embed.cmake)
-luz_embed(TARGET luz_bench_scenes SYMBOL luz_bench_scenes BASE ${PROJECT_SOURCE_DIR} PREFIX ""
-          FILES tests/scenes/spd/balls_s3.nff tests/scenes/spd/teapot_s3.nff tests/scenes/spd/tetra_s4.nff
-                tests/scenes/models/CornellBox-Original.obj tests/scenes/models/CornellBox-Original.mtl)
-
 add_executable(luz
   cli/api_image.cpp
   cli/background_build.cpp
   cli/bench_command.cpp
-  cli/bench_scenes.cpp
   cli/crop.cpp
   cli/devices_command.cpp
   cli/first_render.cpp

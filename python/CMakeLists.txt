@@ -8,7 +8,7 @@ if(NOT pybind11_FOUND)
   message(STATUS "pybind11 not found: no Python module (Debian: apt-get install pybind11-dev python3-dev)")
   return()
 endif()
-pybind11_add_module(luz_python MODULE luz_module.cpp $<TARGET_OBJECTS:luz_api>)
+pybind11_add_module(luz_python MODULE luz_module.cpp $<TARGET_OBJECTS:luz_api> $<TARGET_OBJECTS:luz_bench_scenes>)
 target_include_directories(luz_python PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(luz_python PRIVATE luz_engine luz_verify luz_reference)
 set(LUZ_PYTHON_DIR ${PROJECT_BINARY_DIR}/python)
@@ -16,8 +16,13 @@ set(LUZ_PYTHON_DIR ${PROJECT_BINARY_DIR}/python)
 # it is, so a build-tree path in it would outlive the build folder.
 set_target_properties(luz_python PROPERTIES OUTPUT_NAME _luz LIBRARY_OUTPUT_DIRECTORY ${LUZ_PYTHON_DIR}/luz SKIP_BUILD_RPATH ON)
 add_custom_command(TARGET luz_python POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different $<TARGET_FILE:luz_oiio> ${CMAKE_CURRENT_SOURCE_DIR}/luz/__init__.py
-          ${LUZ_PYTHON_DIR}/luz/
-  COMMENT "The package's __init__.py and the image module beside the Python module")
-add_dependencies(luz_python luz_oiio)
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different $<TARGET_FILE:luz_oiio> ${LUZ_PYTHON_DIR}/luz/
+  COMMENT "The image module beside the Python module")
+# The package's __init__.py, copied again whenever it changes (not only when the module relinks).
+add_custom_command(OUTPUT ${LUZ_PYTHON_DIR}/luz/__init__.py
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/luz/__init__.py ${LUZ_PYTHON_DIR}/luz/
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/luz/__init__.py
+  COMMENT "The package's __init__.py")
+add_custom_target(luz_python_package ALL DEPENDS ${LUZ_PYTHON_DIR}/luz/__init__.py)
+add_dependencies(luz_python luz_oiio luz_python_package)
 set(LUZ_PYTHON_DIR ${LUZ_PYTHON_DIR} PARENT_SCOPE)

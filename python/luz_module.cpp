@@ -100,6 +100,25 @@ py::dict stats_dict(const Stats& s) {
     return d;
 }
 
+py::dict verify_dict(const VerifyResult& v) {
+    py::list worst;
+    for (const VerifyPixel& p : v.worst) {
+        py::dict e;
+        e["x"] = p.x, e["y"] = p.y, e["error"] = p.error, e["kernel"] = p.kernel, e["reference"] = p.reference;
+        e["fragile"] = p.fragile, e["cause"] = p.cause, e["detail"] = p.detail, e["unexplained"] = p.unexplained();
+        worst.append(e);
+    }
+    py::dict d;
+    d["passed"] = v.pass, d["sampled"] = v.sampled, d["fragile"] = v.fragile, d["unexplained"] = v.unexplained;
+    d["non_finite"] = v.non_finite, d["bad_samples"] = v.bad_samples;
+    d["max_abs"] = v.max_abs, d["worst_xy"] = py::make_tuple(v.worst_x, v.worst_y), d["rmse"] = v.rmse, d["psnr"] = v.psnr;
+    d["robust_psnr"] = v.robust_psnr, d["min_psnr"] = v.min_psnr;
+    d["over"] = v.over, d["fraction_over"] = v.fraction_over, d["over_floor"] = v.over_floor, d["psnr_floor"] = v.psnr_floor;
+    d["within_floors"] = v.within_floors, d["reference_seconds"] = v.reference_seconds;
+    d["worst"] = worst, d["summary"] = v.summary;
+    return d;
+}
+
 py::array_t<float> array_of(Image&& image) {
     py::array_t<float> out({image.height, image.width, 4});
     std::memcpy(out.mutable_data(), image.rgba.data(), image.rgba.size() * sizeof(float));
@@ -136,10 +155,11 @@ PYBIND11_MODULE(_luz, m) {
             py::dict e;
             e["index"] = d.index, e["name"] = d.name, e["platform"] = d.platform, e["type"] = d.type;
             e["compute_units"] = d.compute_units, e["global_memory"] = d.global_memory, e["fp64"] = d.fp64;
+            e["driver"] = d.driver;
             out.append(e);
         }
         return out;
-    }, "Every OpenCL device, as dicts (index, name, platform, type, compute_units, global_memory, fp64)");
+    }, "Every OpenCL device, as dicts (index, name, platform, type, compute_units, global_memory, fp64, driver)");
 
     m.def("render", [](const py::object& scene, const std::string& engine, bool return_stats, int threads, const py::kwargs& kw) -> py::object {
         const Scene s = scene_of(scene, kw);
@@ -161,21 +181,36 @@ PYBIND11_MODULE(_luz, m) {
        "full frame, the same pixels), device, use_cache, progress(done, total) -> False cancels; engine 'kernels' or "
        "'reference'; return_stats=True returns (image, stats)");
 
-    m.def("verify", [](const py::object& scene, int pixels, unsigned seed, double min_psnr, const py::kwargs& kw) {
+    m.def("verify", [](const py::object& scene, int pixels, unsigned seed, double min_psnr, int worst, const py::kwargs& kw) {
         const Scene s = scene_of(scene, kw);
         const Settings settings = settings_of(kw);
         VerifyOptions o;
-        o.pixels = pixels, o.seed = seed, o.min_psnr = min_psnr;
+        o.pixels = pixels, o.seed = seed, o.min_psnr = min_psnr, o.worst = worst;
         VerifyResult v;
         {
             py::gil_scoped_release release;
             v = verify(s, settings, o);
         }
-        py::dict d;
-        d["passed"] = v.pass, d["sampled"] = v.sampled, d["fragile"] = v.fragile, d["unexplained"] = v.unexplained;
-        d["non_finite"] = v.non_finite, d["max_abs"] = v.max_abs, d["rmse"] = v.rmse, d["psnr"] = v.psnr;
-        d["robust_psnr"] = v.robust_psnr, d["min_psnr"] = v.min_psnr, d["summary"] = v.summary;
-        return d;
+        return verify_dict(v);
     }, py::arg("scene") = py::none(), py::kw_only(), py::arg("pixels") = 1000, py::arg("seed") = 1u, py::arg("min_psnr") = 0.0,
-       "`luz verify`: the kernels' image against the reference on a sample of pixels; a dict with 'passed'");
+       py::arg("worst") = 5,
+       "`luz verify`: the kernels' image against the reference on a sample of pixels; the report `luz verify` prints "
+       "as a dict: 'passed', the metrics, the floors and 'worst' (the worst pixels, worst first, each with its "
+       "kernel and reference colours and, when fragile, the decision that explains it). Keywords as render()");
+
+    m.def("info", [](const py::object& scene, const py::kwargs& kw) {
+        const Scene s = apply(scene_of(scene, kw), settings_of(kw));
+        const SceneInfo i = info(s);
+        py::dict bvh;
+        bvh["nodes"] = i.bvh_nodes, bvh["leaves"] = i.bvh_leaves, bvh["depth"] = i.bvh_depth;
+        bvh["sah_cost"] = i.bvh_sah_cost, bvh["seconds"] = i.bvh_seconds;
+        py::dict d;
+        d["source"] = s.source(), d["width"] = s.width(), d["height"] = s.height();
+        d["description"] = i.description, d["features"] = i.features, d["primitives"] = i.primitives, d["bvh"] = bvh;
+        d["device_bytes"] = i.device_bytes, d["host_scene_bytes"] = i.host_scene_bytes, d["host_layout_bytes"] = i.host_layout_bytes;
+        d["build_options"] = i.build_options;
+        return d;
+    }, py::arg("scene") = py::none(),
+       "`luz info`: what the scene holds (with render()'s keywords applied) as a dict: description, features, "
+       "primitives, bvh, device and host bytes, the kernels' build options");
 }

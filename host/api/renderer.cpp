@@ -59,7 +59,7 @@ Preparation describe(const DeviceSet& set) {
         const DeviceInfo& info = r->context().device_info();
         const DeviceProgram& program = r->program();
         PreparedDevice d;
-        d.index = info.index, d.name = info.name, d.platform = info.platform_name;
+        d.index = info.index, d.name = info.name, d.platform = info.platform_name, d.driver = info.driver_version;
         d.kernel = program_kind_name(program.kind);
         d.from_cache = program.build.from_cache;
         d.cache_file = program.build.cache_file;
@@ -90,7 +90,7 @@ Renderer::Impl::Impl(const Scene& s, const Settings& st) : scene(s), settings(st
         preparation.bvh_seconds = seconds_since(t);
         return;
     }
-    set = std::make_unique<DeviceSet>(choose_devices(settings.device), drawn_scene, engine_settings(settings, *watch));
+    set = std::make_unique<DeviceSet>(luz::choose_devices(settings.device), drawn_scene, engine_settings(settings, *watch));
     preparation = describe(*set);
 }
 

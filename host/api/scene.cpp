@@ -1,4 +1,4 @@
-// luz::api::Scene and the device list (include/luz/luz.h) over host/scene and host/cl.
+// luz::api::Scene and the devices (include/luz/luz.h) over host/scene and host/cl.
 #include "api/scene_impl.h"
 
 #include "cl/device.h"
@@ -8,14 +8,29 @@ namespace luz::api {
 
 std::string version() { return LUZ_VERSION; }
 
+namespace {
+Device device_of(const DeviceInfo& d) {
+    return {d.index, d.name, d.platform_name, d.type, d.compute_units, d.global_memory, d.fp64, d.driver_version};
+}
+}  // namespace
+
 std::vector<Device> devices() {
     return guarded([] {
         std::vector<Device> out;
-        for (const DeviceInfo& d : list_devices())
-            out.push_back({d.index, d.name, d.platform_name, d.type, d.compute_units, d.global_memory, d.fp64});
+        for (const DeviceInfo& d : list_devices()) out.push_back(device_of(d));
         return out;
     });
 }
+
+std::vector<Device> choose_devices(const std::string& spec) {
+    return guarded([&] {
+        std::vector<Device> out;
+        for (const DeviceInfo& d : luz::choose_devices(spec)) out.push_back(device_of(d));
+        return out;
+    });
+}
+
+Device choose_device(const std::string& spec) { return guarded([&] { return device_of(luz::choose_device(spec)); }); }
 
 namespace {
 luz::LoadOptions load_options(const LoadOptions& o) {

@@ -1,13 +1,9 @@
-// luz info SCENE: what the scene holds, the features it uses and the kernel build options.
+// luz info SCENE: what the scene holds, the features it uses and the kernel build options
+// (luz::api::info, include/luz/info.h).
 #include "cli/commands.h"
 #include "cli/scene_options.h"
 
-#include "api/scene_impl.h"
-
-#include "render/build_options.h"
-#include "render/device_scene.h"
-#include "scene/describe.h"
-#include "scene/features.h"
+#include "luz/luz.h"
 
 #include <iostream>
 #include <memory>
@@ -22,29 +18,23 @@ struct InfoCommand {
 
 int run(const InfoCommand& c) {
     double load_seconds = 0;
-    const api::Scene loaded = load_scene_for(c.scene, &load_seconds);
-    const Scene& scene = loaded.impl().scene;
-    std::cout << "scene: " << scene.source << " (loaded in " << load_seconds << " s)\n";
-    for (const std::string& line : describe_scene(scene))
-        if (line.rfind("scene: ", 0) != 0) std::cout << "  " << line << '\n';  // named above
-    const SceneFeatures f = analyse_features(scene);
+    const api::Scene scene = load_scene_for(c.scene, &load_seconds);
+    const api::SceneInfo info = api::info(scene);
+    std::cout << "scene: " << scene.source() << " (loaded in " << load_seconds << " s)\n";
+    for (const std::string& line : info.description) std::cout << "  " << line << '\n';
     std::cout << "features:\n";
-    for (const std::string& line : f.describe()) std::cout << "  " << line << '\n';
-    // The BVH decides the traversal stack, so the build options need the device layout.
-    const DeviceScene d = make_device_scene(scene);
-    std::cout << "bvh: " << d.bvh.nodes << " nodes, " << d.bvh.leaves << " leaves, depth " << d.bvh.depth << ", SAH cost "
-              << d.bvh.sah_cost << ", built in " << d.bvh.build_seconds << " s\n";
-    std::cout << "device layout: " << d.device_bytes() << " bytes";
-    const std::size_t prims = f.spheres + f.triangles + f.cones + f.planes;
-    if (prims) std::cout << " (" << d.device_bytes() / prims << " per primitive)";
+    for (const std::string& line : info.features) std::cout << "  " << line << '\n';
+    std::cout << "bvh: " << info.bvh_nodes << " nodes, " << info.bvh_leaves << " leaves, depth " << info.bvh_depth << ", SAH cost "
+              << info.bvh_sah_cost << ", built in " << info.bvh_seconds << " s\n";
+    const std::size_t prims = info.primitives;
+    std::cout << "device layout: " << info.device_bytes << " bytes";
+    if (prims) std::cout << " (" << info.device_bytes / prims << " per primitive)";
     std::cout << '\n';
     // Host memory after loading: the Scene, and the device layout the renderer keeps beside it.
-    const std::size_t scene_bytes = scene_host_bytes(scene), layout_bytes = d.host_bytes();
-    std::cout << "host memory: scene " << scene_bytes << " bytes, device layout " << layout_bytes << " bytes";
-    if (prims) std::cout << " (" << scene_bytes / prims << " + " << layout_bytes / prims << " per primitive)";
+    std::cout << "host memory: scene " << info.host_scene_bytes << " bytes, device layout " << info.host_layout_bytes << " bytes";
+    if (prims) std::cout << " (" << info.host_scene_bytes / prims << " + " << info.host_layout_bytes / prims << " per primitive)";
     std::cout << '\n';
-    KernelConfig config;
-    std::cout << "kernel build options: " << build_options(kernel_defines(f, f.ray_stack_depth, d.bvh_stack, config), config)
+    std::cout << "kernel build options: " << info.build_options
               << "\n  (render adds the device's own, e.g. -DLUZ_FP64=1 where it has cl_khr_fp64: luz render --verbose)\n";
     return 0;
 }

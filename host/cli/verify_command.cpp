@@ -15,23 +15,14 @@
 #include "cli/first_render.h"
 #include "cli/scene_options.h"
 
-#include "api/scene_impl.h"
-
-#include "cl/context.h"
-#include "cl/device.h"
-#include "image/metrics.h"
-#include "reference/reference.h"
-#include "render/renderer.h"
-#include "verify/judge.h"
+#include "luz/luz.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
-#include <numeric>
-#include <random>
 
 namespace luz::cli {
 
@@ -46,67 +37,64 @@ struct VerifyCommand {
     bool universal = false;
 };
 
-int run(const VerifyCommand& c) {
-    double load_seconds = 0;
-    const api::Scene loaded = load_scene_for(c.scene, &load_seconds);
-    const Scene& scene = loaded.impl().scene;
-    Context ctx(choose_device(c.scene.device));
-    RenderSettings settings;
-    settings.kernel.render_only = true;
-    settings.kernel.universal = c.universal;
-    settings.cache.enabled = !c.scene.no_cache;
-    settings.progress = !c.scene.quiet;
-    settings.cold_start = cold_start(c.universal, false, c.scene.quiet);  // verify judges the kernels it names
-    KernelRenderer renderer(ctx, scene, settings);
-    // What the program build has to say (a sphere float or double cannot place, a corrupt cache
-    // entry), as luz render says it.
-    for (const std::string& w : renderer.program().build.warnings)
-        if (!c.scene.quiet) std::cerr << "warning: " << w << '\n';
-    KernelRenderStats stats;
-    const Image image = renderer.render(&stats);
-
-    const int w = scene.camera.width, h = scene.camera.height;
-    const Judgement j = judge_kernel_image(scene, image, stats.bad_samples, c.pixels, c.seed, c.min_psnr);
-    const std::size_t n = j.sampled, fragile = j.fragile, unexplained = j.unexplained;
-    const ErrorMetrics &m = j.all, &mr = j.robust;
-    const double min_psnr = j.min_psnr, reference_seconds = j.reference_seconds;
-    const bool pass = j.pass;
-    const std::vector<JudgedPixel>& errors = j.pixels;
-    const std::size_t over = j.over;
-    const double over_floor = j.over_floor, sample_psnr_floor = j.psnr_floor;
-    const bool within_floors = j.within_floors;
+void print_report(const api::Scene& scene, const api::PreparedDevice& device, const api::Stats& stats, const api::VerifyResult& v) {
+    const std::size_t n = v.sampled;
     // A bug that changes a fraction f of the pixels escapes a sample of n with probability
     // (1 − f)^n: the smallest f caught 99 % of the time.
     const double caught = 1.0 - std::pow(0.01, 1.0 / static_cast<double>(n));
-    std::cout << "scene: " << scene.source << " (" << w << "x" << h << ")\n";
-    std::cout << "device: " << ctx.device_info().name << " (" << ctx.device_info().platform_name << ", driver "
-              << ctx.device_info().driver_version << ")\n";
-    std::cout << "kernels: " << stats.render_seconds << " s; reference: " << n << " pixels in " << reference_seconds << " s\n";
-    std::printf("max abs error: %.3g at (%d, %d)\n", m.max_abs, m.worst_x, m.worst_y);
+    std::cout << "scene: " << scene.source() << " (" << scene.width() << "x" << scene.height() << ")\n";
+    std::cout << "device: " << device.name << " (" << device.platform << ", driver " << device.driver << ")\n";
+    std::cout << "kernels: " << stats.render_seconds << " s; reference: " << n << " pixels in " << v.reference_seconds << " s\n";
+    std::printf("max abs error: %.3g at (%d, %d)\n", v.max_abs, v.worst_x, v.worst_y);
     std::printf("RMSE: %.3g  PSNR: %.1f dB over the sample (floor %.1f dB); %.1f dB over its %zu non-fragile pixels (threshold %.0f dB)\n",
-                m.rmse, m.psnr, sample_psnr_floor, mr.psnr, n - fragile, min_psnr);
+                v.rmse, v.psnr, v.psnr_floor, v.robust_psnr, n - v.fragile, v.min_psnr);
     std::printf("pixels over 1/255: %.2f%% (%zu, floor %.2f%%, explained or not); fragile (a decision within float rounding of its "
                 "boundary): %zu; over 1/255 and not fragile: %zu (must be 0)\n",
-                100.0 * m.fraction_over, over, 100.0 * over_floor / static_cast<double>(n), fragile, unexplained);
-    if (!within_floors)
+                100.0 * v.fraction_over, v.over, 100.0 * v.over_floor / static_cast<double>(n), v.fragile, v.unexplained);
+    if (!v.within_floors)
         std::printf("over a floor no fragile decision excuses: %s\n",
-                    static_cast<double>(over) > over_floor ? "too many pixels differ for float rounding to explain"
-                                                           : "the sample's PSNR is under what legitimately flipped pixels can cost");
-    if (m.non_finite || stats.bad_samples)
-        std::printf("non-finite: %zu sampled pixels, %llu kernel samples\n", m.non_finite,
-                    static_cast<unsigned long long>(stats.bad_samples));
+                    static_cast<double>(v.over) > v.over_floor ? "too many pixels differ for float rounding to explain"
+                                                               : "the sample's PSNR is under what legitimately flipped pixels can cost");
+    if (v.non_finite || v.bad_samples)
+        std::printf("non-finite: %zu sampled pixels, %llu kernel samples\n", v.non_finite,
+                    static_cast<unsigned long long>(v.bad_samples));
     std::printf("worst pixels (kernel vs reference):\n");
-    for (int i = 0; i < c.worst && i < static_cast<int>(errors.size()); ++i) {
-        const JudgedPixel& e = errors[static_cast<std::size_t>(i)];
+    for (const api::VerifyPixel& e : v.worst)
         std::printf("  (%d, %d) error %.3g: kernel %.5f %.5f %.5f, reference %.5f %.5f %.5f%s%s\n", e.x, e.y, e.error, e.kernel[0],
                     e.kernel[1], e.kernel[2], e.reference[0], e.reference[1], e.reference[2],
-                    e.why.fragile() ? " — fragile: " : (e.error > 1.0 / 255.0 ? " — UNEXPLAINED" : ""),
-                    e.why.fragile() ? (std::string(cause_name(e.why.cause)) + ", " + e.why.detail).c_str() : "");
-    }
+                    e.fragile ? " — fragile: " : (e.error > 1.0 / 255.0 ? " — UNEXPLAINED" : ""),
+                    e.fragile ? (e.cause + ", " + e.detail).c_str() : "");
     std::printf("a bug changing more than %.2f%% of the pixels fails this check 99%% of the time (--pixels raises it)\n",
                 100.0 * caught);
-    std::cout << (pass ? "PASS" : "FAIL") << '\n';
-    return pass ? 0 : 3;
+    std::cout << (v.pass ? "PASS" : "FAIL") << '\n';
+}
+
+int run(const VerifyCommand& c) {
+    double load_seconds = 0;
+    const api::Scene scene = load_scene_for(c.scene, &load_seconds);
+    // One device, named by its index for the Renderer: a list is refused as before.
+    const api::Device device = api::choose_device(c.scene.device);
+    api::Settings settings;
+    settings.device = std::to_string(device.index);
+    settings.kernel.universal = c.universal;
+    settings.use_cache = !c.scene.no_cache;
+    settings.progress_bar = !c.scene.quiet;
+    settings.before_build = cold_start(c.universal, false, c.scene.quiet).before_build;  // verify judges the kernels it names
+    const api::Renderer renderer(scene, settings);
+    // What the program build has to say (a sphere float or double cannot place, a corrupt cache
+    // entry), as luz render says it.
+    const api::PreparedDevice& prepared = renderer.preparation().devices.front();
+    for (const std::string& w : prepared.warnings)
+        if (!c.scene.quiet) std::cerr << "warning: " << w << '\n';
+    api::VerifyOptions options;
+    options.pixels = c.pixels;
+    options.seed = c.seed;
+    options.min_psnr = c.min_psnr;
+    options.worst = std::max(0, c.worst);
+    api::Stats stats;
+    const api::VerifyResult v = api::verify(renderer, options, &stats);
+    print_report(scene, prepared, stats, v);
+    return v.pass ? 0 : 3;
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 // failure naming the call).
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -48,9 +49,16 @@ struct Device {
     unsigned compute_units = 0;
     std::uint64_t global_memory = 0;  // bytes
     bool fp64 = false;
+    std::string driver;     // the driver's version ("3.1+debian")
 };
 // Every OpenCL device of every platform (empty when there is none).
 LUZ_API std::vector<Device> devices();
+// The devices a Settings::device spec names: "all", a comma-separated list, or one spec (an
+// index, a name substring, "cpu", "gpu"; "": LUZ_DEVICE, else the first GPU, else the first
+// device). A spec that matches no device is a user Error listing the devices.
+LUZ_API std::vector<Device> choose_devices(const std::string& spec);
+// The one device a spec names; a spec naming several ("all", "0,1") is a user Error.
+LUZ_API Device choose_device(const std::string& spec);
 
 // ---- scenes ---------------------------------------------------------------------------------
 struct LoadOptions {
@@ -200,7 +208,7 @@ struct Image {
 // text fields is not part of the API.
 struct PreparedDevice {
     unsigned index = 0;
-    std::string name, platform;
+    std::string name, platform, driver;
     std::string kernel;            // "specialised", "general" or "universal"
     bool from_cache = false;       // the program came from the binary cache
     std::string cache_file;        // its cache entry
@@ -262,15 +270,36 @@ struct VerifyOptions {
     int pixels = 1000;     // pixels re-rendered by the reference (a seeded random sample)
     unsigned seed = 1;
     double min_psnr = 0;   // dB; 0: 60, or 50 when the scene refracts
+    int worst = 5;         // how many of the sample's worst pixels VerifyResult::worst lists
+};
+
+// One sampled pixel, the kernels' colour against the reference's.
+struct VerifyPixel {
+    int x = 0, y = 0;
+    double error = 0;                 // the largest channel difference
+    std::array<float, 3> kernel{}, reference{};
+    bool fragile = false;             // a decision of its ray tree within float rounding of its boundary
+    std::string cause, detail;        // fragile: which decision ("shadow edge", ...) and its figures
+    bool unexplained() const { return !fragile && error > 1.0 / 255.0; }
 };
 
 struct VerifyResult {
     bool pass = false;
     std::size_t sampled = 0, fragile = 0, unexplained = 0;  // unexplained: over 1/255 and not fragile
-    std::size_t non_finite = 0;
+    std::size_t non_finite = 0;              // sampled pixels that are NaN or Inf
+    std::uint64_t bad_samples = 0;           // the kernels' NaN/Inf samples (written as black)
     double max_abs = 0, rmse = 0, psnr = 0;  // over the sample
+    int worst_x = 0, worst_y = 0;            // where max_abs is
     double robust_psnr = 0;                  // over its non-fragile pixels
     double min_psnr = 0;                     // the threshold applied
+    // The floors no fragile decision excuses (docs/crosscheck.md): the sampled pixels over 1/255,
+    // explained or not (`over`, of which fraction_over is the share), against the most float
+    // rounding explains (`over_floor` pixels), and the sample's PSNR against `psnr_floor`.
+    std::size_t over = 0;
+    double fraction_over = 0, over_floor = 0, psnr_floor = 0;
+    bool within_floors = false;
+    double reference_seconds = 0;            // the reference's time for the sample
+    std::vector<VerifyPixel> worst;          // VerifyOptions::worst of the sample, worst first
     std::string summary;                     // one line
 };
 
@@ -279,5 +308,10 @@ struct VerifyResult {
 // (docs/crosscheck.md, "luz verify").
 LUZ_API VerifyResult verify(const Scene& scene, const Settings& settings = {}, const VerifyOptions& options = {},
                             Stats* stats = nullptr);
+// The same with a prepared Renderer (Engine::Kernels, no crop): one render, judged.
+LUZ_API VerifyResult verify(const Renderer& renderer, const VerifyOptions& options = {}, Stats* stats = nullptr);
 
 }  // namespace luz::api
+
+#include "luz/info.h"   // luz::api::info: what a scene holds (luz info)
+#include "luz/bench.h"  // luz::api::bench: the device benchmark (luz bench)

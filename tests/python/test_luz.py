@@ -205,6 +205,42 @@ def test_verify_passes_on_a_seed_scene():
     assert result["unexplained"] == 0
 
 
+def test_verify_returns_the_report_the_cli_prints():
+    scene = source("tests/scenes/spd/balls_s3.nff")
+    args = ["--spd", "--width", "48", "--height", "48"]
+    report = luz.verify(scene, pixels=300, worst=6, spd=True, width=48, height=48)
+    cli = subprocess.run([LUZ, "verify", scene, *args, "--pixels", "300", "--worst", "6", "--quiet"],
+                         capture_output=True, text=True)
+    assert cli.returncode == (0 if report["passed"] else 3), cli.stderr
+    lines = cli.stdout.splitlines()
+    assert lines[-1] == ("PASS" if report["passed"] else "FAIL")
+    x, y = report["worst_xy"]
+    assert f"max abs error: {report['max_abs']:.3g} at ({x}, {y})" in lines
+    listed = [line for line in lines if line.startswith("  (")]
+    assert len(listed) == len(report["worst"]) == 6
+    for line, pixel in zip(listed, report["worst"]):
+        assert line.startswith(f"  ({pixel['x']}, {pixel['y']}) error {pixel['error']:.3g}: kernel "
+                               + " ".join(f"{c:.5f}" for c in pixel["kernel"]))
+        assert ("fragile: " + pixel["cause"] + ", " + pixel["detail"] in line) == pixel["fragile"]
+        assert not pixel["unexplained"]
+    errors = [p["error"] for p in report["worst"]]
+    assert errors == sorted(errors, reverse=True)
+    assert report["within_floors"] and report["over"] <= report["over_floor"]
+    assert f"({report['over']}, floor {100 * report['over_floor'] / 300:.2f}%" in cli.stdout
+
+
+def test_info_is_what_the_cli_prints():
+    scene = source("scenes/seed/08-glass-tir.json")
+    i = luz.info(scene, samples=2)
+    cli = subprocess.run([LUZ, "info", scene, "--samples", "2"], capture_output=True, text=True, check=True).stdout
+    assert f"kernel build options: {i['build_options']}\n" in cli
+    b = i["bvh"]
+    assert f"bvh: {b['nodes']} nodes, {b['leaves']} leaves, depth {b['depth']}, " in cli
+    for line in i["description"] + i["features"]:
+        assert f"  {line}\n" in cli
+    assert i["primitives"] > 0 and "-DLUZ_SAMPLING=" in i["build_options"]
+
+
 def test_a_bad_scene_raises_luz_error_naming_the_file_and_line(tmp_path):
     bad = tmp_path / "bad.nff"
     bad.write_text("v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 45\nhither 1\nresolution 16 16\ns 0 0 0 -1\n")
