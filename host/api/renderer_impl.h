@@ -1,6 +1,6 @@
 // What a luz::api::Renderer holds (include/luz/luz.h), for the code inside Luz that renders
-// through it in ways the public API does not offer: `luz verify`'s judgement of the film, and
-// `mpirun luz render`, whose tiles host/mpi's coordinator and workers hand out between the
+// through it in ways the public API does not offer: verify()'s and bench()'s judgement of the
+// film, and `mpirun luz render`, whose tiles host/mpi's coordinator and workers hand out between the
 // ranks (an MPI communicator and the ranks' roles are no part of the public API).
 #pragma once
 

@@ -102,13 +102,13 @@ int run(const BenchCommand& c) {
 
 void add_bench_command(CLI::App& app) {
     auto c = std::make_shared<BenchCommand>();
-    CLI::App* cmd = app.add_subcommand(
-        "bench",
-        "Benchmark devices: the embedded standard scenes (SPD balls_s3, teapot_s3, tetra_s4 with the SPD profile, the Cornell "
-        "box mesh) at 512x512, each the fastest of 3 renders after a warm-up, each image checked as luz verify checks one; "
-        "a score per device, the geometric mean of its validated Mrays/s. Some seconds a device on a 2-core CPU once the "
-        "kernels are cached; the first run on a device builds them (10-20 s a scene on PoCL, under a minute in all); "
-        "--quick: 64x64, one render");
+    CLI::App* cmd = app.add_subcommand("bench", "Benchmark devices: Mrays/s on the embedded standard scenes, each image verified, a score per device");
+    cmd->footer(
+        "\nThe embedded standard scenes (SPD balls_s3, teapot_s3, tetra_s4 with the SPD profile, the Cornell box mesh) at "
+        "512x512, each the fastest of 3 renders after a warm-up, each image checked as luz verify checks one; a score per "
+        "device, the geometric mean of its validated Mrays/s. Some seconds a device on a 2-core CPU once the kernels are "
+        "cached; the first run on a device builds them (10-20 s a scene on PoCL, under a minute in all); --quick: 64x64, "
+        "one render. Exit code 3 when an image fails its check (it is not counted).");
     cmd->add_option("--device", c->device, "Devices: an index, a name substring, cpu, gpu, a comma-separated list, or all (default)");
     cmd->add_flag("--json", c->json, "One JSON document on stdout instead of the table");
     cmd->add_flag("--quick", c->quick, "64x64 and one render a scene (a smoke test, not a measurement)");

@@ -45,6 +45,8 @@ void add_info_command(CLI::App& app) {
     auto c = std::make_shared<InfoCommand>();
     CLI::App* cmd = app.add_subcommand("info", "Describe a scene: counts, features, kernel build options");
     add_scene_options(*cmd, c->scene);
+    // Accepted as by the other commands, but info uses no device and no cache: not listed.
+    for (const char* unused : {"--device", "--no-cache"}) cmd->get_option(unused)->group("");
     cmd->callback([c] { exit_code() = run(*c); });
 }
 

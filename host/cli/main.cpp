@@ -3,6 +3,8 @@
 #include "cli/commands.h"
 #include "cli/engine_errors.h"
 
+#include "luz/luz.h"
+
 #include "cl/error.h"
 #include "util/error.h"
 
@@ -37,12 +39,22 @@ std::string parse_error_line(const CLI::ParseError& e) {
 int main(int argc, char** argv) {
     CLI::App app{"luz: an OpenCL Whitted ray tracer (the illumination models of the seed, checked against a double-precision reference)"};
     app.require_subcommand(1);
-    app.set_version_flag("--version", "luz 0.1.0");
+    app.set_version_flag("--version", "luz " + luz::api::version());  // the library's, which the CMake project sets
     luz::cli::add_render_command(app);
     luz::cli::add_info_command(app);
     luz::cli::add_devices_command(app);
     luz::cli::add_verify_command(app);
     luz::cli::add_bench_command(app);
+    // After the commands, which would inherit it.
+    app.footer(
+        "\nFirst steps:\n"
+        "  luz devices                  the OpenCL devices (a CPU through PoCL is one)\n"
+        "  luz render -o out.png        the embedded default scene, 640x480\n"
+        "  luz render scene.json --width 320 --height 240 --samples 2 -o out.exr\n"
+        "  luz verify scene.json        the kernels against the double-precision reference\n"
+        "  luz COMMAND --help           a command's options\n"
+        "Exit codes: 0 success, 1 bad input or options (the message names the file, line or option), 2 an "
+        "internal error (OpenCL), 3 verify over its thresholds, 130 interrupted.");
     luz::cli::command_line().assign(argv + 1, argv + argc);
     try {
         // CLI11 says only "A subcommand is required" for a misspelt one: name it.

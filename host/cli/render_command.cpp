@@ -336,7 +336,8 @@ void add_render_command(CLI::App& app) {
     auto c = std::make_shared<RenderCommand>();
     CLI::App* cmd = app.add_subcommand("render", "Render a scene to an image");
     add_scene_options(*cmd, c->scene);
-    cmd->add_option("-o,--output", c->output, "Output image: .png (8-bit sRGB) or .exr (linear float); /dev/null writes nothing")
+    cmd->add_option("-o,--output", c->output, "Output image: .png (sRGB, 8 or 16 bits: --bit-depth), .exr (linear float), another extension (.tif, .jpg, ...) "
+                    "through OpenImageIO; - for standard output (with --format); /dev/null writes nothing")
         ->capture_default_str();
     cmd->add_option("--format", c->format, "With -o -: the format on standard output (png, exr, or another image extension)");
     cmd->add_option("--crop", c->crop,

@@ -69,6 +69,17 @@ void print_report(const api::Scene& scene, const api::PreparedDevice& device, co
     std::cout << (v.pass ? "PASS" : "FAIL") << '\n';
 }
 
+// --verbose: what the kernels being judged were built for and from, on stderr (as luz render --verbose).
+void print_preparation(const api::Preparation& p) {
+    for (const std::string& line : p.features) std::cerr << "features: " << line << '\n';
+    std::cerr << "bvh: " << p.bvh_primitives << " primitives, " << p.bvh_nodes << " nodes, " << p.bvh_leaves << " leaves, depth "
+              << p.bvh_depth << ", SAH cost " << p.bvh_sah_cost << ", " << p.bvh_seconds << " s\n";
+    std::cerr << "build options: " << p.build_options << '\n';
+    for (const api::PreparedDevice& d : p.devices)
+        std::cerr << "program: the " << d.kernel << " kernel, "
+                  << (d.from_cache ? "from the binary cache " + d.cache_file : "built from source") << ", " << d.build_seconds << " s\n";
+}
+
 int run(const VerifyCommand& c) {
     double load_seconds = 0;
     const api::Scene scene = load_scene_for(c.scene, &load_seconds);
@@ -86,6 +97,7 @@ int run(const VerifyCommand& c) {
     const api::PreparedDevice& prepared = renderer.preparation().devices.front();
     for (const std::string& w : prepared.warnings)
         if (!c.scene.quiet) std::cerr << "warning: " << w << '\n';
+    if (c.scene.verbose) print_preparation(renderer.preparation());
     api::VerifyOptions options;
     options.pixels = c.pixels;
     options.seed = c.seed;
@@ -102,6 +114,8 @@ int run(const VerifyCommand& c) {
 void add_verify_command(CLI::App& app) {
     auto c = std::make_shared<VerifyCommand>();
     CLI::App* cmd = app.add_subcommand("verify", "Check the kernels on a device against the double-precision reference");
+    cmd->footer("\nPrints the metrics, the worst pixels and PASS or FAIL; exit code 0 on PASS, 3 on FAIL "
+                "(docs/crosscheck.md, \"luz verify\", says how it judges).");
     add_scene_options(*cmd, c->scene);
     cmd->add_option("--pixels", c->pixels, "Pixels re-rendered by the reference (seeded random sample)")
         ->check(CLI::Range(1, 1 << 26))

@@ -1,5 +1,6 @@
-// Luz as a library: the C++ API that the `luz` command's render path and the Python module use,
-// and what an installed Luz gives other programs (find_package(Luz) -> Luz::luz).
+// Luz as a library: the C++ API that the `luz` command (render, verify, info, bench) and the
+// Python module use, and what an installed Luz gives other programs (find_package(Luz) -> Luz::luz).
+// info.h (a scene's figures) and bench.h (the device benchmark), included below, are part of it.
 //
 //   luz::api::Scene scene = luz::api::Scene::from_file("scene.json");
 //   luz::api::Settings settings;

@@ -22,6 +22,12 @@ if grep -l -F "$build" "$p/bin/luz" "$p"/lib*/libluz.so* > /dev/null 2>&1; then 
 out=$("$work/embed/luz_embed") || fail "luz_embed exited $?: $out"
 echo "$out"
 echo "$out" | grep -q "<default> 64x48" || fail "luz_embed did not render the default scene at 64x48"
+# The README's tour of the API (examples/embed/api_tour.cpp): every step, verify passing.
+tour=$("$work/embed/luz_api_tour") || fail "luz_api_tour exited $?: $tour"
+echo "$tour"
+for step in "render: 64x48" "crop: 32x32" "prepared: " "verify: PASS" "info: 5 primitives" "bench: .*4 of 4 scenes validated"; do
+    echo "$tour" | grep -q "$step" || fail "luz_api_tour printed no '$step'"
+done
 
 # The installed luz from another folder, writing a TIFF (the OpenImageIO module's; PNG and EXR
 # are written without it), and reading nothing from the build tree.
