@@ -32,6 +32,16 @@ function(luz_add_test name)
   endif()
 endfunction()
 
+# Not a test: an LD_PRELOAD shim logging every clBuildProgram of a run, to count what a cold
+# suite compiles and for which test (tests/tools/cl_build_log.cpp, build_log_summary.py).
+add_library(luz_cl_build_log MODULE tools/cl_build_log.cpp)
+target_compile_definitions(luz_cl_build_log PRIVATE CL_TARGET_OPENCL_VERSION=120)
+# Not linked to libOpenCL: loaded into every process of the run, it reaches the real functions
+# through dlsym(RTLD_NEXT) and loads nothing into the processes that do not use OpenCL.
+target_include_directories(luz_cl_build_log PRIVATE ${OpenCL_INCLUDE_DIRS})
+target_link_libraries(luz_cl_build_log PRIVATE ${CMAKE_DL_LIBS})
+set_target_properties(luz_cl_build_log PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}" PREFIX "lib")
+
 add_subdirectory(scene)
 add_subdirectory(reference)
 add_subdirectory(cl)
