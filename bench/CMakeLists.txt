@@ -68,15 +68,18 @@ set_target_properties(luz_report PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_B
 if(LUZ_BUILD_TESTS)
   set(LUZ_BENCH_TEST_OUTPUT "${PROJECT_BINARY_DIR}/test-output/bench")
   file(MAKE_DIRECTORY "${LUZ_BENCH_TEST_OUTPUT}")
+  # The suite's kernel cache (tests/util/device.cpp's, and LUZ_CACHE_DIR of every `luz` the tests
+  # run): a program these tools build that a test builds too is compiled once per run.
+  set(LUZ_SUITE_KERNEL_CACHE "${PROJECT_BINARY_DIR}/test-output/kernel-cache")
   # One pass over every benchmark of the smallest SPD scene at a tiny resolution: each kernel is
   # still validated before it is timed, and the binary fails if a validation fails.
   add_test(NAME bench.smoke
            COMMAND luz_bench --luz_resolution=48 --luz_scenes=tetra_s6 --benchmark_min_time=0.001
-                   --luz_cache_dir=${LUZ_BENCH_TEST_OUTPUT}/kernel-cache)
+                   --luz_cache_dir=${LUZ_SUITE_KERNEL_CACHE})
   # The report's smallest sweep, on the default scene at a tiny size, into the test output.
   add_test(NAME bench.report_smoke
            COMMAND luz_report --smoke --out ${LUZ_BENCH_TEST_OUTPUT}/report
-                   --cache-dir ${LUZ_BENCH_TEST_OUTPUT}/kernel-cache)
+                   --cache-dir ${LUZ_SUITE_KERNEL_CACHE})
   # scripts/speed-table.sh's own pieces (the scene splitter, the table maker): a few seconds.
   add_test(NAME bench.speed_scripts
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_speed_scripts.sh $<TARGET_FILE:luz> ${PROJECT_SOURCE_DIR}
