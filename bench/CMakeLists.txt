@@ -85,4 +85,5 @@ if(LUZ_BUILD_TESTS)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_speed_scripts.sh $<TARGET_FILE:luz> ${PROJECT_SOURCE_DIR}
                    ${LUZ_BENCH_TEST_OUTPUT}/speed-scripts)
   set_tests_properties(bench.smoke bench.report_smoke bench.speed_scripts PROPERTIES LABELS bench TIMEOUT 600)
+  luz_use_test_costs(PLAIN bench.smoke bench.report_smoke bench.speed_scripts)
 endif()

@@ -30,6 +30,41 @@ function(luz_add_test name)
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
   endif()
+  luz_use_test_costs()
+endfunction()
+
+# The cold-cache seconds of the slowest tests (tests/cold_costs.cmake, made from a cold run's log
+# by tests/tools/cold_costs.py; docs/testing.md, "What the suite costs") as ctest's COST: `ctest -j`
+# starts the costliest first, so that a kernel build of minutes does not start late and run alone
+# while the other job has nothing left. A fresh build directory, as in CI, has no
+# Testing/Temporary/CTestCostData.txt to order by; where it has one, ctest's own figures win.
+# The file names tests of every folder: each folder whose tests gtest_discover_tests makes
+# includes it after them (deferred to the end of the folder), and ctest ignores the names it does
+# not define there, so a renamed test only loses its place in the queue. A folder of plain
+# add_test entries names them (PLAIN): their COST is read from the file here, since ctest
+# includes the file before a folder's plain entries.
+function(luz_use_test_costs)
+  cmake_parse_arguments(C "" "" "PLAIN" ${ARGN})
+  set(costs "${PROJECT_SOURCE_DIR}/tests/cold_costs.cmake")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${costs}")
+  if(C_PLAIN)
+    file(STRINGS "${costs}" lines REGEX "^set_tests_properties")
+    foreach(test IN LISTS C_PLAIN)
+      foreach(line IN LISTS lines)
+        if(line MATCHES "^set_tests_properties\\(\\[==\\[${test}\\]==\\] PROPERTIES COST ([0-9]+)\\)$")
+          set_tests_properties(${test} PROPERTIES COST ${CMAKE_MATCH_1})
+        endif()
+      endforeach()
+    endforeach()
+    return()
+  endif()
+  get_property(done DIRECTORY PROPERTY LUZ_TEST_COSTS_USED)
+  if(NOT done)
+    set_property(DIRECTORY PROPERTY LUZ_TEST_COSTS_USED TRUE)
+    # A deferred call's variables are read when it runs, in the folder's scope: no ${costs} there.
+    cmake_language(DEFER CALL set_property DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+                   "${PROJECT_SOURCE_DIR}/tests/cold_costs.cmake")
+  endif()
 endfunction()
 
 # Not a test: an LD_PRELOAD shim logging every clBuildProgram of a run, to count what a cold

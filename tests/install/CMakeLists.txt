@@ -5,3 +5,4 @@ add_test(NAME Install.PrefixBuildsAndRunsTheEmbedExample
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}/examples/embed
                  ${CMAKE_COMMAND} ${CMAKE_CXX_COMPILER})
 set_tests_properties(Install.PrefixBuildsAndRunsTheEmbedExample PROPERTIES LABELS install TIMEOUT 300)
+luz_use_test_costs(PLAIN Install.PrefixBuildsAndRunsTheEmbedExample)

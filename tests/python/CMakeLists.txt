@@ -8,3 +8,4 @@ add_test(NAME Python.pytest
 # other tests build, and build them once.
 set_tests_properties(Python.pytest PROPERTIES LABELS python TIMEOUT 300
   ENVIRONMENT "LUZ_CACHE_DIR=${PROJECT_BINARY_DIR}/test-output/kernel-cache;LUZ_WAIT_FOR_KERNELS=1;PYTHONPATH=${LUZ_PYTHON_DIR};LUZ_BINARY=$<TARGET_FILE:luz>;LUZ_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+luz_use_test_costs(PLAIN Python.pytest)
