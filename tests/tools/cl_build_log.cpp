@@ -71,11 +71,26 @@ void test_name(char* out, size_t size) {
     snprintf(out, size, "%.200s", buf);
 }
 
+// The OpenCL library's own function: the next definition after this shim, or, where the library
+// was loaded RTLD_LOCAL by dlopen (Python's extension module) and so is not in the global scope
+// RTLD_NEXT searches, the loaded library's.
+void* real_symbol(const char* name) {
+    if (void* f = dlsym(RTLD_NEXT, name)) return f;
+    void* lib = dlopen("libOpenCL.so.1", RTLD_NOW | RTLD_NOLOAD);
+    if (!lib) lib = dlopen("libOpenCL.so.1", RTLD_NOW);
+    void* f = lib ? dlsym(lib, name) : nullptr;
+    if (!f) {
+        fprintf(stderr, "cl_build_log: no %s to call\n", name);
+        abort();
+    }
+    return f;
+}
+
 typedef cl_int (*info_fn)(cl_program, cl_program_info, size_t, void*, size_t*);
 
 info_fn real_info() {
     static info_fn real = nullptr;
-    if (!real) real = reinterpret_cast<info_fn>(dlsym(RTLD_NEXT, "clGetProgramInfo"));
+    if (!real) real = reinterpret_cast<info_fn>(real_symbol("clGetProgramInfo"));
     return real;
 }
 
@@ -125,7 +140,7 @@ extern "C" CL_API_ENTRY cl_int CL_API_CALL clBuildProgram(cl_program program, cl
                                                           const char* options, void(CL_CALLBACK* notify)(cl_program, void*),
                                                           void* user_data) {
     static build_fn real = nullptr;
-    if (!real) real = reinterpret_cast<build_fn>(dlsym(RTLD_NEXT, "clBuildProgram"));
+    if (!real) real = reinterpret_cast<build_fn>(real_symbol("clBuildProgram"));
     const double start = now();
     const cl_int err = real(program, num_devices, devices, options, notify, user_data);
     const double end = now();
