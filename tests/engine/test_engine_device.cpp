@@ -95,11 +95,16 @@ TEST(EngineDevice, TilingDoesNotChangeAPixel) {
 
 TEST(EngineDevice, GeneralKernelRendersTheSameImage) {
     // Specialisation compiles code out; it must not change what the remaining code computes.
+    // Both render-only, as `luz render` builds them: the stage kernels would double the general
+    // program's cold build (154 s of this suite's wall time under load, docs/testing.md) and
+    // play no part in the render compared.
     const Scene scene = small_default_scene();
-    RenderSettings general = quiet_settings();
+    RenderSettings specialised = quiet_settings();
+    specialised.kernel.render_only = true;
+    RenderSettings general = specialised;
     general.kernel.specialise = false;
     KernelRenderStats s1, s2;
-    KernelRenderer specialised_renderer(pocl(), scene, quiet_settings());
+    KernelRenderer specialised_renderer(pocl(), scene, specialised);
     KernelRenderer general_renderer(pocl(), scene, general);
     EXPECT_NE(specialised_renderer.program().options, general_renderer.program().options);
     EXPECT_TRUE(identical(specialised_renderer.render(&s1), general_renderer.render(&s2)));
