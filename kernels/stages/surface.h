@@ -40,6 +40,101 @@ LUZ_INLINE real3 sphere_hit_point(real4 sp, const Ray* r, real t, real3* n, real
 }
 #endif
 
+// Each shape's part of surface_at, one function per kind (as reference/ and pbrt-v4 split them):
+// the point, its error bound, the material and the texture coordinates into *sf, the geometric
+// normal (outward, not yet turned towards the ray) into *n; returns the shading normal.
+
+LUZ_INLINE real3 sphere_surface_at(const SceneData* s, const Ray* r, const Hit* h, Surface* sf, real3* n) {
+    const real4 sp = sphere_at(s, sf->index);
+    sf->p = sphere_hit_point(sp, r, h->t, n, &sf->err);
+    sf->material = s->sphere_material[sf->index];
+    if (LUZ_HAS_TEXTURES) {
+        const real3 d = *n;
+        sf->uv = make_real2(0.5f + atan2(d.x, d.z) * (0.5f / LUZ_PI), 0.5f + asin(clamp(d.y, (real)-1, (real)1)) * (1.0f / LUZ_PI));
+    }
+    return *n;
+}
+
+// The interpolated vertex normal of a smooth triangle (its vertices' normals, taken to world
+// space for an instance's triangle), or the face normal n where it has none or it vanishes. The
+// normals are trusted over the winding (pbrt's rule): the face normal *n is turned to the shading
+// normal's side before the two-sided flip in surface_at, so a clockwise face with outward normals
+// (or a counter-clockwise one with inward normals) is lit, not turned away from the light with
+// its shading normal.
+LUZ_INLINE real3 triangle_shading_normal(const SceneData* s, LUZ_GLOBAL const LuzTriangleShading* sh,
+                                         LUZ_GLOBAL const LuzInstance* inst, int material, real b0, const Hit* h,
+                                         real3* n) {
+    if (!(LUZ_HAS_SMOOTH_NORMALS || LUZ_HAS_GOURAUD) || sh->normal[0] < 0 || s->materials[material].shading == LUZ_SHADE_FLAT)
+        return *n;
+    real3 n0 = R3(f4_xyz(s->normals[sh->normal[0]])), n1 = R3(f4_xyz(s->normals[sh->normal[1]])),
+          n2 = R3(f4_xyz(s->normals[sh->normal[2]]));
+    if (inst) instance_normals_to_world(inst, &n0, &n1, &n2);  // each as the flattened copy's
+    const real3 interpolated = safe_normalize3(n0 * b0 + n1 * h->u + n2 * h->v);
+    const real3 ns = dot3(interpolated, interpolated) > 0.0f ? interpolated : *n;
+    if (dot3(*n, ns) < 0.0f) *n = -*n;
+    return ns;
+}
+
+// A triangle's texture coordinates: its vertices' interpolated, or the barycentrics themselves.
+LUZ_INLINE real2 triangle_uv(const SceneData* s, LUZ_GLOBAL const LuzTriangleShading* sh, real b0, const Hit* h) {
+    if (sh->uv[0] < 0) return make_real2(h->u, h->v);
+    const real2 t0 = R2(s->uvs[sh->uv[0]]), t1 = R2(s->uvs[sh->uv[1]]), t2 = R2(s->uvs[sh->uv[2]]);
+    return t0 * b0 + t1 * h->u + t2 * h->v;
+}
+
+LUZ_INLINE real3 triangle_surface_at(const SceneData* s, const Hit* h, Surface* sf, real3* n) {
+    LUZ_GLOBAL const LuzTriangleShading* sh = &s->triangle_shading[sf->index];
+    const real b0 = 1.0f - h->u - h->v;
+    // From the barycentrics rather than o + t·d: the error is then relative to the vertices.
+    real3 p0, p1, p2;
+    triangle_at(s, sf->index, &p0, &p1, &p2);
+    // An instance's triangle: its vertices in world space, as the flattened copy has them.
+    LUZ_GLOBAL const LuzInstance* inst = LUZ_HAS_INSTANCES && hit_instance(h) >= 0 ? &s->instances[hit_instance(h)] : 0;
+    if (inst) instance_triangle_to_world(inst, &p0, &p1, &p2);
+    sf->p = p0 * b0 + p1 * h->u + p2 * h->v;
+    // Relative to the vertices' largest coordinate, in every direction (geom/offset.h: the
+    // triangle test keeps no t-error margin, so the re-test's error is what must be cleared).
+    sf->err = triangle_point_error(p0, p1, p2);
+    *n = safe_normalize3(cross3(p1 - p0, p2 - p0));
+    if (inst) {
+        sf->err += instance_point_error(inst, sf->p);
+        if (inst->mirrors) *n = -*n;  // the flattened copy's winding is swapped
+    }
+    sf->material = sh->material;
+    const real3 ns = triangle_shading_normal(s, sh, inst, sf->material, b0, h, n);
+    if (LUZ_HAS_TEXTURES) sf->uv = triangle_uv(s, sh, b0, h);
+    return ns;
+}
+
+LUZ_INLINE real3 cone_surface_at(const SceneData* s, const Ray* r, const Hit* h, Surface* sf, real3* n) {
+    const real4 base = R4(s->cones[sf->index].base), apex = R4(s->cones[sf->index].apex);
+    sf->p = cone_surface(base, apex, r->o + r->d * h->t, n);
+    sf->err = cone_point_error(r4_xyz(base), r4_xyz(apex), base.w, apex.w);
+    sf->material = s->cone_material[sf->index];
+    sf->uv = make_real2(0.0f, h->v);
+    return *n;
+}
+
+LUZ_INLINE real3 plane_surface_at(const SceneData* s, const Ray* r, const Hit* h, Surface* sf, real3* n) {
+    LUZ_GLOBAL const LuzPlane* pl = &s->planes[sf->index];
+    *n = R3(f4_xyz(pl->normal));
+    const real3 p = r->o + r->d * h->t;
+    sf->p = p - *n * (dot3(*n, p) - pl->normal.w);  // onto the plane
+    sf->err = plane_point_error(sf->p);  // the projection leaves the error of <n, p> − w
+    sf->material = pl->material;
+    if (LUZ_HAS_TEXTURES)
+        sf->uv = make_real2(dot3(sf->p, R3(f4_xyz(pl->u_axis))) + pl->u_axis.w, dot3(sf->p, R3(f4_xyz(pl->v_axis))) + pl->v_axis.w);
+    return *n;
+}
+
+// A kind the kernel has no code for (never met: its primitives are not in the kernel's scene).
+LUZ_INLINE real3 unknown_surface_at(const Ray* r, const Hit* h, Surface* sf, real3* n) {
+    sf->p = r->o + r->d * h->t;
+    sf->err = (fabs(r->o) + fabs(sf->p)) * LUZ_GAMMA(8);
+    sf->material = 0;
+    return *n;
+}
+
 LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const Hit* h) {
     Surface sf;
     sf.kind = h->prim & 3;
@@ -49,79 +144,11 @@ LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const Hit* h) {
     sf.uv = make_real2(0.0f, 0.0f);
     real3 n = make_real3(0.0f, 0.0f, 1.0f);
     real3 ns;
-    if (LUZ_HAS_SPHERES && sf.kind == LUZ_KIND_SPHERE) {
-        const real4 sp = sphere_at(s, sf.index);
-        sf.p = sphere_hit_point(sp, r, h->t, &n, &sf.err);
-        ns = n;
-        sf.material = s->sphere_material[sf.index];
-        if (LUZ_HAS_TEXTURES)
-            sf.uv = make_real2(0.5f + atan2(n.x, n.z) * (0.5f / LUZ_PI), 0.5f + asin(clamp(n.y, (real)-1, (real)1)) * (1.0f / LUZ_PI));
-    } else if (LUZ_HAS_TRIANGLES && sf.kind == LUZ_KIND_TRIANGLE) {
-        LUZ_GLOBAL const LuzTriangleShading* sh = &s->triangle_shading[sf.index];
-        const real b0 = 1.0f - h->u - h->v;
-        // From the barycentrics rather than o + t·d: the error is then relative to the vertices.
-        real3 p0, p1, p2;
-        triangle_at(s, sf.index, &p0, &p1, &p2);
-        // An instance's triangle: its vertices in world space, as the flattened copy has them.
-        LUZ_GLOBAL const LuzInstance* inst =
-            LUZ_HAS_INSTANCES && hit_instance(h) >= 0 ? &s->instances[hit_instance(h)] : 0;
-        if (inst) instance_triangle_to_world(inst, &p0, &p1, &p2);
-        sf.p = p0 * b0 + p1 * h->u + p2 * h->v;
-        // Relative to the vertices' largest coordinate, in every direction (geom/offset.h: the
-        // triangle test keeps no t-error margin, so the re-test's error is what must be cleared).
-        sf.err = triangle_point_error(p0, p1, p2);
-        n = safe_normalize3(cross3(p1 - p0, p2 - p0));
-        if (inst) {
-            sf.err += instance_point_error(inst, sf.p);
-            if (inst->mirrors) n = -n;  // the flattened copy's winding is swapped
-        }
-        ns = n;
-        sf.material = sh->material;
-        if ((LUZ_HAS_SMOOTH_NORMALS || LUZ_HAS_GOURAUD) && sh->normal[0] >= 0 &&
-            s->materials[sf.material].shading != LUZ_SHADE_FLAT) {
-            real3 n0 = R3(f4_xyz(s->normals[sh->normal[0]])), n1 = R3(f4_xyz(s->normals[sh->normal[1]])),
-                  n2 = R3(f4_xyz(s->normals[sh->normal[2]]));
-            if (inst) instance_normals_to_world(inst, &n0, &n1, &n2);  // each as the flattened copy's
-            const real3 interpolated = safe_normalize3(n0 * b0 + n1 * h->u + n2 * h->v);
-            if (dot3(interpolated, interpolated) > 0.0f) ns = interpolated;
-            // The normals are trusted over the winding (pbrt's rule): the face normal is turned to
-            // the shading normal's side before the two-sided flip below, so a clockwise face with
-            // outward normals (or a counter-clockwise one with inward normals) is lit, not turned
-            // away from the light with its shading normal.
-            if (dot3(n, ns) < 0.0f) n = -n;
-        }
-        if (LUZ_HAS_TEXTURES) {
-            if (sh->uv[0] >= 0) {
-                const real2 t0 = R2(s->uvs[sh->uv[0]]), t1 = R2(s->uvs[sh->uv[1]]), t2 = R2(s->uvs[sh->uv[2]]);
-                sf.uv = t0 * b0 + t1 * h->u + t2 * h->v;
-            } else {
-                sf.uv = make_real2(h->u, h->v);
-            }
-        }
-    } else if (LUZ_HAS_CONES && sf.kind == LUZ_KIND_CONE) {
-        const real4 base = R4(s->cones[sf.index].base), apex = R4(s->cones[sf.index].apex);
-        sf.p = cone_surface(base, apex, r->o + r->d * h->t, &n);
-        sf.err = cone_point_error(r4_xyz(base), r4_xyz(apex), base.w, apex.w);
-        ns = n;
-        sf.material = s->cone_material[sf.index];
-        sf.uv = make_real2(0.0f, h->v);
-    } else if (LUZ_HAS_PLANES && sf.kind == LUZ_KIND_PLANE) {
-        LUZ_GLOBAL const LuzPlane* pl = &s->planes[sf.index];
-        n = R3(f4_xyz(pl->normal));
-        const real3 p = r->o + r->d * h->t;
-        sf.p = p - n * (dot3(n, p) - pl->normal.w);  // onto the plane
-        sf.err = plane_point_error(sf.p);  // the projection leaves the error of <n, p> − w
-        ns = n;
-        sf.material = pl->material;
-        if (LUZ_HAS_TEXTURES)
-            sf.uv = make_real2(dot3(sf.p, R3(f4_xyz(pl->u_axis))) + pl->u_axis.w,
-                               dot3(sf.p, R3(f4_xyz(pl->v_axis))) + pl->v_axis.w);
-    } else {
-        sf.p = r->o + r->d * h->t;
-        sf.err = (fabs(r->o) + fabs(sf.p)) * LUZ_GAMMA(8);
-        ns = n;
-        sf.material = 0;
-    }
+    if (LUZ_HAS_SPHERES && sf.kind == LUZ_KIND_SPHERE) ns = sphere_surface_at(s, r, h, &sf, &n);
+    else if (LUZ_HAS_TRIANGLES && sf.kind == LUZ_KIND_TRIANGLE) ns = triangle_surface_at(s, h, &sf, &n);
+    else if (LUZ_HAS_CONES && sf.kind == LUZ_KIND_CONE) ns = cone_surface_at(s, r, h, &sf, &n);
+    else if (LUZ_HAS_PLANES && sf.kind == LUZ_KIND_PLANE) ns = plane_surface_at(s, r, h, &sf, &n);
+    else ns = unknown_surface_at(r, h, &sf, &n);
     // Every surface is two-sided: the geometric side the ray came from turns both normals
     // towards it (scene.h), so an interpolated normal never flips on its own at a silhouette
     // (on smooth triangles n is already on the shading normal's side, above).
