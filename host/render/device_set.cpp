@@ -127,6 +127,91 @@ Image finish_film(const KernelRenderer& device, const DeviceBuffer<float4>& film
     return image;
 }
 
+// The devices' tile loops, one host thread per device (each waits on its own queue), the
+// helpers (MPI's ranks) on one more. An error other than a device's own OpenCL failure (the host
+// out of memory, a failed MPI rank) ends the whole render.
+void run_tile_loops(const std::vector<const KernelRenderer*>& devices, const std::vector<DeviceBuffer<float4>>& films,
+                    TilePool& pool, const TileLoopJob& job, const Helpers* helpers, std::vector<TileLoopOutcome>& outcomes,
+                    std::vector<DeviceTally>& helped) {
+    std::vector<std::exception_ptr> fatal(devices.size() + 1);
+    std::vector<std::thread> threads;
+    for (std::size_t i = 0; i < devices.size(); ++i)
+        threads.emplace_back([&, i] {
+            try {
+                outcomes[i] = run_tile_loop(*devices[i], films[i], pool, job);
+            } catch (...) {
+                fatal[i] = std::current_exception();
+                pool.stop();
+            }
+        });
+    if (helpers)
+        threads.emplace_back([&] {
+            try {
+                helped = (*helpers)(pool, job);
+            } catch (...) {
+                fatal.back() = std::current_exception();
+                pool.stop();
+            }
+        });
+    for (std::thread& t : threads) t.join();
+    // The helpers' error first: a failed rank is why the devices stopped.
+    if (fatal.back()) std::rethrow_exception(fatal.back());
+    for (const std::exception_ptr& e : fatal)
+        if (e) std::rethrow_exception(e);
+}
+
+// What each device did, with a warning for each that failed mid-render.
+std::vector<DeviceTally> device_tallies(const std::vector<const KernelRenderer*>& devices,
+                                        const std::vector<TileLoopOutcome>& outcomes, std::vector<std::string>& warnings) {
+    std::vector<DeviceTally> tallies;
+    for (std::size_t i = 0; i < devices.size(); ++i) {
+        const TileLoopOutcome& o = outcomes[i];
+        DeviceTally tally;
+        tally.index = devices[i]->context().device_info().index;
+        tally.name = devices[i]->context().device_info().name;
+        tally.tiles = o.tiles;
+        tally.rays = ray_counts(o.counts);
+        tally.seconds = o.seconds;
+        if (o.failure) {
+            tally.failed = true;
+            tally.failure = exception_message(o.failure);
+            warnings.push_back(device_label(devices[i]->context().device_info()) + " failed mid-render (" + tally.failure +
+                               "); its unfinished tiles were rendered on the other devices");
+        }
+        tallies.push_back(tally);
+    }
+    return tallies;
+}
+
+// The image, finished on the first device that still works (host_film: the tiles of several
+// devices, gathered); with none left, the last error stands.
+Image finish_on_a_working_device(const std::vector<const KernelRenderer*>& devices,
+                                 const std::vector<DeviceBuffer<float4>>& films, const std::vector<TileLoopOutcome>& outcomes,
+                                 const std::vector<float4>* host_film, Image blank_film, const RenderSettings& settings,
+                                 KernelRenderStats& stats) {
+    const bool several = host_film != nullptr;
+    std::exception_ptr last_failure;
+    for (std::size_t i = 0; i < devices.size(); ++i) {
+        if (outcomes[i].failure) {
+            last_failure = outcomes[i].failure;
+            continue;
+        }
+        try {
+            return finish_film(*devices[i], films[i], host_film, std::move(blank_film));
+        } catch (const ClError&) {
+            if (!several) throw;
+            blank_film = blank_image(devices[i]->camera(), settings);  // for the next device: this one had it
+            last_failure = std::current_exception();
+            stats.devices[i].failed = true;
+            stats.devices[i].failure = exception_message(last_failure);
+            stats.warnings.push_back(device_label(devices[i]->context().device_info()) + " failed finishing the image (" +
+                                     stats.devices[i].failure + "); another device finished it");
+        }
+    }
+    if (several) stats.warnings.clear();  // the error says it
+    std::rethrow_exception(last_failure);
+}
+
 Image render_on_devices(const std::vector<const KernelRenderer*>& devices, const RenderSettings& settings,
                         KernelRenderStats* stats_out, const Helpers* helpers) {
     KernelRenderStats stats;
@@ -177,56 +262,11 @@ Image render_on_devices(const std::vector<const KernelRenderer*>& devices, const
 
     std::vector<TileLoopOutcome> outcomes(devices.size());
     std::vector<DeviceTally> helped;
-    if (!several) {
-        outcomes[0] = run_tile_loop(*devices[0], films[0], pool, job);
-    } else {
-        // One host thread per device: each waits on its own queue; the helpers on one more. An
-        // error other than a device's own OpenCL failure (the host out of memory, a failed MPI
-        // rank) ends the whole render.
-        std::vector<std::exception_ptr> fatal(devices.size() + 1);
-        std::vector<std::thread> threads;
-        for (std::size_t i = 0; i < devices.size(); ++i)
-            threads.emplace_back([&, i] {
-                try {
-                    outcomes[i] = run_tile_loop(*devices[i], films[i], pool, job);
-                } catch (...) {
-                    fatal[i] = std::current_exception();
-                    pool.stop();
-                }
-            });
-        if (helpers)
-            threads.emplace_back([&] {
-                try {
-                    helped = (*helpers)(pool, job);
-                } catch (...) {
-                    fatal.back() = std::current_exception();
-                    pool.stop();
-                }
-            });
-        for (std::thread& t : threads) t.join();
-        // The helpers' error first: a failed rank is why the devices stopped.
-        if (fatal.back()) std::rethrow_exception(fatal.back());
-        for (const std::exception_ptr& e : fatal)
-            if (e) std::rethrow_exception(e);
-    }
+    if (!several) outcomes[0] = run_tile_loop(*devices[0], films[0], pool, job);
+    else run_tile_loops(devices, films, pool, job, helpers, outcomes, helped);
     progress.finish();
 
-    for (std::size_t i = 0; i < devices.size(); ++i) {
-        const TileLoopOutcome& o = outcomes[i];
-        DeviceTally tally;
-        tally.index = devices[i]->context().device_info().index;
-        tally.name = devices[i]->context().device_info().name;
-        tally.tiles = o.tiles;
-        tally.rays = ray_counts(o.counts);
-        tally.seconds = o.seconds;
-        if (o.failure) {
-            tally.failed = true;
-            tally.failure = exception_message(o.failure);
-            stats.warnings.push_back(device_label(devices[i]->context().device_info()) + " failed mid-render (" +
-                                     tally.failure + "); its unfinished tiles were rendered on the other devices");
-        }
-        stats.devices.push_back(tally);
-    }
+    stats.devices = device_tallies(devices, outcomes, stats.warnings);
     stats.devices.insert(stats.devices.end(), helped.begin(), helped.end());
     stats.tiles_done = pool.done_count();
     stats.cancelled = stats.tiles_done < tiles.size();
@@ -234,37 +274,13 @@ Image render_on_devices(const std::vector<const KernelRenderer*>& devices, const
     if (!several && finished < tiles.size() && !outcomes[0].failure)
         clear_unfinished_tiles(devices[0]->context(), films[0], sw, tiles, tile_finished);
 
-    // Finished on the first device that still works; with none left, the last error stands.
-
-    std::exception_ptr last_failure;
-    std::optional<Image> image;
-    Image blank_film = blank.get();
-    for (std::size_t i = 0; i < devices.size() && !image; ++i) {
-        if (outcomes[i].failure) {
-            last_failure = outcomes[i].failure;
-            continue;
-        }
-        try {
-            image = finish_film(*devices[i], films[i], several ? &host_film : nullptr, std::move(blank_film));
-        } catch (const ClError&) {
-            if (!several) throw;
-            blank_film = blank_image(cam, settings);  // for the next device: this one had it
-            last_failure = std::current_exception();
-            stats.devices[i].failed = true;
-            stats.devices[i].failure = exception_message(last_failure);
-            stats.warnings.push_back(device_label(devices[i]->context().device_info()) + " failed finishing the image (" +
-                                     stats.devices[i].failure + "); another device finished it");
-        }
-    }
-    if (!image) {
-        if (several) stats.warnings.clear();  // the error says it
-        std::rethrow_exception(last_failure);
-    }
+    Image image = finish_on_a_working_device(devices, films, outcomes, several ? &host_film : nullptr, blank.get(), settings,
+                                             stats);
     stats.rays = ray_counts(totals);
     stats.bad_samples = totals[LUZ_COUNT_BAD_SAMPLES];
     stats.render_seconds = std::chrono::duration<double>(Clock::now() - job.start).count();
     if (stats_out) *stats_out = stats;
-    return std::move(*image);
+    return image;
 }
 
 DeviceSet::DeviceSet(const std::vector<DeviceInfo>& devices, const Scene& scene, const RenderSettings& settings)

@@ -146,8 +146,16 @@ std::optional<SphereBeyondDouble> sphere_beyond_double(const Scene& scene) {
     return std::nullopt;
 }
 
-SceneFeatures analyse_features(const Scene& scene) {
-    SceneFeatures f;
+namespace {
+
+// The prototypes some instance draws (the others are read but stored nowhere).
+std::vector<bool> drawn_prototypes(const Scene& scene) {
+    std::vector<bool> drawn(scene.prototypes.size(), false);
+    for (const Instance& i : scene.instances) drawn[static_cast<std::size_t>(i.prototype)] = true;
+    return drawn;
+}
+
+void count_objects(const Scene& scene, const std::vector<bool>& drawn, SceneFeatures& f) {
     f.spheres = scene.spheres.size();
     f.planes = scene.planes.size();
     f.cones = scene.cones.size();
@@ -155,8 +163,6 @@ SceneFeatures analyse_features(const Scene& scene) {
     f.meshes = scene.meshes.size();
     f.instances = scene.instances.size();
     f.instanced_triangles = scene.instanced_triangle_count();
-    std::vector<bool> drawn(scene.prototypes.size(), false);  // prototypes some instance draws
-    for (const Instance& i : scene.instances) drawn[static_cast<std::size_t>(i.prototype)] = true;
     for (std::size_t p = 0; p < scene.prototypes.size(); ++p)
         if (drawn[p]) {
             f.meshes += scene.prototypes[p].meshes.size();  // stored once, drawn by instances
@@ -165,9 +171,9 @@ SceneFeatures analyse_features(const Scene& scene) {
     f.triangles += f.prototype_triangles;
     f.materials = scene.materials.size();
     f.textures = scene.textures.size();
-    f.sampling = scene.camera.sampling;
-    f.max_depth = scene.max_depth;
+}
 
+void analyse_lights(const Scene& scene, SceneFeatures& f) {
     for (const Light& l : scene.lights) {
         switch (l.kind) {
         case LightKind::Point: ++f.point_lights; break;
@@ -177,6 +183,67 @@ SceneFeatures analyse_features(const Scene& scene) {
         }
         if (l.kind != LightKind::Directional && !l.attenuation.is_none()) f.attenuation = true;
     }
+}
+
+// The shading modes of the meshes the kernels store (the world's and the drawn prototypes'),
+// marking their materials used.
+void analyse_meshes(const Scene& scene, const std::vector<bool>& drawn, std::vector<bool>& used, SceneFeatures& f) {
+    std::vector<const Mesh*> meshes;
+    for (const auto& mesh : scene.meshes) meshes.push_back(&mesh);
+    for (std::size_t p = 0; p < scene.prototypes.size(); ++p)
+        if (drawn[p])
+            for (const Mesh& m : scene.prototypes[p].meshes) meshes.push_back(&m);
+    for (const Mesh* mp : meshes) {
+        const Mesh& mesh = *mp;
+        if (mesh.triangles.empty()) continue;
+        if (mesh.material >= 0 && static_cast<std::size_t>(mesh.material) < used.size())
+            used[static_cast<std::size_t>(mesh.material)] = true;
+        const Material& m = scene.materials.at(static_cast<std::size_t>(mesh.material));
+        const bool has_normals = !mesh.triangle_normals.empty();
+        if (!has_normals || m.shading == MeshShading::Flat) f.flat = true;
+        else if (m.shading == MeshShading::Gouraud) f.gouraud = true;
+        else f.smooth = true;
+    }
+}
+
+// What one used material asks of the kernels: specular models, textures, transparency and the
+// secondary rays it spawns.
+void analyse_material(const Scene& scene, const Material& m, SceneFeatures& f) {
+    const bool secondary_allowed = scene.max_depth > 1;
+    if (any_positive(m.ks)) (m.specular == SpecularModel::Phong ? f.phong : f.blinn) = true;
+    if (m.combine == CombineRule::Spd) f.spd_combine = true;
+    if (m.texture >= 0) {
+        const Texture& t = scene.textures.at(static_cast<std::size_t>(m.texture));
+        (t.kind == TextureKind::Image ? f.image_textures : f.checker_textures) = true;
+    }
+    if (m.kt > 0.0) {
+        switch (m.transparency) {
+        case Transparency::Mask: f.mask = true; break;
+        case Transparency::Interpolated: f.interpolated = secondary_allowed || f.interpolated; break;
+        case Transparency::Filtered: f.filtered = secondary_allowed || f.filtered; break;
+        case Transparency::Refractive: f.refraction = secondary_allowed || f.refraction; break;
+        case Transparency::None: break;
+        }
+        const bool lets_light_through =
+            m.transparency != Transparency::None && m.transparency != Transparency::Mask &&
+            (m.transparency != Transparency::Filtered || any_positive(m.ot));
+        if (lets_light_through && !scene.opaque_shadows) f.transparent_shadows = true;
+    }
+    if (!secondary_allowed) return;
+    const RayWeights w = secondary_rays(m);
+    if (w.mirror) f.reflection = true;
+    f.max_branching = std::max(f.max_branching, int(w.mirror) + int(w.transmitted));
+}
+
+}  // namespace
+
+SceneFeatures analyse_features(const Scene& scene) {
+    SceneFeatures f;
+    const std::vector<bool> drawn = drawn_prototypes(scene);
+    count_objects(scene, drawn, f);
+    f.sampling = scene.camera.sampling;
+    f.max_depth = scene.max_depth;
+    analyse_lights(scene, f);
 
     // Only materials that some object uses decide what the kernel must contain.
     std::vector<bool> used(scene.materials.size(), false);
@@ -186,50 +253,9 @@ SceneFeatures analyse_features(const Scene& scene) {
     for (const auto& s : scene.spheres) use(s.material);
     for (const auto& p : scene.planes) use(p.material);
     for (const auto& c : scene.cones) use(c.material);
-    std::vector<const Mesh*> meshes;
-    for (const auto& mesh : scene.meshes) meshes.push_back(&mesh);
-    for (std::size_t p = 0; p < scene.prototypes.size(); ++p)
-        if (drawn[p])
-            for (const Mesh& m : scene.prototypes[p].meshes) meshes.push_back(&m);
-    for (const Mesh* mp : meshes) {
-        const Mesh& mesh = *mp;
-        if (mesh.triangles.empty()) continue;
-        use(mesh.material);
-        const Material& m = scene.materials.at(static_cast<std::size_t>(mesh.material));
-        const bool has_normals = !mesh.triangle_normals.empty();
-        if (!has_normals || m.shading == MeshShading::Flat) f.flat = true;
-        else if (m.shading == MeshShading::Gouraud) f.gouraud = true;
-        else f.smooth = true;
-    }
-
-    const bool secondary_allowed = scene.max_depth > 1;
-    for (std::size_t i = 0; i < scene.materials.size(); ++i) {
-        if (!used[i]) continue;
-        const Material& m = scene.materials[i];
-        if (any_positive(m.ks)) (m.specular == SpecularModel::Phong ? f.phong : f.blinn) = true;
-        if (m.combine == CombineRule::Spd) f.spd_combine = true;
-        if (m.texture >= 0) {
-            const Texture& t = scene.textures.at(static_cast<std::size_t>(m.texture));
-            (t.kind == TextureKind::Image ? f.image_textures : f.checker_textures) = true;
-        }
-        if (m.kt > 0.0) {
-            switch (m.transparency) {
-            case Transparency::Mask: f.mask = true; break;
-            case Transparency::Interpolated: f.interpolated = secondary_allowed || f.interpolated; break;
-            case Transparency::Filtered: f.filtered = secondary_allowed || f.filtered; break;
-            case Transparency::Refractive: f.refraction = secondary_allowed || f.refraction; break;
-            case Transparency::None: break;
-            }
-            const bool lets_light_through =
-                m.transparency != Transparency::None && m.transparency != Transparency::Mask &&
-                (m.transparency != Transparency::Filtered || any_positive(m.ot));
-            if (lets_light_through && !scene.opaque_shadows) f.transparent_shadows = true;
-        }
-        if (!secondary_allowed) continue;
-        const RayWeights w = secondary_rays(m);
-        if (w.mirror) f.reflection = true;
-        f.max_branching = std::max(f.max_branching, int(w.mirror) + int(w.transmitted));
-    }
+    analyse_meshes(scene, drawn, used, f);
+    for (std::size_t i = 0; i < scene.materials.size(); ++i)
+        if (used[i]) analyse_material(scene, scene.materials[i], f);
     // Refraction reflects on total internal reflection, so a refractive scene needs the mirror
     // ray even when no material has kr > 0.
     if (f.refraction) f.reflection = true;

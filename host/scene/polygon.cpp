@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 namespace luz {
@@ -27,21 +28,23 @@ bool in_triangle(const P2& p, const P2& a, const P2& b, const P2& c, double eps)
 
 bool same_point(const P2& a, const P2& b) { return a.x == b.x && a.y == b.y; }
 
-}  // namespace
+// The polygon's plane: its unit normal and size, or an error in out.error (too few vertices,
+// non-finite, no area, or farther from planar than `planarity_tolerance`; out.non_planarity is set).
+struct PolygonPlane {
+    dvec3 normal{0.0};
+    double extent = 0.0;
+};
 
-Triangulation triangulate_polygon(std::span<const dvec3> v, double planarity_tolerance) {
-    Triangulation out;
-    const std::size_t n = v.size();
-    if (n < 3) {
+std::optional<PolygonPlane> polygon_plane(std::span<const dvec3> v, double planarity_tolerance, Triangulation& out) {
+    if (v.size() < 3) {
         out.error = "has fewer than 3 vertices";
-        return out;
+        return std::nullopt;
     }
-
     dvec3 lo = v[0], hi = v[0];
     for (const dvec3& p : v) {
         if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
             out.error = "has a non-finite vertex";
-            return out;
+            return std::nullopt;
         }
         lo = glm::min(lo, p);
         hi = glm::max(hi, p);
@@ -51,14 +54,14 @@ Triangulation triangulate_polygon(std::span<const dvec3> v, double planarity_tol
     const double area2 = glm::length(newell);
     if (!(extent > 0.0) || !(area2 > limits::kDegenerate * extent * extent) || !std::isfinite(area2)) {
         out.error = "has no area (its vertices are collinear or coincide)";
-        return out;
+        return std::nullopt;
     }
     const dvec3 normal = newell / area2;
 
     // Planarity: distance of each vertex from the plane through the centroid.
     dvec3 centroid(0.0);
     for (const dvec3& p : v) centroid += p;
-    centroid /= static_cast<double>(n);
+    centroid /= static_cast<double>(v.size());
     double worst = 0.0;
     for (const dvec3& p : v) worst = std::max(worst, std::abs(glm::dot(p - centroid, normal)));
     out.non_planarity = worst / extent;
@@ -67,41 +70,56 @@ Triangulation triangulate_polygon(std::span<const dvec3> v, double planarity_tol
         s << "is not planar: a vertex is " << out.non_planarity << " of the polygon's size from its plane (at most "
           << planarity_tolerance << " allowed)";
         out.error = s.str();
-        return out;
+        return std::nullopt;
     }
+    return PolygonPlane{normal, extent};
+}
 
-    if (n == 3) {
-        if (degenerate_triangle(v[0], v[1], v[2])) out.error = "has no area (its vertices are collinear or coincide)";
-        else out.triangles.push_back({0, 1, 2});
-        return out;
-    }
-
-    // Project onto the coordinate plane the normal is most aligned with, keeping the winding
-    // counter-clockwise in 2D.
+// The vertices projected onto the coordinate plane the normal is most aligned with, keeping the
+// winding counter-clockwise in 2D.
+std::vector<P2> project(std::span<const dvec3> v, const dvec3& normal) {
     int drop = 2;
     if (std::abs(normal.x) >= std::abs(normal.y) && std::abs(normal.x) >= std::abs(normal.z)) drop = 0;
     else if (std::abs(normal.y) >= std::abs(normal.z)) drop = 1;
     const int ax = (drop + 1) % 3, ay = (drop + 2) % 3;
     const bool flip = normal[drop] < 0.0;
-    std::vector<P2> p(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        p[i] = {v[i][ax], flip ? -v[i][ay] : v[i][ay]};
-    }
-    // Cross products scale with the square of the size: one tolerance for "zero".
-    const double eps = limits::kDegenerate * extent * extent;
+    std::vector<P2> p(v.size());
+    for (std::size_t i = 0; i < v.size(); ++i) p[i] = {v[i][ax], flip ? -v[i][ay] : v[i][ay]};
+    return p;
+}
 
-    // The ring of remaining vertices, without consecutive repeats.
+// The ring of vertex indices, without consecutive repeats (nor the last repeating the first).
+std::vector<int> vertex_ring(const std::vector<P2>& p) {
     std::vector<int> ring;
-    ring.reserve(n);
-    for (std::size_t i = 0; i < n; ++i) {
+    ring.reserve(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) {
         if (!ring.empty() && same_point(p[static_cast<std::size_t>(ring.back())], p[i])) continue;
         ring.push_back(static_cast<int>(i));
     }
     while (ring.size() > 1 && same_point(p[static_cast<std::size_t>(ring.front())], p[static_cast<std::size_t>(ring.back())])) {
         ring.pop_back();
     }
+    return ring;
+}
 
+// Ear clipping over the ring (eps: the tolerance for a zero cross product); the triangles, or
+// an error, into `out`.
+void clip_ears(const std::vector<P2>& p, std::vector<int> ring, double eps, Triangulation& out) {
     auto at = [&](std::size_t k) -> const P2& { return p[static_cast<std::size_t>(ring[k])]; };
+    // An ear at i contains no other remaining vertex (only reflex ones can be inside; a vertex
+    // at the same place as a corner, as where a hole is bridged, does not count).
+    auto is_ear = [&](std::size_t ip, std::size_t i, std::size_t in) {
+        const std::size_t m = ring.size();
+        for (std::size_t k = 0; k < m; ++k) {
+            if (k == ip || k == i || k == in) continue;
+            const P2& q = at(k);
+            if (same_point(q, at(ip)) || same_point(q, at(i)) || same_point(q, at(in))) continue;
+            const std::size_t kp = (k + m - 1) % m, kn = (k + 1) % m;
+            if (cross2(at(kp), q, at(kn)) > eps) continue;  // convex: cannot be inside
+            if (in_triangle(q, at(ip), at(i), at(in), eps)) return false;
+        }
+        return true;
+    };
     std::size_t guard = 0;  // vertices examined since the last ear was cut
     std::size_t i = 0;
     while (ring.size() >= 3) {
@@ -115,20 +133,7 @@ Triangulation triangulate_polygon(std::span<const dvec3> v, double planarity_tol
             guard = 0;
             continue;
         }
-        bool ear = turn > 0.0;
-        if (ear) {
-            // An ear contains no other remaining vertex (only reflex ones can be inside; a
-            // vertex at the same place as a corner, as where a hole is bridged, does not count).
-            for (std::size_t k = 0; k < m && ear; ++k) {
-                if (k == ip || k == i || k == in) continue;
-                const P2& q = at(k);
-                if (same_point(q, at(ip)) || same_point(q, at(i)) || same_point(q, at(in))) continue;
-                const std::size_t kp = (k + m - 1) % m, kn = (k + 1) % m;
-                if (cross2(at(kp), q, at(kn)) > eps) continue;  // convex: cannot be inside
-                if (in_triangle(q, at(ip), at(i), at(in), eps)) ear = false;
-            }
-        }
-        if (ear) {
+        if (turn > 0.0 && is_ear(ip, i, in)) {
             out.triangles.push_back({ring[ip], ring[i], ring[in]});
             ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(i));
             if (i >= ring.size()) i = 0;
@@ -139,11 +144,28 @@ Triangulation triangulate_polygon(std::span<const dvec3> v, double planarity_tol
         if (++guard > ring.size()) {
             out.triangles.clear();
             out.error = "intersects itself (no ear left to clip)";
-            return out;
+            return;
         }
         i = (i + 1) % ring.size();
     }
-    if (out.triangles.empty()) out.error = "has no area (its vertices are collinear or coincide)";
+}
+
+}  // namespace
+
+Triangulation triangulate_polygon(std::span<const dvec3> v, double planarity_tolerance) {
+    Triangulation out;
+    const std::optional<PolygonPlane> plane = polygon_plane(v, planarity_tolerance, out);
+    if (!plane) return out;
+    if (v.size() == 3) {
+        if (degenerate_triangle(v[0], v[1], v[2])) out.error = "has no area (its vertices are collinear or coincide)";
+        else out.triangles.push_back({0, 1, 2});
+        return out;
+    }
+    const std::vector<P2> p = project(v, plane->normal);
+    // Cross products scale with the square of the size: one tolerance for "zero".
+    const double eps = limits::kDegenerate * plane->extent * plane->extent;
+    clip_ears(p, vertex_ring(p), eps, out);
+    if (out.triangles.empty() && out.error.empty()) out.error = "has no area (its vertices are collinear or coincide)";
     return out;
 }
 
