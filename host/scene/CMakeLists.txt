@@ -1,4 +1,5 @@
-# luz_scene: the Scene model, its loaders (JSON, NFF, OBJ/MTL), validation and feature analysis.
+# luz_scene: the Scene model, validation and feature analysis here; each format's reader in a
+# folder of its own (json/, nff/, obj/ with MTL).
 add_library(luz_scene STATIC
   features.cpp
   # shared helpers
@@ -11,22 +12,22 @@ add_library(luz_scene STATIC
   transform.cpp
   instances.cpp
   image_texture.cpp
-  # native JSON
-  json_reader.cpp
-  json_scene.cpp
-  json_objects.cpp
-  obj_cache.cpp
-  # NFF
-  nff_tokens.cpp
-  nff_scene.cpp
-  # OBJ/MTL
-  tinyobj_impl.cpp
-  obj_scan.cpp
-  mtl_scan.cpp
-  mtl_material.cpp
-  obj_import.cpp
-  obj_framing.cpp
-  obj_scene.cpp
+  # native JSON (json/)
+  json/json_reader.cpp
+  json/json_scene.cpp
+  json/json_objects.cpp
+  # NFF (nff/)
+  nff/nff_tokens.cpp
+  nff/nff_scene.cpp
+  # OBJ/MTL (obj/; obj_cache: the OBJ imports JSON scenes share)
+  obj/obj_cache.cpp
+  obj/tinyobj_impl.cpp
+  obj/obj_scan.cpp
+  obj/mtl_scan.cpp
+  obj/mtl_material.cpp
+  obj/obj_import.cpp
+  obj/obj_framing.cpp
+  obj/obj_scene.cpp
   # every format
   load.cpp
   validate.cpp
@@ -35,7 +36,7 @@ add_library(luz_scene STATIC
   $<TARGET_OBJECTS:luz_embedded_scenes>
 )
 target_include_directories(luz_scene PUBLIC ${PROJECT_SOURCE_DIR}/host ${PROJECT_SOURCE_DIR})
-# tinyobjloader is compiled from its header (tinyobj_impl.cpp), in double precision; only its
+# tinyobjloader is compiled from its header (obj/tinyobj_impl.cpp), in double precision; only its
 # include directory is taken from the package.
 target_compile_definitions(luz_scene PRIVATE TINYOBJLOADER_USE_DOUBLE)
 target_include_directories(luz_scene SYSTEM PRIVATE $<TARGET_PROPERTY:tinyobjloader::tinyobjloader,INTERFACE_INCLUDE_DIRECTORIES>)

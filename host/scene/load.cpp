@@ -1,7 +1,7 @@
 // load_scene (the format by extension) and the embedded default scene.
 #include "load.h"
 
-#include "obj_import.h"
+#include "scene/obj/obj_import.h"
 #include "text_file.h"
 #include "util/embedded.h"
 #include "util/error.h"

@@ -1,9 +1,9 @@
 // Parse once (issue 17): an OBJ file that several JSON objects place is read and converted once
 // per crease angle, and the scene is the same as when every object read it itself.
-#include "scene/json_scene.h"
+#include "scene/json/json_scene.h"
 #include "scene/load.h"
-#include "scene/obj_cache.h"
-#include "scene/obj_import.h"
+#include "scene/obj/obj_cache.h"
+#include "scene/obj/obj_import.h"
 #include "user_error.h"
 
 #include <gtest/gtest.h>

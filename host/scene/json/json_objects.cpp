@@ -1,12 +1,12 @@
 // The native JSON format: the "objects" array (docs/scene-format.md). Transforms are baked into
 // world-space geometry here.
-#include "geometry.h"
-#include "json_scene.h"
-#include "limits.h"
-#include "obj_import.h"
-#include "polygon.h"
-#include "text_file.h"
-#include "transform.h"
+#include "scene/geometry.h"
+#include "scene/json/json_scene.h"
+#include "scene/limits.h"
+#include "scene/obj/obj_import.h"
+#include "scene/polygon.h"
+#include "scene/text_file.h"
+#include "scene/transform.h"
 #include "util/error.h"
 #include "util/work_progress.h"
 

@@ -1,8 +1,8 @@
-#include "json_reader.h"
+#include "scene/json/json_reader.h"
 
-#include "geometry.h"
-#include "lexing.h"
-#include "limits.h"
+#include "scene/geometry.h"
+#include "scene/lexing.h"
+#include "scene/limits.h"
 #include "util/error.h"
 
 #include <algorithm>

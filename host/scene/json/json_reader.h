@@ -3,8 +3,8 @@
 // the field: "scene.json: /objects/3/radius: must be > 0 (got -1)".
 #pragma once
 
-#include "lexing.h"
-#include "scene.h"
+#include "scene/lexing.h"
+#include "scene/scene.h"
 
 #include <nlohmann/json.hpp>
 

@@ -1,12 +1,12 @@
 // The native JSON format (docs/scene-format.md): top level, camera, textures, materials, lights.
-#include "json_scene.h"
-#include "instances.h"
+#include "scene/json/json_scene.h"
+#include "scene/instances.h"
 
-#include "geometry.h"
-#include "image_texture.h"
-#include "limits.h"
-#include "load.h"
-#include "text_file.h"
+#include "scene/geometry.h"
+#include "scene/image_texture.h"
+#include "scene/limits.h"
+#include "scene/load.h"
+#include "scene/text_file.h"
 #include "util/error.h"
 
 namespace luz {

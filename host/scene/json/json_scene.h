@@ -2,9 +2,9 @@
 // camera, textures, materials and lights) and json_objects.cpp (the objects).
 #pragma once
 
-#include "json_reader.h"
-#include "obj_cache.h"
-#include "scene.h"
+#include "scene/json/json_reader.h"
+#include "scene/obj/obj_cache.h"
+#include "scene/scene.h"
 
 #include <map>
 #include <set>

@@ -1,12 +1,12 @@
 // Eric Haines' Neutral File Format with the SPD conventions (../shared/scenes/spd/README.md;
 // the mapping is documented in docs/scene-format.md, "NFF").
-#include "geometry.h"
-#include "lexing.h"
-#include "limits.h"
-#include "load.h"
-#include "nff_tokens.h"
-#include "polygon.h"
-#include "text_file.h"
+#include "scene/geometry.h"
+#include "scene/lexing.h"
+#include "scene/limits.h"
+#include "scene/load.h"
+#include "scene/nff/nff_tokens.h"
+#include "scene/polygon.h"
+#include "scene/text_file.h"
 #include "util/error.h"
 
 #include <array>

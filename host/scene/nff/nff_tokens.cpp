@@ -1,4 +1,4 @@
-#include "nff_tokens.h"
+#include "scene/nff/nff_tokens.h"
 
 namespace luz {
 

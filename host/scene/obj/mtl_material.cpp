@@ -1,4 +1,4 @@
-#include "mtl_material.h"
+#include "scene/obj/mtl_material.h"
 
 #include <algorithm>
 

@@ -2,8 +2,8 @@
 // docs/scene-format.md, "OBJ and MTL").
 #pragma once
 
-#include "mtl_scan.h"
-#include "scene.h"
+#include "scene/obj/mtl_scan.h"
+#include "scene/scene.h"
 
 #include <tiny_obj_loader.h>
 

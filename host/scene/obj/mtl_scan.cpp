@@ -1,7 +1,7 @@
-#include "mtl_scan.h"
+#include "scene/obj/mtl_scan.h"
 
-#include "lexing.h"
-#include "line_scanner.h"
+#include "scene/lexing.h"
+#include "scene/line_scanner.h"
 #include "util/error.h"
 
 #include <set>

@@ -1,4 +1,4 @@
-#include "obj_cache.h"
+#include "scene/obj/obj_cache.h"
 
 #include <algorithm>
 #include <filesystem>

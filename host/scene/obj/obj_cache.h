@@ -4,7 +4,7 @@
 // parallel threads before the objects are read in order.
 #pragma once
 
-#include "obj_import.h"
+#include "scene/obj/obj_import.h"
 
 #include <exception>
 #include <map>

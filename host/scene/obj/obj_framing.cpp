@@ -1,4 +1,4 @@
-#include "obj_framing.h"
+#include "scene/obj/obj_framing.h"
 
 #include <algorithm>
 #include <cmath>

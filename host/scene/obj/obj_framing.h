@@ -1,8 +1,8 @@
 // An OBJ brings no camera and no lights: these frame its bounding box and light it.
 #pragma once
 
-#include "load.h"
-#include "scene.h"
+#include "scene/load.h"
+#include "scene/scene.h"
 
 namespace luz {
 

@@ -1,18 +1,18 @@
 // Wavefront OBJ/MTL: the strict scans (obj_scan, mtl_scan) check the text, tinyobjloader reads
 // it, and this file turns the result into meshes (one per material), materials and textures.
-#include "obj_import.h"
+#include "scene/obj/obj_import.h"
 
-#include "geometry.h"
-#include "image_texture.h"
-#include "lexing.h"
-#include "limits.h"
-#include "line_scanner.h"
-#include "mtl_material.h"
-#include "mtl_scan.h"
-#include "obj_scan.h"
-#include "polygon.h"
-#include "smooth_normals.h"
-#include "text_file.h"
+#include "scene/geometry.h"
+#include "scene/image_texture.h"
+#include "scene/lexing.h"
+#include "scene/limits.h"
+#include "scene/line_scanner.h"
+#include "scene/obj/mtl_material.h"
+#include "scene/obj/mtl_scan.h"
+#include "scene/obj/obj_scan.h"
+#include "scene/polygon.h"
+#include "scene/smooth_normals.h"
+#include "scene/text_file.h"
 #include "util/error.h"
 
 #include <tiny_obj_loader.h>

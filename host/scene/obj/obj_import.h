@@ -2,8 +2,8 @@
 // into a whole scene (with a camera and lights), the JSON loader places one as a mesh object.
 #pragma once
 
-#include "load.h"
-#include "scene.h"
+#include "scene/load.h"
+#include "scene/scene.h"
 
 #include <string>
 #include <string_view>

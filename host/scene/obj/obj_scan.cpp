@@ -1,8 +1,8 @@
-#include "obj_scan.h"
+#include "scene/obj/obj_scan.h"
 
-#include "lexing.h"
-#include "limits.h"
-#include "line_scanner.h"
+#include "scene/lexing.h"
+#include "scene/limits.h"
+#include "scene/line_scanner.h"
 #include "util/error.h"
 
 #include <array>

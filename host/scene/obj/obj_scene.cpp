@@ -1,7 +1,7 @@
 // An OBJ file as a whole scene: its meshes and materials, a camera that frames it and a light rig.
-#include "load.h"
-#include "obj_framing.h"
-#include "obj_import.h"
+#include "scene/load.h"
+#include "scene/obj/obj_framing.h"
+#include "scene/obj/obj_import.h"
 
 namespace luz {
 
