@@ -27,6 +27,7 @@ namespace stages_on {
 #define LUZ_RAY_STACK 8
 #define LUZ_BVH_STACK 64
 #include "stages/trace.h"
+#include "engine/stage_helpers.h"
 }  // namespace stages_on
 
 #include <gtest/gtest.h>
@@ -40,31 +41,11 @@ namespace {
 
 using namespace stages_on;
 
-// A SceneData over a DeviceScene's arrays, as LUZ_SCENE_INIT makes it from kernel arguments.
-SceneData scene_data(const luz::DeviceScene& d) {
-    SceneData s;
-    s.g = d.globals;
-#define LUZ_SCENE_ARRAY(type, name, what) s.name = d.name.data();
-    LUZ_SCENE_ARRAYS(LUZ_SCENE_ARRAY)
-#undef LUZ_SCENE_ARRAY
-    return s;
-}
-
 luz::DeviceScene device_scene(const std::string& nff) { return luz::make_device_scene(luz::parse_nff_scene(nff, "test.nff")); }
 
 const char* kCamera =
     "v\nfrom 0 0 10\nat 0 0 0\nup 0 1 0\nangle 45\nhither 1\nresolution 8 8\nb 0 0 0\nl 0 10 10\n"
     "f 0.5 0.5 0.5 0.8 0.2 10 0 1\n";
-
-Ray ray(float3 o, float3 d) {
-    Ray r;
-    r.o = o;
-    r.d = d;
-    r.tmin = 0.0f;
-    r.tmax = INFINITY;
-    r.px = r.py = 0;
-    return r;
-}
 
 float len(float3 v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
 

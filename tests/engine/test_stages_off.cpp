@@ -12,6 +12,7 @@ namespace stages_off {
 #define LUZ_RAY_STACK 4
 #define LUZ_BVH_STACK 16
 #include "stages/trace.h"
+#include "engine/stage_helpers.h"
 }  // namespace stages_off
 
 #include <gtest/gtest.h>
@@ -21,25 +22,6 @@ namespace stages_off {
 namespace {
 
 using namespace stages_off;
-
-SceneData scene_data(const luz::DeviceScene& d) {
-    SceneData s;
-    s.g = d.globals;
-#define LUZ_SCENE_ARRAY(type, name, what) s.name = d.name.data();
-    LUZ_SCENE_ARRAYS(LUZ_SCENE_ARRAY)
-#undef LUZ_SCENE_ARRAY
-    return s;
-}
-
-Ray ray(float3 o, float3 d) {
-    Ray r;
-    r.o = o;
-    r.d = d;
-    r.tmin = 0.0f;
-    r.tmax = INFINITY;
-    r.px = r.py = 0;
-    return r;
-}
 
 const char* kMirrorSphere =
     "v\nfrom 0 0 10\nat 0 0 0\nup 0 1 0\nangle 45\nhither 1\nresolution 8 8\nb 0.25 0.5 0.75\nl 0 10 10\n"
