@@ -33,8 +33,8 @@ const std::vector<Mutation>& mutations() {
         // Binder's on the sphere's magnitude) on the ground sphere of radius 1e6 the kernels compute
         // in double: harmless at unit scale (4 ulps of 1), half a unit there, where the small
         // sphere's shadow detaches from it (issue 13: 27 dB).
-        {"sphere_offset_old_rule", "stages/surface.h", "sf.err = sphere_fp64_point_error(sf.p, n, sp.w);",
-         "sf.err = (fabs(c) + (real3)(sp.w)) * LUZ_GAMMA(8);", "tests/scenes/hard/ground-sphere-1e6.json",
+        {"sphere_offset_old_rule", "stages/surface.h", "*err = sphere_fp64_point_error(p, *n, sp.w);",
+         "*err = (fabs(r4_xyz(sp)) + (real3)(sp.w)) * LUZ_GAMMA(8);", "tests/scenes/hard/ground-sphere-1e6.json",
          "the spheres' spawned-ray offset by the old rule, 4 ulps of |c| + r (wrong at large scale only)"},
     };
     return m;
