@@ -37,7 +37,8 @@ endfunction()
 # by tests/tools/cold_costs.py; docs/testing.md, "What the suite costs") as ctest's COST: `ctest -j`
 # starts the costliest first, so that a kernel build of minutes does not start late and run alone
 # while the other job has nothing left. A fresh build directory, as in CI, has no
-# Testing/Temporary/CTestCostData.txt to order by; where it has one, ctest's own figures win.
+# Testing/Temporary/CTestCostData.txt to order by; ctest reads that file only for tests whose COST
+# is 0, so the tests named here keep these cold-cache figures in every build directory.
 # The file names tests of every folder: each folder whose tests gtest_discover_tests makes
 # includes it after them (deferred to the end of the folder), and ctest ignores the names it does
 # not define there, so a renamed test only loses its place in the queue. A folder of plain

@@ -176,7 +176,10 @@ luz::Image render_film(const Renderer& renderer, Stats* stats) {
     return film;
 }
 
-Image Renderer::render(Stats* stats) const { return rgba(render_film(*this, stats)); }
+Image Renderer::render(Stats* stats) const {
+    const luz::Image film = render_film(*this, stats);
+    return guarded([&] { return rgba(film); });  // out of memory, too, as api::Error
+}
 
 const Preparation& Renderer::preparation() const { return impl_->preparation; }
 

@@ -30,7 +30,8 @@ std::size_t buffer_bytes(const std::string& name, std::size_t count, std::size_t
 }
 
 DeviceBuffer<std::byte> create_written_buffer_bytes(const Context& ctx, std::string name, cl_mem_flags flags, std::size_t bytes) {
-    if (ctx.device_info().type != "cpu" || !is_large_allocation(bytes))
+    // Beyond the device's limit, create_buffer_bytes' error names the buffer and both sizes.
+    if (ctx.device_info().type != "cpu" || !is_large_allocation(bytes) || bytes > ctx.device_info().max_allocation)
         return DeviceBuffer<std::byte>(create_buffer_bytes(ctx, name, flags, bytes, nullptr), bytes, name);
     std::shared_ptr<void> memory(allocate_large(bytes), [bytes](void* p) { free_large(p, bytes); });
     Mem mem = create_buffer_bytes(ctx, name, flags | CL_MEM_USE_HOST_PTR, bytes, memory.get());

@@ -30,6 +30,15 @@ public:
     // released. The caller sees to it that no command still uses the buffer by then.
     DeviceBuffer(std::shared_ptr<void> host_memory, Mem mem, std::size_t count, std::string name)
         : host_memory_(std::move(host_memory)), mem_(std::move(mem)), count_(count), name_(std::move(name)) {}
+    DeviceBuffer(DeviceBuffer&&) noexcept = default;
+    // The old cl_mem goes before the host memory under it (the default would free that first).
+    DeviceBuffer& operator=(DeviceBuffer&& o) noexcept {
+        mem_ = std::move(o.mem_);
+        host_memory_ = std::move(o.host_memory_);
+        count_ = o.count_;
+        name_ = std::move(o.name_);
+        return *this;
+    }
 
     cl_mem get() const { return mem_.get(); }
     std::size_t size() const { return count_; }  // elements (0 is allowed: see create_buffer_bytes)

@@ -244,6 +244,15 @@ Image render_on_devices(const std::vector<const KernelRenderer*>& devices, const
     std::vector<DeviceBuffer<float4>> films;
     for (const KernelRenderer* d : devices)
         films.push_back(create_written_buffer<float4>(d->context(), "film", CL_MEM_READ_WRITE, samples));
+    // However the render ends (an OpenCL error between a resolve or a clear and its wait, say),
+    // nothing on the devices' own queues still uses a film when the films go: a film may be host
+    // memory that goes with it. The tile loops finish their own queues (render/tile_loop.cpp).
+    struct FinishDeviceQueues {
+        const std::vector<const KernelRenderer*>& devices;
+        ~FinishDeviceQueues() {
+            for (const KernelRenderer* d : devices) clFinish(d->context().queue());
+        }
+    } finish_device_queues{devices};
     std::future<Image> blank = std::async(std::launch::async, blank_image, std::cref(cam), std::cref(settings));
 
     TilePool pool(tiles.size(), settings.cancel);

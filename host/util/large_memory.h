@@ -47,6 +47,7 @@ inline void free_large(void* p, std::size_t bytes) noexcept {
 // std::allocator's interface over allocate_large, for the vectors of the image.
 template <class T>
 struct LargeAllocator {
+    static_assert(alignof(T) <= __STDCPP_DEFAULT_NEW_ALIGNMENT__, "small blocks come from operator new");
     using value_type = T;
     LargeAllocator() = default;
     template <class U>
