@@ -197,9 +197,6 @@ LUZ_INLINE void packet_triangle_setup(PacketRays* p) {
     p->tri_ready = true;
 }
 
-// Coordinate k of a vertex.
-LUZ_INLINE real pick_axis(int k, real3 v) { return k == 0 ? v.x : (k == 1 ? v.y : v.z); }
-
 // Coordinate k (per lane) of a vertex.
 LUZ_INLINE lanef packet_pick(lanei k, real x, real y, real z) {
     return select(select((lanef)(x), (lanef)(y), k == (lanei)(1)), (lanef)(z), k == (lanei)(2));
@@ -214,9 +211,9 @@ LUZ_INLINE lanei packet_triangle(const PacketRays* r, real3 p0, real3 p1, real3 
     // 36 blends a triangle on AVX2 (measured: 3 % of the kernel time of a 512² 3dbenchy render).
     lanef p0x, p0y, p0z, p1x, p1y, p1z, p2x, p2y, p2z;
     if (r->k_same) {
-        p0x = (lanef)(pick_axis(r->kx0, p0)), p0y = (lanef)(pick_axis(r->ky0, p0)), p0z = (lanef)(pick_axis(r->kz0, p0));
-        p1x = (lanef)(pick_axis(r->kx0, p1)), p1y = (lanef)(pick_axis(r->ky0, p1)), p1z = (lanef)(pick_axis(r->kz0, p1));
-        p2x = (lanef)(pick_axis(r->kx0, p2)), p2y = (lanef)(pick_axis(r->ky0, p2)), p2z = (lanef)(pick_axis(r->kz0, p2));
+        p0x = (lanef)(component(p0, r->kx0)), p0y = (lanef)(component(p0, r->ky0)), p0z = (lanef)(component(p0, r->kz0));
+        p1x = (lanef)(component(p1, r->kx0)), p1y = (lanef)(component(p1, r->ky0)), p1z = (lanef)(component(p1, r->kz0));
+        p2x = (lanef)(component(p2, r->kx0)), p2y = (lanef)(component(p2, r->ky0)), p2z = (lanef)(component(p2, r->kz0));
     } else {
         p0x = packet_pick(r->kx, p0.x, p0.y, p0.z), p0y = packet_pick(r->ky, p0.x, p0.y, p0.z), p0z = packet_pick(r->kz, p0.x, p0.y, p0.z);
         p1x = packet_pick(r->kx, p1.x, p1.y, p1.z), p1y = packet_pick(r->ky, p1.x, p1.y, p1.z), p1z = packet_pick(r->kz, p1.x, p1.y, p1.z);
