@@ -13,6 +13,7 @@ add_library(luz_cl STATIC
   kernel_files.cpp
   kernel_source.cpp
   launch.cpp
+  pocl_binary.cpp
   program.cpp
   sha256.cpp
   $<TARGET_OBJECTS:luz_embedded_kernels>

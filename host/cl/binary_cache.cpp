@@ -59,6 +59,7 @@ Digest cache_key(const CacheKeyParts& parts) {
     h.add_field(parts.source).add_field(parts.options);
     h.add_field(parts.platform_name).add_field(parts.platform_version);
     h.add_field(parts.device_name).add_field(parts.device_version).add_field(parts.driver_version);
+    h.add_field(parts.binary_form);
     return h.finish();
 }
 

@@ -7,7 +7,8 @@
 //          16  32 bytes key (SHA-256, see cache_key)
 //          48  u64      payload size in bytes
 //          56  32 bytes SHA-256 of the payload
-//          88  payload: the program binary as clGetProgramInfo(CL_PROGRAM_BINARIES) gave it
+//          88  payload: the program binary as clGetProgramInfo(CL_PROGRAM_BINARIES) gave it, or
+//              for PoCL the same without its LLVM bitcode (pocl_binary.h)
 // Everything is checked on load; a bad entry is reported as Corrupt (the caller deletes it and
 // builds from source). Entries are written to a temporary name in the same folder and renamed,
 // so a reader never sees half an entry.
@@ -25,7 +26,7 @@
 namespace luz {
 
 // Bump when the entry layout or the key's contents change: old entries then simply miss.
-constexpr std::uint32_t cache_format_version = 1;
+constexpr std::uint32_t cache_format_version = 2;  // 2: PoCL binaries without bitcode
 constexpr std::size_t cache_header_bytes = 88;
 
 struct CacheOptions {
@@ -42,6 +43,7 @@ struct CacheKeyParts {
     std::string source, options;
     std::string platform_name, platform_version;
     std::string device_name, device_version, driver_version;
+    std::string binary_form;  // how the payload is kept: empty as the driver gives it (pocl_binary.h)
 };
 Digest cache_key(const CacheKeyParts& parts);
 

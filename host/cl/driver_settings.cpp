@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <mutex>
+#include <string_view>
 
 namespace luz {
 
@@ -20,6 +21,11 @@ void apply_driver_settings() {
         // size compile again. PoCL's own name; other drivers ignore it.
         setenv("POCL_WORK_GROUP_SPECIALIZATION", "0", /*overwrite=*/0);
     });
+}
+
+bool pocl_specialises_work_groups() {
+    const char* value = std::getenv("POCL_WORK_GROUP_SPECIALIZATION");
+    return value == nullptr || std::string_view(value) != "0";
 }
 
 }  // namespace luz

@@ -1,6 +1,8 @@
 #include "cl/program.h"
 
+#include "cl/driver_settings.h"
 #include "cl/error.h"
+#include "cl/pocl_binary.h"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -134,7 +136,17 @@ private:
     int fd_ = -1;
 };
 
+// Lean binaries (pocl_binary.h) unless PoCL is to specialise work-group functions, which needs
+// the bitcode; the key tells the two forms apart.
+bool keeps_binaries_lean() { return !pocl_specialises_work_groups(); }
+
 }  // namespace
+
+Digest program_cache_key(const Context& ctx, const std::string& source, const std::string& options) {
+    const DeviceInfo& d = ctx.device_info();
+    return cache_key({source, options, d.platform_name, d.platform_version, d.name, d.device_version, d.driver_version,
+                      keeps_binaries_lean() ? "PoCL binaries without bitcode" : ""});
+}
 
 BuildResult build_program(const Context& ctx, const std::string& source, const std::string& options,
                           const CacheOptions& cache, const OnCacheMiss& miss) {
@@ -165,8 +177,7 @@ BuildResult build_program(const Context& ctx, const std::string& source, const s
         return true;
     };
     if (dir) {
-        const DeviceInfo& d = ctx.device_info();
-        key = cache_key({source, options, d.platform_name, d.platform_version, d.name, d.device_version, d.driver_version});
+        key = program_cache_key(ctx, source, options);
         file = cache_entry_path(*dir, key);
         std::string problem;
         if (load_cached(problem)) return finish();
@@ -194,7 +205,11 @@ BuildResult build_program(const Context& ctx, const std::string& source, const s
     }
     r.program = build_from_source(ctx, source, options);
     if (dir) {
-        const std::vector<unsigned char> binary = program_binary(r.program.get());
+        std::vector<unsigned char> binary = program_binary(r.program.get());
+        // PoCL's binary is kept without its bitcode, which the next load would parse for nothing.
+        if (keeps_binaries_lean())
+            if (std::vector<unsigned char> lean = pocl_binary_without_bitcode(binary, key); !lean.empty())
+                binary = std::move(lean);
         if (!binary.empty()) {
             const std::string trouble = store_cache_entry(*dir, key, binary);
             if (trouble.empty())

@@ -36,6 +36,9 @@ struct OnCacheMiss {
 BuildResult build_program(const Context& context, const std::string& source, const std::string& options,
                           const CacheOptions& cache = {}, const OnCacheMiss& miss = {});
 
+// The binary cache's key for this program on the context's device, as build_program computes it.
+Digest program_cache_key(const Context& context, const std::string& source, const std::string& options);
+
 // A kernel of a built program; a missing name is a ClError naming it.
 Kernel create_kernel(const Program& program, const char* name);
 

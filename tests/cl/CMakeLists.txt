@@ -25,6 +25,7 @@ luz_add_test(test_cl
     test_handle.cpp
     test_kernel_source.cpp
     test_launch.cpp
+    test_pocl_binary.cpp
     test_program.cpp
     $<TARGET_OBJECTS:luz_test_cl_kernels>
   LIBS luz_cl)

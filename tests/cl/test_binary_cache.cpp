@@ -17,7 +17,7 @@ namespace {
 
 CacheKeyParts parts() {
     return {"__kernel void k() {}", "-DX=1", "Portable Computing Language", "OpenCL 3.0 PoCL 3.1",
-            "pthread-skylake", "OpenCL 3.0 PoCL HSTR", "3.1"};
+            "pthread-skylake", "OpenCL 3.0 PoCL HSTR", "3.1", ""};
 }
 
 TEST(CacheKey, ChangesWithEveryPart) {
@@ -26,7 +26,7 @@ TEST(CacheKey, ChangesWithEveryPart) {
     std::string CacheKeyParts::*fields[] = {&CacheKeyParts::source,         &CacheKeyParts::options,
                                             &CacheKeyParts::platform_name,  &CacheKeyParts::platform_version,
                                             &CacheKeyParts::device_name,    &CacheKeyParts::device_version,
-                                            &CacheKeyParts::driver_version};
+                                            &CacheKeyParts::driver_version, &CacheKeyParts::binary_form};
     for (auto field : fields) {
         CacheKeyParts p = parts();
         p.*field += " ";

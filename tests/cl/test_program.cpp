@@ -206,18 +206,12 @@ TEST_F(ProgramCache, CorruptedPayloadIsDeletedAndRebuilt) {
 // change that kept its version string): deleted and rebuilt too.
 TEST_F(ProgramCache, EntryTheDriverRejectsIsDeletedAndRebuilt) {
     const BuildResult cold = build();
-    const CacheLoad good = load_cache_entry(cold.cache_file, [&] {
-        const DeviceInfo& d = ctx_.device_info();
-        return cache_key({source_, "", d.platform_name, d.platform_version, d.name, d.device_version, d.driver_version});
-    }());
+    const CacheLoad good = load_cache_entry(cold.cache_file, program_cache_key(ctx_, source_, ""));
     ASSERT_EQ(good.status, CacheLoad::Status::Ok) << "the test computes the key as build_program does";
     std::vector<unsigned char> garbage(good.binary.size(), 0);
     for (std::size_t i = 0; i < garbage.size(); ++i) garbage[i] = static_cast<unsigned char>(i * 7 + 3);
     const std::vector<unsigned char> entry = encode_cache_entry(
-        [&] {
-            const DeviceInfo& d = ctx_.device_info();
-            return cache_key({source_, "", d.platform_name, d.platform_version, d.name, d.device_version, d.driver_version});
-        }(),
+        program_cache_key(ctx_, source_, ""),
         garbage);
     test::write_file(cold.cache_file, std::string(entry.begin(), entry.end()));
 
