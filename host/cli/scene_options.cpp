@@ -136,11 +136,16 @@ api::Scene load_scene_for(const SceneOptions& o, double* seconds, double* parse_
     if (!o.quiet) warn_unused_obj_options(o);
     const api::Scene loaded = o.scene.empty() ? api::Scene::default_scene() : api::Scene::from_file(o.scene, load_options(o));
     if (parse_seconds) *parse_seconds = seconds_since(start);
-    api::Scene scene = api::Scene::Impl::wrap(api::apply_settings(loaded.impl().scene, settings_for(o), [](const char* field) {
-        std::string option = std::string("--") + field;
-        std::replace(option.begin(), option.end(), '_', '-');
-        return option;
-    }));
+    // Without an override the loaded scene, validated by its loader, is the one to render: a copy
+    // validated again was a fifth of the load of 16 flat benchies (3.6 M triangles).
+    const api::Settings settings = settings_for(o);
+    api::Scene scene = !api::overrides_scene(settings) ? loaded
+                                                        : api::Scene::Impl::wrap(api::apply_settings(
+                                                              loaded.impl().scene, settings, [](const char* field) {
+                                                                  std::string option = std::string("--") + field;
+                                                                  std::replace(option.begin(), option.end(), '_', '-');
+                                                                  return option;
+                                                              }));
     if (!o.quiet)
         for (const std::string& w : scene.warnings()) std::cerr << "warning: " << w << '\n';
     if (seconds) *seconds = seconds_since(start);

@@ -40,7 +40,7 @@ target_include_directories(luz_scene PUBLIC ${PROJECT_SOURCE_DIR}/host ${PROJECT
 # include directory is taken from the package.
 target_compile_definitions(luz_scene PRIVATE TINYOBJLOADER_USE_DOUBLE)
 target_include_directories(luz_scene SYSTEM PRIVATE $<TARGET_PROPERTY:tinyobjloader::tinyobjloader,INTERFACE_INCLUDE_DIRECTORIES>)
-target_link_libraries(luz_scene PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json luz_image)
+target_link_libraries(luz_scene PUBLIC glm::glm Threads::Threads PRIVATE nlohmann_json::nlohmann_json luz_image)
 if(LUZ_FUZZ)
   # Coverage instrumentation for libFuzzer and the sanitizers, in the code the fuzzers drive
   # (fuzz/CMakeLists.txt links the fuzzing runtime into the targets).

@@ -1,5 +1,6 @@
 // validate_scene: every rule that scene.h states, for scenes from any loader or built in code.
 // Errors throw; doubtful but renderable values become warnings (docs/scene-format.md lists both).
+#include "check_in_order.h"
 #include "features.h"
 #include "geometry.h"
 #include "limits.h"
@@ -8,6 +9,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <utility>
+#include <vector>
 #include <sstream>
 
 namespace luz {
@@ -273,12 +277,7 @@ private:
         if (!(std::abs(glm::determinant(l)) > 1e-9 * scale)) fail(name + ": the transform is singular");
         // The corners of the mesh's box bound where its points go (the box of an affine image is
         // spanned by the images of the corners).
-        dvec3 lo(INFINITY), hi(-INFINITY);
-        for (const Mesh& mesh : s_.prototypes[static_cast<std::size_t>(inst.prototype)].meshes)
-            for (const dvec3& p : mesh.positions) {
-                lo = glm::min(lo, p);
-                hi = glm::max(hi, p);
-            }
+        const auto [lo, hi] = prototype_box(static_cast<std::size_t>(inst.prototype));
         if (!(lo.x <= hi.x)) return;
         for (int c = 0; c < 8; ++c) {
             const dvec3 corner(c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z);
@@ -286,27 +285,47 @@ private:
         }
     }
 
+    // The per-item loops on the host's threads (check_in_order.h): 16 flat copies of benchy are
+    // 3.6 M triangles, and validation was a third of their load on one thread. The error is the
+    // one a single thread reports: the first bad item of the first failing rule, in this order.
+    // A prototype's box, once per prototype (64 instances of one benchy would scan it 64 times).
+    std::pair<dvec3, dvec3> prototype_box(std::size_t p) {
+        if (prototype_boxes_.size() != s_.prototypes.size()) prototype_boxes_.assign(s_.prototypes.size(), {});
+        std::optional<std::pair<dvec3, dvec3>>& box = prototype_boxes_[p];
+        if (!box) {
+            dvec3 lo(INFINITY), hi(-INFINITY);
+            for (const Mesh& mesh : s_.prototypes[p].meshes)
+                for (const dvec3& q : mesh.positions) {
+                    lo = glm::min(lo, q);
+                    hi = glm::max(hi, q);
+                }
+            box.emplace(lo, hi);
+        }
+        return *box;
+    }
+
     void mesh(const Mesh& m, const std::string& name) {
         material_index(m.material, name);
-        for (const dvec3& p : m.positions) {
+        check_in_order(m.positions.size(), [&](std::size_t i) {
+            const dvec3& p = m.positions[i];
             if (!finite(p)) fail(name + ": positions must be finite");
             float_range(name + ": a position", p);
-        }
-        for (const dvec3& n : m.normals) {
-            if (!unit(n)) fail(name + ": normals must be unit vectors");
-        }
-        for (const dvec2& uv : m.uvs) {
-            if (!finite(uv)) fail(name + ": uvs must be finite");
-        }
+        });
+        check_in_order(m.normals.size(), [&](std::size_t i) {
+            if (!unit(m.normals[i])) fail(name + ": normals must be unit vectors");
+        });
+        check_in_order(m.uvs.size(), [&](std::size_t i) {
+            if (!finite(m.uvs[i])) fail(name + ": uvs must be finite");
+        });
         const auto check_indices = [&](const std::vector<glm::ivec3>& tris, std::size_t count, const char* what) {
-            for (std::size_t t = 0; t < tris.size(); ++t) {
+            check_in_order(tris.size(), [&](std::size_t t) {
                 for (int k = 0; k < 3; ++k) {
                     if (tris[t][k] < 0 || static_cast<std::size_t>(tris[t][k]) >= count) {
                         fail(name + ": triangle " + std::to_string(t) + ": " + what + " index " + std::to_string(tris[t][k]) +
                              " out of range (" + std::to_string(count) + ")");
                     }
                 }
-            }
+            });
         };
         check_indices(m.triangles, m.positions.size(), "position");
         if (!m.triangle_normals.empty()) {
@@ -317,13 +336,13 @@ private:
             if (m.triangle_uvs.size() != m.triangles.size()) fail(name + ": triangle_uvs must be empty or match triangles");
             check_indices(m.triangle_uvs, m.uvs.size(), "uv");
         }
-        for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+        check_in_order(m.triangles.size(), [&](std::size_t t) {
             const glm::ivec3& tr = m.triangles[t];
             if (degenerate_triangle(m.positions[static_cast<std::size_t>(tr.x)], m.positions[static_cast<std::size_t>(tr.y)],
                                     m.positions[static_cast<std::size_t>(tr.z)])) {
                 fail(name + ": triangle " + std::to_string(t) + " is degenerate (no area)");
             }
-        }
+        });
         if (m.triangles.empty()) warn(name + ": no triangles");
         winding_against_normals(m, name);
     }
@@ -333,18 +352,16 @@ private:
     // file is inconsistent, once per mesh, when most faces with normals disagree.
     void winding_against_normals(const Mesh& m, const std::string& name) {
         if (m.triangle_normals.empty()) return;
-        std::size_t with_normals = 0, against = 0;
-        for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+        const auto [with_normals, against] = sum_in_parallel(m.triangles.size(), [&](std::size_t t) {
             const glm::ivec3& tn = m.triangle_normals[t];
-            if (tn[0] < 0) continue;
+            if (tn[0] < 0) return std::pair<std::size_t, std::size_t>(0, 0);
             const glm::ivec3& tr = m.triangles[t];
             const dvec3 p0 = m.positions[static_cast<std::size_t>(tr.x)], p1 = m.positions[static_cast<std::size_t>(tr.y)],
                         p2 = m.positions[static_cast<std::size_t>(tr.z)];
             const dvec3 sum = m.normals[static_cast<std::size_t>(tn.x)] + m.normals[static_cast<std::size_t>(tn.y)] +
                               m.normals[static_cast<std::size_t>(tn.z)];
-            ++with_normals;
-            against += glm::dot(glm::cross(p1 - p0, p2 - p0), sum) < 0;
-        }
+            return std::pair<std::size_t, std::size_t>(1, glm::dot(glm::cross(p1 - p0, p2 - p0), sum) < 0 ? 1 : 0);
+        });
         if (with_normals > 0 && 2 * against > with_normals) {
             warn(name + ": the vertex normals point against the winding on " + std::to_string(against) + " of " +
                  std::to_string(with_normals) + " faces; the normals decide which side is the front");
@@ -352,6 +369,7 @@ private:
     }
 
     Scene& s_;
+    std::vector<std::optional<std::pair<dvec3, dvec3>>> prototype_boxes_;
 };
 
 }  // namespace

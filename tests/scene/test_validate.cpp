@@ -192,6 +192,94 @@ TEST(Validate, Meshes) {
     }, "positions must be finite");
 }
 
+// A mesh long enough that validation runs on the host's threads (check_in_order.h: loops of
+// 65,536 items or more): triangle t is its own corners 3t..3t+2, a unit right triangle at x = t.
+Mesh long_mesh(std::size_t triangles) {
+    Mesh m;
+    m.name = "strip";
+    for (std::size_t t = 0; t < triangles; ++t) {
+        const double x = static_cast<double>(t);
+        m.positions.push_back({x, 0, 0});
+        m.positions.push_back({x + 1, 0, 0});
+        m.positions.push_back({x, 1, 0});
+        const int c = static_cast<int>(3 * t);
+        m.triangles.push_back({c, c + 1, c + 2});
+        m.normals.push_back({0, 0, 1});
+        m.triangle_normals.push_back({0, 0, 0});
+    }
+    return m;
+}
+
+std::string error_of(const Mesh& m) {
+    Scene s = valid();
+    s.meshes.push_back(m);
+    return test::user_error_of([&] { validate_scene(s); });
+}
+
+// Whatever the thread count, the error is the one a single thread reports: the first bad item
+// in the mesh's order, of the first rule in validate.cpp's order. The bad items are placed so
+// that a later chunk meets its own first (just after the middle, where a second thread's chunk
+// starts, and at the very end) while the reported one is near the end of the first chunk.
+TEST(Validate, ALongMeshReportsItsFirstBadItem) {
+    constexpr std::size_t n = 200000;
+    const Mesh good = long_mesh(n);
+    {
+        Scene s = valid();
+        s.meshes.push_back(good);
+        validate_scene(s);
+        EXPECT_TRUE(s.warnings.empty());
+    }
+    const auto degenerate = [](Mesh& m, std::size_t t) { m.positions[3 * t + 2] = {static_cast<double>(t) + 2, 0, 0}; };
+    {
+        Mesh m = good;
+        for (std::size_t t : {n / 2 + 1, n - 1, n / 2 - 10, std::size_t{70000}}) degenerate(m, t);
+        EXPECT_THAT(error_of(m), ::testing::HasSubstr("mesh 0 (strip): triangle 70000 is degenerate"));
+    }
+    {
+        Mesh m = good;
+        for (std::size_t t : {n - 1, n / 2, n / 2 - 3}) m.triangles[t].y = static_cast<int>(3 * n + t);
+        m.triangles[n / 2 - 3].x = -1;  // the first corner of the first bad triangle is the one named
+        EXPECT_THAT(error_of(m), ::testing::HasSubstr("triangle " + std::to_string(n / 2 - 3) + ": position index -1 out of range"));
+    }
+    {
+        // An earlier rule wins over an earlier item: positions are checked before triangles.
+        Mesh m = good;
+        degenerate(m, 5);
+        m.positions[3 * (n - 2)].z = 1e39;
+        m.positions[3 * (n / 2 + 5)].y = NAN;
+        EXPECT_THAT(error_of(m), ::testing::HasSubstr("positions must be finite"));
+        m.positions[3 * (n / 2 + 5)].y = 0;
+        EXPECT_THAT(error_of(m), ::testing::HasSubstr("a position 1e+39 is beyond float's range"));
+    }
+    {
+        Mesh m = good;
+        m.normals[n - 1] = {0, 0, 2};
+        m.normals[n / 2 + 2] = {0, 2, 0};
+        m.triangle_normals[n - 1] = {static_cast<int>(n + 5), 0, 0};
+        m.triangle_normals[n / 2 + 1] = {static_cast<int>(n + 1), 0, 0};
+        m.triangle_normals[n / 2 - 1] = {0, static_cast<int>(n), 0};
+        EXPECT_THAT(error_of(m), ::testing::HasSubstr("normals must be unit vectors"));
+        m.normals[n - 1] = m.normals[n / 2 + 2] = {0, 0, 1};
+        EXPECT_THAT(error_of(m), ::testing::HasSubstr("triangle " + std::to_string(n / 2 - 1) + ": normal index " +
+                                                      std::to_string(n) + " out of range"));
+    }
+}
+
+// The winding warning's counts are exact sums over every thread's share.
+TEST(Validate, ALongMeshCountsEveryFaceAgainstItsNormals) {
+    constexpr std::size_t n = 150000;
+    Mesh m = long_mesh(n);
+    m.normals[0] = {0, 0, -1};
+    for (std::size_t t = 0; t < n; ++t)
+        if (t % 3 != 0) m.triangle_normals[t] = {0, 0, 0};
+        else m.triangle_normals[t] = {static_cast<int>(t + 1), static_cast<int>(t + 1), static_cast<int>(t + 1)};
+    // Faces t % 3 != 0 use normal 0, now against the winding: 100,000 of 150,000.
+    Scene s = valid();
+    s.meshes.push_back(m);
+    validate_scene(s);
+    EXPECT_THAT(s.warnings, ::testing::ElementsAre(::testing::HasSubstr("against the winding on 100000 of 150000 faces")));
+}
+
 TEST(Validate, EmptyOrDarkScenesAreWarnings) {
     Scene s;
     s.source = "code";
