@@ -330,27 +330,21 @@ public:
 private:
     BinaryTree& tree_;
     std::mutex arenas_mutex_;  // tree_.arenas, which the subtree threads add to
-    LargeVector<PrimRef>& prims_;
+    UninitLargeVector<PrimRef>& prims_;
     const BvhBuildOptions& options_;
     ThreadBudget& budget_;
     bool mixed_;  // more than one kind: the bins record kinds (otherwise every range has the root's)
 
     BuildNode* leaf(int first, int count, const RangeInfo& info, NodeArena& arena) {
         BuildNode* n = arena.make();
-        n->box = info.box;
-        n->area = info.box.area();
-        n->first = first;
-        n->count = count;
+        n->set(info.box, first, count);
         return n;
     }
 
     BuildNode* inner(int first, int mid, int end, const RangeInfo& info, const RangeInfo& left, const RangeInfo& right,
                      NodeArena& arena) {
         BuildNode* n = arena.make();
-        n->box = info.box;
-        n->area = info.box.area();
-        n->first = first;
-        n->count = end - first;  // the collapse cuts the tree by it (bvh4.cpp)
+        n->set(info.box, first, end - first);  // the collapse cuts the tree by the count (bvh4.cpp)
         const int nl = mid - first, nr = end - mid;
         if (std::min(nl, nr) >= kParallelSubtree && budget_.acquire(1) == 1) {
             // The left subtree on a spare thread: its own range of the array, its own nodes.
@@ -482,7 +476,7 @@ private:
 };
 
 // The builder's form of the input, and the root's range information, in parallel chunks.
-RangeInfo convert(const std::vector<BvhPrimitive>& in, LargeVector<PrimRef>& out, ThreadBudget& budget) {
+RangeInfo convert(const std::vector<BvhPrimitive>& in, UninitLargeVector<PrimRef>& out, ThreadBudget& budget) {
     const int n = static_cast<int>(in.size());
     out.resize(in.size());
     const auto run = [&](int lo, int hi, RangeInfo& info) {

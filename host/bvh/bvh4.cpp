@@ -52,8 +52,8 @@ std::array<const BuildNode*, 4> gather_children(const BuildNode& node, std::size
         int widest = -1;
         double widest_area = -1.0;
         for (std::size_t i = 0; i < count; ++i) {
-            if (!children[i]->leaf() && children[i]->area > widest_area) {
-                widest_area = children[i]->area;
+            if (!children[i]->leaf() && children[i]->area() > widest_area) {
+                widest_area = children[i]->area();
                 widest = static_cast<int>(i);
             }
         }
@@ -69,7 +69,7 @@ std::array<const BuildNode*, 4> gather_children(const BuildNode& node, std::size
 // the inner children by lane.
 class Collapser {
 public:
-    Collapser(const std::vector<BvhPrimitive>& prims, const LargeVector<PrimRef>& perm, double root_area)
+    Collapser(const std::vector<BvhPrimitive>& prims, const UninitLargeVector<PrimRef>& perm, double root_area)
         : prims_(prims), perm_(perm), root_area_(root_area) {}
 
     // The node `node` becomes nodes[slot] of `out`; inner lanes are left 0 for the caller.
@@ -104,7 +104,7 @@ public:
             if (c->leaf()) {
                 n.child[lane] = leaf_payload(*c, out);
                 ++out.leaves;
-                out.sah_cost += relative_area(*c) * c->count;
+                out.sah_cost += relative_area(*c) * c->count();
             } else {
                 inner[i] = c;
             }
@@ -125,25 +125,28 @@ public:
         }
     }
 
+    // The kind of a subtree's first primitive.
+    int kind_of(const BuildNode& node) const { return perm_[static_cast<std::size_t>(node.first())].kind(); }
+
 private:
     const std::vector<BvhPrimitive>& prims_;
-    const LargeVector<PrimRef>& perm_;
+    const UninitLargeVector<PrimRef>& perm_;
     double root_area_;
 
-    double relative_area(const BuildNode& n) const { return root_area_ > 0.0 ? n.area / root_area_ : 1.0; }
+    double relative_area(const BuildNode& n) const { return root_area_ > 0.0 ? n.area() / root_area_ : 1.0; }
 
     // Spheres and triangles go in blocks of four slots, one block per leaf (empty slots -1);
     // cones one slot each. The payload's `first` is the block or the first cone.
     int leaf_payload(const BuildNode& leaf, Fragment& out) const {
-        const int kind = perm_[static_cast<std::size_t>(leaf.first)].kind();
+        const int kind = perm_[static_cast<std::size_t>(leaf.first())].kind();
         std::vector<int>& order = out.order[static_cast<std::size_t>(kind)];
         const bool blocked = kind != LUZ_KIND_CONE;
         const int first = static_cast<int>(blocked ? order.size() / 4 : order.size());
-        for (int i = leaf.first; i < leaf.first + leaf.count; ++i)
+        for (int i = leaf.first(), end = leaf.first() + leaf.count(); i < end; ++i)
             order.push_back(prims_[static_cast<std::size_t>(perm_[static_cast<std::size_t>(i)].input())].index);
         if (blocked)
             while (order.size() % 4 != 0) order.push_back(-1);
-        return ~((first << 4) | (kind << 2) | (leaf.count - 1));
+        return ~((first << 4) | (kind << 2) | (leaf.count() - 1));
     }
 };
 
@@ -188,7 +191,7 @@ private:
             const BuildNode* c = inner[static_cast<std::size_t>(lane)];
             if (!c) continue;
             parts_[self].lane_part[static_cast<std::size_t>(lane)] = static_cast<int>(parts_.size());
-            if (c->count >= kFragment) {
+            if (c->count() >= kFragment) {
                 plan(*c, depth + 1);
             } else {
                 Part job;
@@ -199,7 +202,14 @@ private:
         }
     }
 
+    // Room for what the subtree will likely take, so that the arrays are not grown by copying
+    // them (the copies were a third of the build's page faults): 3.6 M triangles of benchy took
+    // one 4-wide node per 7.6 primitives and 1.08 slots per primitive. Only a hint: a subtree
+    // that needs more grows its arrays, and the pages reserved but not written cost nothing.
     void emit_job(Part& p) const {
+        const std::size_t count = static_cast<std::size_t>(p.job->count());
+        p.fragment.nodes.reserve(count / 4 + 1);
+        p.fragment.order[static_cast<std::size_t>(collapser_.kind_of(*p.job))].reserve(count + count / 4 + 4);
         p.fragment.nodes.resize(1);
         collapser_.emit(*p.job, p.fragment, 0, p.depth);
     }
@@ -243,7 +253,9 @@ private:
             nodes += parts_[i].fragment.nodes.size();
             for (std::size_t k = 0; k < 3; ++k) order_size[k] += parts_[i].fragment.order[k].size();
         }
-        out.nodes.resize(nodes);
+        // Reserved, then appended in order (part i's nodes start at base[i]): resize would
+        // write the 61 MB of 3.6 M triangles' nodes once with zeros before this writes them.
+        out.nodes.reserve(nodes);
         for (std::size_t k = 0; k < 3; ++k) out.order[k].reserve(order_size[k]);
         for (std::size_t i = 0; i < parts_.size(); ++i) {
             Part& p = parts_[i];
@@ -268,7 +280,7 @@ private:
                         c = ~((((payload >> 4) + leaf_shift[static_cast<std::size_t>(kind)]) << 4) | (payload & 15));
                     }
                 }
-                out.nodes[base[i] + n] = node;
+                out.nodes.push_back(node);  // at base[i] + n
             }
             for (std::size_t k = 0; k < 3; ++k)
                 out.order[k].insert(out.order[k].end(), p.fragment.order[k].begin(), p.fragment.order[k].end());
@@ -288,7 +300,7 @@ Bvh4 build_bvh4(const std::vector<BvhPrimitive>& primitives, const BvhBuildOptio
     bvh.stats.primitives = primitives.size();
     if (!primitives.empty()) {
         const bvh::BinaryTree tree = bvh::build_binary(primitives, options);
-        const Collapser collapser(primitives, tree.prims, tree.root->area);
+        const Collapser collapser(primitives, tree.prims, tree.root->area());
         ParallelCollapse(collapser, options.threads).run(*tree.root, primitives.size(), bvh);
     }
     bvh.stats.nodes = bvh.nodes.size();

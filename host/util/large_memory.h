@@ -12,6 +12,8 @@
 #include <cstddef>
 #include <cstdlib>
 #include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #if defined(__linux__)
@@ -63,5 +65,34 @@ struct LargeAllocator {
 
 template <class T>
 using LargeVector = std::vector<T, LargeAllocator<T>>;
+
+// LargeAllocator whose elements made without a value (`resize(n)`, `vector(n)`) are left
+// unwritten (default-initialised, as `new T[n]` of a trivial type): for arrays whose owner
+// writes every element before it reads it (the BVH builder's primitive references), where
+// writing each one twice, the value-initialisation and then the real value, was a pass over
+// 115 MB for 3.6 M triangles. Elements given a value are constructed as usual.
+template <class T>
+struct UninitLargeAllocator : LargeAllocator<T> {
+    template <class U>
+    struct rebind {
+        using other = UninitLargeAllocator<U>;
+    };
+    UninitLargeAllocator() = default;
+    template <class U>
+    UninitLargeAllocator(const UninitLargeAllocator<U>&) noexcept {}
+    template <class U>
+    void construct(U*) noexcept {
+        static_assert(std::is_trivially_copyable_v<U> && std::is_trivially_destructible_v<U>,
+                      "only elements that need no construction may be left unwritten");
+    }
+    template <class U, class A0, class... A>
+    void construct(U* p, A0&& a0, A&&... a) {
+        ::new (static_cast<void*>(p)) U(std::forward<A0>(a0), std::forward<A>(a)...);
+    }
+};
+
+// Written in full by its owner before it is read (see UninitLargeAllocator).
+template <class T>
+using UninitLargeVector = std::vector<T, UninitLargeAllocator<T>>;
 
 }  // namespace luz

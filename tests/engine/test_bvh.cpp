@@ -1,6 +1,7 @@
 // The BVH builder: every primitive in exactly one leaf, leaves of one kind and at most four
 // primitives, every box containing what lies below it, and the SAH cost of a well-built tree
 // clearly below that of a degenerate one.
+#include "bvh/binned_builder.h"
 #include "bvh/bvh4.h"
 
 #include <gtest/gtest.h>
@@ -192,6 +193,28 @@ TEST(Bvh, BoxesAreRoundedOutwardsToFloat) {
     for (int a = 0; a < 3; ++a) {
         EXPECT_LE(static_cast<double>(box.lo[a]), lo);
         EXPECT_GE(static_cast<double>(box.hi[a]), hi);
+    }
+}
+
+// The builder's node keeps its range in its box's unused lanes: any range of the builder's
+// limit reads back exactly (small ints are denormal bit patterns, large ones normal floats),
+// and the box's own lanes and area are the box's.
+TEST(Bvh, BuildNodeKeepsItsRangeBesideItsBox) {
+    bvh::FloatBox box;
+    box.lo = bvh::f4{-1.5f, 0.25f, 3.0f, 7.0f};
+    box.hi = bvh::f4{2.0f, 0.5f, 3.125f, -9.0f};
+    for (const int value : {0, 1, 5, (1 << 23) - 1, 1 << 23, 0x0FFFFFFF}) {
+        bvh::BuildNode node;
+        node.set(box, value, 0x0FFFFFFF - value);
+        EXPECT_EQ(node.first(), value);
+        EXPECT_EQ(node.count(), 0x0FFFFFFF - value);
+        for (int a = 0; a < 3; ++a) {
+            EXPECT_EQ(node.box.lo[a], box.lo[a]);
+            EXPECT_EQ(node.box.hi[a], box.hi[a]);
+        }
+        EXPECT_EQ(node.area(), box.area());
+        EXPECT_EQ(node.area(), 2.0 * (3.5 * 0.25 + 0.25 * 0.125 + 0.125 * 3.5));
+        EXPECT_TRUE(node.leaf());
     }
 }
 

@@ -43,5 +43,20 @@ TEST(LargeMemory, AnImageOfItHoldsItsPixels) {
     EXPECT_EQ(copy.rgb, image.rgb);
 }
 
+// UninitLargeVector leaves only the elements made without a value unwritten: those given one
+// (push_back, resize with a value, a copy) hold it, and a large one is still huge pages.
+TEST(LargeMemory, AnUninitVectorHoldsEveryValueItIsGiven) {
+    UninitLargeVector<int> v;
+    v.push_back(7);
+    v.resize(1 << 20, 3);  // 4 MiB: large
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(v.data()) % kHugePage, 0u);
+    EXPECT_EQ(v[0], 7);
+    for (std::size_t i = 1; i < v.size(); ++i) ASSERT_EQ(v[i], 3) << i;
+    UninitLargeVector<int> w(1 << 20);  // unwritten: written in full before it is read
+    for (std::size_t i = 0; i < w.size(); ++i) w[i] = static_cast<int>(i);
+    const UninitLargeVector<int> copy = w;
+    for (std::size_t i = 0; i < copy.size(); ++i) ASSERT_EQ(copy[i], static_cast<int>(i)) << i;
+}
+
 }  // namespace
 }  // namespace luz
