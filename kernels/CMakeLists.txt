@@ -9,6 +9,7 @@ set(LUZ_KERNEL_FILES
   geom/sphere_fp64.h
   geom/plane.h
   geom/sphere4.h
+  geom/terminator.h
   geom/triangle4.h
   geom/vec.h
   shade/directions.h

@@ -7,6 +7,7 @@
 #include "lighting.h"
 #include "materials.h"
 #include "offset.h"
+#include "terminator.h"
 #include "texture.h"
 #include "world.h"
 
@@ -46,9 +47,10 @@ Color Renderer<Real>::shade_local(const Ray<Real>& ray, const Hit<Real>& hit, in
     const Real side = glm::dot(ray.direction, hit.geometric_normal) > 0 ? Real(-1) : Real(1);
 
     // The lighting model at one point P seen from direction V with normal N (already turned) and
-    // the texture colour there. `error` is P's rounding-error bound, for the shadow rays' origins.
+    // the texture colour there. `error` is P's rounding-error bound, for the shadow rays' origins;
+    // `smooth`, where not null, P* − P of a smooth triangle (terminator.h), for the same.
     auto lighting = [&](const Vec3<Real>& p, const Vec3<Real>& error, const Vec3<Real>& n, const Vec3<Real>& v,
-                        const Color& tex) {
+                        const Color& tex, const Vec3<Real>* smooth = nullptr) {
         const Color ka = m.ka * tex, kd = m.kd * tex;
         Color sum = ka * w.scene.ambient;
         for (const LightPoint<Real>& light : w.light_points) {
@@ -62,7 +64,9 @@ Color Renderer<Real>::shade_local(const Ray<Real>& ray, const Hit<Real>& hit, in
             }
             const Real n_dot_l = glm::dot(n, l);
             if (!(n_dot_l > 0)) continue;  // facing away: no shadow ray (scene.h)
-            const Vec3<Real> origin = offset_origin(p, error, hit.geometric_normal, l);
+            Vec3<Real> origin;
+            if (!smooth || !smooth_shadow_origin(p, error, side * hit.geometric_normal, n, *smooth, l, &origin))
+                origin = offset_origin(p, error, hit.geometric_normal, l);
             const Color through = shadow_transmission(origin, light.position, light.at_infinity, px, py, counts);
             if (!any_positive(through)) continue;
             const double f = light.at_infinity ? 1.0 : attenuation(light.attenuation, double(d));
@@ -75,7 +79,14 @@ Color Renderer<Real>::shade_local(const Ray<Real>& ray, const Hit<Real>& hit, in
     const Vec3<Real> v = -ray.direction;
     switch (normal_source(w, hit, m)) {
     case NormalSource::Geometric: return lighting(hit.point, hit.error, side * hit.geometric_normal, v, texture_at(hit.uv));
-    case NormalSource::Interpolated: return lighting(hit.point, hit.error, side * hit.shading_normal, v, texture_at(hit.uv));
+    case NormalSource::Interpolated: {
+        // Near the terminator the shadow rays start from the smooth surface (terminator.h).
+        const TriangleShape<Real>& tri = w.triangles[static_cast<std::size_t>(hit.index)];
+        const Vec3<Real> normals[3] = {side * tri.n[0], side * tri.n[1], side * tri.n[2]};
+        const Real weights[3] = {Real(1) - hit.u - hit.v, hit.u, hit.v};
+        const Vec3<Real> towards = smooth_surface_offset(hit.point, tri.p, normals, weights);
+        return lighting(hit.point, hit.error, side * hit.shading_normal, v, texture_at(hit.uv), &towards);
+    }
     case NormalSource::Vertices: {
         // Gouraud: the model at each vertex, with its normal, its own view direction (from the
         // vertex to the ray origin), its texture coordinates (the triangle's corners (0,0),

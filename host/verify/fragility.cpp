@@ -7,6 +7,7 @@
 #include "materials.h"  // reference/: combination(), shadow_filter()
 #include "offset.h"     // reference/: where its shadow rays start and stop
 #include "shapes.h"     // reference/: vertex_error()
+#include "terminator.h" // reference/: where a smooth triangle's shadow rays start near its terminator
 #include "world.h"      // reference/: sample_light()
 
 #include <algorithm>
@@ -238,21 +239,47 @@ struct FragilityProbe::Impl {
     // offset off it along the normal (never below it: both engines offset to the light's side),
     // so the perturbed rays start at p moved along two tangents by the bound, and at p lifted by
     // the kernels' offset, each then offset as the reference offsets it.
+    //
+    // `smooth`: p is on a smooth triangle, whose shadow rays near the terminator start from the
+    // smooth surface (reference/terminator.h, as both engines do): every perturbed start is moved
+    // the same way; the kernels' origin is then offset above the facet by their bound doubled
+    // (kernels/geom/terminator.h), and where the lift is within its float error of lying in the
+    // facet's plane, the kernels may take it or not: both starts are tried.
+    struct Smooth {
+        V3 towards, ng, n;  // P* − P, and the geometric and shading normals on the viewer's side
+        double error;       // the float rounding of <P* − P, ng>
+    };
     Verdict shadow(const V3& p, const V3& error, const V3& ng, const ref::LightPoint<double>& lp, double eps_t, double lift, int px,
-                   int py, int depth) const {
+                   int py, int depth, const Smooth* smooth = nullptr) const {
         ref::RayCounts scratch;
-        auto origin_at = [&](const V3& q) {
+        auto plain_origin = [&](const V3& q) {
             const V3 l = lp.at_infinity ? lp.position : glm::normalize(lp.position - q);
             return ref::offset_origin(q, error, ng, l);
         };
+        bool lifted = false;
+        auto origin_at = [&](const V3& q) {
+            const V3 l = lp.at_infinity ? lp.position : glm::normalize(lp.position - q);
+            V3 o;
+            if (smooth && ref::smooth_shadow_origin(q, error, smooth->ng, smooth->n, smooth->towards, l, &o)) {
+                lifted = true;
+                return o;
+            }
+            return ref::offset_origin(q, error, ng, l);
+        };
         const V3 origin = origin_at(p);
+        const bool lifted_at_p = lifted;
         const Color base = ref.shadow_transmission(origin, lp.position, lp.at_infinity, px, py, &scratch);
         V3 a, b;
         across(ng, a, b);
         const double s = std::sqrt(2.0) * kSafety * eps_t;
         const V3 to_light = lp.at_infinity ? lp.position : lp.position - p;
-        const V3 up = glm::dot(to_light, ng) >= 0 ? ng : -ng;
-        std::vector<V3> starts = {p + s * a, p - s * a, p + s * b, p - s * b, p + kSafety * lift * up};
+        const V3 up = lifted_at_p ? smooth->ng : glm::dot(to_light, ng) >= 0 ? ng : -ng;
+        const double off = lifted_at_p ? 2 * lift + std::sqrt(3.0) * gamma(2) * max_abs(p + smooth->towards) : lift;
+        std::vector<V3> starts = {p + s * a, p - s * a, p + s * b, p - s * b, p + kSafety * off * up};
+        if (smooth && std::fabs(glm::dot(smooth->towards, smooth->ng)) <= kSafety * smooth->error) {
+            const Color t = ref.shadow_transmission(plain_origin(p), lp.position, lp.at_infinity, px, py, &scratch);
+            if (t != base) return {Cause::ShadowEdge, depth, "a smooth triangle's terminator lift within its error of the facet's plane"};
+        }
         for (const V3& q : starts) {
             const Color t = ref.shadow_transmission(origin_at(q), lp.position, lp.at_infinity, px, py, &scratch);
             if (t != base) {
@@ -286,6 +313,19 @@ struct FragilityProbe::Impl {
         const bool gouraud = tri && tri->normals && m.shading == MeshShading::Gouraud;
         const bool interpolated = tri && tri->normals && m.shading == MeshShading::Phong;
         (void)e;
+        // Phong triangles' shadow rays near the terminator start from the smooth surface
+        // (reference/terminator.h), in both engines.
+        std::optional<Smooth> smooth;
+        if (interpolated) {
+            const V3 normals[3] = {side * tri->n[0], side * tri->n[1], side * tri->n[2]};
+            const double w[3] = {1 - hit.u - hit.v, hit.u, hit.v};
+            double m = 0;
+            for (const V3& q : tri->p) m = std::max(m, max_abs(q));
+            // The kernels' lift rounds within γ(8) of the vertices' largest coordinate per
+            // coordinate (kernels/geom/terminator.h), its dot product with ng once more.
+            smooth = Smooth{ref::smooth_surface_offset(hit.point, tri->p, normals, w), side * hit.geometric_normal,
+                            side * hit.shading_normal, std::sqrt(3.0) * gamma(10) * m};
+        }
         auto at_point = [&](const V3& p, const V3& n, const V3& error, double eps_point, double alpha_normal, double mag) -> Verdict {
             for (const auto& lp : lights) {
                 V3 l = lp.position;
@@ -305,7 +345,7 @@ struct FragilityProbe::Impl {
                 if (!(ndotl > 0)) continue;
                 const double eps_t = eps_point + gamma(2) * (mag + (lp.at_infinity ? 0.0 : max_abs(lp.position)));
                 const double lift = options.explain_kernel_offset ? kernel_offset(hit, p) : necessary_offset(mag);
-                const Verdict v = shadow(p, error, hit.geometric_normal, lp, eps_t, lift, px, py, depth);
+                const Verdict v = shadow(p, error, hit.geometric_normal, lp, eps_t, lift, px, py, depth, smooth ? &*smooth : nullptr);
                 if (v.fragile()) return v;
             }
             return {};

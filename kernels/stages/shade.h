@@ -6,6 +6,7 @@
 #pragma once
 
 #include "geom/offset.h"
+#include "geom/terminator.h"
 #include "shade/lighting.h"
 #include "shade/sampling.h"
 #include "shade/texture.h"
@@ -117,14 +118,87 @@ LUZ_INLINE real3 light_contribution(LUZ_GLOBAL const LuzMaterial* m, LUZ_GLOBAL 
     return R3(f4_xyz(l->intensity)) * through * term * f;
 }
 
+// The lift towards the smooth surface of the shadow rays of surface point sf (geom/terminator.h):
+// p' − p on a Phong-shaded triangle with vertex normals, zero elsewhere. Only scenes with such
+// meshes (LUZ_HAS_SMOOTH_NORMALS, host/scene/features.cpp) compile it: flat meshes have no
+// vertex normals to lift by, and Gouraud ones light their vertices, where the lift is zero.
+LUZ_INLINE real3 shadow_lift(const SceneData* s, const Surface* sf) {
+#if LUZ_HAS_SMOOTH_NORMALS
+    if (sf->kind == LUZ_KIND_TRIANGLE && s->materials[sf->material].shading == LUZ_SHADE_PHONG) {
+        LUZ_GLOBAL const LuzTriangleShading* sh = &s->triangle_shading[sf->index];
+        if (sh->normal[0] >= 0) {
+            real3 p0, p1, p2;
+            triangle_at(s, sf->index, &p0, &p1, &p2);
+            real3 n0 = R3(f4_xyz(s->normals[sh->normal[0]])), n1 = R3(f4_xyz(s->normals[sh->normal[1]])),
+                  n2 = R3(f4_xyz(s->normals[sh->normal[2]]));
+            // An instance's triangle in world space, as surface_at has its point and normals.
+            LUZ_GLOBAL const LuzInstance* inst = LUZ_HAS_INSTANCES && sf->instance >= 0 ? &s->instances[sf->instance] : 0;
+            if (inst) {
+                instance_triangle_to_world(inst, &p0, &p1, &p2);
+                instance_normals_to_world(inst, &n0, &n1, &n2);
+            }
+            const real side = sf->entering ? 1.0f : -1.0f;  // the normals on the viewer's side, as ns
+            return terminator_lift(sf->p, p0, p1, p2, n0 * side, n1 * side, n2 * side, 1.0f - sf->b1 - sf->b2, sf->b1, sf->b2);
+        }
+    }
+#else
+    (void)s;
+    (void)sf;
+#endif
+    return make_real3_s(0.0f);
+}
+
+// The shadow ray of point p (geometric normal ng facing the viewer, error bound err) towards
+// sample si of light l, which lies along to_light at dist from p with <N,L> = ndotl: its origin
+// *o, unit direction *d and end *tmax. It starts at front or back, p offset to the side of ng its
+// light is on (with interpolated normals a lit point can have its light behind the geometric
+// surface), towards the light. Near the terminator of a smooth mesh it starts instead from p
+// moved by its share of `lift` (shadow_lift), offset above the facet (geom/terminator.h), and is
+// aimed from there at the light: the lift is a visible distance (up to a few percent of a coarse
+// mesh's size), so the direction from p would pass beside a point light by as much. Only a lift
+// that points above the facet is taken: one that does not (vertex normals bent across the face)
+// would start the ray inside the mesh. illuminate and, per lane, stages/packet_trace.h share it,
+// so both trace each shadow ray on the same bits.
+LUZ_INLINE void shadow_ray(LUZ_GLOBAL const LuzLight* l, int si, real3 p, real3 ng, real3 err, real3 front, real3 back,
+                           real3 lift, real ndotl, real3 to_light, real dist, LUZ_PRIVATE real3* o, LUZ_PRIVATE real3* d,
+                           LUZ_PRIVATE real* tmax) {
+    const real ngdotl = dot3(to_light, ng);
+    *o = ngdotl >= 0.0f ? front : back;
+    *d = to_light;
+    *tmax = dist * LUZ_SHADOW_END;
+#if LUZ_HAS_SMOOTH_NORMALS
+    if (dot3(lift, ng) > 0.0f) {
+        const real a = terminator_amount(ndotl, ngdotl);
+        if (a > 0.0f) {
+            const real3 q = p + lift * a;
+            const real3 from = surface_offset(q, ng, terminator_error(q, err));
+            real3 towards;
+            real far;
+            if (light_direction(l, si, from, &towards, &far)) {  // false only for a light on the origin
+                *o = from;
+                *d = towards;
+                *tmax = far * LUZ_SHADOW_END;
+            }
+        }
+    }
+#else
+    (void)l;
+    (void)si;
+    (void)p;
+    (void)err;
+    (void)lift;
+    (void)ndotl;
+#endif
+}
+
 // The seed's lighting model at point p with unit normal n (facing the viewer), unit view
 // direction v, geometric normal ng (facing the viewer) and the point's error bound err (both for
-// the shadow rays' offset, geom/offset.h) and the texture colour.
+// the shadow rays' offset, geom/offset.h), the shadow rays' lift (shadow_lift; zero for none)
+// and the texture colour.
 LUZ_INLINE real3 illuminate(const SceneData* s, LUZ_GLOBAL const LuzMaterial* m, real3 p, real3 n, real3 ng, real3 err,
-                             real3 v, real3 tex, int px, int py, uint* shadow_rays) {
+                             real3 lift, real3 v, real3 tex, int px, int py, uint* shadow_rays) {
     real3 colour = R3(f4_xyz(m->ka)) * tex * R3(f4_xyz(s->g.ambient));
-    // Shadow rays start on the side of ng their light is on (with interpolated normals a lit
-    // point can have its light behind the geometric surface).
+    // Shadow rays start on the side of ng their light is on (shadow_origin).
     const real3 front = surface_offset(p, ng, err), back = surface_offset(p, -ng, err);
     for (int li = 0; li < LUZ_LIGHTS(s); ++li) {
         LUZ_GLOBAL const LuzLight* l = scene_light(s, li);
@@ -134,8 +208,10 @@ LUZ_INLINE real3 illuminate(const SceneData* s, LUZ_GLOBAL const LuzMaterial* m,
             if (!light_direction(l, si, p, &to_light, &dist)) continue;
             const real ndotl = dot3(n, to_light);
             if (!(ndotl > 0.0f)) continue;  // facing away: no shadow ray (the SPD rule)
-            const real3 origin = dot3(to_light, ng) >= 0.0f ? front : back;
-            const real3 through = shadow_transmission(s, origin, to_light, dist * LUZ_SHADOW_END, px, py, shadow_rays);
+            real3 origin, dir;
+            real tmax;
+            shadow_ray(l, si, p, ng, err, front, back, lift, ndotl, to_light, dist, &origin, &dir, &tmax);
+            const real3 through = shadow_transmission(s, origin, dir, tmax, px, py, shadow_rays);
             if (!(max3(through) > 0.0f)) continue;
             colour += light_contribution(m, l, tex, n, to_light, v, ndotl, dist, through);
         }
@@ -164,10 +240,10 @@ LUZ_INLINE real3 shade_local(const SceneData* s, const Surface* sf, const Ray* r
                 const real3 nk = R3(f4_xyz(s->normals[sh->normal[k]])) * side;
                 const real3 vk = safe_normalize3(r->o - p[k]);
                 const real2 uvk = sh->uv[0] >= 0 ? R2(s->uvs[sh->uv[k]]) : corner_uv[k];
-                colour += b[k] * illuminate(s, m, p[k], nk, sf->ng, sf->err, vk, texture_colour(s, m, uvk), r->px, r->py, shadow_rays);
+                colour += b[k] * illuminate(s, m, p[k], nk, sf->ng, sf->err, make_real3_s(0.0f), vk, texture_colour(s, m, uvk), r->px, r->py, shadow_rays);
             }
             return colour;
         }
     }
-    return illuminate(s, m, sf->p, sf->ns, sf->ng, sf->err, -r->d, texture_colour(s, m, sf->uv), r->px, r->py, shadow_rays);
+    return illuminate(s, m, sf->p, sf->ns, sf->ng, sf->err, shadow_lift(s, sf), -r->d, texture_colour(s, m, sf->uv), r->px, r->py, shadow_rays);
 }

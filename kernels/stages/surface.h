@@ -19,6 +19,7 @@ typedef struct Surface {
     int material;
     bool entering;   // the ray met the geometric normal's front side (refraction: entering)
     int kind, index; // the primitive
+    int instance;    // the instance a triangle was drawn by, -1 for none (stages/shade.h: shadow_lift)
     real b1, b2;    // triangle barycentrics of p1 and p2
 } Surface;
 
@@ -96,6 +97,7 @@ LUZ_INLINE real3 triangle_surface_at(const SceneData* s, const Hit* h, Surface* 
     // triangle test keeps no t-error margin, so the re-test's error is what must be cleared).
     sf->err = triangle_point_error(p0, p1, p2);
     *n = safe_normalize3(cross3(p1 - p0, p2 - p0));
+    sf->instance = inst ? hit_instance(h) : -1;
     if (inst) {
         sf->err += instance_point_error(inst, sf->p);
         if (inst->mirrors) *n = -*n;  // the flattened copy's winding is swapped
@@ -141,6 +143,7 @@ LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const Hit* h) {
     sf.index = h->prim >> 2;
     sf.b1 = h->u;
     sf.b2 = h->v;
+    sf.instance = -1;
     sf.uv = make_real2(0.0f, 0.0f);
     real3 n = make_real3(0.0f, 0.0f, 1.0f);
     real3 ns;
