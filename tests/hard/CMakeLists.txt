@@ -8,6 +8,8 @@ luz_add_test(test_hard
     test_ground_spheres.cpp
     test_geometry_cases.cpp
     test_shading_cases.cpp
+    test_normals_winding.cpp
+    test_terminator.cpp
     ../crosscheck/stage_scenes.cpp
     ../../bench/report/scaled_scenes.cpp
   LIBS luz_test_util)
