@@ -36,8 +36,8 @@ LUZ_INLINE real3 terminator_lift(real3 p, real3 p0, real3 p1, real3 p2, real3 n0
 // How much of the lift a shadow ray towards L takes (Cycles' blend): n_dot_l = <N,L> with the
 // shading normal, ng_dot_l = <Ng,L> with the geometric normal on the same side.
 LUZ_INLINE real terminator_amount(real n_dot_l, real ng_dot_l) {
-    const real c = LUZ_TERMINATOR_CUTOFF;
-    const real a = n_dot_l < c ? (real)2 - (ng_dot_l + n_dot_l) / c : (real)1 - ng_dot_l / c;
+    const real c = LUZ_TERMINATOR_CUTOFF, inv = 1.0f / LUZ_TERMINATOR_CUTOFF;  // a product per ray, not a division
+    const real a = n_dot_l < c ? (real)2 - (ng_dot_l + n_dot_l) * inv : (real)1 - ng_dot_l * inv;
     return clamp(a, (real)0, (real)1);
 }
 

@@ -154,7 +154,7 @@ LUZ_INLINE int occluded_lanes(const SceneData* s, const Ray* rays, int lanes) {
 // in the same order per lane, with each light sample's shadow rays traced as one packet.
 LUZ_INLINE void illuminate_packet(const SceneData* s, const Surface* sf, const Ray* r, int lanes, real3* out,
                                   RayCounters* counts) {
-    real3 front[LUZ_LANES], back[LUZ_LANES], tex[LUZ_LANES], lift[LUZ_LANES];
+    real3 front[LUZ_LANES], back[LUZ_LANES], tex[LUZ_LANES];
     for (int l = 0; l < LUZ_LANES; ++l) {
         if (!(lanes & (1 << l))) continue;
         LUZ_GLOBAL const LuzMaterial* m = &s->materials[sf[l].material];
@@ -162,7 +162,6 @@ LUZ_INLINE void illuminate_packet(const SceneData* s, const Surface* sf, const R
         out[l] = R3(m->ka.xyz) * tex[l] * R3(s->g.ambient.xyz);
         front[l] = surface_offset(sf[l].p, sf[l].ng, sf[l].err);
         back[l] = surface_offset(sf[l].p, -sf[l].ng, sf[l].err);
-        lift[l] = shadow_lift(s, &sf[l]);
     }
     for (int li = 0; li < LUZ_LIGHTS(s); ++li) {
         LUZ_GLOBAL const LuzLight* light = scene_light(s, li);
@@ -176,7 +175,7 @@ LUZ_INLINE void illuminate_packet(const SceneData* s, const Surface* sf, const R
                 if (!light_direction(light, si, sf[l].p, &to_light[l], &dist[l])) continue;
                 ndotl[l] = dot3(sf[l].ns, to_light[l]);
                 if (!(ndotl[l] > 0.0f)) continue;
-                shadow_ray(light, si, sf[l].p, sf[l].ng, sf[l].err, front[l], back[l], lift[l], ndotl[l], to_light[l], dist[l],
+                shadow_ray(s, &sf[l], light, si, sf[l].p, sf[l].ng, sf[l].err, front[l], back[l], ndotl[l], to_light[l], dist[l],
                            &shadow[l].o, &shadow[l].d, &shadow[l].tmax);
                 shadow[l].tmin = 0.0f;
                 shadow[l].px = r[l].px;

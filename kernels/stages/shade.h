@@ -152,51 +152,57 @@ LUZ_INLINE real3 shadow_lift(const SceneData* s, const Surface* sf) {
 // sample si of light l, which lies along to_light at dist from p with <N,L> = ndotl: its origin
 // *o, unit direction *d and end *tmax. It starts at front or back, p offset to the side of ng its
 // light is on (with interpolated normals a lit point can have its light behind the geometric
-// surface), towards the light. Near the terminator of a smooth mesh it starts instead from p
-// moved by its share of `lift` (shadow_lift), offset above the facet (geom/terminator.h), and is
-// aimed from there at the light: the lift is a visible distance (up to a few percent of a coarse
-// mesh's size), so the direction from p would pass beside a point light by as much. Only a lift
-// that points above the facet is taken: one that does not (vertex normals bent across the face)
-// would start the ray inside the mesh. illuminate and, per lane, stages/packet_trace.h share it,
-// so both trace each shadow ray on the same bits.
-LUZ_INLINE void shadow_ray(LUZ_GLOBAL const LuzLight* l, int si, real3 p, real3 ng, real3 err, real3 front, real3 back,
-                           real3 lift, real ndotl, real3 to_light, real dist, LUZ_PRIVATE real3* o, LUZ_PRIVATE real3* d,
-                           LUZ_PRIVATE real* tmax) {
+// surface), towards the light. Near the terminator of a smooth mesh (`smooth`: p's surface, 0
+// where there is none to lift) it starts instead from p moved by its share of shadow_lift,
+// offset above the facet (geom/terminator.h), and is aimed from there at the light: the lift is
+// a visible distance (up to a few percent of a coarse mesh's size), so the direction from p would
+// pass beside a point light by as much. The lift is computed only for the rays near the
+// terminator that take a share of it (Cycles does the same), and taken only where it points
+// above the facet: one that does not (vertex normals bent across the face) would start the ray
+// inside the mesh. illuminate and, per lane, stages/packet_trace.h share it, so both trace each
+// shadow ray on the same bits.
+LUZ_INLINE void shadow_ray(const SceneData* s, const Surface* smooth, LUZ_GLOBAL const LuzLight* l, int si, real3 p, real3 ng,
+                           real3 err, real3 front, real3 back, real ndotl, real3 to_light, real dist, LUZ_PRIVATE real3* o,
+                           LUZ_PRIVATE real3* d, LUZ_PRIVATE real* tmax) {
     const real ngdotl = dot3(to_light, ng);
     *o = ngdotl >= 0.0f ? front : back;
     *d = to_light;
     *tmax = dist * LUZ_SHADOW_END;
 #if LUZ_HAS_SMOOTH_NORMALS
-    if (dot3(lift, ng) > 0.0f) {
+    if (smooth) {
         const real a = terminator_amount(ndotl, ngdotl);
         if (a > 0.0f) {
-            const real3 q = p + lift * a;
-            const real3 from = surface_offset(q, ng, terminator_error(q, err));
-            real3 towards;
-            real far;
-            if (light_direction(l, si, from, &towards, &far)) {  // false only for a light on the origin
-                *o = from;
-                *d = towards;
-                *tmax = far * LUZ_SHADOW_END;
+            const real3 lift = shadow_lift(s, smooth);
+            if (dot3(lift, ng) > 0.0f) {
+                const real3 q = p + lift * a;
+                const real3 from = surface_offset(q, ng, terminator_error(q, err));
+                real3 towards;
+                real far;
+                if (light_direction(l, si, from, &towards, &far)) {  // false only for a light on the origin
+                    *o = from;
+                    *d = towards;
+                    *tmax = far * LUZ_SHADOW_END;
+                }
             }
         }
     }
 #else
+    (void)s;
+    (void)smooth;
     (void)l;
     (void)si;
     (void)p;
     (void)err;
-    (void)lift;
     (void)ndotl;
 #endif
 }
 
 // The seed's lighting model at point p with unit normal n (facing the viewer), unit view
 // direction v, geometric normal ng (facing the viewer) and the point's error bound err (both for
-// the shadow rays' offset, geom/offset.h), the shadow rays' lift (shadow_lift; zero for none)
-// and the texture colour.
+// the shadow rays' offset, geom/offset.h), the surface whose shadow rays may be lifted near the
+// terminator (shadow_ray; 0 for none) and the texture colour.
 LUZ_INLINE real3 illuminate(const SceneData* s, LUZ_GLOBAL const LuzMaterial* m, real3 p, real3 n, real3 ng, real3 err,
-                             real3 lift, real3 v, real3 tex, int px, int py, uint* shadow_rays) {
+                             const Surface* smooth, real3 v, real3 tex, int px, int py, uint* shadow_rays) {
     real3 colour = R3(f4_xyz(m->ka)) * tex * R3(f4_xyz(s->g.ambient));
     // Shadow rays start on the side of ng their light is on (shadow_origin).
     const real3 front = surface_offset(p, ng, err), back = surface_offset(p, -ng, err);
@@ -210,7 +216,7 @@ LUZ_INLINE real3 illuminate(const SceneData* s, LUZ_GLOBAL const LuzMaterial* m,
             if (!(ndotl > 0.0f)) continue;  // facing away: no shadow ray (the SPD rule)
             real3 origin, dir;
             real tmax;
-            shadow_ray(l, si, p, ng, err, front, back, lift, ndotl, to_light, dist, &origin, &dir, &tmax);
+            shadow_ray(s, smooth, l, si, p, ng, err, front, back, ndotl, to_light, dist, &origin, &dir, &tmax);
             const real3 through = shadow_transmission(s, origin, dir, tmax, px, py, shadow_rays);
             if (!(max3(through) > 0.0f)) continue;
             colour += light_contribution(m, l, tex, n, to_light, v, ndotl, dist, through);
@@ -240,10 +246,10 @@ LUZ_INLINE real3 shade_local(const SceneData* s, const Surface* sf, const Ray* r
                 const real3 nk = R3(f4_xyz(s->normals[sh->normal[k]])) * side;
                 const real3 vk = safe_normalize3(r->o - p[k]);
                 const real2 uvk = sh->uv[0] >= 0 ? R2(s->uvs[sh->uv[k]]) : corner_uv[k];
-                colour += b[k] * illuminate(s, m, p[k], nk, sf->ng, sf->err, make_real3_s(0.0f), vk, texture_colour(s, m, uvk), r->px, r->py, shadow_rays);
+                colour += b[k] * illuminate(s, m, p[k], nk, sf->ng, sf->err, 0, vk, texture_colour(s, m, uvk), r->px, r->py, shadow_rays);
             }
             return colour;
         }
     }
-    return illuminate(s, m, sf->p, sf->ns, sf->ng, sf->err, shadow_lift(s, sf), -r->d, texture_colour(s, m, sf->uv), r->px, r->py, shadow_rays);
+    return illuminate(s, m, sf->p, sf->ns, sf->ng, sf->err, sf, -r->d, texture_colour(s, m, sf->uv), r->px, r->py, shadow_rays);
 }
