@@ -175,10 +175,9 @@ LUZ_INLINE void illuminate_packet(const SceneData* s, const Surface* sf, const R
                 if (!light_direction(light, si, sf[l].p, &to_light[l], &dist[l])) continue;
                 ndotl[l] = dot3(sf[l].ns, to_light[l]);
                 if (!(ndotl[l] > 0.0f)) continue;
-                shadow[l].o = dot3(to_light[l], sf[l].ng) >= 0.0f ? front[l] : back[l];
-                shadow[l].d = to_light[l];
+                shadow_ray(s, &sf[l], light, si, sf[l].p, sf[l].ng, sf[l].err, front[l], back[l], ndotl[l], to_light[l], dist[l],
+                           &shadow[l].o, &shadow[l].d, &shadow[l].tmax);
                 shadow[l].tmin = 0.0f;
-                shadow[l].tmax = dist[l] * LUZ_SHADOW_END;
                 shadow[l].px = r[l].px;
                 shadow[l].py = r[l].py;
                 wanted |= 1 << l;
