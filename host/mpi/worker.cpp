@@ -224,6 +224,62 @@ int tiles_before_death(int rank) {
 
 }  // namespace
 
+namespace {
+
+struct DeviceRuns {
+    std::vector<TileLoopOutcome> outcomes;
+    std::vector<double> mpi_seconds;
+};
+
+// Each device's tile loop on a thread of its own, over one film per device; an error other
+// than a device's OpenCL failure (which its outcome carries) ends the job for every rank.
+DeviceRuns run_devices(const Session& session, const std::vector<const KernelRenderer*>& devices, RemoteSource& source,
+                       const TileLoopJob& job, int sw, int sh) {
+    std::vector<DeviceBuffer<float4>> films;
+    for (const KernelRenderer* d : devices)
+        films.push_back(create_buffer<float4>(d->context(), "film", CL_MEM_READ_WRITE, static_cast<std::size_t>(sw) * sh));
+    DeviceRuns runs{std::vector<TileLoopOutcome>(devices.size()), std::vector<double>(devices.size())};
+    std::vector<std::exception_ptr> fatal(devices.size());
+    std::vector<std::thread> threads;
+    for (std::size_t i = 0; i < devices.size(); ++i)
+        threads.emplace_back([&, i] {
+            try {
+                runs.outcomes[i] = run_tile_loop(*devices[i], films[i], source, job);
+                runs.mpi_seconds[i] = source.mpi_seconds();
+            } catch (...) {
+                fatal[i] = std::current_exception();
+            }
+        });
+    for (std::thread& t : threads) t.join();
+    for (const std::exception_ptr& e : fatal)
+        if (e) session.fail(exception_message(e));
+    return runs;
+}
+
+// What this rank's devices did, for rank 0's stats; the job fails when none of them is left.
+std::vector<DeviceTally> device_shares(const Session& session, const std::vector<const KernelRenderer*>& devices,
+                                       const DeviceRuns& runs) {
+    std::vector<DeviceTally> shares;
+    bool any_left = false;
+    for (std::size_t i = 0; i < devices.size(); ++i) {
+        DeviceTally t;
+        t.index = devices[i]->context().device_info().index;
+        t.name = devices[i]->context().device_info().name;
+        t.host = session.host();
+        t.tiles = runs.outcomes[i].tiles;
+        t.rays = ray_counts(runs.outcomes[i].counts);
+        t.seconds = runs.outcomes[i].seconds;
+        t.mpi_seconds = runs.mpi_seconds[i];
+        t.failed = runs.outcomes[i].failure != nullptr;
+        any_left = any_left || !t.failed;
+        shares.push_back(t);
+    }
+    if (!any_left) session.fail("every device failed; the last: " + exception_message(runs.outcomes.back().failure));
+    return shares;
+}
+
+}  // namespace
+
 void render_worker(const Session& session, const DeviceSet& set, const RenderSettings&) {
     const Camera& cam = set.prepared().camera;
     const bool corners = cam.sampling == PixelSampling::SpdCorners;
@@ -240,43 +296,9 @@ void render_worker(const Session& session, const DeviceSet& set, const RenderSet
     job.read_samples = true;
 
     const std::vector<const KernelRenderer*> devices = set.devices();
-    std::vector<DeviceBuffer<float4>> films;
-    for (const KernelRenderer* d : devices)
-        films.push_back(create_buffer<float4>(d->context(), "film", CL_MEM_READ_WRITE, static_cast<std::size_t>(sw) * sh));
-    std::vector<TileLoopOutcome> outcomes(devices.size());
-    std::vector<std::exception_ptr> fatal(devices.size());
-    std::vector<double> mpi_seconds(devices.size());
-    std::vector<std::thread> threads;
-    for (std::size_t i = 0; i < devices.size(); ++i)
-        threads.emplace_back([&, i] {
-            try {
-                outcomes[i] = run_tile_loop(*devices[i], films[i], source, job);
-                mpi_seconds[i] = source.mpi_seconds();
-            } catch (...) {
-                fatal[i] = std::current_exception();
-            }
-        });
-    for (std::thread& t : threads) t.join();
-    for (const std::exception_ptr& e : fatal)
-        if (e) session.fail(exception_message(e));
+    const DeviceRuns runs = run_devices(session, devices, source, job, sw, sh);
     source.flush();
-    std::vector<DeviceTally> shares;
-    bool any_left = false;
-    for (std::size_t i = 0; i < devices.size(); ++i) {
-        DeviceTally t;
-        t.index = devices[i]->context().device_info().index;
-        t.name = devices[i]->context().device_info().name;
-        t.host = session.host();
-        t.tiles = outcomes[i].tiles;
-        t.rays = ray_counts(outcomes[i].counts);
-        t.seconds = outcomes[i].seconds;
-        t.mpi_seconds = mpi_seconds[i];
-        t.failed = outcomes[i].failure != nullptr;
-        any_left = any_left || !t.failed;
-        shares.push_back(t);
-    }
-    if (!any_left) session.fail("every device failed; the last: " + exception_message(outcomes.back().failure));
-    const std::string text = shares_json(shares);
+    const std::string text = shares_json(device_shares(session, devices, runs));
     if (tiles_before_death(session.rank()) >= 0) std::raise(SIGKILL);  // the test's rank, still alive
     MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, 0, kFinished, MPI_COMM_WORLD);
 }

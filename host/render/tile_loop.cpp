@@ -38,126 +38,179 @@ RayCounts ray_counts(const std::array<std::uint64_t, LUZ_COUNTED_KINDS>& c) {
                      c[LUZ_COUNT_REFRACTED]};
 }
 
-TileLoopOutcome run_tile_loop(const KernelRenderer& device, const DeviceBuffer<float4>& film, TileSource& source,
-                              const TileLoopJob& job) {
-    using Clock = std::chrono::steady_clock;
-    TileLoopOutcome out;
-    const Context& ctx = device.context();
-    const std::vector<Tile>& tiles = *job.tiles;
-    const int edge = largest_edge(tiles);
+namespace {
 
-    // Each slot of the ring holds one tile's ray counts, a record per work-item (kernels/luz.cl,
-    // store_counts: a sample's, or a packet item's 16 samples summed) and, with a host film,
-    // its samples: read back behind its kernel on the in-order queue, so the loop needs memory
-    // for the tiles in flight only.
-    const bool packets = device.program().packets;
-    const std::size_t block = render_block(packets);  // a work-item covers block×block samples
-    const std::size_t group = render_group(packets);
-    const auto items = [block](int samples) { return (static_cast<std::size_t>(samples) + block - 1) / block; };
-    const auto records = [&items](const Tile& t) { return items(t.x1 - t.x0) * items(t.y1 - t.y0); };
-    const std::size_t slot_size = static_cast<std::size_t>(LUZ_COUNTED_KINDS) * items(edge) * items(edge);
-    const std::size_t slot_samples = static_cast<std::size_t>(edge) * edge;
-    DeviceBuffer<cl_uint> counts = create_buffer<cl_uint>(ctx, "ray counts", CL_MEM_READ_WRITE, kInFlight * slot_size);
-    std::vector<std::vector<cl_uint>> staging(kInFlight, std::vector<cl_uint>(slot_size));
-    const bool read_samples = job.host_film || job.read_samples;
-    std::vector<std::vector<float4>> samples(read_samples ? kInFlight : 0, std::vector<float4>(slot_samples));
-
-    std::array<Queue, kQueues> queues;
-    for (Queue& q : queues) {
-        cl_int err = CL_SUCCESS;
-        q = Queue(clCreateCommandQueue(ctx.context(), ctx.device(), 0, &err));
-        check(err, "clCreateCommandQueue", "tile queue");
+// The ring of tiles in flight. Each slot holds one tile's ray counts, a record per work-item
+// (kernels/luz.cl, store_counts: a sample's, or a packet item's 16 samples summed) and, when
+// the samples come back to the host, its samples: read back behind its kernel on its in-order
+// queue, so the loop needs memory for the tiles in flight only.
+class TileLoop {
+public:
+    TileLoop(const KernelRenderer& device, const DeviceBuffer<float4>& film, TileSource& source, const TileLoopJob& job)
+        : device_(device), ctx_(device.context()), film_(film), source_(source), job_(job), tiles_(*job.tiles),
+          block_(render_block(device.program().packets)), group_(render_group(device.program().packets)),
+          read_samples_(job.host_film || job.read_samples) {
+        const std::size_t edge = static_cast<std::size_t>(largest_edge(tiles_));
+        slot_size_ = static_cast<std::size_t>(LUZ_COUNTED_KINDS) * items(static_cast<int>(edge)) * items(static_cast<int>(edge));
+        counts_ = create_buffer<cl_uint>(ctx_, "ray counts", CL_MEM_READ_WRITE, kInFlight * slot_size_);
+        staging_.assign(kInFlight, std::vector<cl_uint>(slot_size_));
+        samples_.assign(read_samples_ ? kInFlight : 0, std::vector<float4>(edge * edge));
+        for (Queue& q : queues_) {
+            cl_int err = CL_SUCCESS;
+            q = Queue(clCreateCommandQueue(ctx_.context(), ctx_.device(), 0, &err));
+            check(err, "clCreateCommandQueue", "tile queue");
+        }
     }
     // However the loop ends, nothing of it is still running when it returns: the film may be
     // host memory that goes with it (create_written_buffer).
-    struct FinishOnExit {
-        const std::array<Queue, kQueues>& queues;
-        ~FinishOnExit() {
-            for (const Queue& q : queues) clFinish(q.get());
-        }
-    } finish_on_exit{queues};
-    // What the context's queue holds (the scene's uploads) comes before any tile.
-    ctx.finish();
+    ~TileLoop() { finish_queues(); }
+    TileLoop(const TileLoop&) = delete;
+    TileLoop& operator=(const TileLoop&) = delete;
 
-    cl_kernel k = device.kernel(KernelId::Render);
-    const unsigned first_tile_arg = set_scene_args(k, device.buffers());
+    TileLoopOutcome run() {
+        // What the context's queue holds (the scene's uploads) comes before any tile.
+        ctx_.finish();
+        kernel_ = device_.kernel(KernelId::Render);
+        first_tile_arg_ = set_scene_args(kernel_, device_.buffers());
+        try {
+            while (step()) {
+            }
+        } catch (const ClError&) {
+            out_.failure = std::current_exception();
+            give_back_unfinished();
+        }
+        return out_;
+    }
+
+private:
     struct InFlight {
         Event read;
         std::size_t slot, tile;
     };
-    std::deque<InFlight> in_flight;
-    std::size_t launched = 0;
-    try {
-        for (;;) {
-            if (in_flight.size() < kInFlight) {
-                // Wait for a tile only with nothing of our own to finish meanwhile.
-                if (const std::optional<std::size_t> next = source.take(in_flight.empty())) {
-                    in_flight.push_back(InFlight{Event(), launched++ % kInFlight, *next});
-                    const Tile& t = tiles[*next];
-                    const std::size_t slot = in_flight.back().slot;
-                    if (device.settings().before_tile) device.settings().before_tile(ctx, *next);
-                    set_render_args(k, first_tile_arg,
-                                    RenderArgs{.x0 = t.x0, .y0 = t.y0, .x_end = t.x1, .y_end = t.y1,
-                                               .film_width = job.film_width, .film = film, .counts = counts,
-                                               .counts_offset = static_cast<int>(slot * slot_size),
-                                               .per_sample_counts = 0});
-                    const std::size_t global[2] = {round_up(items(t.x1 - t.x0), group), round_up(items(t.y1 - t.y0), group)};
-                    const std::size_t local[2] = {group, group};
-                    cl_command_queue queue = queues[(launched - 1) % kQueues].get();
-                    launch(queue, k, "luz_render", 2, global, local, nullptr);
-                    if (read_samples) {
-                        const std::size_t origin[3] = {static_cast<std::size_t>(t.x0) * sizeof(float4), static_cast<std::size_t>(t.y0), 0};
-                        const std::size_t region[3] = {static_cast<std::size_t>(t.x1 - t.x0) * sizeof(float4),
-                                                       static_cast<std::size_t>(t.y1 - t.y0), 1};
-                        const std::size_t host_origin[3] = {0, 0, 0};
-                        LUZ_CL_CHECK(clEnqueueReadBufferRect(queue, film.get(), CL_FALSE, origin, host_origin, region, job.film_width * sizeof(float4), 0, region[0], 0,
-                                                             samples[slot].data(), 0, nullptr, nullptr));
-                    }
-                    cl_event read = nullptr;
-                    LUZ_CL_CHECK(clEnqueueReadBuffer(queue, counts.get(), CL_FALSE, slot * slot_size * sizeof(cl_uint),
-                                                     LUZ_COUNTED_KINDS * records(t) * sizeof(cl_uint), staging[slot].data(), 0,
-                                                     nullptr, &read));
-                    in_flight.back().read = Event(read);
-                    continue;
-                }
-                if (in_flight.empty()) break;  // nothing left, or cancelled with nothing running
+
+    std::size_t items(int samples) const { return (static_cast<std::size_t>(samples) + block_ - 1) / block_; }
+    std::size_t records(const Tile& t) const { return items(t.x1 - t.x0) * items(t.y1 - t.y0); }
+
+    // Launches the next tile while the ring has room, else finishes the oldest; false when
+    // nothing is left (or the render was cancelled) and nothing is running.
+    bool step() {
+        if (in_flight_.size() < kInFlight) {
+            // Wait for a tile only with nothing of our own to finish meanwhile.
+            if (const std::optional<std::size_t> next = source_.take(in_flight_.empty())) {
+                launch_tile(*next);
+                return true;
             }
-            // The oldest tile's counts' read is the last command of that tile on its queue.
-            const cl_event e = in_flight.front().read.get();
-            LUZ_CL_CHECK(clWaitForEvents(1, &e));
-            const InFlight done = std::move(in_flight.front());
-            in_flight.pop_front();
-            const Tile& t = tiles[done.tile];
-            const std::size_t n = records(t);
-            std::array<std::uint64_t, LUZ_COUNTED_KINDS> tile_counts{};
-            const cl_uint* c = staging[done.slot].data();
-            for (int kind = 0; kind < LUZ_COUNTED_KINDS; ++kind)
-                for (std::size_t i = 0; i < n; ++i) tile_counts[kind] += c[static_cast<std::size_t>(kind) * n + i];
-            const float4* tile_samples = nullptr;
-            if (read_samples) tile_samples = samples[done.slot].data();
-            if (job.host_film) {
-                const std::size_t w = static_cast<std::size_t>(t.x1 - t.x0);
-                for (int y = t.y0; y < t.y1; ++y)
-                    std::memcpy(job.host_film + static_cast<std::size_t>(y) * job.film_width + t.x0,
-                                tile_samples + static_cast<std::size_t>(y - t.y0) * w, w * sizeof(float4));
-            }
-            for (int kind = 0; kind < LUZ_COUNTED_KINDS; ++kind) out.counts[kind] += tile_counts[kind];
-            ++out.tiles;
-            out.seconds = std::chrono::duration<double>(Clock::now() - job.start).count();
-            const TileResult result{done.tile, tile_samples, tile_counts.data()};
-            source.done(result);
-            if (job.finished) job.finished(result);
+            if (in_flight_.empty()) return false;
         }
-    } catch (const ClError&) {
-        out.failure = std::current_exception();
-        // The device may still be writing into this loop's staging: let it stop first (its own
-        // errors no longer matter), then its unfinished tiles go to the others.
-        for (const Queue& q : queues) clFinish(q.get());
-        std::vector<std::size_t> unfinished;
-        for (const InFlight& f : in_flight) unfinished.push_back(f.tile);
-        source.give_back(unfinished);
+        finish_oldest();
+        return true;
     }
-    return out;
+
+    void launch_tile(std::size_t index) {
+        const std::size_t slot = launched_ % kInFlight;
+        cl_command_queue queue = queues_[launched_ % kQueues].get();
+        ++launched_;
+        in_flight_.push_back(InFlight{Event(), slot, index});
+        const Tile& t = tiles_[index];
+        if (device_.settings().before_tile) device_.settings().before_tile(ctx_, index);
+        set_render_args(kernel_, first_tile_arg_,
+                        RenderArgs{.x0 = t.x0, .y0 = t.y0, .x_end = t.x1, .y_end = t.y1, .film_width = job_.film_width,
+                                   .film = film_, .counts = counts_, .counts_offset = static_cast<int>(slot * slot_size_),
+                                   .per_sample_counts = 0});
+        const std::size_t global[2] = {round_up(items(t.x1 - t.x0), group_), round_up(items(t.y1 - t.y0), group_)};
+        const std::size_t local[2] = {group_, group_};
+        launch(queue, kernel_, "luz_render", 2, global, local, nullptr);
+        if (read_samples_) enqueue_read_samples(queue, t, samples_[slot].data());
+        cl_event read = nullptr;
+        LUZ_CL_CHECK(clEnqueueReadBuffer(queue, counts_.get(), CL_FALSE, slot * slot_size_ * sizeof(cl_uint),
+                                         LUZ_COUNTED_KINDS * records(t) * sizeof(cl_uint), staging_[slot].data(), 0, nullptr,
+                                         &read));
+        in_flight_.back().read = Event(read);
+    }
+
+    // The tile's rectangle of the device's film into `dst`, rows packed.
+    void enqueue_read_samples(cl_command_queue queue, const Tile& t, float4* dst) const {
+        const std::size_t origin[3] = {static_cast<std::size_t>(t.x0) * sizeof(float4), static_cast<std::size_t>(t.y0), 0};
+        const std::size_t region[3] = {static_cast<std::size_t>(t.x1 - t.x0) * sizeof(float4),
+                                       static_cast<std::size_t>(t.y1 - t.y0), 1};
+        const std::size_t host_origin[3] = {0, 0, 0};
+        LUZ_CL_CHECK(clEnqueueReadBufferRect(queue, film_.get(), CL_FALSE, origin, host_origin, region,
+                                             job_.film_width * sizeof(float4), 0, region[0], 0, dst, 0, nullptr, nullptr));
+    }
+
+    void finish_oldest() {
+        // The oldest tile's counts' read is the last command of that tile on its queue.
+        const cl_event e = in_flight_.front().read.get();
+        LUZ_CL_CHECK(clWaitForEvents(1, &e));
+        const InFlight done = std::move(in_flight_.front());
+        in_flight_.pop_front();
+        const Tile& t = tiles_[done.tile];
+        const std::array<std::uint64_t, LUZ_COUNTED_KINDS> tile_counts = sum_records(staging_[done.slot].data(), records(t));
+        const float4* tile_samples = read_samples_ ? samples_[done.slot].data() : nullptr;
+        if (job_.host_film) copy_tile_into_film(job_.host_film, job_.film_width, t, tile_samples);
+        for (int kind = 0; kind < LUZ_COUNTED_KINDS; ++kind) out_.counts[kind] += tile_counts[kind];
+        ++out_.tiles;
+        out_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - job_.start).count();
+        const TileResult result{done.tile, tile_samples, tile_counts.data()};
+        source_.done(result);
+        if (job_.finished) job_.finished(result);
+    }
+
+    // The records are kind-major: every work-item's count of one kind, then the next kind.
+    static std::array<std::uint64_t, LUZ_COUNTED_KINDS> sum_records(const cl_uint* c, std::size_t n) {
+        std::array<std::uint64_t, LUZ_COUNTED_KINDS> sum{};
+        for (int kind = 0; kind < LUZ_COUNTED_KINDS; ++kind)
+            for (std::size_t i = 0; i < n; ++i) sum[kind] += c[static_cast<std::size_t>(kind) * n + i];
+        return sum;
+    }
+
+    // The device may still be writing into this loop's staging: let it stop first (its own
+    // errors no longer matter), then its unfinished tiles go to the others.
+    void give_back_unfinished() {
+        finish_queues();
+        std::vector<std::size_t> unfinished;
+        for (const InFlight& f : in_flight_) unfinished.push_back(f.tile);
+        source_.give_back(unfinished);
+    }
+
+    void finish_queues() const {
+        for (const Queue& q : queues_)
+            if (q.get()) clFinish(q.get());
+    }
+
+    const KernelRenderer& device_;
+    const Context& ctx_;
+    const DeviceBuffer<float4>& film_;
+    TileSource& source_;
+    const TileLoopJob& job_;
+    const std::vector<Tile>& tiles_;
+    const std::size_t block_;  // a work-item covers block×block samples
+    const std::size_t group_;
+    const bool read_samples_;
+    std::size_t slot_size_ = 0;
+    DeviceBuffer<cl_uint> counts_;
+    std::vector<std::vector<cl_uint>> staging_;
+    std::vector<std::vector<float4>> samples_;
+    std::array<Queue, kQueues> queues_;
+    cl_kernel kernel_ = nullptr;
+    unsigned first_tile_arg_ = 0;
+    std::deque<InFlight> in_flight_;
+    std::size_t launched_ = 0;
+    TileLoopOutcome out_;
+};
+
+}  // namespace
+
+void copy_tile_into_film(float4* host_film, int film_width, const Tile& t, const float4* samples) {
+    const std::size_t w = static_cast<std::size_t>(t.x1 - t.x0);
+    for (int y = t.y0; y < t.y1; ++y)
+        std::memcpy(host_film + static_cast<std::size_t>(y) * film_width + t.x0,
+                    samples + static_cast<std::size_t>(y - t.y0) * w, w * sizeof(float4));
+}
+
+TileLoopOutcome run_tile_loop(const KernelRenderer& device, const DeviceBuffer<float4>& film, TileSource& source,
+                              const TileLoopJob& job) {
+    return TileLoop(device, film, source, job).run();
 }
 
 }  // namespace luz

@@ -38,6 +38,9 @@ struct TileLoopOutcome {
 TileLoopOutcome run_tile_loop(const KernelRenderer& device, const DeviceBuffer<float4>& film, TileSource& source,
                               const TileLoopJob& job);
 
+// A tile's samples, rows packed, into its rectangle of a host film `film_width` samples wide.
+void copy_tile_into_film(float4* host_film, int film_width, const Tile& t, const float4* samples);
+
 RayCounts ray_counts(const std::array<std::uint64_t, LUZ_COUNTED_KINDS>& counts);
 
 }  // namespace luz

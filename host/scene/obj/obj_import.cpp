@@ -336,6 +336,96 @@ private:
     int first_degenerate_ = 0, first_self_intersecting_ = 0;
 };
 
+struct TinyObj {
+    tinyobj::attrib_t attrib;
+    std::vector<tinyobj::shape_t> shapes;
+};
+
+// tinyobjloader's reading of a text the scan has passed, checked against the scan's counts.
+TinyObj read_with_tinyobj(std::string_view obj_text, const ObjScan& scan, const std::string& source) {
+    TinyObj obj;
+    std::string warn, err;
+    const std::string clean = scan.trailing_comments ? without_comments(obj_text) : std::string();
+    ViewBuffer buf(scan.trailing_comments ? std::string_view(clean) : obj_text);
+    std::istream in(&buf);
+    if (!tinyobj::LoadObj(&obj.attrib, &obj.shapes, nullptr, &warn, &err, &in, nullptr, /*triangulate=*/false)) {
+        throw UserError(source + ": " + first_line(err));
+    }
+    if (obj.attrib.vertices.size() / 3 != scan.positions || obj.attrib.normals.size() / 3 != scan.normals ||
+        obj.attrib.texcoords.size() / 2 != scan.uvs) {
+        throw InternalError(source + ": tinyobjloader and the scan disagree on the vertex counts");
+    }
+    return obj;
+}
+
+// Material slots: one per usemtl name that an MTL defines, plus the default for the rest, each
+// made (with its texture) the first time a face uses it.
+class MaterialSlots {
+public:
+    MaterialSlots(const ObjScan& scan, const LoadedMtl& lib, const std::string& source, ObjImport& out)
+        : scan_(scan), lib_(lib), source_(source), out_(out), slot_of_name_(scan.material_names.size(), -1) {}
+
+    // The slot of the usemtl name `name` indexes (-1: none given).
+    int slot_for(int name) {
+        if (name < 0) return default_slot();
+        int& slot = slot_of_name_[static_cast<std::size_t>(name)];
+        if (slot >= 0) return slot;
+        const std::string& used = scan_.material_names[static_cast<std::size_t>(name)];
+        const auto it = lib_.by_name.find(used);
+        if (it == lib_.by_name.end()) {
+            out_.warnings.push_back(UserError::located(source_, scan_.material_lines[static_cast<std::size_t>(name)],
+                                                       "usemtl " + quote_token(used) +
+                                                           ": no MTL defines it; using the default material"));
+            return slot = default_slot();
+        }
+        const LoadedMaterial& lm = lib_.materials[static_cast<std::size_t>(it->second)];
+        Material m = lm.mapped.material;
+        if (!lm.texture_path.empty()) m.texture = texture_for(lm, texture_of_path_, out_);
+        return slot = add_slot(std::move(m));
+    }
+
+    const std::vector<int>& slot_material() const { return slot_material_; }
+
+private:
+    int default_slot() {
+        if (default_slot_ < 0) default_slot_ = add_slot(default_obj_material());
+        return default_slot_;
+    }
+    int add_slot(Material m) {
+        slot_material_.push_back(static_cast<int>(out_.materials.size()));
+        out_.materials.push_back(std::move(m));
+        return static_cast<int>(slot_material_.size()) - 1;
+    }
+
+    const ObjScan& scan_;
+    const LoadedMtl& lib_;
+    const std::string& source_;
+    ObjImport& out_;
+    std::vector<int> slot_of_name_;
+    std::vector<int> slot_material_;  // slot -> index into out.materials
+    std::map<std::string, int> texture_of_path_;
+    int default_slot_ = -1;
+};
+
+// tinyobjloader's faces, in file order, to the assembler, each with its material's slot.
+void add_faces(const TinyObj& obj, const ObjScan& scan, const std::string& source, MaterialSlots& slots,
+               MeshAssembler& assembler) {
+    std::size_t face = 0;
+    for (const tinyobj::shape_t& shape : obj.shapes) {
+        const tinyobj::mesh_t& mesh = shape.mesh;
+        std::size_t offset = 0;
+        for (const unsigned int fv : mesh.num_face_vertices) {
+            if (face >= scan.face_sizes.size() || fv != scan.face_sizes[face] || offset + fv > mesh.indices.size()) {
+                throw InternalError(source + ": tinyobjloader and the scan disagree on the faces");
+            }
+            assembler.add_face(face, &mesh.indices[offset], static_cast<int>(fv), slots.slot_for(scan.face_material[face]));
+            offset += fv;
+            ++face;
+        }
+    }
+    if (face != scan.face_sizes.size()) throw InternalError(source + ": tinyobjloader and the scan disagree on the face count");
+}
+
 }  // namespace
 
 ObjImport import_obj(std::string_view obj_text, const std::string& source, const std::vector<MtlSource>& mtls,
@@ -344,72 +434,12 @@ ObjImport import_obj(std::string_view obj_text, const std::string& source, const
     obj_text = without_utf8_bom(obj_text);
     const ObjScan scan = scan_obj(obj_text, source);
     out.warnings = scan.warnings;
-    LoadedMtl lib = load_mtls(mtls, out.warnings);
-
-    tinyobj::attrib_t attrib;
-    std::vector<tinyobj::shape_t> shapes;
-    std::string warn, err;
-    {
-        const std::string clean = scan.trailing_comments ? without_comments(obj_text) : std::string();
-        ViewBuffer buf(scan.trailing_comments ? std::string_view(clean) : obj_text);
-        std::istream in(&buf);
-        if (!tinyobj::LoadObj(&attrib, &shapes, nullptr, &warn, &err, &in, nullptr, /*triangulate=*/false)) {
-            throw UserError(source + ": " + first_line(err));
-        }
-    }
-    if (attrib.vertices.size() / 3 != scan.positions || attrib.normals.size() / 3 != scan.normals ||
-        attrib.texcoords.size() / 2 != scan.uvs) {
-        throw InternalError(source + ": tinyobjloader and the scan disagree on the vertex counts");
-    }
-
-    // Material slots: one per usemtl name that an MTL defines, plus the default for the rest.
-    std::vector<int> slot_of_name(scan.material_names.size(), -1);
-    std::vector<int> slot_material;  // slot -> index into out.materials
-    std::map<std::string, int> texture_of_path;
-    int default_slot = -1;
-    auto slot_for = [&](int name) -> int {
-        if (name >= 0 && slot_of_name[static_cast<std::size_t>(name)] >= 0) return slot_of_name[static_cast<std::size_t>(name)];
-        const auto it = name >= 0 ? lib.by_name.find(scan.material_names[static_cast<std::size_t>(name)]) : lib.by_name.end();
-        if (it == lib.by_name.end()) {
-            if (name >= 0) {
-                out.warnings.push_back(UserError::located(source, scan.material_lines[static_cast<std::size_t>(name)],
-                                                          "usemtl " + quote_token(scan.material_names[static_cast<std::size_t>(name)]) +
-                                                              ": no MTL defines it; using the default material"));
-            }
-            if (default_slot < 0) {
-                default_slot = static_cast<int>(slot_material.size());
-                slot_material.push_back(static_cast<int>(out.materials.size()));
-                out.materials.push_back(default_obj_material());
-            }
-            if (name >= 0) slot_of_name[static_cast<std::size_t>(name)] = default_slot;
-            return default_slot;
-        }
-        const LoadedMaterial& lm = lib.materials[static_cast<std::size_t>(it->second)];
-        Material m = lm.mapped.material;
-        if (!lm.texture_path.empty()) m.texture = texture_for(lm, texture_of_path, out);
-        const int slot = static_cast<int>(slot_material.size());
-        slot_material.push_back(static_cast<int>(out.materials.size()));
-        out.materials.push_back(std::move(m));
-        slot_of_name[static_cast<std::size_t>(name)] = slot;
-        return slot;
-    };
-
-    MeshAssembler assembler(attrib, scan, source);
-    std::size_t face = 0;
-    for (const tinyobj::shape_t& shape : shapes) {
-        const tinyobj::mesh_t& mesh = shape.mesh;
-        std::size_t offset = 0;
-        for (const unsigned int fv : mesh.num_face_vertices) {
-            if (face >= scan.face_sizes.size() || fv != scan.face_sizes[face] || offset + fv > mesh.indices.size()) {
-                throw InternalError(source + ": tinyobjloader and the scan disagree on the faces");
-            }
-            assembler.add_face(face, &mesh.indices[offset], static_cast<int>(fv), slot_for(scan.face_material[face]));
-            offset += fv;
-            ++face;
-        }
-    }
-    if (face != scan.face_sizes.size()) throw InternalError(source + ": tinyobjloader and the scan disagree on the face count");
-    assembler.finish(out, slot_material, crease_deg);
+    const LoadedMtl lib = load_mtls(mtls, out.warnings);
+    const TinyObj obj = read_with_tinyobj(obj_text, scan, source);
+    MaterialSlots slots(scan, lib, source, out);
+    MeshAssembler assembler(obj.attrib, scan, source);
+    add_faces(obj, scan, source, slots, assembler);
+    assembler.finish(out, slots.slot_material(), crease_deg);
     if (out.meshes.empty()) {
         throw UserError(source, 0, scan.face_sizes.empty() ? "no faces: nothing to draw" : "every face is degenerate: nothing to draw");
     }
