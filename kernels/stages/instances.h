@@ -8,7 +8,7 @@
 
 // The ray in an instance's object space: the same t along it (the direction is not
 // renormalised), so hits and tmax compare across instances and with the world's geometry.
-LUZ_INLINE Ray instance_ray(__global const LuzInstance* in, const Ray* r) {
+LUZ_INLINE Ray instance_ray(LUZ_GLOBAL const LuzInstance* in, const Ray* r) {
     Ray o = *r;
     o.o = rows_point(in->to_object, r->o);
     o.d = rows_vector(in->to_object, r->d);
@@ -21,7 +21,7 @@ LUZ_INLINE bool instance_leaf_closest(const SceneData* s, const Ray* r, int payl
     const int first = payload >> 4;
     bool found = false;
     for (int i = first; i < first + count; ++i) {
-        __global const LuzInstance* in = &s->instances[i];
+        LUZ_GLOBAL const LuzInstance* in = &s->instances[i];
         const Ray o = instance_ray(in, r);
         if (!ray_is_finite(&o)) continue;
         TraversalRay tr = traversal_setup(&o);
@@ -37,7 +37,7 @@ LUZ_INLINE bool instance_leaf_any(const SceneData* s, const Ray* r, int payload,
     const int count = (payload & 3) + 1;
     const int first = payload >> 4;
     for (int i = first; i < first + count; ++i) {
-        __global const LuzInstance* in = &s->instances[i];
+        LUZ_GLOBAL const LuzInstance* in = &s->instances[i];
         const Ray o = instance_ray(in, r);
         if (!ray_is_finite(&o)) continue;
         TraversalRay tr = traversal_setup(&o);
@@ -62,7 +62,7 @@ LUZ_INLINE bool instances_closest(const SceneData* s, const Ray* r, const Traver
         if (cur >= 0) {
             real4 tn;
             int mask = node_intersect(&s->nodes[cur], tr, r->tmin, *tmax, &tn);
-            __global const int* child = s->nodes[cur].child;
+            LUZ_GLOBAL const int* child = s->nodes[cur].child;
             const real d[4] = {tn.x, tn.y, tn.z, tn.w};
             while (mask != 0) {
                 const int i = lowest_bit(mask);
@@ -91,7 +91,7 @@ LUZ_INLINE bool instances_any(const SceneData* s, const Ray* r, const TraversalR
         if (cur >= 0) {
             real4 tn;
             int mask = node_intersect(&s->nodes[cur], tr, r->tmin, tmax, &tn);
-            __global const int* child = s->nodes[cur].child;
+            LUZ_GLOBAL const int* child = s->nodes[cur].child;
             while (mask != 0) {
                 stack_id[sp++] = child[lowest_bit(mask)];
                 mask &= mask - 1;
