@@ -18,6 +18,9 @@
 #define make_float3_s(s) ((float3)(s))
 #define make_float4(x, y, z, w) ((float4)((x), (y), (z), (w)))
 #define make_int4(x, y, z, w) ((int4)((x), (y), (z), (w)))
+// Sixteen lanes written out (stages/packet.h): a literal that C++ would read as a comma expression.
+#define make_float16(...) ((float16)(__VA_ARGS__))
+#define make_int16(...) ((int16)(__VA_ARGS__))
 #define f4_xyz(v) ((v).xyz)
 
 // The arithmetic type of the kernels: float, or double where the host asks for the double
@@ -65,6 +68,7 @@ typedef int4 real_mask4;
 #define r4_xyz(v) ((v).xyz)
 #else
 #include "host_vector.h"
+#include "host_lanes.h"  // float16, int16: the packet stages on the host
 #define LUZ_GLOBAL
 #define LUZ_CONSTANT
 #define LUZ_PRIVATE

@@ -41,7 +41,10 @@ typedef int16 lanei;
 // The lanes of a 16-wide comparison (each -1 or 0) as 16 bits. On x86 with AVX, two
 // vmovmskps (the sign bits of each half); elsewhere an OR tree (PoCL expands any() and a
 // per-lane loop into long scalar chains).
-#if defined(__AVX__)
+#if !defined(__OPENCL_VERSION__)
+// Compiled as C++ (the host tests): the same bits from shared/host_lanes.h.
+LUZ_INLINE int packet_bits(lanei m) { return lane_mask_bits(m); }
+#elif defined(__AVX__)
 typedef float luz_v8sf __attribute__((vector_size(32)));
 LUZ_INLINE int packet_bits(lanei m) {
     const int lo = __builtin_ia32_movmskps256((luz_v8sf)as_float8(m.lo));
@@ -50,7 +53,7 @@ LUZ_INLINE int packet_bits(lanei m) {
 }
 #else
 LUZ_INLINE int packet_bits(lanei m) {
-    const lanei w = (lanei)(1, 2, 4, 8, 16, 32, 64, 128, 256, 512, 1024, 2048, 4096, 8192, 16384, 32768);
+    const lanei w = make_int16(1, 2, 4, 8, 16, 32, 64, 128, 256, 512, 1024, 2048, 4096, 8192, 16384, 32768);
     const lanei b = m & w;
     const int8 b8 = b.lo | b.hi;
     const int4 b4 = b8.lo | b8.hi;
@@ -61,16 +64,20 @@ LUZ_INLINE int packet_bits(lanei m) {
 
 // The mask of the lanes in `bits`.
 LUZ_INLINE lanei packet_mask(int bits) {
-    const lanei w = (lanei)(1, 2, 4, 8, 16, 32, 64, 128, 256, 512, 1024, 2048, 4096, 8192, 16384, 32768);
+    const lanei w = make_int16(1, 2, 4, 8, 16, 32, 64, 128, 256, 512, 1024, 2048, 4096, 8192, 16384, 32768);
     return ((lanei)(bits) & w) != (lanei)(0);
 }
 
+#ifdef __OPENCL_VERSION__
 LUZ_INLINE real packet_min(lanef v) {
     const float8 m8 = fmin(v.lo, v.hi);
     const float4 m4 = fmin(m8.lo, m8.hi);
     const float2 m2 = fmin(m4.lo, m4.hi);
     return fmin(m2.x, m2.y);
 }
+#else
+LUZ_INLINE real packet_min(lanef v) { return lane_min_tree(v); }  // the same pairwise order
+#endif
 
 // The rays of a packet, structure of arrays, with node_intersect's and the leaf tests' per-ray
 // set-up done per lane.

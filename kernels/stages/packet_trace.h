@@ -28,13 +28,13 @@
 // is off), so each ray is camera_ray's bit for bit; the scalar code's four divisions and square
 // root per ray cost 7 % of a render of SPD tetra.
 LUZ_INLINE void camera_packet(const LuzGlobals* g, int bx, int by, real ox, real oy, Ray* eyes) {
-    const lanef col = (lanef)(0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3);
-    const lanef row = (lanef)(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3);
+    const lanef col = make_float16(0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3);
+    const lanef row = make_float16(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3);
     const lanef sx = ((lanef)((real)bx) + col) + (lanef)(ox);  // (real)x + offset
     const lanef sy = ((lanef)((real)by) + row) + (lanef)(oy);
     const lanef x = (lanef)(2.0f) * sx / (lanef)((real)g->width) - (lanef)(1.0f);
     const lanef y = (lanef)(1.0f) - (lanef)(2.0f) * sy / (lanef)((real)g->height);
-    const real3 f = g->forward.xyz, rt = g->right.xyz, up = g->up.xyz;
+    const real3 f = f4_xyz(g->forward), rt = f4_xyz(g->right), up = f4_xyz(g->up);
     lanef dx = ((lanef)(f.x) + (lanef)(rt.x) * x) + (lanef)(up.x) * y;
     lanef dy = ((lanef)(f.y) + (lanef)(rt.y) * x) + (lanef)(up.y) * y;
     lanef dz = ((lanef)(f.z) + (lanef)(rt.z) * x) + (lanef)(up.z) * y;
@@ -44,7 +44,7 @@ LUZ_INLINE void camera_packet(const LuzGlobals* g, int bx, int by, real ox, real
     dx = select(dx, dx * inv, positive);
     dy = select(dy, dy * inv, positive);
     dz = select(dz, dz * inv, positive);
-    const real3 eye = g->eye.xyz;
+    const real3 eye = f4_xyz(g->eye);
     for (int l = 0; l < LUZ_LANES; ++l) {
         eyes[l].o = eye;
         eyes[l].d = make_real3(LUZ_LANE_OF(dx, l), LUZ_LANE_OF(dy, l), LUZ_LANE_OF(dz, l));
@@ -159,7 +159,7 @@ LUZ_INLINE void illuminate_packet(const SceneData* s, const Surface* sf, const R
         if (!(lanes & (1 << l))) continue;
         LUZ_GLOBAL const LuzMaterial* m = &s->materials[sf[l].material];
         tex[l] = texture_colour(s, m, sf[l].uv);
-        out[l] = R3(m->ka.xyz) * tex[l] * R3(s->g.ambient.xyz);
+        out[l] = R3(f4_xyz(m->ka)) * tex[l] * R3(f4_xyz(s->g.ambient));
         front[l] = surface_offset(sf[l].p, sf[l].ng, sf[l].err);
         back[l] = surface_offset(sf[l].p, -sf[l].ng, sf[l].err);
     }
@@ -262,7 +262,7 @@ LUZ_INLINE void trace_eye_packet(const SceneData* s, const Ray* eyes, int lanes,
         for (int l = 0; l < LUZ_LANES; ++l) {
             if (!(live & (1 << l))) continue;
             if (h[l].prim == LUZ_NO_HIT) {
-                colour[l] += weight[l] * R3(s->g.background.xyz);
+                colour[l] += weight[l] * R3(f4_xyz(s->g.background));
                 continue;
             }
             if (depth[l] == 1) ++counts[l].eye_hit;
@@ -275,7 +275,7 @@ LUZ_INLINE void trace_eye_packet(const SceneData* s, const Ray* eyes, int lanes,
         for (int l = 0; l < LUZ_LANES; ++l) {
             if (hit & (1 << l)) {
                 LUZ_GLOBAL const LuzMaterial* m = &s->materials[sf[l].material];
-                colour[l] += weight[l] * R3(m->w_local.xyz) * local_colour[l];
+                colour[l] += weight[l] * R3(f4_xyz(m->w_local)) * local_colour[l];
                 spawn_children(s, &r[l], &sf[l], m, weight[l], depth[l], stack[l], &sp[l], &counts[l]);
             }
             if (sp[l] > 0) live |= 1 << l;
