@@ -1,4 +1,4 @@
-// The pure terms of the illumination model (MODEL.md; scene.h "Lights" and "Materials"):
+// The pure terms of the illumination model (docs/model.md; scene.h "Lights" and "Materials"):
 // attenuation and the two specular models, for one light point. All vectors unit length.
 #pragma once
 

@@ -1,6 +1,6 @@
 // The reference renderer: the oracle every OpenCL kernel is judged against.
 //
-// A scalar, recursive Whitted ray tracer that implements the seed's model (MODEL.md) with every
+// A scalar, recursive Whitted ray tracer that implements the seed's model (docs/model.md) with every
 // convention of host/scene/scene.h, written for reading rather than speed. It shares the Scene
 // description with the host and nothing else: no intersection, shading or sampling code.
 //

@@ -1,4 +1,4 @@
-// The ray tree (MODEL.md "Ray tracing", scene.h "How a hit combines" and "The ray tree"):
+// The ray tree (docs/model.md "Ray tracing", scene.h "How a hit combines" and "The ray tree"):
 // shade the hit locally, then follow the mirror ray and the transmitted ray, recursively.
 #include "materials.h"
 #include "offset.h"
@@ -31,7 +31,7 @@ template <class Real> Children<Real> Renderer<Real>::children(const Ray<Real>& r
         if (!weights.refracts) {
             transmitted_direction = d;  // Interpolated and Filtered: straight on
         } else {
-            // Snell (MODEL.md): eta = eta_i/eta_r, cos_i = <N,V>, cos_r = sqrt(1 − eta²(1 − cos_i²)),
+            // Snell (docs/model.md): eta = eta_i/eta_r, cos_i = <N,V>, cos_r = sqrt(1 − eta²(1 − cos_i²)),
             // T = −eta·V + (eta·cos_i − cos_r)·N. The geometric side decides entering or leaving.
             const Real eta = back_side ? Real(m.ior / m.ior_outside) : Real(m.ior_outside / m.ior);
             const Real cos_i = -glm::dot(n, d);
