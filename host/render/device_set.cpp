@@ -212,6 +212,57 @@ Image finish_on_a_working_device(const std::vector<const KernelRenderer*>& devic
     std::rethrow_exception(last_failure);
 }
 
+namespace {
+
+// The tiles finished so far, wherever they were rendered (the tile loops report from a thread
+// each): which, their ray counts summed, and the progress shown.
+struct FinishedTiles {
+    FinishedTiles(std::size_t total, const RenderSettings& settings)
+        : progress(settings.progress, total), on_tile_done(settings.on_tile_done), tile(total, 0) {}
+
+    void add(const TileResult& r) {
+        std::lock_guard lock(mutex);
+        tile[r.tile] = 1;
+        for (int k = 0; k < LUZ_COUNTED_KINDS; ++k) totals[k] += r.counts[k];
+        ++count;
+        progress.update(count);
+        if (on_tile_done) on_tile_done(count, tile.size());
+    }
+
+    Progress progress;
+    const std::function<void(std::size_t, std::size_t)>& on_tile_done;
+    std::mutex mutex;
+    std::size_t count = 0;
+    std::array<std::uint64_t, LUZ_COUNTED_KINDS> totals{};
+    std::vector<char> tile;  // 1: finished
+};
+
+// Each device renders into a full film of its own (the kernel addresses the film by sample
+// position). The films are not cleared: the tiles write every sample that is read back (a
+// crop's tiles cover its region), with several devices the host's film, zero where no tile came
+// back, replaces the finishing device's, and a cancelled render clears what it did not reach
+// (clear_unfinished_tiles). Clearing 16 MB a Mpixel cost a memset and the buffer's page faults
+// on one thread before the first tile (10 ms a Mpixel here); the tiles now fault the pages in on
+// every core, on a CPU device a huge page at a time (create_written_buffer).
+std::vector<DeviceBuffer<float4>> device_films(const std::vector<const KernelRenderer*>& devices, std::size_t samples) {
+    std::vector<DeviceBuffer<float4>> films;
+    for (const KernelRenderer* d : devices)
+        films.push_back(create_written_buffer<float4>(d->context(), "film", CL_MEM_READ_WRITE, samples));
+    return films;
+}
+
+// However the render ends (an OpenCL error between a resolve or a clear and its wait, say),
+// nothing on the devices' own queues still uses a film when the films go: a film may be host
+// memory that goes with it. The tile loops finish their own queues (render/tile_loop.cpp).
+struct FinishDeviceQueues {
+    const std::vector<const KernelRenderer*>& devices;
+    ~FinishDeviceQueues() {
+        for (const KernelRenderer* d : devices) clFinish(d->context().queue());
+    }
+};
+
+}  // namespace
+
 Image render_on_devices(const std::vector<const KernelRenderer*>& devices, const RenderSettings& settings,
                         KernelRenderStats* stats_out, const Helpers* helpers) {
     KernelRenderStats stats;
@@ -228,66 +279,35 @@ Image render_on_devices(const std::vector<const KernelRenderer*>& devices, const
     job.tiles = &tiles;
     job.film_width = sw;
 
-    // Each device renders into a full film of its own (the kernel addresses the film by sample
-    // position); with several, each tile comes back into the host's film, whole on any device
-    // that survives, and is finished on one of them.
+    // With several devices each tile comes back into the host's film, whole on any device that
+    // survives, and is finished on one of them.
     const std::size_t samples = static_cast<std::size_t>(sw) * sh;
     const bool several = devices.size() > 1 || helpers;
     std::vector<float4> host_film(several ? samples : 0, make_float4(0, 0, 0, 0));
     job.host_film = several ? host_film.data() : nullptr;
-    // The films are not cleared: the tiles write every sample that is read back (a crop's tiles
-    // cover its region), with several devices the host's film, zero where no tile came back,
-    // replaces the finishing device's, and a cancelled render clears what it did not reach
-    // (clear_unfinished_tiles). Clearing 16 MB a Mpixel cost a memset and the buffer's page
-    // faults on one thread before the first tile (10 ms a Mpixel here); the tiles now fault the
-    // pages in on every core, on a CPU device a huge page at a time (create_written_buffer).
-    std::vector<DeviceBuffer<float4>> films;
-    for (const KernelRenderer* d : devices)
-        films.push_back(create_written_buffer<float4>(d->context(), "film", CL_MEM_READ_WRITE, samples));
-    // However the render ends (an OpenCL error between a resolve or a clear and its wait, say),
-    // nothing on the devices' own queues still uses a film when the films go: a film may be host
-    // memory that goes with it. The tile loops finish their own queues (render/tile_loop.cpp).
-    struct FinishDeviceQueues {
-        const std::vector<const KernelRenderer*>& devices;
-        ~FinishDeviceQueues() {
-            for (const KernelRenderer* d : devices) clFinish(d->context().queue());
-        }
-    } finish_device_queues{devices};
+    std::vector<DeviceBuffer<float4>> films = device_films(devices, samples);
+    const FinishDeviceQueues finish_device_queues{devices};
     std::future<Image> blank = std::async(std::launch::async, blank_image, std::cref(cam), std::cref(settings));
 
     TilePool pool(tiles.size(), settings.cancel);
-    Progress progress(settings.progress, tiles.size());
-    std::mutex finished_mutex;
-    std::size_t finished = 0;
-    std::array<std::uint64_t, LUZ_COUNTED_KINDS> totals{};  // of every tile finished, wherever
-    std::vector<char> tile_finished(tiles.size(), 0);
-    job.finished = [&](const TileResult& r) {
-        std::lock_guard lock(finished_mutex);
-        tile_finished[r.tile] = 1;
-        for (int k = 0; k < LUZ_COUNTED_KINDS; ++k) totals[k] += r.counts[k];
-        ++finished;
-        progress.update(finished);
-        if (settings.on_tile_done) settings.on_tile_done(finished, tiles.size());
-    };
-
+    FinishedTiles finished(tiles.size(), settings);
+    job.finished = [&finished](const TileResult& r) { finished.add(r); };
     std::vector<TileLoopOutcome> outcomes(devices.size());
     std::vector<DeviceTally> helped;
     if (!several) outcomes[0] = run_tile_loop(*devices[0], films[0], pool, job);
     else run_tile_loops(devices, films, pool, job, helpers, outcomes, helped);
-    progress.finish();
+    finished.progress.finish();
 
     stats.devices = device_tallies(devices, outcomes, stats.warnings);
     stats.devices.insert(stats.devices.end(), helped.begin(), helped.end());
     stats.tiles_done = pool.done_count();
     stats.cancelled = stats.tiles_done < tiles.size();
-
-    if (!several && finished < tiles.size() && !outcomes[0].failure)
-        clear_unfinished_tiles(devices[0]->context(), films[0], sw, tiles, tile_finished);
-
+    if (!several && finished.count < tiles.size() && !outcomes[0].failure)
+        clear_unfinished_tiles(devices[0]->context(), films[0], sw, tiles, finished.tile);
     Image image = finish_on_a_working_device(devices, films, outcomes, several ? &host_film : nullptr, blank.get(), settings,
                                              stats);
-    stats.rays = ray_counts(totals);
-    stats.bad_samples = totals[LUZ_COUNT_BAD_SAMPLES];
+    stats.rays = ray_counts(finished.totals);
+    stats.bad_samples = finished.totals[LUZ_COUNT_BAD_SAMPLES];
     stats.render_seconds = std::chrono::duration<double>(Clock::now() - job.start).count();
     if (stats_out) *stats_out = stats;
     return image;
