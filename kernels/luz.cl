@@ -204,6 +204,7 @@ LUZ_INLINE Ray ray_from_record(__global const LuzRay* rec, int px, int py) {
     r.tmax = rec->direction.w;
     r.px = px;
     r.py = py;
+    ray_leaves_nothing(&r);
     return r;
 }
 

@@ -86,7 +86,10 @@ struct FragilityProbe::Impl {
             const float3 p = f3(hit.point), n = f3(hit.geometric_normal);
             return v3(sphere_fp64 ? ::sphere_fp64_point_error(p, n, r) : ::sphere_point_error(p, n, r));
         }
-        case ref::Kind::Triangle: return v3(::triangle_point_error(f3(tris[i].p[0]), f3(tris[i].p[1]), f3(tris[i].p[2])));
+        case ref::Kind::Triangle: {  // the point's own bound: the kernels' spawned rays skip the triangle they leave
+            const float b1 = float(hit.u), b2 = float(hit.v);
+            return v3(::triangle_own_point_error(f3(tris[i].p[0]), f3(tris[i].p[1]), f3(tris[i].p[2]), 1.0f - b1 - b2, b1, b2));
+        }
         case ref::Kind::Cone: {
             const Cone& c = scene.cones[i];
             return v3(::cone_point_error(f3(c.base), f3(c.apex), float(c.base_radius), float(c.apex_radius)));

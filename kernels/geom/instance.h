@@ -38,7 +38,7 @@ LUZ_INLINE real3 instance_normal(LUZ_GLOBAL const LuzInstance* in, real3 n) {
 }
 
 // What a world point of an instance's surface adds to the error bound of the same point computed
-// from world vertices (triangle_point_error): the vertices' own rounding in to_world (γ(3) of
+// from world vertices (triangle_own_point_error): the vertices' own rounding in to_world (γ(3) of
 // |M|·|p_o| + |t| each, and the interpolation of those errors) and that of taking a spawned ray's
 // origin back into object space (γ(3) of |M⁻¹|·|p| + |t'|, carried to world by |M|). |p_o| is
 // bounded by |M⁻¹|·|p| + |t'|, so both terms are γ of A = |M|·(|M⁻¹|·|p| + |t'|) + |t|: γ(8) of it,
@@ -46,6 +46,15 @@ LUZ_INLINE real3 instance_normal(LUZ_GLOBAL const LuzInstance* in, real3 n) {
 LUZ_INLINE real3 instance_point_error(LUZ_GLOBAL const LuzInstance* in, real3 p) {
     const real3 object = rows_magnitude(in->to_object, fabs(p));
     return rows_magnitude(in->to_world, object) * LUZ_GAMMA(8);
+}
+
+// The world vertices' own rounding in to_world (γ(3) of |M|·|p_o,i| + |t| each), interpolated
+// as the point is: the weights are a partition of 1 within rounding, so γ(4) of |M|·Σ|b_i·p_o,i| +
+// |t|. `object` is Σ|b_i·p_o,i|. instance_point_error's |p| alone does not bound it where the
+// vertices lie far from the point (a large triangle met near the origin), which the vertices'
+// largest coordinate did while it was the triangles' bound (triangle_point_error).
+LUZ_INLINE real3 instance_vertices_error(LUZ_GLOBAL const LuzInstance* in, real3 object) {
+    return rows_magnitude(in->to_world, object) * LUZ_GAMMA(4);
 }
 
 LUZ_INLINE void instance_triangle_to_world(LUZ_GLOBAL const LuzInstance* in, LUZ_PRIVATE real3* p0, LUZ_PRIVATE real3* p1,

@@ -89,12 +89,29 @@ LUZ_INLINE real3 sphere_fp64_point_error(real3 p, real3 n, real radius) {
     return fabs(p) * LUZ_GAMMA(1) + (fabs(n) * (radius * LUZ_GAMMA(10)) + fabs(p) * LUZ_GAMMA(2)) * 0x1p-29f;
 }
 
-// Triangles, cones and planes keep the sizes they were offset by since 0090a46 (16 ulps of the
-// triangle's largest vertex coordinate, and so on), written as roundings of that magnitude in
-// every direction: their tests keep no t-error margin, so a ray leaving at a grazing angle
-// re-tests them with an error relative to every coordinate (the shear mixes them). A point's own
-// error is smaller (pbrt-v4: γ(7) of Σ|b_i·p_i|); using it needs pbrt's conservative-t check
-// (IntersectTriangle's deltaT) in the triangle test first (docs/error-bounds.md).
+// A triangle's hit point from its barycentrics, p = b0·p0 + b1·p1 + b2·p2 (stages/surface.h),
+// bounded as pbrt-v4 bounds it (Triangle::Intersect, §6.8.5: γ(n) of Σ|b_i·p_i| per
+// coordinate), with n derived for the kernels' operations. It is enough because a spawned ray
+// never re-tests the triangle it leaves (stages/ray.h, Ray::leaves: a plane is not met twice),
+// so the origin has only to be on the right side of the plane, not beyond the re-test's rounding
+// (which is relative to every vertex coordinate: triangle_point_error below). pbrt's γ(7) counts
+// the rounding of each b_i = e_i/det as well; here b1 and b2 are such quotients but
+// b0 = 1 − b1 − b2, so the weights sum to 1 + δ with |δ| <= 2u whatever b1 and b2's errors, which
+// only slide the point within the plane. The exact Σ b_i·p_i then lies within
+// δ·|p_k| <= γ(2)·Σ|b_i·p_ik| of the plane, and the products and two sums round each term at
+// most three times (γ(3)): γ(5) in all. At 1e5 from the origin that is ~3 ulps where the
+// margin-free bound is 12.
+LUZ_INLINE real3 triangle_own_point_error(real3 p0, real3 p1, real3 p2, real b0, real b1, real b2) {
+    return (fabs(p0 * b0) + fabs(p1 * b1) + fabs(p2 * b2)) * LUZ_GAMMA(5);
+}
+
+// What a ray leaving a triangle must clear where it re-tests that triangle (the benchmarks'
+// tracers, bench/embree/embree_world.h and bench/support; the self-intersection tests, whose
+// stage-kernel rays say nothing of what they leave): a ray leaving at a grazing angle re-tests it
+// with an error relative to every coordinate (the shear mixes them; the test keeps no t-error
+// margin), so 16 roundings of the vertices' largest coordinate, in every direction, the size the
+// kernels offset by from 0090a46 until Ray::leaves. Cones and planes keep the sizes they were
+// offset by since then, written the same way.
 // Triangle: 16 roundings of its vertices' largest coordinate.
 LUZ_INLINE real3 triangle_point_error(real3 p0, real3 p1, real3 p2) {
     const real3 m3 = fmax(fabs(p0), fmax(fabs(p1), fabs(p2)));
@@ -118,7 +135,14 @@ LUZ_INLINE real3 plane_point_error(real3 p) {
 // The origin of a ray leaving p (error err) on the side of the unit normal n.
 LUZ_INLINE real3 offset_ray_origin(real3 p, real3 n, real3 err) {
     const real d = offset_distance(n.x, n.y, n.z, err.x, err.y, err.z);
-    return make_real3(offset_coordinate(p.x, d * n.x), offset_coordinate(p.y, d * n.y), offset_coordinate(p.z, d * n.z));
+    // A point on an axis-aligned triangle in a coordinate plane (SPD teapot_s12's floor, z = 0)
+    // has no error across it, d = 0: the origin would lie in the plane, so every ray from it
+    // would enter the flat BVH boxes there (tnear = tfar = 0) and test their triangles, which
+    // cannot be hit at t = 0 (+8 % of the kernel's instructions on teapot_s12). The smallest
+    // normal float (a denormal could be flushed) keeps it out of them.
+    const real push = fmax(d, (real)1.17549435e-38f);
+    return make_real3(offset_coordinate(p.x, push * n.x), offset_coordinate(p.y, push * n.y),
+                      offset_coordinate(p.z, push * n.z));
 }
 
 // The offset the stages use: the robust one above, or, when the host defines LUZ_FIXED_OFFSET

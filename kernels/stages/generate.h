@@ -22,5 +22,6 @@ LUZ_INLINE Ray camera_ray(const LuzGlobals* g, real sx, real sy, int px, int py)
     r.tmax = INFINITY;
     r.px = px;
     r.py = py;
+    ray_leaves_nothing(&r);
     return r;
 }

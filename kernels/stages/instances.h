@@ -15,6 +15,14 @@ LUZ_INLINE Ray instance_ray(__global const LuzInstance* in, const Ray* r) {
     return o;
 }
 
+// instance_ray for instance i: the triangle the ray leaves is that instance's only (~leaves,
+// stages/ray.h), and none of the others'.
+LUZ_INLINE Ray instance_ray_of(const SceneData* s, int i, const Ray* r) {
+    Ray o = instance_ray(&s->instances[i], r);
+    o.leaves = r->leaves_instance == i ? ~r->leaves : -1;
+    return o;
+}
+
 // Up to four instances of one top-level leaf (payload as a cone leaf's: first, count).
 LUZ_INLINE bool instance_leaf_closest(const SceneData* s, const Ray* r, int payload, bool mask_active, real* tmax, Hit* hit) {
     const int count = (payload & 3) + 1;
@@ -22,7 +30,7 @@ LUZ_INLINE bool instance_leaf_closest(const SceneData* s, const Ray* r, int payl
     bool found = false;
     for (int i = first; i < first + count; ++i) {
         __global const LuzInstance* in = &s->instances[i];
-        const Ray o = instance_ray(in, r);
+        const Ray o = instance_ray_of(s, i, r);
         if (!ray_is_finite(&o)) continue;
         TraversalRay tr = traversal_setup(&o);
         if (subtree_closest(s, &o, &tr, in->root, mask_active, tmax, hit)) {
@@ -38,7 +46,7 @@ LUZ_INLINE bool instance_leaf_any(const SceneData* s, const Ray* r, int payload,
     const int first = payload >> 4;
     for (int i = first; i < first + count; ++i) {
         __global const LuzInstance* in = &s->instances[i];
-        const Ray o = instance_ray(in, r);
+        const Ray o = instance_ray_of(s, i, r);
         if (!ray_is_finite(&o)) continue;
         TraversalRay tr = traversal_setup(&o);
         if (subtree_any(s, &o, &tr, in->root, mask_active, tmax, hit)) {

@@ -83,6 +83,9 @@ typedef struct PacketRays {
     int sign;                // bit k: every lane's inverse on axis k is negative; bit 3: all lanes
                              // share their signs (the near planes are the same for the packet)
     lanef tmin;
+#if LUZ_HAS_TRIANGLES
+    lanei leaves;            // Ray::leaves per lane: the triangle each lane skips
+#endif
 #if LUZ_HAS_SPHERES
     lanef dd, inv_dd;        // dot(d, d) and its inverse (spheres)
 #endif
@@ -126,6 +129,10 @@ LUZ_INLINE PacketRays packet_setup(const Ray* rays, int lanes) {
         dz[l] = rays[l].d.z;
         tmin[l] = rays[l].tmin;
     }
+#if LUZ_HAS_TRIANGLES
+    int leaves[LUZ_LANES];
+    for (int l = 0; l < LUZ_LANES; ++l) leaves[l] = rays[l].leaves;
+#endif
     const lanei active = packet_mask(lanes);
     const Ray* first = &rays[lowest_bit(lanes)];
     PacketRays p;
@@ -136,6 +143,9 @@ LUZ_INLINE PacketRays packet_setup(const Ray* rays, int lanes) {
     p.dy = select((lanef)(first->d.y), vload16(0, dy), active);
     p.dz = select((lanef)(first->d.z), vload16(0, dz), active);
     p.tmin = select((lanef)(first->tmin), vload16(0, tmin), active);
+#if LUZ_HAS_TRIANGLES
+    p.leaves = select((lanei)(first->leaves), vload16(0, leaves), active);
+#endif
     const lanef tiny = (lanef)(1e-30f);
     p.idx = (lanef)(1.0f) / select(copysign(tiny, p.dx), p.dx, fabs(p.dx) > tiny);
     p.idy = (lanef)(1.0f) / select(copysign(tiny, p.dy), p.dy, fabs(p.dy) > tiny);
@@ -392,8 +402,9 @@ LUZ_INLINE void packet_leaf_closest(const SceneData* s, const Ray* rays, PacketR
             const real3 p1 = make_real3(LUZ_LANE(b->p1[0], k), LUZ_LANE(b->p1[1], k), LUZ_LANE(b->p1[2], k));
             const real3 p2 = make_real3(LUZ_LANE(b->p2[0], k), LUZ_LANE(b->p2[1], k), LUZ_LANE(b->p2[2], k));
             lanef t, u, v;
-            const lanei hit = packet_triangle(p, p0, p1, p2, *tmax, active, &t, &u, &v);
+            lanei hit = packet_triangle(p, p0, p1, p2, *tmax, active, &t, &u, &v);
             if (packet_bits(hit) == 0) continue;
+            hit &= p->leaves != (lanei)(4 * first + k);  // not for the lanes leaving it (Ray::leaves)
             const int source = s->triangle_shading[4 * first + k].source;
             // nearest_lane's order: nearer, or as near with the smaller scene index.
             const lanei better = hit & (~found | (t < best_t) | ((t == best_t) & ((lanei)(source) < best_source)));
@@ -457,7 +468,7 @@ LUZ_INLINE int packet_leaf_any(const SceneData* s, const Ray* rays, PacketRays* 
             lanef t, u, v;
             const lanei hit = packet_triangle(p, p0, p1, p2, tmax, active & ~blocked, &t, &u, &v);
             // With no hit yet a t equal to tmax ties with the ray's end and loses (leaf_intersect).
-            blocked |= hit & (t < tmax);
+            blocked |= hit & (t < tmax) & (p->leaves != (lanei)(4 * first + k));  // Ray::leaves
         }
         return packet_bits(blocked);
     }

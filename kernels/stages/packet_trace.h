@@ -52,6 +52,7 @@ LUZ_INLINE void camera_packet(const LuzGlobals* g, int bx, int by, real ox, real
         eyes[l].tmax = INFINITY;
         eyes[l].px = bx + (l & 3);
         eyes[l].py = by + (l >> 2);
+        ray_leaves_nothing(&eyes[l]);
     }
 }
 #endif
@@ -181,6 +182,7 @@ LUZ_INLINE void illuminate_packet(const SceneData* s, const Surface* sf, const R
                 shadow[l].tmax = dist[l] * LUZ_SHADOW_END;
                 shadow[l].px = r[l].px;
                 shadow[l].py = r[l].py;
+                ray_leaves(&shadow[l], &sf[l]);
                 wanted |= 1 << l;
                 ++counts[l].shadow;
             }
@@ -231,6 +233,7 @@ LUZ_INLINE void trace_eye_packet(const SceneData* s, const Ray* eyes, int lanes,
         stack[l][0].d = eyes[l].d;
         stack[l][0].weight = make_real3_s(1.0f);
         stack[l][0].depth = 1;
+        stack[l][0].leaves = stack[l][0].leaves_instance = -1;
         sp[l] = 1;
     }
     if (LUZ_PRIMARY_ONLY) {

@@ -25,9 +25,10 @@
 #define LUZ_LIGHTS(s) ((s)->g.light_count)
 #endif
 
-// Light let through along the segment from `origin` towards `dir` (unit) up to tmax.
-LUZ_INLINE real3 shadow_transmission(const SceneData* s, real3 origin, real3 dir, real tmax, int px, int py,
-                                      uint* shadow_rays) {
+// Light let through along the segment from `origin` towards `dir` (unit) up to tmax, for a ray
+// leaving the surface `from` (Ray::leaves).
+LUZ_INLINE real3 shadow_transmission(const SceneData* s, const Surface* from, real3 origin, real3 dir, real tmax, int px,
+                                      int py, uint* shadow_rays) {
     Ray r;
     r.o = origin;
     r.d = dir;
@@ -35,6 +36,7 @@ LUZ_INLINE real3 shadow_transmission(const SceneData* s, real3 origin, real3 dir
     r.tmax = tmax;
     r.px = px;
     r.py = py;
+    ray_leaves(&r, from);
     // A dropped screen-door surface is absent from the pixel's rays, shadow rays included, also
     // under the scene's opaque_shadows (which makes every occluder opaque, folded by the host into
     // LuzMaterial::shadow_trans; a dropped surface is none).
@@ -54,6 +56,7 @@ LUZ_INLINE real3 shadow_transmission(const SceneData* s, real3 origin, real3 dir
             const real3 next = spawn_origin(sf.p, sf.ng, sf.err, r.d);
             const real advanced = dot3(next - r.o, r.d);
             r.o = next;
+            ray_leaves(&r, &sf);
             r.tmax -= advanced;
             if (!(r.tmax > 0.0f)) return through;
         }
@@ -119,9 +122,10 @@ LUZ_INLINE real3 light_contribution(LUZ_GLOBAL const LuzMaterial* m, LUZ_GLOBAL 
 
 // The seed's lighting model at point p with unit normal n (facing the viewer), unit view
 // direction v, geometric normal ng (facing the viewer) and the point's error bound err (both for
-// the shadow rays' offset, geom/offset.h) and the texture colour.
-LUZ_INLINE real3 illuminate(const SceneData* s, LUZ_GLOBAL const LuzMaterial* m, real3 p, real3 n, real3 ng, real3 err,
-                             real3 v, real3 tex, int px, int py, uint* shadow_rays) {
+// the shadow rays' offset, geom/offset.h) and the texture colour; `from`: the surface the shadow
+// rays leave (Ray::leaves).
+LUZ_INLINE real3 illuminate(const SceneData* s, const Surface* from, LUZ_GLOBAL const LuzMaterial* m, real3 p, real3 n,
+                             real3 ng, real3 err, real3 v, real3 tex, int px, int py, uint* shadow_rays) {
     real3 colour = R3(f4_xyz(m->ka)) * tex * R3(f4_xyz(s->g.ambient));
     // Shadow rays start on the side of ng their light is on (with interpolated normals a lit
     // point can have its light behind the geometric surface).
@@ -135,7 +139,7 @@ LUZ_INLINE real3 illuminate(const SceneData* s, LUZ_GLOBAL const LuzMaterial* m,
             const real ndotl = dot3(n, to_light);
             if (!(ndotl > 0.0f)) continue;  // facing away: no shadow ray (the SPD rule)
             const real3 origin = dot3(to_light, ng) >= 0.0f ? front : back;
-            const real3 through = shadow_transmission(s, origin, to_light, dist * LUZ_SHADOW_END, px, py, shadow_rays);
+            const real3 through = shadow_transmission(s, from, origin, to_light, dist * LUZ_SHADOW_END, px, py, shadow_rays);
             if (!(max3(through) > 0.0f)) continue;
             colour += light_contribution(m, l, tex, n, to_light, v, ndotl, dist, through);
         }
@@ -164,10 +168,11 @@ LUZ_INLINE real3 shade_local(const SceneData* s, const Surface* sf, const Ray* r
                 const real3 nk = R3(f4_xyz(s->normals[sh->normal[k]])) * side;
                 const real3 vk = safe_normalize3(r->o - p[k]);
                 const real2 uvk = sh->uv[0] >= 0 ? R2(s->uvs[sh->uv[k]]) : corner_uv[k];
-                colour += b[k] * illuminate(s, m, p[k], nk, sf->ng, sf->err, vk, texture_colour(s, m, uvk), r->px, r->py, shadow_rays);
+                colour += b[k] * illuminate(s, sf, m, p[k], nk, sf->ng, sf->err, vk, texture_colour(s, m, uvk), r->px, r->py,
+                                            shadow_rays);
             }
             return colour;
         }
     }
-    return illuminate(s, m, sf->p, sf->ns, sf->ng, sf->err, -r->d, texture_colour(s, m, sf->uv), r->px, r->py, shadow_rays);
+    return illuminate(s, sf, m, sf->p, sf->ns, sf->ng, sf->err, -r->d, texture_colour(s, m, sf->uv), r->px, r->py, shadow_rays);
 }

@@ -20,7 +20,31 @@ typedef struct Surface {
     bool entering;   // the ray met the geometric normal's front side (refraction: entering)
     int kind, index; // the primitive
     real b1, b2;    // triangle barycentrics of p1 and p2
+#if LUZ_HAS_INSTANCES
+    int instance;    // the instance it was met in (Hit::instance), -1: world geometry
+#endif
 } Surface;
+
+// The instance of a surface, as hit_instance is the hit's (no member without instances).
+#if LUZ_HAS_INSTANCES
+LUZ_INLINE int surface_instance(const Surface* sf) { return sf->instance; }
+LUZ_INLINE void set_surface_instance(Surface* sf, int instance) { sf->instance = instance; }
+#else
+LUZ_INLINE int surface_instance(const Surface* sf) { return (void)sf, -1; }
+LUZ_INLINE void set_surface_instance(Surface* sf, int instance) { (void)sf, (void)instance; }
+#endif
+
+// What a ray spawned off sf leaves (stages/ray.h, Ray::leaves): its triangle, as ~slot with the
+// instance for an instance's. Other kinds are left by the offset alone (a sphere's far side is a
+// real hit for a ray inside it, a cone's other wall too).
+LUZ_INLINE int leaves_instance_of(const Surface* sf) {
+    return LUZ_HAS_TRIANGLES && sf->kind == LUZ_KIND_TRIANGLE ? surface_instance(sf) : -1;
+}
+LUZ_INLINE int leaves_of(const Surface* sf) {
+    const int slot = LUZ_HAS_TRIANGLES && sf->kind == LUZ_KIND_TRIANGLE ? sf->index : -1;
+    return leaves_instance_of(sf) >= 0 ? ~slot : slot;
+}
+LUZ_INLINE void ray_leaves(Ray* r, const Surface* sf) { set_ray_leaves(r, leaves_of(sf), leaves_instance_of(sf)); }
 
 // The point on a sphere hit at t, its outward normal in *n and its error bound in *err.
 // Re-projected onto the sphere (pbrt does the same): o + t·d carries the error of t times |d|
@@ -90,14 +114,17 @@ LUZ_INLINE real3 triangle_surface_at(const SceneData* s, const Hit* h, Surface* 
     triangle_at(s, sf->index, &p0, &p1, &p2);
     // An instance's triangle: its vertices in world space, as the flattened copy has them.
     LUZ_GLOBAL const LuzInstance* inst = LUZ_HAS_INSTANCES && hit_instance(h) >= 0 ? &s->instances[hit_instance(h)] : 0;
-    if (inst) instance_triangle_to_world(inst, &p0, &p1, &p2);
+    real3 object = make_real3_s(0.0f);  // Σ|b_i·p_i| in object space (an instance's vertex roundings)
+    if (inst) {
+        object = fabs(p0 * b0) + fabs(p1 * h->u) + fabs(p2 * h->v);
+        instance_triangle_to_world(inst, &p0, &p1, &p2);
+    }
     sf->p = p0 * b0 + p1 * h->u + p2 * h->v;
-    // Relative to the vertices' largest coordinate, in every direction (geom/offset.h: the
-    // triangle test keeps no t-error margin, so the re-test's error is what must be cleared).
-    sf->err = triangle_point_error(p0, p1, p2);
+    // The point's own error (geom/offset.h): rays spawned here skip this triangle (Ray::leaves).
+    sf->err = triangle_own_point_error(p0, p1, p2, b0, h->u, h->v);
     *n = safe_normalize3(cross3(p1 - p0, p2 - p0));
     if (inst) {
-        sf->err += instance_point_error(inst, sf->p);
+        sf->err += instance_point_error(inst, sf->p) + instance_vertices_error(inst, object);
         if (inst->mirrors) *n = -*n;  // the flattened copy's winding is swapped
     }
     sf->material = sh->material;
@@ -139,6 +166,7 @@ LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const Hit* h) {
     Surface sf;
     sf.kind = h->prim & 3;
     sf.index = h->prim >> 2;
+    set_surface_instance(&sf, hit_instance(h));
     sf.b1 = h->u;
     sf.b2 = h->v;
     sf.uv = make_real2(0.0f, 0.0f);

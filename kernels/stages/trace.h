@@ -11,7 +11,14 @@
 typedef struct StackRay {
     real3 o, d, weight;
     int depth;
+    int leaves, leaves_instance;  // what the ray leaves (stages/ray.h, Ray::leaves), -1: nothing
 } StackRay;
+
+// Stack entry e is a ray spawned off sf, leaving it.
+LUZ_INLINE void stack_ray_leaves(StackRay* e, const Surface* sf) {
+    e->leaves = leaves_of(sf);
+    e->leaves_instance = leaves_instance_of(sf);
+}
 
 typedef struct RayCounters {
     uint eye, eye_hit, shadow, reflected, refracted;
@@ -46,6 +53,7 @@ LUZ_INLINE void spawn_children(const SceneData* s, const Ray* r, const Surface* 
             stack[sp].d = dir;
             stack[sp].weight = w;
             stack[sp].depth = depth + 1;
+            stack_ray_leaves(&stack[sp], sf);
             ++sp;
             ++counts->refracted;
         }
@@ -58,6 +66,7 @@ LUZ_INLINE void spawn_children(const SceneData* s, const Ray* r, const Surface* 
             stack[sp].d = dir;
             stack[sp].weight = w;
             stack[sp].depth = depth + 1;
+            stack_ray_leaves(&stack[sp], sf);
             ++sp;
             ++counts->reflected;
         }
@@ -74,6 +83,7 @@ LUZ_INLINE Ray stack_ray(const StackRay* e, const Ray* eye) {
     r.tmax = INFINITY;
     r.px = eye->px;
     r.py = eye->py;
+    set_ray_leaves(&r, e->leaves, e->leaves_instance);
     return r;
 }
 
@@ -97,6 +107,7 @@ LUZ_INLINE real3 trace_eye_ray(const SceneData* s, const Ray* eye, RayCounters* 
     stack[sp].d = eye->d;
     stack[sp].weight = make_real3_s(1.0f);
     stack[sp].depth = 1;
+    stack[sp].leaves = stack[sp].leaves_instance = -1;
     ++sp;
     real3 colour = make_real3_s(0.0f);
     while (sp > 0) {

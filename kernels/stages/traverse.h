@@ -202,8 +202,9 @@ LUZ_INLINE bool leaf_intersect(const SceneData* s, const Ray* r, TraversalRay* t
         const real4 p1[3] = {R4(b->p1[0]), R4(b->p1[1]), R4(b->p1[2])};
         const real4 p2[3] = {R4(b->p2[0]), R4(b->p2[1]), R4(b->p2[2])};
         real4 t4, b14, b24;
-        const int bits = triangle4_intersect(tri, p0, p1, p2, r->tmin, *tmax, count, &t4, &b14, &b24);
+        int bits = triangle4_intersect(tri, p0, p1, p2, r->tmin, *tmax, count, &t4, &b14, &b24);
         if (bits == 0) return false;
+        bits &= ~leaving_bit(r, 4 * first);  // not the triangle the ray leaves (Ray::leaves): integers, hit leaves only
         const int lane = nearest_lane(s, LUZ_KIND_TRIANGLE, 4 * first, bits, t4, mask_active, r);
         if (lane < 0) return false;
         const real t[4] = {t4.x, t4.y, t4.z, t4.w}, u[4] = {b14.x, b14.y, b14.z, b14.w}, v[4] = {b24.x, b24.y, b24.z, b24.w};

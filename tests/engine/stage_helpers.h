@@ -12,7 +12,7 @@ inline SceneData scene_data(const luz::DeviceScene& d) {
     return s;
 }
 
-// A ray over (0, ∞) for pixel (0, 0).
+// A ray over (0, ∞) for pixel (0, 0), leaving no surface.
 inline Ray ray(float3 o, float3 d) {
     Ray r;
     r.o = o;
@@ -20,5 +20,6 @@ inline Ray ray(float3 o, float3 d) {
     r.tmin = 0.0f;
     r.tmax = INFINITY;
     r.px = r.py = 0;
+    ray_leaves_nothing(&r);
     return r;
 }

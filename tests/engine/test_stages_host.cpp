@@ -100,6 +100,37 @@ TEST(StageSurface, TriangleHitFollowsItsBarycentrics) {
     EXPECT_NEAR(q.y, 2.0, 1e-6);
 }
 
+// A spawned ray carries the triangle it leaves (stages/ray.h, Ray::leaves) and the traversal
+// drops that triangle's hits and no other's. Two parallel faces at z = 0 and z = 1; the ray
+// starts just below the first (on the side it would have to clear by its offset alone).
+TEST(StageTraversal, ARaySkipsTheTriangleItLeavesAndNoOther) {
+    const luz::DeviceScene d =
+        device_scene(std::string(kCamera) + "p 3\n0 0 0\n4 0 0\n0 4 0\np 3\n0 0 1\n4 0 1\n0 4 1\n");
+    const SceneData s = scene_data(d);
+    Ray r = ray(make_float3(1, 2, -1e-3f), make_float3(0, 0, 1));
+    Hit first, second;
+    ASSERT_TRUE(intersect_closest(&s, &r, false, &first));
+    EXPECT_NEAR(first.t, 1e-3, 1e-6);
+    const Surface sf = surface_at(&s, &r, &first);
+    ray_leaves(&r, &sf);
+    EXPECT_EQ(r.leaves, sf.index);
+    ASSERT_TRUE(intersect_closest(&s, &r, false, &second));
+    EXPECT_NEAR(second.t, 1.001, 1e-6);  // the other face, not the one it leaves
+    EXPECT_NE(second.prim, first.prim);
+    r.leaves = second.prim >> 2;  // leaving the far face instead: the near one is met again
+    Hit again;
+    ASSERT_TRUE(intersect_closest(&s, &r, false, &again));
+    EXPECT_EQ(again.prim, first.prim);
+    // Any hit, up to between the faces: blocked unless the ray leaves the near face.
+    r.tmax = 0.5f;
+    Hit h;
+    EXPECT_TRUE(intersect_any(&s, &r, false, &h));
+    ray_leaves(&r, &sf);
+    EXPECT_FALSE(intersect_any(&s, &r, false, &h));
+    ray_leaves_nothing(&r);
+    EXPECT_TRUE(intersect_any(&s, &r, false, &h));
+}
+
 // ---- the ray stack --------------------------------------------------------------------------
 
 LuzMaterial material(float mirror, float trans, int transmission, float ior) {
@@ -158,6 +189,18 @@ TEST(StageRayStack, MirrorPushesItsReflectionOffTheSurface) {
     EXPECT_EQ(popped.py, 5);
     EXPECT_EQ(popped.tmin, 0.0f);
     EXPECT_EQ(popped.d.z, stack[0].d.z);
+
+    EXPECT_EQ(popped.leaves, -1);  // off a plane: nothing to skip (only triangles are left so)
+
+    // Off a triangle, the child leaves it (Ray::leaves) and the popped ray says so.
+    Surface tri = sf;
+    tri.kind = LUZ_KIND_TRIANGLE;
+    tri.index = 6;
+    set_surface_instance(&tri, -1);
+    int tsp = 0;
+    spawn_children(&s, &r, &tri, &m, make_float3_s(0.8f), 1, stack, &tsp, &c);
+    ASSERT_EQ(tsp, 1);
+    EXPECT_EQ(stack_ray(&stack[0], &eye).leaves, 6);
 
     // At the depth limit, or below the cutoff, nothing is pushed.
     sp = 0;

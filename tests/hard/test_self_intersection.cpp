@@ -299,11 +299,9 @@ void PrintTo(const OffsetPlacement& p, std::ostream* os) { *os << p.placement.na
 std::vector<OffsetPlacement> offset_placements() {
     std::vector<OffsetPlacement> out;
     for (const report::Placement& p : report::standard_placements())
-        out.push_back({p, p.translate.x != 0
-                              ? "the triangles' error bound, γ(16) of their largest coordinate, is 0.1 units at 1e5, where the hit "
-                                "point's own error is ~2 ulps: shadow rays start that far off the floor (docs/bench.md, 6). Their own "
-                                "bound needs pbrt-v4's conservative-t check in the triangle test first (docs/error-bounds.md)"
-                              : nullptr});
+        // Translated to 1e5 too: the triangles' own error bound (geom/offset.h), with spawned rays
+        // skipping the triangle they leave (Ray::leaves), brings it to the float floor.
+        out.push_back({p, nullptr});
     return out;
 }
 

@@ -20,8 +20,10 @@ const std::vector<Mutation>& mutations() {
          "every light evaluated as light 0"},
         {"attenuation", "shade/lighting.h", "a.z * d * d;", "a.z * d;", "seed/04-attenuation",
          "the quadratic attenuation term linear in d"},
-        {"no_offset", "geom/offset.h", "const real d = offset_distance(n.x, n.y, n.z, err.x, err.y, err.z);",
-         "const real d = 0.0f * offset_distance(n.x, n.y, n.z, err.x, err.y, err.z);", "seed/02-diffuse",
+        // The push itself zeroed (not the distance: a zero distance still moves by the smallest
+        // normal float, which clears a plane through the origin such as 02-diffuse's floor).
+        {"no_offset", "geom/offset.h", "const real push = fmax(d, (real)1.17549435e-38f);",
+         "const real push = 0.0f * fmax(d, (real)1.17549435e-38f);", "seed/02-diffuse",
          "spawned rays not offset (shadow acne)"},
         {"checker_parity", "shade/texture.h", "return parity ? R3(f4_xyz(tex->colour_b)) : R3(f4_xyz(tex->colour_a));",
          "return parity ? R3(f4_xyz(tex->colour_a)) : R3(f4_xyz(tex->colour_b));", "seed/13-textures", "the checker's colours swapped"},
