@@ -258,11 +258,13 @@ TEST_P(SelfIntersection, ShadowMaskMatchesTheReference) {
 }
 
 // KernelConfig::fixed_offset (luz_report's knob) moves every spawned origin by a fixed distance
-// instead of the robust offset: the acne and leaks docs/bench.md documents for it. 1e-5 is right
-// at scale 1 only: below a hit point's own float error (γ(2)·|p|, 1e-3 at 1e4, 0.02 at 1e5) a
-// shadow ray can start inside its surface (acne); at 1e-4, where the objects are 2.5e-5 to 8e-5
-// across, it starts past thin occluders (leaks) and inside the thin parts of others (acne).
-TEST_P(SelfIntersection, FixedOffsetHasTheDocumentedAcne) {
+// instead of the robust offset. 1e-5 is right at scale 1 only. At 1e-4, where the objects are
+// 2.5e-5 to 8e-5 across, it starts past thin occluders (leaks). Above scale 1 it is below a hit
+// point's own float error (γ(2)·|p|, 1e-3 at 1e4), so a shadow ray can start inside its surface:
+// that was acne (docs/bench.md) until spawned rays skipped the triangle they leave (Ray::leaves;
+// the sphere test rejects roots within its error of t = 0): scaled up, a fixed offset too small
+// now shows no acne. Shifted to 1e5 it still does (below).
+TEST_P(SelfIntersection, FixedOffsetHasTheDocumentedLeaksAndNoAcne) {
     const Scale& sc = GetParam();
     const Scene scene = contact_scene(sc);
     RenderSettings fixed = test::test_settings();
@@ -274,8 +276,13 @@ TEST_P(SelfIntersection, FixedOffsetHasTheDocumentedAcne) {
         EXPECT_EQ(m.unexplained(), 0u) << "at scale 1 a fixed 1e-5 is as good as the robust offset:" << m.first;
     } else if (sc.scale < 1) {
         EXPECT_GT(m.leaks, 0u) << sc.name << ": 1e-5 is a tenth to a half of the objects here";
+    } else if (sc.shift != 0) {
+        // Unit-sized objects at 1e5, where an ulp is 0.008: 1e-5 moves no origin at all, and
+        // rays re-hit the neighbouring facets of the icosphere and the box (not their own).
+        EXPECT_GT(m.acne, 0u) << sc.name << ": 1e-5 is below an ulp of the coordinates here";
     } else {
-        EXPECT_GT(m.acne, 0u) << sc.name << ": 1e-5 is below the hit points' own float error here";
+        EXPECT_EQ(m.acne, 0u) << sc.name << ": 1e-5 is below the hit points' own float error here, but a spawned ray "
+                                 "skips the triangle it leaves:" << m.first;
     }
     std::printf("%s, fixed offset 1e-5: %zu differ, %zu acne, %zu leaks\n", sc.name, m.differ, m.acne, m.leaks);
 }
