@@ -52,6 +52,7 @@ LUZ_INLINE void camera_packet(const LuzGlobals* g, int bx, int by, real ox, real
         eyes[l].tmax = INFINITY;
         eyes[l].px = bx + (l & 3);
         eyes[l].py = by + (l >> 2);
+        ray_leaves_nothing(&eyes[l]);
     }
 }
 #endif
@@ -180,6 +181,7 @@ LUZ_INLINE void illuminate_packet(const SceneData* s, const Surface* sf, const R
                 shadow[l].tmin = 0.0f;
                 shadow[l].px = r[l].px;
                 shadow[l].py = r[l].py;
+                ray_leaves(&shadow[l], &sf[l]);
                 wanted |= 1 << l;
                 ++counts[l].shadow;
             }
@@ -230,6 +232,7 @@ LUZ_INLINE void trace_eye_packet(const SceneData* s, const Ray* eyes, int lanes,
         stack[l][0].d = eyes[l].d;
         stack[l][0].weight = make_real3_s(1.0f);
         stack[l][0].depth = 1;
+        stack[l][0].leaves = stack[l][0].leaves_instance = -1;
         sp[l] = 1;
     }
     if (LUZ_PRIMARY_ONLY) {

@@ -11,7 +11,7 @@ inline SceneData scene_data(const luz::DeviceScene& d) {
     return s;
 }
 
-// A ray over (0, tmax) for pixel (0, 0).
+// A ray over (0, tmax) for pixel (0, 0), leaving no surface.
 inline Ray ray(float3 o, float3 d, float tmax = INFINITY) {
     Ray r;
     r.o = o;
@@ -19,5 +19,6 @@ inline Ray ray(float3 o, float3 d, float tmax = INFINITY) {
     r.tmin = 0.0f;
     r.tmax = tmax;
     r.px = r.py = 0;
+    ray_leaves_nothing(&r);
     return r;
 }
