@@ -76,6 +76,7 @@ inline float16 copysign(const float16& a, const float16& b) {
 }
 
 inline float16 vload16(std::size_t offset, const float* p) { return float16::map([&](int l) { return p[16 * offset + l]; }); }
+inline int16 vload16(std::size_t offset, const int* p) { return int16::map([&](int l) { return p[16 * offset + l]; }); }
 inline void vstore16(const float16& v, std::size_t offset, float* p) {
     for (int l = 0; l < 16; ++l) p[16 * offset + l] = v.v[l];
 }

@@ -135,7 +135,7 @@ LUZ_INLINE real3 shadow_lift(const SceneData* s, const Surface* sf) {
             real3 n0 = R3(f4_xyz(s->normals[sh->normal[0]])), n1 = R3(f4_xyz(s->normals[sh->normal[1]])),
                   n2 = R3(f4_xyz(s->normals[sh->normal[2]]));
             // An instance's triangle in world space, as surface_at has its point and normals.
-            LUZ_GLOBAL const LuzInstance* inst = LUZ_HAS_INSTANCES && sf->instance >= 0 ? &s->instances[sf->instance] : 0;
+            LUZ_GLOBAL const LuzInstance* inst = surface_instance(sf) >= 0 ? &s->instances[surface_instance(sf)] : 0;
             if (inst) {
                 instance_triangle_to_world(inst, &p0, &p1, &p2);
                 instance_normals_to_world(inst, &n0, &n1, &n2);

@@ -19,7 +19,6 @@ typedef struct Surface {
     int material;
     bool entering;   // the ray met the geometric normal's front side (refraction: entering)
     int kind, index; // the primitive
-    int instance;    // the instance a triangle was drawn by, -1 for none (stages/shade.h: shadow_lift)
     real b1, b2;    // triangle barycentrics of p1 and p2
 #if LUZ_HAS_INSTANCES
     int instance;    // the instance it was met in (Hit::instance), -1: world geometry
@@ -124,7 +123,6 @@ LUZ_INLINE real3 triangle_surface_at(const SceneData* s, const Hit* h, Surface* 
     // The point's own error (geom/offset.h): rays spawned here skip this triangle (Ray::leaves).
     sf->err = triangle_own_point_error(p0, p1, p2, b0, h->u, h->v);
     *n = safe_normalize3(cross3(p1 - p0, p2 - p0));
-    sf->instance = inst ? hit_instance(h) : -1;
     if (inst) {
         sf->err += instance_point_error(inst, sf->p) + instance_vertices_error(inst, object);
         if (inst->mirrors) *n = -*n;  // the flattened copy's winding is swapped
@@ -171,7 +169,6 @@ LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const Hit* h) {
     set_surface_instance(&sf, hit_instance(h));
     sf.b1 = h->u;
     sf.b2 = h->v;
-    sf.instance = -1;
     sf.uv = make_real2(0.0f, 0.0f);
     real3 n = make_real3(0.0f, 0.0f, 1.0f);
     real3 ns;
