@@ -137,7 +137,8 @@ private:
 };
 
 // Lean binaries (pocl_binary.h) unless PoCL is to specialise work-group functions, which needs
-// the bitcode; the key tells the two forms apart.
+// the bitcode; the key tells the two forms apart (its tag is in every key, PoCL's or not: only
+// PoCL's binaries are ever rewritten).
 bool keeps_binaries_lean() { return !pocl_specialises_work_groups(); }
 
 }  // namespace
@@ -206,10 +207,14 @@ BuildResult build_program(const Context& ctx, const std::string& source, const s
     r.program = build_from_source(ctx, source, options);
     if (dir) {
         std::vector<unsigned char> binary = program_binary(r.program.get());
-        // PoCL's binary is kept without its bitcode, which the next load would parse for nothing.
+        // PoCL's binary is kept without its bitcode, which the next load would parse for nothing,
+        // once PoCL has taken it back (a few ms): were a PoCL to refuse it, every later render
+        // would rebuild from source and store the same refused entry again.
         if (keeps_binaries_lean())
-            if (std::vector<unsigned char> lean = pocl_binary_without_bitcode(binary, key); !lean.empty())
-                binary = std::move(lean);
+            if (std::vector<unsigned char> lean = pocl_binary_without_bitcode(binary, key); !lean.empty()) {
+                std::string refused;
+                if (build_from_binary(ctx, lean, options, refused)) binary = std::move(lean);
+            }
         if (!binary.empty()) {
             const std::string trouble = store_cache_entry(*dir, key, binary);
             if (trouble.empty())
