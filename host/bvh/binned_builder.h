@@ -13,6 +13,7 @@
 #include "util/large_memory.h"
 
 #include <algorithm>
+#include <bit>
 #include <memory>
 #include <new>
 #include <vector>
@@ -38,17 +39,8 @@ struct BuildNode {
     }
 
 private:
-    static int lane3(f4 v) {
-        const float f = v[3];
-        int i;
-        __builtin_memcpy(&i, &f, sizeof i);
-        return i;
-    }
-    static float from_bits(int i) {
-        float f;
-        __builtin_memcpy(&f, &i, sizeof f);
-        return f;
-    }
+    static int lane3(f4 v) { return std::bit_cast<int>(float(v[3])); }
+    static float from_bits(int i) { return std::bit_cast<float>(i); }
 };
 static_assert(sizeof(BuildNode) == 48);
 

@@ -7,6 +7,7 @@
 // every node box is exactly the float box the old double builder rounded at the end.
 #pragma once
 
+#include <bit>
 #include <cmath>
 #if defined(__SSE__)
 #include <xmmintrin.h>
@@ -77,16 +78,8 @@ struct PrimRef {
 
 private:
     static constexpr int kTag = 0x40000000;  // 2.0f
-    static int bits(float f) {
-        int i;
-        __builtin_memcpy(&i, &f, sizeof i);
-        return i;
-    }
-    static float from_bits(int i) {
-        float f;
-        __builtin_memcpy(&f, &i, sizeof f);
-        return f;
-    }
+    static int bits(float f) { return std::bit_cast<int>(f); }
+    static float from_bits(int i) { return std::bit_cast<float>(i); }
 };
 
 static_assert(sizeof(PrimRef) == 32);

@@ -1,5 +1,7 @@
 #include "cl/binary_cache.h"
 
+#include "cl/little_endian.h"
+
 #include <atomic>
 #include <chrono>
 #include <cstdlib>
@@ -17,16 +19,6 @@ constexpr char magic[8] = {'L', 'U', 'Z', 'C', 'L', 'B', 'I', 'N'};
 // A program binary larger than this is a corrupt header, not a program (and must not become a
 // huge allocation).
 constexpr std::uint64_t max_payload_bytes = 1ull << 30;
-
-void put_le(unsigned char* p, std::uint64_t v, int bytes) {
-    for (int i = 0; i < bytes; ++i) p[i] = static_cast<unsigned char>(v >> (8 * i));
-}
-
-std::uint64_t get_le(const unsigned char* p, int bytes) {
-    std::uint64_t v = 0;
-    for (int i = 0; i < bytes; ++i) v |= static_cast<std::uint64_t>(p[i]) << (8 * i);
-    return v;
-}
 
 std::optional<std::filesystem::path> absolute_or_refuse(const std::string& dir, const char* what, std::string& why_not) {
     const std::filesystem::path p(dir);

@@ -1,5 +1,7 @@
 #include "cl/pocl_binary.h"
 
+#include "cl/little_endian.h"
+
 #include <cstdint>
 #include <cstring>
 #include <optional>
@@ -12,7 +14,7 @@ namespace {
 // PoCL 3.1's lib/CL/pocl_binary.c: the header is the magic, the device id (u64), the format
 // version (u32), the kernel count (u32), flags (u64), the root-entry count (u32) and the
 // program's build hash (41 bytes: "XY/" and 37 letters A-P, then a NUL; PoCL's cache folder is
-// named by it). Integers are little-endian, as on every host PoCL's CPU driver runs on.
+// named by it). Integers are little-endian.
 constexpr std::string_view magic{"poclbin\0", 8};
 constexpr std::uint32_t known_version = 9;
 constexpr std::size_t version_at = 16, kernels_at = 20, roots_at = 32, hash_at = 36, hash_bytes = 41;
@@ -28,8 +30,7 @@ public:
     template <typename T>
     std::optional<T> number() {
         if (at_ > bytes_.size() || bytes_.size() - at_ < sizeof(T)) return std::nullopt;
-        T value{};
-        std::memcpy(&value, bytes_.data() + at_, sizeof(T));
+        const T value = static_cast<T>(get_le(bytes_.data() + at_, sizeof(T)));
         at_ += sizeof(T);
         return value;
     }
@@ -67,16 +68,12 @@ std::optional<std::vector<File>> read_files(std::span<const unsigned char> all, 
     return files;
 }
 
-void put_u32(std::vector<unsigned char>& out, std::uint32_t v) {
-    const auto* p = reinterpret_cast<const unsigned char*>(&v);
-    out.insert(out.end(), p, p + sizeof v);
-}
-void put_u64(std::vector<unsigned char>& out, std::uint64_t v) {
-    const auto* p = reinterpret_cast<const unsigned char*>(&v);
-    out.insert(out.end(), p, p + sizeof v);
+void append_le(std::vector<unsigned char>& out, std::uint64_t v, int bytes) {
+    out.resize(out.size() + bytes);
+    put_le(out.data() + out.size() - bytes, v, bytes);
 }
 void put_counted(std::vector<unsigned char>& out, std::string_view text) {
-    put_u32(out, static_cast<std::uint32_t>(text.size()));
+    append_le(out, text.size(), 4);
     out.insert(out.end(), text.begin(), text.end());
 }
 
@@ -151,7 +148,7 @@ std::vector<unsigned char> pocl_binary_without_bitcode(std::span<const unsigned 
             put_counted(entry, bitcode ? marker_path : f.path);
             put_counted(entry, bitcode ? std::string_view() : f.content);
         }
-        put_u64(out, entry.size());
+        append_le(out, entry.size(), 8);
         out.insert(out.end(), entry.begin(), entry.end());
         at = r.at() + *bytes;
     }
