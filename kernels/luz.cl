@@ -4,7 +4,7 @@
 // parameters come from lists the host expands too: the scene's (LUZ_SCENE_ARGS,
 // shared/scene_arrays.h) and each kernel's own (LUZ_KERNEL_PARAMS, shared/kernel_args.h);
 // docs/architecture.md.
-#ifdef LUZ_FP64
+#ifdef LUZ_DEVICE_HAS_FP64
 #pragma OPENCL EXTENSION cl_khr_fp64 : enable
 #endif
 

@@ -69,13 +69,13 @@ Defines kernel_defines(const SceneFeatures& f, int ray_stack, int bvh_stack, con
         d.emplace_back("LUZ_RAY_STACK", std::to_string(all ? std::max(ray_stack, general_stack) : ray_stack));
         d.emplace_back("LUZ_BVH_STACK", std::to_string(std::max(1, bvh_stack)));
     }
-    // Two different things: LUZ_FP64, the device *can* compute in double (the triangle test's
-    // exact fallback uses it in the float kernels); LUZ_DOUBLE, the kernels *do* (real = double,
-    // kernels/shared/compat.h).
-    if (config.fp64) d.emplace_back("LUZ_FP64", "1");
+    // Two different things: LUZ_DEVICE_HAS_FP64, the device *can* compute in double (the
+    // triangle test's exact fallback uses it in the float kernels); LUZ_REAL_IS_DOUBLE, the
+    // kernels *do* (real = double, kernels/shared/compat.h).
+    if (config.fp64) d.emplace_back("LUZ_DEVICE_HAS_FP64", "1");
     // Spheres in double where float cannot place them (features.h); the double kernels already are.
     if (!config.universal && f.sphere_fp64 && config.fp64 && !config.double_precision) d.emplace_back("LUZ_SPHERE_FP64", "1");
-    if (config.double_precision) d.emplace_back("LUZ_DOUBLE", "1");
+    if (config.double_precision) d.emplace_back("LUZ_REAL_IS_DOUBLE", "1");
     if (config.brute_force) d.emplace_back("LUZ_BRUTE_FORCE", "1");
     if (config.render_only) d.emplace_back("LUZ_RENDER_ONLY", "1");
     if (config.packets) d.emplace_back("LUZ_PACKETS", "1");

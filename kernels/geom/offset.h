@@ -28,7 +28,7 @@ typedef real luz_scalar;
 // pbrt-v4's NextFloatUp and NextFloatDown, on the bits: the same values as nextafter() towards
 // ±INFINITY for every input. PoCL inlines its general nextafter(), but that handles any pair
 // of arguments and took 6 % of a Whitted render of SPD teapot_s12 (docs/bench.md).
-#ifdef LUZ_DOUBLE
+#ifdef LUZ_REAL_IS_DOUBLE
 #define LUZ_AS_BITS as_ulong
 #define LUZ_FROM_BITS as_double
 #else

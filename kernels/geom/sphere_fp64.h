@@ -14,7 +14,7 @@
 
 #include "geom/vec.h"
 
-#if defined(__OPENCL_VERSION__) && LUZ_SPHERE_FP64 && !defined(LUZ_DOUBLE)
+#if defined(__OPENCL_VERSION__) && LUZ_SPHERE_FP64 && !defined(LUZ_REAL_IS_DOUBLE)
 #pragma OPENCL EXTENSION cl_khr_fp64 : enable
 #define LUZ_GAMMA_D(n) (((double)(n) * 0x1p-53) / (1 - (double)(n) * 0x1p-53))
 

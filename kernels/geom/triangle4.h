@@ -60,7 +60,7 @@ LUZ_INLINE int triangle4_intersect(const TriangleRay4* r, const LUZ_PRIVATE real
     real4 v = ax * cy - ay * cx;
     real4 w = bx * ay - by * ax;
     const real4 zero = make_real4_s(0);
-#if defined(LUZ_FP64) && !defined(LUZ_DOUBLE)
+#if defined(LUZ_DEVICE_HAS_FP64) && !defined(LUZ_REAL_IS_DOUBLE)
     // An edge function of exactly zero may be a rounding artefact: redo them in double (the
     // paper's fallback), so that a ray through a shared edge or vertex hits exactly one side.
     // Only the lanes with a zero, as the scalar test does per triangle.

@@ -21,7 +21,7 @@ LUZ_INLINE real attenuation_factor(real4 a, real d) {
 // ns·log2 c <= 0: no overflow for any ns. The relative error is about ns·|log2 c|·2^-23 from
 // the rounding of the product (as with the library's functions) plus a few ulps from the
 // polynomials (tests/engine/test_kernel_headers.cpp checks it against pow in double).
-#if defined(__OPENCL_VERSION__) && defined(LUZ_DOUBLE)
+#if defined(__OPENCL_VERSION__) && defined(LUZ_REAL_IS_DOUBLE)
 LUZ_INLINE real unit_power(real c, real ns) { return exp2(ns * log2(c)); }
 #else
 // log2 x for x in (0, 1]: x = m·2^e with m in [√½, √2), log2 m = (2/ln 2)·atanh(t) with

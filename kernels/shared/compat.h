@@ -24,9 +24,9 @@
 #define f4_xyz(v) ((v).xyz)
 
 // The arithmetic type of the kernels: float, or double where the host asks for the double
-// build (LUZ_DOUBLE, on devices with cl_khr_fp64) to measure what float precision costs.
+// build (LUZ_REAL_IS_DOUBLE, on devices with cl_khr_fp64) to measure what float precision costs.
 // Buffers always hold floats; R2/R3/R4 convert what is read from them, F3/F4 what is written.
-#ifdef LUZ_DOUBLE
+#ifdef LUZ_REAL_IS_DOUBLE
 #pragma OPENCL EXTENSION cl_khr_fp64 : enable
 typedef double real;
 typedef double2 real2;
@@ -102,7 +102,7 @@ typedef int4 real_mask4;
 #define LUZ_GAMMA(n) (((real)(n) * LUZ_UNIT_ROUNDOFF) / (1 - (real)(n) * LUZ_UNIT_ROUNDOFF))
 
 // The mask of lanes 0 .. n-1 (a leaf holds n <= 4 primitives).
-#if defined(__OPENCL_VERSION__) && defined(LUZ_DOUBLE)
+#if defined(__OPENCL_VERSION__) && defined(LUZ_REAL_IS_DOUBLE)
 #define lanes_below(n) ((long4)(0, 1, 2, 3) < (long4)(n))
 #else
 #define lanes_below(n) (make_int4(0, 1, 2, 3) < make_int4((n), (n), (n), (n)))

@@ -10,7 +10,7 @@ LUZ_INLINE Ray camera_ray(const LuzGlobals* g, real sx, real sy, int px, int py)
     const real x = 2.0f * sx / (real)g->width - 1.0f;
     const real y = 1.0f - 2.0f * sy / (real)g->height;
     Ray r;
-#ifdef LUZ_DOUBLE
+#ifdef LUZ_REAL_IS_DOUBLE
 #define LUZ_CAMERA(v) (R3(g->v.xyz) + R3(g->v##_lo.xyz))
 #else
 #define LUZ_CAMERA(v) f4_xyz(g->v)

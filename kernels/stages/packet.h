@@ -249,7 +249,7 @@ LUZ_INLINE lanei packet_triangle(const PacketRays* r, real3 p0, real3 p1, real3 
     lanef v = ax * cy - ay * cx;
     lanef w = bx * ay - by * ax;
     const lanef zero = (lanef)(0.0f);
-#if defined(LUZ_FP64) && !defined(LUZ_DOUBLE)
+#if defined(LUZ_DEVICE_HAS_FP64) && !defined(LUZ_REAL_IS_DOUBLE)
     // The exact-zero edge fallback in double, lane by lane, as triangle4_intersect does it.
     const int zero_lanes = packet_bits(((u == zero) | (v == zero) | (w == zero)) & active);
     if (zero_lanes != 0) {
@@ -285,7 +285,7 @@ LUZ_INLINE lanei packet_triangle(const PacketRays* r, real3 p0, real3 p1, real3 
 // the nearest root.
 LUZ_INLINE lanei packet_sphere(const PacketRays* p, real cx, real cy, real cz, real radius, lanef tmax, lanei active,
                                lanef* t_out) {
-#if LUZ_SPHERE_FP64 && !defined(LUZ_DOUBLE)
+#if LUZ_SPHERE_FP64 && !defined(LUZ_REAL_IS_DOUBLE)
     // Lane by lane in double, as sphere4_intersect does for these scenes (geom/sphere_fp64.h).
     lanef t = (lanef)(0.0f);
     lanei hit = (lanei)(0);

@@ -21,7 +21,7 @@
 // Fewer lanes than this trace alone from the root (a packet's set-up is not repaid).
 #define LUZ_PACKET_MIN_LANES 3
 
-#ifndef LUZ_DOUBLE
+#ifndef LUZ_REAL_IS_DOUBLE
 // camera_ray for the 16 samples of a 4×4 block at sub-pixel offset (ox, oy): lane l is pixel
 // (bx + l % 4, by + l / 4). The same operations per lane in the same order, sixteen wide (IEEE
 // division and square root round correctly in every lane, vector or scalar, and FP contraction

@@ -122,12 +122,12 @@ LUZ_INLINE real3 light_contribution(LUZ_GLOBAL const LuzMaterial* m, LUZ_GLOBAL 
 }
 
 // The lift towards the smooth surface of the shadow rays of surface point sf (geom/terminator.h):
-// p' − p on a Phong-shaded triangle with vertex normals, zero elsewhere. Only scenes with such
-// meshes (LUZ_HAS_SMOOTH_NORMALS, host/scene/features.cpp) compile it: flat meshes have no
-// vertex normals to lift by, and Gouraud ones light their vertices, where the lift is zero.
+// p' − p on a Phong-shaded triangle with vertex normals, zero elsewhere. Only the kernels of
+// scenes with such meshes (LUZ_HAS_SMOOTH_NORMALS, host/scene/features.cpp) keep it; elsewhere
+// the constant folds it away: flat meshes have no vertex normals to lift by, and Gouraud ones
+// light their vertices, where the lift is zero.
 LUZ_INLINE real3 shadow_lift(const SceneData* s, const Surface* sf) {
-#if LUZ_HAS_SMOOTH_NORMALS
-    if (sf->kind == LUZ_KIND_TRIANGLE && s->materials[sf->material].shading == LUZ_SHADE_PHONG) {
+    if (LUZ_HAS_SMOOTH_NORMALS && sf->kind == LUZ_KIND_TRIANGLE && s->materials[sf->material].shading == LUZ_SHADE_PHONG) {
         LUZ_GLOBAL const LuzTriangleShading* sh = &s->triangle_shading[sf->index];
         if (sh->normal[0] >= 0) {
             real3 p0, p1, p2;
@@ -144,10 +144,6 @@ LUZ_INLINE real3 shadow_lift(const SceneData* s, const Surface* sf) {
             return terminator_lift(sf->p, p0, p1, p2, n0 * side, n1 * side, n2 * side, 1.0f - sf->b1 - sf->b2, sf->b1, sf->b2);
         }
     }
-#else
-    (void)s;
-    (void)sf;
-#endif
     return make_real3_s(0.0f);
 }
 
@@ -171,8 +167,7 @@ LUZ_INLINE void shadow_ray(const SceneData* s, const Surface* smooth, LUZ_GLOBAL
     *o = ngdotl >= 0.0f ? front : back;
     *d = to_light;
     *tmax = dist * LUZ_SHADOW_END;
-#if LUZ_HAS_SMOOTH_NORMALS
-    if (smooth) {
+    if (LUZ_HAS_SMOOTH_NORMALS && smooth) {
         const real a = terminator_amount(ndotl, ngdotl);
         if (a > 0.0f) {
             const real3 lift = shadow_lift(s, smooth);
@@ -189,15 +184,6 @@ LUZ_INLINE void shadow_ray(const SceneData* s, const Surface* smooth, LUZ_GLOBAL
             }
         }
     }
-#else
-    (void)s;
-    (void)smooth;
-    (void)l;
-    (void)si;
-    (void)p;
-    (void)err;
-    (void)ndotl;
-#endif
 }
 
 // The seed's lighting model at point p with unit normal n (facing the viewer), unit view

@@ -49,7 +49,7 @@ LUZ_INLINE void ray_leaves(Ray* r, const Surface* sf) { set_ray_leaves(r, leaves
 // The point on a sphere hit at t, its outward normal in *n and its error bound in *err.
 // Re-projected onto the sphere (pbrt does the same): o + t·d carries the error of t times |d|
 // plus that of o; the projection leaves only the error of the sphere itself.
-#if defined(__OPENCL_VERSION__) && LUZ_SPHERE_FP64 && !defined(LUZ_DOUBLE)
+#if defined(__OPENCL_VERSION__) && LUZ_SPHERE_FP64 && !defined(LUZ_REAL_IS_DOUBLE)
 LUZ_INLINE real3 sphere_hit_point(real4 sp, const Ray* r, real t, real3* n, real3* err) {
     const real3 p = sphere_point_fp64(sp, r->o, r->d, t, n);  // in double: scenes float cannot place
     *err = sphere_fp64_point_error(p, *n, sp.w);

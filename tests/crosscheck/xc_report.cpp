@@ -30,7 +30,7 @@ struct Row {
     int w = 0, h = 0;
     test::CrossCheck x;
     ErrorMetrics precision;        // ref<float> against ref<double>
-    ErrorMetrics double_kernels;   // the kernels built in double (LUZ_DOUBLE) against ref<double>
+    ErrorMetrics double_kernels;   // the kernels built in double (LUZ_REAL_IS_DOUBLE) against ref<double>
     bool has_double = false;
     double fragile_share = 0;
 };
