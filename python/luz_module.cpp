@@ -125,11 +125,67 @@ py::array_t<float> array_of(Image&& image) {
     return out;
 }
 
-}  // namespace
+// Every OpenCL device, as dicts.
+py::list device_dicts() {
+    py::list out;
+    for (const Device& d : devices()) {
+        py::dict e;
+        e["index"] = d.index, e["name"] = d.name, e["platform"] = d.platform, e["type"] = d.type;
+        e["compute_units"] = d.compute_units, e["global_memory"] = d.global_memory, e["fp64"] = d.fp64;
+        e["driver"] = d.driver;
+        out.append(e);
+    }
+    return out;
+}
 
-PYBIND11_MODULE(_luz, m) {
-    m.doc() = "Luz: an OpenCL Whitted ray tracer checked against a double-precision reference";
-    m.attr("__version__") = version();
+// luz.render: the image as an array, with the stats when asked.
+py::object render_array(const py::object& scene, const std::string& engine, bool return_stats, int threads,
+                        const py::kwargs& kw) {
+    const Scene s = scene_of(scene, kw);
+    const Settings settings = settings_of(kw);
+    if (engine != "kernels" && engine != "reference") throw py::value_error("engine: expected 'kernels' or 'reference', not '" + engine + "'");
+    Stats stats;
+    Image image;
+    {
+        py::gil_scoped_release release;  // the reference's threads call progress, which takes the GIL
+        image = engine == "reference" ? render_reference(s, settings, &stats, threads) : render(s, settings, &stats);
+    }
+    py::array_t<float> a = array_of(std::move(image));
+    if (return_stats) return py::make_tuple(a, stats_dict(stats));
+    return a;
+}
+
+// luz.verify: `luz verify`'s report as a dict.
+py::dict verify_report(const py::object& scene, int pixels, unsigned seed, double min_psnr, int worst, const py::kwargs& kw) {
+    const Scene s = scene_of(scene, kw);
+    const Settings settings = settings_of(kw);
+    VerifyOptions o;
+    o.pixels = pixels, o.seed = seed, o.min_psnr = min_psnr, o.worst = worst;
+    VerifyResult v;
+    {
+        py::gil_scoped_release release;
+        v = verify(s, settings, o);
+    }
+    return verify_dict(v);
+}
+
+// luz.info: `luz info` as a dict.
+py::dict info_dict(const py::object& scene, const py::kwargs& kw) {
+    const Scene s = apply(scene_of(scene, kw), settings_of(kw));
+    const SceneInfo i = info(s);
+    py::dict bvh;
+    bvh["nodes"] = i.bvh_nodes, bvh["leaves"] = i.bvh_leaves, bvh["depth"] = i.bvh_depth;
+    bvh["sah_cost"] = i.bvh_sah_cost, bvh["seconds"] = i.bvh_seconds;
+    py::dict d;
+    d["source"] = s.source(), d["width"] = s.width(), d["height"] = s.height();
+    d["description"] = i.description, d["features"] = i.features, d["primitives"] = i.primitives, d["bvh"] = bvh;
+    d["device_bytes"] = i.device_bytes, d["host_scene_bytes"] = i.host_scene_bytes, d["host_layout_bytes"] = i.host_layout_bytes;
+    d["build_options"] = i.build_options;
+    return d;
+}
+
+// luz.Error, a RuntimeError, for every luz::api::Error.
+void bind_error(py::module_& m) {
     static py::exception<Error> error(m, "Error", PyExc_RuntimeError);
     py::register_exception_translator([](std::exception_ptr p) {
         try {
@@ -138,7 +194,9 @@ PYBIND11_MODULE(_luz, m) {
             error(e.what());
         }
     });
+}
 
+void bind_scene(py::module_& m) {
     py::class_<Scene>(m, "Scene", "A loaded, validated scene")
         .def(py::init([](const py::object& s) { return scene_of(s); }), py::arg("scene"),
              "From a file name (.json, .nff, .obj) or a dict in the JSON format")
@@ -148,69 +206,33 @@ PYBIND11_MODULE(_luz, m) {
         .def_property_readonly("width", &Scene::width)
         .def_property_readonly("height", &Scene::height)
         .def_property_readonly("warnings", &Scene::warnings);
+}
 
-    m.def("devices", [] {
-        py::list out;
-        for (const Device& d : devices()) {
-            py::dict e;
-            e["index"] = d.index, e["name"] = d.name, e["platform"] = d.platform, e["type"] = d.type;
-            e["compute_units"] = d.compute_units, e["global_memory"] = d.global_memory, e["fp64"] = d.fp64;
-            e["driver"] = d.driver;
-            out.append(e);
-        }
-        return out;
-    }, "Every OpenCL device, as dicts (index, name, platform, type, compute_units, global_memory, fp64, driver)");
+}  // namespace
 
-    m.def("render", [](const py::object& scene, const std::string& engine, bool return_stats, int threads, const py::kwargs& kw) -> py::object {
-        const Scene s = scene_of(scene, kw);
-        const Settings settings = settings_of(kw);
-        if (engine != "kernels" && engine != "reference") throw py::value_error("engine: expected 'kernels' or 'reference', not '" + engine + "'");
-        Stats stats;
-        Image image;
-        {
-            py::gil_scoped_release release;  // the reference's threads call progress, which takes the GIL
-            image = engine == "reference" ? render_reference(s, settings, &stats, threads) : render(s, settings, &stats);
-        }
-        py::array_t<float> a = array_of(std::move(image));
-        if (return_stats) return py::make_tuple(a, stats_dict(stats));
-        return a;
-    }, py::arg("scene") = py::none(), py::kw_only(), py::arg("engine") = "kernels", py::arg("return_stats") = false,
-       py::arg("threads") = 0,
-       "Renders to a float32 array (height, width, 4). Keywords: width, height, samples, max_depth, cutoff, eye, "
-       "look_at, up, fov, spd, alpha (the 4th channel: coverage, else 1), crop=(x0, y0, x1, y1) (that region of the "
-       "full frame, the same pixels), device, use_cache, progress(done, total) -> False cancels; engine 'kernels' or "
-       "'reference'; return_stats=True returns (image, stats)");
+PYBIND11_MODULE(_luz, m) {
+    m.doc() = "Luz: an OpenCL Whitted ray tracer checked against a double-precision reference";
+    m.attr("__version__") = version();
+    bind_error(m);
+    bind_scene(m);
 
-    m.def("verify", [](const py::object& scene, int pixels, unsigned seed, double min_psnr, int worst, const py::kwargs& kw) {
-        const Scene s = scene_of(scene, kw);
-        const Settings settings = settings_of(kw);
-        VerifyOptions o;
-        o.pixels = pixels, o.seed = seed, o.min_psnr = min_psnr, o.worst = worst;
-        VerifyResult v;
-        {
-            py::gil_scoped_release release;
-            v = verify(s, settings, o);
-        }
-        return verify_dict(v);
-    }, py::arg("scene") = py::none(), py::kw_only(), py::arg("pixels") = 1000, py::arg("seed") = 1u, py::arg("min_psnr") = 0.0,
-       py::arg("worst") = 5,
-       "`luz verify`: the kernels' image against the reference on a sample of pixels; the report `luz verify` prints "
-       "as a dict: 'passed', the metrics, the floors and 'worst' (the worst pixels, worst first, each with its "
-       "kernel and reference colours and, when fragile, the decision that explains it). Keywords as render()");
+    m.def("devices", &device_dicts,
+          "Every OpenCL device, as dicts (index, name, platform, type, compute_units, global_memory, fp64, driver)");
 
-    m.def("info", [](const py::object& scene, const py::kwargs& kw) {
-        const Scene s = apply(scene_of(scene, kw), settings_of(kw));
-        const SceneInfo i = info(s);
-        py::dict bvh;
-        bvh["nodes"] = i.bvh_nodes, bvh["leaves"] = i.bvh_leaves, bvh["depth"] = i.bvh_depth;
-        bvh["sah_cost"] = i.bvh_sah_cost, bvh["seconds"] = i.bvh_seconds;
-        py::dict d;
-        d["source"] = s.source(), d["width"] = s.width(), d["height"] = s.height();
-        d["description"] = i.description, d["features"] = i.features, d["primitives"] = i.primitives, d["bvh"] = bvh;
-        d["device_bytes"] = i.device_bytes, d["host_scene_bytes"] = i.host_scene_bytes, d["host_layout_bytes"] = i.host_layout_bytes;
-        d["build_options"] = i.build_options;
-        return d;
-    }, py::arg("scene") = py::none(),
-       "`luz info`: what the scene holds (with render()'s keywords applied) as a dict: description, features, "
-       "primitives, bvh, device and host bytes, the kernels' build options");
+    m.def("render", &render_array, py::arg("scene") = py::none(), py::kw_only(), py::arg("engine") = "kernels",
+          py::arg("return_stats") = false, py::arg("threads") = 0,
+          "Renders to a float32 array (height, width, 4). Keywords: width, height, samples, max_depth, cutoff, eye, "
+          "look_at, up, fov, spd, alpha (the 4th channel: coverage, else 1), crop=(x0, y0, x1, y1) (that region of the "
+          "full frame, the same pixels), device, use_cache, progress(done, total) -> False cancels; engine 'kernels' or "
+          "'reference'; return_stats=True returns (image, stats)");
+
+    m.def("verify", &verify_report, py::arg("scene") = py::none(), py::kw_only(), py::arg("pixels") = 1000,
+          py::arg("seed") = 1u, py::arg("min_psnr") = 0.0, py::arg("worst") = 5,
+          "`luz verify`: the kernels' image against the reference on a sample of pixels; the report `luz verify` prints "
+          "as a dict: 'passed', the metrics, the floors and 'worst' (the worst pixels, worst first, each with its "
+          "kernel and reference colours and, when fragile, the decision that explains it). Keywords as render()");
+
+    m.def("info", &info_dict, py::arg("scene") = py::none(),
+          "`luz info`: what the scene holds (with render()'s keywords applied) as a dict: description, features, "
+          "primitives, bvh, device and host bytes, the kernels' build options");
 }

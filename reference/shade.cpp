@@ -12,6 +12,7 @@
 #include "world.h"
 
 #include <limits>
+#include <optional>
 
 namespace luz::ref {
 
@@ -30,78 +31,114 @@ template <class Real> NormalSource normal_source(const World<Real>& w, const Hit
     return NormalSource::Geometric;
 }
 
+// The lighting model of one hit: at one point with its normal (flat and Phong shading), or at
+// each vertex of a Gouraud triangle.
+template <class Real> class LocalModel {
+public:
+    LocalModel(const Renderer<Real>& r, const World<Real>& w, const Ray<Real>& ray, const Hit<Real>& hit, int px, int py,
+               RayCounts* counts)
+        : r_(r), w_(w), m_(w.scene.materials[static_cast<std::size_t>(hit.material)]), ray_(ray), hit_(hit), px_(px),
+          py_(py), counts_(counts),
+          // Every surface is two-sided, and the geometric side the ray came from decides which
+          // way the normals face (scene.h): where the ray meets the back of the surface, the face
+          // normal and the shading (or vertex) normals are all negated. An interpolated normal is
+          // therefore never turned on its own at a silhouette.
+          side_(glm::dot(ray.direction, hit.geometric_normal) > 0 ? Real(-1) : Real(1)) {}
+
+    const Material& material() const { return m_; }
+
+    // Flat shading, and triangles without vertex normals: the face normal.
+    Color geometric() const { return at(hit_.point, hit_.error, side_ * hit_.geometric_normal, -ray_.direction, texture_at(hit_.uv)); }
+
+    // Phong: the interpolated normal. Near the terminator the shadow rays start from the smooth
+    // surface (terminator.h).
+    Color interpolated() const {
+        const TriangleShape<Real>& tri = triangle();
+        const Vec3<Real> normals[3] = {side_ * tri.n[0], side_ * tri.n[1], side_ * tri.n[2]};
+        const Real weights[3] = {Real(1) - hit_.u - hit_.v, hit_.u, hit_.v};
+        const Vec3<Real> towards = smooth_surface_offset(hit_.point, tri.p, normals, weights);
+        return at(hit_.point, hit_.error, side_ * hit_.shading_normal, -ray_.direction, texture_at(hit_.uv), &towards);
+    }
+
+    // Gouraud: the model at each vertex, with its normal, its own view direction (from the
+    // vertex to the ray origin), its texture coordinates (the triangle's corners (0,0), (1,0),
+    // (0,1) when it has none) and its own shadow rays; then interpolated.
+    Color gouraud() const {
+        const TriangleShape<Real>& tri = triangle();
+        const Real b[3] = {Real(1) - hit_.u - hit_.v, hit_.u, hit_.v};
+        const glm::dvec2 corner_uv[3] = {{0.0, 0.0}, {1.0, 0.0}, {0.0, 1.0}};
+        Color sum(0.0);
+        for (int k = 0; k < 3; ++k) {
+            const Vec3<Real> vk = glm::normalize(ray_.origin - tri.p[k]);
+            const Color tex = texture_at(tri.has_uvs ? tri.uv[k] : corner_uv[k]);
+            sum += double(b[k]) * at(tri.p[k], vertex_error(tri.p[k]), side_ * tri.n[k], vk, tex);
+        }
+        return sum;
+    }
+
+private:
+    const TriangleShape<Real>& triangle() const { return w_.triangles[static_cast<std::size_t>(hit_.index)]; }
+
+    Color texture_at(const glm::dvec2& uv) const {
+        return m_.texture >= 0 ? texture_colour(w_.scene.textures[static_cast<std::size_t>(m_.texture)], uv) : Color(1.0);
+    }
+
+    // The model at one point P seen from direction V with normal N (already turned) and the
+    // texture colour there. `error` is P's rounding-error bound, for the shadow rays' origins;
+    // `smooth`, where not null, P* − P of a smooth triangle (terminator.h), for the same.
+    Color at(const Vec3<Real>& p, const Vec3<Real>& error, const Vec3<Real>& n, const Vec3<Real>& v, const Color& tex,
+             const Vec3<Real>* smooth = nullptr) const {
+        const Color ka = m_.ka * tex, kd = m_.kd * tex;
+        Color sum = ka * w_.scene.ambient;
+        for (const LightPoint<Real>& light : w_.light_points)
+            if (const std::optional<Color> c = from_light(light, p, error, n, v, kd, smooth)) sum += *c;
+        return sum;
+    }
+
+    // One light point's term f(d)·Il·[Kd·<N,L> + Ks·spec], filtered by what its shadow ray
+    // passes; none where the light is on the surface, behind it, or blocked.
+    std::optional<Color> from_light(const LightPoint<Real>& light, const Vec3<Real>& p, const Vec3<Real>& error,
+                                    const Vec3<Real>& n, const Vec3<Real>& v, const Color& kd,
+                                    const Vec3<Real>* smooth) const {
+        Vec3<Real> l = light.position;
+        Real d = std::numeric_limits<Real>::infinity();
+        if (!light.at_infinity) {
+            const Vec3<Real> to = light.position - p;
+            d = glm::length(to);
+            if (!(d > 0)) return std::nullopt;  // a light on the surface: no direction to it
+            l = to / d;
+        }
+        const Real n_dot_l = glm::dot(n, l);
+        if (!(n_dot_l > 0)) return std::nullopt;  // facing away: no shadow ray (scene.h)
+        Vec3<Real> origin;
+        if (!smooth || !smooth_shadow_origin(p, error, side_ * hit_.geometric_normal, n, *smooth, l, &origin))
+            origin = offset_origin(p, error, hit_.geometric_normal, l);
+        const Color through = r_.shadow_transmission(origin, light.position, light.at_infinity, px_, py_, counts_);
+        if (!any_positive(through)) return std::nullopt;
+        const double f = light.at_infinity ? 1.0 : attenuation(light.attenuation, double(d));
+        const double spec = double(specular(m_.specular, n, l, v, m_.ns));
+        return f * light.intensity * through * (kd * double(n_dot_l) + m_.ks * spec);
+    }
+
+    const Renderer<Real>& r_;
+    const World<Real>& w_;
+    const Material& m_;
+    const Ray<Real>& ray_;
+    const Hit<Real>& hit_;
+    int px_, py_;
+    RayCounts* counts_;
+    Real side_;
+};
+
 }  // namespace
 
 template <class Real>
 Color Renderer<Real>::shade_local(const Ray<Real>& ray, const Hit<Real>& hit, int px, int py, RayCounts* counts) const {
-    const World<Real>& w = *world_;
-    const Material& m = w.scene.materials[static_cast<std::size_t>(hit.material)];
-    auto texture_at = [&](const glm::dvec2& uv) {
-        return m.texture >= 0 ? texture_colour(w.scene.textures[static_cast<std::size_t>(m.texture)], uv) : Color(1.0);
-    };
-
-    // Every surface is two-sided, and the geometric side the ray came from decides which way
-    // the normals face (scene.h): where the ray meets the back of the surface, the face normal
-    // and the shading (or vertex) normals are all negated. An interpolated normal is therefore
-    // never turned on its own at a silhouette.
-    const Real side = glm::dot(ray.direction, hit.geometric_normal) > 0 ? Real(-1) : Real(1);
-
-    // The lighting model at one point P seen from direction V with normal N (already turned) and
-    // the texture colour there. `error` is P's rounding-error bound, for the shadow rays' origins;
-    // `smooth`, where not null, P* − P of a smooth triangle (terminator.h), for the same.
-    auto lighting = [&](const Vec3<Real>& p, const Vec3<Real>& error, const Vec3<Real>& n, const Vec3<Real>& v,
-                        const Color& tex, const Vec3<Real>* smooth = nullptr) {
-        const Color ka = m.ka * tex, kd = m.kd * tex;
-        Color sum = ka * w.scene.ambient;
-        for (const LightPoint<Real>& light : w.light_points) {
-            Vec3<Real> l = light.position;
-            Real d = std::numeric_limits<Real>::infinity();
-            if (!light.at_infinity) {
-                const Vec3<Real> to = light.position - p;
-                d = glm::length(to);
-                if (!(d > 0)) continue;  // a light on the surface: no direction to it
-                l = to / d;
-            }
-            const Real n_dot_l = glm::dot(n, l);
-            if (!(n_dot_l > 0)) continue;  // facing away: no shadow ray (scene.h)
-            Vec3<Real> origin;
-            if (!smooth || !smooth_shadow_origin(p, error, side * hit.geometric_normal, n, *smooth, l, &origin))
-                origin = offset_origin(p, error, hit.geometric_normal, l);
-            const Color through = shadow_transmission(origin, light.position, light.at_infinity, px, py, counts);
-            if (!any_positive(through)) continue;
-            const double f = light.at_infinity ? 1.0 : attenuation(light.attenuation, double(d));
-            const double spec = double(specular(m.specular, n, l, v, m.ns));
-            sum += f * light.intensity * through * (kd * double(n_dot_l) + m.ks * spec);
-        }
-        return sum;
-    };
-
-    const Vec3<Real> v = -ray.direction;
-    switch (normal_source(w, hit, m)) {
-    case NormalSource::Geometric: return lighting(hit.point, hit.error, side * hit.geometric_normal, v, texture_at(hit.uv));
-    case NormalSource::Interpolated: {
-        // Near the terminator the shadow rays start from the smooth surface (terminator.h).
-        const TriangleShape<Real>& tri = w.triangles[static_cast<std::size_t>(hit.index)];
-        const Vec3<Real> normals[3] = {side * tri.n[0], side * tri.n[1], side * tri.n[2]};
-        const Real weights[3] = {Real(1) - hit.u - hit.v, hit.u, hit.v};
-        const Vec3<Real> towards = smooth_surface_offset(hit.point, tri.p, normals, weights);
-        return lighting(hit.point, hit.error, side * hit.shading_normal, v, texture_at(hit.uv), &towards);
-    }
-    case NormalSource::Vertices: {
-        // Gouraud: the model at each vertex, with its normal, its own view direction (from the
-        // vertex to the ray origin), its texture coordinates (the triangle's corners (0,0),
-        // (1,0), (0,1) when it has none) and its own shadow rays; then interpolated.
-        const TriangleShape<Real>& tri = w.triangles[static_cast<std::size_t>(hit.index)];
-        const Real b[3] = {Real(1) - hit.u - hit.v, hit.u, hit.v};
-        const glm::dvec2 corner_uv[3] = {{0.0, 0.0}, {1.0, 0.0}, {0.0, 1.0}};
-        Color sum(0.0);
-        for (int k = 0; k < 3; ++k) {
-            const Vec3<Real> vk = glm::normalize(ray.origin - tri.p[k]);
-            const Color tex = texture_at(tri.has_uvs ? tri.uv[k] : corner_uv[k]);
-            sum += double(b[k]) * lighting(tri.p[k], vertex_error(tri.p[k]), side * tri.n[k], vk, tex);
-        }
-        return sum;
-    }
+    const LocalModel<Real> model(*this, *world_, ray, hit, px, py, counts);
+    switch (normal_source(*world_, hit, model.material())) {
+    case NormalSource::Geometric: return model.geometric();
+    case NormalSource::Interpolated: return model.interpolated();
+    case NormalSource::Vertices: return model.gouraud();
     }
     return Color(0.0);
 }

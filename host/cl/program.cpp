@@ -149,6 +149,72 @@ Digest program_cache_key(const Context& ctx, const std::string& source, const st
                       keeps_binaries_lean() ? "PoCL binaries without bitcode" : ""});
 }
 
+namespace {
+
+// Where a program's binary is cached: its key and the entry's file in the cache folder.
+struct CacheSlot {
+    std::filesystem::path dir;
+    Digest key{};
+    std::filesystem::path file;
+};
+
+CacheSlot cache_slot(const Context& ctx, const std::filesystem::path& dir, const std::string& source,
+                     const std::string& options) {
+    CacheSlot slot{dir, program_cache_key(ctx, source, options), {}};
+    slot.file = cache_entry_path(dir, slot.key);
+    return slot;
+}
+
+// The cached binary into r, when there is a good one. problem says what was wrong with a bad
+// one (empty for a plain miss).
+bool load_cached(const Context& ctx, const CacheSlot& slot, const std::string& options, BuildResult& r,
+                 std::string& problem) {
+    CacheLoad entry = load_cache_entry(slot.file, slot.key);
+    problem = entry.problem;
+    if (entry.status != CacheLoad::Status::Ok) return false;
+    r.program = build_from_binary(ctx, entry.binary, options, problem);
+    if (!r.program) return false;
+    r.from_cache = true;
+    r.cache_file = slot.file.string();
+    return true;
+}
+
+// A bad entry is deleted and reported, so that the rebuild (when there is one) replaces it.
+void drop_bad_entry(const CacheSlot& slot, const std::string& problem, bool rebuilding, BuildResult& r) {
+    std::error_code ec;
+    std::filesystem::remove(slot.file, ec);
+    r.warnings.push_back("program cache entry " + slot.file.string() + " was bad (" + problem + "); deleted it" +
+                         (rebuilding ? " and rebuilt" : ""));
+}
+
+// The binary to cache for a program built from source. PoCL's is kept without its bitcode,
+// which the next load would parse for nothing, once PoCL has taken it back (a few ms): were a
+// PoCL to refuse it, every later render would rebuild from source and store the same refused
+// entry again.
+std::vector<unsigned char> binary_to_cache(const Context& ctx, const Program& program, const Digest& key,
+                                           const std::string& options) {
+    std::vector<unsigned char> binary = program_binary(program.get());
+    if (keeps_binaries_lean())
+        if (std::vector<unsigned char> lean = pocl_binary_without_bitcode(binary, key); !lean.empty()) {
+            std::string refused;
+            if (build_from_binary(ctx, lean, options, refused)) binary = std::move(lean);
+        }
+    return binary;
+}
+
+// Caches r's program; trouble storing it is a warning, never a failed build.
+void store_built(const Context& ctx, const CacheSlot& slot, const std::string& options, BuildResult& r) {
+    const std::vector<unsigned char> binary = binary_to_cache(ctx, r.program, slot.key, options);
+    if (binary.empty()) return;
+    const std::string trouble = store_cache_entry(slot.dir, slot.key, binary);
+    if (trouble.empty())
+        r.cache_file = slot.file.string();
+    else
+        r.warnings.push_back(trouble + "; the program is not cached");
+}
+
+}  // namespace
+
 BuildResult build_program(const Context& ctx, const std::string& source, const std::string& options,
                           const CacheOptions& cache, const OnCacheMiss& miss) {
     const auto start = std::chrono::steady_clock::now();
@@ -163,66 +229,27 @@ BuildResult build_program(const Context& ctx, const std::string& source, const s
     const std::optional<std::filesystem::path> dir = cache_dir(cache, why_not);
     // Only a reason worth telling: a folder that cannot be named, not --no-cache.
     if (!dir && cache.enabled) r.warnings.push_back(why_not);
-
-    Digest key{};
-    std::filesystem::path file;
-    // The cached binary, when there is a good one; a bad one is deleted and reported.
-    auto load_cached = [&](std::string& problem) -> bool {
-        CacheLoad entry = load_cache_entry(file, key);
-        problem = entry.problem;
-        if (entry.status != CacheLoad::Status::Ok) return false;
-        r.program = build_from_binary(ctx, entry.binary, options, problem);
-        if (!r.program) return false;
-        r.from_cache = true;
-        r.cache_file = file.string();
-        return true;
-    };
+    std::optional<CacheSlot> slot;
     if (dir) {
-        key = program_cache_key(ctx, source, options);
-        file = cache_entry_path(*dir, key);
+        slot = cache_slot(ctx, *dir, source, options);
         std::string problem;
-        if (load_cached(problem)) return finish();
-        if (!problem.empty()) {
-            std::error_code ec;
-            std::filesystem::remove(file, ec);
-            r.warnings.push_back("program cache entry " + file.string() + " was bad (" + problem + "); deleted it" +
-                                 (miss.build ? " and rebuilt" : ""));
-        }
-        if (!miss.build) {
-            r.cache_file = file.string();
-            return finish();
-        }
+        if (load_cached(ctx, *slot, options, r, problem)) return finish();
+        if (!problem.empty()) drop_bad_entry(*slot, problem, miss.build, r);
+        if (!miss.build) r.cache_file = slot->file.string();
     }
     if (!miss.build) return finish();
 
     if (miss.before_build) miss.before_build();
     std::optional<EntryBuildLock> lock;
-    if (dir) {
-        lock.emplace(file);
+    if (slot) {
+        lock.emplace(slot->file);
         // Another process may have built the entry since the miss above, whether this one had to
         // wait for its lock or took it just after it was let go: look once more.
         std::string ignored;  // what another process wrote is checked like any entry
-        if (load_cached(ignored)) return finish();
+        if (load_cached(ctx, *slot, options, r, ignored)) return finish();
     }
     r.program = build_from_source(ctx, source, options);
-    if (dir) {
-        std::vector<unsigned char> binary = program_binary(r.program.get());
-        // PoCL's binary is kept without its bitcode, which the next load would parse for nothing,
-        // once PoCL has taken it back (a few ms): were a PoCL to refuse it, every later render
-        // would rebuild from source and store the same refused entry again.
-        if (keeps_binaries_lean())
-            if (std::vector<unsigned char> lean = pocl_binary_without_bitcode(binary, key); !lean.empty()) {
-                std::string refused;
-                if (build_from_binary(ctx, lean, options, refused)) binary = std::move(lean);
-            }
-        if (!binary.empty()) {
-            const std::string trouble = store_cache_entry(*dir, key, binary);
-            if (trouble.empty())
-                r.cache_file = cache_entry_path(*dir, key).string();
-            else
-                r.warnings.push_back(trouble + "; the program is not cached");
-        }
-    }
+    if (slot) store_built(ctx, *slot, options, r);
     return finish();
 }
 

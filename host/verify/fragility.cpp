@@ -415,8 +415,10 @@ struct FragilityProbe::Impl {
         return {};
     }
 
-    Verdict walk(const RefRay& ray, const std::optional<Spawn>& from, int depth, const Color& weight, const Error& e, int px, int py) const {
-        const std::optional<RefHit> base = ref.intersect(ray, px, py);
+    // The hit base, against the hits of rays perturbed within the error e carries (or of the
+    // spawned ray's error box, from): a verdict when any of them meets another surface or misses.
+    Verdict hit_changes(const RefRay& ray, const std::optional<Spawn>& from, const std::optional<RefHit>& base,
+                        const Error& e, int depth, int px, int py) const {
         // The intersection tests' own rounding, as a distance across the ray: γ(16) of the distance
         // travelled (a sphere's γ(16)|o − c| + γ(4)r, a triangle's γ(5..8) of its vertices moved
         // to the ray origin, docs/crosscheck.md) plus the float rounding of the scene (u|p|, 2×).
@@ -432,8 +434,15 @@ struct FragilityProbe::Impl {
                 return {c, depth, buf};
             }
         }
-        if (!base) return {};
-        const RefHit& hit = *base;
+        return {};
+    }
+
+    // How far the hit point and its normal may be from the kernels' (position, radians), and the
+    // magnitude the kernels offset spawned rays by.
+    struct HitBounds {
+        double eps_p, alpha_n, magnitude;
+    };
+    HitBounds hit_bounds(const RefRay& ray, const RefHit& hit, const Error& e) const {
         const double cos_theta = std::fabs(glm::dot(hit.geometric_normal, ray.direction));
         // The magnitude the kernels offset spawned rays by (surface_at's `mag`: the primitive's
         // coordinates; a sphere's |c| + r), and that the normal's rounding is relative to.
@@ -449,49 +458,81 @@ struct FragilityProbe::Impl {
         double curvature = 0;
         const double size = size_of(hit, &curvature);
         const double alpha_n = curvature * eps_p + gamma(8) * hit_magnitude / size;
+        return {eps_p, alpha_n, hit_magnitude};
+    }
 
-        if (Verdict v = lighting(ray, hit, e, eps_p, alpha_n, hit_magnitude, px, py, depth); v.fragile()) return v;
-        if (hit.kind == ref::Kind::Cone)
-            if (Verdict v = cone_conditioning(ray, hit, weight, px, py, depth); v.fragile()) return v;
-
-        const Material& m = scene.materials[static_cast<std::size_t>(hit.material)];
-        const ref::Children<double> kids = ref.children(ray, hit);
-        const ref::Combination comb = ref::combination(m);
+    // Snell's law at the hit, for the transmitted ray's direction error: eta, and the cosines of
+    // the incident and refracted directions (eta = cos_r = 1 where the material does not refract).
+    struct Refraction {
+        double eta = 1, cos_i = 0, cos_r = 1;
+    };
+    // A verdict when the radicand is within its rounding of 0 (total internal reflection may or
+    // may not happen in the kernels); else the refraction into r.
+    Verdict refraction(const RefRay& ray, const RefHit& hit, const Material& m, const ref::Combination& comb,
+                       const Error& e, double alpha_n, int depth, Refraction& r) const {
         const bool back = glm::dot(ray.direction, hit.geometric_normal) > 0;
         const bool flat = hit.kind == ref::Kind::Triangle && m.shading == MeshShading::Flat;
         V3 n = flat ? hit.geometric_normal : hit.shading_normal;
         if (back) n = -n;
-        const double cos_i = -glm::dot(n, ray.direction);
-        double eta = 1, cos_r = 1;
+        r.cos_i = -glm::dot(n, ray.direction);
         if (comb.refracts && ref::any_positive(comb.transmitted)) {
-            eta = back ? m.ior / m.ior_outside : m.ior_outside / m.ior;
-            const double k = 1 - eta * eta * (1 - cos_i * cos_i);
-            const double tol = kSafety * (2 * eta * eta * std::fabs(cos_i) * (e.alpha + alpha_n) + gamma(8));
+            r.eta = back ? m.ior / m.ior_outside : m.ior_outside / m.ior;
+            const double k = 1 - r.eta * r.eta * (1 - r.cos_i * r.cos_i);
+            const double tol = kSafety * (2 * r.eta * r.eta * std::fabs(r.cos_i) * (e.alpha + alpha_n) + gamma(8));
             if (std::fabs(k) <= tol) {
                 char buf[96];
                 std::snprintf(buf, sizeof buf, "TIR radicand %.3g within %.3g", k, tol);
                 return {Cause::Tir, depth, buf};
             }
-            cos_r = std::sqrt(std::max(k, 0.0));
+            r.cos_r = std::sqrt(std::max(k, 0.0));
         }
-        const double eps_child = eps_p + (options.explain_kernel_offset ? kernel_offset(hit, hit.point) : necessary_offset(hit_magnitude));
-        auto follow = [&](const std::optional<ref::SecondaryRay<double>>& child, double alpha_child) -> Verdict {
-            if (!child) return {};
-            const Color acc = weight * child->weight;
-            if (depth + 1 > scene.max_depth || depth + 1 > depth_limit || !ref::any_positive(acc)) return {};
-            const double w = std::max({acc.r, acc.g, acc.b});
-            if (scene.cutoff > 0) {
-                if (std::fabs(w - scene.cutoff) <= gamma(16) * w) return {Cause::Cutoff, depth, "weight at the cut-off"};
-                if (w < scene.cutoff) return {};
-            }
-            return walk(child->ray, Spawn{hit.point, hit.error, hit.geometric_normal}, depth + 1, acc, Error{eps_child, alpha_child}, px, py);
-        };
-        if (Verdict v = follow(kids.mirror, e.alpha + 2 * alpha_n); v.fragile()) return v;
-        double alpha_t = e.alpha;  // straight on
-        if (comb.refracts)
-            alpha_t = eta * e.alpha + std::fabs(eta * cos_i - cos_r) * alpha_n +
-                      (eta + eta * eta * std::fabs(cos_i) / std::max(cos_r, 1e-12)) * (alpha_n + e.alpha);
-        return follow(kids.transmitted, alpha_t);
+        return {};
+    }
+
+    // The transmitted ray's direction error: straight on, or through Snell's law's derivatives.
+    static double transmitted_alpha(const Refraction& r, bool refracts, double alpha, double alpha_n) {
+        if (!refracts) return alpha;
+        return r.eta * alpha + std::fabs(r.eta * r.cos_i - r.cos_r) * alpha_n +
+               (r.eta + r.eta * r.eta * std::fabs(r.cos_i) / std::max(r.cos_r, 1e-12)) * (alpha_n + alpha);
+    }
+
+    // A child ray walked on, unless it is past the depth limits or its weight is cut off (a
+    // verdict when the weight is within its rounding of the cut-off).
+    Verdict follow(const std::optional<ref::SecondaryRay<double>>& child, const RefHit& hit, const Color& weight,
+                   const Error& child_error, int depth, int px, int py) const {
+        if (!child) return {};
+        const Color acc = weight * child->weight;
+        if (depth + 1 > scene.max_depth || depth + 1 > depth_limit || !ref::any_positive(acc)) return {};
+        const double w = std::max({acc.r, acc.g, acc.b});
+        if (scene.cutoff > 0) {
+            if (std::fabs(w - scene.cutoff) <= gamma(16) * w) return {Cause::Cutoff, depth, "weight at the cut-off"};
+            if (w < scene.cutoff) return {};
+        }
+        return walk(child->ray, Spawn{hit.point, hit.error, hit.geometric_normal}, depth + 1, acc, child_error, px, py);
+    }
+
+    Verdict walk(const RefRay& ray, const std::optional<Spawn>& from, int depth, const Color& weight, const Error& e, int px, int py) const {
+        const std::optional<RefHit> base = ref.intersect(ray, px, py);
+        if (Verdict v = hit_changes(ray, from, base, e, depth, px, py); v.fragile()) return v;
+        if (!base) return {};
+        const RefHit& hit = *base;
+        const HitBounds b = hit_bounds(ray, hit, e);
+
+        if (Verdict v = lighting(ray, hit, e, b.eps_p, b.alpha_n, b.magnitude, px, py, depth); v.fragile()) return v;
+        if (hit.kind == ref::Kind::Cone)
+            if (Verdict v = cone_conditioning(ray, hit, weight, px, py, depth); v.fragile()) return v;
+
+        const Material& m = scene.materials[static_cast<std::size_t>(hit.material)];
+        const ref::Combination comb = ref::combination(m);
+        Refraction snell;
+        if (Verdict v = refraction(ray, hit, m, comb, e, b.alpha_n, depth, snell); v.fragile()) return v;
+
+        const ref::Children<double> kids = ref.children(ray, hit);
+        const double eps_child = b.eps_p + (options.explain_kernel_offset ? kernel_offset(hit, hit.point) : necessary_offset(b.magnitude));
+        if (Verdict v = follow(kids.mirror, hit, weight, Error{eps_child, e.alpha + 2 * b.alpha_n}, depth, px, py); v.fragile())
+            return v;
+        return follow(kids.transmitted, hit, weight, Error{eps_child, transmitted_alpha(snell, comb.refracts, e.alpha, b.alpha_n)},
+                      depth, px, py);
     }
 };
 

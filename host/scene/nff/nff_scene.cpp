@@ -223,6 +223,33 @@ private:
     }
 
     void polygon(const NffToken& kw, bool patch) {
+        const std::size_t n = vertex_count(kw, patch);
+        std::vector<dvec3> v, nrm;
+        v.reserve(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            v.push_back(vec3(kw, "vertex"));
+            if (patch) nrm.push_back(vec3(kw, "vertex normal", Magnitude::Any));
+        }
+        const int material = object_material(kw);
+        const Triangulation tri = triangulate_polygon(v, limits::kPlanarity);
+        if (!tri.error.empty()) {
+            if (tri.error.find("no area") == std::string::npos) fail(kw.line, std::string(kw.text) + ": the polygon " + tri.error);
+            if (degenerate_++ == 0) first_degenerate_ = kw.line;
+            return;
+        }
+
+        Mesh& mesh = mesh_for(material, patch);
+        const int base = static_cast<int>(mesh.positions.size());
+        mesh.positions.insert(mesh.positions.end(), v.begin(), v.end());
+        if (patch)
+            add_patch_triangles(kw, mesh, tri, base, v, nrm);
+        else
+            for (const glm::ivec3& t : tri.triangles) mesh.triangles.push_back(t + base);
+    }
+
+    // A polygon's (p) or patch's (pp) vertex count: at least 3, at most the limit, and no more
+    // than the rest of the file can hold.
+    std::size_t vertex_count(const NffToken& kw, bool patch) {
         const auto count = tokens_.next();
         long long n = 0;
         if (!count || !parse_int(count->text, 0, 1LL << 40, n)) {
@@ -240,48 +267,33 @@ private:
         if (static_cast<std::size_t>(n) * per_vertex * 2 > tokens_.bytes_left() + 1) {
             fail(kw.line, std::string(kw.text) + ": declares " + std::to_string(n) + " vertices but the rest of the file is too short to hold them (truncated?)");
         }
-        std::vector<dvec3> v, nrm;
-        v.reserve(static_cast<std::size_t>(n));
-        for (long long i = 0; i < n; ++i) {
-            v.push_back(vec3(kw, "vertex"));
-            if (patch) nrm.push_back(vec3(kw, "vertex normal", Magnitude::Any));
-        }
-        const int material = object_material(kw);
-        const Triangulation tri = triangulate_polygon(v, limits::kPlanarity);
-        if (!tri.error.empty()) {
-            if (tri.error.find("no area") == std::string::npos) fail(kw.line, std::string(kw.text) + ": the polygon " + tri.error);
-            if (degenerate_++ == 0) first_degenerate_ = kw.line;
-            return;
-        }
+        return static_cast<std::size_t>(n);
+    }
 
-        Mesh& mesh = mesh_for(material, patch);
-        const int base = static_cast<int>(mesh.positions.size());
-        mesh.positions.insert(mesh.positions.end(), v.begin(), v.end());
-        if (patch) {
-            const int nbase = static_cast<int>(mesh.normals.size());
-            std::vector<bool> usable(nrm.size());
-            for (std::size_t i = 0; i < nrm.size(); ++i) {
-                dvec3 n = nrm[i];
-                usable[i] = normalize_safely(n);
-                mesh.normals.push_back(usable[i] ? n : dvec3(0.0, 0.0, 1.0));
+    // A patch's triangles with its vertex normals (from mesh's positions[base]), each normal
+    // normalised; a triangle with a zero-length one is shaded flat with its face normal instead.
+    void add_patch_triangles(const NffToken& kw, Mesh& mesh, const Triangulation& tri, int base,
+                             const std::vector<dvec3>& v, const std::vector<dvec3>& nrm) {
+        const int nbase = static_cast<int>(mesh.normals.size());
+        std::vector<bool> usable(nrm.size());
+        for (std::size_t i = 0; i < nrm.size(); ++i) {
+            dvec3 n = nrm[i];
+            usable[i] = normalize_safely(n);
+            mesh.normals.push_back(usable[i] ? n : dvec3(0.0, 0.0, 1.0));
+        }
+        const auto corner = [](const glm::ivec3& t, int k) { return static_cast<std::size_t>(t[k]); };
+        for (const glm::ivec3& t : tri.triangles) {
+            mesh.triangles.push_back(t + base);
+            if (usable[corner(t, 0)] && usable[corner(t, 1)] && usable[corner(t, 2)]) {
+                mesh.triangle_normals.push_back(t + nbase);
+                continue;
             }
-            for (const glm::ivec3& t : tri.triangles) {
-                mesh.triangles.push_back(t + base);
-                if (usable[static_cast<std::size_t>(t.x)] && usable[static_cast<std::size_t>(t.y)] && usable[static_cast<std::size_t>(t.z)]) {
-                    mesh.triangle_normals.push_back(t + nbase);
-                } else {
-                    // A zero-length normal: this triangle is shaded flat with its face normal.
-                    if (zero_normals_++ == 0) first_zero_normal_ = kw.line;
-                    dvec3 face = glm::cross(v[static_cast<std::size_t>(t.y)] - v[static_cast<std::size_t>(t.x)],
-                                            v[static_cast<std::size_t>(t.z)] - v[static_cast<std::size_t>(t.x)]);
-                    normalize_safely(face);  // not degenerate: the triangulation dropped those
-                    const int fi = static_cast<int>(mesh.normals.size());
-                    mesh.normals.push_back(face);
-                    mesh.triangle_normals.push_back(glm::ivec3(fi));
-                }
-            }
-        } else {
-            for (const glm::ivec3& t : tri.triangles) mesh.triangles.push_back(t + base);
+            if (zero_normals_++ == 0) first_zero_normal_ = kw.line;
+            dvec3 face = glm::cross(v[corner(t, 1)] - v[corner(t, 0)], v[corner(t, 2)] - v[corner(t, 0)]);
+            normalize_safely(face);  // not degenerate: the triangulation dropped those
+            const int fi = static_cast<int>(mesh.normals.size());
+            mesh.normals.push_back(face);
+            mesh.triangle_normals.push_back(glm::ivec3(fi));
         }
     }
 
