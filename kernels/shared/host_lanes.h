@@ -31,7 +31,9 @@ struct Lanes16 {
         return r;
     }
 
-    // Hidden friends, so that a scalar operand converts (LUZ_GAMMA(8) * v) as in OpenCL C.
+    // Hidden friends, so that a scalar operand converts (LUZ_GAMMA(8) * v) as in OpenCL C. One
+    // operator a line, read down as a table (clang-format would break each into three lines).
+    // clang-format off
     friend Lanes16 operator+(const Lanes16& a, const Lanes16& b) { return map([&](int l) { return a.v[l] + b.v[l]; }); }
     friend Lanes16 operator-(const Lanes16& a, const Lanes16& b) { return map([&](int l) { return a.v[l] - b.v[l]; }); }
     friend Lanes16 operator*(const Lanes16& a, const Lanes16& b) { return map([&](int l) { return a.v[l] * b.v[l]; }); }
@@ -41,6 +43,7 @@ struct Lanes16 {
     friend Lanes16 operator&(const Lanes16& a, const Lanes16& b) { return map([&](int l) { return a.v[l] & b.v[l]; }); }
     friend Lanes16 operator|(const Lanes16& a, const Lanes16& b) { return map([&](int l) { return a.v[l] | b.v[l]; }); }
     friend Lanes16 operator~(const Lanes16& a) { return map([&](int l) { return ~a.v[l]; }); }
+    // clang-format on
     Lanes16& operator+=(const Lanes16& b) { return *this = *this + b; }
     Lanes16& operator-=(const Lanes16& b) { return *this = *this - b; }
     Lanes16& operator*=(const Lanes16& b) { return *this = *this * b; }
@@ -51,12 +54,14 @@ struct Lanes16 {
     static Lanes16<int> compare(const Lanes16& a, const Lanes16& b, F f) {
         return Lanes16<int>::map([&](int l) { return f(a.v[l], b.v[l]) ? -1 : 0; });
     }
+    // clang-format off
     friend Lanes16<int> operator<(const Lanes16& a, const Lanes16& b) { return compare(a, b, [](T x, T y) { return x < y; }); }
     friend Lanes16<int> operator>(const Lanes16& a, const Lanes16& b) { return compare(a, b, [](T x, T y) { return x > y; }); }
     friend Lanes16<int> operator<=(const Lanes16& a, const Lanes16& b) { return compare(a, b, [](T x, T y) { return x <= y; }); }
     friend Lanes16<int> operator>=(const Lanes16& a, const Lanes16& b) { return compare(a, b, [](T x, T y) { return x >= y; }); }
     friend Lanes16<int> operator==(const Lanes16& a, const Lanes16& b) { return compare(a, b, [](T x, T y) { return x == y; }); }
     friend Lanes16<int> operator!=(const Lanes16& a, const Lanes16& b) { return compare(a, b, [](T x, T y) { return x != y; }); }
+    // clang-format on
 };
 
 typedef Lanes16<float> float16;
@@ -67,16 +72,21 @@ inline Lanes16<T> select(const Lanes16<T>& a, const Lanes16<T>& b, const int16& 
     return Lanes16<T>::map([&](int l) { return c.v[l] < 0 ? b.v[l] : a.v[l]; });
 }
 
+// One function a line, as the operators above.
+// clang-format off
 inline float16 fmin(const float16& a, const float16& b) { return float16::map([&](int l) { return std::fmin(a.v[l], b.v[l]); }); }
 inline float16 fmax(const float16& a, const float16& b) { return float16::map([&](int l) { return std::fmax(a.v[l], b.v[l]); }); }
 inline float16 fabs(const float16& a) { return float16::map([&](int l) { return std::fabs(a.v[l]); }); }
 inline float16 sqrt(const float16& a) { return float16::map([&](int l) { return std::sqrt(a.v[l]); }); }
+// clang-format on
 inline float16 copysign(const float16& a, const float16& b) {
     return float16::map([&](int l) { return std::copysign(a.v[l], b.v[l]); });
 }
 
+// clang-format off
 inline float16 vload16(std::size_t offset, const float* p) { return float16::map([&](int l) { return p[16 * offset + l]; }); }
 inline int16 vload16(std::size_t offset, const int* p) { return int16::map([&](int l) { return p[16 * offset + l]; }); }
+// clang-format on
 inline void vstore16(const float16& v, std::size_t offset, float* p) {
     for (int l = 0; l < 16; ++l) p[16 * offset + l] = v.v[l];
 }

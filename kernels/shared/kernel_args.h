@@ -11,6 +11,9 @@
 // luz_render: the tile [x0, x_end) × [y0, y_end) of a film_width-wide sample grid; the ray
 // counts in counts from counts_offset (kernels/luz.cl, store_counts), a record per work-item, or
 // per sample when per_sample_counts is set (the tests' sample regions).
+// The lists are laid out by hand, a group of arguments a line (clang-format would wrap them
+// wherever the column limit falls).
+// clang-format off
 #define LUZ_RENDER_ARGS(IN, OUT, VALUE)                                                      \
     VALUE(int, x0) VALUE(int, y0) VALUE(int, x_end) VALUE(int, y_end) VALUE(int, film_width) \
     OUT(float4, film) OUT(unsigned int, counts) VALUE(int, counts_offset) VALUE(int, per_sample_counts)
@@ -26,6 +29,7 @@
 #define LUZ_SHADE_ARGS(IN, OUT, VALUE)                                           \
     IN(LuzRay, rays) IN(LuzHit, hits) IN(int2, pixels) VALUE(int, count)         \
     OUT(float4, colours) OUT(unsigned int, counters)
+// clang-format on
 
 #ifdef __OPENCL_VERSION__
 // A list as kernel parameters, each with its leading comma (they follow the leading ones).

@@ -10,6 +10,8 @@
 // array in the host's errors. docs/architecture.md: "Adding a scene array".
 #pragma once
 
+// One array a line, its comment in a column: clang-format would move the columns.
+// clang-format off
 #define LUZ_SCENE_ARRAYS(LUZ_SCENE_ARRAY)                                                         \
     LUZ_SCENE_ARRAY(LuzBvhNode, nodes, "BVH nodes")                                               \
     LUZ_SCENE_ARRAY(LuzSphere4, spheres, "sphere blocks")        /* a block per sphere leaf */    \
@@ -26,3 +28,4 @@
     LUZ_SCENE_ARRAY(LuzTexture, textures, "textures")                                             \
     LUZ_SCENE_ARRAY(float4, texels, "texels")                    /* every image's, rgb, w: 0 */   \
     LUZ_SCENE_ARRAY(LuzInstance, instances, "instances")         /* in top-level leaf order */
+// clang-format on

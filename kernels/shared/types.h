@@ -193,6 +193,8 @@ typedef struct LuzHit {
 // a change of type or of padding). Expanded into the host's static_asserts (below), the device's
 // probe (luz_layout_probe, kernels/luz.cl) and the test that compares the two
 // (EngineDevice.DeviceSeesTheHostLayouts), so a change on either side fails loudly.
+// One struct a line (clang-format would run the list together to the column limit).
+// clang-format off
 #define LUZ_LAYOUTS(SIZE, FIELD)                                                                     \
     SIZE(LuzBvhNode, 112) FIELD(LuzBvhNode, hi_x, 48) FIELD(LuzBvhNode, child, 96)                   \
     SIZE(LuzTriangle, 48)                                                                            \
@@ -209,6 +211,7 @@ typedef struct LuzHit {
         FIELD(LuzGlobals, root, 192) FIELD(LuzGlobals, instance_root, 200)                           \
     SIZE(LuzRay, 32)                                                                                 \
     SIZE(LuzHit, 16)
+// clang-format on
 
 #ifndef __OPENCL_VERSION__
 #include <cstddef>

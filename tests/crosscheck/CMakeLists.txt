@@ -9,7 +9,7 @@ target_link_libraries(xc_report PRIVATE luz_test_util)
 add_executable(xc_trace xc_trace.cpp)
 target_link_libraries(xc_trace PRIVATE luz_test_util)
 
-luz_add_test(test_crosscheck_images SOURCES test_images.cpp LIBS luz_test_util)
+luz_add_test(test_crosscheck_images SOURCES test_images.cpp test_mutation_text.cpp LIBS luz_test_util)
 luz_add_test(test_crosscheck_ties SOURCES test_ties.cpp LIBS luz_test_util)
 luz_add_test(test_crosscheck_verify SOURCES test_verify_cli.cpp test_verify_obj.cpp LIBS luz_test_util)
 target_compile_definitions(test_crosscheck_verify PRIVATE LUZ_BINARY="$<TARGET_FILE:luz>")

@@ -27,6 +27,8 @@ namespace stages_on {
 #define LUZ_RAY_STACK 8
 #define LUZ_BVH_STACK 64
 #include "stages/trace.h"
+
+// after the stages, whose types it uses (a blank line keeps clang-format from sorting it first)
 #include "engine/stage_helpers.h"
 }  // namespace stages_on
 

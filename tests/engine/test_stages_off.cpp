@@ -12,6 +12,8 @@ namespace stages_off {
 #define LUZ_RAY_STACK 4
 #define LUZ_BVH_STACK 16
 #include "stages/trace.h"
+
+// after the stages, whose types it uses (a blank line keeps clang-format from sorting it first)
 #include "engine/stage_helpers.h"
 }  // namespace stages_off
 

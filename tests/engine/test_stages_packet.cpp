@@ -25,6 +25,8 @@ namespace stages_packet {
 #define LUZ_BVH_STACK 64
 #include "stages/generate.h"
 #include "stages/packet_trace.h"
+
+// after the stages, whose types it uses (a blank line keeps clang-format from sorting it first)
 #include "engine/stage_basics.h"
 }  // namespace stages_packet
 

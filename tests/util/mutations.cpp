@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -63,6 +64,47 @@ Scene load_mutation_scene(const Mutation& m) {
     return scene;
 }
 
+namespace {
+
+struct Span {
+    std::size_t begin, end;
+};
+
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+
+// Where `what` occurs in `text` when spaces, tabs and line breaks are ignored on both sides,
+// and only if it occurs exactly once: a mutation names a statement, and reformatting the kernels
+// (scripts/format.sh) may move its spaces or break it over lines without changing its tokens.
+// The span runs from the first to the last character of the match, so the text around it keeps
+// its own spacing.
+std::optional<Span> find_once_ignoring_spaces(const std::string& text, const std::string& what) {
+    std::string packed;          // text without spaces
+    std::vector<std::size_t> at;  // packed[i] is text[at[i]]
+    for (std::size_t i = 0; i < text.size(); ++i)
+        if (!is_space(text[i])) {
+            packed.push_back(text[i]);
+            at.push_back(i);
+        }
+    std::string needle;
+    for (char c : what)
+        if (!is_space(c)) needle.push_back(c);
+    if (needle.empty()) return std::nullopt;
+    const std::size_t first = packed.find(needle);
+    if (first == std::string::npos || packed.find(needle, first + 1) != std::string::npos) return std::nullopt;
+    return Span{at[first], at[first + needle.size() - 1] + 1};
+}
+
+}  // namespace
+
+std::string apply_mutation(std::string text, const Mutation& m) {
+    const std::optional<Span> at = find_once_ignoring_spaces(text, m.from);
+    if (!at)
+        throw std::runtime_error("mutation " + m.name + ": '" + m.from + "' is not in kernels/" + m.file +
+                                 " exactly once (the kernels changed: update tests/util/mutations.cpp)");
+    text.replace(at->begin, at->end - at->begin, m.to);
+    return text;
+}
+
 std::string broken_kernels(const Mutation& m) {
     namespace fs = std::filesystem;
     // The running test's own folder: the image cross-check and the verify test both break the
@@ -73,11 +115,7 @@ std::string broken_kernels(const Mutation& m) {
     std::ifstream in(file, std::ios::binary);
     std::stringstream text;
     text << in.rdbuf();
-    std::string s = text.str();
-    const std::size_t at = s.find(m.from);
-    if (at == std::string::npos || s.find(m.from, at + 1) != std::string::npos)
-        throw std::runtime_error("mutation " + m.name + ": '" + m.from + "' is not in kernels/" + m.file + " exactly once (the kernels changed: update tests/util/mutations.cpp)");
-    s.replace(at, m.from.size(), m.to);
+    const std::string s = apply_mutation(text.str(), m);
     std::ofstream out(file, std::ios::binary | std::ios::trunc);
     out << s;
     if (!out) throw std::runtime_error("cannot write " + file.string());

@@ -15,7 +15,7 @@ namespace luz::test {
 struct Mutation {
     std::string name;   // e.g. "phong_sign"
     std::string file;   // under kernels/, e.g. "shade/lighting.h"
-    std::string from;   // text that must occur exactly once
+    std::string from;   // text that must occur exactly once (spaces and line breaks aside)
     std::string to;
     std::string scene;  // where it shows: a catalogue scene (tests/util/scenes.h), or a .json file
                         // relative to LUZ_SOURCE_DIR (a bug that shows only on a scene the
@@ -31,6 +31,11 @@ const Mutation& mutation(const std::string& name);
 // catalogue loads it.
 std::string mutation_scene_path(const Mutation& m);
 Scene load_mutation_scene(const Mutation& m);
+
+// text with m.from replaced by m.to. m.from is matched with spaces, tabs and line breaks ignored
+// on both sides (a reformatted kernel still matches), and must occur exactly once: otherwise
+// throws std::runtime_error naming the mutation and its file.
+std::string apply_mutation(std::string text, const Mutation& m);
 
 // A copy of LUZ_SOURCE_DIR/kernels with the mutation applied, under
 // LUZ_TEST_OUTPUT_DIR/broken-kernels/<Suite>.<Test>.<name>/kernels (made afresh: a folder of the
