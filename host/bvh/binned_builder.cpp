@@ -476,33 +476,45 @@ private:
 };
 
 // The builder's form of the input, and the root's range information, in parallel chunks.
+// Throws std::invalid_argument when a primitive's kind or index does not fit a PrimRef.
 RangeInfo convert(const std::vector<BvhPrimitive>& in, UninitLargeVector<PrimRef>& out, ThreadBudget& budget) {
     const int n = static_cast<int>(in.size());
     out.resize(in.size());
-    const auto run = [&](int lo, int hi, RangeInfo& info) {
+    // Per chunk, whether a kind or an index was out of range (checked after the join, so that no
+    // chunk throws while the others run).
+    std::vector<char> bad;
+    const auto run = [&](int lo, int hi, RangeInfo& info, char& out_of_range) {
+        unsigned wrong = 0;
         for (int i = lo; i < hi; ++i) {
             const BvhPrimitive& p = in[static_cast<std::size_t>(i)];
+            wrong |= static_cast<unsigned>(p.kind > LUZ_KIND_CONE || p.kind < 0) |
+                     static_cast<unsigned>(p.index < 0 || p.index > PrimRef::kPayloadMask);
             FloatBox b;
             b.lo = f4{round_down(p.lo.x), round_down(p.lo.y), round_down(p.lo.z), 0.0f};
             b.hi = f4{round_up(p.hi.x), round_up(p.hi.y), round_up(p.hi.z), 0.0f};
-            out[static_cast<std::size_t>(i)] = PrimRef::make(b, p.kind, i);
+            out[static_cast<std::size_t>(i)] = PrimRef::make(b, p.kind & 3, p.index & PrimRef::kPayloadMask);
             info.add(out[static_cast<std::size_t>(i)]);
         }
+        out_of_range = wrong != 0;
     };
     const int extra = n >= kParallelBinning ? budget.acquire(std::min(n / kParallelBinning, 64) - 1) : 0;
     const int chunks = extra + 1;
     std::vector<RangeInfo> part(static_cast<std::size_t>(chunks));
+    bad.assign(static_cast<std::size_t>(chunks), 0);
     {
         std::deque<ParallelTask> tasks;
         const auto chunk_begin = [&](int c) { return static_cast<int>(static_cast<long long>(n) * c / chunks); };
         for (int c = 1; c < chunks; ++c) {
             const int lo = chunk_begin(c), hi = chunk_begin(c + 1);
             RangeInfo* info = &part[static_cast<std::size_t>(c)];
-            tasks.emplace_back([&run, lo, hi, info] { run(lo, hi, *info); }, budget);
+            char* wrong = &bad[static_cast<std::size_t>(c)];
+            tasks.emplace_back([&run, lo, hi, info, wrong] { run(lo, hi, *info, *wrong); }, budget);
         }
-        run(0, chunk_begin(1), part[0]);
+        run(0, chunk_begin(1), part[0], bad[0]);
         for (ParallelTask& t : tasks) t.join();
     }
+    if (std::find(bad.begin(), bad.end(), 1) != bad.end())
+        throw std::invalid_argument("a BVH primitive's kind is not a LUZ_KIND_* or its index is not in [0, 2^28)");
     RangeInfo root;
     for (const RangeInfo& r : part) root.merge(r);
     return root;

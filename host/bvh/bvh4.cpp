@@ -69,8 +69,7 @@ std::array<const BuildNode*, 4> gather_children(const BuildNode& node, std::size
 // the inner children by lane.
 class Collapser {
 public:
-    Collapser(const std::vector<BvhPrimitive>& prims, const UninitLargeVector<PrimRef>& perm, double root_area)
-        : prims_(prims), perm_(perm), root_area_(root_area) {}
+    Collapser(const UninitLargeVector<PrimRef>& perm, double root_area) : perm_(perm), root_area_(root_area) {}
 
     // The node `node` becomes nodes[slot] of `out`; inner lanes are left 0 for the caller.
     std::array<const BuildNode*, 4> make_node(const BuildNode& node, Fragment& out, std::size_t slot, int depth) const {
@@ -129,7 +128,6 @@ public:
     int kind_of(const BuildNode& node) const { return perm_[static_cast<std::size_t>(node.first())].kind(); }
 
 private:
-    const std::vector<BvhPrimitive>& prims_;
     const UninitLargeVector<PrimRef>& perm_;
     double root_area_;
 
@@ -143,7 +141,7 @@ private:
         const bool blocked = kind != LUZ_KIND_CONE;
         const int first = static_cast<int>(blocked ? order.size() / 4 : order.size());
         for (int i = leaf.first(), end = leaf.first() + leaf.count(); i < end; ++i)
-            order.push_back(prims_[static_cast<std::size_t>(perm_[static_cast<std::size_t>(i)].input())].index);
+            order.push_back(perm_[static_cast<std::size_t>(i)].index());
         if (blocked)
             while (order.size() % 4 != 0) order.push_back(-1);
         return ~((first << 4) | (kind << 2) | (leaf.count() - 1));
@@ -300,7 +298,7 @@ Bvh4 build_bvh4(const std::vector<BvhPrimitive>& primitives, const BvhBuildOptio
     bvh.stats.primitives = primitives.size();
     if (!primitives.empty()) {
         const bvh::BinaryTree tree = bvh::build_binary(primitives, options);
-        const Collapser collapser(primitives, tree.prims, tree.root->area());
+        const Collapser collapser(tree.prims, tree.root->area());
         ParallelCollapse(collapser, options.threads).run(*tree.root, primitives.size(), bvh);
     }
     bvh.stats.nodes = bvh.nodes.size();

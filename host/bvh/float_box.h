@@ -53,28 +53,33 @@ struct FloatBox {
     }
 };
 
-// One primitive as the builder moves it: its box, its kind and its position in the input.
-// 32 bytes, so that partitioning moves two cache-line halves and no index indirection.
+// One primitive as the builder moves it: its box, its kind and its index in its kind's scene
+// array (BvhPrimitive::index, what the leaves' order records).
+// 32 bytes, so that partitioning moves two cache-line halves and no index indirection; the
+// scene index rather than the position in the input, so that the collapse writes the leaves'
+// order from the PrimRefs it reads in sequence (looking each one up in the input was a cache
+// miss per primitive, half of the collapse's node making in `perf annotate`).
 struct PrimRef {
-    // box.lo[3] holds the kind, box.hi[3] the input index, as bit patterns with the exponent
+    // box.lo[3] holds the kind, box.hi[3] the scene index, as bit patterns with the exponent
     // bits of 2.0f set: lane 3 takes part in the 4-wide arithmetic (min, max, the centroid), and
     // a normal float there costs nothing where a denormal would take a microcode assist.
     FloatBox box;
     int kind() const { return bits(box.lo[3]) & kPayloadMask; }
-    int input() const { return bits(box.hi[3]) & kPayloadMask; }
+    int index() const { return bits(box.hi[3]) & kPayloadMask; }
     // The centroid as the SAH bins it (lanes 0..2; half of each corner, so huge boxes do not
     // overflow).
     f4 centroid() const { return box.lo * 0.5f + box.hi * 0.5f; }
 
-    static PrimRef make(const FloatBox& b, int kind, int input) {
+    // kind and index in [0, kPayloadMask] (build_binary checks them).
+    static PrimRef make(const FloatBox& b, int kind, int index) {
         PrimRef r;
         r.box = b;
         r.box.lo[3] = from_bits(kTag | kind);
-        r.box.hi[3] = from_bits(kTag | input);
+        r.box.hi[3] = from_bits(kTag | index);
         return r;
     }
 
-    static constexpr int kPayloadMask = 0x0FFFFFFF;  // inputs < 2^28 (the device layout allows 2^27)
+    static constexpr int kPayloadMask = 0x0FFFFFFF;  // indices < 2^28 (the device layout allows 2^27)
 
 private:
     static constexpr int kTag = 0x40000000;  // 2.0f

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <random>
 #include <set>
+#include <stdexcept>
 
 namespace luz {
 namespace {
@@ -183,6 +184,30 @@ TEST(Bvh, SahCostOfAGridBeatsTheWorstCase) {
     const Bvh4 bvh = build_bvh4(prims);
     EXPECT_LT(bvh.stats.sah_cost, 100.0);
     EXPECT_LE(bvh.stats.depth, 10);
+}
+
+// A leaf's order entries come from the builder's PrimRefs, which carry the kind and the scene
+// index in 28 bits: what does not fit is an error, not a wrong slot. The long input is converted in
+// chunks on two threads, with the bad primitive in the last one.
+TEST(Bvh, AKindOrIndexThePrimRefCannotCarryIsRejected) {
+    const auto with = [](int kind, int index, int count) {
+        std::vector<BvhPrimitive> prims;
+        for (int i = 0; i < count; ++i) prims.push_back(BvhPrimitive{glm::dvec3(i), glm::dvec3(i + 1), LUZ_KIND_TRIANGLE, i});
+        prims.back().kind = kind;
+        prims.back().index = index;
+        BvhBuildOptions two;
+        two.threads = 2;
+        return build_bvh4(prims, two);
+    };
+    for (int count : {1, 70000}) {
+        EXPECT_THROW(with(LUZ_KIND_TRIANGLE, -1, count), std::invalid_argument) << count;
+        EXPECT_THROW(with(LUZ_KIND_TRIANGLE, 1 << 28, count), std::invalid_argument) << count;
+        EXPECT_THROW(with(LUZ_KIND_PLANE, 0, count), std::invalid_argument) << count;
+        EXPECT_THROW(with(-1, 0, count), std::invalid_argument) << count;
+        const Bvh4 largest = with(LUZ_KIND_TRIANGLE, (1 << 28) - 1, count);
+        EXPECT_EQ(std::count(largest.order[LUZ_KIND_TRIANGLE].begin(), largest.order[LUZ_KIND_TRIANGLE].end(), (1 << 28) - 1), 1)
+            << count;
+    }
 }
 
 TEST(Bvh, BoxesAreRoundedOutwardsToFloat) {
