@@ -480,9 +480,6 @@ private:
 RangeInfo convert(const std::vector<BvhPrimitive>& in, UninitLargeVector<PrimRef>& out, ThreadBudget& budget) {
     const int n = static_cast<int>(in.size());
     out.resize(in.size());
-    // Per chunk, whether a kind or an index was out of range (checked after the join, so that no
-    // chunk throws while the others run).
-    std::vector<char> bad;
     const auto run = [&](int lo, int hi, RangeInfo& info, char& out_of_range) {
         unsigned wrong = 0;
         for (int i = lo; i < hi; ++i) {
@@ -500,7 +497,9 @@ RangeInfo convert(const std::vector<BvhPrimitive>& in, UninitLargeVector<PrimRef
     const int extra = n >= kParallelBinning ? budget.acquire(std::min(n / kParallelBinning, 64) - 1) : 0;
     const int chunks = extra + 1;
     std::vector<RangeInfo> part(static_cast<std::size_t>(chunks));
-    bad.assign(static_cast<std::size_t>(chunks), 0);
+    // Per chunk, whether a kind or an index was out of range (checked after the join, so that no
+    // chunk throws while the others run).
+    std::vector<char> bad(static_cast<std::size_t>(chunks), 0);
     {
         std::deque<ParallelTask> tasks;
         const auto chunk_begin = [&](int c) { return static_cast<int>(static_cast<long long>(n) * c / chunks); };
@@ -514,7 +513,7 @@ RangeInfo convert(const std::vector<BvhPrimitive>& in, UninitLargeVector<PrimRef
         for (ParallelTask& t : tasks) t.join();
     }
     if (std::find(bad.begin(), bad.end(), 1) != bad.end())
-        throw std::invalid_argument("a BVH primitive's kind is not a LUZ_KIND_* or its index is not in [0, 2^28)");
+        throw std::invalid_argument("a BVH primitive's kind is not a sphere, triangle or cone, or its index is not in [0, 2^28)");
     RangeInfo root;
     for (const RangeInfo& r : part) root.merge(r);
     return root;

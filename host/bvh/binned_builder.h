@@ -88,7 +88,9 @@ struct BinaryTree {
     std::vector<std::unique_ptr<NodeArena>> arenas;  // every node's storage
 };
 
-// `threads` <= 0: one per hardware thread.
+// `threads` <= 0: one per hardware thread. std::invalid_argument for a kind other than
+// LUZ_KIND_SPHERE, LUZ_KIND_TRIANGLE or LUZ_KIND_CONE, or an index outside [0, 2^28) (a PrimRef's
+// payload).
 BinaryTree build_binary(const std::vector<BvhPrimitive>& primitives, const BvhBuildOptions& options);
 
 }  // namespace luz::bvh
