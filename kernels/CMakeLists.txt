@@ -11,6 +11,7 @@ set(LUZ_KERNEL_FILES
   geom/sphere4.h
   geom/terminator.h
   geom/triangle4.h
+  geom/triangle_fp64.h
   geom/vec.h
   shade/directions.h
   shade/lighting.h

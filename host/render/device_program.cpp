@@ -64,12 +64,17 @@ namespace {
 // silently wrong.
 std::vector<std::string> precision_warnings(const SceneFeatures& f, const KernelConfig& cfg, const std::string& device) {
     std::vector<std::string> w;
-    if (!f.sphere_fp64 || cfg.double_precision) return w;
-    if (!cfg.fp64)
-        w.push_back(f.precision_object + " needs more precision than float holds, and " + device +
-                    " lacks cl_khr_fp64: its surface, shadows and contacts may be misplaced (docs/error-bounds.md)");
-    else if (f.beyond_double)
-        w.push_back(f.precision_object + " needs more precision than even double holds: its surface may be misplaced");
+    if (cfg.double_precision) return w;
+    auto say = [&](bool needed, bool beyond, const std::string& object) {
+        if (!needed) return;
+        if (!cfg.fp64)
+            w.push_back(object + " needs more precision than float holds, and " + device +
+                        " lacks cl_khr_fp64: its surface, shadows and contacts may be misplaced (docs/error-bounds.md)");
+        else if (beyond)
+            w.push_back(object + " needs more precision than even double holds: its surface may be misplaced");
+    };
+    say(f.sphere_fp64, f.beyond_double, f.precision_object);
+    say(f.triangle_fp64, f.triangle_beyond_double, f.triangle_precision_object);
     return w;
 }
 
@@ -110,7 +115,7 @@ DeviceProgram build_program_for_scene(const Context& ctx, const SceneFeatures& f
 
     const bool may_stand_in = cold.universal_fallback && cache.enabled && cfg.specialise && !cfg.universal &&
                               universal_kernel_can_replace(cfg) && universal_kernel_fits(ray_stack, bvh_stack) &&
-                              !(features.sphere_fp64 && cfg.fp64);  // the universal kernel's spheres are float
+                              !((features.sphere_fp64 || features.triangle_fp64) && cfg.fp64);  // the universal kernel is float
     if (!may_stand_in) return with_kernels(program_for(ctx, source, features, ray_stack, bvh_stack, cfg, cache, build), cfg);
 
     const OnCacheMiss lookup_only{false, {}};

@@ -50,11 +50,19 @@ double max_abs3(const dvec3& v) { return std::max({std::abs(v.x), std::abs(v.y),
 double gamma_u(int n, double u) { return n * u / (1 - n * u); }
 
 // The smallest features of the scene: the length whose 1e-3 a sphere's hit point must be placed
-// within (features.h). Infinity when there is none. Per sphere, the smallest other than itself.
+// within (features.h), and the largest triangle, the one whose placement float is likeliest to
+// miss (triangle_need). Infinity when there is none. One pass over the triangles on squared
+// lengths (no square root per triangle: 3.6 M triangles for 16 benchies).
 struct SmallestFeatures {
-    double shapes = std::numeric_limits<double>::infinity();  // cones and triangles
-    double radius[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};  // the two smallest
+    static constexpr double kNone = std::numeric_limits<double>::infinity();
+    double cones = kNone;
+    double radius[2] = {kNone, kNone};  // the two smallest
     std::size_t smallest_sphere = 0;
+    // Triangles by their longest edge: the two smallest (index 0 the smallest) and the largest,
+    // each as (mesh, triangle).
+    double edge[2] = {kNone, kNone};
+    double largest_edge = 0;
+    std::size_t smallest_mesh = 0, smallest_triangle = 0, largest_mesh = 0, largest_triangle = 0;
 
     explicit SmallestFeatures(const Scene& scene) {
         for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
@@ -68,16 +76,46 @@ struct SmallestFeatures {
             }
         }
         for (const Cone& c : scene.cones)
-            shapes = std::min(shapes, std::max({glm::length(c.apex - c.base), c.base_radius, c.apex_radius}));
-        for (const Mesh& m : scene.meshes)
-            for (const glm::ivec3& t : m.triangles) {
+            cones = std::min(cones, std::max({glm::length(c.apex - c.base), c.base_radius, c.apex_radius}));
+        double e2[2] = {kNone, kNone}, largest2 = -1;
+        for (std::size_t mi = 0; mi < scene.meshes.size(); ++mi) {
+            const Mesh& m = scene.meshes[mi];
+            for (std::size_t ti = 0; ti < m.triangles.size(); ++ti) {
+                const glm::ivec3& t = m.triangles[ti];
                 const dvec3& a = m.positions[static_cast<std::size_t>(t.x)];
                 const dvec3& b = m.positions[static_cast<std::size_t>(t.y)];
                 const dvec3& c = m.positions[static_cast<std::size_t>(t.z)];
-                shapes = std::min(shapes, std::max({glm::length(b - a), glm::length(c - b), glm::length(a - c)}));
+                const double l2 = std::max({glm::dot(b - a, b - a), glm::dot(c - b, c - b), glm::dot(a - c, a - c)});
+                if (!(l2 > 0)) continue;  // no size to place (the loaders drop such triangles)
+                if (l2 < e2[0]) {
+                    e2[1] = e2[0];
+                    e2[0] = l2;
+                    smallest_mesh = mi;
+                    smallest_triangle = ti;
+                } else if (l2 < e2[1]) {
+                    e2[1] = l2;
+                }
+                if (l2 > largest2) {
+                    largest2 = l2;
+                    largest_mesh = mi;
+                    largest_triangle = ti;
+                }
             }
+        }
+        edge[0] = std::sqrt(e2[0]);
+        edge[1] = std::sqrt(e2[1]);
+        largest_edge = largest2 > 0 ? std::sqrt(largest2) : 0;
     }
-    double other_than(std::size_t sphere) const { return std::min(shapes, radius[sphere == smallest_sphere ? 1 : 0]); }
+    bool has_triangles() const { return largest_edge > 0 || edge[0] < kNone; }
+    // The smallest feature other than sphere i.
+    double other_than(std::size_t sphere) const {
+        return std::min({cones, edge[0], radius[sphere == smallest_sphere ? 1 : 0]});
+    }
+    // The smallest feature other than the largest triangle.
+    double other_than_largest_triangle() const {
+        const bool is_smallest = largest_mesh == smallest_mesh && largest_triangle == smallest_triangle;
+        return std::min({cones, radius[0], edge[is_smallest ? 1 : 0]});
+    }
 };
 
 // How far a sphere's hit point may be off, as multiples of the scene's smallest feature: per
@@ -98,21 +136,23 @@ SphereNeed sphere_need(const Sphere& s, const SmallestFeatures& smallest, std::s
 
 constexpr double kFloatU = 0x1p-24, kDoubleU = 0x1p-53;
 
+// The triangles' ratio (features.h, kTriangleFloatRatio) that double still places: measured as
+// the float one, grounds of half-size 1e12 (ratio 4e12) render at 107 dB, 1e13 (4e13) at 35 dB
+// (docs/error-bounds.md); less than float's ratio times 2^29, as the hit point, its normal and
+// the shading stay float.
+constexpr double kTriangleDoubleRatio = 1e13;
+
 // Whether the spheres need more than float holds (SphereNeed), or the sphere test's squares
 // overflow float: |o − c|² and r² for any ray the scene can cast (from the eye, a light, or
 // another sphere), over FLT_MAX / 16 (a radius of 2.5e19 at 3e19: Inf − Inf, the sphere missed
 // everywhere). Double holds them.
-void analyse_precision(const Scene& scene, SceneFeatures& f) {
-    // Only spheres are judged, and the smallest feature is a pass over every triangle (3.6 M
-    // for 16 benchies: a tenth of a second of loading, twice).
-    if (scene.spheres.empty()) return;
+void analyse_sphere_precision(const Scene& scene, const SmallestFeatures& smallest, SceneFeatures& f) {
     double extent = max_abs3(scene.camera.eye);
     for (const Light& l : scene.lights) extent = std::max(extent, max_abs3(l.position));
     for (const Sphere& s : scene.spheres) extent = std::max(extent, max_abs3(s.centre) + s.radius);
     const double square_limit = double(std::numeric_limits<float>::max()) / 16;
     // The sphere to name: one beyond double first, then one whose squares overflow, then the
     // largest need.
-    const SmallestFeatures smallest(scene);
     double worst = -1;
     for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
         const Sphere& s = scene.spheres[i];
@@ -135,6 +175,39 @@ void analyse_precision(const Scene& scene, SceneFeatures& f) {
         else o << "|c| + r is " << need.ratio() << " times the scene's smallest feature, " << need.feature << ")";
         f.precision_object = o.str();
     }
+}
+
+// Whether the triangles need more than float holds: only the largest triangle is judged, against
+// the smallest feature other than itself (if it is placed, so is every smaller one, whose
+// smallest other feature is no smaller: SmallestFeatures). Its size, not its vertices' distance
+// from the origin, is what counts: a triangle's float hit point and test err by about u times
+// its vertices' coordinates, and a triangle far from the origin is as large as the features it
+// is placed against only where those are at its own scale (a mesh of 1e-3 edges at 30 renders
+// right); a ground 2e8 across under a unit scene is not.
+void analyse_triangle_precision(const Scene& scene, const SmallestFeatures& smallest, SceneFeatures& f) {
+    if (!(smallest.largest_edge > 0)) return;
+    const double feature = smallest.other_than_largest_triangle();
+    const double ratio = smallest.largest_edge / feature;  // 0 where nothing else has a size
+    if (!(ratio > kTriangleFloatRatio)) return;
+    f.triangle_fp64 = true;
+    f.triangle_beyond_double = ratio > kTriangleDoubleRatio;
+    const Mesh& m = scene.meshes[smallest.largest_mesh];
+    std::ostringstream o;
+    o.precision(3);
+    o << scene.source << ": mesh " << smallest.largest_mesh;
+    if (!m.name.empty()) o << " (\"" << m.name << "\")";
+    o << " triangle " << smallest.largest_triangle << " (longest edge " << smallest.largest_edge << ": " << ratio
+      << " times the smallest feature of the other objects, " << feature << ")";
+    f.triangle_precision_object = o.str();
+}
+
+// The spheres' and the triangles' precision (docs/error-bounds.md). The smallest features are
+// one pass over every triangle (3.6 M for 16 benchies), made once here.
+void analyse_precision(const Scene& scene, SceneFeatures& f) {
+    if (scene.spheres.empty() && scene.meshes.empty()) return;
+    const SmallestFeatures smallest(scene);
+    if (!scene.spheres.empty()) analyse_sphere_precision(scene, smallest, f);
+    analyse_triangle_precision(scene, smallest, f);
 }
 
 }  // namespace
@@ -304,6 +377,9 @@ std::vector<std::string> SceneFeatures::describe() const {
     s << "precision: spheres in "
       << (sphere_fp64 ? (beyond_double ? "double, and beyond what double holds: " : "double where the device has fp64: ") + precision_object
                       : std::string("float"));
+    if (triangle_fp64)
+        s << "; triangles in " << (triangle_beyond_double ? "double, and beyond what double holds: " : "double where the device has fp64: ")
+          << triangle_precision_object;
     out.push_back(s.str());
     s.str("");
     s << "ray tree: depth " << max_depth << ", branching " << max_branching << ", stack "

@@ -43,6 +43,16 @@ struct SceneFeatures {
     bool beyond_double = false;     // not even double places it within that share (validation
                                     // refuses such a scene: sphere_beyond_double below)
 
+    // The same for triangles: the largest triangle's longest edge is so many times the smallest
+    // feature of the other objects that its float hit point would be off by more than
+    // kPrecisionShare of that feature (a ground polygon 2e8 across under a unit scene), so its
+    // kernels test triangles and take their hit points in double (LUZ_TRIANGLE_FP64, on devices
+    // with cl_khr_fp64). A triangle's own size, not its distance from the origin: a mesh of 1e-3
+    // edges at coordinates of 30 renders right in float.
+    bool triangle_fp64 = false;
+    std::string triangle_precision_object;  // "<source>: mesh 0 (\"ground\") triangle 1 (longest edge ...)"
+    bool triangle_beyond_double = false;    // not even double places it (a warning names it)
+
     PixelSampling sampling = PixelSampling::Centre;
     int max_depth = 1;
     int max_branching = 0;    // secondary rays one hit can spawn (0, 1 or 2)
@@ -62,6 +72,12 @@ SceneFeatures analyse_features(const Scene& scene);
 // longest edge) that a sphere's hit point may be off by before its kernels need double: 1e-3
 // keeps a shadow's edge within a pixel of a 1000-pixel view of that feature.
 inline constexpr double kPrecisionShare = 1e-3;
+
+// How many times the smallest feature of the other objects a triangle's longest edge may be
+// before float misplaces its hit points by more than kPrecisionShare of that feature: measured
+// (docs/error-bounds.md, "Triangles in double"), grounds of half-size 1e3 ... 1e9 under a unit
+// scene against the reference.
+inline constexpr double kTriangleFloatRatio = 1e5;
 
 // A sphere that not even double places within kPrecisionShare of the scene's smallest feature
 // (a ground of radius 1e20 under a unit scene: double rounds o − c by u·1e20 = 1e4 units). The

@@ -88,6 +88,7 @@ struct FragilityProbe::Impl {
             return v3(sphere_fp64 ? ::sphere_fp64_point_error(p, n, r) : ::sphere_point_error(p, n, r));
         }
         case ref::Kind::Triangle: {  // the point's own bound: the kernels' spawned rays skip the triangle they leave
+            if (triangle_fp64) return ray_point_error(hit);
             const float b1 = float(hit.u), b2 = float(hit.v);
             return v3(::triangle_own_point_error(f3(tris[i].p[0]), f3(tris[i].p[1]), f3(tris[i].p[2]), 1.0f - b1 - b2, b1, b2));
         }
@@ -108,9 +109,16 @@ struct FragilityProbe::Impl {
     }
     bool sphere_fp64 = false;
     double sphere_scale() const { return sphere_fp64 ? 0x1p-29 : 1.0; }
+    // Triangles the kernels test in double (LUZ_TRIANGLE_FP64) take their point along the ray,
+    // o + t·d (stages/surface.h), within triangle_ray_point_error's γ(4)·(|o| + |t·d|): here
+    // |o| <= |p| + t·|d| with a unit direction, so γ(4)·(|p| + 2t) per coordinate.
+    bool triangle_fp64 = false;
+    double triangle_scale() const { return triangle_fp64 ? 0x1p-29 : 1.0; }
+    V3 ray_point_error(const RefHit& hit) const { return V3(gamma(4) * (max_abs(hit.point) + 2 * hit.t)); }
     // The rounding of a triangle hit's point from its barycentrics, the largest coordinate's.
     double barycentric_error(const RefHit& hit) const {
         if (hit.kind != ref::Kind::Triangle) return 0;
+        if (triangle_fp64) return ray_point_error(hit).x;
         const Tri& t = tris[static_cast<std::size_t>(hit.index)];
         const V3 s = glm::abs((1 - hit.u - hit.v) * t.p[0]) + glm::abs(hit.u * t.p[1]) + glm::abs(hit.v * t.p[2]);
         return gamma(8) * max_abs(s);
@@ -131,7 +139,9 @@ struct FragilityProbe::Impl {
     // The probe reads world triangles: instances flattened (scene/instances.h).
     Impl(const Scene& original, ProbeOptions o) : scene(flattened(original)), ref(scene), options(o) {
         const Scene& s = scene;
-        sphere_fp64 = o.kernel_sphere_fp64 && analyse_features(s).sphere_fp64;
+        const SceneFeatures features = analyse_features(s);
+        sphere_fp64 = o.kernel_sphere_fp64 && features.sphere_fp64;
+        triangle_fp64 = o.kernel_sphere_fp64 && features.triangle_fp64;
         for (const Light& l : s.lights)
             for (const auto& p : ref::sample_light<double>(l)) lights.push_back(p);
         for (const Mesh& m : s.meshes)
@@ -153,7 +163,8 @@ struct FragilityProbe::Impl {
                 t.min_edge = min_edge;
                 t.curvature = curvature;
                 tris.push_back(t);
-                for (const V3& p : t.p) scene_magnitude = std::max(scene_magnitude, max_abs(p));
+                // (Triangles computed in double enter 2^-29 as large, as the spheres below.)
+                for (const V3& p : t.p) scene_magnitude = std::max(scene_magnitude, triangle_scale() * max_abs(p));
             }
         // Spheres the kernels compute in double (sphere_fp64) round at 2^-53, not 2^-24: their
         // magnitude enters the float model 2^-29 as large (a ground of radius 1e6 would otherwise

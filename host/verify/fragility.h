@@ -65,9 +65,9 @@ struct ProbeOptions {
     // rounding, γ(8) of its magnitude, what pbrt-v4 offsets by — and what the kernels' larger
     // offset changes beyond it counts as acne or a leak.
     bool explain_kernel_offset = true;
-    // The kernels compute spheres in double where the scene's features ask for it
-    // (LUZ_SPHERE_FP64: a device with cl_khr_fp64, such as PoCL's CPU device); false: the float
-    // kernels' bounds, as on a device without fp64.
+    // The kernels compute spheres and triangles in double where the scene's features ask for it
+    // (LUZ_SPHERE_FP64, LUZ_TRIANGLE_FP64: a device with cl_khr_fp64, such as PoCL's CPU device);
+    // false: the float kernels' bounds, as on a device without fp64.
     bool kernel_sphere_fp64 = true;
 };
 

@@ -9,6 +9,7 @@
 // spawned rays rely on the origin offset alone here, geom/offset.h.)
 #pragma once
 
+#include "geom/triangle_fp64.h"
 #include "geom/vec.h"
 
 // Per-ray setup: the permutation, the shear and the origin's permuted coordinates.
@@ -16,9 +17,13 @@ typedef struct TriangleRay4 {
     int kx, ky, kz;
     real sx, sy, sz;
     real ox, oy, oz;  // o[kx], o[ky], o[kz]
+#if defined(__OPENCL_VERSION__) && LUZ_TRIANGLE_FP64 && !defined(LUZ_REAL_IS_DOUBLE)
+    real dx, dy, dz;  // d[kx], d[ky], d[kz]: the double test's shear (geom/triangle_fp64.h)
+#endif
 } TriangleRay4;
 
 LUZ_INLINE real component(real3 v, int k) { return k == 0 ? v.x : (k == 1 ? v.y : v.z); }
+LUZ_INLINE real lane4(real4 v, int l) { return l == 0 ? v.x : (l == 1 ? v.y : (l == 2 ? v.z : v.w)); }
 
 LUZ_INLINE TriangleRay4 triangle4_ray_setup(real3 o, real3 d) {
     const real ax = fabs(d.x), ay = fabs(d.y), az = fabs(d.z);
@@ -38,6 +43,11 @@ LUZ_INLINE TriangleRay4 triangle4_ray_setup(real3 o, real3 d) {
     r.ox = component(o, r.kx);
     r.oy = component(o, r.ky);
     r.oz = component(o, r.kz);
+#if defined(__OPENCL_VERSION__) && LUZ_TRIANGLE_FP64 && !defined(LUZ_REAL_IS_DOUBLE)
+    r.dx = component(d, r.kx);
+    r.dy = component(d, r.ky);
+    r.dz = dz;
+#endif
     return r;
 }
 
@@ -51,6 +61,22 @@ LUZ_INLINE TriangleRay4 triangle4_ray_setup(real3 o, real3 d) {
 LUZ_INLINE int triangle4_intersect(const TriangleRay4* r, const LUZ_PRIVATE real4* p0, const LUZ_PRIVATE real4* p1,
                                    const LUZ_PRIVATE real4* p2, real tmin, real tmax, int count, LUZ_PRIVATE real4* t4,
                                    LUZ_PRIVATE real4* b1, LUZ_PRIVATE real4* b2) {
+#if defined(__OPENCL_VERSION__) && LUZ_TRIANGLE_FP64 && !defined(LUZ_REAL_IS_DOUBLE)
+    // Scenes whose triangles float cannot place: each lane in double (geom/triangle_fp64.h).
+    float t[4] = {0.0f, 0.0f, 0.0f, 0.0f}, u[4] = {0.0f, 0.0f, 0.0f, 0.0f}, v[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    const float3 o = make_float3(r->ox, r->oy, r->oz), d = make_float3(r->dx, r->dy, r->dz);
+    int bits = 0;
+    for (int i = 0; i < count; ++i) {
+        const float3 a = make_float3(lane4(p0[r->kx], i), lane4(p0[r->ky], i), lane4(p0[r->kz], i));
+        const float3 b = make_float3(lane4(p1[r->kx], i), lane4(p1[r->ky], i), lane4(p1[r->kz], i));
+        const float3 c = make_float3(lane4(p2[r->kx], i), lane4(p2[r->ky], i), lane4(p2[r->kz], i));
+        if (triangle_hit_fp64(a, b, c, o, d, tmin, tmax, &t[i], &u[i], &v[i])) bits |= 1 << i;
+    }
+    *t4 = make_real4(t[0], t[1], t[2], t[3]);
+    *b1 = make_real4(u[0], u[1], u[2], u[3]);
+    *b2 = make_real4(v[0], v[1], v[2], v[3]);
+    return bits;
+#else
     const real4 ox = make_real4_s(r->ox), oy = make_real4_s(r->oy), oz = make_real4_s(r->oz);
     const real4 az_ = p0[r->kz] - oz, bz_ = p1[r->kz] - oz, cz_ = p2[r->kz] - oz;
     const real4 ax = (p0[r->kx] - ox) - az_ * r->sx, ay = (p0[r->ky] - oy) - az_ * r->sy;
@@ -91,4 +117,5 @@ LUZ_INLINE int triangle4_intersect(const TriangleRay4* r, const LUZ_PRIVATE real
     *b1 = v * inv;  // v multiplies p1's coordinates in tt: the barycentric of p1
     *b2 = w * inv;
     return bits;
+#endif
 }

@@ -223,6 +223,32 @@ LUZ_INLINE lanef packet_pick(lanei k, real x, real y, real z) {
 // (tmin, tmax] with t and the barycentrics of p1 and p2.
 LUZ_INLINE lanei packet_triangle(const PacketRays* r, real3 p0, real3 p1, real3 p2, lanef tmax, lanei active,
                                  lanef* t_out, lanef* b1_out, lanef* b2_out) {
+#if LUZ_TRIANGLE_FP64 && !defined(LUZ_REAL_IS_DOUBLE)
+    // Lane by lane in double, as triangle4_intersect does for these scenes (geom/triangle_fp64.h),
+    // from the same permuted values the single-ray set-up gives each lane.
+    lanef t = (lanef)(0.0f), b1 = (lanef)(0.0f), b2 = (lanef)(0.0f);
+    lanei hit = (lanei)(0);
+    const PacketRays q = *r;
+    const lanef tm = tmax;
+    const int on = packet_bits(active);
+    for (int l = 0; l < LUZ_LANES; ++l) {
+        if (!(on & (1 << l))) continue;
+        const int kx = LUZ_ILANE_OF(q.kx, l), ky = LUZ_ILANE_OF(q.ky, l), kz = LUZ_ILANE_OF(q.kz, l);
+        const float3 dl = make_float3(LUZ_LANE_OF(q.dx, l), LUZ_LANE_OF(q.dy, l), LUZ_LANE_OF(q.dz, l));
+        const float3 o = make_float3(LUZ_LANE_OF(q.tox, l), LUZ_LANE_OF(q.toy, l), LUZ_LANE_OF(q.toz, l));
+        const float3 d = make_float3(component(dl, kx), component(dl, ky), component(dl, kz));
+        const float3 a = make_float3(component(p0, kx), component(p0, ky), component(p0, kz));
+        const float3 b = make_float3(component(p1, kx), component(p1, ky), component(p1, kz));
+        const float3 c = make_float3(component(p2, kx), component(p2, ky), component(p2, kz));
+        if (triangle_hit_fp64(a, b, c, o, d, LUZ_LANE_OF(q.tmin, l), LUZ_LANE_OF(tm, l), &LUZ_LANE_OF(t, l),
+                              &LUZ_LANE_OF(b1, l), &LUZ_LANE_OF(b2, l)))
+            LUZ_ILANE_OF(hit, l) = -1;
+    }
+    *t_out = t;
+    *b1_out = b1;
+    *b2_out = b2;
+    return hit;
+#else
     // The vertices in each lane's axes (kx, ky, kz): chosen once for the packet when its lanes
     // share them, as coherent rays do: the same values as the lane-by-lane choice, without its
     // 36 blends a triangle on AVX2 (measured: 3 % of the kernel time of a 512² 3dbenchy render).
@@ -277,6 +303,7 @@ LUZ_INLINE lanei packet_triangle(const PacketRays* r, real3 p0, real3 p1, real3 
     *b1_out = v * inv;
     *b2_out = w * inv;
     return hit;
+#endif
 }
 #endif
 

@@ -55,6 +55,9 @@ TEST_P(Packets, RenderThePerPixelImageAndCountsBitForBit) {
     if (GetParam().scene.name.rfind("hard/ground-sphere", 0) == 0) {
         ASSERT_NE(packet.program().options.find("LUZ_SPHERE_FP64"), std::string::npos) << packet.program().options;
     }
+    if (GetParam().scene.name.rfind("hard/ground-polygon", 0) == 0) {
+        ASSERT_NE(packet.program().options.find("LUZ_TRIANGLE_FP64"), std::string::npos) << packet.program().options;
+    }
     const Image one = per_pixel.render(&one_stats);
     const Image many = packet.render(&packet_stats);
     ASSERT_EQ(one.rgb.size(), many.rgb.size());
@@ -81,7 +84,9 @@ INSTANTIATE_TEST_SUITE_P(
                       PacketCase{catalogue_scene("seed/14-cornell-box", 96)}, PacketCase{catalogue_scene("spd/balls_s3", 130), 30},
                       PacketCase{catalogue_scene("spd/teapot_s3", 128)}, PacketCase{catalogue_scene("spd/tetra_s4", 128)},
                       // spheres in double (LUZ_SPHERE_FP64): packet_sphere lane by lane through the same helper
-                      PacketCase{test::CatalogueScene{"hard/ground-sphere-1e6", "tests/scenes/hard/ground-sphere-1e6.json"}}),
+                      PacketCase{test::CatalogueScene{"hard/ground-sphere-1e6", "tests/scenes/hard/ground-sphere-1e6.json"}},
+                      // triangles in double (LUZ_TRIANGLE_FP64): packet_triangle lane by lane through the same helper
+                      PacketCase{test::CatalogueScene{"hard/ground-polygon-1e8", "tests/scenes/hard/ground-polygon-1e8.json"}}),
     [](const ::testing::TestParamInfo<PacketCase>& p) {
         return test::identifier(p.param.scene.name) + (p.param.tile > 0 ? "_tile" + std::to_string(p.param.tile) : "");
     });

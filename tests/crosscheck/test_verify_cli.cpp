@@ -59,12 +59,14 @@ INSTANTIATE_TEST_SUITE_P(Mutations, VerifyCliBroken, ::testing::ValuesIn(test::m
 
 // The floors no explanation excuses (host/verify/sample_floors.h). A unit scene on a ground
 // polygon 2e8 across (what a mesh user writes where a POV-Ray user writes a ground sphere, issue
-// 13): the kernels test triangles in float, whose edge functions cannot hold vertices at 1e8
-// around a ray from near the origin, and lose the ground in about half its pixels and the
-// shadow in all of them; the fragility probe finds a decision within float rounding under
-// nearly every pixel (the float ground is nowhere near its double place), so the probe-backed
-// verdict alone said PASS. (The same scene on a ground sphere of radius 1e20 was this test's
-// case before validation refused spheres beyond double: SpherePrecision.BeyondDoubleIsRefused.)
+// 13): float kernels (here the universal kernel, float for every scene) test triangles in float,
+// whose edge functions cannot hold vertices at 1e8 around a ray from near the origin, and lose
+// the ground in about half its pixels and the shadow in all of them; the fragility probe finds a
+// decision within float rounding under nearly every pixel (the float ground is nowhere near its
+// double place), so the probe-backed verdict alone said PASS. The scene's own kernels compute its
+// triangles in double (LUZ_TRIANGLE_FP64, tests/hard/test_ground_polygons.cpp) and pass. (The
+// same scene on a ground sphere of radius 1e20 was this test's case before validation refused
+// spheres beyond double: SpherePrecision.BeyondDoubleIsRefused.)
 TEST(VerifyCli, FloorsFailWhatTheProbeWouldExplainAway) {
     const std::string file = (test::own_test_dir("cli", true) / "ground-polygon-1e8.json").string();
     std::ofstream(file) << R"({
@@ -75,11 +77,13 @@ TEST(VerifyCli, FloorsFailWhatTheProbeWouldExplainAway) {
   "objects": [{"type": "polygon", "vertices": [[-1e8, 0, -1e8], [-1e8, 0, 1e8], [1e8, 0, 1e8], [1e8, 0, -1e8]], "material": "ground"},
               {"type": "sphere", "centre": [0, 0.7, 0], "radius": 0.7, "material": "clay"}]
 })";
-    const LuzRun r = luz("verify " + quoted(file) + " --device cpu --quiet");
+    const LuzRun r = luz("verify " + quoted(file) + " --device cpu --quiet --universal");
     EXPECT_EQ(r.code, 3) << r.out << r.err;
     EXPECT_NE(r.out.find("over a floor no fragile decision excuses"), std::string::npos) << r.out;
     // What the old verdict went by: nothing over 1/255 that the probe does not explain.
     EXPECT_NE(r.out.find("over 1/255 and not fragile: 0 "), std::string::npos) << r.out;
+    const LuzRun own = luz("verify " + quoted(file) + " --device cpu --quiet");
+    EXPECT_EQ(own.code, 0) << own.out << own.err;
 }
 
 // A ground sphere of radius 1e20 under a unit scene is beyond what double places: refused

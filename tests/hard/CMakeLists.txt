@@ -6,6 +6,7 @@ luz_add_test(test_hard
   SOURCES
     test_self_intersection.cpp
     test_ground_spheres.cpp
+    test_ground_polygons.cpp
     test_geometry_cases.cpp
     test_shading_cases.cpp
     test_normals_winding.cpp

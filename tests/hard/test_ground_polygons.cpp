@@ -1,0 +1,186 @@
+// A unit scene on a ground polygon (two triangles) of half-size h centred under it (issue 13,
+// the triangles' case of the ground spheres, test_ground_spheres.cpp): h = 1e4 (float places it), 1e5, 1e6 and 1e8 with
+// a small sphere resting on the ground and its shadow to place. Float's watertight test and its
+// barycentric hit point err by about u times the vertices' coordinates (units at h = 1e8: half
+// the ground and the shadow were lost), so the feature analysis gives the scenes whose largest
+// triangle is too many times the other objects' smallest feature triangles in double
+// (LUZ_TRIANGLE_FP64, scene/features.h, geom/triangle_fp64.h). The kernels must then agree with
+// the double reference as every image cross-check asks, on the default device, without any flag;
+// and no ordinary scene gets the double path.
+#include "hard_support.h"
+#include "util/crosscheck.h"
+#include "util/flip_floors.h"
+
+#include "render/build_options.h"
+#include "render/device_program.h"
+#include "scene/features.h"
+
+#include <cstdio>
+
+namespace luz {
+namespace {
+
+struct GroundPolygon {
+    const char* name;
+    const char* file;
+    bool needs_double;  // what the analysis must say (docs/error-bounds.md: the measured threshold)
+};
+
+void PrintTo(const GroundPolygon& g, std::ostream* os) { *os << g.name; }
+
+Scene load_hard(const char* file) {
+    Scene scene = load_scene(test::source_path(std::string("tests/scenes/hard/") + file));
+    validate_scene(scene);
+    return scene;
+}
+
+bool defines(const SceneFeatures& f, const KernelConfig& c, const char* name) {
+    for (const auto& [n, value] : kernel_defines(f, 1, 1, c))
+        if (n == name) return true;
+    return false;
+}
+
+class GroundPolygonCase : public ::testing::TestWithParam<GroundPolygon> {};
+
+TEST_P(GroundPolygonCase, RendersLikeTheReference) {
+    const GroundPolygon& g = GetParam();
+    const Scene scene = load_hard(g.file);
+    const SceneFeatures f = analyse_features(scene);
+    EXPECT_FALSE(f.sphere_fp64) << f.precision_object;
+    ASSERT_EQ(f.triangle_fp64, g.needs_double) << g.name << ": " << f.triangle_precision_object;
+    EXPECT_FALSE(f.triangle_beyond_double) << f.triangle_precision_object;
+
+    KernelRenderer kr(test::test_device(), scene, test::test_settings());
+    EXPECT_EQ(kr.program().options.find("LUZ_TRIANGLE_FP64") != std::string::npos, g.needs_double)
+        << "the test device has cl_khr_fp64: the scene's kernels compute its triangles in double exactly where the "
+           "analysis asks (" << kr.program().options << ")";
+
+    const test::CrossCheck x = test::cross_check(test::test_device(), scene, test::test_settings(), {}, true);
+    EXPECT_TRUE(x.unexplained_pixels.empty()) << g.name << ": " << x.unexplained_pixels.size() << " unexplained, first at ("
+                                              << (x.unexplained_pixels.empty() ? 0 : x.unexplained_pixels[0].x) << ", "
+                                              << (x.unexplained_pixels.empty() ? 0 : x.unexplained_pixels[0].y) << ") "
+                                              << (x.unexplained_pixels.empty() ? "" : x.unexplained_pixels[0].what) << "\n  "
+                                              << test::save_comparison("hard", std::string("ground-polygon-") + g.name, x.kernel, x.reference);
+    EXPECT_TRUE(test::within_band_floor(x.over, x.fragile_pixels)) << x.over << " over 1/255, " << x.fragile_pixels << " fragile";
+    EXPECT_GE(x.metrics.psnr, 40.0) << g.name << ": " << x.metrics.summary();
+
+    // The ground is there (lit pixels below the horizon) and the shadow where the reference puts
+    // it: ground pixels lit by ambient only (ka·Ia = 0.06; the clay is brighter, the sky darker).
+    auto count = [](const Image& im, bool shadow) {
+        std::size_t n = 0;
+        for (int y = 0; y < im.height; ++y)
+            for (int x = 0; x < im.width; ++x) {
+                const float* p = im.pixel(x, y);
+                const bool grey = std::fabs(p[0] - p[2]) < 1e-3f;
+                if (shadow ? std::fabs(p[0] - 0.06f) < 0.004f && std::fabs(p[1] - 0.06f) < 0.004f : grey && p[0] > 0.07f) ++n;
+            }
+        return n;
+    };
+    const std::size_t ks = count(x.kernel, true), rs = count(x.reference, true);
+    const std::size_t kg = count(x.kernel, false), rg = count(x.reference, false);
+    EXPECT_GT(rs, 200u) << "the scene has a shadow on the ground";
+    EXPECT_GT(rg, 4000u) << "the ground fills the lower part of the view";
+    EXPECT_TRUE(test::within_band_floor(ks > rs ? ks - rs : rs - ks, x.fragile_pixels)) << "shadow pixels: kernels " << ks << ", reference " << rs;
+    EXPECT_TRUE(test::within_band_floor(kg > rg ? kg - rg : rg - kg, x.fragile_pixels)) << "lit ground pixels: kernels " << kg << ", reference " << rg;
+    std::printf("%s: %s; %zu over 1/255 (%s); shadow pixels %zu / %zu, lit ground %zu / %zu\n", g.name, x.metrics.summary().c_str(),
+                x.over, test::format_causes(x.over_causes).c_str(), ks, rs, kg, rg);
+}
+
+INSTANTIATE_TEST_SUITE_P(HalfSizes, GroundPolygonCase,
+                         ::testing::Values(GroundPolygon{"h1e4", "ground-polygon-1e4.json", false},
+                                           GroundPolygon{"h1e5", "ground-polygon-1e5.json", true},
+                                           GroundPolygon{"h1e6", "ground-polygon-1e6.json", true},
+                                           GroundPolygon{"h1e8", "ground-polygon-1e8.json", true}),
+                         [](const ::testing::TestParamInfo<GroundPolygon>& p) { return std::string(p.param.name); });
+
+// A mesh of 1e-3 edges at coordinates of 30 renders right in float (its triangles are the size
+// of the features they are placed against): a criterion on the vertices' magnitude would flag
+// it, the triangle's own size does not.
+Scene small_mesh_far_out() {
+    Scene scene = load_hard("ground-sphere-1e4.json");  // camera, light and materials
+    scene.spheres.clear();
+    Mesh m;
+    m.material = 0;
+    for (int j = 0; j <= 20; ++j)
+        for (int i = 0; i <= 20; ++i) m.positions.push_back({30 + 1e-3 * i, 30 + 1e-3 * j, 30});
+    for (int j = 0; j < 20; ++j)
+        for (int i = 0; i < 20; ++i) {
+            const int a = j * 21 + i;
+            m.triangles.push_back({a, a + 1, a + 22});
+            m.triangles.push_back({a, a + 22, a + 21});
+        }
+    scene.meshes.push_back(m);
+    return scene;
+}
+
+// The double path is only for the scenes that need it: the catalogue's scenes (the default, the
+// seed and gallery scenes, the SPD scenes the benchmarks render) keep float triangles (their
+// kernels are not slower), and their kernel options say so.
+TEST(TrianglePrecision, OrdinaryScenesKeepFloat) {
+    for (const test::CatalogueScene& cs : test::catalogue()) {
+        const Scene scene = test::load_catalogue_scene(cs);
+        const SceneFeatures f = analyse_features(scene);
+        EXPECT_FALSE(f.triangle_fp64) << cs.name << ": " << f.triangle_precision_object;
+        KernelConfig c;
+        c.fp64 = true;
+        EXPECT_FALSE(defines(f, c, "LUZ_TRIANGLE_FP64")) << cs.name;
+    }
+    for (const char* file : {"CornellBox-Original.obj", "spot.obj"}) {
+        const Scene scene = load_scene(test::source_path(std::string("tests/scenes/models/") + file));
+        EXPECT_FALSE(analyse_features(scene).triangle_fp64) << file << ": " << analyse_features(scene).triangle_precision_object;
+    }
+    const SceneFeatures far = analyse_features(small_mesh_far_out());
+    EXPECT_EQ(far.triangles, 800u);
+    EXPECT_FALSE(far.triangle_fp64) << far.triangle_precision_object;
+    // Nor do the ground spheres, whose spheres are in double.
+    EXPECT_FALSE(analyse_features(load_hard("ground-sphere-1e6.json")).triangle_fp64);
+}
+
+TEST(TrianglePrecision, OnlyDevicesWithFp64GetTheDoublePath) {
+    const SceneFeatures f = analyse_features(load_hard("ground-polygon-1e8.json"));
+    ASSERT_TRUE(f.triangle_fp64);
+    KernelConfig c;
+    c.fp64 = true;
+    EXPECT_TRUE(defines(f, c, "LUZ_TRIANGLE_FP64"));
+    EXPECT_FALSE(defines(f, c, "LUZ_SPHERE_FP64")) << "the spheres stay float";
+    c.universal = true;
+    EXPECT_FALSE(defines(f, c, "LUZ_TRIANGLE_FP64")) << "the universal kernel is the same for every scene (and does not stand in for this one)";
+    c.universal = false;
+    c.double_precision = true;
+    EXPECT_FALSE(defines(f, c, "LUZ_TRIANGLE_FP64")) << "the double kernels already are";
+    c.double_precision = false;
+    c.fp64 = false;
+    EXPECT_FALSE(defines(f, c, "LUZ_TRIANGLE_FP64")) << "no double without cl_khr_fp64 (a warning names the triangle instead)";
+    // The description --verbose and luz info print names the mesh, the triangle and the ratio.
+    bool said = false;
+    for (const std::string& line : f.describe())
+        said |= line.rfind("precision: spheres in float; triangles in double where the device has fp64: ", 0) == 0 &&
+                line.find("ground-polygon-1e8.json: mesh 0 triangle ") != std::string::npos &&
+                line.find("times the smallest feature of the other objects, 0.7)") != std::string::npos;
+    EXPECT_TRUE(said) << ::testing::PrintToString(f.describe());
+}
+
+// A normal scene's program carries no LUZ_TRIANGLE_FP64 (its kernels are the float ones, the
+// same source and options as before), the 2e8 ground's does.
+TEST(TrianglePrecision, TheFlagReachesTheProgramOptionsOfThatSceneOnly) {
+    const Scene normal = test::load_catalogue_scene(test::catalogue()[0]);
+    const DeviceProgram n = describe_device_program(test::test_device().device_info(), analyse_features(normal), 4, 16, KernelConfig{});
+    EXPECT_EQ(n.options.find("LUZ_TRIANGLE_FP64"), std::string::npos) << n.options;
+    const DeviceProgram g =
+        describe_device_program(test::test_device().device_info(), analyse_features(load_hard("ground-polygon-1e8.json")), 4, 16, KernelConfig{});
+    EXPECT_NE(g.options.find("-DLUZ_TRIANGLE_FP64=1"), std::string::npos) << g.options;
+}
+
+// Beyond what double places (half-size 1e15 under a unit scene): the analysis says so, and the
+// render warns naming the triangle.
+TEST(TrianglePrecision, BeyondDoubleIsSaid) {
+    Scene scene = load_hard("ground-polygon-1e8.json");
+    for (dvec3& p : scene.meshes[0].positions) p *= 1e7;
+    const SceneFeatures f = analyse_features(scene);
+    EXPECT_TRUE(f.triangle_fp64);
+    EXPECT_TRUE(f.triangle_beyond_double) << f.triangle_precision_object;
+    EXPECT_NE(f.triangle_precision_object.find("ground-polygon-1e8.json: mesh 0 triangle "), std::string::npos);
+}
+
+}  // namespace
+}  // namespace luz
