@@ -105,17 +105,6 @@ LUZ_INLINE real3 triangle_own_point_error(real3 p0, real3 p1, real3 p2, real b0,
     return (fabs(p0 * b0) + fabs(p1 * b1) + fabs(p2 * b2)) * LUZ_GAMMA(5);
 }
 
-// A triangle's hit point along the ray, p = o + t·d (stages/surface.h), where its t comes from
-// the test in double (LUZ_TRIANGLE_FP64, geom/triangle_fp64.h) rounded to float once: t within
-// u of the exact crossing (the double test's own error is ~2^-29 of that for a ray that does
-// not graze the plane), its product with d and the sum one rounding each: within
-// γ(2)·|t·d_k| + u·|p_k| <= γ(3)·(|o_k| + |t·d_k|), and one γ more for the double test's part.
-// As for triangle_own_point_error, a spawned ray skips the triangle it leaves, so this is the
-// error that matters: the origin must be on the right side of the plane.
-LUZ_INLINE real3 triangle_ray_point_error(real3 o, real3 d, real t) {
-    return (fabs(o) + fabs(d * t)) * LUZ_GAMMA(4);
-}
-
 // What a ray leaving a triangle must clear where it re-tests that triangle (the benchmarks'
 // tracers, bench/embree/embree_world.h and bench/support; the self-intersection tests, whose
 // stage-kernel rays say nothing of what they leave): a ray leaving at a grazing angle re-tests it

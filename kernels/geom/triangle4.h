@@ -23,7 +23,9 @@ typedef struct TriangleRay4 {
 } TriangleRay4;
 
 LUZ_INLINE real component(real3 v, int k) { return k == 0 ? v.x : (k == 1 ? v.y : v.z); }
+#if defined(__OPENCL_VERSION__) && LUZ_TRIANGLE_FP64 && !defined(LUZ_REAL_IS_DOUBLE)
 LUZ_INLINE real lane4(real4 v, int l) { return l == 0 ? v.x : (l == 1 ? v.y : (l == 2 ? v.z : v.w)); }
+#endif
 
 LUZ_INLINE TriangleRay4 triangle4_ray_setup(real3 o, real3 d) {
     const real ax = fabs(d.x), ay = fabs(d.y), az = fabs(d.z);

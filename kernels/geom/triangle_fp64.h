@@ -12,7 +12,7 @@
 // for coordinates within 2^29 of each other's ulps, the shear is d's own ratios in double, and the
 // edge functions round at u = 2^-53. t and the barycentrics are rounded to float once. The hit
 // point is then taken along the ray (stages/surface.h: o + t·d, within a few ulps of |o| + |t·d|,
-// geom/offset.h's triangle_ray_point_error), not from the barycentrics, whose float rounding times
+// triangle_ray_point_error below), not from the barycentrics, whose float rounding times
 // vertices at 1e8 would slide it units along the plane.
 #pragma once
 
@@ -48,6 +48,17 @@ LUZ_INLINE bool triangle_hit_fp64(float3 a, float3 b, float3 c, float3 o, float3
     *b1 = (float)(v / det);
     *b2 = (float)(w / det);
     return true;
+}
+
+// A triangle's hit point along the ray, p = o + t·d (stages/surface.h's surface_at), where t
+// comes from the test in double (above) rounded to float once: t within u of the exact crossing
+// (the double test's own error is ~2^-29 of that for a ray that does not graze the plane), its
+// product with d and the sum one rounding each: within
+// γ(2)·|t·d_k| + u·|p_k| <= γ(3)·(|o_k| + |t·d_k|), and one γ more for the double test's part.
+// As for triangle_own_point_error, a spawned ray skips the triangle it leaves, so this is the
+// error that matters: the origin must be on the right side of the plane.
+LUZ_INLINE real3 triangle_ray_point_error(real3 o, real3 d, real t) {
+    return (fabs(o) + fabs(d * t)) * LUZ_GAMMA(4);
 }
 
 // The unit face normal, from the cross product in double: the float one's squared length

@@ -107,7 +107,7 @@ LUZ_INLINE real2 triangle_uv(const SceneData* s, LUZ_GLOBAL const LuzTriangleSha
     return t0 * b0 + t1 * h->u + t2 * h->v;
 }
 
-LUZ_INLINE real3 triangle_surface_at(const SceneData* s, const Ray* r, const Hit* h, Surface* sf, real3* n) {
+LUZ_INLINE real3 triangle_surface_at(const SceneData* s, const Hit* h, Surface* sf, real3* n) {
     LUZ_GLOBAL const LuzTriangleShading* sh = &s->triangle_shading[sf->index];
     const real b0 = 1.0f - h->u - h->v;
     // From the barycentrics rather than o + t·d: the error is then relative to the vertices.
@@ -120,21 +120,9 @@ LUZ_INLINE real3 triangle_surface_at(const SceneData* s, const Ray* r, const Hit
         object = fabs(p0 * b0) + fabs(p1 * h->u) + fabs(p2 * h->v);
         instance_triangle_to_world(inst, &p0, &p1, &p2);
     }
-#if defined(__OPENCL_VERSION__) && LUZ_TRIANGLE_FP64 && !defined(LUZ_REAL_IS_DOUBLE)
-    if (!inst) {
-        // Triangles float cannot place (geom/triangle_fp64.h): t came from the test in double,
-        // and the point along the ray is within ulps of |o| + |t·d|, where the float barycentrics
-        // times vertices at 1e8 would slide it units along the plane.
-        sf->p = r->o + r->d * h->t;
-        sf->err = triangle_ray_point_error(r->o, r->d, h->t);
-    } else
-#endif
-    {
-        (void)r;
-        sf->p = p0 * b0 + p1 * h->u + p2 * h->v;
-        // The point's own error (geom/offset.h): rays spawned here skip this triangle (Ray::leaves).
-        sf->err = triangle_own_point_error(p0, p1, p2, b0, h->u, h->v);
-    }
+    sf->p = p0 * b0 + p1 * h->u + p2 * h->v;
+    // The point's own error (geom/offset.h): rays spawned here skip this triangle (Ray::leaves).
+    sf->err = triangle_own_point_error(p0, p1, p2, b0, h->u, h->v);
 #if defined(__OPENCL_VERSION__) && LUZ_TRIANGLE_FP64 && !defined(LUZ_REAL_IS_DOUBLE)
     *n = triangle_normal_fp64(p0, p1, p2);
 #else
@@ -190,10 +178,19 @@ LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const Hit* h) {
     real3 n = make_real3(0.0f, 0.0f, 1.0f);
     real3 ns;
     if (LUZ_HAS_SPHERES && sf.kind == LUZ_KIND_SPHERE) ns = sphere_surface_at(s, r, h, &sf, &n);
-    else if (LUZ_HAS_TRIANGLES && sf.kind == LUZ_KIND_TRIANGLE) ns = triangle_surface_at(s, r, h, &sf, &n);
+    else if (LUZ_HAS_TRIANGLES && sf.kind == LUZ_KIND_TRIANGLE) ns = triangle_surface_at(s, h, &sf, &n);
     else if (LUZ_HAS_CONES && sf.kind == LUZ_KIND_CONE) ns = cone_surface_at(s, r, h, &sf, &n);
     else if (LUZ_HAS_PLANES && sf.kind == LUZ_KIND_PLANE) ns = plane_surface_at(s, r, h, &sf, &n);
     else ns = unknown_surface_at(r, h, &sf, &n);
+#if defined(__OPENCL_VERSION__) && LUZ_TRIANGLE_FP64 && !defined(LUZ_REAL_IS_DOUBLE)
+    // Triangles float cannot place (geom/triangle_fp64.h): t came from the test in double, and
+    // the point along the ray is within ulps of |o| + |t·d|, where the float barycentrics times
+    // vertices at 1e8 slide it units along the plane. (An instance's triangles keep theirs.)
+    if (LUZ_HAS_TRIANGLES && sf.kind == LUZ_KIND_TRIANGLE && hit_instance(h) < 0) {
+        sf.p = r->o + r->d * h->t;
+        sf.err = triangle_ray_point_error(r->o, r->d, h->t);
+    }
+#endif
     // Every surface is two-sided: the geometric side the ray came from turns both normals
     // towards it (scene.h), so an interpolated normal never flips on its own at a silhouette
     // (on smooth triangles n is already on the shading normal's side, above).
