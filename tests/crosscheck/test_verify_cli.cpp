@@ -63,10 +63,12 @@ INSTANTIATE_TEST_SUITE_P(Mutations, VerifyCliBroken, ::testing::ValuesIn(test::m
 // whose edge functions cannot hold vertices at 1e8 around a ray from near the origin, and lose
 // the ground in about half its pixels and the shadow in all of them; the fragility probe finds a
 // decision within float rounding under nearly every pixel (the float ground is nowhere near its
-// double place), so the probe-backed verdict alone said PASS. The scene's own kernels compute its
-// triangles in double (LUZ_TRIANGLE_FP64, tests/hard/test_ground_polygons.cpp) and pass. (The
-// same scene on a ground sphere of radius 1e20 was this test's case before validation refused
-// spheres beyond double: SpherePrecision.BeyondDoubleIsRefused.)
+// double place), so the probe-backed verdict alone said PASS. The scene's own kernels now
+// compute its triangles in double (LUZ_TRIANGLE_FP64, tests/hard/test_ground_polygons.cpp) and
+// pass; and the probe models those double triangles (as it models the double spheres, also under
+// --universal), so it no longer explains the float kernel's errors away either: the floors fail
+// it whatever the probe says. (The same scene on a ground sphere of radius 1e20 was this test's
+// case before validation refused spheres beyond double: SpherePrecision.BeyondDoubleIsRefused.)
 TEST(VerifyCli, FloorsFailWhatTheProbeWouldExplainAway) {
     const std::string file = (test::own_test_dir("cli", true) / "ground-polygon-1e8.json").string();
     std::ofstream(file) << R"({
@@ -80,8 +82,6 @@ TEST(VerifyCli, FloorsFailWhatTheProbeWouldExplainAway) {
     const LuzRun r = luz("verify " + quoted(file) + " --device cpu --quiet --universal");
     EXPECT_EQ(r.code, 3) << r.out << r.err;
     EXPECT_NE(r.out.find("over a floor no fragile decision excuses"), std::string::npos) << r.out;
-    // What the old verdict went by: nothing over 1/255 that the probe does not explain.
-    EXPECT_NE(r.out.find("over 1/255 and not fragile: 0 "), std::string::npos) << r.out;
     const LuzRun own = luz("verify " + quoted(file) + " --device cpu --quiet");
     EXPECT_EQ(own.code, 0) << own.out << own.err;
 }
