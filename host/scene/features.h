@@ -43,9 +43,9 @@ struct SceneFeatures {
     bool beyond_double = false;     // not even double places it within that share (validation
                                     // refuses such a scene: sphere_beyond_double below)
 
-    // The same for triangles: the largest triangle's longest edge is so many times the smallest
-    // feature of the other objects that its float hit point would be off by more than
-    // kPrecisionShare of that feature (a ground polygon 2e8 across under a unit scene), so its
+    // The same for triangles: the largest triangle's longest edge is over kTriangleFloatRatio
+    // times the smallest feature of the other objects (a ground polygon 2e8 across under a unit
+    // scene), so its
     // kernels test triangles and take their hit points in double (LUZ_TRIANGLE_FP64, on devices
     // with cl_khr_fp64). A triangle's own size, not its distance from the origin: a mesh of 1e-3
     // edges at coordinates of 30 renders right in float.
@@ -74,9 +74,9 @@ SceneFeatures analyse_features(const Scene& scene);
 inline constexpr double kPrecisionShare = 1e-3;
 
 // How many times the smallest feature of the other objects a triangle's longest edge may be
-// before float misplaces its hit points by more than kPrecisionShare of that feature: measured
-// (docs/error-bounds.md, "Triangles in double"), grounds of half-size 1e3 ... 1e9 under a unit
-// scene against the reference.
+// before the float kernels' image stops matching the reference: measured, not derived
+// (docs/error-bounds.md, "Triangles in double"): grounds of half-size 1e3 ... 1e9 under a unit
+// scene, right at ratio 4e4 (92.7 dB), under 40 dB at 4e5.
 inline constexpr double kTriangleFloatRatio = 1e5;
 
 // A sphere that not even double places within kPrecisionShare of the scene's smallest feature
