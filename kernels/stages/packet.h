@@ -365,6 +365,75 @@ LUZ_INLINE lanef packet_box(LUZ_GLOBAL const LuzBvhNode* n, int c, const PacketR
     return tnear;
 }
 
+// packet_box for the eight lanes of one half of the packet (high: lanes 8..15, a 4×4 block's two
+// bottom rows), as lane bits of the whole packet: node_intersect's arithmetic per lane, as in
+// packet_box, on one float8 instead of a float16, so half the vector instructions, for the
+// nodes that only lanes of one half reach (the any-hit walk; measured: -1.3 % kernel
+// instructions on 3dbenchy, -1.5 % teapot_s12, -2.9 % balls_s4).
+#if defined(__OPENCL_VERSION__)
+#define LUZ_HALF_OF(v) (high ? (v).hi : (v).lo)
+LUZ_INLINE int packet_box_half(LUZ_GLOBAL const LuzBvhNode* n, int c, const PacketRays* p, bool high, lanef tmax16) {
+    LUZ_GLOBAL const float* planes = (LUZ_GLOBAL const float*)n;
+    const real lox = planes[c], loy = planes[4 + c], loz = planes[8 + c];
+    const real hix = planes[12 + c], hiy = planes[16 + c], hiz = planes[20 + c];
+    const float8 ox = LUZ_HALF_OF(p->ox), oy = LUZ_HALF_OF(p->oy), oz = LUZ_HALF_OF(p->oz);
+    const float8 idx = LUZ_HALF_OF(p->idx), idy = LUZ_HALF_OF(p->idy), idz = LUZ_HALF_OF(p->idz);
+    float8 nx, fx, ny, fy, nz, fz;
+    if (p->sign & 8) {
+        const int sg = p->sign;
+        nx = (float8)((sg & 1) ? hix : lox), fx = (float8)((sg & 1) ? lox : hix);
+        ny = (float8)((sg & 2) ? hiy : loy), fy = (float8)((sg & 2) ? loy : hiy);
+        nz = (float8)((sg & 4) ? hiz : loz), fz = (float8)((sg & 4) ? loz : hiz);
+    } else {
+        const int8 negx = LUZ_HALF_OF(p->negx), negy = LUZ_HALF_OF(p->negy), negz = LUZ_HALF_OF(p->negz);
+        nx = select((float8)(lox), (float8)(hix), negx), fx = select((float8)(hix), (float8)(lox), negx);
+        ny = select((float8)(loy), (float8)(hiy), negy), fy = select((float8)(hiy), (float8)(loy), negy);
+        nz = select((float8)(loz), (float8)(hiz), negz), fz = select((float8)(hiz), (float8)(loz), negz);
+    }
+    float8 tnx = (nx - ox) * idx, tfx = (fx - ox) * idx;
+    float8 tny = (ny - oy) * idy, tfy = (fy - oy) * idy;
+    float8 tnz = (nz - oz) * idz, tfz = (fz - oz) * idz;
+    if (p->parallel != 0) {
+        const float8 inf = (float8)(INFINITY);
+        if (p->parallel & 1) {
+            const int8 par = LUZ_HALF_OF(p->parx);
+            tnx = select(tnx, select(inf, -inf, (float8)(lox) <= ox), par);
+            tfx = select(tfx, select(-inf, inf, ox <= (float8)(hix)), par);
+        }
+        if (p->parallel & 2) {
+            const int8 par = LUZ_HALF_OF(p->pary);
+            tny = select(tny, select(inf, -inf, (float8)(loy) <= oy), par);
+            tfy = select(tfy, select(-inf, inf, oy <= (float8)(hiy)), par);
+        }
+        if (p->parallel & 4) {
+            const int8 par = LUZ_HALF_OF(p->parz);
+            tnz = select(tnz, select(inf, -inf, (float8)(loz) <= oz), par);
+            tfz = select(tfz, select(-inf, inf, oz <= (float8)(hiz)), par);
+        }
+    }
+    const float8 tnear = fmax(fmax(tnx, tny), fmax(tnz, LUZ_HALF_OF(p->tmin)));
+    const float8 tfar = fmin(fmin(tfx, tfy), fmin(tfz, LUZ_HALF_OF(tmax16))) * LUZ_BOX_ROBUST;
+    const int8 hit = tnear <= tfar;
+#if defined(__AVX__)
+    const int bits = __builtin_ia32_movmskps256((luz_v8sf)as_float8(hit));
+#else
+    const int8 b8 = hit & (int8)(1, 2, 4, 8, 16, 32, 64, 128);
+    const int4 b4 = b8.lo | b8.hi;
+    const int2 b2 = b4.lo | b4.hi;
+    const int bits = b2.x | b2.y;
+#endif
+    return high ? bits << 8 : bits;
+}
+#undef LUZ_HALF_OF
+#else
+// Compiled as C++ (the host tests, which have no float8): the whole packet's test, masked.
+LUZ_INLINE int packet_box_half(LUZ_GLOBAL const LuzBvhNode* n, int c, const PacketRays* p, bool high, lanef tmax) {
+    lanei hit;
+    packet_box(n, c, p, tmax, &hit);
+    return packet_bits(hit) & (high ? 0xff00 : 0x00ff);
+}
+#endif
+
 // The closest hit of each lane of `lanes` in one leaf (leaf_intersect per lane).
 LUZ_INLINE void packet_leaf_closest(const SceneData* s, const Ray* rays, PacketRays* p, int payload, int lanes,
                                     lanef* tmax, Hit* hits) {
@@ -602,12 +671,19 @@ LUZ_INLINE int packet_any(const SceneData* s, const Ray* rays, int lanes, const 
             }
         } else if (cur >= 0) {
             LUZ_GLOBAL const LuzBvhNode* n = &s->nodes[cur];
-            const lanei active = packet_mask(bits);
+            // Lanes of one half only (after a split, often a 4×4 block's top or bottom rows):
+            // the box tests eight wide.
+            const int side = (bits & 0xff00) == 0 ? 1 : ((bits & 0x00ff) == 0 ? 2 : 0);
             int next = 0, next_bits = 0;  // a child id (a leaf's is negative) and its lanes
             for (int c = 3; c >= 0; --c) {  // the lowest slot is taken now, the others pushed
-                lanei hit;
-                packet_box(n, c, &p, tmax, &hit);
-                const int b = packet_bits(hit & active);
+                int b;
+                if (side == 1) b = packet_box_half(n, c, &p, false, tmax) & bits;
+                else if (side == 2) b = packet_box_half(n, c, &p, true, tmax) & bits;
+                else {
+                    lanei hit;
+                    packet_box(n, c, &p, tmax, &hit);
+                    b = packet_bits(hit) & bits;
+                }
                 if (b == 0) continue;
                 if (next_bits != 0) {
                     stack_id[sp] = next;
