@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <type_traits>
 
 template <typename T>
 struct Lanes16 {
@@ -24,6 +25,15 @@ struct Lanes16 {
         for (T& x : v) x = s;
     }
 
+    static T wrap(T a, T b, int sign) {
+        if constexpr (std::is_integral_v<T>) {
+            const auto ua = static_cast<std::make_unsigned_t<T>>(a), ub = static_cast<std::make_unsigned_t<T>>(b);
+            return static_cast<T>(sign > 0 ? ua + ub : ua - ub);
+        } else {
+            return sign > 0 ? a + b : a - b;
+        }
+    }
+
     template <typename F>
     static Lanes16 map(F f) {
         Lanes16 r;
@@ -32,8 +42,10 @@ struct Lanes16 {
     }
 
     // Hidden friends, so that a scalar operand converts (LUZ_GAMMA(8) * v) as in OpenCL C.
-    friend Lanes16 operator+(const Lanes16& a, const Lanes16& b) { return map([&](int l) { return a.v[l] + b.v[l]; }); }
-    friend Lanes16 operator-(const Lanes16& a, const Lanes16& b) { return map([&](int l) { return a.v[l] - b.v[l]; }); }
+    // Integer lanes add and subtract modulo 2^32, as the device's do (a float's bits stepped by
+    // one, geom/offset_lanes.h), where C++'s signed overflow would be undefined.
+    friend Lanes16 operator+(const Lanes16& a, const Lanes16& b) { return map([&](int l) { return wrap(a.v[l], b.v[l], 1); }); }
+    friend Lanes16 operator-(const Lanes16& a, const Lanes16& b) { return map([&](int l) { return wrap(a.v[l], b.v[l], -1); }); }
     friend Lanes16 operator*(const Lanes16& a, const Lanes16& b) { return map([&](int l) { return a.v[l] * b.v[l]; }); }
     friend Lanes16 operator/(const Lanes16& a, const Lanes16& b) { return map([&](int l) { return a.v[l] / b.v[l]; }); }
     friend Lanes16 operator-(const Lanes16& a) { return map([&](int l) { return -a.v[l]; }); }
@@ -41,6 +53,9 @@ struct Lanes16 {
     friend Lanes16 operator&(const Lanes16& a, const Lanes16& b) { return map([&](int l) { return a.v[l] & b.v[l]; }); }
     friend Lanes16 operator|(const Lanes16& a, const Lanes16& b) { return map([&](int l) { return a.v[l] | b.v[l]; }); }
     friend Lanes16 operator~(const Lanes16& a) { return map([&](int l) { return ~a.v[l]; }); }
+    // Shifts of integer lanes (exponent bits), each lane by the same count as OpenCL C's v << n.
+    friend Lanes16 operator<<(const Lanes16& a, int n) { return map([&](int l) { return a.v[l] << n; }); }
+    friend Lanes16 operator>>(const Lanes16& a, int n) { return map([&](int l) { return a.v[l] >> n; }); }
     Lanes16& operator+=(const Lanes16& b) { return *this = *this + b; }
     Lanes16& operator-=(const Lanes16& b) { return *this = *this - b; }
     Lanes16& operator*=(const Lanes16& b) { return *this = *this * b; }
@@ -74,6 +89,13 @@ inline float16 sqrt(const float16& a) { return float16::map([&](int l) { return 
 inline float16 copysign(const float16& a, const float16& b) {
     return float16::map([&](int l) { return std::copysign(a.v[l], b.v[l]); });
 }
+
+// The lanes' bits reinterpreted (as_int16, as_float16) and converted (convert_int16 rounds
+// toward zero, as a C cast; convert_float16 rounds to nearest), as OpenCL C's built-ins.
+inline int16 as_int16(const float16& a) { return int16::map([&](int l) { return as_int(a.v[l]); }); }
+inline float16 as_float16(const int16& a) { return float16::map([&](int l) { return as_float(a.v[l]); }); }
+inline int16 convert_int16(const float16& a) { return int16::map([&](int l) { return static_cast<int>(a.v[l]); }); }
+inline float16 convert_float16(const int16& a) { return float16::map([&](int l) { return static_cast<float>(a.v[l]); }); }
 
 inline float16 vload16(std::size_t offset, const float* p) { return float16::map([&](int l) { return p[16 * offset + l]; }); }
 inline int16 vload16(std::size_t offset, const int* p) { return int16::map([&](int l) { return p[16 * offset + l]; }); }

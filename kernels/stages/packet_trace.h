@@ -7,6 +7,7 @@
 // (LUZ_PACKET_TRAVERSAL off), the lanes still stepping together.
 #pragma once
 
+#include "geom/offset_lanes.h"
 #include "stages/packet.h"
 #include "stages/trace.h"
 #if LUZ_HAS_INSTANCES
@@ -151,18 +152,87 @@ LUZ_INLINE int occluded_lanes(const SceneData* s, const Ray* rays, int lanes) {
 }
 
 #if !LUZ_HAS_TRANSPARENT_SHADOWS
+// specular_term of each lane of `lanes` towards its to_light[l], into spec[l]: the cosines lane
+// by lane, the powers (most of the highlight's cost: a division and two series on one lane's
+// latency) sixteen at once by unit_power_lanes, which gives each lane unit_power's bits.
+LUZ_INLINE void highlight_lanes(const SceneData* s, const Surface* sf, const Ray* r, int lanes, const real3* to_light,
+                                real* spec) {
+    real c[LUZ_LANES], ns[LUZ_LANES];
+    int powers = 0;
+    for (int l = 0; l < LUZ_LANES; ++l) {
+        c[l] = ns[l] = 1.0f;  // the lanes without a power: 1^1, no denormal or NaN in the vector
+        if (!(lanes & (1 << l))) continue;
+        LUZ_GLOBAL const LuzMaterial* m = &s->materials[sf[l].material];
+        real cosine;
+        if (!specular_cosine(m->specular, sf[l].ns, to_light[l], -r[l].d, &cosine)) {
+            spec[l] = 0.0f;
+            continue;
+        }
+        if (!specular_needs_power(cosine, m->ka.w, &spec[l])) continue;
+        c[l] = fmin(cosine, (real)1);
+        ns[l] = m->ka.w;
+        powers |= 1 << l;
+    }
+    if (powers == 0) return;
+    if ((powers & (powers - 1)) == 0) {  // one lane: its scalar power, the same bits
+        const int l = 31 - clz(powers);
+        spec[l] = unit_power(c[l], ns[l]);
+        return;
+    }
+    const lanef p = unit_power_lanes(vload16(0, c), vload16(0, ns));
+    for (int l = 0; l < LUZ_LANES; ++l)
+        if (powers & (1 << l)) spec[l] = LUZ_LANE_OF(p, l);
+}
+
+// surface_offset(p, ng, err) and surface_offset(p, -ng, err) of each lane's surface point into
+// sides[l][0] and [1]: where its shadow rays and its children start (shadow_ray, child_origin),
+// sixteen lanes at once (geom/offset_lanes.h: each lane offset_ray_origin's bits).
+LUZ_INLINE void surface_sides_lanes(const Surface* sf, int lanes, real3 (*sides)[2]) {
+#ifdef LUZ_FIXED_OFFSET
+    for (int l = 0; l < LUZ_LANES; ++l) {
+        if (!(lanes & (1 << l))) continue;
+        sides[l][0] = surface_offset(sf[l].p, sf[l].ng, sf[l].err);
+        sides[l][1] = surface_offset(sf[l].p, -sf[l].ng, sf[l].err);
+    }
+#else
+    float px[LUZ_LANES], py[LUZ_LANES], pz[LUZ_LANES], nx[LUZ_LANES], ny[LUZ_LANES], nz[LUZ_LANES], ex[LUZ_LANES],
+        ey[LUZ_LANES], ez[LUZ_LANES];
+    for (int l = 0; l < LUZ_LANES; ++l) {
+        const bool on = (lanes & (1 << l)) != 0;  // the others: 0, no NaN or denormal in the vectors
+        px[l] = on ? sf[l].p.x : 0.0f;
+        py[l] = on ? sf[l].p.y : 0.0f;
+        pz[l] = on ? sf[l].p.z : 0.0f;
+        nx[l] = on ? sf[l].ng.x : 0.0f;
+        ny[l] = on ? sf[l].ng.y : 0.0f;
+        nz[l] = on ? sf[l].ng.z : 0.0f;
+        ex[l] = on ? sf[l].err.x : 0.0f;
+        ey[l] = on ? sf[l].err.y : 0.0f;
+        ez[l] = on ? sf[l].err.z : 0.0f;
+    }
+    const lanef vpx = vload16(0, px), vpy = vload16(0, py), vpz = vload16(0, pz);
+    const lanef vnx = vload16(0, nx), vny = vload16(0, ny), vnz = vload16(0, nz);
+    const lanef vex = vload16(0, ex), vey = vload16(0, ey), vez = vload16(0, ez);
+    lanef fx, fy, fz, bx, by, bz;
+    offset_ray_origin_lanes(vpx, vpy, vpz, vnx, vny, vnz, vex, vey, vez, &fx, &fy, &fz);
+    offset_ray_origin_lanes(vpx, vpy, vpz, -vnx, -vny, -vnz, vex, vey, vez, &bx, &by, &bz);
+    for (int l = 0; l < LUZ_LANES; ++l) {
+        if (!(lanes & (1 << l))) continue;
+        sides[l][0] = make_real3(LUZ_LANE_OF(fx, l), LUZ_LANE_OF(fy, l), LUZ_LANE_OF(fz, l));
+        sides[l][1] = make_real3(LUZ_LANE_OF(bx, l), LUZ_LANE_OF(by, l), LUZ_LANE_OF(bz, l));
+    }
+#endif
+}
+
 // illuminate() for the lanes of `lanes` (Phong-shaded surfaces, opaque shadows): the same terms
 // in the same order per lane, with each light sample's shadow rays traced as one packet.
-LUZ_INLINE void illuminate_packet(const SceneData* s, const Surface* sf, const Ray* r, int lanes, real3* out,
-                                  RayCounters* counts) {
-    real3 front[LUZ_LANES], back[LUZ_LANES], tex[LUZ_LANES];
+LUZ_INLINE void illuminate_packet(const SceneData* s, const Surface* sf, const Ray* r, int lanes, real3 (*sides)[2],
+                                  real3* out, RayCounters* counts) {
+    real3 tex[LUZ_LANES];
     for (int l = 0; l < LUZ_LANES; ++l) {
         if (!(lanes & (1 << l))) continue;
         LUZ_GLOBAL const LuzMaterial* m = &s->materials[sf[l].material];
         tex[l] = texture_colour(s, m, sf[l].uv);
         out[l] = R3(f4_xyz(m->ka)) * tex[l] * R3(f4_xyz(s->g.ambient));
-        front[l] = surface_offset(sf[l].p, sf[l].ng, sf[l].err);
-        back[l] = surface_offset(sf[l].p, -sf[l].ng, sf[l].err);
     }
     for (int li = 0; li < LUZ_LIGHTS(s); ++li) {
         LUZ_GLOBAL const LuzLight* light = scene_light(s, li);
@@ -176,7 +246,7 @@ LUZ_INLINE void illuminate_packet(const SceneData* s, const Surface* sf, const R
                 if (!light_direction(light, si, sf[l].p, &to_light[l], &dist[l])) continue;
                 ndotl[l] = dot3(sf[l].ns, to_light[l]);
                 if (!(ndotl[l] > 0.0f)) continue;
-                shadow_ray(s, &sf[l], light, si, sf[l].p, sf[l].ng, sf[l].err, front[l], back[l], ndotl[l], to_light[l], dist[l],
+                shadow_ray(s, &sf[l], light, si, sf[l].p, sf[l].ng, sf[l].err, sides[l][0], sides[l][1], ndotl[l], to_light[l], dist[l],
                            &shadow[l].o, &shadow[l].d, &shadow[l].tmax);
                 shadow[l].tmin = 0.0f;
                 shadow[l].px = r[l].px;
@@ -187,11 +257,14 @@ LUZ_INLINE void illuminate_packet(const SceneData* s, const Surface* sf, const R
             }
             if (wanted == 0) continue;
             const int lit = wanted & ~occluded_lanes(s, shadow, wanted);
+            if (lit == 0) continue;
+            real spec[LUZ_LANES];
+            if (LUZ_HAS_PHONG || LUZ_HAS_BLINN) highlight_lanes(s, sf, r, lit, to_light, spec);
             for (int l = 0; l < LUZ_LANES; ++l) {
                 if (!(lit & (1 << l))) continue;
                 LUZ_GLOBAL const LuzMaterial* m = &s->materials[sf[l].material];
-                out[l] += light_contribution(m, light, tex[l], sf[l].ns, to_light[l], -r[l].d, ndotl[l], dist[l],
-                                             make_real3_s(1.0f));
+                out[l] += light_contribution_with(m, light, tex[l], ndotl[l], dist[l], make_real3_s(1.0f),
+                                                  (LUZ_HAS_PHONG || LUZ_HAS_BLINN) ? spec[l] : 0.0f);
             }
         }
     }
@@ -200,8 +273,8 @@ LUZ_INLINE void illuminate_packet(const SceneData* s, const Surface* sf, const R
 
 // shade_local for the lanes of `lanes`: Gouraud surfaces and transparent shadows lane by lane,
 // the rest with packets of shadow rays.
-LUZ_INLINE void shade_local_lanes(const SceneData* s, const Surface* sf, const Ray* r, int lanes, real3* out,
-                                  RayCounters* counts) {
+LUZ_INLINE void shade_local_lanes(const SceneData* s, const Surface* sf, const Ray* r, int lanes, real3 (*sides)[2],
+                                  real3* out, RayCounters* counts) {
 #if LUZ_HAS_TRANSPARENT_SHADOWS
     for (int l = 0; l < LUZ_LANES; ++l)
         if (lanes & (1 << l)) out[l] = shade_local(s, &sf[l], &r[l], &counts[l].shadow);
@@ -215,7 +288,7 @@ LUZ_INLINE void shade_local_lanes(const SceneData* s, const Surface* sf, const R
             together &= ~(1 << l);
         }
     }
-    if (together != 0) illuminate_packet(s, sf, r, together, out, counts);
+    if (together != 0) illuminate_packet(s, sf, r, together, sides, out, counts);
 #endif
 }
 
@@ -271,14 +344,17 @@ LUZ_INLINE void trace_eye_packet(const SceneData* s, const Ray* eyes, int lanes,
             sf[l] = surface_at(s, &r[l], &h[l]);
             hit |= 1 << l;
         }
-        real3 local_colour[LUZ_LANES];
-        if (hit != 0) shade_local_lanes(s, sf, r, hit, local_colour, counts);
+        real3 local_colour[LUZ_LANES], sides[LUZ_LANES][2];
+        if (hit != 0) {
+            surface_sides_lanes(sf, hit, sides);
+            shade_local_lanes(s, sf, r, hit, sides, local_colour, counts);
+        }
         live = 0;
         for (int l = 0; l < LUZ_LANES; ++l) {
             if (hit & (1 << l)) {
                 LUZ_GLOBAL const LuzMaterial* m = &s->materials[sf[l].material];
                 colour[l] += weight[l] * R3(f4_xyz(m->w_local)) * local_colour[l];
-                spawn_children(s, &r[l], &sf[l], m, weight[l], depth[l], stack[l], &sp[l], &counts[l]);
+                spawn_children_from(s, &r[l], &sf[l], m, weight[l], depth[l], stack[l], &sp[l], &counts[l], sides[l]);
             }
             if (sp[l] > 0) live |= 1 << l;
         }

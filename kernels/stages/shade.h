@@ -112,13 +112,20 @@ LUZ_INLINE bool light_direction(LUZ_GLOBAL const LuzLight* l, int si, real3 p, L
 
 // What light l adds through `through` (the shadow ray's transmission): diffuse and specular
 // terms, distance attenuation, the light's intensity. Shared like light_direction.
-LUZ_INLINE real3 light_contribution(LUZ_GLOBAL const LuzMaterial* m, LUZ_GLOBAL const LuzLight* l, real3 tex, real3 n,
-                                    real3 to_light, real3 v, real ndotl, real dist, real3 through) {
+// light_contribution_with takes the highlight `specular` (specular_term's value) already known:
+// the packet kernel computes its lanes' highlights sixteen at once (stages/packet_trace.h).
+LUZ_INLINE real3 light_contribution_with(LUZ_GLOBAL const LuzMaterial* m, LUZ_GLOBAL const LuzLight* l, real3 tex,
+                                         real ndotl, real dist, real3 through, real specular) {
     real3 term = R3(f4_xyz(m->kd)) * tex * ndotl;
-    if (LUZ_HAS_PHONG || LUZ_HAS_BLINN) term += R3(f4_xyz(m->ks)) * specular_term(m->specular, m->ka.w, n, to_light, v);
+    if (LUZ_HAS_PHONG || LUZ_HAS_BLINN) term += R3(f4_xyz(m->ks)) * specular;
     real f = 1.0f;
     if (LUZ_HAS_ATTENUATION && l->kind != LUZ_LIGHT_DIRECTIONAL) f = attenuation_factor(R4(l->attenuation), dist);
     return R3(f4_xyz(l->intensity)) * through * term * f;
+}
+LUZ_INLINE real3 light_contribution(LUZ_GLOBAL const LuzMaterial* m, LUZ_GLOBAL const LuzLight* l, real3 tex, real3 n,
+                                    real3 to_light, real3 v, real ndotl, real dist, real3 through) {
+    const real specular = (LUZ_HAS_PHONG || LUZ_HAS_BLINN) ? specular_term(m->specular, m->ka.w, n, to_light, v) : 0.0f;
+    return light_contribution_with(m, l, tex, ndotl, dist, through, specular);
 }
 
 // The lift towards the smooth surface of the shadow rays of surface point sf (geom/terminator.h):

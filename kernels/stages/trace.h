@@ -30,10 +30,21 @@ LUZ_INLINE bool worth_tracing(const SceneData* s, real3 weight) {
     return w > 0.0f;
 }
 
+// The origin of a child ray leaving sf in direction dir: spawn_origin, or where the caller has
+// already offset sf's point to both sides of ng (sides[0] along ng, sides[1] against it: the
+// packet kernel's shadow-ray origins, stages/packet_trace.h), the one of them spawn_origin
+// would compute, the same bits.
+LUZ_INLINE real3 child_origin(const Surface* sf, real3 dir, const real3* sides) {
+    if (sides) return dot3(dir, sf->ng) >= 0.0f ? sides[0] : sides[1];
+    return spawn_origin(sf->p, sf->ng, sf->err, dir);
+}
+
 // Pushes the mirror and transmitted children of a shaded hit (ray r, surface sf, material m,
-// the ray's weight and depth) while the depth limit allows and their weight is worth it.
-LUZ_INLINE void spawn_children(const SceneData* s, const Ray* r, const Surface* sf, LUZ_GLOBAL const LuzMaterial* m,
-                               real3 weight, int depth, StackRay* stack, int* sp_io, RayCounters* counts) {
+// the ray's weight and depth) while the depth limit allows and their weight is worth it; sides
+// as child_origin's (0: none; spawn_children below).
+LUZ_INLINE void spawn_children_from(const SceneData* s, const Ray* r, const Surface* sf, LUZ_GLOBAL const LuzMaterial* m,
+                                    real3 weight, int depth, StackRay* stack, int* sp_io, RayCounters* counts,
+                                    const real3* sides) {
     if (!LUZ_HAS_SECONDARY_RAYS || depth >= s->g.max_depth) return;
     int sp = *sp_io;
     real3 mirror_weight = R3(f4_xyz(m->w_mirror));
@@ -49,7 +60,7 @@ LUZ_INLINE void spawn_children(const SceneData* s, const Ray* r, const Surface* 
         }
         const real3 w = weight * R3(f4_xyz(m->w_trans));
         if (transmitted && worth_tracing(s, w) && sp < LUZ_RAY_STACK) {
-            stack[sp].o = spawn_origin(sf->p, sf->ng, sf->err, dir);
+            stack[sp].o = child_origin(sf, dir, sides);
             stack[sp].d = dir;
             stack[sp].weight = w;
             stack[sp].depth = depth + 1;
@@ -62,7 +73,7 @@ LUZ_INLINE void spawn_children(const SceneData* s, const Ray* r, const Surface* 
         const real3 w = weight * mirror_weight;
         if (worth_tracing(s, w) && sp < LUZ_RAY_STACK) {  // the host sizes the stack: never false
             const real3 dir = safe_normalize3(reflect_direction(r->d, sf->ns));
-            stack[sp].o = spawn_origin(sf->p, sf->ng, sf->err, dir);
+            stack[sp].o = child_origin(sf, dir, sides);
             stack[sp].d = dir;
             stack[sp].weight = w;
             stack[sp].depth = depth + 1;
@@ -72,6 +83,10 @@ LUZ_INLINE void spawn_children(const SceneData* s, const Ray* r, const Surface* 
         }
     }
     *sp_io = sp;
+}
+LUZ_INLINE void spawn_children(const SceneData* s, const Ray* r, const Surface* sf, LUZ_GLOBAL const LuzMaterial* m,
+                               real3 weight, int depth, StackRay* stack, int* sp_io, RayCounters* counts) {
+    spawn_children_from(s, r, sf, m, weight, depth, stack, sp_io, counts, 0);
 }
 
 // The ray on top of a stack, for the pixel of `eye`.

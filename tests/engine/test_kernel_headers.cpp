@@ -2,6 +2,7 @@
 // kernels/shared/host_vector.h) and checked against exact or double-precision answers.
 #include "geom/cone.h"
 #include "geom/offset.h"
+#include "geom/offset_lanes.h"
 #include "geom/plane.h"
 #include "geom/sphere4.h"
 #include "geom/triangle4.h"
@@ -343,6 +344,76 @@ TEST_P(KernelOffset, ReflectedRaysNeverReHitTheirSphere) {
 
 INSTANTIATE_TEST_SUITE_P(Scales, KernelOffset, ::testing::Values(1e-4, 1.0, 1e4, 1e6));
 
+// offset_ray_origin_lanes (geom/offset_lanes.h, the packet kernel's shadow-ray origins) against
+// offset_ray_origin, bit for bit in every lane: points at every scale and sign, unit normals
+// with zero and negative-zero coordinates, errors from 0 up, and the edge values of the bit
+// steps (0, -0, the smallest denormal, the largest float, infinity) as coordinates.
+TEST(KernelOffset, LanesAreOffsetRayOriginBitForBit) {
+    std::mt19937 rng(17);
+    std::normal_distribution<float> g;
+    std::uniform_real_distribution<float> expo(-40, 38);
+    const float edges[] = {0.0f, -0.0f, 0x1p-149f, -0x1p-149f, 0x1p-126f, 3.4028235e38f, -3.4028235e38f, INFINITY, -INFINITY};
+    const auto coordinate = [&](int i, int k) {
+        if ((i + k) % 13 == 0) return edges[(i / 13 + k) % 9];
+        return g(rng) * std::exp2(expo(rng));
+    };
+    int checked = 0, pushed_up = 0, pushed_down = 0;
+    for (int i = 0; i < 4000; ++i) {
+        float16 px, py, pz, nx, ny, nz, ex, ey, ez;
+        for (int l = 0; l < 16; ++l) {
+            const int j = 16 * i + l;
+            px.v[l] = coordinate(j, 0);
+            py.v[l] = coordinate(j, 1);
+            pz.v[l] = coordinate(j, 2);
+            float3 n = normalize(make_float3(g(rng), g(rng), g(rng)));
+            if (j % 5 == 0) n.y = 0.0f;
+            if (j % 7 == 0) n.z = -0.0f;
+            if (j % 11 == 0) n = make_float3(j % 2 ? -1.0f : 1.0f, 0.0f, -0.0f);
+            nx.v[l] = n.x;
+            ny.v[l] = n.y;
+            nz.v[l] = n.z;
+            ex.v[l] = j % 9 == 0 ? 0.0f : std::fabs(px.v[l]) * LUZ_GAMMA(5);
+            ey.v[l] = j % 9 == 0 ? 0.0f : std::fabs(g(rng)) * std::exp2(expo(rng));
+            ez.v[l] = j % 9 == 0 ? 0.0f : std::fabs(pz.v[l]) * LUZ_GAMMA(16);
+        }
+        float16 ox, oy, oz;
+        offset_ray_origin_lanes(px, py, pz, nx, ny, nz, ex, ey, ez, &ox, &oy, &oz);
+        for (int l = 0; l < 16; ++l) {
+            const float3 want = offset_ray_origin(make_float3(px.v[l], py.v[l], pz.v[l]), make_float3(nx.v[l], ny.v[l], nz.v[l]),
+                                                  make_float3(ex.v[l], ey.v[l], ez.v[l]));
+            const float got[3] = {ox.v[l], oy.v[l], oz.v[l]}, wanted[3] = {want.x, want.y, want.z};
+            const float p[3] = {px.v[l], py.v[l], pz.v[l]};
+            for (int k = 0; k < 3; ++k) {
+                if (std::isnan(wanted[k])) {  // inf + (-push·inf): NaN either way
+                    EXPECT_TRUE(std::isnan(got[k])) << i << ' ' << l << ' ' << k;
+                    continue;
+                }
+                ASSERT_EQ(as_int(got[k]), as_int(wanted[k])) << "lane " << l << " coordinate " << k << ": p " << p[k] << " got "
+                                                             << got[k] << " want " << wanted[k];
+                pushed_up += wanted[k] > p[k];
+                pushed_down += wanted[k] < p[k];
+                ++checked;
+            }
+        }
+    }
+    EXPECT_GT(checked, 180000);
+    EXPECT_GT(pushed_up, 50000) << "the sweep moves coordinates both ways";
+    EXPECT_GT(pushed_down, 50000);
+}
+
+// The bit steps alone against std::nextafter, at the values where the bits need care.
+TEST(KernelOffset, NextUpAndDownLanesAreNextafter) {
+    const float values[16] = {0.0f, -0.0f, 0x1p-149f, -0x1p-149f, 0x1p-126f, -0x1p-126f, 1.0f, -1.0f,
+                              3.4028235e38f, -3.4028235e38f, INFINITY, -INFINITY, 1e-30f, -1e30f, 0.1f, -7.5f};
+    float16 v;
+    for (int l = 0; l < 16; ++l) v.v[l] = values[l];
+    const float16 up = next_up_lanes(v), down = next_down_lanes(v);
+    for (int l = 0; l < 16; ++l) {
+        EXPECT_EQ(as_int(up.v[l]), as_int(std::nextafter(values[l], INFINITY))) << values[l];
+        EXPECT_EQ(as_int(down.v[l]), as_int(std::nextafter(values[l], -INFINITY))) << values[l];
+    }
+}
+
 // ---- shading terms ----------------------------------------------------------------------------
 
 TEST(KernelLighting, SpecularExtremesStayFinite) {
@@ -386,6 +457,71 @@ TEST(KernelLighting, UnitPowerFollowsPowInDouble) {
     }
     EXPECT_EQ(unit_power(1.0f, 37.5f), 1.0f) << "1^ns is exactly 1";
     EXPECT_GT(checked, 50000);  // the sweep ran (80,330 pairs above 2^-126)
+}
+
+// unit_power_lanes (the packet kernel's highlights) against unit_power, bit for bit in every
+// lane: the packet and per-pixel kernels' images agree only if they do. The same sweep of c (the
+// denormals, 2^-126, 1) and ns, sixteen pairs at a time, each pair in a different lane.
+TEST(KernelLighting, UnitPowerLanesAreUnitPowerBitForBit) {
+    std::vector<float> cs, nss;
+    for (float ns : {0.1f, 0.5f, 1.0f, 2.0f, 3.07f, 10.0f, 20.0f, 64.0f, 100.0f, 1000.0f, 1e4f, 1e6f}) {
+        for (double lc = -149.0; lc <= 0.0; lc += 0.0137) {
+            for (float c : {static_cast<float>(std::exp2(lc)), std::nextafter(static_cast<float>(std::exp2(lc)), 1.0f)}) {
+                if (!(c > 0.0f) || c > 1.0f) continue;
+                cs.push_back(c);
+                nss.push_back(ns);
+            }
+        }
+        for (float c : {1.0f, std::nextafter(1.0f, 0.0f), 0x1p-126f, std::nextafter(0x1p-126f, 0.0f), 0x1p-149f, 1.41421356f / 2}) {
+            cs.push_back(c);
+            nss.push_back(ns);
+        }
+    }
+    int checked = 0, zero = 0;
+    for (std::size_t i = 0; i + 16 <= cs.size(); i += 16) {
+        float16 c, ns;
+        for (int l = 0; l < 16; ++l) {
+            c.v[l] = cs[i + (l * 7) % 16];  // lanes out of the sweep's order
+            ns.v[l] = nss[i + (l * 7) % 16];
+        }
+        const float16 got = unit_power_lanes(c, ns);
+        for (int l = 0; l < 16; ++l) {
+            const float want = unit_power(c.v[l], ns.v[l]);
+            ASSERT_EQ(as_int(got.v[l]), as_int(want)) << c.v[l] << "^" << ns.v[l] << " lane " << l << ": " << got.v[l] << " against " << want;
+            ++checked;
+            zero += want == 0.0f;
+        }
+    }
+    EXPECT_GT(checked, 100000);
+    EXPECT_GT(zero, 1000) << "the sweep reaches 2^y < 2^-126, where both give 0";
+    EXPECT_GT(checked - zero, 50000) << "and the normal range, where the bits are worth comparing";
+}
+
+// The host's stand-ins for OpenCL C's lane built-ins that unit_power_lanes uses
+// (shared/host_lanes.h): shifts, bit casts and conversions with OpenCL C's rounding.
+TEST(HostLanes, ShiftsBitCastsAndConversionsAreOpenCLs) {
+    const int16 i = make_int16(0, 1, -1, 127, -127, 0x3f800000, 255, -256, 7, 8, 9, 10, 11, 12, 13, 14);
+    const int16 left = i << 23, right = i >> 4;
+    const float16 f = make_float16(0.0f, -0.0f, 1.5f, -1.5f, 2.99f, -2.99f, 126.5f, -126.5f, 0x1p-149f, 1e9f, -1e9f, 0.49f,
+                                   -0.51f, 3.0f, INFINITY, 1.0f);
+    const int16 bits = as_int16(f), truncated = convert_int16(make_float16(0.0f, -0.0f, 1.5f, -1.5f, 2.99f, -2.99f, 126.5f,
+                                                                                -126.5f, 0x1p-149f, 1e9f, -1e9f, 0.49f, -0.51f,
+                                                                                3.0f, 16777217.0f, 1.0f));
+    const float16 back = as_float16(bits), converted = convert_float16(make_int16(0, 1, -1, 16777217, -16777217, 3, 5, 7, 9,
+                                                                                   11, 13, 15, 17, 19, 21, 2147483647));
+    const int want_truncated[16] = {0, 0, 1, -1, 2, -2, 126, -126, 0, 1000000000, -1000000000, 0, 0, 3, 16777216, 1};
+    const float want_converted[16] = {0, 1, -1, 16777216.0f, -16777216.0f, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 2147483648.0f};
+    for (int l = 0; l < 16; ++l) {
+        EXPECT_EQ(left.v[l], static_cast<int>(static_cast<unsigned>(i.v[l]) << 23)) << l;
+        EXPECT_EQ(right.v[l], i.v[l] >> 4) << l << ": arithmetic shift, as OpenCL C's on int";
+        EXPECT_EQ(bits.v[l], as_int(f.v[l])) << l;
+        EXPECT_EQ(as_int(back.v[l]), as_int(f.v[l])) << l << ": the bits back unchanged (-0, infinity, denormal)";
+        EXPECT_EQ(truncated.v[l], want_truncated[l]) << l << ": toward zero";
+        EXPECT_EQ(converted.v[l], want_converted[l]) << l << ": to nearest, ties to even";
+    }
+    const int16 wrapped = int16(2147483647) + int16(1), back_down = int16(-2147483647 - 1) - int16(1);
+    EXPECT_EQ(wrapped.v[3], -2147483647 - 1) << "integer lanes wrap modulo 2^32, as the device's";
+    EXPECT_EQ(back_down.v[9], 2147483647);
 }
 
 TEST(KernelLighting, AttenuationFollowsTheSeedFormula) {
