@@ -21,6 +21,9 @@
 #endif
 // Fewer lanes than this trace alone from the root (a packet's set-up is not repaid).
 #define LUZ_PACKET_MIN_LANES 3
+// Fewer hit lanes than this offset their points lane by lane (the sixteen-wide offsets' gathers
+// and scatters are not repaid: SPD tetra, whose rays mostly miss, measured).
+#define LUZ_SIDES_MIN_LANES 6
 
 #ifndef LUZ_REAL_IS_DOUBLE
 // camera_ray for the 16 samples of a 4×4 block at sub-pixel offset (ox, oy): lane l is pixel
@@ -164,7 +167,7 @@ LUZ_INLINE void highlight_lanes(const SceneData* s, const Surface* sf, const Ray
         if (!(lanes & (1 << l))) continue;
         LUZ_GLOBAL const LuzMaterial* m = &s->materials[sf[l].material];
         real cosine;
-        if (!specular_cosine(m->specular, sf[l].ns, to_light[l], -r[l].d, &cosine)) {
+        if (!has_highlight(m) || !specular_cosine(m->specular, sf[l].ns, to_light[l], -r[l].d, &cosine)) {
             spec[l] = 0.0f;
             continue;
         }
@@ -184,17 +187,11 @@ LUZ_INLINE void highlight_lanes(const SceneData* s, const Surface* sf, const Ray
         if (powers & (1 << l)) spec[l] = LUZ_LANE_OF(p, l);
 }
 
+#ifndef LUZ_FIXED_OFFSET
 // surface_offset(p, ng, err) and surface_offset(p, -ng, err) of each lane's surface point into
-// sides[l][0] and [1]: where its shadow rays and its children start (shadow_ray, child_origin),
-// sixteen lanes at once (geom/offset_lanes.h: each lane offset_ray_origin's bits).
-LUZ_INLINE void surface_sides_lanes(const Surface* sf, int lanes, real3 (*sides)[2]) {
-#ifdef LUZ_FIXED_OFFSET
-    for (int l = 0; l < LUZ_LANES; ++l) {
-        if (!(lanes & (1 << l))) continue;
-        sides[l][0] = surface_offset(sf[l].p, sf[l].ng, sf[l].err);
-        sides[l][1] = surface_offset(sf[l].p, -sf[l].ng, sf[l].err);
-    }
-#else
+// sides[l][0] and [1], sixteen lanes at once (geom/offset_lanes.h: each lane offset_ray_origin's
+// bits).
+LUZ_INLINE void surface_sides_sixteen(const Surface* sf, int lanes, real3 (*sides)[2]) {
     float px[LUZ_LANES], py[LUZ_LANES], pz[LUZ_LANES], nx[LUZ_LANES], ny[LUZ_LANES], nz[LUZ_LANES], ex[LUZ_LANES],
         ey[LUZ_LANES], ez[LUZ_LANES];
     for (int l = 0; l < LUZ_LANES; ++l) {
@@ -220,7 +217,24 @@ LUZ_INLINE void surface_sides_lanes(const Surface* sf, int lanes, real3 (*sides)
         sides[l][0] = make_real3(LUZ_LANE_OF(fx, l), LUZ_LANE_OF(fy, l), LUZ_LANE_OF(fz, l));
         sides[l][1] = make_real3(LUZ_LANE_OF(bx, l), LUZ_LANE_OF(by, l), LUZ_LANE_OF(bz, l));
     }
+}
 #endif
+
+// Each lane's surface point offset to both sides of its geometric normal, sides[l][0] along ng
+// and [1] against it: where its shadow rays and its children start (shadow_ray, child_origin).
+// Sixteen wide when enough lanes hit, else lane by lane; the same bits either way.
+LUZ_INLINE void surface_sides_lanes(const Surface* sf, int lanes, real3 (*sides)[2]) {
+#ifndef LUZ_FIXED_OFFSET
+    if (popcount(lanes) >= LUZ_SIDES_MIN_LANES) {
+        surface_sides_sixteen(sf, lanes, sides);
+        return;
+    }
+#endif
+    for (int l = 0; l < LUZ_LANES; ++l) {
+        if (!(lanes & (1 << l))) continue;
+        sides[l][0] = surface_offset(sf[l].p, sf[l].ng, sf[l].err);
+        sides[l][1] = surface_offset(sf[l].p, -sf[l].ng, sf[l].err);
+    }
 }
 
 // illuminate() for the lanes of `lanes` (Phong-shaded surfaces, opaque shadows): the same terms

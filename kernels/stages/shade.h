@@ -122,9 +122,14 @@ LUZ_INLINE real3 light_contribution_with(LUZ_GLOBAL const LuzMaterial* m, LUZ_GL
     if (LUZ_HAS_ATTENUATION && l->kind != LUZ_LIGHT_DIRECTIONAL) f = attenuation_factor(R4(l->attenuation), dist);
     return R3(f4_xyz(l->intensity)) * through * term * f;
 }
+// Whether m's highlight shows: with Ks = 0 (SPD balls' floor, whose exponent 1e5 makes its power
+// the dearest) it adds Ks·s = +0 for any highlight s, which is finite and in [0, 1], so s need
+// not be computed and the colour keeps its bits.
+LUZ_INLINE bool has_highlight(LUZ_GLOBAL const LuzMaterial* m) { return m->ks.x != 0.0f || m->ks.y != 0.0f || m->ks.z != 0.0f; }
 LUZ_INLINE real3 light_contribution(LUZ_GLOBAL const LuzMaterial* m, LUZ_GLOBAL const LuzLight* l, real3 tex, real3 n,
                                     real3 to_light, real3 v, real ndotl, real dist, real3 through) {
-    const real specular = (LUZ_HAS_PHONG || LUZ_HAS_BLINN) ? specular_term(m->specular, m->ka.w, n, to_light, v) : 0.0f;
+    const real specular =
+        (LUZ_HAS_PHONG || LUZ_HAS_BLINN) && has_highlight(m) ? specular_term(m->specular, m->ka.w, n, to_light, v) : 0.0f;
     return light_contribution_with(m, l, tex, ndotl, dist, through, specular);
 }
 
