@@ -154,39 +154,6 @@ LUZ_INLINE int occluded_lanes(const SceneData* s, const Ray* rays, int lanes) {
     return blocked;
 }
 
-#if !LUZ_HAS_TRANSPARENT_SHADOWS
-// specular_term of each lane of `lanes` towards its to_light[l], into spec[l]: the cosines lane
-// by lane, the powers (most of the highlight's cost: a division and two series on one lane's
-// latency) sixteen at once by unit_power_lanes, which gives each lane unit_power's bits.
-LUZ_INLINE void highlight_lanes(const SceneData* s, const Surface* sf, const Ray* r, int lanes, const real3* to_light,
-                                real* spec) {
-    real c[LUZ_LANES], ns[LUZ_LANES];
-    int powers = 0;
-    for (int l = 0; l < LUZ_LANES; ++l) {
-        c[l] = ns[l] = 1.0f;  // the lanes without a power: 1^1, no denormal or NaN in the vector
-        if (!(lanes & (1 << l))) continue;
-        LUZ_GLOBAL const LuzMaterial* m = &s->materials[sf[l].material];
-        real cosine;
-        if (!has_highlight(m) || !specular_cosine(m->specular, sf[l].ns, to_light[l], -r[l].d, &cosine)) {
-            spec[l] = 0.0f;
-            continue;
-        }
-        if (!specular_needs_power(cosine, m->ka.w, &spec[l])) continue;
-        c[l] = fmin(cosine, (real)1);
-        ns[l] = m->ka.w;
-        powers |= 1 << l;
-    }
-    if (powers == 0) return;
-    if ((powers & (powers - 1)) == 0) {  // one lane: its scalar power, the same bits
-        const int l = 31 - clz(powers);
-        spec[l] = unit_power(c[l], ns[l]);
-        return;
-    }
-    const lanef p = unit_power_lanes(vload16(0, c), vload16(0, ns));
-    for (int l = 0; l < LUZ_LANES; ++l)
-        if (powers & (1 << l)) spec[l] = LUZ_LANE_OF(p, l);
-}
-
 #ifndef LUZ_FIXED_OFFSET
 // surface_offset(p, ng, err) and surface_offset(p, -ng, err) of each lane's surface point into
 // sides[l][0] and [1], sixteen lanes at once (geom/offset_lanes.h: each lane offset_ray_origin's
@@ -235,6 +202,39 @@ LUZ_INLINE void surface_sides_lanes(const Surface* sf, int lanes, real3 (*sides)
         sides[l][0] = surface_offset(sf[l].p, sf[l].ng, sf[l].err);
         sides[l][1] = surface_offset(sf[l].p, -sf[l].ng, sf[l].err);
     }
+}
+
+#if !LUZ_HAS_TRANSPARENT_SHADOWS
+// specular_term of each lane of `lanes` towards its to_light[l], into spec[l]: the cosines lane
+// by lane, the powers (most of the highlight's cost: a division and two series on one lane's
+// latency) sixteen at once by unit_power_lanes, which gives each lane unit_power's bits.
+LUZ_INLINE void highlight_lanes(const SceneData* s, const Surface* sf, const Ray* r, int lanes, const real3* to_light,
+                                real* spec) {
+    real c[LUZ_LANES], ns[LUZ_LANES];
+    int powers = 0;
+    for (int l = 0; l < LUZ_LANES; ++l) {
+        c[l] = ns[l] = 1.0f;  // the lanes without a power: 1^1, no denormal or NaN in the vector
+        if (!(lanes & (1 << l))) continue;
+        LUZ_GLOBAL const LuzMaterial* m = &s->materials[sf[l].material];
+        real cosine;
+        if (!has_highlight(m) || !specular_cosine(m->specular, sf[l].ns, to_light[l], -r[l].d, &cosine)) {
+            spec[l] = 0.0f;
+            continue;
+        }
+        if (!specular_needs_power(cosine, m->ka.w, &spec[l])) continue;
+        c[l] = fmin(cosine, (real)1);
+        ns[l] = m->ka.w;
+        powers |= 1 << l;
+    }
+    if (powers == 0) return;
+    if ((powers & (powers - 1)) == 0) {  // one lane: its scalar power, the same bits
+        const int l = 31 - clz(powers);
+        spec[l] = unit_power(c[l], ns[l]);
+        return;
+    }
+    const lanef p = unit_power_lanes(vload16(0, c), vload16(0, ns));
+    for (int l = 0; l < LUZ_LANES; ++l)
+        if (powers & (1 << l)) spec[l] = LUZ_LANE_OF(p, l);
 }
 
 // illuminate() for the lanes of `lanes` (Phong-shaded surfaces, opaque shadows): the same terms
