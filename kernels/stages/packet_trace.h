@@ -7,7 +7,6 @@
 // (LUZ_PACKET_TRAVERSAL off), the lanes still stepping together.
 #pragma once
 
-#include "geom/offset_lanes.h"
 #include "stages/packet.h"
 #include "stages/trace.h"
 #if LUZ_HAS_INSTANCES
@@ -21,9 +20,6 @@
 #endif
 // Fewer lanes than this trace alone from the root (a packet's set-up is not repaid).
 #define LUZ_PACKET_MIN_LANES 3
-// Fewer hit lanes than this offset their points lane by lane (the sixteen-wide offsets' gathers
-// and scatters are not repaid: SPD tetra, whose rays mostly miss, measured).
-#define LUZ_SIDES_MIN_LANES 6
 
 #ifndef LUZ_REAL_IS_DOUBLE
 // camera_ray for the 16 samples of a 4×4 block at sub-pixel offset (ox, oy): lane l is pixel
@@ -154,49 +150,12 @@ LUZ_INLINE int occluded_lanes(const SceneData* s, const Ray* rays, int lanes) {
     return blocked;
 }
 
-#ifndef LUZ_FIXED_OFFSET
-// surface_offset(p, ng, err) and surface_offset(p, -ng, err) of each lane's surface point into
-// sides[l][0] and [1], sixteen lanes at once (geom/offset_lanes.h: each lane offset_ray_origin's
-// bits).
-LUZ_INLINE void surface_sides_sixteen(const Surface* sf, int lanes, real3 (*sides)[2]) {
-    float px[LUZ_LANES], py[LUZ_LANES], pz[LUZ_LANES], nx[LUZ_LANES], ny[LUZ_LANES], nz[LUZ_LANES], ex[LUZ_LANES],
-        ey[LUZ_LANES], ez[LUZ_LANES];
-    for (int l = 0; l < LUZ_LANES; ++l) {
-        const bool on = (lanes & (1 << l)) != 0;  // the others: 0, no NaN or denormal in the vectors
-        px[l] = on ? sf[l].p.x : 0.0f;
-        py[l] = on ? sf[l].p.y : 0.0f;
-        pz[l] = on ? sf[l].p.z : 0.0f;
-        nx[l] = on ? sf[l].ng.x : 0.0f;
-        ny[l] = on ? sf[l].ng.y : 0.0f;
-        nz[l] = on ? sf[l].ng.z : 0.0f;
-        ex[l] = on ? sf[l].err.x : 0.0f;
-        ey[l] = on ? sf[l].err.y : 0.0f;
-        ez[l] = on ? sf[l].err.z : 0.0f;
-    }
-    const lanef vpx = vload16(0, px), vpy = vload16(0, py), vpz = vload16(0, pz);
-    const lanef vnx = vload16(0, nx), vny = vload16(0, ny), vnz = vload16(0, nz);
-    const lanef vex = vload16(0, ex), vey = vload16(0, ey), vez = vload16(0, ez);
-    lanef fx, fy, fz, bx, by, bz;
-    offset_ray_origin_lanes(vpx, vpy, vpz, vnx, vny, vnz, vex, vey, vez, &fx, &fy, &fz);
-    offset_ray_origin_lanes(vpx, vpy, vpz, -vnx, -vny, -vnz, vex, vey, vez, &bx, &by, &bz);
-    for (int l = 0; l < LUZ_LANES; ++l) {
-        if (!(lanes & (1 << l))) continue;
-        sides[l][0] = make_real3(LUZ_LANE_OF(fx, l), LUZ_LANE_OF(fy, l), LUZ_LANE_OF(fz, l));
-        sides[l][1] = make_real3(LUZ_LANE_OF(bx, l), LUZ_LANE_OF(by, l), LUZ_LANE_OF(bz, l));
-    }
-}
-#endif
-
 // Each lane's surface point offset to both sides of its geometric normal, sides[l][0] along ng
 // and [1] against it: where its shadow rays and its children start (shadow_ray, child_origin).
-// Sixteen wide when enough lanes hit, else lane by lane; the same bits either way.
+// Lane by lane through geom/offset.h's one rule: a sixteen-wide copy of it (geom/offset_lanes.h,
+// bit for bit in the host tests) saved ~0.4 % of teapot's instructions, but a rule in two places
+// escapes the mutation check (Mutations/BrokenKernels no_offset patches offset.h alone).
 LUZ_INLINE void surface_sides_lanes(const Surface* sf, int lanes, real3 (*sides)[2]) {
-#ifndef LUZ_FIXED_OFFSET
-    if (popcount(lanes) >= LUZ_SIDES_MIN_LANES) {
-        surface_sides_sixteen(sf, lanes, sides);
-        return;
-    }
-#endif
     for (int l = 0; l < LUZ_LANES; ++l) {
         if (!(lanes & (1 << l))) continue;
         sides[l][0] = surface_offset(sf[l].p, sf[l].ng, sf[l].err);
