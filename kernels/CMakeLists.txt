@@ -6,7 +6,6 @@ set(LUZ_KERNEL_FILES
   geom/cone.h
   geom/instance.h
   geom/offset.h
-  geom/offset_lanes.h
   geom/sphere_fp64.h
   geom/plane.h
   geom/sphere4.h

@@ -152,9 +152,9 @@ LUZ_INLINE int occluded_lanes(const SceneData* s, const Ray* rays, int lanes) {
 
 // Each lane's surface point offset to both sides of its geometric normal, sides[l][0] along ng
 // and [1] against it: where its shadow rays and its children start (shadow_ray, child_origin).
-// Lane by lane through geom/offset.h's one rule: a sixteen-wide copy of it (geom/offset_lanes.h,
-// bit for bit in the host tests) saved ~0.4 % of teapot's instructions, but a rule in two places
-// escapes the mutation check (Mutations/BrokenKernels no_offset patches offset.h alone).
+// Lane by lane through geom/offset.h's one rule: a sixteen-wide copy of it (bit for bit in host
+// tests) saved ~0.4 % of teapot's instructions, but a rule in two places escapes the mutation
+// check (Mutations/BrokenKernels no_offset patches offset.h alone), so it was taken out.
 LUZ_INLINE void surface_sides_lanes(const Surface* sf, int lanes, real3 (*sides)[2]) {
     for (int l = 0; l < LUZ_LANES; ++l) {
         if (!(lanes & (1 << l))) continue;

@@ -2,7 +2,6 @@
 // kernels/shared/host_vector.h) and checked against exact or double-precision answers.
 #include "geom/cone.h"
 #include "geom/offset.h"
-#include "geom/offset_lanes.h"
 #include "geom/plane.h"
 #include "geom/sphere4.h"
 #include "geom/triangle4.h"
@@ -343,76 +342,6 @@ TEST_P(KernelOffset, ReflectedRaysNeverReHitTheirSphere) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scales, KernelOffset, ::testing::Values(1e-4, 1.0, 1e4, 1e6));
-
-// offset_ray_origin_lanes (geom/offset_lanes.h, the packet kernel's shadow-ray origins) against
-// offset_ray_origin, bit for bit in every lane: points at every scale and sign, unit normals
-// with zero and negative-zero coordinates, errors from 0 up, and the edge values of the bit
-// steps (0, -0, the smallest denormal, the largest float, infinity) as coordinates.
-TEST(KernelOffset, LanesAreOffsetRayOriginBitForBit) {
-    std::mt19937 rng(17);
-    std::normal_distribution<float> g;
-    std::uniform_real_distribution<float> expo(-40, 38);
-    const float edges[] = {0.0f, -0.0f, 0x1p-149f, -0x1p-149f, 0x1p-126f, 3.4028235e38f, -3.4028235e38f, INFINITY, -INFINITY};
-    const auto coordinate = [&](int i, int k) {
-        if ((i + k) % 13 == 0) return edges[(i / 13 + k) % 9];
-        return g(rng) * std::exp2(expo(rng));
-    };
-    int checked = 0, pushed_up = 0, pushed_down = 0;
-    for (int i = 0; i < 4000; ++i) {
-        float16 px, py, pz, nx, ny, nz, ex, ey, ez;
-        for (int l = 0; l < 16; ++l) {
-            const int j = 16 * i + l;
-            px.v[l] = coordinate(j, 0);
-            py.v[l] = coordinate(j, 1);
-            pz.v[l] = coordinate(j, 2);
-            float3 n = normalize(make_float3(g(rng), g(rng), g(rng)));
-            if (j % 5 == 0) n.y = 0.0f;
-            if (j % 7 == 0) n.z = -0.0f;
-            if (j % 11 == 0) n = make_float3(j % 2 ? -1.0f : 1.0f, 0.0f, -0.0f);
-            nx.v[l] = n.x;
-            ny.v[l] = n.y;
-            nz.v[l] = n.z;
-            ex.v[l] = j % 9 == 0 ? 0.0f : std::fabs(px.v[l]) * LUZ_GAMMA(5);
-            ey.v[l] = j % 9 == 0 ? 0.0f : std::fabs(g(rng)) * std::exp2(expo(rng));
-            ez.v[l] = j % 9 == 0 ? 0.0f : std::fabs(pz.v[l]) * LUZ_GAMMA(16);
-        }
-        float16 ox, oy, oz;
-        offset_ray_origin_lanes(px, py, pz, nx, ny, nz, ex, ey, ez, &ox, &oy, &oz);
-        for (int l = 0; l < 16; ++l) {
-            const float3 want = offset_ray_origin(make_float3(px.v[l], py.v[l], pz.v[l]), make_float3(nx.v[l], ny.v[l], nz.v[l]),
-                                                  make_float3(ex.v[l], ey.v[l], ez.v[l]));
-            const float got[3] = {ox.v[l], oy.v[l], oz.v[l]}, wanted[3] = {want.x, want.y, want.z};
-            const float p[3] = {px.v[l], py.v[l], pz.v[l]};
-            for (int k = 0; k < 3; ++k) {
-                if (std::isnan(wanted[k])) {  // inf + (-push·inf): NaN either way
-                    EXPECT_TRUE(std::isnan(got[k])) << i << ' ' << l << ' ' << k;
-                    continue;
-                }
-                ASSERT_EQ(as_int(got[k]), as_int(wanted[k])) << "lane " << l << " coordinate " << k << ": p " << p[k] << " got "
-                                                             << got[k] << " want " << wanted[k];
-                pushed_up += wanted[k] > p[k];
-                pushed_down += wanted[k] < p[k];
-                ++checked;
-            }
-        }
-    }
-    EXPECT_GT(checked, 180000);
-    EXPECT_GT(pushed_up, 50000) << "the sweep moves coordinates both ways";
-    EXPECT_GT(pushed_down, 50000);
-}
-
-// The bit steps alone against std::nextafter, at the values where the bits need care.
-TEST(KernelOffset, NextUpAndDownLanesAreNextafter) {
-    const float values[16] = {0.0f, -0.0f, 0x1p-149f, -0x1p-149f, 0x1p-126f, -0x1p-126f, 1.0f, -1.0f,
-                              3.4028235e38f, -3.4028235e38f, INFINITY, -INFINITY, 1e-30f, -1e30f, 0.1f, -7.5f};
-    float16 v;
-    for (int l = 0; l < 16; ++l) v.v[l] = values[l];
-    const float16 up = next_up_lanes(v), down = next_down_lanes(v);
-    for (int l = 0; l < 16; ++l) {
-        EXPECT_EQ(as_int(up.v[l]), as_int(std::nextafter(values[l], INFINITY))) << values[l];
-        EXPECT_EQ(as_int(down.v[l]), as_int(std::nextafter(values[l], -INFINITY))) << values[l];
-    }
-}
 
 // ---- shading terms ----------------------------------------------------------------------------
 
