@@ -58,11 +58,17 @@ struct SmallestFeatures {
     double cones = kNone;
     double radius[2] = {kNone, kNone};  // the two smallest
     std::size_t smallest_sphere = 0;
-    // Triangles by their longest edge: the two smallest (index 0 the smallest) and the largest,
-    // each as (mesh, triangle).
-    double edge[2] = {kNone, kNone};
+    // Triangles by their longest edge: the smallest (a feature to the spheres' criterion) and the
+    // largest, as (mesh, triangle).
+    double edge = kNone;
     double largest_edge = 0;
-    std::size_t smallest_mesh = 0, smallest_triangle = 0, largest_mesh = 0, largest_triangle = 0;
+    std::size_t largest_mesh = 0, largest_triangle = 0;
+    // Meshes by their size (bounding-box diagonal): the two smallest, index 0 the smallest. A
+    // mesh is one object to the triangles' criterion: its own small triangles are not a feature
+    // a large triangle's rounding can misplace (a finely tessellated model on a ground polygon
+    // 300 000 times its smallest edge renders right in float), its size is.
+    double mesh_size[2] = {kNone, kNone};
+    std::size_t smallest_size_mesh = 0;
 
     explicit SmallestFeatures(const Scene& scene) {
         for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
@@ -77,44 +83,48 @@ struct SmallestFeatures {
         }
         for (const Cone& c : scene.cones)
             cones = std::min(cones, std::max({glm::length(c.apex - c.base), c.base_radius, c.apex_radius}));
-        double e2[2] = {kNone, kNone}, largest2 = -1;
+        double e2 = kNone, largest2 = -1;
         for (std::size_t mi = 0; mi < scene.meshes.size(); ++mi) {
             const Mesh& m = scene.meshes[mi];
+            dvec3 lo(kNone), hi(-kNone);
             for (std::size_t ti = 0; ti < m.triangles.size(); ++ti) {
                 const glm::ivec3& t = m.triangles[ti];
                 const dvec3& a = m.positions[static_cast<std::size_t>(t.x)];
                 const dvec3& b = m.positions[static_cast<std::size_t>(t.y)];
                 const dvec3& c = m.positions[static_cast<std::size_t>(t.z)];
+                lo = glm::min(lo, glm::min(a, glm::min(b, c)));
+                hi = glm::max(hi, glm::max(a, glm::max(b, c)));
                 const double l2 = std::max({glm::dot(b - a, b - a), glm::dot(c - b, c - b), glm::dot(a - c, a - c)});
                 if (!(l2 > 0)) continue;  // no size to place (the loaders drop such triangles)
-                if (l2 < e2[0]) {
-                    e2[1] = e2[0];
-                    e2[0] = l2;
-                    smallest_mesh = mi;
-                    smallest_triangle = ti;
-                } else if (l2 < e2[1]) {
-                    e2[1] = l2;
-                }
+                e2 = std::min(e2, l2);
                 if (l2 > largest2) {
                     largest2 = l2;
                     largest_mesh = mi;
                     largest_triangle = ti;
                 }
             }
+            const double size = m.triangles.empty() ? kNone : glm::length(hi - lo);
+            if (!(size > 0)) continue;
+            if (size < mesh_size[0]) {
+                mesh_size[1] = mesh_size[0];
+                mesh_size[0] = size;
+                smallest_size_mesh = mi;
+            } else if (size < mesh_size[1]) {
+                mesh_size[1] = size;
+            }
         }
-        edge[0] = std::sqrt(e2[0]);
-        edge[1] = std::sqrt(e2[1]);
+        edge = std::sqrt(e2);
         largest_edge = largest2 > 0 ? std::sqrt(largest2) : 0;
     }
-    bool has_triangles() const { return largest_edge > 0 || edge[0] < kNone; }
+    bool has_triangles() const { return largest_edge > 0 || edge < kNone; }
     // The smallest feature other than sphere i.
     double other_than(std::size_t sphere) const {
-        return std::min({cones, edge[0], radius[sphere == smallest_sphere ? 1 : 0]});
+        return std::min({cones, edge, radius[sphere == smallest_sphere ? 1 : 0]});
     }
-    // The smallest feature other than the largest triangle.
+    // The smallest feature of the objects other than the largest triangle's mesh: spheres'
+    // radii, cones' sizes, other meshes' sizes.
     double other_than_largest_triangle() const {
-        const bool is_smallest = largest_mesh == smallest_mesh && largest_triangle == smallest_triangle;
-        return std::min({cones, radius[0], edge[is_smallest ? 1 : 0]});
+        return std::min({cones, radius[0], mesh_size[largest_mesh == smallest_size_mesh ? 1 : 0]});
     }
 };
 
@@ -178,12 +188,15 @@ void analyse_sphere_precision(const Scene& scene, const SmallestFeatures& smalle
 }
 
 // Whether the triangles need more than float holds: only the largest triangle is judged, against
-// the smallest feature other than itself (if it is placed, so is every smaller one, whose
-// smallest other feature is no smaller: SmallestFeatures). Its size, not its vertices' distance
+// the smallest of the other objects (spheres' radii, cones' and other meshes' sizes; if it is
+// placed, so is every smaller one: SmallestFeatures). Its size, not its vertices' distance
 // from the origin, is what counts: a triangle's float hit point and test err by about u times
 // its vertices' coordinates, and a triangle far from the origin is as large as the features it
 // is placed against only where those are at its own scale (a mesh of 1e-3 edges at 30 renders
-// right); a ground 2e8 across under a unit scene is not.
+// right); a ground 2e8 across under a unit scene is not. Objects, not triangles: a model's own
+// fine triangles are not what the ground's rounding misplaces (3DBenchy on a floor 703 across,
+// 2.9e5 times its smallest edge, matches the reference in float; judged by edges it was given
+// double, at 0.55x the speed).
 void analyse_triangle_precision(const Scene& scene, const SmallestFeatures& smallest, SceneFeatures& f) {
     if (!(smallest.largest_edge > 0)) return;
     const double feature = smallest.other_than_largest_triangle();

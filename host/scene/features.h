@@ -44,10 +44,9 @@ struct SceneFeatures {
                                     // refuses such a scene: sphere_beyond_double below)
 
     // The same for triangles: the largest triangle's longest edge is over kTriangleFloatRatio
-    // times the smallest feature of the other objects (a ground polygon 2e8 across under a unit
-    // scene), so its
-    // kernels test triangles and take their hit points in double (LUZ_TRIANGLE_FP64, on devices
-    // with cl_khr_fp64). A triangle's own size, not its distance from the origin: a mesh of 1e-3
+    // times the smallest of the other objects (spheres' radii, cones' and other meshes' sizes;
+    // a ground polygon 2e8 across under a unit scene), so its kernels test triangles and take
+    // their hit points in double (LUZ_TRIANGLE_FP64, on devices with cl_khr_fp64). A triangle's own size, not its distance from the origin: a mesh of 1e-3
     // edges at coordinates of 30 renders right in float.
     bool triangle_fp64 = false;
     std::string triangle_precision_object;  // "<source>: mesh 0 (\"ground\") triangle 1 (longest edge ...)"

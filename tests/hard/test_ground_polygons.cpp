@@ -113,6 +113,19 @@ Scene small_mesh_far_out() {
     return scene;
 }
 
+// small_mesh_far_out's grid of 1e-3 edges, centred at the origin, on a square floor 700 across:
+// the floor's longest edge (990) is 7e5 times the grid's edges and 3.5e4 times its size.
+Scene fine_mesh_on_a_floor() {
+    Scene scene = small_mesh_far_out();
+    for (dvec3& p : scene.meshes[0].positions) p -= dvec3(30.01, 30.01, 30);
+    Mesh floor;
+    floor.material = 0;
+    floor.positions = {{-350, -0.1, -350}, {-350, -0.1, 350}, {350, -0.1, 350}, {350, -0.1, -350}};
+    floor.triangles = {{0, 1, 2}, {0, 2, 3}};
+    scene.meshes.push_back(floor);
+    return scene;
+}
+
 // The double path is only for the scenes that need it: the catalogue's scenes (the default, the
 // seed and gallery scenes, the SPD scenes the benchmarks render) keep float triangles (their
 // kernels are not slower), and their kernel options say so.
@@ -132,6 +145,10 @@ TEST(TrianglePrecision, OrdinaryScenesKeepFloat) {
     const SceneFeatures far = analyse_features(small_mesh_far_out());
     EXPECT_EQ(far.triangles, 800u);
     EXPECT_FALSE(far.triangle_fp64) << far.triangle_precision_object;
+    // A finely tessellated model on a floor (3DBenchy on obj2nff's floor: edges down to 0.0025
+    // under a floor 703 across): the floor is judged against the model's size, not its edges.
+    const SceneFeatures floor = analyse_features(fine_mesh_on_a_floor());
+    EXPECT_FALSE(floor.triangle_fp64) << floor.triangle_precision_object;
     // Nor do the ground spheres, whose spheres are in double.
     EXPECT_FALSE(analyse_features(load_hard("ground-sphere-1e6.json")).triangle_fp64);
 }
