@@ -21,7 +21,8 @@ inline SceneFixture* fixture_or_skip(benchmark::State& state, const std::string&
 }
 
 // Runs a benchmark body; an exception fails the benchmark (and the run's exit status).
-template <class Body> void guarded(benchmark::State& state, Body&& body) {
+template <class Body>
+void guarded(benchmark::State& state, Body&& body) {
     try {
         body();
     } catch (const std::exception& e) {
@@ -32,7 +33,8 @@ template <class Body> void guarded(benchmark::State& state, Body&& body) {
 
 // `Rays/s`: rays per iteration, as a rate over the wall-clock time.
 inline void set_rays(benchmark::State& state, std::uint64_t rays_per_iteration) {
-    state.counters["Rays/s"] = benchmark::Counter(static_cast<double>(rays_per_iteration), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["Rays/s"] =
+        benchmark::Counter(static_cast<double>(rays_per_iteration), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 std::size_t primitive_count(const Scene& scene);

@@ -69,7 +69,8 @@ void render(State& state, const std::string& name, int packet, TraceMode mode, b
         if (!ready(state, f)) return;
         EmbreeTracer& e = robust ? f->embree_robust() : f->embree();
         const bool whitted = mode == TraceMode::Whitted;
-        const std::string key = api_name(packet) + (robust ? "-robust" : "") + (whitted ? "/whitted" : "/primary+shadow");
+        const std::string key =
+            api_name(packet) + (robust ? "-robust" : "") + (whitted ? "/whitted" : "/primary+shadow");
         const Check& c = f->once(key, [&] {
             RayCounts counts;
             const Image image = e.render(mode, packet, threads(), &counts);

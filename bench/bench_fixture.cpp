@@ -78,7 +78,8 @@ const Check& SceneFixture::once(const std::string& key, const std::function<Chec
     } catch (const std::exception& e) {
         c = Check{false, e.what()};
     }
-    std::fprintf(stderr, "[luz_bench] check %s/%s: %s: %s\n", name_.c_str(), key.c_str(), c.ok ? "ok" : "FAILED", c.what.c_str());
+    std::fprintf(stderr, "[luz_bench] check %s/%s: %s: %s\n", name_.c_str(), key.c_str(), c.ok ? "ok" : "FAILED",
+                 c.what.c_str());
     return checks_.emplace(key, c).first->second;
 }
 
@@ -212,7 +213,8 @@ const Check& SceneFixture::check_whitted(bool specialise) {
         const Check counts = check_counts(stats.rays, reference_counts(), "rays vs reference");
         const bool clean = stats.bad_samples == 0;
         return Check{img.ok && counts.ok && clean,
-                     img.what + "; " + counts.what + (clean ? "" : "; non-finite samples: " + std::to_string(stats.bad_samples))};
+                     img.what + "; " + counts.what +
+                         (clean ? "" : "; non-finite samples: " + std::to_string(stats.bad_samples))};
     });
 }
 

@@ -29,8 +29,8 @@ struct BenchOptions {
     int resolution = 0;               // > 0: override the image size (quick runs)
     std::vector<std::string> scenes;  // empty: all of bench_scenes()
     std::string cache_dir = LUZ_BENCH_CACHE_DIR;
-    int threads = 0;                  // Embree's threads (0: one per core); PoCL's are set through
-                                      // POCL_MAX_PTHREAD_COUNT by main() from the same option
+    int threads = 0;  // Embree's threads (0: one per core); PoCL's are set through
+                      // POCL_MAX_PTHREAD_COUNT by main() from the same option
 };
 BenchOptions& bench_options();
 
@@ -61,9 +61,9 @@ public:
     const ref::Renderer<double>& reference();
     const std::vector<std::optional<ref::Hit<double>>>& reference_hits();
     const std::vector<SceneHit>& reference_scene_hits();
-    const ShadowRaySet& shadow_set();   // uploaded to stages() on first use
+    const ShadowRaySet& shadow_set();  // uploaded to stages() on first use
     const std::vector<int>& reference_occlusion();
-    const Image& reference_image();     // ref::Renderer<double>::render, all threads
+    const Image& reference_image();  // ref::Renderer<double>::render, all threads
     const RayCounts& reference_counts();
 
     // Validations, each computed once (and logged to stderr).

@@ -35,8 +35,10 @@ void bvh_build(State& state, const std::string& name) {
         }
         // Prims/s: the whole device layout (BVH, primitive arrays in leaf order, materials);
         // BvhPrims/s: the binned-SAH build alone, as the builder times it.
-        state.counters["Prims/s"] = benchmark::Counter(static_cast<double>(prims), benchmark::Counter::kIsIterationInvariantRate);
-        state.counters["BvhPrims/s"] = static_cast<double>(prims) * static_cast<double>(state.iterations()) / bvh_seconds;
+        state.counters["Prims/s"] =
+            benchmark::Counter(static_cast<double>(prims), benchmark::Counter::kIsIterationInvariantRate);
+        state.counters["BvhPrims/s"] =
+            static_cast<double>(prims) * static_cast<double>(state.iterations()) / bvh_seconds;
         state.counters["sah"] = d.bvh.sah_cost;
         state.counters["nodes"] = static_cast<double>(d.bvh.nodes);
     });
@@ -52,7 +54,8 @@ void upload(State& state, const std::string& name) {
             bench_context().finish();
             benchmark::DoNotOptimize(b.nodes.get());
         }
-        state.counters["Bytes/s"] = benchmark::Counter(static_cast<double>(d.device_bytes()), benchmark::Counter::kIsIterationInvariantRate);
+        state.counters["Bytes/s"] =
+            benchmark::Counter(static_cast<double>(d.device_bytes()), benchmark::Counter::kIsIterationInvariantRate);
     });
 }
 
@@ -65,7 +68,8 @@ void program_build(State& state, const std::string& name, bool cached) {
     if (!cached) {
         const char* pocl = std::getenv("POCL_KERNEL_CACHE");
         if (!pocl || std::strcmp(pocl, "0") != 0) {
-            state.SkipWithError("skipped: a cold build needs POCL_KERNEL_CACHE=0 in the environment (scripts/bench.sh sets it)");
+            state.SkipWithError(
+                "skipped: a cold build needs POCL_KERNEL_CACHE=0 in the environment (scripts/bench.sh sets it)");
             return;
         }
     }
@@ -76,10 +80,12 @@ void program_build(State& state, const std::string& name, bool cached) {
         cache.enabled = cached;
         cache.dir = bench_options().cache_dir;
         const KernelConfig config;
-        if (cached) build_device_program(bench_context(), features, features.ray_stack_depth, d.bvh_stack, config, cache);
+        if (cached)
+            build_device_program(bench_context(), features, features.ray_stack_depth, d.bvh_stack, config, cache);
         bool all_cached = true;
         for (auto _ : state) {
-            DeviceProgram p = build_device_program(bench_context(), features, features.ray_stack_depth, d.bvh_stack, config, cache);
+            DeviceProgram p =
+                build_device_program(bench_context(), features, features.ray_stack_depth, d.bvh_stack, config, cache);
             all_cached = all_cached && p.build.from_cache;
         }
         if (cached && !all_cached) {
@@ -150,7 +156,9 @@ void reference(State& state, const std::string& name, int threads) {
 
 void register_host_benchmarks(const std::string& scene) {
     auto reg = [&](const std::string& what, auto fn) {
-        return benchmark::RegisterBenchmark((what + "/" + scene).c_str(), fn)->UseRealTime()->Unit(benchmark::kMillisecond);
+        return benchmark::RegisterBenchmark((what + "/" + scene).c_str(), fn)
+            ->UseRealTime()
+            ->Unit(benchmark::kMillisecond);
     };
     reg("Host/bvh-build", [scene](State& s) { bvh_build(s, scene); });
     reg("Host/embree-build", [scene](State& s) { embree_build(s, scene); });

@@ -86,7 +86,9 @@ void whitted(State& state, const std::string& name, bool specialise) {
 
 void register_luz_benchmarks(const std::string& scene) {
     auto reg = [&](const std::string& stage, auto fn) {
-        benchmark::RegisterBenchmark(("Luz/" + stage + "/" + scene).c_str(), fn)->UseRealTime()->Unit(benchmark::kMillisecond);
+        benchmark::RegisterBenchmark(("Luz/" + stage + "/" + scene).c_str(), fn)
+            ->UseRealTime()
+            ->Unit(benchmark::kMillisecond);
     };
     reg("closest", [scene](State& s) { closest(s, scene); });
     reg("any", [scene](State& s) { any(s, scene); });

@@ -63,8 +63,10 @@ void run_scene(const std::string& scene, const std::vector<std::string>& dirs, i
     const char* saved = std::getenv("LUZ_KERNEL_DIR");
     const std::string saved_dir = saved ? saved : "";
     for (const std::string& dir : dirs) {
-        if (dir == "embedded") unsetenv("LUZ_KERNEL_DIR");
-        else setenv("LUZ_KERNEL_DIR", dir.c_str(), 1);
+        if (dir == "embedded")
+            unsetenv("LUZ_KERNEL_DIR");
+        else
+            setenv("LUZ_KERNEL_DIR", dir.c_str(), 1);
         Variant v;
         v.name = dir;
         v.renderer = std::make_unique<KernelRenderer>(bench_context(), f->scene(), bench_settings(true));
@@ -75,8 +77,10 @@ void run_scene(const std::string& scene, const std::vector<std::string>& dirs, i
         v.stages->set_shadow_rays(shadows.rays, shadows.pixels);
         vs.push_back(std::move(v));
     }
-    if (saved) setenv("LUZ_KERNEL_DIR", saved_dir.c_str(), 1);
-    else unsetenv("LUZ_KERNEL_DIR");
+    if (saved)
+        setenv("LUZ_KERNEL_DIR", saved_dir.c_str(), 1);
+    else
+        unsetenv("LUZ_KERNEL_DIR");
 #ifdef LUZ_HAVE_EMBREE
     for (const char* config : {"", "tri_accel=bvh4.triangle4"}) {
         setenv("LUZ_EMBREE_CONFIG", config, 1);
@@ -124,13 +128,15 @@ void run_scene(const std::string& scene, const std::vector<std::string>& dirs, i
             v.whitted.push_back(w);
         }
     }
-    const double n_eye = static_cast<double>(eye.size()), n_shadow = static_cast<double>(std::max<std::size_t>(shadows.rays.size(), 1));
+    const double n_eye = static_cast<double>(eye.size()),
+                 n_shadow = static_cast<double>(std::max<std::size_t>(shadows.rays.size(), 1));
     const Variant& base = vs.front();
     auto ns = [&](const std::vector<double>& t, double n) { return estimate(t, use_median) / n * 1e9; };
     for (const Variant& v : vs) {
-        const double c = ns(v.closest, n_eye), a = ns(v.any, n_shadow), w = ns(v.whitted, static_cast<double>(v.whitted_rays));
-        std::printf("%-11s %-40s closest %7.1f ns (%.2fx)  any %7.1f ns (%.2fx)  whitted %7.1f ns/ray (%.2fx)\n", scene.c_str(),
-                    v.name.c_str(), c, ns(base.closest, n_eye) / c, a, ns(base.any, n_shadow) / a, w,
+        const double c = ns(v.closest, n_eye), a = ns(v.any, n_shadow),
+                     w = ns(v.whitted, static_cast<double>(v.whitted_rays));
+        std::printf("%-11s %-40s closest %7.1f ns (%.2fx)  any %7.1f ns (%.2fx)  whitted %7.1f ns/ray (%.2fx)\n",
+                    scene.c_str(), v.name.c_str(), c, ns(base.closest, n_eye) / c, a, ns(base.any, n_shadow) / a, w,
                     ns(base.whitted, static_cast<double>(base.whitted_rays)) / w);
     }
     std::fflush(stdout);
@@ -144,13 +150,19 @@ int main(int argc, char** argv) {
     std::vector<std::string> scenes, dirs;
     bool after = false;
     for (int i = 1; i < argc; ++i) {
-        if (!after && !std::strcmp(argv[i], "--rounds") && i + 1 < argc) rounds = std::max(1, std::atoi(argv[++i]));
-        else if (!after && !std::strcmp(argv[i], "--median")) use_median = true;
-        else if (!std::strcmp(argv[i], "--")) after = true;
-        else (after ? dirs : scenes).push_back(argv[i]);
+        if (!after && !std::strcmp(argv[i], "--rounds") && i + 1 < argc)
+            rounds = std::max(1, std::atoi(argv[++i]));
+        else if (!after && !std::strcmp(argv[i], "--median"))
+            use_median = true;
+        else if (!std::strcmp(argv[i], "--"))
+            after = true;
+        else
+            (after ? dirs : scenes).push_back(argv[i]);
     }
     if (scenes.empty() || dirs.empty()) {
-        std::fprintf(stderr, "usage: luz_kernel_ab [--rounds N] [--median] SCENE... -- KERNEL_DIR... (\"embedded\" for the built-in kernels)\n");
+        std::fprintf(stderr,
+                     "usage: luz_kernel_ab [--rounds N] [--median] SCENE... -- KERNEL_DIR... (\"embedded\" for the "
+                     "built-in kernels)\n");
         return 1;
     }
     try {

@@ -9,8 +9,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -129,13 +129,17 @@ std::string RatioReporter::tables() const {
     std::ostringstream o;
     o << "Machine: " << machine_description() << "\n";
     const char* pocl_threads = std::getenv("POCL_MAX_PTHREAD_COUNT");
-    o << "Medians of " << repetitions_ << " repetition" << (repetitions_ == 1 ? "" : "s") << "; Mrays/s over wall-clock time; "
-      << (bench_options().threads > 0 ? std::to_string(bench_options().threads) + " thread(s)" : std::string("all threads"))
-      << " for Luz (PoCL" << (pocl_threads ? std::string(", POCL_MAX_PTHREAD_COUNT=") + pocl_threads : std::string()) << ") and Embree.\n\n";
+    o << "Medians of " << repetitions_ << " repetition" << (repetitions_ == 1 ? "" : "s")
+      << "; Mrays/s over wall-clock time; "
+      << (bench_options().threads > 0 ? std::to_string(bench_options().threads) + " thread(s)"
+                                      : std::string("all threads"))
+      << " for Luz (PoCL" << (pocl_threads ? std::string(", POCL_MAX_PTHREAD_COUNT=") + pocl_threads : std::string())
+      << ") and Embree.\n\n";
 
     // ---- Luz / Embree ----
     o << "### Luz / Embree\n\n";
-    o << "| scene | mode | Luz Mrays/s | Embree 1-ray Mrays/s | Luz / Embree 1-ray | Embree packets Mrays/s (best width) | Luz / packets |\n";
+    o << "| scene | mode | Luz Mrays/s | Embree 1-ray Mrays/s | Luz / Embree 1-ray | Embree packets Mrays/s (best "
+         "width) | Luz / packets |\n";
     o << "|---|---|---:|---:|---:|---:|---:|\n";
     std::map<std::string, std::vector<double>> log_single, log_packet;  // mode -> log ratios over SPD scenes
     for (const std::string& scene : scenes_) {
@@ -153,9 +157,9 @@ std::string RatioReporter::tables() const {
                 }
             }
             if (luz < 0 && single < 0 && best < 0) continue;
-            o << "| " << scene << " | " << m.label << " | " << mrays(luz) << " | " << mrays(single) << " | " << ratio(luz, single)
-              << " | " << mrays(best) << (best_width ? " (" + std::to_string(best_width) + ")" : "") << " | " << ratio(luz, best)
-              << " |\n";
+            o << "| " << scene << " | " << m.label << " | " << mrays(luz) << " | " << mrays(single) << " | "
+              << ratio(luz, single) << " | " << mrays(best)
+              << (best_width ? " (" + std::to_string(best_width) + ")" : "") << " | " << ratio(luz, best) << " |\n";
             if (info && info->spd && luz > 0) {
                 if (single > 0) log_single[m.stage].push_back(std::log(luz / single));
                 if (best > 0) log_packet[m.stage].push_back(std::log(luz / best));
@@ -172,12 +176,13 @@ std::string RatioReporter::tables() const {
             for (double x : v) s += x;
             return fmt("%.2f", std::exp(s / static_cast<double>(v.size())));
         };
-        o << "| **SPD geometric mean** (" << ls.size() << " scenes) | " << m.label << " | | | **" << geo(ls) << "** | | **"
-          << geo(lp) << "** |\n";
+        o << "| **SPD geometric mean** (" << ls.size() << " scenes) | " << m.label << " | | | **" << geo(ls)
+          << "** | | **" << geo(lp) << "** |\n";
     }
 
     // ---- robust Embree ----
-    o << "\n### Whitted against Embree in robust mode (RTC_SCENE_FLAG_ROBUST: watertight and conservative, like Luz)\n\n";
+    o << "\n### Whitted against Embree in robust mode (RTC_SCENE_FLAG_ROBUST: watertight and conservative, like "
+         "Luz)\n\n";
     o << "| scene | Luz Mrays/s | Embree robust 1-ray Mrays/s | Luz / Embree robust |\n|---|---:|---:|---:|\n";
     std::vector<double> log_robust;
     for (const std::string& scene : scenes_) {
@@ -190,7 +195,8 @@ std::string RatioReporter::tables() const {
     if (!log_robust.empty()) {
         double s = 0;
         for (double x : log_robust) s += x;
-        o << "| **SPD geometric mean** (" << log_robust.size() << " scenes) | | | **" << fmt("%.2f", std::exp(s / static_cast<double>(log_robust.size()))) << "** |\n";
+        o << "| **SPD geometric mean** (" << log_robust.size() << " scenes) | | | **"
+          << fmt("%.2f", std::exp(s / static_cast<double>(log_robust.size()))) << "** |\n";
     }
 
     // ---- specialisation ----
@@ -205,24 +211,31 @@ std::string RatioReporter::tables() const {
     // ---- reference ----
     const std::string all = std::to_string(std::max(1u, std::thread::hardware_concurrency())) + "threads";
     o << "\n### Luz against the reference renderer (Whitted, double, same scenes)\n\n";
-    o << "| scene | reference 1 thread Mrays/s | reference " << all << " Mrays/s | Luz Mrays/s | Luz / reference (all threads) |\n";
+    o << "| scene | reference 1 thread Mrays/s | reference " << all
+      << " Mrays/s | Luz Mrays/s | Luz / reference (all threads) |\n";
     o << "|---|---:|---:|---:|---:|\n";
     for (const std::string& scene : scenes_) {
-        const double r1 = rate("Reference/whitted-1thread/" + scene), ra = rate("Reference/whitted-" + all + "/" + scene);
+        const double r1 = rate("Reference/whitted-1thread/" + scene),
+                     ra = rate("Reference/whitted-" + all + "/" + scene);
         const double luz = rate("Luz/whitted/" + scene);
         if (r1 < 0 && ra < 0) continue;
-        o << "| " << scene << " | " << mrays(r1) << " | " << mrays(ra) << " | " << mrays(luz) << " | " << ratio(luz, ra) << " |\n";
+        o << "| " << scene << " | " << mrays(r1) << " | " << mrays(ra) << " | " << mrays(luz) << " | " << ratio(luz, ra)
+          << " |\n";
     }
 
     // ---- host side ----
     o << "\n### Host side: build, upload, program, memory\n\n";
-    o << "| scene | primitives | Luz BVH Mprims/s (layout incl.) | Embree HIGH build Mprims/s | upload ms | program cold ms | program cached ms | Luz B/prim | Embree B/prim |\n";
+    o << "| scene | primitives | Luz BVH Mprims/s (layout incl.) | Embree HIGH build Mprims/s | upload ms | program "
+         "cold ms | program cached ms | Luz B/prim | Embree B/prim |\n";
     o << "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const std::string& scene : scenes_) {
-        const double bvh = counter("Host/bvh-build/" + scene, "BvhPrims/s"), layout = counter("Host/bvh-build/" + scene, "Prims/s");
+        const double bvh = counter("Host/bvh-build/" + scene, "BvhPrims/s"),
+                     layout = counter("Host/bvh-build/" + scene, "Prims/s");
         const double ebuild = counter("Host/embree-build/" + scene, "Prims/s");
-        const double up = ms("Host/upload/" + scene), cold = ms("Host/program-cold/" + scene), cached = ms("Host/program-cached/" + scene);
-        const double lb = counter("Host/memory/" + scene, "luz_B/prim"), eb = counter("Host/memory/" + scene, "embree_B/prim");
+        const double up = ms("Host/upload/" + scene), cold = ms("Host/program-cold/" + scene),
+                     cached = ms("Host/program-cached/" + scene);
+        const double lb = counter("Host/memory/" + scene, "luz_B/prim"),
+                     eb = counter("Host/memory/" + scene, "embree_B/prim");
         const double bytes = counter("Host/memory/" + scene, "luz_bytes");
         if (bvh < 0 && up < 0 && lb < 0 && cold < 0 && cached < 0) continue;
         const double prims = lb > 0 && bytes > 0 ? bytes / lb : -1.0;

@@ -24,7 +24,7 @@ public:
 
 private:
     struct Series {
-        std::vector<double> rates, real_ms;   // per repetition
+        std::vector<double> rates, real_ms;           // per repetition
         double median_rate = -1.0, median_ms = -1.0;  // from an aggregate, if reported
         std::map<std::string, double> counters;
         bool failed = false;

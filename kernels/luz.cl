@@ -101,7 +101,7 @@ __kernel void luz_render(LUZ_SCENE_ARGS LUZ_KERNEL_PARAMS(LUZ_RENDER_ARGS)) {
     store_counts(counts + counts_offset, (x_end - x0) * (y_end - y0), (y - y0) * (x_end - x0) + (x - x0), &c, bad);
 }
 
-#else  // LUZ_PACKETS
+#else   // LUZ_PACKETS
 
 // One work-item per 4×4 block of sample positions of the tile [x0, x_end) × [y0, y_end) (CPU
 // devices, KernelConfig::packets): its 16 samples are traced together (stages/packet_trace.h),
@@ -166,7 +166,8 @@ __kernel void luz_render(LUZ_SCENE_ARGS LUZ_KERNEL_PARAMS(LUZ_RENDER_ARGS)) {
     // render.
     if (!per_sample_counts) {
         const int items_x = (tile_width + 3) / 4, items = items_x * ((y_end - y0 + 3) / 4);
-        store_counts(counts + counts_offset, items, (int)get_global_id(1) * items_x + (int)get_global_id(0), &item, item_bad);
+        store_counts(counts + counts_offset, items, (int)get_global_id(1) * items_x + (int)get_global_id(0), &item,
+                     item_bad);
     }
 }
 #endif  // LUZ_PACKETS
@@ -176,7 +177,8 @@ __kernel void luz_resolve_corners(__global const float4* corners, int width, int
     const int x = (int)get_global_id(0), y = (int)get_global_id(1);
     if (x >= width || y >= height) return;
     const int cw = width + 1;
-    const float4 sum = corners[y * cw + x] + corners[y * cw + x + 1] + corners[(y + 1) * cw + x] + corners[(y + 1) * cw + x + 1];
+    const float4 sum =
+        corners[y * cw + x] + corners[y * cw + x + 1] + corners[(y + 1) * cw + x] + corners[(y + 1) * cw + x + 1];
     film[y * width + x] = sum * 0.25f;
 }
 
@@ -260,7 +262,7 @@ __kernel void luz_stage_shade(LUZ_SCENE_ARGS LUZ_KERNEL_PARAMS(LUZ_SHADE_ARGS)) 
 // The device's view of the shared layouts, in the order of LUZ_LAYOUTS (kernels/shared/types.h):
 // EngineDevice.DeviceSeesTheHostLayouts compares it with the host's numbers.
 #define LUZ_PROBE_SIZE(type, bytes) out[k++] = (int)sizeof(type);
-#define LUZ_PROBE_FIELD(type, field, bytes) out[k++] = (int)(size_t)&(((type*)0)->field);
+#define LUZ_PROBE_FIELD(type, field, bytes) out[k++] = (int)(size_t) & (((type*)0)->field);
 __kernel void luz_layout_probe(__global int* out) {
     if (get_global_id(0) != 0) return;
     int k = 0;

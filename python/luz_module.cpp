@@ -30,7 +30,9 @@ Scene scene_of(const py::object& s, const py::kwargs& kw = {}) {
     }
     if (py::isinstance<py::str>(s) || py::hasattr(s, "__fspath__")) {
         // A bad size is left to the settings' own check, which names it.
-        auto size = [&](const char* key) { return kw.contains(key) && !kw[key].is_none() ? std::max(0, kw[key].cast<int>()) : 0; };
+        auto size = [&](const char* key) {
+            return kw.contains(key) && !kw[key].is_none() ? std::max(0, kw[key].cast<int>()) : 0;
+        };
         LoadOptions options;
         options.frame_width = size("width");
         options.frame_height = size("height");
@@ -50,26 +52,38 @@ Settings settings_of(const py::kwargs& kw) {
     Settings s;
     for (const auto& [key, value] : kw) {
         const std::string k = key.cast<std::string>();
-        if (k == "width") s.width = value.cast<int>();
-        else if (k == "height") s.height = value.cast<int>();
-        else if (k == "samples") s.samples = value.cast<int>();
-        else if (k == "max_depth") s.max_depth = value.cast<int>();
-        else if (k == "cutoff") { if (!value.is_none()) s.cutoff = value.cast<double>(); }
-        else if (k == "eye") s.eye = vec3_of(py::reinterpret_borrow<py::object>(value), "eye");
-        else if (k == "look_at") s.look_at = vec3_of(py::reinterpret_borrow<py::object>(value), "look_at");
-        else if (k == "up") s.up = vec3_of(py::reinterpret_borrow<py::object>(value), "up");
-        else if (k == "fov") { if (!value.is_none()) s.fov_deg = value.cast<double>(); }
-        else if (k == "spd") s.spd = value.cast<bool>();
-        else if (k == "alpha") s.alpha = value.cast<bool>();
+        if (k == "width")
+            s.width = value.cast<int>();
+        else if (k == "height")
+            s.height = value.cast<int>();
+        else if (k == "samples")
+            s.samples = value.cast<int>();
+        else if (k == "max_depth")
+            s.max_depth = value.cast<int>();
+        else if (k == "cutoff") {
+            if (!value.is_none()) s.cutoff = value.cast<double>();
+        } else if (k == "eye")
+            s.eye = vec3_of(py::reinterpret_borrow<py::object>(value), "eye");
+        else if (k == "look_at")
+            s.look_at = vec3_of(py::reinterpret_borrow<py::object>(value), "look_at");
+        else if (k == "up")
+            s.up = vec3_of(py::reinterpret_borrow<py::object>(value), "up");
+        else if (k == "fov") {
+            if (!value.is_none()) s.fov_deg = value.cast<double>();
+        } else if (k == "spd")
+            s.spd = value.cast<bool>();
+        else if (k == "alpha")
+            s.alpha = value.cast<bool>();
         else if (k == "crop") {
             if (!value.is_none()) {
                 const auto v = value.cast<std::vector<int>>();
                 if (v.size() != 4) throw py::value_error("crop: expected four integers (x0, y0, x1, y1)");
                 s.crop = Crop{v[0], v[1], v[2], v[3]};
             }
-        }
-        else if (k == "device") s.device = value.is_none() ? "" : py::str(value).cast<std::string>();
-        else if (k == "use_cache") s.use_cache = value.cast<bool>();
+        } else if (k == "device")
+            s.device = value.is_none() ? "" : py::str(value).cast<std::string>();
+        else if (k == "use_cache")
+            s.use_cache = value.cast<bool>();
         else if (k == "progress") {
             if (!value.is_none()) {
                 auto fn = py::reinterpret_borrow<py::function>(value);
@@ -111,9 +125,11 @@ py::dict verify_dict(const VerifyResult& v) {
     py::dict d;
     d["passed"] = v.pass, d["sampled"] = v.sampled, d["fragile"] = v.fragile, d["unexplained"] = v.unexplained;
     d["non_finite"] = v.non_finite, d["bad_samples"] = v.bad_samples;
-    d["max_abs"] = v.max_abs, d["worst_xy"] = py::make_tuple(v.worst_x, v.worst_y), d["rmse"] = v.rmse, d["psnr"] = v.psnr;
+    d["max_abs"] = v.max_abs, d["worst_xy"] = py::make_tuple(v.worst_x, v.worst_y), d["rmse"] = v.rmse,
+    d["psnr"] = v.psnr;
     d["robust_psnr"] = v.robust_psnr, d["min_psnr"] = v.min_psnr;
-    d["over"] = v.over, d["fraction_over"] = v.fraction_over, d["over_floor"] = v.over_floor, d["psnr_floor"] = v.psnr_floor;
+    d["over"] = v.over, d["fraction_over"] = v.fraction_over, d["over_floor"] = v.over_floor,
+    d["psnr_floor"] = v.psnr_floor;
     d["within_floors"] = v.within_floors, d["reference_seconds"] = v.reference_seconds;
     d["worst"] = worst, d["summary"] = v.summary;
     return d;
@@ -143,7 +159,8 @@ py::object render_array(const py::object& scene, const std::string& engine, bool
                         const py::kwargs& kw) {
     const Scene s = scene_of(scene, kw);
     const Settings settings = settings_of(kw);
-    if (engine != "kernels" && engine != "reference") throw py::value_error("engine: expected 'kernels' or 'reference', not '" + engine + "'");
+    if (engine != "kernels" && engine != "reference")
+        throw py::value_error("engine: expected 'kernels' or 'reference', not '" + engine + "'");
     Stats stats;
     Image image;
     {
@@ -156,7 +173,8 @@ py::object render_array(const py::object& scene, const std::string& engine, bool
 }
 
 // luz.verify: `luz verify`'s report as a dict.
-py::dict verify_report(const py::object& scene, int pixels, unsigned seed, double min_psnr, int worst, const py::kwargs& kw) {
+py::dict verify_report(const py::object& scene, int pixels, unsigned seed, double min_psnr, int worst,
+                       const py::kwargs& kw) {
     const Scene s = scene_of(scene, kw);
     const Settings settings = settings_of(kw);
     VerifyOptions o;
@@ -179,7 +197,8 @@ py::dict info_dict(const py::object& scene, const py::kwargs& kw) {
     py::dict d;
     d["source"] = s.source(), d["width"] = s.width(), d["height"] = s.height();
     d["description"] = i.description, d["features"] = i.features, d["primitives"] = i.primitives, d["bvh"] = bvh;
-    d["device_bytes"] = i.device_bytes, d["host_scene_bytes"] = i.host_scene_bytes, d["host_layout_bytes"] = i.host_layout_bytes;
+    d["device_bytes"] = i.device_bytes, d["host_scene_bytes"] = i.host_scene_bytes,
+    d["host_layout_bytes"] = i.host_layout_bytes;
     d["build_options"] = i.build_options;
     return d;
 }
@@ -200,7 +219,8 @@ void bind_scene(py::module_& m) {
     py::class_<Scene>(m, "Scene", "A loaded, validated scene")
         .def(py::init([](const py::object& s) { return scene_of(s); }), py::arg("scene"),
              "From a file name (.json, .nff, .obj) or a dict in the JSON format")
-        .def_static("from_json", &Scene::from_json, py::arg("json"), py::arg("name") = "<json>", py::arg("base_dir") = ".")
+        .def_static("from_json", &Scene::from_json, py::arg("json"), py::arg("name") = "<json>",
+                    py::arg("base_dir") = ".")
         .def_static("default", &Scene::default_scene, "The scene `luz render` draws when given none")
         .def_property_readonly("source", &Scene::source)
         .def_property_readonly("width", &Scene::width)
@@ -219,18 +239,20 @@ PYBIND11_MODULE(_luz, m) {
     m.def("devices", &device_dicts,
           "Every OpenCL device, as dicts (index, name, platform, type, compute_units, global_memory, fp64, driver)");
 
-    m.def("render", &render_array, py::arg("scene") = py::none(), py::kw_only(), py::arg("engine") = "kernels",
-          py::arg("return_stats") = false, py::arg("threads") = 0,
-          "Renders to a float32 array (height, width, 4). Keywords: width, height, samples, max_depth, cutoff, eye, "
-          "look_at, up, fov, spd, alpha (the 4th channel: coverage, else 1), crop=(x0, y0, x1, y1) (that region of the "
-          "full frame, the same pixels), device, use_cache, progress(done, total) -> False cancels; engine 'kernels' or "
-          "'reference'; return_stats=True returns (image, stats)");
+    m.def(
+        "render", &render_array, py::arg("scene") = py::none(), py::kw_only(), py::arg("engine") = "kernels",
+        py::arg("return_stats") = false, py::arg("threads") = 0,
+        "Renders to a float32 array (height, width, 4). Keywords: width, height, samples, max_depth, cutoff, eye, "
+        "look_at, up, fov, spd, alpha (the 4th channel: coverage, else 1), crop=(x0, y0, x1, y1) (that region of the "
+        "full frame, the same pixels), device, use_cache, progress(done, total) -> False cancels; engine 'kernels' or "
+        "'reference'; return_stats=True returns (image, stats)");
 
-    m.def("verify", &verify_report, py::arg("scene") = py::none(), py::kw_only(), py::arg("pixels") = 1000,
-          py::arg("seed") = 1u, py::arg("min_psnr") = 0.0, py::arg("worst") = 5,
-          "`luz verify`: the kernels' image against the reference on a sample of pixels; the report `luz verify` prints "
-          "as a dict: 'passed', the metrics, the floors and 'worst' (the worst pixels, worst first, each with its "
-          "kernel and reference colours and, when fragile, the decision that explains it). Keywords as render()");
+    m.def(
+        "verify", &verify_report, py::arg("scene") = py::none(), py::kw_only(), py::arg("pixels") = 1000,
+        py::arg("seed") = 1u, py::arg("min_psnr") = 0.0, py::arg("worst") = 5,
+        "`luz verify`: the kernels' image against the reference on a sample of pixels; the report `luz verify` prints "
+        "as a dict: 'passed', the metrics, the floors and 'worst' (the worst pixels, worst first, each with its "
+        "kernel and reference colours and, when fragile, the decision that explains it). Keywords as render()");
 
     m.def("info", &info_dict, py::arg("scene") = py::none(),
           "`luz info`: what the scene holds (with render()'s keywords applied) as a dict: description, features, "

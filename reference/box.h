@@ -8,7 +8,8 @@
 
 namespace luz::ref {
 
-template <class Real> struct Box {
+template <class Real>
+struct Box {
     Vec3<Real> lo{std::numeric_limits<Real>::infinity()};
     Vec3<Real> hi{-std::numeric_limits<Real>::infinity()};
 

@@ -5,7 +5,8 @@
 
 namespace luz::ref {
 
-template <class Real> void Bvh<Real>::build(std::vector<PrimRef> prims, std::vector<Box<Real>> boxes) {
+template <class Real>
+void Bvh<Real>::build(std::vector<PrimRef> prims, std::vector<Box<Real>> boxes) {
     nodes_.clear();
     prims_ = std::move(prims);
     if (prims_.empty()) return;
@@ -13,7 +14,8 @@ template <class Real> void Bvh<Real>::build(std::vector<PrimRef> prims, std::vec
     build_node(boxes, 0, static_cast<int>(prims_.size()));
 }
 
-template <class Real> int Bvh<Real>::build_node(std::vector<Box<Real>>& boxes, int begin, int end) {
+template <class Real>
+int Bvh<Real>::build_node(std::vector<Box<Real>>& boxes, int begin, int end) {
     const int index = static_cast<int>(nodes_.size());
     nodes_.emplace_back();
     Box<Real> bounds, centres;

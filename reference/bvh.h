@@ -17,7 +17,8 @@ struct PrimRef {
     int index = 0;
 };
 
-template <class Real> class Bvh {
+template <class Real>
+class Bvh {
 public:
     // boxes[i] bounds prims[i] (already padded).
     void build(std::vector<PrimRef> prims, std::vector<Box<Real>> boxes);
@@ -25,7 +26,8 @@ public:
     // Calls visit(prim) for each primitive in a leaf whose box the ray overlaps within
     // [ray.tmin, tmax]; `tmax` is read again at every box, so a closest-hit visitor can shrink
     // it as it goes. Stops as soon as visit returns true (any-hit queries).
-    template <class Visit> void traverse(const Ray<Real>& ray, const Real& tmax, Visit&& visit) const;
+    template <class Visit>
+    void traverse(const Ray<Real>& ray, const Real& tmax, Visit&& visit) const;
 
     std::size_t node_count() const { return nodes_.size(); }
 
@@ -35,7 +37,7 @@ private:
         int first = 0;  // leaf: the primitives prims_[first, first + count)
         int count = 0;  // 0 for an inner node
         int left = -1, right = -1;
-        int axis = 0;   // inner node: the split axis (visit the nearer child first)
+        int axis = 0;  // inner node: the split axis (visit the nearer child first)
     };
     int build_node(std::vector<Box<Real>>& boxes, int begin, int end);
 

@@ -5,7 +5,8 @@
 
 namespace luz::ref {
 
-template <class Real> CameraFrame<Real> camera_frame(const Camera& c) {
+template <class Real>
+CameraFrame<Real> camera_frame(const Camera& c) {
     CameraFrame<Real> f;
     f.eye = to_real<Real>(c.eye);
     f.forward = glm::normalize(to_real<Real>(c.look_at) - f.eye);
@@ -17,7 +18,8 @@ template <class Real> CameraFrame<Real> camera_frame(const Camera& c) {
     return f;
 }
 
-template <class Real> Ray<Real> Renderer<Real>::camera_ray(double sx, double sy) const {
+template <class Real>
+Ray<Real> Renderer<Real>::camera_ray(double sx, double sy) const {
     const CameraFrame<Real>& c = world_->camera;
     const Camera& cam = world_->scene.camera;
     // (2·sx/width − 1)·aspect·tan along right, (1 − 2·sy/height)·tan along u (y runs down)

@@ -13,20 +13,23 @@ namespace luz::ref {
 
 namespace {
 
-template <class Real> struct ConeFrame {
+template <class Real>
+struct ConeFrame {
     Vec3<Real> axis;  // unit, base to apex
     Real height;
     Real slope;  // k: change of radius per unit of height
 };
 
-template <class Real> ConeFrame<Real> frame(const ConeShape<Real>& c) {
+template <class Real>
+ConeFrame<Real> frame(const ConeShape<Real>& c) {
     const Vec3<Real> along = c.apex - c.base;
     const Real h = glm::length(along);
     return {along / h, h, (c.apex_radius - c.base_radius) / h};
 }
 
 // Any unit vector perpendicular to the unit vector a.
-template <class Real> Vec3<Real> perpendicular(const Vec3<Real>& a) {
+template <class Real>
+Vec3<Real> perpendicular(const Vec3<Real>& a) {
     const Vec3<Real> helper = std::fabs(a.x) < Real(0.9) ? Vec3<Real>(1, 0, 0) : Vec3<Real>(0, 1, 0);
     return glm::normalize(glm::cross(a, helper));
 }
@@ -39,10 +42,10 @@ std::optional<Candidate<Real>> intersect_cone(const ConeShape<Real>& cone, const
     const Vec3<Real> f = ray.origin - cone.base;
     const Real fa = glm::dot(f, fr.axis);
     const Real da = glm::dot(ray.direction, fr.axis);
-    const Vec3<Real> fp = f - fa * fr.axis;                   // origin, off the axis
-    const Vec3<Real> dp = ray.direction - da * fr.axis;       // direction, across the axis
-    const Real g = cone.base_radius + fr.slope * fa;          // r(s) at the origin's height
-    const Real kd = fr.slope * da;                            // how fast r(s) grows along the ray
+    const Vec3<Real> fp = f - fa * fr.axis;              // origin, off the axis
+    const Vec3<Real> dp = ray.direction - da * fr.axis;  // direction, across the axis
+    const Real g = cone.base_radius + fr.slope * fa;     // r(s) at the origin's height
+    const Real kd = fr.slope * da;                       // how fast r(s) grows along the ray
     // |fp + t·dp|² = (g + kd·t)²  ->  qa·t² + 2·qb·t + qc = 0
     const Real qa = glm::dot(dp, dp) - kd * kd;
     const Real qb = glm::dot(fp, dp) - g * kd;
@@ -87,7 +90,8 @@ Hit<Real> cone_hit(const ConeShape<Real>& cone, const Ray<Real>& ray, const Cand
     // size and position; a spawned ray's test rounds relative to the same (|fp|² − g², as the
     // sphere's |f|² − r²). The bound covers both with room to spare.
     h.point = cone.base + s * fr.axis + r * e;
-    h.error = Vec3<Real>(gamma<Real>(16) * (max_abs(cone.base) + fr.height + std::fmax(cone.base_radius, cone.apex_radius)));
+    h.error =
+        Vec3<Real>(gamma<Real>(16) * (max_abs(cone.base) + fr.height + std::fmax(cone.base_radius, cone.apex_radius)));
     h.geometric_normal = glm::normalize(e - fr.slope * fr.axis);  // the gradient of |radial| − r(s)
     h.shading_normal = h.geometric_normal;
     h.uv = Vec2<Real>(0, s / fr.height);  // scene.h: u = 0, v = the fraction from base to apex

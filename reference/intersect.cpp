@@ -26,13 +26,18 @@ void for_each_candidate(const World<Real>& w, const Ray<Real>& ray, const Real& 
         if (visit(PrimRef{Kind::Plane, static_cast<int>(i)})) return;
 }
 
-template <class Real> int material_of(const World<Real>& w, const PrimRef& p) {
+template <class Real>
+int material_of(const World<Real>& w, const PrimRef& p) {
     const auto i = static_cast<std::size_t>(p.index);
     switch (p.kind) {
-    case Kind::Sphere: return w.spheres[i].material;
-    case Kind::Triangle: return w.triangles[i].material;
-    case Kind::Cone: return w.cones[i].material;
-    case Kind::Plane: return w.planes[i].material;
+        case Kind::Sphere:
+            return w.spheres[i].material;
+        case Kind::Triangle:
+            return w.triangles[i].material;
+        case Kind::Cone:
+            return w.cones[i].material;
+        case Kind::Plane:
+            return w.planes[i].material;
     }
     return 0;
 }
@@ -41,22 +46,35 @@ template <class Real>
 std::optional<Candidate<Real>> test(const World<Real>& w, const PrimRef& p, const Ray<Real>& ray) {
     const auto i = static_cast<std::size_t>(p.index);
     switch (p.kind) {
-    case Kind::Sphere: return intersect_sphere(w.spheres[i], ray);
-    case Kind::Triangle: return intersect_triangle(w.triangles[i], ray);
-    case Kind::Cone: return intersect_cone(w.cones[i], ray);
-    case Kind::Plane: return intersect_plane(w.planes[i], ray);
+        case Kind::Sphere:
+            return intersect_sphere(w.spheres[i], ray);
+        case Kind::Triangle:
+            return intersect_triangle(w.triangles[i], ray);
+        case Kind::Cone:
+            return intersect_cone(w.cones[i], ray);
+        case Kind::Plane:
+            return intersect_plane(w.planes[i], ray);
     }
     return std::nullopt;
 }
 
-template <class Real> Hit<Real> complete(const World<Real>& w, const PrimRef& p, const Ray<Real>& ray, const Candidate<Real>& c) {
+template <class Real>
+Hit<Real> complete(const World<Real>& w, const PrimRef& p, const Ray<Real>& ray, const Candidate<Real>& c) {
     const auto i = static_cast<std::size_t>(p.index);
     Hit<Real> h;
     switch (p.kind) {
-    case Kind::Sphere: h = sphere_hit(w.spheres[i], ray, c); break;
-    case Kind::Triangle: h = triangle_hit(w.triangles[i], ray, c); break;
-    case Kind::Cone: h = cone_hit(w.cones[i], ray, c); break;
-    case Kind::Plane: h = plane_hit(w.planes[i], ray, c); break;
+        case Kind::Sphere:
+            h = sphere_hit(w.spheres[i], ray, c);
+            break;
+        case Kind::Triangle:
+            h = triangle_hit(w.triangles[i], ray, c);
+            break;
+        case Kind::Cone:
+            h = cone_hit(w.cones[i], ray, c);
+            break;
+        case Kind::Plane:
+            h = plane_hit(w.planes[i], ray, c);
+            break;
     }
     h.index = p.index;
     return h;
@@ -89,7 +107,8 @@ std::optional<Hit<Real>> Renderer<Real>::intersect(const Ray<Real>& ray, int px,
     return complete(w, *winner, ray, best);
 }
 
-template <class Real> bool Renderer<Real>::occluded(const Ray<Real>& ray, int px, int py) const {
+template <class Real>
+bool Renderer<Real>::occluded(const Ray<Real>& ray, int px, int py) const {
     const World<Real>& w = *world_;
     bool blocked = false;
     for_each_candidate(w, ray, ray.tmax, [&](const PrimRef& p) {

@@ -18,25 +18,25 @@ Combination combination(const Material& m) {
         return w;
     }
     switch (m.transparency) {
-    case Transparency::None:
-    case Transparency::Mask:  // the mask acts in intersection: where drawn, the surface is opaque
-        w.mirror = m.kr;
-        break;
-    case Transparency::Interpolated:  // (1 − kt)·(local + kr·I_mirror) + kt·I_behind
-        w.local = Color(1.0) - kt;
-        w.mirror = (Color(1.0) - kt) * m.kr;
-        w.transmitted = kt;
-        break;
-    case Transparency::Filtered:  // (local + kr·I_mirror) + kt·Ot·I_behind
-        w.mirror = m.kr;
-        w.transmitted = kt * m.ot;
-        break;
-    case Transparency::Refractive:  // (1 − kt)·(local + kr·I_mirror) + kt·I_refracted
-        w.local = Color(1.0) - kt;
-        w.mirror = (Color(1.0) - kt) * m.kr;
-        w.transmitted = kt;
-        w.refracts = true;
-        break;
+        case Transparency::None:
+        case Transparency::Mask:  // the mask acts in intersection: where drawn, the surface is opaque
+            w.mirror = m.kr;
+            break;
+        case Transparency::Interpolated:  // (1 − kt)·(local + kr·I_mirror) + kt·I_behind
+            w.local = Color(1.0) - kt;
+            w.mirror = (Color(1.0) - kt) * m.kr;
+            w.transmitted = kt;
+            break;
+        case Transparency::Filtered:  // (local + kr·I_mirror) + kt·Ot·I_behind
+            w.mirror = m.kr;
+            w.transmitted = kt * m.ot;
+            break;
+        case Transparency::Refractive:  // (1 − kt)·(local + kr·I_mirror) + kt·I_refracted
+            w.local = Color(1.0) - kt;
+            w.mirror = (Color(1.0) - kt) * m.kr;
+            w.transmitted = kt;
+            w.refracts = true;
+            break;
     }
     return w;
 }
@@ -44,11 +44,14 @@ Combination combination(const Material& m) {
 Color shadow_filter(const Material& m, bool opaque_shadows) {
     if (opaque_shadows) return Color(0.0);
     switch (m.transparency) {
-    case Transparency::Interpolated:
-    case Transparency::Refractive: return Color(m.kt);
-    case Transparency::Filtered: return m.kt * m.ot;
-    case Transparency::None:
-    case Transparency::Mask: return Color(0.0);
+        case Transparency::Interpolated:
+        case Transparency::Refractive:
+            return Color(m.kt);
+        case Transparency::Filtered:
+            return m.kt * m.ot;
+        case Transparency::None:
+        case Transparency::Mask:
+            return Color(0.0);
     }
     return Color(0.0);
 }

@@ -33,7 +33,8 @@ Vec3<Real> offset_origin(const Vec3<Real>& point, const Vec3<Real>& error, const
 // The far end of a shadow ray towards a light point at `distance` from its origin: just short of
 // it by more than the rounding error of any t computed near the light, so that a surface through
 // the light point (a light set on a wall) does not shadow it.
-template <class Real> Real shadow_ray_end(Real distance, const Vec3<Real>& origin, const Vec3<Real>& light) {
+template <class Real>
+Real shadow_ray_end(Real distance, const Vec3<Real>& origin, const Vec3<Real>& light) {
     const Real slack = gamma<Real>(16) * (max_abs(origin) + max_abs(light) + distance);
     return distance - slack;
 }

@@ -59,7 +59,8 @@ struct RayCounts {
 enum class Kind : std::uint8_t { Sphere, Triangle, Cone, Plane };
 
 // A ray o + t·d with t in the open interval (tmin, tmax). The reference keeps d unit length.
-template <class Real> struct Ray {
+template <class Real>
+struct Ray {
     Vec3<Real> origin{0};
     Vec3<Real> direction{0, 0, -1};
     Real tmin = 0;
@@ -70,7 +71,8 @@ template <class Real> struct Ray {
 
 // What a ray hit. Normals are those of the surface, not turned towards the ray: shading decides
 // the side (scene.h: two-sided surfaces).
-template <class Real> struct Hit {
+template <class Real>
+struct Hit {
     Real t = 0;
     Kind kind = Kind::Sphere;
     int index = 0;  // into the Scene's array of that kind; triangles numbered over Scene::meshes
@@ -80,8 +82,8 @@ template <class Real> struct Hit {
                                      // triangles ±normalize(cross(p1 − p0, p2 − p0)) (triangle.cpp)
     Vec3<Real> shading_normal{0};    // unit; the interpolated vertex normal for triangles that
                                      // have vertex normals, else the geometric normal
-    Real u = 0, v = 0;  // triangles: barycentrics of p1 and p2; spheres, cones and planes: uv
-    Vec2<Real> uv{0};   // texture coordinates (scene.h's per-shape rule)
+    Real u = 0, v = 0;               // triangles: barycentrics of p1 and p2; spheres, cones and planes: uv
+    Vec2<Real> uv{0};                // texture coordinates (scene.h's per-shape rule)
     // A conservative bound, per coordinate, on the rounding error of `point`: what the spawned
     // rays' origins are moved off the surface by (docs/reference.md, "Spawned rays").
     Vec3<Real> error{0};
@@ -89,7 +91,8 @@ template <class Real> struct Hit {
 };
 
 // A secondary ray a hit spawns and the weight its colour is multiplied by at this hit.
-template <class Real> struct SecondaryRay {
+template <class Real>
+struct SecondaryRay {
     Ray<Real> ray;
     Color weight{0.0};
 };
@@ -98,7 +101,8 @@ template <class Real> struct SecondaryRay {
 //   I = local_weight·local + mirror.weight·I_mirror + transmitted.weight·I_transmitted
 // A ray is present only where its weight at this hit has a positive channel; trace() also applies
 // the depth limit and the cut-off to the accumulated weight before spawning it.
-template <class Real> struct Children {
+template <class Real>
+struct Children {
     Color local_weight{1.0};
     std::optional<SecondaryRay<Real>> mirror;
     std::optional<SecondaryRay<Real>> transmitted;
@@ -117,9 +121,11 @@ struct Options {
     bool alpha = false;
 };
 
-template <class Real> class World;  // the scene converted to Real, with its BVH (world.h)
+template <class Real>
+class World;  // the scene converted to Real, with its BVH (world.h)
 
-template <class Real> class Renderer {
+template <class Real>
+class Renderer {
 public:
     // Converts the scene's geometry to Real and builds the BVH. The scene is copied: the
     // renderer does not refer to it afterwards. Expects a validated scene (validate_scene).
@@ -158,8 +164,8 @@ public:
     // scene: 1 when unblocked, 0 when an opaque surface is in the way, the product of kt (kt·Ot
     // for Filtered) over the transparent surfaces crossed otherwise. target_at_infinity: `target`
     // is a direction (directional lights). Counts one shadow ray per segment traced.
-    Color shadow_transmission(const Vec3<Real>& origin, const Vec3<Real>& target, bool target_at_infinity,
-                              int px, int py, RayCounts* counts) const;
+    Color shadow_transmission(const Vec3<Real>& origin, const Vec3<Real>& target, bool target_at_infinity, int px,
+                              int py, RayCounts* counts) const;
 
     // Local colour at a hit: Ka·Ia + the sum over lights and their samples, with shadow rays
     // (Gouraud triangles: evaluated at the three vertices, then interpolated). No secondary rays.

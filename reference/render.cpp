@@ -69,22 +69,23 @@ Color Renderer<Real>::trace_eye(double sx, double sy, int px, int py, RayCounts*
     return c;
 }
 
-template <class Real> Color Renderer<Real>::render_pixel(int x, int y, RayCounts* counts) const {
+template <class Real>
+Color Renderer<Real>::render_pixel(int x, int y, RayCounts* counts) const {
     const Camera& cam = world_->scene.camera;
     switch (cam.sampling) {
-    case PixelSampling::Centre: return trace_eye(x + 0.5, y + 0.5, x, y, counts);
-    case PixelSampling::SpdCorners:
-        // Each corner is an eye sample of its own, addressed by the corner for the mask pattern.
-        return corner_mean(trace_eye(x, y, x, y, counts), trace_eye(x + 1, y, x + 1, y, counts),
-                           trace_eye(x, y + 1, x, y + 1, counts), trace_eye(x + 1, y + 1, x + 1, y + 1, counts));
-    case PixelSampling::Stratified: {
-        const int n = std::max(1, cam.samples_per_axis);
-        Color sum(0.0);
-        for (int j = 0; j < n; ++j)
-            for (int i = 0; i < n; ++i)
-                sum += trace_eye(x + (i + 0.5) / n, y + (j + 0.5) / n, x, y, counts);
-        return sum / double(n * n);
-    }
+        case PixelSampling::Centre:
+            return trace_eye(x + 0.5, y + 0.5, x, y, counts);
+        case PixelSampling::SpdCorners:
+            // Each corner is an eye sample of its own, addressed by the corner for the mask pattern.
+            return corner_mean(trace_eye(x, y, x, y, counts), trace_eye(x + 1, y, x + 1, y, counts),
+                               trace_eye(x, y + 1, x, y + 1, counts), trace_eye(x + 1, y + 1, x + 1, y + 1, counts));
+        case PixelSampling::Stratified: {
+            const int n = std::max(1, cam.samples_per_axis);
+            Color sum(0.0);
+            for (int j = 0; j < n; ++j)
+                for (int i = 0; i < n; ++i) sum += trace_eye(x + (i + 0.5) / n, y + (j + 0.5) / n, x, y, counts);
+            return sum / double(n * n);
+        }
     }
     return Color(0.0);
 }
@@ -134,7 +135,9 @@ Image Renderer<Real>::render(RayCounts* counts, int threads, const std::atomic<b
             store(image, x, y, corner_mean(corner(x, y), corner(x + 1, y), corner(x, y + 1), corner(x + 1, y + 1)));
             if (alpha)  // as luz_resolve_corners averages the film's 4th channel (exact: sixteenths)
                 image.alpha[static_cast<std::size_t>(y) * cam.width + x] =
-                    (corner_hits[at(x, y)] + corner_hits[at(x + 1, y)] + corner_hits[at(x, y + 1)] + corner_hits[at(x + 1, y + 1)]) * 0.25f;
+                    (corner_hits[at(x, y)] + corner_hits[at(x + 1, y)] + corner_hits[at(x, y + 1)] +
+                     corner_hits[at(x + 1, y + 1)]) *
+                    0.25f;
         }
     return image;
 }
@@ -143,7 +146,9 @@ template Color Renderer<float>::trace_eye(double, double, int, int, RayCounts*) 
 template Color Renderer<double>::trace_eye(double, double, int, int, RayCounts*) const;
 template Color Renderer<float>::render_pixel(int, int, RayCounts*) const;
 template Color Renderer<double>::render_pixel(int, int, RayCounts*) const;
-template Image Renderer<float>::render(RayCounts*, int, const std::atomic<bool>*, bool*, const std::function<void(int)>&) const;
-template Image Renderer<double>::render(RayCounts*, int, const std::atomic<bool>*, bool*, const std::function<void(int)>&) const;
+template Image Renderer<float>::render(RayCounts*, int, const std::atomic<bool>*, bool*,
+                                       const std::function<void(int)>&) const;
+template Image Renderer<double>::render(RayCounts*, int, const std::atomic<bool>*, bool*,
+                                        const std::function<void(int)>&) const;
 
 }  // namespace luz::ref

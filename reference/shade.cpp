@@ -20,25 +20,36 @@ namespace {
 
 enum class NormalSource { Geometric, Interpolated, Vertices };
 
-template <class Real> NormalSource normal_source(const World<Real>& w, const Hit<Real>& hit, const Material& m) {
+template <class Real>
+NormalSource normal_source(const World<Real>& w, const Hit<Real>& hit, const Material& m) {
     if (hit.kind != Kind::Triangle || !w.triangles[static_cast<std::size_t>(hit.index)].has_normals)
         return NormalSource::Geometric;
     switch (m.shading) {
-    case MeshShading::Flat: return NormalSource::Geometric;
-    case MeshShading::Gouraud: return NormalSource::Vertices;
-    case MeshShading::Phong: return NormalSource::Interpolated;
+        case MeshShading::Flat:
+            return NormalSource::Geometric;
+        case MeshShading::Gouraud:
+            return NormalSource::Vertices;
+        case MeshShading::Phong:
+            return NormalSource::Interpolated;
     }
     return NormalSource::Geometric;
 }
 
 // The lighting model of one hit: at one point with its normal (flat and Phong shading), or at
 // each vertex of a Gouraud triangle.
-template <class Real> class LocalModel {
+template <class Real>
+class LocalModel {
 public:
-    LocalModel(const Renderer<Real>& r, const World<Real>& w, const Ray<Real>& ray, const Hit<Real>& hit, int px, int py,
-               RayCounts* counts)
-        : r_(r), w_(w), m_(w.scene.materials[static_cast<std::size_t>(hit.material)]), ray_(ray), hit_(hit), px_(px),
-          py_(py), counts_(counts),
+    LocalModel(const Renderer<Real>& r, const World<Real>& w, const Ray<Real>& ray, const Hit<Real>& hit, int px,
+               int py, RayCounts* counts)
+        : r_(r),
+          w_(w),
+          m_(w.scene.materials[static_cast<std::size_t>(hit.material)]),
+          ray_(ray),
+          hit_(hit),
+          px_(px),
+          py_(py),
+          counts_(counts),
           // Every surface is two-sided, and the geometric side the ray came from decides which
           // way the normals face (scene.h): where the ray meets the back of the surface, the face
           // normal and the shading (or vertex) normals are all negated. An interpolated normal is
@@ -48,7 +59,9 @@ public:
     const Material& material() const { return m_; }
 
     // Flat shading, and triangles without vertex normals: the face normal.
-    Color geometric() const { return at(hit_.point, hit_.error, side_ * hit_.geometric_normal, -ray_.direction, texture_at(hit_.uv)); }
+    Color geometric() const {
+        return at(hit_.point, hit_.error, side_ * hit_.geometric_normal, -ray_.direction, texture_at(hit_.uv));
+    }
 
     // Phong: the interpolated normal. Near the terminator the shadow rays start from the smooth
     // surface (terminator.h).
@@ -80,7 +93,8 @@ private:
     const TriangleShape<Real>& triangle() const { return w_.triangles[static_cast<std::size_t>(hit_.index)]; }
 
     Color texture_at(const glm::dvec2& uv) const {
-        return m_.texture >= 0 ? texture_colour(w_.scene.textures[static_cast<std::size_t>(m_.texture)], uv) : Color(1.0);
+        return m_.texture >= 0 ? texture_colour(w_.scene.textures[static_cast<std::size_t>(m_.texture)], uv)
+                               : Color(1.0);
     }
 
     // The model at one point P seen from direction V with normal N (already turned) and the
@@ -136,9 +150,12 @@ template <class Real>
 Color Renderer<Real>::shade_local(const Ray<Real>& ray, const Hit<Real>& hit, int px, int py, RayCounts* counts) const {
     const LocalModel<Real> model(*this, *world_, ray, hit, px, py, counts);
     switch (normal_source(*world_, hit, model.material())) {
-    case NormalSource::Geometric: return model.geometric();
-    case NormalSource::Interpolated: return model.interpolated();
-    case NormalSource::Vertices: return model.gouraud();
+        case NormalSource::Geometric:
+            return model.geometric();
+        case NormalSource::Interpolated:
+            return model.interpolated();
+        case NormalSource::Vertices:
+            return model.gouraud();
     }
     return Color(0.0);
 }

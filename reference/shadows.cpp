@@ -43,7 +43,9 @@ Color Renderer<Real>::shadow_transmission(const Vec3<Real>& origin, const Vec3<R
     }
 }
 
-template Color Renderer<float>::shadow_transmission(const Vec3<float>&, const Vec3<float>&, bool, int, int, RayCounts*) const;
-template Color Renderer<double>::shadow_transmission(const Vec3<double>&, const Vec3<double>&, bool, int, int, RayCounts*) const;
+template Color Renderer<float>::shadow_transmission(const Vec3<float>&, const Vec3<float>&, bool, int, int,
+                                                    RayCounts*) const;
+template Color Renderer<double>::shadow_transmission(const Vec3<double>&, const Vec3<double>&, bool, int, int,
+                                                     RayCounts*) const;
 
 }  // namespace luz::ref

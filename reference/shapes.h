@@ -13,13 +13,15 @@
 
 namespace luz::ref {
 
-template <class Real> struct SphereShape {
+template <class Real>
+struct SphereShape {
     Vec3<Real> centre{0};
     Real radius = 1;
     int material = 0;
 };
 
-template <class Real> struct PlaneShape {
+template <class Real>
+struct PlaneShape {
     Vec3<Real> point{0};
     Vec3<Real> normal{0, 1, 0};
     Vec3<Real> u_axis{1, 0, 0};
@@ -27,7 +29,8 @@ template <class Real> struct PlaneShape {
     int material = 0;
 };
 
-template <class Real> struct ConeShape {
+template <class Real>
+struct ConeShape {
     Vec3<Real> base{0};
     Vec3<Real> apex{0, 1, 0};
     Real base_radius = 1;
@@ -36,7 +39,8 @@ template <class Real> struct ConeShape {
 };
 
 // One triangle of a mesh, with what shading needs copied next to it.
-template <class Real> struct TriangleShape {
+template <class Real>
+struct TriangleShape {
     Vec3<Real> p[3];
     bool has_normals = false;
     Vec3<Real> n[3];  // unit vertex normals, when has_normals
@@ -49,23 +53,33 @@ template <class Real> struct TriangleShape {
 };
 
 // A candidate hit: the distance, and for triangles the barycentrics of p1 and p2.
-template <class Real> struct Candidate {
+template <class Real>
+struct Candidate {
     Real t = 0;
     Real b1 = 0, b2 = 0;
 };
 
-template <class Real> std::optional<Candidate<Real>> intersect_sphere(const SphereShape<Real>&, const Ray<Real>&);
-template <class Real> std::optional<Candidate<Real>> intersect_plane(const PlaneShape<Real>&, const Ray<Real>&);
-template <class Real> std::optional<Candidate<Real>> intersect_cone(const ConeShape<Real>&, const Ray<Real>&);
-template <class Real> std::optional<Candidate<Real>> intersect_triangle(const TriangleShape<Real>&, const Ray<Real>&);
+template <class Real>
+std::optional<Candidate<Real>> intersect_sphere(const SphereShape<Real>&, const Ray<Real>&);
+template <class Real>
+std::optional<Candidate<Real>> intersect_plane(const PlaneShape<Real>&, const Ray<Real>&);
+template <class Real>
+std::optional<Candidate<Real>> intersect_cone(const ConeShape<Real>&, const Ray<Real>&);
+template <class Real>
+std::optional<Candidate<Real>> intersect_triangle(const TriangleShape<Real>&, const Ray<Real>&);
 
-template <class Real> Hit<Real> sphere_hit(const SphereShape<Real>&, const Ray<Real>&, const Candidate<Real>&);
-template <class Real> Hit<Real> plane_hit(const PlaneShape<Real>&, const Ray<Real>&, const Candidate<Real>&);
-template <class Real> Hit<Real> cone_hit(const ConeShape<Real>&, const Ray<Real>&, const Candidate<Real>&);
-template <class Real> Hit<Real> triangle_hit(const TriangleShape<Real>&, const Ray<Real>&, const Candidate<Real>&);
+template <class Real>
+Hit<Real> sphere_hit(const SphereShape<Real>&, const Ray<Real>&, const Candidate<Real>&);
+template <class Real>
+Hit<Real> plane_hit(const PlaneShape<Real>&, const Ray<Real>&, const Candidate<Real>&);
+template <class Real>
+Hit<Real> cone_hit(const ConeShape<Real>&, const Ray<Real>&, const Candidate<Real>&);
+template <class Real>
+Hit<Real> triangle_hit(const TriangleShape<Real>&, const Ray<Real>&, const Candidate<Real>&);
 
 // The rounding-error bound of a vertex position taken as a hit point (Gouraud's vertex shading
 // casts shadow rays from the vertices): as if reconstructed from barycentrics (1, 0, 0).
-template <class Real> Vec3<Real> vertex_error(const Vec3<Real>& p);
+template <class Real>
+Vec3<Real> vertex_error(const Vec3<Real>& p);
 
 }  // namespace luz::ref

@@ -15,7 +15,7 @@ std::optional<Candidate<Real>> intersect_sphere(const SphereShape<Real>& s, cons
     const Vec3<Real> f = ray.origin - s.centre;
     const Vec3<Real>& d = ray.direction;
     const Real a = glm::dot(d, d);
-    const Real b = -glm::dot(f, d);  // the roots are (b ± sqrt(a·disc))/a
+    const Real b = -glm::dot(f, d);              // the roots are (b ± sqrt(a·disc))/a
     const Vec3<Real> closest = f + (b / a) * d;  // from the centre to the ray's closest point
     const Real r2 = s.radius * s.radius;
     const Real disc = r2 - glm::dot(closest, closest);

@@ -35,7 +35,8 @@ Vec3<Real> smooth_surface_offset(const Vec3<Real>& p, const Vec3<Real> (&vertex)
 }
 
 // Cycles' blend of that offset for a shadow ray with <N,L> = n_dot_l and <Ng,L> = ng_dot_l.
-template <class Real> Real smooth_offset_share(Real n_dot_l, Real ng_dot_l) {
+template <class Real>
+Real smooth_offset_share(Real n_dot_l, Real ng_dot_l) {
     const Real cutoff = Real(0.1);
     const Real share = n_dot_l < cutoff ? Real(2) - (ng_dot_l + n_dot_l) / cutoff : Real(1) - ng_dot_l / cutoff;
     return std::min(Real(1), std::max(Real(0), share));

@@ -11,7 +11,8 @@ long wrap(long i, long n) { return ((i % n) + n) % n; }
 
 Color texel(const Texture& t, long x, long y) {
     const std::size_t i = (static_cast<std::size_t>(wrap(y, t.height)) * static_cast<std::size_t>(t.width) +
-                           static_cast<std::size_t>(wrap(x, t.width))) * 3;
+                           static_cast<std::size_t>(wrap(x, t.width))) *
+                          3;
     return Color(t.texels[i], t.texels[i + 1], t.texels[i + 2]);
 }
 

@@ -8,7 +8,8 @@
 
 namespace luz::ref {
 
-template <class Real> Children<Real> Renderer<Real>::children(const Ray<Real>& ray, const Hit<Real>& hit) const {
+template <class Real>
+Children<Real> Renderer<Real>::children(const Ray<Real>& ray, const Hit<Real>& hit) const {
     const World<Real>& w = *world_;
     const Material& m = w.scene.materials[static_cast<std::size_t>(hit.material)];
     const Combination weights = combination(m);
@@ -64,7 +65,8 @@ template <class Real> Children<Real> Renderer<Real>::children(const Ray<Real>& r
 }
 
 template <class Real>
-Color Renderer<Real>::trace(const Ray<Real>& ray, int depth, const Color& weight, int px, int py, RayCounts* counts) const {
+Color Renderer<Real>::trace(const Ray<Real>& ray, int depth, const Color& weight, int px, int py,
+                            RayCounts* counts) const {
     const World<Real>& w = *world_;
     // A NaN or Inf component, or no direction at all: terminate, never propagate NaN.
     if (!is_finite(ray.origin) || !is_finite(ray.direction) || !(glm::dot(ray.direction, ray.direction) > 0)) {

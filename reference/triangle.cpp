@@ -13,7 +13,8 @@ namespace luz::ref {
 
 namespace {
 
-template <class Real> using Wider = std::conditional_t<std::is_same_v<Real, float>, double, long double>;
+template <class Real>
+using Wider = std::conditional_t<std::is_same_v<Real, float>, double, long double>;
 
 int largest_axis(const glm::dvec3& v) { return v.x >= v.y ? (v.x >= v.z ? 0 : 2) : (v.y >= v.z ? 1 : 2); }
 
@@ -100,7 +101,10 @@ Hit<Real> triangle_hit(const TriangleShape<Real>& tri, const Ray<Real>& ray, con
     return h;
 }
 
-template <class Real> Vec3<Real> vertex_error(const Vec3<Real>& p) { return gamma<Real>(7) * glm::abs(p); }
+template <class Real>
+Vec3<Real> vertex_error(const Vec3<Real>& p) {
+    return gamma<Real>(7) * glm::abs(p);
+}
 
 template std::optional<Candidate<float>> intersect_triangle(const TriangleShape<float>&, const Ray<float>&);
 template std::optional<Candidate<double>> intersect_triangle(const TriangleShape<double>&, const Ray<double>&);

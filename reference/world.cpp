@@ -7,14 +7,16 @@ namespace luz::ref {
 
 namespace {
 
-template <class Real> Box<Real> sphere_box(const SphereShape<Real>& s) {
+template <class Real>
+Box<Real> sphere_box(const SphereShape<Real>& s) {
     Box<Real> b;
     b.grow(s.centre - Vec3<Real>(s.radius));
     b.grow(s.centre + Vec3<Real>(s.radius));
     return b.padded();
 }
 
-template <class Real> Box<Real> triangle_box(const TriangleShape<Real>& t) {
+template <class Real>
+Box<Real> triangle_box(const TriangleShape<Real>& t) {
     Box<Real> b;
     for (const auto& p : t.p) b.grow(p);
     return b.padded();
@@ -22,7 +24,8 @@ template <class Real> Box<Real> triangle_box(const TriangleShape<Real>& t) {
 
 // A cone's box is that of its two end discs: a disc of radius r about the unit axis a reaches
 // r·sqrt(1 − a_i²) along coordinate i.
-template <class Real> Box<Real> cone_box(const ConeShape<Real>& c) {
+template <class Real>
+Box<Real> cone_box(const ConeShape<Real>& c) {
     const Vec3<Real> a = glm::normalize(c.apex - c.base);
     const Vec3<Real> reach = glm::sqrt(glm::max(Vec3<Real>(0), Vec3<Real>(1) - a * a));
     Box<Real> b;
@@ -57,7 +60,8 @@ template <class Real>
 TriangleShape<Real> world_triangle(const Mesh& m, std::size_t i, const MeshPlacement& place, const Scene& s) {
     TriangleShape<Real> t;
     t.material = m.material;
-    for (int k = 0; k < 3; ++k) t.p[k] = to_real<Real>(place.point(m.positions.at(static_cast<std::size_t>(m.triangles[i][k]))));
+    for (int k = 0; k < 3; ++k)
+        t.p[k] = to_real<Real>(place.point(m.positions.at(static_cast<std::size_t>(m.triangles[i][k]))));
     if (!m.triangle_normals.empty() && m.triangle_normals[i][0] >= 0) {
         t.has_normals = true;
         for (int k = 0; k < 3; ++k)
@@ -82,7 +86,8 @@ void add_mesh(std::vector<TriangleShape<Real>>& triangles, const Mesh& m, const 
 }
 
 // The BVH's primitives and their boxes, spheres, triangles and cones in that order.
-template <class Real> void build_bvh(World<Real>& w) {
+template <class Real>
+void build_bvh(World<Real>& w) {
     std::vector<PrimRef> prims;
     std::vector<Box<Real>> boxes;
     for (std::size_t i = 0; i < w.spheres.size(); ++i) {
@@ -109,7 +114,8 @@ World<Real>::World(const Scene& s, Options opts) : scene(s), options(opts), came
         planes.push_back({to_real<Real>(p.point), to_real<Real>(p.normal), to_real<Real>(p.u_axis),
                           to_real<Real>(p.v_axis), p.material});
     for (const Cone& c : s.cones)
-        cones.push_back({to_real<Real>(c.base), to_real<Real>(c.apex), Real(c.base_radius), Real(c.apex_radius), c.material});
+        cones.push_back(
+            {to_real<Real>(c.base), to_real<Real>(c.apex), Real(c.base_radius), Real(c.apex_radius), c.material});
     // World meshes as they are; an instance's meshes flattened into world triangles here.
     for (const Mesh& m : s.meshes) add_mesh(triangles, m, MeshPlacement::world(), s);
     for (const Instance& inst : s.instances)

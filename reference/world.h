@@ -11,23 +11,26 @@
 namespace luz::ref {
 
 // A point light as the shading loop sees it. Area lights become `samples` of these.
-template <class Real> struct LightPoint {
-    Vec3<Real> position{0};   // at_infinity: the unit direction towards the light instead
+template <class Real>
+struct LightPoint {
+    Vec3<Real> position{0};  // at_infinity: the unit direction towards the light instead
     bool at_infinity = false;
     Color intensity{0.0};     // Il of this point: the light's, divided by its sample count
     Attenuation attenuation;  // not used at infinity (f = 1)
 };
 
-template <class Real> struct CameraFrame {
+template <class Real>
+struct CameraFrame {
     Vec3<Real> eye{0};
     Vec3<Real> forward{0, 0, -1};  // d
     Vec3<Real> right{1, 0, 0};
-    Vec3<Real> up{0, 1, 0};        // u = cross(right, d)
+    Vec3<Real> up{0, 1, 0};  // u = cross(right, d)
     Real tan_half_fov = 1;
     Real aspect = 1;
 };
 
-template <class Real> class World {
+template <class Real>
+class World {
 public:
     World(const Scene& scene, Options options);
 
@@ -50,11 +53,13 @@ public:
 
 // The camera frame of scene.h: d = normalize(look_at − eye), right = normalize(cross(d, up)),
 // u = cross(right, d), the image edges spanning the vertical field of view.
-template <class Real> CameraFrame<Real> camera_frame(const Camera& camera);
+template <class Real>
+CameraFrame<Real> camera_frame(const Camera& camera);
 
 // Rectangle and sphere emitters at their Hammersley points, point and directional lights as one
 // point each (scene.h, "Lights").
-template <class Real> std::vector<LightPoint<Real>> sample_light(const Light& light);
+template <class Real>
+std::vector<LightPoint<Real>> sample_light(const Light& light);
 
 // The radical inverse of i in base 2 (van der Corput), the second Hammersley coordinate.
 double radical_inverse_base2(std::uint32_t i);

@@ -12,22 +12,26 @@ namespace luz::bench::embree {
 
 namespace {
 
-template <int N> struct Api;
-template <> struct Api<4> {
+template <int N>
+struct Api;
+template <>
+struct Api<4> {
     using RayHit = RTCRayHit4;
     using Ray = RTCRay4;
     static void intersect(const int* v, RTCScene s, RTCIntersectContext* c, RayHit* r) { rtcIntersect4(v, s, c, r); }
     static void occluded(const int* v, RTCScene s, RTCIntersectContext* c, Ray* r) { rtcOccluded4(v, s, c, r); }
     static constexpr int block_w = 2, block_h = 2;
 };
-template <> struct Api<8> {
+template <>
+struct Api<8> {
     using RayHit = RTCRayHit8;
     using Ray = RTCRay8;
     static void intersect(const int* v, RTCScene s, RTCIntersectContext* c, RayHit* r) { rtcIntersect8(v, s, c, r); }
     static void occluded(const int* v, RTCScene s, RTCIntersectContext* c, Ray* r) { rtcOccluded8(v, s, c, r); }
     static constexpr int block_w = 4, block_h = 2;
 };
-template <> struct Api<16> {
+template <>
+struct Api<16> {
     using RayHit = RTCRayHit16;
     using Ray = RTCRay16;
     static void intersect(const int* v, RTCScene s, RTCIntersectContext* c, RayHit* r) { rtcIntersect16(v, s, c, r); }
@@ -35,7 +39,8 @@ template <> struct Api<16> {
     static constexpr int block_w = 4, block_h = 4;
 };
 
-template <class R> void set_lane(R& r, int i, v3 o, v3 d, float tmax) {
+template <class R>
+void set_lane(R& r, int i, v3 o, v3 d, float tmax) {
     r.org_x[i] = o.x;
     r.org_y[i] = o.y;
     r.org_z[i] = o.z;
@@ -54,7 +59,10 @@ template <class R> void set_lane(R& r, int i, v3 o, v3 d, float tmax) {
 // AVX-512, Embree 3.13.5 runs the 16-wide calls through its 8-wide code, which (in Debian's
 // build, assertions on) checked the left-out lanes too and aborted on stale data in them
 // (bench.smoke on an AMD EPYC with AVX2: `all(valid, ray.valid())` in rtcOccluded16).
-template <class R> void set_idle_lane(R& r, int i) { set_lane(r, i, v3(0.0f), v3(0.0f, 0.0f, 1.0f), 0.0f); }
+template <class R>
+void set_idle_lane(R& r, int i) {
+    set_lane(r, i, v3(0.0f), v3(0.0f, 0.0f, 1.0f), 0.0f);
+}
 
 struct QRay {
     v3 o, d, weight;
@@ -92,7 +100,8 @@ struct WalkSink {  // transparent shadows: single rays, walked now
     void defer(v3, v3, float, v3) {}
 };
 
-template <int N> struct alignas(64) PacketTracer {
+template <int N>
+struct alignas(64) PacketTracer {
     using A = Api<N>;
     const World& w;
     RayCounts& counts;
@@ -104,7 +113,8 @@ template <int N> struct alignas(64) PacketTracer {
     PacketTracer(const World& world, RayCounts& c) : w(world), counts(c) { rtcInitIntersectContext(&ctx); }
 
     // Closest hits of rays [first, first + n) of a list, with planes per lane.
-    template <class Get> void intersect(std::size_t n, Get&& get, THit* out, bool coherent) {
+    template <class Get>
+    void intersect(std::size_t n, Get&& get, THit* out, bool coherent) {
         ctx.flags = coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
         for (int i = 0; i < N; ++i) {
             if (static_cast<std::size_t>(i) < n) {
@@ -140,7 +150,8 @@ template <int N> struct alignas(64) PacketTracer {
     }
 
     // Occlusion of n rays (planes first per lane; those lanes skip Embree).
-    template <class Get> void occluded(std::size_t n, Get&& get, bool* blocked) {
+    template <class Get>
+    void occluded(std::size_t n, Get&& get, bool* blocked) {
         ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
         bool any = false;
         for (int i = 0; i < N; ++i) {
@@ -236,7 +247,9 @@ void tile_packets(const World& w, TraceMode mode, const Film& film, const Tile& 
                 if (!whitted || r.depth >= w.max_depth) continue;
                 spawn_children(
                     w, sf, r.d, r.weight,
-                    [&](const Child& ch) { next.push_back(QRay{ch.o, ch.d, ch.weight, r.depth + 1, r.film}); },
+                    [&](const Child& ch) {
+                        next.push_back(QRay{ch.o, ch.d, ch.weight, r.depth + 1, r.film});
+                    },
                     &counts.reflected, &counts.refracted);
             }
         }
@@ -266,7 +279,8 @@ void tile_packets(const World& w, TraceMode mode, const Film& film, const Tile& 
     }
 }
 
-template <int N> void closest_list(const World& w, const LuzRay* rays, std::size_t count, THit* out) {
+template <int N>
+void closest_list(const World& w, const LuzRay* rays, std::size_t count, THit* out) {
     RayCounts unused;
     std::unique_ptr<PacketTracer<N>> pt(new PacketTracer<N>(w, unused));
     for (std::size_t first = 0; first < count; first += N) {
@@ -283,7 +297,8 @@ template <int N> void closest_list(const World& w, const LuzRay* rays, std::size
     }
 }
 
-template <int N> void occluded_list(const World& w, const LuzRay* rays, std::size_t count, int* out) {
+template <int N>
+void occluded_list(const World& w, const LuzRay* rays, std::size_t count, int* out) {
     RayCounts unused;
     std::unique_ptr<PacketTracer<N>> pt(new PacketTracer<N>(w, unused));
     bool blocked[N];
@@ -304,27 +319,46 @@ template <int N> void occluded_list(const World& w, const LuzRay* rays, std::siz
 
 }  // namespace
 
-void trace_tile_packets(const World& w, TraceMode mode, int packet, const Film& film, const Tile& tile, RayCounts& counts) {
+void trace_tile_packets(const World& w, TraceMode mode, int packet, const Film& film, const Tile& tile,
+                        RayCounts& counts) {
     switch (packet) {
-    case 4: tile_packets<4>(w, mode, film, tile, counts); break;
-    case 8: tile_packets<8>(w, mode, film, tile, counts); break;
-    default: tile_packets<16>(w, mode, film, tile, counts); break;
+        case 4:
+            tile_packets<4>(w, mode, film, tile, counts);
+            break;
+        case 8:
+            tile_packets<8>(w, mode, film, tile, counts);
+            break;
+        default:
+            tile_packets<16>(w, mode, film, tile, counts);
+            break;
     }
 }
 
 void closest_packets(const World& w, int packet, const LuzRay* rays, std::size_t count, THit* out) {
     switch (packet) {
-    case 4: closest_list<4>(w, rays, count, out); break;
-    case 8: closest_list<8>(w, rays, count, out); break;
-    default: closest_list<16>(w, rays, count, out); break;
+        case 4:
+            closest_list<4>(w, rays, count, out);
+            break;
+        case 8:
+            closest_list<8>(w, rays, count, out);
+            break;
+        default:
+            closest_list<16>(w, rays, count, out);
+            break;
     }
 }
 
 void occluded_packets(const World& w, int packet, const LuzRay* rays, std::size_t count, int* out) {
     switch (packet) {
-    case 4: occluded_list<4>(w, rays, count, out); break;
-    case 8: occluded_list<8>(w, rays, count, out); break;
-    default: occluded_list<16>(w, rays, count, out); break;
+        case 4:
+            occluded_list<4>(w, rays, count, out);
+            break;
+        case 8:
+            occluded_list<8>(w, rays, count, out);
+            break;
+        default:
+            occluded_list<16>(w, rays, count, out);
+            break;
     }
 }
 

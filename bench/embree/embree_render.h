@@ -40,11 +40,13 @@ inline void sample_point(const Camera& cam, int x, int y, int k, float* sx, floa
 
 inline std::size_t film_index(const SampleGrid& g, int x, int y, int k) {
     return (static_cast<std::size_t>(y) * static_cast<std::size_t>(g.width) + static_cast<std::size_t>(x)) *
-               static_cast<std::size_t>(g.per_sample) + static_cast<std::size_t>(k);
+               static_cast<std::size_t>(g.per_sample) +
+           static_cast<std::size_t>(k);
 }
 
 void trace_tile_single(const World& w, TraceMode mode, const Film& film, const Tile& tile, RayCounts& counts);
-void trace_tile_packets(const World& w, TraceMode mode, int packet, const Film& film, const Tile& tile, RayCounts& counts);
+void trace_tile_packets(const World& w, TraceMode mode, int packet, const Film& film, const Tile& tile,
+                        RayCounts& counts);
 
 void closest_single(const World& w, const LuzRay* rays, std::size_t count, THit* out);
 void occluded_single(const World& w, const LuzRay* rays, std::size_t count, int* out);

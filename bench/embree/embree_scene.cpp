@@ -8,8 +8,8 @@
 
 #include <atomic>
 #include <chrono>
-#include <cstdlib>
 #include <cmath>
+#include <cstdlib>
 #include <string>
 
 namespace luz::bench::embree {
@@ -45,7 +45,8 @@ std::vector<LightPoint> light_points(const Scene& scene) {
         const int n = std::max(1, l.samples);
         const v3 il = f3(l.intensity / double(n));
         for (int i = 0; i < n; ++i) {
-            const float s = (static_cast<float>(i) + 0.5f) / static_cast<float>(n), t = radical_inverse2(static_cast<std::uint32_t>(i));
+            const float s = (static_cast<float>(i) + 0.5f) / static_cast<float>(n),
+                        t = radical_inverse2(static_cast<std::uint32_t>(i));
             v3 p;
             if (l.kind == LightKind::Rectangle) {
                 p = f3(l.position) + f3(l.edge_u) * s + f3(l.edge_v) * t;
@@ -140,8 +141,10 @@ void cone_occluded(const RTCOccludedFunctionNArguments* args) {
     const ConeData& c = w.cones[args->primID];
     for (unsigned i = 0; i < args->N; ++i) {
         if (args->valid[i] != -1) continue;
-        const v3 o(RTCRayN_org_x(args->ray, args->N, i), RTCRayN_org_y(args->ray, args->N, i), RTCRayN_org_z(args->ray, args->N, i));
-        const v3 d(RTCRayN_dir_x(args->ray, args->N, i), RTCRayN_dir_y(args->ray, args->N, i), RTCRayN_dir_z(args->ray, args->N, i));
+        const v3 o(RTCRayN_org_x(args->ray, args->N, i), RTCRayN_org_y(args->ray, args->N, i),
+                   RTCRayN_org_z(args->ray, args->N, i));
+        const v3 d(RTCRayN_dir_x(args->ray, args->N, i), RTCRayN_dir_y(args->ray, args->N, i),
+                   RTCRayN_dir_z(args->ray, args->N, i));
         float t;
         if (cone_hit(c, o, d, RTCRayN_tnear(args->ray, args->N, i), RTCRayN_tfar(args->ray, args->N, i), &t))
             RTCRayN_tfar(args->ray, args->N, i) = -kInf;
@@ -156,14 +159,16 @@ bool memory_monitor(void* user, ssize_t bytes, bool /*post*/) {
 
 void check_device(RTCDevice device, const char* what) {
     const RTCError e = rtcGetDeviceError(device);
-    if (e != RTC_ERROR_NONE) throw InternalError(std::string("Embree: ") + what + " failed (RTCError " + std::to_string(int(e)) + ")");
+    if (e != RTC_ERROR_NONE)
+        throw InternalError(std::string("Embree: ") + what + " failed (RTCError " + std::to_string(int(e)) + ")");
 }
 
 }  // namespace
 
 BuiltWorld build_world(const Scene& scene, bool robust, bool high_quality) {
     if (!scene.instances.empty())
-        throw UserError(scene.source, 0, "the Embree tracer reads world-space meshes: give it the scene with \"instancing\": false");
+        throw UserError(scene.source, 0,
+                        "the Embree tracer reads world-space meshes: give it the scene with \"instancing\": false");
     BuiltWorld out;
     out.world = std::make_unique<World>();
     out.memory = std::make_unique<std::atomic<long long>>(0);
@@ -197,8 +202,8 @@ BuiltWorld build_world(const Scene& scene, bool robust, bool high_quality) {
 
     if (!scene.spheres.empty()) {
         RTCGeometry g = rtcNewGeometry(w.device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
-        auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float),
-                                                              scene.spheres.size()));
+        auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4,
+                                                              4 * sizeof(float), scene.spheres.size()));
         for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
             const Sphere& s = scene.spheres[i];
             w.spheres.push_back(SphereData{f3(s.centre), static_cast<float>(s.radius), s.material});
@@ -218,8 +223,10 @@ BuiltWorld build_world(const Scene& scene, bool robust, bool high_quality) {
         std::size_t vertex_count = 0;
         for (const Mesh& m : scene.meshes) vertex_count += m.positions.size();
         RTCGeometry g = rtcNewGeometry(w.device, RTC_GEOMETRY_TYPE_TRIANGLE);
-        auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), vertex_count));
-        auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), tri_count));
+        auto* v = static_cast<float*>(
+            rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), vertex_count));
+        auto* idx = static_cast<unsigned*>(
+            rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), tri_count));
         std::size_t vbase = 0, t_out = 0;
         for (const Mesh& m : scene.meshes) {
             const int nbase = static_cast<int>(w.normals.size());

@@ -16,7 +16,8 @@ int thread_count(int threads) {
 }
 
 // Runs fn(job, counts) for job in [0, jobs) on `threads` threads, each with its own counters.
-template <class Fn> void parallel_jobs(std::size_t jobs, int threads, RayCounts* total, Fn&& fn) {
+template <class Fn>
+void parallel_jobs(std::size_t jobs, int threads, RayCounts* total, Fn&& fn) {
     const int n = std::max(1, std::min<int>(thread_count(threads), static_cast<int>(std::max<std::size_t>(jobs, 1))));
     std::vector<RayCounts> per(static_cast<std::size_t>(n));
     std::atomic<std::size_t> next{0};
@@ -86,11 +87,14 @@ Image EmbreeTracer::render(TraceMode mode, int packet, int threads, RayCounts* c
     }
     const int tiles_x = (film.grid.width + kTile - 1) / kTile, tiles_y = (film.grid.height + kTile - 1) / kTile;
     parallel_jobs(static_cast<std::size_t>(tiles_x) * tiles_y, threads, counts, [&](std::size_t j, RayCounts& c) {
-        const int tx = static_cast<int>(j % static_cast<std::size_t>(tiles_x)), ty = static_cast<int>(j / static_cast<std::size_t>(tiles_x));
+        const int tx = static_cast<int>(j % static_cast<std::size_t>(tiles_x)),
+                  ty = static_cast<int>(j / static_cast<std::size_t>(tiles_x));
         const embree::Tile tile{tx * kTile, ty * kTile, std::min((tx + 1) * kTile, film.grid.width),
                                 std::min((ty + 1) * kTile, film.grid.height)};
-        if (packet <= 1) embree::trace_tile_single(*world_, mode, film, tile, c);
-        else embree::trace_tile_packets(*world_, mode, packet, film, tile, c);
+        if (packet <= 1)
+            embree::trace_tile_single(*world_, mode, film, tile, c);
+        else
+            embree::trace_tile_packets(*world_, mode, packet, film, tile, c);
     });
     if (mode == TraceMode::Primary) return Image(camera_.width, camera_.height);
     return resolve_samples(camera_, colours);
@@ -100,8 +104,10 @@ void EmbreeTracer::closest(const std::vector<LuzRay>& rays, int packet, int thre
     hits_.resize(rays.size());
     parallel_jobs((rays.size() + kChunk - 1) / kChunk, threads, nullptr, [&](std::size_t j, RayCounts&) {
         const std::size_t first = j * kChunk, n = std::min(kChunk, rays.size() - first);
-        if (packet <= 1) embree::closest_single(*world_, rays.data() + first, n, hits_.data() + first);
-        else embree::closest_packets(*world_, packet, rays.data() + first, n, hits_.data() + first);
+        if (packet <= 1)
+            embree::closest_single(*world_, rays.data() + first, n, hits_.data() + first);
+        else
+            embree::closest_packets(*world_, packet, rays.data() + first, n, hits_.data() + first);
     });
 }
 
@@ -115,8 +121,10 @@ void EmbreeTracer::occluded(const std::vector<LuzRay>& rays, int packet, int thr
     occluded_.resize(rays.size());
     parallel_jobs((rays.size() + kChunk - 1) / kChunk, threads, nullptr, [&](std::size_t j, RayCounts&) {
         const std::size_t first = j * kChunk, n = std::min(kChunk, rays.size() - first);
-        if (packet <= 1) embree::occluded_single(*world_, rays.data() + first, n, occluded_.data() + first);
-        else embree::occluded_packets(*world_, packet, rays.data() + first, n, occluded_.data() + first);
+        if (packet <= 1)
+            embree::occluded_single(*world_, rays.data() + first, n, occluded_.data() + first);
+        else
+            embree::occluded_packets(*world_, packet, rays.data() + first, n, occluded_.data() + first);
     });
 }
 

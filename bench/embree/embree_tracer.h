@@ -30,7 +30,7 @@ enum class TraceMode { Primary, PrimaryShadow, Whitted };
 namespace embree {
 struct World;
 struct THit;
-}
+}  // namespace embree
 
 class EmbreeTracer {
 public:
@@ -42,8 +42,8 @@ public:
     EmbreeTracer(const EmbreeTracer&) = delete;
     EmbreeTracer& operator=(const EmbreeTracer&) = delete;
 
-    double build_seconds() const { return build_seconds_; }    // rtcCommitScene
-    std::size_t memory_bytes() const { return memory_bytes_; } // Embree's allocations after the build
+    double build_seconds() const { return build_seconds_; }     // rtcCommitScene
+    std::size_t memory_bytes() const { return memory_bytes_; }  // Embree's allocations after the build
     std::size_t primitives() const;
 
     // The scene's camera samples traced in `mode`; threads = 0: one per core. The image is the

@@ -5,14 +5,14 @@
 // scene.h's table by the host's device_material), the depth limit, the weight cut-off, total
 // internal reflection folding the transmitted weight into the mirror ray, and spawned rays
 // offset off the surface by the hit point's error bound (pbrt-v4's rule and the kernels' bounds
-// per kind: kernels/geom/offset.h itself, through support/float_offset.h). Intersection is Embree's: triangles and spheres
-// (RTC_GEOMETRY_TYPE_SPHERE_POINT) natively, cones as user geometry, infinite planes tested
-// outside Embree as Luz tests them outside its BVH.
+// per kind: kernels/geom/offset.h itself, through support/float_offset.h). Intersection is Embree's: triangles and
+// spheres (RTC_GEOMETRY_TYPE_SPHERE_POINT) natively, cones as user geometry, infinite planes tested outside Embree as
+// Luz tests them outside its BVH.
 #pragma once
 
+#include "geom/cone.h"  // kernels/: cone_surface, compiled as C++
 #include "scene/scene.h"
 #include "shared/types.h"
-#include "geom/cone.h"  // kernels/: cone_surface, compiled as C++
 #include "support/float_offset.h"
 
 #include <embree3/rtcore.h>
@@ -33,8 +33,8 @@ inline constexpr unsigned kGeomSphere = LUZ_KIND_SPHERE, kGeomTriangle = LUZ_KIN
 inline constexpr float kInf = std::numeric_limits<float>::infinity();
 
 struct LightPoint {
-    v3 position{0.0f};  // at_infinity: the unit direction towards the light
-    v3 intensity{0.0f}; // Il of this point (the light's over its sample count)
+    v3 position{0.0f};   // at_infinity: the unit direction towards the light
+    v3 intensity{0.0f};  // Il of this point (the light's over its sample count)
     v3 attenuation{1.0f, 0.0f, 0.0f};
     bool at_infinity = false;
 };
@@ -50,7 +50,7 @@ struct TriangleData {
     int material;
 };
 struct ConeData {
-    v3 base, axis;  // axis unit
+    v3 base, axis;        // axis unit
     float height, r0, k;  // radius r0 + k·s at height s
     float base_radius, apex_radius;
     v3 apex;
@@ -65,8 +65,8 @@ struct PlaneData {
 struct World {
     RTCDevice device = nullptr;
     RTCScene scene = nullptr;
-    std::vector<SphereData> spheres;     // scene order (Embree's primID)
-    std::vector<TriangleData> triangles; // Scene::meshes flattened (one Embree geometry)
+    std::vector<SphereData> spheres;      // scene order (Embree's primID)
+    std::vector<TriangleData> triangles;  // Scene::meshes flattened (one Embree geometry)
     std::vector<v3> normals;
     std::vector<ConeData> cones;
     std::vector<PlaneData> planes;
@@ -76,7 +76,7 @@ struct World {
     v3 background{0.0f}, ambient{0.0f};
     int max_depth = 1;
     float cutoff = 0.0f;
-    bool transparent_shadows = false;  // some occluder lets light through (and not opaque_shadows)
+    bool transparent_shadows = false;      // some occluder lets light through (and not opaque_shadows)
     std::vector<char> material_transmits;  // per material: shadow_trans has a positive channel
 };
 
@@ -105,7 +105,9 @@ inline float max3(v3 v) { return std::fmax(v.x, std::fmax(v.y, v.z)); }
 
 using luz::bench::offset_origin;
 
-inline v3 spawn_origin(v3 p, v3 ng, v3 err, v3 dir) { return offset_origin(p, glm::dot(dir, ng) >= 0.0f ? ng : -ng, err); }
+inline v3 spawn_origin(v3 p, v3 ng, v3 err, v3 dir) {
+    return offset_origin(p, glm::dot(dir, ng) >= 0.0f ? ng : -ng, err);
+}
 
 inline void init_ray(RTCRay& r, v3 o, v3 d, float tmax) {
     r.org_x = o.x;
@@ -203,54 +205,55 @@ inline Surface surface_at(const World& w, v3 o, v3 d, const THit& h) {
     sf.b2 = h.v;
     v3 n(0.0f, 0.0f, 1.0f), ns;
     switch (h.kind) {
-    case LUZ_KIND_SPHERE: {
-        const SphereData& s = w.spheres[static_cast<std::size_t>(h.index)];
-        n = safe_normalize(o + d * h.t - s.centre);  // re-projected, as Luz does
-        sf.p = s.centre + n * s.radius;
-        sf.err = sphere_point_error(sf.p, n, s.radius);
-        ns = n;
-        sf.material = s.material;
-        break;
-    }
-    case LUZ_KIND_TRIANGLE: {
-        const TriangleData& t = w.triangles[static_cast<std::size_t>(h.index)];
-        const float b0 = 1.0f - h.u - h.v;
-        sf.p = t.p0 * b0 + t.p1 * h.u + t.p2 * h.v;
-        sf.err = triangle_point_error(t.p0, t.p1, t.p2);
-        n = safe_normalize(glm::cross(t.p1 - t.p0, t.p2 - t.p0));
-        ns = n;
-        sf.material = t.material;
-        if (t.normal[0] >= 0 && w.materials[static_cast<std::size_t>(t.material)].shading != LUZ_SHADE_FLAT) {
-            const v3 i = safe_normalize(w.normals[static_cast<std::size_t>(t.normal[0])] * b0 +
-                                        w.normals[static_cast<std::size_t>(t.normal[1])] * h.u +
-                                        w.normals[static_cast<std::size_t>(t.normal[2])] * h.v);
-            if (glm::dot(i, i) > 0.0f) ns = i;
+        case LUZ_KIND_SPHERE: {
+            const SphereData& s = w.spheres[static_cast<std::size_t>(h.index)];
+            n = safe_normalize(o + d * h.t - s.centre);  // re-projected, as Luz does
+            sf.p = s.centre + n * s.radius;
+            sf.err = sphere_point_error(sf.p, n, s.radius);
+            ns = n;
+            sf.material = s.material;
+            break;
         }
-        break;
-    }
-    case LUZ_KIND_CONE: {
-        const ConeData& c = w.cones[static_cast<std::size_t>(h.index)];
-        // Put back onto the cone as the kernels do (geom/cone.h, compiled as C++).
-        float3 cn;
-        const float3 q = ::cone_surface(make_float4(c.base.x, c.base.y, c.base.z, c.base_radius),
-                                        make_float4(c.apex.x, c.apex.y, c.apex.z, c.apex_radius), to_float3(o + d * h.t), &cn);
-        sf.p = v3(q.x, q.y, q.z);
-        sf.err = cone_point_error(c.base, c.apex, c.base_radius, c.apex_radius);
-        n = v3(cn.x, cn.y, cn.z);
-        ns = n;
-        sf.material = c.material;
-        break;
-    }
-    default: {  // plane
-        const PlaneData& pl = w.planes[static_cast<std::size_t>(h.index)];
-        n = pl.normal;
-        const v3 p = o + d * h.t;
-        sf.p = p - n * (glm::dot(n, p) - pl.offset);
-        sf.err = plane_point_error(sf.p);
-        ns = n;
-        sf.material = pl.material;
-        break;
-    }
+        case LUZ_KIND_TRIANGLE: {
+            const TriangleData& t = w.triangles[static_cast<std::size_t>(h.index)];
+            const float b0 = 1.0f - h.u - h.v;
+            sf.p = t.p0 * b0 + t.p1 * h.u + t.p2 * h.v;
+            sf.err = triangle_point_error(t.p0, t.p1, t.p2);
+            n = safe_normalize(glm::cross(t.p1 - t.p0, t.p2 - t.p0));
+            ns = n;
+            sf.material = t.material;
+            if (t.normal[0] >= 0 && w.materials[static_cast<std::size_t>(t.material)].shading != LUZ_SHADE_FLAT) {
+                const v3 i = safe_normalize(w.normals[static_cast<std::size_t>(t.normal[0])] * b0 +
+                                            w.normals[static_cast<std::size_t>(t.normal[1])] * h.u +
+                                            w.normals[static_cast<std::size_t>(t.normal[2])] * h.v);
+                if (glm::dot(i, i) > 0.0f) ns = i;
+            }
+            break;
+        }
+        case LUZ_KIND_CONE: {
+            const ConeData& c = w.cones[static_cast<std::size_t>(h.index)];
+            // Put back onto the cone as the kernels do (geom/cone.h, compiled as C++).
+            float3 cn;
+            const float3 q =
+                ::cone_surface(make_float4(c.base.x, c.base.y, c.base.z, c.base_radius),
+                               make_float4(c.apex.x, c.apex.y, c.apex.z, c.apex_radius), to_float3(o + d * h.t), &cn);
+            sf.p = v3(q.x, q.y, q.z);
+            sf.err = cone_point_error(c.base, c.apex, c.base_radius, c.apex_radius);
+            n = v3(cn.x, cn.y, cn.z);
+            ns = n;
+            sf.material = c.material;
+            break;
+        }
+        default: {  // plane
+            const PlaneData& pl = w.planes[static_cast<std::size_t>(h.index)];
+            n = pl.normal;
+            const v3 p = o + d * h.t;
+            sf.p = p - n * (glm::dot(n, p) - pl.offset);
+            sf.err = plane_point_error(sf.p);
+            ns = n;
+            sf.material = pl.material;
+            break;
+        }
     }
     sf.entering = glm::dot(n, d) < 0.0f;
     sf.ng = sf.entering ? n : -n;
@@ -376,8 +379,8 @@ struct Child {
 // The mirror and transmitted rays of a hit whose ray had accumulated weight `weight`, as Luz's
 // trace loop spawns them (the caller checks the depth limit first).
 template <class Push>
-inline void spawn_children(const World& w, const Surface& sf, v3 d, v3 weight, Push&& push,
-                           std::uint64_t* reflected, std::uint64_t* refracted) {
+inline void spawn_children(const World& w, const Surface& sf, v3 d, v3 weight, Push&& push, std::uint64_t* reflected,
+                           std::uint64_t* refracted) {
     const LuzMaterial& m = w.materials[static_cast<std::size_t>(sf.material)];
     v3 mirror_weight = xyz(m.w_mirror);
     if (m.transmission != LUZ_TRANS_NONE) {
@@ -388,8 +391,10 @@ inline void spawn_children(const World& w, const Surface& sf, v3 d, v3 weight, P
             const float cos_i = -glm::dot(sf.ns, d);
             const float k = 1.0f - eta * eta * (1.0f - cos_i * cos_i);
             transmitted = k >= 0.0f;
-            if (transmitted) dir = safe_normalize(d * eta + sf.ns * (eta * cos_i - std::sqrt(k)));
-            else mirror_weight += xyz(m.w_trans);  // total internal reflection
+            if (transmitted)
+                dir = safe_normalize(d * eta + sf.ns * (eta * cos_i - std::sqrt(k)));
+            else
+                mirror_weight += xyz(m.w_trans);  // total internal reflection
         }
         const v3 wt = weight * xyz(m.w_trans);
         if (transmitted && worth_tracing(w, wt)) {

@@ -26,7 +26,8 @@ std::string cpu_model() {
     std::ifstream in("/proc/cpuinfo");
     std::string line;
     while (std::getline(in, line))
-        if (line.rfind("model name", 0) == 0 && line.find(':') != std::string::npos) return line.substr(line.find(':') + 2);
+        if (line.rfind("model name", 0) == 0 && line.find(':') != std::string::npos)
+            return line.substr(line.find(':') + 2);
     return "unknown CPU";
 }
 
@@ -43,12 +44,18 @@ int main(int argc, char** argv) {
     app.add_option("--name", o.name, "output file stem (default: the scene file's stem, or 'default')");
     app.add_option("--width", o.width, "image width (default: the scene's, scaled so the longer side is 320)");
     app.add_option("--height", o.height, "image height (with --width)");
-    app.add_option("--runs", o.runs, "timed renders per setting; the median is reported")->capture_default_str()->check(CLI::Range(1, 100));
-    app.add_option("--sweeps", o.sweeps, "only these: sampling, depth, cutoff, offset, precision, scaled")->delimiter(',');
+    app.add_option("--runs", o.runs, "timed renders per setting; the median is reported")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 100));
+    app.add_option("--sweeps", o.sweeps, "only these: sampling, depth, cutoff, offset, precision, scaled")
+        ->delimiter(',');
     app.add_option("--ref-light-samples", o.ref_light_samples, "light samples of the light-sample sweep's reference")
-        ->capture_default_str()->check(CLI::Range(1, 1024));
-    app.add_option("--ref-supersampling", o.ref_supersampling, "N: the supersampling sweep's reference is N×N stratified")
-        ->capture_default_str()->check(CLI::Range(2, 16));
+        ->capture_default_str()
+        ->check(CLI::Range(1, 1024));
+    app.add_option("--ref-supersampling", o.ref_supersampling,
+                   "N: the supersampling sweep's reference is N×N stratified")
+        ->capture_default_str()
+        ->check(CLI::Range(2, 16));
     app.add_option("--cache-dir", o.cache_dir, "the kernels' binary cache (absolute)")->capture_default_str();
     app.add_option("--device", o.device, "OpenCL device (as luz --device)")->capture_default_str();
     app.add_flag("--smoke", o.smoke, "the smallest sweep (depth 1..3) at 32×24, one run: a test that the tool works");
@@ -63,7 +70,8 @@ int main(int argc, char** argv) {
                 throw UserError("--sweeps: unknown sweep \"" + s + "\"");
         const auto start = std::chrono::steady_clock::now();
         Scene scene = o.scene_path.empty() ? default_scene() : load_scene(o.scene_path);
-        if (o.name.empty()) o.name = o.scene_path.empty() ? "default" : std::filesystem::path(o.scene_path).stem().string();
+        if (o.name.empty())
+            o.name = o.scene_path.empty() ? "default" : std::filesystem::path(o.scene_path).stem().string();
         if (o.smoke) {
             o.width = 32;
             o.height = 24;
@@ -80,7 +88,9 @@ int main(int argc, char** argv) {
 
         Context ctx(choose_device(o.device));
         report::ReportContext rc;
-        rc.scene_label = o.scene_path.empty() ? "the default scene" : shown(std::filesystem::absolute(o.scene_path).lexically_normal().string());
+        rc.scene_label = o.scene_path.empty()
+                             ? "the default scene"
+                             : shown(std::filesystem::absolute(o.scene_path).lexically_normal().string());
         rc.width = o.width;
         rc.height = o.height;
         rc.device = ctx.device_info().name + " (" + ctx.device_info().platform_version + ")";
@@ -88,10 +98,11 @@ int main(int argc, char** argv) {
 
         {
             const Camera& cam = scene.camera;
-            std::string sampling = cam.sampling == PixelSampling::Centre       ? "1 ray per pixel (centre)"
-                                   : cam.sampling == PixelSampling::SpdCorners ? "SPD corner rays"
-                                                                               : std::to_string(cam.samples_per_axis) + "x" +
-                                                                                     std::to_string(cam.samples_per_axis) + " stratified";
+            std::string sampling =
+                cam.sampling == PixelSampling::Centre ? "1 ray per pixel (centre)"
+                : cam.sampling == PixelSampling::SpdCorners
+                    ? "SPD corner rays"
+                    : std::to_string(cam.samples_per_axis) + "x" + std::to_string(cam.samples_per_axis) + " stratified";
             int area = 0, samples = 0;
             for (const Light& l : scene.lights)
                 if (l.kind == LightKind::Rectangle || l.kind == LightKind::Sphere) {
@@ -100,9 +111,10 @@ int main(int argc, char** argv) {
                 }
             char cut[32];
             std::snprintf(cut, sizeof cut, "%g", scene.cutoff);
-            rc.base = "depth " + std::to_string(scene.max_depth) + ", cut-off " + (scene.cutoff > 0 ? cut : "off") + ", " + sampling +
-                      ", " + std::to_string(scene.lights.size()) + " lights (" + std::to_string(area) + " area" +
-                      (area ? ", up to " + std::to_string(samples) + " samples" : "") + ")";
+            rc.base = "depth " + std::to_string(scene.max_depth) + ", cut-off " + (scene.cutoff > 0 ? cut : "off") +
+                      ", " + sampling + ", " + std::to_string(scene.lights.size()) + " lights (" +
+                      std::to_string(area) + " area" + (area ? ", up to " + std::to_string(samples) + " samples" : "") +
+                      ")";
         }
         std::vector<report::Measurement> m = report::run_sweeps(ctx, o, scene);
         report::mark_pareto(m);
@@ -112,7 +124,8 @@ int main(int argc, char** argv) {
         const std::string stem = (std::filesystem::path(o.out_dir) / ("report-" + o.name)).string();
         report::write_csv(stem + ".csv", m);
         report::write_markdown(stem + ".md", "report-" + o.name + ".png", o, rc, m);
-        const std::string work = (std::filesystem::temp_directory_path() / ("luz-report-" + std::to_string(::getpid()))).string();
+        const std::string work =
+            (std::filesystem::temp_directory_path() / ("luz-report-" + std::to_string(::getpid()))).string();
         report::write_plot(stem + ".png", work, rc, m);
         std::filesystem::remove_all(work);
         std::fprintf(stderr, "[luz_report] wrote %s.csv, .md and .png in %.0f s\n", stem.c_str(), rc.total_seconds);

@@ -44,13 +44,15 @@ constexpr double kErrorFloor = 1e-9;
 
 void write_csv(const std::string& path, const std::vector<Measurement>& m) {
     std::ofstream out = open(path);
-    out << "scene,knob,setting,x,engine,median_ms,rays,mrays_per_s,rmse,max_abs,psnr_db,fraction_over_1_255,acne_px,leak_px,pareto,reference\n";
+    out << "scene,knob,setting,x,engine,median_ms,rays,mrays_per_s,rmse,max_abs,psnr_db,fraction_over_1_255,acne_px,"
+           "leak_px,pareto,reference\n";
     for (const Measurement& x : m) {
-        out << '"' << (x.scene.empty() ? "report scene" : x.scene) << "\"," << x.knob << ",\"" << x.setting << "\"," << x.x << ","
-            << x.engine << "," << num("%.4f", x.seconds * 1e3) << "," << x.rays << "," << num("%.3f", x.mrays()) << ","
-            << num("%.4g", x.error.rmse) << "," << num("%.4g", x.error.max_abs) << "," << psnr(x.error.psnr) << ","
-            << num("%.5f", x.error.fraction_over) << "," << (x.acne ? std::to_string(*x.acne) : "") << ","
-            << (x.leaks ? std::to_string(*x.leaks) : "") << "," << (x.pareto ? 1 : 0) << ",\"" << x.reference << "\"\n";
+        out << '"' << (x.scene.empty() ? "report scene" : x.scene) << "\"," << x.knob << ",\"" << x.setting << "\","
+            << x.x << "," << x.engine << "," << num("%.4f", x.seconds * 1e3) << "," << x.rays << ","
+            << num("%.3f", x.mrays()) << "," << num("%.4g", x.error.rmse) << "," << num("%.4g", x.error.max_abs) << ","
+            << psnr(x.error.psnr) << "," << num("%.5f", x.error.fraction_over) << ","
+            << (x.acne ? std::to_string(*x.acne) : "") << "," << (x.leaks ? std::to_string(*x.leaks) : "") << ","
+            << (x.pareto ? 1 : 0) << ",\"" << x.reference << "\"\n";
     }
 }
 
@@ -62,9 +64,12 @@ void write_markdown(const std::string& path, const std::string& png_name, const 
     out << "- scene: " << c.scene_label << " at " << c.width << "×" << c.height << "\n";
     out << "- the scene as given (every sweep changes one knob from here): " << c.base << "\n";
     out << "- device: " << c.device << "\n- machine: " << c.machine << "\n";
-    out << "- time: median of " << o.runs << " renders per setting after a first render, all the settings' renderers timed "
-        << "round-robin so that a change in the machine's load hits every setting alike (kernels: KernelRenderer::render, tiles "
-        << "to film read back; the reference in float: its render on all threads, timed apart); Mrays/s = rays of one render / "
+    out << "- time: median of " << o.runs
+        << " renders per setting after a first render, all the settings' renderers timed "
+        << "round-robin so that a change in the machine's load hits every setting alike (kernels: "
+           "KernelRenderer::render, tiles "
+        << "to film read back; the reference in float: its render on all threads, timed apart); Mrays/s = rays of one "
+           "render / "
         << "that time\n";
     out << "- error: against the double reference renderer (reference/), linear values, PSNR with a peak of 1; "
         << "each knob against a reference converged in that knob (the Reference column)\n";
@@ -76,12 +81,14 @@ void write_markdown(const std::string& path, const std::string& png_name, const 
         for (const Measurement& x : m)
             if (x.knob == k && x.scene.empty()) ref = x.reference;
         out << "Against: " << ref << ".\n\n";
-        out << "| setting | median ms | Mrays/s | RMSE | max abs | PSNR dB | pixels > 1/255 | P |\n|---|---:|---:|---:|---:|---:|---:|:-:|\n";
+        out << "| setting | median ms | Mrays/s | RMSE | max abs | PSNR dB | pixels > 1/255 | P "
+               "|\n|---|---:|---:|---:|---:|---:|---:|:-:|\n";
         for (const Measurement& x : m) {
             if (x.knob != k || !x.scene.empty()) continue;
-            out << "| " << x.setting << " | " << num("%.2f", x.seconds * 1e3) << " | " << num("%.2f", x.mrays()) << " | "
-                << num("%.3g", x.error.rmse) << " | " << num("%.3g", x.error.max_abs) << " | " << psnr(x.error.psnr) << " | "
-                << num("%.2f%%", 100.0 * x.error.fraction_over) << " | " << (x.pareto ? "**P**" : "") << " |\n";
+            out << "| " << x.setting << " | " << num("%.2f", x.seconds * 1e3) << " | " << num("%.2f", x.mrays())
+                << " | " << num("%.3g", x.error.rmse) << " | " << num("%.3g", x.error.max_abs) << " | "
+                << psnr(x.error.psnr) << " | " << num("%.2f%%", 100.0 * x.error.fraction_over) << " | "
+                << (x.pareto ? "**P**" : "") << " |\n";
         }
         out << "\n";
     }
@@ -89,22 +96,27 @@ void write_markdown(const std::string& path, const std::string& png_name, const 
     for (const Measurement& x : m) scaled = scaled || !x.scene.empty();
     if (scaled) {
         out << "## Ray-origin offsets on scaled scenes\n\n";
-        out << "The report's own test scene (two spheres, a flat-shaded icosphere mesh and a floor mesh, one point light, "
-               "160×120), scaled and moved. Acne: pixels whose eye hit the reference sees lit but the kernels see shadowed "
-               "(self-shadowing); leaks: the reverse (shadow rays starting past their occluder). Counted on the shadow-mask "
+        out << "The report's own test scene (two spheres, a flat-shaded icosphere mesh and a floor mesh, one point "
+               "light, "
+               "160×120), scaled and moved. Acne: pixels whose eye hit the reference sees lit but the kernels see "
+               "shadowed "
+               "(self-shadowing); leaks: the reverse (shadow rays starting past their occluder). Counted on the "
+               "shadow-mask "
                "variant (white diffuse, no ambient, depth 1); the error on the scene itself.\n\n";
-        out << "| scene | offset | median ms | RMSE | max abs | PSNR dB | acne px | leak px |\n|---|---|---:|---:|---:|---:|---:|---:|\n";
+        out << "| scene | offset | median ms | RMSE | max abs | PSNR dB | acne px | leak px "
+               "|\n|---|---|---:|---:|---:|---:|---:|---:|\n";
         for (const Measurement& x : m) {
             if (x.scene.empty()) continue;
-            out << "| " << x.scene << " | " << x.setting << " | " << num("%.2f", x.seconds * 1e3) << " | " << num("%.3g", x.error.rmse)
-                << " | " << num("%.3g", x.error.max_abs) << " | " << psnr(x.error.psnr) << " | " << (x.acne ? *x.acne : 0) << " | "
-                << (x.leaks ? *x.leaks : 0) << " |\n";
+            out << "| " << x.scene << " | " << x.setting << " | " << num("%.2f", x.seconds * 1e3) << " | "
+                << num("%.3g", x.error.rmse) << " | " << num("%.3g", x.error.max_abs) << " | " << psnr(x.error.psnr)
+                << " | " << (x.acne ? *x.acne : 0) << " | " << (x.leaks ? *x.leaks : 0) << " |\n";
         }
         out << "\n";
     }
 }
 
-bool write_plot(const std::string& path, const std::string& work_dir, const ReportContext& c, const std::vector<Measurement>& m) {
+bool write_plot(const std::string& path, const std::string& work_dir, const ReportContext& c,
+                const std::vector<Measurement>& m) {
     namespace fs = std::filesystem;
     fs::create_directories(work_dir);
     const std::string data = (fs::path(work_dir) / "report-plot.dat").string();
@@ -126,7 +138,8 @@ bool write_plot(const std::string& path, const std::string& work_dir, const Repo
             if (x.pareto) front.push_back(&x);
         std::sort(front.begin(), front.end(), [](auto* a, auto* b) { return a->seconds < b->seconds; });
         d << "\"Pareto front\"\n";
-        for (const Measurement* x : front) d << x->seconds * 1e3 << " " << std::max(x->error.rmse, kErrorFloor) << " \"\"\n";
+        for (const Measurement* x : front)
+            d << x->seconds * 1e3 << " " << std::max(x->error.rmse, kErrorFloor) << " \"\"\n";
         d << "\n\n";
     }
     {
@@ -134,14 +147,18 @@ bool write_plot(const std::string& path, const std::string& work_dir, const Repo
         g << "set terminal pngcairo size 1100,750 enhanced font 'DejaVu Sans,11'\n";
         g << "set output '" << path << "'\n";
         g << "set title \"Speed against error: " << c.scene_label << " (" << c.width << "x" << c.height << ")\"\n";
-        g << "set xlabel 'median render time (ms)'\nset ylabel 'RMSE against the reference (errors of 0 drawn at 1e-9)'\n";
+        g << "set xlabel 'median render time (ms)'\nset ylabel 'RMSE against the reference (errors of 0 drawn at "
+             "1e-9)'\n";
         g << "set logscale xy\nset grid\nset key outside right top\nset datafile separator whitespace\n";
         g << "plot ";
         for (std::size_t i = 0; i < k.size(); ++i)
-            g << "'" << data << "' index " << i << " using 1:2 with linespoints pt 7 ps 1.2 title columnhead(1), \\\n     ";
+            g << "'" << data << "' index " << i
+              << " using 1:2 with linespoints pt 7 ps 1.2 title columnhead(1), \\\n     ";
         for (std::size_t i = 0; i < k.size(); ++i)
-            g << "'" << data << "' index " << i << " using 1:2:3 with labels offset 0.8,0.6 font ',8' notitle, \\\n     ";
-        g << "'" << data << "' index " << k.size() << " using 1:2 with steps lw 2 lc rgb 'black' dt 2 title 'Pareto front', \\\n     ";
+            g << "'" << data << "' index " << i
+              << " using 1:2:3 with labels offset 0.8,0.6 font ',8' notitle, \\\n     ";
+        g << "'" << data << "' index " << k.size()
+          << " using 1:2 with steps lw 2 lc rgb 'black' dt 2 title 'Pareto front', \\\n     ";
         g << "'" << data << "' index " << k.size() << " using 1:2 with points pt 6 ps 2.4 lc rgb 'black' notitle\n";
     }
     const std::string cmd = "gnuplot '" + script + "' 2>&1";

@@ -14,9 +14,9 @@ namespace luz::report {
 struct ReportContext {
     std::string scene_label;  // the file, or "<default>"
     int width = 0, height = 0;
-    std::string device;       // the OpenCL device and driver
-    std::string machine;      // CPU model and cores
-    std::string base;         // the scene's own settings (what every knob departs from)
+    std::string device;   // the OpenCL device and driver
+    std::string machine;  // CPU model and cores
+    std::string base;     // the scene's own settings (what every knob departs from)
     double total_seconds = 0.0;
 };
 
@@ -24,6 +24,7 @@ void write_csv(const std::string& path, const std::vector<Measurement>& m);
 void write_markdown(const std::string& path, const std::string& png_name, const Options& o, const ReportContext& c,
                     const std::vector<Measurement>& m);
 // Returns false (and says why on stderr) when gnuplot is missing or fails.
-bool write_plot(const std::string& path, const std::string& work_dir, const ReportContext& c, const std::vector<Measurement>& m);
+bool write_plot(const std::string& path, const std::string& work_dir, const ReportContext& c,
+                const std::vector<Measurement>& m);
 
 }  // namespace luz::report

@@ -15,12 +15,12 @@ namespace {
 // An icosahedron subdivided `levels` times, on the unit sphere, counter-clockwise from outside.
 Mesh icosphere(int levels) {
     const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-    std::vector<glm::dvec3> p = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                                 {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+    std::vector<glm::dvec3> p = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                                 {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
     for (auto& v : p) v = glm::normalize(v);
-    std::vector<glm::ivec3> f = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+    std::vector<glm::ivec3> f = {{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
                                  {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-                                 {3, 8, 9},  {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+                                 {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
     for (int l = 0; l < levels; ++l) {
         std::map<std::pair<int, int>, int> mid;
         auto midpoint = [&](int a, int b) {
@@ -39,7 +39,8 @@ Mesh icosphere(int levels) {
     Mesh m;
     m.positions = p;
     for (glm::ivec3 tri : f) {  // orient every face outwards
-        const glm::dvec3 a = p[static_cast<std::size_t>(tri.x)], b = p[static_cast<std::size_t>(tri.y)], c = p[static_cast<std::size_t>(tri.z)];
+        const glm::dvec3 a = p[static_cast<std::size_t>(tri.x)], b = p[static_cast<std::size_t>(tri.y)],
+                         c = p[static_cast<std::size_t>(tri.z)];
         if (glm::dot(glm::cross(b - a, c - a), a + b + c) < 0) std::swap(tri.y, tri.z);
         m.triangles.push_back(tri);
     }
@@ -62,10 +63,8 @@ Material material(const std::string& name, double kd, double ks, double kr) {
 
 std::vector<Placement> standard_placements() {
     return {
-        {"scale 1e-4", 1e-4, glm::dvec3(0.0)},
-        {"scale 1", 1.0, glm::dvec3(0.0)},
-        {"scale 1e4", 1e4, glm::dvec3(0.0)},
-        {"scale 1e6", 1e6, glm::dvec3(0.0)},
+        {"scale 1e-4", 1e-4, glm::dvec3(0.0)},    {"scale 1", 1.0, glm::dvec3(0.0)},
+        {"scale 1e4", 1e4, glm::dvec3(0.0)},      {"scale 1e6", 1e6, glm::dvec3(0.0)},
         {"translated 1e5", 1.0, glm::dvec3(1e5)},
     };
 }
@@ -84,7 +83,8 @@ Scene offset_test_scene(const Placement& pl, int width, int height) {
     scene.background = Color(0.2, 0.25, 0.35);
     scene.ambient = Color(0.1);
     scene.max_depth = 3;
-    scene.materials = {material("floor", 0.7, 0.0, 0.0), material("grey", 0.6, 0.3, 0.0), material("mirror", 0.2, 0.5, 0.6)};
+    scene.materials = {material("floor", 0.7, 0.0, 0.0), material("grey", 0.6, 0.3, 0.0),
+                       material("mirror", 0.2, 0.5, 0.6)};
     Light light;
     light.kind = LightKind::Point;
     light.position = at({3.0, 6.0, 4.0});

@@ -13,7 +13,7 @@
 namespace luz::report {
 
 struct Placement {
-    std::string name;    // "scale 1e-4", "translated 1e5", ...
+    std::string name;  // "scale 1e-4", "translated 1e5", ...
     double scale = 1.0;
     glm::dvec3 translate{0.0};
 };

@@ -115,7 +115,8 @@ public:
     }
 
     Measurement measure(const std::string& knob, const std::string& setting, const std::string& label, double x,
-                        const Scene& scene, const KernelConfig& config, const Image& ref, const std::string& ref_label) {
+                        const Scene& scene, const KernelConfig& config, const Image& ref,
+                        const std::string& ref_label) {
         Rendered r = kernels(scene, config, out_.size());
         Measurement m;
         m.knob = knob;
@@ -139,8 +140,8 @@ public:
     // ---- the sweeps ------------------------------------------------------------------------
 
     void base_check() {
-        const Measurement m = measure("precision", "float kernels (specialised)", "float", 0, base_, KernelConfig{}, base_reference(),
-                                      "reference double, the scene as given");
+        const Measurement m = measure("precision", "float kernels (specialised)", "float", 0, base_, KernelConfig{},
+                                      base_reference(), "reference double, the scene as given");
         if (!(m.error.psnr >= 40.0) || m.error.non_finite)
             throw InternalError("the kernels disagree with the reference on the scene as given (" + m.error.summary() +
                                 "): no error figure would mean anything");
@@ -158,8 +159,10 @@ public:
             return s;
         };
         const Image ref = reference(with_samples(o_.ref_light_samples), "converged light samples");
-        const std::string label = "reference double, " + std::to_string(o_.ref_light_samples) + " samples per area light";
-        for (int n : {1, 4, 16, 64, 256}) measure("light samples", std::to_string(n), tag("L", n), n, with_samples(n), KernelConfig{}, ref, label);
+        const std::string label =
+            "reference double, " + std::to_string(o_.ref_light_samples) + " samples per area light";
+        for (int n : {1, 4, 16, 64, 256})
+            measure("light samples", std::to_string(n), tag("L", n), n, with_samples(n), KernelConfig{}, ref, label);
     }
 
     void supersampling() {
@@ -195,7 +198,8 @@ public:
         }
         if (cutoff)
             for (double c : {0.0, 1.0 / 1024, 1.0 / 256, 1.0 / 64})
-                measure("cut-off", fraction(c) + " (depth 16)", fraction(c), c, with(16, c), KernelConfig{}, ref, label);
+                measure("cut-off", fraction(c) + " (depth 16)", fraction(c), c, with(16, c), KernelConfig{}, ref,
+                        label);
     }
 
     void offsets() {
@@ -205,8 +209,8 @@ public:
             k.fixed_offset = eps;
             char name[32];
             std::snprintf(name, sizeof name, "fixed %.0e", eps);
-            measure("offset", eps == 0.0 ? "robust (integer ULPs)" : name, eps == 0.0 ? "robust" : name + 6, eps, base_, k,
-                    base_reference(), label);
+            measure("offset", eps == 0.0 ? "robust (integer ULPs)" : name, eps == 0.0 ? "robust" : name + 6, eps, base_,
+                    k, base_reference(), label);
         }
     }
 
@@ -276,7 +280,8 @@ public:
                 const auto [acne, leaks] = mask_differences(fm, ref_mask);
                 m.acne = acne;
                 m.leaks = leaks;
-                log("scaled %s, %s: %s, acne %zu, leaks %zu px", p.name.c_str(), m.setting.c_str(), m.error.summary().c_str(), acne, leaks);
+                log("scaled %s, %s: %s, acne %zu, leaks %zu px", p.name.c_str(), m.setting.c_str(),
+                    m.error.summary().c_str(), acne, leaks);
                 out_.push_back(m);
             }
             for (double eps : {0.0, 1e-3, 1e-4, 1e-5}) {
@@ -298,7 +303,8 @@ public:
                 const auto [acne, leaks] = mask_differences(rm.image, ref_mask);
                 m.acne = acne;
                 m.leaks = leaks;
-                log("scaled %s, %s: %s, acne %zu, leaks %zu px", p.name.c_str(), m.setting.c_str(), m.error.summary().c_str(), acne, leaks);
+                log("scaled %s, %s: %s, acne %zu, leaks %zu px", p.name.c_str(), m.setting.c_str(),
+                    m.error.summary().c_str(), acne, leaks);
                 out_.push_back(m);
             }
         }

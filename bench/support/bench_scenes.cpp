@@ -17,10 +17,8 @@ const std::vector<BenchSceneInfo>& bench_scenes() {
         const std::string spd = std::string(LUZ_SOURCE_DIR) + "/tests/scenes/spd/";
         const std::string models = shared_scenes_dir() + "/";
         return std::vector<BenchSceneInfo>{
-            {"balls_s4", spd + "balls_s4.nff", true},
-            {"teapot_s12", spd + "teapot_s12.nff", true},
-            {"tetra_s6", spd + "tetra_s6.nff", true},
-            {"bunny", models + "stanford-bunny.obj", false},
+            {"balls_s4", spd + "balls_s4.nff", true},   {"teapot_s12", spd + "teapot_s12.nff", true},
+            {"tetra_s6", spd + "tetra_s6.nff", true},   {"bunny", models + "stanford-bunny.obj", false},
             {"benchy", models + "3dbenchy.obj", false},
         };
     }();

@@ -23,7 +23,8 @@ SceneHit from_luz(const LuzHit& h, const DeviceScene& ds) {
     if (h.prim == LUZ_NO_HIT) return s;
     s.kind = h.prim & 3;
     s.index = h.prim >> 2;
-    if (s.kind != LUZ_KIND_PLANE) s.index = ds.order[static_cast<std::size_t>(s.kind)][static_cast<std::size_t>(s.index)];
+    if (s.kind != LUZ_KIND_PLANE)
+        s.index = ds.order[static_cast<std::size_t>(s.kind)][static_cast<std::size_t>(s.index)];
     s.t = h.t;
     return s;
 }
@@ -55,14 +56,17 @@ Check check_hits(const std::vector<SceneHit>& got, const std::vector<SceneHit>& 
             continue;
         }
         ++agree;
-        const double rel = std::fabs(double(got[i].t) - double(reference[i].t)) / std::max(1e-30, double(std::fabs(reference[i].t)));
+        const double rel =
+            std::fabs(double(got[i].t) - double(reference[i].t)) / std::max(1e-30, double(std::fabs(reference[i].t)));
         worst = std::max(worst, rel);
         if (!(rel <= 1e-3)) ++t_off;
     }
     const double n = static_cast<double>(std::max<std::size_t>(got.size(), 1));
-    c.ok = hit_miss <= 0.001 * n && prim <= 0.001 * n && t_off <= 0.001 * static_cast<double>(std::max<std::size_t>(agree, 1));
-    c.what = format("%zu rays, %zu hits: hit/miss differ %zu, primitive differs %zu, t off by > 1e-3 rel %zu (worst %.2g)",
-                    got.size(), hits, hit_miss, prim, t_off, worst);
+    c.ok = hit_miss <= 0.001 * n && prim <= 0.001 * n &&
+           t_off <= 0.001 * static_cast<double>(std::max<std::size_t>(agree, 1));
+    c.what =
+        format("%zu rays, %zu hits: hit/miss differ %zu, primitive differs %zu, t off by > 1e-3 rel %zu (worst %.2g)",
+               got.size(), hits, hit_miss, prim, t_off, worst);
     return c;
 }
 
@@ -88,14 +92,16 @@ Check check_counts(const RayCounts& got, const RayCounts& expected, const std::s
     c.ok = close(got.eye, expected.eye) && close(got.eye_hit, expected.eye_hit) && close(got.shadow, expected.shadow) &&
            close(got.reflected, expected.reflected) && close(got.refracted, expected.refracted);
     auto rel = [](std::uint64_t a, std::uint64_t b) { return b ? 100.0 * (double(a) - double(b)) / double(b) : 0.0; };
-    c.what = label + format(": eye %+.3f%%, eye hits %+.3f%%, shadow %+.3f%%, reflected %+.3f%%, refracted %+.3f%% (%s vs %s)",
-                            rel(got.eye, expected.eye), rel(got.eye_hit, expected.eye_hit), rel(got.shadow, expected.shadow),
-                            rel(got.reflected, expected.reflected), rel(got.refracted, expected.refracted),
-                            describe(got).c_str(), describe(expected).c_str());
+    c.what = label +
+             format(": eye %+.3f%%, eye hits %+.3f%%, shadow %+.3f%%, reflected %+.3f%%, refracted %+.3f%% (%s vs %s)",
+                    rel(got.eye, expected.eye), rel(got.eye_hit, expected.eye_hit), rel(got.shadow, expected.shadow),
+                    rel(got.reflected, expected.reflected), rel(got.refracted, expected.refracted),
+                    describe(got).c_str(), describe(expected).c_str());
     return c;
 }
 
-Check check_colours(const std::vector<float4>& got, const std::vector<float4>& reference, const std::vector<char>& comparable) {
+Check check_colours(const std::vector<float4>& got, const std::vector<float4>& reference,
+                    const std::vector<char>& comparable) {
     std::size_t compared = 0, off = 0;
     double worst = 0.0;
     for (std::size_t i = 0; i < got.size(); ++i) {

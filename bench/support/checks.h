@@ -43,7 +43,8 @@ Check check_counts(const RayCounts& got, const RayCounts& expected, const std::s
 
 // Local colours (shade stage) against the reference's on the hits both agree on: at least 99.5 %
 // within 1e-3 (largest channel; shadow rays that flip at terminators make the rest).
-Check check_colours(const std::vector<float4>& got, const std::vector<float4>& reference, const std::vector<char>& comparable);
+Check check_colours(const std::vector<float4>& got, const std::vector<float4>& reference,
+                    const std::vector<char>& comparable);
 
 // Images: PSNR >= min_psnr and no non-finite pixel.
 Check check_image(const Image& got, const Image& reference, double min_psnr, const std::string& label);

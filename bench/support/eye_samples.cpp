@@ -23,14 +23,19 @@ std::vector<float4> eye_points(const Camera& camera) {
         for (int x = 0; x < g.width; ++x) {
             const float fx = static_cast<float>(x), fy = static_cast<float>(y);
             switch (camera.sampling) {
-            case PixelSampling::SpdCorners: points.push_back(make_float4(fx, fy, fx, fy)); break;
-            case PixelSampling::Centre: points.push_back(make_float4(fx + 0.5f, fy + 0.5f, fx, fy)); break;
-            case PixelSampling::Stratified:
-                for (int j = 0; j < n; ++j)
-                    for (int i = 0; i < n; ++i)
-                        points.push_back(make_float4(fx + (static_cast<float>(i) + 0.5f) / static_cast<float>(n),
-                                                     fy + (static_cast<float>(j) + 0.5f) / static_cast<float>(n), fx, fy));
-                break;
+                case PixelSampling::SpdCorners:
+                    points.push_back(make_float4(fx, fy, fx, fy));
+                    break;
+                case PixelSampling::Centre:
+                    points.push_back(make_float4(fx + 0.5f, fy + 0.5f, fx, fy));
+                    break;
+                case PixelSampling::Stratified:
+                    for (int j = 0; j < n; ++j)
+                        for (int i = 0; i < n; ++i)
+                            points.push_back(make_float4(fx + (static_cast<float>(i) + 0.5f) / static_cast<float>(n),
+                                                         fy + (static_cast<float>(j) + 0.5f) / static_cast<float>(n),
+                                                         fx, fy));
+                    break;
             }
         }
     }

@@ -32,11 +32,13 @@ void LuzStages::generate(const std::vector<float4>& points) {
     hits_ = create_buffer<LuzHit>(ctx, "eye hits", CL_MEM_READ_WRITE, eye_count_);
     colours_ = create_buffer<float4>(ctx, "local colours", CL_MEM_READ_WRITE, eye_count_);
     std::vector<int2> pixels(eye_count_);
-    for (std::size_t i = 0; i < eye_count_; ++i) pixels[i] = int2{static_cast<int>(points[i].z), static_cast<int>(points[i].w)};
+    for (std::size_t i = 0; i < eye_count_; ++i)
+        pixels[i] = int2{static_cast<int>(points[i].z), static_cast<int>(points[i].w)};
     eye_pixels_ = create_buffer(ctx, "eye pixels", CL_MEM_READ_ONLY, pixels);
 
     cl_kernel k = r_.kernel(KernelId::Generate);
-    set_generate_args(k, r_.buffers(), GenerateArgs{.points = pts, .count = static_cast<cl_int>(eye_count_), .rays = eye_rays_});
+    set_generate_args(k, r_.buffers(),
+                      GenerateArgs{.points = pts, .count = static_cast<cl_int>(eye_count_), .rays = eye_rays_});
     launch_1d(ctx, k, "luz_stage_generate", eye_count_);
 }
 
@@ -44,8 +46,9 @@ std::vector<LuzRay> LuzStages::eye_rays() const { return read_buffer(r_.context(
 
 void LuzStages::closest() {
     cl_kernel k = r_.kernel(KernelId::Closest);
-    set_closest_args(k, r_.buffers(),
-                     ClosestArgs{.rays = eye_rays_, .pixels = eye_pixels_, .count = static_cast<cl_int>(eye_count_), .hits = hits_});
+    set_closest_args(
+        k, r_.buffers(),
+        ClosestArgs{.rays = eye_rays_, .pixels = eye_pixels_, .count = static_cast<cl_int>(eye_count_), .hits = hits_});
     launch_1d(r_.context(), k, "luz_stage_closest", eye_count_);
 }
 
@@ -54,11 +57,16 @@ std::vector<LuzHit> LuzStages::hits() const { return read_buffer(r_.context(), h
 void LuzStages::shade(RayCounts* counts) {
     const Context& ctx = r_.context();
     const cl_uint zero = 0;
-    LUZ_CL_CHECK(clEnqueueFillBuffer(ctx.queue(), counters_.get(), &zero, sizeof zero, 0, counters_.bytes(), 0, nullptr, nullptr));
+    LUZ_CL_CHECK(clEnqueueFillBuffer(ctx.queue(), counters_.get(), &zero, sizeof zero, 0, counters_.bytes(), 0, nullptr,
+                                     nullptr));
     cl_kernel k = r_.kernel(KernelId::Shade);
     set_shade_args(k, r_.buffers(),
-                   ShadeArgs{.rays = eye_rays_, .hits = hits_, .pixels = eye_pixels_, .count = static_cast<cl_int>(eye_count_),
-                             .colours = colours_, .counters = counters_});
+                   ShadeArgs{.rays = eye_rays_,
+                             .hits = hits_,
+                             .pixels = eye_pixels_,
+                             .count = static_cast<cl_int>(eye_count_),
+                             .colours = colours_,
+                             .counters = counters_});
     launch_1d(ctx, k, "luz_stage_shade", eye_count_);
     if (counts) {
         const std::vector<cl_uint> c = read_buffer(ctx, counters_);
@@ -80,7 +88,9 @@ void LuzStages::set_shadow_rays(const std::vector<LuzRay>& rays, const std::vect
 void LuzStages::any() {
     cl_kernel k = r_.kernel(KernelId::Any);
     set_any_args(k, r_.buffers(),
-                 AnyArgs{.rays = shadow_rays_, .pixels = shadow_pixels_, .count = static_cast<cl_int>(shadow_count_),
+                 AnyArgs{.rays = shadow_rays_,
+                         .pixels = shadow_pixels_,
+                         .count = static_cast<cl_int>(shadow_count_),
                          .occluded = occluded_});
     launch_1d(r_.context(), k, "luz_stage_any", shadow_count_);
 }

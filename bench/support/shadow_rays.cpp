@@ -17,11 +17,13 @@ ref::Ray<double> to_reference_ray(const LuzRay& r) {
     return out;
 }
 
-std::vector<std::optional<ref::Hit<double>>> reference_hits(const ref::Renderer<double>& ref, const std::vector<LuzRay>& rays,
+std::vector<std::optional<ref::Hit<double>>> reference_hits(const ref::Renderer<double>& ref,
+                                                            const std::vector<LuzRay>& rays,
                                                             const std::vector<float4>& points) {
     std::vector<std::optional<ref::Hit<double>>> hits(rays.size());
     for (std::size_t i = 0; i < rays.size(); ++i)
-        hits[i] = ref.intersect(to_reference_ray(rays[i]), static_cast<int>(points[i].z), static_cast<int>(points[i].w));
+        hits[i] =
+            ref.intersect(to_reference_ray(rays[i]), static_cast<int>(points[i].z), static_cast<int>(points[i].w));
     return hits;
 }
 
@@ -29,7 +31,8 @@ ShadowRaySet shadow_rays(const ref::Renderer<double>& ref, const std::vector<Luz
                          const std::vector<std::optional<ref::Hit<double>>>& hits, const std::vector<float4>& points) {
     const Scene& scene = ref.scene();
     if (!scene.instances.empty())  // the error bounds below are per world triangle
-        throw UserError(scene.source, 0, "the shadow-ray sets read world-space meshes: load the scene with \"instancing\": false");
+        throw UserError(scene.source, 0,
+                        "the shadow-ray sets read world-space meshes: load the scene with \"instancing\": false");
     std::vector<ref::LightPoint<double>> lights;
     for (const Light& l : scene.lights)
         for (const auto& p : ref::sample_light<double>(l)) lights.push_back(p);
@@ -55,19 +58,23 @@ ShadowRaySet shadow_rays(const ref::Renderer<double>& ref, const std::vector<Luz
         const glm::vec3 p(h.point), ng(side * h.geometric_normal);
         glm::vec3 err;
         switch (h.kind) {
-        case ref::Kind::Sphere: {
-            const Sphere& s = scene.spheres[static_cast<std::size_t>(h.index)];
-            err = sphere_point_error(p, glm::vec3(h.geometric_normal), static_cast<float>(s.radius));
-            break;
-        }
-        case ref::Kind::Triangle: err = triangle_err[static_cast<std::size_t>(h.index)]; break;
-        case ref::Kind::Cone: {
-            const Cone& c = scene.cones[static_cast<std::size_t>(h.index)];
-            err = cone_point_error(glm::vec3(c.base), glm::vec3(c.apex), static_cast<float>(c.base_radius),
-                                   static_cast<float>(c.apex_radius));
-            break;
-        }
-        case ref::Kind::Plane: err = plane_point_error(p); break;
+            case ref::Kind::Sphere: {
+                const Sphere& s = scene.spheres[static_cast<std::size_t>(h.index)];
+                err = sphere_point_error(p, glm::vec3(h.geometric_normal), static_cast<float>(s.radius));
+                break;
+            }
+            case ref::Kind::Triangle:
+                err = triangle_err[static_cast<std::size_t>(h.index)];
+                break;
+            case ref::Kind::Cone: {
+                const Cone& c = scene.cones[static_cast<std::size_t>(h.index)];
+                err = cone_point_error(glm::vec3(c.base), glm::vec3(c.apex), static_cast<float>(c.base_radius),
+                                       static_cast<float>(c.apex_radius));
+                break;
+            }
+            case ref::Kind::Plane:
+                err = plane_point_error(p);
+                break;
         }
         for (const auto& light : lights) {
             glm::dvec3 l = light.position;

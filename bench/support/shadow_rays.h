@@ -16,12 +16,13 @@ namespace luz::bench {
 ref::Ray<double> to_reference_ray(const LuzRay& r);
 
 // The reference's closest hit for every eye ray; points give the eye-sample addresses.
-std::vector<std::optional<ref::Hit<double>>> reference_hits(const ref::Renderer<double>& ref, const std::vector<LuzRay>& rays,
+std::vector<std::optional<ref::Hit<double>>> reference_hits(const ref::Renderer<double>& ref,
+                                                            const std::vector<LuzRay>& rays,
                                                             const std::vector<float4>& points);
 
 struct ShadowRaySet {
-    std::vector<LuzRay> rays;   // float, as the device and Embree get them
-    std::vector<int2> pixels;   // eye-sample addresses (mask pattern)
+    std::vector<LuzRay> rays;  // float, as the device and Embree get them
+    std::vector<int2> pixels;  // eye-sample addresses (mask pattern)
 };
 
 // The shadow rays of the reference hits: origins offset off the surface to the light's side by

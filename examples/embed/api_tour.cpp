@@ -21,8 +21,8 @@ int main(int argc, char** argv) {
         s.progress = [](std::size_t, std::size_t) { return true; };  // false cancels (or s.cancel: an atomic flag)
         luz::api::Stats stats;
         const luz::api::Image img = luz::api::render(scene, s, &stats);  // linear RGBA floats, row 0 at the top
-        std::printf("render: %dx%d, %llu rays on %s\n", img.width, img.height, static_cast<unsigned long long>(stats.total()),
-                    stats.device.c_str());
+        std::printf("render: %dx%d, %llu rays on %s\n", img.width, img.height,
+                    static_cast<unsigned long long>(stats.total()), stats.device.c_str());
 
         // Only some pixels of the frame: bit for bit the full render's.
         luz::api::Settings part = s;
@@ -56,8 +56,8 @@ int main(int argc, char** argv) {
         bo.repeat = 1;
         bo.verify_pixels = 100;
         for (const luz::api::BenchDevice& d : luz::api::bench(bo))
-            std::printf("bench: %s, %zu of %zu scenes validated, score %.2f Mrays/s\n", d.device.name.c_str(), d.validated,
-                        d.scenes.size(), d.score);
+            std::printf("bench: %s, %zu of %zu scenes validated, score %.2f Mrays/s\n", d.device.name.c_str(),
+                        d.validated, d.scenes.size(), d.score);
         return v.pass ? 0 : 3;
     } catch (const luz::api::Error& e) {
         std::fprintf(stderr, "luz_api_tour: %s\n", e.what());

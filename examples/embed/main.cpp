@@ -25,7 +25,8 @@ int main(int argc, char** argv) {
         luz::api::Stats stats;
         const luz::api::Image image = luz::api::render(scene, settings, &stats);
         double sum = 0;
-        for (std::size_t i = 0; i < image.rgba.size(); i += 4) sum += image.rgba[i] + image.rgba[i + 1] + image.rgba[i + 2];
+        for (std::size_t i = 0; i < image.rgba.size(); i += 4)
+            sum += image.rgba[i] + image.rgba[i + 1] + image.rgba[i + 2];
         std::printf("luz %s: %s %dx%d on %s, %llu rays, %zu progress calls, mean %.6f\n", luz::api::version().c_str(),
                     scene.source().c_str(), image.width, image.height, stats.device.c_str(),
                     static_cast<unsigned long long>(stats.total()), calls, sum / (3.0 * image.width * image.height));

@@ -52,7 +52,8 @@ BenchSceneResult run_scene(const Device& device, const BenchScene& b, const Benc
 
 std::vector<BenchDevice> bench(const BenchOptions& o) {
     if (o.size < 8 || o.size > 4096) throw Error("bench: size must be 8 to 4096, not " + std::to_string(o.size), true);
-    if (o.repeat < 1 || o.repeat > 100) throw Error("bench: repeat must be 1 to 100, not " + std::to_string(o.repeat), true);
+    if (o.repeat < 1 || o.repeat > 100)
+        throw Error("bench: repeat must be 1 to 100, not " + std::to_string(o.repeat), true);
     if (o.verify_pixels < 1) throw Error("bench: verify_pixels must be >= 1", true);
     std::vector<BenchDevice> out;
     for (const Device& d : choose_devices(o.device)) {

@@ -53,7 +53,8 @@ Scene bench_scene(const BenchScene& s, int size) {
             scene = parse_nff_scene(embedded(s.file), s.file);
             settings.spd = true;
         }
-        return Scene::Impl::wrap(apply_settings(scene, settings, [](const char* f) { return std::string("luz bench: ") + f; }));
+        return Scene::Impl::wrap(
+            apply_settings(scene, settings, [](const char* f) { return std::string("luz bench: ") + f; }));
     });
 }
 

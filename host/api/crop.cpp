@@ -7,13 +7,13 @@
 namespace luz::api {
 
 void check_crop(const Crop& c, int width, int height, const std::string& name) {
-    const std::string region = std::to_string(c.x0) + "," + std::to_string(c.y0) + "," + std::to_string(c.x1) + "," +
-                               std::to_string(c.y1);
+    const std::string region =
+        std::to_string(c.x0) + "," + std::to_string(c.y0) + "," + std::to_string(c.x1) + "," + std::to_string(c.y1);
     if (c.x1 <= c.x0 || c.y1 <= c.y0)
         throw UserError(name + ": the region " + region + " is empty (X1 must exceed X0 and Y1 exceed Y0)");
     if (c.x0 < 0 || c.y0 < 0 || c.x1 > width || c.y1 > height)
-        throw UserError(name + ": the region " + region + " leaves the " + std::to_string(width) + "x" + std::to_string(height) +
-                        " frame");
+        throw UserError(name + ": the region " + region + " leaves the " + std::to_string(width) + "x" +
+                        std::to_string(height) + " frame");
 }
 
 PixelRegion region_of(const Crop& c) { return PixelRegion{c.x0, c.y0, c.x1, c.y1}; }

@@ -11,7 +11,8 @@
 
 namespace luz::api {
 
-template <class F> auto guarded(F&& f) -> decltype(f()) {
+template <class F>
+auto guarded(F&& f) -> decltype(f()) {
     try {
         return f();
     } catch (const Error&) {

@@ -6,7 +6,9 @@
 
 namespace luz::api {
 
-Image render(const Scene& scene, const Settings& settings, Stats* stats) { return Renderer(scene, settings).render(stats); }
+Image render(const Scene& scene, const Settings& settings, Stats* stats) {
+    return Renderer(scene, settings).render(stats);
+}
 
 Image render_reference(const Scene& scene, const Settings& settings, Stats* stats, int threads) {
     Settings s = settings;
@@ -23,7 +25,8 @@ void check_verify(const Settings& settings, const VerifyOptions& options) {
     if (!(options.min_psnr >= 0.0)) throw Error("verify: min_psnr must be >= 0 (0: the default threshold)", true);
     if (options.worst < 0) throw Error("verify: worst must be >= 0", true);
     if (settings.crop) throw Error("verify: settings.crop: verify judges the whole frame", true);
-    if (settings.engine != Engine::Kernels) throw Error("verify: settings.engine: verify judges the kernels' image", true);
+    if (settings.engine != Engine::Kernels)
+        throw Error("verify: settings.engine: verify judges the kernels' image", true);
 }
 
 }  // namespace

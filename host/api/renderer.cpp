@@ -20,7 +20,9 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
-PacketMode packet_mode(Packets p) { return p == Packets::On ? PacketMode::On : p == Packets::Off ? PacketMode::Off : PacketMode::Auto; }
+PacketMode packet_mode(Packets p) {
+    return p == Packets::On ? PacketMode::On : p == Packets::Off ? PacketMode::Off : PacketMode::Auto;
+}
 
 RenderSettings engine_settings(const Settings& s, Watcher& watch) {
     RenderSettings rs;
@@ -75,14 +77,17 @@ Preparation describe(const DeviceSet& set) {
 
 }  // namespace
 
-Renderer::Impl::Impl(const Scene& s, const Settings& st) : scene(s), settings(st), watch(std::make_unique<Watcher>(st)) {
+Renderer::Impl::Impl(const Scene& s, const Settings& st)
+    : scene(s), settings(st), watch(std::make_unique<Watcher>(st)) {
     if (overrides_scene(settings))
-        applied = apply_settings(scene.impl().scene, settings, [](const char* f) { return std::string("settings.") + f; });
+        applied =
+            apply_settings(scene.impl().scene, settings, [](const char* f) { return std::string("settings.") + f; });
     const luz::Scene& drawn_scene = drawn();
     if (settings.crop) check_crop(*settings.crop, drawn_scene.camera.width, drawn_scene.camera.height, "settings.crop");
     if (settings.engine == Engine::Reference) {
         if (settings.threads < 0) throw UserError("settings.threads: must be >= 0 (0: one per core)");
-        threads = settings.threads > 0 ? settings.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+        threads = settings.threads > 0 ? settings.threads
+                                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
         const auto t = std::chrono::steady_clock::now();
         ref::Options options;
         options.alpha = settings.alpha;
@@ -90,7 +95,8 @@ Renderer::Impl::Impl(const Scene& s, const Settings& st) : scene(s), settings(st
         preparation.bvh_seconds = seconds_since(t);
         return;
     }
-    set = std::make_unique<DeviceSet>(luz::choose_devices(settings.device), drawn_scene, engine_settings(settings, *watch));
+    set = std::make_unique<DeviceSet>(luz::choose_devices(settings.device), drawn_scene,
+                                      engine_settings(settings, *watch));
     preparation = describe(*set);
 }
 
@@ -103,7 +109,8 @@ luz::Image Renderer::Impl::film(Stats* stats, const TileDistribution* distribute
         std::mutex mutex;
         std::size_t rows_done = 0;
         const luz::Scene& sc = drawn();
-        const std::size_t rows = static_cast<std::size_t>(sc.camera.height) + (sc.camera.sampling == PixelSampling::SpdCorners ? 1 : 0);
+        const std::size_t rows =
+            static_cast<std::size_t>(sc.camera.height) + (sc.camera.sampling == PixelSampling::SpdCorners ? 1 : 0);
         ref::RayCounts counts;
         const auto t = std::chrono::steady_clock::now();
         image = reference->render(&counts, threads, watch->cancel(), &s.cancelled, [&](int) {
@@ -143,7 +150,8 @@ luz::Image Renderer::Impl::film(Stats* stats, const TileDistribution* distribute
     // One entry per device (and MPI rank) that rendered; one device alone has no list.
     if (ks.devices.size() > 1)
         for (const DeviceTally& t : ks.devices)
-            s.devices.push_back(DeviceShare{t.index, t.name, t.rank, t.host, t.mpi_seconds, t.tiles, t.rays.total(), t.seconds, t.failed});
+            s.devices.push_back(DeviceShare{t.index, t.name, t.rank, t.host, t.mpi_seconds, t.tiles, t.rays.total(),
+                                            t.seconds, t.failed});
     s.cancelled = ks.cancelled;
     s.pixels = ks.pixels;
     s.tiles_done = ks.tiles_done, s.tiles_total = ks.tiles_total;

@@ -25,9 +25,9 @@ struct Renderer::Impl {
     Scene scene;                        // the caller's (kept: the engines may refer to it)
     std::optional<luz::Scene> applied;  // with the settings' overrides (none: the scene itself)
     Settings settings;
-    int threads = 0;                    // the reference's, resolved
-    std::unique_ptr<Watcher> watch;     // the engines hold its address
-    std::unique_ptr<DeviceSet> set;     // Engine::Kernels
+    int threads = 0;                                   // the reference's, resolved
+    std::unique_ptr<Watcher> watch;                    // the engines hold its address
+    std::unique_ptr<DeviceSet> set;                    // Engine::Kernels
     std::unique_ptr<ref::Renderer<double>> reference;  // Engine::Reference
     Preparation preparation;
 

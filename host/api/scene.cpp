@@ -30,7 +30,9 @@ std::vector<Device> choose_devices(const std::string& spec) {
     });
 }
 
-Device choose_device(const std::string& spec) { return guarded([&] { return device_of(luz::choose_device(spec)); }); }
+Device choose_device(const std::string& spec) {
+    return guarded([&] { return device_of(luz::choose_device(spec)); });
+}
 
 namespace {
 luz::LoadOptions load_options(const LoadOptions& o) {
@@ -68,8 +70,8 @@ std::vector<std::string> Scene::warnings() const { return impl_->scene.warnings;
 
 Scene apply(const Scene& scene, const Settings& settings) {
     return guarded([&] {
-        return Scene(std::make_shared<const Scene::Impl>(
-            Scene::Impl{apply_settings(scene.impl().scene, settings, [](const char* f) { return std::string("settings.") + f; })}));
+        return Scene(std::make_shared<const Scene::Impl>(Scene::Impl{
+            apply_settings(scene.impl().scene, settings, [](const char* f) { return std::string("settings.") + f; })}));
     });
 }
 

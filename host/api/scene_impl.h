@@ -26,7 +26,8 @@ luz::Scene apply_settings(const luz::Scene& scene, const Settings& settings,
                           const std::function<std::string(const char* field)>& name);
 
 // Runs f, turning the engine's exceptions into api::Error (user or internal).
-template <class F> auto guarded(F&& f) -> decltype(f());
+template <class F>
+auto guarded(F&& f) -> decltype(f());
 
 }  // namespace luz::api
 

@@ -19,19 +19,21 @@ using Namer = std::function<std::string(const char*)>;
 }
 
 void check_range(const Namer& name, const char* field, int v, int lo, int hi) {
-    if (v < lo || v > hi) bad(name, field, "must be " + std::to_string(lo) + " to " + std::to_string(hi) + ", not " + std::to_string(v));
+    if (v < lo || v > hi)
+        bad(name, field, "must be " + std::to_string(lo) + " to " + std::to_string(hi) + ", not " + std::to_string(v));
 }
 
 dvec3 point(const Namer& name, const char* field, const Vec3& v) {
-    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) bad(name, field, "must be three finite numbers");
+    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+        bad(name, field, "must be three finite numbers");
     return {v.x, v.y, v.z};
 }
 
 }  // namespace
 
 bool overrides_scene(const Settings& s) {
-    return s.spd || s.width != 0 || s.height != 0 || s.samples != 0 || s.max_depth != 0 || s.cutoff || s.eye || s.look_at ||
-           s.up || s.fov_deg;
+    return s.spd || s.width != 0 || s.height != 0 || s.samples != 0 || s.max_depth != 0 || s.cutoff || s.eye ||
+           s.look_at || s.up || s.fov_deg;
 }
 
 luz::Scene apply_settings(const luz::Scene& original, const Settings& s, const Namer& name) {
@@ -45,7 +47,8 @@ luz::Scene apply_settings(const luz::Scene& original, const Settings& s, const N
         scene.camera.sampling = s.samples == 1 ? PixelSampling::Centre : PixelSampling::Stratified;
         scene.camera.samples_per_axis = s.samples;
     }
-    if (s.max_depth != 0) check_range(name, "max_depth", s.max_depth, 1, limits::kMaxDepth), scene.max_depth = s.max_depth;
+    if (s.max_depth != 0)
+        check_range(name, "max_depth", s.max_depth, 1, limits::kMaxDepth), scene.max_depth = s.max_depth;
     if (s.cutoff) {
         if (!(*s.cutoff >= 0.0 && *s.cutoff <= 1.0)) {
             std::ostringstream v;

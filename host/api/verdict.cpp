@@ -7,7 +7,8 @@
 
 namespace luz::api {
 
-VerifyResult judge_film(const luz::Scene& scene, const luz::Image& film, std::uint64_t bad_samples, const VerifyOptions& options) {
+VerifyResult judge_film(const luz::Scene& scene, const luz::Image& film, std::uint64_t bad_samples,
+                        const VerifyOptions& options) {
     const Judgement j = judge_kernel_image(scene, film, bad_samples, options.pixels, options.seed, options.min_psnr);
     VerifyResult v;
     v.bad_samples = bad_samples;
@@ -35,8 +36,9 @@ VerifyResult judge_film(const luz::Scene& scene, const luz::Image& film, std::ui
         v.worst.push_back(std::move(p));
     }
     std::ostringstream line;
-    line << (v.pass ? "PASS" : "FAIL") << ": " << v.sampled << " pixels, max abs " << v.max_abs << ", PSNR " << v.psnr << " dB ("
-         << v.robust_psnr << " dB over the non-fragile, threshold " << v.min_psnr << "), " << v.unexplained << " unexplained";
+    line << (v.pass ? "PASS" : "FAIL") << ": " << v.sampled << " pixels, max abs " << v.max_abs << ", PSNR " << v.psnr
+         << " dB (" << v.robust_psnr << " dB over the non-fragile, threshold " << v.min_psnr << "), " << v.unexplained
+         << " unexplained";
     v.summary = line.str();
     return v;
 }

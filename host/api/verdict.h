@@ -13,6 +13,7 @@ namespace luz::api {
 // The kernels' film of `scene` judged on options.pixels sampled pixels (verify/judge.h): the
 // figures, the first options.worst pixels and the one-line summary. `bad_samples`: the kernels'
 // NaN/Inf samples.
-VerifyResult judge_film(const luz::Scene& scene, const luz::Image& film, std::uint64_t bad_samples, const VerifyOptions& options);
+VerifyResult judge_film(const luz::Scene& scene, const luz::Image& film, std::uint64_t bad_samples,
+                        const VerifyOptions& options);
 
 }  // namespace luz::api

@@ -36,9 +36,12 @@ constexpr int kProgressGrain = 1 << 14;
 float float_step(float f, bool up) {
     std::uint32_t bits;
     __builtin_memcpy(&bits, &f, sizeof bits);
-    if (f == 0.0f) bits = up ? 0x00000001u : 0x80000001u;  // the smallest denormal of that side
-    else if ((f > 0.0f) == up) ++bits;                      // away from zero: the magnitude grows
-    else --bits;                                            // towards zero: it shrinks
+    if (f == 0.0f)
+        bits = up ? 0x00000001u : 0x80000001u;  // the smallest denormal of that side
+    else if ((f > 0.0f) == up)
+        ++bits;  // away from zero: the magnitude grows
+    else
+        --bits;  // towards zero: it shrinks
     __builtin_memcpy(&f, &bits, sizeof f);
     return f;
 }
@@ -55,9 +58,9 @@ float round_up(double v) {
 
 // What a node needs to know of its range before it splits it.
 struct RangeInfo {
-    FloatBox box;       // of the primitives
-    FloatBox centroids; // of their centroids
-    unsigned kinds = 0; // bit k: a primitive of kind k is in the range
+    FloatBox box;        // of the primitives
+    FloatBox centroids;  // of their centroids
+    unsigned kinds = 0;  // bit k: a primitive of kind k is in the range
 
     void merge(const RangeInfo& o) {
         box.grow(o.box);
@@ -172,8 +175,10 @@ struct Bins {
         merge(b3, g.bins);
     }
     void add(const Binning& g, const PrimRef* p, const PrimRef* end, bool kinds) {
-        if (kinds) add<true>(g, p, end);
-        else add<false>(g, p, end);
+        if (kinds)
+            add<true>(g, p, end);
+        else
+            add<false>(g, p, end);
     }
     void merge(const Bins& o, int bins) {
         for (int a = 0; a < 3; ++a)
@@ -223,7 +228,8 @@ public:
         if (count <= options_.max_leaf && !homogeneous) return split_by_kind(first, end, info, arena);
         // A leaf that costs no more than one node visit: no split can beat it (the split's
         // cost below is the visit plus a non-negative sum), so it needs no binning.
-        if (count <= options_.max_leaf && blocks(count) <= options_.traversal_cost) return leaf(first, count, info, arena);
+        if (count <= options_.max_leaf && blocks(count) <= options_.traversal_cost)
+            return leaf(first, count, info, arena);
 
         const Binning g(info.centroids, options_.bins);
         // Per axis, the non-empty bins in order (the sweep evaluates only the planes after them).
@@ -316,8 +322,9 @@ public:
             side.box.grow(bins.box(best_axis, b));
             side.kinds |= mixed_ ? bins.kinds[best_axis][b] : info.kinds;
         }
-        const int mid = small ? partition_small(small_bins, best_axis, best_split, first, end, left.centroids, right.centroids)
-                              : partition(g, best_axis, best_split, first, end, left.centroids, right.centroids);
+        const int mid =
+            small ? partition_small(small_bins, best_axis, best_split, first, end, left.centroids, right.centroids)
+                  : partition(g, best_axis, best_split, first, end, left.centroids, right.centroids);
         return inner(first, mid, end, info, left, right, arena);
     }
 
@@ -393,7 +400,9 @@ private:
         std::vector<Bins> part(static_cast<std::size_t>(extra), Bins(g.bins));
         {
             std::deque<ParallelTask> tasks;
-            const auto chunk_begin = [&](int c) { return first + static_cast<int>(static_cast<long long>(count) * c / chunks); };
+            const auto chunk_begin = [&](int c) {
+                return first + static_cast<int>(static_cast<long long>(count) * c / chunks);
+            };
             for (int c = 1; c < chunks; ++c) {
                 Bins* b = &part[static_cast<std::size_t>(c - 1)];
                 const int lo = chunk_begin(c), hi = chunk_begin(c + 1);
@@ -513,7 +522,8 @@ RangeInfo convert(const std::vector<BvhPrimitive>& in, UninitLargeVector<PrimRef
         for (ParallelTask& t : tasks) t.join();
     }
     if (std::find(bad.begin(), bad.end(), 1) != bad.end())
-        throw std::invalid_argument("a BVH primitive's kind is not a sphere, triangle or cone, or its index is not in [0, 2^28)");
+        throw std::invalid_argument(
+            "a BVH primitive's kind is not a sphere, triangle or cone, or its index is not in [0, 2^28)");
     RangeInfo root;
     for (const RangeInfo& r : part) root.merge(r);
     return root;

@@ -83,8 +83,8 @@ private:
 };
 
 struct BinaryTree {
-    BuildNode* root = nullptr;   // null when there are no primitives
-    UninitLargeVector<PrimRef> prims;   // permuted: leaves are ranges of it (convert writes every one)
+    BuildNode* root = nullptr;                       // null when there are no primitives
+    UninitLargeVector<PrimRef> prims;                // permuted: leaves are ranges of it (convert writes every one)
     std::vector<std::unique_ptr<NodeArena>> arenas;  // every node's storage
 };
 

@@ -3,16 +3,16 @@
 #include "bvh/binned_builder.h"
 
 #include <algorithm>
-#include <atomic>
-#include <exception>
-#include <mutex>
-#include <thread>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <numeric>
+#include <thread>
 
 namespace luz {
 
@@ -22,9 +22,7 @@ using bvh::BuildNode;
 using bvh::FloatBox;
 using bvh::PrimRef;
 
-void set_lane(float4& v, int lane, float x) {
-    (lane == 0 ? v.x : lane == 1 ? v.y : lane == 2 ? v.z : v.w) = x;
-}
+void set_lane(float4& v, int lane, float x) { (lane == 0 ? v.x : lane == 1 ? v.y : lane == 2 ? v.z : v.w) = x; }
 
 // One part of the 4-wide tree, emitted on its own: its nodes depth-first from index 0 (inner
 // children by their index in `nodes`), its leaves' primitives in `order` (leaf payloads count
@@ -171,7 +169,7 @@ public:
 
 private:
     struct Part {
-        const BuildNode* job = nullptr;      // a subtree below the cut (else a node above it)
+        const BuildNode* job = nullptr;  // a subtree below the cut (else a node above it)
         int depth = 0;
         std::array<int, 4> lane_part{-1, -1, -1, -1};  // a node above the cut: its inner lanes' parts
         Fragment fragment;
@@ -269,7 +267,8 @@ private:
                 for (int lane = 0; lane < 4; ++lane) {
                     int& c = node.child[lane];
                     if (!p.job && p.lane_part[static_cast<std::size_t>(lane)] >= 0) {
-                        c = static_cast<int>(base[static_cast<std::size_t>(p.lane_part[static_cast<std::size_t>(lane)])]);
+                        c = static_cast<int>(
+                            base[static_cast<std::size_t>(p.lane_part[static_cast<std::size_t>(lane)])]);
                     } else if (c > 0) {
                         c += static_cast<int>(base[i]);
                     } else if (c < 0) {
@@ -302,8 +301,7 @@ Bvh4 build_bvh4(const std::vector<BvhPrimitive>& primitives, const BvhBuildOptio
         ParallelCollapse(collapser, options.threads).run(*tree.root, primitives.size(), bvh);
     }
     bvh.stats.nodes = bvh.nodes.size();
-    bvh.stats.build_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    bvh.stats.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return bvh;
 }
 

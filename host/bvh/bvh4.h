@@ -24,24 +24,24 @@ struct BvhPrimitive {
 };
 
 struct BvhBuildOptions {
-    int bins = 16;                  // SAH bins per axis
-    int max_leaf = LUZ_LEAF_MAX;    // primitives per leaf
-    double traversal_cost = 1.0;    // SAH cost of visiting a node, relative to one intersection
-    int threads = 0;                // build threads; 0: one per hardware thread (the tree is the
-                                    // same for any number)
+    int bins = 16;                // SAH bins per axis
+    int max_leaf = LUZ_LEAF_MAX;  // primitives per leaf
+    double traversal_cost = 1.0;  // SAH cost of visiting a node, relative to one intersection
+    int threads = 0;              // build threads; 0: one per hardware thread (the tree is the
+                                  // same for any number)
 };
 
 struct BvhStats {
     std::size_t primitives = 0;
-    std::size_t nodes = 0;     // 4-wide nodes
+    std::size_t nodes = 0;  // 4-wide nodes
     std::size_t leaves = 0;
-    int depth = 0;             // 4-wide levels, root = 1
-    double sah_cost = 0.0;     // expected node visits + intersections per ray (SAH model)
+    int depth = 0;          // 4-wide levels, root = 1
+    double sah_cost = 0.0;  // expected node visits + intersections per ray (SAH model)
     double build_seconds = 0.0;
 };
 
 struct Bvh4 {
-    std::vector<LuzBvhNode> nodes;           // nodes[0] is the root; empty when no primitives
+    std::vector<LuzBvhNode> nodes;  // nodes[0] is the root; empty when no primitives
     // Per kind: slot -> scene index. Spheres and triangles: slot = block·4 + lane, -1 for the
     // empty lanes of a leaf's block; cones: one slot per cone.
     std::array<std::vector<int>, 3> order;

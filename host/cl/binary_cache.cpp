@@ -20,7 +20,8 @@ constexpr char magic[8] = {'L', 'U', 'Z', 'C', 'L', 'B', 'I', 'N'};
 // huge allocation).
 constexpr std::uint64_t max_payload_bytes = 1ull << 30;
 
-std::optional<std::filesystem::path> absolute_or_refuse(const std::string& dir, const char* what, std::string& why_not) {
+std::optional<std::filesystem::path> absolute_or_refuse(const std::string& dir, const char* what,
+                                                        std::string& why_not) {
     const std::filesystem::path p(dir);
     if (p.is_absolute()) return p;
     why_not = std::string(what) + " \"" + dir + "\" is not an absolute path; not caching";
@@ -35,7 +36,8 @@ std::optional<std::filesystem::path> cache_dir(const CacheOptions& options, std:
         return std::nullopt;
     }
     if (!options.dir.empty()) return absolute_or_refuse(options.dir, "the cache folder", why_not);
-    if (const char* env = std::getenv("LUZ_CACHE_DIR"); env && *env) return absolute_or_refuse(env, "LUZ_CACHE_DIR", why_not);
+    if (const char* env = std::getenv("LUZ_CACHE_DIR"); env && *env)
+        return absolute_or_refuse(env, "LUZ_CACHE_DIR", why_not);
     // The XDG base-directory rules: a relative XDG_CACHE_HOME is invalid and ignored.
     if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg && std::filesystem::path(xdg).is_absolute())
         return std::filesystem::path(xdg) / "luz";
@@ -91,18 +93,20 @@ CacheLoad load_cache_entry(const std::filesystem::path& file, const Digest& key)
         return r;
     };
     if (size < cache_header_bytes) return corrupt("shorter than its header (" + std::to_string(size) + " bytes)");
-    if (size - cache_header_bytes > max_payload_bytes) return corrupt("implausibly large (" + std::to_string(size) + " bytes)");
+    if (size - cache_header_bytes > max_payload_bytes)
+        return corrupt("implausibly large (" + std::to_string(size) + " bytes)");
 
     unsigned char header[cache_header_bytes];
     if (!in.read(reinterpret_cast<char*>(header), sizeof header)) return corrupt("unreadable header");
     if (std::memcmp(header, magic, sizeof magic) != 0) return corrupt("not a Luz cache entry (bad magic)");
-    if (get_le(header + 8, 4) != cache_format_version) return corrupt("cache format version " + std::to_string(get_le(header + 8, 4)));
+    if (get_le(header + 8, 4) != cache_format_version)
+        return corrupt("cache format version " + std::to_string(get_le(header + 8, 4)));
     if (get_le(header + 12, 4) != cache_header_bytes) return corrupt("unexpected header size");
     if (std::memcmp(header + 16, key.data(), key.size()) != 0) return corrupt("its key does not match its name");
     const std::uint64_t payload = get_le(header + 48, 8);
     if (payload != size - cache_header_bytes)
-        return corrupt("payload is " + std::to_string(size - cache_header_bytes) + " bytes, header says " + std::to_string(payload) +
-                       " (truncated?)");
+        return corrupt("payload is " + std::to_string(size - cache_header_bytes) + " bytes, header says " +
+                       std::to_string(payload) + " (truncated?)");
 
     r.binary.resize(static_cast<std::size_t>(payload));
     if (!in.read(reinterpret_cast<char*>(r.binary.data()), static_cast<std::streamsize>(payload)))
@@ -113,7 +117,8 @@ CacheLoad load_cache_entry(const std::filesystem::path& file, const Digest& key)
     return r;
 }
 
-std::string store_cache_entry(const std::filesystem::path& dir, const Digest& key, std::span<const unsigned char> binary) {
+std::string store_cache_entry(const std::filesystem::path& dir, const Digest& key,
+                              std::span<const unsigned char> binary) {
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     if (ec) return "cannot create the cache folder " + dir.string() + ": " + ec.message();

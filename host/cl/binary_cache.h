@@ -60,6 +60,7 @@ struct CacheLoad {
 CacheLoad load_cache_entry(const std::filesystem::path& file, const Digest& key);
 
 // Writes the entry atomically; returns what went wrong, or an empty string.
-std::string store_cache_entry(const std::filesystem::path& dir, const Digest& key, std::span<const unsigned char> binary);
+std::string store_cache_entry(const std::filesystem::path& dir, const Digest& key,
+                              std::span<const unsigned char> binary);
 
 }  // namespace luz

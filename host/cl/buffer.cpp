@@ -29,7 +29,8 @@ std::size_t buffer_bytes(const std::string& name, std::size_t count, std::size_t
     return count * element_size;
 }
 
-DeviceBuffer<std::byte> create_written_buffer_bytes(const Context& ctx, std::string name, cl_mem_flags flags, std::size_t bytes) {
+DeviceBuffer<std::byte> create_written_buffer_bytes(const Context& ctx, std::string name, cl_mem_flags flags,
+                                                    std::size_t bytes) {
     // Beyond the device's limit, create_buffer_bytes' error names the buffer and both sizes.
     if (ctx.device_info().type != "cpu" || !is_large_allocation(bytes) || bytes > ctx.device_info().max_allocation)
         return DeviceBuffer<std::byte>(create_buffer_bytes(ctx, name, flags, bytes, nullptr), bytes, name);
@@ -40,16 +41,17 @@ DeviceBuffer<std::byte> create_written_buffer_bytes(const Context& ctx, std::str
 
 void check_buffer_range(const std::string& name, std::size_t first, std::size_t count, std::size_t size) {
     if (first > size || count > size - first)
-        throw InternalError("buffer \"" + name + "\": elements [" + std::to_string(first) + ", " + std::to_string(first) +
-                            " + " + std::to_string(count) + ") lie outside its " + std::to_string(size) + " elements");
+        throw InternalError("buffer \"" + name + "\": elements [" + std::to_string(first) + ", " +
+                            std::to_string(first) + " + " + std::to_string(count) + ") lie outside its " +
+                            std::to_string(size) + " elements");
 }
 
 Mem create_buffer_bytes(const Context& ctx, const std::string& name, cl_mem_flags flags, std::size_t bytes,
                         const void* host_data) {
     const DeviceInfo& d = ctx.device_info();
     if (bytes > d.max_allocation)
-        throw UserError("buffer \"" + name + "\" needs " + size_text(bytes) + " but device \"" + d.name + "\" allows at most " +
-                        size_text(d.max_allocation) + " per buffer");
+        throw UserError("buffer \"" + name + "\" needs " + size_text(bytes) + " but device \"" + d.name +
+                        "\" allows at most " + size_text(d.max_allocation) + " per buffer");
     // OpenCL forbids empty buffers; a kernel never reads an empty array's one element.
     const std::size_t allocate = bytes == 0 ? 16 : bytes;
     cl_int err = CL_SUCCESS;
@@ -64,8 +66,8 @@ void write_buffer_bytes(const Context& ctx, cl_mem buffer, const std::string& na
           "clEnqueueWriteBuffer", "\"" + name + "\", " + std::to_string(bytes) + " bytes at " + std::to_string(offset));
 }
 
-void read_buffer_bytes(const Context& ctx, cl_mem buffer, const std::string& name, std::size_t offset, std::size_t bytes,
-                       void* data) {
+void read_buffer_bytes(const Context& ctx, cl_mem buffer, const std::string& name, std::size_t offset,
+                       std::size_t bytes, void* data) {
     check(clEnqueueReadBuffer(ctx.queue(), buffer, CL_TRUE, offset, bytes, data, 0, nullptr, nullptr),
           "clEnqueueReadBuffer", "\"" + name + "\", " + std::to_string(bytes) + " bytes at " + std::to_string(offset));
 }

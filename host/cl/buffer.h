@@ -81,7 +81,8 @@ DeviceBuffer<T> create_buffer(const Context& ctx, std::string name, cl_mem_flags
 // (util/large_memory.h; CL_MEM_USE_HOST_PTR, the device's memory being the host's), whose first
 // touch costs a page fault per 2 MiB instead of per 4 KiB; elsewhere create_buffer's. No command
 // may still use it when it goes.
-DeviceBuffer<std::byte> create_written_buffer_bytes(const Context& ctx, std::string name, cl_mem_flags flags, std::size_t bytes);
+DeviceBuffer<std::byte> create_written_buffer_bytes(const Context& ctx, std::string name, cl_mem_flags flags,
+                                                    std::size_t bytes);
 template <typename T>
 DeviceBuffer<T> create_written_buffer(const Context& ctx, std::string name, cl_mem_flags flags, std::size_t count) {
     DeviceBuffer<std::byte> b = create_written_buffer_bytes(ctx, name, flags, buffer_bytes(name, count, sizeof(T)));
@@ -90,7 +91,8 @@ DeviceBuffer<T> create_written_buffer(const Context& ctx, std::string name, cl_m
 
 // A buffer holding a copy of data.
 template <typename T>
-DeviceBuffer<T> create_buffer(const Context& ctx, std::string name, cl_mem_flags flags, std::span<const std::type_identity_t<T>> data) {
+DeviceBuffer<T> create_buffer(const Context& ctx, std::string name, cl_mem_flags flags,
+                              std::span<const std::type_identity_t<T>> data) {
     Mem mem = create_buffer_bytes(ctx, name, data.empty() ? flags : flags | CL_MEM_COPY_HOST_PTR,
                                   buffer_bytes(name, data.size(), sizeof(T)), data.empty() ? nullptr : data.data());
     return DeviceBuffer<T>(std::move(mem), data.size(), std::move(name));

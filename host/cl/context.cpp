@@ -18,8 +18,8 @@ void CL_CALLBACK context_notify(const char* message, const void*, std::size_t, v
 }  // namespace
 
 Context::Context(DeviceInfo device) : info_(std::move(device)) {
-    const cl_context_properties properties[] = {
-        CL_CONTEXT_PLATFORM, reinterpret_cast<cl_context_properties>(info_.platform), 0};
+    const cl_context_properties properties[] = {CL_CONTEXT_PLATFORM,
+                                                reinterpret_cast<cl_context_properties>(info_.platform), 0};
     cl_int err = CL_SUCCESS;
     context_ = ClContext(clCreateContext(properties, 1, &info_.device, context_notify, nullptr, &err));
     check(err, "clCreateContext", info_.name);

@@ -105,7 +105,8 @@ std::vector<DeviceInfo> list_devices() {
             // on devices that support doubles as a core feature. An old driver may reject the
             // query itself, which means no.
             cl_device_fp_config fp64_config = 0;
-            if (clGetDeviceInfo(id, CL_DEVICE_DOUBLE_FP_CONFIG, sizeof fp64_config, &fp64_config, nullptr) != CL_SUCCESS)
+            if (clGetDeviceInfo(id, CL_DEVICE_DOUBLE_FP_CONFIG, sizeof fp64_config, &fp64_config, nullptr) !=
+                CL_SUCCESS)
                 fp64_config = 0;
             d.fp64 = has_extension(d.extensions, "cl_khr_fp64") || fp64_config != 0;
             d.platform = platforms[p];

@@ -55,7 +55,8 @@ DeviceInfo choose(const std::vector<DeviceInfo>& devices, const std::string& raw
             if (lower(d.name).find(want) != std::string::npos || lower(d.platform_name).find(want) != std::string::npos)
                 return d;
     }
-    throw UserError("no OpenCL device matches \"" + spec + "\"" + origin + " (devices: " + describe_devices(devices) + ")");
+    throw UserError("no OpenCL device matches \"" + spec + "\"" + origin + " (devices: " + describe_devices(devices) +
+                    ")");
 }
 
 std::vector<DeviceInfo> choose_list(const std::vector<DeviceInfo>& devices, const std::string& raw_spec,
@@ -73,7 +74,8 @@ std::vector<DeviceInfo> choose_list(const std::vector<DeviceInfo>& devices, cons
         const std::string entry = trim(spec.substr(begin, comma - begin));
         // An empty entry would silently mean "the default device": say it instead.
         if (entry.empty())
-            throw UserError("empty entry in the device list \"" + spec + "\"" + origin + " (devices: " + describe_devices(devices) + ")");
+            throw UserError("empty entry in the device list \"" + spec + "\"" + origin +
+                            " (devices: " + describe_devices(devices) + ")");
         const DeviceInfo d = choose(devices, entry, origin);
         if (std::none_of(chosen.begin(), chosen.end(), [&](const DeviceInfo& c) { return c.index == d.index; }))
             chosen.push_back(d);
@@ -116,10 +118,11 @@ std::string describe_devices(const std::vector<DeviceInfo>& devices) {
 }
 
 // What uses one device only (verify, bench, the API's single device) says so of a list.
-static DeviceInfo choose_one(const std::vector<DeviceInfo>& devices, const std::string& spec, const std::string& origin) {
+static DeviceInfo choose_one(const std::vector<DeviceInfo>& devices, const std::string& spec,
+                             const std::string& origin) {
     if (spec.find(',') != std::string::npos || lower(trim(spec)) == "all")
-        throw UserError("\"" + trim(spec) + "\"" + origin + " names several devices; this uses one (devices: " +
-                        describe_devices(devices) + ")");
+        throw UserError("\"" + trim(spec) + "\"" + origin +
+                        " names several devices; this uses one (devices: " + describe_devices(devices) + ")");
     return choose(devices, spec, origin);
 }
 

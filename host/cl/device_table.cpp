@@ -31,11 +31,13 @@ std::string format_device_table(const std::vector<DeviceInfo>& devices) {
     for (const DeviceInfo& d : devices) {
         if (!out.empty()) out.append("\n");
         out.append("[").append(std::to_string(d.index)).append("] ").append(d.name).append("\n");
-        row(out, "platform", std::to_string(d.platform_index) + " " + d.platform_name + " (" + d.platform_version + ")");
+        row(out, "platform",
+            std::to_string(d.platform_index) + " " + d.platform_name + " (" + d.platform_version + ")");
         row(out, "vendor", d.vendor);
         row(out, "type", d.type);
         row(out, "compute units", std::to_string(d.compute_units));
-        row(out, "global memory", bytes_text(d.global_memory) + " (largest buffer " + bytes_text(d.max_allocation) + ")");
+        row(out, "global memory",
+            bytes_text(d.global_memory) + " (largest buffer " + bytes_text(d.max_allocation) + ")");
         row(out, "work-group size", "up to " + std::to_string(d.max_work_group_size));
         row(out, "OpenCL C", d.opencl_c_version);
         row(out, "device version", d.device_version);

@@ -7,7 +7,8 @@ namespace luz {
 const char* cl_error_name(cl_int code) {
     switch (code) {
 #define LUZ_CL_CODE(name, value) \
-    case value: return #name;
+    case value:                  \
+        return #name;
         // OpenCL 1.2 (numbers rather than the header's macros: with CL_TARGET_OPENCL_VERSION=120
         // the headers leave out the later codes, and one list in one style is easier to check)
         LUZ_CL_CODE(CL_SUCCESS, 0)
@@ -136,8 +137,8 @@ std::string relative_to_source_tree(const char* file) {
     return std::string(f);
 }
 
-std::string one_line(const std::string& call, cl_int code, const std::string& detail,
-                     const std::string& file, unsigned line) {
+std::string one_line(const std::string& call, cl_int code, const std::string& detail, const std::string& file,
+                     unsigned line) {
     std::string s = call;
     if (!detail.empty()) s.append(" (").append(detail).append(")");
     s.append(" failed: ").append(cl_error_name(code));

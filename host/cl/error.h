@@ -81,9 +81,8 @@ std::string cl_call_name(const char* expression);
 
 // LUZ_CL_CHECK(clFinish(queue)): runs the call and throws ClError naming "clFinish" and this
 // line unless it returns CL_SUCCESS.
-#define LUZ_CL_CHECK(call)                                                             \
-    do {                                                                               \
-        const cl_int luz_cl_check_code_ = (call);                                      \
-        if (luz_cl_check_code_ != CL_SUCCESS)                                          \
-            throw ::luz::ClError(::luz::cl_call_name(#call), luz_cl_check_code_);      \
+#define LUZ_CL_CHECK(call)                                                                                          \
+    do {                                                                                                            \
+        const cl_int luz_cl_check_code_ = (call);                                                                   \
+        if (luz_cl_check_code_ != CL_SUCCESS) throw ::luz::ClError(::luz::cl_call_name(#call), luz_cl_check_code_); \
     } while (0)

@@ -18,15 +18,16 @@ constexpr std::uintmax_t max_kernel_file_bytes = 16u << 20;
 std::filesystem::path executable_dir() {
     std::error_code ec;
     const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-    if (ec) throw UserError("LUZ_KERNEL_DIR: a relative path needs the executable's folder, which /proc/self/exe does not give; use an absolute path");
+    if (ec)
+        throw UserError(
+            "LUZ_KERNEL_DIR: a relative path needs the executable's folder, which /proc/self/exe does not give; use an "
+            "absolute path");
     return exe.parent_path();
 }
 
 }  // namespace
 
-std::span<const EmbeddedFile> embedded_kernels() {
-    return {luz_embedded_kernels, luz_embedded_kernels_count};
-}
+std::span<const EmbeddedFile> embedded_kernels() { return {luz_embedded_kernels, luz_embedded_kernels_count}; }
 
 KernelFiles KernelFiles::embedded(std::span<const EmbeddedFile> table) {
     KernelFiles f;
@@ -65,7 +66,8 @@ std::optional<std::string> KernelFiles::read(const std::string& name) const {
     if (status.type() != std::filesystem::file_type::regular) throw UserError(path.string() + ": not a regular file");
     const std::uintmax_t size = std::filesystem::file_size(path, ec);
     if (ec) throw UserError(path.string() + ": cannot read: " + ec.message());
-    if (size > max_kernel_file_bytes) throw UserError(path.string() + ": too large for a kernel file (" + std::to_string(size) + " bytes)");
+    if (size > max_kernel_file_bytes)
+        throw UserError(path.string() + ": too large for a kernel file (" + std::to_string(size) + " bytes)");
     std::ifstream in(path, std::ios::binary);
     if (!in.is_open()) throw UserError(path.string() + ": cannot open");
     std::string text(static_cast<std::size_t>(size), '\0');

@@ -74,7 +74,8 @@ bool is_pragma_once(const Directive& d) {
     std::string_view r = d.rest;
     if (!r.starts_with("once")) return false;
     r.remove_prefix(4);
-    return r.find_first_not_of(" \t\r") == std::string_view::npos || r.substr(r.find_first_not_of(" \t\r")).starts_with("//");
+    return r.find_first_not_of(" \t\r") == std::string_view::npos ||
+           r.substr(r.find_first_not_of(" \t\r")).starts_with("//");
 }
 
 // Whether the line ends inside a /* */ comment, given whether it started in one. String and
@@ -128,7 +129,8 @@ private:
     // there is none and the include is conditional: like a preprocessor, the assembler cannot
     // know whether that #if is taken (compat.h includes host-only headers that way), so it
     // leaves the line to the compiler, which reports it with the right file and line if it is.
-    std::optional<std::string> resolve(const std::string& includer, unsigned line, std::string_view path, bool conditional) {
+    std::optional<std::string> resolve(const std::string& includer, unsigned line, std::string_view path,
+                                       bool conditional) {
         std::vector<std::string> tried;
         for (const std::string& base : {folder_of(includer), std::string(root_prefix)}) {
             const std::optional<std::string> name = normalise(base + std::string(path));
@@ -140,7 +142,8 @@ private:
         std::string looked;
         for (const std::string& t : tried) looked.append(looked.empty() ? "" : ", ").append(files_.location(t));
         missing(files_.location(includer) + ":" + std::to_string(line) + ": #include \"" + std::string(path) +
-                "\": no such kernel file" + (looked.empty() ? " (the path leaves kernels/)" : " (looked for " + looked + ")"));
+                "\": no such kernel file" +
+                (looked.empty() ? " (the path leaves kernels/)" : " (looked for " + looked + ")"));
     }
 
     // The file's text, read once; null when there is no such file.
@@ -174,7 +177,8 @@ private:
                 out.append("\n");  // the fragment's guard does its work
                 continue;
             }
-            const std::optional<std::string_view> path = d && d->word == "include" ? quoted_path(d->rest) : std::nullopt;
+            const std::optional<std::string_view> path =
+                d && d->word == "include" ? quoted_path(d->rest) : std::nullopt;
             if (!path) {
                 out.append(line).append("\n");
                 continue;
@@ -211,8 +215,8 @@ private:
     const std::string& entry_name() const { return stack_.front(); }
 
     const KernelFiles& files_;
-    std::vector<std::string> stack_;     // files being expanded, outermost first
-    std::set<std::string> complete_;     // files expanded where no #if can hide them
+    std::vector<std::string> stack_;                           // files being expanded, outermost first
+    std::set<std::string> complete_;                           // files expanded where no #if can hide them
     std::map<std::string, std::optional<std::string>> texts_;  // files looked up so far
 };
 

@@ -43,15 +43,18 @@ Event launch(const Context& ctx, cl_kernel kernel, const char* name, cl_uint dim
 Event launch(cl_command_queue queue, cl_kernel kernel, const char* name, cl_uint dims, const std::size_t* global,
              const std::size_t* local, const std::size_t* offset) {
     if (dims < 1 || dims > 3 || !global)
-        throw InternalError(std::string("launch of ") + name + ": " + std::to_string(dims) + " dimensions (1 to 3, with a global size)");
+        throw InternalError(std::string("launch of ") + name + ": " + std::to_string(dims) +
+                            " dimensions (1 to 3, with a global size)");
     cl_event raw = nullptr;
     const cl_int err = clEnqueueNDRangeKernel(queue, kernel, dims, offset, global, local, 0, nullptr, &raw);
-    if (err != CL_SUCCESS) throw ClError("clEnqueueNDRangeKernel", err, launch_detail(name, dims, global, local, offset));
+    if (err != CL_SUCCESS)
+        throw ClError("clEnqueueNDRangeKernel", err, launch_detail(name, dims, global, local, offset));
     Event event(raw);
 #ifndef NDEBUG
     check(clFinish(queue), "clFinish", std::string("after ") + name);
     cl_int status = CL_COMPLETE;
-    check(clGetEventInfo(event.get(), CL_EVENT_COMMAND_EXECUTION_STATUS, sizeof status, &status, nullptr), "clGetEventInfo");
+    check(clGetEventInfo(event.get(), CL_EVENT_COMMAND_EXECUTION_STATUS, sizeof status, &status, nullptr),
+          "clGetEventInfo");
     if (status < 0) throw ClError("kernel execution", status, launch_detail(name, dims, global, local, offset));
 #endif
     return event;
@@ -61,7 +64,8 @@ double event_seconds(const Event& event) {
     const cl_event raw = event.get();
     check(clWaitForEvents(1, &raw), "clWaitForEvents");
     cl_ulong start = 0, end = 0;
-    check(clGetEventProfilingInfo(raw, CL_PROFILING_COMMAND_START, sizeof start, &start, nullptr), "clGetEventProfilingInfo");
+    check(clGetEventProfilingInfo(raw, CL_PROFILING_COMMAND_START, sizeof start, &start, nullptr),
+          "clGetEventProfilingInfo");
     check(clGetEventProfilingInfo(raw, CL_PROFILING_COMMAND_END, sizeof end, &end, nullptr), "clGetEventProfilingInfo");
     return end > start ? static_cast<double>(end - start) * 1e-9 : 0.0;
 }
@@ -69,8 +73,9 @@ double event_seconds(const Event& event) {
 void set_arg_bytes(cl_kernel kernel, cl_uint index, std::size_t size, const void* value) {
     const cl_int err = clSetKernelArg(kernel, index, size, value);
     if (err != CL_SUCCESS)
-        throw ClError("clSetKernelArg", err, kernel_name(kernel) + ", argument " + std::to_string(index) + ", " +
-                                                  std::to_string(size) + " bytes");
+        throw ClError(
+            "clSetKernelArg", err,
+            kernel_name(kernel) + ", argument " + std::to_string(index) + ", " + std::to_string(size) + " bytes");
 }
 
 }  // namespace luz

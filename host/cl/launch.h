@@ -32,18 +32,23 @@ struct LocalMemory {
 // The untyped core: a ClError naming the kernel and the argument's index.
 void set_arg_bytes(cl_kernel kernel, cl_uint index, std::size_t size, const void* value);
 
-inline void set_arg(cl_kernel kernel, cl_uint index, cl_mem buffer) { set_arg_bytes(kernel, index, sizeof buffer, &buffer); }
+inline void set_arg(cl_kernel kernel, cl_uint index, cl_mem buffer) {
+    set_arg_bytes(kernel, index, sizeof buffer, &buffer);
+}
 inline void set_arg(cl_kernel kernel, cl_uint index, const Mem& buffer) { set_arg(kernel, index, buffer.get()); }
 template <typename T>
 void set_arg(cl_kernel kernel, cl_uint index, const DeviceBuffer<T>& buffer) {
     set_arg(kernel, index, buffer.get());
 }
-inline void set_arg(cl_kernel kernel, cl_uint index, LocalMemory local) { set_arg_bytes(kernel, index, local.bytes, nullptr); }
+inline void set_arg(cl_kernel kernel, cl_uint index, LocalMemory local) {
+    set_arg_bytes(kernel, index, local.bytes, nullptr);
+}
 // A value passed by copy (an int, a float4, a LuzGlobals): plain data only; a host pointer is
 // never a kernel argument.
 template <typename T>
 void set_arg(cl_kernel kernel, cl_uint index, const T& value) {
-    static_assert(std::is_trivially_copyable_v<T> && !std::is_pointer_v<T>, "kernel arguments are plain values or buffers");
+    static_assert(std::is_trivially_copyable_v<T> && !std::is_pointer_v<T>,
+                  "kernel arguments are plain values or buffers");
     set_arg_bytes(kernel, index, sizeof(T), &value);
 }
 

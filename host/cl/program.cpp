@@ -20,9 +20,11 @@ namespace {
 
 std::string build_log(cl_program program, cl_device_id device) {
     std::size_t size = 0;
-    if (clGetProgramBuildInfo(program, device, CL_PROGRAM_BUILD_LOG, 0, nullptr, &size) != CL_SUCCESS || size == 0) return {};
+    if (clGetProgramBuildInfo(program, device, CL_PROGRAM_BUILD_LOG, 0, nullptr, &size) != CL_SUCCESS || size == 0)
+        return {};
     std::string log(size, '\0');
-    if (clGetProgramBuildInfo(program, device, CL_PROGRAM_BUILD_LOG, size, log.data(), nullptr) != CL_SUCCESS) return {};
+    if (clGetProgramBuildInfo(program, device, CL_PROGRAM_BUILD_LOG, size, log.data(), nullptr) != CL_SUCCESS)
+        return {};
     log.resize(std::strlen(log.c_str()));
     // Drivers pad logs with blank lines; keep the text, drop the trailing whitespace.
     while (!log.empty() && std::isspace(static_cast<unsigned char>(log.back()))) log.pop_back();
@@ -45,7 +47,8 @@ std::vector<DeviceBuildLog> all_logs(cl_program program) {
     if (clGetProgramInfo(program, CL_PROGRAM_NUM_DEVICES, sizeof count, &count, nullptr) != CL_SUCCESS || count == 0)
         return logs;
     std::vector<cl_device_id> devices(count);
-    if (clGetProgramInfo(program, CL_PROGRAM_DEVICES, count * sizeof(cl_device_id), devices.data(), nullptr) != CL_SUCCESS)
+    if (clGetProgramInfo(program, CL_PROGRAM_DEVICES, count * sizeof(cl_device_id), devices.data(), nullptr) !=
+        CL_SUCCESS)
         return logs;
     for (cl_device_id d : devices) logs.push_back({device_name(d), build_log(program, d)});
     return logs;
@@ -59,7 +62,8 @@ Program build_from_source(const Context& ctx, const std::string& source, const s
     check(err, "clCreateProgramWithSource");
     const cl_device_id device = ctx.device();
     err = clBuildProgram(program.get(), 1, &device, options.c_str(), nullptr, nullptr);
-    if (err != CL_SUCCESS) throw ClBuildError(err, all_logs(program.get()), options.empty() ? std::string() : "options: " + options);
+    if (err != CL_SUCCESS)
+        throw ClBuildError(err, all_logs(program.get()), options.empty() ? std::string() : "options: " + options);
     return program;
 }
 

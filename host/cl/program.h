@@ -15,12 +15,12 @@ namespace luz {
 
 struct BuildResult {
     Program program;
-    bool from_cache = false;  // built from a cached binary
-    double seconds = 0.0;     // the whole call: cache lookup, build, cache store
-    std::string log;          // the compiler's messages (warnings) for the device; often empty
+    bool from_cache = false;            // built from a cached binary
+    double seconds = 0.0;               // the whole call: cache lookup, build, cache store
+    std::string log;                    // the compiler's messages (warnings) for the device; often empty
     std::vector<std::string> warnings;  // cache trouble worth a line on stderr (unless --quiet):
                                         // a folder that cannot be made, a corrupt entry deleted
-    std::string cache_file;   // the entry used, written, or (not built) missing; empty when not caching
+    std::string cache_file;             // the entry used, written, or (not built) missing; empty when not caching
 };
 
 // What build_program does when the cache has no good binary for the program.

@@ -30,17 +30,20 @@ struct BenchCommand {
 };
 
 void print_table(const std::vector<api::BenchDevice>& results, int size, int repeat) {
-    std::printf("luz bench: %zu scenes at %dx%d, the fastest of %d renders each, every image judged as luz verify judges it\n",
-                api::bench_scenes(size).size(), size, size, repeat);
+    std::printf(
+        "luz bench: %zu scenes at %dx%d, the fastest of %d renders each, every image judged as luz verify judges it\n",
+        api::bench_scenes(size).size(), size, size, repeat);
     for (const api::BenchDevice& d : results) {
-        std::printf("\ndevice %u: %s (%s, driver %s)\n", d.device.index, d.device.name.c_str(), d.device.platform.c_str(),
-                    d.device.driver.c_str());
-        std::printf("  %-8s %12s %10s %9s %9s %9s  %s\n", "scene", "rays", "seconds", "Mrays/s", "PSNR dB", "max abs", "verify");
+        std::printf("\ndevice %u: %s (%s, driver %s)\n", d.device.index, d.device.name.c_str(),
+                    d.device.platform.c_str(), d.device.driver.c_str());
+        std::printf("  %-8s %12s %10s %9s %9s %9s  %s\n", "scene", "rays", "seconds", "Mrays/s", "PSNR dB", "max abs",
+                    "verify");
         for (const api::BenchSceneResult& s : d.scenes)
             std::printf("  %-8s %12llu %10.4f %9.2f %9.1f %9.3g  %s\n", s.scene.name.c_str(),
                         static_cast<unsigned long long>(s.stats.total()), s.seconds, s.mrays_per_s, s.verdict.psnr,
                         s.verdict.max_abs, s.verdict.pass ? "PASS" : "FAIL (not counted)");
-        std::printf("  score: %.2f Mrays/s (geometric mean of %zu of %zu scenes validated)\n", d.score, d.validated, d.scenes.size());
+        std::printf("  score: %.2f Mrays/s (geometric mean of %zu of %zu scenes validated)\n", d.score, d.validated,
+                    d.scenes.size());
     }
 }
 
@@ -57,8 +60,13 @@ void print_json(const std::vector<api::BenchDevice>& results, int size, int repe
             scenes.push_back({{"name", s.scene.name},
                               {"file", s.scene.file},
                               {"render_command", "luz render " + s.scene.command},
-                              {"rays", {{"eye", r.eye}, {"eye_hit", r.eye_hit}, {"shadow", r.shadow},
-                                        {"reflected", r.reflected}, {"refracted", r.refracted}, {"total", r.total()}}},
+                              {"rays",
+                               {{"eye", r.eye},
+                                {"eye_hit", r.eye_hit},
+                                {"shadow", r.shadow},
+                                {"reflected", r.reflected},
+                                {"refracted", r.refracted},
+                                {"total", r.total()}}},
                               {"seconds", s.seconds},
                               {"mrays_per_s", s.mrays_per_s},
                               {"pass", s.verdict.pass},
@@ -86,7 +94,9 @@ int run(const BenchCommand& c) {
     o.verify_pixels = kVerifyPixels;
     o.use_cache = !c.no_cache;
     if (!c.quiet)
-        o.on_scene = [](const api::BenchScene& b, const api::Device& d) { std::cerr << "luz bench: " << b.name << " on " << d.name << " ...\n"; };
+        o.on_scene = [](const api::BenchScene& b, const api::Device& d) {
+            std::cerr << "luz bench: " << b.name << " on " << d.name << " ...\n";
+        };
     const std::vector<api::BenchDevice> results = api::bench(o);
     bool all_pass = true;
     for (const api::BenchDevice& d : results)
@@ -102,17 +112,24 @@ int run(const BenchCommand& c) {
 
 void add_bench_command(CLI::App& app) {
     auto c = std::make_shared<BenchCommand>();
-    CLI::App* cmd = app.add_subcommand("bench", "Benchmark devices: Mrays/s on the embedded standard scenes, each image verified, a score per device");
+    CLI::App* cmd = app.add_subcommand(
+        "bench", "Benchmark devices: Mrays/s on the embedded standard scenes, each image verified, a score per device");
     cmd->footer(
-        "\nThe embedded standard scenes (SPD balls_s3, teapot_s3, tetra_s4 with the SPD profile, the Cornell box mesh) at "
-        "512x512, each the fastest of 3 renders after a warm-up, each image checked as luz verify checks one; a score per "
-        "device, the geometric mean of its validated Mrays/s. Some seconds a device on a 2-core CPU once the kernels are "
-        "cached; the first run on a device builds them (10-20 s a scene on PoCL, under a minute in all); --quick: 64x64, "
+        "\nThe embedded standard scenes (SPD balls_s3, teapot_s3, tetra_s4 with the SPD profile, the Cornell box mesh) "
+        "at "
+        "512x512, each the fastest of 3 renders after a warm-up, each image checked as luz verify checks one; a score "
+        "per "
+        "device, the geometric mean of its validated Mrays/s. Some seconds a device on a 2-core CPU once the kernels "
+        "are "
+        "cached; the first run on a device builds them (10-20 s a scene on PoCL, under a minute in all); --quick: "
+        "64x64, "
         "one render. Exit code 3 when an image fails its check (it is not counted).");
-    cmd->add_option("--device", c->device, "Devices: an index, a name substring, cpu, gpu, a comma-separated list, or all (default)");
+    cmd->add_option("--device", c->device,
+                    "Devices: an index, a name substring, cpu, gpu, a comma-separated list, or all (default)");
     cmd->add_flag("--json", c->json, "One JSON document on stdout instead of the table");
     cmd->add_flag("--quick", c->quick, "64x64 and one render a scene (a smoke test, not a measurement)");
-    cmd->add_option("--size", c->size, "Image edge in pixels (default 512; 64 with --quick)")->check(CLI::Range(8, 4096));
+    cmd->add_option("--size", c->size, "Image edge in pixels (default 512; 64 with --quick)")
+        ->check(CLI::Range(8, 4096));
     cmd->add_option("--repeat", c->repeat, "Timed renders a scene, after one warm-up (default 3; 1 with --quick)")
         ->check(CLI::Range(1, 100));
     cmd->add_flag("--no-cache", c->no_cache, "Build the kernels from source, bypassing the binary cache");

@@ -11,7 +11,7 @@ namespace luz::cli {
 
 // Options every rendering command shares.
 struct SceneOptions {
-    std::string scene;  // empty: the embedded default scene
+    std::string scene;          // empty: the embedded default scene
     int width = 0, height = 0;  // 0: the scene's
     bool spd = false;
     std::string device;
@@ -24,7 +24,7 @@ struct SceneOptions {
     std::string eye, look_at;  // "X,Y,Z"
     double fov = 0.0;          // vertical degrees
     int samples = 0, max_depth = 0;
-    double cutoff = -1.0;      // < 0: the scene's
+    double cutoff = -1.0;  // < 0: the scene's
 };
 
 void add_scene_options(CLI::App& cmd, SceneOptions& o, bool with_scene_argument = true);

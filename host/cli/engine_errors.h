@@ -10,7 +10,8 @@
 namespace luz::cli {
 
 // f(), an api::Error from it rethrown as the exception nested in it (if any).
-template <class F> auto engine_errors(F&& f) -> decltype(f()) {
+template <class F>
+auto engine_errors(F&& f) -> decltype(f()) {
     try {
         return f();
     } catch (const api::Error& e) {

@@ -18,10 +18,11 @@ ColdStart cold_start(bool universal, bool fallback, bool quiet) {
     ColdStart cold;
     cold.universal_fallback = fallback;
     if (!quiet) {
-        const char* line = universal ? "building the universal kernel (first time on this device; it is cached for the next "
-                                       "render) ..."
-                                     : "building the kernels for this scene's features (first time for them; they are cached "
-                                       "for the next render) ...";
+        const char* line = universal
+                               ? "building the universal kernel (first time on this device; it is cached for the next "
+                                 "render) ..."
+                               : "building the kernels for this scene's features (first time for them; they are cached "
+                                 "for the next render) ...";
         // std::endl: the line must be out before the compiler starts, whatever buffers stderr.
         cold.before_build = [line] { std::cerr << line << std::endl; };
     }
@@ -35,8 +36,9 @@ void build_for_next_time(const api::PreparedDevice& device, bool quiet) {
     };
     if (!device.deferred_entry.empty()) {
         if (!quiet)
-            std::cerr << "note: rendering with the universal kernel; this scene's own, faster kernels are being built in "
-                         "the background for the next render\n";
+            std::cerr
+                << "note: rendering with the universal kernel; this scene's own, faster kernels are being built in "
+                   "the background for the next render\n";
         start(kBuildSpecialised, device.deferred_entry);
     }
     if (!device.universal_entry_missing.empty()) start(kBuildUniversal, device.universal_entry_missing);

@@ -24,18 +24,22 @@ int run(const InfoCommand& c) {
     for (const std::string& line : info.description) std::cout << "  " << line << '\n';
     std::cout << "features:\n";
     for (const std::string& line : info.features) std::cout << "  " << line << '\n';
-    std::cout << "bvh: " << info.bvh_nodes << " nodes, " << info.bvh_leaves << " leaves, depth " << info.bvh_depth << ", SAH cost "
-              << info.bvh_sah_cost << ", built in " << info.bvh_seconds << " s\n";
+    std::cout << "bvh: " << info.bvh_nodes << " nodes, " << info.bvh_leaves << " leaves, depth " << info.bvh_depth
+              << ", SAH cost " << info.bvh_sah_cost << ", built in " << info.bvh_seconds << " s\n";
     const std::size_t prims = info.primitives;
     std::cout << "device layout: " << info.device_bytes << " bytes";
     if (prims) std::cout << " (" << info.device_bytes / prims << " per primitive)";
     std::cout << '\n';
     // Host memory after loading: the Scene, and the device layout the renderer keeps beside it.
-    std::cout << "host memory: scene " << info.host_scene_bytes << " bytes, device layout " << info.host_layout_bytes << " bytes";
-    if (prims) std::cout << " (" << info.host_scene_bytes / prims << " + " << info.host_layout_bytes / prims << " per primitive)";
+    std::cout << "host memory: scene " << info.host_scene_bytes << " bytes, device layout " << info.host_layout_bytes
+              << " bytes";
+    if (prims)
+        std::cout << " (" << info.host_scene_bytes / prims << " + " << info.host_layout_bytes / prims
+                  << " per primitive)";
     std::cout << '\n';
-    std::cout << "kernel build options: " << info.build_options
-              << "\n  (render adds the device's own, e.g. -DLUZ_FP64=1 where it has cl_khr_fp64: luz render --verbose)\n";
+    std::cout
+        << "kernel build options: " << info.build_options
+        << "\n  (render adds the device's own, e.g. -DLUZ_FP64=1 where it has cl_khr_fp64: luz render --verbose)\n";
     return 0;
 }
 

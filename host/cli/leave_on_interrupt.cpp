@@ -21,8 +21,8 @@ bool LeaveOnInterrupt::show_progress(std::chrono::steady_clock::time_point start
     if (p.total == 0)  // a step without a count: its name and the time
         std::fprintf(stderr, "\r\033[K%s ...  %.1fs", p.what, elapsed);
     else
-        std::fprintf(stderr, "\r\033[K%s: %3d%%  %zu/%zu  %.1fs", p.what, static_cast<int>(100.0 * p.done / p.total), p.done,
-                     p.total, elapsed);
+        std::fprintf(stderr, "\r\033[K%s: %3d%%  %zu/%zu  %.1fs", p.what, static_cast<int>(100.0 * p.done / p.total),
+                     p.done, p.total, elapsed);
     std::fflush(stderr);
     return true;
 }

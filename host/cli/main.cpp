@@ -37,7 +37,9 @@ std::string parse_error_line(const CLI::ParseError& e) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"luz: an OpenCL Whitted ray tracer (the illumination models of the seed, checked against a double-precision reference)"};
+    CLI::App app{
+        "luz: an OpenCL Whitted ray tracer (the illumination models of the seed, checked against a double-precision "
+        "reference)"};
     app.require_subcommand(1);
     app.set_version_flag("--version", "luz " + luz::api::version());  // the library's, which the CMake project sets
     luz::cli::add_render_command(app);
@@ -66,7 +68,8 @@ int main(int argc, char** argv) {
             known = known || sub->get_name() == first;
         }
         if (!first.empty() && first[0] != '-' && !known)
-            throw CLI::ParseError("unknown command '" + first + "': expected one of " + names, CLI::ExitCodes::ExtrasError);
+            throw CLI::ParseError("unknown command '" + first + "': expected one of " + names,
+                                  CLI::ExitCodes::ExtrasError);
         luz::cli::engine_errors([&] { app.parse(argc, argv); });
         return luz::cli::exit_code();
     } catch (const CLI::CallForHelp& e) {

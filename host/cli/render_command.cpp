@@ -22,8 +22,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include <cerrno>
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -75,8 +75,12 @@ void print_stats(const Outcome& o, const api::Scene& scene, const std::optional<
     j["height"] = scene.height();
     if (crop) j["crop"] = {crop->x0, crop->y0, crop->x1, crop->y1};
     j["pixels_rendered"] = s.pixels;
-    j["rays"] = {{"eye", s.eye},           {"eye_hit", s.eye_hit},     {"shadow", s.shadow},
-                 {"reflected", s.reflected}, {"refracted", s.refracted}, {"total", s.total()}};
+    j["rays"] = {{"eye", s.eye},
+                 {"eye_hit", s.eye_hit},
+                 {"shadow", s.shadow},
+                 {"reflected", s.reflected},
+                 {"refracted", s.refracted},
+                 {"total", s.total()}};
     // The keys of docs (CLI.md) first; then where the load and the preparation went.
     j["seconds"] = {{"load", o.load},
                     {"bvh", s.bvh_seconds},
@@ -126,7 +130,9 @@ api::Settings render_settings(const RenderCommand& c) {
     s.kernel.brute_force = c.brute_force;
     s.kernel.universal = c.universal || c.build_kernels == kBuildUniversal;
     s.kernel.primary_only = c.primary_only;
-    s.kernel.packets = c.packets == "on" ? api::Packets::On : c.packets == "off" ? api::Packets::Off : api::Packets::Auto;
+    s.kernel.packets = c.packets == "on"    ? api::Packets::On
+                       : c.packets == "off" ? api::Packets::Off
+                                            : api::Packets::Auto;
     s.kernel.tile = c.tile;
     return s;
 }
@@ -163,7 +169,8 @@ void report_preparation(const RenderCommand& c, const api::Scene& scene, const a
         for (const api::PreparedDevice& d : p.devices) std::cerr << "device: " << d.name << " (" << d.platform << ")\n";
         for (const std::string& line : p.features) std::cerr << "features: " << line << '\n';
         std::cerr << "bvh: " << p.bvh_primitives << " primitives, " << p.bvh_nodes << " nodes, " << p.bvh_leaves
-                  << " leaves, depth " << p.bvh_depth << ", SAH cost " << p.bvh_sah_cost << ", " << p.bvh_seconds << " s\n";
+                  << " leaves, depth " << p.bvh_depth << ", SAH cost " << p.bvh_sah_cost << ", " << p.bvh_seconds
+                  << " s\n";
         std::cerr << "build options: " << p.build_options << '\n';
         for (const api::PreparedDevice& d : p.devices) {
             std::cerr << "program: the " << d.kernel << " kernel" << (several ? " on " + d.name : std::string()) << ", "
@@ -177,7 +184,8 @@ void report_preparation(const RenderCommand& c, const api::Scene& scene, const a
         std::ofstream f(c.dump_kernel, std::ios::binary);
         f << "// luz: kernel source for " << scene.source() << "\n// build options: " << p.build_options << "\n"
           << p.kernel_source;
-        if (!f) throw UserError(c.dump_kernel, 0, std::string("cannot write the kernel source: ") + std::strerror(errno));
+        if (!f)
+            throw UserError(c.dump_kernel, 0, std::string("cannot write the kernel source: ") + std::strerror(errno));
     }
 }
 
@@ -192,7 +200,8 @@ Image render_scene(const RenderCommand& c, const api::Scene& scene, Outcome& out
     if (settings.engine == api::Engine::Reference) {
         if (!c.scene.quiet && !c.scene.device.empty())
             std::cerr << "warning: --device is ignored with --engine reference (it runs on the CPU)\n";
-        renderer = interrupt_guard(c).run("building the reference's BVH", [&] { return std::make_unique<api::Renderer>(scene, settings); });
+        renderer = interrupt_guard(c).run("building the reference's BVH",
+                                          [&] { return std::make_unique<api::Renderer>(scene, settings); });
     } else {
         if (!c.scene.quiet && c.threads > 0) std::cerr << "warning: --threads applies to --engine reference only\n";
         settings.progress_bar = !c.scene.quiet;
@@ -211,7 +220,8 @@ Image render_scene(const RenderCommand& c, const api::Scene& scene, Outcome& out
         if (!c.scene.quiet) std::cerr << "warning: " << w << '\n';
     int ranks = 1;
     for (const api::DeviceShare& d : stats.devices) ranks = std::max(ranks, d.rank + 1);
-    if (ranks > 1) stats.device += " (rank 0) and " + std::to_string(ranks - 1) + " more MPI rank" + (ranks > 2 ? "s" : "");
+    if (ranks > 1)
+        stats.device += " (rank 0) and " + std::to_string(ranks - 1) + " more MPI rank" + (ranks > 2 ? "s" : "");
     if (stats.cancelled && !nothing_rendered(stats) && !c.scene.quiet) {
         if (settings.engine == api::Engine::Reference)
             std::cerr << "interrupted: the rows rendered so far are kept, the rest are black\n";
@@ -228,7 +238,8 @@ void check_output(const RenderCommand& c, const api::Scene& scene) {
         if (c.stats) throw UserError("--stats: prints on standard output, which -o - holds for the image");
         check_stdout_image(c.format, c.image);
         if (c.alpha && !format_holds_alpha(stdout_image_name(c.format)))
-            throw UserError("--alpha: the format " + c.format + " cannot hold an alpha channel (png, exr and tiff can)");
+            throw UserError("--alpha: the format " + c.format +
+                            " cannot hold an alpha channel (png, exr and tiff can)");
     } else {
         if (!c.format.empty()) throw UserError("--format: applies to -o - only (a file's extension names its format)");
         check_output_path(c.output, c.image);
@@ -242,7 +253,8 @@ void check_output(const RenderCommand& c, const api::Scene& scene) {
 // The render and what follows it: the image written, the summary line, the stats.
 int render_and_write(const RenderCommand& c, const api::TileDistribution* distribute = nullptr) {
     Outcome out;
-    const api::Scene scene = interrupt_guard(c).run("loading the scene", [&] { return load_scene_for(c.scene, &out.load, &out.parse); });
+    const api::Scene scene =
+        interrupt_guard(c).run("loading the scene", [&] { return load_scene_for(c.scene, &out.load, &out.parse); });
     check_output(c, scene);  // before the render, not after it
     const Image image = render_scene(c, scene, out, distribute);
     const api::Stats& s = out.stats;
@@ -258,11 +270,12 @@ int render_and_write(const RenderCommand& c, const api::TileDistribution* distri
         std::cerr << (c.output == "/dev/null" ? std::string("rendered")
                       : c.output == "-"       ? "wrote " + c.format + " to standard output"
                                               : "wrote " + c.output)
-                  << " (" << image.width << "x"
-                  << image.height << ", " << s.engine << " on " << s.device << ", " << s.render_seconds << " s";
+                  << " (" << image.width << "x" << image.height << ", " << s.engine << " on " << s.device << ", "
+                  << s.render_seconds << " s";
         if (s.render_seconds > 0) std::cerr << ", " << s.mrays_per_s() << " Mrays/s";
         std::cerr << ")\n";
-        if (s.bad_samples) std::cerr << "warning: " << s.bad_samples << " samples were NaN or Inf and were written as black\n";
+        if (s.bad_samples)
+            std::cerr << "warning: " << s.bad_samples << " samples were NaN or Inf and were written as black\n";
     }
     std::optional<api::Crop> crop;
     if (api::Crop r; parse_crop(c.crop, r)) crop = r;
@@ -278,32 +291,34 @@ int render_and_write(const RenderCommand& c, const api::TileDistribution* distri
 int run_mpi(const RenderCommand& c) {
     mpi::Session session;
     try {
-      return engine_errors([&] {
-        if (c.engine == "reference") throw UserError("--engine reference: renders in one process, not across MPI ranks");
-        if (session.rank() == 0) {
-            const api::TileDistribution coordinate = [&](const DeviceSet& set, KernelRenderStats& stats) {
-                return mpi::render_coordinator(session, set, set.settings(), &stats);
+        return engine_errors([&] {
+            if (c.engine == "reference")
+                throw UserError("--engine reference: renders in one process, not across MPI ranks");
+            if (session.rank() == 0) {
+                const api::TileDistribution coordinate = [&](const DeviceSet& set, KernelRenderStats& stats) {
+                    return mpi::render_coordinator(session, set, set.settings(), &stats);
+                };
+                return render_and_write(c, &coordinate);
+            }
+            RenderCommand worker = c;
+            worker.scene.quiet = true;
+            worker.stats = false;
+            worker.dump_kernel.clear();
+            Outcome out;
+            const api::Scene scene = load_scene_for(worker.scene, &out.load, &out.parse);
+            const api::TileDistribution serve = [&](const DeviceSet& set, KernelRenderStats&) {
+                mpi::render_worker(session, set, set.settings());
+                return Image();
             };
-            return render_and_write(c, &coordinate);
-        }
-        RenderCommand worker = c;
-        worker.scene.quiet = true;
-        worker.stats = false;
-        worker.dump_kernel.clear();
-        Outcome out;
-        const api::Scene scene = load_scene_for(worker.scene, &out.load, &out.parse);
-        const api::TileDistribution serve = [&](const DeviceSet& set, KernelRenderStats&) {
-            mpi::render_worker(session, set, set.settings());
-            return Image();
-        };
-        render_scene(worker, scene, out, &serve);
-        return 0;
-      });
+            render_scene(worker, scene, out, &serve);
+            return 0;
+        });
     } catch (const std::exception& e) {
         const int code = dynamic_cast<const UserError*>(&e) ? 1 : 2;
         if (session.rank() != 0) session.fail(e.what());
         // As main() words it; a failed rank's message names the rank and host itself.
-        const bool plain = code == 1 || dynamic_cast<const ClBuildError*>(&e) || dynamic_cast<const mpi::RankFailure*>(&e);
+        const bool plain =
+            code == 1 || dynamic_cast<const ClBuildError*>(&e) || dynamic_cast<const mpi::RankFailure*>(&e);
         // One write: mpirun forwards rank 0's stderr in the pieces it was written in, and its
         // own abort banner may land between them.
         const std::string line = std::string("luz: ") + (plain ? "" : "internal error: ") + e.what() + "\n";
@@ -322,8 +337,9 @@ int run(const RenderCommand& c) {
         return run_mpi(c);
 #else
         if (launch.rank != 0) return 1;  // rank 0 says why
-        throw UserError("this luz was built without MPI, so each of the " + std::to_string(launch.size) +
-                        " mpirun ranks would render the whole image (install libopenmpi-dev and configure again: README)");
+        throw UserError(
+            "this luz was built without MPI, so each of the " + std::to_string(launch.size) +
+            " mpirun ranks would render the whole image (install libopenmpi-dev and configure again: README)");
 #endif
     }
     return render_and_write(c);
@@ -335,10 +351,13 @@ void add_render_command(CLI::App& app) {
     auto c = std::make_shared<RenderCommand>();
     CLI::App* cmd = app.add_subcommand("render", "Render a scene to an image");
     add_scene_options(*cmd, c->scene);
-    cmd->add_option("-o,--output", c->output, "Output image: .png (sRGB, 8 or 16 bits: --bit-depth), .exr (linear float), another extension (.tif, .jpg, ...) "
+    cmd->add_option("-o,--output", c->output,
+                    "Output image: .png (sRGB, 8 or 16 bits: --bit-depth), .exr (linear float), another extension "
+                    "(.tif, .jpg, ...) "
                     "through OpenImageIO; - for standard output (with --format); /dev/null writes nothing")
         ->capture_default_str();
-    cmd->add_option("--format", c->format, "With -o -: the format on standard output (png, exr, or another image extension)");
+    cmd->add_option("--format", c->format,
+                    "With -o -: the format on standard output (png, exr, or another image extension)");
     cmd->add_option("--crop", c->crop,
                     "Render and write only the pixels [X0,X1)x[Y0,Y1) of the full frame (the same pixels as the full "
                     "render; --engine reference renders the frame and cuts them)")
@@ -346,17 +365,20 @@ void add_render_command(CLI::App& app) {
     cmd->add_flag("--alpha", c->alpha,
                   "An alpha channel: the fraction of each pixel's eye rays that hit a surface (0 on the background); "
                   "PNG (RGBA), EXR and TIFF only");
-    cmd->add_option("--bit-depth", c->image.bit_depth, "Bits per sample: PNG 8 (default) or 16, EXR 16 (half) or 32 (default)")
+    cmd->add_option("--bit-depth", c->image.bit_depth,
+                    "Bits per sample: PNG 8 (default) or 16, EXR 16 (half) or 32 (default)")
         ->check(CLI::IsMember({8, 16, 32}));
     cmd->add_option("--engine", c->engine, "kernels (OpenCL) or reference (the double-precision oracle)")
         ->check(CLI::IsMember({"kernels", "reference"}))
         ->capture_default_str();
-    cmd->add_flag("--linear", c->image.linear, "PNG holds linear values round(255*clamp(c,0,1)) instead of sRGB-encoded ones");
+    cmd->add_flag("--linear", c->image.linear,
+                  "PNG holds linear values round(255*clamp(c,0,1)) instead of sRGB-encoded ones");
     cmd->add_flag("--stats", c->stats, "Print the ray counts and timings as one JSON line on stdout");
     cmd->add_option("--dump-kernel", c->dump_kernel, "Write the kernel source (with its build options) to this file");
     cmd->add_flag("--general", c->general, "Compile every feature into the kernel instead of only what the scene uses");
     cmd->add_flag("--fast-math", c->fast_math, "Build the kernels with -cl-fast-relaxed-math (faster, less accurate)");
-    cmd->add_flag("--double", c->double_precision, "Kernels compute in double (needs cl_khr_fp64): what float precision costs");
+    cmd->add_flag("--double", c->double_precision,
+                  "Kernels compute in double (needs cl_khr_fp64): what float precision costs");
     cmd->add_flag("--brute-force", c->brute_force, "Test every primitive for every ray, no BVH: what the BVH buys");
     cmd->add_flag("--universal", c->universal,
                   "Render with the universal kernel (every feature, any scene), which stands in while a new "
@@ -366,7 +388,8 @@ void add_render_command(CLI::App& app) {
                     "same image either way")
         ->check(CLI::IsMember({"auto", "on", "off"}))
         ->capture_default_str();
-    cmd->add_option("--tile", c->tile, "Tile edge in samples, one kernel launch each (default: 64 on CPUs, 512 on GPUs)")
+    cmd->add_option("--tile", c->tile,
+                    "Tile edge in samples, one kernel launch each (default: 64 on CPUs, 512 on GPUs)")
         ->check(CLI::Range(4, 16384));
     cmd->add_flag("--primary-only", c->primary_only,
                   "Benchmarking: trace the eye rays only, each pixel the diffuse colour of what it hits (as "
@@ -377,7 +400,8 @@ void add_render_command(CLI::App& app) {
     cmd->add_option(kBuildKernelsOption, c->build_kernels)
         ->check(CLI::IsMember({kBuildSpecialised, kBuildUniversal}))
         ->group("");  // hidden: how a render starts its background builder
-    cmd->add_option("--threads", c->threads, "Reference engine: threads (default: one per core)")->check(CLI::Range(1, 1024));
+    cmd->add_option("--threads", c->threads, "Reference engine: threads (default: one per core)")
+        ->check(CLI::Range(1, 1024));
     cmd->callback([c] { exit_code() = run(*c); });
 }
 

@@ -40,7 +40,9 @@ bool is_obj_axis(const std::string& up) { return up == "y" || up == "z"; }
 
 CLI::Validator vec3_check() {
     return CLI::Validator(
-        [](const std::string& s) { return parse_vec3(s) ? std::string() : "expected X,Y,Z (three numbers), not '" + s + "'"; },
+        [](const std::string& s) {
+            return parse_vec3(s) ? std::string() : "expected X,Y,Z (three numbers), not '" + s + "'";
+        },
         "X,Y,Z");
 }
 
@@ -50,7 +52,8 @@ CLI::Validator number_check(double lo, double hi, bool lo_open, const std::strin
         [=](const std::string& s) {
             char* end = nullptr;
             const double v = std::strtod(s.c_str(), &end);
-            const bool ok = end != s.c_str() && *end == '\0' && (lo_open ? v > lo : v >= lo) && (hi_closed ? v <= hi : v < hi);  // NaN fails
+            const bool ok = end != s.c_str() && *end == '\0' && (lo_open ? v > lo : v >= lo) &&
+                            (hi_closed ? v <= hi : v < hi);  // NaN fails
             return ok ? std::string() : "must be " + what + ", not " + s;
         },
         "NUMBER");
@@ -61,19 +64,25 @@ CLI::Validator number_check(double lo, double hi, bool lo_open, const std::strin
 void add_scene_options(CLI::App& cmd, SceneOptions& o, bool with_scene_argument) {
     if (with_scene_argument)
         cmd.add_option("SCENE", o.scene, "Scene file (.json, .nff or .obj); none: the embedded default scene");
-    cmd.add_option("--width", o.width, "Image width (the camera's vertical field of view stays)")->check(CLI::Range(1, 16384));
+    cmd.add_option("--width", o.width, "Image width (the camera's vertical field of view stays)")
+        ->check(CLI::Range(1, 16384));
     cmd.add_option("--height", o.height, "Image height")->check(CLI::Range(1, 16384));
     cmd.add_flag("--spd", o.spd, "SPD testing profile: 512x512 from 513x513 corner rays, depth 5, no cut-off");
-    cmd.add_option("--device", o.device, "OpenCL device: index, name substring, cpu or gpu (default: $LUZ_DEVICE, else the first GPU, else the first device)");
+    cmd.add_option("--device", o.device,
+                   "OpenCL device: index, name substring, cpu or gpu (default: $LUZ_DEVICE, else the first GPU, else "
+                   "the first device)");
     cmd.add_flag("--no-cache", o.no_cache, "Build the kernels from source, bypassing the binary cache");
-    cmd.add_option("--crease", o.crease, "OBJ normals computed: no smoothing across edges sharper than this (default 30)")
+    cmd.add_option("--crease", o.crease,
+                   "OBJ normals computed: no smoothing across edges sharper than this (default 30)")
         ->check(CLI::Range(0.0, 180.0));
-    cmd.add_option("--up", o.up,
-                   "y or z: an OBJ model's up axis for its framing camera (y, the OBJ convention, default; z: Blender, CAD); "
-                   "X,Y,Z: the camera's up vector")
+    cmd.add_option(
+           "--up", o.up,
+           "y or z: an OBJ model's up axis for its framing camera (y, the OBJ convention, default; z: Blender, CAD); "
+           "X,Y,Z: the camera's up vector")
         ->check(CLI::Validator(
             [](const std::string& s) {
-                return is_obj_axis(s) || parse_vec3(s) ? std::string() : "expected y, z or X,Y,Z (three numbers), not '" + s + "'";
+                return is_obj_axis(s) || parse_vec3(s) ? std::string()
+                                                       : "expected y, z or X,Y,Z (three numbers), not '" + s + "'";
             },
             "y|z|X,Y,Z"));
     cmd.add_option("--eye", o.eye, "Camera position X,Y,Z (overrides the scene's)")->check(vec3_check());
@@ -87,7 +96,8 @@ void add_scene_options(CLI::App& cmd, SceneOptions& o, bool with_scene_argument)
     cmd.add_option("--cutoff", o.cutoff, "Secondary rays whose weight falls under W are not traced; 0 turns it off")
         ->check(number_check(0.0, 1.0, false, "a weight in [0, 1]", true));
     CLI::Option* quiet = cmd.add_flag("-q,--quiet", o.quiet, "Nothing on stderr but errors");
-    cmd.add_flag("-v,--verbose", o.verbose, "Print the feature analysis, the build options and timings")->excludes(quiet);
+    cmd.add_flag("-v,--verbose", o.verbose, "Print the feature analysis, the build options and timings")
+        ->excludes(quiet);
 }
 
 namespace {
@@ -134,18 +144,20 @@ api::Settings settings_for(const SceneOptions& o) {
 api::Scene load_scene_for(const SceneOptions& o, double* seconds, double* parse_seconds) {
     const auto start = std::chrono::steady_clock::now();
     if (!o.quiet) warn_unused_obj_options(o);
-    const api::Scene loaded = o.scene.empty() ? api::Scene::default_scene() : api::Scene::from_file(o.scene, load_options(o));
+    const api::Scene loaded =
+        o.scene.empty() ? api::Scene::default_scene() : api::Scene::from_file(o.scene, load_options(o));
     if (parse_seconds) *parse_seconds = seconds_since(start);
     // Without an override the loaded scene, validated by its loader, is the one to render: a copy
     // validated again was a fifth of the load of 16 flat benchies (3.6 M triangles).
     const api::Settings settings = settings_for(o);
-    api::Scene scene = !api::overrides_scene(settings) ? loaded
-                                                        : api::Scene::Impl::wrap(api::apply_settings(
-                                                              loaded.impl().scene, settings, [](const char* field) {
-                                                                  std::string option = std::string("--") + field;
-                                                                  std::replace(option.begin(), option.end(), '_', '-');
-                                                                  return option;
-                                                              }));
+    api::Scene scene =
+        !api::overrides_scene(settings)
+            ? loaded
+            : api::Scene::Impl::wrap(api::apply_settings(loaded.impl().scene, settings, [](const char* field) {
+                  std::string option = std::string("--") + field;
+                  std::replace(option.begin(), option.end(), '_', '-');
+                  return option;
+              }));
     if (!o.quiet)
         for (const std::string& w : scene.warnings()) std::cerr << "warning: " << w << '\n';
     if (seconds) *seconds = seconds_since(start);

@@ -21,7 +21,8 @@ class TempFolder {
 public:
     TempFolder() {
         std::string pattern = (std::filesystem::temp_directory_path() / "luz-stdout.XXXXXX").string();
-        if (!mkdtemp(pattern.data())) throw UserError("-o -: cannot make a temporary folder: " + std::string(std::strerror(errno)));
+        if (!mkdtemp(pattern.data()))
+            throw UserError("-o -: cannot make a temporary folder: " + std::string(std::strerror(errno)));
         path_ = pattern;
     }
     ~TempFolder() {

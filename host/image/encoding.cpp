@@ -25,7 +25,9 @@ float encoded(float c, bool linear) {
     return linear ? c : srgb_encode(c);
 }
 
-std::uint8_t rounded_8bit(float c, bool linear) { return static_cast<std::uint8_t>(std::lround(255.0f * encoded(c, linear))); }
+std::uint8_t rounded_8bit(float c, bool linear) {
+    return static_cast<std::uint8_t>(std::lround(255.0f * encoded(c, linear)));
+}
 
 // The sRGB rule of rounded_8bit for every float in [0, 1] without its pow(): the floats are cut
 // into buckets by their top 16 bits (sign, exponent and 7 bits of mantissa: 16,257 buckets up

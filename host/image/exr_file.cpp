@@ -30,20 +30,24 @@ void write_exr(const std::string& path, const Image& image, bool half) {
         const Imf::PixelType type = half ? Imf::HALF : Imf::FLOAT;
         const char* names[3] = {"R", "G", "B"};
         for (const char* name : names) header.channels().insert(name, Imf::Channel(type));
-        if (image.has_alpha()) header.channels().insert("A", Imf::Channel(type));  // coverage, not premultiplied into RGB
+        if (image.has_alpha())
+            header.channels().insert("A", Imf::Channel(type));  // coverage, not premultiplied into RGB
 
         // The film is interleaved RGB floats, which OpenEXR reads in place; halves need a copy.
         std::vector<Imath::half> halves;
         if (half) halves.assign(image.rgb.begin(), image.rgb.end());
-        char* base = half ? reinterpret_cast<char*>(halves.data()) : reinterpret_cast<char*>(const_cast<float*>(image.rgb.data()));
+        char* base = half ? reinterpret_cast<char*>(halves.data())
+                          : reinterpret_cast<char*>(const_cast<float*>(image.rgb.data()));
         const std::size_t sample = half ? sizeof(Imath::half) : sizeof(float);
         Imf::FrameBuffer frame;
         for (int c = 0; c < 3; ++c)
-            frame.insert(names[c], Imf::Slice(type, base + c * sample, 3 * sample, 3 * sample * static_cast<std::size_t>(image.width)));
+            frame.insert(names[c], Imf::Slice(type, base + c * sample, 3 * sample,
+                                              3 * sample * static_cast<std::size_t>(image.width)));
         std::vector<Imath::half> alpha_halves;
         if (image.has_alpha()) {
             if (half) alpha_halves.assign(image.alpha.begin(), image.alpha.end());
-            char* a = half ? reinterpret_cast<char*>(alpha_halves.data()) : reinterpret_cast<char*>(const_cast<float*>(image.alpha.data()));
+            char* a = half ? reinterpret_cast<char*>(alpha_halves.data())
+                           : reinterpret_cast<char*>(const_cast<float*>(image.alpha.data()));
             frame.insert("A", Imf::Slice(type, a, sample, sample * static_cast<std::size_t>(image.width)));
         }
 

@@ -8,8 +8,8 @@
 
 namespace luz {
 
-// Writes `image` as linear RGB (RGBA when it has alpha), 32-bit float samples (the film's values exactly) or 16-bit half
-// (rounded to nearest), ZIP-compressed scanlines. Throws ImageFileError.
+// Writes `image` as linear RGB (RGBA when it has alpha), 32-bit float samples (the film's values exactly) or 16-bit
+// half (rounded to nearest), ZIP-compressed scanlines. Throws ImageFileError.
 void write_exr(const std::string& path, const Image& image, bool half);
 
 }  // namespace luz

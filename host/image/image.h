@@ -1,5 +1,5 @@
-// A film of linear RGB floats (and, when asked for, its coverage) and what is done with one: written to disk (PNG sRGB or linear,
-// EXR linear float) and compared with another (the metrics the cross-checks assert on).
+// A film of linear RGB floats (and, when asked for, its coverage) and what is done with one: written to disk (PNG sRGB
+// or linear, EXR linear float) and compared with another (the metrics the cross-checks assert on).
 #pragma once
 
 #include "util/large_memory.h"

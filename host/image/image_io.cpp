@@ -40,10 +40,12 @@ int bit_depth_for(const std::string& path, const WriteOptions& options) {
             throw UserError(path, 0, "PNG holds 8 or 16 bits per sample, not " + std::to_string(asked));
         case Format::Exr:
             if (asked == 0 || asked == 16 || asked == 32) return asked == 0 ? 32 : asked;
-            throw UserError(path, 0, "EXR holds 16-bit half or 32-bit float samples, not " + std::to_string(asked) + " bits");
+            throw UserError(path, 0,
+                            "EXR holds 16-bit half or 32-bit float samples, not " + std::to_string(asked) + " bits");
         case Format::OiioFloat:
             if (asked == 0 || asked == 32) return 32;
-            throw UserError(path, 0, "this format is written as 32-bit float only, not " + std::to_string(asked) + " bits");
+            throw UserError(path, 0,
+                            "this format is written as 32-bit float only, not " + std::to_string(asked) + " bits");
         case Format::OiioBytes:
             if (asked == 0 || asked == 8) return 8;
             throw UserError(path, 0, "this format is written with 8 bits per sample only (16: use .png)");
@@ -83,9 +85,10 @@ void check_output_path(const std::string& path, const WriteOptions& options) {
     if (fs::is_directory(path, ec)) throw UserError(path, 0, "is a directory, not an image file");
     const fs::path parent = fs::path(path).parent_path();
     if (!parent.empty() && !fs::is_directory(parent, ec))
-        throw UserError(path, 0, "cannot write: the folder " + parent.string() +
-                                     (!ec || ec == std::errc::no_such_file_or_directory ? std::string(" does not exist")
-                                                                                        : ": " + ec.message()));
+        throw UserError(path, 0,
+                        "cannot write: the folder " + parent.string() +
+                            (!ec || ec == std::errc::no_such_file_or_directory ? std::string(" does not exist")
+                                                                               : ": " + ec.message()));
     bit_depth_for(path, options);
 }
 
@@ -96,13 +99,20 @@ void write_image(const std::string& path, const Image& image, const WriteOptions
     ReplacingFile file(path);
     try {
         switch (format_of(path)) {
-            case Format::Png: write_png(file.temp_path(), image, bits, options.linear); break;
-            case Format::Exr: write_exr(file.temp_path(), image, bits == 16); break;
+            case Format::Png:
+                write_png(file.temp_path(), image, bits, options.linear);
+                break;
+            case Format::Exr:
+                write_exr(file.temp_path(), image, bits == 16);
+                break;
             case Format::OiioFloat:
-                if (image.has_alpha()) throw ImageFileError("this format cannot hold an alpha channel (PNG, EXR and TIFF can)");
+                if (image.has_alpha())
+                    throw ImageFileError("this format cannot hold an alpha channel (PNG, EXR and TIFF can)");
                 oiio_write(file.temp_path(), image.width, image.height, 3, true, image.rgb.data());
                 break;
-            case Format::OiioBytes: write_with_oiio_as_bytes(file.temp_path(), image, options.linear); break;
+            case Format::OiioBytes:
+                write_with_oiio_as_bytes(file.temp_path(), image, options.linear);
+                break;
         }
     } catch (const ImageFileError& e) {
         throw UserError(path, 0, e.what());

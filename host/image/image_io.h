@@ -25,12 +25,13 @@ void check_output_path(const std::string& path, const WriteOptions& options = {}
 // the extension (luz render --alpha refuses the others before it renders).
 bool format_holds_alpha(const std::string& path);
 
-// Writes `image` (with an alpha channel when it has one); throws UserError naming the file when it cannot be written (the old file, if
-// any, is then left as it was). Writing to /dev/null writes nothing and succeeds.
+// Writes `image` (with an alpha channel when it has one); throws UserError naming the file when it cannot be written
+// (the old file, if any, is then left as it was). Writing to /dev/null writes nothing and succeeds.
 void write_image(const std::string& path, const Image& image, const WriteOptions& options = {});
 
 // Reads an image as linear RGB, and its alpha channel into Image::alpha when it has one (8-bit
-// files and PNGs of any depth are sRGB-decoded unless `linear`, alpha never); throws UserError. PNGs are read by libpng, other formats by OpenImageIO.
+// files and PNGs of any depth are sRGB-decoded unless `linear`, alpha never); throws UserError. PNGs are read by
+// libpng, other formats by OpenImageIO.
 Image read_image(const std::string& path, bool linear = false);
 
 }  // namespace luz

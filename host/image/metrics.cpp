@@ -43,8 +43,9 @@ ErrorMetrics ErrorAccumulator::result() const {
 
 ErrorMetrics compare_images(const Image& a, const Image& b, double tolerance) {
     if (a.width != b.width || a.height != b.height)
-        throw InternalError("compare_images: sizes differ (" + std::to_string(a.width) + "x" + std::to_string(a.height) +
-                            " vs " + std::to_string(b.width) + "x" + std::to_string(b.height) + ")");
+        throw InternalError("compare_images: sizes differ (" + std::to_string(a.width) + "x" +
+                            std::to_string(a.height) + " vs " + std::to_string(b.width) + "x" +
+                            std::to_string(b.height) + ")");
     ErrorAccumulator acc(tolerance);
     for (int y = 0; y < a.height; ++y)
         for (int x = 0; x < a.width; ++x) acc.add(x, y, a.pixel(x, y), b.pixel(x, y));
@@ -59,8 +60,8 @@ Image difference_image(const Image& a, const Image& b, float gain) {
 
 std::string ErrorMetrics::summary() const {
     char buf[256];
-    std::snprintf(buf, sizeof buf, "max %.3g at (%d, %d), RMSE %.3g, PSNR %.1f dB, %.3f%% of pixels over %.3g", max_abs, worst_x,
-                  worst_y, rmse, psnr, 100.0 * fraction_over, tolerance);
+    std::snprintf(buf, sizeof buf, "max %.3g at (%d, %d), RMSE %.3g, PSNR %.1f dB, %.3f%% of pixels over %.3g", max_abs,
+                  worst_x, worst_y, rmse, psnr, 100.0 * fraction_over, tolerance);
     std::string s = buf;
     if (non_finite) s += ", " + std::to_string(non_finite) + " non-finite pixels";
     return s;

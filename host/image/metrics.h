@@ -13,15 +13,15 @@ namespace luz {
 
 struct ErrorMetrics {
     std::size_t pixels = 0;
-    double max_abs = 0.0;           // largest channel difference
-    double rmse = 0.0;              // over all channels of all pixels
-    double psnr = 0.0;              // 10·log10(1/MSE), +inf when identical
-    double fraction_over = 0.0;     // pixels whose largest channel difference exceeds `tolerance`
+    double max_abs = 0.0;        // largest channel difference
+    double rmse = 0.0;           // over all channels of all pixels
+    double psnr = 0.0;           // 10·log10(1/MSE), +inf when identical
+    double fraction_over = 0.0;  // pixels whose largest channel difference exceeds `tolerance`
     double tolerance = 1.0 / 255.0;
-    int worst_x = -1, worst_y = -1; // where max_abs is
-    std::size_t non_finite = 0;     // pixels with NaN or Inf in either image
+    int worst_x = -1, worst_y = -1;  // where max_abs is
+    std::size_t non_finite = 0;      // pixels with NaN or Inf in either image
 
-    std::string summary() const;    // "max 1.2e-05, RMSE 3.4e-07, PSNR 129.4 dB, 0.00% over 1/255"
+    std::string summary() const;  // "max 1.2e-05, RMSE 3.4e-07, PSNR 129.4 dB, 0.00% over 1/255"
 };
 
 // Accumulates pixel pairs one at a time (for sampled comparisons).

@@ -14,7 +14,7 @@ namespace luz {
 void oiio_write(const std::string& path, int width, int height, int channels, bool floating, const void* samples);
 
 struct OiioContents {
-    Image image;         // RGB floats (and alpha, when the file has it), integer formats scaled to [0, 1]
+    Image image;  // RGB floats (and alpha, when the file has it), integer formats scaled to [0, 1]
     bool is_8bit = false;
 };
 OiioContents oiio_read(const std::string& path, long long max_pixels);

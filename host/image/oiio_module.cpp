@@ -23,9 +23,9 @@ int fail(const std::string& message, char* error, std::size_t size) {
 
 }  // namespace
 
-extern "C" __attribute__((visibility("default"))) int luz_oiio_write_v2(const char* path, int width, int height, int channels,
-                                                                     int floating, const void* pixels, char* error,
-                                                                     std::size_t error_size) {
+extern "C" __attribute__((visibility("default"))) int luz_oiio_write_v2(const char* path, int width, int height,
+                                                                        int channels, int floating, const void* pixels,
+                                                                        char* error, std::size_t error_size) {
     auto out = OIIO::ImageOutput::create(path);
     if (!out) return fail("cannot write images of this type (" + OIIO::geterror() + ")", error, error_size);
     const OIIO::TypeDesc type = floating ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8;
@@ -35,19 +35,23 @@ extern "C" __attribute__((visibility("default"))) int luz_oiio_write_v2(const ch
         spec.alpha_channel = 3;
     }
     if (!out->open(path, spec)) return fail("cannot open for writing: " + out->geterror(), error, error_size);
-    if (!out->write_image(type, pixels) || !out->close()) return fail("cannot write: " + out->geterror(), error, error_size);
+    if (!out->write_image(type, pixels) || !out->close())
+        return fail("cannot write: " + out->geterror(), error, error_size);
     return 0;
 }
 
-extern "C" __attribute__((visibility("default"))) int luz_oiio_read_v2(const char* path, long long max_pixels, int* width,
-                                                                    int* height, int* is_8bit, float** pixels, float** alpha,
-                                                                    char* error, std::size_t error_size) {
+extern "C" __attribute__((visibility("default"))) int luz_oiio_read_v2(const char* path, long long max_pixels,
+                                                                       int* width, int* height, int* is_8bit,
+                                                                       float** pixels, float** alpha, char* error,
+                                                                       std::size_t error_size) {
     auto in = OIIO::ImageInput::open(path);
     if (!in) return fail("cannot read image: " + OIIO::geterror(), error, error_size);
     const OIIO::ImageSpec& spec = in->spec();
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) return fail("image has no pixels", error, error_size);
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
+        return fail("image has no pixels", error, error_size);
     if (static_cast<long long>(spec.width) * spec.height > max_pixels)
-        return fail("image is too large (" + std::to_string(spec.width) + "x" + std::to_string(spec.height) + ")", error, error_size);
+        return fail("image is too large (" + std::to_string(spec.width) + "x" + std::to_string(spec.height) + ")",
+                    error, error_size);
     const int channels = spec.nchannels;
     std::vector<float> data(static_cast<std::size_t>(spec.width) * spec.height * channels);
     if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, data.data()))

@@ -11,8 +11,8 @@ extern "C" {
 // Writes width·height·channels values (floats when `floating`, else bytes): channels 3 (RGB) or
 // 4 (RGBA, the 4th the alpha). Returns 0 on success, else writes a message into `error` (at most
 // error_size bytes, terminated).
-typedef int (*luz_oiio_write_fn)(const char* path, int width, int height, int channels, int floating, const void* pixels,
-                                 char* error, std::size_t error_size);
+typedef int (*luz_oiio_write_fn)(const char* path, int width, int height, int channels, int floating,
+                                 const void* pixels, char* error, std::size_t error_size);
 
 // Reads an image as float RGB: *pixels receives malloc'd width·height·3 floats, and *alpha
 // width·height floats when the file has an alpha channel, else null (the caller frees both),

@@ -59,7 +59,8 @@ void encode_row(const Image& image, int y, int bit_depth, bool linear, unsigned 
     }
 }
 
-bool write_rows(std::FILE* file, const Image& image, int bit_depth, bool linear, unsigned char* row, PngTrouble& trouble) {
+bool write_rows(std::FILE* file, const Image& image, int bit_depth, bool linear, unsigned char* row,
+                PngTrouble& trouble) {
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &trouble, on_png_error, on_png_warning);
     if (!png) {
         std::snprintf(trouble.message, sizeof trouble.message, "libpng cannot start");
@@ -78,7 +79,8 @@ bool write_rows(std::FILE* file, const Image& image, int bit_depth, bool linear,
     png_set_compression_level(png, 2);
     png_set_compression_strategy(png, Z_DEFAULT_STRATEGY);
     png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), bit_depth,
-                 image.has_alpha() ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+                 image.has_alpha() ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_write_info(png, info);
     for (int y = 0; y < image.height; ++y) {
         encode_row(image, y, bit_depth, linear, row);
@@ -106,8 +108,8 @@ bool read_rows(std::FILE* file, std::size_t max_pixels, PngContents& out, std::v
     const png_uint_32 width = png_get_image_width(png, info), height = png_get_image_height(png, info);
     const int colour = png_get_color_type(png, info);
     if (static_cast<std::size_t>(width) * height > max_pixels) {
-        std::snprintf(trouble.message, sizeof trouble.message, "image is too large (%ux%u)", static_cast<unsigned>(width),
-                      static_cast<unsigned>(height));
+        std::snprintf(trouble.message, sizeof trouble.message, "image is too large (%ux%u)",
+                      static_cast<unsigned>(width), static_cast<unsigned>(height));
         png_destroy_read_struct(&png, &info, nullptr);
         return false;
     }
@@ -138,7 +140,8 @@ bool read_rows(std::FILE* file, std::size_t max_pixels, PngContents& out, std::v
 }  // namespace
 
 void write_png(const std::string& path, const Image& image, int bit_depth, bool linear) {
-    std::vector<unsigned char> row(static_cast<std::size_t>(image.width) * (image.has_alpha() ? 4 : 3) * (bit_depth / 8));
+    std::vector<unsigned char> row(static_cast<std::size_t>(image.width) * (image.has_alpha() ? 4 : 3) *
+                                   (bit_depth / 8));
     File file(std::fopen(path.c_str(), "wb"));
     if (!file) throw ImageFileError(std::string("cannot open for writing: ") + std::strerror(errno));
     PngTrouble trouble;

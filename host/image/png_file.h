@@ -15,8 +15,8 @@ namespace luz {
 void write_png(const std::string& path, const Image& image, int bit_depth, bool linear);
 
 struct PngContents {
-    Image image;        // samples scaled to [0, 1] as OpenImageIO scales them: s·(1/255) or s·(1/65535)
-    int bit_depth = 8;  // 8 or 16 (1, 2 and 4-bit files are expanded to 8)
+    Image image;             // samples scaled to [0, 1] as OpenImageIO scales them: s·(1/255) or s·(1/65535)
+    int bit_depth = 8;       // 8 or 16 (1, 2 and 4-bit files are expanded to 8)
     bool has_alpha = false;  // the file had an alpha channel: in image.alpha
 };
 

@@ -48,8 +48,9 @@ ReplacingFile::ReplacingFile(const std::string& target) : name_(target), target_
     const int fd = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
     if (fd < 0) {
         const fs::path folder = real.parent_path().empty() ? fs::path(".") : real.parent_path();
-        throw UserError(name_, 0, "cannot create a file in the folder " + folder.string() +
-                                      " (images are written beside their file, then renamed over it): " + std::strerror(errno));
+        throw UserError(name_, 0,
+                        "cannot create a file in the folder " + folder.string() +
+                            " (images are written beside their file, then renamed over it): " + std::strerror(errno));
     }
     ::close(fd);
     const char* none = nullptr;

@@ -90,8 +90,8 @@ void accept_give_back(const MPI_Status& st, TilePool& pool) {
     const std::vector<char> bytes = receive(st, MPI_CHAR, 1);
     const std::string text(bytes.begin(), bytes.end());  // "host\nmessage"
     const std::size_t nl = text.find('\n');
-    throw RankFailure("rank " + std::to_string(st.MPI_SOURCE) + " on " + text.substr(0, nl) + " failed: " +
-                      (nl == std::string::npos ? std::string() : text.substr(nl + 1)));
+    throw RankFailure("rank " + std::to_string(st.MPI_SOURCE) + " on " + text.substr(0, nl) +
+                      " failed: " + (nl == std::string::npos ? std::string() : text.substr(nl + 1)));
 }
 
 // Waits for the next message without blocking: nothing waiting, it naps rather than block
@@ -115,10 +115,17 @@ std::vector<DeviceTally> serve(const Session& session, TilePool& pool, const Til
     for (int finished = 0; finished < session.size() - 1;) {
         const MPI_Status st = next_message();
         switch (st.MPI_TAG) {
-            case kRequest: answer_request(pool, job, st.MPI_SOURCE); break;
-            case kResult: accept_result(st, pool, job); break;
-            case kGiveBack: accept_give_back(st, pool); break;
-            case kFailed: report_failure(st);
+            case kRequest:
+                answer_request(pool, job, st.MPI_SOURCE);
+                break;
+            case kResult:
+                accept_result(st, pool, job);
+                break;
+            case kGiveBack:
+                accept_give_back(st, pool);
+                break;
+            case kFailed:
+                report_failure(st);
             case kFinished: {
                 const std::vector<char> bytes = receive(st, MPI_CHAR, 1);
                 const std::vector<DeviceTally> s = parse_shares(std::string(bytes.begin(), bytes.end()), st.MPI_SOURCE);
@@ -136,15 +143,17 @@ std::vector<DeviceTally> serve(const Session& session, TilePool& pool, const Til
 
 }  // namespace
 
-Image render_coordinator(const Session& session, const DeviceSet& set, const RenderSettings& settings, KernelRenderStats* stats) {
+Image render_coordinator(const Session& session, const DeviceSet& set, const RenderSettings& settings,
+                         KernelRenderStats* stats) {
     const Helpers helpers = [&](TilePool& pool, const TileLoopJob& job) { return serve(session, pool, job); };
     Image image = render_on_devices(set.devices(), settings, stats, &helpers);
     if (stats)
         for (DeviceTally& d : stats->devices) {
             if (d.rank == 0) d.host = session.host();
             if (d.rank != 0 && d.failed)
-                stats->warnings.push_back("device " + std::to_string(d.index) + " (" + d.name + ") of rank " + std::to_string(d.rank) +
-                                          " on " + d.host + " failed mid-render; its unfinished tiles were rendered elsewhere");
+                stats->warnings.push_back("device " + std::to_string(d.index) + " (" + d.name + ") of rank " +
+                                          std::to_string(d.rank) + " on " + d.host +
+                                          " failed mid-render; its unfinished tiles were rendered elsewhere");
         }
     return image;
 }

@@ -17,7 +17,15 @@
 
 namespace luz::mpi {
 
-enum Tag : int { kRequest = 1, kTile = 2, kResult = 3, kGiveBack = 4, kFailed = 5, kFinished = 6, kNever = 99 };  // kNever: no one sends it
+enum Tag : int {
+    kRequest = 1,
+    kTile = 2,
+    kResult = 3,
+    kGiveBack = 4,
+    kFailed = 5,
+    kFinished = 6,
+    kNever = 99
+};  // kNever: no one sends it
 
 constexpr int kStop = -2;
 

@@ -19,7 +19,8 @@ public:
 
 // Rank 0: its devices' image with every other rank's tiles in it; the tile edge is its own
 // (shared_tile_edge), sent to the workers with their tiles.
-Image render_coordinator(const Session& session, const DeviceSet& set, const RenderSettings& settings, KernelRenderStats* stats);
+Image render_coordinator(const Session& session, const DeviceSet& set, const RenderSettings& settings,
+                         KernelRenderStats* stats);
 
 // Every other rank: returns once rank 0 has no tile left for it. An error (all its devices
 // failed) goes to rank 0 (Session::fail).

@@ -14,7 +14,8 @@ Session::Session() {
     int provided = 0;
     MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SERIALIZED, &provided);
     if (provided < MPI_THREAD_SERIALIZED) {
-        std::fprintf(stderr, "luz: MPI provides no MPI_THREAD_SERIALIZED support (level %d), which the render needs\n", provided);
+        std::fprintf(stderr, "luz: MPI provides no MPI_THREAD_SERIALIZED support (level %d), which the render needs\n",
+                     provided);
         MPI_Abort(MPI_COMM_WORLD, 2);
     }
     MPI_Comm_rank(MPI_COMM_WORLD, &rank_);

@@ -87,7 +87,10 @@ public:
         std::lock_guard lock(mutex_);
         sending_.push_back(std::move(out));
         Sending& s = sending_.back();
-        timed([&] { MPI_Isend(s.bytes.data(), static_cast<int>(s.bytes.size()), MPI_BYTE, 0, kResult, MPI_COMM_WORLD, &s.request); });
+        timed([&] {
+            MPI_Isend(s.bytes.data(), static_cast<int>(s.bytes.size()), MPI_BYTE, 0, kResult, MPI_COMM_WORLD,
+                      &s.request);
+        });
         progress_locked();
         // A bound on what waits to go out (memory: 64 KiB a 64×64 tile).
         while (sending_.size() > kMaxSending) {
@@ -145,14 +148,16 @@ private:
     void timed(F&& call) {
         const auto t = std::chrono::steady_clock::now();
         call();
-        mpi_seconds_[std::this_thread::get_id()] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+        mpi_seconds_[std::this_thread::get_id()] +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
     }
 
     void ask_locked() {
         int request = want_ - static_cast<int>(at_hand_.size());
         timed([&] {
             MPI_Send(&request, 1, MPI_INT, 0, kRequest, MPI_COMM_WORLD);  // 4 bytes: sent at once
-            MPI_Irecv(reply_.data(), static_cast<int>(reply_.size()), MPI_INT, 0, kTile, MPI_COMM_WORLD, &reply_request_);
+            MPI_Irecv(reply_.data(), static_cast<int>(reply_.size()), MPI_INT, 0, kTile, MPI_COMM_WORLD,
+                      &reply_request_);
         });
         asking_ = true;
     }
@@ -237,7 +242,8 @@ DeviceRuns run_devices(const Session& session, const std::vector<const KernelRen
                        const TileLoopJob& job, int sw, int sh) {
     std::vector<DeviceBuffer<float4>> films;
     for (const KernelRenderer* d : devices)
-        films.push_back(create_buffer<float4>(d->context(), "film", CL_MEM_READ_WRITE, static_cast<std::size_t>(sw) * sh));
+        films.push_back(
+            create_buffer<float4>(d->context(), "film", CL_MEM_READ_WRITE, static_cast<std::size_t>(sw) * sh));
     DeviceRuns runs{std::vector<TileLoopOutcome>(devices.size()), std::vector<double>(devices.size())};
     std::vector<std::exception_ptr> fatal(devices.size());
     std::vector<std::thread> threads;
@@ -289,7 +295,7 @@ void render_worker(const Session& session, const DeviceSet& set, const RenderSet
     RemoteSource source(tiles, tiles_before_death(session.rank()), 4 * static_cast<int>(set.size()));
     TileLoopJob job;
     job.tile_edge = source.hello();
-    job.start = std::chrono::steady_clock::now();  // rank 0 has begun
+    job.start = std::chrono::steady_clock::now();                    // rank 0 has begun
     tiles = frame_tiles(cam, set.settings().region, job.tile_edge);  // rank 0's tiles; before any device reads it
     job.tiles = &tiles;
     job.film_width = sw;

@@ -75,8 +75,10 @@ Defines kernel_defines(const SceneFeatures& f, int ray_stack, int bvh_stack, con
     if (config.fp64) d.emplace_back("LUZ_DEVICE_HAS_FP64", "1");
     // Spheres and triangles in double where float cannot place them (features.h); the double
     // kernels already are.
-    if (!config.universal && f.sphere_fp64 && config.fp64 && !config.double_precision) d.emplace_back("LUZ_SPHERE_FP64", "1");
-    if (!config.universal && f.triangle_fp64 && config.fp64 && !config.double_precision) d.emplace_back("LUZ_TRIANGLE_FP64", "1");
+    if (!config.universal && f.sphere_fp64 && config.fp64 && !config.double_precision)
+        d.emplace_back("LUZ_SPHERE_FP64", "1");
+    if (!config.universal && f.triangle_fp64 && config.fp64 && !config.double_precision)
+        d.emplace_back("LUZ_TRIANGLE_FP64", "1");
     if (config.double_precision) d.emplace_back("LUZ_REAL_IS_DOUBLE", "1");
     if (config.brute_force) d.emplace_back("LUZ_BRUTE_FORCE", "1");
     if (config.render_only) d.emplace_back("LUZ_RENDER_ONLY", "1");

@@ -17,21 +17,21 @@ namespace luz {
 enum class PacketMode { Auto, Off, On };
 
 struct KernelConfig {
-    bool specialise = true;   // false: every feature compiled in (the general kernel)
-    bool fast_math = false;   // -cl-fast-relaxed-math (a named speed/error trade, off by default)
-    bool fp64 = false;        // the device has cl_khr_fp64: exact-zero edge fallback in double
-    double fixed_offset = 0;  // > 0: spawned rays offset by this fixed distance instead of the
-                              // robust method (only to measure what the robust method buys)
+    bool specialise = true;         // false: every feature compiled in (the general kernel)
+    bool fast_math = false;         // -cl-fast-relaxed-math (a named speed/error trade, off by default)
+    bool fp64 = false;              // the device has cl_khr_fp64: exact-zero edge fallback in double
+    double fixed_offset = 0;        // > 0: spawned rays offset by this fixed distance instead of the
+                                    // robust method (only to measure what the robust method buys)
     bool double_precision = false;  // the kernels compute in double (devices with cl_khr_fp64):
                                     // to measure what float precision costs against the reference
-    bool brute_force = false;  // every primitive for every ray, no BVH: to measure what the BVH buys
-    bool render_only = false;  // only the render kernels (KernelId::Render, ResolveCorners), no stage
-                               // kernels: a smaller program to build cold and to load warm
-    bool universal = false;    // the universal kernel (below) instead of one made for the scene
+    bool brute_force = false;       // every primitive for every ray, no BVH: to measure what the BVH buys
+    bool render_only = false;       // only the render kernels (KernelId::Render, ResolveCorners), no stage
+                                    // kernels: a smaller program to build cold and to load warm
+    bool universal = false;         // the universal kernel (below) instead of one made for the scene
     PacketMode packet_mode = PacketMode::Auto;
     bool primary_only = false;  // eye rays only, no shading: to measure traversal against other
                                 // tracers' primary-ray modes (luz render --primary-only)
-    bool packets = false;      // resolved from packet_mode for the device (build_device_program)
+    bool packets = false;       // resolved from packet_mode for the device (build_device_program)
 };
 
 // Whether a configuration traces packets on a device of this type ("cpu", "gpu", ...).

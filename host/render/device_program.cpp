@@ -7,9 +7,12 @@ namespace luz {
 
 const char* program_kind_name(ProgramKind kind) {
     switch (kind) {
-        case ProgramKind::Specialised: return "specialised";
-        case ProgramKind::General: return "general";
-        case ProgramKind::Universal: return "universal";
+        case ProgramKind::Specialised:
+            return "specialised";
+        case ProgramKind::General:
+            return "general";
+        case ProgramKind::Universal:
+            return "universal";
     }
     return "?";
 }
@@ -52,7 +55,8 @@ KernelConfig config_for(const KernelConfig& config, const DeviceInfo& device, co
 
 DeviceProgram with_kernels(DeviceProgram p, const KernelConfig& cfg) {
     for (std::size_t i = 0; i < p.kernels.size(); ++i)
-        if (!cfg.render_only || renders(static_cast<KernelId>(i))) p.kernels[i] = create_kernel(p.build.program, kKernelNames[i]);
+        if (!cfg.render_only || renders(static_cast<KernelId>(i)))
+            p.kernels[i] = create_kernel(p.build.program, kKernelNames[i]);
     return p;
 }
 
@@ -62,14 +66,16 @@ namespace {
 
 // What float and double cannot hold (scene/features.h), said with the object's name: never
 // silently wrong.
-std::vector<std::string> precision_warnings(const SceneFeatures& f, const KernelConfig& cfg, const std::string& device) {
+std::vector<std::string> precision_warnings(const SceneFeatures& f, const KernelConfig& cfg,
+                                            const std::string& device) {
     std::vector<std::string> w;
     if (cfg.double_precision) return w;
     auto say = [&](bool needed, bool beyond, const std::string& object) {
         if (!needed) return;
         if (!cfg.fp64)
-            w.push_back(object + " needs more precision than float holds, and " + device +
-                        " lacks cl_khr_fp64: its surface, shadows and contacts may be misplaced (docs/error-bounds.md)");
+            w.push_back(
+                object + " needs more precision than float holds, and " + device +
+                " lacks cl_khr_fp64: its surface, shadows and contacts may be misplaced (docs/error-bounds.md)");
         else if (beyond)
             w.push_back(object + " needs more precision than even double holds: its surface may be misplaced");
     };
@@ -94,7 +100,8 @@ DeviceProgram build_device_program(const Context& ctx, const SceneFeatures& feat
     DeviceProgram p = build_program_for_scene(ctx, features, ray_stack, bvh_stack, config, cache, cold);
     KernelConfig cfg = config;
     cfg.fp64 = ctx.device_info().fp64;
-    for (std::string& w : precision_warnings(features, cfg, ctx.device_info().name)) p.build.warnings.push_back(std::move(w));
+    for (std::string& w : precision_warnings(features, cfg, ctx.device_info().name))
+        p.build.warnings.push_back(std::move(w));
     return p;
 }
 
@@ -104,8 +111,9 @@ DeviceProgram build_program_for_scene(const Context& ctx, const SceneFeatures& f
                                       const KernelConfig& config, const CacheOptions& cache, const ColdStart& cold) {
     const KernelConfig cfg = config_for(config, ctx.device_info(), features);
     if (cfg.brute_force && features.instances > 0)
-        throw UserError("--brute-force tests the world's primitives without a BVH and cannot walk instances; "
-                        "render this scene with the BVH, or with \"instancing\": false in the scene");
+        throw UserError(
+            "--brute-force tests the world's primitives without a BVH and cannot walk instances; "
+            "render this scene with the BVH, or with \"instancing\": false in the scene");
     if (cfg.double_precision && !cfg.fp64)
         throw UserError("the double-precision kernels need cl_khr_fp64, which " + ctx.device_info().name + " lacks");
     // The defines travel as build options (one source for every scene: the cache key still
@@ -113,10 +121,12 @@ DeviceProgram build_program_for_scene(const Context& ctx, const SceneFeatures& f
     const std::string source = assemble_kernel_source(kKernelEntryFile);
     const OnCacheMiss build{true, cold.before_build};
 
-    const bool may_stand_in = cold.universal_fallback && cache.enabled && cfg.specialise && !cfg.universal &&
-                              universal_kernel_can_replace(cfg) && universal_kernel_fits(ray_stack, bvh_stack) &&
-                              !((features.sphere_fp64 || features.triangle_fp64) && cfg.fp64);  // the universal kernel is float
-    if (!may_stand_in) return with_kernels(program_for(ctx, source, features, ray_stack, bvh_stack, cfg, cache, build), cfg);
+    const bool may_stand_in =
+        cold.universal_fallback && cache.enabled && cfg.specialise && !cfg.universal &&
+        universal_kernel_can_replace(cfg) && universal_kernel_fits(ray_stack, bvh_stack) &&
+        !((features.sphere_fp64 || features.triangle_fp64) && cfg.fp64);  // the universal kernel is float
+    if (!may_stand_in)
+        return with_kernels(program_for(ctx, source, features, ray_stack, bvh_stack, cfg, cache, build), cfg);
 
     const OnCacheMiss lookup_only{false, {}};
     DeviceProgram own = program_for(ctx, source, features, ray_stack, bvh_stack, cfg, cache, lookup_only);
@@ -148,7 +158,8 @@ DeviceProgram build_program_for_scene(const Context& ctx, const SceneFeatures& f
 
 cl_kernel DeviceProgram::get(KernelId id) const {
     const cl_kernel k = kernels[static_cast<std::size_t>(id)].get();
-    if (!k) throw InternalError(std::string("kernel ") + kernel_name(id) + " is not in this program (built render-only)");
+    if (!k)
+        throw InternalError(std::string("kernel ") + kernel_name(id) + " is not in this program (built render-only)");
     return k;
 }
 

@@ -11,7 +11,8 @@ namespace luz {
 namespace {
 
 float4 f4(const glm::dvec3& v, double w = 0.0) {
-    return make_float4(static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z), static_cast<float>(w));
+    return make_float4(static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z),
+                       static_cast<float>(w));
 }
 
 glm::dvec3 as_double(const glm::dvec3& v) {  // the float the device will see, back in double
@@ -65,13 +66,12 @@ std::size_t scene_array_bytes(const DeviceScene& d, Bytes bytes) {
     return total;
 }
 
-
 // A leaf payload of the node array with its first block (or cone-kind slot) moved by `by`.
 // Triangle ti of a mesh into lane `lane` of a 4-wide block, and its shading record: the
 // material, the scene index `source` (the tie rule's) and its normals' and uvs' indices into the
 // device arrays, where this mesh's start at normal_base and uv_base.
-LuzTriangleShading pack_triangle(const Mesh& mesh, std::size_t ti, LuzTriangle4& blk, std::size_t lane,
-                                 int normal_base, int uv_base, int source) {
+LuzTriangleShading pack_triangle(const Mesh& mesh, std::size_t ti, LuzTriangle4& blk, std::size_t lane, int normal_base,
+                                 int uv_base, int source) {
     const glm::ivec3 t = mesh.triangles[ti];
     float4* q[3] = {blk.p0, blk.p1, blk.p2};
     for (int v = 0; v < 3; ++v) {
@@ -112,8 +112,10 @@ int append_nodes(DeviceScene& d, const Bvh4& bvh, int triangle_blocks_before) {
     const int base = static_cast<int>(d.nodes.size());
     for (LuzBvhNode n : bvh.nodes) {
         for (int& c : n.child) {
-            if (c > 0) c += base;
-            else if (c < 0 && ((~c >> 2) & 3) == LUZ_KIND_TRIANGLE) c = moved_leaf(c, triangle_blocks_before);
+            if (c > 0)
+                c += base;
+            else if (c < 0 && ((~c >> 2) & 3) == LUZ_KIND_TRIANGLE)
+                c = moved_leaf(c, triangle_blocks_before);
         }
         d.nodes.push_back(n);
     }
@@ -157,7 +159,7 @@ using Box = std::pair<glm::dvec3, glm::dvec3>;
 // those before, their `source` numbers count on from `source`). Returns its root, -1 for a
 // prototype without triangles, and its float box in `box`.
 int add_prototype(const Scene& scene, const Prototype& proto, int& source, Box& box, DeviceScene& d) {
-    std::vector<std::pair<int, int>> tris;  // (mesh, triangle) of the prototype
+    std::vector<std::pair<int, int>> tris;   // (mesh, triangle) of the prototype
     std::vector<std::pair<int, int>> bases;  // per mesh: where its normals and uvs start
     std::vector<BvhPrimitive> prims;
     glm::dvec3 lo(INFINITY), hi(-INFINITY);
@@ -173,8 +175,9 @@ int add_prototype(const Scene& scene, const Prototype& proto, int& source, Box& 
     }
     if (tris.empty()) return -1;
     if (tris.size() >= (std::size_t(1) << 27))
-        throw UserError(scene.source, 0, "too many triangles in one instanced mesh for the device layout (" +
-                                             std::to_string(tris.size()) + ", at most 134217727)");
+        throw UserError(scene.source, 0,
+                        "too many triangles in one instanced mesh for the device layout (" +
+                            std::to_string(tris.size()) + ", at most 134217727)");
     Bvh4 bvh = build_bvh4(prims);
     merge_stats(d.bvh, bvh.stats);
     d.bvh_stack = std::max(d.bvh_stack, bvh.stack_size());
@@ -188,8 +191,8 @@ int add_prototype(const Scene& scene, const Prototype& proto, int& source, Box& 
         const auto [mi, ti] = tris[static_cast<std::size_t>(i)];
         const std::size_t m = static_cast<std::size_t>(mi);
         d.triangle_shading.push_back(pack_triangle(proto.meshes[m], static_cast<std::size_t>(ti),
-                                                   d.triangles[static_cast<std::size_t>(block_base) + slot / 4], slot % 4,
-                                                   bases[m].first, bases[m].second, source + i));
+                                                   d.triangles[static_cast<std::size_t>(block_base) + slot / 4],
+                                                   slot % 4, bases[m].first, bases[m].second, source + i));
         d.order[LUZ_KIND_TRIANGLE].push_back(order[slot] < 0 ? -1 : source + order[slot]);
     }
     source += static_cast<int>(tris.size());
@@ -265,7 +268,8 @@ WorldTriangles flatten_meshes(const Scene& scene, DeviceScene& d) {
     for (std::size_t mi = 0; mi < scene.meshes.size(); ++mi) {
         const Mesh& mesh = scene.meshes[mi];
         w.bases.push_back(append_mesh_attributes(mesh, d));
-        for (std::size_t t = 0; t < mesh.triangles.size(); ++t) w.source.emplace_back(static_cast<int>(mi), static_cast<int>(t));
+        for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+            w.source.emplace_back(static_cast<int>(mi), static_cast<int>(t));
     }
     return w;
 }
@@ -274,15 +278,19 @@ WorldTriangles flatten_meshes(const Scene& scene, DeviceScene& d) {
 std::vector<BvhPrimitive> world_primitives(const Scene& scene, const WorldTriangles& tris) {
     const std::size_t total = scene.spheres.size() + tris.source.size() + scene.cones.size();
     if (total >= (std::size_t(1) << 27))
-        throw UserError(scene.source, 0, "too many primitives for the device layout (" + std::to_string(total) + ", at most 134217727)");
+        throw UserError(scene.source, 0,
+                        "too many primitives for the device layout (" + std::to_string(total) + ", at most 134217727)");
     std::vector<BvhPrimitive> prims;
     prims.reserve(total);
-    for (std::size_t i = 0; i < scene.spheres.size(); ++i) prims.push_back(sphere_bounds(scene.spheres[i], static_cast<int>(i)));
+    for (std::size_t i = 0; i < scene.spheres.size(); ++i)
+        prims.push_back(sphere_bounds(scene.spheres[i], static_cast<int>(i)));
     for (std::size_t i = 0; i < tris.source.size(); ++i) {
         const auto [mi, ti] = tris.source[i];
-        prims.push_back(mesh_triangle_bounds(scene.meshes[static_cast<std::size_t>(mi)], static_cast<std::size_t>(ti), static_cast<int>(i)));
+        prims.push_back(mesh_triangle_bounds(scene.meshes[static_cast<std::size_t>(mi)], static_cast<std::size_t>(ti),
+                                             static_cast<int>(i)));
     }
-    for (std::size_t i = 0; i < scene.cones.size(); ++i) prims.push_back(cone_bounds(scene.cones[i], static_cast<int>(i)));
+    for (std::size_t i = 0; i < scene.cones.size(); ++i)
+        prims.push_back(cone_bounds(scene.cones[i], static_cast<int>(i)));
     return prims;
 }
 
@@ -330,8 +338,9 @@ void pack_triangles(const Scene& scene, const WorldTriangles& tris, DeviceScene&
                 const int i = last_valid(order, slot);
                 const auto [mi, ti] = tris.source[static_cast<std::size_t>(i)];
                 const std::size_t m = static_cast<std::size_t>(mi);
-                d.triangle_shading[slot] = pack_triangle(scene.meshes[m], static_cast<std::size_t>(ti), d.triangles[slot / 4],
-                                                         slot % 4, tris.bases[m].first, tris.bases[m].second, i);
+                d.triangle_shading[slot] =
+                    pack_triangle(scene.meshes[m], static_cast<std::size_t>(ti), d.triangles[slot / 4], slot % 4,
+                                  tris.bases[m].first, tris.bases[m].second, i);
             }
         },
         4);
@@ -380,7 +389,8 @@ void pack_texture(const Texture& t, DeviceScene& d) {
     dt.width = t.width;
     dt.height = t.height;
     dt.offset = static_cast<int>(d.texels.size());
-    for (std::size_t i = 0; i + 2 < t.texels.size(); i += 3) d.texels.push_back(make_float4(t.texels[i], t.texels[i + 1], t.texels[i + 2], 0.0f));
+    for (std::size_t i = 0; i + 2 < t.texels.size(); i += 3)
+        d.texels.push_back(make_float4(t.texels[i], t.texels[i + 1], t.texels[i + 2], 0.0f));
     d.textures.push_back(dt);
 }
 }  // namespace
@@ -398,19 +408,20 @@ LuzMaterial device_material(const Material& m, const Scene& scene) {
         }
     } else {
         switch (m.transparency) {
-        case Transparency::None:
-        case Transparency::Mask: break;
-        case Transparency::Interpolated:
-        case Transparency::Refractive:
-            local = Color(1.0 - kt);
-            mirror = (1.0 - kt) * m.kr;
-            trans = Color(kt);
-            transmission = m.transparency == Transparency::Refractive ? LUZ_TRANS_REFRACT : LUZ_TRANS_STRAIGHT;
-            break;
-        case Transparency::Filtered:
-            trans = kt * m.ot;
-            transmission = LUZ_TRANS_STRAIGHT;
-            break;
+            case Transparency::None:
+            case Transparency::Mask:
+                break;
+            case Transparency::Interpolated:
+            case Transparency::Refractive:
+                local = Color(1.0 - kt);
+                mirror = (1.0 - kt) * m.kr;
+                trans = Color(kt);
+                transmission = m.transparency == Transparency::Refractive ? LUZ_TRANS_REFRACT : LUZ_TRANS_STRAIGHT;
+                break;
+            case Transparency::Filtered:
+                trans = kt * m.ot;
+                transmission = LUZ_TRANS_STRAIGHT;
+                break;
         }
     }
     if (!(kt > 0.0)) {
@@ -418,7 +429,8 @@ LuzMaterial device_material(const Material& m, const Scene& scene) {
         trans = Color(0.0);
     }
     if (!scene.opaque_shadows && kt > 0.0) {
-        if (m.transparency == Transparency::Interpolated || m.transparency == Transparency::Refractive) shadow = Color(kt);
+        if (m.transparency == Transparency::Interpolated || m.transparency == Transparency::Refractive)
+            shadow = Color(kt);
         if (m.transparency == Transparency::Filtered) shadow = kt * m.ot;
     }
     d.ka = f4(m.ka, m.ns);
@@ -430,7 +442,9 @@ LuzMaterial device_material(const Material& m, const Scene& scene) {
     d.shadow_trans = f4(clamp_weight(shadow));
     d.specular = m.specular == SpecularModel::Blinn ? LUZ_SPEC_BLINN : LUZ_SPEC_PHONG;
     d.transmission = transmission;
-    d.shading = m.shading == MeshShading::Flat ? LUZ_SHADE_FLAT : m.shading == MeshShading::Gouraud ? LUZ_SHADE_GOURAUD : LUZ_SHADE_PHONG;
+    d.shading = m.shading == MeshShading::Flat      ? LUZ_SHADE_FLAT
+                : m.shading == MeshShading::Gouraud ? LUZ_SHADE_GOURAUD
+                                                    : LUZ_SHADE_PHONG;
     d.texture = m.texture;
     d.mask = m.transparency == Transparency::Mask && kt > 0.0 ? 1 : 0;
     return d;
@@ -438,9 +452,12 @@ LuzMaterial device_material(const Material& m, const Scene& scene) {
 
 int device_sampling(PixelSampling sampling) {
     switch (sampling) {
-        case PixelSampling::Centre: return LUZ_SAMPLING_CENTRE;
-        case PixelSampling::SpdCorners: return LUZ_SAMPLING_CORNERS;
-        case PixelSampling::Stratified: return LUZ_SAMPLING_STRATIFIED;
+        case PixelSampling::Centre:
+            return LUZ_SAMPLING_CENTRE;
+        case PixelSampling::SpdCorners:
+            return LUZ_SAMPLING_CORNERS;
+        case PixelSampling::Stratified:
+            return LUZ_SAMPLING_STRATIFIED;
     }
     return LUZ_SAMPLING_STRATIFIED;
 }
@@ -502,14 +519,16 @@ LuzTriangle DeviceScene::triangle(std::size_t slot) const {
     const std::size_t lane = slot % 4;
     const float4* q[3] = {b.p0, b.p1, b.p2};
     float4 p[3];
-    for (int v = 0; v < 3; ++v) p[v] = make_float4(lane_of(q[v][0], lane), lane_of(q[v][1], lane), lane_of(q[v][2], lane), 0.0f);
+    for (int v = 0; v < 3; ++v)
+        p[v] = make_float4(lane_of(q[v][0], lane), lane_of(q[v][1], lane), lane_of(q[v][2], lane), 0.0f);
     return LuzTriangle{p[0], p[1], p[2]};
 }
 
 std::size_t DeviceScene::host_bytes() const {
     std::size_t order_bytes = 0;
     for (const auto& o : order) order_bytes += o.capacity() * sizeof(int);
-    return sizeof(*this) + order_bytes + scene_array_bytes(*this, [](const auto& v) { return v.capacity() * sizeof(v[0]); });
+    return sizeof(*this) + order_bytes +
+           scene_array_bytes(*this, [](const auto& v) { return v.capacity() * sizeof(v[0]); });
 }
 
 void DeviceScene::release_arrays() {

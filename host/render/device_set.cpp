@@ -23,7 +23,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-
 std::size_t round_up(std::size_t v, std::size_t m) { return (v + m - 1) / m * m; }
 
 // The pixels `r` of a width-wide float4 film into the image's RGB (and its alpha, when the image
@@ -32,7 +31,8 @@ std::size_t round_up(std::size_t v, std::size_t m) { return (v + m - 1) / m * m;
 // 16384×16384 that copy was 4 GiB and most of the time after the last tile). Each band is
 // mapped, not read: on a CPU device the map is the buffer's own memory (no staging copy, whose
 // fresh pages cost 4 ms of a 512×512 render), elsewhere the driver copies the band as a read would.
-void read_region_into(const Context& ctx, const DeviceBuffer<float4>& film, int width, const PixelRegion& r, Image& image) {
+void read_region_into(const Context& ctx, const DeviceBuffer<float4>& film, int width, const PixelRegion& r,
+                      Image& image) {
     const std::size_t w = static_cast<std::size_t>(width), out_w = static_cast<std::size_t>(r.x1 - r.x0);
     const std::size_t y1 = static_cast<std::size_t>(r.y1);
     const std::size_t band = std::max<std::size_t>(1, (std::size_t{1} << 20) / w);  // 16 MiB of float4
@@ -41,7 +41,8 @@ void read_region_into(const Context& ctx, const DeviceBuffer<float4>& film, int 
         cl_int err = CL_SUCCESS;
         void* mapped = clEnqueueMapBuffer(ctx.queue(), film.get(), CL_TRUE, CL_MAP_READ, y * w * sizeof(float4),
                                           rows * w * sizeof(float4), 0, nullptr, nullptr, &err);
-        if (err != CL_SUCCESS) throw ClError("clEnqueueMapBuffer", err, "\"" + film.name() + "\", rows from " + std::to_string(y));
+        if (err != CL_SUCCESS)
+            throw ClError("clEnqueueMapBuffer", err, "\"" + film.name() + "\", rows from " + std::to_string(y));
         const auto convert = [&](std::size_t j0, std::size_t j1) {
             for (std::size_t j = j0; j < j1; ++j) {
                 const float4* in = static_cast<const float4*>(mapped) + j * w + static_cast<std::size_t>(r.x0);
@@ -58,7 +59,8 @@ void read_region_into(const Context& ctx, const DeviceBuffer<float4>& film, int 
         };
         // Bands of 128k pixels or more are converted on every core: the device is idle by now,
         // and one thread took 2.7 ms a Mpixel here.
-        parallel_for(rows, convert, 1, std::max<std::size_t>(1, (std::size_t{1} << 17) / std::max<std::size_t>(1, out_w)));
+        parallel_for(rows, convert, 1,
+                     std::max<std::size_t>(1, (std::size_t{1} << 17) / std::max<std::size_t>(1, out_w)));
         LUZ_CL_CHECK(clEnqueueUnmapMemObject(ctx.queue(), film.get(), mapped, 0, nullptr, nullptr));
     }
     LUZ_CL_CHECK(clFinish(ctx.queue()));  // the unmaps done before the film is released
@@ -74,15 +76,16 @@ Image blank_image(const Camera& cam, const RenderSettings& settings) {
 }
 
 // Zeros over the tiles a cancelled render did not finish: the image shows them black.
-void clear_unfinished_tiles(const Context& ctx, const DeviceBuffer<float4>& film, int film_width, const std::vector<Tile>& tiles,
-                            const std::vector<char>& finished) {
+void clear_unfinished_tiles(const Context& ctx, const DeviceBuffer<float4>& film, int film_width,
+                            const std::vector<Tile>& tiles, const std::vector<char>& finished) {
     std::vector<float4> zeros;
     for (std::size_t i = 0; i < tiles.size(); ++i) {
         if (finished[i]) continue;
         const Tile& t = tiles[i];
         const std::size_t w = static_cast<std::size_t>(t.x1 - t.x0), h = static_cast<std::size_t>(t.y1 - t.y0);
         if (zeros.size() < w * h) zeros.assign(w * h, make_float4(0, 0, 0, 0));
-        const std::size_t origin[3] = {static_cast<std::size_t>(t.x0) * sizeof(float4), static_cast<std::size_t>(t.y0), 0};
+        const std::size_t origin[3] = {static_cast<std::size_t>(t.x0) * sizeof(float4), static_cast<std::size_t>(t.y0),
+                                       0};
         const std::size_t region[3] = {w * sizeof(float4), h, 1};
         const std::size_t host_origin[3] = {0, 0, 0};
         LUZ_CL_CHECK(clEnqueueWriteBufferRect(ctx.queue(), film.get(), CL_FALSE, origin, host_origin, region,
@@ -108,7 +111,8 @@ Image finish_film(const KernelRenderer& device, const DeviceBuffer<float4>& film
     const Context& ctx = device.context();
     const Camera& cam = device.camera();
     if (host_film)
-        LUZ_CL_CHECK(clEnqueueWriteBuffer(ctx.queue(), film.get(), CL_TRUE, 0, film.bytes(), host_film->data(), 0, nullptr, nullptr));
+        LUZ_CL_CHECK(clEnqueueWriteBuffer(ctx.queue(), film.get(), CL_TRUE, 0, film.bytes(), host_film->data(), 0,
+                                          nullptr, nullptr));
     const PixelRegion region = device.settings().region.value_or(PixelRegion{0, 0, cam.width, cam.height});
     if (cam.sampling == PixelSampling::SpdCorners) {
         // A pixel averages its four corners (an unrendered tile's corners are black).
@@ -131,8 +135,8 @@ Image finish_film(const KernelRenderer& device, const DeviceBuffer<float4>& film
 // helpers (MPI's ranks) on one more. An error other than a device's own OpenCL failure (the host
 // out of memory, a failed MPI rank) ends the whole render.
 void run_tile_loops(const std::vector<const KernelRenderer*>& devices, const std::vector<DeviceBuffer<float4>>& films,
-                    TilePool& pool, const TileLoopJob& job, const Helpers* helpers, std::vector<TileLoopOutcome>& outcomes,
-                    std::vector<DeviceTally>& helped) {
+                    TilePool& pool, const TileLoopJob& job, const Helpers* helpers,
+                    std::vector<TileLoopOutcome>& outcomes, std::vector<DeviceTally>& helped) {
     std::vector<std::exception_ptr> fatal(devices.size() + 1);
     std::vector<std::thread> threads;
     for (std::size_t i = 0; i < devices.size(); ++i)
@@ -162,7 +166,8 @@ void run_tile_loops(const std::vector<const KernelRenderer*>& devices, const std
 
 // What each device did, with a warning for each that failed mid-render.
 std::vector<DeviceTally> device_tallies(const std::vector<const KernelRenderer*>& devices,
-                                        const std::vector<TileLoopOutcome>& outcomes, std::vector<std::string>& warnings) {
+                                        const std::vector<TileLoopOutcome>& outcomes,
+                                        std::vector<std::string>& warnings) {
     std::vector<DeviceTally> tallies;
     for (std::size_t i = 0; i < devices.size(); ++i) {
         const TileLoopOutcome& o = outcomes[i];
@@ -175,8 +180,8 @@ std::vector<DeviceTally> device_tallies(const std::vector<const KernelRenderer*>
         if (o.failure) {
             tally.failed = true;
             tally.failure = exception_message(o.failure);
-            warnings.push_back(device_label(devices[i]->context().device_info()) + " failed mid-render (" + tally.failure +
-                               "); its unfinished tiles were rendered on the other devices");
+            warnings.push_back(device_label(devices[i]->context().device_info()) + " failed mid-render (" +
+                               tally.failure + "); its unfinished tiles were rendered on the other devices");
         }
         tallies.push_back(tally);
     }
@@ -186,9 +191,9 @@ std::vector<DeviceTally> device_tallies(const std::vector<const KernelRenderer*>
 // The image, finished on the first device that still works (host_film: the tiles of several
 // devices, gathered); with none left, the last error stands.
 Image finish_on_a_working_device(const std::vector<const KernelRenderer*>& devices,
-                                 const std::vector<DeviceBuffer<float4>>& films, const std::vector<TileLoopOutcome>& outcomes,
-                                 const std::vector<float4>* host_film, Image blank_film, const RenderSettings& settings,
-                                 KernelRenderStats& stats) {
+                                 const std::vector<DeviceBuffer<float4>>& films,
+                                 const std::vector<TileLoopOutcome>& outcomes, const std::vector<float4>* host_film,
+                                 Image blank_film, const RenderSettings& settings, KernelRenderStats& stats) {
     const bool several = host_film != nullptr;
     std::exception_ptr last_failure;
     for (std::size_t i = 0; i < devices.size(); ++i) {
@@ -204,8 +209,9 @@ Image finish_on_a_working_device(const std::vector<const KernelRenderer*>& devic
             last_failure = std::current_exception();
             stats.devices[i].failed = true;
             stats.devices[i].failure = exception_message(last_failure);
-            stats.warnings.push_back(device_label(devices[i]->context().device_info()) + " failed finishing the image (" +
-                                     stats.devices[i].failure + "); another device finished it");
+            stats.warnings.push_back(device_label(devices[i]->context().device_info()) +
+                                     " failed finishing the image (" + stats.devices[i].failure +
+                                     "); another device finished it");
         }
     }
     if (several) stats.warnings.clear();  // the error says it
@@ -294,8 +300,10 @@ Image render_on_devices(const std::vector<const KernelRenderer*>& devices, const
     job.finished = [&finished](const TileResult& r) { finished.add(r); };
     std::vector<TileLoopOutcome> outcomes(devices.size());
     std::vector<DeviceTally> helped;
-    if (!several) outcomes[0] = run_tile_loop(*devices[0], films[0], pool, job);
-    else run_tile_loops(devices, films, pool, job, helpers, outcomes, helped);
+    if (!several)
+        outcomes[0] = run_tile_loop(*devices[0], films[0], pool, job);
+    else
+        run_tile_loops(devices, films, pool, job, helpers, outcomes, helped);
     finished.progress.finish();
 
     stats.devices = device_tallies(devices, outcomes, stats.warnings);
@@ -304,8 +312,8 @@ Image render_on_devices(const std::vector<const KernelRenderer*>& devices, const
     stats.cancelled = stats.tiles_done < tiles.size();
     if (!several && finished.count < tiles.size() && !outcomes[0].failure)
         clear_unfinished_tiles(devices[0]->context(), films[0], sw, tiles, finished.tile);
-    Image image = finish_on_a_working_device(devices, films, outcomes, several ? &host_film : nullptr, blank.get(), settings,
-                                             stats);
+    Image image = finish_on_a_working_device(devices, films, outcomes, several ? &host_film : nullptr, blank.get(),
+                                             settings, stats);
     stats.rays = ray_counts(finished.totals);
     stats.bad_samples = finished.totals[LUZ_COUNT_BAD_SAMPLES];
     stats.render_seconds = std::chrono::duration<double>(Clock::now() - job.start).count();

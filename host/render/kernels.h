@@ -21,8 +21,8 @@ enum class KernelId : std::size_t {
 };
 
 inline constexpr std::array<const char*, static_cast<std::size_t>(KernelId::Count)> kKernelNames = {
-    "luz_render", "luz_resolve_corners", "luz_stage_generate", "luz_stage_closest",
-    "luz_stage_any", "luz_stage_shade", "luz_layout_probe",
+    "luz_render",    "luz_resolve_corners", "luz_stage_generate", "luz_stage_closest",
+    "luz_stage_any", "luz_stage_shade",     "luz_layout_probe",
 };
 
 inline constexpr const char* kernel_name(KernelId id) { return kKernelNames[static_cast<std::size_t>(id)]; }

@@ -1,7 +1,7 @@
 #include "render/progress.h"
 
-#include <cstdio>
 #include <unistd.h>
+#include <cstdio>
 
 namespace luz {
 

@@ -60,8 +60,16 @@ void KernelRenderer::warm_up() {
     DeviceBuffer<float4> film = create_buffer<float4>(ctx_, "warm-up film", CL_MEM_WRITE_ONLY, 1);
     DeviceBuffer<cl_uint> counts = create_buffer<cl_uint>(ctx_, "warm-up counts", CL_MEM_WRITE_ONLY, LUZ_COUNTED_KINDS);
     // x_end = 0: every work-item returns
-    set_render_args(k, buffers_, RenderArgs{.x0 = 0, .y0 = 0, .x_end = 0, .y_end = 0, .film_width = 1, .film = film,
-                                            .counts = counts, .counts_offset = 0, .per_sample_counts = 0});
+    set_render_args(k, buffers_,
+                    RenderArgs{.x0 = 0,
+                               .y0 = 0,
+                               .x_end = 0,
+                               .y_end = 0,
+                               .film_width = 1,
+                               .film = film,
+                               .counts = counts,
+                               .counts_offset = 0,
+                               .per_sample_counts = 0});
     const std::size_t group = render_group(program_.packets);
     const std::size_t global[2] = {group, group}, local[2] = {group, group};
     launch(ctx_, k, "luz_render (warm-up)", 2, global, local, nullptr);

@@ -38,15 +38,15 @@ struct PixelRegion {
 struct RenderSettings {
     KernelConfig kernel;
     CacheOptions cache;
-    bool progress = false;                       // a progress bar on stderr (if a terminal)
-    const std::atomic<bool>* cancel = nullptr;   // set (by SIGINT) to stop after the tiles in flight
-    int tile = 0;                                // tile edge in samples; 0 picks one for the device
-    bool alpha = false;                          // the image gets the film's coverage as its alpha (Image::alpha)
+    bool progress = false;                      // a progress bar on stderr (if a terminal)
+    const std::atomic<bool>* cancel = nullptr;  // set (by SIGINT) to stop after the tiles in flight
+    int tile = 0;                               // tile edge in samples; 0 picks one for the device
+    bool alpha = false;                         // the image gets the film's coverage as its alpha (Image::alpha)
     // Only the tiles covering this region are rendered (luz render --crop), the camera still the
     // full frame's, and the image is the region's: its pixels are those of the full render, bit
     // for bit. Must lie inside the frame (the CLI checks).
     std::optional<PixelRegion> region;
-    ColdStart cold_start;                        // a feature set's first render (device_program.h)
+    ColdStart cold_start;  // a feature set's first render (device_program.h)
     // Called on the rendering thread after each finished tile with (tiles done, tiles in all):
     // what a caller watches the render by (the tests stop one part-way through `cancel`).
     // With several devices it is called from each device's thread in turn, never two at once.
@@ -65,9 +65,10 @@ struct DeviceTally {
     std::size_t tiles = 0;
     RayCounts rays;
     double seconds = 0.0;  // from the render's start to this device's last tile
-    double mpi_seconds = 0.0;  // an MPI worker's device: of those, the time in MPI calls (its tiles' requests and results)
-    bool failed = false;   // an OpenCL error mid-render: its unfinished tiles went to the others
-    std::string failure;   // what the error said
+    double mpi_seconds =
+        0.0;              // an MPI worker's device: of those, the time in MPI calls (its tiles' requests and results)
+    bool failed = false;  // an OpenCL error mid-render: its unfinished tiles went to the others
+    std::string failure;  // what the error said
 };
 
 struct KernelRenderStats {
@@ -75,7 +76,7 @@ struct KernelRenderStats {
     std::uint64_t bad_samples = 0;  // NaN/Inf colours written as black
     double render_seconds = 0.0;    // enqueue of the first tile to the film read back
     std::size_t tiles_done = 0, tiles_total = 0;
-    std::size_t pixels = 0;         // of the frame, those rendered: the region's (settings.region) or all
+    std::size_t pixels = 0;  // of the frame, those rendered: the region's (settings.region) or all
     bool cancelled = false;
     std::vector<DeviceTally> devices;   // one entry per device, in the order given
     std::vector<std::string> warnings;  // a device that failed mid-render, by name
@@ -89,7 +90,7 @@ struct PreparedScene {
     Camera camera;
     SceneFeatures features;
     DeviceScene device_scene;  // DeviceSet releases its arrays once every device has uploaded them
-    double seconds = 0.0;  // analysis + layout + BVH
+    double seconds = 0.0;      // analysis + layout + BVH
 };
 std::shared_ptr<PreparedScene> prepare_scene(const Scene& scene);
 
@@ -112,7 +113,7 @@ public:
 
     double prepare_seconds() const { return prepared_->seconds; }  // device layout + BVH
     double upload_seconds() const { return upload_seconds_; }
-    double build_seconds() const { return build_seconds_; }      // program build (or cache) + warm-up
+    double build_seconds() const { return build_seconds_; }  // program build (or cache) + warm-up
 
     // The tile edge this device renders best with (64 on CPUs, 512 on GPUs) unless
     // settings.tile names one.

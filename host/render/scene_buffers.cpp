@@ -1,7 +1,7 @@
 #include "render/scene_buffers.h"
 
-#include "cl/launch.h"
 #include "cl/device.h"
+#include "cl/launch.h"
 #include "util/error.h"
 
 #include <string>
@@ -33,8 +33,8 @@ void check_fits(const DeviceInfo& info, const DeviceScene& s) {
     for (const auto& [name, n] : arrays)
         if (info.max_allocation > 0 && n > info.max_allocation)
             throw UserError(std::string("the scene's ") + name + " need " + mib(n) + " in one buffer but " + info.name +
-                            " allocates at most " + mib(info.max_allocation) + " at once (the whole scene: " +
-                            mib(s.device_bytes()) + sizes + ")");
+                            " allocates at most " + mib(info.max_allocation) +
+                            " at once (the whole scene: " + mib(s.device_bytes()) + sizes + ")");
 }
 
 }  // namespace

@@ -47,11 +47,18 @@ namespace {
 class TileLoop {
 public:
     TileLoop(const KernelRenderer& device, const DeviceBuffer<float4>& film, TileSource& source, const TileLoopJob& job)
-        : device_(device), ctx_(device.context()), film_(film), source_(source), job_(job), tiles_(*job.tiles),
-          block_(render_block(device.program().packets)), group_(render_group(device.program().packets)),
+        : device_(device),
+          ctx_(device.context()),
+          film_(film),
+          source_(source),
+          job_(job),
+          tiles_(*job.tiles),
+          block_(render_block(device.program().packets)),
+          group_(render_group(device.program().packets)),
           read_samples_(job.host_film || job.read_samples) {
         const std::size_t edge = static_cast<std::size_t>(largest_edge(tiles_));
-        slot_size_ = static_cast<std::size_t>(LUZ_COUNTED_KINDS) * items(static_cast<int>(edge)) * items(static_cast<int>(edge));
+        slot_size_ =
+            static_cast<std::size_t>(LUZ_COUNTED_KINDS) * items(static_cast<int>(edge)) * items(static_cast<int>(edge));
         counts_ = create_buffer<cl_uint>(ctx_, "ray counts", CL_MEM_READ_WRITE, kInFlight * slot_size_);
         staging_.assign(kInFlight, std::vector<cl_uint>(slot_size_));
         samples_.assign(read_samples_ ? kInFlight : 0, std::vector<float4>(edge * edge));
@@ -114,8 +121,14 @@ private:
         const Tile& t = tiles_[index];
         if (device_.settings().before_tile) device_.settings().before_tile(ctx_, index);
         set_render_args(kernel_, first_tile_arg_,
-                        RenderArgs{.x0 = t.x0, .y0 = t.y0, .x_end = t.x1, .y_end = t.y1, .film_width = job_.film_width,
-                                   .film = film_, .counts = counts_, .counts_offset = static_cast<int>(slot * slot_size_),
+                        RenderArgs{.x0 = t.x0,
+                                   .y0 = t.y0,
+                                   .x_end = t.x1,
+                                   .y_end = t.y1,
+                                   .film_width = job_.film_width,
+                                   .film = film_,
+                                   .counts = counts_,
+                                   .counts_offset = static_cast<int>(slot * slot_size_),
                                    .per_sample_counts = 0});
         const std::size_t global[2] = {round_up(items(t.x1 - t.x0), group_), round_up(items(t.y1 - t.y0), group_)};
         const std::size_t local[2] = {group_, group_};
@@ -123,19 +136,21 @@ private:
         if (read_samples_) enqueue_read_samples(queue, t, samples_[slot].data());
         cl_event read = nullptr;
         LUZ_CL_CHECK(clEnqueueReadBuffer(queue, counts_.get(), CL_FALSE, slot * slot_size_ * sizeof(cl_uint),
-                                         LUZ_COUNTED_KINDS * records(t) * sizeof(cl_uint), staging_[slot].data(), 0, nullptr,
-                                         &read));
+                                         LUZ_COUNTED_KINDS * records(t) * sizeof(cl_uint), staging_[slot].data(), 0,
+                                         nullptr, &read));
         in_flight_.back().read = Event(read);
     }
 
     // The tile's rectangle of the device's film into `dst`, rows packed.
     void enqueue_read_samples(cl_command_queue queue, const Tile& t, float4* dst) const {
-        const std::size_t origin[3] = {static_cast<std::size_t>(t.x0) * sizeof(float4), static_cast<std::size_t>(t.y0), 0};
+        const std::size_t origin[3] = {static_cast<std::size_t>(t.x0) * sizeof(float4), static_cast<std::size_t>(t.y0),
+                                       0};
         const std::size_t region[3] = {static_cast<std::size_t>(t.x1 - t.x0) * sizeof(float4),
                                        static_cast<std::size_t>(t.y1 - t.y0), 1};
         const std::size_t host_origin[3] = {0, 0, 0};
         LUZ_CL_CHECK(clEnqueueReadBufferRect(queue, film_.get(), CL_FALSE, origin, host_origin, region,
-                                             job_.film_width * sizeof(float4), 0, region[0], 0, dst, 0, nullptr, nullptr));
+                                             job_.film_width * sizeof(float4), 0, region[0], 0, dst, 0, nullptr,
+                                             nullptr));
     }
 
     void finish_oldest() {
@@ -145,7 +160,8 @@ private:
         const InFlight done = std::move(in_flight_.front());
         in_flight_.pop_front();
         const Tile& t = tiles_[done.tile];
-        const std::array<std::uint64_t, LUZ_COUNTED_KINDS> tile_counts = sum_records(staging_[done.slot].data(), records(t));
+        const std::array<std::uint64_t, LUZ_COUNTED_KINDS> tile_counts =
+            sum_records(staging_[done.slot].data(), records(t));
         const float4* tile_samples = read_samples_ ? samples_[done.slot].data() : nullptr;
         if (job_.host_film) copy_tile_into_film(job_.host_film, job_.film_width, t, tile_samples);
         for (int kind = 0; kind < LUZ_COUNTED_KINDS; ++kind) out_.counts[kind] += tile_counts[kind];

@@ -16,10 +16,10 @@ namespace luz {
 
 struct TileLoopJob {
     const std::vector<Tile>* tiles = nullptr;
-    int tile_edge = 0;                 // what the tiles were cut with
-    int film_width = 0;                // samples per film row
-    float4* host_film = nullptr;       // null: the tiles stay in the device's film alone
-    bool read_samples = false;         // read each tile's samples back even without a host film (MPI)
+    int tile_edge = 0;                            // what the tiles were cut with
+    int film_width = 0;                           // samples per film row
+    float4* host_film = nullptr;                  // null: the tiles stay in the device's film alone
+    bool read_samples = false;                    // read each tile's samples back even without a host film (MPI)
     std::chrono::steady_clock::time_point start;  // the render's, for the device's seconds
     // After each finished tile (the caller serialises it across devices).
     std::function<void(const TileResult&)> finished;
@@ -28,8 +28,8 @@ struct TileLoopJob {
 struct TileLoopOutcome {
     std::array<std::uint64_t, LUZ_COUNTED_KINDS> counts{};  // of the tiles finished
     std::size_t tiles = 0;
-    double seconds = 0.0;          // from the job's start to the last tile finished
-    std::exception_ptr failure;    // the OpenCL error that stopped the device (its tiles given back)
+    double seconds = 0.0;        // from the job's start to the last tile finished
+    std::exception_ptr failure;  // the OpenCL error that stopped the device (its tiles given back)
 };
 
 // Renders tiles from `source` into `film` (the device's full sample film) until the source has

@@ -12,7 +12,6 @@ std::vector<Tile> cut_tiles(int x0, int y0, int x1, int y1, int edge) {
     return tiles;
 }
 
-
 std::vector<Tile> frame_tiles(const Camera& camera, const std::optional<PixelRegion>& region, int edge) {
     // A pixel of SpdCorners is the mean of its four corners: the region's pixels need one more
     // row and column of them.

@@ -14,9 +14,12 @@ std::string vec(const dvec3& v) {
 
 const char* sampling_name(const Camera& c) {
     switch (c.sampling) {
-    case PixelSampling::Centre: return "centre";
-    case PixelSampling::SpdCorners: return "spd-corners";
-    case PixelSampling::Stratified: return "stratified";
+        case PixelSampling::Centre:
+            return "centre";
+        case PixelSampling::SpdCorners:
+            return "spd-corners";
+        case PixelSampling::Stratified:
+            return "stratified";
     }
     return "?";
 }
@@ -34,8 +37,8 @@ std::vector<std::string> describe_scene(const Scene& scene) {
     s << "scene: " << scene.source;
     line();
     const Camera& c = scene.camera;
-    s << "camera: " << c.width << "x" << c.height << ", fov " << c.fov_y_deg << " deg, eye " << vec(c.eye) << ", look_at "
-      << vec(c.look_at) << ", up " << vec(c.up) << ", sampling " << sampling_name(c);
+    s << "camera: " << c.width << "x" << c.height << ", fov " << c.fov_y_deg << " deg, eye " << vec(c.eye)
+      << ", look_at " << vec(c.look_at) << ", up " << vec(c.up) << ", sampling " << sampling_name(c);
     if (c.sampling == PixelSampling::Stratified) s << " " << c.samples_per_axis << "x" << c.samples_per_axis;
     line();
     s << "objects: " << scene.spheres.size() << " spheres, " << scene.planes.size() << " planes, " << scene.cones.size()
@@ -46,7 +49,8 @@ std::vector<std::string> describe_scene(const Scene& scene) {
         if (!m.triangle_normals.empty()) with_normals += m.triangles.size();
         if (!m.triangle_uvs.empty()) with_uvs += m.triangles.size();
     }
-    s << "triangles: " << scene.triangle_count() << " (" << with_normals << " with vertex normals, " << with_uvs << " with uvs)";
+    s << "triangles: " << scene.triangle_count() << " (" << with_normals << " with vertex normals, " << with_uvs
+      << " with uvs)";
     line();
     if (!scene.instances.empty()) {
         std::size_t stored = 0;
@@ -59,13 +63,15 @@ std::vector<std::string> describe_scene(const Scene& scene) {
     std::size_t kinds[4] = {0, 0, 0, 0};
     for (const Light& l : scene.lights) ++kinds[static_cast<int>(l.kind)];
     s << "lights: " << scene.lights.size() << " (" << kinds[0] << " point, " << kinds[1] << " directional, " << kinds[2]
-      << " rectangle, " << kinds[3] << " sphere); ambient " << vec(scene.ambient) << ", background " << vec(scene.background);
+      << " rectangle, " << kinds[3] << " sphere); ambient " << vec(scene.ambient) << ", background "
+      << vec(scene.background);
     line();
     s << "materials: " << scene.materials.size();
     line();
     std::size_t images = 0;
     for (const Texture& t : scene.textures) images += t.kind == TextureKind::Image;
-    s << "textures: " << scene.textures.size() << " (" << images << " image, " << scene.textures.size() - images << " checker)";
+    s << "textures: " << scene.textures.size() << " (" << images << " image, " << scene.textures.size() - images
+      << " checker)";
     line();
     s << "ray tree: max depth " << scene.max_depth << ", cutoff " << scene.cutoff << ", shadows "
       << (scene.opaque_shadows ? "opaque" : "transmitted");
@@ -86,8 +92,8 @@ std::size_t scene_host_bytes(const Scene& scene) {
     for (const Prototype& p : scene.prototypes)
         for (const Mesh& m : p.meshes) meshes.push_back(&m);
     for (const Mesh* mp : meshes)
-        n += bytes(mp->positions) + bytes(mp->normals) + bytes(mp->uvs) + bytes(mp->triangles) + bytes(mp->triangle_normals) +
-             bytes(mp->triangle_uvs);
+        n += bytes(mp->positions) + bytes(mp->normals) + bytes(mp->uvs) + bytes(mp->triangles) +
+             bytes(mp->triangle_normals) + bytes(mp->triangle_uvs);
     return n;
 }
 

@@ -18,8 +18,7 @@ struct RayWeights {
 };
 
 RayWeights secondary_rays(const Material& m) {
-    const bool transmits = m.kt > 0.0 && m.transparency != Transparency::None &&
-                           m.transparency != Transparency::Mask;
+    const bool transmits = m.kt > 0.0 && m.transparency != Transparency::None && m.transparency != Transparency::Mask;
     RayWeights w;
     if (m.combine == CombineRule::Spd) {
         w.mirror = any_positive(m.kr);
@@ -27,19 +26,19 @@ RayWeights secondary_rays(const Material& m) {
         return w;
     }
     switch (m.transparency) {
-    case Transparency::Interpolated:
-    case Transparency::Refractive:
-        w.mirror = any_positive(m.kr) && m.kt < 1.0;
-        w.transmitted = transmits;
-        break;
-    case Transparency::Filtered:
-        w.mirror = any_positive(m.kr);
-        w.transmitted = transmits && any_positive(m.ot);
-        break;
-    case Transparency::None:
-    case Transparency::Mask:
-        w.mirror = any_positive(m.kr);
-        break;
+        case Transparency::Interpolated:
+        case Transparency::Refractive:
+            w.mirror = any_positive(m.kr) && m.kt < 1.0;
+            w.transmitted = transmits;
+            break;
+        case Transparency::Filtered:
+            w.mirror = any_positive(m.kr);
+            w.transmitted = transmits && any_positive(m.ot);
+            break;
+        case Transparency::None:
+        case Transparency::Mask:
+            w.mirror = any_positive(m.kr);
+            break;
     }
     return w;
 }
@@ -181,8 +180,10 @@ void analyse_sphere_precision(const Scene& scene, const SmallestFeatures& smalle
         o.precision(3);
         o << scene.source << ": sphere " << i << " (centre (" << s.centre.x << ", " << s.centre.y << ", " << s.centre.z
           << "), radius " << s.radius << ": ";
-        if (overflows && !beyond) o << "the sphere test's squares, up to " << 3 * reach * reach << ", overflow float)";
-        else o << "|c| + r is " << need.ratio() << " times the scene's smallest feature, " << need.feature << ")";
+        if (overflows && !beyond)
+            o << "the sphere test's squares, up to " << 3 * reach * reach << ", overflow float)";
+        else
+            o << "|c| + r is " << need.ratio() << " times the scene's smallest feature, " << need.feature << ")";
         f.precision_object = o.str();
     }
 }
@@ -231,7 +232,8 @@ std::optional<SphereBeyondDouble> sphere_beyond_double(const Scene& scene) {
     for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
         const SphereNeed need = sphere_need(scene.spheres[i], smallest, i);
         if (need.placed_at(kDoubleU)) continue;
-        return SphereBeyondDouble{i, need.magnitude, need.feature, need.ratio(), kPrecisionShare / gamma_u(12, kDoubleU)};
+        return SphereBeyondDouble{i, need.magnitude, need.feature, need.ratio(),
+                                  kPrecisionShare / gamma_u(12, kDoubleU)};
     }
     return std::nullopt;
 }
@@ -266,10 +268,18 @@ void count_objects(const Scene& scene, const std::vector<bool>& drawn, SceneFeat
 void analyse_lights(const Scene& scene, SceneFeatures& f) {
     for (const Light& l : scene.lights) {
         switch (l.kind) {
-        case LightKind::Point: ++f.point_lights; break;
-        case LightKind::Directional: ++f.directional_lights; break;
-        case LightKind::Rectangle: ++f.rectangle_lights; break;
-        case LightKind::Sphere: ++f.sphere_lights; break;
+            case LightKind::Point:
+                ++f.point_lights;
+                break;
+            case LightKind::Directional:
+                ++f.directional_lights;
+                break;
+            case LightKind::Rectangle:
+                ++f.rectangle_lights;
+                break;
+            case LightKind::Sphere:
+                ++f.sphere_lights;
+                break;
         }
         if (l.kind != LightKind::Directional && !l.attenuation.is_none()) f.attenuation = true;
     }
@@ -290,9 +300,12 @@ void analyse_meshes(const Scene& scene, const std::vector<bool>& drawn, std::vec
             used[static_cast<std::size_t>(mesh.material)] = true;
         const Material& m = scene.materials.at(static_cast<std::size_t>(mesh.material));
         const bool has_normals = !mesh.triangle_normals.empty();
-        if (!has_normals || m.shading == MeshShading::Flat) f.flat = true;
-        else if (m.shading == MeshShading::Gouraud) f.gouraud = true;
-        else f.smooth = true;
+        if (!has_normals || m.shading == MeshShading::Flat)
+            f.flat = true;
+        else if (m.shading == MeshShading::Gouraud)
+            f.gouraud = true;
+        else
+            f.smooth = true;
     }
 }
 
@@ -308,15 +321,23 @@ void analyse_material(const Scene& scene, const Material& m, SceneFeatures& f) {
     }
     if (m.kt > 0.0) {
         switch (m.transparency) {
-        case Transparency::Mask: f.mask = true; break;
-        case Transparency::Interpolated: f.interpolated = secondary_allowed || f.interpolated; break;
-        case Transparency::Filtered: f.filtered = secondary_allowed || f.filtered; break;
-        case Transparency::Refractive: f.refraction = secondary_allowed || f.refraction; break;
-        case Transparency::None: break;
+            case Transparency::Mask:
+                f.mask = true;
+                break;
+            case Transparency::Interpolated:
+                f.interpolated = secondary_allowed || f.interpolated;
+                break;
+            case Transparency::Filtered:
+                f.filtered = secondary_allowed || f.filtered;
+                break;
+            case Transparency::Refractive:
+                f.refraction = secondary_allowed || f.refraction;
+                break;
+            case Transparency::None:
+                break;
         }
-        const bool lets_light_through =
-            m.transparency != Transparency::None && m.transparency != Transparency::Mask &&
-            (m.transparency != Transparency::Filtered || any_positive(m.ot));
+        const bool lets_light_through = m.transparency != Transparency::None && m.transparency != Transparency::Mask &&
+                                        (m.transparency != Transparency::Filtered || any_positive(m.ot));
         if (lets_light_through && !scene.opaque_shadows) f.transparent_shadows = true;
     }
     if (!secondary_allowed) return;
@@ -351,8 +372,10 @@ SceneFeatures analyse_features(const Scene& scene) {
     if (f.refraction) f.reflection = true;
     f.cutoff = scene.cutoff > 0.0 && f.max_branching > 0;
     analyse_precision(scene, f);
-    if (f.max_branching <= 1) f.ray_stack_depth = 1;
-    else f.ray_stack_depth = 1 + (scene.max_depth - 1) * (f.max_branching - 1);
+    if (f.max_branching <= 1)
+        f.ray_stack_depth = 1;
+    else
+        f.ray_stack_depth = 1 + (scene.max_depth - 1) * (f.max_branching - 1);
     return f;
 }
 
@@ -360,24 +383,24 @@ std::vector<std::string> SceneFeatures::describe() const {
     auto yes = [](bool b) { return b ? "yes" : "no"; };
     std::vector<std::string> out;
     std::ostringstream s;
-    s << "shapes: " << spheres << " spheres, " << planes << " planes, " << cones << " cones, "
-      << triangles << " triangles in " << meshes << " meshes";
+    s << "shapes: " << spheres << " spheres, " << planes << " planes, " << cones << " cones, " << triangles
+      << " triangles in " << meshes << " meshes";
     if (instances > 0)
-        s << "; instances: " << instances << " drawing " << instanced_triangles << " triangles from " << prototype_triangles
-          << " stored (a two-level BVH; packets walk the world's level, each ray the instances)";
+        s << "; instances: " << instances << " drawing " << instanced_triangles << " triangles from "
+          << prototype_triangles << " stored (a two-level BVH; packets walk the world's level, each ray the instances)";
     out.push_back(s.str());
     s.str("");
-    s << "lights: " << point_lights << " point, " << directional_lights << " directional, "
-      << rectangle_lights << " rectangle, " << sphere_lights << " sphere; attenuation " << yes(attenuation);
+    s << "lights: " << point_lights << " point, " << directional_lights << " directional, " << rectangle_lights
+      << " rectangle, " << sphere_lights << " sphere; attenuation " << yes(attenuation);
     out.push_back(s.str());
     s.str("");
-    s << "specular: phong " << yes(phong) << ", blinn " << yes(blinn) << "; combine: "
-      << (spd_combine ? "spd" : "seed");
+    s << "specular: phong " << yes(phong) << ", blinn " << yes(blinn)
+      << "; combine: " << (spd_combine ? "spd" : "seed");
     out.push_back(s.str());
     s.str("");
-    s << "rays: reflection " << yes(reflection) << ", refraction " << yes(refraction)
-      << ", interpolated " << yes(interpolated) << ", filtered " << yes(filtered) << ", mask "
-      << yes(mask) << ", transparent shadows " << yes(transparent_shadows) << ", cut-off " << yes(cutoff);
+    s << "rays: reflection " << yes(reflection) << ", refraction " << yes(refraction) << ", interpolated "
+      << yes(interpolated) << ", filtered " << yes(filtered) << ", mask " << yes(mask) << ", transparent shadows "
+      << yes(transparent_shadows) << ", cut-off " << yes(cutoff);
     out.push_back(s.str());
     s.str("");
     s << "mesh shading: flat " << yes(flat) << ", gouraud " << yes(gouraud) << ", phong " << yes(smooth)
@@ -388,15 +411,18 @@ std::vector<std::string> SceneFeatures::describe() const {
                                 : sampling == PixelSampling::SpdCorners ? "spd-corners"
                                                                         : "stratified";
     s << "precision: spheres in "
-      << (sphere_fp64 ? (beyond_double ? "double, and beyond what double holds: " : "double where the device has fp64: ") + precision_object
-                      : std::string("float"));
+      << (sphere_fp64
+              ? (beyond_double ? "double, and beyond what double holds: " : "double where the device has fp64: ") +
+                    precision_object
+              : std::string("float"));
     if (triangle_fp64)
-        s << "; triangles in " << (triangle_beyond_double ? "double, and beyond what double holds: " : "double where the device has fp64: ")
+        s << "; triangles in "
+          << (triangle_beyond_double ? "double, and beyond what double holds: " : "double where the device has fp64: ")
           << triangle_precision_object;
     out.push_back(s.str());
     s.str("");
-    s << "ray tree: depth " << max_depth << ", branching " << max_branching << ", stack "
-      << ray_stack_depth << "; sampling " << sampling_name;
+    s << "ray tree: depth " << max_depth << ", branching " << max_branching << ", stack " << ray_stack_depth
+      << "; sampling " << sampling_name;
     out.push_back(s.str());
     return out;
 }

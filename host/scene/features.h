@@ -25,29 +25,29 @@ struct SceneFeatures {
     bool phong = false, blinn = false;  // specular models in use (with Ks > 0)
     bool attenuation = false;           // some light has f(d) != 1
     // rays
-    bool reflection = false;            // some material spawns a mirror ray
-    bool refraction = false;            // some material refracts (Snell)
+    bool reflection = false;                                    // some material spawns a mirror ray
+    bool refraction = false;                                    // some material refracts (Snell)
     bool interpolated = false, filtered = false, mask = false;  // transparency modes in use
-    bool transparent_shadows = false;   // some occluder lets light through (and !opaque_shadows)
-    bool cutoff = false;                // secondary rays below a weight are not traced
+    bool transparent_shadows = false;  // some occluder lets light through (and !opaque_shadows)
+    bool cutoff = false;               // secondary rays below a weight are not traced
     // surfaces
     bool flat = false, gouraud = false, smooth = false;  // triangle shading modes in use
     bool image_textures = false, checker_textures = false;
-    bool spd_combine = false;           // some material uses the SPD's additive weights
+    bool spd_combine = false;  // some material uses the SPD's additive weights
 
     // precision (docs/error-bounds.md): some sphere's float hit point would be off by more than
     // kPrecisionShare of the scene's smallest feature, so its kernels test and re-project
     // spheres in double (LUZ_SPHERE_FP64, on devices with cl_khr_fp64)
     bool sphere_fp64 = false;
-    std::string precision_object;   // "<source>: sphere 3 (radius 1e+06, ...)": the worst sphere
-    bool beyond_double = false;     // not even double places it within that share (validation
-                                    // refuses such a scene: sphere_beyond_double below)
+    std::string precision_object;  // "<source>: sphere 3 (radius 1e+06, ...)": the worst sphere
+    bool beyond_double = false;    // not even double places it within that share (validation
+                                   // refuses such a scene: sphere_beyond_double below)
 
     // The same for triangles: the largest triangle's longest edge is over kTriangleFloatRatio
     // times the smallest of the other objects (spheres' radii, cones' and other meshes' sizes;
     // a ground polygon 2e8 across under a unit scene), so its kernels test triangles and take
-    // their hit points in double (LUZ_TRIANGLE_FP64, on devices with cl_khr_fp64). A triangle's own size, not its distance from the origin: a mesh of 1e-3
-    // edges at coordinates of 30 renders right in float.
+    // their hit points in double (LUZ_TRIANGLE_FP64, on devices with cl_khr_fp64). A triangle's own size, not its
+    // distance from the origin: a mesh of 1e-3 edges at coordinates of 30 renders right in float.
     bool triangle_fp64 = false;
     std::string triangle_precision_object;  // "<source>: mesh 0 (\"ground\") triangle 1 (longest edge ...)"
     bool triangle_beyond_double = false;    // not even double places it (a warning names it)

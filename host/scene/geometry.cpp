@@ -50,7 +50,10 @@ void assign_plane_axes(Plane& plane, const dvec3& u_hint) {
         // The axis least aligned with n; strict '<' keeps the earlier axis on ties.
         dvec3 axis(1.0, 0.0, 0.0);
         double best = std::abs(n.x);
-        if (std::abs(n.y) < best) { axis = dvec3(0.0, 1.0, 0.0); best = std::abs(n.y); }
+        if (std::abs(n.y) < best) {
+            axis = dvec3(0.0, 1.0, 0.0);
+            best = std::abs(n.y);
+        }
         if (std::abs(n.z) < best) axis = dvec3(0.0, 0.0, 1.0);
         u = axis - glm::dot(axis, n) * n;
     }

@@ -74,10 +74,14 @@ std::string quote_token(std::string_view token) {
 
 const char* describe(NumberStatus status) {
     switch (status) {
-    case NumberStatus::Ok: return "is a number";
-    case NumberStatus::NotANumber: return "is not a number";
-    case NumberStatus::NotFinite: return "is not finite";
-    case NumberStatus::BeyondFloat: return limits::kBeyondFloatRange;
+        case NumberStatus::Ok:
+            return "is a number";
+        case NumberStatus::NotANumber:
+            return "is not a number";
+        case NumberStatus::NotFinite:
+            return "is not finite";
+        case NumberStatus::BeyondFloat:
+            return limits::kBeyondFloatRange;
     }
     return "is not a number";
 }

@@ -9,9 +9,9 @@ namespace luz {
 
 enum class NumberStatus {
     Ok,
-    NotANumber,  // not entirely a decimal number ("abc", "1.5x", "0x10", "")
-    NotFinite,   // nan, inf, or a value that overflows a double
-    BeyondFloat, // finite, but larger in magnitude than a float holds (the kernels compute in float)
+    NotANumber,   // not entirely a decimal number ("abc", "1.5x", "0x10", "")
+    NotFinite,    // nan, inf, or a value that overflows a double
+    BeyondFloat,  // finite, but larger in magnitude than a float holds (the kernels compute in float)
 };
 
 // What range a number must lie in. The kernels compute in float, so what they receive as

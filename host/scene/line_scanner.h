@@ -14,8 +14,8 @@ public:
 
     // Advances to the next line; false at the end of the text.
     bool next_line();
-    int line() const { return line_; }                 // 1-based number of the current line
-    std::string_view rest() const { return rest_; }    // what is left of the line (comment removed)
+    int line() const { return line_; }               // 1-based number of the current line
+    std::string_view rest() const { return rest_; }  // what is left of the line (comment removed)
     // The next token of the current line, or an empty view when there is none.
     std::string_view token();
     // The rest of the line without surrounding white space (names that may contain spaces);

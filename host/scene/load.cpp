@@ -40,7 +40,8 @@ Scene load_scene(const std::string& path, const LoadOptions& options) {
         if (ext == ".json") return parse_json_scene(read_text_file(path), path, parent_folder(path), options);
         if (ext == ".nff") return parse_nff_scene(read_text_file(path), path);
         if (ext == ".obj") return scene_from_obj(import_obj_file(path, options.crease_deg), path, options);
-        throw UserError(path + ": unknown scene format " + (ext.empty() ? std::string("(no extension)") : "'" + ext + "'") +
+        throw UserError(path + ": unknown scene format " +
+                        (ext.empty() ? std::string("(no extension)") : "'" + ext + "'") +
                         "; expected .json, .nff or .obj");
     } catch (const UserError& e) {
         rethrow_one_line(e);

@@ -16,9 +16,7 @@ struct P2 {
     double x, y;
 };
 
-double cross2(const P2& o, const P2& a, const P2& b) {
-    return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
-}
+double cross2(const P2& o, const P2& a, const P2& b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
 
 // Inside or on the boundary of the counter-clockwise triangle (a, b, c), with tolerance eps on
 // the edge functions.
@@ -79,8 +77,10 @@ std::optional<PolygonPlane> polygon_plane(std::span<const dvec3> v, double plana
 // winding counter-clockwise in 2D.
 std::vector<P2> project(std::span<const dvec3> v, const dvec3& normal) {
     int drop = 2;
-    if (std::abs(normal.x) >= std::abs(normal.y) && std::abs(normal.x) >= std::abs(normal.z)) drop = 0;
-    else if (std::abs(normal.y) >= std::abs(normal.z)) drop = 1;
+    if (std::abs(normal.x) >= std::abs(normal.y) && std::abs(normal.x) >= std::abs(normal.z))
+        drop = 0;
+    else if (std::abs(normal.y) >= std::abs(normal.z))
+        drop = 1;
     const int ax = (drop + 1) % 3, ay = (drop + 2) % 3;
     const bool flip = normal[drop] < 0.0;
     std::vector<P2> p(v.size());
@@ -96,7 +96,8 @@ std::vector<int> vertex_ring(const std::vector<P2>& p) {
         if (!ring.empty() && same_point(p[static_cast<std::size_t>(ring.back())], p[i])) continue;
         ring.push_back(static_cast<int>(i));
     }
-    while (ring.size() > 1 && same_point(p[static_cast<std::size_t>(ring.front())], p[static_cast<std::size_t>(ring.back())])) {
+    while (ring.size() > 1 &&
+           same_point(p[static_cast<std::size_t>(ring.front())], p[static_cast<std::size_t>(ring.back())])) {
         ring.pop_back();
     }
     return ring;
@@ -136,8 +137,10 @@ void clip_ears(const std::vector<P2>& p, std::vector<int> ring, double eps, Tria
         if (turn > 0.0 && is_ear(ip, i, in)) {
             out.triangles.push_back({ring[ip], ring[i], ring[in]});
             ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(i));
-            if (i >= ring.size()) i = 0;
-            else if (i > 0) --i;  // the previous vertex may have become an ear
+            if (i >= ring.size())
+                i = 0;
+            else if (i > 0)
+                --i;  // the previous vertex may have become an ear
             guard = 0;
             continue;
         }
@@ -157,8 +160,10 @@ Triangulation triangulate_polygon(std::span<const dvec3> v, double planarity_tol
     const std::optional<PolygonPlane> plane = polygon_plane(v, planarity_tolerance, out);
     if (!plane) return out;
     if (v.size() == 3) {
-        if (degenerate_triangle(v[0], v[1], v[2])) out.error = "has no area (its vertices are collinear or coincide)";
-        else out.triangles.push_back({0, 1, 2});
+        if (degenerate_triangle(v[0], v[1], v[2]))
+            out.error = "has no area (its vertices are collinear or coincide)";
+        else
+            out.triangles.push_back({0, 1, 2});
         return out;
     }
     const std::vector<P2> p = project(v, plane->normal);

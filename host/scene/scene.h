@@ -75,14 +75,14 @@ struct Attenuation {
 
 struct Light {
     LightKind kind = LightKind::Point;
-    Color intensity{1.0};        // Il per channel; for area lights, the whole emitter's
-    dvec3 position{0.0};         // Point: position; Rectangle: a corner; Sphere: centre
+    Color intensity{1.0};             // Il per channel; for area lights, the whole emitter's
+    dvec3 position{0.0};              // Point: position; Rectangle: a corner; Sphere: centre
     dvec3 direction{0.0, -1.0, 0.0};  // Directional: the direction the light travels (unit)
-    dvec3 edge_u{0.0};           // Rectangle: the two edges from the corner
+    dvec3 edge_u{0.0};                // Rectangle: the two edges from the corner
     dvec3 edge_v{0.0};
-    double radius = 0.0;         // Sphere emitter radius
-    Attenuation attenuation;     // ignored for Directional
-    int samples = 1;             // area lights: N >= 1; 1 for point and directional lights
+    double radius = 0.0;      // Sphere emitter radius
+    Attenuation attenuation;  // ignored for Directional
+    int samples = 1;          // area lights: N >= 1; 1 for point and directional lights
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -100,13 +100,13 @@ enum class TextureKind : std::uint8_t { Image, Checker };
 
 struct Texture {
     TextureKind kind = TextureKind::Checker;
-    std::string path;            // Image: where it was read from (for messages)
-    int width = 0;               // Image: size in texels
+    std::string path;  // Image: where it was read from (for messages)
+    int width = 0;     // Image: size in texels
     int height = 0;
-    std::vector<float> texels;   // Image: width·height·3 linear RGB floats, row 0 at the top
-    Color colour_a{1.0};         // Checker
+    std::vector<float> texels;  // Image: width·height·3 linear RGB floats, row 0 at the top
+    Color colour_a{1.0};        // Checker
     Color colour_b{0.0};
-    double scale = 1.0;          // Checker: squares per UV unit
+    double scale = 1.0;  // Checker: squares per UV unit
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -157,17 +157,17 @@ struct Material {
     Color ka{0.1};
     Color kd{0.7};
     Color ks{0.0};
-    double ns = 32.0;                         // >= 0
+    double ns = 32.0;  // >= 0
     SpecularModel specular = SpecularModel::Phong;
-    Color kr{0.0};                            // mirror reflectance
+    Color kr{0.0};  // mirror reflectance
     Transparency transparency = Transparency::None;
-    double kt = 0.0;                          // in [0, 1]
-    Color ot{1.0};                            // Filtered: transparency colour
-    double ior = 1.5;                         // Refractive: index inside
-    double ior_outside = 1.0;                 // Refractive: index outside
+    double kt = 0.0;           // in [0, 1]
+    Color ot{1.0};             // Filtered: transparency colour
+    double ior = 1.5;          // Refractive: index inside
+    double ior_outside = 1.0;  // Refractive: index outside
     CombineRule combine = CombineRule::Seed;
-    MeshShading shading = MeshShading::Phong; // triangles with vertex normals; others flat
-    int texture = -1;                         // index into Scene::textures, or -1
+    MeshShading shading = MeshShading::Phong;  // triangles with vertex normals; others flat
+    int texture = -1;                          // index into Scene::textures, or -1
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -184,8 +184,8 @@ struct Sphere {
 
 struct Plane {  // infinite
     dvec3 point{0.0};
-    dvec3 normal{0.0, 1.0, 0.0};  // unit
-    dvec3 u_axis{1.0, 0.0, 0.0};  // unit, perpendicular to normal: texture coordinates
+    dvec3 normal{0.0, 1.0, 0.0};   // unit
+    dvec3 u_axis{1.0, 0.0, 0.0};   // unit, perpendicular to normal: texture coordinates
     dvec3 v_axis{0.0, 0.0, -1.0};  // unit, = cross(normal, u_axis)
     int material = 0;
 };
@@ -224,8 +224,8 @@ struct Prototype {
 };
 
 struct Instance {
-    int prototype = 0;              // index into Scene::prototypes
-    glm::dmat4 to_world{1.0};       // object -> world: affine (last row 0 0 0 1), invertible
+    int prototype = 0;         // index into Scene::prototypes
+    glm::dmat4 to_world{1.0};  // object -> world: affine (last row 0 0 0 1), invertible
 };
 
 // ---------------------------------------------------------------------------------------------

@@ -158,7 +158,8 @@ void normalise_fans(CornerNormals& out, const FaceNormals& faces) {
 CornerNormals smooth_normals(const std::vector<dvec3>& positions, const std::vector<glm::ivec3>& triangles,
                              const std::vector<int>& groups, double crease_deg) {
     const FaceNormals faces = face_normals(positions, triangles);
-    CornerSets fans = fans_across_smooth_edges(sorted_half_edges(positions.size(), triangles), faces, groups, crease_deg);
+    CornerSets fans =
+        fans_across_smooth_edges(sorted_half_edges(positions.size(), triangles), faces, groups, crease_deg);
     CornerNormals out = summed_fan_normals(fans, faces, groups);
     normalise_fans(out, faces);
     return out;

@@ -11,8 +11,8 @@ void apply_spd_profile(Scene& scene) {
     scene.camera.height = 512;
     scene.camera.sampling = PixelSampling::SpdCorners;  // 513x513 corner rays, four per pixel
     scene.camera.samples_per_axis = 1;
-    scene.max_depth = 5;   // the eye ray is depth 1
-    scene.cutoff = 0.0;    // no adaptive depth cut-off
+    scene.max_depth = 5;  // the eye ray is depth 1
+    scene.cutoff = 0.0;   // no adaptive depth cut-off
 }
 
 }  // namespace luz

@@ -47,9 +47,7 @@ std::string_view without_utf8_bom(std::string_view text) {
     return text;
 }
 
-std::string parent_folder(const std::string& path) {
-    return fs::path(path).parent_path().string();
-}
+std::string parent_folder(const std::string& path) { return fs::path(path).parent_path().string(); }
 
 std::string resolve_path(const std::string& base_dir, const std::string& relative) {
     const fs::path p(relative);

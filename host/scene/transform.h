@@ -27,7 +27,9 @@ public:
 
     // From parts, rotation·(scale ⊙ p) in that order (the rounding every scene had before matrices).
     dvec3 point(const dvec3& p) const { return translate_ + (general_ ? linear_ * p : rotation_ * (scale_ * p)); }
-    dvec3 vector(const dvec3& v) const { return general_ ? linear_ * v : rotation_ * (scale_ * v); }  // edges, directions
+    dvec3 vector(const dvec3& v) const {
+        return general_ ? linear_ * v : rotation_ * (scale_ * v);
+    }                                    // edges, directions
     dvec3 normal(const dvec3& n) const;  // by the inverse transpose, normalised
     double length_factor() const;        // |s| of a uniform transform
     glm::dmat4 matrix() const;           // object -> world, as a 4x4

@@ -10,9 +10,9 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <sstream>
 #include <utility>
 #include <vector>
-#include <sstream>
 
 namespace luz {
 
@@ -40,7 +40,8 @@ public:
         if (!non_negative(s_.background)) fail("background must be finite and not negative");
         if (!non_negative(s_.ambient)) fail("ambient must be finite and not negative");
         if (s_.max_depth < 1 || s_.max_depth > limits::kMaxDepth) {
-            fail("max_depth must be in 1.." + std::to_string(limits::kMaxDepth) + " (got " + std::to_string(s_.max_depth) + ")");
+            fail("max_depth must be in 1.." + std::to_string(limits::kMaxDepth) + " (got " +
+                 std::to_string(s_.max_depth) + ")");
         }
         if (!(s_.cutoff >= 0.0) || !finite(s_.cutoff)) fail("cutoff must be >= 0 (got " + str(s_.cutoff) + ")");
         if (s_.cutoff > 1.0) warn("cutoff " + str(s_.cutoff) + " > 1 stops nearly every secondary ray");
@@ -59,7 +60,8 @@ public:
             s_.instanced_triangle_count() == 0) {
             warn("the scene has no objects: every pixel is the background");
         }
-        if (s_.lights.empty() && s_.ambient == Color(0.0)) warn("no lights and no ambient light: every object is black");
+        if (s_.lights.empty() && s_.ambient == Color(0.0))
+            warn("no lights and no ambient light: every object is black");
     }
 
 private:
@@ -92,7 +94,8 @@ private:
         if (!(glm::length(glm::cross(d, up)) >= limits::kMinUpSine)) {
             fail("camera: up must not be parallel to the view direction");
         }
-        if (!(c.fov_y_deg > 0.0 && c.fov_y_deg < 180.0)) fail("camera: fov must be in (0, 180) degrees (got " + str(c.fov_y_deg) + ")");
+        if (!(c.fov_y_deg > 0.0 && c.fov_y_deg < 180.0))
+            fail("camera: fov must be in (0, 180) degrees (got " + str(c.fov_y_deg) + ")");
         if (c.width < 1 || c.width > limits::kMaxImageSide || c.height < 1 || c.height > limits::kMaxImageSide) {
             fail("camera: width and height must be in 1.." + std::to_string(limits::kMaxImageSide) + " (got " +
                  std::to_string(c.width) + "x" + std::to_string(c.height) + ")");
@@ -111,7 +114,8 @@ private:
         const Texture& t = s_.textures[i];
         const std::string name = "texture " + std::to_string(i) + (t.path.empty() ? "" : " (" + t.path + ")");
         if (t.kind == TextureKind::Image) {
-            if (t.width < 1 || t.height < 1 || t.width > limits::kMaxTextureSide || t.height > limits::kMaxTextureSide) {
+            if (t.width < 1 || t.height < 1 || t.width > limits::kMaxTextureSide ||
+                t.height > limits::kMaxTextureSide) {
                 fail(name + ": size must be in 1.." + std::to_string(limits::kMaxTextureSide) + " a side");
             }
             if (t.texels.size() != static_cast<std::size_t>(t.width) * static_cast<std::size_t>(t.height) * 3) {
@@ -122,24 +126,28 @@ private:
             }
         } else {
             if (!(t.scale > 0.0) || !finite(t.scale)) fail(name + ": checker scale must be > 0");
-            if (!non_negative(t.colour_a) || !non_negative(t.colour_b)) fail(name + ": checker colours must be finite and not negative");
+            if (!non_negative(t.colour_a) || !non_negative(t.colour_b))
+                fail(name + ": checker colours must be finite and not negative");
         }
     }
 
     void material(std::size_t i) {
         const Material& m = s_.materials[i];
         const std::string name = "material " + (m.name.empty() ? std::to_string(i) : "'" + m.name + "'");
-        const std::pair<const char*, const Color*> colours[] = {{"ka", &m.ka}, {"kd", &m.kd}, {"ks", &m.ks}, {"kr", &m.kr}, {"ot", &m.ot}};
+        const std::pair<const char*, const Color*> colours[] = {
+            {"ka", &m.ka}, {"kd", &m.kd}, {"ks", &m.ks}, {"kr", &m.kr}, {"ot", &m.ot}};
         for (const auto& [field, c] : colours) {
             if (!non_negative(*c)) fail(name + ": " + field + " must be finite and not negative");
-            if (above_one(*c)) warn(name + ": " + field + " has a channel above 1 (reflects more light than it receives)");
+            if (above_one(*c))
+                warn(name + ": " + field + " has a channel above 1 (reflects more light than it receives)");
         }
         if (!(m.ns >= 0.0) || !finite(m.ns)) fail(name + ": ns must be >= 0 (got " + str(m.ns) + ")");
         if (!(m.kt >= 0.0 && m.kt <= 1.0)) fail(name + ": kt must be in [0, 1] (got " + str(m.kt) + ")");
         if (!(m.ior > 0.0) || !finite(m.ior) || !(m.ior_outside > 0.0) || !finite(m.ior_outside)) {
             fail(name + ": ior and ior_outside must be > 0");
         }
-        if (m.transparency == Transparency::None && m.kt > 0.0) warn(name + ": kt > 0 without a transparency mode has no effect");
+        if (m.transparency == Transparency::None && m.kt > 0.0)
+            warn(name + ": kt > 0 without a transparency mode has no effect");
         if (m.transparency != Transparency::None && m.kt == 0.0) warn(name + ": transparent with kt = 0: drawn opaque");
         if (m.texture < -1 || m.texture >= static_cast<int>(s_.textures.size())) {
             fail(name + ": texture index " + std::to_string(m.texture) + " out of range");
@@ -161,33 +169,36 @@ private:
         const bool area = l.kind == LightKind::Rectangle || l.kind == LightKind::Sphere;
         if (area) {
             if (l.samples < 1 || l.samples > limits::kMaxAreaSamples) {
-                fail(name + ": samples must be in 1.." + std::to_string(limits::kMaxAreaSamples) + " (got " + std::to_string(l.samples) + ")");
+                fail(name + ": samples must be in 1.." + std::to_string(limits::kMaxAreaSamples) + " (got " +
+                     std::to_string(l.samples) + ")");
             }
         } else if (l.samples != 1) {
             fail(name + ": samples must be 1 for point and directional lights");
         }
         switch (l.kind) {
-        case LightKind::Point: break;
-        case LightKind::Directional:
-            if (!unit(l.direction)) fail(name + ": direction must be a unit vector");
-            break;
-        case LightKind::Rectangle:
-            if (!finite(l.edge_u) || !finite(l.edge_v) || !(glm::length(glm::cross(l.edge_u, l.edge_v)) > 0.0)) {
-                fail(name + ": edge_u and edge_v must be finite, non-zero and not parallel");
-            }
-            float_range(name + ": edge_u", l.edge_u);
-            float_range(name + ": edge_v", l.edge_v);
-            break;
-        case LightKind::Sphere:
-            if (!(l.radius > 0.0) || !finite(l.radius)) fail(name + ": radius must be > 0");
-            float_range(name + ": radius", l.radius);
-            break;
+            case LightKind::Point:
+                break;
+            case LightKind::Directional:
+                if (!unit(l.direction)) fail(name + ": direction must be a unit vector");
+                break;
+            case LightKind::Rectangle:
+                if (!finite(l.edge_u) || !finite(l.edge_v) || !(glm::length(glm::cross(l.edge_u, l.edge_v)) > 0.0)) {
+                    fail(name + ": edge_u and edge_v must be finite, non-zero and not parallel");
+                }
+                float_range(name + ": edge_u", l.edge_u);
+                float_range(name + ": edge_v", l.edge_v);
+                break;
+            case LightKind::Sphere:
+                if (!(l.radius > 0.0) || !finite(l.radius)) fail(name + ": radius must be > 0");
+                float_range(name + ": radius", l.radius);
+                break;
         }
     }
 
     void material_index(int m, const std::string& name) {
         if (m < 0 || m >= static_cast<int>(s_.materials.size())) {
-            fail(name + ": material index " + std::to_string(m) + " out of range (" + std::to_string(s_.materials.size()) + " materials)");
+            fail(name + ": material index " + std::to_string(m) + " out of range (" +
+                 std::to_string(s_.materials.size()) + " materials)");
         }
     }
 
@@ -210,8 +221,8 @@ private:
         const Sphere& sp = s_.spheres[b->index];
         std::ostringstream o;
         o.precision(3);
-        o << "sphere " << b->index << " (centre (" << sp.centre.x << ", " << sp.centre.y << ", " << sp.centre.z << "), radius "
-          << sp.radius << ") is beyond what double precision can place: |c| + r is " << b->ratio
+        o << "sphere " << b->index << " (centre (" << sp.centre.x << ", " << sp.centre.y << ", " << sp.centre.z
+          << "), radius " << sp.radius << ") is beyond what double precision can place: |c| + r is " << b->ratio
           << " times the scene's smallest feature (" << b->feature << "), and even double rounds its surface by about "
           << b->magnitude * 12 * 0x1p-53 << " units; at most " << b->max_ratio << " times (|c| + r up to "
           << b->max_ratio * b->feature << " here) renders right, or make the ground a plane";
@@ -258,7 +269,8 @@ private:
     void prototype_mesh(std::size_t p, std::size_t i) {
         const Prototype& proto = s_.prototypes[p];
         const Mesh& m = proto.meshes[i];
-        mesh(m, "instanced mesh \"" + proto.name + "\" part " + std::to_string(i) + (m.name.empty() ? "" : " (" + m.name + ")"));
+        mesh(m, "instanced mesh \"" + proto.name + "\" part " + std::to_string(i) +
+                    (m.name.empty() ? "" : " (" + m.name + ")"));
     }
 
     // An instance's transform: finite, affine, invertible, and its mesh's corners in float range.
@@ -271,7 +283,8 @@ private:
         for (int c = 0; c < 4; ++c)
             for (int r = 0; r < 4; ++r)
                 if (!finite(m[c][r])) fail(name + ": the transform must be finite");
-        if (m[0][3] != 0.0 || m[1][3] != 0.0 || m[2][3] != 0.0 || m[3][3] != 1.0) fail(name + ": the transform must be affine");
+        if (m[0][3] != 0.0 || m[1][3] != 0.0 || m[2][3] != 0.0 || m[3][3] != 1.0)
+            fail(name + ": the transform must be affine");
         const glm::dmat3 l(m);
         const double scale = glm::length(l[0]) * glm::length(l[1]) * glm::length(l[2]);
         if (!(std::abs(glm::determinant(l)) > 1e-9 * scale)) fail(name + ": the transform is singular");
@@ -321,24 +334,27 @@ private:
             check_in_order(tris.size(), [&](std::size_t t) {
                 for (int k = 0; k < 3; ++k) {
                     if (tris[t][k] < 0 || static_cast<std::size_t>(tris[t][k]) >= count) {
-                        fail(name + ": triangle " + std::to_string(t) + ": " + what + " index " + std::to_string(tris[t][k]) +
-                             " out of range (" + std::to_string(count) + ")");
+                        fail(name + ": triangle " + std::to_string(t) + ": " + what + " index " +
+                             std::to_string(tris[t][k]) + " out of range (" + std::to_string(count) + ")");
                     }
                 }
             });
         };
         check_indices(m.triangles, m.positions.size(), "position");
         if (!m.triangle_normals.empty()) {
-            if (m.triangle_normals.size() != m.triangles.size()) fail(name + ": triangle_normals must be empty or match triangles");
+            if (m.triangle_normals.size() != m.triangles.size())
+                fail(name + ": triangle_normals must be empty or match triangles");
             check_indices(m.triangle_normals, m.normals.size(), "normal");
         }
         if (!m.triangle_uvs.empty()) {
-            if (m.triangle_uvs.size() != m.triangles.size()) fail(name + ": triangle_uvs must be empty or match triangles");
+            if (m.triangle_uvs.size() != m.triangles.size())
+                fail(name + ": triangle_uvs must be empty or match triangles");
             check_indices(m.triangle_uvs, m.uvs.size(), "uv");
         }
         check_in_order(m.triangles.size(), [&](std::size_t t) {
             const glm::ivec3& tr = m.triangles[t];
-            if (degenerate_triangle(m.positions[static_cast<std::size_t>(tr.x)], m.positions[static_cast<std::size_t>(tr.y)],
+            if (degenerate_triangle(m.positions[static_cast<std::size_t>(tr.x)],
+                                    m.positions[static_cast<std::size_t>(tr.y)],
                                     m.positions[static_cast<std::size_t>(tr.z)])) {
                 fail(name + ": triangle " + std::to_string(t) + " is degenerate (no area)");
             }
@@ -356,7 +372,8 @@ private:
             const glm::ivec3& tn = m.triangle_normals[t];
             if (tn[0] < 0) return std::pair<std::size_t, std::size_t>(0, 0);
             const glm::ivec3& tr = m.triangles[t];
-            const dvec3 p0 = m.positions[static_cast<std::size_t>(tr.x)], p1 = m.positions[static_cast<std::size_t>(tr.y)],
+            const dvec3 p0 = m.positions[static_cast<std::size_t>(tr.x)],
+                        p1 = m.positions[static_cast<std::size_t>(tr.y)],
                         p2 = m.positions[static_cast<std::size_t>(tr.z)];
             const dvec3 sum = m.normals[static_cast<std::size_t>(tn.x)] + m.normals[static_cast<std::size_t>(tn.y)] +
                               m.normals[static_cast<std::size_t>(tn.z)];

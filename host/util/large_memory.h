@@ -42,8 +42,10 @@ inline void* allocate_large(std::size_t bytes) {
 // `bytes` as given to allocate_large.
 inline void free_large(void* p, std::size_t bytes) noexcept {
     if (!p) return;
-    if (is_large_allocation(bytes)) std::free(p);
-    else ::operator delete(p);
+    if (is_large_allocation(bytes))
+        std::free(p);
+    else
+        ::operator delete(p);
 }
 
 // std::allocator's interface over allocate_large, for the vectors of the image.
@@ -60,7 +62,9 @@ struct LargeAllocator {
     }
     void deallocate(T* p, std::size_t n) noexcept { free_large(p, n * sizeof(T)); }
     template <class U>
-    bool operator==(const LargeAllocator<U>&) const noexcept { return true; }
+    bool operator==(const LargeAllocator<U>&) const noexcept {
+        return true;
+    }
 };
 
 template <class T>

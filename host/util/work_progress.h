@@ -29,7 +29,8 @@ public:
         std::size_t done, total;
     };
     Snapshot snapshot() const {
-        return {what_.load(std::memory_order_acquire), done_.load(std::memory_order_relaxed), total_.load(std::memory_order_relaxed)};
+        return {what_.load(std::memory_order_acquire), done_.load(std::memory_order_relaxed),
+                total_.load(std::memory_order_relaxed)};
     }
 
 private:

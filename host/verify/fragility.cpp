@@ -1,14 +1,14 @@
 #include "verify/fragility.h"
 
-#include "scene/instances.h"
 #include "geom/offset.h"  // kernels/: the kernels' error bounds per kind and their offset rule
 #include "scene/features.h"
+#include "scene/instances.h"
 
-#include "materials.h"  // reference/: combination(), shadow_filter()
-#include "offset.h"     // reference/: where its shadow rays start and stop
-#include "shapes.h"     // reference/: vertex_error()
-#include "terminator.h" // reference/: where a smooth triangle's shadow rays start near its terminator
-#include "world.h"      // reference/: sample_light()
+#include "materials.h"   // reference/: combination(), shadow_filter()
+#include "offset.h"      // reference/: where its shadow rays start and stop
+#include "shapes.h"      // reference/: vertex_error()
+#include "terminator.h"  // reference/: where a smooth triangle's shadow rays start near its terminator
+#include "world.h"       // reference/: sample_light()
 
 #include <algorithm>
 #include <cmath>
@@ -21,15 +21,24 @@ namespace luz {
 
 const char* cause_name(Cause c) {
     switch (c) {
-    case Cause::None: return "none";
-    case Cause::Edge: return "silhouette/edge";
-    case Cause::Texture: return "checker edge";
-    case Cause::Terminator: return "terminator";
-    case Cause::ShadowEdge: return "shadow edge";
-    case Cause::ShadowEnd: return "shadow-ray end";
-    case Cause::Tir: return "TIR boundary";
-    case Cause::Cutoff: return "cut-off";
-    case Cause::IllConditioned: return "ill-conditioned hit";
+        case Cause::None:
+            return "none";
+        case Cause::Edge:
+            return "silhouette/edge";
+        case Cause::Texture:
+            return "checker edge";
+        case Cause::Terminator:
+            return "terminator";
+        case Cause::ShadowEdge:
+            return "shadow edge";
+        case Cause::ShadowEnd:
+            return "shadow-ray end";
+        case Cause::Tir:
+            return "TIR boundary";
+        case Cause::Cutoff:
+            return "cut-off";
+        case Cause::IllConditioned:
+            return "ill-conditioned hit";
     }
     return "?";
 }
@@ -82,21 +91,24 @@ struct FragilityProbe::Impl {
     V3 kernel_error(const RefHit& hit) const {
         const std::size_t i = static_cast<std::size_t>(hit.index);
         switch (hit.kind) {
-        case ref::Kind::Sphere: {
-            const float r = float(scene.spheres[i].radius);
-            const float3 p = f3(hit.point), n = f3(hit.geometric_normal);
-            return v3(sphere_fp64 ? ::sphere_fp64_point_error(p, n, r) : ::sphere_point_error(p, n, r));
-        }
-        case ref::Kind::Triangle: {  // the point's own bound: the kernels' spawned rays skip the triangle they leave
-            if (triangle_fp64) return ray_point_error(hit);
-            const float b1 = float(hit.u), b2 = float(hit.v);
-            return v3(::triangle_own_point_error(f3(tris[i].p[0]), f3(tris[i].p[1]), f3(tris[i].p[2]), 1.0f - b1 - b2, b1, b2));
-        }
-        case ref::Kind::Cone: {
-            const Cone& c = scene.cones[i];
-            return v3(::cone_point_error(f3(c.base), f3(c.apex), float(c.base_radius), float(c.apex_radius)));
-        }
-        case ref::Kind::Plane: return v3(::plane_point_error(f3(hit.point)));
+            case ref::Kind::Sphere: {
+                const float r = float(scene.spheres[i].radius);
+                const float3 p = f3(hit.point), n = f3(hit.geometric_normal);
+                return v3(sphere_fp64 ? ::sphere_fp64_point_error(p, n, r) : ::sphere_point_error(p, n, r));
+            }
+            case ref::Kind::Triangle: {  // the point's own bound: the kernels' spawned rays skip the triangle they
+                                         // leave
+                if (triangle_fp64) return ray_point_error(hit);
+                const float b1 = float(hit.u), b2 = float(hit.v);
+                return v3(::triangle_own_point_error(f3(tris[i].p[0]), f3(tris[i].p[1]), f3(tris[i].p[2]),
+                                                     1.0f - b1 - b2, b1, b2));
+            }
+            case ref::Kind::Cone: {
+                const Cone& c = scene.cones[i];
+                return v3(::cone_point_error(f3(c.base), f3(c.apex), float(c.base_radius), float(c.apex_radius)));
+            }
+            case ref::Kind::Plane:
+                return v3(::plane_point_error(f3(hit.point)));
         }
         return V3(gamma(8) * max_abs(hit.point));
     }
@@ -172,7 +184,8 @@ struct FragilityProbe::Impl {
         for (const Sphere& sp : s.spheres)
             scene_magnitude = std::max(scene_magnitude, sphere_scale() * (max_abs(sp.centre) + sp.radius));
         for (const Cone& c : s.cones)
-            scene_magnitude = std::max(scene_magnitude, std::max(max_abs(c.base), max_abs(c.apex)) + std::max(c.base_radius, c.apex_radius));
+            scene_magnitude = std::max(
+                scene_magnitude, std::max(max_abs(c.base), max_abs(c.apex)) + std::max(c.base_radius, c.apex_radius));
         for (const Plane& p : s.planes) scene_magnitude = std::max(scene_magnitude, max_abs(p.point));
     }
 
@@ -181,7 +194,9 @@ struct FragilityProbe::Impl {
         if (m.texture < 0) return 0;
         const Texture& t = scene.textures[static_cast<std::size_t>(m.texture)];
         if (t.kind != TextureKind::Checker) return 0;
-        return static_cast<int>((static_cast<long long>(std::floor(h.uv.x * t.scale)) + static_cast<long long>(std::floor(h.uv.y * t.scale))) & 1);
+        return static_cast<int>((static_cast<long long>(std::floor(h.uv.x * t.scale)) +
+                                 static_cast<long long>(std::floor(h.uv.y * t.scale))) &
+                                1);
     }
 
     // Whether a perturbed ray's hit is the same outcome as the base ray's: the same primitive
@@ -190,8 +205,10 @@ struct FragilityProbe::Impl {
     // there, so which of the two the kernels pick does not matter).
     Cause differs(const std::optional<RefHit>& a, const std::optional<RefHit>& b) const {
         if (!a || !b) return a.has_value() == b.has_value() ? Cause::None : Cause::Edge;
-        if (a->kind == b->kind && a->index == b->index) return checker_parity(*a) == checker_parity(*b) ? Cause::None : Cause::Texture;
-        if (a->kind != ref::Kind::Triangle || b->kind != ref::Kind::Triangle || a->material != b->material) return Cause::Edge;
+        if (a->kind == b->kind && a->index == b->index)
+            return checker_parity(*a) == checker_parity(*b) ? Cause::None : Cause::Texture;
+        if (a->kind != ref::Kind::Triangle || b->kind != ref::Kind::Triangle || a->material != b->material)
+            return Cause::Edge;
         if (std::fabs(a->t - b->t) > 1e-3 * a->t) return Cause::Edge;
         const Material& m = scene.materials[static_cast<std::size_t>(a->material)];
         const V3 na = m.shading == MeshShading::Flat ? a->geometric_normal : a->shading_normal;
@@ -221,8 +238,9 @@ struct FragilityProbe::Impl {
         for (int i = 0; i < 4; ++i) {
             RefRay r = ray;
             r.direction = glm::normalize(ray.direction + s * alpha * dirs[i]);
-            r.origin = from ? ref::offset_origin(from->point + s * eps * moves[i], from->error, from->normal, r.direction)
-                            : ray.origin + s * eps * moves[i];
+            r.origin =
+                from ? ref::offset_origin(from->point + s * eps * moves[i], from->error, from->normal, r.direction)
+                     : ray.origin + s * eps * moves[i];
             out.push_back(r);
         }
         return out;
@@ -231,19 +249,24 @@ struct FragilityProbe::Impl {
     double size_of(const RefHit& h, double* curvature) const {
         const auto i = static_cast<std::size_t>(h.index);
         switch (h.kind) {
-        case ref::Kind::Sphere: *curvature = 1.0 / scene.spheres[i].radius; return scene.spheres[i].radius;
-        case ref::Kind::Triangle: {
-            const Material& m = scene.materials[static_cast<std::size_t>(h.material)];
-            *curvature = m.shading == MeshShading::Flat ? 0.0 : tris[i].curvature;
-            return tris[i].min_edge;
-        }
-        case ref::Kind::Cone: {
-            const Cone& c = scene.cones[i];
-            const double r = std::max(std::min(c.base_radius, c.apex_radius), 1e-3 * std::max(c.base_radius, c.apex_radius));
-            *curvature = 1.0 / r;
-            return r;
-        }
-        case ref::Kind::Plane: *curvature = 0; return 1e30;
+            case ref::Kind::Sphere:
+                *curvature = 1.0 / scene.spheres[i].radius;
+                return scene.spheres[i].radius;
+            case ref::Kind::Triangle: {
+                const Material& m = scene.materials[static_cast<std::size_t>(h.material)];
+                *curvature = m.shading == MeshShading::Flat ? 0.0 : tris[i].curvature;
+                return tris[i].min_edge;
+            }
+            case ref::Kind::Cone: {
+                const Cone& c = scene.cones[i];
+                const double r =
+                    std::max(std::min(c.base_radius, c.apex_radius), 1e-3 * std::max(c.base_radius, c.apex_radius));
+                *curvature = 1.0 / r;
+                return r;
+            }
+            case ref::Kind::Plane:
+                *curvature = 0;
+                return 1e30;
         }
         return 1;
     }
@@ -263,8 +286,8 @@ struct FragilityProbe::Impl {
         V3 towards, ng, n;  // P* − P, and the geometric and shading normals on the viewer's side
         double error;       // the float rounding of <P* − P, ng>
     };
-    Verdict shadow(const V3& p, const V3& error, const V3& ng, const ref::LightPoint<double>& lp, double eps_t, double lift, int px,
-                   int py, int depth, const Smooth* smooth = nullptr) const {
+    Verdict shadow(const V3& p, const V3& error, const V3& ng, const ref::LightPoint<double>& lp, double eps_t,
+                   double lift, int px, int py, int depth, const Smooth* smooth = nullptr) const {
         ref::RayCounts scratch;
         auto plain_origin = [&](const V3& q) {
             const V3 l = lp.at_infinity ? lp.position : glm::normalize(lp.position - q);
@@ -292,14 +315,18 @@ struct FragilityProbe::Impl {
         std::vector<V3> starts = {p + s * a, p - s * a, p + s * b, p - s * b, p + kSafety * off * up};
         if (smooth && std::fabs(glm::dot(smooth->towards, smooth->ng)) <= kSafety * smooth->error) {
             const Color t = ref.shadow_transmission(plain_origin(p), lp.position, lp.at_infinity, px, py, &scratch);
-            if (t != base) return {Cause::ShadowEdge, depth, "a smooth triangle's terminator lift within its error of the facet's plane"};
+            if (t != base)
+                return {Cause::ShadowEdge, depth,
+                        "a smooth triangle's terminator lift within its error of the facet's plane"};
         }
         for (const V3& q : starts) {
             const Color t = ref.shadow_transmission(origin_at(q), lp.position, lp.at_infinity, px, py, &scratch);
             if (t != base) {
                 char buf[160];
-                std::snprintf(buf, sizeof buf, "shadow ray towards (%.6g, %.6g, %.6g) changes within %.3g along the surface, %.3g off it",
-                              lp.position.x, lp.position.y, lp.position.z, s, kSafety * lift);
+                std::snprintf(
+                    buf, sizeof buf,
+                    "shadow ray towards (%.6g, %.6g, %.6g) changes within %.3g along the surface, %.3g off it",
+                    lp.position.x, lp.position.y, lp.position.z, s, kSafety * lift);
                 return {Cause::ShadowEdge, depth, buf};
             }
         }
@@ -318,8 +345,8 @@ struct FragilityProbe::Impl {
         return {};
     }
 
-    Verdict lighting(const RefRay& ray, const RefHit& hit, const Error& e, double eps_p, double alpha_n, double magnitude, int px,
-                     int py, int depth) const {
+    Verdict lighting(const RefRay& ray, const RefHit& hit, const Error& e, double eps_p, double alpha_n,
+                     double magnitude, int px, int py, int depth) const {
         const Material& m = scene.materials[static_cast<std::size_t>(hit.material)];
         const double side = glm::dot(ray.direction, hit.geometric_normal) > 0 ? -1.0 : 1.0;
         const bool triangle = hit.kind == ref::Kind::Triangle;
@@ -340,7 +367,8 @@ struct FragilityProbe::Impl {
             smooth = Smooth{ref::smooth_surface_offset(hit.point, tri->p, normals, w), side * hit.geometric_normal,
                             side * hit.shading_normal, std::sqrt(3.0) * gamma(10) * m};
         }
-        auto at_point = [&](const V3& p, const V3& n, const V3& error, double eps_point, double alpha_normal, double mag) -> Verdict {
+        auto at_point = [&](const V3& p, const V3& n, const V3& error, double eps_point, double alpha_normal,
+                            double mag) -> Verdict {
             for (const auto& lp : lights) {
                 V3 l = lp.position;
                 double d = std::numeric_limits<double>::infinity();
@@ -359,14 +387,16 @@ struct FragilityProbe::Impl {
                 if (!(ndotl > 0)) continue;
                 const double eps_t = eps_point + gamma(2) * (mag + (lp.at_infinity ? 0.0 : max_abs(lp.position)));
                 const double lift = options.explain_kernel_offset ? kernel_offset(hit, p) : necessary_offset(mag);
-                const Verdict v = shadow(p, error, hit.geometric_normal, lp, eps_t, lift, px, py, depth, smooth ? &*smooth : nullptr);
+                const Verdict v =
+                    shadow(p, error, hit.geometric_normal, lp, eps_t, lift, px, py, depth, smooth ? &*smooth : nullptr);
                 if (v.fragile()) return v;
             }
             return {};
         };
         if (gouraud) {
             for (int k = 0; k < 3; ++k) {
-                const Verdict v = at_point(tri->p[k], side * tri->n[k], ref::vertex_error(tri->p[k]), 0.0, gamma(4), magnitude);
+                const Verdict v =
+                    at_point(tri->p[k], side * tri->n[k], ref::vertex_error(tri->p[k]), 0.0, gamma(4), magnitude);
                 if (v.fragile()) return v;
             }
             return {};
@@ -383,7 +413,8 @@ struct FragilityProbe::Impl {
     // two roots (one per nappe) nearly coincide, disc → 0, and δt grows far beyond γ(n)·t.
     // The hit is ill-conditioned where the reference's local colour changes visibly for hits
     // moved by ±δt along the ray (re-projected onto the surface, as both engines do).
-    Verdict cone_conditioning(const RefRay& ray, const RefHit& hit, const Color& weight, int px, int py, int depth) const {
+    Verdict cone_conditioning(const RefRay& ray, const RefHit& hit, const Color& weight, int px, int py,
+                              int depth) const {
         const Cone& c = scene.cones[static_cast<std::size_t>(hit.index)];
         const V3 h = c.apex - c.base;
         const double height = glm::length(h);
@@ -416,10 +447,12 @@ struct FragilityProbe::Impl {
             ref::Hit<double> moved = ref::cone_hit(shape, ray, ref::Candidate<double>{t});
             moved.index = hit.index;
             const Color other = ref.shade_local(ray, moved, px, py, nullptr);
-            const double change = w_max * std::max({std::fabs(other.r - base.r), std::fabs(other.g - base.g), std::fabs(other.b - base.b)});
+            const double change = w_max * std::max({std::fabs(other.r - base.r), std::fabs(other.g - base.g),
+                                                    std::fabs(other.b - base.b)});
             if (change > 1e-3) {
                 char buf[128];
-                std::snprintf(buf, sizeof buf, "cone hit t = %.9g moves by up to %.3g (disc %.3g): colour by %.3g", hit.t, dt, disc, change);
+                std::snprintf(buf, sizeof buf, "cone hit t = %.9g moves by up to %.3g (disc %.3g): colour by %.3g",
+                              hit.t, dt, disc, change);
                 return {Cause::IllConditioned, depth, buf};
             }
         }
@@ -439,9 +472,10 @@ struct FragilityProbe::Impl {
             const std::optional<RefHit> h = ref.intersect(r, px, py);
             if (const Cause c = differs(base, h); c != Cause::None) {
                 char buf[160];
-                std::snprintf(buf, sizeof buf, "hit changes within (%.3g, %.3g rad): %s -> %s", eps, e.alpha,
-                              base ? (std::to_string(int(base->kind)) + ":" + std::to_string(base->index)).c_str() : "miss",
-                              h ? (std::to_string(int(h->kind)) + ":" + std::to_string(h->index)).c_str() : "miss");
+                std::snprintf(
+                    buf, sizeof buf, "hit changes within (%.3g, %.3g rad): %s -> %s", eps, e.alpha,
+                    base ? (std::to_string(int(base->kind)) + ":" + std::to_string(base->index)).c_str() : "miss",
+                    h ? (std::to_string(int(h->kind)) + ":" + std::to_string(h->index)).c_str() : "miss");
                 return {c, depth, buf};
             }
         }
@@ -458,14 +492,16 @@ struct FragilityProbe::Impl {
         // The magnitude the kernels offset spawned rays by (surface_at's `mag`: the primitive's
         // coordinates; a sphere's |c| + r), and that the normal's rounding is relative to.
         const double hit_magnitude =
-            max_abs(hit.point) + (hit.kind == ref::Kind::Sphere ? sphere_scale() * scene.spheres[static_cast<std::size_t>(hit.index)].radius : 0.0);
+            max_abs(hit.point) + (hit.kind == ref::Kind::Sphere
+                                      ? sphere_scale() * scene.spheres[static_cast<std::size_t>(hit.index)].radius
+                                      : 0.0);
 
         // A triangle's point comes from its barycentrics (stages/surface.h), whose rounding is
         // relative to the vertices, not to the point: γ(8)·Σ|b_i·p_i| (pbrt-v4 §6.8.5's γ(7)),
         // 5e-6 along SPD balls' floor (vertices at ±12) where γ(2)·|p| is 1e-7 (a shadow ray
         // grazing a sphere of radius 0.006 at corner (29, 449) of balls_s4 flips within it).
-        const double eps_p = (e.eps + e.alpha * hit.t) / std::max(cos_theta, 1e-12) + gamma(16) * hit.t + gamma(2) * max_abs(hit.point) +
-                             barycentric_error(hit);
+        const double eps_p = (e.eps + e.alpha * hit.t) / std::max(cos_theta, 1e-12) + gamma(16) * hit.t +
+                             gamma(2) * max_abs(hit.point) + barycentric_error(hit);
         double curvature = 0;
         const double size = size_of(hit, &curvature);
         const double alpha_n = curvature * eps_p + gamma(8) * hit_magnitude / size;
@@ -522,7 +558,8 @@ struct FragilityProbe::Impl {
         return walk(child->ray, Spawn{hit.point, hit.error, hit.geometric_normal}, depth + 1, acc, child_error, px, py);
     }
 
-    Verdict walk(const RefRay& ray, const std::optional<Spawn>& from, int depth, const Color& weight, const Error& e, int px, int py) const {
+    Verdict walk(const RefRay& ray, const std::optional<Spawn>& from, int depth, const Color& weight, const Error& e,
+                 int px, int py) const {
         const std::optional<RefHit> base = ref.intersect(ray, px, py);
         if (Verdict v = hit_changes(ray, from, base, e, depth, px, py); v.fragile()) return v;
         if (!base) return {};
@@ -539,15 +576,18 @@ struct FragilityProbe::Impl {
         if (Verdict v = refraction(ray, hit, m, comb, e, b.alpha_n, depth, snell); v.fragile()) return v;
 
         const ref::Children<double> kids = ref.children(ray, hit);
-        const double eps_child = b.eps_p + (options.explain_kernel_offset ? kernel_offset(hit, hit.point) : necessary_offset(b.magnitude));
-        if (Verdict v = follow(kids.mirror, hit, weight, Error{eps_child, e.alpha + 2 * b.alpha_n}, depth, px, py); v.fragile())
+        const double eps_child =
+            b.eps_p + (options.explain_kernel_offset ? kernel_offset(hit, hit.point) : necessary_offset(b.magnitude));
+        if (Verdict v = follow(kids.mirror, hit, weight, Error{eps_child, e.alpha + 2 * b.alpha_n}, depth, px, py);
+            v.fragile())
             return v;
-        return follow(kids.transmitted, hit, weight, Error{eps_child, transmitted_alpha(snell, comb.refracts, e.alpha, b.alpha_n)},
-                      depth, px, py);
+        return follow(kids.transmitted, hit, weight,
+                      Error{eps_child, transmitted_alpha(snell, comb.refracts, e.alpha, b.alpha_n)}, depth, px, py);
     }
 };
 
-FragilityProbe::FragilityProbe(const Scene& scene, ProbeOptions options) : impl_(std::make_unique<Impl>(scene, options)) {}
+FragilityProbe::FragilityProbe(const Scene& scene, ProbeOptions options)
+    : impl_(std::make_unique<Impl>(scene, options)) {}
 FragilityProbe::~FragilityProbe() = default;
 
 const ref::Renderer<double>& FragilityProbe::reference() const { return impl_->ref; }
@@ -555,21 +595,24 @@ const ref::Renderer<double>& FragilityProbe::reference() const { return impl_->r
 Verdict FragilityProbe::sample(double sx, double sy, int px, int py, int max_depth) const {
     const RefRay eye = impl_->ref.camera_ray(sx, sy);
     impl_->depth_limit = max_depth;
-    return impl_->walk(eye, std::nullopt, 1, Color(1.0), Error{u * max_abs(impl_->scene.camera.eye), kCameraAlpha}, px, py);
+    return impl_->walk(eye, std::nullopt, 1, Color(1.0), Error{u * max_abs(impl_->scene.camera.eye), kCameraAlpha}, px,
+                       py);
 }
 
 Verdict FragilityProbe::work_item(int x, int y) const {
     const Camera& c = impl_->scene.camera;
     switch (c.sampling) {
-    case PixelSampling::Centre: return sample(x + 0.5, y + 0.5, x, y);
-    case PixelSampling::SpdCorners: return sample(x, y, x, y);
-    case PixelSampling::Stratified: {
-        const int n = c.samples_per_axis;
-        for (int j = 0; j < n; ++j)
-            for (int i = 0; i < n; ++i)
-                if (Verdict v = sample(x + (i + 0.5) / n, y + (j + 0.5) / n, x, y); v.fragile()) return v;
-        return {};
-    }
+        case PixelSampling::Centre:
+            return sample(x + 0.5, y + 0.5, x, y);
+        case PixelSampling::SpdCorners:
+            return sample(x, y, x, y);
+        case PixelSampling::Stratified: {
+            const int n = c.samples_per_axis;
+            for (int j = 0; j < n; ++j)
+                for (int i = 0; i < n; ++i)
+                    if (Verdict v = sample(x + (i + 0.5) / n, y + (j + 0.5) / n, x, y); v.fragile()) return v;
+            return {};
+        }
     }
     return {};
 }

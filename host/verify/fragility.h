@@ -38,13 +38,13 @@ namespace luz {
 
 enum class Cause {
     None,
-    Edge,        // the ray's hit changes within the band: silhouette, edge, depth tie
-    Texture,     // a checker edge within the band
-    Terminator,  // |<N,L>| within its error: a shadow ray cast or not
-    ShadowEdge,  // a shadow ray's answer changes within the band
-    ShadowEnd,   // an occluder between the kernels' shadow-ray end (d·(1 − 1e-4)) and the reference's
-    Tir,         // the total internal reflection radicand within its error of 0
-    Cutoff,      // an accumulated weight within its error of the cut-off
+    Edge,            // the ray's hit changes within the band: silhouette, edge, depth tie
+    Texture,         // a checker edge within the band
+    Terminator,      // |<N,L>| within its error: a shadow ray cast or not
+    ShadowEdge,      // a shadow ray's answer changes within the band
+    ShadowEnd,       // an occluder between the kernels' shadow-ray end (d·(1 − 1e-4)) and the reference's
+    Tir,             // the total internal reflection radicand within its error of 0
+    Cutoff,          // an accumulated weight within its error of the cut-off
     IllConditioned,  // no decision flips, but the intersection's own float error (a cone's
                      // nearly equal roots near its apex) moves the colour visibly
 };

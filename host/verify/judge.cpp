@@ -27,8 +27,8 @@ std::vector<std::size_t> sample_pixels(std::size_t total, std::size_t n, unsigne
 
 }  // namespace
 
-Judgement judge_kernel_image(const Scene& scene, const Image& image, std::uint64_t bad_samples, int pixels, unsigned seed,
-                             double min_psnr) {
+Judgement judge_kernel_image(const Scene& scene, const Image& image, std::uint64_t bad_samples, int pixels,
+                             unsigned seed, double min_psnr) {
     Judgement j;
     j.min_psnr = min_psnr > 0 ? min_psnr : (analyse_features(scene).refraction ? 50.0 : 60.0);
     const int w = scene.camera.width, h = scene.camera.height;
@@ -40,7 +40,8 @@ Judgement judge_kernel_image(const Scene& scene, const Image& image, std::uint64
     const ref::Renderer<double>& reference = probe.reference();
     ErrorAccumulator all, robust;
     for (std::size_t i : sample_pixels(total, n, seed)) {
-        const int x = static_cast<int>(i % static_cast<std::size_t>(w)), y = static_cast<int>(i / static_cast<std::size_t>(w));
+        const int x = static_cast<int>(i % static_cast<std::size_t>(w)),
+                  y = static_cast<int>(i / static_cast<std::size_t>(w));
         const Color r = reference.render_pixel(x, y);
         const float rf[3] = {static_cast<float>(r.r), static_cast<float>(r.g), static_cast<float>(r.b)};
         const float* k = image.pixel(x, y);
@@ -60,12 +61,14 @@ Judgement judge_kernel_image(const Scene& scene, const Image& image, std::uint64
     j.sampled = n;
     j.all = all.result();
     j.robust = robust.result();
-    std::sort(j.pixels.begin(), j.pixels.end(), [](const JudgedPixel& a, const JudgedPixel& b) { return a.error > b.error; });
+    std::sort(j.pixels.begin(), j.pixels.end(),
+              [](const JudgedPixel& a, const JudgedPixel& b) { return a.error > b.error; });
     j.over = static_cast<std::size_t>(std::llround(j.all.fraction_over * static_cast<double>(n)));
     j.over_floor = share_floor_count(n);
     j.psnr_floor = psnr_floor(n);
     j.within_floors = static_cast<double>(j.over) <= j.over_floor && j.all.psnr >= j.psnr_floor;  // NaN PSNR fails
-    j.pass = j.all.non_finite == 0 && bad_samples == 0 && j.unexplained == 0 && j.robust.psnr >= j.min_psnr && j.within_floors;
+    j.pass = j.all.non_finite == 0 && bad_samples == 0 && j.unexplained == 0 && j.robust.psnr >= j.min_psnr &&
+             j.within_floors;
     return j;
 }
 

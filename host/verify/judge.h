@@ -36,7 +36,7 @@ struct Judgement {
 };
 
 // min_psnr 0: 60 dB, or 50 dB when the scene refracts. `bad_samples`: the kernels' NaN/Inf count.
-Judgement judge_kernel_image(const Scene& scene, const Image& image, std::uint64_t bad_samples, int pixels, unsigned seed,
-                             double min_psnr);
+Judgement judge_kernel_image(const Scene& scene, const Image& image, std::uint64_t bad_samples, int pixels,
+                             unsigned seed, double min_psnr);
 
 }  // namespace luz

@@ -5,7 +5,8 @@
 // image cannot fail: a ground sphere of radius 1e20 loses the ground in two thirds of the pixels
 // and every one of them has a fragile decision (the float ground is nowhere near its double
 // place; such a sphere is now refused by validation, and a ground polygon 2e8 across, whose
-// float triangles lose half the ground, does the same to the probe). So two floors hold whatever the probe says (docs/crosscheck.md, "luz verify"):
+// float triangles lose half the ground, does the same to the probe). So two floors hold whatever the probe says
+// (docs/crosscheck.md, "luz verify"):
 //
 // 1. The share of sampled pixels over 1/255, explained or not. Correct kernels differ from the
 //    reference only where a decision lies within float rounding of its boundary: a thin band

@@ -36,8 +36,8 @@ struct BenchOptions {
 
 struct BenchSceneResult {
     BenchScene scene;
-    Stats stats;          // the fastest timed render's; its rays are every render's (checked)
-    double seconds = 0;   // that render's (stats.render_seconds: the render alone, not the build)
+    Stats stats;         // the fastest timed render's; its rays are every render's (checked)
+    double seconds = 0;  // that render's (stats.render_seconds: the render alone, not the build)
     double mrays_per_s = 0;
     VerifyResult verdict;  // the last image judged
 };

@@ -56,14 +56,14 @@ LUZ_INLINE real cone_refine_root(const ConeFrame* f, real3 o, real3 d, real t, r
 }
 
 // Nearest hit in (tmin, tmax) within the cone's height; *s_out gets the height fraction (0..1).
-LUZ_INLINE bool cone_intersect(real4 base, real4 apex, real3 o, real3 d, real tmin, real tmax,
-                               LUZ_PRIVATE real* t, LUZ_PRIVATE real* s_out) {
+LUZ_INLINE bool cone_intersect(real4 base, real4 apex, real3 o, real3 d, real tmin, real tmax, LUZ_PRIVATE real* t,
+                               LUZ_PRIVATE real* s_out) {
     const ConeFrame f = cone_frame(base, apex);
     const real3 w = o - f.base;
     const real wa = dot3(w, f.axis), da = dot3(d, f.axis);
     const real3 wp = w - f.axis * wa;  // perpendicular parts
     const real3 dp = d - f.axis * da;
-    const real rw = f.r0 + f.k * wa;   // radius at the origin's height
+    const real rw = f.r0 + f.k * wa;  // radius at the origin's height
     const real qa = dot3(dp, dp) - f.k * f.k * da * da;
     const real qb = dot3(wp, dp) - f.k * rw * da;  // half b
     const real qc = dot3(wp, wp) - rw * rw;

@@ -23,9 +23,10 @@ LUZ_INLINE real3 rows_vector(LUZ_GLOBAL const float4* m, real3 v) {
 
 // |M|·|v| + |t| per row: the magnitudes a transformed point's rounding scales with.
 LUZ_INLINE real3 rows_magnitude(LUZ_GLOBAL const float4* m, real3 a) {
-    return make_real3(fabs((real)m[0].x) * a.x + fabs((real)m[0].y) * a.y + fabs((real)m[0].z) * a.z + fabs((real)m[0].w),
-                      fabs((real)m[1].x) * a.x + fabs((real)m[1].y) * a.y + fabs((real)m[1].z) * a.z + fabs((real)m[1].w),
-                      fabs((real)m[2].x) * a.x + fabs((real)m[2].y) * a.y + fabs((real)m[2].z) * a.z + fabs((real)m[2].w));
+    return make_real3(
+        fabs((real)m[0].x) * a.x + fabs((real)m[0].y) * a.y + fabs((real)m[0].z) * a.z + fabs((real)m[0].w),
+        fabs((real)m[1].x) * a.x + fabs((real)m[1].y) * a.y + fabs((real)m[1].z) * a.z + fabs((real)m[1].w),
+        fabs((real)m[2].x) * a.x + fabs((real)m[2].y) * a.y + fabs((real)m[2].z) * a.z + fabs((real)m[2].w));
 }
 
 // A normal by the inverse transpose of to_world, which is the transpose of to_object's 3x3 part:
@@ -57,8 +58,8 @@ LUZ_INLINE real3 instance_vertices_error(LUZ_GLOBAL const LuzInstance* in, real3
     return rows_magnitude(in->to_world, object) * LUZ_GAMMA(4);
 }
 
-LUZ_INLINE void instance_triangle_to_world(LUZ_GLOBAL const LuzInstance* in, LUZ_PRIVATE real3* p0, LUZ_PRIVATE real3* p1,
-                                           LUZ_PRIVATE real3* p2) {
+LUZ_INLINE void instance_triangle_to_world(LUZ_GLOBAL const LuzInstance* in, LUZ_PRIVATE real3* p0,
+                                           LUZ_PRIVATE real3* p1, LUZ_PRIVATE real3* p2) {
     *p0 = rows_point(in->to_world, *p0);
     *p1 = rows_point(in->to_world, *p1);
     *p2 = rows_point(in->to_world, *p2);
@@ -67,8 +68,8 @@ LUZ_INLINE void instance_triangle_to_world(LUZ_GLOBAL const LuzInstance* in, LUZ
 // Each vertex normal by the inverse transpose and normalised before they are interpolated, as the
 // loader bakes them into a flattened copy (under a non-uniform scale the interpolation of the
 // object's normals, transformed after, would weigh the three differently).
-LUZ_INLINE void instance_normals_to_world(LUZ_GLOBAL const LuzInstance* in, LUZ_PRIVATE real3* n0, LUZ_PRIVATE real3* n1,
-                                          LUZ_PRIVATE real3* n2) {
+LUZ_INLINE void instance_normals_to_world(LUZ_GLOBAL const LuzInstance* in, LUZ_PRIVATE real3* n0,
+                                          LUZ_PRIVATE real3* n1, LUZ_PRIVATE real3* n2) {
     *n0 = instance_normal(in, *n0);
     *n1 = instance_normal(in, *n1);
     *n2 = instance_normal(in, *n2);

@@ -48,7 +48,9 @@ LUZ_INLINE real luz_next_down(real v) {
 #else
 #include <cmath>
 #include <limits>
-#define LUZ_SCALAR_FN template <class luz_scalar> inline
+#define LUZ_SCALAR_FN           \
+    template <class luz_scalar> \
+    inline
 #define LUZ_NEXT_UP(x) std::nextafter((x), std::numeric_limits<luz_scalar>::infinity())
 #define LUZ_NEXT_DOWN(x) std::nextafter((x), -std::numeric_limits<luz_scalar>::infinity())
 #endif
@@ -121,7 +123,8 @@ LUZ_INLINE real3 triangle_point_error(real3 p0, real3 p1, real3 p2) {
 // Cone (projected back onto its surface): 16 of its base's largest coordinate, length and larger radius.
 LUZ_INLINE real3 cone_point_error(real3 base, real3 apex, real base_radius, real apex_radius) {
     const real3 b = fabs(base);
-    return make_real3_s(LUZ_GAMMA(16) * (fmax(b.x, fmax(b.y, b.z)) + length3(apex - base) + fmax(base_radius, apex_radius)));
+    return make_real3_s(LUZ_GAMMA(16) *
+                        (fmax(b.x, fmax(b.y, b.z)) + length3(apex - base) + fmax(base_radius, apex_radius)));
 }
 
 // Plane (o + t·d projected onto it: the error of <n, p> − w): 8 of the point's largest coordinate.

@@ -13,8 +13,8 @@
 
 // Lanes hit in (tmin, tmax) among the first `count`, as bits; *t4 holds each hit lane's nearest
 // root. a = dot(d, d), inv_a = 1/a.
-LUZ_INLINE int sphere4_intersect(real4 cx, real4 cy, real4 cz, real4 r, real3 o, real3 d, real a, real inv_a,
-                                 real tmin, real tmax, int count, LUZ_PRIVATE real4* t4) {
+LUZ_INLINE int sphere4_intersect(real4 cx, real4 cy, real4 cz, real4 r, real3 o, real3 d, real a, real inv_a, real tmin,
+                                 real tmax, int count, LUZ_PRIVATE real4* t4) {
 #if defined(__OPENCL_VERSION__) && LUZ_SPHERE_FP64 && !defined(LUZ_REAL_IS_DOUBLE)
     // Scenes whose spheres float cannot place: each lane in double (geom/sphere_fp64.h).
     (void)a;

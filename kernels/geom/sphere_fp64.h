@@ -16,7 +16,7 @@
 
 #if defined(__OPENCL_VERSION__) && LUZ_SPHERE_FP64 && !defined(LUZ_REAL_IS_DOUBLE)
 #pragma OPENCL EXTENSION cl_khr_fp64 : enable
-#define LUZ_GAMMA_D(n) (((double)(n) * 0x1p-53) / (1 - (double)(n) * 0x1p-53))
+#define LUZ_GAMMA_D(n) (((double)(n)*0x1p-53) / (1 - (double)(n)*0x1p-53))
 
 // Whether the sphere (cx, cy, cz, radius) has a root in (tmin, tmax) for the ray o + t·d; *t the nearest.
 LUZ_INLINE bool sphere_root_fp64(float cx, float cy, float cz, float radius, float3 o, float3 d, float tmin, float tmax,
@@ -36,8 +36,14 @@ LUZ_INLINE bool sphere_root_fp64(float cx, float cy, float cz, float radius, flo
     const double t0 = c / q, t1 = q / a;
     const double tn = fmin(t0, t1), tf = fmax(t0, t1);
     const double lo = fmax((double)tmin, LUZ_GAMMA_D(8) * (ff + rr) / fabs(q));
-    if (tn > lo && tn < tmax) { *t = (float)tn; return true; }
-    if (tf > lo && tf < tmax) { *t = (float)tf; return true; }
+    if (tn > lo && tn < tmax) {
+        *t = (float)tn;
+        return true;
+    }
+    if (tf > lo && tf < tmax) {
+        *t = (float)tf;
+        return true;
+    }
     return false;
 }
 

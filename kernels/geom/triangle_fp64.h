@@ -57,9 +57,7 @@ LUZ_INLINE bool triangle_hit_fp64(float3 a, float3 b, float3 c, float3 o, float3
 // γ(2)·|t·d_k| + u·|p_k| <= γ(3)·(|o_k| + |t·d_k|), and one γ more for the double test's part.
 // As for triangle_own_point_error, a spawned ray skips the triangle it leaves, so this is the
 // error that matters: the origin must be on the right side of the plane.
-LUZ_INLINE real3 triangle_ray_point_error(real3 o, real3 d, real t) {
-    return (fabs(o) + fabs(d * t)) * LUZ_GAMMA(4);
-}
+LUZ_INLINE real3 triangle_ray_point_error(real3 o, real3 d, real t) { return (fabs(o) + fabs(d * t)) * LUZ_GAMMA(4); }
 
 // The unit face normal, from the cross product in double: the float one's squared length
 // overflows for edges beyond about 4e9 (a ground 2e10 across: (4e20)^2), which left no normal.

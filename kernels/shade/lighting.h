@@ -40,7 +40,8 @@ LUZ_INLINE real unit_log2(real x) {
         e += 1;
     }
     const real t = (m - 1.0f) / (m + 1.0f), t2 = t * t;
-    const real series = 2.88539008f + t2 * (0.961796694f + t2 * (0.577078016f + t2 * (0.412198583f + t2 * 0.320598898f)));
+    const real series =
+        2.88539008f + t2 * (0.961796694f + t2 * (0.577078016f + t2 * (0.412198583f + t2 * 0.320598898f)));
     return (real)e + t * series;
 }
 // 2^y for y <= 0: y = n + f with n an integer and |f| <= 1/2, 2^f by its Taylor series to f^6
@@ -51,8 +52,9 @@ LUZ_INLINE real nonpositive_exp2(real y) {
     if (!(y >= -126.0f)) return 0.0f;
     const int n = (int)(y - 0.5f);  // rounds toward 0, so n = ceil(y − 1/2) (PoCL's floor() cost 2 % here)
     const real f = y - (real)n, f2 = f * f;
-    const real p = (1.0f + f * 0.693147181f) +
-                   f2 * ((0.240226507f + f * 0.0555041087f) + f2 * ((0.00961812911f + f * 0.00133335581f) + f2 * 0.000154035304f));
+    const real p =
+        (1.0f + f * 0.693147181f) +
+        f2 * ((0.240226507f + f * 0.0555041087f) + f2 * ((0.00961812911f + f * 0.00133335581f) + f2 * 0.000154035304f));
     return p * as_float((n + 127) << 23);
 }
 LUZ_INLINE real unit_power(real c, real ns) { return nonpositive_exp2(ns * unit_log2(c)); }
@@ -89,9 +91,10 @@ LUZ_INLINE float16 nonpositive_exp2_lanes(float16 y) {
     const float16 yc = select((float16)(-126.0f), y, in_range);
     const int16 n = convert_int16(yc - (float16)(0.5f));
     const float16 f = yc - convert_float16(n), f2 = f * f;
-    const float16 p = ((float16)(1.0f) + f * (float16)(0.693147181f)) +
-                      f2 * (((float16)(0.240226507f) + f * (float16)(0.0555041087f)) +
-                            f2 * (((float16)(0.00961812911f) + f * (float16)(0.00133335581f)) + f2 * (float16)(0.000154035304f)));
+    const float16 p =
+        ((float16)(1.0f) + f * (float16)(0.693147181f)) +
+        f2 * (((float16)(0.240226507f) + f * (float16)(0.0555041087f)) +
+              f2 * (((float16)(0.00961812911f) + f * (float16)(0.00133335581f)) + f2 * (float16)(0.000154035304f)));
     return select((float16)(0.0f), p * as_float16((n + (int16)(127)) << 23), in_range);
 }
 LUZ_INLINE float16 unit_power_lanes(float16 c, float16 ns) { return nonpositive_exp2_lanes(ns * unit_log2_lanes(c)); }

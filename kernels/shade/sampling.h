@@ -15,9 +15,7 @@ LUZ_INLINE real radical_inverse2(uint i) {
     return (real)(i >> 8) * (1.0f / 16777216.0f);  // the top 24 bits: exact in real
 }
 
-LUZ_INLINE real2 hammersley(int i, int n) {
-    return make_real2(((real)i + 0.5f) / (real)n, radical_inverse2((uint)i));
-}
+LUZ_INLINE real2 hammersley(int i, int n) { return make_real2(((real)i + 0.5f) / (real)n, radical_inverse2((uint)i)); }
 
 // True where the screen-door pattern drops a surface of transparency kt at pixel (x, y).
 LUZ_INLINE bool mask_drops(int x, int y, real kt) {

@@ -32,7 +32,7 @@ typedef double real;
 typedef double2 real2;
 typedef double3 real3;
 typedef double4 real4;
-typedef long real_bits;  // the integer of the same width (as_real_bits)
+typedef long real_bits;    // the integer of the same width (as_real_bits)
 typedef long4 real_mask4;  // what comparing two real4 gives
 #define R2(v) convert_double2(v)
 #define R3(v) convert_double3(v)
@@ -68,6 +68,8 @@ typedef int4 real_mask4;
 #define r4_xyz(v) ((v).xyz)
 #else
 #include "host_vector.h"
+// After host_vector.h, whose as_int/as_float its lanes' bit casts use (a block of its own, so
+// that clang-format's include sorting keeps the order).
 #include "host_lanes.h"  // float16, int16: the packet stages on the host
 #define LUZ_GLOBAL
 #define LUZ_CONSTANT
@@ -99,7 +101,7 @@ typedef int4 real_mask4;
 #endif
 
 // Higham's γ(n) = n·u/(1 − n·u): the relative error bound of n roundings.
-#define LUZ_GAMMA(n) (((real)(n) * LUZ_UNIT_ROUNDOFF) / (1 - (real)(n) * LUZ_UNIT_ROUNDOFF))
+#define LUZ_GAMMA(n) (((real)(n)*LUZ_UNIT_ROUNDOFF) / (1 - (real)(n)*LUZ_UNIT_ROUNDOFF))
 
 // The mask of lanes 0 .. n-1 (a leaf holds n <= 4 primitives).
 #if defined(__OPENCL_VERSION__) && defined(LUZ_REAL_IS_DOUBLE)

@@ -75,20 +75,20 @@ inline float3 normalize(float3 a) {
 }
 
 // Math built-ins
+using std::asin;
+using std::atan2;
+using std::copysign;
+using std::cos;
 using std::fabs;
 using std::floor;
-using std::sqrt;
-using std::pow;
 using std::fma;
-using std::sin;
-using std::cos;
-using std::atan2;
-using std::asin;
-using std::tan;
-using std::copysign;
 using std::isfinite;
-using std::isnan;
 using std::isinf;
+using std::isnan;
+using std::pow;
+using std::sin;
+using std::sqrt;
+using std::tan;
 inline float fmin(float a, float b) { return std::fmin(a, b); }
 inline float fmax(float a, float b) { return std::fmax(a, b); }
 inline float rsqrt(float a) { return 1.0f / std::sqrt(a); }
@@ -127,12 +127,20 @@ inline float as_float(uint i) {
 
 // ---- 4-wide operations used by the SIMD leaf tests (geom/sphere4.h, geom/triangle4.h) ----------
 // Comparisons give -1 (true) or 0 per lane, as OpenCL C's vector comparisons do.
-inline int4 operator<(float4 a, float4 b) { return {a.x < b.x ? -1 : 0, a.y < b.y ? -1 : 0, a.z < b.z ? -1 : 0, a.w < b.w ? -1 : 0}; }
+inline int4 operator<(float4 a, float4 b) {
+    return {a.x < b.x ? -1 : 0, a.y < b.y ? -1 : 0, a.z < b.z ? -1 : 0, a.w < b.w ? -1 : 0};
+}
 inline int4 operator>(float4 a, float4 b) { return b < a; }
-inline int4 operator<=(float4 a, float4 b) { return {a.x <= b.x ? -1 : 0, a.y <= b.y ? -1 : 0, a.z <= b.z ? -1 : 0, a.w <= b.w ? -1 : 0}; }
+inline int4 operator<=(float4 a, float4 b) {
+    return {a.x <= b.x ? -1 : 0, a.y <= b.y ? -1 : 0, a.z <= b.z ? -1 : 0, a.w <= b.w ? -1 : 0};
+}
 inline int4 operator>=(float4 a, float4 b) { return b <= a; }
-inline int4 operator==(float4 a, float4 b) { return {a.x == b.x ? -1 : 0, a.y == b.y ? -1 : 0, a.z == b.z ? -1 : 0, a.w == b.w ? -1 : 0}; }
-inline int4 operator!=(float4 a, float4 b) { return {a.x != b.x ? -1 : 0, a.y != b.y ? -1 : 0, a.z != b.z ? -1 : 0, a.w != b.w ? -1 : 0}; }
+inline int4 operator==(float4 a, float4 b) {
+    return {a.x == b.x ? -1 : 0, a.y == b.y ? -1 : 0, a.z == b.z ? -1 : 0, a.w == b.w ? -1 : 0};
+}
+inline int4 operator!=(float4 a, float4 b) {
+    return {a.x != b.x ? -1 : 0, a.y != b.y ? -1 : 0, a.z != b.z ? -1 : 0, a.w != b.w ? -1 : 0};
+}
 inline int4 operator&(int4 a, int4 b) { return {a.x & b.x, a.y & b.y, a.z & b.z, a.w & b.w}; }
 inline int4 operator|(int4 a, int4 b) { return {a.x | b.x, a.y | b.y, a.z | b.z, a.w | b.w}; }
 inline int4 operator~(int4 a) { return {~a.x, ~a.y, ~a.z, ~a.w}; }
@@ -142,13 +150,21 @@ inline float4 operator*(float s, float4 a) { return a * s; }
 inline float4 operator-(float4 a, float s) { return {a.x - s, a.y - s, a.z - s, a.w - s}; }
 inline float4 operator-(float s, float4 a) { return {s - a.x, s - a.y, s - a.z, s - a.w}; }
 inline float4 make_float4_s(float s) { return {s, s, s, s}; }
-inline float4 min(float4 a, float4 b) { return {std::fmin(a.x, b.x), std::fmin(a.y, b.y), std::fmin(a.z, b.z), std::fmin(a.w, b.w)}; }
-inline float4 max(float4 a, float4 b) { return {std::fmax(a.x, b.x), std::fmax(a.y, b.y), std::fmax(a.z, b.z), std::fmax(a.w, b.w)}; }
+inline float4 min(float4 a, float4 b) {
+    return {std::fmin(a.x, b.x), std::fmin(a.y, b.y), std::fmin(a.z, b.z), std::fmin(a.w, b.w)};
+}
+inline float4 max(float4 a, float4 b) {
+    return {std::fmax(a.x, b.x), std::fmax(a.y, b.y), std::fmax(a.z, b.z), std::fmax(a.w, b.w)};
+}
 inline float4 sqrt(float4 a) { return {std::sqrt(a.x), std::sqrt(a.y), std::sqrt(a.z), std::sqrt(a.w)}; }
-inline float4 copysign(float4 a, float4 b) { return {std::copysign(a.x, b.x), std::copysign(a.y, b.y), std::copysign(a.z, b.z), std::copysign(a.w, b.w)}; }
+inline float4 copysign(float4 a, float4 b) {
+    return {std::copysign(a.x, b.x), std::copysign(a.y, b.y), std::copysign(a.z, b.z), std::copysign(a.w, b.w)};
+}
 // OpenCL's select(a, b, c): b where the most significant bit of c is set, else a.
 inline float4 select(float4 a, float4 b, int4 c) {
     return {c.x < 0 ? b.x : a.x, c.y < 0 ? b.y : a.y, c.z < 0 ? b.z : a.z, c.w < 0 ? b.w : a.w};
 }
-inline int4 operator<(int4 a, int4 b) { return {a.x < b.x ? -1 : 0, a.y < b.y ? -1 : 0, a.z < b.z ? -1 : 0, a.w < b.w ? -1 : 0}; }
+inline int4 operator<(int4 a, int4 b) {
+    return {a.x < b.x ? -1 : 0, a.y < b.y ? -1 : 0, a.z < b.z ? -1 : 0, a.w < b.w ? -1 : 0};
+}
 inline float4 fabs(float4 a) { return {std::fabs(a.x), std::fabs(a.y), std::fabs(a.z), std::fabs(a.w)}; }

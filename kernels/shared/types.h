@@ -55,8 +55,8 @@ typedef struct LuzTriangle4 {
 typedef struct LuzTriangleShading {
     int normal[3];  // indices into the vertex-normal array, or -1 (flat)
     int material;
-    int uv[3];      // indices into the uv array, or -1
-    int source;     // index of the triangle in the scene (meshes flattened in order)
+    int uv[3];   // indices into the uv array, or -1
+    int source;  // index of the triangle in the scene (meshes flattened in order)
 } LuzTriangleShading;
 
 // An instance of a mesh stored once (scene.h: Prototype, Instance): its bottom-level BVH is a
@@ -120,7 +120,7 @@ typedef struct LuzTexture {
     float4 colour_b;  // checker: rgb, w: 0
     int kind;         // LUZ_TEX_*
     int width, height;
-    int offset;       // image: first texel in the texel array (float4 rgb, w = 0)
+    int offset;  // image: first texel in the texel array (float4 rgb, w = 0)
 } LuzTexture;
 
 #define LUZ_LIGHT_POINT 0
@@ -144,10 +144,10 @@ typedef struct LuzLight {
 #define LUZ_SAMPLING_ANY 3  // a build option only: the universal kernel reads LuzGlobals::sampling
 // Scene-wide values, one per render, in constant memory.
 typedef struct LuzGlobals {
-    float4 eye;         // xyz, w: 0
-    float4 forward;     // unit view direction
-    float4 right;       // unit right · aspect · tan(fov/2)
-    float4 up;          // unit up · tan(fov/2)
+    float4 eye;      // xyz, w: 0
+    float4 forward;  // unit view direction
+    float4 right;    // unit right · aspect · tan(fov/2)
+    float4 up;       // unit up · tan(fov/2)
     // What rounding the four above to float left over (value − float(value)), so that the
     // double-precision build sees the camera to ~48 bits; the float build ignores them.
     float4 eye_lo, forward_lo, right_lo, up_lo;
@@ -173,9 +173,10 @@ typedef struct LuzGlobals {
 #define LUZ_COUNT_REFLECTED 3
 #define LUZ_COUNT_REFRACTED 4
 #define LUZ_COUNT_BAD_SAMPLES 5  // samples whose colour was NaN or Inf (written as black)
-#define LUZ_COUNTED_KINDS 6       // the render kernel's per-sample counts: the kinds above
-#define LUZ_STAGE_COUNTERS 8      // the size of the stage kernels' counter block, indexed by the
-                                  // same kinds (room to grow)
+#define LUZ_COUNTED_KINDS 6      // the render kernel's per-sample counts: the kinds above
+#define LUZ_STAGE_COUNTERS \
+    8  // the size of the stage kernels' counter block, indexed by the
+       // same kinds (room to grow)
 
 // Stage-kernel records (the cross-checks and benchmarks).
 typedef struct LuzRay {
@@ -217,7 +218,8 @@ typedef struct LuzHit {
 #include <cstddef>
 // The host's view of the layouts.
 #define LUZ_ASSERT_SIZE(type, bytes) static_assert(sizeof(type) == (bytes), #type " changed size");
-#define LUZ_ASSERT_FIELD(type, field, bytes) static_assert(offsetof(type, field) == (bytes), #type "::" #field " moved");
+#define LUZ_ASSERT_FIELD(type, field, bytes) \
+    static_assert(offsetof(type, field) == (bytes), #type "::" #field " moved");
 LUZ_LAYOUTS(LUZ_ASSERT_SIZE, LUZ_ASSERT_FIELD)
 #undef LUZ_ASSERT_SIZE
 #undef LUZ_ASSERT_FIELD

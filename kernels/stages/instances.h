@@ -24,7 +24,8 @@ LUZ_INLINE Ray instance_ray_of(const SceneData* s, int i, const Ray* r) {
 }
 
 // Up to four instances of one top-level leaf (payload as a cone leaf's: first, count).
-LUZ_INLINE bool instance_leaf_closest(const SceneData* s, const Ray* r, int payload, bool mask_active, real* tmax, Hit* hit) {
+LUZ_INLINE bool instance_leaf_closest(const SceneData* s, const Ray* r, int payload, bool mask_active, real* tmax,
+                                      Hit* hit) {
     const int count = (payload & 3) + 1;
     const int first = payload >> 4;
     bool found = false;
@@ -41,7 +42,8 @@ LUZ_INLINE bool instance_leaf_closest(const SceneData* s, const Ray* r, int payl
     return found;
 }
 
-LUZ_INLINE bool instance_leaf_any(const SceneData* s, const Ray* r, int payload, bool mask_active, real tmax, Hit* hit) {
+LUZ_INLINE bool instance_leaf_any(const SceneData* s, const Ray* r, int payload, bool mask_active, real tmax,
+                                  Hit* hit) {
     const int count = (payload & 3) + 1;
     const int first = payload >> 4;
     for (int i = first; i < first + count; ++i) {
@@ -59,8 +61,8 @@ LUZ_INLINE bool instance_leaf_any(const SceneData* s, const Ray* r, int payload,
 
 // The top-level walk: every child box the ray meets waits on the stack with its near distance;
 // entries beyond the nearest hit found since are skipped. `tr`: the world ray's set-up.
-LUZ_INLINE bool instances_closest(const SceneData* s, const Ray* r, const TraversalRay* tr, bool mask_active, real* tmax,
-                                  Hit* hit) {
+LUZ_INLINE bool instances_closest(const SceneData* s, const Ray* r, const TraversalRay* tr, bool mask_active,
+                                  real* tmax, Hit* hit) {
     int stack_id[LUZ_BVH_STACK];
     real stack_t[LUZ_BVH_STACK];
     int sp = 0;
@@ -91,7 +93,8 @@ LUZ_INLINE bool instances_closest(const SceneData* s, const Ray* r, const Traver
     }
 }
 
-LUZ_INLINE bool instances_any(const SceneData* s, const Ray* r, const TraversalRay* tr, bool mask_active, real tmax, Hit* hit) {
+LUZ_INLINE bool instances_any(const SceneData* s, const Ray* r, const TraversalRay* tr, bool mask_active, real tmax,
+                              Hit* hit) {
     int stack_id[LUZ_BVH_STACK];
     int sp = 0;
     int cur = s->g.instance_root;

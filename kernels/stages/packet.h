@@ -65,7 +65,7 @@ LUZ_INLINE int packet_bits(lanei m) {
 // The mask of the lanes in `bits`.
 LUZ_INLINE lanei packet_mask(int bits) {
     const lanei w = make_int16(1, 2, 4, 8, 16, 32, 64, 128, 256, 512, 1024, 2048, 4096, 8192, 16384, 32768);
-    return ((lanei)(bits) & w) != (lanei)(0);
+    return ((lanei)(bits)&w) != (lanei)(0);
 }
 
 #ifdef __OPENCL_VERSION__
@@ -91,17 +91,17 @@ typedef struct PacketRays {
                              // share their signs (the near planes are the same for the packet)
     lanef tmin;
 #if LUZ_HAS_TRIANGLES
-    lanei leaves;            // Ray::leaves per lane: the triangle each lane skips
+    lanei leaves;  // Ray::leaves per lane: the triangle each lane skips
 #endif
 #if LUZ_HAS_SPHERES
-    lanef dd, inv_dd;        // dot(d, d) and its inverse (spheres)
+    lanef dd, inv_dd;  // dot(d, d) and its inverse (spheres)
 #endif
-    int lanes;               // the lanes set up (the others copy one of them)
+    int lanes;  // the lanes set up (the others copy one of them)
 #if LUZ_HAS_TRIANGLES
-    lanei kx, ky, kz;        // triangle4_ray_setup per lane
+    lanei kx, ky, kz;  // triangle4_ray_setup per lane
     lanef sx, sy, sz, tox, toy, toz;
     bool tri_ready;
-    bool k_same;             // every lane has lane 0's kx, ky, kz (kx0, ky0, kz0): coherent rays
+    bool k_same;  // every lane has lane 0's kx, ky, kz (kx0, ky0, kz0): coherent rays
     int kx0, ky0, kz0;
 #endif
 } PacketRays;
@@ -254,13 +254,19 @@ LUZ_INLINE lanei packet_triangle(const PacketRays* r, real3 p0, real3 p1, real3 
     // 36 blends a triangle on AVX2 (measured: 3 % of the kernel time of a 512² 3dbenchy render).
     lanef p0x, p0y, p0z, p1x, p1y, p1z, p2x, p2y, p2z;
     if (r->k_same) {
-        p0x = (lanef)(component(p0, r->kx0)), p0y = (lanef)(component(p0, r->ky0)), p0z = (lanef)(component(p0, r->kz0));
-        p1x = (lanef)(component(p1, r->kx0)), p1y = (lanef)(component(p1, r->ky0)), p1z = (lanef)(component(p1, r->kz0));
-        p2x = (lanef)(component(p2, r->kx0)), p2y = (lanef)(component(p2, r->ky0)), p2z = (lanef)(component(p2, r->kz0));
+        p0x = (lanef)(component(p0, r->kx0)), p0y = (lanef)(component(p0, r->ky0)),
+        p0z = (lanef)(component(p0, r->kz0));
+        p1x = (lanef)(component(p1, r->kx0)), p1y = (lanef)(component(p1, r->ky0)),
+        p1z = (lanef)(component(p1, r->kz0));
+        p2x = (lanef)(component(p2, r->kx0)), p2y = (lanef)(component(p2, r->ky0)),
+        p2z = (lanef)(component(p2, r->kz0));
     } else {
-        p0x = packet_pick(r->kx, p0.x, p0.y, p0.z), p0y = packet_pick(r->ky, p0.x, p0.y, p0.z), p0z = packet_pick(r->kz, p0.x, p0.y, p0.z);
-        p1x = packet_pick(r->kx, p1.x, p1.y, p1.z), p1y = packet_pick(r->ky, p1.x, p1.y, p1.z), p1z = packet_pick(r->kz, p1.x, p1.y, p1.z);
-        p2x = packet_pick(r->kx, p2.x, p2.y, p2.z), p2y = packet_pick(r->ky, p2.x, p2.y, p2.z), p2z = packet_pick(r->kz, p2.x, p2.y, p2.z);
+        p0x = packet_pick(r->kx, p0.x, p0.y, p0.z), p0y = packet_pick(r->ky, p0.x, p0.y, p0.z),
+        p0z = packet_pick(r->kz, p0.x, p0.y, p0.z);
+        p1x = packet_pick(r->kx, p1.x, p1.y, p1.z), p1y = packet_pick(r->ky, p1.x, p1.y, p1.z),
+        p1z = packet_pick(r->kz, p1.x, p1.y, p1.z);
+        p2x = packet_pick(r->kx, p2.x, p2.y, p2.z), p2y = packet_pick(r->ky, p2.x, p2.y, p2.z),
+        p2z = packet_pick(r->kz, p2.x, p2.y, p2.z);
     }
     const lanef az_ = p0z - r->toz;
     const lanef bz_ = p1z - r->toz;
@@ -475,8 +481,8 @@ LUZ_INLINE void packet_leaf_closest(const SceneData* s, const Ray* rays, PacketR
         lanef best_t = (lanef)(0.0f);
         for (int k = 0; k < count; ++k) {
             lanef t;
-            const lanei hit = packet_sphere(p, LUZ_LANE(b->x, k), LUZ_LANE(b->y, k), LUZ_LANE(b->z, k), LUZ_LANE(b->r, k),
-                                            *tmax, active, &t);
+            const lanei hit = packet_sphere(p, LUZ_LANE(b->x, k), LUZ_LANE(b->y, k), LUZ_LANE(b->z, k),
+                                            LUZ_LANE(b->r, k), *tmax, active, &t);
             const lanei better = hit & (~found | (t < best_t));  // ties: the lower slot (nearest_lane)
             best_t = select(best_t, t, better);
             best_k = select(best_k, (lanei)(k), better);
@@ -554,8 +560,8 @@ LUZ_INLINE int packet_leaf_any(const SceneData* s, const Ray* rays, PacketRays* 
         LUZ_GLOBAL const LuzSphere4* b = &s->spheres[first];
         for (int k = 0; k < count; ++k) {
             lanef t;
-            blocked |= packet_sphere(p, LUZ_LANE(b->x, k), LUZ_LANE(b->y, k), LUZ_LANE(b->z, k), LUZ_LANE(b->r, k), tmax,
-                                     active & ~blocked, &t);
+            blocked |= packet_sphere(p, LUZ_LANE(b->x, k), LUZ_LANE(b->y, k), LUZ_LANE(b->z, k), LUZ_LANE(b->r, k),
+                                     tmax, active & ~blocked, &t);
         }
         return packet_bits(blocked);
     }
@@ -701,11 +707,13 @@ LUZ_INLINE int packet_any(const SceneData* s, const Ray* rays, int lanes, const 
             // Lanes of one half only (after a split, often a 4×4 block's top or bottom rows):
             // the box tests eight wide.
             const int side = (bits & 0xff00) == 0 ? 1 : ((bits & 0x00ff) == 0 ? 2 : 0);
-            int next = 0, next_bits = 0;  // a child id (a leaf's is negative) and its lanes
+            int next = 0, next_bits = 0;    // a child id (a leaf's is negative) and its lanes
             for (int c = 3; c >= 0; --c) {  // the lowest slot is taken now, the others pushed
                 int b;
-                if (side == 1) b = packet_box_half(n, c, &p, false, tmax) & bits;
-                else if (side == 2) b = packet_box_half(n, c, &p, true, tmax) & bits;
+                if (side == 1)
+                    b = packet_box_half(n, c, &p, false, tmax) & bits;
+                else if (side == 2)
+                    b = packet_box_half(n, c, &p, true, tmax) & bits;
                 else {
                     lanei hit;
                     packet_box(n, c, &p, tmax, &hit);

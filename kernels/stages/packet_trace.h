@@ -117,8 +117,10 @@ LUZ_INLINE int occluded_lanes(const SceneData* s, const Ray* rays, int lanes) {
         tmax[l] = rays[l].tmax;
         Hit h;
         h.prim = LUZ_NO_HIT;
-        if (planes_intersect(s, &rays[l], false, &tmax[l], &h)) blocked |= 1 << l;
-        else traced |= 1 << l;
+        if (planes_intersect(s, &rays[l], false, &tmax[l], &h))
+            blocked |= 1 << l;
+        else
+            traced |= 1 << l;
     }
 #if LUZ_HAS_INSTANCES
     // The lanes the world's geometry leaves unblocked ask the instances (instance_lanes.h).
@@ -219,8 +221,8 @@ LUZ_INLINE void illuminate_packet(const SceneData* s, const Surface* sf, const R
                 if (!light_direction(light, si, sf[l].p, &to_light[l], &dist[l])) continue;
                 ndotl[l] = dot3(sf[l].ns, to_light[l]);
                 if (!(ndotl[l] > 0.0f)) continue;
-                shadow_ray(s, &sf[l], light, si, sf[l].p, sf[l].ng, sf[l].err, sides[l][0], sides[l][1], ndotl[l], to_light[l], dist[l],
-                           &shadow[l].o, &shadow[l].d, &shadow[l].tmax);
+                shadow_ray(s, &sf[l], light, si, sf[l].p, sf[l].ng, sf[l].err, sides[l][0], sides[l][1], ndotl[l],
+                           to_light[l], dist[l], &shadow[l].o, &shadow[l].d, &shadow[l].tmax);
                 shadow[l].tmin = 0.0f;
                 shadow[l].px = r[l].px;
                 shadow[l].py = r[l].py;

@@ -19,12 +19,12 @@ typedef struct SceneData {
 
 // Declares SceneData s from those arguments, in a kernel's body.
 #define LUZ_SCENE_ARRAY_INIT(type, name, what) luz_scene_->name = name;
-#define LUZ_SCENE_INIT(s)                            \
-    SceneData s;                                     \
-    s.g = *globals;                                  \
-    {                                                \
-        SceneData* const luz_scene_ = &s;            \
-        LUZ_SCENE_ARRAYS(LUZ_SCENE_ARRAY_INIT)       \
+#define LUZ_SCENE_INIT(s)                      \
+    SceneData s;                               \
+    s.g = *globals;                            \
+    {                                          \
+        SceneData* const luz_scene_ = &s;      \
+        LUZ_SCENE_ARRAYS(LUZ_SCENE_ARRAY_INIT) \
     }
 
 // One lane of a block's float4 field.

@@ -28,8 +28,8 @@
 
 // Light let through along the segment from `origin` towards `dir` (unit) up to tmax, for a ray
 // leaving the surface `from` (Ray::leaves).
-LUZ_INLINE real3 shadow_transmission(const SceneData* s, const Surface* from, real3 origin, real3 dir, real tmax, int px,
-                                      int py, uint* shadow_rays) {
+LUZ_INLINE real3 shadow_transmission(const SceneData* s, const Surface* from, real3 origin, real3 dir, real tmax,
+                                     int px, int py, uint* shadow_rays) {
     Ray r;
     r.o = origin;
     r.d = dir;
@@ -91,7 +91,8 @@ LUZ_INLINE bool light_direction(LUZ_GLOBAL const LuzLight* l, int si, real3 p, L
         *dist = INFINITY;
         return true;
     }
-    const real3 lp = LUZ_HAS_AREA_LIGHTS && l->kind != LUZ_LIGHT_POINT ? light_sample_point(l, si) : R3(f4_xyz(l->position));
+    const real3 lp =
+        LUZ_HAS_AREA_LIGHTS && l->kind != LUZ_LIGHT_POINT ? light_sample_point(l, si) : R3(f4_xyz(l->position));
     const real3 d = lp - p;
     *dist = length3(d);
     if (!(*dist > 0.0f)) return false;  // a light on the surface lights nothing
@@ -125,11 +126,14 @@ LUZ_INLINE real3 light_contribution_with(LUZ_GLOBAL const LuzMaterial* m, LUZ_GL
 // Whether m's highlight shows: with Ks = 0 (SPD balls' floor, whose exponent 1e5 makes its power
 // the dearest) it adds Ks·s = +0 for any highlight s, which is finite and in [0, 1], so s need
 // not be computed and the colour keeps its bits.
-LUZ_INLINE bool has_highlight(LUZ_GLOBAL const LuzMaterial* m) { return m->ks.x != 0.0f || m->ks.y != 0.0f || m->ks.z != 0.0f; }
+LUZ_INLINE bool has_highlight(LUZ_GLOBAL const LuzMaterial* m) {
+    return m->ks.x != 0.0f || m->ks.y != 0.0f || m->ks.z != 0.0f;
+}
 LUZ_INLINE real3 light_contribution(LUZ_GLOBAL const LuzMaterial* m, LUZ_GLOBAL const LuzLight* l, real3 tex, real3 n,
                                     real3 to_light, real3 v, real ndotl, real dist, real3 through) {
-    const real specular =
-        (LUZ_HAS_PHONG || LUZ_HAS_BLINN) && has_highlight(m) ? specular_term(m->specular, m->ka.w, n, to_light, v) : 0.0f;
+    const real specular = (LUZ_HAS_PHONG || LUZ_HAS_BLINN) && has_highlight(m)
+                              ? specular_term(m->specular, m->ka.w, n, to_light, v)
+                              : 0.0f;
     return light_contribution_with(m, l, tex, ndotl, dist, through, specular);
 }
 
@@ -139,7 +143,8 @@ LUZ_INLINE real3 light_contribution(LUZ_GLOBAL const LuzMaterial* m, LUZ_GLOBAL 
 // the constant folds it away: flat meshes have no vertex normals to lift by, and Gouraud ones
 // light their vertices, where the lift is zero.
 LUZ_INLINE real3 shadow_lift(const SceneData* s, const Surface* sf) {
-    if (LUZ_HAS_SMOOTH_NORMALS && sf->kind == LUZ_KIND_TRIANGLE && s->materials[sf->material].shading == LUZ_SHADE_PHONG) {
+    if (LUZ_HAS_SMOOTH_NORMALS && sf->kind == LUZ_KIND_TRIANGLE &&
+        s->materials[sf->material].shading == LUZ_SHADE_PHONG) {
         LUZ_GLOBAL const LuzTriangleShading* sh = &s->triangle_shading[sf->index];
         if (sh->normal[0] >= 0) {
             real3 p0, p1, p2;
@@ -153,7 +158,8 @@ LUZ_INLINE real3 shadow_lift(const SceneData* s, const Surface* sf) {
                 instance_normals_to_world(inst, &n0, &n1, &n2);
             }
             const real side = sf->entering ? 1.0f : -1.0f;  // the normals on the viewer's side, as ns
-            return terminator_lift(sf->p, p0, p1, p2, n0 * side, n1 * side, n2 * side, 1.0f - sf->b1 - sf->b2, sf->b1, sf->b2);
+            return terminator_lift(sf->p, p0, p1, p2, n0 * side, n1 * side, n2 * side, 1.0f - sf->b1 - sf->b2, sf->b1,
+                                   sf->b2);
         }
     }
     return make_real3_s(0.0f);
@@ -172,9 +178,9 @@ LUZ_INLINE real3 shadow_lift(const SceneData* s, const Surface* sf) {
 // above the facet: one that does not (vertex normals bent across the face) would start the ray
 // inside the mesh. illuminate and, per lane, stages/packet_trace.h share it, so both trace each
 // shadow ray on the same bits.
-LUZ_INLINE void shadow_ray(const SceneData* s, const Surface* smooth, LUZ_GLOBAL const LuzLight* l, int si, real3 p, real3 ng,
-                           real3 err, real3 front, real3 back, real ndotl, real3 to_light, real dist, LUZ_PRIVATE real3* o,
-                           LUZ_PRIVATE real3* d, LUZ_PRIVATE real* tmax) {
+LUZ_INLINE void shadow_ray(const SceneData* s, const Surface* smooth, LUZ_GLOBAL const LuzLight* l, int si, real3 p,
+                           real3 ng, real3 err, real3 front, real3 back, real ndotl, real3 to_light, real dist,
+                           LUZ_PRIVATE real3* o, LUZ_PRIVATE real3* d, LUZ_PRIVATE real* tmax) {
     const real ngdotl = dot3(to_light, ng);
     *o = ngdotl >= 0.0f ? front : back;
     *d = to_light;
@@ -204,8 +210,8 @@ LUZ_INLINE void shadow_ray(const SceneData* s, const Surface* smooth, LUZ_GLOBAL
 // the surface whose shadow rays may be lifted near the terminator (shadow_ray; 0 for none) and
 // the texture colour.
 LUZ_INLINE real3 illuminate(const SceneData* s, const Surface* from, LUZ_GLOBAL const LuzMaterial* m, real3 p, real3 n,
-                             real3 ng, real3 err, const Surface* smooth, real3 v, real3 tex, int px, int py,
-                             uint* shadow_rays) {
+                            real3 ng, real3 err, const Surface* smooth, real3 v, real3 tex, int px, int py,
+                            uint* shadow_rays) {
     real3 colour = R3(f4_xyz(m->ka)) * tex * R3(f4_xyz(s->g.ambient));
     // Shadow rays start on the side of ng their light is on (shadow_origin).
     const real3 front = surface_offset(p, ng, err), back = surface_offset(p, -ng, err);
@@ -249,8 +255,8 @@ LUZ_INLINE real3 shade_local(const SceneData* s, const Surface* sf, const Ray* r
                 const real3 nk = R3(f4_xyz(s->normals[sh->normal[k]])) * side;
                 const real3 vk = safe_normalize3(r->o - p[k]);
                 const real2 uvk = sh->uv[0] >= 0 ? R2(s->uvs[sh->uv[k]]) : corner_uv[k];
-                colour += b[k] * illuminate(s, sf, m, p[k], nk, sf->ng, sf->err, 0, vk, texture_colour(s, m, uvk), r->px,
-                                            r->py, shadow_rays);
+                colour += b[k] * illuminate(s, sf, m, p[k], nk, sf->ng, sf->err, 0, vk, texture_colour(s, m, uvk),
+                                            r->px, r->py, shadow_rays);
             }
             return colour;
         }

@@ -12,17 +12,17 @@
 #include "stages/scene_data.h"
 
 typedef struct Surface {
-    real3 p;        // hit point
-    real3 ng;       // geometric normal, unit, facing the incoming ray
-    real3 ns;       // shading normal, unit, facing the incoming ray
-    real3 err;      // the bound on p's rounding error, per coordinate (geom/offset.h: spawned rays)
-    real2 uv;       // texture coordinates
+    real3 p;    // hit point
+    real3 ng;   // geometric normal, unit, facing the incoming ray
+    real3 ns;   // shading normal, unit, facing the incoming ray
+    real3 err;  // the bound on p's rounding error, per coordinate (geom/offset.h: spawned rays)
+    real2 uv;   // texture coordinates
     int material;
-    bool entering;   // the ray met the geometric normal's front side (refraction: entering)
-    int kind, index; // the primitive
-    real b1, b2;    // triangle barycentrics of p1 and p2
+    bool entering;    // the ray met the geometric normal's front side (refraction: entering)
+    int kind, index;  // the primitive
+    real b1, b2;      // triangle barycentrics of p1 and p2
 #if LUZ_HAS_INSTANCES
-    int instance;    // the instance it was met in (Hit::instance), -1: world geometry
+    int instance;  // the instance it was met in (Hit::instance), -1: world geometry
 #endif
 } Surface;
 
@@ -75,7 +75,8 @@ LUZ_INLINE real3 sphere_surface_at(const SceneData* s, const Ray* r, const Hit* 
     sf->material = s->sphere_material[sf->index];
     if (LUZ_HAS_TEXTURES) {
         const real3 d = *n;
-        sf->uv = make_real2(0.5f + atan2(d.x, d.z) * (0.5f / LUZ_PI), 0.5f + asin(clamp(d.y, (real)-1, (real)1)) * (1.0f / LUZ_PI));
+        sf->uv = make_real2(0.5f + atan2(d.x, d.z) * (0.5f / LUZ_PI),
+                            0.5f + asin(clamp(d.y, (real)-1, (real)1)) * (1.0f / LUZ_PI));
     }
     return *n;
 }
@@ -89,7 +90,8 @@ LUZ_INLINE real3 sphere_surface_at(const SceneData* s, const Ray* r, const Hit* 
 LUZ_INLINE real3 triangle_shading_normal(const SceneData* s, LUZ_GLOBAL const LuzTriangleShading* sh,
                                          LUZ_GLOBAL const LuzInstance* inst, int material, real b0, const Hit* h,
                                          real3* n) {
-    if (!(LUZ_HAS_SMOOTH_NORMALS || LUZ_HAS_GOURAUD) || sh->normal[0] < 0 || s->materials[material].shading == LUZ_SHADE_FLAT)
+    if (!(LUZ_HAS_SMOOTH_NORMALS || LUZ_HAS_GOURAUD) || sh->normal[0] < 0 ||
+        s->materials[material].shading == LUZ_SHADE_FLAT)
         return *n;
     real3 n0 = R3(f4_xyz(s->normals[sh->normal[0]])), n1 = R3(f4_xyz(s->normals[sh->normal[1]])),
           n2 = R3(f4_xyz(s->normals[sh->normal[2]]));
@@ -152,10 +154,11 @@ LUZ_INLINE real3 plane_surface_at(const SceneData* s, const Ray* r, const Hit* h
     *n = R3(f4_xyz(pl->normal));
     const real3 p = r->o + r->d * h->t;
     sf->p = p - *n * (dot3(*n, p) - pl->normal.w);  // onto the plane
-    sf->err = plane_point_error(sf->p);  // the projection leaves the error of <n, p> − w
+    sf->err = plane_point_error(sf->p);             // the projection leaves the error of <n, p> − w
     sf->material = pl->material;
     if (LUZ_HAS_TEXTURES)
-        sf->uv = make_real2(dot3(sf->p, R3(f4_xyz(pl->u_axis))) + pl->u_axis.w, dot3(sf->p, R3(f4_xyz(pl->v_axis))) + pl->v_axis.w);
+        sf->uv = make_real2(dot3(sf->p, R3(f4_xyz(pl->u_axis))) + pl->u_axis.w,
+                            dot3(sf->p, R3(f4_xyz(pl->v_axis))) + pl->v_axis.w);
     return *n;
 }
 
@@ -177,11 +180,16 @@ LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const Hit* h) {
     sf.uv = make_real2(0.0f, 0.0f);
     real3 n = make_real3(0.0f, 0.0f, 1.0f);
     real3 ns;
-    if (LUZ_HAS_SPHERES && sf.kind == LUZ_KIND_SPHERE) ns = sphere_surface_at(s, r, h, &sf, &n);
-    else if (LUZ_HAS_TRIANGLES && sf.kind == LUZ_KIND_TRIANGLE) ns = triangle_surface_at(s, h, &sf, &n);
-    else if (LUZ_HAS_CONES && sf.kind == LUZ_KIND_CONE) ns = cone_surface_at(s, r, h, &sf, &n);
-    else if (LUZ_HAS_PLANES && sf.kind == LUZ_KIND_PLANE) ns = plane_surface_at(s, r, h, &sf, &n);
-    else ns = unknown_surface_at(r, h, &sf, &n);
+    if (LUZ_HAS_SPHERES && sf.kind == LUZ_KIND_SPHERE)
+        ns = sphere_surface_at(s, r, h, &sf, &n);
+    else if (LUZ_HAS_TRIANGLES && sf.kind == LUZ_KIND_TRIANGLE)
+        ns = triangle_surface_at(s, h, &sf, &n);
+    else if (LUZ_HAS_CONES && sf.kind == LUZ_KIND_CONE)
+        ns = cone_surface_at(s, r, h, &sf, &n);
+    else if (LUZ_HAS_PLANES && sf.kind == LUZ_KIND_PLANE)
+        ns = plane_surface_at(s, r, h, &sf, &n);
+    else
+        ns = unknown_surface_at(r, h, &sf, &n);
 #if defined(__OPENCL_VERSION__) && LUZ_TRIANGLE_FP64 && !defined(LUZ_REAL_IS_DOUBLE)
     // Triangles float cannot place (geom/triangle_fp64.h): t came from the test in double, and
     // the point along the ray is within ulps of |o| + |t·d|, where the float barycentrics times

@@ -42,9 +42,9 @@ LUZ_INLINE real3 child_origin(const Surface* sf, real3 dir, const real3* sides) 
 // Pushes the mirror and transmitted children of a shaded hit (ray r, surface sf, material m,
 // the ray's weight and depth) while the depth limit allows and their weight is worth it; sides
 // as child_origin's (0: none; spawn_children below).
-LUZ_INLINE void spawn_children_from(const SceneData* s, const Ray* r, const Surface* sf, LUZ_GLOBAL const LuzMaterial* m,
-                                    real3 weight, int depth, StackRay* stack, int* sp_io, RayCounters* counts,
-                                    const real3* sides) {
+LUZ_INLINE void spawn_children_from(const SceneData* s, const Ray* r, const Surface* sf,
+                                    LUZ_GLOBAL const LuzMaterial* m, real3 weight, int depth, StackRay* stack,
+                                    int* sp_io, RayCounters* counts, const real3* sides) {
     if (!LUZ_HAS_SECONDARY_RAYS || depth >= s->g.max_depth) return;
     int sp = *sp_io;
     real3 mirror_weight = R3(f4_xyz(m->w_mirror));
@@ -55,7 +55,7 @@ LUZ_INLINE void spawn_children_from(const SceneData* s, const Ray* r, const Surf
             // ks.w holds ior/ior_outside; η = ηi/ηr.
             const real eta = sf->entering ? 1.0f / m->ks.w : m->ks.w;
             transmitted = refract_direction(r->d, sf->ns, eta, &dir);
-            dir = safe_normalize3(dir);  // unit again (rounding), as V = −D assumes
+            dir = safe_normalize3(dir);                                 // unit again (rounding), as V = −D assumes
             if (!transmitted) mirror_weight += R3(f4_xyz(m->w_trans));  // total internal reflection
         }
         const real3 w = weight * R3(f4_xyz(m->w_trans));

@@ -18,12 +18,12 @@
 #define LUZ_BOX_ROBUST (1.0f + 2.0f * 3.0f * 5.96046448e-8f / (1.0f - 3.0f * 5.96046448e-8f))
 
 typedef struct TraversalRay {
-    real4 ox, oy, oz;     // origin, splat
-    real4 idx, idy, idz;  // 1/direction, splat (zero components replaced by a tiny value)
+    real4 ox, oy, oz;            // origin, splat
+    real4 idx, idy, idz;         // 1/direction, splat (zero components replaced by a tiny value)
     int near_x, near_y, near_z;  // which real4 of a node holds the planes the ray meets first
     int far_x, far_y, far_z;     // and last
-    real dd, inv_dd;            // dot(d, d) and its inverse, for the sphere test
-    int parallel;               // bit k: direction component k is zero (node_intersect)
+    real dd, inv_dd;             // dot(d, d) and its inverse, for the sphere test
+    int parallel;                // bit k: direction component k is zero (node_intersect)
 #if LUZ_HAS_TRIANGLES
     TriangleRay4 tri;  // set up on the first triangle leaf only (tri_ready): most rays of a
     bool tri_ready;    // scene of spheres and a floor polygon never reach one
@@ -157,7 +157,8 @@ LUZ_INLINE bool triangle_wins_tie(const SceneData* s, int slot, const Hit* hit) 
 // The nearest of the lanes in `bits` (their t in t4), skipping screen-door surfaces where they
 // are dropped; ties go to the lower lane, as a scalar loop over the leaf would, except between
 // triangles, where they go to the smaller scene index (above). -1 if none.
-LUZ_INLINE int nearest_lane(const SceneData* s, int kind, int slot0, int bits, real4 t4, bool mask_active, const Ray* r) {
+LUZ_INLINE int nearest_lane(const SceneData* s, int kind, int slot0, int bits, real4 t4, bool mask_active,
+                            const Ray* r) {
     const real t[4] = {t4.x, t4.y, t4.z, t4.w};
     int best = -1;
     for (int l = 0; l < 4; ++l) {
@@ -182,8 +183,8 @@ LUZ_INLINE bool leaf_intersect(const SceneData* s, const Ray* r, TraversalRay* t
     if (LUZ_HAS_SPHERES && kind == LUZ_KIND_SPHERE) {
         LUZ_GLOBAL const LuzSphere4* b = &s->spheres[first];
         real4 t4;
-        const int bits = sphere4_intersect(R4(b->x), R4(b->y), R4(b->z), R4(b->r), r->o, r->d, tr->dd, tr->inv_dd, r->tmin,
-                                           *tmax, count, &t4);
+        const int bits = sphere4_intersect(R4(b->x), R4(b->y), R4(b->z), R4(b->r), r->o, r->d, tr->dd, tr->inv_dd,
+                                           r->tmin, *tmax, count, &t4);
         if (bits == 0) return false;
         const int lane = nearest_lane(s, LUZ_KIND_SPHERE, 4 * first, bits, t4, mask_active, r);
         if (lane < 0) return false;
@@ -207,7 +208,8 @@ LUZ_INLINE bool leaf_intersect(const SceneData* s, const Ray* r, TraversalRay* t
         bits &= ~leaving_bit(r, 4 * first);  // not the triangle the ray leaves (Ray::leaves): integers, hit leaves only
         const int lane = nearest_lane(s, LUZ_KIND_TRIANGLE, 4 * first, bits, t4, mask_active, r);
         if (lane < 0) return false;
-        const real t[4] = {t4.x, t4.y, t4.z, t4.w}, u[4] = {b14.x, b14.y, b14.z, b14.w}, v[4] = {b24.x, b24.y, b24.z, b24.w};
+        const real t[4] = {t4.x, t4.y, t4.z, t4.w}, u[4] = {b14.x, b14.y, b14.z, b14.w},
+                   v[4] = {b24.x, b24.y, b24.z, b24.w};
         // triangle4_intersect includes t == tmax: a tie with the current hit (or the ray's end).
         if (t[lane] == *tmax && !triangle_wins_tie(s, 4 * first + lane, hit)) return false;
         *tmax = t[lane];
@@ -326,11 +328,13 @@ LUZ_INLINE bool subtree_closest(const SceneData* s, const Ray* r, TraversalRay* 
                     }
                     stack_id[j] = child[lane];
                     stack_t[j] = d[lane];
-                    if (lane == i0) lane = i1;
+                    if (lane == i0)
+                        lane = i1;
                     else if (mask != 0) {
                         lane = lowest_bit(mask);
                         mask &= mask - 1;
-                    } else break;
+                    } else
+                        break;
                 }
                 cur = stack_id[--sp];
                 continue;
@@ -383,11 +387,12 @@ LUZ_INLINE bool subtree_any(const SceneData* s, const Ray* r, TraversalRay* tr, 
 #include "stages/instances.h"
 #else
 // Without instances the top level is empty; the calls below are folded away unreached.
-LUZ_INLINE bool instances_closest(const SceneData* s, const Ray* r, const TraversalRay* tr, bool mask_active, real* tmax,
-                                  Hit* hit) {
+LUZ_INLINE bool instances_closest(const SceneData* s, const Ray* r, const TraversalRay* tr, bool mask_active,
+                                  real* tmax, Hit* hit) {
     return (void)s, (void)r, (void)tr, (void)mask_active, (void)tmax, (void)hit, false;
 }
-LUZ_INLINE bool instances_any(const SceneData* s, const Ray* r, const TraversalRay* tr, bool mask_active, real tmax, Hit* hit) {
+LUZ_INLINE bool instances_any(const SceneData* s, const Ray* r, const TraversalRay* tr, bool mask_active, real tmax,
+                              Hit* hit) {
     return (void)s, (void)r, (void)tr, (void)mask_active, (void)tmax, (void)hit, false;
 }
 #endif

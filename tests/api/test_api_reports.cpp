@@ -106,7 +106,8 @@ TEST(ApiReports, InfoAgreesWithWhatARendererPrepares) {
     const SceneInfo info = luz::api::info(scene);
     EXPECT_EQ(info.primitives, 5u) << "the default scene: 4 spheres and a plane";
     ASSERT_FALSE(info.description.empty());
-    for (const std::string& line : info.description) EXPECT_NE(line.rfind("scene: ", 0), 0u) << "Scene::source() names it";
+    for (const std::string& line : info.description)
+        EXPECT_NE(line.rfind("scene: ", 0), 0u) << "Scene::source() names it";
     EXPECT_NE(info.description[0].find("40x30"), std::string::npos) << info.description[0];
     const Renderer renderer(scene);
     const Preparation& p = renderer.preparation();

@@ -38,8 +38,8 @@ int main(int argc, char** argv) {
 
         std::vector<luz::EmbeddedFile> table(luz_test_cl_kernels, luz_test_cl_kernels + luz_test_cl_kernels_count);
         for (const luz::EmbeddedFile& f : luz::embedded_kernels()) table.push_back(f);
-        const std::string source = luz::assemble_kernel_source(medium ? "kernels/test/medium.cl" : "kernels/test/vector_add.cl",
-                                                               luz::KernelFiles::embedded(table));
+        const std::string source = luz::assemble_kernel_source(
+            medium ? "kernels/test/medium.cl" : "kernels/test/vector_add.cl", luz::KernelFiles::embedded(table));
         const double t_source = since(start);
 
         const luz::CacheOptions cache{cache_arg != "off", cache_arg == "off" ? "" : cache_arg};
@@ -74,11 +74,11 @@ int main(int argc, char** argv) {
             ctx.finish();
         }
         const double t_launch = since(start);
-        std::printf("{\"kernel\": \"%s\", \"source_lines\": %zu, \"from_cache\": %s, \"context_s\": %.4f, "
-                    "\"source_s\": %.4f, \"build_s\": %.4f, \"first_launch_done_s\": %.4f, \"build_call_s\": %.4f}\n",
-                    argv[1], static_cast<std::size_t>(std::count(source.begin(), source.end(), '\n')),
-                    b.from_cache ? "true" : "false", t_context, t_source - t_context, t_build - t_source, t_launch,
-                    b.seconds);
+        std::printf(
+            "{\"kernel\": \"%s\", \"source_lines\": %zu, \"from_cache\": %s, \"context_s\": %.4f, "
+            "\"source_s\": %.4f, \"build_s\": %.4f, \"first_launch_done_s\": %.4f, \"build_call_s\": %.4f}\n",
+            argv[1], static_cast<std::size_t>(std::count(source.begin(), source.end(), '\n')),
+            b.from_cache ? "true" : "false", t_context, t_source - t_context, t_build - t_source, t_launch, b.seconds);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "cl_startup_probe: %s\n", e.what());
         return 2;

@@ -16,8 +16,14 @@ namespace luz {
 namespace {
 
 CacheKeyParts parts() {
-    return {"__kernel void k() {}", "-DX=1", "Portable Computing Language", "OpenCL 3.0 PoCL 3.1",
-            "pthread-skylake", "OpenCL 3.0 PoCL HSTR", "3.1", ""};
+    return {"__kernel void k() {}",
+            "-DX=1",
+            "Portable Computing Language",
+            "OpenCL 3.0 PoCL 3.1",
+            "pthread-skylake",
+            "OpenCL 3.0 PoCL HSTR",
+            "3.1",
+            ""};
 }
 
 TEST(CacheKey, ChangesWithEveryPart) {
@@ -112,9 +118,7 @@ protected:
         const std::string s = test::read_file(file_);
         return {s.begin(), s.end()};
     }
-    void put(const std::vector<unsigned char>& b) const {
-        test::write_file(file_, std::string(b.begin(), b.end()));
-    }
+    void put(const std::vector<unsigned char>& b) const { test::write_file(file_, std::string(b.begin(), b.end())); }
     void expect_corrupt(const std::string& problem) const {
         const CacheLoad r = load_cache_entry(file_, key_);
         EXPECT_EQ(r.status, CacheLoad::Status::Corrupt);

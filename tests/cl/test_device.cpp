@@ -89,9 +89,10 @@ TEST(ChooseDevice, PlatformNameSubstring) {
 
 TEST(ChooseDevice, UnknownSpecNamesItAndListsTheDevices) {
     const std::string e = user_error_of(machine(), "foo");
-    EXPECT_EQ(e,
-              "no OpenCL device matches \"foo\" (devices: 0 pthread-skylake-avx512 [cpu], 1 NVIDIA H100 80GB HBM3 [gpu], "
-              "2 NVIDIA GeForce RTX 4090 [gpu], 3 Intel FPGA Emulation Device [accelerator])");
+    EXPECT_EQ(
+        e,
+        "no OpenCL device matches \"foo\" (devices: 0 pthread-skylake-avx512 [cpu], 1 NVIDIA H100 80GB HBM3 [gpu], "
+        "2 NVIDIA GeForce RTX 4090 [gpu], 3 Intel FPGA Emulation Device [accelerator])");
 }
 
 TEST(ChooseDevice, NoDevicesAtAll) {
@@ -174,7 +175,8 @@ TEST(ListDevices, FindsAtLeastOneDeviceWithItsProperties) {
         EXPECT_GT(d.max_work_group_size, 0u);
         EXPECT_NE(d.device, nullptr);
         EXPECT_NE(d.platform, nullptr);
-        EXPECT_TRUE(d.type == "cpu" || d.type == "gpu" || d.type == "accelerator" || d.type == "custom" || d.type == "other");
+        EXPECT_TRUE(d.type == "cpu" || d.type == "gpu" || d.type == "accelerator" || d.type == "custom" ||
+                    d.type == "other");
     }
 }
 

@@ -11,7 +11,8 @@
 namespace luz {
 namespace {
 
-void expect_matches_disk(std::span<const EmbeddedFile> table, const std::string& prefix, const std::filesystem::path& dir) {
+void expect_matches_disk(std::span<const EmbeddedFile> table, const std::string& prefix,
+                         const std::filesystem::path& dir) {
     std::set<std::string> names;
     for (const EmbeddedFile& f : table) {
         const std::string name = f.name;
@@ -20,7 +21,8 @@ void expect_matches_disk(std::span<const EmbeddedFile> table, const std::string&
         const std::filesystem::path path = dir / name.substr(prefix.size());
         ASSERT_TRUE(std::filesystem::is_regular_file(path)) << name << " is embedded but " << path << " does not exist";
         const std::string on_disk = test::read_file(path);
-        EXPECT_EQ(f.size, on_disk.size()) << name << ": the embedded copy is stale (rebuild, and check the CMake dependency)";
+        EXPECT_EQ(f.size, on_disk.size())
+            << name << ": the embedded copy is stale (rebuild, and check the CMake dependency)";
         EXPECT_TRUE(std::string(f.text, f.size) == on_disk)
             << name << ": the embedded copy differs from " << path << " (stale embed)";
         EXPECT_EQ(f.text[f.size], '\0') << name;

@@ -119,7 +119,8 @@ TEST(ClBuildError, MessageHoldsEveryDevicesLogVerbatim) {
     EXPECT_THAT(what, HasSubstr("gpu-one"));
     EXPECT_THAT(what, HasSubstr("kernels/render.cl:12:5: error: use of undeclared identifier 'x'"));
     EXPECT_THAT(what, HasSubstr("cpu-two"));
-    EXPECT_THAT(what, HasSubstr("kernels/geom/sphere.h:3:1: warning: something\nkernels/geom/sphere.h:4:2: error: else"));
+    EXPECT_THAT(what,
+                HasSubstr("kernels/geom/sphere.h:3:1: warning: something\nkernels/geom/sphere.h:4:2: error: else"));
     ASSERT_EQ(e.logs().size(), 2u);
     EXPECT_EQ(e.logs()[1].device, "cpu-two");
     EXPECT_EQ(e.code(), CL_BUILD_PROGRAM_FAILURE);

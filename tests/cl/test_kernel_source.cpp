@@ -122,7 +122,7 @@ TEST(AssembleKernelSource, ResolvesIncludesAndInlinesEachFileOnce) {
     EXPECT_EQ(count(s, "inline int vec(void)"), 1u);
     EXPECT_EQ(count(s, "typedef int Types;"), 1u);
     EXPECT_EQ(count(s, "#define COMPAT 1"), 1u);  // included by vec.h and by types.h
-    EXPECT_EQ(count(s, "#include \""), 1u);        // only the commented-out repeat remains
+    EXPECT_EQ(count(s, "#include \""), 1u);       // only the commented-out repeat remains
     EXPECT_THAT(s, HasSubstr("// #include \"compat.h\" (already included)"));
     EXPECT_EQ(count(s, "#pragma once"), 0u);
     // Dependencies come before their users.
@@ -245,7 +245,8 @@ TEST(AssembleKernelSource, IncludesInBlockCommentsAreLeftAlone) {
 // The include line is replaced; a block comment it opened would vanish with it and turn the
 // comment's text into code.
 TEST(AssembleKernelSource, BlockCommentOpenedOnAnIncludeLineIsRefused) {
-    const Files files = {{"kernels/main.cl", "#include \"a.h\" /* starts here\n   and goes on */\n"}, {"kernels/a.h", "A\n"}};
+    const Files files = {{"kernels/main.cl", "#include \"a.h\" /* starts here\n   and goes on */\n"},
+                         {"kernels/a.h", "A\n"}};
     const Tree tree(files);
     try {
         assemble_kernel_source("kernels/main.cl", tree.files());
@@ -307,7 +308,8 @@ TEST(AssembleKernelSource, MissingEntryIsAnInternalError) {
 }
 
 TEST(AssembleKernelSource, IncludesCannotLeaveTheKernelFolder) {
-    const Tree tree(Files{{"kernels/main.cl", "#include \"../../etc/passwd\"\n"}, {"kernels/x.cl", "#include \"/etc/passwd\"\n"}});
+    const Tree tree(
+        Files{{"kernels/main.cl", "#include \"../../etc/passwd\"\n"}, {"kernels/x.cl", "#include \"/etc/passwd\"\n"}});
     EXPECT_THAT(internal_error("kernels/main.cl", tree.files()).what(), HasSubstr("kernels/main.cl:1:"));
     EXPECT_THAT(internal_error("kernels/x.cl", tree.files()).what(), HasSubstr("kernels/x.cl:1:"));
 }
@@ -326,9 +328,10 @@ protected:
 TEST_F(KernelDir, EnvironmentVariableLoadsFromDisk) {
     test::ScopedEnv env("LUZ_KERNEL_DIR", root_.string());
     const std::string s = assemble_kernel_source("kernels/main.cl");
-    EXPECT_EQ(s, "#line 1 \"kernels/main.cl\"\n"
-                 "#ifndef LUZ_ONCE_kernels_geom_a_h\n#define LUZ_ONCE_kernels_geom_a_h\n"
-                 "#line 1 \"kernels/geom/a.h\"\n\nA_ON_DISK\n#endif\n#line 2 \"kernels/main.cl\"\nMAIN_ON_DISK\n");
+    EXPECT_EQ(s,
+              "#line 1 \"kernels/main.cl\"\n"
+              "#ifndef LUZ_ONCE_kernels_geom_a_h\n#define LUZ_ONCE_kernels_geom_a_h\n"
+              "#line 1 \"kernels/geom/a.h\"\n\nA_ON_DISK\n#endif\n#line 2 \"kernels/main.cl\"\nMAIN_ON_DISK\n");
     EXPECT_TRUE(KernelFiles::from_environment().on_disk());
 }
 
@@ -353,7 +356,8 @@ TEST_F(KernelDir, MissingIncludeIsAUserErrorNamingThePath) {
         ADD_FAILURE() << "no throw";
     } catch (const UserError& e) {
         const std::string what = e.what();
-        EXPECT_THAT(what, HasSubstr((root_ / "bad.cl").string() + ":3: #include \"geom/missing.h\": no such kernel file"));
+        EXPECT_THAT(what,
+                    HasSubstr((root_ / "bad.cl").string() + ":3: #include \"geom/missing.h\": no such kernel file"));
         EXPECT_THAT(what, HasSubstr((root_ / "geom/missing.h").string()));
         EXPECT_EQ(what.find('\n'), std::string::npos);
     }

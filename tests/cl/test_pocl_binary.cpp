@@ -48,7 +48,9 @@ protected:
         source_ = assemble_kernel_source("kernels/test/vector_add.cl", test::test_kernel_files());
         key_ = program_cache_key(ctx_, source_, "");
     }
-    bool pocl() const { return ctx_.device_info().platform_name.find("Portable Computing Language") != std::string::npos; }
+    bool pocl() const {
+        return ctx_.device_info().platform_name.find("Portable Computing Language") != std::string::npos;
+    }
     std::vector<unsigned char> from_source() const {
         return driver_binary(build_program(ctx_, source_, "", {false, ""}).program.get());
     }
@@ -124,9 +126,9 @@ TEST_F(PoclBinary, WhatTheRewriteDoesNotKnowIsLeftAlone) {
     EXPECT_TRUE(pocl_binary_without_bitcode(no_generic, key_).empty());
 
     const std::string other = "NVIDIA's or anyone else's binary";
-    EXPECT_TRUE(pocl_binary_without_bitcode(std::span(reinterpret_cast<const unsigned char*>(other.data()), other.size()),
-                                            key_)
-                    .empty());
+    EXPECT_TRUE(
+        pocl_binary_without_bitcode(std::span(reinterpret_cast<const unsigned char*>(other.data()), other.size()), key_)
+            .empty());
 }
 
 }  // namespace

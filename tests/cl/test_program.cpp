@@ -97,7 +97,8 @@ TEST(BuildProgram, BadOptionsAreABuildError) {
 
 TEST(BuildProgram, ABuildWithoutCacheRuns) {
     const Context ctx = test::test_context();
-    const BuildResult b = build_program(ctx, test_source("vector_add.cl"), "", {false, "/nonexistent/should/not/be/made"});
+    const BuildResult b =
+        build_program(ctx, test_source("vector_add.cl"), "", {false, "/nonexistent/should/not/be/made"});
     EXPECT_FALSE(b.from_cache);
     EXPECT_THAT(b.warnings, IsEmpty());  // --no-cache is not trouble
     EXPECT_EQ(b.cache_file, "");
@@ -210,9 +211,7 @@ TEST_F(ProgramCache, EntryTheDriverRejectsIsDeletedAndRebuilt) {
     ASSERT_EQ(good.status, CacheLoad::Status::Ok) << "the test computes the key as build_program does";
     std::vector<unsigned char> garbage(good.binary.size(), 0);
     for (std::size_t i = 0; i < garbage.size(); ++i) garbage[i] = static_cast<unsigned char>(i * 7 + 3);
-    const std::vector<unsigned char> entry = encode_cache_entry(
-        program_cache_key(ctx_, source_, ""),
-        garbage);
+    const std::vector<unsigned char> entry = encode_cache_entry(program_cache_key(ctx_, source_, ""), garbage);
     test::write_file(cold.cache_file, std::string(entry.begin(), entry.end()));
 
     const BuildResult again = build();

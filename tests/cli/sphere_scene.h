@@ -11,7 +11,8 @@ namespace luz::test {
 
 // Written into `dir`; returns its name there.
 inline std::string write_sphere_scene(const std::filesystem::path& dir) {
-    std::ofstream(dir / "sphere.json") << R"({"camera": {"eye": [0, 0, 6], "look_at": [0, 0, 0], "fov": 30, "width": 48, "height": 32},
+    std::ofstream(dir / "sphere.json")
+        << R"({"camera": {"eye": [0, 0, 6], "look_at": [0, 0, 0], "fov": 30, "width": 48, "height": 32},
       "background": [0.2, 0.3, 0.4], "ambient": 0.1,
       "materials": {"m": {"kd": 0.6, "ks": 0.4, "ns": 20, "kr": 0.3}},
       "lights": [{"type": "point", "position": [-3, 5, 4], "intensity": 1}],

@@ -32,8 +32,8 @@ Clock::time_point after(double seconds) {
 
 }  // namespace
 
-TerminalProcess::TerminalProcess(const std::string& binary, const std::vector<std::string>& args, const std::string& dir,
-                                 const std::vector<std::string>& env) {
+TerminalProcess::TerminalProcess(const std::string& binary, const std::vector<std::string>& args,
+                                 const std::string& dir, const std::vector<std::string>& env) {
     // Everything the child needs is made before fork(): after it, only async-signal-safe calls.
     std::vector<std::string> argv_text = {binary};
     argv_text.insert(argv_text.end(), args.begin(), args.end());

@@ -41,7 +41,7 @@ TEST(Alpha, IsZeroOnTheBackgroundAndOneOnTheSphere) {
     for (const char* packets : {"on", "off"}) {
         const Image image = rendered(std::string("--alpha --packets ") + packets, std::string("a_") + packets + ".png");
         ASSERT_TRUE(image.has_alpha()) << packets;
-        EXPECT_EQ(alpha_at(image, 0, 0), 0.0f) << packets;    // a corner: the background
+        EXPECT_EQ(alpha_at(image, 0, 0), 0.0f) << packets;  // a corner: the background
         EXPECT_EQ(alpha_at(image, 47, 31), 0.0f) << packets;
         EXPECT_EQ(alpha_at(image, 24, 16), 1.0f) << packets;  // the middle: the sphere
         // One eye ray a pixel: nothing but 0 and 1.
@@ -102,7 +102,8 @@ TEST(Alpha, TravelsWithTheCropAndIntoTiff) {
     ASSERT_TRUE(crop.has_alpha());
     ASSERT_EQ(crop.width, 30);
     for (int y = 0; y < crop.height; ++y)
-        for (int x = 0; x < crop.width; ++x) ASSERT_EQ(alpha_at(crop, x, y), alpha_at(full, x + 10, y + 4)) << x << "," << y;
+        for (int x = 0; x < crop.width; ++x)
+            ASSERT_EQ(alpha_at(crop, x, y), alpha_at(full, x + 10, y + 4)) << x << "," << y;
 }
 
 }  // namespace

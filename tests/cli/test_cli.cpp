@@ -30,14 +30,16 @@ TEST(Cli, DevicesListsEveryDeviceWithItsFields) {
     const LuzRun r = luz("devices");
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("[0] "), std::string::npos) << r.out;
-    for (const char* field : {"platform", "vendor", "type", "compute units", "global memory", "OpenCL C", "driver version"})
+    for (const char* field :
+         {"platform", "vendor", "type", "compute units", "global memory", "OpenCL C", "driver version"})
         EXPECT_NE(r.out.find(field), std::string::npos) << field << "\n" << r.out;
 }
 
 // The contract of CLI.md: the last line of stdout is one JSON object with these fields, and
 // mrays_per_s = total / render / 1e6.
 TEST(Cli, StatsIsOneJsonLineWithTheDocumentedFields) {
-    const LuzRun r = luz("render " + quoted_source("tests/scenes/spd/tetra_s4.nff") + " --spd --width 32 --height 24 -o /dev/null --stats --quiet");
+    const LuzRun r = luz("render " + quoted_source("tests/scenes/spd/tetra_s4.nff") +
+                         " --spd --width 32 --height 24 -o /dev/null --stats --quiet");
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(r.err, "") << "--quiet: nothing on stderr";
     const nlohmann::json j = nlohmann::json::parse(last_line(r.out));
@@ -58,7 +60,8 @@ TEST(Cli, StatsIsOneJsonLineWithTheDocumentedFields) {
 }
 
 TEST(Cli, ReferenceEngineCountsTheSameEyeRays) {
-    const LuzRun r = luz("render " + quoted_source("scenes/seed/02-diffuse.json") + " --width 40 --height 30 -o /dev/null --stats --quiet --engine reference");
+    const LuzRun r = luz("render " + quoted_source("scenes/seed/02-diffuse.json") +
+                         " --width 40 --height 30 -o /dev/null --stats --quiet --engine reference");
     ASSERT_EQ(r.code, 0) << r.err;
     const nlohmann::json j = nlohmann::json::parse(last_line(r.out));
     EXPECT_EQ(j.at("engine"), "reference");
@@ -107,7 +110,8 @@ TEST(Cli, LinearPngHoldsTheLinearValues) {
 TEST(Cli, DumpKernelWritesTheSourceWithItsOptions) {
     for (const bool general : {false, true}) {
         // The general kernel per pixel: a third of the packet kernel's cold build, the same dump.
-        const LuzRun r = luz("render " + quoted_source("scenes/seed/02-diffuse.json") + " --width 8 --height 6 -o /dev/null --verbose --dump-kernel k.cl" +
+        const LuzRun r = luz("render " + quoted_source("scenes/seed/02-diffuse.json") +
+                             " --width 8 --height 6 -o /dev/null --verbose --dump-kernel k.cl" +
                              (general ? " --general --packets off" : ""));
         ASSERT_EQ(r.code, 0) << r.err;
         std::ifstream in(own_test_dir("cli", false) / "k.cl");
@@ -127,8 +131,8 @@ TEST(Cli, DumpKernelWritesTheSourceWithItsOptions) {
 // --engine reference --threads N: the image does not depend on the number of threads.
 TEST(Cli, ReferenceThreadsChangeNothing) {
     for (const char* t : {"1", "3"})
-        ASSERT_EQ(luz("render " + quoted_source("scenes/seed/07-mirror.json") + " --width 40 --height 30 --engine reference --quiet --threads " + t +
-                      " -o t" + t + ".exr")
+        ASSERT_EQ(luz("render " + quoted_source("scenes/seed/07-mirror.json") +
+                      " --width 40 --height 30 --engine reference --quiet --threads " + t + " -o t" + t + ".exr")
                       .code,
                   0);
     const std::filesystem::path dir = own_test_dir("cli", false);
@@ -156,15 +160,16 @@ TEST_P(CliUserError, ExitsWithOneLine) {
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, CliUserError,
-    ::testing::Values(UserErrorCase{"unknown_device", "render --device no-such-device -o /dev/null", "no-such-device"},
-                      UserErrorCase{"unknown_command", "rendr", "unknown command 'rendr'"},
-                      UserErrorCase{"quiet_and_verbose", "render --quiet --verbose -o /dev/null", "excludes"},
-                      UserErrorCase{"zero_width", "render --width 0 -o /dev/null", "--width"},
-                      UserErrorCase{"output_is_a_directory", "render -o . --width 8 --height 8", "is a directory"},
-                      UserErrorCase{"output_folder_missing", "render -o no-such-folder/x.png --width 8 --height 8", "does not exist"},
-                      UserErrorCase{"missing_scene", "render no-such-scene.json -o /dev/null", "no-such-scene.json"},
-                      UserErrorCase{"unknown_extension", "info " + quoted_source("tests/scenes/hard/README.md"), "README.md"},
-                      UserErrorCase{"bad_min_psnr", "verify --min-psnr nan --pixels 10", "positive number"}),
+    ::testing::Values(
+        UserErrorCase{"unknown_device", "render --device no-such-device -o /dev/null", "no-such-device"},
+        UserErrorCase{"unknown_command", "rendr", "unknown command 'rendr'"},
+        UserErrorCase{"quiet_and_verbose", "render --quiet --verbose -o /dev/null", "excludes"},
+        UserErrorCase{"zero_width", "render --width 0 -o /dev/null", "--width"},
+        UserErrorCase{"output_is_a_directory", "render -o . --width 8 --height 8", "is a directory"},
+        UserErrorCase{"output_folder_missing", "render -o no-such-folder/x.png --width 8 --height 8", "does not exist"},
+        UserErrorCase{"missing_scene", "render no-such-scene.json -o /dev/null", "no-such-scene.json"},
+        UserErrorCase{"unknown_extension", "info " + quoted_source("tests/scenes/hard/README.md"), "README.md"},
+        UserErrorCase{"bad_min_psnr", "verify --min-psnr nan --pixels 10", "positive number"}),
     [](const ::testing::TestParamInfo<UserErrorCase>& p) { return std::string(p.param.name); });
 
 // A kernel that does not compile: exit 2, and the build log names the file and line of the
@@ -178,7 +183,8 @@ TEST(Cli, BrokenKernelPrintsTheBuildLogWithFileAndLine) {
         std::ofstream f(dir / "shade" / "lighting.h", std::ios::app);
         f << "\n#error deliberately broken by test_cli\n";
     }
-    const LuzRun r = luz("render --width 8 --height 8 -o /dev/null --no-cache", "LUZ_KERNEL_DIR=" + quoted(dir.string()));
+    const LuzRun r =
+        luz("render --width 8 --height 8 -o /dev/null --no-cache", "LUZ_KERNEL_DIR=" + quoted(dir.string()));
     EXPECT_EQ(r.code, 2) << r.out << r.err;
     EXPECT_NE(r.err.find("kernels/shade/lighting.h:"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("deliberately broken by test_cli"), std::string::npos) << r.err;

@@ -56,9 +56,11 @@ std::string scene_with_camera(const std::string& name, const std::string& camera
 }
 
 TEST(CliHabits, CameraOverridesEqualTheSameCameraInTheScene) {
-    const std::string a = scene_with_camera("a.json", R"({"eye": [0, 2, 6], "look_at": [0, 1, 0], "fov": 40, "width": 48, "height": 32})");
+    const std::string a = scene_with_camera(
+        "a.json", R"({"eye": [0, 2, 6], "look_at": [0, 1, 0], "fov": 40, "width": 48, "height": 32})");
     const std::string b = scene_with_camera(
-        "b.json", R"({"eye": [2, 3, 5], "look_at": [0.5, 0.8, 0], "up": [0.1, 1, 0], "fov": 55, "width": 48, "height": 32})");
+        "b.json",
+        R"({"eye": [2, 3, 5], "look_at": [0.5, 0.8, 0], "up": [0.1, 1, 0], "fov": 55, "width": 48, "height": 32})");
     const Image overridden = rendered(a + " --eye 2,3,5 --look-at 0.5,0.8,0 --up 0.1,1,0 --fov 55", "overridden.exr");
     const Image same = rendered(b, "b.exr");
     EXPECT_EQ(overridden.rgb, same.rgb);
@@ -68,7 +70,8 @@ TEST(CliHabits, CameraOverridesEqualTheSameCameraInTheScene) {
 TEST(CliHabits, SamplesOneEqualsTheCentreSamplingAndNCastsNSquaredEyeRays) {
     EXPECT_EQ(rendered(kDiffuse + " --width 40 --height 30 --samples 1", "s1.exr").rgb,
               rendered(kDiffuse + " --width 40 --height 30", "default.exr").rgb);
-    EXPECT_EQ(stats_of(kDiffuse + " --width 40 --height 30 --samples 3").at("rays").at("eye").get<long>(), 40L * 30L * 9L);
+    EXPECT_EQ(stats_of(kDiffuse + " --width 40 --height 30 --samples 3").at("rays").at("eye").get<long>(),
+              40L * 30L * 9L);
 }
 
 TEST(CliHabits, MaxDepthAndCutoffPruneTheRayTree) {
@@ -104,8 +107,10 @@ TEST(CliHabits, CropRendersOnlyItsRegionAndGivesTheFullRendersPixels) {
         ASSERT_TRUE(crop.has_alpha()) << mode;
         for (int y = 0; y < crop.height; ++y)
             for (int x = 0; x < crop.width; ++x) {
-                for (int c = 0; c < 3; ++c) ASSERT_EQ(crop.pixel(x, y)[c], full.pixel(x + 5, y + 7)[c]) << mode << " " << x << "," << y;
-                ASSERT_EQ(crop.alpha[y * crop.width + x], full.alpha[(y + 7) * full.width + x + 5]) << mode << " " << x << "," << y;
+                for (int c = 0; c < 3; ++c)
+                    ASSERT_EQ(crop.pixel(x, y)[c], full.pixel(x + 5, y + 7)[c]) << mode << " " << x << "," << y;
+                ASSERT_EQ(crop.alpha[y * crop.width + x], full.alpha[(y + 7) * full.width + x + 5])
+                    << mode << " " << x << "," << y;
             }
     }
 }
@@ -123,7 +128,8 @@ TEST(CliHabits, CropsRayCountsAreTheRegionsAndSumToTheFullFrames) {
     EXPECT_EQ(left.at("width").get<int>(), 40) << "width and height stay the frame's";
     EXPECT_EQ(left.at("rays").at("eye").get<long>(), 13L * 30L * 9L);
     for (const char* kind : {"eye", "eye_hit", "shadow", "reflected", "refracted", "total"})
-        EXPECT_EQ(left.at("rays").at(kind).get<long>() + right.at("rays").at(kind).get<long>(), full.at("rays").at(kind).get<long>())
+        EXPECT_EQ(left.at("rays").at(kind).get<long>() + right.at("rays").at(kind).get<long>(),
+                  full.at("rays").at(kind).get<long>())
             << kind;
 }
 
@@ -176,29 +182,28 @@ TEST_P(CliHabitsBadValue, IsOneLineNamingTheOptionFirst) {
     EXPECT_EQ(r.err.rfind(std::string("luz: ") + c.starts, 0), 0u) << r.err;
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Cases, CliHabitsBadValue,
-    ::testing::Values(BadValue{"samples_zero", "--samples 0 -o /dev/null", "--samples"},
-                      BadValue{"samples_huge", "--samples 17 -o /dev/null", "--samples"},
-                      BadValue{"max_depth", "--max-depth 0 -o /dev/null", "--max-depth"},
-                      BadValue{"cutoff", "--cutoff 1.5 -o /dev/null", "--cutoff"},
-                      BadValue{"cutoff_nan", "--cutoff nan -o /dev/null", "--cutoff"},
-                      BadValue{"fov", "--fov 180 -o /dev/null", "--fov"},
-                      BadValue{"eye_two", "--eye 1,2 -o /dev/null", "--eye"},
-                      BadValue{"look_at_words", "--look-at a,b,c -o /dev/null", "--look-at"},
-                      BadValue{"up_neither", "--up x -o /dev/null", "--up"},
-                      BadValue{"crop_three", "--crop 1,2,3 -o /dev/null", "--crop"},
-                      BadValue{"crop_outside", "--crop 0,0,17,12 -o /dev/null", "--crop"},
-                      BadValue{"crop_empty", "--crop 4,4,4,8 -o /dev/null", "--crop"},
-                      BadValue{"dash_without_format", "-o -", "-o -"},
-                      BadValue{"format_with_a_file", "-o x.png --format exr", "--format"},
-                      BadValue{"dash_with_stats", "-o - --format png --stats", "--stats"},
-                      BadValue{"alpha_jpeg", "--alpha -o x.jpg", "--alpha"},
-                      BadValue{"alpha_ppm", "--alpha -o x.ppm", "--alpha"},
-                      BadValue{"alpha_hdr", "--alpha -o x.hdr", "--alpha"},
-                      BadValue{"alpha_dash_jpeg", "--alpha -o - --format jpg", "--alpha"},
-                      BadValue{"unknown_option", "--colour red -o /dev/null", "--colour"}),
-    [](const ::testing::TestParamInfo<BadValue>& p) { return std::string(p.param.name); });
+INSTANTIATE_TEST_SUITE_P(Cases, CliHabitsBadValue,
+                         ::testing::Values(BadValue{"samples_zero", "--samples 0 -o /dev/null", "--samples"},
+                                           BadValue{"samples_huge", "--samples 17 -o /dev/null", "--samples"},
+                                           BadValue{"max_depth", "--max-depth 0 -o /dev/null", "--max-depth"},
+                                           BadValue{"cutoff", "--cutoff 1.5 -o /dev/null", "--cutoff"},
+                                           BadValue{"cutoff_nan", "--cutoff nan -o /dev/null", "--cutoff"},
+                                           BadValue{"fov", "--fov 180 -o /dev/null", "--fov"},
+                                           BadValue{"eye_two", "--eye 1,2 -o /dev/null", "--eye"},
+                                           BadValue{"look_at_words", "--look-at a,b,c -o /dev/null", "--look-at"},
+                                           BadValue{"up_neither", "--up x -o /dev/null", "--up"},
+                                           BadValue{"crop_three", "--crop 1,2,3 -o /dev/null", "--crop"},
+                                           BadValue{"crop_outside", "--crop 0,0,17,12 -o /dev/null", "--crop"},
+                                           BadValue{"crop_empty", "--crop 4,4,4,8 -o /dev/null", "--crop"},
+                                           BadValue{"dash_without_format", "-o -", "-o -"},
+                                           BadValue{"format_with_a_file", "-o x.png --format exr", "--format"},
+                                           BadValue{"dash_with_stats", "-o - --format png --stats", "--stats"},
+                                           BadValue{"alpha_jpeg", "--alpha -o x.jpg", "--alpha"},
+                                           BadValue{"alpha_ppm", "--alpha -o x.ppm", "--alpha"},
+                                           BadValue{"alpha_hdr", "--alpha -o x.hdr", "--alpha"},
+                                           BadValue{"alpha_dash_jpeg", "--alpha -o - --format jpg", "--alpha"},
+                                           BadValue{"unknown_option", "--colour red -o /dev/null", "--colour"}),
+                         [](const ::testing::TestParamInfo<BadValue>& p) { return std::string(p.param.name); });
 
 }  // namespace
 }  // namespace luz::test

@@ -41,7 +41,8 @@ TEST(DriverSettings, PoclLaunchesUseTheBinarysWorkGroupFunctionUnlessTheUserSays
 
     const LuzRun user = luz(render, caches + " POCL_WORK_GROUP_SPECIALIZATION=1");
     ASSERT_EQ(user.code, 0) << user.err;
-    EXPECT_GT(luz_render_variants(dir / "pocl").size(), 1u) << "the user's POCL_WORK_GROUP_SPECIALIZATION=1 was overridden";
+    EXPECT_GT(luz_render_variants(dir / "pocl").size(), 1u)
+        << "the user's POCL_WORK_GROUP_SPECIALIZATION=1 was overridden";
 }
 
 }  // namespace

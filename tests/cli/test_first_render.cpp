@@ -132,7 +132,8 @@ TEST_F(FirstRender, QuietSaysNothingEvenOnAColdCache) {
 TEST_F(FirstRender, TheUniversalKernelRendersAtOnceAndTheNextRenderUsesTheBackgroundBuild) {
     ASSERT_EQ(luz("render --universal --width 8 --height 8 -o /dev/null --quiet", env).code, 0);
     ASSERT_EQ(count(".clbin"), 1);
-    const std::string render = "render " + quoted_source("scenes/seed/04-attenuation.json") + " --width 16 --height 12 -o /dev/null --stats";
+    const std::string render =
+        "render " + quoted_source("scenes/seed/04-attenuation.json") + " --width 16 --height 12 -o /dev/null --stats";
 
     const LuzRun first = luz(render, env);
     ASSERT_EQ(first.code, 0) << first.err;

@@ -66,11 +66,10 @@ Interrupted start_and_wait_for_a_tile(int light_samples) {
     Interrupted r;
     r.dir = own_test_dir("cli", true);
     std::ofstream(r.dir / "slow.json") << scene_json(light_samples);
-    r.luz = std::make_unique<TerminalProcess>(LUZ_BINARY, std::vector<std::string>{"render", "slow.json", "--device", "cpu", "-o", "out.png"},
-                                              r.dir.string(),
-                                              // its own kernels, and no background build left behind
-                                              std::vector<std::string>{"LUZ_CACHE_DIR=" LUZ_TEST_OUTPUT_DIR "/kernel-cache",
-                                                                       "LUZ_WAIT_FOR_KERNELS=1"});
+    r.luz = std::make_unique<TerminalProcess>(
+        LUZ_BINARY, std::vector<std::string>{"render", "slow.json", "--device", "cpu", "-o", "out.png"}, r.dir.string(),
+        // its own kernels, and no background build left behind
+        std::vector<std::string>{"LUZ_CACHE_DIR=" LUZ_TEST_OUTPUT_DIR "/kernel-cache", "LUZ_WAIT_FOR_KERNELS=1"});
     const bool shown = r.luz->read_until([](const std::string& t) { return tiles_shown(t) >= 1; }, 300.0);
     EXPECT_TRUE(shown) << "no finished tile on the progress bar; the terminal said:\n" << r.luz->terminal();
     r.tiles_before_signal = tiles_shown(r.luz->terminal());
@@ -85,7 +84,8 @@ void expect_finished_tiles_and_black(const Interrupted& r) {
     ASSERT_TRUE(std::regex_search(r.luz->terminal(), m, said)) << r.luz->terminal();
     const long done = std::stol(m[1]), total = std::stol(m[2]);
     const int tiles_per_row = (kWidth + kTile - 1) / kTile;
-    ASSERT_EQ(total, long(tiles_per_row) * ((kHeight + kTile - 1) / kTile)) << "the CPU tile edge is no longer " << kTile;
+    ASSERT_EQ(total, long(tiles_per_row) * ((kHeight + kTile - 1) / kTile))
+        << "the CPU tile edge is no longer " << kTile;
     EXPECT_GE(done, r.tiles_before_signal) << "tiles the progress bar showed as done before the signal";
     EXPECT_LT(done, total);
     const Image image = read_image((r.dir / "out.png").string(), true);
@@ -96,8 +96,10 @@ void expect_finished_tiles_and_black(const Interrupted& r) {
         for (int x = 0; x < kWidth; ++x) {
             const float* p = image.pixel(x, y);
             const bool black = p[0] == 0 && p[1] == 0 && p[2] == 0;
-            if (y / kTile * tiles_per_row + x / kTile < done) black_in_done += black;  // ambient 0.2 lights everything
-            else lit_in_undone += !black;
+            if (y / kTile * tiles_per_row + x / kTile < done)
+                black_in_done += black;  // ambient 0.2 lights everything
+            else
+                lit_in_undone += !black;
         }
     EXPECT_EQ(black_in_done, 0u) << "black pixels in the " << done << " finished tiles";
     EXPECT_EQ(lit_in_undone, 0u) << "pixels outside the finished tiles that are not black";
@@ -130,9 +132,11 @@ TEST(Interrupt, SecondSigintAfterTheGracePeriodEndsTheProcess) {
     Interrupted r = start_and_wait_for_a_tile(32);
     ASSERT_TRUE(r.luz->signal(SIGINT));
     std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // the grace period is one second
-    ASSERT_TRUE(r.luz->signal(SIGINT)) << "the tiles in flight finished within 1.5 s: make the scene slower\n" << r.luz->terminal();
+    ASSERT_TRUE(r.luz->signal(SIGINT)) << "the tiles in flight finished within 1.5 s: make the scene slower\n"
+                                       << r.luz->terminal();
     const int status = r.luz->wait(60.0);
-    ASSERT_TRUE(WIFSIGNALED(status)) << "exited with " << WEXITSTATUS(status) << " instead of ending by SIGINT\n" << r.luz->terminal();
+    ASSERT_TRUE(WIFSIGNALED(status)) << "exited with " << WEXITSTATUS(status) << " instead of ending by SIGINT\n"
+                                     << r.luz->terminal();
     EXPECT_EQ(WTERMSIG(status), SIGINT);
     EXPECT_FALSE(std::filesystem::exists(r.dir / "out.png")) << "ended at once: no image";
 }

@@ -132,14 +132,16 @@ TEST(CliInterrupt, CtrlCDuringAColdKernelBuildLeavesAtOnceAndKeepsTheOutputFile)
     // whole build (seconds) before it stopped.
     EXPECT_LT(seconds, 1.0) << luz.err_text;
     EXPECT_NE(luz.err_text.find("interrupted while preparing the device (BVH, upload, kernel build): nothing was "
-                                "rendered; " + output.string() + " was not written"),
+                                "rendered; " +
+                                output.string() + " was not written"),
               std::string::npos)
         << luz.err_text;
     EXPECT_EQ(slurp(output), before);
     // The build's lock file (<entry>.lock) may be there; an entry may not.
     std::error_code ec;
     for (const fs::directory_entry& e : fs::directory_iterator(dir / "luz-cache", ec))
-        EXPECT_NE(e.path().extension(), ".clbin") << e.path() << ": the build finished before the signal: the test proved nothing";
+        EXPECT_NE(e.path().extension(), ".clbin")
+            << e.path() << ": the build finished before the signal: the test proved nothing";
 }
 
 }  // namespace

@@ -42,18 +42,22 @@ TEST(CutOffCrossCheck, KernelsAgreeWithTheReference) {
     t.min_psnr = 50.0;  // the target with refraction
     t.max_fraction_over = 0.01;
     EXPECT_TRUE(test::images_agree("crosscheck", "default_cutoff", x.kernel, x.reference, t));
-    EXPECT_TRUE(x.unexplained_pixels.empty()) << x.unexplained_pixels.size() << " of " << x.over << " pixels over 1/255 unexplained";
-    EXPECT_TRUE(x.unexplained_counts.empty()) << x.unexplained_counts.size() << " of " << x.differing_items << " work-items";
+    EXPECT_TRUE(x.unexplained_pixels.empty())
+        << x.unexplained_pixels.size() << " of " << x.over << " pixels over 1/255 unexplained";
+    EXPECT_TRUE(x.unexplained_counts.empty())
+        << x.unexplained_counts.size() << " of " << x.differing_items << " work-items";
     for (const std::string& m : x.count_mismatches) ADD_FAILURE() << m;
     // The cut-off is at work: the untruncated tree spawns more secondary rays.
     ref::RayCounts untruncated;
     ref::Renderer<double>(cut_default_scene(0)).render(&untruncated);
     EXPECT_LT(x.ref_totals.reflected + x.ref_totals.refracted, untruncated.reflected + untruncated.refracted);
-    std::printf("cut-off %g at depth 16: %s; over 1/255: %zu (%s); secondary rays %llu (kernels) %llu (reference) of %llu untruncated\n",
-                kCutoff, x.metrics.summary().c_str(), x.over, test::format_causes(x.over_causes).c_str(),
-                static_cast<unsigned long long>(x.stats.rays.reflected + x.stats.rays.refracted),
-                static_cast<unsigned long long>(x.ref_totals.reflected + x.ref_totals.refracted),
-                static_cast<unsigned long long>(untruncated.reflected + untruncated.refracted));
+    std::printf(
+        "cut-off %g at depth 16: %s; over 1/255: %zu (%s); secondary rays %llu (kernels) %llu (reference) of %llu "
+        "untruncated\n",
+        kCutoff, x.metrics.summary().c_str(), x.over, test::format_causes(x.over_causes).c_str(),
+        static_cast<unsigned long long>(x.stats.rays.reflected + x.stats.rays.refracted),
+        static_cast<unsigned long long>(x.ref_totals.reflected + x.ref_totals.refracted),
+        static_cast<unsigned long long>(untruncated.reflected + untruncated.refracted));
 }
 
 // The largest colour a ray of depth >= 2 can carry, per channel (scene.h's combination rules):
@@ -68,7 +72,8 @@ double brightest_secondary_ray(const Scene& s) {
         double t = 1;
         if (m.texture >= 0) {
             const Texture& tex = s.textures[std::size_t(m.texture)];
-            t = tex.kind == TextureKind::Checker ? std::max({tex.colour_a.r, tex.colour_a.g, tex.colour_a.b, tex.colour_b.r, tex.colour_b.g, tex.colour_b.b})
+            t = tex.kind == TextureKind::Checker ? std::max({tex.colour_a.r, tex.colour_a.g, tex.colour_a.b,
+                                                             tex.colour_b.r, tex.colour_b.g, tex.colour_b.b})
                                                  : *std::max_element(tex.texels.begin(), tex.texels.end());
         }
         for (int c = 0; c < 3; ++c) {
@@ -112,13 +117,17 @@ TEST(CutOffCrossCheck, ErrorAgainstTheUntruncatedTreeIsWithinItsBound) {
                 const double e = std::fabs(double(a.image.pixel(x, y)[c]) - double(b.image.pixel(x, y)[c]));
                 worst = std::max(worst, e);
                 worst_ratio = std::max(worst_ratio, e / bound);
-                if (e > bound && ++over <= 5) ADD_FAILURE() << "(" << x << ", " << y << ") channel " << c << ": " << e << " over its bound " << bound;
+                if (e > bound && ++over <= 5)
+                    ADD_FAILURE() << "(" << x << ", " << y << ") channel " << c << ": " << e << " over its bound "
+                                  << bound;
             }
         }
     EXPECT_GT(cut_pixels, 0u) << "no pixel's tree is cut: the test checks nothing";
     const ErrorMetrics m = compare_images(a.image, b.image);
-    std::printf("cut-off %g against the untruncated tree: %s; %zu pixels cut; worst error %.3g, worst error/bound %.3g (Lmax %.3g)\n", kCutoff,
-                m.summary().c_str(), cut_pixels, worst, worst_ratio, lmax);
+    std::printf(
+        "cut-off %g against the untruncated tree: %s; %zu pixels cut; worst error %.3g, worst error/bound %.3g (Lmax "
+        "%.3g)\n",
+        kCutoff, m.summary().c_str(), cut_pixels, worst, worst_ratio, lmax);
 }
 
 }  // namespace

@@ -24,16 +24,20 @@ TEST_P(ImageCrossCheck, KernelsAgreeWithTheReference) {
     const Scene scene = test::load_catalogue_scene(cs);
     const test::CrossCheck x = test::cross_check(test::test_device(), scene, test::test_settings());
     test::expect_catalogue_agreement(test::identifier(cs.name), cs.name, scene, x);
-    std::printf("%s: %s; over 1/255: %zu (%s); work-items with other counts: %zu (%s); shadow %+lld reflected %+lld refracted %+lld\n",
-                cs.name.c_str(), x.metrics.summary().c_str(), x.over, test::format_causes(x.over_causes).c_str(), x.differing_items,
-                test::format_causes(x.count_causes).c_str(),
-                static_cast<long long>(x.stats.rays.shadow) - static_cast<long long>(x.ref_totals.shadow),
-                static_cast<long long>(x.stats.rays.reflected) - static_cast<long long>(x.ref_totals.reflected),
-                static_cast<long long>(x.stats.rays.refracted) - static_cast<long long>(x.ref_totals.refracted));
+    std::printf(
+        "%s: %s; over 1/255: %zu (%s); work-items with other counts: %zu (%s); shadow %+lld reflected %+lld refracted "
+        "%+lld\n",
+        cs.name.c_str(), x.metrics.summary().c_str(), x.over, test::format_causes(x.over_causes).c_str(),
+        x.differing_items, test::format_causes(x.count_causes).c_str(),
+        static_cast<long long>(x.stats.rays.shadow) - static_cast<long long>(x.ref_totals.shadow),
+        static_cast<long long>(x.stats.rays.reflected) - static_cast<long long>(x.ref_totals.reflected),
+        static_cast<long long>(x.stats.rays.refracted) - static_cast<long long>(x.ref_totals.refracted));
 }
 
 INSTANTIATE_TEST_SUITE_P(Catalogue, ImageCrossCheck, ::testing::ValuesIn(test::catalogue()),
-                         [](const ::testing::TestParamInfo<test::CatalogueScene>& p) { return test::identifier(p.param.name); });
+                         [](const ::testing::TestParamInfo<test::CatalogueScene>& p) {
+                             return test::identifier(p.param.name);
+                         });
 
 // The helper the test above relies on makes exactly the reference's own image and totals.
 TEST(ReferenceSamples, MatchRenderBitForBit) {
@@ -76,12 +80,16 @@ TEST_P(BrokenKernels, CrossCheckFailsOnThem) {
         throw;
     }
     ::unsetenv("LUZ_KERNEL_DIR");
-    EXPECT_GT(x.unexplained_pixels.size(), 0u) << m.name << " (" << m.what << ") on " << m.scene << ": " << x.metrics.summary();
+    EXPECT_GT(x.unexplained_pixels.size(), 0u)
+        << m.name << " (" << m.what << ") on " << m.scene << ": " << x.metrics.summary();
     EXPECT_FALSE(test::within_band_floor(x.over, x.fragile_pixels))
-        << m.name << ": " << x.over << " pixels over 1/255 with " << x.fragile_pixels << " fragile (floor " << test::band_floor(x.fragile_pixels) << ")";
-    std::printf("%s on %s: %zu pixels over 1/255, %zu unexplained, %zu excused one by one; %zu fragile pixels, floor %.0f; %s\n", m.name.c_str(),
-                m.scene.c_str(), x.over, x.unexplained_pixels.size(), x.over - x.unexplained_pixels.size(), x.fragile_pixels,
-                test::band_floor(x.fragile_pixels), x.metrics.summary().c_str());
+        << m.name << ": " << x.over << " pixels over 1/255 with " << x.fragile_pixels << " fragile (floor "
+        << test::band_floor(x.fragile_pixels) << ")";
+    std::printf(
+        "%s on %s: %zu pixels over 1/255, %zu unexplained, %zu excused one by one; %zu fragile pixels, floor %.0f; "
+        "%s\n",
+        m.name.c_str(), m.scene.c_str(), x.over, x.unexplained_pixels.size(), x.over - x.unexplained_pixels.size(),
+        x.fragile_pixels, test::band_floor(x.fragile_pixels), x.metrics.summary().c_str());
 }
 
 INSTANTIATE_TEST_SUITE_P(Mutations, BrokenKernels, ::testing::ValuesIn(test::mutations()),

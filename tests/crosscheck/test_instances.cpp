@@ -40,7 +40,8 @@ TEST(Instances, RenderTheFlattenedImageAndRayCounts) {
     KernelRenderStats si, sf;
     KernelRenderer instanced(test::test_device(), scene, test::test_settings());
     KernelRenderer flattened_renderer(test::test_device(), flat, test::test_settings());
-    EXPECT_NE(instanced.program().options.find("LUZ_HAS_INSTANCES=1"), std::string::npos) << instanced.program().options;
+    EXPECT_NE(instanced.program().options.find("LUZ_HAS_INSTANCES=1"), std::string::npos)
+        << instanced.program().options;
     EXPECT_EQ(flattened_renderer.program().options.find("LUZ_HAS_INSTANCES"), std::string::npos);
     const Image a = instanced.render(&si);
     const Image b = flattened_renderer.render(&sf);
@@ -64,8 +65,9 @@ TEST(Instances, KernelsAgreeWithTheReference) {
     const Scene scene = instanced_scene();
     const test::CrossCheck x = test::cross_check(test::test_device(), scene, test::test_settings());
     test::expect_catalogue_agreement("instances-spot", "instances-spot", scene, x);
-    std::printf("instances-spot: %s; over 1/255: %zu (%s); work-items with other counts: %zu (%s)\n", x.metrics.summary().c_str(),
-                x.over, test::format_causes(x.over_causes).c_str(), x.differing_items, test::format_causes(x.count_causes).c_str());
+    std::printf("instances-spot: %s; over 1/255: %zu (%s); work-items with other counts: %zu (%s)\n",
+                x.metrics.summary().c_str(), x.over, test::format_causes(x.over_causes).c_str(), x.differing_items,
+                test::format_causes(x.count_causes).c_str());
 }
 
 // The packet kernel walks the world's BVH as a packet and the instances lane by lane
@@ -102,9 +104,11 @@ TEST_P(InstancePackets, RenderThePerPixelImageAndTheFlattenedRayCounts) {
     const Image copies = flat.render(&sf);
     ASSERT_EQ(one.rgb.size(), many.rgb.size());
     std::size_t differ = 0;
-    for (std::size_t i = 0; i < one.rgb.size(); ++i) differ += std::memcmp(&one.rgb[i], &many.rgb[i], sizeof(float)) != 0;
+    for (std::size_t i = 0; i < one.rgb.size(); ++i)
+        differ += std::memcmp(&one.rgb[i], &many.rgb[i], sizeof(float)) != 0;
     EXPECT_EQ(differ, 0u) << "of " << one.rgb.size() << " channel values\n  "
-                          << test::save_comparison("crosscheck", opaque ? "instances-packets-opaque" : "instances-packets", many, one);
+                          << test::save_comparison(
+                                 "crosscheck", opaque ? "instances-packets-opaque" : "instances-packets", many, one);
     for (const KernelRenderStats* s : {&so, &sf}) {
         EXPECT_EQ(sp.rays.eye, s->rays.eye);
         EXPECT_EQ(sp.rays.eye_hit, s->rays.eye_hit);
@@ -119,7 +123,8 @@ TEST_P(InstancePackets, RenderThePerPixelImageAndTheFlattenedRayCounts) {
     test::ImageThresholds t;
     t.min_psnr = 50.0;
     t.max_fraction_over = 0.01;
-    EXPECT_TRUE(test::images_agree("crosscheck", opaque ? "instances-packets-opaque-vs-flattened" : "instances-packets-vs-flattened",
+    EXPECT_TRUE(test::images_agree("crosscheck",
+                                   opaque ? "instances-packets-opaque-vs-flattened" : "instances-packets-vs-flattened",
                                    many, copies, t));
 }
 

@@ -42,7 +42,8 @@ test::Mutation attenuation() { return test::mutation("attenuation"); }  // "a.z 
 
 TEST(MutationMatch, FindsTheStatementReSpacedAndBrokenOverLines) {
     const std::string text = "    real k = a.x + a.y * d +\n             a.z *  d\n\t* d;  // quadratic\n";
-    EXPECT_EQ(test::apply_mutation(text, attenuation()), "    real k = a.x + a.y * d +\n             a.z * d;  // quadratic\n");
+    EXPECT_EQ(test::apply_mutation(text, attenuation()),
+              "    real k = a.x + a.y * d +\n             a.z * d;  // quadratic\n");
 }
 
 TEST(MutationMatch, RefusesTextThatIsMissingOrTwice) {

@@ -62,9 +62,11 @@ TEST_P(Packets, RenderThePerPixelImageAndCountsBitForBit) {
     const Image many = packet.render(&packet_stats);
     ASSERT_EQ(one.rgb.size(), many.rgb.size());
     std::size_t differ = 0;
-    for (std::size_t i = 0; i < one.rgb.size(); ++i) differ += std::memcmp(&one.rgb[i], &many.rgb[i], sizeof(float)) != 0;
+    for (std::size_t i = 0; i < one.rgb.size(); ++i)
+        differ += std::memcmp(&one.rgb[i], &many.rgb[i], sizeof(float)) != 0;
     EXPECT_EQ(differ, 0u) << "of " << one.rgb.size() << " channel values\n  "
-                          << test::save_comparison("crosscheck", "packets-" + test::identifier(GetParam().scene.name), many, one);
+                          << test::save_comparison("crosscheck", "packets-" + test::identifier(GetParam().scene.name),
+                                                   many, one);
     EXPECT_EQ(packet_stats.rays.eye, one_stats.rays.eye);
     EXPECT_EQ(packet_stats.rays.eye_hit, one_stats.rays.eye_hit);
     EXPECT_EQ(packet_stats.rays.shadow, one_stats.rays.shadow);
@@ -76,17 +78,18 @@ TEST_P(Packets, RenderThePerPixelImageAndCountsBitForBit) {
 
 INSTANTIATE_TEST_SUITE_P(
     Scenes, Packets,
-    ::testing::Values(PacketCase{catalogue_scene("default")}, PacketCase{catalogue_scene("seed/02-diffuse", 101, 67), 13},
-                      PacketCase{catalogue_scene("seed/06-area-light", 96)}, PacketCase{catalogue_scene("seed/08-glass-tir", 96)},
-                      PacketCase{catalogue_scene("seed/10-filtered-transparency", 96)},
-                      PacketCase{catalogue_scene("seed/11-mask-transparency", 96)},
-                      PacketCase{catalogue_scene("seed/12-mesh-shading", 96)}, PacketCase{catalogue_scene("seed/13-textures", 96)},
-                      PacketCase{catalogue_scene("seed/14-cornell-box", 96)}, PacketCase{catalogue_scene("spd/balls_s3", 130), 30},
-                      PacketCase{catalogue_scene("spd/teapot_s3", 128)}, PacketCase{catalogue_scene("spd/tetra_s4", 128)},
-                      // spheres in double (LUZ_SPHERE_FP64): packet_sphere lane by lane through the same helper
-                      PacketCase{test::CatalogueScene{"hard/ground-sphere-1e6", "tests/scenes/hard/ground-sphere-1e6.json"}},
-                      // triangles in double (LUZ_TRIANGLE_FP64): packet_triangle lane by lane through the same helper
-                      PacketCase{test::CatalogueScene{"hard/ground-polygon-1e8", "tests/scenes/hard/ground-polygon-1e8.json"}}),
+    ::testing::Values(
+        PacketCase{catalogue_scene("default")}, PacketCase{catalogue_scene("seed/02-diffuse", 101, 67), 13},
+        PacketCase{catalogue_scene("seed/06-area-light", 96)}, PacketCase{catalogue_scene("seed/08-glass-tir", 96)},
+        PacketCase{catalogue_scene("seed/10-filtered-transparency", 96)},
+        PacketCase{catalogue_scene("seed/11-mask-transparency", 96)},
+        PacketCase{catalogue_scene("seed/12-mesh-shading", 96)}, PacketCase{catalogue_scene("seed/13-textures", 96)},
+        PacketCase{catalogue_scene("seed/14-cornell-box", 96)}, PacketCase{catalogue_scene("spd/balls_s3", 130), 30},
+        PacketCase{catalogue_scene("spd/teapot_s3", 128)}, PacketCase{catalogue_scene("spd/tetra_s4", 128)},
+        // spheres in double (LUZ_SPHERE_FP64): packet_sphere lane by lane through the same helper
+        PacketCase{test::CatalogueScene{"hard/ground-sphere-1e6", "tests/scenes/hard/ground-sphere-1e6.json"}},
+        // triangles in double (LUZ_TRIANGLE_FP64): packet_triangle lane by lane through the same helper
+        PacketCase{test::CatalogueScene{"hard/ground-polygon-1e8", "tests/scenes/hard/ground-polygon-1e8.json"}}),
     [](const ::testing::TestParamInfo<PacketCase>& p) {
         return test::identifier(p.param.scene.name) + (p.param.tile > 0 ? "_tile" + std::to_string(p.param.tile) : "");
     });

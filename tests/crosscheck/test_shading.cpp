@@ -17,9 +17,9 @@
 #include "stage_scenes.h"
 
 #include "util/device.h"
-#include "verify/fragility.h"
 #include "util/rays.h"
 #include "util/stages.h"
+#include "verify/fragility.h"
 
 #include "world.h"  // reference/: light sample points
 
@@ -95,8 +95,10 @@ Scene base(const std::vector<Material>& balls) {
 }
 
 const std::vector<std::string>& feature_names() {
-    static const std::vector<std::string> names = {"phong", "blinn", "attenuation", "directional", "rectangle_light", "sphere_light",
-                                                   "checker", "image_texture", "mesh_shading", "transparent_shadows", "mask"};
+    static const std::vector<std::string> names = {
+        "phong",        "blinn",   "attenuation",   "directional",  "rectangle_light",
+        "sphere_light", "checker", "image_texture", "mesh_shading", "transparent_shadows",
+        "mask"};
     return names;
 }
 
@@ -285,7 +287,9 @@ TEST_P(ShadingCrossCheck, ShadeStageAgreesOnIdenticalHits) {
                 const V3 l = lp.at_infinity ? lp.position : glm::normalize(lp.position - h->point);
                 const double cosine = m.specular == SpecularModel::Phong ? glm::dot(2 * glm::dot(n, l) * n - l, view)
                                                                          : glm::dot(n, glm::normalize(l + view));
-                if (cosine > 0) spec_amp += max3(lp.intensity) * max3(m.ks) * m.ns * std::pow(cosine, std::max(m.ns - 1, 0.0)) * gamma(16);
+                if (cosine > 0)
+                    spec_amp +=
+                        max3(lp.intensity) * max3(m.ks) * m.ns * std::pow(cosine, std::max(m.ns - 1, 0.0)) * gamma(16);
             }
             const bool gouraud = h->kind == ref::Kind::Triangle && m.shading == MeshShading::Gouraud;
             if (gouraud) spec_amp = magnitude * std::max(1.0, m.ns) * gamma(16);  // at the vertices: bounded by c <= 1
@@ -325,9 +329,9 @@ TEST_P(ShadingCrossCheck, ShadeStageAgreesOnIdenticalHits) {
         worst_error = std::max(worst_error, err);
         if (tol > 0) worst_ratio = std::max(worst_ratio, err / tol);
         if (err > tol && ++failures <= 8)
-            bad << "\n  pixel (" << s.px << ", " << s.py << ") kind " << int(s.hit.kind) << " index " << s.hit.index << ": kernel " << kc.r << " "
-                << kc.g << " " << kc.b << ", reference " << s.colour.r << " " << s.colour.g << " " << s.colour.b << ", error " << err << " > "
-                << tol;
+            bad << "\n  pixel (" << s.px << ", " << s.py << ") kind " << int(s.hit.kind) << " index " << s.hit.index
+                << ": kernel " << kc.r << " " << kc.g << " " << kc.b << ", reference " << s.colour.r << " "
+                << s.colour.g << " " << s.colour.b << ", error " << err << " > " << tol;
     }
     EXPECT_EQ(failures, 0u) << GetParam() << ":" << bad.str();
     // Shadow rays: the same number over the samples with no fragile decision.
@@ -335,9 +339,11 @@ TEST_P(ShadingCrossCheck, ShadeStageAgreesOnIdenticalHits) {
     EXPECT_EQ(steady.counters[LUZ_COUNT_SHADOW], steady_shadow);
     std::string cause_line;
     for (const auto& [cause, n] : causes) cause_line += " " + cause + ": " + std::to_string(n) + ";";
-    std::printf("%s: %zu hits, %zu fragile (%s ), worst error %.3g, worst error/tolerance %.3g; shadow rays %u kernel, %llu reference\n",
-                GetParam().c_str(), samples.size(), fragile, cause_line.c_str(), worst_error, worst_ratio, steady.counters[LUZ_COUNT_SHADOW],
-                static_cast<unsigned long long>(steady_shadow));
+    std::printf(
+        "%s: %zu hits, %zu fragile (%s ), worst error %.3g, worst error/tolerance %.3g; shadow rays %u kernel, %llu "
+        "reference\n",
+        GetParam().c_str(), samples.size(), fragile, cause_line.c_str(), worst_error, worst_ratio,
+        steady.counters[LUZ_COUNT_SHADOW], static_cast<unsigned long long>(steady_shadow));
 }
 
 INSTANTIATE_TEST_SUITE_P(Features, ShadingCrossCheck, ::testing::ValuesIn(feature_names()),

@@ -117,38 +117,47 @@ TEST_P(RayGeneration, DirectionsWithinTheDerivedBound) {
         EXPECT_TRUE(std::isinf(rays[i].direction.w));
         const double x = 2 * sx / c.width - 1, y = 1 - 2 * sy / c.height;
         const double dx = u * std::fabs(2 * sx / c.width) + u * std::fabs(x) + 2 * std::fabs(sx - exact[i].x) / c.width;
-        const double dy = u * std::fabs(2 * sy / c.height) + u * std::fabs(y) + 2 * std::fabs(sy - exact[i].y) / c.height;
+        const double dy =
+            u * std::fabs(2 * sy / c.height) + u * std::fabs(y) + 2 * std::fabs(sy - exact[i].y) / c.height;
         const V3 v = f + R * x + U * y;
         V3 dv;
         for (int k = 0; k < 3; ++k) {
             const double S = std::fabs(f[k]) + std::fabs(R[k] * x) + std::fabs(U[k] * y);
-            dv[k] = u * S + u * std::fabs(R[k] * x) + u * std::fabs(U[k] * y) + u * std::fabs(f[k] + R[k] * x) + u * std::fabs(v[k]) +
-                    std::fabs(R[k]) * dx + std::fabs(U[k]) * dy;
+            dv[k] = u * S + u * std::fabs(R[k] * x) + u * std::fabs(U[k] * y) + u * std::fabs(f[k] + R[k] * x) +
+                    u * std::fabs(v[k]) + std::fabs(R[k]) * dx + std::fabs(U[k]) * dy;
         }
         const double lv = glm::length(v);
         for (int k = 0; k < 3; ++k) {
             const double nk = v[k] / lv;
             const double bound = dv[k] / lv + std::fabs(nk) * (glm::length(dv) / lv + gamma(3) / 2 + 12 * u);
-            const double err = std::fabs(double(k == 0 ? rays[i].direction.x : k == 1 ? rays[i].direction.y : rays[i].direction.z) - r.direction[k]);
+            const double err = std::fabs(double(k == 0   ? rays[i].direction.x
+                                                : k == 1 ? rays[i].direction.y
+                                                         : rays[i].direction.z) -
+                                         r.direction[k]);
             if (err > bound && ++failures <= 5)
-                ADD_FAILURE() << "sample (" << exact[i].x << ", " << exact[i].y << ") component " << k << ": error " << err << " > bound " << bound;
+                ADD_FAILURE() << "sample (" << exact[i].x << ", " << exact[i].y << ") component " << k << ": error "
+                              << err << " > bound " << bound;
             if (bound > 0 && err / bound > worst_ratio) worst_ratio = err / bound;
             worst_error = std::max(worst_error, err);
             worst_bound = std::max(worst_bound, bound);
         }
     }
     EXPECT_EQ(failures, 0u);
-    std::printf("%s: %zu rays, largest error %.3g (%.1f ulps of 1), largest bound %.3g (%.1f ulps), worst error/bound %.2f\n", cc.name,
-                rays.size(), worst_error, worst_error / (2 * u), worst_bound, worst_bound / (2 * u), worst_ratio);
+    std::printf(
+        "%s: %zu rays, largest error %.3g (%.1f ulps of 1), largest bound %.3g (%.1f ulps), worst error/bound %.2f\n",
+        cc.name, rays.size(), worst_error, worst_error / (2 * u), worst_bound, worst_bound / (2 * u), worst_ratio);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Cameras, RayGeneration,
-    ::testing::Values(CameraCase{"centre", camera({0, 1.7, 7.5}, {0, 0.8, 0}, {0, 1, 0}, 40, 160, 120, PixelSampling::Centre)},
-                      CameraCase{"spd_corners", camera({2.1, 1.3, 1.7}, {0, 0, 0.1}, {0, 0, 1}, 45, 128, 128, PixelSampling::SpdCorners)},
-                      CameraCase{"stratified3", camera({-3, 2, 5}, {0.5, 0, 0}, {0.3, 1, 0.1}, 60, 96, 64, PixelSampling::Stratified, 3)},
-                      CameraCase{"wide_far", camera({1e4, -2e3, 3e3}, {0, 0, 0}, {0, 1, 0}, 150, 200, 50, PixelSampling::Centre)}),
-    [](const ::testing::TestParamInfo<CameraCase>& p) { return std::string(p.param.name); });
+INSTANTIATE_TEST_SUITE_P(Cameras, RayGeneration,
+                         ::testing::Values(CameraCase{"centre", camera({0, 1.7, 7.5}, {0, 0.8, 0}, {0, 1, 0}, 40, 160,
+                                                                       120, PixelSampling::Centre)},
+                                           CameraCase{"spd_corners", camera({2.1, 1.3, 1.7}, {0, 0, 0.1}, {0, 0, 1}, 45,
+                                                                            128, 128, PixelSampling::SpdCorners)},
+                                           CameraCase{"stratified3", camera({-3, 2, 5}, {0.5, 0, 0}, {0.3, 1, 0.1}, 60,
+                                                                            96, 64, PixelSampling::Stratified, 3)},
+                                           CameraCase{"wide_far", camera({1e4, -2e3, 3e3}, {0, 0, 0}, {0, 1, 0}, 150,
+                                                                         200, 50, PixelSampling::Centre)}),
+                         [](const ::testing::TestParamInfo<CameraCase>& p) { return std::string(p.param.name); });
 
 // ---- closest and any hit ---------------------------------------------------------------------
 
@@ -158,16 +167,19 @@ struct Exactly {
     test::bounds::Exact operator()(int prim, const test::bounds::Ray& r) const {
         const int kind = prim & 3, i = prim >> 2;
         switch (kind) {
-        case LUZ_KIND_SPHERE: return test::bounds::sphere(r, xyz(ds.sphere(std::size_t(i))), ds.sphere(std::size_t(i)).w);
-        case LUZ_KIND_TRIANGLE: {
-            const LuzTriangle t = ds.triangle(std::size_t(i));
-            return test::bounds::triangle(r, xyz(t.p0), xyz(t.p1), xyz(t.p2));
-        }
-        case LUZ_KIND_CONE: {
-            const LuzCone& c = ds.cones[std::size_t(i)];
-            return test::bounds::cone(r, xyz(c.base), c.base.w, xyz(c.apex), c.apex.w);
-        }
-        default: return test::bounds::plane(r, xyz(ds.planes[std::size_t(i)].normal), ds.planes[std::size_t(i)].normal.w);
+            case LUZ_KIND_SPHERE:
+                return test::bounds::sphere(r, xyz(ds.sphere(std::size_t(i))), ds.sphere(std::size_t(i)).w);
+            case LUZ_KIND_TRIANGLE: {
+                const LuzTriangle t = ds.triangle(std::size_t(i));
+                return test::bounds::triangle(r, xyz(t.p0), xyz(t.p1), xyz(t.p2));
+            }
+            case LUZ_KIND_CONE: {
+                const LuzCone& c = ds.cones[std::size_t(i)];
+                return test::bounds::cone(r, xyz(c.base), c.base.w, xyz(c.apex), c.apex.w);
+            }
+            default:
+                return test::bounds::plane(r, xyz(ds.planes[std::size_t(i)].normal),
+                                           ds.planes[std::size_t(i)].normal.w);
         }
     }
 };
@@ -185,23 +197,25 @@ int kind_of(ref::Kind k) { return static_cast<int>(k); }
 
 // The reference's normals at the kernels' hit (its own formulas: a cone or sphere point
 // re-projected, a triangle's interpolated normal at the kernels' barycentrics).
-ref::Hit<double> reference_hit_at(const Scene& scene, const ref::Hit<double>& like, const ref::Ray<double>& ray, const LuzHit& k) {
+ref::Hit<double> reference_hit_at(const Scene& scene, const ref::Hit<double>& like, const ref::Ray<double>& ray,
+                                  const LuzHit& k) {
     ref::Candidate<double> c{double(k.t), double(k.u), double(k.v)};
     switch (like.kind) {
-    case ref::Kind::Sphere: {
-        const Sphere& s = scene.spheres[std::size_t(like.index)];
-        return ref::sphere_hit(ref::SphereShape<double>{s.centre, s.radius, s.material}, ray, c);
-    }
-    case ref::Kind::Cone: {
-        const Cone& s = scene.cones[std::size_t(like.index)];
-        ref::ConeShape<double> shape;
-        shape.base = s.base;
-        shape.apex = s.apex;
-        shape.base_radius = s.base_radius;
-        shape.apex_radius = s.apex_radius;
-        return ref::cone_hit(shape, ray, c);
-    }
-    default: return like;  // planes and flat triangles: the normal does not depend on the hit
+        case ref::Kind::Sphere: {
+            const Sphere& s = scene.spheres[std::size_t(like.index)];
+            return ref::sphere_hit(ref::SphereShape<double>{s.centre, s.radius, s.material}, ray, c);
+        }
+        case ref::Kind::Cone: {
+            const Cone& s = scene.cones[std::size_t(like.index)];
+            ref::ConeShape<double> shape;
+            shape.base = s.base;
+            shape.apex = s.apex;
+            shape.base_radius = s.base_radius;
+            shape.apex_radius = s.apex_radius;
+            return ref::cone_hit(shape, ray, c);
+        }
+        default:
+            return like;  // planes and flat triangles: the normal does not depend on the hit
     }
 }
 
@@ -213,8 +227,8 @@ std::string num(double v) {
 
 double angle(const V3& a, const V3& b) { return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)); }
 
-void compare_closest(const Scene& scene, const DeviceScene& ds, const test::StageRunner& st, const ref::Renderer<double>& rd,
-                     const test::TestRay& tr, const LuzHit& k, Tally& tally) {
+void compare_closest(const Scene& scene, const DeviceScene& ds, const test::StageRunner& st,
+                     const ref::Renderer<double>& rd, const test::TestRay& tr, const LuzHit& k, Tally& tally) {
     ++tally.rays;
     ref::Ray<double> ray;
     ray.origin = tr.o;
@@ -231,7 +245,8 @@ void compare_closest(const Scene& scene, const DeviceScene& ds, const test::Stag
     if (r) ++tally.hits;
     std::ostringstream where;
     where.precision(9);
-    where << "ray o (" << tr.o.x << ", " << tr.o.y << ", " << tr.o.z << ") d (" << tr.d.x << ", " << tr.d.y << ", " << tr.d.z << "): ";
+    where << "ray o (" << tr.o.x << ", " << tr.o.y << ", " << tr.o.z << ") d (" << tr.d.x << ", " << tr.d.y << ", "
+          << tr.d.z << "): ";
     if (!r && k.prim < 0) {
         ++tally.agree;
         return;
@@ -243,7 +258,9 @@ void compare_closest(const Scene& scene, const DeviceScene& ds, const test::Stag
             return;
         }
         const double dt = std::fabs(double(k.t) - r->t), bound = er->t_error + 1e-12 * std::fabs(r->t);
-        if (!er->in_band && dt > bound) tally.fail(where.str() + "t " + num(k.t) + " vs " + num(r->t) + ", error " + num(dt) + " > bound " + num(bound));
+        if (!er->in_band && dt > bound)
+            tally.fail(where.str() + "t " + num(k.t) + " vs " + num(r->t) + ", error " + num(dt) + " > bound " +
+                       num(bound));
         if (!er->in_band) {
             tally.worst_t_ratio = std::max(tally.worst_t_ratio, dt / bound);
             tally.worst_t_rel = std::max(tally.worst_t_rel, dt / std::fabs(r->t));
@@ -251,18 +268,24 @@ void compare_closest(const Scene& scene, const DeviceScene& ds, const test::Stag
         if (r->kind == ref::Kind::Triangle && !er->in_band) {
             const double db = std::max(std::fabs(double(k.u) - er->b1), std::fabs(double(k.v) - er->b2));
             const double bb = er->b_error + 1e-12;
-            if (db > bb) tally.fail(where.str() + "barycentrics " + num(k.u) + ", " + num(k.v) + " vs " + num(er->b1) + ", " + num(er->b2) + ": off by " + num(db) + " > " + num(bb));
+            if (db > bb)
+                tally.fail(where.str() + "barycentrics " + num(k.u) + ", " + num(k.v) + " vs " + num(er->b1) + ", " +
+                           num(er->b2) + ": off by " + num(db) + " > " + num(bb));
             tally.worst_b_ratio = std::max(tally.worst_b_ratio, db / bb);
         }
         if ((r->kind == ref::Kind::Sphere || r->kind == ref::Kind::Cone) && !er->in_band) {
             // The normal's direction moves with the hit point: by |Δt|·|d| over the radius of
             // curvature, at most t's bound over it; the reference's formulas at both records.
             const ref::Hit<double> at_k = reference_hit_at(scene, *r, ray, k);
-            const double radius = r->kind == ref::Kind::Sphere ? scene.spheres[std::size_t(r->index)].radius
-                                                               : std::max(1e-9, glm::length(r->point - scene.cones[std::size_t(r->index)].base -
-                                                                                            glm::dot(r->point - scene.cones[std::size_t(r->index)].base,
-                                                                                                     glm::normalize(scene.cones[std::size_t(r->index)].apex - scene.cones[std::size_t(r->index)].base)) *
-                                                                                                glm::normalize(scene.cones[std::size_t(r->index)].apex - scene.cones[std::size_t(r->index)].base)));
+            const double radius =
+                r->kind == ref::Kind::Sphere
+                    ? scene.spheres[std::size_t(r->index)].radius
+                    : std::max(1e-9, glm::length(r->point - scene.cones[std::size_t(r->index)].base -
+                                                 glm::dot(r->point - scene.cones[std::size_t(r->index)].base,
+                                                          glm::normalize(scene.cones[std::size_t(r->index)].apex -
+                                                                         scene.cones[std::size_t(r->index)].base)) *
+                                                     glm::normalize(scene.cones[std::size_t(r->index)].apex -
+                                                                    scene.cones[std::size_t(r->index)].base)));
             const double a = angle(at_k.geometric_normal, r->geometric_normal);
             const double ab = 2 * bound * glm::length(tr.d) / radius + 1e-12;
             if (a > ab) tally.fail(where.str() + "normal " + num(a) + " rad off > " + num(ab));
@@ -279,10 +302,16 @@ void compare_closest(const Scene& scene, const DeviceScene& ds, const test::Stag
         return;
     }
     std::ostringstream s;
-    s << where.str() << "kernel " << (k.prim < 0 ? std::string("miss") : std::to_string(st.scene_prim(k).kind) + ":" + std::to_string(st.scene_prim(k).index))
-      << " t " << k.t << ", reference " << (r ? std::to_string(kind_of(r->kind)) + ":" + std::to_string(r->index) : std::string("miss"))
-      << (r ? " t " + num(r->t) : "") << (er ? " (exact: " + std::string(er->hit ? "hit" : "miss") + ", margin " + num(er->margin) + ")" : "")
-      << (ek ? " (kernel's prim exact: " + std::string(ek->hit ? "hit t " + num(ek->t) : "miss") + ", margin " + num(ek->margin) + ")" : "");
+    s << where.str() << "kernel "
+      << (k.prim < 0 ? std::string("miss")
+                     : std::to_string(st.scene_prim(k).kind) + ":" + std::to_string(st.scene_prim(k).index))
+      << " t " << k.t << ", reference "
+      << (r ? std::to_string(kind_of(r->kind)) + ":" + std::to_string(r->index) : std::string("miss"))
+      << (r ? " t " + num(r->t) : "")
+      << (er ? " (exact: " + std::string(er->hit ? "hit" : "miss") + ", margin " + num(er->margin) + ")" : "")
+      << (ek ? " (kernel's prim exact: " + std::string(ek->hit ? "hit t " + num(ek->t) : "miss") + ", margin " +
+                   num(ek->margin) + ")"
+             : "");
     tally.fail(s.str());
 }
 
@@ -309,12 +338,14 @@ TEST_P(StageCrossCheck, ClosestAndAnyHitAgreeOutsideTheBand) {
         for (const test::TestRay& r : set.rays) rays.push_back(r.device());
         const std::vector<LuzHit> hits = st.closest(rays);
         Tally tally;
-        for (std::size_t i = 0; i < rays.size(); ++i) compare_closest(scene, kr.device_scene(), st, rd, set.rays[i], hits[i], tally);
+        for (std::size_t i = 0; i < rays.size(); ++i)
+            compare_closest(scene, kr.device_scene(), st, rd, set.rays[i], hits[i], tally);
         EXPECT_EQ(tally.failures, 0u) << ss.name << ", " << set.name << ":" << tally.first_failures.str();
-        std::printf("%s / %s: %zu rays, %zu hits, %zu agree, %zu differ within the band (%zu reference hits in the band); "
-                    "worst t error/bound %.3g (relative %.3g), barycentrics %.3g, normal %.3g rad (%.3g of its bound)\n",
-                    ss.name.c_str(), set.name.c_str(), tally.rays, tally.hits, tally.agree, tally.excused, tally.band, tally.worst_t_ratio,
-                    tally.worst_t_rel, tally.worst_b_ratio, tally.worst_normal, tally.worst_normal_ratio);
+        std::printf(
+            "%s / %s: %zu rays, %zu hits, %zu agree, %zu differ within the band (%zu reference hits in the band); "
+            "worst t error/bound %.3g (relative %.3g), barycentrics %.3g, normal %.3g rad (%.3g of its bound)\n",
+            ss.name.c_str(), set.name.c_str(), tally.rays, tally.hits, tally.agree, tally.excused, tally.band,
+            tally.worst_t_ratio, tally.worst_t_rel, tally.worst_b_ratio, tally.worst_normal, tally.worst_normal_ratio);
     }
 
     // Any hit on segments: the kernels' occlusion against the reference's, excused within the
@@ -344,17 +375,19 @@ TEST_P(StageCrossCheck, ClosestAndAnyHitAgreeOutsideTheBand) {
         const test::bounds::Ray br{tr.o, tr.d, 0.0, tr.tmax};
         bool in_band = false;
         if (first[i].prim >= 0) in_band |= exactly(first[i].prim, br).in_band;
-        if (const auto h = rd.intersect(ray, 0, 0)) in_band |= exactly(st.device_prim(kind_of(h->kind), h->index), br).in_band;
+        if (const auto h = rd.intersect(ray, 0, 0))
+            in_band |= exactly(st.device_prim(kind_of(h->kind), h->index), br).in_band;
         if (in_band) {
             ++excused;
         } else if (++failures <= 8) {
-            bad << "\n  segment o (" << tr.o.x << ", " << tr.o.y << ", " << tr.o.z << ") d (" << tr.d.x << ", " << tr.d.y << ", " << tr.d.z
-                << ") tmax " << tr.tmax << ": kernel " << occluded[i] << ", reference " << r;
+            bad << "\n  segment o (" << tr.o.x << ", " << tr.o.y << ", " << tr.o.z << ") d (" << tr.d.x << ", "
+                << tr.d.y << ", " << tr.d.z << ") tmax " << tr.tmax << ": kernel " << occluded[i] << ", reference "
+                << r;
         }
     }
     EXPECT_EQ(failures, 0u) << ss.name << ", any hit:" << bad.str();
-    std::printf("%s / any hit: %zu segments, %zu blocked, %zu differ, all within the band: %s\n", ss.name.c_str(), rays.size(), blocked, disagree,
-                excused == disagree ? "yes" : "no");
+    std::printf("%s / any hit: %zu segments, %zu blocked, %zu differ, all within the band: %s\n", ss.name.c_str(),
+                rays.size(), blocked, disagree, excused == disagree ? "yes" : "no");
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, StageCrossCheck, ::testing::ValuesIn(test::stage_scene_names()),

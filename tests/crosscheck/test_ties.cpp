@@ -108,7 +108,8 @@ TEST(Ties, ASharedEdgeGoesToTheSmallerSceneIndex) {
             EXPECT_EQ(h.t, 1.0f);
             const test::ScenePrim p = st.scene_prim(h);
             EXPECT_EQ(p.kind, LUZ_KIND_TRIANGLE);
-            EXPECT_EQ(p.index, 0) << (lower_first ? "lower" : "upper") << " half first: the tie goes to scene triangle 0";
+            EXPECT_EQ(p.index, 0) << (lower_first ? "lower" : "upper")
+                                  << " half first: the tie goes to scene triangle 0";
         }
     }
 }

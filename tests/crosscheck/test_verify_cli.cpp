@@ -36,7 +36,8 @@ TEST(VerifyCli, PassesOnTheTestDevice) {
 // SPD balls_s4 is where a plain PSNR verdict failed correct kernels (docs/crosscheck.md: 1.2 % of
 // its pixels legitimately differ, deep in the mirror trees); every one of them must be explained.
 TEST(VerifyCli, PassesOnTheChaoticMirrorScene) {
-    const LuzRun r = luz("verify " + scene("tests/scenes/spd/balls_s4.nff") + " --spd --device cpu --pixels 1000 --quiet");
+    const LuzRun r =
+        luz("verify " + scene("tests/scenes/spd/balls_s4.nff") + " --spd --device cpu --pixels 1000 --quiet");
     EXPECT_EQ(r.code, 0) << r.out << r.err;
     EXPECT_NE(r.out.find("over 1/255 and not fragile: 0"), std::string::npos) << r.out;
 }
@@ -49,7 +50,8 @@ class VerifyCliBroken : public ::testing::TestWithParam<test::Mutation> {};
 TEST_P(VerifyCliBroken, FailsWithExitCode3) {
     const test::Mutation& m = GetParam();
     const std::string dir = test::broken_kernels(m);
-    const LuzRun r = luz("verify " + scene(test::mutation_scene_path(m)) + " --device cpu --quiet", "LUZ_KERNEL_DIR=" + quoted(dir));
+    const LuzRun r =
+        luz("verify " + scene(test::mutation_scene_path(m)) + " --device cpu --quiet", "LUZ_KERNEL_DIR=" + quoted(dir));
     EXPECT_EQ(r.code, 3) << m.name << " (" << m.what << ")\n" << r.out << r.err;
     EXPECT_NE(r.out.find("FAIL"), std::string::npos) << r.out;
 }
@@ -104,7 +106,8 @@ TEST(VerifyCli, SphereBeyondDoubleIsRefused) {
 }
 
 TEST(VerifyCli, MissingSceneIsAUserError) {
-    const LuzRun r = luz("verify " + quoted(std::string(LUZ_TEST_OUTPUT_DIR) + "/no-such-scene.json") + " --device cpu --quiet");
+    const LuzRun r =
+        luz("verify " + quoted(std::string(LUZ_TEST_OUTPUT_DIR) + "/no-such-scene.json") + " --device cpu --quiet");
     EXPECT_EQ(r.code, 1) << r.out << r.err;
     EXPECT_NE(r.err.find("no-such-scene.json"), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;

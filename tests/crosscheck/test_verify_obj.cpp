@@ -27,7 +27,8 @@ void PrintTo(const ObjCase& c, std::ostream* os) { *os << c.name; }
 
 // A textured quad facing the camera, its material's map_Kd file absent.
 const std::string kTexturedQuad =
-    "mtllib case.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl painted\nf 1/1 2/2 3/3 4/4\n";
+    "mtllib case.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl painted\nf 1/1 "
+    "2/2 3/3 4/4\n";
 
 class VerifyObj : public ::testing::TestWithParam<ObjCase> {};
 

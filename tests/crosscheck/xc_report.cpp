@@ -29,8 +29,8 @@ struct Row {
     std::string name;
     int w = 0, h = 0;
     test::CrossCheck x;
-    ErrorMetrics precision;        // ref<float> against ref<double>
-    ErrorMetrics double_kernels;   // the kernels built in double (LUZ_REAL_IS_DOUBLE) against ref<double>
+    ErrorMetrics precision;       // ref<float> against ref<double>
+    ErrorMetrics double_kernels;  // the kernels built in double (LUZ_REAL_IS_DOUBLE) against ref<double>
     bool has_double = false;
     double fragile_share = 0;
 };
@@ -50,7 +50,9 @@ std::string sci(double v) {
 
 long long diff(std::uint64_t a, std::uint64_t b) { return static_cast<long long>(a) - static_cast<long long>(b); }
 
-std::size_t over_count(const ErrorMetrics& m) { return static_cast<std::size_t>(std::llround(m.fraction_over * double(m.pixels))); }
+std::size_t over_count(const ErrorMetrics& m) {
+    return static_cast<std::size_t>(std::llround(m.fraction_over * double(m.pixels)));
+}
 
 // The share of work-items with a fragile decision, over a seeded sample of n.
 double fragile_share(const Scene& scene, int n) {
@@ -75,8 +77,10 @@ int main(int argc, char** argv) {
     std::vector<std::string> filters;
     bool save = false;
     for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "--scene") && i + 1 < argc) filters.push_back(argv[++i]);
-        else if (!std::strcmp(argv[i], "--save")) save = true;
+        if (!std::strcmp(argv[i], "--scene") && i + 1 < argc)
+            filters.push_back(argv[++i]);
+        else if (!std::strcmp(argv[i], "--save"))
+            save = true;
         else {
             std::fprintf(stderr, "usage: xc_report [--scene SUBSTRING]... [--save]\n");
             return 1;
@@ -107,43 +111,55 @@ int main(int argc, char** argv) {
         row.fragile_share = fragile_share(scene, 20000);
         if (save) {
             const std::string stem = test::identifier(cs.name);
-            std::fprintf(stderr, "%s\n", test::save_comparison("xc_report", stem, row.x.kernel, row.x.reference).c_str());
+            std::fprintf(stderr, "%s\n",
+                         test::save_comparison("xc_report", stem, row.x.kernel, row.x.reference).c_str());
             test::save_comparison("xc_report", stem + ".float", fi, row.x.reference);
         }
         std::fprintf(stderr, "%s: %s\n", cs.name.c_str(), row.x.metrics.summary().c_str());
         rows.push_back(std::move(row));
     }
 
-    std::printf("Device: %s (%s, driver %s)\n\n", ctx.device_info().name.c_str(), ctx.device_info().platform_name.c_str(),
-                ctx.device_info().driver_version.c_str());
+    std::printf("Device: %s (%s, driver %s)\n\n", ctx.device_info().name.c_str(),
+                ctx.device_info().platform_name.c_str(), ctx.device_info().driver_version.c_str());
     std::printf("### Images: kernels against ref::Renderer<double>\n\n");
-    std::printf("| scene | size | max abs | RMSE | PSNR dB | pixels > 1/255 | their causes | unexplained |\n|---|---|---|---|---|---|---|---|\n");
+    std::printf(
+        "| scene | size | max abs | RMSE | PSNR dB | pixels > 1/255 | their causes | unexplained "
+        "|\n|---|---|---|---|---|---|---|---|\n");
     for (const Row& r : rows)
-        std::printf("| %s | %dx%d | %.3g | %.3g | %s | %zu (%.3f %%) | %s | %zu |\n", r.name.c_str(), r.w, r.h, r.x.metrics.max_abs, r.x.metrics.rmse,
-                    psnr(r.x.metrics.psnr).c_str(), r.x.over, 100.0 * r.x.metrics.fraction_over, test::format_causes(r.x.over_causes).c_str(),
+        std::printf("| %s | %dx%d | %.3g | %.3g | %s | %zu (%.3f %%) | %s | %zu |\n", r.name.c_str(), r.w, r.h,
+                    r.x.metrics.max_abs, r.x.metrics.rmse, psnr(r.x.metrics.psnr).c_str(), r.x.over,
+                    100.0 * r.x.metrics.fraction_over, test::format_causes(r.x.over_causes).c_str(),
                     r.x.unexplained_pixels.size());
     std::printf("\n### Precision: how much of the error is float\n\n");
-    std::printf("| scene | kernels RMSE | kernels PSNR dB | kernels px > 1/255 | ref<float> RMSE | ref<float> PSNR dB | ref<float> px > 1/255 | double kernels RMSE | double kernels PSNR dB | double kernels px > 1/255 |\n");
+    std::printf(
+        "| scene | kernels RMSE | kernels PSNR dB | kernels px > 1/255 | ref<float> RMSE | ref<float> PSNR dB | "
+        "ref<float> px > 1/255 | double kernels RMSE | double kernels PSNR dB | double kernels px > 1/255 |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
     for (const Row& r : rows)
-        std::printf("| %s | %.3g | %s | %zu | %.3g | %s | %zu | %s | %s | %s |\n", r.name.c_str(), r.x.metrics.rmse, psnr(r.x.metrics.psnr).c_str(),
-                    r.x.over, r.precision.rmse, psnr(r.precision.psnr).c_str(), over_count(r.precision),
-                    r.has_double ? sci(r.double_kernels.rmse).c_str() : "-", r.has_double ? psnr(r.double_kernels.psnr).c_str() : "-",
+        std::printf("| %s | %.3g | %s | %zu | %.3g | %s | %zu | %s | %s | %s |\n", r.name.c_str(), r.x.metrics.rmse,
+                    psnr(r.x.metrics.psnr).c_str(), r.x.over, r.precision.rmse, psnr(r.precision.psnr).c_str(),
+                    over_count(r.precision), r.has_double ? sci(r.double_kernels.rmse).c_str() : "-",
+                    r.has_double ? psnr(r.double_kernels.psnr).c_str() : "-",
                     r.has_double ? std::to_string(over_count(r.double_kernels)).c_str() : "-");
     std::printf("\n### Ray counts: kernels against the reference\n\n");
-    std::printf("| scene | eye | eye_hit (k−r) | shadow (k−r) | reflected (k−r) | refracted (k−r) | work-items that differ | their causes | unexplained | fragile work-items |\n");
+    std::printf(
+        "| scene | eye | eye_hit (k−r) | shadow (k−r) | reflected (k−r) | refracted (k−r) | work-items that differ | "
+        "their causes | unexplained | fragile work-items |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
     for (const Row& r : rows) {
         const RayCounts& k = r.x.stats.rays;
         const ref::RayCounts& f = r.x.ref_totals;
-        std::printf("| %s | %llu | %llu (%+lld) | %llu (%+lld) | %llu (%+lld) | %llu (%+lld) | %zu | %s | %zu | %.2f %% |\n", r.name.c_str(),
-                    static_cast<unsigned long long>(k.eye), static_cast<unsigned long long>(k.eye_hit), diff(k.eye_hit, f.eye_hit),
-                    static_cast<unsigned long long>(k.shadow), diff(k.shadow, f.shadow), static_cast<unsigned long long>(k.reflected),
-                    diff(k.reflected, f.reflected), static_cast<unsigned long long>(k.refracted), diff(k.refracted, f.refracted),
-                    r.x.differing_items, test::format_causes(r.x.count_causes).c_str(), r.x.unexplained_counts.size(),
-                    100.0 * r.fragile_share);
+        std::printf(
+            "| %s | %llu | %llu (%+lld) | %llu (%+lld) | %llu (%+lld) | %llu (%+lld) | %zu | %s | %zu | %.2f %% |\n",
+            r.name.c_str(), static_cast<unsigned long long>(k.eye), static_cast<unsigned long long>(k.eye_hit),
+            diff(k.eye_hit, f.eye_hit), static_cast<unsigned long long>(k.shadow), diff(k.shadow, f.shadow),
+            static_cast<unsigned long long>(k.reflected), diff(k.reflected, f.reflected),
+            static_cast<unsigned long long>(k.refracted), diff(k.refracted, f.refracted), r.x.differing_items,
+            test::format_causes(r.x.count_causes).c_str(), r.x.unexplained_counts.size(), 100.0 * r.fragile_share);
     }
-    std::printf("\n### Time (2 cores, this device)\n\n| scene | kernels render s | reference render s |\n|---|---|---|\n");
-    for (const Row& r : rows) std::printf("| %s | %.2f | %.2f |\n", r.name.c_str(), r.x.kernel_seconds, r.x.reference_seconds);
+    std::printf(
+        "\n### Time (2 cores, this device)\n\n| scene | kernels render s | reference render s |\n|---|---|---|\n");
+    for (const Row& r : rows)
+        std::printf("| %s | %.2f | %.2f |\n", r.name.c_str(), r.x.kernel_seconds, r.x.reference_seconds);
     return 0;
 }

@@ -11,9 +11,9 @@
 // SCENE is a path (relative to LUZ_SOURCE_DIR unless absolute).
 #include "reference/reference.h"
 #include "util/device.h"
-#include "verify/fragility.h"
 #include "util/scenes.h"
 #include "util/stages.h"
+#include "verify/fragility.h"
 
 #include "offset.h"  // reference/: where its shadow rays start (for the per-light printout)
 #include "world.h"   // reference/: light sample points
@@ -22,9 +22,9 @@
 
 #include <cstdint>
 #include <cstdio>
-#include <map>
 #include <cstdlib>
 #include <cstring>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -41,15 +41,17 @@ struct Sample {
 // The sample positions of scene.h's camera rule: one per work-item of luz_render.
 std::vector<Sample> samples_of(const Camera& c, int x, int y) {
     switch (c.sampling) {
-    case PixelSampling::Centre: return {{x + 0.5, y + 0.5, x, y}};
-    case PixelSampling::SpdCorners: return {{double(x), double(y), x, y}};
-    case PixelSampling::Stratified: {
-        std::vector<Sample> s;
-        const int n = c.samples_per_axis;
-        for (int j = 0; j < n; ++j)
-            for (int i = 0; i < n; ++i) s.push_back({x + (i + 0.5) / n, y + (j + 0.5) / n, x, y});
-        return s;
-    }
+        case PixelSampling::Centre:
+            return {{x + 0.5, y + 0.5, x, y}};
+        case PixelSampling::SpdCorners:
+            return {{double(x), double(y), x, y}};
+        case PixelSampling::Stratified: {
+            std::vector<Sample> s;
+            const int n = c.samples_per_axis;
+            for (int j = 0; j < n; ++j)
+                for (int i = 0; i < n; ++i) s.push_back({x + (i + 0.5) / n, y + (j + 0.5) / n, x, y});
+            return s;
+        }
     }
     return {};
 }
@@ -86,25 +88,36 @@ int counts_command(const Scene& scene) {
         for (int x = 0; x < sw; ++x) {
             // The reference's counts of this work-item's samples (a pixel's N×N together).
             ref::RayCounts c;
-            for (const Sample& s : samples_of(scene.camera, x, y)) rd.trace(rd.camera_ray(s.sx, s.sy), 1, Color(1.0), s.px, s.py, &c);
+            for (const Sample& s : samples_of(scene.camera, x, y))
+                rd.trace(rd.camera_ray(s.sx, s.sy), 1, Color(1.0), s.px, s.py, &c);
             const Counts r{c.eye_hit, c.shadow, c.reflected, c.refracted};
-            const Counts kc{k.count(LUZ_COUNT_EYE_HIT, x, y), k.count(LUZ_COUNT_SHADOW, x, y), k.count(LUZ_COUNT_REFLECTED, x, y),
-                            k.count(LUZ_COUNT_REFRACTED, x, y)};
-            ktotal.eye_hit += kc.eye_hit; ktotal.shadow += kc.shadow; ktotal.reflected += kc.reflected; ktotal.refracted += kc.refracted;
-            rtotal.eye_hit += r.eye_hit; rtotal.shadow += r.shadow; rtotal.reflected += r.reflected; rtotal.refracted += r.refracted;
+            const Counts kc{k.count(LUZ_COUNT_EYE_HIT, x, y), k.count(LUZ_COUNT_SHADOW, x, y),
+                            k.count(LUZ_COUNT_REFLECTED, x, y), k.count(LUZ_COUNT_REFRACTED, x, y)};
+            ktotal.eye_hit += kc.eye_hit;
+            ktotal.shadow += kc.shadow;
+            ktotal.reflected += kc.reflected;
+            ktotal.refracted += kc.refracted;
+            rtotal.eye_hit += r.eye_hit;
+            rtotal.shadow += r.shadow;
+            rtotal.reflected += r.reflected;
+            rtotal.refracted += r.refracted;
             if (kc == r) continue;
             ++differing;
             const Verdict v = probe.work_item(x, y);
             if (v.fragile()) ++explained;
-            std::printf("sample (%d, %d): kernel eye_hit %llu shadow %llu reflected %llu refracted %llu | reference %llu %llu %llu %llu | %s at depth %d: %s\n", x,
-                        y, (unsigned long long)kc.eye_hit, (unsigned long long)kc.shadow, (unsigned long long)kc.reflected,
-                        (unsigned long long)kc.refracted, (unsigned long long)r.eye_hit, (unsigned long long)r.shadow,
-                        (unsigned long long)r.reflected, (unsigned long long)r.refracted, cause_name(v.cause), v.depth, v.detail.c_str());
+            std::printf(
+                "sample (%d, %d): kernel eye_hit %llu shadow %llu reflected %llu refracted %llu | reference %llu %llu "
+                "%llu %llu | %s at depth %d: %s\n",
+                x, y, (unsigned long long)kc.eye_hit, (unsigned long long)kc.shadow, (unsigned long long)kc.reflected,
+                (unsigned long long)kc.refracted, (unsigned long long)r.eye_hit, (unsigned long long)r.shadow,
+                (unsigned long long)r.reflected, (unsigned long long)r.refracted, cause_name(v.cause), v.depth,
+                v.detail.c_str());
         }
-    std::printf("%d samples differ, %d of them fragile; totals kernel %llu %llu %llu %llu, reference %llu %llu %llu %llu\n", differing, explained,
-                (unsigned long long)ktotal.eye_hit, (unsigned long long)ktotal.shadow, (unsigned long long)ktotal.reflected,
-                (unsigned long long)ktotal.refracted, (unsigned long long)rtotal.eye_hit, (unsigned long long)rtotal.shadow,
-                (unsigned long long)rtotal.reflected, (unsigned long long)rtotal.refracted);
+    std::printf(
+        "%d samples differ, %d of them fragile; totals kernel %llu %llu %llu %llu, reference %llu %llu %llu %llu\n",
+        differing, explained, (unsigned long long)ktotal.eye_hit, (unsigned long long)ktotal.shadow,
+        (unsigned long long)ktotal.reflected, (unsigned long long)ktotal.refracted, (unsigned long long)rtotal.eye_hit,
+        (unsigned long long)rtotal.shadow, (unsigned long long)rtotal.reflected, (unsigned long long)rtotal.refracted);
     return 0;
 }
 
@@ -123,7 +136,8 @@ int fragile_command(const Scene& scene, int n) {
         const int y = static_cast<int>((state >> 33) % static_cast<std::uint64_t>(sh));
         const Verdict v = probe.work_item(x, y);
         if (v.fragile()) {
-            if (fragile < 8) std::printf("  (%d, %d) %s at depth %d: %s\n", x, y, cause_name(v.cause), v.depth, v.detail.c_str());
+            if (fragile < 8)
+                std::printf("  (%d, %d) %s at depth %d: %s\n", x, y, cause_name(v.cause), v.depth, v.detail.c_str());
             ++fragile;
             ++causes[cause_name(v.cause)];
         }
@@ -133,7 +147,8 @@ int fragile_command(const Scene& scene, int n) {
     return 0;
 }
 
-void print_lights(const Scene& scene, const ref::Renderer<double>& rd, const RefRay& ray, const ref::Hit<double>& hit, int px, int py) {
+void print_lights(const Scene& scene, const ref::Renderer<double>& rd, const RefRay& ray, const ref::Hit<double>& hit,
+                  int px, int py) {
     const double side = glm::dot(ray.direction, hit.geometric_normal) > 0 ? -1.0 : 1.0;
     const glm::dvec3 n = side * hit.shading_normal, ng = side * hit.geometric_normal;
     for (const Light& l : scene.lights)
@@ -145,32 +160,36 @@ void print_lights(const Scene& scene, const ref::Renderer<double>& rd, const Ref
                 dir = (lp.position - hit.point) / d;
             }
             const double ndotl = glm::dot(n, dir), ngdotl = glm::dot(ng, dir);
-            std::printf("      light point (%.9g, %.9g, %.9g): <N,L> %.3e <Ng,L> %.3e", lp.position.x, lp.position.y, lp.position.z, ndotl,
-                        ngdotl);
+            std::printf("      light point (%.9g, %.9g, %.9g): <N,L> %.3e <Ng,L> %.3e", lp.position.x, lp.position.y,
+                        lp.position.z, ndotl, ngdotl);
             if (ndotl > 0) {
                 const glm::dvec3 o = ref::offset_origin(hit.point, hit.error, hit.geometric_normal, dir);
                 ref::RayCounts c;
                 const Color tr = rd.shadow_transmission(o, lp.position, lp.at_infinity, px, py, &c);
-                std::printf(" -> transmission %.3g %.3g %.3g (%llu segments)", tr.r, tr.g, tr.b, (unsigned long long)c.shadow);
+                std::printf(" -> transmission %.3g %.3g %.3g (%llu segments)", tr.r, tr.g, tr.b,
+                            (unsigned long long)c.shadow);
             }
             std::printf("\n");
         }
 }
 
-void trace_ray(const Scene& scene, const ref::Renderer<double>& rd, const test::StageRunner& st, const RefRay& ray, int depth,
-               const Color& weight, int px, int py, const std::string& label) {
+void trace_ray(const Scene& scene, const ref::Renderer<double>& rd, const test::StageRunner& st, const RefRay& ray,
+               int depth, const Color& weight, int px, int py, const std::string& label) {
     const std::string pad(static_cast<std::size_t>(2 * depth), ' ');
-    std::printf("%s%s depth %d, weight %.3g %.3g %.3g: o (%.9g, %.9g, %.9g) d (%.9g, %.9g, %.9g)\n", pad.c_str(), label.c_str(), depth,
-                weight.r, weight.g, weight.b, ray.origin.x, ray.origin.y, ray.origin.z, ray.direction.x, ray.direction.y, ray.direction.z);
+    std::printf("%s%s depth %d, weight %.3g %.3g %.3g: o (%.9g, %.9g, %.9g) d (%.9g, %.9g, %.9g)\n", pad.c_str(),
+                label.c_str(), depth, weight.r, weight.g, weight.b, ray.origin.x, ray.origin.y, ray.origin.z,
+                ray.direction.x, ray.direction.y, ray.direction.z);
     const std::vector<LuzRay> rays = {to_device(ray)};
     const std::vector<int2> pixels = {int2{px, py}};
     const std::vector<LuzHit> kh = st.closest(rays, &pixels);
     const test::ScenePrim kp = st.scene_prim(kh[0]);
     const std::optional<ref::Hit<double>> h = rd.intersect(ray, px, py);
-    std::printf("%s  kernel: %s %d t %.9g (u %.6g, v %.6g)", pad.c_str(), kind_name(kp.kind), kp.index, kh[0].t, kh[0].u, kh[0].v);
+    std::printf("%s  kernel: %s %d t %.9g (u %.6g, v %.6g)", pad.c_str(), kind_name(kp.kind), kp.index, kh[0].t,
+                kh[0].u, kh[0].v);
     if (kh[0].prim >= 0) {
         const test::ShadeResult sr = st.shade(rays, kh, &pixels);
-        std::printf(" local %.6g %.6g %.6g, %u shadow rays", sr.colours[0].x, sr.colours[0].y, sr.colours[0].z, sr.counters[LUZ_COUNT_SHADOW]);
+        std::printf(" local %.6g %.6g %.6g, %u shadow rays", sr.colours[0].x, sr.colours[0].y, sr.colours[0].z,
+                    sr.counters[LUZ_COUNT_SHADOW]);
     }
     std::printf("\n");
     if (!h) {
@@ -180,10 +199,12 @@ void trace_ray(const Scene& scene, const ref::Renderer<double>& rd, const test::
     ref::RayCounts c;
     const Color local = rd.shade_local(ray, *h, px, py, &c);
     std::printf("%s  reference: %s %d t %.17g (u %.9g, v %.9g) local %.6g %.6g %.6g, %llu shadow rays\n", pad.c_str(),
-                kind_name(static_cast<int>(h->kind)), h->index, h->t, h->u, h->v, local.r, local.g, local.b, (unsigned long long)c.shadow);
-    std::printf("%s    point (%.17g, %.17g, %.17g) Ng (%.9g, %.9g, %.9g) Ns (%.9g, %.9g, %.9g) <Ng,D> %.3e\n", pad.c_str(), h->point.x,
-                h->point.y, h->point.z, h->geometric_normal.x, h->geometric_normal.y, h->geometric_normal.z, h->shading_normal.x,
-                h->shading_normal.y, h->shading_normal.z, glm::dot(h->geometric_normal, ray.direction));
+                kind_name(static_cast<int>(h->kind)), h->index, h->t, h->u, h->v, local.r, local.g, local.b,
+                (unsigned long long)c.shadow);
+    std::printf("%s    point (%.17g, %.17g, %.17g) Ng (%.9g, %.9g, %.9g) Ns (%.9g, %.9g, %.9g) <Ng,D> %.3e\n",
+                pad.c_str(), h->point.x, h->point.y, h->point.z, h->geometric_normal.x, h->geometric_normal.y,
+                h->geometric_normal.z, h->shading_normal.x, h->shading_normal.y, h->shading_normal.z,
+                glm::dot(h->geometric_normal, ray.direction));
     print_lights(scene, rd, ray, *h, px, py);
     const ref::Children<double> kids = rd.children(ray, *h);
     if (kids.total_internal_reflection) std::printf("%s    total internal reflection\n", pad.c_str());
@@ -204,19 +225,22 @@ int trace_command(const Scene& scene, int x, int y) {
     const ref::Renderer<double> rd(scene);
     const test::SampleRegion b = st.render_samples(x, y, x + 1, y + 1);
     const float4 kc = b.colours[0];
-    std::printf("kernel sample (%d, %d): colour %.6g %.6g %.6g; eye_hit %u shadow %u reflected %u refracted %u\n", x, y, kc.x, kc.y, kc.z,
-                b.count(LUZ_COUNT_EYE_HIT, x, y), b.count(LUZ_COUNT_SHADOW, x, y), b.count(LUZ_COUNT_REFLECTED, x, y),
-                b.count(LUZ_COUNT_REFRACTED, x, y));
+    std::printf("kernel sample (%d, %d): colour %.6g %.6g %.6g; eye_hit %u shadow %u reflected %u refracted %u\n", x, y,
+                kc.x, kc.y, kc.z, b.count(LUZ_COUNT_EYE_HIT, x, y), b.count(LUZ_COUNT_SHADOW, x, y),
+                b.count(LUZ_COUNT_REFLECTED, x, y), b.count(LUZ_COUNT_REFRACTED, x, y));
     for (const Sample& s : samples_of(scene.camera, x, y)) {
         ref::RayCounts c;
         const Color col = rd.trace(rd.camera_ray(s.sx, s.sy), 1, Color(1.0), s.px, s.py, &c);
-        std::printf("reference sample (%g, %g): colour %.6g %.6g %.6g; eye_hit %llu shadow %llu reflected %llu refracted %llu\n", s.sx, s.sy,
-                    col.r, col.g, col.b, (unsigned long long)c.eye_hit, (unsigned long long)c.shadow, (unsigned long long)c.reflected,
-                    (unsigned long long)c.refracted);
-        const std::vector<LuzRay> kr_rays = st.generate({make_float4(float(s.sx), float(s.sy), float(s.px), float(s.py))});
+        std::printf(
+            "reference sample (%g, %g): colour %.6g %.6g %.6g; eye_hit %llu shadow %llu reflected %llu refracted "
+            "%llu\n",
+            s.sx, s.sy, col.r, col.g, col.b, (unsigned long long)c.eye_hit, (unsigned long long)c.shadow,
+            (unsigned long long)c.reflected, (unsigned long long)c.refracted);
+        const std::vector<LuzRay> kr_rays =
+            st.generate({make_float4(float(s.sx), float(s.sy), float(s.px), float(s.py))});
         const RefRay eye = rd.camera_ray(s.sx, s.sy);
-        std::printf("eye ray: kernel d (%.9g, %.9g, %.9g), reference d (%.17g, %.17g, %.17g)\n", kr_rays[0].direction.x, kr_rays[0].direction.y,
-                    kr_rays[0].direction.z, eye.direction.x, eye.direction.y, eye.direction.z);
+        std::printf("eye ray: kernel d (%.9g, %.9g, %.9g), reference d (%.17g, %.17g, %.17g)\n", kr_rays[0].direction.x,
+                    kr_rays[0].direction.y, kr_rays[0].direction.z, eye.direction.x, eye.direction.y, eye.direction.z);
         trace_ray(scene, rd, st, eye, 1, Color(1.0), s.px, s.py, "eye");
     }
     return 0;
@@ -235,17 +259,20 @@ int main(int argc, char** argv) {
     Scene scene = load_scene(path);
     std::size_t i = 1;
     for (; i < args.size(); ++i) {
-        if (args[i] == "--spd") apply_spd_profile(scene);
+        if (args[i] == "--spd")
+            apply_spd_profile(scene);
         else if (args[i] == "--size" && i + 2 < args.size()) {
             scene.camera.width = std::atoi(args[i + 1].c_str());
             scene.camera.height = std::atoi(args[i + 2].c_str());
             i += 2;
-        } else break;
+        } else
+            break;
     }
     validate_scene(scene);
     if (i < args.size() && args[i] == "counts") return counts_command(scene);
     if (i + 1 < args.size() && args[i] == "fragile") return fragile_command(scene, std::atoi(args[i + 1].c_str()));
-    if (i + 2 < args.size() && args[i] == "trace") return trace_command(scene, std::atoi(args[i + 1].c_str()), std::atoi(args[i + 2].c_str()));
+    if (i + 2 < args.size() && args[i] == "trace")
+        return trace_command(scene, std::atoi(args[i + 1].c_str()), std::atoi(args[i + 2].c_str()));
     std::fprintf(stderr, "usage: xc_trace SCENE [--spd] [--size W H] (counts | fragile N | trace X Y)\n");
     return 1;
 }

@@ -11,9 +11,9 @@
 // Usage: xc_verify_study [--seeds S] [--pixels N] [--scene SUBSTRING]...
 #include "util/crosscheck.h"
 #include "util/device.h"
-#include "verify/fragility.h"
 #include "util/mutations.h"
 #include "util/scenes.h"
+#include "verify/fragility.h"
 
 #include "scene/features.h"
 
@@ -114,9 +114,13 @@ Verdicts study(const Image& k, const Image& r, const FragilityProbe& probe, doub
 
 void row(const std::string& what, const Verdicts& v) {
     auto pct = [&](int k) { return 100.0 * k / std::max(1, v.runs); };
-    auto db = [](double p) { return p > 1e299 || std::isinf(p) ? std::string("inf") : std::to_string(p).substr(0, std::to_string(p).find('.') + 2); };
-    std::printf("| %s | %.0f %% | %.0f %% | %.0f %% | %s | %s | %s | %d | %d |\n", what.c_str(), pct(v.current), pct(v.trimmed), pct(v.explained),
-                db(v.min_psnr).c_str(), db(v.min_trimmed).c_str(), db(v.min_explained).c_str(), v.max_over, v.max_unexplained);
+    auto db = [](double p) {
+        return p > 1e299 || std::isinf(p) ? std::string("inf")
+                                          : std::to_string(p).substr(0, std::to_string(p).find('.') + 2);
+    };
+    std::printf("| %s | %.0f %% | %.0f %% | %.0f %% | %s | %s | %s | %d | %d |\n", what.c_str(), pct(v.current),
+                pct(v.trimmed), pct(v.explained), db(v.min_psnr).c_str(), db(v.min_trimmed).c_str(),
+                db(v.min_explained).c_str(), v.max_over, v.max_unexplained);
 }
 
 }  // namespace
@@ -126,19 +130,26 @@ int main(int argc, char** argv) {
     std::size_t n = 1000;
     std::vector<std::string> filters;
     for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "--seeds") && i + 1 < argc) seeds = std::atoi(argv[++i]);
-        else if (!std::strcmp(argv[i], "--pixels") && i + 1 < argc) n = std::size_t(std::atoi(argv[++i]));
-        else if (!std::strcmp(argv[i], "--scene") && i + 1 < argc) filters.push_back(argv[++i]);
+        if (!std::strcmp(argv[i], "--seeds") && i + 1 < argc)
+            seeds = std::atoi(argv[++i]);
+        else if (!std::strcmp(argv[i], "--pixels") && i + 1 < argc)
+            n = std::size_t(std::atoi(argv[++i]));
+        else if (!std::strcmp(argv[i], "--scene") && i + 1 < argc)
+            filters.push_back(argv[++i]);
         else {
             std::fprintf(stderr, "usage: xc_verify_study [--seeds S] [--pixels N] [--scene SUBSTRING]...\n");
             return 1;
         }
     }
     const Context& ctx = test::test_device();
-    std::printf("%d seeds of %zu pixels each. Columns: the share of runs each verdict passes; the lowest sample PSNR (dB) each\n"
-                "computes; the most sampled pixels over 1/255, and the most of those that are not fragile.\n\n",
-                seeds, n);
-    std::printf("| run | current | trimmed | explained | min PSNR | min trimmed PSNR | min PSNR (non-fragile) | max over | max unexplained |\n");
+    std::printf(
+        "%d seeds of %zu pixels each. Columns: the share of runs each verdict passes; the lowest sample PSNR (dB) "
+        "each\n"
+        "computes; the most sampled pixels over 1/255, and the most of those that are not fragile.\n\n",
+        seeds, n);
+    std::printf(
+        "| run | current | trimmed | explained | min PSNR | min trimmed PSNR | min PSNR (non-fragile) | max over | max "
+        "unexplained |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|\n");
     for (const test::CatalogueScene& cs : test::catalogue()) {
         bool wanted = filters.empty();

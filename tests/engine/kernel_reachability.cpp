@@ -31,10 +31,12 @@ std::vector<std::string> tokens(const std::string& text) {
             while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '_')) ++j;
             out.push_back(text.substr(i, j - i));
             i = j;
-        } else if (std::isdigit(c) || (c == '.' && i + 1 < text.size() && std::isdigit(static_cast<unsigned char>(text[i + 1])))) {
+        } else if (std::isdigit(c) ||
+                   (c == '.' && i + 1 < text.size() && std::isdigit(static_cast<unsigned char>(text[i + 1])))) {
             std::size_t j = i;
-            while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '.' ||
-                                       ((text[j] == '+' || text[j] == '-') && (text[j - 1] == 'e' || text[j - 1] == 'E'))))
+            while (j < text.size() &&
+                   (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '.' ||
+                    ((text[j] == '+' || text[j] == '-') && (text[j - 1] == 'e' || text[j - 1] == 'E'))))
                 ++j;
             out.push_back(text.substr(i, j - i));
             i = j;
@@ -45,8 +47,8 @@ std::vector<std::string> tokens(const std::string& text) {
             i = j + 1;
         } else {
             const std::string two = text.substr(i, 2);
-            const bool pair = two == "&&" || two == "||" || two == "==" || two == "!=" || two == "<=" || two == ">=" || two == "->" ||
-                              two == "++" || two == "--" || two == "<<" || two == ">>";
+            const bool pair = two == "&&" || two == "||" || two == "==" || two == "!=" || two == "<=" || two == ">=" ||
+                              two == "->" || two == "++" || two == "--" || two == "<<" || two == ">>";
             out.push_back(pair ? two : text.substr(i, 1));
             i += pair ? 2 : 1;
         }
@@ -54,7 +56,9 @@ std::vector<std::string> tokens(const std::string& text) {
     return out;
 }
 
-bool is_identifier(const std::string& token) { return std::isalpha(static_cast<unsigned char>(token[0])) || token[0] == '_'; }
+bool is_identifier(const std::string& token) {
+    return std::isalpha(static_cast<unsigned char>(token[0])) || token[0] == '_';
+}
 
 // The index just past the bracket that closes the one at `open` (`(` or `{`).
 std::size_t past_closing(const std::vector<std::string>& t, std::size_t open) {
@@ -138,14 +142,16 @@ private:
     }
     // Skips an operand that is not a constant, up to the next && or || outside brackets.
     int unknown_operand() {
-        while (i_ < end_ && t_[i_] != "&&" && t_[i_] != "||") i_ = (t_[i_] == "(" || t_[i_] == "{") ? past_closing(t_, i_) : i_ + 1;
+        while (i_ < end_ && t_[i_] != "&&" && t_[i_] != "||")
+            i_ = (t_[i_] == "(" || t_[i_] == "{") ? past_closing(t_, i_) : i_ + 1;
         return -1;
     }
 };
 
 // The names a body calls, not counting the branches a false (or true) constant condition rules
 // out.
-void collect_calls(const std::vector<std::string>& t, std::size_t begin, std::size_t end, std::set<std::string>& calls) {
+void collect_calls(const std::vector<std::string>& t, std::size_t begin, std::size_t end,
+                   std::set<std::string>& calls) {
     for (std::size_t i = begin; i < end;) {
         if (t[i] == "if" && i + 1 < end && t[i + 1] == "(") {
             const std::size_t cond_end = past_closing(t, i + 1);

@@ -3,4 +3,3 @@
 // a namespace of its own): no include guard, on purpose.
 
 #include "engine/stage_basics.h"
-

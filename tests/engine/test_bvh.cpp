@@ -70,7 +70,8 @@ void check_node(const Bvh4& bvh, const std::vector<BvhPrimitive>& prims, int nod
             for (int l = 0; l < 4; ++l) {
                 const Lane cb = lane_box(c, l);
                 if (cb.lo[0] > cb.hi[0]) continue;
-                EXPECT_TRUE(contains(box, glm::dvec3(cb.lo[0], cb.lo[1], cb.lo[2]), glm::dvec3(cb.hi[0], cb.hi[1], cb.hi[2])));
+                EXPECT_TRUE(
+                    contains(box, glm::dvec3(cb.lo[0], cb.lo[1], cb.lo[2]), glm::dvec3(cb.hi[0], cb.hi[1], cb.hi[2])));
             }
             check_node(bvh, prims, child, depth + 1, max_depth, seen);
             continue;
@@ -84,11 +85,13 @@ void check_node(const Bvh4& bvh, const std::vector<BvhPrimitive>& prims, int nod
         const auto& order = bvh.order[static_cast<std::size_t>(kind)];
         ASSERT_LE(static_cast<std::size_t>(slot0 + count), order.size());
         if (kind != LUZ_KIND_CONE) {
-            for (int i = slot0 + count; i < slot0 + 4; ++i) EXPECT_EQ(order[static_cast<std::size_t>(i)], -1) << "an empty lane";
+            for (int i = slot0 + count; i < slot0 + 4; ++i)
+                EXPECT_EQ(order[static_cast<std::size_t>(i)], -1) << "an empty lane";
         }
         for (int i = slot0; i < slot0 + count; ++i) {
             const int index = order[static_cast<std::size_t>(i)];
-            const auto it = std::find_if(prims.begin(), prims.end(), [&](const BvhPrimitive& p) { return p.kind == kind && p.index == index; });
+            const auto it = std::find_if(prims.begin(), prims.end(),
+                                         [&](const BvhPrimitive& p) { return p.kind == kind && p.index == index; });
             ASSERT_NE(it, prims.end());
             EXPECT_TRUE(contains(box, it->lo, it->hi)) << "a leaf box must contain its primitives";
             seen.emplace_back(kind, index);
@@ -139,7 +142,8 @@ TEST_P(BvhThreads, TheSameTreeByteForByteForAnyThreadCount) {
         EXPECT_EQ(std::memcmp(parallel.nodes.data(), serial.nodes.data(), serial.nodes.size() * sizeof(LuzBvhNode)), 0)
             << threads << " threads: the node arrays differ";
         for (int k = 0; k < 3; ++k)
-            EXPECT_EQ(parallel.order[static_cast<std::size_t>(k)], serial.order[static_cast<std::size_t>(k)]) << threads << " threads, kind " << k;
+            EXPECT_EQ(parallel.order[static_cast<std::size_t>(k)], serial.order[static_cast<std::size_t>(k)])
+                << threads << " threads, kind " << k;
         EXPECT_EQ(parallel.stats.sah_cost, serial.stats.sah_cost);
         EXPECT_EQ(parallel.stats.depth, serial.stats.depth);
     }
@@ -151,7 +155,8 @@ TEST_P(BvhThreads, TheSameTreeByteForByteForAnyThreadCount) {
     EXPECT_EQ(slots, prims.size());
 }
 
-INSTANTIATE_TEST_SUITE_P(Kinds, BvhThreads, ::testing::Bool(), [](const auto& info) { return info.param ? "Mixed" : "Triangles"; });
+INSTANTIATE_TEST_SUITE_P(Kinds, BvhThreads, ::testing::Bool(),
+                         [](const auto& info) { return info.param ? "Mixed" : "Triangles"; });
 
 TEST(Bvh, EmptyInputGivesEmptyTree) {
     const Bvh4 bvh = build_bvh4({});
@@ -192,7 +197,8 @@ TEST(Bvh, SahCostOfAGridBeatsTheWorstCase) {
 TEST(Bvh, AKindOrIndexThePrimRefCannotCarryIsRejected) {
     const auto with = [](int kind, int index, int count) {
         std::vector<BvhPrimitive> prims;
-        for (int i = 0; i < count; ++i) prims.push_back(BvhPrimitive{glm::dvec3(i), glm::dvec3(i + 1), LUZ_KIND_TRIANGLE, i});
+        for (int i = 0; i < count; ++i)
+            prims.push_back(BvhPrimitive{glm::dvec3(i), glm::dvec3(i + 1), LUZ_KIND_TRIANGLE, i});
         prims.back().kind = kind;
         prims.back().index = index;
         BvhBuildOptions two;
@@ -205,7 +211,9 @@ TEST(Bvh, AKindOrIndexThePrimRefCannotCarryIsRejected) {
         EXPECT_THROW(with(LUZ_KIND_PLANE, 0, count), std::invalid_argument) << count;
         EXPECT_THROW(with(-1, 0, count), std::invalid_argument) << count;
         const Bvh4 largest = with(LUZ_KIND_TRIANGLE, (1 << 28) - 1, count);
-        EXPECT_EQ(std::count(largest.order[LUZ_KIND_TRIANGLE].begin(), largest.order[LUZ_KIND_TRIANGLE].end(), (1 << 28) - 1), 1)
+        EXPECT_EQ(
+            std::count(largest.order[LUZ_KIND_TRIANGLE].begin(), largest.order[LUZ_KIND_TRIANGLE].end(), (1 << 28) - 1),
+            1)
             << count;
     }
 }

@@ -59,7 +59,8 @@ Scene sized(Scene s, int w, int h) {
 Scene diffuse_scene() { return sized(load_scene(LUZ_SOURCE_DIR "/scenes/seed/02-diffuse.json"), 48, 36); }
 
 bool identical(const Image& a, const Image& b) {
-    return a.width == b.width && a.height == b.height && std::memcmp(a.rgb.data(), b.rgb.data(), a.rgb.size() * sizeof(float)) == 0;
+    return a.width == b.width && a.height == b.height &&
+           std::memcmp(a.rgb.data(), b.rgb.data(), a.rgb.size() * sizeof(float)) == 0;
 }
 
 // One scene per sampling mode, which the universal kernel reads at run time.
@@ -85,16 +86,18 @@ TEST_P(UniversalKernel, RendersBitForBitWhatTheScenesOwnKernelRenders) {
     EXPECT_EQ(a.rays.refracted, b.rays.refracted);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Sampling, UniversalKernel,
-    ::testing::Values(SamplingCase{"stratified_default", [] { return sized(default_scene(), 48, 36); }},
-                      SamplingCase{"centre_diffuse", diffuse_scene},
-                      SamplingCase{"spd_corners_balls", [] {
-                                       Scene s = load_scene(LUZ_SOURCE_DIR "/tests/scenes/spd/balls_s3.nff");
-                                       apply_spd_profile(s);
-                                       return sized(s, 40, 30);
-                                   }}),
-    [](const auto& info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(Sampling, UniversalKernel,
+                         ::testing::Values(SamplingCase{"stratified_default",
+                                                        [] { return sized(default_scene(), 48, 36); }},
+                                           SamplingCase{"centre_diffuse", diffuse_scene},
+                                           SamplingCase{"spd_corners_balls",
+                                                        [] {
+                                                            Scene s = load_scene(LUZ_SOURCE_DIR
+                                                                                 "/tests/scenes/spd/balls_s3.nff");
+                                                            apply_spd_profile(s);
+                                                            return sized(s, 40, 30);
+                                                        }}),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 TEST(ColdStart, WithoutTheUniversalKernelTheScenesOwnIsBuiltAfterSayingSo) {
     const std::string cache = fresh_cache();
@@ -136,7 +139,8 @@ TEST(ColdStart, ACorruptOwnEntryIsDeletedAndTheUniversalKernelStandsIn) {
     const std::string cache = fresh_cache();
     const KernelRenderer warm(pocl(), sized(default_scene(), 8, 8), universal_settings(cache));
     int announced = 0;
-    const std::string own_entry = KernelRenderer(pocl(), diffuse_scene(), settings_with_cache(cache)).program().build.cache_file;
+    const std::string own_entry =
+        KernelRenderer(pocl(), diffuse_scene(), settings_with_cache(cache)).program().build.cache_file;
     std::ofstream(own_entry, std::ios::binary | std::ios::trunc) << "not a program";
     const KernelRenderer r(pocl(), diffuse_scene(), cold_start_settings(cache, &announced));
     EXPECT_EQ(r.program().kind, ProgramKind::Universal);

@@ -43,7 +43,8 @@ Scene small_default_scene() {
 }
 
 bool identical(const Image& a, const Image& b) {
-    return a.width == b.width && a.height == b.height && std::memcmp(a.rgb.data(), b.rgb.data(), a.rgb.size() * sizeof(float)) == 0;
+    return a.width == b.width && a.height == b.height &&
+           std::memcmp(a.rgb.data(), b.rgb.data(), a.rgb.size() * sizeof(float)) == 0;
 }
 
 TEST(EngineDevice, DeviceSeesTheHostLayouts) {
@@ -64,7 +65,8 @@ TEST(EngineDevice, DeviceSeesTheHostLayouts) {
 #undef LUZ_EXPECT_FIELD
     expected.push_back(-1), names.push_back("end marker");
     ASSERT_LE(expected.size(), got.size());
-    for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_EQ(got[i], expected[i]) << "entry " << i << ": " << names[i];
+    for (std::size_t i = 0; i < expected.size(); ++i)
+        EXPECT_EQ(got[i], expected[i]) << "entry " << i << ": " << names[i];
 }
 
 TEST(EngineDevice, SameSceneTwiceIsBitwiseIdentical) {
@@ -157,8 +159,8 @@ TEST(EngineDevice, CancelStopsBetweenTilesAndSaysSo) {
             for (int c = 0; c < 3; ++c) {
                 const float want = done ? full.pixel(x, y)[c] : 0.0f;
                 if (image.pixel(x, y)[c] != want && ++wrong <= 5)
-                    ADD_FAILURE() << "pixel (" << x << ", " << y << ") channel " << c << ": " << image.pixel(x, y)[c] << ", expected "
-                                  << want << (done ? " (a finished tile)" : " (black: not rendered)");
+                    ADD_FAILURE() << "pixel (" << x << ", " << y << ") channel " << c << ": " << image.pixel(x, y)[c]
+                                  << ", expected " << want << (done ? " (a finished tile)" : " (black: not rendered)");
             }
         }
     EXPECT_EQ(wrong, 0u);
@@ -230,9 +232,9 @@ TEST(EngineDevice, SpecialisationCompilesOutWhatTheSceneLacks) {
     auto reached_by_render = [&](bool specialise) {
         RenderSettings s = quiet_settings();
         s.kernel.specialise = specialise;
-        const DeviceProgram p = describe_device_program(pocl().device_info(), prepared->features,
-                                                        prepared->features.ray_stack_depth,
-                                                        prepared->device_scene.bvh_stack, s.kernel);
+        const DeviceProgram p =
+            describe_device_program(pocl().device_info(), prepared->features, prepared->features.ray_stack_depth,
+                                    prepared->device_scene.bvh_stack, s.kernel);
         return test::reachable_functions(test::preprocess_kernel(p.source, p.options, scratch), "luz_render");
     };
     const std::set<std::string> specialised = reached_by_render(true), general = reached_by_render(false);
@@ -279,7 +281,8 @@ TEST(KernelReachability, FollowsCallsButNotConstantFalseBranches) {
         __kernel void entry(__global int* out) { out[0] = helper(out[0]); }
     )";
     const std::string scratch = test::own_test_dir("engine-device", true).string();
-    const std::set<std::string> got = test::reachable_functions(test::preprocess_kernel(source, "-DUNUSED=1", scratch), "entry");
+    const std::set<std::string> got =
+        test::reachable_functions(test::preprocess_kernel(source, "-DUNUSED=1", scratch), "entry");
     EXPECT_EQ(got, (std::set<std::string>{"entry", "helper", "in_else", "in_condition", "kept", "unknown_else"}));
 }
 

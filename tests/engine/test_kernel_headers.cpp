@@ -23,7 +23,8 @@ float lane(const float4& v, int i) { return (&v.x)[i]; }
 void set_lane(float4& v, int i, float x) { (&v.x)[i] = x; }
 
 // One sphere through the 4-wide test, in lane `at` of an otherwise unused block.
-bool sphere_intersect(float4 s, float3 o, float3 d, float a, float inv_a, float tmin, float tmax, float* t, int at = 0) {
+bool sphere_intersect(float4 s, float3 o, float3 d, float a, float inv_a, float tmin, float tmax, float* t,
+                      int at = 0) {
     float4 c[4] = {make_float4_s(9), make_float4_s(9), make_float4_s(9), make_float4_s(1)};
     set_lane(c[0], at, s.x);
     set_lane(c[1], at, s.y);
@@ -37,8 +38,8 @@ bool sphere_intersect(float4 s, float3 o, float3 d, float a, float inv_a, float 
 }
 
 // One triangle through the 4-wide test, in lane `at`.
-bool triangle_intersect(float3 o, float3 d, float3 p0, float3 p1, float3 p2, float tmin, float tmax, float* t, float* b1,
-                        float* b2, int at = 0) {
+bool triangle_intersect(float3 o, float3 d, float3 p0, float3 p1, float3 p2, float tmin, float tmax, float* t,
+                        float* b1, float* b2, int at = 0) {
     float4 v0[3], v1[3], v2[3];
     for (int k = 0; k < 3; ++k) {
         v0[k] = v1[k] = v2[k] = make_float4_s(0);
@@ -70,7 +71,8 @@ TEST(KernelSphere, HitsFromOutsideAndInside) {
 }
 
 // Double-precision root of the same float inputs, for the error bound.
-double nearest_root(double cx, double cy, double cz, double r, double ox, double oy, double oz, double dx, double dy, double dz) {
+double nearest_root(double cx, double cy, double cz, double r, double ox, double oy, double oz, double dx, double dy,
+                    double dz) {
     const double fx = ox - cx, fy = oy - cy, fz = oz - cz;
     const double a = dx * dx + dy * dy + dz * dz, b = fx * dx + fy * dy + fz * dz;
     const double c = fx * fx + fy * fy + fz * fz - r * r;
@@ -107,7 +109,8 @@ TEST_P(KernelSphereScale, StableQuadraticKeepsTRelativeErrorNearEpsilon) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scales, KernelSphereScale,
-                         ::testing::Values(SphereCase{1e-4, 1.0}, SphereCase{1.0, 1e5}, SphereCase{1.0, 3.0}, SphereCase{1e3, 1e4}));
+                         ::testing::Values(SphereCase{1e-4, 1.0}, SphereCase{1.0, 1e5}, SphereCase{1.0, 3.0},
+                                           SphereCase{1e3, 1e4}));
 
 // ---- triangles ------------------------------------------------------------------------------
 
@@ -148,7 +151,8 @@ TEST(KernelTriangle, WatertightThroughSharedEdgesAndVertices) {
         }
         std::mt19937 rng(3);
         std::normal_distribution<float> g;
-        for (int i = 0; i < 20000; ++i) targets.push_back(f3(cx, 0, 0) + normalize(make_float3(g(rng), g(rng), g(rng))));
+        for (int i = 0; i < 20000; ++i)
+            targets.push_back(f3(cx, 0, 0) + normalize(make_float3(g(rng), g(rng), g(rng))));
         int escaped = 0;
         for (const float3& target : targets) {
             const float3 o = f3(cx, 0, 0);
@@ -249,7 +253,8 @@ TEST(KernelTriangle4, ARayLeavingItsOwnTriangleNeverHitsIt) {
     int rehits = 0;
     for (int i = 0; i < 100000; ++i) {
         const float3 c = make_float3(big(rng), big(rng), big(rng));
-        const float3 p0 = c + make_float3(g(rng), g(rng), g(rng)) * 50.0f, p1 = c + make_float3(g(rng), g(rng), g(rng)) * 50.0f,
+        const float3 p0 = c + make_float3(g(rng), g(rng), g(rng)) * 50.0f,
+                     p1 = c + make_float3(g(rng), g(rng), g(rng)) * 50.0f,
                      p2 = c + make_float3(g(rng), g(rng), g(rng)) * 50.0f;
         float b1 = u(rng), b2 = u(rng);
         if (b1 + b2 > 1) b1 = 1 - b1, b2 = 1 - b2;
@@ -275,7 +280,8 @@ TEST(KernelCone, CylinderAndConeHitsAndNormals) {
     const float3 on = cone_surface(base, apex, f3(-1.001, 0, 1), &n);
     EXPECT_NEAR(n.x, -1.0f, 1e-6f);
     EXPECT_NEAR(on.x, -1.0f, 1e-6f) << "projected back onto the surface";
-    EXPECT_FALSE(cone_intersect(base, apex, f3(-5, 0, 3), f3(1, 0, 0), 0.0f, INFINITY, &t, &s)) << "above the top: open, no cap";
+    EXPECT_FALSE(cone_intersect(base, apex, f3(-5, 0, 3), f3(1, 0, 0), 0.0f, INFINITY, &t, &s))
+        << "above the top: open, no cap";
     // From inside the open cylinder the far wall is hit.
     ASSERT_TRUE(cone_intersect(base, apex, f3(0, 0, 1), f3(1, 0, 0), 0.0f, INFINITY, &t, &s));
     EXPECT_NEAR(t, 1.0f, 1e-6f);
@@ -325,7 +331,8 @@ TEST_P(KernelOffset, ReflectedRaysNeverReHitTheirSphere) {
         const float3 dir_in = normalize(make_float3(g(rng), g(rng), g(rng)));
         const float3 o = f4_xyz(s) - dir_in * float(4 * scale);
         float t;
-        if (!sphere_intersect(s, o, dir_in, dot3(dir_in, dir_in), 1.0f / dot3(dir_in, dir_in), 0.0f, INFINITY, &t)) continue;
+        if (!sphere_intersect(s, o, dir_in, dot3(dir_in, dir_in), 1.0f / dot3(dir_in, dir_in), 0.0f, INFINITY, &t))
+            continue;
         const float3 n = normalize(o + dir_in * t - f4_xyz(s));
         const float3 p = f4_xyz(s) + n * s.w;
         float3 out = normalize(make_float3(g(rng), g(rng), g(rng)));
@@ -336,7 +343,9 @@ TEST_P(KernelOffset, ReflectedRaysNeverReHitTheirSphere) {
         // Going inwards (a refracted ray), the far side must be hit, at about the chord length
         // 2r·cos θ, not the near side again at t ~ 0.
         const float chord = 2.0f * s.w * dot3(out, n);
-        if (sphere_intersect(s, offset_ray_origin(p, -n, err), -out, 1.0f, 1.0f, 0.0f, INFINITY, &t2) && t2 < 0.5f * chord) ++rehits;
+        if (sphere_intersect(s, offset_ray_origin(p, -n, err), -out, 1.0f, 1.0f, 0.0f, INFINITY, &t2) &&
+            t2 < 0.5f * chord)
+            ++rehits;
     }
     EXPECT_EQ(rehits, 0);
 }
@@ -369,7 +378,8 @@ TEST(KernelLighting, UnitPowerFollowsPowInDouble) {
     int checked = 0;
     for (float ns : {0.1f, 0.5f, 1.0f, 2.0f, 3.07f, 10.0f, 20.0f, 64.0f, 100.0f, 1000.0f, 1e4f}) {
         for (double lc = -149.0; lc <= 0.0; lc += 0.0137) {
-            for (float c : {static_cast<float>(std::exp2(lc)), std::nextafter(static_cast<float>(std::exp2(lc)), 1.0f)}) {
+            for (float c :
+                 {static_cast<float>(std::exp2(lc)), std::nextafter(static_cast<float>(std::exp2(lc)), 1.0f)}) {
                 if (!(c > 0.0f) || c > 1.0f) continue;
                 const double exact = std::pow(static_cast<double>(c), static_cast<double>(ns));
                 const float got = unit_power(c, ns);
@@ -395,13 +405,15 @@ TEST(KernelLighting, UnitPowerLanesAreUnitPowerBitForBit) {
     std::vector<float> cs, nss;
     for (float ns : {0.1f, 0.5f, 1.0f, 2.0f, 3.07f, 10.0f, 20.0f, 64.0f, 100.0f, 1000.0f, 1e4f, 1e6f}) {
         for (double lc = -149.0; lc <= 0.0; lc += 0.0137) {
-            for (float c : {static_cast<float>(std::exp2(lc)), std::nextafter(static_cast<float>(std::exp2(lc)), 1.0f)}) {
+            for (float c :
+                 {static_cast<float>(std::exp2(lc)), std::nextafter(static_cast<float>(std::exp2(lc)), 1.0f)}) {
                 if (!(c > 0.0f) || c > 1.0f) continue;
                 cs.push_back(c);
                 nss.push_back(ns);
             }
         }
-        for (float c : {1.0f, std::nextafter(1.0f, 0.0f), 0x1p-126f, std::nextafter(0x1p-126f, 0.0f), 0x1p-149f, 1.41421356f / 2}) {
+        for (float c : {1.0f, std::nextafter(1.0f, 0.0f), 0x1p-126f, std::nextafter(0x1p-126f, 0.0f), 0x1p-149f,
+                        1.41421356f / 2}) {
             cs.push_back(c);
             nss.push_back(ns);
         }
@@ -416,7 +428,8 @@ TEST(KernelLighting, UnitPowerLanesAreUnitPowerBitForBit) {
         const float16 got = unit_power_lanes(c, ns);
         for (int l = 0; l < 16; ++l) {
             const float want = unit_power(c.v[l], ns.v[l]);
-            ASSERT_EQ(as_int(got.v[l]), as_int(want)) << c.v[l] << "^" << ns.v[l] << " lane " << l << ": " << got.v[l] << " against " << want;
+            ASSERT_EQ(as_int(got.v[l]), as_int(want))
+                << c.v[l] << "^" << ns.v[l] << " lane " << l << ": " << got.v[l] << " against " << want;
             ++checked;
             zero += want == 0.0f;
         }
@@ -431,15 +444,17 @@ TEST(KernelLighting, UnitPowerLanesAreUnitPowerBitForBit) {
 TEST(HostLanes, ShiftsBitCastsAndConversionsAreOpenCLs) {
     const int16 i = make_int16(0, 1, -1, 127, -127, 0x3f800000, 255, -256, 7, 8, 9, 10, 11, 12, 13, 14);
     const int16 left = i << 23, right = i >> 4;
-    const float16 f = make_float16(0.0f, -0.0f, 1.5f, -1.5f, 2.99f, -2.99f, 126.5f, -126.5f, 0x1p-149f, 1e9f, -1e9f, 0.49f,
-                                   -0.51f, 3.0f, INFINITY, 1.0f);
-    const int16 bits = as_int16(f), truncated = convert_int16(make_float16(0.0f, -0.0f, 1.5f, -1.5f, 2.99f, -2.99f, 126.5f,
-                                                                                -126.5f, 0x1p-149f, 1e9f, -1e9f, 0.49f, -0.51f,
-                                                                                3.0f, 16777217.0f, 1.0f));
-    const float16 back = as_float16(bits), converted = convert_float16(make_int16(0, 1, -1, 16777217, -16777217, 3, 5, 7, 9,
-                                                                                   11, 13, 15, 17, 19, 21, 2147483647));
+    const float16 f = make_float16(0.0f, -0.0f, 1.5f, -1.5f, 2.99f, -2.99f, 126.5f, -126.5f, 0x1p-149f, 1e9f, -1e9f,
+                                   0.49f, -0.51f, 3.0f, INFINITY, 1.0f);
+    const int16 bits = as_int16(f),
+                truncated = convert_int16(make_float16(0.0f, -0.0f, 1.5f, -1.5f, 2.99f, -2.99f, 126.5f, -126.5f,
+                                                       0x1p-149f, 1e9f, -1e9f, 0.49f, -0.51f, 3.0f, 16777217.0f, 1.0f));
+    const float16 back = as_float16(bits),
+                  converted = convert_float16(
+                      make_int16(0, 1, -1, 16777217, -16777217, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 2147483647));
     const int want_truncated[16] = {0, 0, 1, -1, 2, -2, 126, -126, 0, 1000000000, -1000000000, 0, 0, 3, 16777216, 1};
-    const float want_converted[16] = {0, 1, -1, 16777216.0f, -16777216.0f, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 2147483648.0f};
+    const float want_converted[16] = {0, 1,  -1, 16777216.0f, -16777216.0f, 3,  5,  7,
+                                      9, 11, 13, 15,          17,           19, 21, 2147483648.0f};
     for (int l = 0; l < 16; ++l) {
         EXPECT_EQ(left.v[l], static_cast<int>(static_cast<unsigned>(i.v[l]) << 23)) << l;
         EXPECT_EQ(right.v[l], i.v[l] >> 4) << l << ": arithmetic shift, as OpenCL C's on int";
@@ -523,7 +538,8 @@ TEST(KernelTexture, BilinearAtTexelCentresAndBetween) {
     checker.colour_b = make_float4(0, 0, 0, 0);
     EXPECT_FLOAT_EQ(texture_lookup(&checker, texels, 0.1f, 0.1f).x, 1.0f);
     EXPECT_FLOAT_EQ(texture_lookup(&checker, texels, 0.3f, 0.1f).x, 0.0f);
-    EXPECT_FLOAT_EQ(texture_lookup(&checker, texels, 1e30f, -1e30f).x, texture_lookup(&checker, texels, 1e30f, -1e30f).x)
+    EXPECT_FLOAT_EQ(texture_lookup(&checker, texels, 1e30f, -1e30f).x,
+                    texture_lookup(&checker, texels, 1e30f, -1e30f).x)
         << "absurd coordinates do not overflow";
 }
 

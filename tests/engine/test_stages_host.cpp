@@ -43,7 +43,9 @@ namespace {
 
 using namespace stages_on;
 
-luz::DeviceScene device_scene(const std::string& nff) { return luz::make_device_scene(luz::parse_nff_scene(nff, "test.nff")); }
+luz::DeviceScene device_scene(const std::string& nff) {
+    return luz::make_device_scene(luz::parse_nff_scene(nff, "test.nff"));
+}
 
 const char* kCamera =
     "v\nfrom 0 0 10\nat 0 0 0\nup 0 1 0\nangle 45\nhither 1\nresolution 8 8\nb 0 0 0\nl 0 10 10\n"
@@ -249,7 +251,8 @@ std::string random_soup(unsigned seed, int spheres, int triangles) {
     std::uniform_real_distribution<double> pos(-5, 5), size(0.1, 1.5);
     std::ostringstream nff;
     nff << kCamera;
-    for (int i = 0; i < spheres; ++i) nff << "s " << pos(rng) << ' ' << pos(rng) << ' ' << pos(rng) << ' ' << size(rng) << '\n';
+    for (int i = 0; i < spheres; ++i)
+        nff << "s " << pos(rng) << ' ' << pos(rng) << ' ' << pos(rng) << ' ' << size(rng) << '\n';
     for (int i = 0; i < triangles; ++i) {
         const double cx = pos(rng), cy = pos(rng), cz = pos(rng);
         nff << "p 3\n";
@@ -333,7 +336,7 @@ TEST(StageTraversal, ClosestAndAnyHitAgreeWithEveryPrimitiveTested) {
 TEST(StageTrace, EyeRayCountsItsTree) {
     const std::string nff = std::string(kCamera) +
                             "f 1 0 0 0.5 0.5 10 0 1\ns 0 0 0 1\n"  // red, half mirror
-                            "f 0 1 0 1 0 1 0 1\ns 0 0 20 1\n";      // green, matte, behind the eye
+                            "f 0 1 0 1 0 1 0 1\ns 0 0 20 1\n";     // green, matte, behind the eye
     luz::DeviceScene d = device_scene(nff);
     d.globals.max_depth = 4;
     SceneData s = scene_data(d);
@@ -344,9 +347,9 @@ TEST(StageTrace, EyeRayCountsItsTree) {
     EXPECT_EQ(c.eye_hit, 1u);
     EXPECT_EQ(c.reflected, 1u);  // the red sphere's mirror ray meets the green one, which is matte
     EXPECT_EQ(c.refracted, 0u);
-    EXPECT_EQ(c.shadow, 2u);     // one light, seen from both hits
-    EXPECT_GT(colour.x, 0.0f);   // red from the first hit
-    EXPECT_GT(colour.y, 0.0f);   // green through the mirror
+    EXPECT_EQ(c.shadow, 2u);    // one light, seen from both hits
+    EXPECT_GT(colour.x, 0.0f);  // red from the first hit
+    EXPECT_GT(colour.y, 0.0f);  // green through the mirror
 }
 
 }  // namespace

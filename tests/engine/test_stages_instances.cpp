@@ -62,7 +62,8 @@ std::string instanced_json() {
   "materials": {"a": {"kd": 0.8}, "b": {"kd": 0.4, "ks": 0.3, "ns": 20}, "c": {"kd": 0.2, "kr": 0.5}},
   "lights": [{"type": "point", "position": [0, 10, 10], "intensity": 1}],
   "meshes": {"soup": {"material": "a", "positions": [)"
-      << positions.str() << R"(], "normals": [)" << normals.str() << R"(], "triangles": [)" << triangles.str() << R"(]}},
+      << positions.str() << R"(], "normals": [)" << normals.str() << R"(], "triangles": [)" << triangles.str()
+      << R"(]}},
   "objects": [
     {"type": "sphere", "centre": [0, -4, 0], "radius": 1.5, "material": "a"},
     {"type": "instance", "mesh": "soup", "transform": {"translate": [-3, 0, 0]}},
@@ -129,8 +130,8 @@ TEST(StageInstances, InstancedHitsAreTheFlattenedOnes) {
             mirrored += inst.instances[static_cast<std::size_t>(hit_instance(&a))].mirrors;
         }
     }
-    std::printf("hits %d (in instances %d, mirrored %d), misses %d, edge rays told apart %d\n", hits, in_instances, mirrored,
-                misses, on_edges);
+    std::printf("hits %d (in instances %d, mirrored %d), misses %d, edge rays told apart %d\n", hits, in_instances,
+                mirrored, misses, on_edges);
     EXPECT_LE(on_edges, 4);  // of 4000: edges are a set of measure zero
     // Every outcome exercised in earnest: misses, the world's sphere, the instances (the mirror
     // among them).

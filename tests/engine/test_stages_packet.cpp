@@ -77,7 +77,8 @@ luz::DeviceScene packet_scene(unsigned seed) {
             const double cx = pos(rng), cy = pos(rng), cz = pos(rng);
             j << "\"type\": \"triangle\", \"vertices\": [";
             for (int k = 0; k < 3; ++k)
-                j << (k ? ", " : "") << '[' << cx + size(rng) << ", " << cy + size(rng) << ", " << cz + size(rng) << ']';
+                j << (k ? ", " : "") << '[' << cx + size(rng) << ", " << cy + size(rng) << ", " << cz + size(rng)
+                  << ']';
             j << "]}";
         }
     }
@@ -100,7 +101,7 @@ void make_packet(int i, std::mt19937& rng, Ray* rays, int* lanes) {
         if (i % 7 == 3 && l % 5 == 0) d.y = 0.0f;  // parallel to a slab (parallel_slab)
         rays[l] = ray(o, d, i % 4 == 1 ? 4.0f + 8.0f * (u(rng) + 1.0f) : INFINITY);
     }
-    if (i % 11 == 5) rays[i % LUZ_LANES].d.x = NAN;  // a non-finite lane is skipped
+    if (i % 11 == 5) rays[i % LUZ_LANES].d.x = NAN;                   // a non-finite lane is skipped
     *lanes = i % 3 == 2 ? static_cast<int>(rng() & 0xffff) : 0xffff;  // partial packets too
 }
 
@@ -124,7 +125,8 @@ TEST(StagePacket, ClosestAndAnyHitOfEveryLaneAreTheSingleRayOnes) {
             Hit single;
             const bool found = intersect_closest(&s, &rays[l], false, &single);
             Hit any;
-            EXPECT_EQ((blocked >> l) & 1, intersect_any(&s, &rays[l], false, &any) ? 1 : 0) << "packet " << i << " lane " << l;
+            EXPECT_EQ((blocked >> l) & 1, intersect_any(&s, &rays[l], false, &any) ? 1 : 0)
+                << "packet " << i << " lane " << l;
             ASSERT_EQ(packet[l].prim, single.prim) << "packet " << i << " lane " << l;
             blocked_lanes += (blocked >> l) & 1;
             if (!found) {
@@ -143,7 +145,8 @@ TEST(StagePacket, ClosestAndAnyHitOfEveryLaneAreTheSingleRayOnes) {
     EXPECT_GT(blocked_lanes, 3000);
     EXPECT_GT(coherent_packets, 300);  // the packet-wide plane choice of packet_box exercised
     // Spheres, triangles, cones (lane by lane in a leaf) and the plane, each met.
-    EXPECT_EQ(kinds_hit, (1 << LUZ_KIND_SPHERE) | (1 << LUZ_KIND_TRIANGLE) | (1 << LUZ_KIND_CONE) | (1 << LUZ_KIND_PLANE));
+    EXPECT_EQ(kinds_hit,
+              (1 << LUZ_KIND_SPHERE) | (1 << LUZ_KIND_TRIANGLE) | (1 << LUZ_KIND_CONE) | (1 << LUZ_KIND_PLANE));
 }
 
 TEST(StagePacket, CameraRaysAreCameraRayBitForBit) {

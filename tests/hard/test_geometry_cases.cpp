@@ -24,7 +24,7 @@ struct SphereCase {
     const char* name;
     V3 centre;
     double radius;
-    V3 eye;          // rays start here...
+    V3 eye;  // rays start here...
     bool from_inside;
 };
 
@@ -52,7 +52,8 @@ TEST_P(ExtremeSpheres, TWithinTheDerivedBound) {
     std::vector<test::TestRay> rays;
     while (rays.size() < 20000) {
         // Half over the disc, half near its rim (r·(1 − 10^-k), k = 2..7: grazing).
-        const double rim = rays.size() % 2 ? std::sqrt(test::uniform(rng, 0, 1)) : 1 - std::pow(10.0, -test::uniform(rng, 2, 7));
+        const double rim =
+            rays.size() % 2 ? std::sqrt(test::uniform(rng, 0, 1)) : 1 - std::pow(10.0, -test::uniform(rng, 2, 7));
         const V3 to_eye = glm::normalize(c.eye - sf.centre);
         V3 across = glm::cross(to_eye, test::unit_vector(rng));
         across = glm::length(across) > 1e-6 ? glm::normalize(across) : V3(0, 1, 0);
@@ -81,21 +82,24 @@ TEST_P(ExtremeSpheres, TWithinTheDerivedBound) {
         const double err = std::fabs(double(hits[i].t) - e.t);
         worst = std::max(worst, err / e.t_error);
         worst_rel = std::max(worst_rel, err / e.t);
-        if (err > e.t_error && ++failures <= 5) bad << "\n  t " << hits[i].t << " vs exact " << e.t << ", bound " << e.t_error;
+        if (err > e.t_error && ++failures <= 5)
+            bad << "\n  t " << hits[i].t << " vs exact " << e.t << ", bound " << e.t_error;
         EXPECT_NEAR(h->t, e.t, 1e-12 * e.t + 1e-300);
     }
     EXPECT_EQ(failures, 0u) << c.name << bad.str();
     EXPECT_GT(both, rays.size() / 2);
-    std::printf("%s: %zu hits compared, %zu rays in the silhouette band; worst t error %.3g of its bound (relative %.3g)\n", c.name, both, band,
-                worst, worst_rel);
+    std::printf(
+        "%s: %zu hits compared, %zu rays in the silhouette band; worst t error %.3g of its bound (relative %.3g)\n",
+        c.name, both, band, worst, worst_rel);
 }
 
-INSTANTIATE_TEST_SUITE_P(Cases, ExtremeSpheres,
-                         ::testing::Values(SphereCase{"tiny_radius_1em4_at_distance_1", {0.3, -0.2, 0.1}, 1e-4, {0.3, -0.2, 1.1}, false},
-                                           SphereCase{"radius_1_at_distance_1e5", {1e5, 2e5, -1e5}, 1.0, {1e5, 2e5, 0}, false},
-                                           SphereCase{"camera_inside", {0.2, 0.1, -0.3}, 2.0, {0.5, 0.6, 0.1}, true},
-                                           SphereCase{"camera_inside_far", {1e4, 0, 0}, 50.0, {1e4 + 10, 5, 0}, true}),
-                         [](const ::testing::TestParamInfo<SphereCase>& p) { return std::string(p.param.name); });
+INSTANTIATE_TEST_SUITE_P(
+    Cases, ExtremeSpheres,
+    ::testing::Values(SphereCase{"tiny_radius_1em4_at_distance_1", {0.3, -0.2, 0.1}, 1e-4, {0.3, -0.2, 1.1}, false},
+                      SphereCase{"radius_1_at_distance_1e5", {1e5, 2e5, -1e5}, 1.0, {1e5, 2e5, 0}, false},
+                      SphereCase{"camera_inside", {0.2, 0.1, -0.3}, 2.0, {0.5, 0.6, 0.1}, true},
+                      SphereCase{"camera_inside_far", {1e4, 0, 0}, 50.0, {1e4 + 10, 5, 0}, true}),
+    [](const ::testing::TestParamInfo<SphereCase>& p) { return std::string(p.param.name); });
 
 // ---- NaN and Inf rays ------------------------------------------------------------------------
 
@@ -136,7 +140,9 @@ TEST(NonFiniteRays, TerminateAndShadeTheBackground) {
     for (std::size_t i = 0; i < rays.size(); ++i) {
         EXPECT_LT(hits[i].prim, 0) << "ray " << i;
         EXPECT_EQ(any[i], 0) << "ray " << i;
-        EXPECT_TRUE(std::isfinite(shaded.colours[i].x) && std::isfinite(shaded.colours[i].y) && std::isfinite(shaded.colours[i].z)) << "ray " << i;
+        EXPECT_TRUE(std::isfinite(shaded.colours[i].x) && std::isfinite(shaded.colours[i].y) &&
+                    std::isfinite(shaded.colours[i].z))
+            << "ray " << i;
         EXPECT_FLOAT_EQ(shaded.colours[i].x, float(scene.background.r)) << "ray " << i;
     }
     EXPECT_EQ(shaded.counters[LUZ_COUNT_SHADOW], 0u);
@@ -199,8 +205,9 @@ TEST(NonFiniteRays, OverflowingSphereIsSeen) {
     // A diffuse sphere under one light, no edge, no shadow and no fragile decision in the frame:
     // the kernels' float shading is within 1/255 of the double reference, as everywhere else.
     EXPECT_LE(worst, 1.0f / 255) << "the largest difference from the reference";
-    std::printf("the kernels see the overflowing sphere in %zu of %zu pixels, the reference in %zu; largest difference %g\n",
-                kernel_lit, k.rgb.size() / 3, reference_lit, double(worst));
+    std::printf(
+        "the kernels see the overflowing sphere in %zu of %zu pixels, the reference in %zu; largest difference %g\n",
+        kernel_lit, k.rgb.size() / 3, reference_lit, double(worst));
 }
 
 }  // namespace

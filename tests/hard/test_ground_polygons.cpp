@@ -53,15 +53,18 @@ TEST_P(GroundPolygonCase, RendersLikeTheReference) {
     KernelRenderer kr(test::test_device(), scene, test::test_settings());
     EXPECT_EQ(kr.program().options.find("LUZ_TRIANGLE_FP64") != std::string::npos, g.needs_double)
         << "the test device has cl_khr_fp64: the scene's kernels compute its triangles in double exactly where the "
-           "analysis asks (" << kr.program().options << ")";
+           "analysis asks ("
+        << kr.program().options << ")";
 
     const test::CrossCheck x = test::cross_check(test::test_device(), scene, test::test_settings(), {}, true);
-    EXPECT_TRUE(x.unexplained_pixels.empty()) << g.name << ": " << x.unexplained_pixels.size() << " unexplained, first at ("
-                                              << (x.unexplained_pixels.empty() ? 0 : x.unexplained_pixels[0].x) << ", "
-                                              << (x.unexplained_pixels.empty() ? 0 : x.unexplained_pixels[0].y) << ") "
-                                              << (x.unexplained_pixels.empty() ? "" : x.unexplained_pixels[0].what) << "\n  "
-                                              << test::save_comparison("hard", std::string("ground-polygon-") + g.name, x.kernel, x.reference);
-    EXPECT_TRUE(test::within_band_floor(x.over, x.fragile_pixels)) << x.over << " over 1/255, " << x.fragile_pixels << " fragile";
+    EXPECT_TRUE(x.unexplained_pixels.empty())
+        << g.name << ": " << x.unexplained_pixels.size() << " unexplained, first at ("
+        << (x.unexplained_pixels.empty() ? 0 : x.unexplained_pixels[0].x) << ", "
+        << (x.unexplained_pixels.empty() ? 0 : x.unexplained_pixels[0].y) << ") "
+        << (x.unexplained_pixels.empty() ? "" : x.unexplained_pixels[0].what) << "\n  "
+        << test::save_comparison("hard", std::string("ground-polygon-") + g.name, x.kernel, x.reference);
+    EXPECT_TRUE(test::within_band_floor(x.over, x.fragile_pixels))
+        << x.over << " over 1/255, " << x.fragile_pixels << " fragile";
     EXPECT_GE(x.metrics.psnr, 40.0) << g.name << ": " << x.metrics.summary();
 
     // The ground is there (lit pixels below the horizon) and the shadow where the reference puts
@@ -72,7 +75,9 @@ TEST_P(GroundPolygonCase, RendersLikeTheReference) {
             for (int x = 0; x < im.width; ++x) {
                 const float* p = im.pixel(x, y);
                 const bool grey = std::fabs(p[0] - p[2]) < 1e-3f;
-                if (shadow ? std::fabs(p[0] - 0.06f) < 0.004f && std::fabs(p[1] - 0.06f) < 0.004f : grey && p[0] > 0.07f) ++n;
+                if (shadow ? std::fabs(p[0] - 0.06f) < 0.004f && std::fabs(p[1] - 0.06f) < 0.004f
+                           : grey && p[0] > 0.07f)
+                    ++n;
             }
         return n;
     };
@@ -80,10 +85,12 @@ TEST_P(GroundPolygonCase, RendersLikeTheReference) {
     const std::size_t kg = count(x.kernel, false), rg = count(x.reference, false);
     EXPECT_GT(rs, 200u) << "the scene has a shadow on the ground";
     EXPECT_GT(rg, 4000u) << "the ground fills the lower part of the view";
-    EXPECT_TRUE(test::within_band_floor(ks > rs ? ks - rs : rs - ks, x.fragile_pixels)) << "shadow pixels: kernels " << ks << ", reference " << rs;
-    EXPECT_TRUE(test::within_band_floor(kg > rg ? kg - rg : rg - kg, x.fragile_pixels)) << "lit ground pixels: kernels " << kg << ", reference " << rg;
-    std::printf("%s: %s; %zu over 1/255 (%s); shadow pixels %zu / %zu, lit ground %zu / %zu\n", g.name, x.metrics.summary().c_str(),
-                x.over, test::format_causes(x.over_causes).c_str(), ks, rs, kg, rg);
+    EXPECT_TRUE(test::within_band_floor(ks > rs ? ks - rs : rs - ks, x.fragile_pixels))
+        << "shadow pixels: kernels " << ks << ", reference " << rs;
+    EXPECT_TRUE(test::within_band_floor(kg > rg ? kg - rg : rg - kg, x.fragile_pixels))
+        << "lit ground pixels: kernels " << kg << ", reference " << rg;
+    std::printf("%s: %s; %zu over 1/255 (%s); shadow pixels %zu / %zu, lit ground %zu / %zu\n", g.name,
+                x.metrics.summary().c_str(), x.over, test::format_causes(x.over_causes).c_str(), ks, rs, kg, rg);
 }
 
 INSTANTIATE_TEST_SUITE_P(HalfSizes, GroundPolygonCase,
@@ -140,7 +147,8 @@ TEST(TrianglePrecision, OrdinaryScenesKeepFloat) {
     }
     for (const char* file : {"CornellBox-Original.obj", "spot.obj"}) {
         const Scene scene = load_scene(test::source_path(std::string("tests/scenes/models/") + file));
-        EXPECT_FALSE(analyse_features(scene).triangle_fp64) << file << ": " << analyse_features(scene).triangle_precision_object;
+        EXPECT_FALSE(analyse_features(scene).triangle_fp64)
+            << file << ": " << analyse_features(scene).triangle_precision_object;
     }
     const SceneFeatures far = analyse_features(small_mesh_far_out());
     EXPECT_EQ(far.triangles, 800u);
@@ -161,13 +169,15 @@ TEST(TrianglePrecision, OnlyDevicesWithFp64GetTheDoublePath) {
     EXPECT_TRUE(defines(f, c, "LUZ_TRIANGLE_FP64"));
     EXPECT_FALSE(defines(f, c, "LUZ_SPHERE_FP64")) << "the spheres stay float";
     c.universal = true;
-    EXPECT_FALSE(defines(f, c, "LUZ_TRIANGLE_FP64")) << "the universal kernel is the same for every scene (and does not stand in for this one)";
+    EXPECT_FALSE(defines(f, c, "LUZ_TRIANGLE_FP64"))
+        << "the universal kernel is the same for every scene (and does not stand in for this one)";
     c.universal = false;
     c.double_precision = true;
     EXPECT_FALSE(defines(f, c, "LUZ_TRIANGLE_FP64")) << "the double kernels already are";
     c.double_precision = false;
     c.fp64 = false;
-    EXPECT_FALSE(defines(f, c, "LUZ_TRIANGLE_FP64")) << "no double without cl_khr_fp64 (a warning names the triangle instead)";
+    EXPECT_FALSE(defines(f, c, "LUZ_TRIANGLE_FP64"))
+        << "no double without cl_khr_fp64 (a warning names the triangle instead)";
     // The description --verbose and luz info print names the mesh, the triangle and the ratio.
     bool said = false;
     for (const std::string& line : f.describe())
@@ -181,10 +191,12 @@ TEST(TrianglePrecision, OnlyDevicesWithFp64GetTheDoublePath) {
 // same source and options as before), the 2e8 ground's does.
 TEST(TrianglePrecision, TheFlagReachesTheProgramOptionsOfThatSceneOnly) {
     const Scene normal = test::load_catalogue_scene(test::catalogue()[0]);
-    const DeviceProgram n = describe_device_program(test::test_device().device_info(), analyse_features(normal), 4, 16, KernelConfig{});
+    const DeviceProgram n =
+        describe_device_program(test::test_device().device_info(), analyse_features(normal), 4, 16, KernelConfig{});
     EXPECT_EQ(n.options.find("LUZ_TRIANGLE_FP64"), std::string::npos) << n.options;
     const DeviceProgram g =
-        describe_device_program(test::test_device().device_info(), analyse_features(load_hard("ground-polygon-1e8.json")), 4, 16, KernelConfig{});
+        describe_device_program(test::test_device().device_info(),
+                                analyse_features(load_hard("ground-polygon-1e8.json")), 4, 16, KernelConfig{});
     EXPECT_NE(g.options.find("-DLUZ_TRIANGLE_FP64=1"), std::string::npos) << g.options;
 }
 

@@ -43,15 +43,18 @@ TEST_P(GroundSphere, RendersLikeTheReference) {
 
     KernelRenderer kr(test::test_device(), scene, test::test_settings());
     EXPECT_NE(kr.program().options.find("LUZ_SPHERE_FP64"), std::string::npos)
-        << "the test device has cl_khr_fp64: the scene's kernels compute its spheres in double (" << kr.program().options << ")";
+        << "the test device has cl_khr_fp64: the scene's kernels compute its spheres in double ("
+        << kr.program().options << ")";
 
     const test::CrossCheck x = test::cross_check(test::test_device(), scene, test::test_settings(), {}, true);
-    EXPECT_TRUE(x.unexplained_pixels.empty()) << g.name << ": " << x.unexplained_pixels.size() << " unexplained, first at ("
-                                              << (x.unexplained_pixels.empty() ? 0 : x.unexplained_pixels[0].x) << ", "
-                                              << (x.unexplained_pixels.empty() ? 0 : x.unexplained_pixels[0].y) << ") "
-                                              << (x.unexplained_pixels.empty() ? "" : x.unexplained_pixels[0].what) << "\n  "
-                                              << test::save_comparison("hard", std::string("ground-") + g.name, x.kernel, x.reference);
-    EXPECT_TRUE(test::within_band_floor(x.over, x.fragile_pixels)) << x.over << " over 1/255, " << x.fragile_pixels << " fragile";
+    EXPECT_TRUE(x.unexplained_pixels.empty())
+        << g.name << ": " << x.unexplained_pixels.size() << " unexplained, first at ("
+        << (x.unexplained_pixels.empty() ? 0 : x.unexplained_pixels[0].x) << ", "
+        << (x.unexplained_pixels.empty() ? 0 : x.unexplained_pixels[0].y) << ") "
+        << (x.unexplained_pixels.empty() ? "" : x.unexplained_pixels[0].what) << "\n  "
+        << test::save_comparison("hard", std::string("ground-") + g.name, x.kernel, x.reference);
+    EXPECT_TRUE(test::within_band_floor(x.over, x.fragile_pixels))
+        << x.over << " over 1/255, " << x.fragile_pixels << " fragile";
     EXPECT_GE(x.metrics.psnr, 40.0) << g.name << ": " << x.metrics.summary();
 
     // The shadow is there, and where the reference puts it: ground pixels lit by ambient only
@@ -67,14 +70,17 @@ TEST_P(GroundSphere, RendersLikeTheReference) {
     };
     const std::size_t ks = shadowed(x.kernel), rs = shadowed(x.reference);
     EXPECT_GT(rs, 200u) << "the scene has a shadow on the ground";
-    EXPECT_TRUE(test::within_band_floor(ks > rs ? ks - rs : rs - ks, x.fragile_pixels)) << "shadow pixels: kernels " << ks << ", reference " << rs;
+    EXPECT_TRUE(test::within_band_floor(ks > rs ? ks - rs : rs - ks, x.fragile_pixels))
+        << "shadow pixels: kernels " << ks << ", reference " << rs;
     std::printf("%s: %s; %zu over 1/255 (%s); shadow pixels %zu / %zu\n", g.name, x.metrics.summary().c_str(), x.over,
                 test::format_causes(x.over_causes).c_str(), ks, rs);
 }
 
 INSTANTIATE_TEST_SUITE_P(Radii, GroundSphere,
-                         ::testing::Values(Ground{"r1e4", "ground-sphere-1e4.json"}, Ground{"r1e6", "ground-sphere-1e6.json"},
-                                           Ground{"r1e8", "ground-sphere-1e8.json"}, Ground{"r1e10", "ground-sphere-1e10.json"}),
+                         ::testing::Values(Ground{"r1e4", "ground-sphere-1e4.json"},
+                                           Ground{"r1e6", "ground-sphere-1e6.json"},
+                                           Ground{"r1e8", "ground-sphere-1e8.json"},
+                                           Ground{"r1e10", "ground-sphere-1e10.json"}),
                          [](const ::testing::TestParamInfo<Ground>& p) { return std::string(p.param.name); });
 
 // The double path is only for the scenes that need it: the catalogue's scenes keep float
@@ -103,10 +109,12 @@ TEST(SpherePrecision, OnlyDevicesWithFp64GetTheDoublePath) {
     };
     EXPECT_TRUE(has(true, false));
     EXPECT_FALSE(has(false, false)) << "no double without cl_khr_fp64 (a warning names the sphere instead)";
-    EXPECT_FALSE(has(true, true)) << "the universal kernel is the same for every scene (and does not stand in for this one)";
+    EXPECT_FALSE(has(true, true))
+        << "the universal kernel is the same for every scene (and does not stand in for this one)";
     // The description --verbose and luz info print names the sphere.
     bool said = false;
-    for (const std::string& line : f.describe()) said |= line.find("precision: spheres in double") == 0 && line.find("sphere 0") != std::string::npos;
+    for (const std::string& line : f.describe())
+        said |= line.find("precision: spheres in double") == 0 && line.find("sphere 0") != std::string::npos;
     EXPECT_TRUE(said) << ::testing::PrintToString(f.describe());
 }
 
@@ -130,13 +138,16 @@ TEST(SpherePrecision, BeyondDoubleIsRefused) {
               {"type": "sphere", "centre": [0, -1e20, 0], "radius": 1e20}]
 })";
     const std::string e = refusal(json, false);
-    EXPECT_EQ(e.find("ground.json: /objects/1: sphere 1 (centre (0, -1e+20, 0), radius 1e+20) is beyond what double"), 0u) << e;
+    EXPECT_EQ(e.find("ground.json: /objects/1: sphere 1 (centre (0, -1e+20, 0), radius 1e+20) is beyond what double"),
+              0u)
+        << e;
     EXPECT_NE(e.find("is 2.86e+20 times the scene's smallest feature (0.7)"), std::string::npos) << e;
     EXPECT_NE(e.find("at most 7.51e+11 times (|c| + r up to 5.25e+11 here)"), std::string::npos) << e;
 
     // NFF names the line of the sphere's statement.
-    const std::string nff = "v\nfrom 0 1.5 5\nat 0 0.5 0\nup 0 1 0\nangle 40\nhither 1\nresolution 16 12\n"
-                            "l -3 5 3\nf 0.6 0.6 0.6 0.6 0 0 0 1\ns 0 0.7 0 0.7\ns 0 -1e20 0 1e20\n";
+    const std::string nff =
+        "v\nfrom 0 1.5 5\nat 0 0.5 0\nup 0 1 0\nangle 40\nhither 1\nresolution 16 12\n"
+        "l -3 5 3\nf 0.6 0.6 0.6 0.6 0 0 0 1\ns 0 0.7 0 0.7\ns 0 -1e20 0 1e20\n";
     const std::string n = refusal(nff, true);
     EXPECT_EQ(n.find("ground.nff:11: sphere 1 "), 0u) << n;
 

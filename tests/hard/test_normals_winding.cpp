@@ -71,7 +71,8 @@ TEST_P(NormalsAgainstWinding, RenderAsTheConsistentMesh) {
     const Scene scene = sphere_mesh_scene(c.winding, c.shading);
     const Scene consistent = sphere_mesh_scene(Winding::Consistent, c.shading);
     EXPECT_EQ(winding_warnings(consistent), 0u);
-    EXPECT_EQ(winding_warnings(scene), c.winding == Winding::Consistent ? 0u : 1u) << ::testing::PrintToString(scene.warnings);
+    EXPECT_EQ(winding_warnings(scene), c.winding == Winding::Consistent ? 0u : 1u)
+        << ::testing::PrintToString(scene.warnings);
 
     // The reference: the same image as the consistent mesh's, to double rounding (the swapped
     // barycentrics sum the same normals in another order).
@@ -83,11 +84,13 @@ TEST_P(NormalsAgainstWinding, RenderAsTheConsistentMesh) {
     // The kernels against the reference, as every image cross-check: nothing over 1/255 that no
     // fragile decision explains, and no more differing pixels than the band floor allows.
     const test::CrossCheck x = test::cross_check(test::test_device(), scene, test::test_settings(), {}, true);
-    EXPECT_TRUE(x.unexplained_pixels.empty()) << c.name << ": " << x.unexplained_pixels.size() << " unexplained, first at ("
-                                              << (x.unexplained_pixels.empty() ? 0 : x.unexplained_pixels[0].x) << ", "
-                                              << (x.unexplained_pixels.empty() ? 0 : x.unexplained_pixels[0].y) << ") "
-                                              << (x.unexplained_pixels.empty() ? "" : x.unexplained_pixels[0].what);
-    EXPECT_TRUE(test::within_band_floor(x.over, x.fragile_pixels)) << x.over << " over 1/255, " << x.fragile_pixels << " fragile";
+    EXPECT_TRUE(x.unexplained_pixels.empty())
+        << c.name << ": " << x.unexplained_pixels.size() << " unexplained, first at ("
+        << (x.unexplained_pixels.empty() ? 0 : x.unexplained_pixels[0].x) << ", "
+        << (x.unexplained_pixels.empty() ? 0 : x.unexplained_pixels[0].y) << ") "
+        << (x.unexplained_pixels.empty() ? "" : x.unexplained_pixels[0].what);
+    EXPECT_TRUE(test::within_band_floor(x.over, x.fragile_pixels))
+        << x.over << " over 1/255, " << x.fragile_pixels << " fragile";
     EXPECT_EQ(test::non_finite_values(x.kernel), 0u);
 
     // The kernels against their own image of the consistent mesh: the same pixels, but for
@@ -96,18 +99,20 @@ TEST_P(NormalsAgainstWinding, RenderAsTheConsistentMesh) {
     const Image kernel_consistent = test::checked_render(kc);
     const ErrorMetrics kk = compare_images(x.kernel, kernel_consistent);
     const std::size_t kk_over = static_cast<std::size_t>(std::llround(kk.fraction_over * double(kk.pixels)));
-    EXPECT_TRUE(test::within_band_floor(kk_over, x.fragile_pixels)) << c.name << ": kernels against the consistent mesh: " << kk.summary();
+    EXPECT_TRUE(test::within_band_floor(kk_over, x.fragile_pixels))
+        << c.name << ": kernels against the consistent mesh: " << kk.summary();
     EXPECT_GE(kk.psnr, 40.0) << c.name << ": kernels against the consistent mesh: " << kk.summary();
-    std::printf("%s: reference vs consistent %s; kernels vs reference %s; kernels vs consistent %s\n", c.name, rr.summary().c_str(),
-                x.metrics.summary().c_str(), kk.summary().c_str());
+    std::printf("%s: reference vs consistent %s; kernels vs reference %s; kernels vs consistent %s\n", c.name,
+                rr.summary().c_str(), x.metrics.summary().c_str(), kk.summary().c_str());
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Meshes, NormalsAgainstWinding,
-    ::testing::Values(Case{"phong_clockwise_outward", Winding::ClockwiseOutwardNormals, MeshShading::Phong},
-                      Case{"phong_counter_clockwise_inward", Winding::CounterClockwiseInwardNormals, MeshShading::Phong},
-                      Case{"gouraud_clockwise_outward", Winding::ClockwiseOutwardNormals, MeshShading::Gouraud},
-                      Case{"gouraud_counter_clockwise_inward", Winding::CounterClockwiseInwardNormals, MeshShading::Gouraud}),
+    ::testing::Values(
+        Case{"phong_clockwise_outward", Winding::ClockwiseOutwardNormals, MeshShading::Phong},
+        Case{"phong_counter_clockwise_inward", Winding::CounterClockwiseInwardNormals, MeshShading::Phong},
+        Case{"gouraud_clockwise_outward", Winding::ClockwiseOutwardNormals, MeshShading::Gouraud},
+        Case{"gouraud_counter_clockwise_inward", Winding::CounterClockwiseInwardNormals, MeshShading::Gouraud}),
     [](const ::testing::TestParamInfo<Case>& p) { return std::string(p.param.name); });
 
 }  // namespace

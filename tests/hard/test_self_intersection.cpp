@@ -17,9 +17,9 @@
 #include "../crosscheck/stage_scenes.h"
 #include "hard_support.h"
 
+#include "geom/offset.h"           // kernels/: the kernels' spawned-ray origin, compiled as C++
+#include "offset.h"                // reference/: the reference's
 #include "report/scaled_scenes.h"  // bench/: luz_report's offset scene
-#include "geom/offset.h"  // kernels/: the kernels' spawned-ray origin, compiled as C++
-#include "offset.h"       // reference/: the reference's
 #include "util/flip_floors.h"
 #include "verify/fragility.h"
 
@@ -37,17 +37,20 @@ struct Scale {
     double shift;
 };
 
-const Scale kScales[] = {{"scale_1em4", 1e-4, 0}, {"scale_1", 1, 0}, {"scale_1e4", 1e4, 0}, {"scale_1e6", 1e6, 0}, {"shifted_1e5", 1, 1e5}};
+const Scale kScales[] = {
+    {"scale_1em4", 1e-4, 0}, {"scale_1", 1, 0}, {"scale_1e4", 1e4, 0}, {"scale_1e6", 1e6, 0}, {"shifted_1e5", 1, 1e5}};
 
 V3 place(const Scale& s, V3 p) { return p * s.scale + V3(s.shift); }
 
 // Spheres resting on a floor (contact points), a small icosphere mesh and a box on it.
 Scene contact_scene(const Scale& s) {
     Scene scene;
-    scene.materials = {test::diffuse(Color(0.7, 0.7, 0.6)), test::diffuse(Color(0.7, 0.3, 0.2)), test::diffuse(Color(0.2, 0.5, 0.7))};
+    scene.materials = {test::diffuse(Color(0.7, 0.7, 0.6)), test::diffuse(Color(0.7, 0.3, 0.2)),
+                       test::diffuse(Color(0.2, 0.5, 0.7))};
     scene.ambient = Color(0.15);
     scene.planes.push_back(test::make_plane(place(s, {0, 0, 0}), {0, 1, 0}, 0));
-    for (const auto& [c, r] : {std::pair{V3(-1.2, 0.5, 0), 0.5}, std::pair{V3(0.1, 0.25, 0.6), 0.25}, std::pair{V3(1.3, 0.8, -0.4), 0.8}}) {
+    for (const auto& [c, r] :
+         {std::pair{V3(-1.2, 0.5, 0), 0.5}, std::pair{V3(0.1, 0.25, 0.6), 0.25}, std::pair{V3(1.3, 0.8, -0.4), 0.8}}) {
         Sphere sp;
         sp.centre = place(s, c);
         sp.radius = r * s.scale;
@@ -60,8 +63,10 @@ Scene contact_scene(const Scale& s) {
     scene.meshes.push_back(ico);
     Mesh box;  // a unit box on the floor
     const V3 lo(-0.4, 0, 1.0), hi(0.2, 0.6, 1.6);
-    for (int i = 0; i < 8; ++i) box.positions.push_back(place(s, {i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z}));
-    box.triangles = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4}, {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+    for (int i = 0; i < 8; ++i)
+        box.positions.push_back(place(s, {i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z}));
+    box.triangles = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+                     {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
     box.material = 2;
     scene.meshes.push_back(box);
     scene.lights.push_back(test::point_light(place(s, {2.5, 4, 2}), Color(1.0)));
@@ -85,7 +90,8 @@ struct KernelSpawn {
     V3 origin(const V3& err, const V3& dir) const {
         const float3 o = spawn_origin(make_float3(float(point.x), float(point.y), float(point.z)),
                                       make_float3(float(normal.x), float(normal.y), float(normal.z)),
-                                      make_float3(float(err.x), float(err.y), float(err.z)), make_float3(float(dir.x), float(dir.y), float(dir.z)));
+                                      make_float3(float(err.x), float(err.y), float(err.z)),
+                                      make_float3(float(dir.x), float(dir.y), float(dir.z)));
         return {o.x, o.y, o.z};
     }
 };
@@ -116,7 +122,8 @@ TEST_P(SelfIntersection, SpawnedRaysNeverReHitTheirSurface) {
         const int kind = h.prim & 3, idx = h.prim >> 2;
         // surface_at: the point, the geometric normal and the point's error bound (geom/offset.h).
         float3 p, n, err;
-        const float3 o = make_float3(float(r.o.x), float(r.o.y), float(r.o.z)), d = make_float3(float(r.d.x), float(r.d.y), float(r.d.z));
+        const float3 o = make_float3(float(r.o.x), float(r.o.y), float(r.o.z)),
+                     d = make_float3(float(r.d.x), float(r.d.y), float(r.d.z));
         if (kind == LUZ_KIND_SPHERE) {
             const float4 s = ds.sphere(std::size_t(idx));
             const float3 c = make_float3(s.x, s.y, s.z);
@@ -181,12 +188,13 @@ TEST_P(SelfIntersection, SpawnedRaysNeverReHitTheirSurface) {
     std::ostringstream bad;
     for (std::size_t i = 0; i < second.size(); ++i)
         if (second[i].prim == from[i] && ++kernel_rehits <= 5)
-            bad << "\n  prim " << from[i] << " re-hit at t " << second[i].t << " from (" << spawned[i].origin.x << ", " << spawned[i].origin.y << ", "
-                << spawned[i].origin.z << ")";
-    EXPECT_EQ(kernel_rehits, 0u) << sc.name << ": " << kernel_rehits << " of " << spawned.size() << " spawned rays re-hit:" << bad.str();
+            bad << "\n  prim " << from[i] << " re-hit at t " << second[i].t << " from (" << spawned[i].origin.x << ", "
+                << spawned[i].origin.y << ", " << spawned[i].origin.z << ")";
+    EXPECT_EQ(kernel_rehits, 0u) << sc.name << ": " << kernel_rehits << " of " << spawned.size()
+                                 << " spawned rays re-hit:" << bad.str();
     EXPECT_EQ(reference_rehits, 0u) << sc.name << ": reference, " << reference_rehits << " of " << reference_spawned;
-    std::printf("%s: %zu kernel spawned rays, %zu re-hits; %zu reference spawned rays, %zu re-hits\n", sc.name, spawned.size(), kernel_rehits,
-                reference_spawned, reference_rehits);
+    std::printf("%s: %zu kernel spawned rays, %zu re-hits; %zu reference spawned rays, %zu re-hits\n", sc.name,
+                spawned.size(), kernel_rehits, reference_spawned, reference_rehits);
 }
 
 // Lit or in shadow, per pixel, in an image against the double reference's: a pixel is lit where
@@ -200,7 +208,8 @@ struct MaskFlips {
     std::size_t unexplained() const { return acne + leaks; }
 };
 
-MaskFlips shadow_mask_flips(const Scene& scene, const Image& image, const Image& reference, const FragilityProbe& probe) {
+MaskFlips shadow_mask_flips(const Scene& scene, const Image& image, const Image& reference,
+                            const FragilityProbe& probe) {
     const ref::Renderer<double>& rd = probe.reference();
     MaskFlips m;
     std::ostringstream list;
@@ -221,7 +230,8 @@ MaskFlips shadow_mask_flips(const Scene& scene, const Image& image, const Image&
             ++m.differ;
             if (fragile) continue;
             (kl ? m.leaks : m.acne) += 1;
-            if (m.unexplained() <= 8) list << "\n  (" << x << ", " << y << ") " << (kl ? "lit only here (a leak)" : "dark only here (acne)");
+            if (m.unexplained() <= 8)
+                list << "\n  (" << x << ", " << y << ") " << (kl ? "lit only here (a leak)" : "dark only here (acne)");
         }
     m.first = list.str();
     return m;
@@ -246,15 +256,20 @@ TEST_P(SelfIntersection, ShadowMaskMatchesTheReference) {
     const MaskFlips m = shadow_mask_flips(scene, k, r, probe);
     const MaskFlips f = shadow_mask_flips(scene, ref::Renderer<float>(scene).render(), r, probe);
     auto images = [&] { return test::save_comparison("hard", std::string("shadow-mask-") + sc.name, k, r); };
-    EXPECT_EQ(m.unexplained(), 0u) << sc.name << ": " << m.acne << " acne and " << m.leaks << " leak pixels of " << m.differ << " that differ"
-                                   << " (docs/crosscheck.md, \"Self-intersection\", has the cause found so far):" << m.first << "\n  " << images();
+    EXPECT_EQ(m.unexplained(), 0u) << sc.name << ": " << m.acne << " acne and " << m.leaks << " leak pixels of "
+                                   << m.differ << " that differ"
+                                   << " (docs/crosscheck.md, \"Self-intersection\", has the cause found so far):"
+                                   << m.first << "\n  " << images();
     EXPECT_TRUE(test::within_band_floor(m.differ, m.fragile))
-        << sc.name << ": " << m.differ << " pixels differ, more than half of the " << m.fragile << " fragile ones allow (" << test::band_floor(m.fragile)
-        << "): a bias, not rounding\n  " << images();
+        << sc.name << ": " << m.differ << " pixels differ, more than half of the " << m.fragile
+        << " fragile ones allow (" << test::band_floor(m.fragile) << "): a bias, not rounding\n  " << images();
     EXPECT_TRUE(test::within_precision_floor(m.differ, f.differ))
-        << sc.name << ": " << m.differ << " pixels differ, the float reference's " << f.differ << " (float precision alone)\n  " << images();
-    std::printf("%s: %zu lit pixels, %zu fragile; %zu differ, %zu unexplained (%zu acne, %zu leaks); the float reference: %zu differ\n", sc.name,
-                m.lit, m.fragile, m.differ, m.unexplained(), m.acne, m.leaks, f.differ);
+        << sc.name << ": " << m.differ << " pixels differ, the float reference's " << f.differ
+        << " (float precision alone)\n  " << images();
+    std::printf(
+        "%s: %zu lit pixels, %zu fragile; %zu differ, %zu unexplained (%zu acne, %zu leaks); the float reference: %zu "
+        "differ\n",
+        sc.name, m.lit, m.fragile, m.differ, m.unexplained(), m.acne, m.leaks, f.differ);
 }
 
 // KernelConfig::fixed_offset (luz_report's knob) moves every spawned origin by a fixed distance
@@ -271,7 +286,8 @@ TEST_P(SelfIntersection, FixedOffsetHasTheDocumentedLeaksAndNoAcne) {
     fixed.kernel.fixed_offset = 1e-5;
     KernelRenderer kr(test::test_device(), scene, fixed);
     const FragilityProbe probe(scene, without_the_kernels_offset());
-    const MaskFlips m = shadow_mask_flips(scene, test::checked_render(kr), test::checked_reference(probe.reference()), probe);
+    const MaskFlips m =
+        shadow_mask_flips(scene, test::checked_render(kr), test::checked_reference(probe.reference()), probe);
     if (sc.scale == 1 && sc.shift == 0) {
         EXPECT_EQ(m.unexplained(), 0u) << "at scale 1 a fixed 1e-5 is as good as the robust offset:" << m.first;
     } else if (sc.scale < 1) {
@@ -281,8 +297,10 @@ TEST_P(SelfIntersection, FixedOffsetHasTheDocumentedLeaksAndNoAcne) {
         // rays re-hit the neighbouring facets of the icosphere and the box (not their own).
         EXPECT_GT(m.acne, 0u) << sc.name << ": 1e-5 is below an ulp of the coordinates here";
     } else {
-        EXPECT_EQ(m.acne, 0u) << sc.name << ": 1e-5 is below the hit points' own float error here, but a spawned ray "
-                                 "skips the triangle it leaves:" << m.first;
+        EXPECT_EQ(m.acne, 0u) << sc.name
+                              << ": 1e-5 is below the hit points' own float error here, but a spawned ray "
+                                 "skips the triangle it leaves:"
+                              << m.first;
     }
     std::printf("%s, fixed offset 1e-5: %zu differ, %zu acne, %zu leaks\n", sc.name, m.differ, m.acne, m.leaks);
 }
@@ -319,7 +337,8 @@ class OffsetScene : public ::testing::TestWithParam<OffsetPlacement> {};
 std::size_t mask_flips(const Image& a, const Image& b) {
     std::size_t n = 0;
     for (std::size_t i = 0; i < a.rgb.size(); i += 3)
-        n += (std::max({a.rgb[i], a.rgb[i + 1], a.rgb[i + 2]}) > 0) != (std::max({b.rgb[i], b.rgb[i + 1], b.rgb[i + 2]}) > 0);
+        n += (std::max({a.rgb[i], a.rgb[i + 1], a.rgb[i + 2]}) > 0) !=
+             (std::max({b.rgb[i], b.rgb[i + 1], b.rgb[i + 2]}) > 0);
     return n;
 }
 
@@ -332,14 +351,17 @@ TEST_P(OffsetScene, FlipsNoMoreShadowPixelsThanFloatPrecision) {
     const std::size_t precision = mask_flips(ref::Renderer<float>(mask).render(), reference);
     const bool within = test::within_precision_floor(kernels, precision);
     if (p.known_failure) {
-        EXPECT_FALSE(within) << p.placement.name << ": a known failure now passes (" << kernels << " flipped pixels, the float reference "
-                             << precision << "): the cause is fixed, so remove its known_failure mark";
-        std::printf("KNOWN FAILURE %s: %zu flipped shadow-mask pixels against the float reference's %zu: %s\n", p.placement.name.c_str(),
-                    kernels, precision, p.known_failure);
+        EXPECT_FALSE(within) << p.placement.name << ": a known failure now passes (" << kernels
+                             << " flipped pixels, the float reference " << precision
+                             << "): the cause is fixed, so remove its known_failure mark";
+        std::printf("KNOWN FAILURE %s: %zu flipped shadow-mask pixels against the float reference's %zu: %s\n",
+                    p.placement.name.c_str(), kernels, precision, p.known_failure);
         return;
     }
-    EXPECT_TRUE(within) << p.placement.name << ": " << kernels << " flipped shadow-mask pixels, the float reference " << precision;
-    std::printf("%s: %zu flipped shadow-mask pixels, the float reference %zu\n", p.placement.name.c_str(), kernels, precision);
+    EXPECT_TRUE(within) << p.placement.name << ": " << kernels << " flipped shadow-mask pixels, the float reference "
+                        << precision;
+    std::printf("%s: %zu flipped shadow-mask pixels, the float reference %zu\n", p.placement.name.c_str(), kernels,
+                precision);
 }
 
 INSTANTIATE_TEST_SUITE_P(Placements, OffsetScene, ::testing::ValuesIn(offset_placements()),
@@ -384,7 +406,8 @@ TEST_P(Watertight, RaysFromInsideThroughEdgesAndVerticesAllHit) {
         const V3 a = m.positions[std::size_t(t[e])], b = m.positions[std::size_t(t[(e + 1) % 3])];
         const double s = rays.size() % 3 == 0 ? 0.0 : test::uniform(rng, 0, 1);
         const V3 target = a + s * (b - a);
-        const V3 origin = centre + (target - centre) * test::uniform(rng, 0.0, 0.9) + test::unit_vector(rng) * 1e-3 * glm::length(target - centre);
+        const V3 origin = centre + (target - centre) * test::uniform(rng, 0.0, 0.9) +
+                          test::unit_vector(rng) * 1e-3 * glm::length(target - centre);
         rays.push_back(test::make_ray(origin, target - origin));
     }
     std::vector<LuzRay> dev;
@@ -394,19 +417,31 @@ TEST_P(Watertight, RaysFromInsideThroughEdgesAndVerticesAllHit) {
     std::size_t kernel_escapes = 0, reference_escapes = 0;
     for (std::size_t i = 0; i < n; ++i) {
         kernel_escapes += hits[i].prim < 0;
-        if (i % 10 == 0) reference_escapes += !rd.intersect(test::reference_ray(rays[i]), 0, 0).has_value();  // a tenth: time
+        if (i % 10 == 0)
+            reference_escapes += !rd.intersect(test::reference_ray(rays[i]), 0, 0).has_value();  // a tenth: time
     }
     EXPECT_EQ(kernel_escapes, 0u) << GetParam().name;
     EXPECT_EQ(reference_escapes, 0u) << GetParam().name;
-    std::printf("%s: %zu rays through vertices and edges, %zu kernel escapes; %zu of them on the reference, %zu escapes\n", GetParam().name, n,
-                kernel_escapes, n / 10, reference_escapes);
+    std::printf(
+        "%s: %zu rays through vertices and edges, %zu kernel escapes; %zu of them on the reference, %zu escapes\n",
+        GetParam().name, n, kernel_escapes, n / 10, reference_escapes);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Meshes, Watertight,
-    ::testing::Values(ClosedMesh{"tetrahedron", [] { return test::tetrahedron({0.1, -0.2, 0.3}, {3.7, 0.4, -0.9}, {1.3, 4.1, 0.2}, {0.8, 1.1, 3.9}); }},
-                      ClosedMesh{"icosphere_3", [] { return test::icosphere({0.3, -1.7, 2.2}, 2.5, 3); }},
-                      ClosedMesh{"far_icosphere_2", [] { return test::icosphere({3e3, -2e3, 1e3}, 40.0, 2); }}),
+    ::testing::Values(
+        ClosedMesh{"tetrahedron",
+                   [] {
+                       return test::tetrahedron({0.1, -0.2, 0.3}, {3.7, 0.4, -0.9}, {1.3, 4.1, 0.2}, {0.8, 1.1, 3.9});
+                   }},
+        ClosedMesh{"icosphere_3",
+                   [] {
+                       return test::icosphere({0.3, -1.7, 2.2}, 2.5, 3);
+                   }},
+        ClosedMesh{"far_icosphere_2",
+                   [] {
+                       return test::icosphere({3e3, -2e3, 1e3}, 40.0, 2);
+                   }}),
     [](const ::testing::TestParamInfo<ClosedMesh>& p) { return std::string(p.param.name); });
 
 }  // namespace

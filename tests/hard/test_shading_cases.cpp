@@ -9,13 +9,13 @@
 // Every render asserts a finite film and no bad sample (hard_support.h).
 #include "hard_support.h"
 
-#include "lighting.h"         // reference/: specular()
-#include "shade/lighting.h"   // kernels/: specular_term(), compiled as C++
+#include "lighting.h"        // reference/: specular()
+#include "shade/lighting.h"  // kernels/: specular_term(), compiled as C++
 #include "util/bounds.h"
 #include "util/crosscheck.h"
 #include "util/flip_floors.h"
-#include "verify/fragility.h"
 #include "util/reference_samples.h"
+#include "verify/fragility.h"
 
 #include "scene/features.h"
 #include "util/error.h"
@@ -57,8 +57,9 @@ OneSample trace_one(const Scene& scene) {
     OneSample s;
     s.kernel = Color(ki.rgb[0], ki.rgb[1], ki.rgb[2]);
     s.reference = Color(rs.image.rgb[0], rs.image.rgb[1], rs.image.rgb[2]);
-    s.k = {reg.count(LUZ_COUNT_EYE, 0, 0),       reg.count(LUZ_COUNT_EYE_HIT, 0, 0),   reg.count(LUZ_COUNT_SHADOW, 0, 0),
-           reg.count(LUZ_COUNT_REFLECTED, 0, 0), reg.count(LUZ_COUNT_REFRACTED, 0, 0), 0};
+    s.k = {reg.count(LUZ_COUNT_EYE, 0, 0),       reg.count(LUZ_COUNT_EYE_HIT, 0, 0),
+           reg.count(LUZ_COUNT_SHADOW, 0, 0),    reg.count(LUZ_COUNT_REFLECTED, 0, 0),
+           reg.count(LUZ_COUNT_REFRACTED, 0, 0), 0};
     s.r = rs.at(0, 0);
     s.r.invalid = 0;
     EXPECT_TRUE(std::isfinite(s.kernel.r) && std::isfinite(s.kernel.g) && std::isfinite(s.kernel.b));
@@ -102,13 +103,19 @@ TEST_P(GrazingLight, BothSidesOfTheTangentPlane) {
         EXPECT_FLOAT_EQ(float(o.kernel.r), float(ambient));
         EXPECT_FLOAT_EQ(float(o.reference.r), float(ambient));
     }
-    std::printf("theta %+.0e: kernel %.9g (%u shadow rays), reference %.9g (%u)\n", theta, o.kernel.r, o.k.shadow, o.reference.r, o.r.shadow);
+    std::printf("theta %+.0e: kernel %.9g (%u shadow rays), reference %.9g (%u)\n", theta, o.kernel.r, o.k.shadow,
+                o.reference.r, o.r.shadow);
 }
 
-INSTANTIATE_TEST_SUITE_P(Angles, GrazingLight, ::testing::Values(1e-1, 1e-3, 1e-5, 1e-7, 0.0, -1e-7, -1e-5, -1e-3, -1e-1),
+INSTANTIATE_TEST_SUITE_P(Angles, GrazingLight,
+                         ::testing::Values(1e-1, 1e-3, 1e-5, 1e-7, 0.0, -1e-7, -1e-5, -1e-3, -1e-1),
                          [](const ::testing::TestParamInfo<double>& p) {
                              char b[32];
-                             std::snprintf(b, sizeof b, "%s%.0e", p.param < 0 ? "below_" : p.param > 0 ? "above_" : "in_plane", std::fabs(p.param));
+                             std::snprintf(b, sizeof b, "%s%.0e",
+                                           p.param < 0   ? "below_"
+                                           : p.param > 0 ? "above_"
+                                                         : "in_plane",
+                                           std::fabs(p.param));
                              std::string n = p.param == 0 ? "in_plane" : b;
                              for (char& c : n)
                                  if (c == '-' || c == '+' || c == '.') c = '_';
@@ -147,7 +154,8 @@ TEST_P(GrazingView, BothSidesOfTheSurface) {
 INSTANTIATE_TEST_SUITE_P(Angles, GrazingView, ::testing::Values(1e-1, 1e-3, 1e-5, 1e-6, -1e-6, -1e-5, -1e-3, -1e-1),
                          [](const ::testing::TestParamInfo<double>& p) {
                              char b[32];
-                             std::snprintf(b, sizeof b, "%s%.0e", p.param < 0 ? "below_" : "above_", std::fabs(p.param));
+                             std::snprintf(b, sizeof b, "%s%.0e", p.param < 0 ? "below_" : "above_",
+                                           std::fabs(p.param));
                              std::string n = b;
                              for (char& c : n)
                                  if (c == '-' || c == '+' || c == '.') c = '_';
@@ -159,7 +167,8 @@ INSTANTIATE_TEST_SUITE_P(Angles, GrazingView, ::testing::Values(1e-1, 1e-3, 1e-5
 Mesh box(V3 lo, V3 hi, int material) {
     Mesh m;
     for (int i = 0; i < 8; ++i) m.positions.push_back({i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z});
-    m.triangles = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4}, {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+    m.triangles = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+                   {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
     m.material = material;
     return m;
 }
@@ -205,25 +214,31 @@ TEST_P(CriticalAngle, BothEnginesDecideAlike) {
     if (offset != 0) {
         EXPECT_EQ(o.k, o.r) << "offset " << offset;
         EXPECT_NEAR(max3(glm::abs(o.kernel - o.reference)), 0.0, 1e-5);
-        if (offset < 0) EXPECT_GE(o.k.refracted, 1u);  // leaves through the top face
-        else EXPECT_EQ(o.k.refracted, 0u);             // reflected totally, face after face
+        if (offset < 0)
+            EXPECT_GE(o.k.refracted, 1u);  // leaves through the top face
+        else
+            EXPECT_EQ(o.k.refracted, 0u);  // reflected totally, face after face
     } else {
         EXPECT_TRUE(FragilityProbe(s).pixel(0, 0).fragile()) << "at θc the TIR radicand is within its float band";
-        const OneSample refracts = trace_one(inside_glass(theta_c - 1e-6)), reflects = trace_one(inside_glass(theta_c + 1e-6));
+        const OneSample refracts = trace_one(inside_glass(theta_c - 1e-6)),
+                        reflects = trace_one(inside_glass(theta_c + 1e-6));
         auto one_of_the_two = [&](const test::SampleCounts& counts, const Color& colour) {
             return (counts == refracts.r && max3(glm::abs(colour - refracts.reference)) <= 1e-5) ||
                    (counts == reflects.r && max3(glm::abs(colour - reflects.reference)) <= 1e-5);
         };
-        EXPECT_TRUE(one_of_the_two(o.k, o.kernel)) << "kernels: refracted " << o.k.refracted << ", colour " << o.kernel.b;
-        EXPECT_TRUE(one_of_the_two(o.r, o.reference)) << "reference: refracted " << o.r.refracted << ", colour " << o.reference.b;
+        EXPECT_TRUE(one_of_the_two(o.k, o.kernel))
+            << "kernels: refracted " << o.k.refracted << ", colour " << o.kernel.b;
+        EXPECT_TRUE(one_of_the_two(o.r, o.reference))
+            << "reference: refracted " << o.r.refracted << ", colour " << o.reference.b;
     }
-    std::printf("theta_c %+.0e: kernel reflected %u refracted %u colour %.6g; reference %u %u %.6g\n", offset, o.k.reflected, o.k.refracted,
-                o.kernel.b, o.r.reflected, o.r.refracted, o.reference.b);
+    std::printf("theta_c %+.0e: kernel reflected %u refracted %u colour %.6g; reference %u %u %.6g\n", offset,
+                o.k.reflected, o.k.refracted, o.kernel.b, o.r.reflected, o.r.refracted, o.reference.b);
 }
 
-INSTANTIATE_TEST_SUITE_P(Offsets, CriticalAngle, ::testing::Values(-1e-6, 0.0, 1e-6), [](const ::testing::TestParamInfo<double>& p) {
-    return std::string(p.param < 0 ? "below" : p.param > 0 ? "above" : "at");
-});
+INSTANTIATE_TEST_SUITE_P(Offsets, CriticalAngle, ::testing::Values(-1e-6, 0.0, 1e-6),
+                         [](const ::testing::TestParamInfo<double>& p) {
+                             return std::string(p.param < 0 ? "below" : p.param > 0 ? "above" : "at");
+                         });
 
 TEST(Refraction, RayAlongTheNormalGoesStraightThrough) {
     const OneSample o = trace_one(inside_glass(0.0));
@@ -262,12 +277,13 @@ TEST(Refraction, NestedMediaAgreeWithTheReference) {
     EXPECT_EQ(test::non_finite_values(x.kernel), 0u);
     EXPECT_EQ(x.stats.bad_samples, 0u);
     EXPECT_TRUE(x.unexplained_pixels.empty()) << x.unexplained_pixels.size() << " unexplained; " << x.metrics.summary();
-    EXPECT_TRUE(test::within_band_floor(x.over, x.fragile_pixels)) << x.over << " pixels over 1/255, " << x.fragile_pixels << " fragile";
+    EXPECT_TRUE(test::within_band_floor(x.over, x.fragile_pixels))
+        << x.over << " pixels over 1/255, " << x.fragile_pixels << " fragile";
     EXPECT_TRUE(x.unexplained_counts.empty());
     EXPECT_GE(x.metrics.psnr, 50.0) << x.metrics.summary();
     EXPECT_GT(x.stats.rays.refracted, 0u);
-    std::printf("nested media: %s, %zu over (%s), %zu fragile\n", x.metrics.summary().c_str(), x.over, test::format_causes(x.over_causes).c_str(),
-                x.fragile_pixels);
+    std::printf("nested media: %s, %zu over (%s), %zu fragile\n", x.metrics.summary().c_str(), x.over,
+                test::format_causes(x.over_causes).c_str(), x.fragile_pixels);
 }
 
 // ---- degenerate input ------------------------------------------------------------------------
@@ -281,8 +297,10 @@ TEST(Degenerate, LoadersRepairAndBothEnginesRender) {
         EXPECT_EQ(x.stats.bad_samples, 0u) << file;
         EXPECT_EQ(x.ref_totals.invalid, 0u) << file;
         EXPECT_TRUE(x.unexplained_pixels.empty()) << file << ": " << x.metrics.summary();
-        EXPECT_TRUE(test::within_band_floor(x.over, x.fragile_pixels)) << file << ": " << x.over << " over 1/255, " << x.fragile_pixels << " fragile";
-        std::printf("%s: %zu triangles, %zu warnings; %s\n", file, s.triangle_count(), s.warnings.size(), x.metrics.summary().c_str());
+        EXPECT_TRUE(test::within_band_floor(x.over, x.fragile_pixels))
+            << file << ": " << x.over << " over 1/255, " << x.fragile_pixels << " fragile";
+        std::printf("%s: %zu triangles, %zu warnings; %s\n", file, s.triangle_count(), s.warnings.size(),
+                    x.metrics.summary().c_str());
     }
     const Scene d = load_scene(test::source_path("tests/scenes/hard/degenerate.json"));
     EXPECT_FALSE(d.warnings.empty()) << "the zero-area triangles are reported";
@@ -290,8 +308,10 @@ TEST(Degenerate, LoadersRepairAndBothEnginesRender) {
 }
 
 TEST(Degenerate, AllCollinearPolygonIsAUserError) {
-    EXPECT_THROW(parse_json_scene(R"({"objects": [{"type": "polygon", "vertices": [[0,0,0], [1,0,0], [2,0,0], [3,0,0]]}]})", "line.json", "/"),
-                 UserError);
+    EXPECT_THROW(
+        parse_json_scene(R"({"objects": [{"type": "polygon", "vertices": [[0,0,0], [1,0,0], [2,0,0], [3,0,0]]}]})",
+                         "line.json", "/"),
+        UserError);
 }
 
 class SpecularExponent : public ::testing::TestWithParam<double> {};
@@ -303,8 +323,10 @@ class SpecularExponent : public ::testing::TestWithParam<double> {};
 // R = 2<N,L>N − L is then off by 4α_n + 3ε_p/d, V = −D by α; Blinn's H = (L + V)/|L + V| by
 // (ε_p/d + α)/|L + V|; and computing c itself costs γ(16).
 double cosine_error(const Scene& s, const ref::Hit<double>& h, const V3& d, const V3& eye, SpecularModel model) {
-    const double alpha = test::bounds::gamma(12), eps = kU * std::max({std::fabs(eye.x), std::fabs(eye.y), std::fabs(eye.z)});
-    const double r = s.spheres[std::size_t(h.index)].radius, mag = std::max({std::fabs(h.point.x), std::fabs(h.point.y), std::fabs(h.point.z)});
+    const double alpha = test::bounds::gamma(12),
+                 eps = kU * std::max({std::fabs(eye.x), std::fabs(eye.y), std::fabs(eye.z)});
+    const double r = s.spheres[std::size_t(h.index)].radius,
+                 mag = std::max({std::fabs(h.point.x), std::fabs(h.point.y), std::fabs(h.point.z)});
     const double cos_theta = std::fabs(glm::dot(d, h.geometric_normal));
     const double eps_p = (eps + alpha * h.t) / std::max(cos_theta, 1e-3) + 16 * kU * h.t + 2 * kU * mag;
     const double alpha_n = eps_p / r + 8 * kU * mag / r;
@@ -321,16 +343,18 @@ double cosine_error(const Scene& s, const ref::Hit<double>& h, const V3& d, cons
 // so only where it is sharp), the diffuse term by Kd·Il·(α_n + ε_p/d) <= Kd·Il·δ, and the
 // colour's own arithmetic by γ(64)·M (M = Ka·Ia + Il·(Kd + Ks)). The scene: Kd 0.3, Ks 0.8,
 // Ka·Ia 0.01, one light of intensity 1.
-double colour_bound(const Scene& s, const ref::Renderer<double>& rd, const ref::Ray<double>& ray, int x, int y, double ns) {
+double colour_bound(const Scene& s, const ref::Renderer<double>& rd, const ref::Ray<double>& ray, int x, int y,
+                    double ns) {
     double bound = 64 * kU * (0.1 * 0.1 + 1.0 * (0.3 + 0.8));
     const auto h = rd.intersect(ray, x, y);
     if (!h) return bound;
     const Material& mat = s.materials[std::size_t(h->material)];
     const V3 n = h->geometric_normal, l = glm::normalize(s.lights[0].position - h->point), v = -ray.direction;
-    const double c = mat.specular == SpecularModel::Phong ? glm::dot(2 * glm::dot(n, l) * n - l, v) : glm::dot(n, glm::normalize(l + v));
+    const double c = mat.specular == SpecularModel::Phong ? glm::dot(2 * glm::dot(n, l) * n - l, v)
+                                                          : glm::dot(n, glm::normalize(l + v));
     const double delta = cosine_error(s, *h, ray.direction, s.camera.eye, mat.specular);
-    const double e = std::max(ns, 1.0), hi = std::pow(std::clamp(c + delta, 0.0, 1.0), e), mid = std::pow(std::clamp(c, 0.0, 1.0), e),
-                 lo = std::pow(std::clamp(c - delta, 0.0, 1.0), e);
+    const double e = std::max(ns, 1.0), hi = std::pow(std::clamp(c + delta, 0.0, 1.0), e),
+                 mid = std::pow(std::clamp(c, 0.0, 1.0), e), lo = std::pow(std::clamp(c - delta, 0.0, 1.0), e);
     if (ns > 0) bound += 0.8 * std::max(hi - mid, mid - lo);  // at ns = 0, c^0 = 1 whatever c
     return bound + 0.3 * delta;
 }
@@ -382,7 +406,9 @@ TEST_P(SpecularExponent, NoOverflowAndAgreement) {
             const double e = std::fabs(double(kp[c]) - double(rp[c]));
             worst = std::max(worst, e);
             worst_ratio = std::max(worst_ratio, e / bound);
-            if (e > bound && ++over <= 5) bad << "\n  " << where << " channel " << c << ": kernel " << kp[c] << ", reference " << rp[c] << ", bound " << bound;
+            if (e > bound && ++over <= 5)
+                bad << "\n  " << where << " channel " << c << ": kernel " << kp[c] << ", reference " << rp[c]
+                    << ", bound " << bound;
         }
     };
     for (int y = 0; y < k.height; ++y)
@@ -399,20 +425,23 @@ TEST_P(SpecularExponent, NoOverflowAndAgreement) {
         const float rc[3] = {float(o.reference.r), float(o.reference.g), float(o.reference.b)};
         const double bound = colour_bound(one, ro, ro.camera_ray(0.5, 0.5), 0, 0, ns);
         check(kc, rc, bound, sp.material ? "Blinn highlight" : "Phong highlight");
-        peaks << (sp.material ? "; Blinn" : "; Phong") << " peak: kernel " << kc[0] << ", reference " << rc[0] << ", bound " << bound;
+        peaks << (sp.material ? "; Blinn" : "; Phong") << " peak: kernel " << kc[0] << ", reference " << rc[0]
+              << ", bound " << bound;
     }
     EXPECT_EQ(over, 0u) << "ns " << ns << ": channels over their bound:" << bad.str();
-    std::printf("ns %g: largest difference %.3g, worst difference/bound %.3g%s\n", ns, worst, worst_ratio, peaks.str().c_str());
+    std::printf("ns %g: largest difference %.3g, worst difference/bound %.3g%s\n", ns, worst, worst_ratio,
+                peaks.str().c_str());
 }
 
-INSTANTIATE_TEST_SUITE_P(Exponents, SpecularExponent, ::testing::Values(0.0, 1.0, 1e4, 1e6), [](const ::testing::TestParamInfo<double>& p) {
-    char b[32];
-    std::snprintf(b, sizeof b, "ns_%g", p.param);
-    std::string n = b;
-    for (char& c : n)
-        if (c == '+' || c == '.') c = '_';
-    return n;
-});
+INSTANTIATE_TEST_SUITE_P(Exponents, SpecularExponent, ::testing::Values(0.0, 1.0, 1e4, 1e6),
+                         [](const ::testing::TestParamInfo<double>& p) {
+                             char b[32];
+                             std::snprintf(b, sizeof b, "ns_%g", p.param);
+                             std::string n = b;
+                             for (char& c : n)
+                                 if (c == '+' || c == '.') c = '_';
+                             return n;
+                         });
 
 // H = L + V with L = −V: no halfway vector. Both engines' specular terms give 0 for Blinn (and a
 // finite value for Phong), never NaN, for every ns. (At ns = 0 Phong's cosine here is negative,
@@ -420,10 +449,13 @@ INSTANTIATE_TEST_SUITE_P(Exponents, SpecularExponent, ::testing::Values(0.0, 1.0
 TEST(Degenerate, HalfwayVectorOfOppositeDirections) {
     const V3 n(0, 0, 1), v = glm::normalize(V3(0.3, 0.2, 0.9)), l = -v;
     for (const double ns : {0.0, 1.0, 32.0, 1e6}) {
-        const double rb = ref::specular(SpecularModel::Blinn, n, l, v, ns), rp = ref::specular(SpecularModel::Phong, n, l, v, ns);
-        const float kb = specular_term(LUZ_SPEC_BLINN, float(ns), make_float3(0, 0, 1), make_float3(float(l.x), float(l.y), float(l.z)),
+        const double rb = ref::specular(SpecularModel::Blinn, n, l, v, ns),
+                     rp = ref::specular(SpecularModel::Phong, n, l, v, ns);
+        const float kb = specular_term(LUZ_SPEC_BLINN, float(ns), make_float3(0, 0, 1),
+                                       make_float3(float(l.x), float(l.y), float(l.z)),
                                        make_float3(float(v.x), float(v.y), float(v.z)));
-        const float kp = specular_term(LUZ_SPEC_PHONG, float(ns), make_float3(0, 0, 1), make_float3(float(l.x), float(l.y), float(l.z)),
+        const float kp = specular_term(LUZ_SPEC_PHONG, float(ns), make_float3(0, 0, 1),
+                                       make_float3(float(l.x), float(l.y), float(l.z)),
                                        make_float3(float(v.x), float(v.y), float(v.z)));
         EXPECT_EQ(rb, 0.0) << ns;
         EXPECT_EQ(kb, 0.0f) << ns;

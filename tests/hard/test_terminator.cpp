@@ -1,9 +1,9 @@
 // The shadow terminator of a coarse smooth mesh (issue 13 item 3): an icosphere of 80 faces with
 // the true sphere's vertex normals, Phong-shaded, lit from the side so that the terminator runs
-// down the middle of the view (tests/scenes/hard/terminator-icosphere.json). Without Hanika's fix (kernels/geom/terminator.h,
-// reference/terminator.h) a shadow ray from a flat facet whose interpolated normal faces the light
-// but whose own plane faces away from it runs into the mesh: the facets' steps cut notches into
-// the lit side (docs/terminator-before.png). With it the rays start from the smooth surface.
+// down the middle of the view (tests/scenes/hard/terminator-icosphere.json). Without Hanika's fix
+// (kernels/geom/terminator.h, reference/terminator.h) a shadow ray from a flat facet whose interpolated normal faces
+// the light but whose own plane faces away from it runs into the mesh: the facets' steps cut notches into the lit side
+// (docs/terminator-before.png). With it the rays start from the smooth surface.
 //
 // Measured here, per pixel whose eye ray meets the mesh where the smooth normal faces the light by
 // more than kFacing (<N,L>, N the interpolated normal): "notched" where the pixel is nevertheless
@@ -77,9 +77,10 @@ TEST(ShadowTerminator, CoarseSmoothMeshHasNoNotches) {
     const Scene scene = terminator_scene();
     const test::CrossCheck x = test::cross_check(test::test_device(), scene, test::test_settings(), {}, true);
     const Notches n = count_notches(scene, x.kernel, x.reference);
-    std::printf("terminator: %zu mesh pixels with <N,L> > %.2f; notched by the facets' own shadow rays: %zu; in the kernels' "
-                "image: %zu; in the reference's: %zu\n",
-                n.facing, kFacing, n.before, n.kernels, n.reference);
+    std::printf(
+        "terminator: %zu mesh pixels with <N,L> > %.2f; notched by the facets' own shadow rays: %zu; in the kernels' "
+        "image: %zu; in the reference's: %zu\n",
+        n.facing, kFacing, n.before, n.kernels, n.reference);
     // The scene shows the defect: without the lift, a visible share of the lit side is notched
     // (measured: 195 of 2,823 pixels; 47 of them above <N,L> = 0.1, none above 0.25).
     EXPECT_GT(n.facing, 2000u) << "the test needs mesh pixels facing the light";
@@ -93,11 +94,12 @@ TEST(ShadowTerminator, CoarseSmoothMeshHasNoNotches) {
                                               << (x.unexplained_pixels.empty() ? 0 : x.unexplained_pixels[0].x) << ", "
                                               << (x.unexplained_pixels.empty() ? 0 : x.unexplained_pixels[0].y) << ") "
                                               << (x.unexplained_pixels.empty() ? "" : x.unexplained_pixels[0].what);
-    EXPECT_TRUE(test::within_band_floor(x.over, x.fragile_pixels)) << x.over << " over 1/255, " << x.fragile_pixels << " fragile";
+    EXPECT_TRUE(test::within_band_floor(x.over, x.fragile_pixels))
+        << x.over << " over 1/255, " << x.fragile_pixels << " fragile";
     EXPECT_GE(x.metrics.psnr, 60.0) << x.metrics.summary();
     EXPECT_EQ(test::non_finite_values(x.kernel), 0u);
-    std::printf("terminator: kernels vs reference %s; %zu over 1/255, %zu fragile\n", x.metrics.summary().c_str(), x.over,
-                x.fragile_pixels);
+    std::printf("terminator: kernels vs reference %s; %zu over 1/255, %zu fragile\n", x.metrics.summary().c_str(),
+                x.over, x.fragile_pixels);
 }
 
 }  // namespace

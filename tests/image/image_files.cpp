@@ -10,8 +10,9 @@
 namespace luz::test {
 
 Image encoder_film(int width, int height) {
-    std::vector<float> values = {-1.0f, -0.0f, 0.0f, 1e-9f, 0.0031308f, std::nextafter(0.0031308f, 1.0f), 0.5f,
-                                 1.0f, std::nextafter(1.0f, 0.0f), 1.5f, 1e30f};
+    std::vector<float> values = {
+        -1.0f, -0.0f, 0.0f, 1e-9f, 0.0031308f, std::nextafter(0.0031308f, 1.0f), 0.5f, 1.0f, std::nextafter(1.0f, 0.0f),
+        1.5f,  1e30f};
     // Both sides of every 8-bit boundary, in linear terms and in sRGB-encoded ones.
     for (int k = 0; k < 255; ++k) {
         const float edge = (k + 0.5f) / 255.0f;

@@ -34,7 +34,8 @@ TEST(Srgb8Table, EqualsTheRuleAroundEveryStepOfTheCode) {
         ASSERT_EQ(encode_8bit_by_rule(from_bits(hi), false), k) << "the rule skips code " << k;
         ++steps;
         for (std::uint32_t u = hi > 1000 ? hi - 1000 : 0; u <= std::min(hi + 1000, kOne); ++u)
-            ASSERT_EQ(encode_8bit(from_bits(u), false), encode_8bit_by_rule(from_bits(u), false)) << from_bits(u) << " (bits " << u << ")";
+            ASSERT_EQ(encode_8bit(from_bits(u), false), encode_8bit_by_rule(from_bits(u), false))
+                << from_bits(u) << " (bits " << u << ")";
     }
     EXPECT_EQ(steps, 255);
 }

@@ -50,7 +50,8 @@ std::filesystem::path make_png(const std::filesystem::path& dir, const Variant& 
     std::vector<png_byte> pixels(PNG_IMAGE_SIZE(image));
     for (png_byte& b : pixels) b = static_cast<png_byte>(colour_mapped ? rng() % 16 : rng());
     const auto file = dir / (std::string(v.name) + ".png");
-    EXPECT_TRUE(png_image_write_to_file(&image, file.c_str(), 0, pixels.data(), 0, colour_mapped ? colormap.data() : nullptr))
+    EXPECT_TRUE(
+        png_image_write_to_file(&image, file.c_str(), 0, pixels.data(), 0, colour_mapped ? colormap.data() : nullptr))
         << image.message;
     return file;
 }
@@ -70,7 +71,8 @@ TEST_P(PngReaderVariant, TexelsAreOpenImageIOs) {
 INSTANTIATE_TEST_SUITE_P(Kinds, PngReaderVariant,
                          ::testing::Values(Variant{"rgb8", PNG_FORMAT_RGB}, Variant{"grey8", PNG_FORMAT_GRAY},
                                            Variant{"bgr8", PNG_FORMAT_BGR}, Variant{"palette", PNG_FORMAT_RGB_COLORMAP},
-                                           Variant{"rgb16", PNG_FORMAT_LINEAR_RGB}, Variant{"grey16", PNG_FORMAT_LINEAR_Y}),
+                                           Variant{"rgb16", PNG_FORMAT_LINEAR_RGB},
+                                           Variant{"grey16", PNG_FORMAT_LINEAR_Y}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 // OpenImageIO premultiplied colour by alpha; a texture's alpha is not colour in Luz (scene-format.md:
@@ -94,7 +96,8 @@ TEST(PngReader, AlphaIsReadApartNotMultipliedIn) {
     for (std::size_t p = 0; p < 37 * 23; ++p)
         for (int c = 0; c < 3; ++c) ASSERT_EQ(grey_alpha.image.rgb[p * 3 + c], stored_ga[p * 2] * (1.0f / 255.0f)) << p;
     ASSERT_TRUE(grey_alpha.image.has_alpha());
-    for (std::size_t p = 0; p < 37 * 23; ++p) ASSERT_EQ(grey_alpha.image.alpha[p], stored_ga[p * 2 + 1] * (1.0f / 255.0f)) << p;
+    for (std::size_t p = 0; p < 37 * 23; ++p)
+        ASSERT_EQ(grey_alpha.image.alpha[p], stored_ga[p * 2 + 1] * (1.0f / 255.0f)) << p;
 }
 
 TEST(PngReader, TheRepositorysTexturesReadAsOpenImageIOReadThem) {

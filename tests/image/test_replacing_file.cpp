@@ -13,9 +13,9 @@
 #include <sys/resource.h>
 #include <sys/stat.h>
 
+#include <unistd.h>
 #include <csignal>
 #include <cstdlib>
-#include <unistd.h>
 
 namespace luz::test {
 namespace {
@@ -70,7 +70,8 @@ TEST_F(ReplacingFileTest, AFailedWriteLeavesTheOldFileAndNoTemporaryFile) {
             try {
                 write_image(target.string(), noise(256, 256));
             } catch (const UserError& e) {
-                const bool names_it = std::string(e.what()).find(target.string() + ": cannot write: File too large") == 0;
+                const bool names_it =
+                    std::string(e.what()).find(target.string() + ": cannot write: File too large") == 0;
                 std::exit(names_it ? 0 : 2);
             }
             std::exit(1);

@@ -90,7 +90,8 @@ TEST_P(PngWriter, DecodesToWhatOpenImageIOWroteWithItsChunksButOffset) {
             const auto* p = reinterpret_cast<const unsigned char*>(file.data() + at);
             const std::size_t length = (std::size_t{p[0]} << 24) | (p[1] << 16) | (p[2] << 8) | p[3];
             const std::string type = file.substr(at + 4, 4);
-            if (type != "oFFs" && (out.empty() || out.back() != type)) out.push_back(type == "IHDR" ? type + file.substr(at + 8, 13) : type);
+            if (type != "oFFs" && (out.empty() || out.back() != type))
+                out.push_back(type == "IHDR" ? type + file.substr(at + 8, 13) : type);
             at += 12 + length;
         }
         return out;
@@ -156,7 +157,8 @@ TEST(AlphaChannel, IsWrittenLinearBesideUnchangedRgb) {
 
 TEST(AlphaChannel, FormatsThatCannotHoldItAreNamed) {
     for (const char* ok : {"x.png", "x.EXR", "x.tif", "x.tiff"}) EXPECT_TRUE(format_holds_alpha(ok)) << ok;
-    for (const char* no : {"x.jpg", "x.jpeg", "x.ppm", "x.hdr", "x.bmp", "x"}) EXPECT_FALSE(format_holds_alpha(no)) << no;
+    for (const char* no : {"x.jpg", "x.jpeg", "x.ppm", "x.hdr", "x.bmp", "x"})
+        EXPECT_FALSE(format_holds_alpha(no)) << no;
 }
 
 TEST(WriteOptions, BitDepthsAFormatCannotHoldAreRefusedNamingTheFile) {

@@ -77,7 +77,8 @@ inline void add_quad(Mesh& m, glm::dvec3 a, glm::dvec3 b, glm::dvec3 c, glm::dve
 }
 
 // The unit ray from `from` towards `target`.
-template <class Real = double> ref::Ray<Real> ray_towards(glm::dvec3 target, glm::dvec3 from) {
+template <class Real = double>
+ref::Ray<Real> ray_towards(glm::dvec3 target, glm::dvec3 from) {
     ref::Ray<Real> r;
     r.origin = ref::Vec3<Real>(from);
     r.direction = ref::Vec3<Real>(glm::normalize(target - from));

@@ -24,7 +24,9 @@ Scene camera_scene(int w, int h, double fov, PixelSampling sampling, int n = 1) 
     return s;
 }
 
-double angle_between(glm::dvec3 a, glm::dvec3 b) { return std::acos(std::clamp(glm::dot(glm::normalize(a), glm::normalize(b)), -1.0, 1.0)); }
+double angle_between(glm::dvec3 a, glm::dvec3 b) {
+    return std::acos(std::clamp(glm::dot(glm::normalize(a), glm::normalize(b)), -1.0, 1.0));
+}
 
 struct FrustumCase {
     int w, h;
@@ -57,7 +59,8 @@ TEST_P(CameraRays, SpanTheVerticalFieldOfViewAndTheAspect) {
     EXPECT_GT(glm::dot(glm::dvec3(right_edge.direction), right), 0.0);
     // A general point: the direction of d + x·right + y·u.
     const double sx = 0.3 * c.w, sy = 0.8 * c.h;
-    const glm::dvec3 want = forward + ((2 * sx / c.w - 1) * aspect * tan_half) * right + ((1 - 2 * sy / c.h) * tan_half) * up;
+    const glm::dvec3 want =
+        forward + ((2 * sx / c.w - 1) * aspect * tan_half) * right + ((1 - 2 * sy / c.h) * tan_half) * up;
     EXPECT_NEAR(angle_between(r.camera_ray(sx, sy).direction, want), 0.0, 1e-12);
     EXPECT_NEAR(glm::length(glm::dvec3(r.camera_ray(sx, sy).direction)), 1.0, 1e-15);
 }
@@ -169,12 +172,14 @@ TEST_P(PixelLoop, PixelsAreTheMeanOfTheirSamples) {
             want = r.trace(r.camera_ray(x + 0.5, y + 0.5), 1, Color(1.0), x, y, nullptr);
         } else if (c.sampling == PixelSampling::SpdCorners) {
             // Each corner is its own eye sample, addressed by the corner (the mask pattern).
-            for (const auto& [i, j] : {std::pair{x, y}, std::pair{x + 1, y}, std::pair{x, y + 1}, std::pair{x + 1, y + 1}})
+            for (const auto& [i, j] :
+                 {std::pair{x, y}, std::pair{x + 1, y}, std::pair{x, y + 1}, std::pair{x + 1, y + 1}})
                 want += 0.25 * r.trace(r.camera_ray(i, j), 1, Color(1.0), i, j, nullptr);
         } else {
             for (int j = 0; j < c.n; ++j)
                 for (int i = 0; i < c.n; ++i)
-                    want += r.trace(r.camera_ray(x + (i + 0.5) / c.n, y + (j + 0.5) / c.n), 1, Color(1.0), x, y, nullptr);
+                    want +=
+                        r.trace(r.camera_ray(x + (i + 0.5) / c.n, y + (j + 0.5) / c.n), 1, Color(1.0), x, y, nullptr);
             want /= double(c.n * c.n);
         }
         const Color got = r.render_pixel(x, y);
@@ -185,11 +190,13 @@ TEST_P(PixelLoop, PixelsAreTheMeanOfTheirSamples) {
 // Named by mode (GoogleTest would print the struct's bytes).
 INSTANTIATE_TEST_SUITE_P(Modes, PixelLoop,
                          testing::Values(ModeCase{PixelSampling::Centre, 1}, ModeCase{PixelSampling::SpdCorners, 1},
-                                         ModeCase{PixelSampling::Stratified, 1}, ModeCase{PixelSampling::Stratified, 3}),
+                                         ModeCase{PixelSampling::Stratified, 1},
+                                         ModeCase{PixelSampling::Stratified, 3}),
                          [](const testing::TestParamInfo<ModeCase>& p) {
-                             return p.param.sampling == PixelSampling::Centre       ? std::string("centre")
-                                    : p.param.sampling == PixelSampling::SpdCorners ? std::string("spd_corners")
-                                                                                     : "stratified_" + std::to_string(p.param.n);
+                             return p.param.sampling == PixelSampling::Centre ? std::string("centre")
+                                    : p.param.sampling == PixelSampling::SpdCorners
+                                        ? std::string("spd_corners")
+                                        : "stratified_" + std::to_string(p.param.n);
                          });
 
 TEST(PixelLoop, ImageRowsRunDownwards) {

@@ -55,7 +55,8 @@ TEST_P(ExampleScene, RendersWithoutInvalidSamples) {
     write_image(test::output_path("example-" + GetParam() + ".png"), img);
     EXPECT_GT(c.eye_hit, 0u);
     const std::uint64_t per_pixel = s.camera.sampling == PixelSampling::Stratified
-                                        ? std::uint64_t(s.camera.samples_per_axis) * s.camera.samples_per_axis : 1;
+                                        ? std::uint64_t(s.camera.samples_per_axis) * s.camera.samples_per_axis
+                                        : 1;
     if (s.camera.sampling != PixelSampling::SpdCorners) {
         EXPECT_EQ(c.eye, std::uint64_t(s.camera.width) * s.camera.height * per_pixel);
     }
@@ -157,8 +158,8 @@ Scene layer_over_ball(Transparency mode) {
 
 TEST(Gallery, TransparencyModesSideBySide) {
     std::vector<Image> panels;
-    for (Transparency t : {Transparency::None, Transparency::Interpolated, Transparency::Filtered, Transparency::Refractive,
-                           Transparency::Mask})
+    for (Transparency t : {Transparency::None, Transparency::Interpolated, Transparency::Filtered,
+                           Transparency::Refractive, Transparency::Mask})
         panels.push_back(render_checked(layer_over_ball(t)));
     write_image(test::output_path("gallery-transparency.png"), side_by_side(panels));
     // Through the layer's centre: opaque shows no red ball; every other mode lets it through
@@ -234,13 +235,15 @@ TEST(Gallery, HardAndSoftShadowsSideBySide) {
 // A coarse sphere (an octahedron subdivided twice, normals at the vertices).
 Mesh coarse_sphere(glm::dvec3 c, double r, int material) {
     std::vector<glm::dvec3> v = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-    std::vector<glm::ivec3> f = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+    std::vector<glm::ivec3> f = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
+                                 {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
     for (int level = 0; level < 2; ++level) {
         std::vector<glm::ivec3> next;
         for (const auto& t : f) {
             int m[3];
             for (int k = 0; k < 3; ++k) {
-                v.push_back(glm::normalize(v[static_cast<std::size_t>(t[k])] + v[static_cast<std::size_t>(t[(k + 1) % 3])]));
+                v.push_back(
+                    glm::normalize(v[static_cast<std::size_t>(t[k])] + v[static_cast<std::size_t>(t[(k + 1) % 3])]));
                 m[k] = static_cast<int>(v.size()) - 1;
             }
             next.push_back({t[0], m[0], m[2]});

@@ -25,7 +25,8 @@ TEST(ReferenceInstances, RenderAsTheFlattenedCopies) {
     const Image b = ref::Renderer<double>(flat).render(&cf);
     ASSERT_EQ(a.rgb.size(), b.rgb.size());
     double worst = 0;
-    for (std::size_t i = 0; i < a.rgb.size(); ++i) worst = std::max(worst, std::abs(double(a.rgb[i]) - double(b.rgb[i])));
+    for (std::size_t i = 0; i < a.rgb.size(); ++i)
+        worst = std::max(worst, std::abs(double(a.rgb[i]) - double(b.rgb[i])));
     EXPECT_LT(worst, 1e-5);
     EXPECT_EQ(ci.eye, cf.eye);
     EXPECT_EQ(ci.eye_hit, cf.eye_hit);

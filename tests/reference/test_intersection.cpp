@@ -61,7 +61,9 @@ Scene random_soup(const Soup& c) {
     glass.kt = 0.5;
     s.materials.push_back(mask);
     s.materials.push_back(glass);
-    auto point = [&] { return c.scale * glm::dvec3(uniform(rng, -10, 10), uniform(rng, -10, 10), uniform(rng, -10, 10)); };
+    auto point = [&] {
+        return c.scale * glm::dvec3(uniform(rng, -10, 10), uniform(rng, -10, 10), uniform(rng, -10, 10));
+    };
     auto material = [&] { return int(rng() % 3); };
     for (int i = 0; i < 300; ++i) s.spheres.push_back({point(), c.scale * std::exp(uniform(rng, -4, 0)), material()});
     Mesh mesh;
@@ -112,8 +114,9 @@ TEST_P(BvhAgainstBruteForce, FindsTheSameHitBitForBit) {
         ray.origin = GetParam().scale * glm::dvec3(uniform(rng, -15, 15), uniform(rng, -15, 15), uniform(rng, -15, 15));
         // Half the rays aimed at a primitive's centre or vertex: they meet the primitives often.
         glm::dvec3 target = ray.origin + unit_vector(rng);
-        if (i % 2 == 0) target = i % 4 == 0 ? s.spheres[rng() % s.spheres.size()].centre
-                                            : s.meshes[0].positions[rng() % s.meshes[0].positions.size()];
+        if (i % 2 == 0)
+            target = i % 4 == 0 ? s.spheres[rng() % s.spheres.size()].centre
+                                : s.meshes[0].positions[rng() % s.meshes[0].positions.size()];
         ray.direction = glm::normalize(target - ray.origin);
         if (i % 5 == 0) ray.tmax = GetParam().scale * uniform(rng, 0, 20);
         const int px = int(rng() % 4), py = int(rng() % 4);
@@ -168,8 +171,8 @@ void check_spawned_rays(const Scene& s, Rng& rng, double size, auto&& random_sur
         const ref::Children<Real> k = r.children(ray, *hit);
         ASSERT_TRUE(k.mirror);
         const auto again = r.intersect(k.mirror->ray, 0, 0);
-        EXPECT_FALSE(again) << "reflected ray re-hit at t = " << (again ? double(again->t) : 0.0) << ", size "
-                            << size << ", |p| " << glm::length(p);
+        EXPECT_FALSE(again) << "reflected ray re-hit at t = " << (again ? double(again->t) : 0.0) << ", size " << size
+                            << ", |p| " << glm::length(p);
         // A shadow ray from the same origin towards a random direction outside.
         glm::dvec3 l = unit_vector(rng);
         if (glm::dot(l, glm::dvec3(hit->geometric_normal)) < 0) l = -l;
@@ -197,10 +200,13 @@ TEST_P(SpawnedRays, LeaveSpheresFrom1e8To1e8) {
         s.materials = {mirror_glass()};
         const auto [c, radius] = place(rng, 1e-8, 1e8, 1e-9);
         s.spheres = {Sphere{c, radius, 0}};
-        check_spawned_rays<double>(s, rng, radius, [&](Rng& g) {
-            const glm::dvec3 n = unit_vector(g);
-            return std::pair{c + radius * n, n};
-        }, true);
+        check_spawned_rays<double>(
+            s, rng, radius,
+            [&](Rng& g) {
+                const glm::dvec3 n = unit_vector(g);
+                return std::pair{c + radius * n, n};
+            },
+            true);
     }
 }
 
@@ -213,17 +219,23 @@ TEST_P(SpawnedRays, LeaveTrianglesAndPlanesFrom1e8To1e8) {
         tri.materials = {mirror_glass()};
         tri.meshes = {test::triangle_mesh(at, at + e1, at + e2, 0)};
         const glm::dvec3 n = glm::normalize(glm::cross(e1, e2));
-        check_spawned_rays<double>(tri, rng, size, [&](Rng& g) {
-            double a = uniform(g, 0, 1), b = uniform(g, 0, 1);
-            if (a + b > 1) a = 1 - a, b = 1 - b;
-            return std::pair{at + a * e1 + b * e2, n};
-        }, false);
+        check_spawned_rays<double>(
+            tri, rng, size,
+            [&](Rng& g) {
+                double a = uniform(g, 0, 1), b = uniform(g, 0, 1);
+                if (a + b > 1) a = 1 - a, b = 1 - b;
+                return std::pair{at + a * e1 + b * e2, n};
+            },
+            false);
         Scene plane;
         plane.materials = {mirror_glass()};
         plane.planes = {test::plane(at, n, 0)};
-        check_spawned_rays<double>(plane, rng, size, [&](Rng& g) {
-            return std::pair{at + uniform(g, -1, 1) * e1 + uniform(g, -1, 1) * e2, n};
-        }, false);
+        check_spawned_rays<double>(
+            plane, rng, size,
+            [&](Rng& g) {
+                return std::pair{at + uniform(g, -1, 1) * e1 + uniform(g, -1, 1) * e2, n};
+            },
+            false);
     }
 }
 
@@ -240,14 +252,17 @@ TEST_P(SpawnedRays, LeaveConesFrom1e8To1e8) {
         Scene s;
         s.materials = {mirror_glass()};
         s.cones = {c};
-        check_spawned_rays<double>(s, rng, size, [&](Rng& g) {
-            // A point on the surface and the outward normal: gradient of |radial| − r(s).
-            const glm::dvec3 e = glm::normalize(glm::cross(axis, unit_vector(g)));
-            const double h = uniform(g, 0.05, 0.95) * 2.0 * size;
-            const double k = (c.apex_radius - c.base_radius) / (2.0 * size);
-            const glm::dvec3 p = c.base + h * axis + (c.base_radius + k * h) * e;
-            return std::pair{p, glm::normalize(e - k * axis)};
-        }, false);
+        check_spawned_rays<double>(
+            s, rng, size,
+            [&](Rng& g) {
+                // A point on the surface and the outward normal: gradient of |radial| − r(s).
+                const glm::dvec3 e = glm::normalize(glm::cross(axis, unit_vector(g)));
+                const double h = uniform(g, 0.05, 0.95) * 2.0 * size;
+                const double k = (c.apex_radius - c.base_radius) / (2.0 * size);
+                const glm::dvec3 p = c.base + h * axis + (c.base_radius + k * h) * e;
+                return std::pair{p, glm::normalize(e - k * axis)};
+            },
+            false);
     }
 }
 
@@ -260,10 +275,13 @@ TEST(SpawnedRays, FloatInstantiationLeavesSpheresToo) {
         s.materials = {mirror_glass()};
         const auto [c, radius] = place(rng, 1e-3, 1e3, 1e-2);
         s.spheres = {Sphere{c, radius, 0}};
-        check_spawned_rays<float>(s, rng, radius, [&](Rng& g) {
-            const glm::dvec3 n = unit_vector(g);
-            return std::pair{c + radius * n, n};
-        }, true);
+        check_spawned_rays<float>(
+            s, rng, radius,
+            [&](Rng& g) {
+                const glm::dvec3 n = unit_vector(g);
+                return std::pair{c + radius * n, n};
+            },
+            true);
     }
 }
 
@@ -275,9 +293,9 @@ Mesh icosahedron(glm::dvec3 centre, double radius) {
                                glm::dvec3(0, -1, t), glm::dvec3(0, 1, t), glm::dvec3(0, -1, -t), glm::dvec3(0, 1, -t),
                                glm::dvec3(t, 0, -1), glm::dvec3(t, 0, 1), glm::dvec3(-t, 0, -1), glm::dvec3(-t, 0, 1)})
         m.positions.push_back(centre + radius * glm::normalize(v));
-    m.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+    m.triangles = {{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
                    {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-                   {3, 8, 9},  {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+                   {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
     return m;
 }
 
@@ -295,7 +313,8 @@ TEST_P(Watertight, RaysFromInsideAllHitThroughVerticesAndEdges) {
     std::vector<glm::dvec3> targets = m.positions;  // every vertex...
     for (const auto& tri : m.triangles)             // ...and every edge's midpoint
         for (int k = 0; k < 3; ++k)
-            targets.push_back(0.5 * (m.positions[static_cast<std::size_t>(tri[k])] + m.positions[static_cast<std::size_t>(tri[(k + 1) % 3])]));
+            targets.push_back(0.5 * (m.positions[static_cast<std::size_t>(tri[k])] +
+                                     m.positions[static_cast<std::size_t>(tri[(k + 1) % 3])]));
     int misses = 0, rays = 0;
     for (int i = 0; i < 300; ++i) {
         const glm::dvec3 origin = centre + 0.5 * scale * uniform(rng, 0, 1) * unit_vector(rng);

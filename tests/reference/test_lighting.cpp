@@ -56,8 +56,8 @@ class Lambert : public testing::TestWithParam<LambertCase> {};
 TEST_P(Lambert, PlaneGivesAmbientPlusCosineLaw) {
     const LambertCase& c = GetParam();
     const glm::dvec3 towards_light = at_angle(radians(c.theta_deg));
-    const Light light = c.directional ? test::directional_light(-towards_light, c.il)
-                                      : test::point_light(3.0 * towards_light, c.il);
+    const Light light =
+        c.directional ? test::directional_light(-towards_light, c.il) : test::point_light(3.0 * towards_light, c.il);
     LitPlane p = lit_plane(test::plain(c.ka, c.kd), light, c.ia);
     const Color want = c.ka * c.ia + c.kd * c.il * std::cos(radians(c.theta_deg));
     expect_colour(p.shade(), want);
@@ -75,15 +75,16 @@ TEST_P(Lambert, PlaneGivesAmbientPlusCosineLaw) {
     EXPECT_EQ(counts.shadow, 1u);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    HeadOnAnd60, Lambert,
-    testing::Values(LambertCase{0, false, Color(0.1), Color(0.7), Color(0.2), Color(1.0)},
-                    LambertCase{60, false, Color(0.1), Color(0.7), Color(0.2), Color(1.0)},
-                    LambertCase{0, true, Color(0.1), Color(0.7), Color(0.2), Color(1.0)},
-                    LambertCase{60, true, Color(0.1), Color(0.7), Color(0.2), Color(1.0)},
-                    LambertCase{-60, false, Color(0.3, 0.2, 0.1), Color(0.2, 0.5, 0.9), Color(0.5, 1.0, 0.25), Color(2.0, 0.5, 1.0)},
-                    LambertCase{60, true, Color(0.0), Color(1.0, 0.0, 0.5), Color(0.0), Color(0.3, 0.6, 0.9)},
-                    LambertCase{89, false, Color(0.1), Color(0.7), Color(0.2), Color(1.0)}));
+INSTANTIATE_TEST_SUITE_P(HeadOnAnd60, Lambert,
+                         testing::Values(LambertCase{0, false, Color(0.1), Color(0.7), Color(0.2), Color(1.0)},
+                                         LambertCase{60, false, Color(0.1), Color(0.7), Color(0.2), Color(1.0)},
+                                         LambertCase{0, true, Color(0.1), Color(0.7), Color(0.2), Color(1.0)},
+                                         LambertCase{60, true, Color(0.1), Color(0.7), Color(0.2), Color(1.0)},
+                                         LambertCase{-60, false, Color(0.3, 0.2, 0.1), Color(0.2, 0.5, 0.9),
+                                                     Color(0.5, 1.0, 0.25), Color(2.0, 0.5, 1.0)},
+                                         LambertCase{60, true, Color(0.0), Color(1.0, 0.0, 0.5), Color(0.0),
+                                                     Color(0.3, 0.6, 0.9)},
+                                         LambertCase{89, false, Color(0.1), Color(0.7), Color(0.2), Color(1.0)}));
 
 TEST(Lambert, LightBehindThePlaneCastsNoShadowRay) {
     LitPlane p = lit_plane(test::plain(Color(0.1), Color(0.7)), test::point_light({0, -3, 0}, Color(1.0)), Color(0.5));
@@ -193,15 +194,14 @@ TEST_P(AttenuationAt, ScalesTheLightByF) {
     expect_colour(p.shade(), c.f * Color(0.5, 0.25, 1.0));
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Distances, AttenuationAt,
-    testing::Values(AttenuationCase{{1, 0, 0}, 7.0, 1.0},        // none
-                    AttenuationCase{{0, 0, 1}, 2.0, 0.25},       // inverse square
-                    AttenuationCase{{0, 0, 1}, 0.5, 1.0},        // clamped at 1 near the light
-                    AttenuationCase{{0, 1, 0}, 10.0, 0.1},       // a0 = 0, linear
-                    AttenuationCase{{0.5, 0.25, 0.125}, 2.0, 1.0 / 1.5},
-                    AttenuationCase{{1, 0.5, 0.25}, 4.0, 1.0 / 7.0},
-                    AttenuationCase{{0, 0, 0}, 3.0, 1.0}));      // 1/0: f = 1
+INSTANTIATE_TEST_SUITE_P(Distances, AttenuationAt,
+                         testing::Values(AttenuationCase{{1, 0, 0}, 7.0, 1.0},   // none
+                                         AttenuationCase{{0, 0, 1}, 2.0, 0.25},  // inverse square
+                                         AttenuationCase{{0, 0, 1}, 0.5, 1.0},   // clamped at 1 near the light
+                                         AttenuationCase{{0, 1, 0}, 10.0, 0.1},  // a0 = 0, linear
+                                         AttenuationCase{{0.5, 0.25, 0.125}, 2.0, 1.0 / 1.5},
+                                         AttenuationCase{{1, 0.5, 0.25}, 4.0, 1.0 / 7.0},
+                                         AttenuationCase{{0, 0, 0}, 3.0, 1.0}));  // 1/0: f = 1
 
 TEST(Attenuation, DirectionalLightsAreNotAttenuated) {
     Light light = test::directional_light({0, -1, 0}, Color(1.0));

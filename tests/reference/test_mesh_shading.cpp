@@ -44,7 +44,8 @@ Scene dome_scene(MeshShading shading, double ns, Color ks = Color(1.0)) {
 // The seed's lighting model at one point, written out independently (one white point light,
 // Ka = 0.1, Kd = 0.6, Ks = ks, Phong). `side` is -1 where the ray meets the back of the face:
 // the geometric side turns every normal (scene.h).
-double model(glm::dvec3 p, glm::dvec3 n, glm::dvec3 v, double ns, double ks, glm::dvec3 light = light_pos, double side = 1.0) {
+double model(glm::dvec3 p, glm::dvec3 n, glm::dvec3 v, double ns, double ks, glm::dvec3 light = light_pos,
+             double side = 1.0) {
     n *= side;
     const glm::dvec3 l = glm::normalize(light - p);
     const double nl = glm::dot(n, l);
@@ -155,7 +156,8 @@ TEST(GouraudPhong, TheGeometricSideTurnsEveryNormal) {
                 s.meshes[0].triangles = {{0, 2, 1}};
                 s.meshes[0].triangle_normals = {{0, 2, 1}};
             }
-            double want = shading == MeshShading::Phong ? phong_want : 0.5 * vertex[0] + 0.3 * vertex[1] + 0.2 * vertex[2];
+            double want =
+                shading == MeshShading::Phong ? phong_want : 0.5 * vertex[0] + 0.3 * vertex[1] + 0.2 * vertex[2];
             EXPECT_NEAR(shade_at(s, target, nullptr, below_eye), want, 1e-12) << "reversed " << reversed;
         }
     }

@@ -128,7 +128,7 @@ TEST_P(CriticalAngle, SeparatesRefractionFromTotalInternalReflection) {
             EXPECT_TRUE(k.total_internal_reflection);
             EXPECT_FALSE(k.transmitted);
             EXPECT_NEAR(k.mirror->weight.r, 0.3 * 0.2 + 0.7, 1e-15);  // one ray, both shares
-            EXPECT_LT(k.mirror->ray.direction.y, 0.0);                 // back into the glass
+            EXPECT_LT(k.mirror->ray.direction.y, 0.0);                // back into the glass
         }
     }
 }

@@ -166,15 +166,14 @@ TEST_P(TransparentOccluder, LetsThroughKtPerSurfaceCrossed) {
     EXPECT_EQ(counts.shadow, passes ? 4u : 1u);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Modes, TransparentOccluder,
-    testing::Values(ThroughCase{Transparency::None, 0.5, Color(1.0), false},
-                    ThroughCase{Transparency::Interpolated, 0.5, Color(1.0), false},
-                    ThroughCase{Transparency::Refractive, 0.8, Color(1.0), false},
-                    ThroughCase{Transparency::Filtered, 0.5, Color(1.0, 0.5, 0.0), false},
-                    ThroughCase{Transparency::Filtered, 0.5, Color(0.0), false},
-                    ThroughCase{Transparency::Interpolated, 0.5, Color(1.0), true},
-                    ThroughCase{Transparency::Mask, 0.0, Color(1.0), false}));
+INSTANTIATE_TEST_SUITE_P(Modes, TransparentOccluder,
+                         testing::Values(ThroughCase{Transparency::None, 0.5, Color(1.0), false},
+                                         ThroughCase{Transparency::Interpolated, 0.5, Color(1.0), false},
+                                         ThroughCase{Transparency::Refractive, 0.8, Color(1.0), false},
+                                         ThroughCase{Transparency::Filtered, 0.5, Color(1.0, 0.5, 0.0), false},
+                                         ThroughCase{Transparency::Filtered, 0.5, Color(0.0), false},
+                                         ThroughCase{Transparency::Interpolated, 0.5, Color(1.0), true},
+                                         ThroughCase{Transparency::Mask, 0.0, Color(1.0), false}));
 
 TEST(Shadows, OccludedIgnoresSurfacesThatLetLightThrough) {
     Scene s;

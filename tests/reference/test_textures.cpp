@@ -68,7 +68,7 @@ INSTANTIATE_TEST_SUITE_P(
     testing::Values(TexelCase{0.25, 0.75, top_left},  // texel centres are exact
                     TexelCase{0.75, 0.75, top_right}, TexelCase{0.25, 0.25, bottom_left},
                     TexelCase{0.75, 0.25, bottom_right},
-                    TexelCase{0.5, 0.75, 0.5 * (top_left + top_right)},          // between two centres
+                    TexelCase{0.5, 0.75, 0.5 * (top_left + top_right)},  // between two centres
                     TexelCase{0.5, 0.5, 0.25 * (top_left + top_right + bottom_left + bottom_right)},
                     TexelCase{0.0, 0.75, 0.5 * (top_left + top_right)},          // the left edge wraps
                     TexelCase{0.25, 1.0, 0.5 * (top_left + bottom_left)},        // the top edge wraps
@@ -87,9 +87,9 @@ TEST(Checker, EvenSquaresGetColourA) {
         double u, v;
         bool a;
     };
-    for (const Point p : {Point{0.1, 0.1, true}, Point{0.6, 0.1, false}, Point{0.6, 0.6, true}, Point{-0.1, 0.1, false},
-                          Point{-0.1, -0.1, true}, Point{2.3, -0.7, true} /* 4 + (−2) */,
-                          Point{2.3, -0.3, false} /* 4 + (−1) */}) {
+    for (const Point p :
+         {Point{0.1, 0.1, true}, Point{0.6, 0.1, false}, Point{0.6, 0.6, true}, Point{-0.1, 0.1, false},
+          Point{-0.1, -0.1, true}, Point{2.3, -0.7, true} /* 4 + (−2) */, Point{2.3, -0.3, false} /* 4 + (−1) */}) {
         const Color got = colour_at_uv(s, p.u, p.v);
         const Color want = p.a ? t.colour_a : t.colour_b;
         for (int k = 0; k < 3; ++k) EXPECT_EQ(got[k], want[k]) << p.u << "," << p.v;

@@ -56,9 +56,8 @@ class Interpolated : public testing::TestWithParam<double> {};
 
 TEST_P(Interpolated, IsTheKtMixOfTheLayerAndWhatIsBehind) {
     const double kt = GetParam();
-    expect_pixels(layers(Transparency::Interpolated, kt), [&](double i1, double i2, int, int, int) {
-        return (1 - kt) * i1 + kt * i2;
-    });
+    expect_pixels(layers(Transparency::Interpolated, kt),
+                  [&](double i1, double i2, int, int, int) { return (1 - kt) * i1 + kt * i2; });
 }
 
 INSTANTIATE_TEST_SUITE_P(Kt, Interpolated, testing::Values(0.0, 0.25, 0.5, 0.9, 1.0));
@@ -79,9 +78,8 @@ class Filtered : public testing::TestWithParam<FilterCase> {};
 
 TEST_P(Filtered, AddsWhatIsBehindThroughTheFilterColour) {
     const FilterCase& f = GetParam();
-    expect_pixels(layers(Transparency::Filtered, f.kt, f.ot), [&](double i1, double i2, int, int, int c) {
-        return i1 + f.kt * f.ot[c] * i2;
-    });
+    expect_pixels(layers(Transparency::Filtered, f.kt, f.ot),
+                  [&](double i1, double i2, int, int, int c) { return i1 + f.kt * f.ot[c] * i2; });
 }
 
 INSTANTIATE_TEST_SUITE_P(Filters, Filtered,
@@ -105,7 +103,8 @@ TEST_P(Mask, DrawsTheLayerOrWhatIsBehindPixelByPixel) {
         for (int x = 0; x < 8; ++x) drops += dropped(x, y, kt);
     // The pattern's density follows kt in steps of 1/16.
     EXPECT_NEAR(drops / 64.0, kt, 1.0 / 32.0);
-    expect_pixels(l, [&](double i1, double i2, int x, int y, int) { return dropped(x, y, kt) ? i2 : i1; }, 0.0);
+    expect_pixels(
+        l, [&](double i1, double i2, int x, int y, int) { return dropped(x, y, kt) ? i2 : i1; }, 0.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Kt, Mask, testing::Values(0.0, 0.25, 0.5, 0.7, 1.0));
@@ -127,7 +126,7 @@ TEST(Mask, ShadowsFollowThePatternOfTheEyeSample) {
     m.material = 1;
     test::add_quad(m, {-9, 1, -9}, {-9, 1, 9}, {9, 1, 9}, {9, 1, -9});
     s.meshes = {m};
-    s.lights = {test::point_light({0.3, 0.5, 0.2}, Color(1.0))};  // under the sheet: lights the floor
+    s.lights = {test::point_light({0.3, 0.5, 0.2}, Color(1.0))};   // under the sheet: lights the floor
     s.lights.push_back(test::point_light({0, 3, 0}, Color(1.0)));  // above it: through the mask only
     // Seen from above, every pixel's eye ray meets the sheet first; where it is dropped, the floor.
     ref::Renderer<double> r(s);

@@ -34,7 +34,8 @@ std::size_t differing(const Image& a, const Image& b, std::string* where = nullp
     std::size_t n = 0;
     for (std::size_t i = 0; i < a.rgb.size(); ++i)
         if (std::memcmp(&a.rgb[i], &b.rgb[i], sizeof(float)) != 0 && ++n <= 3 && where)
-            *where += " value " + std::to_string(i) + ": " + std::to_string(a.rgb[i]) + " vs " + std::to_string(b.rgb[i]) + ";";
+            *where += " value " + std::to_string(i) + ": " + std::to_string(a.rgb[i]) + " vs " +
+                      std::to_string(b.rgb[i]) + ";";
     return n;
 }
 
@@ -108,9 +109,10 @@ TEST_P(MultiDevice, ImageAndRayCountsEqualOneDevice) {
     EXPECT_EQ(rays, many_stats.rays.total());
 }
 
-INSTANTIATE_TEST_SUITE_P(Catalogue, MultiDevice, ::testing::ValuesIn(cases()), [](const ::testing::TestParamInfo<Case>& p) {
-    return test::identifier(p.param.scene.name) + "_tile" + std::to_string(p.param.tile);
-});
+INSTANTIATE_TEST_SUITE_P(Catalogue, MultiDevice, ::testing::ValuesIn(cases()),
+                         [](const ::testing::TestParamInfo<Case>& p) {
+                             return test::identifier(p.param.scene.name) + "_tile" + std::to_string(p.param.tile);
+                         });
 
 test::CatalogueScene catalogue_scene(const std::string& name) {
     for (const test::CatalogueScene& s : test::catalogue())
@@ -130,7 +132,8 @@ TEST(MultiDeviceFailure, AFailedDevicesTilesAreRerunOnTheOthers) {
     const Context* failing = nullptr;
     std::atomic<int> taken{0};
     s.before_tile = [&](const Context& device, std::size_t) {
-        if (&device == failing && ++taken == 4) throw ClError("clEnqueueNDRangeKernel", CL_OUT_OF_RESOURCES, "luz_render");
+        if (&device == failing && ++taken == 4)
+            throw ClError("clEnqueueNDRangeKernel", CL_OUT_OF_RESOURCES, "luz_render");
     };
     DeviceSet set(two_cpu_devices(), scene, s);
     failing = &set.device(1).context();
@@ -146,7 +149,8 @@ TEST(MultiDeviceFailure, AFailedDevicesTilesAreRerunOnTheOthers) {
     EXPECT_LE(stats.devices[1].tiles, 3u) << "at most the three tiles before the failure finished";
     EXPECT_EQ(stats.devices[0].tiles + stats.devices[1].tiles, stats.tiles_total);
     ASSERT_EQ(stats.warnings.size(), 1u);
-    EXPECT_NE(stats.warnings[0].find(set.device(1).context().device_info().name), std::string::npos) << stats.warnings[0];
+    EXPECT_NE(stats.warnings[0].find(set.device(1).context().device_info().name), std::string::npos)
+        << stats.warnings[0];
     EXPECT_NE(stats.warnings[0].find("CL_OUT_OF_RESOURCES"), std::string::npos) << stats.warnings[0];
 }
 

@@ -89,8 +89,10 @@ TEST(DeviceList, AllDevicesWriteTheOneDeviceFileAndCounts) {
 const char* kRankEnv = "POCL_DEVICES=pthread POCL_MAX_PTHREAD_COUNT=1";
 
 test::LuzRun mpirun(int ranks, const std::string& args, const std::string& env = kRankEnv) {
-    return test::run_luz(LUZ_MPIEXEC, "--allow-run-as-root --oversubscribe -np " + std::to_string(ranks) + " " +
-                                          quoted(LUZ_BINARY) + " " + args, env);
+    return test::run_luz(
+        LUZ_MPIEXEC,
+        "--allow-run-as-root --oversubscribe -np " + std::to_string(ranks) + " " + quoted(LUZ_BINARY) + " " + args,
+        env);
 }
 
 struct MpiCase {
@@ -126,7 +128,8 @@ TEST_P(MpiRender, ImageAndRayCountsEqualOneProcess) {
     const std::string scene = scene_args(GetParam().scene) + " --stats --quiet";
     const test::LuzRun one = luz("render " + scene + " -o one.exr", kRankEnv);
     ASSERT_EQ(one.code, 0) << one.err;
-    const test::LuzRun many = mpirun(3, "render " + scene + " --tile " + std::to_string(GetParam().tile) + " -o mpi.exr");
+    const test::LuzRun many =
+        mpirun(3, "render " + scene + " --tile " + std::to_string(GetParam().tile) + " -o mpi.exr");
     ASSERT_EQ(many.code, 0) << many.err;
     const nlohmann::json j1 = last_json_line(one.out), jm = last_json_line(many.out);
     EXPECT_EQ(j1["rays"], jm["rays"]);
@@ -146,9 +149,10 @@ TEST_P(MpiRender, ImageAndRayCountsEqualOneProcess) {
     EXPECT_TRUE(file_bytes(dir / "mpi.exr") == want) << "the 3-rank image differs from the one-process image";
 }
 
-INSTANTIATE_TEST_SUITE_P(Catalogue, MpiRender, ::testing::ValuesIn(mpi_cases()), [](const ::testing::TestParamInfo<MpiCase>& p) {
-    return test::identifier(p.param.scene.name) + "_tile" + std::to_string(p.param.tile);
-});
+INSTANTIATE_TEST_SUITE_P(Catalogue, MpiRender, ::testing::ValuesIn(mpi_cases()),
+                         [](const ::testing::TestParamInfo<MpiCase>& p) {
+                             return test::identifier(p.param.scene.name) + "_tile" + std::to_string(p.param.tile);
+                         });
 
 void write_file(const std::filesystem::path& p, const std::string& bytes) {
     std::ofstream out(p, std::ios::binary);
@@ -163,13 +167,15 @@ TEST(MpiFailure, AKilledRankEndsTheJobAndLeavesTheOutputFile) {
     const std::filesystem::path dir = cli_dir();
     const std::string before = "not an image: what was here before the render";
     write_file(dir / "keep.png", before);
-    const test::LuzRun r = mpirun(3, "render " + quoted_source("tests/scenes/spd/balls_s4.nff") + " --spd --tile 16 -o keep.png",
-                                  std::string(kRankEnv) + " LUZ_TEST_MPI_KILL=2:3");
+    const test::LuzRun r =
+        mpirun(3, "render " + quoted_source("tests/scenes/spd/balls_s4.nff") + " --spd --tile 16 -o keep.png",
+               std::string(kRankEnv) + " LUZ_TEST_MPI_KILL=2:3");
     EXPECT_NE(r.code, 0);
     EXPECT_NE(r.err.find("rank 2"), std::string::npos) << r.err;
     EXPECT_TRUE(file_bytes(dir / "keep.png") == before) << "the output file was touched";
     for (const auto& entry : std::filesystem::directory_iterator(dir))
-        EXPECT_EQ(entry.path().filename().string().find("keep.png."), std::string::npos) << "left behind: " << entry.path();
+        EXPECT_EQ(entry.path().filename().string().find("keep.png."), std::string::npos)
+            << "left behind: " << entry.path();
 }
 
 // Rank 2 alone is told to use a device that does not exist (mpirun's second app context): rank 0
@@ -179,13 +185,15 @@ TEST(MpiFailure, AFailingRankIsNamedWithItsHostOnRankZero) {
     const std::string before = "the old file";
     write_file(dir / "keep.png", before);
     const std::string render = " render " + quoted_source("tests/scenes/spd/tetra_s4.nff") + " --spd -o keep.png";
-    const test::LuzRun r = test::run_luz(LUZ_MPIEXEC, "--allow-run-as-root --oversubscribe -np 2 " + quoted(LUZ_BINARY) + render +
-                                                          " : -np 1 -x LUZ_DEVICE=99 " + quoted(LUZ_BINARY) + render,
+    const test::LuzRun r = test::run_luz(LUZ_MPIEXEC,
+                                         "--allow-run-as-root --oversubscribe -np 2 " + quoted(LUZ_BINARY) + render +
+                                             " : -np 1 -x LUZ_DEVICE=99 " + quoted(LUZ_BINARY) + render,
                                          kRankEnv);
     EXPECT_NE(r.code, 0);
     char host[256] = {};
     gethostname(host, sizeof host - 1);
-    EXPECT_NE(r.err.find("luz: rank 2 on " + std::string(host) + " failed: no OpenCL device matches \"99\" (from LUZ_DEVICE)"),
+    EXPECT_NE(r.err.find("luz: rank 2 on " + std::string(host) +
+                         " failed: no OpenCL device matches \"99\" (from LUZ_DEVICE)"),
               std::string::npos)
         << r.err;
     EXPECT_TRUE(file_bytes(dir / "keep.png") == before) << "the output file was touched";

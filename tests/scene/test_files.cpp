@@ -117,8 +117,8 @@ TEST(Files, DefaultSceneIsTheEmbeddedDefaultJson) {
 // The SPD copies: the primitive counts of spd/README.md (quads become two triangles).
 TEST(Files, SpdScenesHaveTheReadmeCounts) {
     const std::map<std::string, Counts> spd = {
-        {"balls_s3", {820, 0, 0, 1, 2, 3, 2}},     {"balls_s4", {7381, 0, 0, 1, 2, 3, 2}},
-        {"tetra_s4", {0, 0, 0, 1, 256, 1, 1}},     {"tetra_s6", {0, 0, 0, 1, 4096, 1, 1}},
+        {"balls_s3", {820, 0, 0, 1, 2, 3, 2}},       {"balls_s4", {7381, 0, 0, 1, 2, 3, 2}},
+        {"tetra_s4", {0, 0, 0, 1, 256, 1, 1}},       {"tetra_s6", {0, 0, 0, 1, 4096, 1, 1}},
         {"teapot_s3", {0, 0, 0, 3, 552 + 18, 2, 3}}, {"teapot_s12", {0, 0, 0, 3, 9120 + 288, 2, 3}},
     };
     for (const auto& [name, counts] : spd) {
@@ -213,7 +213,8 @@ TEST(FilesBadInput, DirectoryFifoAndUnknownFormat) {
     EXPECT_USER_ERROR(load_scene("/dev/zero"), "/dev/zero: ", "unknown scene format");
     const fs::path txt = scratch("scene.txt");
     std::ofstream(txt) << "{}";
-    EXPECT_USER_ERROR(load_scene(txt.string()), txt.string() + ": ", "unknown scene format '.txt'; expected .json, .nff or .obj");
+    EXPECT_USER_ERROR(load_scene(txt.string()), txt.string() + ": ",
+                      "unknown scene format '.txt'; expected .json, .nff or .obj");
 }
 
 TEST(FilesBadInput, PathThroughAFile) {

@@ -10,9 +10,9 @@ namespace {
 
 TEST(Geometry, DegenerateTriangles) {
     EXPECT_FALSE(degenerate_triangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0}));
-    EXPECT_TRUE(degenerate_triangle({0, 0, 0}, {1, 0, 0}, {2, 0, 0}));   // collinear
-    EXPECT_TRUE(degenerate_triangle({1, 1, 1}, {1, 1, 1}, {0, 1, 0}));   // repeated corner
-    EXPECT_TRUE(degenerate_triangle({0, 0, 0}, {1, 0, 0}, {0.5, 1e-14, 0}));  // a sliver below rounding
+    EXPECT_TRUE(degenerate_triangle({0, 0, 0}, {1, 0, 0}, {2, 0, 0}));         // collinear
+    EXPECT_TRUE(degenerate_triangle({1, 1, 1}, {1, 1, 1}, {0, 1, 0}));         // repeated corner
+    EXPECT_TRUE(degenerate_triangle({0, 0, 0}, {1, 0, 0}, {0.5, 1e-14, 0}));   // a sliver below rounding
     EXPECT_FALSE(degenerate_triangle({0, 0, 0}, {1e-6, 0, 0}, {0, 1e-6, 0}));  // tiny but well shaped
     EXPECT_TRUE(degenerate_triangle({0, 0, 0}, {NAN, 0, 0}, {0, 1, 0}));
     EXPECT_TRUE(degenerate_triangle({0, 0, 0}, {1e300, 0, 0}, {0, 1e300, 0}));  // overflowing products

@@ -20,7 +20,8 @@ Scene json(const std::string& body) {
     return parse_json_scene(R"({"lights": [{"type": "point", "position": [0, 5, 0]}], )" + body + "}", "t.json", kDir);
 }
 
-const char* kTriangleMesh = R"("meshes": {"tri": {"positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "triangles": [[0, 1, 2]],
+const char* kTriangleMesh =
+    R"("meshes": {"tri": {"positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "triangles": [[0, 1, 2]],
                                    "normals": [[0, 0, 1], [0, 0.6, 0.8], [0.6, 0, 0.8]], "uvs": [[0, 0], [1, 0], [0, 1]]}})";
 
 void expect_near(const dvec3& a, const dvec3& b, const std::string& what) {
@@ -31,14 +32,16 @@ void expect_near(const dvec3& a, const dvec3& b, const std::string& what) {
 
 // The flattened instance equals the same triangle written as an inline mesh with that transform.
 void expect_flattens_like_inline(const std::string& transform) {
-    const Scene inst = json(std::string(kTriangleMesh) + R"(, "objects": [{"type": "instance", "mesh": "tri", "transform": )" +
-                            transform + "}]");
+    const Scene inst = json(std::string(kTriangleMesh) +
+                            R"(, "objects": [{"type": "instance", "mesh": "tri", "transform": )" + transform + "}]");
     ASSERT_EQ(inst.meshes.size(), 0u);
     ASSERT_EQ(inst.instances.size(), 1u);
     ASSERT_EQ(inst.prototypes.size(), 1u);
     const Scene flat = flattened(inst);
-    const Scene baked = json(R"("objects": [{"type": "mesh", "positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "triangles": [[0, 1, 2]],
-        "normals": [[0, 0, 1], [0, 0.6, 0.8], [0.6, 0, 0.8]], "uvs": [[0, 0], [1, 0], [0, 1]], "transform": )" + transform + "}]");
+    const Scene baked =
+        json(R"("objects": [{"type": "mesh", "positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "triangles": [[0, 1, 2]],
+        "normals": [[0, 0, 1], [0, 0.6, 0.8], [0.6, 0, 0.8]], "uvs": [[0, 0], [1, 0], [0, 1]], "transform": )" +
+             transform + "}]");
     ASSERT_EQ(flat.meshes.size(), 1u);
     ASSERT_EQ(baked.meshes.size(), 1u);
     const Mesh& a = flat.meshes[0];
@@ -55,7 +58,8 @@ TEST(Instances, AnInstanceFlattensLikeTheBakedMesh) {
     expect_flattens_like_inline(R"({"translate": [1, 2, 3]})");
     expect_flattens_like_inline(R"({"rotate": [10, 20, 30], "scale": [1, 3, 0.5]})");  // normals: inverse transpose
     expect_flattens_like_inline(R"({"scale": [-1, 1, 1]})");                           // a mirror: the winding
-    expect_flattens_like_inline(R"({"matrix": [[1, 0.5, 0, 2], [0, 2, 0, 0], [0, 0, 1, -1], [0, 0, 0, 1]]})");  // a shear
+    expect_flattens_like_inline(
+        R"({"matrix": [[1, 0.5, 0, 2], [0, 2, 0, 0], [0, 0, 1, -1], [0, 0, 0, 1]]})");  // a shear
 }
 
 TEST(Instances, ADefinitionsTransformIsBakedBeneathTheInstances) {
@@ -67,8 +71,9 @@ TEST(Instances, ADefinitionsTransformIsBakedBeneathTheInstances) {
 }
 
 TEST(Instances, NonUniformScaleTurnsNormalsByTheInverseTranspose) {
-    const Scene s = flattened(json(std::string(kTriangleMesh) +
-                                   R"(, "objects": [{"type": "instance", "mesh": "tri", "transform": {"scale": [2, 1, 1]}}])"));
+    const Scene s =
+        flattened(json(std::string(kTriangleMesh) +
+                       R"(, "objects": [{"type": "instance", "mesh": "tri", "transform": {"scale": [2, 1, 1]}}])"));
     // (0, 0.6, 0.8) is unchanged by x-scaling; (0.6, 0, 0.8) becomes (0.3, 0, 0.8), normalised.
     expect_near(s.meshes[0].normals[1], dvec3(0, 0.6, 0.8), "n1");
     expect_near(s.meshes[0].normals[2], glm::normalize(dvec3(0.3, 0, 0.8)), "n2");
@@ -87,7 +92,8 @@ TEST(Instances, OneMeshStoredOnceForEveryInstance) {
 }
 
 TEST(Instances, FeaturesCountTheDrawnMeshOnceAndAnUndrawnOneNot) {
-    const Scene s = json(std::string(R"("meshes": {"tri": {"positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "triangles": [[0, 1, 2]]},
+    const Scene s = json(
+        std::string(R"("meshes": {"tri": {"positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "triangles": [[0, 1, 2]]},
         "spare": {"positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "triangles": [[0, 1, 2]]}}, "objects": [
         {"type": "instance", "mesh": "tri"},
         {"type": "instance", "mesh": "tri", "transform": {"translate": [2, 0, 0]}},
@@ -137,11 +143,13 @@ TEST(Instances, InstancingFalseFlattensExplicitInstances) {
 
 TEST(Instances, BadInputNamesTheFieldAndWhatIsWrong) {
     const std::string mesh = kTriangleMesh;
-    EXPECT_USER_ERROR(json(mesh + R"(, "objects": [{"type": "instance", "mesh": "tri"}, {"type": "instance", "mesh": "boat"}])"),
-                      "t.json: /objects/1/mesh: ", "no mesh named \"boat\"");
-    EXPECT_USER_ERROR(json(mesh + R"(, "objects": [{"type": "instance", "mesh": "boat"}])"), "t.json: /objects/0/mesh: ",
-                      "(defined: \"tri\")");
-    EXPECT_USER_ERROR(json(R"("objects": [{"type": "instance", "mesh": "boat"}])"), "t.json: /objects/0/mesh: ", "there is none");
+    EXPECT_USER_ERROR(
+        json(mesh + R"(, "objects": [{"type": "instance", "mesh": "tri"}, {"type": "instance", "mesh": "boat"}])"),
+        "t.json: /objects/1/mesh: ", "no mesh named \"boat\"");
+    EXPECT_USER_ERROR(json(mesh + R"(, "objects": [{"type": "instance", "mesh": "boat"}])"),
+                      "t.json: /objects/0/mesh: ", "(defined: \"tri\")");
+    EXPECT_USER_ERROR(json(R"("objects": [{"type": "instance", "mesh": "boat"}])"),
+                      "t.json: /objects/0/mesh: ", "there is none");
     EXPECT_USER_ERROR(json(mesh + R"(, "objects": [{"type": "instance", "mesh": "tri",
                            "transform": {"matrix": [[1, 0, 0, 0], [0, 0, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]}}])"),
                       "t.json: /objects/0/transform/matrix: ", "singular");
@@ -151,29 +159,35 @@ TEST(Instances, BadInputNamesTheFieldAndWhatIsWrong) {
     EXPECT_USER_ERROR(json(mesh + R"(, "objects": [{"type": "instance", "mesh": "tri",
                            "transform": {"matrix": [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}}])"),
                       "t.json: /objects/0/transform/matrix", "");
-    EXPECT_USER_ERROR(json(mesh + R"(, "objects": [{"type": "instance", "mesh": "tri", "transform": {"matrix": [[1, 0, 0, 0],
+    EXPECT_USER_ERROR(
+        json(mesh + R"(, "objects": [{"type": "instance", "mesh": "tri", "transform": {"matrix": [[1, 0, 0, 0],
                            [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]], "scale": 2}}])"),
-                      "t.json: /objects/0/transform", "scale");
-    EXPECT_USER_ERROR(json(mesh + R"(, "objects": [{"type": "instance", "mesh": "tri", "radius": 1}])"), "t.json: /objects/0",
-                      "radius");
-    EXPECT_USER_ERROR(json(R"("meshes": {"m": {"obj": "data/missing.obj"}}, "objects": [{"type": "instance", "mesh": "m"}])"),
-                      "t.json: /meshes/m/obj: ", "missing.obj");
-    EXPECT_USER_ERROR(json(R"("meshes": {"m": {"radius": 1}}, "objects": [])"), "t.json: /meshes/m: ", "\"obj\" file or inline");
+        "t.json: /objects/0/transform", "scale");
+    EXPECT_USER_ERROR(json(mesh + R"(, "objects": [{"type": "instance", "mesh": "tri", "radius": 1}])"),
+                      "t.json: /objects/0", "radius");
+    EXPECT_USER_ERROR(
+        json(R"("meshes": {"m": {"obj": "data/missing.obj"}}, "objects": [{"type": "instance", "mesh": "m"}])"),
+        "t.json: /meshes/m/obj: ", "missing.obj");
+    EXPECT_USER_ERROR(json(R"("meshes": {"m": {"radius": 1}}, "objects": [])"),
+                      "t.json: /meshes/m: ", "\"obj\" file or inline");
     EXPECT_USER_ERROR(json(R"("meshes": [1, 2], "objects": [])"), "t.json: /meshes: ", "object");
 }
 
 TEST(Instances, AMeshNoInstanceDrawsIsAWarning) {
-    const Scene s = json(std::string(kTriangleMesh) + R"(, "objects": [{"type": "sphere", "centre": [0, 0, 0], "radius": 1}])");
+    const Scene s =
+        json(std::string(kTriangleMesh) + R"(, "objects": [{"type": "sphere", "centre": [0, 0, 0], "radius": 1}])");
     bool warned = false;
-    for (const std::string& w : s.warnings) warned = warned || w.find("\"tri\" is defined but no instance draws it") != std::string::npos;
+    for (const std::string& w : s.warnings)
+        warned = warned || w.find("\"tri\" is defined but no instance draws it") != std::string::npos;
     EXPECT_TRUE(warned);
 }
 
 TEST(Instances, AMistakeInAMeshNoInstanceDrawsIsStillAnError) {
     // Not drawn, but read: its error names the file and the field, as in a drawn mesh.
-    EXPECT_USER_ERROR(json(R"("meshes": {"spare": {"positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "triangles": [[0, 1, 7]]}},
+    EXPECT_USER_ERROR(
+        json(R"("meshes": {"spare": {"positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "triangles": [[0, 1, 7]]}},
                            "objects": [{"type": "sphere", "centre": [0, 0, 0], "radius": 1}])"),
-                      "t.json: /meshes/spare/triangles", "");
+        "t.json: /meshes/spare/triangles", "");
 }
 
 TEST(Instances, AMatrixPlacesASphereWhenItIsASimilarity) {

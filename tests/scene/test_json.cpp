@@ -269,12 +269,14 @@ std::size_t normals_at_the_fold(const Scene& s) {
     for (const Mesh& m : s.meshes)
         for (std::size_t t = 0; t < m.triangles.size(); ++t)
             for (int k = 0; k < 3; ++k)
-                if (m.positions[static_cast<std::size_t>(m.triangles[t][k])] == dvec3(1, 0, 0)) at.insert(m.triangle_normals[t][k]);
+                if (m.positions[static_cast<std::size_t>(m.triangles[t][k])] == dvec3(1, 0, 0))
+                    at.insert(m.triangle_normals[t][k]);
     return at.size();
 }
 
 TEST(Json, AnObjMeshMayHaveItsOwnCreaseAngle) {
-    const std::string fold = R"({"lights": [{"type": "point", "position": [0, 5, 0]}], "objects": [{"type": "mesh", "obj": "data/fold.obj")";
+    const std::string fold =
+        R"({"lights": [{"type": "point", "position": [0, 5, 0]}], "objects": [{"type": "mesh", "obj": "data/fold.obj")";
     const std::string dir = LUZ_SOURCE_DIR "/tests/scene";
     EXPECT_EQ(normals_at_the_fold(parse_json_scene(fold + "}]}", "t.json", dir)), 2u) << "the default: 30 degrees";
     EXPECT_EQ(normals_at_the_fold(parse_json_scene(fold + R"(, "crease_angle": 61}]})", "t.json", dir)), 1u);
@@ -283,8 +285,8 @@ TEST(Json, AnObjMeshMayHaveItsOwnCreaseAngle) {
     EXPECT_EQ(normals_at_the_fold(parse_json_scene(fold + "}]}", "t.json", dir, round)), 1u) << "--crease";
     EXPECT_EQ(normals_at_the_fold(parse_json_scene(fold + R"(, "crease_angle": 30}]})", "t.json", dir, round)), 2u)
         << "the object's own angle wins over --crease";
-    EXPECT_USER_ERROR(parse_json_scene(fold + R"(, "crease_angle": 181}]})", "t.json", dir), "t.json: /objects/0/crease_angle: ",
-                      "must be in [0, 180]");
+    EXPECT_USER_ERROR(parse_json_scene(fold + R"(, "crease_angle": 181}]})", "t.json", dir),
+                      "t.json: /objects/0/crease_angle: ", "must be in [0, 180]");
 }
 
 TEST(Json, DegenerateMeshTrianglesAreSkippedWithOneWarning) {
@@ -292,7 +294,9 @@ TEST(Json, DegenerateMeshTrianglesAreSkippedWithOneWarning) {
                                  "triangles": [[0, 1, 3], [0, 1, 2], [1, 1, 2], [0, 3, 1]]}])");
     EXPECT_EQ(s.meshes[0].triangles.size(), 1u);
     ASSERT_EQ(s.warnings.size(), 1u);
-    EXPECT_EQ(s.warnings[0], "t.json: /objects/0/triangles: skipped 3 degenerate triangle(s) (no area), the first at /objects/0/triangles/0");
+    EXPECT_EQ(s.warnings[0],
+              "t.json: /objects/0/triangles: skipped 3 degenerate triangle(s) (no area), the first at "
+              "/objects/0/triangles/0");
 }
 
 TEST(Json, ImageTextureIsReadRelativeToTheScene) {
@@ -318,7 +322,8 @@ TEST(JsonBadInput, SyntaxErrorNamesTheLine) {
 }
 
 TEST(JsonBadInput, TruncatedFile) {
-    EXPECT_USER_ERROR(json("{\n  \"objects\": [\n    {\"type\": \"sphere\", \"radius\": "), "t.json:3: ", "invalid JSON");
+    EXPECT_USER_ERROR(json("{\n  \"objects\": [\n    {\"type\": \"sphere\", \"radius\": "),
+                      "t.json:3: ", "invalid JSON");
     EXPECT_USER_ERROR(json(""), "t.json:1: ", "invalid JSON");
 }
 
@@ -329,25 +334,27 @@ TEST(JsonBadInput, NulByteIsAnError) {
 }
 
 TEST(JsonBadInput, UnknownKeysAreErrorsWithASuggestion) {
-    EXPECT_USER_ERROR(json(R"({"camera": {"fvo": 45}})"), "t.json: /camera/fvo: ", "unknown key 'fvo' (did you mean \"fov\"?)");
-    EXPECT_USER_ERROR(json(R"({"lights": [{"type": "point", "position": [0, 0, 0], "samples": 4}]})"), "t.json: /lights/0/samples: ",
-                      "unknown key");
+    EXPECT_USER_ERROR(json(R"({"camera": {"fvo": 45}})"),
+                      "t.json: /camera/fvo: ", "unknown key 'fvo' (did you mean \"fov\"?)");
+    EXPECT_USER_ERROR(json(R"({"lights": [{"type": "point", "position": [0, 0, 0], "samples": 4}]})"),
+                      "t.json: /lights/0/samples: ", "unknown key");
     EXPECT_USER_ERROR(json(R"({"zzz": 1})"), "t.json: /zzz: ", "allowed here");
-    EXPECT_USER_ERROR(objects(R"([{"type": "sphere", "centre": [0, 0, 0], "radius": 1, "colour": 1}])"), "t.json: /objects/0/colour: ",
-                      "unknown key");
+    EXPECT_USER_ERROR(objects(R"([{"type": "sphere", "centre": [0, 0, 0], "radius": 1, "colour": 1}])"),
+                      "t.json: /objects/0/colour: ", "unknown key");
 }
 
 TEST(JsonBadInput, DuplicateKeysAreErrors) {
-    EXPECT_USER_ERROR(json(R"({"objects": [{}, {"type": "sphere", "radius": 1, "radius": 2}]})"), "t.json: /objects/1/radius: ",
-                      "duplicate key");
+    EXPECT_USER_ERROR(json(R"({"objects": [{}, {"type": "sphere", "radius": 1, "radius": 2}]})"),
+                      "t.json: /objects/1/radius: ", "duplicate key");
 }
 
 TEST(JsonBadInput, MissingKeysAndWrongTypes) {
-    EXPECT_USER_ERROR(objects(R"([{"type": "sphere", "centre": [0, 0, 0]}])"), "t.json: /objects/0: ", "missing required key \"radius\"");
-    EXPECT_USER_ERROR(objects(R"([{"type": "sphere", "centre": [0, 0], "radius": 1}])"), "t.json: /objects/0/centre: ",
-                      "must have 3 elements, not 2");
-    EXPECT_USER_ERROR(objects(R"([{"type": "sphere", "centre": [0, "a", 0], "radius": 1}])"), "t.json: /objects/0/centre/1: ",
-                      "must be a number, not string");
+    EXPECT_USER_ERROR(objects(R"([{"type": "sphere", "centre": [0, 0, 0]}])"),
+                      "t.json: /objects/0: ", "missing required key \"radius\"");
+    EXPECT_USER_ERROR(objects(R"([{"type": "sphere", "centre": [0, 0], "radius": 1}])"),
+                      "t.json: /objects/0/centre: ", "must have 3 elements, not 2");
+    EXPECT_USER_ERROR(objects(R"([{"type": "sphere", "centre": [0, "a", 0], "radius": 1}])"),
+                      "t.json: /objects/0/centre/1: ", "must be a number, not string");
     EXPECT_USER_ERROR(objects(R"([{"type": "blob"}])"), "t.json: /objects/0/type: ", "'blob' is not one of");
     EXPECT_USER_ERROR(json(R"({"camera": {"width": 320.5}})"), "t.json: /camera/width: ", "must be an integer");
     EXPECT_USER_ERROR(json(R"([1, 2])"), "t.json: /: ", "must be a JSON object");
@@ -358,10 +365,12 @@ TEST(JsonBadInput, NumbersThatOverflow) {
 }
 
 TEST(JsonBadInput, NumbersBeyondFloatsRange) {
-    EXPECT_USER_ERROR(objects(R"([{"type": "sphere", "centre": [0, 0, 0], "radius": 1e300}])"), "t.json: /objects/0/radius: ",
+    EXPECT_USER_ERROR(objects(R"([{"type": "sphere", "centre": [0, 0, 0], "radius": 1e300}])"),
+                      "t.json: /objects/0/radius: ",
                       "1e+300 is beyond float's range (magnitude at most 3.4e38), in which the kernels compute");
-    EXPECT_USER_ERROR(objects(R"([{"type": "mesh", "positions": [[0, 0, 0], [1e39, 0, 0], [0, 1, 0]], "triangles": [[0, 1, 2]]}])"),
-                      "t.json: /objects/0/positions/1/0: ", "1e+39 is beyond float's range");
+    EXPECT_USER_ERROR(
+        objects(R"([{"type": "mesh", "positions": [[0, 0, 0], [1e39, 0, 0], [0, 1, 0]], "triangles": [[0, 1, 2]]}])"),
+        "t.json: /objects/0/positions/1/0: ", "1e+39 is beyond float's range");
     // A transform can carry a vertex out of float's range: validation names the mesh.
     EXPECT_USER_ERROR(objects(R"([{"type": "triangle", "vertices": [[0, 0, 0], [1e20, 0, 0], [0, 1e20, 0]],
                                    "transform": {"scale": 1e20}}])"),
@@ -376,47 +385,58 @@ TEST(JsonBadInput, AUtf8ByteOrderMarkIsSkipped) {
 }
 
 TEST(JsonBadInput, ZeroOrNegativeRadii) {
-    EXPECT_USER_ERROR(objects(R"([{"type": "sphere", "centre": [0, 0, 0], "radius": 0}])"), "t.json: /objects/0/radius: ", "must be > 0");
-    EXPECT_USER_ERROR(objects(R"([{"type": "sphere", "centre": [0, 0, 0], "radius": -1}])"), "t.json: /objects/0/radius: ",
-                      "must be > 0 (got -1)");
-    EXPECT_USER_ERROR(objects(R"([{"type": "cone", "base": [0, 0, 0], "base_radius": -1, "apex": [0, 1, 0], "apex_radius": 1}])"),
-                      "t.json: /objects/0/base_radius: ", "must be >= 0");
-    EXPECT_USER_ERROR(objects(R"([{"type": "cone", "base": [0, 0, 0], "base_radius": 0, "apex": [0, 1, 0], "apex_radius": 0}])"),
-                      "t.json: /objects/0: ", "must not both be 0");
-    EXPECT_USER_ERROR(objects(R"([{"type": "cylinder", "base": [0, 0, 0], "apex": [0, 0, 0], "radius": 1}])"), "t.json: /objects/0/apex: ",
-                      "must differ from base");
-    EXPECT_USER_ERROR(json(R"({"lights": [{"type": "sphere", "centre": [0, 0, 0], "radius": 0}]})"), "t.json: /lights/0/radius: ",
-                      "must be > 0");
+    EXPECT_USER_ERROR(objects(R"([{"type": "sphere", "centre": [0, 0, 0], "radius": 0}])"),
+                      "t.json: /objects/0/radius: ", "must be > 0");
+    EXPECT_USER_ERROR(objects(R"([{"type": "sphere", "centre": [0, 0, 0], "radius": -1}])"),
+                      "t.json: /objects/0/radius: ", "must be > 0 (got -1)");
+    EXPECT_USER_ERROR(
+        objects(R"([{"type": "cone", "base": [0, 0, 0], "base_radius": -1, "apex": [0, 1, 0], "apex_radius": 1}])"),
+        "t.json: /objects/0/base_radius: ", "must be >= 0");
+    EXPECT_USER_ERROR(
+        objects(R"([{"type": "cone", "base": [0, 0, 0], "base_radius": 0, "apex": [0, 1, 0], "apex_radius": 0}])"),
+        "t.json: /objects/0: ", "must not both be 0");
+    EXPECT_USER_ERROR(objects(R"([{"type": "cylinder", "base": [0, 0, 0], "apex": [0, 0, 0], "radius": 1}])"),
+                      "t.json: /objects/0/apex: ", "must differ from base");
+    EXPECT_USER_ERROR(json(R"({"lights": [{"type": "sphere", "centre": [0, 0, 0], "radius": 0}]})"),
+                      "t.json: /lights/0/radius: ", "must be > 0");
 }
 
 TEST(JsonBadInput, ZeroLengthOrParallelCameraVectors) {
     EXPECT_USER_ERROR(json(R"({"camera": {"up": [0, 0, 0]}})"), "t.json: /camera/up: ", "non-zero vector");
-    EXPECT_USER_ERROR(json(R"({"camera": {"eye": [0, 0, 5], "look_at": [0, 0, 0], "up": [0, 0, 1]}})"), "t.json: /camera: ",
-                      "must not be parallel");
-    EXPECT_USER_ERROR(json(R"({"camera": {"eye": [1, 1, 1], "look_at": [1, 1, 1]}})"), "t.json: /camera: ", "must differ");
-    EXPECT_USER_ERROR(objects(R"([{"type": "plane", "point": [0, 0, 0], "normal": [0, 0, 0]}])"), "t.json: /objects/0/normal: ",
-                      "non-zero vector");
-    EXPECT_USER_ERROR(json(R"({"lights": [{"type": "directional", "direction": [0, 0, 0]}]})"), "t.json: /lights/0/direction: ",
-                      "non-zero");
-    EXPECT_USER_ERROR(json(R"({"lights": [{"type": "rectangle", "corner": [0, 0, 0], "edge_u": [1, 0, 0], "edge_v": [2, 0, 0]}]})"),
-                      "t.json: /lights/0: ", "not parallel");
+    EXPECT_USER_ERROR(json(R"({"camera": {"eye": [0, 0, 5], "look_at": [0, 0, 0], "up": [0, 0, 1]}})"),
+                      "t.json: /camera: ", "must not be parallel");
+    EXPECT_USER_ERROR(json(R"({"camera": {"eye": [1, 1, 1], "look_at": [1, 1, 1]}})"),
+                      "t.json: /camera: ", "must differ");
+    EXPECT_USER_ERROR(objects(R"([{"type": "plane", "point": [0, 0, 0], "normal": [0, 0, 0]}])"),
+                      "t.json: /objects/0/normal: ", "non-zero vector");
+    EXPECT_USER_ERROR(json(R"({"lights": [{"type": "directional", "direction": [0, 0, 0]}]})"),
+                      "t.json: /lights/0/direction: ", "non-zero");
+    EXPECT_USER_ERROR(
+        json(R"({"lights": [{"type": "rectangle", "corner": [0, 0, 0], "edge_u": [1, 0, 0], "edge_v": [2, 0, 0]}]})"),
+        "t.json: /lights/0: ", "not parallel");
 }
 
 TEST(JsonBadInput, FieldOfViewOutsideTheOpenInterval) {
     for (const char* fov : {"0", "180", "-5", "360"}) {
-        EXPECT_USER_ERROR(json(std::string(R"({"camera": {"fov": )") + fov + "}}"), "t.json: /camera/fov: ", "must be in (0, 180)");
+        EXPECT_USER_ERROR(json(std::string(R"({"camera": {"fov": )") + fov + "}}"),
+                          "t.json: /camera/fov: ", "must be in (0, 180)");
     }
 }
 
 TEST(JsonBadInput, CoefficientsOutOfRangeAreErrorsOrWarnings) {
     const std::string sphere = R"([{"type": "sphere", "centre": [0, 0, 0], "radius": 1, "material": "m"}])";
-    EXPECT_USER_ERROR(objects(sphere, R"("materials": {"m": {"kd": -0.1}},)"), "t.json: /materials/m/kd: ", "must be >= 0");
-    EXPECT_USER_ERROR(objects(sphere, R"("materials": {"m": {"ns": -1}},)"), "t.json: /materials/m/ns: ", "must be >= 0");
+    EXPECT_USER_ERROR(objects(sphere, R"("materials": {"m": {"kd": -0.1}},)"),
+                      "t.json: /materials/m/kd: ", "must be >= 0");
+    EXPECT_USER_ERROR(objects(sphere, R"("materials": {"m": {"ns": -1}},)"),
+                      "t.json: /materials/m/ns: ", "must be >= 0");
     EXPECT_USER_ERROR(objects(sphere, R"("materials": {"m": {"transparency": "interpolated", "kt": 1.5}},)"),
                       "t.json: /materials/m/kt: ", "must be in [0, 1]");
-    EXPECT_USER_ERROR(objects(sphere, R"("materials": {"m": {"kt": 0.5}},)"), "t.json: /materials/m/kt: ", "needs a \"transparency\"");
-    EXPECT_USER_ERROR(objects(sphere, R"("materials": {"m": {"transparency": "mask"}},)"), "t.json: /materials/m: ", "needs kt");
-    EXPECT_USER_ERROR(objects(sphere, R"("materials": {"m": {"ior": 1.5}},)"), "t.json: /materials/m/ior: ", "only to transparency");
+    EXPECT_USER_ERROR(objects(sphere, R"("materials": {"m": {"kt": 0.5}},)"),
+                      "t.json: /materials/m/kt: ", "needs a \"transparency\"");
+    EXPECT_USER_ERROR(objects(sphere, R"("materials": {"m": {"transparency": "mask"}},)"),
+                      "t.json: /materials/m: ", "needs kt");
+    EXPECT_USER_ERROR(objects(sphere, R"("materials": {"m": {"ior": 1.5}},)"),
+                      "t.json: /materials/m/ior: ", "only to transparency");
     EXPECT_USER_ERROR(objects(sphere, R"("materials": {"m": {"transparency": "refractive", "kt": 1, "ior": 0}},)"),
                       "t.json: /materials/m/ior: ", "must be > 0");
     EXPECT_USER_ERROR(json(R"({"lights": [{"type": "point", "position": [0, 0, 0], "attenuation": [0, 0, 0]}]})"),
@@ -425,7 +445,8 @@ TEST(JsonBadInput, CoefficientsOutOfRangeAreErrorsOrWarnings) {
                       "t.json: /lights/0/attenuation/1: ", "must be >= 0");
     EXPECT_USER_ERROR(json(R"({"lights": [{"type": "sphere", "centre": [0, 0, 0], "radius": 1, "samples": 0}]})"),
                       "t.json: /lights/0/samples: ", "must be in 1..1024");
-    EXPECT_USER_ERROR(json(R"({"camera": {"sampling": {"stratified": 17}}})"), "t.json: /camera/sampling/stratified: ", "must be in 1..16");
+    EXPECT_USER_ERROR(json(R"({"camera": {"sampling": {"stratified": 17}}})"),
+                      "t.json: /camera/sampling/stratified: ", "must be in 1..16");
     EXPECT_USER_ERROR(json(R"({"max_depth": 0})"), "t.json: /max_depth: ", "must be in 1..16");
     EXPECT_USER_ERROR(json(R"({"camera": {"width": 0}})"), "t.json: /camera/width: ", "must be in 1..16384");
     EXPECT_USER_ERROR(json(R"({"camera": {"height": 20000}})"), "t.json: /camera/height: ", "must be in 1..16384");
@@ -437,10 +458,13 @@ TEST(JsonBadInput, CoefficientsOutOfRangeAreErrorsOrWarnings) {
 }
 
 TEST(JsonBadInput, NonUniformScaleOfASphereOrCone) {
-    EXPECT_USER_ERROR(objects(R"([{"type": "sphere", "centre": [0, 0, 0], "radius": 1, "transform": {"scale": [1, 2, 1]}}])"),
-                      "t.json: /objects/0/transform/scale: ", "a sphere cannot be scaled non-uniformly");
-    EXPECT_USER_ERROR(objects(R"([{"type": "cylinder", "base": [0, 0, 0], "apex": [0, 1, 0], "radius": 1, "transform": {"scale": [1, 2, 1]}}])"),
-                      "t.json: /objects/0/transform/scale: ", "a cylinder cannot");
+    EXPECT_USER_ERROR(
+        objects(R"([{"type": "sphere", "centre": [0, 0, 0], "radius": 1, "transform": {"scale": [1, 2, 1]}}])"),
+        "t.json: /objects/0/transform/scale: ", "a sphere cannot be scaled non-uniformly");
+    EXPECT_USER_ERROR(
+        objects(
+            R"([{"type": "cylinder", "base": [0, 0, 0], "apex": [0, 1, 0], "radius": 1, "transform": {"scale": [1, 2, 1]}}])"),
+        "t.json: /objects/0/transform/scale: ", "a cylinder cannot");
     EXPECT_USER_ERROR(objects(R"([{"type": "sphere", "centre": [0, 0, 0], "radius": 1, "transform": {"scale": 0}}])"),
                       "t.json: /objects/0/transform/scale: ", "may be 0");
 }
@@ -448,7 +472,8 @@ TEST(JsonBadInput, NonUniformScaleOfASphereOrCone) {
 TEST(JsonBadInput, UnknownNames) {
     EXPECT_USER_ERROR(objects(R"([{"type": "sphere", "centre": [0, 0, 0], "radius": 1, "material": "nope"}])"),
                       "t.json: /objects/0/material: ", "no material named nope");
-    EXPECT_USER_ERROR(json(R"({"materials": {"m": {"texture": "nope"}}})"), "t.json: /materials/m/texture: ", "no texture named nope");
+    EXPECT_USER_ERROR(json(R"({"materials": {"m": {"texture": "nope"}}})"),
+                      "t.json: /materials/m/texture: ", "no texture named nope");
 }
 
 TEST(JsonBadInput, PolygonsAndMeshes) {
@@ -456,28 +481,34 @@ TEST(JsonBadInput, PolygonsAndMeshes) {
                       "t.json: /objects/0/vertices: ", "the polygon is not planar");
     EXPECT_USER_ERROR(objects(R"([{"type": "triangle", "vertices": [[0, 0, 0], [1, 0, 0], [2, 0, 0]]}])"),
                       "t.json: /objects/0/vertices: ", "the triangle has no area");
-    EXPECT_USER_ERROR(objects(R"([{"type": "polygon", "vertices": [[0, 0, 0], [1, 0, 0]]}])"), "t.json: /objects/0/vertices: ",
-                      "at least 3 elements");
-    EXPECT_USER_ERROR(objects(R"([{"type": "polygon", "vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "uvs": [[0, 0]]}])"),
-                      "t.json: /objects/0/uvs: ", "must have 3 elements");
-    EXPECT_USER_ERROR(objects(R"([{"type": "mesh", "positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "triangles": [[0, 1, 3]]}])"),
-                      "t.json: /objects/0/triangles/0/2: ", "must be in 0..2");
-    EXPECT_USER_ERROR(objects(R"([{"type": "mesh", "positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "triangles": [[0, 1, -1]]}])"),
-                      "t.json: /objects/0/triangles/0/2: ", "must be in 0..2");
-    EXPECT_USER_ERROR(objects(R"([{"type": "mesh", "positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "triangles": [[0, 1, 2]],
+    EXPECT_USER_ERROR(objects(R"([{"type": "polygon", "vertices": [[0, 0, 0], [1, 0, 0]]}])"),
+                      "t.json: /objects/0/vertices: ", "at least 3 elements");
+    EXPECT_USER_ERROR(
+        objects(R"([{"type": "polygon", "vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "uvs": [[0, 0]]}])"),
+        "t.json: /objects/0/uvs: ", "must have 3 elements");
+    EXPECT_USER_ERROR(
+        objects(R"([{"type": "mesh", "positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "triangles": [[0, 1, 3]]}])"),
+        "t.json: /objects/0/triangles/0/2: ", "must be in 0..2");
+    EXPECT_USER_ERROR(
+        objects(R"([{"type": "mesh", "positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "triangles": [[0, 1, -1]]}])"),
+        "t.json: /objects/0/triangles/0/2: ", "must be in 0..2");
+    EXPECT_USER_ERROR(
+        objects(R"([{"type": "mesh", "positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "triangles": [[0, 1, 2]],
                                    "normals": [[0, 0, 1]]}])"),
-                      "t.json: /objects/0/normals: ", "one normal per vertex");
-    EXPECT_USER_ERROR(objects(R"([{"type": "mesh", "positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "triangles": [[0, 1, 1]]}])"),
-                      "t.json: /objects/0/triangles: ", "every triangle is degenerate");
-    EXPECT_USER_ERROR(objects(R"([{"type": "mesh", "obj": "data/missing.obj"}])"), "t.json: /objects/0/obj: ", "cannot read");
+        "t.json: /objects/0/normals: ", "one normal per vertex");
+    EXPECT_USER_ERROR(
+        objects(R"([{"type": "mesh", "positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "triangles": [[0, 1, 1]]}])"),
+        "t.json: /objects/0/triangles: ", "every triangle is degenerate");
+    EXPECT_USER_ERROR(objects(R"([{"type": "mesh", "obj": "data/missing.obj"}])"),
+                      "t.json: /objects/0/obj: ", "cannot read");
 }
 
 TEST(JsonBadInput, MissingTextureFile) {
-    EXPECT_USER_ERROR(json(R"({"textures": {"t": {"type": "image", "file": "nope.png"}}})"), "t.json: /textures/t/file: ",
-                      "cannot read");
+    EXPECT_USER_ERROR(json(R"({"textures": {"t": {"type": "image", "file": "nope.png"}}})"),
+                      "t.json: /textures/t/file: ", "cannot read");
     // A directory is not an image (OpenImageIO must never be handed one).
-    EXPECT_USER_ERROR(json(R"({"textures": {"t": {"type": "image", "file": "data"}}})"), "t.json: /textures/t/file: ",
-                      "it is a directory");
+    EXPECT_USER_ERROR(json(R"({"textures": {"t": {"type": "image", "file": "data"}}})"),
+                      "t.json: /textures/t/file: ", "it is a directory");
 }
 
 }  // namespace

@@ -7,9 +7,9 @@ namespace luz {
 namespace {
 
 TEST(Lexing, AcceptsDecimalForms) {
-    const std::pair<const char*, double> cases[] = {{"1", 1.0},   {"-2.5", -2.5}, {".5", 0.5},  {"5.", 5.0},
-                                                    {"+3", 3.0},  {"1e3", 1e3},   {"-1.5E-2", -0.015},
-                                                    {"0", 0.0},   {"2.22045e-16", 2.22045e-16}};
+    const std::pair<const char*, double> cases[] = {{"1", 1.0},          {"-2.5", -2.5}, {".5", 0.5},
+                                                    {"5.", 5.0},         {"+3", 3.0},    {"1e3", 1e3},
+                                                    {"-1.5E-2", -0.015}, {"0", 0.0},     {"2.22045e-16", 2.22045e-16}};
     for (const auto& [text, value] : cases) {
         double v = -99.0;
         EXPECT_EQ(parse_double(text, v), NumberStatus::Ok) << text;

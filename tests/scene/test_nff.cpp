@@ -21,9 +21,10 @@ const char* kView =
 Scene nff(const std::string& body) { return parse_nff_scene(std::string(kView) + body, "t.nff"); }
 
 TEST(Nff, ViewBecomesTheCamera) {
-    const Scene s = parse_nff_scene("v from 1 2 3 at 0 0 0 up 0 0 2 angle 30 hither 0.1 resolution 640 480\n"
-                                    "f 1 1 1 1 0 1 0 0\ns 0 0 0 1\n",
-                                    "t.nff");
+    const Scene s = parse_nff_scene(
+        "v from 1 2 3 at 0 0 0 up 0 0 2 angle 30 hither 0.1 resolution 640 480\n"
+        "f 1 1 1 1 0 1 0 0\ns 0 0 0 1\n",
+        "t.nff");
     EXPECT_EQ(s.camera.eye, dvec3(1, 2, 3));
     EXPECT_EQ(s.camera.look_at, dvec3(0, 0, 0));
     EXPECT_EQ(s.camera.up, dvec3(0, 0, 1));  // normalised
@@ -109,10 +110,11 @@ TEST(Nff, CommentsAnywhere) {
 }
 
 TEST(Nff, PolygonsOfOneMaterialShareAMeshPatchesAnother) {
-    const Scene s = nff("f 1 1 1 1 0 1 0 0\n"
-                        "p 4\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n"
-                        "p 3\n2 0 0\n3 0 0\n3 1 0\n"
-                        "pp 3\n0 0 1 0 0 1\n1 0 1 0 0 1\n1 1 1 0 0 1\n");
+    const Scene s =
+        nff("f 1 1 1 1 0 1 0 0\n"
+            "p 4\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n"
+            "p 3\n2 0 0\n3 0 0\n3 1 0\n"
+            "pp 3\n0 0 1 0 0 1\n1 0 1 0 0 1\n1 1 1 0 0 1\n");
     ASSERT_EQ(s.meshes.size(), 2u);
     EXPECT_EQ(s.meshes[0].triangles.size(), 3u);  // quad (2) + triangle (1)
     EXPECT_TRUE(s.meshes[0].triangle_normals.empty());
@@ -152,10 +154,11 @@ TEST(Nff, HugeAndTinyNormalsAreNormalisedWithoutOverflow) {
 }
 
 TEST(Nff, ZeroLengthPatchNormalFallsBackToTheFaceNormalWithOneWarning) {
-    const Scene s = nff("f 1 1 1 1 0 1 0 0\n"
-                        "pp 3\n0 0 0 0 0 0\n1 0 0 0 0 1\n0 1 0 0 0 1\n"
-                        "pp 3\n0 0 1 0 0 1\n1 0 1 0 0 0\n0 1 1 0 0 1\n"
-                        "pp 3\n5 0 1 0 0 1\n6 0 1 0 0 1\n5 1 1 0 0 1\n");
+    const Scene s =
+        nff("f 1 1 1 1 0 1 0 0\n"
+            "pp 3\n0 0 0 0 0 0\n1 0 0 0 0 1\n0 1 0 0 0 1\n"
+            "pp 3\n0 0 1 0 0 1\n1 0 1 0 0 0\n0 1 1 0 0 1\n"
+            "pp 3\n5 0 1 0 0 1\n6 0 1 0 0 1\n5 1 1 0 0 1\n");
     const Mesh& m = s.meshes[0];
     ASSERT_EQ(m.triangles.size(), 3u);
     for (int t = 0; t < 2; ++t) {
@@ -169,21 +172,25 @@ TEST(Nff, ZeroLengthPatchNormalFallsBackToTheFaceNormalWithOneWarning) {
 }
 
 TEST(Nff, DegeneratePolygonIsSkippedCountedAndWarnedOnce) {
-    const Scene s = nff("f 1 1 1 1 0 1 0 0\n"
-                        "p 3\n0 0 0\n1 0 0\n2 0 0\n"
-                        "p 3\n0 0 0\n0 0 0\n0 0 0\n"
-                        "p 3\n0 0 0\n1 0 0\n0 1 0\n");
+    const Scene s =
+        nff("f 1 1 1 1 0 1 0 0\n"
+            "p 3\n0 0 0\n1 0 0\n2 0 0\n"
+            "p 3\n0 0 0\n0 0 0\n0 0 0\n"
+            "p 3\n0 0 0\n1 0 0\n0 1 0\n");
     EXPECT_EQ(s.triangle_count(), 1u);
     ASSERT_EQ(s.warnings.size(), 1u);
     EXPECT_THAT(s.warnings[0], ::testing::StartsWith("t.nff:9: skipped 2 degenerate polygon(s)"));
 }
 
 TEST(Nff, HitherIsIgnoredButMustBeANumber) {
-    const Scene a = parse_nff_scene("v from 0 0 5 at 0 0 0 up 0 1 0 angle 45 hither 1 resolution 8 8 f 1 1 1 1 0 1 0 0 s 0 0 0 1", "a.nff");
-    const Scene b = parse_nff_scene("v from 0 0 5 at 0 0 0 up 0 1 0 angle 45 hither 1000 resolution 8 8 f 1 1 1 1 0 1 0 0 s 0 0 0 1", "b.nff");
+    const Scene a = parse_nff_scene(
+        "v from 0 0 5 at 0 0 0 up 0 1 0 angle 45 hither 1 resolution 8 8 f 1 1 1 1 0 1 0 0 s 0 0 0 1", "a.nff");
+    const Scene b = parse_nff_scene(
+        "v from 0 0 5 at 0 0 0 up 0 1 0 angle 45 hither 1000 resolution 8 8 f 1 1 1 1 0 1 0 0 s 0 0 0 1", "b.nff");
     EXPECT_EQ(a.camera.eye, b.camera.eye);
     EXPECT_EQ(a.spheres.size(), b.spheres.size());
-    EXPECT_USER_ERROR(parse_nff_scene("v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 45\nhither x\n", "c.nff"), "c.nff:6: ", "not a number");
+    EXPECT_USER_ERROR(parse_nff_scene("v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 45\nhither x\n", "c.nff"),
+                      "c.nff:6: ", "not a number");
 }
 
 TEST(Nff, CrlfAndLoneCrCountAsLineEnds) {
@@ -204,7 +211,8 @@ TEST(NffBadInput, TooFewNumbers) {
 }
 
 TEST(NffBadInput, TooManyNumbers) {
-    EXPECT_USER_ERROR(nff("f 1 1 1 1 0 1 0 0\ns 0 0 0 1 5\n"), "t.nff:9: ", "a number '5' where a keyword was expected");
+    EXPECT_USER_ERROR(nff("f 1 1 1 1 0 1 0 0\ns 0 0 0 1 5\n"),
+                      "t.nff:9: ", "a number '5' where a keyword was expected");
 }
 
 TEST(NffBadInput, NonNumber) {
@@ -219,9 +227,11 @@ TEST(NffBadInput, NanAndInf) {
 }
 
 TEST(NffBadInput, NumbersBeyondFloatsRange) {
-    EXPECT_USER_ERROR(nff("f 1 1 1 1 0 1 0 0\ns 0 0 0 1e300\n"), "t.nff:9: ",
-                      "s: radius: '1e300' is beyond float's range (magnitude at most 3.4e38), in which the kernels compute");
-    EXPECT_USER_ERROR(nff("f 1 1 1 1 0 1 0 0\np 3\n0 0 0\n1e39 0 0\n0 1 0\n"), "t.nff:11: ", "'1e39' is beyond float's range");
+    EXPECT_USER_ERROR(
+        nff("f 1 1 1 1 0 1 0 0\ns 0 0 0 1e300\n"), "t.nff:9: ",
+        "s: radius: '1e300' is beyond float's range (magnitude at most 3.4e38), in which the kernels compute");
+    EXPECT_USER_ERROR(nff("f 1 1 1 1 0 1 0 0\np 3\n0 0 0\n1e39 0 0\n0 1 0\n"),
+                      "t.nff:11: ", "'1e39' is beyond float's range");
 }
 
 TEST(Nff, AUtf8ByteOrderMarkIsSkipped) {
@@ -238,11 +248,14 @@ TEST(NffBadInput, ZeroOrNegativeRadius) {
 }
 
 TEST(NffBadInput, ZeroLengthOrParallelCameraVectors) {
-    EXPECT_USER_ERROR(parse_nff_scene("v\nfrom 0 0 5\nat 0 0 0\nup 0 0 0\nangle 45\n", "u.nff"), "u.nff:4: ", "must not be zero");
-    EXPECT_USER_ERROR(parse_nff_scene("v\nfrom 0 0 5\nat 0 0 0\nup 0 0 -3\nangle 45\nhither 1\nresolution 8 8\n", "p.nff"),
-                      "p.nff:4: ", "parallel to the view direction");
-    EXPECT_USER_ERROR(parse_nff_scene("v\nfrom 1 1 1\nat 1 1 1\nup 0 1 0\nangle 45\nhither 1\nresolution 8 8\n", "e.nff"),
-                      "e.nff:3: ", "must differ from the eye");
+    EXPECT_USER_ERROR(parse_nff_scene("v\nfrom 0 0 5\nat 0 0 0\nup 0 0 0\nangle 45\n", "u.nff"),
+                      "u.nff:4: ", "must not be zero");
+    EXPECT_USER_ERROR(
+        parse_nff_scene("v\nfrom 0 0 5\nat 0 0 0\nup 0 0 -3\nangle 45\nhither 1\nresolution 8 8\n", "p.nff"),
+        "p.nff:4: ", "parallel to the view direction");
+    EXPECT_USER_ERROR(
+        parse_nff_scene("v\nfrom 1 1 1\nat 1 1 1\nup 0 1 0\nangle 45\nhither 1\nresolution 8 8\n", "e.nff"),
+        "e.nff:3: ", "must differ from the eye");
 }
 
 TEST(NffBadInput, FieldOfViewOutsideTheOpenInterval) {
@@ -266,9 +279,11 @@ TEST(NffBadInput, CoefficientsOutOfRange) {
 
 TEST(NffBadInput, PolygonVertexCountDoesNotMatch) {
     // "p 4" with three vertices: the fourth vertex's first number is the next keyword.
-    EXPECT_USER_ERROR(nff("f 1 1 1 1 0 1 0 0\np 4\n0 0 0\n1 0 0\n1 1 0\ns 0 0 0 1\n"), "t.nff:13: ", "p: vertex: 's' is not a number");
+    EXPECT_USER_ERROR(nff("f 1 1 1 1 0 1 0 0\np 4\n0 0 0\n1 0 0\n1 1 0\ns 0 0 0 1\n"),
+                      "t.nff:13: ", "p: vertex: 's' is not a number");
     // "p 3" with four: the extra vertex's numbers are where a keyword should be.
-    EXPECT_USER_ERROR(nff("f 1 1 1 1 0 1 0 0\np 3\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n"), "t.nff:13: ", "where a keyword was expected");
+    EXPECT_USER_ERROR(nff("f 1 1 1 1 0 1 0 0\np 3\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n"),
+                      "t.nff:13: ", "where a keyword was expected");
     EXPECT_USER_ERROR(nff("f 1 1 1 1 0 1 0 0\np 2\n0 0 0\n1 0 0\n"), "t.nff:9: ", "at least 3 vertices");
     EXPECT_USER_ERROR(nff("f 1 1 1 1 0 1 0 0\np four\n"), "t.nff:9: ", "expected the vertex count, got 'four'");
 }
@@ -284,22 +299,27 @@ TEST(NffBadInput, NonPlanarPolygon) {
 
 TEST(NffBadInput, TruncatedFile) {
     EXPECT_USER_ERROR(nff("f 1 1 1 1 0 1 0 0\ns 0 0"), "t.nff:9: ", "the file ends where");
-    EXPECT_USER_ERROR(nff("f 1 1 1 1 0 1 0 0\np 3\n0.0 0.0 0.0\n1.0 0.0 0.0\n1.0"), "t.nff:12: ", "the file ends where vertex was expected");
-    EXPECT_USER_ERROR(nff("f 1 1 1 1 0 1 0 0\np 3\n0 0 0\n1 0 0\n1"), "t.nff:9: ", "too short to hold them (truncated?)");
+    EXPECT_USER_ERROR(nff("f 1 1 1 1 0 1 0 0\np 3\n0.0 0.0 0.0\n1.0 0.0 0.0\n1.0"),
+                      "t.nff:12: ", "the file ends where vertex was expected");
+    EXPECT_USER_ERROR(nff("f 1 1 1 1 0 1 0 0\np 3\n0 0 0\n1 0 0\n1"),
+                      "t.nff:9: ", "too short to hold them (truncated?)");
 }
 
 TEST(NffBadInput, MissingOrRepeatedView) {
     EXPECT_USER_ERROR(parse_nff_scene("f 1 1 1 1 0 1 0 0\ns 0 0 0 1\n", "nv.nff"), "nv.nff:2: ", "no view (v)");
-    EXPECT_USER_ERROR(parse_nff_scene("v\nfrom 0 0 5\nat 0 0 0\nangle 45\n", "na.nff"), "na.nff:1: ", "the view lacks 'up'");
+    EXPECT_USER_ERROR(parse_nff_scene("v\nfrom 0 0 5\nat 0 0 0\nangle 45\n", "na.nff"),
+                      "na.nff:1: ", "the view lacks 'up'");
     EXPECT_USER_ERROR(nff("v\n"), "t.nff:8: ", "a second view");
     EXPECT_USER_ERROR(parse_nff_scene("from 0 0 5\n", "f.nff"), "f.nff:1: ", "outside a view");
 }
 
 TEST(NffBadInput, ResolutionOutOfRange) {
-    EXPECT_USER_ERROR(parse_nff_scene("v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 45\nhither 1\nresolution 100000 8\n", "r.nff"),
-                      "r.nff:7: ", "width must be an integer in 1..16384");
-    EXPECT_USER_ERROR(parse_nff_scene("v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 45\nhither 1\nresolution 8 0.5\n", "r.nff"),
-                      "r.nff:7: ", "height must be an integer");
+    EXPECT_USER_ERROR(
+        parse_nff_scene("v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 45\nhither 1\nresolution 100000 8\n", "r.nff"),
+        "r.nff:7: ", "width must be an integer in 1..16384");
+    EXPECT_USER_ERROR(
+        parse_nff_scene("v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 45\nhither 1\nresolution 8 0.5\n", "r.nff"),
+        "r.nff:7: ", "height must be an integer");
 }
 
 TEST(NffBadInput, EmptyFileHasNoView) {

@@ -96,7 +96,8 @@ TEST(Obj, IllumSelectsMirrorAndRefraction) {
         "newmtl tinted\nKd 0.1\nd 0.5\nTf 1 0.5 0.2\nillum 4\n"
         "newmtl glass\nKd 0\nKs 0.1\nd 0.1\nNi 1.45\nillum 7\n";
     std::string faces;
-    for (const char* m : {"matte", "mirror", "glassy", "tinted", "glass"}) faces += std::string("usemtl ") + m + "\nf 1 2 3\n";
+    for (const char* m : {"matte", "mirror", "glassy", "tinted", "glass"})
+        faces += std::string("usemtl ") + m + "\nf 1 2 3\n";
     const Scene s = obj(std::string(kQuad) + faces, mtl);
     ASSERT_EQ(s.materials.size(), 5u);
     auto mat = [&](const char* name) -> const Material& {
@@ -134,8 +135,8 @@ TEST(Obj, UndefinedMaterialFallsBackToTheDefaultWithAWarning) {
 }
 
 TEST(Obj, MapKdLoadsATextureRelativeToTheBaseFolder) {
-    const Scene s = obj(std::string(kQuad) + "vt 0 0\nvt 1 0\nvt 1 1\nusemtl t\nf 1/1 2/2 3/3\n", "newmtl t\nKd 1 1 1\nmap_Kd tiles.png\n",
-                        LUZ_SOURCE_DIR "/scenes/textures");
+    const Scene s = obj(std::string(kQuad) + "vt 0 0\nvt 1 0\nvt 1 1\nusemtl t\nf 1/1 2/2 3/3\n",
+                        "newmtl t\nKd 1 1 1\nmap_Kd tiles.png\n", LUZ_SOURCE_DIR "/scenes/textures");
     ASSERT_EQ(s.textures.size(), 1u);
     EXPECT_EQ(s.textures[0].width, 128);
     EXPECT_EQ(s.materials[0].texture, 0);
@@ -187,7 +188,8 @@ std::set<int> normals_at(const Mesh& m, const dvec3& position) {
     std::set<int> out;
     for (std::size_t t = 0; t < m.triangles.size(); ++t)
         for (int k = 0; k < 3; ++k)
-            if (m.positions[static_cast<std::size_t>(m.triangles[t][k])] == position) out.insert(m.triangle_normals[t][k]);
+            if (m.positions[static_cast<std::size_t>(m.triangles[t][k])] == position)
+                out.insert(m.triangle_normals[t][k]);
     return out;
 }
 
@@ -253,7 +255,8 @@ TEST(Obj, ZUpModelsAreFramedFromTheSide) {
     EXPECT_EQ(s.camera.look_at, centre);
     EXPECT_EQ(s.camera.up, dvec3(0, 0, 1));
     // The Y-up direction (0.5, 0.35, 1) turned to Z up: in front (-Y), to the right, a little above.
-    EXPECT_NEAR(glm::length(glm::normalize(s.camera.eye - centre) - glm::normalize(dvec3(0.5, -1.0, 0.35))), 0.0, 1e-12);
+    EXPECT_NEAR(glm::length(glm::normalize(s.camera.eye - centre) - glm::normalize(dvec3(0.5, -1.0, 0.35))), 0.0,
+                1e-12);
     for (const Light& l : s.lights) EXPECT_GT(l.position.z, centre.z) << "lights above the model";
 }
 
@@ -271,17 +274,21 @@ TEST(Obj, FramingFitsTheNarrowerFieldOfATallOrWideImage) {
         const double half_x = std::atan(double(size.x) / size.y * std::tan(half_y));
         const double angular_radius = std::asin(radius / glm::length(s.camera.eye - s.camera.look_at));
         // Inside both fields, with the documented 10 % margin and no more: the narrower one decides.
-        EXPECT_NEAR(std::sin(std::min(half_x, half_y)) / std::sin(angular_radius), 1.1, 1e-12) << size.x << "x" << size.y;
+        EXPECT_NEAR(std::sin(std::min(half_x, half_y)) / std::sin(angular_radius), 1.1, 1e-12)
+            << size.x << "x" << size.y;
     }
 }
 
 // ---- bad input ----------------------------------------------------------------------------
 
 TEST(ObjBadInput, IndicesOutOfRange) {
-    EXPECT_USER_ERROR(obj(std::string(kQuad) + "f 1 2 5\n"), "t.obj:5: ", "position index 5 is out of range (4 positions defined");
+    EXPECT_USER_ERROR(obj(std::string(kQuad) + "f 1 2 5\n"),
+                      "t.obj:5: ", "position index 5 is out of range (4 positions defined");
     EXPECT_USER_ERROR(obj(std::string(kQuad) + "f 1 2 -5\n"), "t.obj:5: ", "position index -5 is out of range");
-    EXPECT_USER_ERROR(obj(std::string(kQuad) + "f 1/1 2/1 3/1\n"), "t.obj:5: ", "texture coordinate index 1 is out of range");
-    EXPECT_USER_ERROR(obj(std::string(kQuad) + "vn 0 0 1\nf 1//2 2//1 3//1\n"), "t.obj:6: ", "normal index 2 is out of range");
+    EXPECT_USER_ERROR(obj(std::string(kQuad) + "f 1/1 2/1 3/1\n"),
+                      "t.obj:5: ", "texture coordinate index 1 is out of range");
+    EXPECT_USER_ERROR(obj(std::string(kQuad) + "vn 0 0 1\nf 1//2 2//1 3//1\n"),
+                      "t.obj:6: ", "normal index 2 is out of range");
     // Indices count what is defined before the face, not in the whole file.
     EXPECT_USER_ERROR(obj("v 0 0 0\nv 1 0 0\nf 1 2 3\nv 0 1 0\n"), "t.obj:3: ", "position index 3 is out of range");
     EXPECT_USER_ERROR(obj(std::string(kQuad) + "f 0 1 2\n"), "t.obj:5: ", "'0' is not a valid position index");
@@ -312,7 +319,8 @@ TEST(ObjBadInput, NonNumbersNanAndInf) {
 
 TEST(ObjBadInput, SmoothingGroupsAreANumberOrOff) {
     EXPECT_USER_ERROR(obj(std::string(kQuad) + "s\n"), "t.obj:5: ", "s: missing the smoothing group");
-    EXPECT_USER_ERROR(obj(std::string(kQuad) + "s on\n"), "t.obj:5: ", "s: 'on' is not a smoothing group (a number, or off)");
+    EXPECT_USER_ERROR(obj(std::string(kQuad) + "s on\n"),
+                      "t.obj:5: ", "s: 'on' is not a smoothing group (a number, or off)");
     EXPECT_USER_ERROR(obj(std::string(kQuad) + "s -1\n"), "t.obj:5: ", "'-1' is not a smoothing group");
     EXPECT_USER_ERROR(obj(std::string(kQuad) + "s 1 2\n"), "t.obj:5: ", "s: expected one smoothing group");
 }
@@ -367,7 +375,8 @@ TEST(ObjBadInput, MtlErrorsNameTheMtlAndItsLine) {
     EXPECT_USER_ERROR(obj(faces, "newmtl m\nd 1.5\n"), "t.obj.mtl:2: ", "out of range (must be in [0, 1])");
     EXPECT_USER_ERROR(obj(faces, "newmtl m\nNs nan\n"), "t.obj.mtl:2: ", "not finite");
     EXPECT_USER_ERROR(obj(faces, "newmtl m\nillum 12\n"), "t.obj.mtl:2: ", "not an illumination model");
-    EXPECT_USER_ERROR(obj(faces, "newmtl m\nKd spectral file.rfl\n"), "t.obj.mtl:2: ", "spectral and xyz colours are not supported");
+    EXPECT_USER_ERROR(obj(faces, "newmtl m\nKd spectral file.rfl\n"),
+                      "t.obj.mtl:2: ", "spectral and xyz colours are not supported");
     EXPECT_USER_ERROR(obj(faces, "newmtl\n"), "t.obj.mtl:1: ", "missing material name");
     EXPECT_USER_ERROR(obj(faces, "newmtl m\nd -halo 0.5\n"), "t.obj.mtl:2: ", "-halo form is not supported");
     // Unknown MTL statements (vendor extensions are common) are one warning.
@@ -386,7 +395,9 @@ protected:
         std::filesystem::remove_all(dir_);
         std::filesystem::create_directories(dir_ / "sub");
     }
-    void write(const std::string& name, const std::string& text) { std::ofstream(dir_ / name, std::ios::binary) << text; }
+    void write(const std::string& name, const std::string& text) {
+        std::ofstream(dir_ / name, std::ios::binary) << text;
+    }
     std::string path(const std::string& name) const { return (dir_ / name).string(); }
     void copy_tiles(const std::string& to) const {
         std::filesystem::create_directories((dir_ / to).parent_path());

@@ -52,7 +52,8 @@ TEST(ObjCache, AFailedPrefetchIsReportedWhenItsObjectIsRead) {
 }
 
 Scene scene(const std::string& objects) {
-    return parse_json_scene(R"({"lights": [{"type": "point", "position": [0, 5, 0]}], "objects": )" + objects + "}", "t.json", kDir);
+    return parse_json_scene(R"({"lights": [{"type": "point", "position": [0, 5, 0]}], "objects": )" + objects + "}",
+                            "t.json", kDir);
 }
 
 TEST(ObjCache, CopiesOfAFileAreTheSameAsOneCopyEach) {
@@ -63,9 +64,10 @@ TEST(ObjCache, CopiesOfAFileAreTheSameAsOneCopyEach) {
     const std::string c = R"({"type": "mesh", "obj": "data/two-quads.obj", "transform": {"scale": 2}})";
     const std::string d = R"({"type": "mesh", "obj": "data/fold.obj", "crease_angle": 61})";
     // "instancing": false keeps the copies (two-quads.obj is placed twice: instances otherwise).
-    const Scene all = parse_json_scene(R"({"instancing": false, "lights": [{"type": "point", "position": [0, 5, 0]}], "objects": [)" +
-                                           a + ", " + b + ", " + c + ", " + d + "]}",
-                                       "t.json", kDir);
+    const Scene all =
+        parse_json_scene(R"({"instancing": false, "lights": [{"type": "point", "position": [0, 5, 0]}], "objects": [)" +
+                             a + ", " + b + ", " + c + ", " + d + "]}",
+                         "t.json", kDir);
     std::size_t next = 0;
     for (const std::string& one : {a, b, c, d}) {
         const Scene alone = scene("[" + one + "]");

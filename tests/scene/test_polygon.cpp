@@ -61,7 +61,7 @@ TEST(Polygon, ClockwisePolygonKeepsItsWinding) {
 
 TEST(Polygon, ConcaveShapes) {
     const std::vector<std::vector<dvec3>> shapes = {
-        {{0, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}, {1, 2, 0}, {0, 2, 0}},                // L
+        {{0, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}, {1, 2, 0}, {0, 2, 0}},                        // L
         {{0, 0, 0}, {3, 0, 0}, {3, 3, 0}, {2, 3, 0}, {2, 1, 0}, {1, 1, 0}, {1, 3, 0}, {0, 3, 0}},  // U
         {{0, 0, 0}, {4, 0, 0}, {4, 1, 0}, {1, 1, 0}, {1, 2, 0}, {4, 2, 0}, {4, 3, 0}, {0, 3, 0}},  // E-ish
     };
@@ -90,8 +90,8 @@ TEST(Polygon, StarsAndGearsOfManyVertices) {
 
 TEST(Polygon, CollinearAndRepeatedVerticesAreDropped) {
     // A square with a vertex in the middle of each edge and a repeated corner.
-    const std::vector<dvec3> v = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {2, 0, 0}, {2, 1, 0}, {2, 2, 0},
-                                  {1, 2, 0}, {0, 2, 0}, {0, 1, 0}, {0, 0, 0}};
+    const std::vector<dvec3> v = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {2, 0, 0}, {2, 1, 0},
+                                  {2, 2, 0}, {1, 2, 0}, {0, 2, 0}, {0, 1, 0}, {0, 0, 0}};
     const Triangulation t = triangulate_polygon(v, limits::kPlanarity);
     EXPECT_DOUBLE_EQ(check(v, t), 4.0);
     EXPECT_GE(t.triangles.size(), 2u);

@@ -26,8 +26,7 @@ dvec3 corner_normal(const CornerNormals& c, std::size_t triangle, int k) {
 struct Hinge {
     std::vector<dvec3> positions;
     std::vector<glm::ivec3> triangles{{0, 1, 2}, {0, 3, 1}};
-    explicit Hinge(double fold)
-        : positions{{0, 0, 0}, {1, 0, 0}, {0, 4, 0}, {0, -std::cos(fold), std::sin(fold)}} {}
+    explicit Hinge(double fold) : positions{{0, 0, 0}, {1, 0, 0}, {0, 4, 0}, {0, -std::cos(fold), std::sin(fold)}} {}
     dvec3 large() const { return {0, 0, 1}; }
     dvec3 small() const { return glm::normalize(glm::cross(positions[3] - positions[0], positions[1] - positions[0])); }
 };

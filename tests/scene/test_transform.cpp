@@ -7,8 +7,8 @@ namespace luz {
 namespace {
 
 void expect_near(const dvec3& a, const dvec3& b) {
-    EXPECT_NEAR(glm::length(a - b), 0.0, 1e-12) << "(" << a.x << ", " << a.y << ", " << a.z << ") vs (" << b.x << ", " << b.y
-                                               << ", " << b.z << ")";
+    EXPECT_NEAR(glm::length(a - b), 0.0, 1e-12)
+        << "(" << a.x << ", " << a.y << ", " << a.z << ") vs (" << b.x << ", " << b.y << ", " << b.z << ")";
 }
 
 TEST(Transform, IdentityByDefault) {
@@ -18,9 +18,9 @@ TEST(Transform, IdentityByDefault) {
 }
 
 TEST(Transform, RotationsAreRightHandedAboutWorldAxes) {
-    expect_near(Transform({0, 0, 0}, {90, 0, 0}, {1, 1, 1}).point({0, 1, 0}), {0, 0, 1});   // X: y -> z
-    expect_near(Transform({0, 0, 0}, {0, 90, 0}, {1, 1, 1}).point({0, 0, 1}), {1, 0, 0});   // Y: z -> x
-    expect_near(Transform({0, 0, 0}, {0, 0, 90}, {1, 1, 1}).point({1, 0, 0}), {0, 1, 0});   // Z: x -> y
+    expect_near(Transform({0, 0, 0}, {90, 0, 0}, {1, 1, 1}).point({0, 1, 0}), {0, 0, 1});  // X: y -> z
+    expect_near(Transform({0, 0, 0}, {0, 90, 0}, {1, 1, 1}).point({0, 0, 1}), {1, 0, 0});  // Y: z -> x
+    expect_near(Transform({0, 0, 0}, {0, 0, 90}, {1, 1, 1}).point({1, 0, 0}), {0, 1, 0});  // Z: x -> y
 }
 
 TEST(Transform, OrderIsScaleThenXThenYThenZThenTranslate) {

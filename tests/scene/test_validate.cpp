@@ -48,10 +48,12 @@ TEST(Validate, Camera) {
     expect_error([](Scene& s) { s.camera.fov_y_deg = 0; }, "fov must be in (0, 180)");
     expect_error([](Scene& s) { s.camera.width = 0; }, "width and height must be in 1..16384");
     expect_error([](Scene& s) { s.camera.height = 16385; }, "width and height must be in 1..16384");
-    expect_error([](Scene& s) {
-        s.camera.sampling = PixelSampling::Stratified;
-        s.camera.samples_per_axis = 17;
-    }, "N in 1..16");
+    expect_error(
+        [](Scene& s) {
+            s.camera.sampling = PixelSampling::Stratified;
+            s.camera.samples_per_axis = 17;
+        },
+        "N in 1..16");
     expect_error([](Scene& s) { s.camera.samples_per_axis = 2; }, "samples_per_axis must be 1 unless");
 }
 
@@ -67,28 +69,41 @@ TEST(Validate, SceneSettings) {
 }
 
 TEST(Validate, Lights) {
-    expect_error([](Scene& s) { s.lights[0].intensity = Color(-1); }, "light 0: intensity must be finite and not negative");
-    expect_error([](Scene& s) { s.lights[0].attenuation = {0, 0, 0}; }, "light 0: attenuation coefficients must not all be 0");
+    expect_error([](Scene& s) { s.lights[0].intensity = Color(-1); },
+                 "light 0: intensity must be finite and not negative");
+    expect_error(
+        [](Scene& s) {
+            s.lights[0].attenuation = {0, 0, 0};
+        },
+        "light 0: attenuation coefficients must not all be 0");
     expect_error([](Scene& s) { s.lights[0].attenuation = {1, -0.5, 0}; }, "must be finite and not negative");
     expect_error([](Scene& s) { s.lights[0].samples = 4; }, "samples must be 1 for point and directional lights");
-    expect_error([](Scene& s) {
-        s.lights[0].kind = LightKind::Directional;
-        s.lights[0].direction = {0, -2, 0};
-    }, "direction must be a unit vector");
-    expect_error([](Scene& s) {
-        s.lights[0].kind = LightKind::Rectangle;
-        s.lights[0].edge_u = {1, 0, 0};
-        s.lights[0].edge_v = {-3, 0, 0};
-    }, "not parallel");
-    expect_error([](Scene& s) {
-        s.lights[0].kind = LightKind::Sphere;
-        s.lights[0].radius = 1;
-        s.lights[0].samples = 0;
-    }, "samples must be in 1..1024");
-    expect_error([](Scene& s) {
-        s.lights[0].kind = LightKind::Sphere;
-        s.lights[0].radius = 0;
-    }, "radius must be > 0");
+    expect_error(
+        [](Scene& s) {
+            s.lights[0].kind = LightKind::Directional;
+            s.lights[0].direction = {0, -2, 0};
+        },
+        "direction must be a unit vector");
+    expect_error(
+        [](Scene& s) {
+            s.lights[0].kind = LightKind::Rectangle;
+            s.lights[0].edge_u = {1, 0, 0};
+            s.lights[0].edge_v = {-3, 0, 0};
+        },
+        "not parallel");
+    expect_error(
+        [](Scene& s) {
+            s.lights[0].kind = LightKind::Sphere;
+            s.lights[0].radius = 1;
+            s.lights[0].samples = 0;
+        },
+        "samples must be in 1..1024");
+    expect_error(
+        [](Scene& s) {
+            s.lights[0].kind = LightKind::Sphere;
+            s.lights[0].radius = 0;
+        },
+        "radius must be > 0");
     const auto w = warnings_of([](Scene& s) { s.lights[0].intensity = Color(0); });
     ASSERT_EQ(w.size(), 1u);
     EXPECT_THAT(w[0], ::testing::HasSubstr("light 0: intensity 0 adds nothing"));
@@ -110,41 +125,71 @@ TEST(Validate, MaterialsErrorsAndWarnings) {
 }
 
 TEST(Validate, Textures) {
-    expect_error([](Scene& s) {
-        s.textures.push_back(Texture{});
-        s.textures[0].scale = 0;
-    }, "checker scale must be > 0");
-    expect_error([](Scene& s) {
-        Texture t;
-        t.kind = TextureKind::Image;
-        t.width = 2;
-        t.height = 2;
-        t.texels.assign(11, 0.5f);
-        s.textures.push_back(t);
-    }, "texels must hold width*height*3 floats");
+    expect_error(
+        [](Scene& s) {
+            s.textures.push_back(Texture{});
+            s.textures[0].scale = 0;
+        },
+        "checker scale must be > 0");
+    expect_error(
+        [](Scene& s) {
+            Texture t;
+            t.kind = TextureKind::Image;
+            t.width = 2;
+            t.height = 2;
+            t.texels.assign(11, 0.5f);
+            s.textures.push_back(t);
+        },
+        "texels must hold width*height*3 floats");
 }
 
 TEST(Validate, Shapes) {
     expect_error([](Scene& s) { s.spheres[0].radius = 0; }, "sphere 0: radius must be > 0");
     expect_error([](Scene& s) { s.spheres[0].radius = -1; }, "sphere 0: radius must be > 0");
     expect_error([](Scene& s) { s.spheres[0].material = 3; }, "sphere 0: material index 3 out of range");
-    expect_error([](Scene& s) { s.planes.push_back(Plane{{0, 0, 0}, {0, 2, 0}, {1, 0, 0}, {0, 0, -1}, 0}); }, "normal must be a unit vector");
-    expect_error([](Scene& s) { s.planes.push_back(Plane{{0, 0, 0}, {0, 1, 0}, {0, 1, 0}, {0, 0, -1}, 0}); }, "u_axis must be a unit vector perpendicular");
+    expect_error(
+        [](Scene& s) {
+            s.planes.push_back(Plane{{0, 0, 0}, {0, 2, 0}, {1, 0, 0}, {0, 0, -1}, 0});
+        },
+        "normal must be a unit vector");
+    expect_error(
+        [](Scene& s) {
+            s.planes.push_back(Plane{{0, 0, 0}, {0, 1, 0}, {0, 1, 0}, {0, 0, -1}, 0});
+        },
+        "u_axis must be a unit vector perpendicular");
     // A plane whose v_axis is not cross(normal, u_axis) (the default plane's is).
-    expect_error([](Scene& s) {
-        Plane p;
-        p.v_axis = {0, 0, 1};
-        s.planes.push_back(p);
-    }, "v_axis must be cross(normal, u_axis)");
+    expect_error(
+        [](Scene& s) {
+            Plane p;
+            p.v_axis = {0, 0, 1};
+            s.planes.push_back(p);
+        },
+        "v_axis must be cross(normal, u_axis)");
     EXPECT_TRUE(warnings_of([](Scene& s) { s.planes.push_back(Plane{}); }).empty());
-    expect_error([](Scene& s) { s.cones.push_back(Cone{{0, 0, 0}, 1, {0, 0, 0}, 1, 0}); }, "cone 0: base and apex must differ");
+    expect_error(
+        [](Scene& s) {
+            s.cones.push_back(Cone{{0, 0, 0}, 1, {0, 0, 0}, 1, 0});
+        },
+        "cone 0: base and apex must differ");
     expect_error([](Scene& s) { s.cones.push_back(Cone{{0, 0, 0}, 0, {0, 1, 0}, 0, 0}); }, "radii must not both be 0");
-    expect_error([](Scene& s) { s.cones.push_back(Cone{{0, 0, 0}, -1, {0, 1, 0}, 1, 0}); }, "radii must be finite and >= 0");
+    expect_error(
+        [](Scene& s) {
+            s.cones.push_back(Cone{{0, 0, 0}, -1, {0, 1, 0}, 1, 0});
+        },
+        "radii must be finite and >= 0");
     // Finite in double, infinite in the kernels' float.
     expect_error([](Scene& s) { s.spheres[0].radius = 1e300; }, "sphere 0: radius 1e+300 is beyond float's range");
     expect_error([](Scene& s) { s.spheres[0].centre.y = -1e39; }, "sphere 0: centre -1e+39 is beyond float's range");
-    expect_error([](Scene& s) { s.cones.push_back(Cone{{0, 0, 0}, 1, {0, 1e39, 0}, 1, 0}); }, "cone 0: apex 1e+39 is beyond");
-    expect_error([](Scene& s) { s.planes.push_back(Plane{{4e38, 0, 0}, {0, 1, 0}, {1, 0, 0}, {0, 0, -1}, 0}); }, "plane 0: point");
+    expect_error(
+        [](Scene& s) {
+            s.cones.push_back(Cone{{0, 0, 0}, 1, {0, 1e39, 0}, 1, 0});
+        },
+        "cone 0: apex 1e+39 is beyond");
+    expect_error(
+        [](Scene& s) {
+            s.planes.push_back(Plane{{4e38, 0, 0}, {0, 1, 0}, {1, 0, 0}, {0, 0, -1}, 0});
+        },
+        "plane 0: point");
     expect_error([](Scene& s) { s.lights[0].position.x = 1e39; }, "light 0: position 1e+39 is beyond");
     expect_error([](Scene& s) { s.camera.eye.z = 1e39; }, "camera: eye 1e+39 is beyond");
 }
@@ -157,39 +202,51 @@ Mesh triangle_mesh() {
 }
 
 TEST(Validate, Meshes) {
-    expect_error([](Scene& s) {
-        Mesh m = triangle_mesh();
-        m.triangles[0].z = 3;
-        s.meshes.push_back(m);
-    }, "mesh 0: triangle 0: position index 3 out of range (3)");
-    expect_error([](Scene& s) {
-        Mesh m = triangle_mesh();
-        m.normals = {{0, 0, 1}};
-        m.triangle_normals = {{0, 0, 1}};
-        s.meshes.push_back(m);
-    }, "normal index 1 out of range");
-    expect_error([](Scene& s) {
-        Mesh m = triangle_mesh();
-        m.normals = {{0, 0, 3}};
-        m.triangle_normals = {{0, 0, 0}};
-        s.meshes.push_back(m);
-    }, "normals must be unit vectors");
-    expect_error([](Scene& s) {
-        Mesh m = triangle_mesh();
-        m.uvs = {{0, 0}};
-        m.triangle_uvs = {{0, 0, 0}, {0, 0, 0}};
-        s.meshes.push_back(m);
-    }, "triangle_uvs must be empty or match triangles");
-    expect_error([](Scene& s) {
-        Mesh m = triangle_mesh();
-        m.positions[2] = {2, 0, 0};
-        s.meshes.push_back(m);
-    }, "triangle 0 is degenerate");
-    expect_error([](Scene& s) {
-        Mesh m = triangle_mesh();
-        m.positions[1].y = INFINITY;
-        s.meshes.push_back(m);
-    }, "positions must be finite");
+    expect_error(
+        [](Scene& s) {
+            Mesh m = triangle_mesh();
+            m.triangles[0].z = 3;
+            s.meshes.push_back(m);
+        },
+        "mesh 0: triangle 0: position index 3 out of range (3)");
+    expect_error(
+        [](Scene& s) {
+            Mesh m = triangle_mesh();
+            m.normals = {{0, 0, 1}};
+            m.triangle_normals = {{0, 0, 1}};
+            s.meshes.push_back(m);
+        },
+        "normal index 1 out of range");
+    expect_error(
+        [](Scene& s) {
+            Mesh m = triangle_mesh();
+            m.normals = {{0, 0, 3}};
+            m.triangle_normals = {{0, 0, 0}};
+            s.meshes.push_back(m);
+        },
+        "normals must be unit vectors");
+    expect_error(
+        [](Scene& s) {
+            Mesh m = triangle_mesh();
+            m.uvs = {{0, 0}};
+            m.triangle_uvs = {{0, 0, 0}, {0, 0, 0}};
+            s.meshes.push_back(m);
+        },
+        "triangle_uvs must be empty or match triangles");
+    expect_error(
+        [](Scene& s) {
+            Mesh m = triangle_mesh();
+            m.positions[2] = {2, 0, 0};
+            s.meshes.push_back(m);
+        },
+        "triangle 0 is degenerate");
+    expect_error(
+        [](Scene& s) {
+            Mesh m = triangle_mesh();
+            m.positions[1].y = INFINITY;
+            s.meshes.push_back(m);
+        },
+        "positions must be finite");
 }
 
 // A mesh long enough that validation runs on the host's threads (check_in_order.h: loops of
@@ -239,7 +296,8 @@ TEST(Validate, ALongMeshReportsItsFirstBadItem) {
         Mesh m = good;
         for (std::size_t t : {n - 1, n / 2, n / 2 - 3}) m.triangles[t].y = static_cast<int>(3 * n + t);
         m.triangles[n / 2 - 3].x = -1;  // the first corner of the first bad triangle is the one named
-        EXPECT_THAT(error_of(m), ::testing::HasSubstr("triangle " + std::to_string(n / 2 - 3) + ": position index -1 out of range"));
+        EXPECT_THAT(error_of(m),
+                    ::testing::HasSubstr("triangle " + std::to_string(n / 2 - 3) + ": position index -1 out of range"));
     }
     {
         // An earlier rule wins over an earlier item: positions are checked before triangles.
@@ -271,20 +329,24 @@ TEST(Validate, ALongMeshCountsEveryFaceAgainstItsNormals) {
     Mesh m = long_mesh(n);
     m.normals[0] = {0, 0, -1};
     for (std::size_t t = 0; t < n; ++t)
-        if (t % 3 != 0) m.triangle_normals[t] = {0, 0, 0};
-        else m.triangle_normals[t] = {static_cast<int>(t + 1), static_cast<int>(t + 1), static_cast<int>(t + 1)};
+        if (t % 3 != 0)
+            m.triangle_normals[t] = {0, 0, 0};
+        else
+            m.triangle_normals[t] = {static_cast<int>(t + 1), static_cast<int>(t + 1), static_cast<int>(t + 1)};
     // Faces t % 3 != 0 use normal 0, now against the winding: 100,000 of 150,000.
     Scene s = valid();
     s.meshes.push_back(m);
     validate_scene(s);
-    EXPECT_THAT(s.warnings, ::testing::ElementsAre(::testing::HasSubstr("against the winding on 100000 of 150000 faces")));
+    EXPECT_THAT(s.warnings,
+                ::testing::ElementsAre(::testing::HasSubstr("against the winding on 100000 of 150000 faces")));
 }
 
 TEST(Validate, EmptyOrDarkScenesAreWarnings) {
     Scene s;
     s.source = "code";
     validate_scene(s);
-    EXPECT_THAT(s.warnings, ::testing::ElementsAre(::testing::HasSubstr("no objects"), ::testing::HasSubstr("no lights and no ambient")));
+    EXPECT_THAT(s.warnings, ::testing::ElementsAre(::testing::HasSubstr("no objects"),
+                                                   ::testing::HasSubstr("no lights and no ambient")));
     validate_scene(s);  // validating twice adds nothing
     EXPECT_EQ(s.warnings.size(), 2u);
 }

@@ -24,12 +24,12 @@ std::string user_error_of(F&& f) {
 
 // The message starts with `location` ("scene.nff:12: " or "scene.json: /objects/0/radius: "),
 // contains `fragment`, and is one line.
-#define EXPECT_USER_ERROR(statement, location, fragment)                                 \
-    do {                                                                                 \
-        const std::string luz_message = ::luz::test::user_error_of([&] { statement; });  \
-        EXPECT_THAT(luz_message, ::testing::StartsWith(location));                       \
-        EXPECT_THAT(luz_message, ::testing::HasSubstr(fragment));                        \
-        EXPECT_EQ(luz_message.find('\n'), std::string::npos) << luz_message;             \
+#define EXPECT_USER_ERROR(statement, location, fragment)                                \
+    do {                                                                                \
+        const std::string luz_message = ::luz::test::user_error_of([&] { statement; }); \
+        EXPECT_THAT(luz_message, ::testing::StartsWith(location));                      \
+        EXPECT_THAT(luz_message, ::testing::HasSubstr(fragment));                       \
+        EXPECT_EQ(luz_message.find('\n'), std::string::npos) << luz_message;            \
     } while (0)
 
 }  // namespace luz::test

@@ -136,8 +136,9 @@ int g_next = 0;
 
 }  // namespace
 
-extern "C" CL_API_ENTRY cl_int CL_API_CALL clBuildProgram(cl_program program, cl_uint num_devices, const cl_device_id* devices,
-                                                          const char* options, void(CL_CALLBACK* notify)(cl_program, void*),
+extern "C" CL_API_ENTRY cl_int CL_API_CALL clBuildProgram(cl_program program, cl_uint num_devices,
+                                                          const cl_device_id* devices, const char* options,
+                                                          void(CL_CALLBACK* notify)(cl_program, void*),
                                                           void* user_data) {
     static build_fn real = nullptr;
     if (!real) real = reinterpret_cast<build_fn>(real_symbol("clBuildProgram"));
@@ -152,13 +153,14 @@ extern "C" CL_API_ENTRY cl_int CL_API_CALL clBuildProgram(cl_program program, cl
     return err;
 }
 
-extern "C" CL_API_ENTRY cl_int CL_API_CALL clGetProgramInfo(cl_program program, cl_program_info param, size_t size, void* value,
-                                                            size_t* size_ret) {
+extern "C" CL_API_ENTRY cl_int CL_API_CALL clGetProgramInfo(cl_program program, cl_program_info param, size_t size,
+                                                            void* value, size_t* size_ret) {
     const double start = now();
     const cl_int err = real_info()(program, param, size, value, size_ret);
     const double end = now();
     // Only the calls that compiled something (a cold program's binaries), not every query.
-    if ((param == CL_PROGRAM_BINARY_SIZES || param == CL_PROGRAM_BINARIES) && end - start > 0.05 && getenv("LUZ_CL_BUILD_LOG")) {
+    if ((param == CL_PROGRAM_BINARY_SIZES || param == CL_PROGRAM_BINARIES) && end - start > 0.05 &&
+        getenv("LUZ_CL_BUILD_LOG")) {
         uint64_t h = 0;
         for (const Built& b : g_built)
             if (b.program == program) h = b.hash;

@@ -7,7 +7,9 @@ namespace luz::test::bounds {
 
 namespace {
 
-double sum_abs_products(const V3& a, const V3& b) { return std::fabs(a.x * b.x) + std::fabs(a.y * b.y) + std::fabs(a.z * b.z); }
+double sum_abs_products(const V3& a, const V3& b) {
+    return std::fabs(a.x * b.x) + std::fabs(a.y * b.y) + std::fabs(a.z * b.z);
+}
 
 // |x − edge| within e of an interval end (both ends, when finite).
 void check_range(const Ray& r, double t, double dt, Exact& out) {
@@ -29,10 +31,10 @@ Exact sphere(const Ray& r, const V3& centre, double radius) {
     out.margin = 1e300;
     const V3& d = r.d;
     const V3 f = r.o - centre;
-    const V3 df = u * glm::abs(f);                                    // f's rounding
+    const V3 df = u * glm::abs(f);  // f's rounding
     const double a = glm::dot(d, d);
-    const double a_rel = gamma(3);                                    // dot of positive terms
-    const double inv_rel = a_rel + 5 * u;                             // 1/a: 2.5 ulps
+    const double a_rel = gamma(3);         // dot of positive terms
+    const double inv_rel = a_rel + 5 * u;  // 1/a: 2.5 ulps
     const double b = glm::dot(f, d);
     const double db = gamma(3) * sum_abs_products(f, d) + sum_abs_products(df, d);
     const double s = b / a;
@@ -109,8 +111,8 @@ Exact triangle(const Ray& r, const V3& p0, const V3& p1, const V3& p2) {
     const P A = shear(p0), B = shear(p1), C = shear(p2);
     auto edge = [](const P& m, const P& n, double* err) {  // m.x·n.y − m.y·n.x
         const double e = m.x * n.y - m.y * n.x;
-        *err = gamma(2) * (std::fabs(m.x * n.y) + std::fabs(m.y * n.x)) + std::fabs(n.y) * m.dx + std::fabs(m.x) * n.dy +
-               std::fabs(n.x) * m.dy + std::fabs(m.y) * n.dx;
+        *err = gamma(2) * (std::fabs(m.x * n.y) + std::fabs(m.y * n.x)) + std::fabs(n.y) * m.dx +
+               std::fabs(m.x) * n.dy + std::fabs(n.x) * m.dy + std::fabs(m.y) * n.dx;
         return e;
     };
     double du, dv, dw;
@@ -135,8 +137,9 @@ Exact triangle(const Ray& r, const V3& p0, const V3& p1, const V3& p2) {
     const bool inside = (eu >= 0 && ev >= 0 && ew >= 0) || (eu <= 0 && ev <= 0 && ew <= 0);
     if (!inside || det == 0) return out;
     const double tt = eu * A.z + ev * B.z + ew * C.z;
-    const double dtt = std::fabs(eu) * A.dz + std::fabs(ev) * B.dz + std::fabs(ew) * C.dz + du * std::fabs(A.z) + dv * std::fabs(B.z) +
-                       dw * std::fabs(C.z) + gamma(3) * (std::fabs(eu * A.z) + std::fabs(ev * B.z) + std::fabs(ew * C.z));
+    const double dtt = std::fabs(eu) * A.dz + std::fabs(ev) * B.dz + std::fabs(ew) * C.dz + du * std::fabs(A.z) +
+                       dv * std::fabs(B.z) + dw * std::fabs(C.z) +
+                       gamma(3) * (std::fabs(eu * A.z) + std::fabs(ev * B.z) + std::fabs(ew * C.z));
     const double t = tt / det;
     const double dt = (dtt + std::fabs(t) * ddet) / std::fabs(det) + std::fabs(t) * (5 * u + u);
     check_range(r, t, dt, out);
@@ -164,7 +167,8 @@ Exact plane(const Ray& r, const V3& n, double w) {
     const double num = w - no;
     const double dnum = gamma(3) * sum_abs_products(n, r.o) + u * std::fabs(num);
     const double t = num / den;
-    const double dt = std::fabs(t) * ((num != 0 ? dnum / std::fabs(num) : 0.0) + dden / std::fabs(den) + 5 * u) + (num == 0 ? dnum / std::fabs(den) : 0.0);
+    const double dt = std::fabs(t) * ((num != 0 ? dnum / std::fabs(num) : 0.0) + dden / std::fabs(den) + 5 * u) +
+                      (num == 0 ? dnum / std::fabs(den) : 0.0);
     check_range(r, t, dt, out);
     if (t > r.tmin && t < r.tmax) {
         out.hit = true;
@@ -200,7 +204,8 @@ Exact cone(const Ray& r, const V3& base, double r0, const V3& apex, double r1) {
     const double dqb = g * (W * D + std::fabs(k) * (std::fabs(r0) + std::fabs(k) * W) * D);
     const double dqc = g * (W * W + (std::fabs(r0) + std::fabs(k) * W) * (std::fabs(r0) + std::fabs(k) * W));
     const double disc = qb * qb - qa * qc;
-    const double ddisc = 2 * std::fabs(qb) * dqb + std::fabs(qa) * dqc + std::fabs(qc) * dqa + gamma(3) * (qb * qb + std::fabs(qa * qc));
+    const double ddisc =
+        2 * std::fabs(qb) * dqb + std::fabs(qa) * dqc + std::fabs(qc) * dqa + gamma(3) * (qb * qb + std::fabs(qa * qc));
     if (std::fabs(disc) <= ddisc) out.in_band = true;  // the silhouette (or the apex)
     out.margin = ddisc > 0 ? std::fabs(disc) / ddisc : 1e300;
     if (!(disc >= 0) || qa == 0) return out;

@@ -27,14 +27,14 @@ struct Ray {
 
 // The exact answer for one primitive and the kernels' error bounds around it.
 struct Exact {
-    bool hit = false;        // the exact test (in double) hits within [tmin, tmax]
-    double t = 0;            // its distance
-    double t_error = 0;      // bound on |t_kernel − t| when the kernels hit too
-    bool in_band = false;    // the exact ray is within the float decision band: the kernels may
-                             // answer hit/miss (or pick the other root) the other way
-    double margin = 0;       // distance to the boundary, in units of the band (in_band: <= 1)
-    double b1 = 0, b2 = 0;   // triangles: the exact barycentrics of p1 and p2 ...
-    double b_error = 0;      // ... and the bound on the kernels' error in each
+    bool hit = false;       // the exact test (in double) hits within [tmin, tmax]
+    double t = 0;           // its distance
+    double t_error = 0;     // bound on |t_kernel − t| when the kernels hit too
+    bool in_band = false;   // the exact ray is within the float decision band: the kernels may
+                            // answer hit/miss (or pick the other root) the other way
+    double margin = 0;      // distance to the boundary, in units of the band (in_band: <= 1)
+    double b1 = 0, b2 = 0;  // triangles: the exact barycentrics of p1 and p2 ...
+    double b_error = 0;     // ... and the bound on the kernels' error in each
 };
 
 // Haines et al.'s stable quadratic as kernels/geom/sphere4.h computes it in each lane.

@@ -14,9 +14,9 @@ namespace luz::test {
 namespace {
 
 struct Limits {
-    double min_psnr = 0;            // 0: the target (60 dB, or 50 dB when the scene refracts)
+    double min_psnr = 0;  // 0: the target (60 dB, or 50 dB when the scene refracts)
     double max_fraction_over = 0.01;
-    const char* why = "";           // where a scene has its own threshold: the reason
+    const char* why = "";  // where a scene has its own threshold: the reason
 };
 
 // Per-scene thresholds where the target does not hold or a scene has more fragile pixels than
@@ -39,7 +39,8 @@ const std::map<std::string, Limits>& special_limits() {
 
 }  // namespace
 
-void expect_catalogue_agreement(const std::string& stem, const std::string& catalogue_name, const Scene& scene, const CrossCheck& x) {
+void expect_catalogue_agreement(const std::string& stem, const std::string& catalogue_name, const Scene& scene,
+                                const CrossCheck& x) {
     Limits limits;
     if (auto it = special_limits().find(catalogue_name); it != special_limits().end()) limits = it->second;
     if (limits.min_psnr == 0) limits.min_psnr = analyse_features(scene).refraction ? 50.0 : 60.0;
@@ -59,7 +60,8 @@ void expect_catalogue_agreement(const std::string& stem, const std::string& cata
     // Every pixel over 1/255 is explained by a fragile decision.
     std::ostringstream list;
     for (std::size_t i = 0; i < x.unexplained_pixels.size() && i < 10; ++i)
-        list << "\n  (" << x.unexplained_pixels[i].x << ", " << x.unexplained_pixels[i].y << ") " << x.unexplained_pixels[i].what;
+        list << "\n  (" << x.unexplained_pixels[i].x << ", " << x.unexplained_pixels[i].y << ") "
+             << x.unexplained_pixels[i].what;
     EXPECT_TRUE(x.unexplained_pixels.empty()) << stem << ": " << x.unexplained_pixels.size() << " of " << x.over
                                               << " pixels over 1/255 have no fragile decision:" << list.str() << "\n  "
                                               << save_comparison("crosscheck", stem, x.kernel, x.reference);
@@ -70,9 +72,11 @@ void expect_catalogue_agreement(const std::string& stem, const std::string& cata
     EXPECT_EQ(x.stats.rays.eye_hit, x.ref_totals.eye_hit) << stem;
     std::ostringstream counts;
     for (std::size_t i = 0; i < x.unexplained_counts.size() && i < 10; ++i)
-        counts << "\n  (" << x.unexplained_counts[i].x << ", " << x.unexplained_counts[i].y << ") " << x.unexplained_counts[i].what;
-    EXPECT_TRUE(x.unexplained_counts.empty()) << stem << ": " << x.unexplained_counts.size() << " of " << x.differing_items
-                                              << " work-items whose counts differ have no fragile decision:" << counts.str();
+        counts << "\n  (" << x.unexplained_counts[i].x << ", " << x.unexplained_counts[i].y << ") "
+               << x.unexplained_counts[i].what;
+    EXPECT_TRUE(x.unexplained_counts.empty())
+        << stem << ": " << x.unexplained_counts.size() << " of " << x.differing_items
+        << " work-items whose counts differ have no fragile decision:" << counts.str();
 }
 
 }  // namespace luz::test

@@ -17,6 +17,7 @@
 
 namespace luz::test {
 
-void expect_catalogue_agreement(const std::string& stem, const std::string& catalogue_name, const Scene& scene, const CrossCheck& x);
+void expect_catalogue_agreement(const std::string& stem, const std::string& catalogue_name, const Scene& scene,
+                                const CrossCheck& x);
 
 }  // namespace luz::test

@@ -28,8 +28,8 @@ std::string format_causes(const std::map<std::string, int>& causes) {
     return s.empty() ? "-" : s;
 }
 
-CrossCheck cross_check(const Context& ctx, const Scene& scene, const RenderSettings& settings, ProbeOptions probe_options,
-                       bool count_fragile) {
+CrossCheck cross_check(const Context& ctx, const Scene& scene, const RenderSettings& settings,
+                       ProbeOptions probe_options, bool count_fragile) {
     CrossCheck out;
     KernelRenderer kr(ctx, scene, settings);
     auto t = std::chrono::steady_clock::now();
@@ -69,23 +69,26 @@ CrossCheck cross_check(const Context& ctx, const Scene& scene, const RenderSetti
     for (int y = 0; y < ref.height; ++y)
         for (int x = 0; x < ref.width; ++x) {
             const SampleCounts& r = ref.at(x, y);
-            const SampleCounts kc{k.count(LUZ_COUNT_EYE, x, y),       k.count(LUZ_COUNT_EYE_HIT, x, y), k.count(LUZ_COUNT_SHADOW, x, y),
-                                  k.count(LUZ_COUNT_REFLECTED, x, y), k.count(LUZ_COUNT_REFRACTED, x, y), r.invalid};
+            const SampleCounts kc{k.count(LUZ_COUNT_EYE, x, y),       k.count(LUZ_COUNT_EYE_HIT, x, y),
+                                  k.count(LUZ_COUNT_SHADOW, x, y),    k.count(LUZ_COUNT_REFLECTED, x, y),
+                                  k.count(LUZ_COUNT_REFRACTED, x, y), r.invalid};
             sum.eye += kc.eye;
             sum.eye_hit += kc.eye_hit;
             sum.shadow += kc.shadow;
             sum.reflected += kc.reflected;
             sum.refracted += kc.refracted;
             if (kc.eye != r.eye)
-                out.count_mismatches.push_back("eye rays of work-item (" + std::to_string(x) + ", " + std::to_string(y) + ")");
+                out.count_mismatches.push_back("eye rays of work-item (" + std::to_string(x) + ", " +
+                                               std::to_string(y) + ")");
             if (kc == r) continue;
             ++out.differing_items;
             const Verdict v = probe.work_item(x, y);
             ++out.count_causes[cause_name(v.cause)];
             if (!v.fragile()) {
                 std::ostringstream s;
-                s << "kernel eye_hit " << kc.eye_hit << " shadow " << kc.shadow << " reflected " << kc.reflected << " refracted "
-                  << kc.refracted << "; reference " << r.eye_hit << " " << r.shadow << " " << r.reflected << " " << r.refracted;
+                s << "kernel eye_hit " << kc.eye_hit << " shadow " << kc.shadow << " reflected " << kc.reflected
+                  << " refracted " << kc.refracted << "; reference " << r.eye_hit << " " << r.shadow << " "
+                  << r.reflected << " " << r.refracted;
                 out.unexplained_counts.push_back({x, y, s.str()});
             }
         }

@@ -5,8 +5,8 @@
 
 #include "image/metrics.h"
 #include "render/renderer.h"
-#include "verify/fragility.h"
 #include "util/reference_samples.h"
+#include "verify/fragility.h"
 
 #include <map>
 #include <string>
@@ -24,14 +24,14 @@ struct CrossCheck {
     KernelRenderStats stats;
     ref::RayCounts ref_totals;
     ErrorMetrics metrics;
-    std::size_t over = 0;                        // pixels over 1/255
-    std::size_t fragile_pixels = 0;              // pixels with a fragile decision (when counted)
-    std::map<std::string, int> over_causes;      // their causes (fragility.h)
-    std::vector<Unexplained> unexplained_pixels; // over 1/255 without a fragile decision
-    std::size_t differing_items = 0;             // work-items whose ray counts differ
+    std::size_t over = 0;                         // pixels over 1/255
+    std::size_t fragile_pixels = 0;               // pixels with a fragile decision (when counted)
+    std::map<std::string, int> over_causes;       // their causes (fragility.h)
+    std::vector<Unexplained> unexplained_pixels;  // over 1/255 without a fragile decision
+    std::size_t differing_items = 0;              // work-items whose ray counts differ
     std::map<std::string, int> count_causes;
     std::vector<Unexplained> unexplained_counts;
-    std::vector<std::string> count_mismatches;   // eye counts that differ, or totals that disagree
+    std::vector<std::string> count_mismatches;  // eye counts that differ, or totals that disagree
     double kernel_seconds = 0, reference_seconds = 0;
 };
 

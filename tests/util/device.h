@@ -15,5 +15,4 @@ const Context& test_device();
 // No progress bar, the tests' own binary cache.
 RenderSettings test_settings();
 
-
 }  // namespace luz::test

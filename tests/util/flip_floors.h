@@ -26,7 +26,9 @@ namespace luz::test {
 
 inline double band_floor(std::size_t fragile) { return 0.5 * double(fragile) + 1.5 * std::sqrt(double(fragile)); }
 
-inline bool within_band_floor(std::size_t differing, std::size_t fragile) { return double(differing) <= band_floor(fragile); }
+inline bool within_band_floor(std::size_t differing, std::size_t fragile) {
+    return double(differing) <= band_floor(fragile);
+}
 
 inline bool within_precision_floor(std::size_t kernel_differing, std::size_t float_differing) {
     const double k = double(kernel_differing), f = double(float_differing);

@@ -21,7 +21,8 @@ std::string output_file(const std::string& area, const std::string& name) {
     return (dir / name).string();
 }
 
-std::string save_comparison(const std::string& area, const std::string& stem, const Image& kernel, const Image& reference) {
+std::string save_comparison(const std::string& area, const std::string& stem, const Image& kernel,
+                            const Image& reference) {
     const std::string k = output_file(area, stem + ".kernel.exr");
     const std::string r = output_file(area, stem + ".reference.exr");
     const std::string d = output_file(area, stem + ".difference.png");
@@ -29,7 +30,8 @@ std::string save_comparison(const std::string& area, const std::string& stem, co
     write_image(r, reference);
     write_image(output_file(area, stem + ".kernel.png"), kernel);
     write_image(output_file(area, stem + ".reference.png"), reference);
-    if (kernel.width == reference.width && kernel.height == reference.height) write_image(d, difference_image(kernel, reference, 16.0f));
+    if (kernel.width == reference.width && kernel.height == reference.height)
+        write_image(d, difference_image(kernel, reference, 16.0f));
     return "images: " + k + " " + r + " " + d + " (difference ×16; .png beside the .exr)";
 }
 

@@ -38,8 +38,8 @@ LuzRun run_luz(const std::string& binary, const std::string& args, const std::st
     const std::string cache = std::string(LUZ_TEST_OUTPUT_DIR) + "/kernel-cache";
     // No background kernel builds (they would outlive the test), unless `env` asks for them.
     const std::string cmd = "cd " + quoted(dir.string()) + " && env LUZ_CACHE_DIR=" + quoted(cache) +
-                            " LUZ_WAIT_FOR_KERNELS=1 " + env + " " +
-                            quoted(binary) + " " + args + " > out.txt 2> err.txt";
+                            " LUZ_WAIT_FOR_KERNELS=1 " + env + " " + quoted(binary) + " " + args +
+                            " > out.txt 2> err.txt";
     const int status = std::system(cmd.c_str());
     LuzRun r;
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

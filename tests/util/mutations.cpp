@@ -27,9 +27,11 @@ const std::vector<Mutation>& mutations() {
          "const real push = 0.0f * fmax(d, (real)1.17549435e-38f);", "seed/02-diffuse",
          "spawned rays not offset (shadow acne)"},
         {"checker_parity", "shade/texture.h", "return parity ? R3(f4_xyz(tex->colour_b)) : R3(f4_xyz(tex->colour_a));",
-         "return parity ? R3(f4_xyz(tex->colour_a)) : R3(f4_xyz(tex->colour_b));", "seed/13-textures", "the checker's colours swapped"},
+         "return parity ? R3(f4_xyz(tex->colour_a)) : R3(f4_xyz(tex->colour_b));", "seed/13-textures",
+         "the checker's colours swapped"},
         {"refraction_eta", "stages/trace.h", "const real eta = sf->entering ? 1.0f / m->ks.w : m->ks.w;",
-         "const real eta = sf->entering ? m->ks.w : 1.0f / m->ks.w;", "seed/08-glass-tir", "the relative index inverted on entering and leaving"},
+         "const real eta = sf->entering ? m->ks.w : 1.0f / m->ks.w;", "seed/08-glass-tir",
+         "the relative index inverted on entering and leaving"},
         {"blinn_half", "shade/lighting.h", "const real3 h = l + v;", "const real3 h = l - v;", "seed/03-phong-vs-blinn",
          "Blinn's halfway vector from L − V"},
         // The offset rule before the error bounds (4 ulps of |c| + r per coordinate, Wächter and
@@ -78,7 +80,7 @@ bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; 
 // The span runs from the first to the last character of the match, so the text around it keeps
 // its own spacing.
 std::optional<Span> find_once_ignoring_spaces(const std::string& text, const std::string& what) {
-    std::string packed;          // text without spaces
+    std::string packed;           // text without spaces
     std::vector<std::size_t> at;  // packed[i] is text[at[i]]
     for (std::size_t i = 0; i < text.size(); ++i)
         if (!is_space(text[i])) {

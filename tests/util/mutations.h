@@ -13,9 +13,9 @@
 namespace luz::test {
 
 struct Mutation {
-    std::string name;   // e.g. "phong_sign"
-    std::string file;   // under kernels/, e.g. "shade/lighting.h"
-    std::string from;   // text that must occur exactly once (spaces and line breaks aside)
+    std::string name;  // e.g. "phong_sign"
+    std::string file;  // under kernels/, e.g. "shade/lighting.h"
+    std::string from;  // text that must occur exactly once (spaces and line breaks aside)
     std::string to;
     std::string scene;  // where it shows: a catalogue scene (tests/util/scenes.h), or a .json file
                         // relative to LUZ_SOURCE_DIR (a bug that shows only on a scene the

@@ -56,7 +56,8 @@ Scene float_exact(Scene s) {
 LuzRay TestRay::device() const {
     LuzRay r;
     r.origin = make_float4(static_cast<float>(o.x), static_cast<float>(o.y), static_cast<float>(o.z), 0.0f);
-    r.direction = make_float4(static_cast<float>(d.x), static_cast<float>(d.y), static_cast<float>(d.z), static_cast<float>(tmax));
+    r.direction = make_float4(static_cast<float>(d.x), static_cast<float>(d.y), static_cast<float>(d.z),
+                              static_cast<float>(tmax));
     return r;
 }
 
@@ -112,7 +113,8 @@ std::vector<FlatTriangle> triangles_of(const Scene& s) {
     std::vector<FlatTriangle> out;
     for (const Mesh& m : s.meshes)
         for (const glm::ivec3& t : m.triangles)
-            out.push_back({{m.positions[static_cast<std::size_t>(t.x)], m.positions[static_cast<std::size_t>(t.y)], m.positions[static_cast<std::size_t>(t.z)]}});
+            out.push_back({{m.positions[static_cast<std::size_t>(t.x)], m.positions[static_cast<std::size_t>(t.y)],
+                            m.positions[static_cast<std::size_t>(t.z)]}});
     return out;
 }
 

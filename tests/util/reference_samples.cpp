@@ -23,8 +23,9 @@ Color eye_sample(const ref::Renderer<double>& r, double sx, double sy, int px, i
 }
 
 SampleCounts narrow(const ref::RayCounts& c) {
-    return {static_cast<std::uint32_t>(c.eye),       static_cast<std::uint32_t>(c.eye_hit),   static_cast<std::uint32_t>(c.shadow),
-            static_cast<std::uint32_t>(c.reflected), static_cast<std::uint32_t>(c.refracted), static_cast<std::uint32_t>(c.invalid)};
+    return {static_cast<std::uint32_t>(c.eye),       static_cast<std::uint32_t>(c.eye_hit),
+            static_cast<std::uint32_t>(c.shadow),    static_cast<std::uint32_t>(c.reflected),
+            static_cast<std::uint32_t>(c.refracted), static_cast<std::uint32_t>(c.invalid)};
 }
 
 }  // namespace
@@ -48,14 +49,16 @@ ReferenceSamples render_reference_samples(const ref::Renderer<double>& r, int th
                 if (cam.sampling == PixelSampling::Stratified) {
                     const int n = std::max(1, cam.samples_per_axis);
                     for (int j = 0; j < n; ++j)
-                        for (int i = 0; i < n; ++i) colour += eye_sample(r, x + (i + 0.5) / n, y + (j + 0.5) / n, x, y, c);
+                        for (int i = 0; i < n; ++i)
+                            colour += eye_sample(r, x + (i + 0.5) / n, y + (j + 0.5) / n, x, y, c);
                     colour /= double(n * n);
                 } else if (corners) {
                     colour = eye_sample(r, x, y, x, y, c);
                 } else {
                     colour = eye_sample(r, x + 0.5, y + 0.5, x, y, c);
                 }
-                const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(out.width) + static_cast<std::size_t>(x);
+                const std::size_t i =
+                    static_cast<std::size_t>(y) * static_cast<std::size_t>(out.width) + static_cast<std::size_t>(x);
                 colours[i] = colour;
                 out.counts[i] = narrow(c);
                 *mine += c;
@@ -72,10 +75,14 @@ ReferenceSamples render_reference_samples(const ref::Renderer<double>& r, int th
         for (int x = 0; x < cam.width; ++x) {
             Color c;
             if (corners) {
-                auto at = [&](int i, int j) { return colours[static_cast<std::size_t>(j) * static_cast<std::size_t>(out.width) + static_cast<std::size_t>(i)]; };
+                auto at = [&](int i, int j) {
+                    return colours[static_cast<std::size_t>(j) * static_cast<std::size_t>(out.width) +
+                                   static_cast<std::size_t>(i)];
+                };
                 c = (at(x, y) + at(x + 1, y) + at(x, y + 1) + at(x + 1, y + 1)) * 0.25;  // render.cpp's corner_mean
             } else {
-                c = colours[static_cast<std::size_t>(y) * static_cast<std::size_t>(out.width) + static_cast<std::size_t>(x)];
+                c = colours[static_cast<std::size_t>(y) * static_cast<std::size_t>(out.width) +
+                            static_cast<std::size_t>(x)];
             }
             float* p = out.image.pixel(x, y);
             p[0] = float(c.r);

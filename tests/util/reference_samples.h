@@ -16,11 +16,13 @@ struct SampleCounts {
 };
 
 struct ReferenceSamples {
-    int width = 0, height = 0;          // of the work-item grid
-    std::vector<SampleCounts> counts;   // row-major over the grid
-    Image image;                        // what render() returns
+    int width = 0, height = 0;         // of the work-item grid
+    std::vector<SampleCounts> counts;  // row-major over the grid
+    Image image;                       // what render() returns
     ref::RayCounts totals;
-    const SampleCounts& at(int x, int y) const { return counts[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)]; }
+    const SampleCounts& at(int x, int y) const {
+        return counts[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)];
+    }
 };
 
 // threads = 0: one per core.

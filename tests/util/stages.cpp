@@ -41,7 +41,9 @@ struct RayInput {
     int count = 0;
 
     RayInput(const Context& ctx, const std::vector<LuzRay>& r, const std::vector<int2>* px)
-        : rays(create_buffer<LuzRay>(ctx, "rays", CL_MEM_READ_ONLY, r)), has_pixels(px != nullptr), count(count_of(r.size())) {
+        : rays(create_buffer<LuzRay>(ctx, "rays", CL_MEM_READ_ONLY, r)),
+          has_pixels(px != nullptr),
+          count(count_of(r.size())) {
         if (px) pixels = create_buffer<int2>(ctx, "pixels", CL_MEM_READ_ONLY, *px);
     }
     // None: the kernel then uses pixel (0, 0).
@@ -67,7 +69,8 @@ std::vector<LuzHit> StageRunner::closest(const std::vector<LuzRay>& rays, const 
     const RayInput in(ctx, rays, pixels);
     auto out = create_buffer<LuzHit>(ctx, "hits", CL_MEM_WRITE_ONLY, rays.size());
     cl_kernel k = r_.kernel(KernelId::Closest);
-    set_closest_args(k, r_.buffers(), ClosestArgs{.rays = in.rays, .pixels = in.pixel_arg(), .count = in.count, .hits = out});
+    set_closest_args(k, r_.buffers(),
+                     ClosestArgs{.rays = in.rays, .pixels = in.pixel_arg(), .count = in.count, .hits = out});
     run_1d(ctx, k, "luz_stage_closest", rays.size());
     return read_buffer(ctx, out);
 }
@@ -78,7 +81,8 @@ std::vector<int> StageRunner::any(const std::vector<LuzRay>& rays, const std::ve
     const RayInput in(ctx, rays, pixels);
     auto out = create_buffer<cl_int>(ctx, "occluded", CL_MEM_WRITE_ONLY, rays.size());
     cl_kernel k = r_.kernel(KernelId::Any);
-    set_any_args(k, r_.buffers(), AnyArgs{.rays = in.rays, .pixels = in.pixel_arg(), .count = in.count, .occluded = out});
+    set_any_args(k, r_.buffers(),
+                 AnyArgs{.rays = in.rays, .pixels = in.pixel_arg(), .count = in.count, .occluded = out});
     run_1d(ctx, k, "luz_stage_any", rays.size());
     const std::vector<cl_int> got = read_buffer(ctx, out);
     return std::vector<int>(got.begin(), got.end());
@@ -97,7 +101,11 @@ ShadeResult StageRunner::shade(const std::vector<LuzRay>& rays, const std::vecto
     auto counters = create_buffer<cl_uint>(ctx, "counters", CL_MEM_READ_WRITE, zero);
     cl_kernel k = r_.kernel(KernelId::Shade);
     set_shade_args(k, r_.buffers(),
-                   ShadeArgs{.rays = in.rays, .hits = h, .pixels = in.pixel_arg(), .count = in.count, .colours = out,
+                   ShadeArgs{.rays = in.rays,
+                             .hits = h,
+                             .pixels = in.pixel_arg(),
+                             .count = in.count,
+                             .colours = out,
                              .counters = counters});
     run_1d(ctx, k, "luz_stage_shade", rays.size());
     res.colours = read_buffer(ctx, out);
@@ -124,12 +132,20 @@ SampleRegion StageRunner::render_samples(int x0, int y0, int x1, int y1) const {
     if (x1 <= x0 || y1 <= y0) return out;
     const Context& ctx = r_.context();
     const int sw = sample_width(), sh = sample_height();
-    auto film = create_buffer<float4>(ctx, "film", CL_MEM_READ_WRITE, static_cast<std::size_t>(sw) * static_cast<std::size_t>(sh));
+    auto film = create_buffer<float4>(ctx, "film", CL_MEM_READ_WRITE,
+                                      static_cast<std::size_t>(sw) * static_cast<std::size_t>(sh));
     auto counts = create_buffer<cl_uint>(ctx, "counts", CL_MEM_READ_WRITE, out.samples() * LUZ_COUNTED_KINDS);
     cl_kernel k = r_.kernel(KernelId::Render);
-    set_render_args(k, r_.buffers(), RenderArgs{.x0 = x0, .y0 = y0, .x_end = x1, .y_end = y1, .film_width = sw, .film = film,
-                                                .counts = counts, .counts_offset = 0,
-                                                .per_sample_counts = 1});  // each sample's counts
+    set_render_args(k, r_.buffers(),
+                    RenderArgs{.x0 = x0,
+                               .y0 = y0,
+                               .x_end = x1,
+                               .y_end = y1,
+                               .film_width = sw,
+                               .film = film,
+                               .counts = counts,
+                               .counts_offset = 0,
+                               .per_sample_counts = 1});  // each sample's counts
     // The work-groups KernelRenderer launches (PoCL compiles each new size anew): 8×8 pixels, or
     // 4×4 packet work-items of 4×4 samples each.
     const std::size_t block = render_block(r_.program().packets), group = render_group(r_.program().packets);
@@ -145,7 +161,9 @@ SampleRegion StageRunner::render_samples(int x0, int y0, int x1, int y1) const {
     const std::vector<float4> f = read_buffer(ctx, film);
     out.colours.reserve(out.samples());
     for (int y = y0; y < y1; ++y)
-        for (int x = x0; x < x1; ++x) out.colours.push_back(f[static_cast<std::size_t>(y) * static_cast<std::size_t>(sw) + static_cast<std::size_t>(x)]);
+        for (int x = x0; x < x1; ++x)
+            out.colours.push_back(
+                f[static_cast<std::size_t>(y) * static_cast<std::size_t>(sw) + static_cast<std::size_t>(x)]);
     return out;
 }
 

@@ -28,11 +28,12 @@ struct ShadeResult {
 // each sample's colour and ray counts (kernels/luz.cl, store_counts).
 struct SampleRegion {
     int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-    std::vector<float4> colours;                   // row-major over the region
-    std::vector<std::uint32_t> counts;             // counts[kind·samples + i], LUZ_COUNT_* kinds
+    std::vector<float4> colours;        // row-major over the region
+    std::vector<std::uint32_t> counts;  // counts[kind·samples + i], LUZ_COUNT_* kinds
     std::size_t samples() const { return static_cast<std::size_t>(x1 - x0) * static_cast<std::size_t>(y1 - y0); }
     std::uint32_t count(int kind, int x, int y) const {
-        return counts[static_cast<std::size_t>(kind) * samples() + static_cast<std::size_t>(y - y0) * static_cast<std::size_t>(x1 - x0) +
+        return counts[static_cast<std::size_t>(kind) * samples() +
+                      static_cast<std::size_t>(y - y0) * static_cast<std::size_t>(x1 - x0) +
                       static_cast<std::size_t>(x - x0)];
     }
 };
@@ -54,7 +55,7 @@ public:
     // luz_render over a rectangle of the sample grid (pixels, or corners for SpdCorners), in one
     // launch: the colour and the ray counts of every sample, to find where two engines differ.
     SampleRegion render_samples(int x0, int y0, int x1, int y1) const;
-    int sample_width() const;   // the sample grid: width (+1 for SpdCorners)
+    int sample_width() const;  // the sample grid: width (+1 for SpdCorners)
     int sample_height() const;
 
     ScenePrim scene_prim(const LuzHit& h) const;

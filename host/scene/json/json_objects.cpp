@@ -58,9 +58,9 @@ Transform read_transform(const std::optional<JsonNode>& node) {
 void require_uniform(const Transform& t, const JsonNode& object, const char* kind) {
     if (!t.is_uniform()) {
         const JsonNode transform = object.at("transform");
-        (transform.has("scale") ? transform.at("scale") : transform).fail(std::string("a ") + kind +
-                                                " cannot be scaled non-uniformly (it would no longer be a " + kind +
-                                                "); use the same factor on every axis");
+        (transform.has("scale") ? transform.at("scale") : transform)
+            .fail(std::string("a ") + kind + " cannot be scaled non-uniformly (it would no longer be a " + kind +
+                  "); use the same factor on every axis");
     }
 }
 
@@ -89,7 +89,8 @@ std::vector<dvec3> read_vec3_array(const JsonNode& array, std::size_t min, Magni
 
 std::vector<dvec3> read_normal_array(const JsonNode& array, std::size_t count) {
     const std::size_t n = array.array_size(0, static_cast<std::size_t>(-1));
-    if (n != count) array.fail("must have one normal per vertex (" + std::to_string(count) + "), not " + std::to_string(n));
+    if (n != count)
+        array.fail("must have one normal per vertex (" + std::to_string(count) + "), not " + std::to_string(n));
     std::vector<dvec3> out = read_vec3_array(array, count, Magnitude::Any);
     for (std::size_t i = 0; i < out.size(); ++i) {
         if (!normalize_safely(out[i])) array.element(i).fail("a normal must be a non-zero vector");
@@ -104,8 +105,8 @@ std::vector<dvec2> read_uv_array(const JsonNode& array, std::size_t count) {
     for (std::size_t i = 0; i < n; ++i) {
         const Json& e = array.raw()[i];
         if (!e.is_array() || e.size() != 2) array.element(i).vec2();
-        out.push_back({raw_number(array, i, 0, e[0], Magnitude::Float),
-                       raw_number(array, i, 1, e[1], Magnitude::Float)});
+        out.push_back(
+            {raw_number(array, i, 0, e[0], Magnitude::Float), raw_number(array, i, 1, e[1], Magnitude::Float)});
     }
     return out;
 }
@@ -156,7 +157,8 @@ void read_plane(const JsonNode& o, JsonSceneBuilder& b) {
     dvec3 hint(0.0);
     if (auto n = o.find("u_axis")) {
         const dvec3 u = n->direction();
-        if (glm::length(glm::cross(u, o.at("normal").direction())) < 1e-6) n->fail("must not be parallel to the normal");
+        if (glm::length(glm::cross(u, o.at("normal").direction())) < 1e-6)
+            n->fail("must not be parallel to the normal");
         hint = t.vector(u);
     }
     assign_plane_axes(p, hint);
@@ -213,8 +215,10 @@ void read_polygon(const JsonNode& o, JsonSceneBuilder& b, bool triangle) {
 
 // An inline mesh's triangles, its transform baked in (identity for a prototype).
 std::vector<Mesh> read_inline_mesh(const JsonNode& o, JsonSceneBuilder& b, const Transform& t, bool definition) {
-    if (definition) o.allow_only({"type", "positions", "triangles", "normals", "uvs", "material", "transform"});
-    else o.allow_only({"type", "name", "positions", "triangles", "normals", "uvs", "material", "transform"});
+    if (definition)
+        o.allow_only({"type", "positions", "triangles", "normals", "uvs", "material", "transform"});
+    else
+        o.allow_only({"type", "name", "positions", "triangles", "normals", "uvs", "material", "transform"});
     Mesh mesh;
     if (auto n = o.find("name")) mesh.name = n->string();
     mesh.positions = read_vec3_array(o.at("positions"), 3);
@@ -275,7 +279,8 @@ std::vector<Mesh> read_obj_mesh(const JsonNode& o, JsonSceneBuilder& b, const Tr
         file.fail(e.what());
     }
     if (first_use)  // a file's warnings once, however many objects place it
-        for (const std::string& w : b.obj_files.get(ObjCache::file(path, crease_deg)).warnings) b.scene.warnings.push_back(w);
+        for (const std::string& w : b.obj_files.get(ObjCache::file(path, crease_deg)).warnings)
+            b.scene.warnings.push_back(w);
     const bool override_material = o.has("material");
     const int material = override_material ? b.material_for(o) : -1;
     const int material_base = static_cast<int>(b.scene.materials.size());
@@ -415,7 +420,8 @@ void read_json_mesh_definitions(const JsonNode& meshes, JsonSceneBuilder& b) {
         def.expect_object();
         if (name.empty()) def.fail("a mesh needs a non-empty name");
         if (auto type = def.find("type")) type->choice({"mesh"});
-        if (!def.has("obj") && !def.has("positions")) def.fail("a mesh is an \"obj\" file or inline \"positions\" and \"triangles\"");
+        if (!def.has("obj") && !def.has("positions"))
+            def.fail("a mesh is an \"obj\" file or inline \"positions\" and \"triangles\"");
         b.mesh_definitions.emplace(name, def);
     }
 }
@@ -430,14 +436,22 @@ void read_json_objects(const JsonNode& objects, JsonSceneBuilder& b) {
         o.expect_object();
         const std::string type =
             o.at("type").choice({"sphere", "plane", "triangle", "polygon", "cone", "cylinder", "mesh", "instance"});
-        if (type == "sphere") read_sphere(o, b);
-        else if (type == "plane") read_plane(o, b);
-        else if (type == "triangle") read_polygon(o, b, true);
-        else if (type == "polygon") read_polygon(o, b, false);
-        else if (type == "cone") read_cone(o, b, false);
-        else if (type == "cylinder") read_cone(o, b, true);
-        else if (type == "instance") read_instance(o, b);
-        else read_mesh_object(o, b);
+        if (type == "sphere")
+            read_sphere(o, b);
+        else if (type == "plane")
+            read_plane(o, b);
+        else if (type == "triangle")
+            read_polygon(o, b, true);
+        else if (type == "polygon")
+            read_polygon(o, b, false);
+        else if (type == "cone")
+            read_cone(o, b, false);
+        else if (type == "cylinder")
+            read_cone(o, b, true);
+        else if (type == "instance")
+            read_instance(o, b);
+        else
+            read_mesh_object(o, b);
         WorkProgress::global().advance(1);
     }
     WorkProgress::global().end();

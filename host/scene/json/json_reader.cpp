@@ -26,7 +26,8 @@ int line_of(std::string_view text, std::size_t offset) {
 std::string reason_of(const std::string& what) {
     std::string s = what;
     if (const auto p = s.find("]"); p != std::string::npos) s = s.substr(p + 1);
-    if (const auto p = s.find(": "); p != std::string::npos && s.find("parse error") != std::string::npos) s = s.substr(p + 2);
+    if (const auto p = s.find(": "); p != std::string::npos && s.find("parse error") != std::string::npos)
+        s = s.substr(p + 2);
     for (char& c : s) {
         if (c == '\n' || c == '\r' || c == '\t') c = ' ';
     }
@@ -91,28 +92,32 @@ struct DuplicateKeyGuard {
     bool operator()(int /*depth*/, nlohmann::json::parse_event_t event, Json& parsed) {
         using E = nlohmann::json::parse_event_t;
         switch (event) {
-        case E::object_start: frames.push_back(Frame{}); break;
-        case E::array_start: {
-            Frame f;
-            f.array = true;
-            frames.push_back(std::move(f));
-            break;
-        }
-        case E::key: {
-            Frame& f = frames.back();
-            f.key = parsed.get<std::string>();
-            if (!f.keys.insert(f.key).second) {
-                std::string where = pointer() + "/" + pointer_step(f.key);
-                throw UserError(*source + ": " + where + ": duplicate key (each key may appear once)");
+            case E::object_start:
+                frames.push_back(Frame{});
+                break;
+            case E::array_start: {
+                Frame f;
+                f.array = true;
+                frames.push_back(std::move(f));
+                break;
             }
-            break;
-        }
-        case E::object_end:
-        case E::array_end:
-            frames.pop_back();
-            value_done();
-            break;
-        case E::value: value_done(); break;
+            case E::key: {
+                Frame& f = frames.back();
+                f.key = parsed.get<std::string>();
+                if (!f.keys.insert(f.key).second) {
+                    std::string where = pointer() + "/" + pointer_step(f.key);
+                    throw UserError(*source + ": " + where + ": duplicate key (each key may appear once)");
+                }
+                break;
+            }
+            case E::object_end:
+            case E::array_end:
+                frames.pop_back();
+                value_done();
+                break;
+            case E::value:
+                value_done();
+                break;
         }
         return true;
     }
@@ -123,9 +128,12 @@ struct DuplicateKeyGuard {
 std::string pointer_step(std::string_view key) {
     std::string s;
     for (char c : key) {
-        if (c == '~') s += "~0";
-        else if (c == '/') s += "~1";
-        else s += c;
+        if (c == '~')
+            s += "~0";
+        else if (c == '/')
+            s += "~1";
+        else
+            s += c;
     }
     return s;
 }
@@ -155,9 +163,7 @@ Json parse_json_text(std::string_view text, const std::string& source) {
     }
 }
 
-std::string JsonNode::where() const {
-    return *source_ + ": " + (pointer_.empty() ? std::string("/") : pointer_);
-}
+std::string JsonNode::where() const { return *source_ + ": " + (pointer_.empty() ? std::string("/") : pointer_); }
 
 void JsonNode::fail(const std::string& message) const { throw UserError(where() + ": " + message); }
 
@@ -184,15 +190,15 @@ void JsonNode::allow_only(std::initializer_list<std::string_view> allowed) const
             }
         }
         std::string msg = "unknown key " + quote_token(key);
-        if (!best.empty()) msg += " (did you mean \"" + std::string(best) + "\"?)";
-        else msg += " (allowed here: " + list_choices(allowed) + ")";
+        if (!best.empty())
+            msg += " (did you mean \"" + std::string(best) + "\"?)";
+        else
+            msg += " (allowed here: " + list_choices(allowed) + ")";
         child(it.value(), pointer_step(key)).fail(msg);
     }
 }
 
-bool JsonNode::has(std::string_view key) const {
-    return value_->is_object() && value_->contains(key);
-}
+bool JsonNode::has(std::string_view key) const { return value_->is_object() && value_->contains(key); }
 
 JsonNode JsonNode::at(std::string_view key) const {
     expect_object();
@@ -233,7 +239,8 @@ double JsonNode::number(Magnitude magnitude) const {
 double JsonNode::number_at_least(double lo, bool inclusive) const {
     const double v = number();
     if (inclusive ? !(v >= lo) : !(v > lo)) {
-        fail(std::string("must be ") + (inclusive ? ">= " : "> ") + format_number(lo) + " (got " + format_number(v) + ")");
+        fail(std::string("must be ") + (inclusive ? ">= " : "> ") + format_number(lo) + " (got " + format_number(v) +
+             ")");
     }
     return v;
 }

@@ -39,8 +39,8 @@ public:
     // Fails on any key not in `allowed`, suggesting the nearest allowed one.
     void allow_only(std::initializer_list<std::string_view> allowed) const;
     bool has(std::string_view key) const;
-    JsonNode at(std::string_view key) const;                    // required key
-    std::optional<JsonNode> find(std::string_view key) const;   // optional key
+    JsonNode at(std::string_view key) const;                   // required key
+    std::optional<JsonNode> find(std::string_view key) const;  // optional key
 
     // Arrays
     bool is_array() const { return value_->is_array(); }
@@ -50,8 +50,8 @@ public:
     // Scalars
     double number(Magnitude magnitude = Magnitude::Float) const;  // finite (lexing.h: Magnitude)
     double number_at_least(double lo, bool inclusive) const;
-    double number_in(double lo, double hi) const;              // closed interval
-    double number_open(double lo, double hi) const;            // open interval
+    double number_in(double lo, double hi) const;    // closed interval
+    double number_open(double lo, double hi) const;  // open interval
     int integer_in(long long lo, long long hi) const;
     bool boolean() const;
     std::string string() const;
@@ -59,10 +59,10 @@ public:
     std::string choice(std::initializer_list<std::string_view> choices) const;
 
     // Composites
-    dvec3 vec3() const;                       // [x, y, z]
-    dvec3 direction() const;                  // [x, y, z], non-zero, returned normalised
-    dvec2 vec2() const;                       // [u, v]
-    Color colour() const;                     // [r, g, b] or one number for grey; every channel >= 0
+    dvec3 vec3() const;       // [x, y, z]
+    dvec3 direction() const;  // [x, y, z], non-zero, returned normalised
+    dvec2 vec2() const;       // [u, v]
+    Color colour() const;     // [r, g, b] or one number for grey; every channel >= 0
 
 private:
     JsonNode child(const Json& value, const std::string& step) const;

@@ -63,15 +63,16 @@ void read_textures(const JsonNode& node, JsonSceneBuilder& b) {
 }
 
 Material read_material(const JsonNode& m, const std::string& name, const JsonSceneBuilder& b) {
-    m.allow_only({"ka", "kd", "ks", "ns", "specular", "kr", "transparency", "kt", "ot", "ior", "ior_outside",
-                  "combine", "shading", "texture"});
+    m.allow_only({"ka", "kd", "ks", "ns", "specular", "kr", "transparency", "kt", "ot", "ior", "ior_outside", "combine",
+                  "shading", "texture"});
     Material mat;
     mat.name = name;
     if (auto n = m.find("ka")) mat.ka = n->colour();
     if (auto n = m.find("kd")) mat.kd = n->colour();
     if (auto n = m.find("ks")) mat.ks = n->colour();
     if (auto n = m.find("ns")) mat.ns = n->number_at_least(0.0, true);
-    if (auto n = m.find("specular")) mat.specular = n->choice({"phong", "blinn"}) == "phong" ? SpecularModel::Phong : SpecularModel::Blinn;
+    if (auto n = m.find("specular"))
+        mat.specular = n->choice({"phong", "blinn"}) == "phong" ? SpecularModel::Phong : SpecularModel::Blinn;
     if (auto n = m.find("kr")) mat.kr = n->colour();
     if (auto n = m.find("transparency")) {
         const std::string t = n->choice({"none", "interpolated", "filtered", "refractive", "mask"});
@@ -96,10 +97,12 @@ Material read_material(const JsonNode& m, const std::string& name, const JsonSce
         mat.ior = n->number_at_least(0.0, false);
     }
     if (auto n = m.find("ior_outside")) {
-        if (mat.transparency != Transparency::Refractive) n->fail("ior_outside applies only to transparency \"refractive\"");
+        if (mat.transparency != Transparency::Refractive)
+            n->fail("ior_outside applies only to transparency \"refractive\"");
         mat.ior_outside = n->number_at_least(0.0, false);
     }
-    if (auto n = m.find("combine")) mat.combine = n->choice({"seed", "spd"}) == "seed" ? CombineRule::Seed : CombineRule::Spd;
+    if (auto n = m.find("combine"))
+        mat.combine = n->choice({"seed", "spd"}) == "seed" ? CombineRule::Seed : CombineRule::Spd;
     if (auto n = m.find("shading")) {
         const std::string s = n->choice({"flat", "gouraud", "phong"});
         mat.shading = s == "flat" ? MeshShading::Flat : s == "gouraud" ? MeshShading::Gouraud : MeshShading::Phong;

@@ -21,11 +21,11 @@ struct JsonSceneBuilder {
     double crease_deg = 30.0;              // OBJ objects without their own "crease_angle"
     ObjCache obj_files;                    // each OBJ file read once
     // Instancing (docs/scene-format.md, "Instances")
-    bool instancing = true;                          // "instancing": false flattens every instance
+    bool instancing = true;                            // "instancing": false flattens every instance
     std::map<std::string, JsonNode> mesh_definitions;  // the top-level "meshes", by name
-    std::set<std::string> used_definitions;          // names some instance draws
-    std::map<std::string, int> prototypes;           // prototype key -> index into scene.prototypes
-    std::map<std::string, int> obj_uses;             // "obj" objects per prototype key
+    std::set<std::string> used_definitions;            // names some instance draws
+    std::map<std::string, int> prototypes;             // prototype key -> index into scene.prototypes
+    std::map<std::string, int> obj_uses;               // "obj" objects per prototype key
 
     // The material an object names at `node` ("material": "name"), or the default one.
     int material_for(const JsonNode& object);

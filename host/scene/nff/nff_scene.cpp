@@ -39,8 +39,8 @@ private:
         if (!t) {
             // The statement may have begun lines before the end of the file: say where.
             const std::string started = kw.line == tokens_.last_line() ? "" : " (line " + std::to_string(kw.line) + ")";
-            fail(tokens_.last_line(), std::string(kw.text) + started + ": the file ends where " + what +
-                                          " was expected (truncated?)");
+            fail(tokens_.last_line(),
+                 std::string(kw.text) + started + ": the file ends where " + what + " was expected (truncated?)");
         }
         double v = 0.0;
         const NumberStatus st = parse_double(t->text, v, magnitude);
@@ -85,7 +85,8 @@ private:
         } else if (k == "angle") {
             require_view(kw);
             const double a = number(kw, "field of view");
-            if (!(a > 0.0 && a < 180.0)) fail(kw.line, "angle: the field of view must be in (0, 180) degrees, not " + num(a));
+            if (!(a > 0.0 && a < 180.0))
+                fail(kw.line, "angle: the field of view must be in (0, 180) degrees, not " + num(a));
             scene_.camera.fov_y_deg = a;
             angle_line_ = kw.line;
         } else if (k == "hither") {
@@ -110,7 +111,8 @@ private:
         } else {
             double v;
             if (parse_double(k, v) != NumberStatus::NotANumber) {
-                fail(kw.line, "a number " + quote_token(k) + " where a keyword was expected (too many numbers in the statement before?)");
+                fail(kw.line, "a number " + quote_token(k) +
+                                  " where a keyword was expected (too many numbers in the statement before?)");
             }
             fail(kw.line, "unknown keyword " + quote_token(k));
         }
@@ -125,15 +127,16 @@ private:
     int resolution(const NffToken& kw, const char* what) {
         const double v = number(kw, what);
         if (v != std::floor(v) || v < 1 || v > limits::kMaxImageSide) {
-            fail(kw.line, std::string("resolution: ") + what + " must be an integer in 1.." + std::to_string(limits::kMaxImageSide) +
-                              ", not " + num(v));
+            fail(kw.line, std::string("resolution: ") + what + " must be an integer in 1.." +
+                              std::to_string(limits::kMaxImageSide) + ", not " + num(v));
         }
         return static_cast<int>(v);
     }
 
     Color colour(const NffToken& kw, const char* what) {
         const dvec3 c = vec3(kw, what);
-        if (c.r < 0.0 || c.g < 0.0 || c.b < 0.0) fail(kw.line, std::string(kw.text) + ": " + what + " must not be negative");
+        if (c.r < 0.0 || c.g < 0.0 || c.b < 0.0)
+            fail(kw.line, std::string(kw.text) + ": " + what + " must not be negative");
         return c;
     }
 
@@ -154,7 +157,8 @@ private:
         if (kd < 0.0 || ks < 0.0) fail(kw.line, "f: Kd and Ks must not be negative");
         if (shine < 0.0) fail(kw.line, "f: Shine must not be negative, not " + num(shine));
         if (t < 0.0 || t > 1.0) fail(kw.line, "f: T must be in [0, 1], not " + num(t));
-        if (t > 0.0 && !(ior > 0.0)) fail(kw.line, "f: a transmitting material (T > 0) needs an index of refraction > 0, not " + num(ior));
+        if (t > 0.0 && !(ior > 0.0))
+            fail(kw.line, "f: a transmitting material (T > 0) needs an index of refraction > 0, not " + num(ior));
         const std::array<double, 8> key{c.r, c.g, c.b, kd, ks, shine, t, t > 0.0 ? ior : 0.0};
         // Repeated identical f lines (the teapot's checkerboard) share one material.
         if (const auto it = material_of_.find(key); it != material_of_.end()) {
@@ -182,7 +186,8 @@ private:
 
     int object_material(const NffToken& kw) {
         if (current_material_ < 0) {
-            scene_.warnings.push_back(UserError::located(source_, kw.line, "an object before any material (f): using white, Kd 1"));
+            scene_.warnings.push_back(
+                UserError::located(source_, kw.line, "an object before any material (f): using white, Kd 1"));
             Material m;
             m.name = "default";
             m.ka = m.kd = Color(1.0);
@@ -216,7 +221,8 @@ private:
         if (c.base_radius < 0.0 || c.apex_radius < 0.0) {
             fail(kw.line, "c: radii must not be negative (NFF's inside-only negative radii are not supported)");
         }
-        if (c.base_radius == 0.0 && c.apex_radius == 0.0) fail(kw.line, "c: the base and apex radii must not both be 0");
+        if (c.base_radius == 0.0 && c.apex_radius == 0.0)
+            fail(kw.line, "c: the base and apex radii must not both be 0");
         if (!(glm::length(c.apex - c.base) > 0.0)) fail(kw.line, "c: the base and apex must differ");
         c.material = object_material(kw);
         scene_.cones.push_back(c);
@@ -233,7 +239,8 @@ private:
         const int material = object_material(kw);
         const Triangulation tri = triangulate_polygon(v, limits::kPlanarity);
         if (!tri.error.empty()) {
-            if (tri.error.find("no area") == std::string::npos) fail(kw.line, std::string(kw.text) + ": the polygon " + tri.error);
+            if (tri.error.find("no area") == std::string::npos)
+                fail(kw.line, std::string(kw.text) + ": the polygon " + tri.error);
             if (degenerate_++ == 0) first_degenerate_ = kw.line;
             return;
         }
@@ -253,10 +260,12 @@ private:
         const auto count = tokens_.next();
         long long n = 0;
         if (!count || !parse_int(count->text, 0, 1LL << 40, n)) {
-            fail(count ? count->line : kw.line, std::string(kw.text) + ": expected the vertex count" +
-                                                    (count ? ", got " + quote_token(count->text) : std::string(", got the end of the file")));
+            fail(count ? count->line : kw.line,
+                 std::string(kw.text) + ": expected the vertex count" +
+                     (count ? ", got " + quote_token(count->text) : std::string(", got the end of the file")));
         }
-        if (n < 3) fail(kw.line, std::string(kw.text) + ": a polygon needs at least 3 vertices, not " + std::to_string(n));
+        if (n < 3)
+            fail(kw.line, std::string(kw.text) + ": a polygon needs at least 3 vertices, not " + std::to_string(n));
         if (static_cast<std::size_t>(n) > limits::kMaxPolygonVertices) {
             fail(kw.line, std::string(kw.text) + ": " + std::to_string(n) + " vertices; at most " +
                               std::to_string(limits::kMaxPolygonVertices) + " are supported");
@@ -265,7 +274,8 @@ private:
         // the file cannot hold is refused before anything is allocated for it.
         const std::size_t per_vertex = patch ? 6 : 3;
         if (static_cast<std::size_t>(n) * per_vertex * 2 > tokens_.bytes_left() + 1) {
-            fail(kw.line, std::string(kw.text) + ": declares " + std::to_string(n) + " vertices but the rest of the file is too short to hold them (truncated?)");
+            fail(kw.line, std::string(kw.text) + ": declares " + std::to_string(n) +
+                              " vertices but the rest of the file is too short to hold them (truncated?)");
         }
         return static_cast<std::size_t>(n);
     }
@@ -304,7 +314,8 @@ private:
         if (it == mesh_of_.end()) {
             it = mesh_of_.emplace(key, scene_.meshes.size()).first;
             Mesh m;
-            m.name = std::string(patch ? "patches" : "polygons") + " of " + scene_.materials[static_cast<std::size_t>(material)].name;
+            m.name = std::string(patch ? "patches" : "polygons") + " of " +
+                     scene_.materials[static_cast<std::size_t>(material)].name;
             m.material = material;
             scene_.meshes.push_back(std::move(m));
         }
@@ -312,9 +323,14 @@ private:
     }
 
     void finish() {
-        if (!view_line_) fail(tokens_.last_line(), "no view (v): an NFF scene needs 'v' with from, at, up, angle and resolution (hither is optional)");
+        if (!view_line_)
+            fail(tokens_.last_line(),
+                 "no view (v): an NFF scene needs 'v' with from, at, up, angle and resolution (hither is optional)");
         if (!from_line_ || !at_line_ || !up_line_ || !angle_line_) {
-            fail(view_line_, "the view lacks " + std::string(!from_line_ ? "'from'" : !at_line_ ? "'at'" : !up_line_ ? "'up'" : "'angle'"));
+            fail(view_line_, "the view lacks " + std::string(!from_line_ ? "'from'"
+                                                             : !at_line_ ? "'at'"
+                                                             : !up_line_ ? "'up'"
+                                                                         : "'angle'"));
         }
         dvec3 d = scene_.camera.look_at - scene_.camera.eye;
         if (!normalize_safely(d)) fail(at_line_, "at: the look-at point must differ from the eye (from)");
@@ -329,14 +345,15 @@ private:
         }
         scene_.ambient = Color(level);
         if (degenerate_ > 0) {
-            scene_.warnings.push_back(UserError::located(source_, first_degenerate_,
-                                                         "skipped " + std::to_string(degenerate_) +
-                                                             " degenerate polygon(s) (no area); this is the first"));
+            scene_.warnings.push_back(UserError::located(
+                source_, first_degenerate_,
+                "skipped " + std::to_string(degenerate_) + " degenerate polygon(s) (no area); this is the first"));
         }
         if (zero_normals_ > 0) {
-            scene_.warnings.push_back(UserError::located(source_, first_zero_normal_,
-                                                         std::to_string(zero_normals_) +
-                                                             " patch triangle(s) with a zero-length vertex normal shaded flat; this is the first"));
+            scene_.warnings.push_back(UserError::located(
+                source_, first_zero_normal_,
+                std::to_string(zero_normals_) +
+                    " patch triangle(s) with a zero-length vertex normal shaded flat; this is the first"));
         }
         validate_scene(scene_);
     }

@@ -47,7 +47,8 @@ MappedMaterial map_mtl_material(const tinyobj::material_t& src, const MtlFacts& 
         if (illum == 6 || illum == 7) {
             m.transparency = Transparency::Refractive;
             m.ior = facts.has_ni && src.ior > 0.0 ? static_cast<double>(src.ior) : 1.5;
-            if (!(facts.has_ni && src.ior > 0.0)) warnings.push_back(where + ": refractive material " + m.name + " has no Ni > 0; using 1.5");
+            if (!(facts.has_ni && src.ior > 0.0))
+                warnings.push_back(where + ": refractive material " + m.name + " has no Ni > 0; using 1.5");
         } else if (facts.has_tf && tf != Color(1.0)) {
             m.transparency = Transparency::Filtered;
             m.ot = glm::clamp(tf, 0.0, 1.0);
@@ -61,8 +62,9 @@ MappedMaterial map_mtl_material(const tinyobj::material_t& src, const MtlFacts& 
 
     const bool emits = src.emission[0] > 0.0 || src.emission[1] > 0.0 || src.emission[2] > 0.0;
     if (emits) {
-        warnings.push_back(where + ": material " + m.name + " has Ke (emission), which Luz ignores: surfaces do not emit; "
-                                   "add a light instead");
+        warnings.push_back(where + ": material " + m.name +
+                           " has Ke (emission), which Luz ignores: surfaces do not emit; "
+                           "add a light instead");
     }
     if (!src.diffuse_texname.empty()) {
         out.texture_file = src.diffuse_texname;

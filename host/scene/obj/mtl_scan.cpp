@@ -31,7 +31,8 @@ public:
             out_.warnings.push_back(UserError::located(source_, 0, "ignored unknown statements: " + list));
         }
         if (orphan_line_ > 0) {
-            out_.warnings.push_back(UserError::located(source_, orphan_line_, "statement before any newmtl is ignored"));
+            out_.warnings.push_back(
+                UserError::located(source_, orphan_line_, "statement before any newmtl is ignored"));
         }
         return std::move(out_);
     }
@@ -48,14 +49,17 @@ private:
             if (st != NumberStatus::Ok) fail(std::string(kw) + ": " + quote_token(t) + " " + describe(st));
             if (v < lo || v > hi) {
                 std::ostringstream range;
-                if (hi > 1e300) range << "must be >= " << lo;
-                else range << "must be in [" << lo << ", " << hi << "]";
+                if (hi > 1e300)
+                    range << "must be >= " << lo;
+                else
+                    range << "must be in [" << lo << ", " << hi << "]";
                 fail(std::string(kw) + ": " + quote_token(t) + " is out of range (" + range.str() + ")");
             }
             ++n;
         }
         if (n < min || n > max) {
-            const std::string want = min == max ? std::to_string(min) : std::to_string(min) + " or " + std::to_string(max);
+            const std::string want =
+                min == max ? std::to_string(min) : std::to_string(min) + " or " + std::to_string(max);
             fail(std::string(kw) + ": expected " + want + " numbers, got " + std::to_string(n));
         }
         return n;
@@ -93,13 +97,20 @@ private:
             return;
         }
         MtlFacts* m = current();
-        if (kw == "Ka") m->grey_ka = colour(kw), m->has_ka = true;
-        else if (kw == "Kd") m->grey_kd = colour(kw);
-        else if (kw == "Ks") m->grey_ks = colour(kw);
-        else if (kw == "Ke") m->grey_ke = colour(kw);
-        else if (kw == "Tf" || kw == "Kt") m->grey_tf = colour(kw), m->has_tf = true;
-        else if (kw == "Ns") numbers(kw, 1, 1, 0.0, 1e308);
-        else if (kw == "Ni") numbers(kw, 1, 1, 0.0, 1e308), m->has_ni = true;
+        if (kw == "Ka")
+            m->grey_ka = colour(kw), m->has_ka = true;
+        else if (kw == "Kd")
+            m->grey_kd = colour(kw);
+        else if (kw == "Ks")
+            m->grey_ks = colour(kw);
+        else if (kw == "Ke")
+            m->grey_ke = colour(kw);
+        else if (kw == "Tf" || kw == "Kt")
+            m->grey_tf = colour(kw), m->has_tf = true;
+        else if (kw == "Ns")
+            numbers(kw, 1, 1, 0.0, 1e308);
+        else if (kw == "Ni")
+            numbers(kw, 1, 1, 0.0, 1e308), m->has_ni = true;
         else if (kw == "d") {
             // tinyobjloader would read "-halo" as the number 0 (fully transparent).
             if (lines_.rest().find("-halo") != std::string_view::npos) fail("d: the -halo form is not supported");

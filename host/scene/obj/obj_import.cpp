@@ -46,8 +46,10 @@ std::string without_comments(std::string_view text) {
     std::string s(text);
     bool in_comment = false;
     for (char& c : s) {
-        if (c == '\n' || c == '\r') in_comment = false;
-        else if (c == '#') in_comment = true;
+        if (c == '\n' || c == '\r')
+            in_comment = false;
+        else if (c == '#')
+            in_comment = true;
         if (in_comment) c = ' ';
     }
     return s;
@@ -90,14 +92,15 @@ LoadedMtl load_mtls(const std::vector<MtlSource>& mtls, std::vector<std::string>
         tinyobj::LoadMtl(&map, &mats, &in, &warn, &err);
         if (!err.empty()) throw UserError(src.name + ": " + first_line(err));
         if (mats.size() != scan.materials.size()) {
-            throw InternalError(src.name + ": tinyobjloader read " + std::to_string(mats.size()) + " materials, the scan " +
-                                std::to_string(scan.materials.size()));
+            throw InternalError(src.name + ": tinyobjloader read " + std::to_string(mats.size()) +
+                                " materials, the scan " + std::to_string(scan.materials.size()));
         }
         for (std::size_t i = 0; i < mats.size(); ++i) {
             const MtlFacts& facts = scan.materials[i];
             const std::string where = src.name + ":" + std::to_string(facts.line);
             if (out.by_name.count(facts.name)) {
-                warnings.push_back(where + ": material " + quote_token(facts.name) + " is defined again; the first definition is used");
+                warnings.push_back(where + ": material " + quote_token(facts.name) +
+                                   " is defined again; the first definition is used");
                 continue;
             }
             out.by_name[facts.name] = static_cast<int>(out.materials.size());
@@ -171,14 +174,14 @@ public:
 
     void finish(ObjImport& out, const std::vector<int>& slot_material, double crease_deg) {
         if (degenerate_ > 0) {
-            out.warnings.push_back(UserError::located(source_, first_degenerate_,
-                                                      "skipped " + std::to_string(degenerate_) +
-                                                          " degenerate face(s) (no area); this is the first"));
+            out.warnings.push_back(UserError::located(
+                source_, first_degenerate_,
+                "skipped " + std::to_string(degenerate_) + " degenerate face(s) (no area); this is the first"));
         }
         if (self_intersecting_ > 0) {
-            out.warnings.push_back(UserError::located(source_, first_self_intersecting_,
-                                                      "skipped " + std::to_string(self_intersecting_) +
-                                                          " self-intersecting face(s); this is the first"));
+            out.warnings.push_back(UserError::located(
+                source_, first_self_intersecting_,
+                "skipped " + std::to_string(self_intersecting_) + " self-intersecting face(s); this is the first"));
         }
         replace_zero_normals(out);
         compute_missing_normals(crease_deg);
@@ -373,9 +376,9 @@ public:
         const std::string& used = scan_.material_names[static_cast<std::size_t>(name)];
         const auto it = lib_.by_name.find(used);
         if (it == lib_.by_name.end()) {
-            out_.warnings.push_back(UserError::located(source_, scan_.material_lines[static_cast<std::size_t>(name)],
-                                                       "usemtl " + quote_token(used) +
-                                                           ": no MTL defines it; using the default material"));
+            out_.warnings.push_back(
+                UserError::located(source_, scan_.material_lines[static_cast<std::size_t>(name)],
+                                   "usemtl " + quote_token(used) + ": no MTL defines it; using the default material"));
             return slot = default_slot();
         }
         const LoadedMaterial& lm = lib_.materials[static_cast<std::size_t>(it->second)];
@@ -418,12 +421,14 @@ void add_faces(const TinyObj& obj, const ObjScan& scan, const std::string& sourc
             if (face >= scan.face_sizes.size() || fv != scan.face_sizes[face] || offset + fv > mesh.indices.size()) {
                 throw InternalError(source + ": tinyobjloader and the scan disagree on the faces");
             }
-            assembler.add_face(face, &mesh.indices[offset], static_cast<int>(fv), slots.slot_for(scan.face_material[face]));
+            assembler.add_face(face, &mesh.indices[offset], static_cast<int>(fv),
+                               slots.slot_for(scan.face_material[face]));
             offset += fv;
             ++face;
         }
     }
-    if (face != scan.face_sizes.size()) throw InternalError(source + ": tinyobjloader and the scan disagree on the face count");
+    if (face != scan.face_sizes.size())
+        throw InternalError(source + ": tinyobjloader and the scan disagree on the face count");
 }
 
 }  // namespace
@@ -441,7 +446,9 @@ ObjImport import_obj(std::string_view obj_text, const std::string& source, const
     add_faces(obj, scan, source, slots, assembler);
     assembler.finish(out, slots.slot_material(), crease_deg);
     if (out.meshes.empty()) {
-        throw UserError(source, 0, scan.face_sizes.empty() ? "no faces: nothing to draw" : "every face is degenerate: nothing to draw");
+        throw UserError(
+            source, 0,
+            scan.face_sizes.empty() ? "no faces: nothing to draw" : "every face is degenerate: nothing to draw");
     }
     return out;
 }
@@ -461,8 +468,9 @@ ObjImport import_obj_file(const std::string& path, double crease_deg) {
             try {
                 mtls.push_back({mtl_path, read_text_file(mtl_path), parent_folder(mtl_path)});
             } catch (const UserError& e) {
-                warnings.push_back(UserError::located(path, lines.line(), "mtllib: " + std::string(e.what()) +
-                                                                              "; its materials fall back to the default"));
+                warnings.push_back(UserError::located(
+                    path, lines.line(),
+                    "mtllib: " + std::string(e.what()) + "; its materials fall back to the default"));
             }
         }
     }

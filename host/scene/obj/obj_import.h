@@ -12,14 +12,14 @@
 namespace luz {
 
 struct MtlSource {
-    std::string name;    // for messages: "models/box.mtl"
+    std::string name;  // for messages: "models/box.mtl"
     std::string text;
     std::string folder;  // where its map_Kd files resolve: the MTL's own folder
 };
 
 struct ObjImport {
-    std::vector<Mesh> meshes;          // one per material used; Mesh::material indexes `materials`
-    std::vector<Material> materials;   // Material::texture indexes `textures`
+    std::vector<Mesh> meshes;         // one per material used; Mesh::material indexes `materials`
+    std::vector<Material> materials;  // Material::texture indexes `textures`
     std::vector<Texture> textures;
     std::vector<std::string> warnings;
 };

@@ -15,10 +15,10 @@ namespace luz {
 namespace {
 
 // Statements that describe nothing Luz draws: accepted and ignored (one warning per kind).
-constexpr std::array kIgnoredFreeForm = {"cstype", "deg", "bmat", "step", "curv", "curv2", "surf", "parm",
-                                         "trim", "hole", "scrv", "sp", "end", "con", "vp"};
-constexpr std::array kIgnoredDisplay = {"mg", "lod", "bevel", "c_interp", "d_interp", "usemap", "maplib",
-                                        "shadow_obj", "trace_obj", "ctech", "stech", "call", "csh"};
+constexpr std::array kIgnoredFreeForm = {"cstype", "deg",  "bmat", "step", "curv", "curv2", "surf", "parm",
+                                         "trim",   "hole", "scrv", "sp",   "end",  "con",   "vp"};
+constexpr std::array kIgnoredDisplay = {"mg",         "lod",       "bevel", "c_interp", "d_interp", "usemap", "maplib",
+                                        "shadow_obj", "trace_obj", "ctech", "stech",    "call",     "csh"};
 
 template <std::size_t N>
 bool one_of(std::string_view kw, const std::array<const char*, N>& list) {
@@ -46,7 +46,9 @@ public:
 
 private:
     [[noreturn]] void fail(const std::string& message) const { throw UserError(source_, lines_.line(), message); }
-    void warn(int line, const std::string& message) { out_.warnings.push_back(UserError::located(source_, line, message)); }
+    void warn(int line, const std::string& message) {
+        out_.warnings.push_back(UserError::located(source_, line, message));
+    }
 
     // Exactly between min and max numbers, the rest of the line empty.
     int numbers(std::string_view kw, int min, int max, Magnitude magnitude = Magnitude::Float) {
@@ -59,7 +61,8 @@ private:
             ++n;
         }
         if (n < min || n > max) {
-            const std::string want = min == max ? std::to_string(min) : std::to_string(min) + " to " + std::to_string(max);
+            const std::string want =
+                min == max ? std::to_string(min) : std::to_string(min) + " to " + std::to_string(max);
             fail(std::string(kw) + ": expected " + want + " numbers, got " + std::to_string(n));
         }
         return n;
@@ -75,8 +78,9 @@ private:
         }
         const long long resolved = i > 0 ? i : static_cast<long long>(defined) + i + 1;
         if (resolved < 1 || resolved > static_cast<long long>(defined)) {
-            fail("vertex " + std::to_string(vertex) + ": " + what + " index " + std::to_string(i) + " is out of range (" +
-                 std::to_string(defined) + " " + what + (defined == 1 ? "" : "s") + " defined before this line)");
+            fail("vertex " + std::to_string(vertex) + ": " + what + " index " + std::to_string(i) +
+                 " is out of range (" + std::to_string(defined) + " " + what + (defined == 1 ? "" : "s") +
+                 " defined before this line)");
         }
     }
 
@@ -85,16 +89,19 @@ private:
         const std::size_t s1 = ref.find('/');
         index(ref.substr(0, s1), out_.positions, "position", vertex);
         if (s1 == std::string_view::npos) return;
-        if (positions_only) fail("vertex " + std::to_string(vertex) + ": " + quote_token(ref) + " is not a valid reference");
+        if (positions_only)
+            fail("vertex " + std::to_string(vertex) + ": " + quote_token(ref) + " is not a valid reference");
         const std::size_t s2 = ref.find('/', s1 + 1);
-        const std::string_view vt = ref.substr(s1 + 1, s2 == std::string_view::npos ? std::string_view::npos : s2 - s1 - 1);
+        const std::string_view vt =
+            ref.substr(s1 + 1, s2 == std::string_view::npos ? std::string_view::npos : s2 - s1 - 1);
         if (s2 == std::string_view::npos) {
             index(vt, out_.uvs, "texture coordinate", vertex);
             return;
         }
         if (!vt.empty()) index(vt, out_.uvs, "texture coordinate", vertex);
         const std::string_view vn = ref.substr(s2 + 1);
-        if (vn.find('/') != std::string_view::npos) fail("vertex " + std::to_string(vertex) + ": " + quote_token(ref) + " has too many '/'");
+        if (vn.find('/') != std::string_view::npos)
+            fail("vertex " + std::to_string(vertex) + ": " + quote_token(ref) + " has too many '/'");
         index(vn, out_.normals, "normal", vertex);
     }
 

@@ -17,9 +17,9 @@ namespace luz {
 
 struct ObjScan {
     std::size_t positions = 0, normals = 0, uvs = 0;
-    std::vector<int> face_lines;              // per face, in file order
-    std::vector<std::uint16_t> face_sizes;    // vertex count per face
-    std::vector<int> face_material;           // index into material_names, or -1 (no usemtl yet)
+    std::vector<int> face_lines;            // per face, in file order
+    std::vector<std::uint16_t> face_sizes;  // vertex count per face
+    std::vector<int> face_material;         // index into material_names, or -1 (no usemtl yet)
     // Per face, its smoothing group: 0 for the faces before any `s` statement (one group,
     // smoothed), then one index per group number in order of first use; -1 for `s off` / `s 0`
     // (flat). Only computed normals follow the groups; faces with `vn` keep theirs.

@@ -146,8 +146,8 @@ inline bool medium_occluded(const MediumScene* s, float3 o, float3 d, float tmin
     }
     for (int i = 0; i < s->triangle_count; ++i) {
         float t, u, v;
-        if (medium_triangle_hit(s->triangles[3 * i].xyz, s->triangles[3 * i + 1].xyz, s->triangles[3 * i + 2].xyz, o,
-                                d, tmin, tmax, &t, &u, &v))
+        if (medium_triangle_hit(s->triangles[3 * i].xyz, s->triangles[3 * i + 1].xyz, s->triangles[3 * i + 2].xyz, o, d,
+                                tmin, tmax, &t, &u, &v))
             return true;
     }
     return false;

@@ -2,6 +2,4 @@
 // names the right lines proves the #line markers after each fragment.
 #pragma once
 
-inline float ok_twice(float x) {
-    return 2.0f * x;
-}
+inline float ok_twice(float x) { return 2.0f * x; }
