@@ -125,15 +125,16 @@ std::string cl_call_name(const char* expression) {
 
 namespace {
 
-// This file is <root>/host/cl/error.cpp; places under <root> are shown relative to it.
+// Places under the source tree are shown relative to its root (LUZ_SOURCE_DIR, from CMake). A
+// place compiled with a relative path (ccache's base_dir rewrites the compiler's paths to ones
+// relative to the build folder: "../../../tests/cl/test_error.cpp") loses its leading "../".
 std::string relative_to_source_tree(const char* file) {
-    constexpr std::string_view self = __FILE__;
-    constexpr std::string_view tail = "host/cl/error.cpp";
     std::string_view f(file);
-    if (self.size() >= tail.size() && self.ends_with(tail)) {
-        const std::string_view root = self.substr(0, self.size() - tail.size());
-        if (!root.empty() && f.starts_with(root)) f.remove_prefix(root.size());
-    }
+#ifdef LUZ_SOURCE_DIR
+    constexpr std::string_view root = LUZ_SOURCE_DIR;
+    if (f.starts_with(root)) f.remove_prefix(root.size());
+#endif
+    while (f.starts_with("../")) f.remove_prefix(3);
     return std::string(f);
 }
 

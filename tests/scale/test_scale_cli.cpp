@@ -95,20 +95,16 @@ test::LuzRun mpirun(int ranks, const std::string& args, const std::string& env =
         env);
 }
 
-struct MpiCase {
-    test::CatalogueScene scene;
-    int tile;
-};
-void PrintTo(const MpiCase& c, std::ostream* os) { *os << c.scene.name << " tile " << c.tile; }
-
 // Every catalogue scene at 96×72 (SPD: 96×96), as tests/scale/test_multi_device.cpp renders
-// them: 12 tiles of 24 and 4 of 64 among three ranks, at a fraction of the full sizes' cost.
-std::vector<MpiCase> mpi_cases() {
-    std::vector<MpiCase> out;
+// them, among three ranks in tiles of 24 (12 tiles) and of 64 (4), at a fraction of the full
+// sizes' cost. Both tile sizes in one test: they need the same program, and as two tests run side
+// by side one only waited for the other's cold build of it.
+std::vector<test::CatalogueScene> mpi_scenes() {
+    std::vector<test::CatalogueScene> out;
     for (test::CatalogueScene s : test::catalogue()) {
         s.width = 96;
         s.height = s.spd ? 96 : 72;
-        for (int tile : {24, 64}) out.push_back(MpiCase{s, tile});
+        out.push_back(s);
     }
     return out;
 }
@@ -120,38 +116,42 @@ std::string scene_args(const test::CatalogueScene& s) {
     return a;
 }
 
-class MpiRender : public ::testing::TestWithParam<MpiCase> {};
+class MpiRender : public ::testing::TestWithParam<test::CatalogueScene> {};
 
 // Rank 0 and two workers against one process on one device: the same file, the same counts, and
-// the three ranks' devices in the split.
+// the three ranks' devices in the split, for each tile size.
 TEST_P(MpiRender, ImageAndRayCountsEqualOneProcess) {
-    const std::string scene = scene_args(GetParam().scene) + " --stats --quiet";
+    const std::string scene = scene_args(GetParam()) + " --stats --quiet";
     const test::LuzRun one = luz("render " + scene + " -o one.exr", kRankEnv);
     ASSERT_EQ(one.code, 0) << one.err;
-    const test::LuzRun many =
-        mpirun(3, "render " + scene + " --tile " + std::to_string(GetParam().tile) + " -o mpi.exr");
-    ASSERT_EQ(many.code, 0) << many.err;
-    const nlohmann::json j1 = last_json_line(one.out), jm = last_json_line(many.out);
-    EXPECT_EQ(j1["rays"], jm["rays"]);
-    EXPECT_EQ(many.out.find('\n'), many.out.size() - 1) << "one stats line, from rank 0 alone: " << many.out;
-    ASSERT_TRUE(jm.contains("devices")) << many.out;
-    std::set<int> ranks;
-    std::uint64_t rays = 0;
-    for (const nlohmann::json& d : jm["devices"]) {
-        ranks.insert(d["rank"].get<int>());
-        rays += d["rays"].get<std::uint64_t>();
-    }
-    EXPECT_EQ(ranks, (std::set<int>{0, 1, 2}));
-    EXPECT_EQ(rays, jm["rays"]["total"].get<std::uint64_t>());
     const std::filesystem::path dir = cli_dir();
     const std::string want = file_bytes(dir / "one.exr");
     ASSERT_FALSE(want.empty());
-    EXPECT_TRUE(file_bytes(dir / "mpi.exr") == want) << "the 3-rank image differs from the one-process image";
+    const nlohmann::json j1 = last_json_line(one.out);
+    for (int tile : {24, 64}) {
+        SCOPED_TRACE("tile " + std::to_string(tile));
+        std::filesystem::remove(dir / "mpi.exr");
+        const test::LuzRun many = mpirun(3, "render " + scene + " --tile " + std::to_string(tile) + " -o mpi.exr");
+        ASSERT_EQ(many.code, 0) << many.err;
+        const nlohmann::json jm = last_json_line(many.out);
+        EXPECT_EQ(j1["rays"], jm["rays"]);
+        EXPECT_EQ(many.out.find('\n'), many.out.size() - 1) << "one stats line, from rank 0 alone: " << many.out;
+        ASSERT_TRUE(jm.contains("devices")) << many.out;
+        std::set<int> ranks;
+        std::uint64_t rays = 0;
+        for (const nlohmann::json& d : jm["devices"]) {
+            ranks.insert(d["rank"].get<int>());
+            rays += d["rays"].get<std::uint64_t>();
+        }
+        EXPECT_EQ(ranks, (std::set<int>{0, 1, 2}));
+        EXPECT_EQ(rays, jm["rays"]["total"].get<std::uint64_t>());
+        EXPECT_TRUE(file_bytes(dir / "mpi.exr") == want) << "the 3-rank image differs from the one-process image";
+    }
 }
 
-INSTANTIATE_TEST_SUITE_P(Catalogue, MpiRender, ::testing::ValuesIn(mpi_cases()),
-                         [](const ::testing::TestParamInfo<MpiCase>& p) {
-                             return test::identifier(p.param.scene.name) + "_tile" + std::to_string(p.param.tile);
+INSTANTIATE_TEST_SUITE_P(Catalogue, MpiRender, ::testing::ValuesIn(mpi_scenes()),
+                         [](const ::testing::TestParamInfo<test::CatalogueScene>& p) {
+                             return test::identifier(p.param.name);
                          });
 
 void write_file(const std::filesystem::path& p, const std::string& bytes) {

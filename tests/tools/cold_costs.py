@@ -88,10 +88,12 @@ def own_costs(cold, builds_path, warm_path):
     # the background builder a `luz render` of a test starts) belongs to its parent's test.
     test_of_pid = {r[4]: r[7] for r in rows if " " not in r[7]}
     last_source = {}
+    seen = set()  # the tests the shim named at least once
     for r in rows:
         start, end, kind, h, pid, test = float(r[0]), float(r[1]), r[2], r[3], r[4], r[7]
         if " " in test:
             test = test_of_pid.get(r[5], test)
+        seen.add(test)
         if kind == "source":
             built[test] += end - start
             last_source[(pid, h)] = test
@@ -100,9 +102,12 @@ def own_costs(cold, builds_path, warm_path):
     out = {}
     for name, sec in cold.items():
         filt = name.split("  # GetParam()")[0]
-        # The tests that are not GoogleTest cases (add_test(NAME ...): their builds are logged under
-        # their command lines) and those the warm run lacks keep their cold seconds.
-        out[name] = warm[name] + built.get(filt, 0.0) if name in warm and not NOT_GTEST.match(name) else sec
+        # Cold seconds are kept for the tests the shim never named (what they built, if anything,
+        # is logged under the command line of a subprocess started through a shell: it cannot be
+        # told from waiting), for those that are not GoogleTest cases (add_test(NAME ...)) and
+        # for those the warm run lacks.
+        own = name in warm and filt in seen and not NOT_GTEST.match(name)
+        out[name] = warm[name] + built.get(filt, 0.0) if own else sec
     return out
 
 
