@@ -52,11 +52,29 @@ double gamma_u(int n, double u) { return n * u / (1 - n * u); }
 // within (features.h), and the largest triangle, the one whose placement float is likeliest to
 // miss (triangle_need). Infinity when there is none. One pass over the triangles on squared
 // lengths (no square root per triangle: 3.6 M triangles for 16 benchies).
+// The two smallest of a set of sizes, and which object the smallest is: the smallest other than
+// object i is then one of the two.
+struct TwoSmallest {
+    static constexpr double kNone = std::numeric_limits<double>::infinity();
+    double size[2] = {kNone, kNone};
+    std::size_t smallest = 0;
+
+    void add(std::size_t i, double s) {
+        if (s < size[0]) {
+            size[1] = size[0];
+            size[0] = s;
+            smallest = i;
+        } else if (s < size[1]) {
+            size[1] = s;
+        }
+    }
+    double other_than(std::size_t i) const { return size[i == smallest ? 1 : 0]; }
+};
+
 struct SmallestFeatures {
     static constexpr double kNone = std::numeric_limits<double>::infinity();
     double cones = kNone;
-    double radius[2] = {kNone, kNone};  // the two smallest
-    std::size_t smallest_sphere = 0;
+    TwoSmallest radii;  // the spheres'
     // Triangles by their longest edge: the smallest (a feature to the spheres' criterion) and the
     // largest, as (mesh, triangle).
     double edge = kNone;
@@ -66,20 +84,10 @@ struct SmallestFeatures {
     // mesh is one object to the triangles' criterion: its own small triangles are not a feature
     // a large triangle's rounding can misplace (a finely tessellated model on a ground polygon
     // 300 000 times its smallest edge renders right in float), its size is.
-    double mesh_size[2] = {kNone, kNone};
-    std::size_t smallest_size_mesh = 0;
+    TwoSmallest mesh_sizes;
 
     explicit SmallestFeatures(const Scene& scene) {
-        for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
-            const double r = scene.spheres[i].radius;
-            if (r < radius[0]) {
-                radius[1] = radius[0];
-                radius[0] = r;
-                smallest_sphere = i;
-            } else if (r < radius[1]) {
-                radius[1] = r;
-            }
-        }
+        for (std::size_t i = 0; i < scene.spheres.size(); ++i) radii.add(i, scene.spheres[i].radius);
         for (const Cone& c : scene.cones)
             cones = std::min(cones, std::max({glm::length(c.apex - c.base), c.base_radius, c.apex_radius}));
         double e2 = kNone, largest2 = -1;
@@ -103,27 +111,18 @@ struct SmallestFeatures {
                 }
             }
             const double size = m.triangles.empty() ? kNone : glm::length(hi - lo);
-            if (!(size > 0)) continue;
-            if (size < mesh_size[0]) {
-                mesh_size[1] = mesh_size[0];
-                mesh_size[0] = size;
-                smallest_size_mesh = mi;
-            } else if (size < mesh_size[1]) {
-                mesh_size[1] = size;
-            }
+            if (size > 0) mesh_sizes.add(mi, size);
         }
         edge = std::sqrt(e2);
         largest_edge = largest2 > 0 ? std::sqrt(largest2) : 0;
     }
     bool has_triangles() const { return largest_edge > 0 || edge < kNone; }
     // The smallest feature other than sphere i.
-    double other_than(std::size_t sphere) const {
-        return std::min({cones, edge, radius[sphere == smallest_sphere ? 1 : 0]});
-    }
+    double other_than(std::size_t sphere) const { return std::min({cones, edge, radii.other_than(sphere)}); }
     // The smallest feature of the objects other than the largest triangle's mesh: spheres'
     // radii, cones' sizes, other meshes' sizes.
     double other_than_largest_triangle() const {
-        return std::min({cones, radius[0], mesh_size[largest_mesh == smallest_size_mesh ? 1 : 0]});
+        return std::min({cones, radii.size[0], mesh_sizes.other_than(largest_mesh)});
     }
 };
 

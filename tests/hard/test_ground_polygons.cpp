@@ -58,10 +58,7 @@ TEST_P(GroundPolygonCase, RendersLikeTheReference) {
 
     const test::CrossCheck x = test::cross_check(test::test_device(), scene, test::test_settings(), {}, true);
     EXPECT_TRUE(x.unexplained_pixels.empty())
-        << g.name << ": " << x.unexplained_pixels.size() << " unexplained, first at ("
-        << (x.unexplained_pixels.empty() ? 0 : x.unexplained_pixels[0].x) << ", "
-        << (x.unexplained_pixels.empty() ? 0 : x.unexplained_pixels[0].y) << ") "
-        << (x.unexplained_pixels.empty() ? "" : x.unexplained_pixels[0].what) << "\n  "
+        << g.name << ": " << test::format_unexplained(x.unexplained_pixels) << "\n  "
         << test::save_comparison("hard", std::string("ground-polygon-") + g.name, x.kernel, x.reference);
     EXPECT_TRUE(test::within_band_floor(x.over, x.fragile_pixels))
         << x.over << " over 1/255, " << x.fragile_pixels << " fragile";

@@ -84,11 +84,7 @@ TEST_P(NormalsAgainstWinding, RenderAsTheConsistentMesh) {
     // The kernels against the reference, as every image cross-check: nothing over 1/255 that no
     // fragile decision explains, and no more differing pixels than the band floor allows.
     const test::CrossCheck x = test::cross_check(test::test_device(), scene, test::test_settings(), {}, true);
-    EXPECT_TRUE(x.unexplained_pixels.empty())
-        << c.name << ": " << x.unexplained_pixels.size() << " unexplained, first at ("
-        << (x.unexplained_pixels.empty() ? 0 : x.unexplained_pixels[0].x) << ", "
-        << (x.unexplained_pixels.empty() ? 0 : x.unexplained_pixels[0].y) << ") "
-        << (x.unexplained_pixels.empty() ? "" : x.unexplained_pixels[0].what);
+    EXPECT_TRUE(x.unexplained_pixels.empty()) << c.name << ": " << test::format_unexplained(x.unexplained_pixels);
     EXPECT_TRUE(test::within_band_floor(x.over, x.fragile_pixels))
         << x.over << " over 1/255, " << x.fragile_pixels << " fragile";
     EXPECT_EQ(test::non_finite_values(x.kernel), 0u);

@@ -90,10 +90,7 @@ TEST(ShadowTerminator, CoarseSmoothMeshHasNoNotches) {
     EXPECT_EQ(n.reference, 0u);
 
     // The kernels lift their shadow rays as the reference does: the image cross-check's rules.
-    EXPECT_TRUE(x.unexplained_pixels.empty()) << x.unexplained_pixels.size() << " unexplained, first at ("
-                                              << (x.unexplained_pixels.empty() ? 0 : x.unexplained_pixels[0].x) << ", "
-                                              << (x.unexplained_pixels.empty() ? 0 : x.unexplained_pixels[0].y) << ") "
-                                              << (x.unexplained_pixels.empty() ? "" : x.unexplained_pixels[0].what);
+    EXPECT_TRUE(x.unexplained_pixels.empty()) << test::format_unexplained(x.unexplained_pixels);
     EXPECT_TRUE(test::within_band_floor(x.over, x.fragile_pixels))
         << x.over << " over 1/255, " << x.fragile_pixels << " fragile";
     EXPECT_GE(x.metrics.psnr, 60.0) << x.metrics.summary();

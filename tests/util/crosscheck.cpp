@@ -28,6 +28,13 @@ std::string format_causes(const std::map<std::string, int>& causes) {
     return s.empty() ? "-" : s;
 }
 
+std::string format_unexplained(const std::vector<Unexplained>& pixels) {
+    std::string s = std::to_string(pixels.size()) + " unexplained";
+    if (!pixels.empty())
+        s += ", first at (" + std::to_string(pixels[0].x) + ", " + std::to_string(pixels[0].y) + ") " + pixels[0].what;
+    return s;
+}
+
 CrossCheck cross_check(const Context& ctx, const Scene& scene, const RenderSettings& settings,
                        ProbeOptions probe_options, bool count_fragile) {
     CrossCheck out;

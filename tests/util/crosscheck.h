@@ -44,4 +44,7 @@ CrossCheck cross_check(const Context& ctx, const Scene& scene, const RenderSetti
 // "cause: n; cause: n"
 std::string format_causes(const std::map<std::string, int>& causes);
 
+// "n unexplained, first at (x, y) values": what an assertion on unexplained pixels prints.
+std::string format_unexplained(const std::vector<Unexplained>& pixels);
+
 }  // namespace luz::test
