@@ -1,6 +1,7 @@
 #include "bvh4.h"
 
 #include "bvh/binned_builder.h"
+#include "bvh/prefault.h"
 
 #include <algorithm>
 #include <array>
@@ -21,6 +22,7 @@ namespace {
 using bvh::BuildNode;
 using bvh::FloatBox;
 using bvh::PrimRef;
+using bvh::resize_prefaulted;
 
 void set_lane(float4& v, int lane, float x) { (lane == 0 ? v.x : lane == 1 ? v.y : lane == 2 ? v.z : v.w) = x; }
 
@@ -162,9 +164,13 @@ public:
     ParallelCollapse(const Collapser& c, int threads) : collapser_(c), threads_(threads) {}
 
     void run(const BuildNode& root, std::size_t primitives, Bvh4& out) {
+        int threads = threads_ > 0 ? threads_ : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+        if (primitives < kParallelCollapse) threads = 1;
         plan(root, 1);
-        emit_jobs(primitives);
-        concatenate(out);
+        on_threads(threads, [this](std::size_t i) {
+            if (parts_[i].job) emit_job(parts_[i]);
+        });
+        concatenate(out, threads);
     }
 
 private:
@@ -210,82 +216,86 @@ private:
         collapser_.emit(*p.job, p.fragment, 0, p.depth);
     }
 
-    void emit_jobs(std::size_t primitives) {
-        int threads = threads_ > 0 ? threads_ : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-        if (primitives < kParallelCollapse) threads = 1;
+    // work(i) for every part i, each taken by the next free one of `threads` threads.
+    template <class Work>
+    void on_threads(int threads, const Work& work) const {
         std::atomic<std::size_t> next{0};
-        const auto work = [&] {
-            for (std::size_t i; (i = next.fetch_add(1)) < parts_.size();)
-                if (parts_[i].job) emit_job(parts_[i]);
-        };
-        std::vector<std::thread> helpers;
         std::exception_ptr error;
         std::mutex error_mutex;
-        for (int t = 1; t < threads; ++t)
-            helpers.emplace_back([&] {
-                try {
-                    work();
-                } catch (...) {
-                    const std::lock_guard<std::mutex> lock(error_mutex);
-                    error = std::current_exception();
-                }
-            });
-        try {
-            work();
-        } catch (...) {
-            const std::lock_guard<std::mutex> lock(error_mutex);
-            error = std::current_exception();
-        }
+        const auto loop = [&] {
+            try {
+                for (std::size_t i; (i = next.fetch_add(1)) < parts_.size();) work(i);
+            } catch (...) {
+                const std::lock_guard<std::mutex> lock(error_mutex);
+                error = std::current_exception();
+            }
+        };
+        std::vector<std::thread> helpers;
+        for (int t = 1; t < threads; ++t) helpers.emplace_back(loop);
+        loop();
         for (std::thread& h : helpers) h.join();
         if (error) std::rethrow_exception(error);
     }
 
-    void concatenate(Bvh4& out) {
+    // The parts in place in the final arrays, on the threads: sized first (part i's nodes start at
+    // base[i], its kind-k order entries at order_base[i][k]), then each part's nodes and entries
+    // written where they go by whichever thread takes it. The arrays' pages are populated on the
+    // threads before they are sized (prefault.h): sizing a fresh 53 MB array on one thread, its
+    // page faults and zeroing, was what made the serial concatenation cost (~7 % of the build).
+    void concatenate(Bvh4& out, int threads) {
         std::vector<std::size_t> base(parts_.size());
+        std::vector<std::array<std::size_t, 3>> order_base(parts_.size());
         std::size_t nodes = 0;
         std::array<std::size_t, 3> order_size{};
         for (std::size_t i = 0; i < parts_.size(); ++i) {
+            const Fragment& f = parts_[i].fragment;
             base[i] = nodes;
-            nodes += parts_[i].fragment.nodes.size();
-            for (std::size_t k = 0; k < 3; ++k) order_size[k] += parts_[i].fragment.order[k].size();
-        }
-        // Reserved, then appended in order (part i's nodes start at base[i]): resize would
-        // write the 61 MB of 3.6 M triangles' nodes once with zeros before this writes them.
-        out.nodes.reserve(nodes);
-        for (std::size_t k = 0; k < 3; ++k) out.order[k].reserve(order_size[k]);
-        for (std::size_t i = 0; i < parts_.size(); ++i) {
-            Part& p = parts_[i];
-            // A leaf's first block (spheres, triangles) or slot (cones) moves by what the parts
-            // before this one put in its kind's order.
-            std::array<int, 3> leaf_shift{};
+            nodes += f.nodes.size();
             for (std::size_t k = 0; k < 3; ++k) {
-                const std::size_t before = out.order[k].size();
-                leaf_shift[k] = static_cast<int>(k == LUZ_KIND_CONE ? before : before / 4);
+                order_base[i][k] = order_size[k];
+                order_size[k] += f.order[k].size();
             }
-            for (std::size_t n = 0; n < p.fragment.nodes.size(); ++n) {
-                LuzBvhNode node = p.fragment.nodes[n];
-                for (int lane = 0; lane < 4; ++lane) {
-                    int& c = node.child[lane];
-                    if (!p.job && p.lane_part[static_cast<std::size_t>(lane)] >= 0) {
-                        c = static_cast<int>(
-                            base[static_cast<std::size_t>(p.lane_part[static_cast<std::size_t>(lane)])]);
-                    } else if (c > 0) {
-                        c += static_cast<int>(base[i]);
-                    } else if (c < 0) {
-                        const int payload = ~c;
-                        const int kind = (payload >> 2) & 3;
-                        c = ~((((payload >> 4) + leaf_shift[static_cast<std::size_t>(kind)]) << 4) | (payload & 15));
-                    }
-                }
-                out.nodes.push_back(node);  // at base[i] + n
-            }
-            for (std::size_t k = 0; k < 3; ++k)
-                out.order[k].insert(out.order[k].end(), p.fragment.order[k].begin(), p.fragment.order[k].end());
-            out.stats.sah_cost += p.fragment.sah_cost;
-            out.stats.leaves += p.fragment.leaves;
-            out.stats.depth = std::max(out.stats.depth, p.fragment.depth);
-            p.fragment = Fragment{};  // freed as it goes: the parts would double the peak
+            // Summed in the parts' order: the same double for any thread count.
+            out.stats.sah_cost += f.sah_cost;
+            out.stats.leaves += f.leaves;
+            out.stats.depth = std::max(out.stats.depth, f.depth);
         }
+        resize_prefaulted(out.nodes, nodes, threads);
+        for (std::size_t k = 0; k < 3; ++k) resize_prefaulted(out.order[k], order_size[k], threads);
+        on_threads(threads, [&](std::size_t i) { place(i, base, order_base[i], out); });
+    }
+
+    // Part i's nodes and order entries at their place in `out`, its indices moved by what precedes
+    // it; its own arrays freed (the parts and the final arrays together would double the peak).
+    void place(std::size_t i, const std::vector<std::size_t>& base, const std::array<std::size_t, 3>& order_base,
+               Bvh4& out) {
+        Part& p = parts_[i];
+        // A leaf's first block (spheres, triangles) or slot (cones) moves by what the parts before
+        // this one put in its kind's order (a part's blocked orders are whole blocks).
+        std::array<int, 3> leaf_shift{};
+        for (std::size_t k = 0; k < 3; ++k)
+            leaf_shift[k] = static_cast<int>(k == LUZ_KIND_CONE ? order_base[k] : order_base[k] / 4);
+        LuzBvhNode* const to = out.nodes.data() + base[i];
+        for (std::size_t n = 0; n < p.fragment.nodes.size(); ++n) {
+            LuzBvhNode node = p.fragment.nodes[n];
+            for (int lane = 0; lane < 4; ++lane) {
+                int& c = node.child[lane];
+                if (!p.job && p.lane_part[static_cast<std::size_t>(lane)] >= 0) {
+                    c = static_cast<int>(base[static_cast<std::size_t>(p.lane_part[static_cast<std::size_t>(lane)])]);
+                } else if (c > 0) {
+                    c += static_cast<int>(base[i]);
+                } else if (c < 0) {
+                    const int payload = ~c;
+                    const int kind = (payload >> 2) & 3;
+                    c = ~((((payload >> 4) + leaf_shift[static_cast<std::size_t>(kind)]) << 4) | (payload & 15));
+                }
+            }
+            to[n] = node;
+        }
+        for (std::size_t k = 0; k < 3; ++k)
+            std::copy(p.fragment.order[k].begin(), p.fragment.order[k].end(),
+                      out.order[k].begin() + static_cast<std::ptrdiff_t>(order_base[k]));
+        p.fragment = Fragment{};
     }
 };
 

@@ -3,6 +3,7 @@
 // clearly below that of a degenerate one.
 #include "bvh/binned_builder.h"
 #include "bvh/bvh4.h"
+#include "bvh/prefault.h"
 
 #include <gtest/gtest.h>
 
@@ -226,6 +227,24 @@ TEST(Bvh, BoxesAreRoundedOutwardsToFloat) {
     for (int a = 0; a < 3; ++a) {
         EXPECT_LE(static_cast<double>(box.lo[a]), lo);
         EXPECT_GE(static_cast<double>(box.hi[a]), hi);
+    }
+}
+
+// resize_prefaulted is `resize`: the size, the zeros, the capacity, for one and several threads,
+// below and above the size at which the threads share the populating.
+TEST(Bvh, APrefaultedVectorIsAResizedOne) {
+    for (std::size_t n :
+         {std::size_t{0}, std::size_t{1}, std::size_t{1000}, (std::size_t{5} << 20) / sizeof(LuzBvhNode) + 3}) {
+        for (int threads : {1, 2, 3}) {
+            std::vector<LuzBvhNode> v;
+            bvh::resize_prefaulted(v, n, threads);
+            ASSERT_EQ(v.size(), n);
+            EXPECT_EQ(v.capacity(), n);
+            const LuzBvhNode zero{};
+            std::size_t nonzero = 0;
+            for (const LuzBvhNode& node : v) nonzero += std::memcmp(&node, &zero, sizeof zero) != 0;
+            EXPECT_EQ(nonzero, 0u) << n << " nodes, " << threads << " threads";
+        }
     }
 }
 
