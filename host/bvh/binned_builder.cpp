@@ -1,12 +1,12 @@
 #include "bvh/binned_builder.h"
 
+#include "bvh/round_outwards.h"
 #include "bvh/thread_budget.h"
 #include "util/work_progress.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdint>
 #include <deque>
 #include <limits>
 #include <mutex>
@@ -29,32 +29,6 @@ constexpr int kParallelBinning = 1 << 16;
 constexpr int kParallelSubtree = 1 << 12;
 // Primitives reported to WorkProgress in subtrees of about this many.
 constexpr int kProgressGrain = 1 << 14;
-
-// The next float towards -inf (down) or +inf (up) of a float that is not NaN and not already
-// the infinity it moves to: std::nextafter's result by the bit pattern, without its libm call
-// (the conversion of millions of boxes calls it for nearly every coordinate).
-float float_step(float f, bool up) {
-    std::uint32_t bits;
-    __builtin_memcpy(&bits, &f, sizeof bits);
-    if (f == 0.0f)
-        bits = up ? 0x00000001u : 0x80000001u;  // the smallest denormal of that side
-    else if ((f > 0.0f) == up)
-        ++bits;  // away from zero: the magnitude grows
-    else
-        --bits;  // towards zero: it shrinks
-    __builtin_memcpy(&f, &bits, sizeof f);
-    return f;
-}
-
-float round_down(double v) {
-    const float f = static_cast<float>(v);
-    return static_cast<double>(f) > v ? float_step(f, false) : f;
-}
-
-float round_up(double v) {
-    const float f = static_cast<float>(v);
-    return static_cast<double>(f) < v ? float_step(f, true) : f;
-}
 
 // What a node needs to know of its range before it splits it.
 struct RangeInfo {
@@ -495,10 +469,8 @@ RangeInfo convert(const std::vector<BvhPrimitive>& in, UninitLargeVector<PrimRef
             const BvhPrimitive& p = in[static_cast<std::size_t>(i)];
             wrong |= static_cast<unsigned>(p.kind > LUZ_KIND_CONE || p.kind < 0) |
                      static_cast<unsigned>(p.index < 0 || p.index > PrimRef::kPayloadMask);
-            FloatBox b;
-            b.lo = f4{round_down(p.lo.x), round_down(p.lo.y), round_down(p.lo.z), 0.0f};
-            b.hi = f4{round_up(p.hi.x), round_up(p.hi.y), round_up(p.hi.z), 0.0f};
-            out[static_cast<std::size_t>(i)] = PrimRef::make(b, p.kind & 3, p.index & PrimRef::kPayloadMask);
+            out[static_cast<std::size_t>(i)] =
+                PrimRef::make(round_outwards(p.lo, p.hi), p.kind & 3, p.index & PrimRef::kPayloadMask);
             info.add(out[static_cast<std::size_t>(i)]);
         }
         out_of_range = wrong != 0;

@@ -4,11 +4,16 @@
 #include "bvh/binned_builder.h"
 #include "bvh/bvh4.h"
 #include "bvh/prefault.h"
+#include "bvh/round_outwards.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
 #include <cstring>
+#include <limits>
 #include <random>
 #include <set>
 #include <stdexcept>
@@ -227,6 +232,68 @@ TEST(Bvh, BoxesAreRoundedOutwardsToFloat) {
     for (int a = 0; a < 3; ++a) {
         EXPECT_LE(static_cast<double>(box.lo[a]), lo);
         EXPECT_GE(static_cast<double>(box.hi[a]), hi);
+    }
+}
+
+// The four-lane rounding of the builder's input is the next float on the outside of each double:
+// the nearest float where it is on the outside already, else std::nextafter of it outwards. On
+// the edges (zeros, the denormals, the largest float, overflow, infinities, NaN) and on random
+// bit patterns of every exponent; bit for bit, lane 3 zero.
+TEST(Bvh, OutwardRoundingIsTheNextFloatOnTheOutside) {
+    const auto down = [](double v) {
+        const float f = static_cast<float>(v);
+        return static_cast<double>(f) > v ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+    };
+    const auto up = [](double v) {
+        const float f = static_cast<float>(v);
+        return static_cast<double>(f) < v ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+    };
+    const auto bits = [](float f) { return std::bit_cast<std::uint32_t>(f); };
+    const auto check = [&](const glm::dvec3& v) {
+        const bvh::FloatBox b = bvh::round_outwards(v, v);
+        for (int a = 0; a < 3; ++a) {
+            ASSERT_EQ(bits(b.lo[a]), bits(down(v[a]))) << std::hexfloat << v[a];
+            ASSERT_EQ(bits(b.hi[a]), bits(up(v[a]))) << std::hexfloat << v[a];
+        }
+        ASSERT_EQ(bits(b.lo[3]), 0u);
+        ASSERT_EQ(bits(b.hi[3]), 0u);
+    };
+    const double inf = std::numeric_limits<double>::infinity();
+    const double fmax = std::numeric_limits<float>::max(), fmin = std::numeric_limits<float>::denorm_min();
+    const double edges[] = {0.0,
+                            -0.0,
+                            std::numeric_limits<double>::denorm_min(),
+                            fmin / 3,
+                            -fmin / 3,
+                            fmin,
+                            -fmin,
+                            fmin * 1.5,
+                            -fmin * 1.5,
+                            1e-40,
+                            -1e-40,
+                            0.1,
+                            -0.1,
+                            1.0,
+                            -1.0,
+                            16777217.0,
+                            -16777217.0,
+                            fmax,
+                            -fmax,
+                            fmax * 1.0000001,
+                            -fmax * 1.0000001,
+                            1e39,
+                            -1e39,
+                            inf,
+                            -inf,
+                            std::nan("")};
+    for (double x : edges)
+        for (double y : edges) check(glm::dvec3(x, y, -x));
+    std::mt19937_64 rng(17);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    for (int i = 0; i < 200000; ++i) {
+        const double any = std::bit_cast<double>(rng());  // every exponent, NaNs and infinities
+        const double scaled = std::ldexp(unit(rng), static_cast<int>(rng() % 300) - 150);
+        check(glm::dvec3(any, scaled, static_cast<float>(scaled)));
     }
 }
 
