@@ -166,7 +166,10 @@ struct Bins {
 };
 
 // Ranges at most this long keep their primitives' bins (Builder::bin_small); bins fit a mask.
-constexpr int kSmallNode = 128;
+// 512, not 128: the ranges of 129-512 primitives were binned twice (the second time in the
+// partition); keeping their bins took ~7 % off the binary build's thread CPU on benchy x 16
+// (docs/bench.md; 1,024 and 2,048 did no better).
+constexpr int kSmallNode = 512;
 static_assert(kMaxBins <= 32);
 
 // Per axis, the non-empty bins in order.
@@ -212,7 +215,9 @@ public:
         // nodes, and clearing all the bins, gathering the non-empty ones and binning again in
         // the partition were most of their time).
         const bool small = count <= kSmallNode;
-        i4 small_bins[kSmallNode];
+        // One per thread, not one per frame: needed from bin_small to the partition only, never
+        // across the recursion, and 8 KB in every frame would deepen the stack of a deep tree.
+        thread_local i4 small_bins[kSmallNode];
         Bins bins(Bins::Unset{});
         if (small) {
             bin_small(g, first, end, bins, used, small_bins);
@@ -429,31 +434,41 @@ private:
     // partition() with the bins bin_small kept, moved along with their primitives.
     int partition_small(i4* pb, int axis, int split, int first, int end, FloatBox& left, FloatBox& right) {
         PrimRef* p = prims_.data() + first;
+        // The boxes grown in locals, written back once: grown through the references they were
+        // stored and reloaded for every primitive (the swaps' stores may alias them), a chain of
+        // store-to-load waits in the loop.
+        FloatBox l = left, r = right;
         int i = 0, j = end - first - 1;
         for (;;) {
-            while (i <= j && pb[i][axis] <= split) left.grow(p[i++].centroid());
-            while (i <= j && pb[j][axis] > split) right.grow(p[j--].centroid());
+            while (i <= j && pb[i][axis] <= split) l.grow(p[i++].centroid());
+            while (i <= j && pb[j][axis] > split) r.grow(p[j--].centroid());
             if (i > j) break;
             std::swap(p[i], p[j]);
             std::swap(pb[i], pb[j]);
-            left.grow(p[i++].centroid());
-            right.grow(p[j--].centroid());
+            l.grow(p[i++].centroid());
+            r.grow(p[j--].centroid());
         }
+        left = l;
+        right = r;
         return first + i;
     }
 
-    // Hoare partition by the plane after bin `split`, growing each side's centroid box.
+    // Hoare partition by the plane after bin `split`, growing each side's centroid box (in
+    // locals, as in partition_small).
     int partition(const Binning& g, int axis, int split, int first, int end, FloatBox& left, FloatBox& right) {
         PrimRef* p = prims_.data();
+        FloatBox l = left, r = right;
         int i = first, j = end - 1;
         for (;;) {
-            while (i <= j && g.bin(p[i], axis) <= split) left.grow(p[i++].centroid());
-            while (i <= j && g.bin(p[j], axis) > split) right.grow(p[j--].centroid());
+            while (i <= j && g.bin(p[i], axis) <= split) l.grow(p[i++].centroid());
+            while (i <= j && g.bin(p[j], axis) > split) r.grow(p[j--].centroid());
             if (i > j) break;
             std::swap(p[i], p[j]);  // now p[i] belongs left and p[j] right
-            left.grow(p[i++].centroid());
-            right.grow(p[j--].centroid());
+            l.grow(p[i++].centroid());
+            r.grow(p[j--].centroid());
         }
+        left = l;
+        right = r;
         return i;
     }
 };
