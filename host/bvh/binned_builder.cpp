@@ -1,12 +1,12 @@
 #include "bvh/binned_builder.h"
 
+#include "bvh/round_outwards.h"
 #include "bvh/thread_budget.h"
 #include "util/work_progress.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdint>
 #include <deque>
 #include <limits>
 #include <mutex>
@@ -29,32 +29,6 @@ constexpr int kParallelBinning = 1 << 16;
 constexpr int kParallelSubtree = 1 << 12;
 // Primitives reported to WorkProgress in subtrees of about this many.
 constexpr int kProgressGrain = 1 << 14;
-
-// The next float towards -inf (down) or +inf (up) of a float that is not NaN and not already
-// the infinity it moves to: std::nextafter's result by the bit pattern, without its libm call
-// (the conversion of millions of boxes calls it for nearly every coordinate).
-float float_step(float f, bool up) {
-    std::uint32_t bits;
-    __builtin_memcpy(&bits, &f, sizeof bits);
-    if (f == 0.0f)
-        bits = up ? 0x00000001u : 0x80000001u;  // the smallest denormal of that side
-    else if ((f > 0.0f) == up)
-        ++bits;  // away from zero: the magnitude grows
-    else
-        --bits;  // towards zero: it shrinks
-    __builtin_memcpy(&f, &bits, sizeof f);
-    return f;
-}
-
-float round_down(double v) {
-    const float f = static_cast<float>(v);
-    return static_cast<double>(f) > v ? float_step(f, false) : f;
-}
-
-float round_up(double v) {
-    const float f = static_cast<float>(v);
-    return static_cast<double>(f) < v ? float_step(f, true) : f;
-}
 
 // What a node needs to know of its range before it splits it.
 struct RangeInfo {
@@ -192,7 +166,10 @@ struct Bins {
 };
 
 // Ranges at most this long keep their primitives' bins (Builder::bin_small); bins fit a mask.
-constexpr int kSmallNode = 128;
+// 512, not 128: the ranges of 129-512 primitives were binned twice (the second time in the
+// partition); keeping their bins took ~7 % off the binary build's thread CPU on benchy x 16
+// (docs/bench.md; 1,024 and 2,048 did no better).
+constexpr int kSmallNode = 512;
 static_assert(kMaxBins <= 32);
 
 // Per axis, the non-empty bins in order.
@@ -238,7 +215,9 @@ public:
         // nodes, and clearing all the bins, gathering the non-empty ones and binning again in
         // the partition were most of their time).
         const bool small = count <= kSmallNode;
-        i4 small_bins[kSmallNode];
+        // One per thread, not one per frame: needed from bin_small to the partition only, never
+        // across the recursion, and 8 KB in every frame would deepen the stack of a deep tree.
+        thread_local i4 small_bins[kSmallNode];
         Bins bins(Bins::Unset{});
         if (small) {
             bin_small(g, first, end, bins, used, small_bins);
@@ -455,31 +434,41 @@ private:
     // partition() with the bins bin_small kept, moved along with their primitives.
     int partition_small(i4* pb, int axis, int split, int first, int end, FloatBox& left, FloatBox& right) {
         PrimRef* p = prims_.data() + first;
+        // The boxes grown in locals, written back once: grown through the references they were
+        // stored and reloaded for every primitive (the swaps' stores may alias them), a chain of
+        // store-to-load waits in the loop.
+        FloatBox l = left, r = right;
         int i = 0, j = end - first - 1;
         for (;;) {
-            while (i <= j && pb[i][axis] <= split) left.grow(p[i++].centroid());
-            while (i <= j && pb[j][axis] > split) right.grow(p[j--].centroid());
+            while (i <= j && pb[i][axis] <= split) l.grow(p[i++].centroid());
+            while (i <= j && pb[j][axis] > split) r.grow(p[j--].centroid());
             if (i > j) break;
             std::swap(p[i], p[j]);
             std::swap(pb[i], pb[j]);
-            left.grow(p[i++].centroid());
-            right.grow(p[j--].centroid());
+            l.grow(p[i++].centroid());
+            r.grow(p[j--].centroid());
         }
+        left = l;
+        right = r;
         return first + i;
     }
 
-    // Hoare partition by the plane after bin `split`, growing each side's centroid box.
+    // Hoare partition by the plane after bin `split`, growing each side's centroid box (in
+    // locals, as in partition_small).
     int partition(const Binning& g, int axis, int split, int first, int end, FloatBox& left, FloatBox& right) {
         PrimRef* p = prims_.data();
+        FloatBox l = left, r = right;
         int i = first, j = end - 1;
         for (;;) {
-            while (i <= j && g.bin(p[i], axis) <= split) left.grow(p[i++].centroid());
-            while (i <= j && g.bin(p[j], axis) > split) right.grow(p[j--].centroid());
+            while (i <= j && g.bin(p[i], axis) <= split) l.grow(p[i++].centroid());
+            while (i <= j && g.bin(p[j], axis) > split) r.grow(p[j--].centroid());
             if (i > j) break;
             std::swap(p[i], p[j]);  // now p[i] belongs left and p[j] right
-            left.grow(p[i++].centroid());
-            right.grow(p[j--].centroid());
+            l.grow(p[i++].centroid());
+            r.grow(p[j--].centroid());
         }
+        left = l;
+        right = r;
         return i;
     }
 };
@@ -495,10 +484,8 @@ RangeInfo convert(const std::vector<BvhPrimitive>& in, UninitLargeVector<PrimRef
             const BvhPrimitive& p = in[static_cast<std::size_t>(i)];
             wrong |= static_cast<unsigned>(p.kind > LUZ_KIND_CONE || p.kind < 0) |
                      static_cast<unsigned>(p.index < 0 || p.index > PrimRef::kPayloadMask);
-            FloatBox b;
-            b.lo = f4{round_down(p.lo.x), round_down(p.lo.y), round_down(p.lo.z), 0.0f};
-            b.hi = f4{round_up(p.hi.x), round_up(p.hi.y), round_up(p.hi.z), 0.0f};
-            out[static_cast<std::size_t>(i)] = PrimRef::make(b, p.kind & 3, p.index & PrimRef::kPayloadMask);
+            out[static_cast<std::size_t>(i)] =
+                PrimRef::make(round_outwards(p.lo, p.hi), p.kind & 3, p.index & PrimRef::kPayloadMask);
             info.add(out[static_cast<std::size_t>(i)]);
         }
         out_of_range = wrong != 0;
