@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
+#include <vector>
 
 namespace luz {
 
@@ -48,10 +50,6 @@ double max_abs3(const dvec3& v) { return std::max({std::abs(v.x), std::abs(v.y),
 // Higham's γ(n) at unit roundoff u.
 double gamma_u(int n, double u) { return n * u / (1 - n * u); }
 
-// The smallest features of the scene: the length whose 1e-3 a sphere's hit point must be placed
-// within (features.h), and the largest triangle, the one whose placement float is likeliest to
-// miss (triangle_need). Infinity when there is none. One pass over the triangles on squared
-// lengths (no square root per triangle: 3.6 M triangles for 16 benchies).
 // The two smallest of a set of sizes, and which object the smallest is: the smallest other than
 // object i is then one of the two.
 struct TwoSmallest {
@@ -71,58 +69,148 @@ struct TwoSmallest {
     double other_than(std::size_t i) const { return size[i == smallest ? 1 : 0]; }
 };
 
+// What the triangles' criterion needs of a set of meshes in their own space (a world mesh, or a
+// prototype an instance draws): the longest and shortest triangle edges, which triangle has the
+// longest (part: the mesh of a prototype), and the box. One pass on squared lengths (no square
+// root per triangle: 3.6 M triangles for 16 benchies).
+struct MeshExtent {
+    static constexpr double kNone = std::numeric_limits<double>::infinity();
+    double largest2 = -1, smallest2 = kNone;  // squared longest edges: the largest and the smallest
+    std::size_t part = 0, triangle = 0;       // where the largest is
+    dvec3 lo{kNone}, hi{-kNone};
+
+    void add(const Mesh& m, std::size_t part_index) {
+        for (std::size_t ti = 0; ti < m.triangles.size(); ++ti) {
+            const glm::ivec3& t = m.triangles[ti];
+            const dvec3& a = m.positions[static_cast<std::size_t>(t.x)];
+            const dvec3& b = m.positions[static_cast<std::size_t>(t.y)];
+            const dvec3& c = m.positions[static_cast<std::size_t>(t.z)];
+            lo = glm::min(lo, glm::min(a, glm::min(b, c)));
+            hi = glm::max(hi, glm::max(a, glm::max(b, c)));
+            const double l2 = std::max({glm::dot(b - a, b - a), glm::dot(c - b, c - b), glm::dot(a - c, a - c)});
+            if (!(l2 > 0)) continue;  // no size to place (the loaders drop such triangles)
+            smallest2 = std::min(smallest2, l2);
+            if (l2 > largest2) {
+                largest2 = l2;
+                part = part_index;
+                triangle = ti;
+            }
+        }
+    }
+    bool empty() const { return !(largest2 > 0); }
+    double largest() const { return std::sqrt(largest2); }
+    double smallest() const { return std::sqrt(smallest2); }
+};
+
+// The largest and smallest factor by which an affine map's 3x3 part stretches a vector (its
+// singular values: the square roots of the eigenvalues of AᵀA, in closed form for a symmetric
+// 3x3, Smith 1961). An instance's world edges lie between `smallest` and `largest` times its
+// mesh's: exact for rotations times a uniform scale, bounds under a non-uniform one.
+struct Stretch {
+    double largest = 1, smallest = 1;
+};
+
+Stretch stretch_of(const glm::dmat3& a) {
+    const glm::dmat3 m = glm::transpose(a) * a;  // symmetric, positive definite (a is invertible)
+    const double p1 = m[0][1] * m[0][1] + m[0][2] * m[0][2] + m[1][2] * m[1][2];
+    double hi = 0, lo = 0;
+    if (p1 == 0) {
+        hi = std::max({m[0][0], m[1][1], m[2][2]});
+        lo = std::min({m[0][0], m[1][1], m[2][2]});
+    } else {
+        const double q = (m[0][0] + m[1][1] + m[2][2]) / 3;
+        const double p2 = (m[0][0] - q) * (m[0][0] - q) + (m[1][1] - q) * (m[1][1] - q) + (m[2][2] - q) * (m[2][2] - q) +
+                          2 * p1;
+        const double p = std::sqrt(p2 / 6);
+        const glm::dmat3 b = (m - glm::dmat3(q)) * (1 / p);
+        const double r = std::clamp(glm::determinant(b) / 2, -1.0, 1.0);
+        const double phi = std::acos(r) / 3;
+        hi = q + 2 * p * std::cos(phi);
+        lo = q + 2 * p * std::cos(phi + 2.0943951023931957);  // + 2π/3
+    }
+    return {std::sqrt(std::max(hi, 0.0)), std::sqrt(std::max(lo, 0.0))};
+}
+
+// The smallest features of the scene: the length whose 1e-3 a sphere's hit point must be placed
+// within (features.h), and the largest triangle, the one whose placement float is likeliest to
+// miss (triangle_need), both in world space: an instance's by its transform's stretch of its
+// mesh's (Stretch). Infinity when there is none.
 struct SmallestFeatures {
     static constexpr double kNone = std::numeric_limits<double>::infinity();
     double cones = kNone;
     TwoSmallest radii;  // the spheres'
-    // Triangles by their longest edge: the smallest (a feature to the spheres' criterion) and the
-    // largest, as (mesh, triangle).
+    // Triangles by their longest edge in world space: the smallest (a feature to the spheres'
+    // criterion) and the largest, as (object, part, triangle). Objects are the world's meshes
+    // (0 .. meshes − 1) and then the instances: an instance is one object, as a world mesh is.
     double edge = kNone;
     double largest_edge = 0;
-    std::size_t largest_mesh = 0, largest_triangle = 0;
-    // Meshes by their size (bounding-box diagonal): the two smallest, index 0 the smallest. A
-    // mesh is one object to the triangles' criterion: its own small triangles are not a feature
-    // a large triangle's rounding can misplace (a finely tessellated model on a ground polygon
-    // 300 000 times its smallest edge renders right in float), its size is.
+    std::size_t largest_object = 0, largest_part = 0, largest_triangle = 0;
+    // Objects by their size (bounding-box diagonal in world space): the two smallest, index 0 the
+    // smallest. A mesh is one object to the triangles' criterion: its own small triangles are not
+    // a feature a large triangle's rounding can misplace (a finely tessellated model on a ground
+    // polygon 300 000 times its smallest edge renders right in float), its size is.
     TwoSmallest mesh_sizes;
+    std::size_t world_meshes = 0;
 
-    explicit SmallestFeatures(const Scene& scene) {
+    explicit SmallestFeatures(const Scene& scene) : world_meshes(scene.meshes.size()) {
         for (std::size_t i = 0; i < scene.spheres.size(); ++i) radii.add(i, scene.spheres[i].radius);
         for (const Cone& c : scene.cones)
             cones = std::min(cones, std::max({glm::length(c.apex - c.base), c.base_radius, c.apex_radius}));
-        double e2 = kNone, largest2 = -1;
         for (std::size_t mi = 0; mi < scene.meshes.size(); ++mi) {
-            const Mesh& m = scene.meshes[mi];
-            dvec3 lo(kNone), hi(-kNone);
-            for (std::size_t ti = 0; ti < m.triangles.size(); ++ti) {
-                const glm::ivec3& t = m.triangles[ti];
-                const dvec3& a = m.positions[static_cast<std::size_t>(t.x)];
-                const dvec3& b = m.positions[static_cast<std::size_t>(t.y)];
-                const dvec3& c = m.positions[static_cast<std::size_t>(t.z)];
-                lo = glm::min(lo, glm::min(a, glm::min(b, c)));
-                hi = glm::max(hi, glm::max(a, glm::max(b, c)));
-                const double l2 = std::max({glm::dot(b - a, b - a), glm::dot(c - b, c - b), glm::dot(a - c, a - c)});
-                if (!(l2 > 0)) continue;  // no size to place (the loaders drop such triangles)
-                e2 = std::min(e2, l2);
-                if (l2 > largest2) {
-                    largest2 = l2;
-                    largest_mesh = mi;
-                    largest_triangle = ti;
-                }
-            }
-            const double size = m.triangles.empty() ? kNone : glm::length(hi - lo);
-            if (size > 0) mesh_sizes.add(mi, size);
+            MeshExtent e;
+            e.add(scene.meshes[mi], 0);
+            if (e.empty()) continue;
+            add_object(mi, e.largest(), e.smallest(), glm::length(e.hi - e.lo), 0, e.triangle);
         }
-        edge = std::sqrt(e2);
-        largest_edge = largest2 > 0 ? std::sqrt(largest2) : 0;
+        if (scene.instances.empty()) return;
+        // Each prototype's extent once (64 instances of one benchy would scan it 64 times).
+        std::vector<std::optional<MeshExtent>> prototypes(scene.prototypes.size());
+        for (std::size_t ii = 0; ii < scene.instances.size(); ++ii) {
+            const Instance& in = scene.instances[ii];
+            const std::size_t p = static_cast<std::size_t>(in.prototype);
+            if (p >= prototypes.size()) continue;  // (validation refuses it)
+            if (!prototypes[p]) {
+                prototypes[p].emplace();
+                for (std::size_t part = 0; part < scene.prototypes[p].meshes.size(); ++part)
+                    prototypes[p]->add(scene.prototypes[p].meshes[part], part);
+            }
+            const MeshExtent& e = *prototypes[p];
+            if (e.empty()) continue;
+            const Stretch s = stretch_of(glm::dmat3(in.to_world));
+            // The world box of the mesh's: spanned by the images of its corners.
+            dvec3 lo(kNone), hi(-kNone);
+            for (int c = 0; c < 8; ++c) {
+                const dvec3 corner(c & 1 ? e.hi.x : e.lo.x, c & 2 ? e.hi.y : e.lo.y, c & 4 ? e.hi.z : e.lo.z);
+                const dvec3 w(in.to_world * glm::dvec4(corner, 1.0));
+                lo = glm::min(lo, w);
+                hi = glm::max(hi, w);
+            }
+            add_object(world_meshes + ii, s.largest * e.largest(), s.smallest * e.smallest(), glm::length(hi - lo),
+                       e.part, e.triangle);
+        }
     }
-    bool has_triangles() const { return largest_edge > 0 || edge < kNone; }
+    void add_object(std::size_t object, double largest, double smallest, double size, std::size_t part,
+                    std::size_t triangle) {
+        edge = std::min(edge, smallest);
+        if (largest > largest_edge) {
+            largest_edge = largest;
+            largest_object = object;
+            largest_part = part;
+            largest_triangle = triangle;
+        }
+        if (size > 0) mesh_sizes.add(object, size);
+    }
     // The smallest feature other than sphere i.
     double other_than(std::size_t sphere) const { return std::min({cones, edge, radii.other_than(sphere)}); }
-    // The smallest feature of the objects other than the largest triangle's mesh: spheres'
-    // radii, cones' sizes, other meshes' sizes.
+    // The smallest feature of the objects other than the largest triangle's mesh or instance:
+    // spheres' radii, cones' sizes, other meshes' and instances' sizes.
     double other_than_largest_triangle() const {
-        return std::min({cones, radii.size[0], mesh_sizes.other_than(largest_mesh)});
+        return std::min({cones, radii.size[0], mesh_sizes.other_than(largest_object)});
+    }
+    // The instance the largest triangle is drawn by, or none (a world mesh's).
+    std::optional<std::size_t> largest_instance() const {
+        if (largest_object < world_meshes) return std::nullopt;
+        return largest_object - world_meshes;
     }
 };
 
@@ -187,6 +275,39 @@ void analyse_sphere_precision(const Scene& scene, const SmallestFeatures& smalle
     }
 }
 
+// The largest triangle against the smallest of the other objects (analyse_triangle_precision).
+struct TriangleNeed {
+    double edge = 0;     // its longest edge in world space (an instance's: its stretch of the mesh's)
+    double feature = 0;  // the smallest feature of the other objects
+    double ratio() const { return edge / feature; }  // 0 where nothing else has a size
+    std::string object;  // "mesh 0 (\"ground\") triangle 1", "instance 2 (of \"tile\") triangle 1"
+    std::string where;   // where the loader read it ("scene.json: /objects/0"), or the scene's file
+};
+
+TriangleNeed triangle_need(const Scene& scene, const SmallestFeatures& smallest) {
+    TriangleNeed need;
+    need.edge = smallest.largest_edge;
+    need.feature = smallest.other_than_largest_triangle();
+    std::ostringstream o;
+    if (const std::optional<std::size_t> ii = smallest.largest_instance()) {
+        const Instance& in = scene.instances[*ii];
+        const Prototype& p = scene.prototypes[static_cast<std::size_t>(in.prototype)];
+        o << "instance " << *ii << " (of \"" << p.name << "\"";
+        if (p.meshes.size() > 1) o << " part " << smallest.largest_part;
+        o << ")";
+        need.where = in.where;
+    } else {
+        const Mesh& m = scene.meshes[smallest.largest_object];
+        o << "mesh " << smallest.largest_object;
+        if (!m.name.empty()) o << " (\"" << m.name << "\")";
+        need.where = m.where;
+    }
+    o << " triangle " << smallest.largest_triangle;
+    need.object = o.str();
+    if (need.where.empty()) need.where = scene.source;
+    return need;
+}
+
 // Whether the triangles need more than float holds: only the largest triangle is judged, against
 // the smallest of the other objects (spheres' radii, cones' and other meshes' sizes; if it is
 // placed, so is every smaller one: SmallestFeatures). Its size, not its vertices' distance
@@ -196,28 +317,27 @@ void analyse_sphere_precision(const Scene& scene, const SmallestFeatures& smalle
 // right); a ground 2e8 across under a unit scene is not. Objects, not triangles: a model's own
 // fine triangles are not what the ground's rounding misplaces (3DBenchy on a floor 703 across,
 // 2.9e5 times its smallest edge, matches the reference in float; judged by edges it was given
-// double, at 0.55x the speed).
+// double, at 0.55x the speed). An instance's triangle is judged in world space: the kernels test
+// it in its mesh's space, where float's error is the same share of the triangle's size, and
+// carrying the ray there adds what a flattened copy's coordinates would (docs/error-bounds.md,
+// "Instances").
 void analyse_triangle_precision(const Scene& scene, const SmallestFeatures& smallest, SceneFeatures& f) {
     if (!(smallest.largest_edge > 0)) return;
-    const double feature = smallest.other_than_largest_triangle();
-    const double ratio = smallest.largest_edge / feature;  // 0 where nothing else has a size
-    if (!(ratio > kTriangleFloatRatio)) return;
+    const TriangleNeed need = triangle_need(scene, smallest);
+    if (!(need.ratio() > kTriangleFloatRatio)) return;
     f.triangle_fp64 = true;
-    f.triangle_beyond_double = ratio > kTriangleDoubleRatio;
-    const Mesh& m = scene.meshes[smallest.largest_mesh];
+    f.triangle_beyond_double = need.ratio() > kTriangleDoubleRatio;
     std::ostringstream o;
     o.precision(3);
-    o << scene.source << ": mesh " << smallest.largest_mesh;
-    if (!m.name.empty()) o << " (\"" << m.name << "\")";
-    o << " triangle " << smallest.largest_triangle << " (longest edge " << smallest.largest_edge << ": " << ratio
-      << " times the smallest feature of the other objects, " << feature << ")";
+    o << scene.source << ": " << need.object << " (longest edge " << need.edge << ": " << need.ratio()
+      << " times the smallest feature of the other objects, " << need.feature << ")";
     f.triangle_precision_object = o.str();
 }
 
 // The spheres' and the triangles' precision (docs/error-bounds.md). The smallest features are
 // one pass over every triangle (3.6 M for 16 benchies), made once here.
 void analyse_precision(const Scene& scene, SceneFeatures& f) {
-    if (scene.spheres.empty() && scene.meshes.empty()) return;
+    if (scene.spheres.empty() && scene.meshes.empty() && scene.instances.empty()) return;
     const SmallestFeatures smallest(scene);
     if (!scene.spheres.empty()) analyse_sphere_precision(scene, smallest, f);
     analyse_triangle_precision(scene, smallest, f);
@@ -235,6 +355,15 @@ std::optional<SphereBeyondDouble> sphere_beyond_double(const Scene& scene) {
                                   kPrecisionShare / gamma_u(12, kDoubleU)};
     }
     return std::nullopt;
+}
+
+std::optional<TriangleBeyondDouble> triangle_beyond_double(const Scene& scene) {
+    if (scene.meshes.empty() && scene.instances.empty()) return std::nullopt;
+    const SmallestFeatures smallest(scene);
+    if (!(smallest.largest_edge > 0)) return std::nullopt;
+    const TriangleNeed need = triangle_need(scene, smallest);
+    if (!(need.ratio() > kTriangleDoubleRatio)) return std::nullopt;
+    return TriangleBeyondDouble{need.where, need.object, need.edge, need.feature, need.ratio(), kTriangleDoubleRatio};
 }
 
 namespace {

@@ -44,13 +44,15 @@ struct SceneFeatures {
                                    // refuses such a scene: sphere_beyond_double below)
 
     // The same for triangles: the largest triangle's longest edge is over kTriangleFloatRatio
-    // times the smallest of the other objects (spheres' radii, cones' and other meshes' sizes;
-    // a ground polygon 2e8 across under a unit scene), so its kernels test triangles and take
+    // times the smallest of the other objects (spheres' radii, cones' and other meshes' and
+    // instances' sizes; a ground polygon 2e8 across under a unit scene, or a unit tile an instance
+    // scales by 1e8: instances are judged in world space), so its kernels test triangles and take
     // their hit points in double (LUZ_TRIANGLE_FP64, on devices with cl_khr_fp64). A triangle's own size, not its
     // distance from the origin: a mesh of 1e-3 edges at coordinates of 30 renders right in float.
     bool triangle_fp64 = false;
     std::string triangle_precision_object;  // "<source>: mesh 0 (\"ground\") triangle 1 (longest edge ...)"
-    bool triangle_beyond_double = false;    // not even double places it (a warning names it)
+    bool triangle_beyond_double = false;    // not even double places it (validation refuses such a
+                                            // scene: triangle_beyond_double below)
 
     PixelSampling sampling = PixelSampling::Centre;
     int max_depth = 1;
@@ -91,5 +93,21 @@ struct SphereBeyondDouble {
 };
 // The first such sphere, or none.
 std::optional<SphereBeyondDouble> sphere_beyond_double(const Scene& scene);
+
+// The same for triangles: a triangle whose longest edge (in world space) is over 1e13 times the
+// smallest feature of the other objects (a ground polygon of half-size 1e13 under a unit scene
+// renders at 35 dB even in double, docs/error-bounds.md). Refused by validation, as such spheres
+// are: neither engine renders it right.
+struct TriangleBeyondDouble {
+    std::string where;   // where the loader read the mesh or instance ("scene.json: /objects/0"),
+                         // or the scene's file where it does not say (NFF polygons, code)
+    std::string object;  // "mesh 0 (\"ground\") triangle 1", "instance 2 (of \"tile\") triangle 0"
+    double edge = 0;     // its longest edge in world space
+    double feature = 0;  // the smallest feature of the other objects
+    double ratio = 0;    // edge / feature
+    double max_ratio = 0;
+};
+// The largest triangle, where it is beyond double, or none.
+std::optional<TriangleBeyondDouble> triangle_beyond_double(const Scene& scene);
 
 }  // namespace luz

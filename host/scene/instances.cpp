@@ -31,6 +31,7 @@ void flatten_instances(Scene& scene) {
             for (std::size_t j = lo; j < hi; ++j) {
                 copies[j] = *jobs[j].mesh;
                 transform_mesh(copies[j], Transform(jobs[j].instance->to_world));
+                copies[j].where = jobs[j].instance->where;  // the copy is where the instance was read
             }
         },
         1, serial_below);

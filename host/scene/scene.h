@@ -211,6 +211,8 @@ struct Mesh {
     std::vector<glm::ivec3> triangle_normals;  // same length as triangles, or empty
     std::vector<glm::ivec3> triangle_uvs;      // same length as triangles, or empty
     int material = 0;
+    std::string where{};  // where a loader read it ("scene.json: /objects/3"), for validation's
+                          // messages; empty where it does not say (NFF polygons, code, prototypes)
 };
 
 // Instancing: a group of meshes stored once in its own (object) space and drawn at the transform
@@ -226,6 +228,7 @@ struct Prototype {
 struct Instance {
     int prototype = 0;         // index into Scene::prototypes
     glm::dmat4 to_world{1.0};  // object -> world: affine (last row 0 0 0 1), invertible
+    std::string where{};       // where a loader read it ("scene.json: /objects/3"), or empty
 };
 
 // ---------------------------------------------------------------------------------------------

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <utility>
@@ -55,7 +56,8 @@ public:
         for (std::size_t p = 0; p < s_.prototypes.size(); ++p)
             for (std::size_t i = 0; i < s_.prototypes[p].meshes.size(); ++i) prototype_mesh(p, i);
         for (std::size_t i = 0; i < s_.instances.size(); ++i) instance(i);
-        beyond_double();  // last: it reads every shape, checked above
+        beyond_double();  // last: they read every shape, checked above
+        triangle_beyond_double();
         if (s_.spheres.empty() && s_.planes.empty() && s_.cones.empty() && s_.triangle_count() == 0 &&
             s_.instanced_triangle_count() == 0) {
             warn("the scene has no objects: every pixel is the background");
@@ -66,6 +68,11 @@ public:
 
 private:
     [[noreturn]] void fail(const std::string& what) const { throw UserError(s_.source + ": " + what); }
+    // At the place a loader read the object ("scene.json: /objects/3"), where it says.
+    [[noreturn]] void fail_at(const std::string& where, const std::string& what) const {
+        if (where.empty()) fail(what);
+        throw UserError(where + ": " + what);
+    }
     void warn(const std::string& what) {
         const std::string line = s_.source + ": " + what;
         if (std::find(s_.warnings.begin(), s_.warnings.end(), line) == s_.warnings.end()) s_.warnings.push_back(line);
@@ -230,6 +237,20 @@ private:
         throw UserError(sp.where + ": " + o.str());
     }
 
+    // The same for the largest triangle (a mesh's or an instance's, in world space): refused as
+    // such a sphere is, naming where it was read, by how much and what would work.
+    void triangle_beyond_double() {
+        const std::optional<TriangleBeyondDouble> b = luz::triangle_beyond_double(s_);
+        if (!b) return;
+        std::ostringstream o;
+        o.precision(3);
+        o << b->object << " (longest edge " << b->edge << ") is beyond what double precision can place: its longest edge is "
+          << b->ratio << " times the smallest feature of the other objects (" << b->feature << "); at most "
+          << b->max_ratio << " times (a longest edge up to " << b->max_ratio * b->feature
+          << " here) renders right, or make the ground a plane";
+        throw UserError(b->where + ": " + o.str());
+    }
+
     void plane(std::size_t i) {
         const Plane& p = s_.planes[i];
         const std::string name = "plane " + std::to_string(i);
@@ -278,23 +299,55 @@ private:
         const Instance& inst = s_.instances[i];
         const std::string name = "instance " + std::to_string(i);
         if (inst.prototype < 0 || static_cast<std::size_t>(inst.prototype) >= s_.prototypes.size())
-            fail(name + ": mesh index " + std::to_string(inst.prototype) + " out of range");
+            fail_at(inst.where, name + ": mesh index " + std::to_string(inst.prototype) + " out of range");
         const glm::dmat4& m = inst.to_world;
         for (int c = 0; c < 4; ++c)
             for (int r = 0; r < 4; ++r)
-                if (!finite(m[c][r])) fail(name + ": the transform must be finite");
+                if (!finite(m[c][r])) fail_at(inst.where, name + ": the transform must be finite");
         if (m[0][3] != 0.0 || m[1][3] != 0.0 || m[2][3] != 0.0 || m[3][3] != 1.0)
-            fail(name + ": the transform must be affine");
+            fail_at(inst.where, name + ": the transform must be affine");
         const glm::dmat3 l(m);
         const double scale = glm::length(l[0]) * glm::length(l[1]) * glm::length(l[2]);
-        if (!(std::abs(glm::determinant(l)) > 1e-9 * scale)) fail(name + ": the transform is singular");
+        if (!(std::abs(glm::determinant(l)) > 1e-9 * scale)) fail_at(inst.where, name + ": the transform is singular");
+        transform_in_float_range(inst.where, name, m);
         // The corners of the mesh's box bound where its points go (the box of an affine image is
         // spanned by the images of the corners).
         const auto [lo, hi] = prototype_box(static_cast<std::size_t>(inst.prototype));
         if (!(lo.x <= hi.x)) return;
         for (int c = 0; c < 8; ++c) {
             const dvec3 corner(c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z);
-            float_range(name + ": a corner of its mesh", dvec3(m * glm::dvec4(corner, 1.0)));
+            const dvec3 w(m * glm::dvec4(corner, 1.0));
+            for (int k = 0; k < 3; ++k)
+                if (!limits::within_float_range(w[k]))
+                    fail_at(inst.where, name + ": a corner of its mesh " + str(w[k]) + " " + limits::kBeyondFloatRange);
+        }
+    }
+
+    // The kernels hold an instance's transform and its inverse in float (shared/types.h,
+    // LuzInstance): an entry beyond float's range would be an infinity there, and a row whose
+    // largest entry is under float's smallest normal number (the inverse of a scale of 1e39) would
+    // be flushed to zero on many devices, so that every ray missed the instance, or hit it
+    // wrong. Smaller entries beside a normal one (a rotation's rounding) only round.
+    void transform_in_float_range(const std::string& where, const std::string& name, const glm::dmat4& to_world) {
+        const glm::dmat4 to_object = glm::inverse(to_world);
+        const std::pair<const char*, const glm::dmat4*> matrices[] = {{"transform", &to_world},
+                                                                      {"inverse transform", &to_object}};
+        for (const auto& [what, mp] : matrices) {
+            const glm::dmat4& m = *mp;
+            for (int r = 0; r < 3; ++r) {
+                double largest = 0;
+                for (int c = 0; c < 4; ++c) {
+                    if (!limits::within_float_range(m[c][r]) || !finite(m[c][r]))
+                        fail_at(where, name + ": its " + what + " has an entry " + str(m[c][r]) + " (row " + std::to_string(r) +
+                             ") that " + limits::kBeyondFloatRange);
+                    if (c < 3) largest = std::max(largest, std::abs(m[c][r]));
+                }
+                if (largest < double(std::numeric_limits<float>::min()))
+                    fail_at(where, name + ": its " + what + "'s row " + std::to_string(r) + " has no entry above " +
+                         str(double(std::numeric_limits<float>::min())) +
+                         " (float's smallest normal number), in which the kernels hold it: the scale is beyond "
+                         "float's range");
+            }
         }
     }
 

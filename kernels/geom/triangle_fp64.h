@@ -16,6 +16,7 @@
 // vertices at 1e8 would slide it units along the plane.
 #pragma once
 
+#include "geom/instance.h"
 #include "geom/vec.h"
 
 #if defined(__OPENCL_VERSION__) && LUZ_TRIANGLE_FP64 && !defined(LUZ_REAL_IS_DOUBLE)
@@ -58,6 +59,18 @@ LUZ_INLINE bool triangle_hit_fp64(float3 a, float3 b, float3 c, float3 o, float3
 // As for triangle_own_point_error, a spawned ray skips the triangle it leaves, so this is the
 // error that matters: the origin must be on the right side of the plane.
 LUZ_INLINE real3 triangle_ray_point_error(real3 o, real3 d, real t) { return (fabs(o) + fabs(d * t)) * LUZ_GAMMA(4); }
+
+// What an instance's triangle adds to triangle_ray_point_error (docs/error-bounds.md,
+// "Instances"): the kernels met it with the ray carried into the mesh's space in float,
+// o' = M⁻¹·o + t' and d' = M⁻¹·d (stages/instances.h), each off by γ(3) of |M⁻¹|·|o| + |t'| and
+// |M⁻¹|·|d|, and took t there; the point o + t·d in world space then lies off the world image of
+// the plane o' + t·d' met by M times those errors, |M|·γ(3)·(|M⁻¹|·(|o| + |t·d|) + |t'|), with u
+// more for the float matrices not being each other's exact inverse; and a ray spawned there is
+// carried back into the mesh's space by the same rounding (instance_point_error's second term).
+// instance_point_error's γ(8) of |M|·(|M⁻¹|·a + |t'|) + |t| holds all three at a = |o| + |t·d|.
+LUZ_INLINE real3 instance_ray_point_error(LUZ_GLOBAL const LuzInstance* in, real3 o, real3 d, real t) {
+    return instance_point_error(in, fabs(o) + fabs(d * t));
+}
 
 // The unit face normal, from the cross product in double: the float one's squared length
 // overflows for edges beyond about 4e9 (a ground 2e10 across: (4e20)^2), which left no normal.

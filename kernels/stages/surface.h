@@ -193,10 +193,13 @@ LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const Hit* h) {
 #if defined(__OPENCL_VERSION__) && LUZ_TRIANGLE_FP64 && !defined(LUZ_REAL_IS_DOUBLE)
     // Triangles float cannot place (geom/triangle_fp64.h): t came from the test in double, and
     // the point along the ray is within ulps of |o| + |t·d|, where the float barycentrics times
-    // vertices at 1e8 slide it units along the plane. (An instance's triangles keep theirs.)
-    if (LUZ_HAS_TRIANGLES && sf.kind == LUZ_KIND_TRIANGLE && hit_instance(h) < 0) {
+    // vertices at 1e8 slide it units along the plane. An instance's t is the world ray's (its
+    // object-space ray keeps the parameter), met by that ray carried into the mesh's space.
+    if (LUZ_HAS_TRIANGLES && sf.kind == LUZ_KIND_TRIANGLE) {
         sf.p = r->o + r->d * h->t;
         sf.err = triangle_ray_point_error(r->o, r->d, h->t);
+        if (LUZ_HAS_INSTANCES && hit_instance(h) >= 0)
+            sf.err += instance_ray_point_error(&s->instances[hit_instance(h)], r->o, r->d, h->t);
     }
 #endif
     // Every surface is two-sided: the geometric side the ray came from turns both normals

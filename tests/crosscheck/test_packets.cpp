@@ -89,7 +89,9 @@ INSTANTIATE_TEST_SUITE_P(
         // spheres in double (LUZ_SPHERE_FP64): packet_sphere lane by lane through the same helper
         PacketCase{test::CatalogueScene{"hard/ground-sphere-1e6", "tests/scenes/hard/ground-sphere-1e6.json"}},
         // triangles in double (LUZ_TRIANGLE_FP64): packet_triangle lane by lane through the same helper
-        PacketCase{test::CatalogueScene{"hard/ground-polygon-1e8", "tests/scenes/hard/ground-polygon-1e8.json"}}),
+        PacketCase{test::CatalogueScene{"hard/ground-polygon-1e8", "tests/scenes/hard/ground-polygon-1e8.json"}},
+        // an instance's triangles in double: each lane walks the instances alone (stages/instance_lanes.h)
+        PacketCase{test::CatalogueScene{"hard/ground-instanced-1e8", "tests/scenes/hard/ground-instanced-1e8.json"}}),
     [](const ::testing::TestParamInfo<PacketCase>& p) {
         return test::identifier(p.param.scene.name) + (p.param.tile > 0 ? "_tile" + std::to_string(p.param.tile) : "");
     });

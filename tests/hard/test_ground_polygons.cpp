@@ -8,6 +8,7 @@
 // the double reference as every image cross-check asks, on the default device, without any flag;
 // and no ordinary scene gets the double path.
 #include "hard_support.h"
+#include "scene/user_error.h"
 #include "util/crosscheck.h"
 #include "util/flip_floors.h"
 
@@ -16,6 +17,8 @@
 #include "scene/features.h"
 
 #include <cstdio>
+
+#include <glm/gtc/matrix_transform.hpp>
 
 namespace luz {
 namespace {
@@ -94,8 +97,72 @@ INSTANTIATE_TEST_SUITE_P(HalfSizes, GroundPolygonCase,
                          ::testing::Values(GroundPolygon{"h1e4", "ground-polygon-1e4.json", false},
                                            GroundPolygon{"h1e5", "ground-polygon-1e5.json", true},
                                            GroundPolygon{"h1e6", "ground-polygon-1e6.json", true},
-                                           GroundPolygon{"h1e8", "ground-polygon-1e8.json", true}),
+                                           GroundPolygon{"h1e8", "ground-polygon-1e8.json", true},
+                                           // the ground a unit tile an instance scales by 1e8: judged
+                                           // in world space, tested in double in the tile's space
+                                           GroundPolygon{"instanced_h1e8", "ground-instanced-1e8.json", true}),
                          [](const ::testing::TestParamInfo<GroundPolygon>& p) { return std::string(p.param.name); });
+
+// The instanced ground with float triangles (the universal kernel, float for every scene, as the
+// kernels are on a device without fp64): what the double path is for. The probe models those
+// float kernels, so it calls most of the differing pixels fragile (the float ground is nowhere
+// near its double place), but the image is far from the reference's: the shadow is misplaced
+// and the PSNR under what any correct scene reaches.
+TEST(GroundInstance, FloatKernelsMisplaceIt) {
+    const Scene scene = load_hard("ground-instanced-1e8.json");
+    RenderSettings settings = test::test_settings();
+    settings.kernel.universal = true;
+    ProbeOptions float_kernels;
+    float_kernels.kernel_sphere_fp64 = false;
+    const test::CrossCheck x = test::cross_check(test::test_device(), scene, settings, float_kernels, true);
+    std::printf("float kernels: %s; %zu over 1/255, %zu fragile, %zu unexplained\n", x.metrics.summary().c_str(),
+                x.over, x.fragile_pixels, x.unexplained_pixels.size());
+    EXPECT_LT(x.metrics.psnr, 35.0) << x.metrics.summary() << "\n  "
+                                    << test::save_comparison("hard", "ground-instanced-float", x.kernel, x.reference);
+    EXPECT_FALSE(test::within_band_floor(x.over, x.fragile_pixels))
+        << x.over << " over 1/255, " << x.fragile_pixels << " fragile";
+}
+
+// An instance is judged in world space: the tile scaled by 1e4 is float (ratio 4e4), by 1e8 double
+// (4e8), and the description names the instance; an instanced object is a feature to a world
+// ground as a world mesh is (a unit tile drawn at 0.7 under a world ground polygon of half-size
+// 1e8, no sphere: the ground gets double against the instance's size).
+TEST(TrianglePrecision, InstancesAreJudgedInWorldSpace) {
+    Scene scene = load_hard("ground-instanced-1e8.json");
+    ASSERT_EQ(scene.instances.size(), 1u);
+    const SceneFeatures at_1e8 = analyse_features(scene);
+    EXPECT_TRUE(at_1e8.triangle_fp64);
+    EXPECT_NE(at_1e8.triangle_precision_object.find("ground-instanced-1e8.json: instance 0 (of \"tile\") triangle "),
+              std::string::npos)
+        << at_1e8.triangle_precision_object;
+    EXPECT_NE(at_1e8.triangle_precision_object.find("(longest edge 2.83e+08: 4.04e+08 times the smallest feature of "
+                                                    "the other objects, 0.7)"),
+              std::string::npos)
+        << at_1e8.triangle_precision_object;
+    // Rotated and mirrored the same: the stretch of a rotation times a uniform scale is the scale.
+    const glm::dmat4 scale = scene.instances[0].to_world;
+    scene.instances[0].to_world =
+        glm::rotate(glm::dmat4(1.0), 0.7, glm::normalize(dvec3(1, 2, 3))) * glm::scale(glm::dmat4(1.0), dvec3(-1, 1, 1)) *
+        scale;
+    EXPECT_NE(analyse_features(scene).triangle_precision_object.find("(longest edge 2.83e+08: 4.04e+08 times"),
+              std::string::npos)
+        << analyse_features(scene).triangle_precision_object;
+    scene.instances[0].to_world = glm::scale(glm::dmat4(1.0), dvec3(1e4));
+    EXPECT_FALSE(analyse_features(scene).triangle_fp64) << analyse_features(scene).triangle_precision_object;
+    // A non-uniform scale: the tile's longest edge (its diagonal, 2.83) stretched at most by 1e8.
+    scene.instances[0].to_world = glm::scale(glm::dmat4(1.0), dvec3(1e8, 1, 1));
+    EXPECT_TRUE(analyse_features(scene).triangle_fp64);
+
+    Scene small = load_hard("ground-polygon-1e8.json");
+    small.spheres.clear();
+    small.prototypes = scene.prototypes;
+    Instance in;
+    in.to_world = glm::translate(glm::dmat4(1.0), dvec3(0, 0.5, 0)) * glm::scale(glm::dmat4(1.0), dvec3(0.25));
+    small.instances.push_back(in);
+    const SceneFeatures f = analyse_features(small);
+    EXPECT_TRUE(f.triangle_fp64) << "the world ground against the instance's size";
+    EXPECT_NE(f.triangle_precision_object.find(": mesh 0 triangle "), std::string::npos) << f.triangle_precision_object;
+}
 
 // A mesh of 1e-3 edges at coordinates of 30 renders right in float (its triangles are the size
 // of the features they are placed against): a criterion on the vertices' magnitude would flag
@@ -197,15 +264,38 @@ TEST(TrianglePrecision, TheFlagReachesTheProgramOptionsOfThatSceneOnly) {
     EXPECT_NE(g.options.find("-DLUZ_TRIANGLE_FP64=1"), std::string::npos) << g.options;
 }
 
-// Beyond what double places (half-size 1e15 under a unit scene): the analysis says so, and the
-// render warns naming the triangle.
-TEST(TrianglePrecision, BeyondDoubleIsSaid) {
+// Beyond what double places (half-size 1e15 under a unit scene): the analysis says so, and
+// validation refuses the scene as it refuses such a sphere, naming where the mesh (or the
+// instance) was read, the triangle, the ratio and what would work; a ground of half-size 1e12
+// (ratio 4e12, within double) loads.
+TEST(TrianglePrecision, BeyondDoubleIsRefused) {
     Scene scene = load_hard("ground-polygon-1e8.json");
     for (dvec3& p : scene.meshes[0].positions) p *= 1e7;
     const SceneFeatures f = analyse_features(scene);
     EXPECT_TRUE(f.triangle_fp64);
     EXPECT_TRUE(f.triangle_beyond_double) << f.triangle_precision_object;
     EXPECT_NE(f.triangle_precision_object.find("ground-polygon-1e8.json: mesh 0 triangle "), std::string::npos);
+    const std::string refused = test::user_error_of([&] { validate_scene(scene); });
+    EXPECT_NE(refused.find("ground-polygon-1e8.json: /objects/0: mesh 0 triangle 0 (longest edge 2.83e+15) is beyond "
+                           "what double precision can place: its longest edge is 4.04e+15 times the smallest feature "
+                           "of the other objects (0.7); at most 1e+13 times (a longest edge up to 7e+12 here) renders "
+                           "right, or make the ground a plane"),
+              std::string::npos)
+        << refused;
+
+    Scene instanced = load_hard("ground-instanced-1e8.json");
+    instanced.instances[0].to_world = glm::scale(glm::dmat4(1.0), dvec3(1e15));
+    const std::string instance_refused = test::user_error_of([&] { validate_scene(instanced); });
+    EXPECT_NE(instance_refused.find("ground-instanced-1e8.json: /objects/0: instance 0 (of \"tile\") triangle "),
+              std::string::npos)
+        << instance_refused;
+    EXPECT_NE(instance_refused.find("is beyond what double precision can place"), std::string::npos)
+        << instance_refused;
+
+    Scene within = load_hard("ground-polygon-1e8.json");
+    for (dvec3& p : within.meshes[0].positions) p *= 1e4;
+    EXPECT_NO_THROW(validate_scene(within));
+    EXPECT_FALSE(analyse_features(within).triangle_beyond_double);
 }
 
 }  // namespace

@@ -173,6 +173,29 @@ TEST(Instances, BadInputNamesTheFieldAndWhatIsWrong) {
     EXPECT_USER_ERROR(json(R"("meshes": [1, 2], "objects": [])"), "t.json: /meshes: ", "object");
 }
 
+// The kernels hold an instance's transform and its inverse in float (shared/types.h): a scale
+// whose inverse falls under float's smallest normal number (1e38: 1e-38), or whose own entries
+// do (1e-39), or that carries the mesh's corners beyond float (1e20 on a mesh the definition
+// already scaled by 1e20), is refused with the instance's place; the largest scale float holds
+// both ways (1e37) loads.
+TEST(Instances, AScaleBeyondFloatIsRefused) {
+    const auto tile = [](const char* definition, const char* instance) {
+        Scene s = json(std::string(R"("meshes": {"tile": {"positions": [[0, 0, 0], [1, 0, 0], [0, 0, 1]],
+            "triangles": [[0, 1, 2]], "transform": {"scale": )") +
+                       definition + R"(}}}, "objects": [{"type": "sphere", "centre": [0, 1, 0], "radius": 0.5},
+            {"type": "instance", "mesh": "tile", "transform": {"scale": )" + instance + "}}]");
+        validate_scene(s);
+        return s;
+    };
+    EXPECT_USER_ERROR(tile("1", "1e38"), "t.json: /objects/1: ",
+                      "instance 0: its inverse transform's row 0 has no entry above 1.17549e-38 (float's smallest "
+                      "normal number), in which the kernels hold it: the scale is beyond float's range");
+    EXPECT_USER_ERROR(tile("1", "1e-39"), "t.json: /objects/1: ", "instance 0: its transform's row 0 has no entry above");
+    EXPECT_USER_ERROR(tile("1e20", "1e20"), "t.json: /objects/1: ",
+                      "instance 0: a corner of its mesh 1e+40 is beyond float's range");
+    EXPECT_NO_THROW(tile("1e-30", "1e37"));
+}
+
 TEST(Instances, AMeshNoInstanceDrawsIsAWarning) {
     const Scene s =
         json(std::string(kTriangleMesh) + R"(, "objects": [{"type": "sphere", "centre": [0, 0, 0], "radius": 1}])");

@@ -210,6 +210,7 @@ void read_polygon(const JsonNode& o, JsonSceneBuilder& b, bool triangle) {
     if (!mesh.normals.empty()) mesh.triangle_normals = mesh.triangles;
     if (!mesh.uvs.empty()) mesh.triangle_uvs = mesh.triangles;
     mesh.material = b.material_for(o);
+    mesh.where = o.where();
     b.scene.meshes.push_back(std::move(mesh));
 }
 
@@ -248,6 +249,7 @@ std::vector<Mesh> read_inline_mesh(const JsonNode& o, JsonSceneBuilder& b, const
     if (!mesh.normals.empty()) mesh.triangle_normals = mesh.triangles;
     if (!mesh.uvs.empty()) mesh.triangle_uvs = mesh.triangles;
     mesh.material = b.material_for(o);
+    if (!definition) mesh.where = o.where();
     std::vector<Mesh> out;
     out.push_back(std::move(mesh));
     return out;
@@ -261,7 +263,7 @@ double crease_of(const JsonNode& o, const JsonSceneBuilder& b) {
 // An OBJ object's meshes, its transform baked in (identity for a prototype). Without a
 // "material" the file's own materials and textures join the scene (once per call).
 std::vector<Mesh> read_obj_mesh(const JsonNode& o, JsonSceneBuilder& b, const Transform& t, bool definition) {
-    (void)definition;  // the same keys either way
+    // (the same keys either way)
     o.allow_only({"type", "obj", "material", "transform", "crease_angle"});
     const JsonNode file = o.at("obj");
     const std::string path = resolve_path(b.base_dir, file.string());
@@ -295,6 +297,7 @@ std::vector<Mesh> read_obj_mesh(const JsonNode& o, JsonSceneBuilder& b, const Tr
     for (Mesh& mesh : imp.meshes) {
         transform_mesh(mesh, t);
         mesh.material = override_material ? material : mesh.material + material_base;
+        if (!definition) mesh.where = o.where();
     }
     return std::move(imp.meshes);
 }
@@ -333,10 +336,11 @@ int prototype_for(JsonSceneBuilder& b, const std::string& key, const std::string
     return index;
 }
 
-void add_instance(JsonSceneBuilder& b, int prototype, const Transform& t) {
+void add_instance(const JsonNode& o, JsonSceneBuilder& b, int prototype, const Transform& t) {
     Instance inst;
     inst.prototype = prototype;
     inst.to_world = t.matrix();
+    inst.where = o.where();
     b.scene.instances.push_back(inst);
 }
 
@@ -369,7 +373,7 @@ void read_instance(const JsonNode& o, JsonSceneBuilder& b) {
             for (Mesh& m : meshes) m.material = material;
         return meshes;
     });
-    add_instance(b, p, t);
+    add_instance(o, b, p, t);
 }
 
 // A "mesh" object: an OBJ file placed more than once (with the same load settings and
@@ -383,7 +387,7 @@ void read_mesh_object(const JsonNode& o, JsonSceneBuilder& b) {
         return;
     }
     const int p = prototype_for(b, key, o.at("obj").string(), [&] { return read_mesh_body(o, b, Transform(), false); });
-    add_instance(b, p, t);
+    add_instance(o, b, p, t);
 }
 
 // The OBJ files the objects and mesh definitions name, imported on parallel threads before the
