@@ -35,7 +35,7 @@ set_tests_properties([==[Catalogue/MpiRender.ImageAndRayCountsEqualOneProcess/se
 set_tests_properties([==[Catalogue/ImageCrossCheck.KernelsAgreeWithTheReference/spd_tetra_s4  # GetParam() = spd/tetra_s4]==] PROPERTIES COST 13)
 set_tests_properties([==[Scales/SelfIntersection.FixedOffsetHasTheDocumentedLeaksAndNoAcne/scale_1em4  # GetParam() = scale_1em4]==] PROPERTIES COST 13)
 set_tests_properties([==[Placements/OffsetScene.FlipsNoMoreShadowPixelsThanFloatPrecision/translated_1e5  # GetParam() = translated 1e5]==] PROPERTIES COST 13)
-set_tests_properties([==[VerifyCli.FloorsFailWhatTheProbeWouldExplainAway]==] PROPERTIES COST 13)
+set_tests_properties([==[VerifyCli.FloorsFailWhatTheProbeExplainsAway]==] PROPERTIES COST 13)
 set_tests_properties([==[HalfSizes/GroundPolygonCase.RendersLikeTheReference/h1e4  # GetParam() = h1e4]==] PROPERTIES COST 12)
 set_tests_properties([==[Placements/OffsetScene.FlipsNoMoreShadowPixelsThanFloatPrecision/scale_1e_4  # GetParam() = scale 1e-4]==] PROPERTIES COST 12)
 set_tests_properties([==[Mutations/BrokenKernels.CrossCheckFailsOnThem/refraction_eta  # GetParam() = refraction_eta]==] PROPERTIES COST 12)

@@ -40,7 +40,7 @@ VerifyResult verify(const Renderer& renderer, const VerifyOptions& options, Stat
         if (stats) *stats = s;
         if (r.watch->failed()) return VerifyResult{};  // rethrown below
         if (s.cancelled) throw UserError("verify: the render was cancelled, there is nothing to judge");
-        return judge_film(r.drawn(), film, s.bad_samples, options);
+        return judge_film(r.drawn(), film, s.bad_samples, options, r.preparation.build_options);
     });
     r.watch->rethrow();
     return result;

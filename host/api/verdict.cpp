@@ -7,9 +7,17 @@
 
 namespace luz::api {
 
+bool kernels_compute_in_double(const std::string& build_options) {
+    return build_options.find("-DLUZ_SPHERE_FP64=1") != std::string::npos ||
+           build_options.find("-DLUZ_TRIANGLE_FP64=1") != std::string::npos;
+}
+
 VerifyResult judge_film(const luz::Scene& scene, const luz::Image& film, std::uint64_t bad_samples,
-                        const VerifyOptions& options) {
-    const Judgement j = judge_kernel_image(scene, film, bad_samples, options.pixels, options.seed, options.min_psnr);
+                        const VerifyOptions& options, const std::string& build_options) {
+    luz::ProbeOptions probe;
+    probe.kernel_sphere_fp64 = kernels_compute_in_double(build_options);
+    const Judgement j =
+        judge_kernel_image(scene, film, bad_samples, options.pixels, options.seed, options.min_psnr, probe);
     VerifyResult v;
     v.bad_samples = bad_samples;
     v.pass = j.pass;
@@ -23,6 +31,7 @@ VerifyResult judge_film(const luz::Scene& scene, const luz::Image& film, std::ui
     v.fraction_over = j.all.fraction_over;
     v.over_floor = j.over_floor, v.psnr_floor = j.psnr_floor;
     v.within_floors = j.within_floors;
+    v.probe_pass = j.probe_pass;
     v.reference_seconds = j.reference_seconds;
     const std::size_t listed = std::min(j.pixels.size(), static_cast<std::size_t>(std::max(0, options.worst)));
     for (std::size_t i = 0; i < listed; ++i) {

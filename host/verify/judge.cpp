@@ -28,7 +28,7 @@ std::vector<std::size_t> sample_pixels(std::size_t total, std::size_t n, unsigne
 }  // namespace
 
 Judgement judge_kernel_image(const Scene& scene, const Image& image, std::uint64_t bad_samples, int pixels,
-                             unsigned seed, double min_psnr) {
+                             unsigned seed, double min_psnr, const ProbeOptions& probe_options) {
     Judgement j;
     j.min_psnr = min_psnr > 0 ? min_psnr : (analyse_features(scene).refraction ? 50.0 : 60.0);
     const int w = scene.camera.width, h = scene.camera.height;
@@ -36,7 +36,7 @@ Judgement judge_kernel_image(const Scene& scene, const Image& image, std::uint64
     const std::size_t n = std::min<std::size_t>(static_cast<std::size_t>(std::max(pixels, 1)), total);
 
     const auto t = std::chrono::steady_clock::now();
-    const FragilityProbe probe(scene);
+    const FragilityProbe probe(scene, probe_options);
     const ref::Renderer<double>& reference = probe.reference();
     ErrorAccumulator all, robust;
     for (std::size_t i : sample_pixels(total, n, seed)) {
@@ -67,8 +67,8 @@ Judgement judge_kernel_image(const Scene& scene, const Image& image, std::uint64
     j.over_floor = share_floor_count(n);
     j.psnr_floor = psnr_floor(n);
     j.within_floors = static_cast<double>(j.over) <= j.over_floor && j.all.psnr >= j.psnr_floor;  // NaN PSNR fails
-    j.pass = j.all.non_finite == 0 && bad_samples == 0 && j.unexplained == 0 && j.robust.psnr >= j.min_psnr &&
-             j.within_floors;
+    j.probe_pass = j.all.non_finite == 0 && bad_samples == 0 && j.unexplained == 0 && j.robust.psnr >= j.min_psnr;
+    j.pass = j.probe_pass && j.within_floors;
     return j;
 }
 

@@ -31,12 +31,18 @@ struct Judgement {
     std::size_t over = 0;
     double over_floor = 0, psnr_floor = 0;
     bool within_floors = false;
+    // The verdict the fragility probe alone gives (pass without the floors): every sampled pixel
+    // over 1/255 explained, the rest within min_psnr. Where it passes and the floors fail, the
+    // probe explained away what no rounding can (VerifyCli.FloorsFailWhatTheProbeExplainsAway).
+    bool probe_pass = false;
     double reference_seconds = 0;
     std::vector<JudgedPixel> pixels;  // the sample, worst first
 };
 
 // min_psnr 0: 60 dB, or 50 dB when the scene refracts. `bad_samples`: the kernels' NaN/Inf count.
+// `probe`: the kernels the image came from (whether they computed in double what the scene's
+// features ask for: not the universal kernel, nor on a device without fp64).
 Judgement judge_kernel_image(const Scene& scene, const Image& image, std::uint64_t bad_samples, int pixels,
-                             unsigned seed, double min_psnr);
+                             unsigned seed, double min_psnr, const ProbeOptions& probe = {});
 
 }  // namespace luz

@@ -304,6 +304,7 @@ struct VerifyResult {
     std::size_t over = 0;
     double fraction_over = 0, over_floor = 0, psnr_floor = 0;
     bool within_floors = false;
+    bool probe_pass = false;         // the verdict without the floors: every pixel over 1/255 explained
     double reference_seconds = 0;    // the reference's time for the sample
     std::vector<VerifyPixel> worst;  // VerifyOptions::worst of the sample, worst first
     std::string summary;             // one line

@@ -59,19 +59,19 @@ TEST_P(VerifyCliBroken, FailsWithExitCode3) {
 INSTANTIATE_TEST_SUITE_P(Mutations, VerifyCliBroken, ::testing::ValuesIn(test::mutations()),
                          [](const ::testing::TestParamInfo<test::Mutation>& p) { return p.param.name; });
 
-// The floors no explanation excuses (host/verify/sample_floors.h). A unit scene on a ground
-// polygon 2e8 across (what a mesh user writes where a POV-Ray user writes a ground sphere, issue
-// 13): float kernels (here the universal kernel, float for every scene) test triangles in float,
-// whose edge functions cannot hold vertices at 1e8 around a ray from near the origin, and lose
-// the ground in about half its pixels and the shadow in all of them; the fragility probe finds a
-// decision within float rounding under nearly every pixel (the float ground is nowhere near its
-// double place), so the probe-backed verdict alone said PASS. The scene's own kernels now
-// compute its triangles in double (LUZ_TRIANGLE_FP64, tests/hard/test_ground_polygons.cpp) and
-// pass; and the probe models those double triangles (as it models the double spheres, also under
-// --universal), so it no longer explains the float kernel's errors away either: the floors fail
-// it whatever the probe says. (The same scene on a ground sphere of radius 1e20 was this test's
-// case before validation refused spheres beyond double: SpherePrecision.BeyondDoubleIsRefused.)
-TEST(VerifyCli, FloorsFailWhatTheProbeWouldExplainAway) {
+// The floors no explanation excuses (host/verify/sample_floors.h), on a case where the fragility
+// probe alone passes a wrong image. A unit scene on a ground polygon 2e8 across (what a mesh user
+// writes where a POV-Ray user writes a ground sphere, issue 13) rendered by float kernels: here
+// the universal kernel, float for every scene (as every kernel is on a device without fp64).
+// Their watertight test cannot hold vertices at 1e8 around a ray from near the origin: they lose
+// the ground in about half its pixels and the shadow in all of them. The probe models the kernels
+// that made the image (float here: the program has no LUZ_TRIANGLE_FP64), and within float
+// rounding of the float ground lies a decision under nearly every pixel, so it explains every
+// pixel over 1/255 away: its verdict alone is PASS, which verify prints. The floors (the share of
+// pixels over 1/255, the PSNR over the sample) fail the image whatever the probe says. The
+// scene's own kernels compute its triangles in double (LUZ_TRIANGLE_FP64,
+// tests/hard/test_ground_polygons.cpp) and pass both.
+TEST(VerifyCli, FloorsFailWhatTheProbeExplainsAway) {
     const std::string file = (test::own_test_dir("cli", true) / "ground-polygon-1e8.json").string();
     std::ofstream(file) << R"({
   "camera": {"eye": [0, 1.5, 5], "look_at": [0, 0.5, 0], "fov": 40, "width": 160, "height": 120},
@@ -83,9 +83,36 @@ TEST(VerifyCli, FloorsFailWhatTheProbeWouldExplainAway) {
 })";
     const LuzRun r = luz("verify " + quoted(file) + " --device cpu --quiet --universal");
     EXPECT_EQ(r.code, 3) << r.out << r.err;
-    EXPECT_NE(r.out.find("over a floor no fragile decision excuses"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("over 1/255 and not fragile: 0 (must be 0)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("the fragility probe alone: PASS"), std::string::npos)
+        << "the probe explains every differing pixel away: without the floors verify would pass\n"
+        << r.out;
+    EXPECT_NE(r.out.find("over a floor no fragile decision excuses: too many pixels differ"), std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("\nFAIL\n"), std::string::npos) << r.out;
     const LuzRun own = luz("verify " + quoted(file) + " --device cpu --quiet");
     EXPECT_EQ(own.code, 0) << own.out << own.err;
+    EXPECT_NE(own.out.find("the fragility probe alone: PASS"), std::string::npos) << own.out;
+}
+
+// A ground polygon of half-size 1e15 under a unit scene is beyond what double places, as such a
+// ground sphere is: refused before anything renders, naming the file, the object, the triangle
+// and what would work (exit 1).
+TEST(VerifyCli, TriangleBeyondDoubleIsRefused) {
+    const std::string file = (test::own_test_dir("cli", true) / "ground-polygon-1e15.json").string();
+    std::ofstream(file) << R"({
+  "camera": {"eye": [0, 1.5, 5], "look_at": [0, 0.5, 0], "fov": 40, "width": 160, "height": 120},
+  "lights": [{"type": "point", "position": [-3, 5, 3], "intensity": 1.0}],
+  "objects": [{"type": "sphere", "centre": [0, 0.7, 0], "radius": 0.7},
+              {"type": "polygon", "vertices": [[-1e15, 0, -1e15], [-1e15, 0, 1e15], [1e15, 0, 1e15], [1e15, 0, -1e15]]}]
+})";
+    const LuzRun r = luz("verify " + quoted(file) + " --device cpu --quiet");
+    EXPECT_EQ(r.code, 1) << r.out << r.err;
+    EXPECT_NE(r.err.find("ground-polygon-1e15.json: /objects/1: mesh 0 triangle 0 (longest edge 2.83e+15) is beyond "
+                         "what double precision can place"),
+              std::string::npos)
+        << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
 }
 
 // A ground sphere of radius 1e20 under a unit scene is beyond what double places: refused
