@@ -130,7 +130,7 @@ py::dict verify_dict(const VerifyResult& v) {
     d["robust_psnr"] = v.robust_psnr, d["min_psnr"] = v.min_psnr;
     d["over"] = v.over, d["fraction_over"] = v.fraction_over, d["over_floor"] = v.over_floor,
     d["psnr_floor"] = v.psnr_floor;
-    d["within_floors"] = v.within_floors, d["reference_seconds"] = v.reference_seconds;
+    d["within_floors"] = v.within_floors, d["probe_pass"] = v.probe_pass, d["reference_seconds"] = v.reference_seconds;
     d["worst"] = worst, d["summary"] = v.summary;
     return d;
 }

@@ -226,6 +226,7 @@ def test_verify_returns_the_report_the_cli_prints():
     errors = [p["error"] for p in report["worst"]]
     assert errors == sorted(errors, reverse=True)
     assert report["within_floors"] and report["over"] <= report["over_floor"]
+    assert report["probe_pass"] and "the fragility probe alone: PASS" in cli.stdout
     assert f"({report['over']}, floor {100 * report['over_floor'] / 300:.2f}%" in cli.stdout
 
 
