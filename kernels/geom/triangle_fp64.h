@@ -67,7 +67,8 @@ LUZ_INLINE real3 triangle_ray_point_error(real3 o, real3 d, real t) { return (fa
 // the plane o' + t·d' met by M times those errors, |M|·γ(3)·(|M⁻¹|·(|o| + |t·d|) + |t'|), with u
 // more for the float matrices not being each other's exact inverse; and a ray spawned there is
 // carried back into the mesh's space by the same rounding (instance_point_error's second term).
-// instance_point_error's γ(8) of |M|·(|M⁻¹|·a + |t'|) + |t| holds all three at a = |o| + |t·d|.
+// instance_point_error's γ(8) of |M|·(|M⁻¹|·a + |t'|) + |T| (T: to_world's translation) holds
+// all three at a = |o| + |t·d|.
 LUZ_INLINE real3 instance_ray_point_error(LUZ_GLOBAL const LuzInstance* in, real3 o, real3 d, real t) {
     return instance_point_error(in, fabs(o) + fabs(d * t));
 }
