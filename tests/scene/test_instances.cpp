@@ -196,6 +196,29 @@ TEST(Instances, AScaleBeyondFloatIsRefused) {
     EXPECT_NO_THROW(tile("1e-30", "1e37"));
 }
 
+// A triangle beyond what double places (a ground of half-size 1e15 under a sphere of radius 0.5)
+// is refused as a sphere beyond double is: one line at the place the mesh or the instance was
+// read, in world space for the instance (a unit tile it scales by 1e15).
+TEST(Instances, ATriangleBeyondDoubleIsRefusedAtItsPlace) {
+    const std::string sphere = R"({"type": "sphere", "centre": [0, 1, 0], "radius": 0.5})";
+    const auto refused = [](const std::string& body) {
+        Scene s = json(body);
+        validate_scene(s);
+    };
+    EXPECT_USER_ERROR(refused(R"("objects": [)" + sphere + R"(, {"type": "polygon", "vertices": [[-1e15, 0, -1e15],
+                           [-1e15, 0, 1e15], [1e15, 0, 1e15], [1e15, 0, -1e15]]}])"),
+                      "t.json: /objects/1: ",
+                      "mesh 0 triangle 0 (longest edge 2.83e+15) is beyond what double precision can place: its "
+                      "longest edge is 5.66e+15 times the smallest feature of the other objects (0.5)");
+    const std::string tile =
+        R"("meshes": {"tile": {"positions": [[-1, 0, -1], [-1, 0, 1], [1, 0, 1], [1, 0, -1]], "triangles": [[0, 1, 2], [0, 2, 3]]}}, )";
+    EXPECT_USER_ERROR(refused(tile + R"("objects": [)" + sphere +
+                              R"(, {"type": "instance", "mesh": "tile", "transform": {"scale": 1e15}}])"),
+                      "t.json: /objects/1: ", "instance 0 (of \"tile\") triangle 0 (longest edge 2.83e+15) is beyond");
+    EXPECT_NO_THROW(refused(tile + R"("objects": [)" + sphere +
+                            R"(, {"type": "instance", "mesh": "tile", "transform": {"scale": 1e12}}])"));
+}
+
 TEST(Instances, AMeshNoInstanceDrawsIsAWarning) {
     const Scene s =
         json(std::string(kTriangleMesh) + R"(, "objects": [{"type": "sphere", "centre": [0, 0, 0], "radius": 1}])");
