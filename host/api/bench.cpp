@@ -44,7 +44,8 @@ BenchSceneResult run_scene(const Device& device, const BenchScene& b, const Benc
     VerifyOptions v;
     v.pixels = o.verify_pixels;
     v.worst = 0;
-    r.verdict = guarded([&] { return judge_film(impl.drawn(), image, first.bad_samples, v, impl.preparation.build_options); });
+    r.verdict =
+        guarded([&] { return judge_film(impl.drawn(), image, first.bad_samples, v, impl.preparation.build_options); });
     return r;
 }
 

@@ -58,8 +58,7 @@ void print_report(const api::Scene& scene, const api::PreparedDevice& device, co
         "boundary): %zu; over 1/255 and not fragile: %zu (must be 0)\n",
         100.0 * v.fraction_over, v.over, 100.0 * v.over_floor / static_cast<double>(n), v.fragile, v.unexplained);
     // The probe's verdict on its own, so that a FAIL by the floors alone says what they caught.
-    std::printf("the fragility probe alone: %s\n",
-                v.probe_pass ? "PASS (every pixel over 1/255 explained)" : "FAIL");
+    std::printf("the fragility probe alone: %s\n", v.probe_pass ? "PASS (every pixel over 1/255 explained)" : "FAIL");
     if (!v.within_floors)
         std::printf("over a floor no fragile decision excuses: %s\n",
                     static_cast<double>(v.over) > v.over_floor

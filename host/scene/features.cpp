@@ -119,8 +119,8 @@ Stretch stretch_of(const glm::dmat3& a) {
         lo = std::min({m[0][0], m[1][1], m[2][2]});
     } else {
         const double q = (m[0][0] + m[1][1] + m[2][2]) / 3;
-        const double p2 = (m[0][0] - q) * (m[0][0] - q) + (m[1][1] - q) * (m[1][1] - q) + (m[2][2] - q) * (m[2][2] - q) +
-                          2 * p1;
+        const double p2 =
+            (m[0][0] - q) * (m[0][0] - q) + (m[1][1] - q) * (m[1][1] - q) + (m[2][2] - q) * (m[2][2] - q) + 2 * p1;
         const double p = std::sqrt(p2 / 6);
         const glm::dmat3 b = (m - glm::dmat3(q)) * (1 / p);
         const double r = std::clamp(glm::determinant(b) / 2, -1.0, 1.0);

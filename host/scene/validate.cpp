@@ -244,9 +244,10 @@ private:
         if (!b) return;
         std::ostringstream o;
         o.precision(3);
-        o << b->object << " (longest edge " << b->edge << ") is beyond what double precision can place: its longest edge is "
-          << b->ratio << " times the smallest feature of the other objects (" << b->feature << "); at most "
-          << b->max_ratio << " times (a longest edge up to " << b->max_ratio * b->feature
+        o << b->object << " (longest edge " << b->edge
+          << ") is beyond what double precision can place: its longest edge is " << b->ratio
+          << " times the smallest feature of the other objects (" << b->feature << "); at most " << b->max_ratio
+          << " times (a longest edge up to " << b->max_ratio * b->feature
           << " here) renders right, or make the ground a plane";
         throw UserError(b->where + ": " + o.str());
     }
@@ -338,15 +339,16 @@ private:
                 double largest = 0;
                 for (int c = 0; c < 4; ++c) {
                     if (!limits::within_float_range(m[c][r]) || !finite(m[c][r]))
-                        fail_at(where, name + ": its " + what + " has an entry " + str(m[c][r]) + " (row " + std::to_string(r) +
-                             ") that " + limits::kBeyondFloatRange);
+                        fail_at(where, name + ": its " + what + " has an entry " + str(m[c][r]) + " (row " +
+                                           std::to_string(r) + ") that " + limits::kBeyondFloatRange);
                     if (c < 3) largest = std::max(largest, std::abs(m[c][r]));
                 }
                 if (largest < double(std::numeric_limits<float>::min()))
-                    fail_at(where, name + ": its " + what + "'s row " + std::to_string(r) + " has no entry above " +
-                         str(double(std::numeric_limits<float>::min())) +
-                         " (float's smallest normal number), in which the kernels hold it: the scale is beyond "
-                         "float's range");
+                    fail_at(where,
+                            name + ": its " + what + "'s row " + std::to_string(r) + " has no entry above " +
+                                str(double(std::numeric_limits<float>::min())) +
+                                " (float's smallest normal number), in which the kernels hold it: the scale is beyond "
+                                "float's range");
             }
         }
     }

@@ -141,9 +141,8 @@ TEST(TrianglePrecision, InstancesAreJudgedInWorldSpace) {
         << at_1e8.triangle_precision_object;
     // Rotated and mirrored the same: the stretch of a rotation times a uniform scale is the scale.
     const glm::dmat4 scale = scene.instances[0].to_world;
-    scene.instances[0].to_world =
-        glm::rotate(glm::dmat4(1.0), 0.7, glm::normalize(dvec3(1, 2, 3))) * glm::scale(glm::dmat4(1.0), dvec3(-1, 1, 1)) *
-        scale;
+    scene.instances[0].to_world = glm::rotate(glm::dmat4(1.0), 0.7, glm::normalize(dvec3(1, 2, 3))) *
+                                  glm::scale(glm::dmat4(1.0), dvec3(-1, 1, 1)) * scale;
     EXPECT_NE(analyse_features(scene).triangle_precision_object.find("(longest edge 2.83e+08: 4.04e+08 times"),
               std::string::npos)
         << analyse_features(scene).triangle_precision_object;

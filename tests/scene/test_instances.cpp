@@ -183,16 +183,18 @@ TEST(Instances, AScaleBeyondFloatIsRefused) {
         Scene s = json(std::string(R"("meshes": {"tile": {"positions": [[0, 0, 0], [1, 0, 0], [0, 0, 1]],
             "triangles": [[0, 1, 2]], "transform": {"scale": )") +
                        definition + R"(}}}, "objects": [{"type": "sphere", "centre": [0, 1, 0], "radius": 0.5},
-            {"type": "instance", "mesh": "tile", "transform": {"scale": )" + instance + "}}]");
+            {"type": "instance", "mesh": "tile", "transform": {"scale": )" +
+                       instance + "}}]");
         validate_scene(s);
         return s;
     };
     EXPECT_USER_ERROR(tile("1", "1e38"), "t.json: /objects/1: ",
                       "instance 0: its inverse transform's row 0 has no entry above 1.17549e-38 (float's smallest "
                       "normal number), in which the kernels hold it: the scale is beyond float's range");
-    EXPECT_USER_ERROR(tile("1", "1e-39"), "t.json: /objects/1: ", "instance 0: its transform's row 0 has no entry above");
-    EXPECT_USER_ERROR(tile("1e20", "1e20"), "t.json: /objects/1: ",
-                      "instance 0: a corner of its mesh 1e+40 is beyond float's range");
+    EXPECT_USER_ERROR(tile("1", "1e-39"),
+                      "t.json: /objects/1: ", "instance 0: its transform's row 0 has no entry above");
+    EXPECT_USER_ERROR(tile("1e20", "1e20"),
+                      "t.json: /objects/1: ", "instance 0: a corner of its mesh 1e+40 is beyond float's range");
     EXPECT_NO_THROW(tile("1e-30", "1e37"));
 }
 
