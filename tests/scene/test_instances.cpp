@@ -173,6 +173,54 @@ TEST(Instances, BadInputNamesTheFieldAndWhatIsWrong) {
     EXPECT_USER_ERROR(json(R"("meshes": [1, 2], "objects": [])"), "t.json: /meshes: ", "object");
 }
 
+// The kernels hold an instance's transform and its inverse in float (shared/types.h): a scale
+// whose inverse falls under float's smallest normal number (1e38: 1e-38), or whose own entries
+// do (1e-39), or that carries the mesh's corners beyond float (1e20 on a mesh the definition
+// already scaled by 1e20), is refused with the instance's place; the largest scale float holds
+// both ways (1e37) loads.
+TEST(Instances, AScaleBeyondFloatIsRefused) {
+    const auto tile = [](const char* definition, const char* instance) {
+        Scene s = json(std::string(R"("meshes": {"tile": {"positions": [[0, 0, 0], [1, 0, 0], [0, 0, 1]],
+            "triangles": [[0, 1, 2]], "transform": {"scale": )") +
+                       definition + R"(}}}, "objects": [{"type": "sphere", "centre": [0, 1, 0], "radius": 0.5},
+            {"type": "instance", "mesh": "tile", "transform": {"scale": )" +
+                       instance + "}}]");
+        validate_scene(s);
+        return s;
+    };
+    EXPECT_USER_ERROR(tile("1", "1e38"), "t.json: /objects/1: ",
+                      "instance 0: its inverse transform's row 0 has no entry above 1.17549e-38 (float's smallest "
+                      "normal number), in which the kernels hold it: the scale is beyond float's range");
+    EXPECT_USER_ERROR(tile("1", "1e-39"),
+                      "t.json: /objects/1: ", "instance 0: its transform's row 0 has no entry above");
+    EXPECT_USER_ERROR(tile("1e20", "1e20"),
+                      "t.json: /objects/1: ", "instance 0: a corner of its mesh 1e+40 is beyond float's range");
+    EXPECT_NO_THROW(tile("1e-30", "1e37"));
+}
+
+// A triangle beyond what double places (a ground of half-size 1e15 under a sphere of radius 0.5)
+// is refused as a sphere beyond double is: one line at the place the mesh or the instance was
+// read, in world space for the instance (a unit tile it scales by 1e15).
+TEST(Instances, ATriangleBeyondDoubleIsRefusedAtItsPlace) {
+    const std::string sphere = R"({"type": "sphere", "centre": [0, 1, 0], "radius": 0.5})";
+    const auto refused = [](const std::string& body) {
+        Scene s = json(body);
+        validate_scene(s);
+    };
+    EXPECT_USER_ERROR(refused(R"("objects": [)" + sphere + R"(, {"type": "polygon", "vertices": [[-1e15, 0, -1e15],
+                           [-1e15, 0, 1e15], [1e15, 0, 1e15], [1e15, 0, -1e15]]}])"),
+                      "t.json: /objects/1: ",
+                      "mesh 0 triangle 0 (longest edge 2.83e+15) is beyond what double precision can place: its "
+                      "longest edge is 5.66e+15 times the smallest feature of the other objects (0.5)");
+    const std::string tile =
+        R"("meshes": {"tile": {"positions": [[-1, 0, -1], [-1, 0, 1], [1, 0, 1], [1, 0, -1]], "triangles": [[0, 1, 2], [0, 2, 3]]}}, )";
+    EXPECT_USER_ERROR(refused(tile + R"("objects": [)" + sphere +
+                              R"(, {"type": "instance", "mesh": "tile", "transform": {"scale": 1e15}}])"),
+                      "t.json: /objects/1: ", "instance 0 (of \"tile\") triangle 0 (longest edge 2.83e+15) is beyond");
+    EXPECT_NO_THROW(refused(tile + R"("objects": [)" + sphere +
+                            R"(, {"type": "instance", "mesh": "tile", "transform": {"scale": 1e12}}])"));
+}
+
 TEST(Instances, AMeshNoInstanceDrawsIsAWarning) {
     const Scene s =
         json(std::string(kTriangleMesh) + R"(, "objects": [{"type": "sphere", "centre": [0, 0, 0], "radius": 1}])");
