@@ -109,16 +109,19 @@ TEST(Cli, LinearPngHoldsTheLinearValues) {
 // --verbose prints; --general turns every feature on.
 TEST(Cli, DumpKernelWritesTheSourceWithItsOptions) {
     for (const bool general : {false, true}) {
-        // The general kernel per pixel: a third of the packet kernel's cold build, the same dump.
-        const LuzRun r = luz("render " + quoted_source("scenes/seed/02-diffuse.json") +
-                             " --width 8 --height 6 -o /dev/null --verbose --dump-kernel k.cl" +
-                             (general ? " --general --packets off" : ""));
+        // The general kernel of the default scene: the program (render-only, packets on a CPU)
+        // that EngineDevice.GeneralKernelRendersTheSameImage builds, so that a cold suite
+        // compiles one general kernel for both tests instead of two (its per-pixel kernel of
+        // 02-diffuse was 44 s of the cold suite's compiles, built for this test alone).
+        const std::string scene = general ? std::string() : quoted_source("scenes/seed/02-diffuse.json");
+        const LuzRun r = luz("render " + scene + " --width 8 --height 6 -o /dev/null --verbose --dump-kernel k.cl" +
+                             (general ? " --general" : ""));
         ASSERT_EQ(r.code, 0) << r.err;
         std::ifstream in(own_test_dir("cli", false) / "k.cl");
         std::string scene_line, options_line;
         std::getline(in, scene_line);
         std::getline(in, options_line);
-        EXPECT_NE(scene_line.find("02-diffuse.json"), std::string::npos) << scene_line;
+        EXPECT_NE(scene_line.find(general ? "<default>" : "02-diffuse.json"), std::string::npos) << scene_line;
         const std::string options = options_line.substr(options_line.find(": ") + 2);
         EXPECT_NE(r.err.find("build options: " + options + "\n"), std::string::npos) << options_line << "\n" << r.err;
         EXPECT_EQ(options.find("LUZ_HAS_REFRACTION") != std::string::npos, general) << options;

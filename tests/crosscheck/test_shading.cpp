@@ -218,7 +218,7 @@ double max3(const Color& c) { return std::max({c.r, c.g, c.b}); }
 
 TEST_P(ShadingCrossCheck, ShadeStageAgreesOnIdenticalHits) {
     const Scene scene = feature_scene(GetParam());
-    const KernelRenderer kr(test::test_device(), scene, test::test_settings());
+    const KernelRenderer kr(test::test_device(), scene, test::stage_settings());
     const test::StageRunner st(kr);
     const FragilityProbe probe(scene);
     const ref::Renderer<double>& rd = probe.reference();

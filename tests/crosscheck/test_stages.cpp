@@ -73,7 +73,7 @@ TEST_P(RayGeneration, DirectionsWithinTheDerivedBound) {
     scene.spheres.push_back(s);
     scene.camera = cc.camera;
     validate_scene(scene);
-    const KernelRenderer kr(test::test_device(), scene, test::test_settings());
+    const KernelRenderer kr(test::test_device(), scene, test::stage_settings());
     const test::StageRunner st(kr);
     const ref::Renderer<double> rd(scene);
     const LuzGlobals& g = kr.device_scene().globals;
@@ -320,7 +320,7 @@ class StageCrossCheck : public ::testing::TestWithParam<std::string> {};
 TEST_P(StageCrossCheck, ClosestAndAnyHitAgreeOutsideTheBand) {
     const test::StageScene ss = test::make_stage_scene(GetParam());
     const Scene& scene = ss.scene;
-    const KernelRenderer kr(test::test_device(), scene, test::test_settings());
+    const KernelRenderer kr(test::test_device(), scene, test::stage_settings());
     const test::StageRunner st(kr);
     const ref::Renderer<double> rd(scene);
     const std::uint64_t seed = std::hash<std::string>{}(ss.name);

@@ -77,7 +77,7 @@ TEST(Ties, SharedEdgesAndVerticesGoToTheSmallestSceneIndex) {
     for (int y = 2; y <= 14; ++y)
         for (int x = 2; x <= 14; ++x)  // half-integer lattice: vertices, edge midpoints, centres
             rays.push_back(LuzRay{make_float4(x * 0.5f, y * 0.5f, 1.0f, 0.0f), make_float4(0, 0, -1, INFINITY)});
-    const KernelRenderer kr(test::test_device(), scene, test::test_settings());
+    const KernelRenderer kr(test::test_device(), scene, test::stage_settings());
     const test::StageRunner st(kr);
     const std::vector<LuzHit> hits = st.closest(rays);
     const ref::Renderer<double> rd(scene);
@@ -100,7 +100,7 @@ TEST(Ties, SharedEdgesAndVerticesGoToTheSmallestSceneIndex) {
 TEST(Ties, ASharedEdgeGoesToTheSmallerSceneIndex) {
     for (bool lower_first : {true, false}) {
         const Scene scene = split_square(lower_first);
-        const KernelRenderer kr(test::test_device(), scene, test::test_settings());
+        const KernelRenderer kr(test::test_device(), scene, test::stage_settings());
         const test::StageRunner st(kr);
         const std::vector<LuzHit> hits = st.closest(rays_through_the_diagonal(INFINITY));
         for (const LuzHit& h : hits) {
@@ -116,7 +116,7 @@ TEST(Ties, ASharedEdgeGoesToTheSmallerSceneIndex) {
 
 TEST(Ties, AHitAtExactlyTmaxIsOutsideTheInterval) {
     const Scene scene = split_square(true);
-    const KernelRenderer kr(test::test_device(), scene, test::test_settings());
+    const KernelRenderer kr(test::test_device(), scene, test::stage_settings());
     const test::StageRunner st(kr);
     const std::vector<LuzRay> at_tmax = rays_through_the_diagonal(1.0f);
     const std::vector<LuzRay> past_tmax = rays_through_the_diagonal(std::nextafter(1.0f, 2.0f));

@@ -43,7 +43,7 @@ TEST_P(ExtremeSpheres, TWithinTheDerivedBound) {
     validate_scene(scene);
     scene = test::float_exact(scene);
     const Sphere& sf = scene.spheres[0];
-    const KernelRenderer kr(test::test_device(), scene, test::test_settings());
+    const KernelRenderer kr(test::test_device(), scene, test::stage_settings());
     const test::StageRunner st(kr);
     const ref::Renderer<double> rd(scene);
     test::Rng rng(5);
@@ -111,7 +111,7 @@ TEST(NonFiniteRays, TerminateAndShadeTheBackground) {
         validate_scene(s);
         return s;
     }();
-    const KernelRenderer kr(test::test_device(), scene, test::test_settings());
+    const KernelRenderer kr(test::test_device(), scene, test::stage_settings());
     const test::StageRunner st(kr);
     const ref::Renderer<double> rd(scene);
     const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();

@@ -99,7 +99,7 @@ struct KernelSpawn {
 TEST_P(SelfIntersection, SpawnedRaysNeverReHitTheirSurface) {
     const Scale& sc = GetParam();
     const Scene scene = contact_scene(sc);
-    const KernelRenderer kr(test::test_device(), scene, test::test_settings());
+    const KernelRenderer kr(test::test_device(), scene, test::stage_settings());
     const test::StageRunner st(kr);
     const ref::Renderer<double> rd(scene);
     const DeviceScene& ds = kr.device_scene();
@@ -249,7 +249,9 @@ ProbeOptions without_the_kernels_offset() {
 TEST_P(SelfIntersection, ShadowMaskMatchesTheReference) {
     const Scale& sc = GetParam();
     const Scene scene = contact_scene(sc);
-    KernelRenderer kr(test::test_device(), scene, test::test_settings());
+    // The program SpawnedRaysNeverReHitTheirSurface builds for this scene (with the stages):
+    // one cold build for the two tests instead of two.
+    KernelRenderer kr(test::test_device(), scene, test::stage_settings());
     const Image k = test::checked_render(kr);
     const FragilityProbe probe(scene, without_the_kernels_offset());
     const Image r = test::checked_reference(probe.reference());
@@ -391,7 +393,7 @@ TEST_P(Watertight, RaysFromInsideThroughEdgesAndVerticesAllHit) {
     V3 centre(0);
     for (const V3& p : m.positions) centre += p;
     centre /= double(m.positions.size());
-    const KernelRenderer kr(test::test_device(), scene, test::test_settings());
+    const KernelRenderer kr(test::test_device(), scene, test::stage_settings());
     const test::StageRunner st(kr);
     const ref::Renderer<double> rd(scene);
     test::Rng rng(3);

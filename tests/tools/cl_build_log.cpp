@@ -10,6 +10,11 @@
 // options (the same program has the same hash in every process), the process, its parent, and
 // the test: the --gtest_filter of this process or of its parent (a `luz` subprocess started by a
 // test), else the command line. Nothing in the product links it; it changes no result.
+//
+// With LUZ_CL_BUILD_DETAILS set as well, each build from source and each binaries step also
+// writes "hash kind cpu-seconds options" to that file: the CPU time of the calling thread (PoCL
+// compiles in it), which unlike the wall time above does not grow with the machine's load, and
+// the options, which tell apart programs that differ only by one.
 #include <CL/cl.h>
 #include <dlfcn.h>
 #include <fcntl.h>
@@ -17,6 +22,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <sys/time.h>
 #include <unistd.h>
 
@@ -125,11 +131,37 @@ void log_line(double start, double end, const char* kind, uint64_t h, cl_int err
     }
 }
 
+// The calling thread's CPU time, user and system (RUSAGE_THREAD: Linux).
+double thread_cpu(void) {
+    struct rusage ru;
+    if (getrusage(RUSAGE_THREAD, &ru) != 0) return 0;
+    return (double)ru.ru_utime.tv_sec + (double)ru.ru_utime.tv_usec * 1e-6 + (double)ru.ru_stime.tv_sec +
+           (double)ru.ru_stime.tv_usec * 1e-6;
+}
+
+// "hash kind cpu-seconds options" to $LUZ_CL_BUILD_DETAILS (when set).
+void log_details(uint64_t h, const char* kind, double cpu, const char* options) {
+    const char* log = getenv("LUZ_CL_BUILD_DETAILS");
+    if (!log || !*log) return;
+    const size_t n = options ? strlen(options) : 0;
+    char* line = static_cast<char*>(malloc(n + 64));
+    if (!line) return;
+    const int len =
+        snprintf(line, n + 64, "%016llx %s %.3f %s\n", (unsigned long long)h, kind, cpu, options ? options : "");
+    int fd = open(log, O_WRONLY | O_CREAT | O_APPEND, 0644);
+    if (fd >= 0) {
+        if (len > 0) (void)!write(fd, line, (size_t)len);
+        close(fd);
+    }
+    free(line);
+}
+
 // The options of the last build of each program (PoCL compiles the work-group functions when
 // the binaries are first asked for: the second half of a cold build).
 struct Built {
     cl_program program;
     uint64_t hash;
+    const char* options;  // a copy, for the details log (never freed: a few per process)
 };
 Built g_built[64];
 int g_next = 0;
@@ -142,29 +174,33 @@ extern "C" CL_API_ENTRY cl_int CL_API_CALL clBuildProgram(cl_program program, cl
                                                           void* user_data) {
     static build_fn real = nullptr;
     if (!real) real = reinterpret_cast<build_fn>(real_symbol("clBuildProgram"));
-    const double start = now();
+    const double start = now(), cpu = thread_cpu();
     const cl_int err = real(program, num_devices, devices, options, notify, user_data);
-    const double end = now();
+    const double end = now(), cpu_end = thread_cpu();
     if (!getenv("LUZ_CL_BUILD_LOG")) return err;
     bool from_source = false;
     const uint64_t h = program_hash(program, options, &from_source);
-    g_built[__atomic_fetch_add(&g_next, 1, __ATOMIC_RELAXED) % 64] = Built{program, h};
+    const char* copy = strdup(options ? options : "");
+    g_built[__atomic_fetch_add(&g_next, 1, __ATOMIC_RELAXED) % 64] = Built{program, h, copy};
     log_line(start, end, from_source ? "source" : "binary", h, err);
+    if (from_source) log_details(h, "source", cpu_end - cpu, copy);
     return err;
 }
 
 extern "C" CL_API_ENTRY cl_int CL_API_CALL clGetProgramInfo(cl_program program, cl_program_info param, size_t size,
                                                             void* value, size_t* size_ret) {
-    const double start = now();
+    const double start = now(), cpu = thread_cpu();
     const cl_int err = real_info()(program, param, size, value, size_ret);
-    const double end = now();
+    const double end = now(), cpu_end = thread_cpu();
     // Only the calls that compiled something (a cold program's binaries), not every query.
     if ((param == CL_PROGRAM_BINARY_SIZES || param == CL_PROGRAM_BINARIES) && end - start > 0.05 &&
         getenv("LUZ_CL_BUILD_LOG")) {
         uint64_t h = 0;
+        const char* options = "";
         for (const Built& b : g_built)
-            if (b.program == program) h = b.hash;
+            if (b.program == program) h = b.hash, options = b.options;
         log_line(start, end, "binaries", h, err);
+        log_details(h, "binaries", cpu_end - cpu, options);
     }
     return err;
 }

@@ -19,6 +19,13 @@ RenderSettings test_settings() {
     s.progress = false;
     s.cache.enabled = true;
     s.cache.dir = LUZ_TEST_OUTPUT_DIR "/kernel-cache";
+    s.kernel.render_only = true;
+    return s;
+}
+
+RenderSettings stage_settings() {
+    RenderSettings s = test_settings();
+    s.kernel.render_only = false;
     return s;
 }
 

@@ -12,7 +12,16 @@ namespace luz::test {
 // One context per test process, created on first use.
 const Context& test_device();
 
-// No progress bar, the tests' own binary cache.
+// No progress bar, the tests' own binary cache, and render-only programs (luz_render and
+// luz_resolve_corners, as `luz render` and the API build them): the image and ray-count tests
+// run nothing else, and a scene's render-only program is then the one its CLI tests build too.
+// Cold, PoCL compiles a work-group function for every kernel of a program, so the four stage
+// kernels and the layout probe would cost each of those programs more than half its build.
 RenderSettings test_settings();
+
+// test_settings() with the stage kernels and the layout probe in the program (KernelConfig::
+// render_only off): for the tests that run them (test::StageRunner's generate, closest, any and
+// shade), and for the tests that share one program with such a test of the same scene.
+RenderSettings stage_settings();
 
 }  // namespace luz::test
