@@ -220,7 +220,7 @@ void trace_ray(const Scene& scene, const ref::Renderer<double>& rd, const test::
 }
 
 int trace_command(const Scene& scene, int x, int y) {
-    const KernelRenderer kr(test::test_device(), scene, test::stage_settings());
+    const KernelRenderer kr(test::test_device(), scene, test::full_program_settings());
     const test::StageRunner st(kr);
     const ref::Renderer<double> rd(scene);
     const test::SampleRegion b = st.render_samples(x, y, x + 1, y + 1);

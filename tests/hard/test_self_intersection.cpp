@@ -99,7 +99,8 @@ struct KernelSpawn {
 TEST_P(SelfIntersection, SpawnedRaysNeverReHitTheirSurface) {
     const Scale& sc = GetParam();
     const Scene scene = contact_scene(sc);
-    const KernelRenderer kr(test::test_device(), scene, test::stage_settings());
+    // The stages, in the program ShadowMaskMatchesTheReference renders this scene with.
+    const KernelRenderer kr(test::test_device(), scene, test::full_program_settings());
     const test::StageRunner st(kr);
     const ref::Renderer<double> rd(scene);
     const DeviceScene& ds = kr.device_scene();
@@ -251,7 +252,7 @@ TEST_P(SelfIntersection, ShadowMaskMatchesTheReference) {
     const Scene scene = contact_scene(sc);
     // The program SpawnedRaysNeverReHitTheirSurface builds for this scene (with the stages):
     // one cold build for the two tests instead of two.
-    KernelRenderer kr(test::test_device(), scene, test::stage_settings());
+    KernelRenderer kr(test::test_device(), scene, test::full_program_settings());
     const Image k = test::checked_render(kr);
     const FragilityProbe probe(scene, without_the_kernels_offset());
     const Image r = test::checked_reference(probe.reference());

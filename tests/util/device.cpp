@@ -24,6 +24,12 @@ RenderSettings test_settings() {
 }
 
 RenderSettings stage_settings() {
+    RenderSettings s = full_program_settings();
+    s.kernel.packet_mode = PacketMode::Off;
+    return s;
+}
+
+RenderSettings full_program_settings() {
     RenderSettings s = test_settings();
     s.kernel.render_only = false;
     return s;

@@ -20,8 +20,14 @@ const Context& test_device();
 RenderSettings test_settings();
 
 // test_settings() with the stage kernels and the layout probe in the program (KernelConfig::
-// render_only off): for the tests that run them (test::StageRunner's generate, closest, any and
-// shade), and for the tests that share one program with such a test of the same scene.
+// render_only off), for the tests that run only those (test::StageRunner's generate, closest,
+// any and shade): luz_render per pixel, since the stage kernels are the same code either way
+// (kernels/luz.cl) and the packet kernel, which such a test never launches, is most of a cold
+// build (on spd_teapot_s3, 7.9 of its 11.5 s of CPU were the work-group functions).
 RenderSettings stage_settings();
+
+// Every kernel as the device has them: the stages beside luz_render with packets on a CPU. For a
+// test that runs both, or that shares its program with one that does.
+RenderSettings full_program_settings();
 
 }  // namespace luz::test
