@@ -19,6 +19,19 @@ RenderSettings test_settings() {
     s.progress = false;
     s.cache.enabled = true;
     s.cache.dir = LUZ_TEST_OUTPUT_DIR "/kernel-cache";
+    s.kernel.render_only = true;
+    return s;
+}
+
+RenderSettings stage_settings() {
+    RenderSettings s = full_program_settings();
+    s.kernel.packet_mode = PacketMode::Off;
+    return s;
+}
+
+RenderSettings full_program_settings() {
+    RenderSettings s = test_settings();
+    s.kernel.render_only = false;
     return s;
 }
 
