@@ -85,7 +85,14 @@ const Check& SceneFixture::once(const std::string& key, const std::function<Chec
 
 KernelRenderer& SceneFixture::luz(bool specialise) {
     std::unique_ptr<KernelRenderer>& r = specialise ? luz_ : luz_general_;
-    if (!r) r = std::make_unique<KernelRenderer>(bench_context(), scene_, bench_settings(specialise));
+    if (!r) {
+        RenderSettings settings = bench_settings(specialise);
+        // The general kernel only renders (the Whitted benchmark): without the stage kernels its
+        // program is the one `luz render --general` builds, and PoCL makes no work-group function
+        // for stages that never run (most of a cold bench.smoke's compile time).
+        settings.kernel.render_only = !specialise;
+        r = std::make_unique<KernelRenderer>(bench_context(), scene_, settings);
+    }
     return *r;
 }
 
