@@ -227,6 +227,51 @@ public:
             gather_used(bins, used);
         }
 
+        const Plane best = best_plane(g, bins, used);
+
+        const double area = info.box.area();
+        const double leaf_cost = blocks(count);
+        const double split_cost = options_.traversal_cost + (area > 0.0 ? best.cost / area : 0.0);
+        if (count <= options_.max_leaf && homogeneous && (best.axis < 0 || leaf_cost <= split_cost))
+            return leaf(first, count, info, arena);
+
+        if (best.axis < 0) {
+            if (!homogeneous) return split_by_kind(first, end, info, arena);
+            // Every centroid coincides: any split is as good.
+            const int mid = first + count / 2;
+            return inner(first, mid, end, info, range_info(first, mid), range_info(mid, end), arena);
+        }
+
+        // The children's centroid boxes come from the partition pass.
+        RangeInfo left, right;
+        sides(bins, used, best, info, left, right);
+        const int mid =
+            small ? partition_small(small_bins, best.axis, best.split, first, end, left.centroids, right.centroids)
+                  : partition(g, best.axis, best.split, first, end, left.centroids, right.centroids);
+        return inner(first, mid, end, info, left, right, arena);
+    }
+
+    RangeInfo range_info(int first, int end) const {
+        RangeInfo r;
+        for (int i = first; i < end; ++i) r.add(prims_[static_cast<std::size_t>(i)]);
+        return r;
+    }
+
+private:
+    BinaryTree& tree_;
+    std::mutex arenas_mutex_;  // tree_.arenas, which the subtree threads add to
+    UninitLargeVector<PrimRef>& prims_;
+    const BvhBuildOptions& options_;
+    ThreadBudget& budget_;
+    bool mixed_;  // more than one kind: the bins record kinds (otherwise every range has the root's)
+
+    // A split plane: after bin `split` on `axis`, and its SAH cost (area-weighted, unnormalised).
+    struct Plane {
+        double cost = std::numeric_limits<double>::infinity();
+        int axis = -1, split = -1;
+    };
+
+    Plane best_plane(const Binning& g, const Bins& bins, const Used& used) const {
         // The cheapest plane between bins on any axis (ties: the first axis, the first plane).
         // Areas in float (the sweep is most of a small node's time); an empty side is skipped by
         // its count before its area is used.
@@ -235,8 +280,7 @@ public:
         // splits the same sets as the one before it, at the same cost, and the first of equal
         // planes is the one kept. A small node fills few of its bins, so this skips most of
         // its sweep, and the tree is the one a sweep over every plane gives.
-        double best_cost = std::numeric_limits<double>::infinity();
-        int best_axis = -1, best_split = -1;
+        Plane best;
         std::array<float, kMaxBins> right_area;
         std::array<int, kMaxBins> right_count;
         for (int axis = 0; axis < 3; ++axis) {
@@ -270,56 +314,23 @@ public:
                 const int nr = right_count[static_cast<std::size_t>(k + 1)];
                 const double cost = static_cast<double>(area_of(lo, hi)) * blocks(n) +
                                     static_cast<double>(right_area[static_cast<std::size_t>(k + 1)]) * blocks(nr);
-                if (cost < best_cost) {
-                    best_cost = cost;
-                    best_axis = axis;
-                    best_split = b;
-                }
+                if (cost < best.cost) best = Plane{cost, axis, b};
             }
         }
+        return best;
+    }
 
-        const double area = info.box.area();
-        const double leaf_cost = blocks(count);
-        const double split_cost = options_.traversal_cost + (area > 0.0 ? best_cost / area : 0.0);
-        if (count <= options_.max_leaf && homogeneous && (best_axis < 0 || leaf_cost <= split_cost))
-            return leaf(first, count, info, arena);
-
-        if (best_axis < 0) {
-            if (!homogeneous) return split_by_kind(first, end, info, arena);
-            // Every centroid coincides: any split is as good.
-            const int mid = first + count / 2;
-            return inner(first, mid, end, info, range_info(first, mid), range_info(mid, end), arena);
-        }
-
-        // The children's boxes and kinds are the bins' on either side of the plane; their
-        // centroid boxes come from the partition pass.
+    // The children's boxes and kinds: the bins' on either side of plane p.
+    void sides(const Bins& bins, const Used& used, const Plane& p, const RangeInfo& info, RangeInfo& left,
+               RangeInfo& right) const {
         // (The empty bins add nothing, and a small range's are unset: the used ones only.)
-        RangeInfo left, right;
-        for (int k = 0; k < used.count[best_axis]; ++k) {
-            const int b = used.bin[best_axis][k];
-            RangeInfo& side = b <= best_split ? left : right;
-            side.box.grow(bins.box(best_axis, b));
-            side.kinds |= mixed_ ? bins.kinds[best_axis][b] : info.kinds;
+        for (int k = 0; k < used.count[p.axis]; ++k) {
+            const int b = used.bin[p.axis][k];
+            RangeInfo& side = b <= p.split ? left : right;
+            side.box.grow(bins.box(p.axis, b));
+            side.kinds |= mixed_ ? bins.kinds[p.axis][b] : info.kinds;
         }
-        const int mid =
-            small ? partition_small(small_bins, best_axis, best_split, first, end, left.centroids, right.centroids)
-                  : partition(g, best_axis, best_split, first, end, left.centroids, right.centroids);
-        return inner(first, mid, end, info, left, right, arena);
     }
-
-    RangeInfo range_info(int first, int end) const {
-        RangeInfo r;
-        for (int i = first; i < end; ++i) r.add(prims_[static_cast<std::size_t>(i)]);
-        return r;
-    }
-
-private:
-    BinaryTree& tree_;
-    std::mutex arenas_mutex_;  // tree_.arenas, which the subtree threads add to
-    UninitLargeVector<PrimRef>& prims_;
-    const BvhBuildOptions& options_;
-    ThreadBudget& budget_;
-    bool mixed_;  // more than one kind: the bins record kinds (otherwise every range has the root's)
 
     BuildNode* leaf(int first, int count, const RangeInfo& info, NodeArena& arena) {
         BuildNode* n = arena.make();
