@@ -8,6 +8,8 @@ packages=(
   cmake g++ make pkg-config
   # clang with its runtime libraries: libFuzzer and the sanitizers of the fuzz targets
   clang libclang-rt-14-dev
+  # scripts/format.sh --check (CI's first step): the clang-format the tree is formatted with
+  clang-format-14
   # OpenCL: the PoCL CPU device, the ICD loader, headers and C++ bindings
   pocl-opencl-icd ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers clinfo
   # libraries
