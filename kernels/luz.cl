@@ -103,6 +103,45 @@ __kernel void luz_render(LUZ_SCENE_ARGS LUZ_KERNEL_PARAMS(LUZ_RENDER_ARGS)) {
 
 #else   // LUZ_PACKETS
 
+// The lanes of the 4×4 block at (bx, by) inside the tile's [x0, x_end) × [y0, y_end), as bits.
+LUZ_INLINE int block_lanes(int bx, int by, int x_end, int y_end) {
+    int lanes = 0;
+    for (int l = 0; l < LUZ_LANES; ++l)
+        if (bx + (l & 3) < x_end && by + (l >> 2) < y_end) lanes |= 1 << l;
+    return lanes;
+}
+
+// The block's n×n samples per pixel at sub-pixel offsets ((i + at)/n, (j + at)/n), traced as
+// packets: colour[l] their sum (stratified) or the one sample, NaN and Inf samples black and
+// counted in bad[l].
+LUZ_INLINE void trace_block(const SceneData* s, int bx, int by, int lanes, int n, real at, bool stratified,
+                            real3* colour, RayCounters* c, uint* bad) {
+    const real inv = 1.0f / (real)n;
+    for (int j = 0; j < n; ++j) {
+        for (int i = 0; i < n; ++i) {
+            Ray eyes[LUZ_LANES];
+            camera_packet(&s->g, bx, by, ((real)i + at) * inv, ((real)j + at) * inv, eyes);
+            real3 sample[LUZ_LANES];
+            trace_eye_packet(s, eyes, lanes, sample, c);
+            for (int l = 0; l < LUZ_LANES; ++l) {
+                if (!(lanes & (1 << l))) continue;
+                const real3 v = finite_or_black(sample[l], &bad[l]);
+                colour[l] = stratified ? colour[l] + v : v;
+            }
+        }
+    }
+}
+
+// Adds lane counts c (and bad) to the work-item's record.
+LUZ_INLINE void add_lane_counts(RayCounters* item, uint* item_bad, const RayCounters* c, uint bad) {
+    item->eye += c->eye;
+    item->eye_hit += c->eye_hit;
+    item->shadow += c->shadow;
+    item->reflected += c->reflected;
+    item->refracted += c->refracted;
+    *item_bad += bad;
+}
+
 // One work-item per 4×4 block of sample positions of the tile [x0, x_end) × [y0, y_end) (CPU
 // devices, KernelConfig::packets): its 16 samples are traced together (stages/packet_trace.h),
 // sample i of each pixel at a time, and averaged as luz_render above averages them, so that the
@@ -114,9 +153,7 @@ __kernel void luz_render(LUZ_SCENE_ARGS LUZ_KERNEL_PARAMS(LUZ_RENDER_ARGS)) {
     const int by = y0 + 4 * (int)get_global_id(1);
     if (bx >= x_end || by >= y_end) return;
     LUZ_SCENE_INIT(s);
-    int lanes = 0;
-    for (int l = 0; l < LUZ_LANES; ++l)
-        if (bx + (l & 3) < x_end && by + (l >> 2) < y_end) lanes |= 1 << l;
+    const int lanes = block_lanes(bx, by, x_end, y_end);
     RayCounters c[LUZ_LANES];
     uint bad[LUZ_LANES];
     real3 colour[LUZ_LANES];
@@ -128,20 +165,8 @@ __kernel void luz_render(LUZ_SCENE_ARGS LUZ_KERNEL_PARAMS(LUZ_RENDER_ARGS)) {
     const bool stratified = sampling_is(&s.g, LUZ_SAMPLING_STRATIFIED);
     const int n = stratified ? s.g.samples_per_axis : 1;
     const real inv = 1.0f / (real)n;
-    const real at = sampling_is(&s.g, LUZ_SAMPLING_CORNERS) ? 0.0f : 0.5f;
-    for (int j = 0; j < n; ++j) {
-        for (int i = 0; i < n; ++i) {
-            Ray eyes[LUZ_LANES];
-            camera_packet(&s.g, bx, by, ((real)i + at) * inv, ((real)j + at) * inv, eyes);
-            real3 sample[LUZ_LANES];
-            trace_eye_packet(&s, eyes, lanes, sample, c);
-            for (int l = 0; l < LUZ_LANES; ++l) {
-                if (!(lanes & (1 << l))) continue;
-                const real3 v = finite_or_black(sample[l], &bad[l]);
-                colour[l] = stratified ? colour[l] + v : v;
-            }
-        }
-    }
+    trace_block(&s, bx, by, lanes, n, sampling_is(&s.g, LUZ_SAMPLING_CORNERS) ? 0.0f : 0.5f, stratified, colour, c,
+                bad);
     const int tile_width = x_end - x0, tile_samples = tile_width * (y_end - y0);
     RayCounters item = {0, 0, 0, 0, 0};
     uint item_bad = 0;
@@ -150,16 +175,10 @@ __kernel void luz_render(LUZ_SCENE_ARGS LUZ_KERNEL_PARAMS(LUZ_RENDER_ARGS)) {
         const int x = bx + (l & 3), y = by + (l >> 2);
         const real3 v = stratified ? colour[l] * (inv * inv) : colour[l];
         LUZ_FILM_STORE(&film[y * film_width + x], (float4)(F3(v), coverage(c[l].eye_hit, n)));
-        if (per_sample_counts) {
+        if (per_sample_counts)
             store_counts(counts + counts_offset, tile_samples, (y - y0) * tile_width + (x - x0), &c[l], bad[l]);
-        } else {
-            item.eye += c[l].eye;
-            item.eye_hit += c[l].eye_hit;
-            item.shadow += c[l].shadow;
-            item.reflected += c[l].reflected;
-            item.refracted += c[l].refracted;
-            item_bad += bad[l];
-        }
+        else
+            add_lane_counts(&item, &item_bad, &c[l], bad[l]);
     }
     // One record per work-item (its 16 samples summed) unless the caller wants each sample's:
     // the renderer only sums them, and 96 scattered stores an item cost 9 % of a primary-ray

@@ -151,13 +151,16 @@ LUZ_INLINE real3 offset_ray_origin(real3 p, real3 n, real3 err) {
 // The offset the stages use: the robust one above, or, when the host defines LUZ_FIXED_OFFSET
 // (the speed-against-error report compares them), a fixed distance along the normal — the
 // classic epsilon that this method replaces.
-LUZ_INLINE real3 surface_offset(real3 p, real3 n, real3 err) {
 #ifdef LUZ_FIXED_OFFSET
-    (void)err;
-    return p + n * (real)(LUZ_FIXED_OFFSET);
+#define LUZ_OFFSET_IS_FIXED 1
+#define LUZ_OFFSET_DISTANCE ((real)(LUZ_FIXED_OFFSET))
 #else
-    return offset_ray_origin(p, n, err);
+#define LUZ_OFFSET_IS_FIXED 0
+#define LUZ_OFFSET_DISTANCE ((real)0)
 #endif
+LUZ_INLINE real3 surface_offset(real3 p, real3 n, real3 err) {
+    if (LUZ_OFFSET_IS_FIXED) return p + n * LUZ_OFFSET_DISTANCE;
+    return offset_ray_origin(p, n, err);
 }
 
 // The origin of a ray leaving p in direction dir: offset to the side of ng that dir points to

@@ -53,6 +53,47 @@ LUZ_INLINE TriangleRay4 triangle4_ray_setup(real3 o, real3 d) {
     return r;
 }
 
+// The lanes whose edge functions mix signs: the ray passes outside the triangle.
+LUZ_INLINE real_mask4 signs_mixed4(real4 u, real4 v, real4 w) {
+    const real4 zero = make_real4_s(0);
+    return ((u < zero) | (v < zero) | (w < zero)) & ((u > zero) | (v > zero) | (w > zero));
+}
+
+// The edge functions u, v, w of four sheared triangles (a, b, c in the ray's frame), and the
+// lanes where they mix signs.
+LUZ_INLINE real_mask4 edge_functions4(real4 ax, real4 ay, real4 bx, real4 by, real4 cx, real4 cy, LUZ_PRIVATE real4* u,
+                                      LUZ_PRIVATE real4* v, LUZ_PRIVATE real4* w) {
+    *u = cx * by - cy * bx;
+    *v = ax * cy - ay * cx;
+    *w = bx * ay - by * ax;
+    return signs_mixed4(*u, *v, *w);
+}
+
+// edge_functions4, with double on the device its exact fallback: an edge function of exactly
+// zero may be a rounding artefact, so they are redone in double (the paper's fallback), so that a
+// ray through a shared edge or vertex hits exactly one side. Only the lanes with a zero, as the
+// scalar test does per triangle.
+#if defined(LUZ_DEVICE_HAS_FP64) && !defined(LUZ_REAL_IS_DOUBLE)
+LUZ_INLINE real_mask4 edges4(real4 ax, real4 ay, real4 bx, real4 by, real4 cx, real4 cy, LUZ_PRIVATE real4* u,
+                             LUZ_PRIVATE real4* v, LUZ_PRIVATE real4* w) {
+    const real_mask4 mixed = edge_functions4(ax, ay, bx, by, cx, cy, u, v, w);
+    const real4 zero = make_real4_s(0);
+    const int4 zero_lanes = (*u == zero) | (*v == zero) | (*w == zero);
+    if (lane_bits(zero_lanes) == 0) return mixed;
+    const double4 dax = convert_double4(ax), day = convert_double4(ay), dbx = convert_double4(bx);
+    const double4 dby = convert_double4(by), dcx = convert_double4(cx), dcy = convert_double4(cy);
+    *u = select(*u, convert_float4(dcx * dby - dcy * dbx), zero_lanes);
+    *v = select(*v, convert_float4(dax * dcy - day * dcx), zero_lanes);
+    *w = select(*w, convert_float4(dbx * day - dby * dax), zero_lanes);
+    return signs_mixed4(*u, *v, *w);
+}
+#else
+LUZ_INLINE real_mask4 edges4(real4 ax, real4 ay, real4 bx, real4 by, real4 cx, real4 cy, LUZ_PRIVATE real4* u,
+                             LUZ_PRIVATE real4* v, LUZ_PRIVATE real4* w) {
+    return edge_functions4(ax, ay, bx, by, cx, cy, u, v, w);
+}
+#endif
+
 // 1 + 2^-20: more than the relative error of det·tmax and tt/det (a few ulps of float).
 #define LUZ_TRIANGLE_TMAX_SLACK 1.00000095367431640625f
 
@@ -60,11 +101,11 @@ LUZ_INLINE TriangleRay4 triangle4_ray_setup(real3 o, real3 d) {
 // lanes hit in (tmin, tmax] among the first `count` as bits, with t and the barycentrics of p1
 // and p2 per lane. tmax is inclusive so that the caller can break exact ties between surfaces
 // (stages/traverse.h); callers that need the open interval compare t with tmax themselves.
+#if LUZ_TRIANGLES_IN_DOUBLE
+// Scenes whose triangles float cannot place: each lane in double (geom/triangle_fp64.h).
 LUZ_INLINE int triangle4_intersect(const TriangleRay4* r, const LUZ_PRIVATE real4* p0, const LUZ_PRIVATE real4* p1,
                                    const LUZ_PRIVATE real4* p2, real tmin, real tmax, int count, LUZ_PRIVATE real4* t4,
                                    LUZ_PRIVATE real4* b1, LUZ_PRIVATE real4* b2) {
-#if defined(__OPENCL_VERSION__) && LUZ_TRIANGLE_FP64 && !defined(LUZ_REAL_IS_DOUBLE)
-    // Scenes whose triangles float cannot place: each lane in double (geom/triangle_fp64.h).
     float t[4] = {0.0f, 0.0f, 0.0f, 0.0f}, u[4] = {0.0f, 0.0f, 0.0f, 0.0f}, v[4] = {0.0f, 0.0f, 0.0f, 0.0f};
     const float3 o = make_float3(r->ox, r->oy, r->oz), d = make_float3(r->dx, r->dy, r->dz);
     int bits = 0;
@@ -78,30 +119,19 @@ LUZ_INLINE int triangle4_intersect(const TriangleRay4* r, const LUZ_PRIVATE real
     *b1 = make_real4(u[0], u[1], u[2], u[3]);
     *b2 = make_real4(v[0], v[1], v[2], v[3]);
     return bits;
+}
 #else
+LUZ_INLINE int triangle4_intersect(const TriangleRay4* r, const LUZ_PRIVATE real4* p0, const LUZ_PRIVATE real4* p1,
+                                   const LUZ_PRIVATE real4* p2, real tmin, real tmax, int count, LUZ_PRIVATE real4* t4,
+                                   LUZ_PRIVATE real4* b1, LUZ_PRIVATE real4* b2) {
     const real4 ox = make_real4_s(r->ox), oy = make_real4_s(r->oy), oz = make_real4_s(r->oz);
     const real4 az_ = p0[r->kz] - oz, bz_ = p1[r->kz] - oz, cz_ = p2[r->kz] - oz;
     const real4 ax = (p0[r->kx] - ox) - az_ * r->sx, ay = (p0[r->ky] - oy) - az_ * r->sy;
     const real4 bx = (p1[r->kx] - ox) - bz_ * r->sx, by = (p1[r->ky] - oy) - bz_ * r->sy;
     const real4 cx = (p2[r->kx] - ox) - cz_ * r->sx, cy = (p2[r->ky] - oy) - cz_ * r->sy;
-    real4 u = cx * by - cy * bx;
-    real4 v = ax * cy - ay * cx;
-    real4 w = bx * ay - by * ax;
+    real4 u, v, w;
+    const real_mask4 mixed = edges4(ax, ay, bx, by, cx, cy, &u, &v, &w);
     const real4 zero = make_real4_s(0);
-#if defined(LUZ_DEVICE_HAS_FP64) && !defined(LUZ_REAL_IS_DOUBLE)
-    // An edge function of exactly zero may be a rounding artefact: redo them in double (the
-    // paper's fallback), so that a ray through a shared edge or vertex hits exactly one side.
-    // Only the lanes with a zero, as the scalar test does per triangle.
-    const int4 zero_lanes = (u == zero) | (v == zero) | (w == zero);
-    if (lane_bits(zero_lanes) != 0) {
-        const double4 dax = convert_double4(ax), day = convert_double4(ay), dbx = convert_double4(bx);
-        const double4 dby = convert_double4(by), dcx = convert_double4(cx), dcy = convert_double4(cy);
-        u = select(u, convert_float4(dcx * dby - dcy * dbx), zero_lanes);
-        v = select(v, convert_float4(dax * dcy - day * dcx), zero_lanes);
-        w = select(w, convert_float4(dbx * day - dby * dax), zero_lanes);
-    }
-#endif
-    const real_mask4 mixed = ((u < zero) | (v < zero) | (w < zero)) & ((u > zero) | (v > zero) | (w > zero));
     const real4 det = u + v + w;
     const real4 tt = u * (az_ * r->sz) + v * (bz_ * r->sz) + w * (cz_ * r->sz);
     // Compare t·det with the bounds scaled by det, each side of the sign: no division for a miss.
@@ -119,5 +149,5 @@ LUZ_INLINE int triangle4_intersect(const TriangleRay4* r, const LUZ_PRIVATE real
     *b1 = v * inv;  // v multiplies p1's coordinates in tt: the barycentric of p1
     *b2 = w * inv;
     return bits;
-#endif
 }
+#endif

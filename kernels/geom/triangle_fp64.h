@@ -18,7 +18,24 @@
 
 #include "geom/vec.h"
 
+// 1 in the float kernels whose triangles are tested in double (the functions below), 0 elsewhere:
+// a constant for `if`s (stages/surface.h).
 #if defined(__OPENCL_VERSION__) && LUZ_TRIANGLE_FP64 && !defined(LUZ_REAL_IS_DOUBLE)
+#define LUZ_TRIANGLES_IN_DOUBLE 1
+#else
+#define LUZ_TRIANGLES_IN_DOUBLE 0
+#endif
+
+// A triangle's hit point along the ray, p = o + t·d (stages/surface.h's surface_at), where t
+// comes from the test in double (below) rounded to float once: t within u of the exact crossing
+// (the double test's own error is ~2^-29 of that for a ray that does not graze the plane), its
+// product with d and the sum one rounding each: within
+// γ(2)·|t·d_k| + u·|p_k| <= γ(3)·(|o_k| + |t·d_k|), and one γ more for the double test's part.
+// As for triangle_own_point_error, a spawned ray skips the triangle it leaves, so this is the
+// error that matters: the origin must be on the right side of the plane.
+LUZ_INLINE real3 triangle_ray_point_error(real3 o, real3 d, real t) { return (fabs(o) + fabs(d * t)) * LUZ_GAMMA(4); }
+
+#if LUZ_TRIANGLES_IN_DOUBLE
 #pragma OPENCL EXTENSION cl_khr_fp64 : enable
 
 // Whether the triangle (a, b, c) is hit in (tmin, tmax] by o + t·d, every vector already in the
@@ -49,15 +66,6 @@ LUZ_INLINE bool triangle_hit_fp64(float3 a, float3 b, float3 c, float3 o, float3
     *b2 = (float)(w / det);
     return true;
 }
-
-// A triangle's hit point along the ray, p = o + t·d (stages/surface.h's surface_at), where t
-// comes from the test in double (above) rounded to float once: t within u of the exact crossing
-// (the double test's own error is ~2^-29 of that for a ray that does not graze the plane), its
-// product with d and the sum one rounding each: within
-// γ(2)·|t·d_k| + u·|p_k| <= γ(3)·(|o_k| + |t·d_k|), and one γ more for the double test's part.
-// As for triangle_own_point_error, a spawned ray skips the triangle it leaves, so this is the
-// error that matters: the origin must be on the right side of the plane.
-LUZ_INLINE real3 triangle_ray_point_error(real3 o, real3 d, real t) { return (fabs(o) + fabs(d * t)) * LUZ_GAMMA(4); }
 
 // The unit face normal, from the cross product in double: the float one's squared length
 // overflows for edges beyond about 4e9 (a ground 2e10 across: (4e20)^2), which left no normal.

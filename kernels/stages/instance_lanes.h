@@ -1,12 +1,14 @@
 // The instances for the lanes of a packet (stages/packet_trace.h), after the world's geometry
 // as intersect_closest / intersect_any take them: each lane walks the top level alone from the
 // tmax its world hits left (the packet walk knows one BVH level; an instance's lanes would each
-// need the ray in its object space). Included by stages/packet_trace.h in kernels with
-// LUZ_HAS_INSTANCES only, after stages/packet.h (LUZ_LANES) and stages/instances.h.
+// need the ray in its object space). Compiled in every kernel (stages/traverse.h has the top
+// level, empty without instances); called under `if (LUZ_HAS_INSTANCES)` (packet_trace.h).
 #pragma once
 
-#include "stages/instances.h"
 #include "stages/packet.h"
+
+// The packet walks' kernels only: brute force has no top-level walk to hand lanes to.
+#ifndef LUZ_BRUTE_FORCE
 
 // intersect_closest's instance walk for the lanes of `lanes`: the finite rays the planes did
 // not settle, their world hits (and tmax) already found.
@@ -28,8 +30,9 @@ LUZ_INLINE int instance_lanes_any(const SceneData* s, const Ray* rays, int lanes
         TraversalRay tr = traversal_setup(&rays[l]);
         Hit h;
         h.prim = LUZ_NO_HIT;
-        h.instance = -1;
+        set_hit_instance(&h, -1);
         if (instances_any(s, &rays[l], &tr, false, tmax[l], &h)) blocked |= 1 << l;
     }
     return blocked;
 }
+#endif  // !LUZ_BRUTE_FORCE

@@ -80,7 +80,9 @@ LUZ_INLINE real packet_min(lanef v) { return lane_min_tree(v); }  // the same pa
 #endif
 
 // The rays of a packet, structure of arrays, with node_intersect's and the leaf tests' per-ray
-// set-up done per lane.
+// set-up done per lane. Every kernel has every member (a kernel without spheres never sets or
+// reads dd), so that the shapes' code compiles in all and is gated by `if (LUZ_HAS_X && ...)`,
+// folded away where the shape is absent.
 typedef struct PacketRays {
     lanef ox, oy, oz, dx, dy, dz;
     lanef idx, idy, idz;     // safe_inverse of the direction
@@ -90,42 +92,20 @@ typedef struct PacketRays {
     int sign;                // bit k: every lane's inverse on axis k is negative; bit 3: all lanes
                              // share their signs (the near planes are the same for the packet)
     lanef tmin;
-#if LUZ_HAS_TRIANGLES
-    lanei leaves;  // Ray::leaves per lane: the triangle each lane skips
-#endif
-#if LUZ_HAS_SPHERES
+    lanei leaves;      // Ray::leaves per lane: the triangle each lane skips (triangles)
     lanef dd, inv_dd;  // dot(d, d) and its inverse (spheres)
-#endif
-    int lanes;  // the lanes set up (the others copy one of them)
-#if LUZ_HAS_TRIANGLES
-    lanei kx, ky, kz;  // triangle4_ray_setup per lane
+    int lanes;         // the lanes set up (the others copy one of them)
+    lanei kx, ky, kz;  // triangle4_ray_setup per lane, made at the first triangle leaf
     lanef sx, sy, sz, tox, toy, toz;
     bool tri_ready;
     bool k_same;  // every lane has lane 0's kx, ky, kz (kx0, ky0, kz0): coherent rays
     int kx0, ky0, kz0;
-#endif
 } PacketRays;
 
-// The shapes' per-lane set-up, on members that exist only in kernels with that shape.
-#if LUZ_HAS_SPHERES
-// A division of 16 lanes, for every packet of a mesh scene otherwise.
-LUZ_INLINE void packet_sphere_setup(PacketRays* p) {
-    p->dd = p->dx * p->dx + p->dy * p->dy + p->dz * p->dz;  // dot3's order
-    p->inv_dd = (lanef)(1.0f) / p->dd;
-}
-#else
-LUZ_INLINE void packet_sphere_setup(PacketRays* p) { (void)p; }
-#endif
-#if LUZ_HAS_TRIANGLES
-LUZ_INLINE void packet_triangle_clear(PacketRays* p) { p->tri_ready = false; }
-#else
-LUZ_INLINE void packet_triangle_clear(PacketRays* p) { (void)p; }
-#endif
-
-LUZ_INLINE PacketRays packet_setup(const Ray* rays, int lanes) {
-    // Every lane's record is read without a branch (an idle lane's may be stale: it is replaced
-    // below), then the idle lanes take a copy of the lowest active lane: finite, and their
-    // results are never read.
+// The rays of `lanes` into p's origin, direction, tmin and (with triangles) leaves. Every lane's
+// record is read without a branch (an idle lane's may be stale: it is replaced below), then the
+// idle lanes take a copy of the lowest active lane: finite, and their results are never read.
+LUZ_INLINE void packet_load(PacketRays* p, const Ray* rays, int lanes) {
     float ox[LUZ_LANES], oy[LUZ_LANES], oz[LUZ_LANES], dx[LUZ_LANES], dy[LUZ_LANES], dz[LUZ_LANES], tmin[LUZ_LANES];
     for (int l = 0; l < LUZ_LANES; ++l) {
         ox[l] = rays[l].o.x;
@@ -136,46 +116,59 @@ LUZ_INLINE PacketRays packet_setup(const Ray* rays, int lanes) {
         dz[l] = rays[l].d.z;
         tmin[l] = rays[l].tmin;
     }
-#if LUZ_HAS_TRIANGLES
-    int leaves[LUZ_LANES];
-    for (int l = 0; l < LUZ_LANES; ++l) leaves[l] = rays[l].leaves;
-#endif
     const lanei active = packet_mask(lanes);
     const Ray* first = &rays[lowest_bit(lanes)];
-    PacketRays p;
-    p.ox = select((lanef)(first->o.x), vload16(0, ox), active);
-    p.oy = select((lanef)(first->o.y), vload16(0, oy), active);
-    p.oz = select((lanef)(first->o.z), vload16(0, oz), active);
-    p.dx = select((lanef)(first->d.x), vload16(0, dx), active);
-    p.dy = select((lanef)(first->d.y), vload16(0, dy), active);
-    p.dz = select((lanef)(first->d.z), vload16(0, dz), active);
-    p.tmin = select((lanef)(first->tmin), vload16(0, tmin), active);
-#if LUZ_HAS_TRIANGLES
-    p.leaves = select((lanei)(first->leaves), vload16(0, leaves), active);
-#endif
-    const lanef tiny = (lanef)(1e-30f);
-    p.idx = (lanef)(1.0f) / select(copysign(tiny, p.dx), p.dx, fabs(p.dx) > tiny);
-    p.idy = (lanef)(1.0f) / select(copysign(tiny, p.dy), p.dy, fabs(p.dy) > tiny);
-    p.idz = (lanef)(1.0f) / select(copysign(tiny, p.dz), p.dz, fabs(p.dz) > tiny);
-    p.negx = p.idx < (lanef)(0.0f);
-    p.negy = p.idy < (lanef)(0.0f);
-    p.negz = p.idz < (lanef)(0.0f);
-    p.parx = p.dx == (lanef)(0.0f);
-    p.pary = p.dy == (lanef)(0.0f);
-    p.parz = p.dz == (lanef)(0.0f);
-    p.parallel = (packet_bits(p.parx) ? 1 : 0) | (packet_bits(p.pary) ? 2 : 0) | (packet_bits(p.parz) ? 4 : 0);
-    {
-        const int nx = packet_bits(p.negx), ny = packet_bits(p.negy), nz = packet_bits(p.negz);
-        const bool same = (nx == 0 || nx == 0xffff) && (ny == 0 || ny == 0xffff) && (nz == 0 || nz == 0xffff);
-        p.sign = (nx ? 1 : 0) | (ny ? 2 : 0) | (nz ? 4 : 0) | (same ? 8 : 0);
+    if (LUZ_HAS_TRIANGLES) {
+        int leaves[LUZ_LANES];
+        for (int l = 0; l < LUZ_LANES; ++l) leaves[l] = rays[l].leaves;
+        p->leaves = select((lanei)(first->leaves), vload16(0, leaves), active);
     }
-    packet_sphere_setup(&p);
+    p->ox = select((lanef)(first->o.x), vload16(0, ox), active);
+    p->oy = select((lanef)(first->o.y), vload16(0, oy), active);
+    p->oz = select((lanef)(first->o.z), vload16(0, oz), active);
+    p->dx = select((lanef)(first->d.x), vload16(0, dx), active);
+    p->dy = select((lanef)(first->d.y), vload16(0, dy), active);
+    p->dz = select((lanef)(first->d.z), vload16(0, dz), active);
+    p->tmin = select((lanef)(first->tmin), vload16(0, tmin), active);
+}
+
+// node_intersect's per-ray set-up per lane: the safe inverse direction, the near planes' signs,
+// the parallel axes; and whether the packet shares its signs (packet_box picks planes once).
+LUZ_INLINE void packet_box_setup(PacketRays* p) {
+    const lanef tiny = (lanef)(1e-30f);
+    p->idx = (lanef)(1.0f) / select(copysign(tiny, p->dx), p->dx, fabs(p->dx) > tiny);
+    p->idy = (lanef)(1.0f) / select(copysign(tiny, p->dy), p->dy, fabs(p->dy) > tiny);
+    p->idz = (lanef)(1.0f) / select(copysign(tiny, p->dz), p->dz, fabs(p->dz) > tiny);
+    p->negx = p->idx < (lanef)(0.0f);
+    p->negy = p->idy < (lanef)(0.0f);
+    p->negz = p->idz < (lanef)(0.0f);
+    p->parx = p->dx == (lanef)(0.0f);
+    p->pary = p->dy == (lanef)(0.0f);
+    p->parz = p->dz == (lanef)(0.0f);
+    p->parallel = (packet_bits(p->parx) ? 1 : 0) | (packet_bits(p->pary) ? 2 : 0) | (packet_bits(p->parz) ? 4 : 0);
+    const int nx = packet_bits(p->negx), ny = packet_bits(p->negy), nz = packet_bits(p->negz);
+    const bool same = (nx == 0 || nx == 0xffff) && (ny == 0 || ny == 0xffff) && (nz == 0 || nz == 0xffff);
+    p->sign = (nx ? 1 : 0) | (ny ? 2 : 0) | (nz ? 4 : 0) | (same ? 8 : 0);
+}
+
+// The spheres' set-up: a division of 16 lanes, for every packet of a sphere scene.
+LUZ_INLINE void packet_sphere_setup(PacketRays* p) {
+    p->dd = p->dx * p->dx + p->dy * p->dy + p->dz * p->dz;  // dot3's order
+    p->inv_dd = (lanef)(1.0f) / p->dd;
+}
+
+// The packet of the rays of `lanes`, set up for the box tests and the spheres; the triangles'
+// set-up waits for the first triangle leaf (packet_triangle_setup).
+LUZ_INLINE PacketRays packet_setup(const Ray* rays, int lanes) {
+    PacketRays p;
+    packet_load(&p, rays, lanes);
+    packet_box_setup(&p);
+    if (LUZ_HAS_SPHERES) packet_sphere_setup(&p);
     p.lanes = lanes;
-    packet_triangle_clear(&p);
+    p.tri_ready = false;
     return p;
 }
 
-#if LUZ_HAS_TRIANGLES
 // Coordinate k (per lane) of a vector given by its three lane vectors.
 LUZ_INLINE lanef packet_pick_lanes(lanei k, lanef x, lanef y, lanef z) {
     return select(select(x, y, k == (lanei)(1)), z, k == (lanei)(2));
@@ -219,13 +212,69 @@ LUZ_INLINE lanef packet_pick(lanei k, real x, real y, real z) {
     return select(select((lanef)(x), (lanef)(y), k == (lanei)(1)), (lanef)(z), k == (lanei)(2));
 }
 
+// A vertex in each lane's axes (kx, ky, kz): chosen once for the packet when its lanes share
+// them, as coherent rays do: the same values as the lane-by-lane choice, without its 36 blends a
+// triangle on AVX2 (measured: 3 % of the kernel time of a 512² 3dbenchy render).
+LUZ_INLINE void packet_vertex_axes(const PacketRays* r, real3 v, lanef* x, lanef* y, lanef* z) {
+    if (r->k_same) {
+        *x = (lanef)(component(v, r->kx0)), *y = (lanef)(component(v, r->ky0)), *z = (lanef)(component(v, r->kz0));
+    } else {
+        *x = packet_pick(r->kx, v.x, v.y, v.z), *y = packet_pick(r->ky, v.x, v.y, v.z),
+        *z = packet_pick(r->kz, v.x, v.y, v.z);
+    }
+}
+
+// The edge functions u, v, w of each lane's sheared triangle (a, b, c in the ray's frame).
+LUZ_INLINE void packet_edge_functions(lanef ax, lanef ay, lanef bx, lanef by, lanef cx, lanef cy, lanef* u, lanef* v,
+                                      lanef* w) {
+    *u = cx * by - cy * bx;
+    *v = ax * cy - ay * cx;
+    *w = bx * ay - by * ax;
+}
+
+// The lanes of `active` whose edge functions do not mix signs: the ray passes inside the
+// triangle or on an edge.
+LUZ_INLINE lanei packet_inside(lanef u, lanef v, lanef w, lanei active) {
+    const lanef zero = (lanef)(0.0f);
+    const lanei mixed = ((u < zero) | (v < zero) | (w < zero)) & ((u > zero) | (v > zero) | (w > zero));
+    return ~mixed & active;
+}
+
+// packet_edge_functions, and the lanes of `active` inside (packet_inside). With double on the
+// device, the exact-zero edge fallback in double, lane by lane, as triangle4_intersect does it.
+#if defined(LUZ_DEVICE_HAS_FP64) && !defined(LUZ_REAL_IS_DOUBLE)
+LUZ_INLINE lanei packet_edges(lanef ax, lanef ay, lanef bx, lanef by, lanef cx, lanef cy, lanei active, lanef* u,
+                              lanef* v, lanef* w) {
+    packet_edge_functions(ax, ay, bx, by, cx, cy, u, v, w);
+    const lanef zero = (lanef)(0.0f);
+    const int zero_lanes = packet_bits(((*u == zero) | (*v == zero) | (*w == zero)) & active);
+    if (zero_lanes != 0) {
+        for (int l = 0; l < LUZ_LANES; ++l) {
+            if (!(zero_lanes & (1 << l))) continue;
+            const double dax = LUZ_LANE_OF(ax, l), day = LUZ_LANE_OF(ay, l), dbx = LUZ_LANE_OF(bx, l);
+            const double dby = LUZ_LANE_OF(by, l), dcx = LUZ_LANE_OF(cx, l), dcy = LUZ_LANE_OF(cy, l);
+            LUZ_LANE_OF(*u, l) = (float)(dcx * dby - dcy * dbx);
+            LUZ_LANE_OF(*v, l) = (float)(dax * dcy - day * dcx);
+            LUZ_LANE_OF(*w, l) = (float)(dbx * day - dby * dax);
+        }
+    }
+    return packet_inside(*u, *v, *w, active);
+}
+#else
+LUZ_INLINE lanei packet_edges(lanef ax, lanef ay, lanef bx, lanef by, lanef cx, lanef cy, lanei active, lanef* u,
+                              lanef* v, lanef* w) {
+    packet_edge_functions(ax, ay, bx, by, cx, cy, u, v, w);
+    return packet_inside(*u, *v, *w, active);
+}
+#endif
+
 // triangle4_intersect, one triangle against the packet's lanes; returns the lanes hit in
 // (tmin, tmax] with t and the barycentrics of p1 and p2.
+#if LUZ_TRIANGLE_FP64 && !defined(LUZ_REAL_IS_DOUBLE)
+// Lane by lane in double, as triangle4_intersect does for these scenes (geom/triangle_fp64.h),
+// from the same permuted values the single-ray set-up gives each lane.
 LUZ_INLINE lanei packet_triangle(const PacketRays* r, real3 p0, real3 p1, real3 p2, lanef tmax, lanei active,
                                  lanef* t_out, lanef* b1_out, lanef* b2_out) {
-#if LUZ_TRIANGLE_FP64 && !defined(LUZ_REAL_IS_DOUBLE)
-    // Lane by lane in double, as triangle4_intersect does for these scenes (geom/triangle_fp64.h),
-    // from the same permuted values the single-ray set-up gives each lane.
     lanef t = (lanef)(0.0f), b1 = (lanef)(0.0f), b2 = (lanef)(0.0f);
     lanei hit = (lanei)(0);
     const PacketRays q = *r;
@@ -248,26 +297,14 @@ LUZ_INLINE lanei packet_triangle(const PacketRays* r, real3 p0, real3 p1, real3 
     *b1_out = b1;
     *b2_out = b2;
     return hit;
+}
 #else
-    // The vertices in each lane's axes (kx, ky, kz): chosen once for the packet when its lanes
-    // share them, as coherent rays do: the same values as the lane-by-lane choice, without its
-    // 36 blends a triangle on AVX2 (measured: 3 % of the kernel time of a 512² 3dbenchy render).
+LUZ_INLINE lanei packet_triangle(const PacketRays* r, real3 p0, real3 p1, real3 p2, lanef tmax, lanei active,
+                                 lanef* t_out, lanef* b1_out, lanef* b2_out) {
     lanef p0x, p0y, p0z, p1x, p1y, p1z, p2x, p2y, p2z;
-    if (r->k_same) {
-        p0x = (lanef)(component(p0, r->kx0)), p0y = (lanef)(component(p0, r->ky0)),
-        p0z = (lanef)(component(p0, r->kz0));
-        p1x = (lanef)(component(p1, r->kx0)), p1y = (lanef)(component(p1, r->ky0)),
-        p1z = (lanef)(component(p1, r->kz0));
-        p2x = (lanef)(component(p2, r->kx0)), p2y = (lanef)(component(p2, r->ky0)),
-        p2z = (lanef)(component(p2, r->kz0));
-    } else {
-        p0x = packet_pick(r->kx, p0.x, p0.y, p0.z), p0y = packet_pick(r->ky, p0.x, p0.y, p0.z),
-        p0z = packet_pick(r->kz, p0.x, p0.y, p0.z);
-        p1x = packet_pick(r->kx, p1.x, p1.y, p1.z), p1y = packet_pick(r->ky, p1.x, p1.y, p1.z),
-        p1z = packet_pick(r->kz, p1.x, p1.y, p1.z);
-        p2x = packet_pick(r->kx, p2.x, p2.y, p2.z), p2y = packet_pick(r->ky, p2.x, p2.y, p2.z),
-        p2z = packet_pick(r->kz, p2.x, p2.y, p2.z);
-    }
+    packet_vertex_axes(r, p0, &p0x, &p0y, &p0z);
+    packet_vertex_axes(r, p1, &p1x, &p1y, &p1z);
+    packet_vertex_axes(r, p2, &p2x, &p2y, &p2z);
     const lanef az_ = p0z - r->toz;
     const lanef bz_ = p1z - r->toz;
     const lanef cz_ = p2z - r->toz;
@@ -277,31 +314,15 @@ LUZ_INLINE lanei packet_triangle(const PacketRays* r, real3 p0, real3 p1, real3 
     const lanef by = (p1y - r->toy) - bz_ * r->sy;
     const lanef cx = (p2x - r->tox) - cz_ * r->sx;
     const lanef cy = (p2y - r->toy) - cz_ * r->sy;
-    lanef u = cx * by - cy * bx;
-    lanef v = ax * cy - ay * cx;
-    lanef w = bx * ay - by * ax;
+    lanef u, v, w;
+    const lanei inside = packet_edges(ax, ay, bx, by, cx, cy, active, &u, &v, &w);
     const lanef zero = (lanef)(0.0f);
-#if defined(LUZ_DEVICE_HAS_FP64) && !defined(LUZ_REAL_IS_DOUBLE)
-    // The exact-zero edge fallback in double, lane by lane, as triangle4_intersect does it.
-    const int zero_lanes = packet_bits(((u == zero) | (v == zero) | (w == zero)) & active);
-    if (zero_lanes != 0) {
-        for (int l = 0; l < LUZ_LANES; ++l) {
-            if (!(zero_lanes & (1 << l))) continue;
-            const double dax = LUZ_LANE_OF(ax, l), day = LUZ_LANE_OF(ay, l), dbx = LUZ_LANE_OF(bx, l);
-            const double dby = LUZ_LANE_OF(by, l), dcx = LUZ_LANE_OF(cx, l), dcy = LUZ_LANE_OF(cy, l);
-            LUZ_LANE_OF(u, l) = (float)(dcx * dby - dcy * dbx);
-            LUZ_LANE_OF(v, l) = (float)(dax * dcy - day * dcx);
-            LUZ_LANE_OF(w, l) = (float)(dbx * day - dby * dax);
-        }
-    }
-#endif
-    const lanei mixed = ((u < zero) | (v < zero) | (w < zero)) & ((u > zero) | (v > zero) | (w > zero));
     const lanef det = u + v + w;
     const lanef tt = u * (az_ * r->sz) + v * (bz_ * r->sz) + w * (cz_ * r->sz);
     const lanei pos = det > zero, neg = det < zero;
     const lanef lo = det * r->tmin, hi = det * (tmax * LUZ_TRIANGLE_TMAX_SLACK);
     const lanei in_range = (pos & (tt > lo) & (tt <= hi)) | (neg & (tt < lo) & (tt >= hi));
-    lanei hit = ~mixed & in_range & active;
+    lanei hit = inside & in_range;
     if (packet_bits(hit) == 0) return hit;
     const lanef inv = (lanef)(1.0f) / det;
     *t_out = tt * inv;
@@ -309,17 +330,15 @@ LUZ_INLINE lanei packet_triangle(const PacketRays* r, real3 p0, real3 p1, real3 
     *b1_out = v * inv;
     *b2_out = w * inv;
     return hit;
-#endif
 }
 #endif
 
-#if LUZ_HAS_SPHERES
 // sphere4_intersect, one sphere against the packet's lanes: the lanes hit in (tmin, tmax), with
 // the nearest root.
+#if LUZ_SPHERE_FP64 && !defined(LUZ_REAL_IS_DOUBLE)
+// Lane by lane in double, as sphere4_intersect does for these scenes (geom/sphere_fp64.h).
 LUZ_INLINE lanei packet_sphere(const PacketRays* p, real cx, real cy, real cz, real radius, lanef tmax, lanei active,
                                lanef* t_out) {
-#if LUZ_SPHERE_FP64 && !defined(LUZ_REAL_IS_DOUBLE)
-    // Lane by lane in double, as sphere4_intersect does for these scenes (geom/sphere_fp64.h).
     lanef t = (lanef)(0.0f);
     lanei hit = (lanei)(0);
     const PacketRays q = *p;
@@ -334,7 +353,10 @@ LUZ_INLINE lanei packet_sphere(const PacketRays* p, real cx, real cy, real cz, r
     }
     *t_out = t;
     return hit;
+}
 #else
+LUZ_INLINE lanei packet_sphere(const PacketRays* p, real cx, real cy, real cz, real radius, lanef tmax, lanei active,
+                               lanef* t_out) {
     const lanef fx = p->ox - (lanef)(cx), fy = p->oy - (lanef)(cy), fz = p->oz - (lanef)(cz);
     const lanef b = (fx * p->dx + fy * p->dy) + fz * p->dz;
     const lanef k = b * p->inv_dd;
@@ -354,7 +376,6 @@ LUZ_INLINE lanei packet_sphere(const PacketRays* p, real cx, real cy, real cz, r
     const lanei far_ok = ok & (tf > lo) & (tf < tmax);
     *t_out = select(tf, tn, near_ok);
     return near_ok | far_ok;
-#endif
 }
 #endif
 
@@ -404,6 +425,18 @@ LUZ_INLINE lanef packet_box(LUZ_GLOBAL const LuzBvhNode* n, int c, const PacketR
 // nodes that only lanes of one half reach (the any-hit walk; measured: -1.3 % kernel
 // instructions on 3dbenchy, -1.5 % teapot_s12, -2.9 % balls_s4).
 #if defined(__OPENCL_VERSION__)
+// The lanes of an 8-wide comparison as 8 bits: packet_bits' way for one half.
+#if defined(__AVX__)
+LUZ_INLINE int half_bits(int8 m) { return __builtin_ia32_movmskps256((luz_v8sf)as_float8(m)); }
+#else
+LUZ_INLINE int half_bits(int8 m) {
+    const int8 b8 = m & (int8)(1, 2, 4, 8, 16, 32, 64, 128);
+    const int4 b4 = b8.lo | b8.hi;
+    const int2 b2 = b4.lo | b4.hi;
+    return b2.x | b2.y;
+}
+#endif
+
 #define LUZ_HALF_OF(v) (high ? (v).hi : (v).lo)
 LUZ_INLINE int packet_box_half(LUZ_GLOBAL const LuzBvhNode* n, int c, const PacketRays* p, bool high, lanef tmax16) {
     LUZ_GLOBAL const float* planes = (LUZ_GLOBAL const float*)n;
@@ -446,15 +479,7 @@ LUZ_INLINE int packet_box_half(LUZ_GLOBAL const LuzBvhNode* n, int c, const Pack
     }
     const float8 tnear = fmax(fmax(tnx, tny), fmax(tnz, LUZ_HALF_OF(p->tmin)));
     const float8 tfar = fmin(fmin(tfx, tfy), fmin(tfz, LUZ_HALF_OF(tmax16))) * LUZ_BOX_ROBUST;
-    const int8 hit = tnear <= tfar;
-#if defined(__AVX__)
-    const int bits = __builtin_ia32_movmskps256((luz_v8sf)as_float8(hit));
-#else
-    const int8 b8 = hit & (int8)(1, 2, 4, 8, 16, 32, 64, 128);
-    const int4 b4 = b8.lo | b8.hi;
-    const int2 b2 = b4.lo | b4.hi;
-    const int bits = b2.x | b2.y;
-#endif
+    const int bits = half_bits(tnear <= tfar);
     return high ? bits << 8 : bits;
 }
 #undef LUZ_HALF_OF
@@ -467,80 +492,109 @@ LUZ_INLINE int packet_box_half(LUZ_GLOBAL const LuzBvhNode* n, int c, const Pack
 }
 #endif
 
-// The closest hit of each lane of `lanes` in one leaf (leaf_intersect per lane).
+// A triangle leaf's four vertex triples: triangle k's p0, p1, p2.
+LUZ_INLINE void leaf_triangle(LUZ_GLOBAL const LuzTriangle4* b, int k, real3* p0, real3* p1, real3* p2) {
+    *p0 = make_real3(LUZ_LANE(b->p0[0], k), LUZ_LANE(b->p0[1], k), LUZ_LANE(b->p0[2], k));
+    *p1 = make_real3(LUZ_LANE(b->p1[0], k), LUZ_LANE(b->p1[1], k), LUZ_LANE(b->p1[2], k));
+    *p2 = make_real3(LUZ_LANE(b->p2[0], k), LUZ_LANE(b->p2[1], k), LUZ_LANE(b->p2[2], k));
+}
+
+// The nearest sphere of leaf `first` (count of them) per lane of `active`, into hits and tmax.
+LUZ_INLINE void packet_spheres_closest(const SceneData* s, const PacketRays* p, int first, int count, lanei active,
+                                       lanef* tmax, Hit* hits) {
+    LUZ_GLOBAL const LuzSphere4* b = &s->spheres[first];
+    lanei found = (lanei)(0), best_k = (lanei)(0);
+    lanef best_t = (lanef)(0.0f);
+    for (int k = 0; k < count; ++k) {
+        lanef t;
+        const lanei hit = packet_sphere(p, LUZ_LANE(b->x, k), LUZ_LANE(b->y, k), LUZ_LANE(b->z, k), LUZ_LANE(b->r, k),
+                                        *tmax, active, &t);
+        const lanei better = hit & (~found | (t < best_t));  // ties: the lower slot (nearest_lane)
+        best_t = select(best_t, t, better);
+        best_k = select(best_k, (lanei)(k), better);
+        found |= hit;
+    }
+    const int bits = packet_bits(found);
+    for (int l = 0; l < LUZ_LANES; ++l) {
+        if (!(bits & (1 << l))) continue;
+        hits[l].t = LUZ_LANE_OF(best_t, l);
+        hits[l].u = 0.0f;
+        hits[l].v = 0.0f;
+        hits[l].prim = (4 * first + LUZ_ILANE_OF(best_k, l)) * 4 + LUZ_KIND_SPHERE;
+    }
+    *tmax = select(*tmax, best_t, found);
+}
+
+// The nearest triangle of a leaf per lane, before the tie with the lane's current hit: the
+// slot in the leaf (best->k), t and barycentrics, among the lanes `found`.
+typedef struct PacketNearest {
+    lanei found, k, source;
+    lanef t, u, v;
+} PacketNearest;
+
+// The nearest of the count triangles of leaf `first` for each lane of `active` (nearest_lane's
+// order: nearer, or as near with the smaller scene index), each lane skipping the triangle it
+// leaves (Ray::leaves).
+LUZ_INLINE PacketNearest packet_nearest_triangle(const SceneData* s, const PacketRays* p, int first, int count,
+                                                 lanei active, lanef tmax) {
+    LUZ_GLOBAL const LuzTriangle4* b = &s->triangles[first];
+    PacketNearest n;
+    n.found = n.k = n.source = (lanei)(0);
+    n.t = n.u = n.v = (lanef)(0.0f);
+    for (int k = 0; k < count; ++k) {
+        real3 p0, p1, p2;
+        leaf_triangle(b, k, &p0, &p1, &p2);
+        lanef t, u, v;
+        lanei hit = packet_triangle(p, p0, p1, p2, tmax, active, &t, &u, &v);
+        if (packet_bits(hit) == 0) continue;
+        hit &= p->leaves != (lanei)(4 * first + k);  // not for the lanes leaving it (Ray::leaves)
+        const int source = s->triangle_shading[4 * first + k].source;
+        const lanei better = hit & (~n.found | (t < n.t) | ((t == n.t) & ((lanei)(source) < n.source)));
+        n.t = select(n.t, t, better);
+        n.u = select(n.u, u, better);
+        n.v = select(n.v, v, better);
+        n.k = select(n.k, (lanei)(k), better);
+        n.source = select(n.source, (lanei)(source), better);
+        n.found |= hit;
+    }
+    return n;
+}
+
+// The nearest triangle of leaf `first` per lane of `active`, into hits and tmax.
+LUZ_INLINE void packet_triangles_closest(const SceneData* s, PacketRays* p, int first, int count, lanei active,
+                                         lanef* tmax, Hit* hits) {
+    if (!p->tri_ready) packet_triangle_setup(p);
+    const PacketNearest n = packet_nearest_triangle(s, p, first, count, active, *tmax);
+    const int bits = packet_bits(n.found);
+    for (int l = 0; l < LUZ_LANES; ++l) {
+        if (!(bits & (1 << l))) continue;
+        const real t = LUZ_LANE_OF(n.t, l);
+        const int slot = 4 * first + LUZ_ILANE_OF(n.k, l);
+        // A t equal to the lane's tmax ties with its current hit (leaf_intersect's rule).
+        if (t == LUZ_LANE_OF(*tmax, l) && !triangle_wins_tie(s, slot, &hits[l])) continue;
+        LUZ_LANE_OF(*tmax, l) = t;
+        hits[l].t = t;
+        hits[l].u = LUZ_LANE_OF(n.u, l);
+        hits[l].v = LUZ_LANE_OF(n.v, l);
+        hits[l].prim = slot * 4 + LUZ_KIND_TRIANGLE;
+    }
+}
+
+// The closest hit of each lane of `lanes` in one leaf (leaf_intersect per lane): spheres and
+// triangles sixteen wide, cones by the single-ray leaf test per lane.
 LUZ_INLINE void packet_leaf_closest(const SceneData* s, const Ray* rays, PacketRays* p, int payload, int lanes,
                                     lanef* tmax, Hit* hits) {
     const int kind = (payload >> 2) & 3;
     const int count = (payload & 3) + 1;
     const int first = payload >> 4;
-    const lanei active = packet_mask(lanes);
-#if LUZ_HAS_SPHERES
-    if (kind == LUZ_KIND_SPHERE) {
-        LUZ_GLOBAL const LuzSphere4* b = &s->spheres[first];
-        lanei found = (lanei)(0), best_k = (lanei)(0);
-        lanef best_t = (lanef)(0.0f);
-        for (int k = 0; k < count; ++k) {
-            lanef t;
-            const lanei hit = packet_sphere(p, LUZ_LANE(b->x, k), LUZ_LANE(b->y, k), LUZ_LANE(b->z, k),
-                                            LUZ_LANE(b->r, k), *tmax, active, &t);
-            const lanei better = hit & (~found | (t < best_t));  // ties: the lower slot (nearest_lane)
-            best_t = select(best_t, t, better);
-            best_k = select(best_k, (lanei)(k), better);
-            found |= hit;
-        }
-        const int bits = packet_bits(found);
-        for (int l = 0; l < LUZ_LANES; ++l) {
-            if (!(bits & (1 << l))) continue;
-            hits[l].t = LUZ_LANE_OF(best_t, l);
-            hits[l].u = 0.0f;
-            hits[l].v = 0.0f;
-            hits[l].prim = (4 * first + LUZ_ILANE_OF(best_k, l)) * 4 + LUZ_KIND_SPHERE;
-        }
-        *tmax = select(*tmax, best_t, found);
+    if (LUZ_HAS_SPHERES && kind == LUZ_KIND_SPHERE) {
+        packet_spheres_closest(s, p, first, count, packet_mask(lanes), tmax, hits);
         return;
     }
-#endif
-#if LUZ_HAS_TRIANGLES
-    if (kind == LUZ_KIND_TRIANGLE) {
-        if (!p->tri_ready) packet_triangle_setup(p);
-        LUZ_GLOBAL const LuzTriangle4* b = &s->triangles[first];
-        lanei found = (lanei)(0), best_k = (lanei)(0), best_source = (lanei)(0);
-        lanef best_t = (lanef)(0.0f), best_u = (lanef)(0.0f), best_v = (lanef)(0.0f);
-        for (int k = 0; k < count; ++k) {
-            const real3 p0 = make_real3(LUZ_LANE(b->p0[0], k), LUZ_LANE(b->p0[1], k), LUZ_LANE(b->p0[2], k));
-            const real3 p1 = make_real3(LUZ_LANE(b->p1[0], k), LUZ_LANE(b->p1[1], k), LUZ_LANE(b->p1[2], k));
-            const real3 p2 = make_real3(LUZ_LANE(b->p2[0], k), LUZ_LANE(b->p2[1], k), LUZ_LANE(b->p2[2], k));
-            lanef t, u, v;
-            lanei hit = packet_triangle(p, p0, p1, p2, *tmax, active, &t, &u, &v);
-            if (packet_bits(hit) == 0) continue;
-            hit &= p->leaves != (lanei)(4 * first + k);  // not for the lanes leaving it (Ray::leaves)
-            const int source = s->triangle_shading[4 * first + k].source;
-            // nearest_lane's order: nearer, or as near with the smaller scene index.
-            const lanei better = hit & (~found | (t < best_t) | ((t == best_t) & ((lanei)(source) < best_source)));
-            best_t = select(best_t, t, better);
-            best_u = select(best_u, u, better);
-            best_v = select(best_v, v, better);
-            best_k = select(best_k, (lanei)(k), better);
-            best_source = select(best_source, (lanei)(source), better);
-            found |= hit;
-        }
-        const int bits = packet_bits(found);
-        for (int l = 0; l < LUZ_LANES; ++l) {
-            if (!(bits & (1 << l))) continue;
-            const real t = LUZ_LANE_OF(best_t, l);
-            const int slot = 4 * first + LUZ_ILANE_OF(best_k, l);
-            // A t equal to the lane's tmax ties with its current hit (leaf_intersect's rule).
-            if (t == LUZ_LANE_OF(*tmax, l) && !triangle_wins_tie(s, slot, &hits[l])) continue;
-            LUZ_LANE_OF(*tmax, l) = t;
-            hits[l].t = t;
-            hits[l].u = LUZ_LANE_OF(best_u, l);
-            hits[l].v = LUZ_LANE_OF(best_v, l);
-            hits[l].prim = slot * 4 + LUZ_KIND_TRIANGLE;
-        }
+    if (LUZ_HAS_TRIANGLES && kind == LUZ_KIND_TRIANGLE) {
+        packet_triangles_closest(s, p, first, count, packet_mask(lanes), tmax, hits);
         return;
     }
-#endif
-    // Cones: the single-ray leaf test per lane.
     for (int l = 0; l < LUZ_LANES; ++l) {
         if (!(lanes & (1 << l))) continue;
         TraversalRay tr = traversal_setup(&rays[l]);
@@ -548,40 +602,44 @@ LUZ_INLINE void packet_leaf_closest(const SceneData* s, const Ray* rays, PacketR
     }
 }
 
+// The lanes of `active` that a sphere of leaf `first` blocks before their tmax, as bits.
+LUZ_INLINE int packet_spheres_any(const SceneData* s, const PacketRays* p, int first, int count, lanei active,
+                                  lanef tmax) {
+    LUZ_GLOBAL const LuzSphere4* b = &s->spheres[first];
+    lanei blocked = (lanei)(0);
+    for (int k = 0; k < count; ++k) {
+        lanef t;
+        blocked |= packet_sphere(p, LUZ_LANE(b->x, k), LUZ_LANE(b->y, k), LUZ_LANE(b->z, k), LUZ_LANE(b->r, k), tmax,
+                                 active & ~blocked, &t);
+    }
+    return packet_bits(blocked);
+}
+
+// The lanes of `active` that a triangle of leaf `first` blocks before their tmax, as bits.
+LUZ_INLINE int packet_triangles_any(const SceneData* s, PacketRays* p, int first, int count, lanei active, lanef tmax) {
+    if (!p->tri_ready) packet_triangle_setup(p);
+    LUZ_GLOBAL const LuzTriangle4* b = &s->triangles[first];
+    lanei blocked = (lanei)(0);
+    for (int k = 0; k < count; ++k) {
+        real3 p0, p1, p2;
+        leaf_triangle(b, k, &p0, &p1, &p2);
+        lanef t, u, v;
+        const lanei hit = packet_triangle(p, p0, p1, p2, tmax, active & ~blocked, &t, &u, &v);
+        // With no hit yet a t equal to tmax ties with the ray's end and loses (leaf_intersect).
+        blocked |= hit & (t < tmax) & (p->leaves != (lanei)(4 * first + k));  // Ray::leaves
+    }
+    return packet_bits(blocked);
+}
+
 // The lanes of `lanes` that something in one leaf blocks before their tmax.
 LUZ_INLINE int packet_leaf_any(const SceneData* s, const Ray* rays, PacketRays* p, int payload, int lanes, lanef tmax) {
     const int kind = (payload >> 2) & 3;
     const int count = (payload & 3) + 1;
     const int first = payload >> 4;
-    const lanei active = packet_mask(lanes);
-    lanei blocked = (lanei)(0);
-#if LUZ_HAS_SPHERES
-    if (kind == LUZ_KIND_SPHERE) {
-        LUZ_GLOBAL const LuzSphere4* b = &s->spheres[first];
-        for (int k = 0; k < count; ++k) {
-            lanef t;
-            blocked |= packet_sphere(p, LUZ_LANE(b->x, k), LUZ_LANE(b->y, k), LUZ_LANE(b->z, k), LUZ_LANE(b->r, k),
-                                     tmax, active & ~blocked, &t);
-        }
-        return packet_bits(blocked);
-    }
-#endif
-#if LUZ_HAS_TRIANGLES
-    if (kind == LUZ_KIND_TRIANGLE) {
-        if (!p->tri_ready) packet_triangle_setup(p);
-        LUZ_GLOBAL const LuzTriangle4* b = &s->triangles[first];
-        for (int k = 0; k < count; ++k) {
-            const real3 p0 = make_real3(LUZ_LANE(b->p0[0], k), LUZ_LANE(b->p0[1], k), LUZ_LANE(b->p0[2], k));
-            const real3 p1 = make_real3(LUZ_LANE(b->p1[0], k), LUZ_LANE(b->p1[1], k), LUZ_LANE(b->p1[2], k));
-            const real3 p2 = make_real3(LUZ_LANE(b->p2[0], k), LUZ_LANE(b->p2[1], k), LUZ_LANE(b->p2[2], k));
-            lanef t, u, v;
-            const lanei hit = packet_triangle(p, p0, p1, p2, tmax, active & ~blocked, &t, &u, &v);
-            // With no hit yet a t equal to tmax ties with the ray's end and loses (leaf_intersect).
-            blocked |= hit & (t < tmax) & (p->leaves != (lanei)(4 * first + k));  // Ray::leaves
-        }
-        return packet_bits(blocked);
-    }
-#endif
+    if (LUZ_HAS_SPHERES && kind == LUZ_KIND_SPHERE)
+        return packet_spheres_any(s, p, first, count, packet_mask(lanes), tmax);
+    if (LUZ_HAS_TRIANGLES && kind == LUZ_KIND_TRIANGLE)
+        return packet_triangles_any(s, p, first, count, packet_mask(lanes), tmax);
     int bits = 0;
     for (int l = 0; l < LUZ_LANES; ++l) {
         if (!(lanes & (1 << l))) continue;
@@ -597,6 +655,47 @@ LUZ_INLINE int packet_leaf_any(const SceneData* s, const Ray* rays, PacketRays* 
 // The packet walks start from any node where lanes go alone (subtree_closest/_any), which the
 // brute-force kernels do not have: they keep the single-ray queries (packet_trace.h).
 #ifndef LUZ_BRUTE_FORCE
+// The lanes of `bits` finish the subtree under `cur` alone (subtree_closest), each with its
+// single-ray set-up, made once per walk at the lane's first time alone (measured: -3.2 % kernel
+// instructions on 3dbenchy, -0.6 to -1.1 % on the SPD scenes): lone[l] once bit l of *lone_ready.
+LUZ_INLINE void lanes_alone_closest(const SceneData* s, const Ray* rays, int cur, int bits, TraversalRay* lone,
+                                    int* lone_ready, lanef* tmax, Hit* hits) {
+    for (int l = 0; l < LUZ_LANES; ++l) {
+        if (!(bits & (1 << l))) continue;
+        if (!(*lone_ready & (1 << l))) {
+            lone[l] = traversal_setup(&rays[l]);
+            *lone_ready |= 1 << l;
+        }
+        subtree_closest(s, &rays[l], &lone[l], cur, false, &LUZ_LANE_OF(*tmax, l), &hits[l]);
+    }
+}
+
+// The children of node n that lanes of `active` reach: their lanes (child_bits), their near
+// distances (tn, NaN in the lanes that miss, so that those never pass a pop) and their slots in
+// order[], nearest first by their nearest lane. Returns how many.
+LUZ_INLINE int packet_children_by_distance(LUZ_GLOBAL const LuzBvhNode* n, const PacketRays* p, lanef tmax,
+                                           lanei active, lanef* tn, int* child_bits, int* order) {
+    real key[4];
+    int hit_count = 0;
+    for (int c = 0; c < 4; ++c) {
+        lanei hit;
+        tn[c] = packet_box(n, c, p, tmax, &hit);
+        hit &= active;
+        child_bits[c] = packet_bits(hit);
+        if (child_bits[c] == 0) continue;
+        tn[c] = select((lanef)(NAN), tn[c], hit);  // idle lanes never pass a pop
+        key[c] = packet_min(select((lanef)(INFINITY), tn[c], hit));
+        // Insertion by key, nearest first.
+        int j = hit_count++;
+        while (j > 0 && key[order[j - 1]] > key[c]) {
+            order[j] = order[j - 1];
+            --j;
+        }
+        order[j] = c;
+    }
+    return hit_count;
+}
+
 // The closest hit of each lane of `lanes` (finite rays; the planes already tested: *tmax and
 // hits hold their result) in the BVH. Ordered like subtree_closest: the children a node's
 // boxes pass are visited nearest first by their nearest lane; a popped entry keeps only the
@@ -609,45 +708,16 @@ LUZ_INLINE void packet_closest(const SceneData* s, const Ray* rays, int lanes, r
     int sp = 0;
     int cur = s->g.root;
     int bits = lanes;
-    // A lane can finish several subtrees alone: its single-ray set-up (the inverse direction's
-    // divisions, and the triangle set-up of its first leaf) is made once per walk, at the first
-    // (measured: -3.2 % kernel instructions on 3dbenchy, -0.6 to -1.1 % on the SPD scenes).
-    TraversalRay lone[LUZ_LANES];
+    TraversalRay lone[LUZ_LANES];  // a lane's single-ray set-up (lanes_alone_closest)
     int lone_ready = 0;
     for (;;) {
         if (popcount(bits) <= LUZ_PACKET_SINGLE_LANES) {
-            for (int l = 0; l < LUZ_LANES; ++l) {
-                if (!(bits & (1 << l))) continue;
-                if (!(lone_ready & (1 << l))) {
-                    lone[l] = traversal_setup(&rays[l]);
-                    lone_ready |= 1 << l;
-                }
-                subtree_closest(s, &rays[l], &lone[l], cur, false, &LUZ_LANE_OF(tmax, l), &hits[l]);
-            }
+            lanes_alone_closest(s, rays, cur, bits, lone, &lone_ready, &tmax, hits);
         } else if (cur >= 0) {
             LUZ_GLOBAL const LuzBvhNode* n = &s->nodes[cur];
-            const lanei active = packet_mask(bits);
             lanef tn[4];
-            int child_bits[4];
-            real key[4];
-            int order[4];
-            int hit_count = 0;
-            for (int c = 0; c < 4; ++c) {
-                lanei hit;
-                tn[c] = packet_box(n, c, &p, tmax, &hit);
-                hit &= active;
-                child_bits[c] = packet_bits(hit);
-                if (child_bits[c] == 0) continue;
-                tn[c] = select((lanef)(NAN), tn[c], hit);  // idle lanes never pass a pop
-                key[c] = packet_min(select((lanef)(INFINITY), tn[c], hit));
-                // Insertion by key, nearest first.
-                int j = hit_count++;
-                while (j > 0 && key[order[j - 1]] > key[c]) {
-                    order[j] = order[j - 1];
-                    --j;
-                }
-                order[j] = c;
-            }
+            int child_bits[4], order[4];
+            const int hit_count = packet_children_by_distance(n, &p, tmax, packet_mask(bits), tn, child_bits, order);
             if (hit_count > 0) {
                 for (int j = hit_count - 1; j > 0; --j) {  // far ones wait, nearest taken now
                     stack_id[sp] = n->child[order[j]];
@@ -675,6 +745,36 @@ LUZ_INLINE void packet_closest(const SceneData* s, const Ray* rays, int lanes, r
     }
 }
 
+// The lanes of `bits` that something in the subtree under `cur` blocks, each lane alone
+// (subtree_any), with its single-ray set-up made once per walk as in lanes_alone_closest.
+LUZ_INLINE int lanes_alone_any(const SceneData* s, const Ray* rays, int cur, int bits, TraversalRay* lone,
+                               int* lone_ready, const real* tmax_lanes) {
+    int blocked = 0;
+    for (int l = 0; l < LUZ_LANES; ++l) {
+        if (!(bits & (1 << l))) continue;
+        if (!(*lone_ready & (1 << l))) {
+            lone[l] = traversal_setup(&rays[l]);
+            *lone_ready |= 1 << l;
+        }
+        Hit h;
+        h.prim = LUZ_NO_HIT;
+        if (subtree_any(s, &rays[l], &lone[l], cur, false, tmax_lanes[l], &h)) blocked |= 1 << l;
+    }
+    return blocked;
+}
+
+// The lanes of `bits` whose box of child c of node n they reach, as bits. Lanes of one half only
+// (side 1: the low, 2: the high; after a split, often a 4×4 block's top or bottom rows) are
+// tested eight wide.
+LUZ_INLINE int packet_child_lanes(LUZ_GLOBAL const LuzBvhNode* n, int c, const PacketRays* p, int side, int bits,
+                                  lanef tmax) {
+    if (side == 1) return packet_box_half(n, c, p, false, tmax) & bits;
+    if (side == 2) return packet_box_half(n, c, p, true, tmax) & bits;
+    lanei hit;
+    packet_box(n, c, p, tmax, &hit);
+    return packet_bits(hit) & bits;
+}
+
 // The lanes of `lanes` (finite rays, planes already tested) that something in the BVH blocks
 // before their tmax.
 LUZ_INLINE int packet_any(const SceneData* s, const Ray* rays, int lanes, const real* tmax_lanes) {
@@ -692,33 +792,13 @@ LUZ_INLINE int packet_any(const SceneData* s, const Ray* rays, int lanes, const 
         if (bits == 0) {
             // nothing to do here
         } else if (popcount(bits) <= LUZ_PACKET_SINGLE_LANES) {
-            for (int l = 0; l < LUZ_LANES; ++l) {
-                if (!(bits & (1 << l))) continue;
-                if (!(lone_ready & (1 << l))) {
-                    lone[l] = traversal_setup(&rays[l]);
-                    lone_ready |= 1 << l;
-                }
-                Hit h;
-                h.prim = LUZ_NO_HIT;
-                if (subtree_any(s, &rays[l], &lone[l], cur, false, tmax_lanes[l], &h)) blocked |= 1 << l;
-            }
+            blocked |= lanes_alone_any(s, rays, cur, bits, lone, &lone_ready, tmax_lanes);
         } else if (cur >= 0) {
             LUZ_GLOBAL const LuzBvhNode* n = &s->nodes[cur];
-            // Lanes of one half only (after a split, often a 4×4 block's top or bottom rows):
-            // the box tests eight wide.
             const int side = (bits & 0xff00) == 0 ? 1 : ((bits & 0x00ff) == 0 ? 2 : 0);
             int next = 0, next_bits = 0;    // a child id (a leaf's is negative) and its lanes
             for (int c = 3; c >= 0; --c) {  // the lowest slot is taken now, the others pushed
-                int b;
-                if (side == 1)
-                    b = packet_box_half(n, c, &p, false, tmax) & bits;
-                else if (side == 2)
-                    b = packet_box_half(n, c, &p, true, tmax) & bits;
-                else {
-                    lanei hit;
-                    packet_box(n, c, &p, tmax, &hit);
-                    b = packet_bits(hit) & bits;
-                }
+                const int b = packet_child_lanes(n, c, &p, side, bits, tmax);
                 if (b == 0) continue;
                 if (next_bits != 0) {
                     stack_id[sp] = next;

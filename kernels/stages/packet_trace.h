@@ -7,11 +7,9 @@
 // (LUZ_PACKET_TRAVERSAL off), the lanes still stepping together.
 #pragma once
 
+#include "stages/instance_lanes.h"
 #include "stages/packet.h"
 #include "stages/trace.h"
-#if LUZ_HAS_INSTANCES
-#include "stages/instance_lanes.h"
-#endif
 
 #if !LUZ_HAS_MASK && !defined(LUZ_BRUTE_FORCE)
 #define LUZ_PACKET_TRAVERSAL 1
@@ -57,59 +55,63 @@ LUZ_INLINE void camera_packet(const LuzGlobals* g, int bx, int by, real ox, real
 }
 #endif
 
-// intersect_closest for the lanes of `lanes`: hits[l] for each (LUZ_NO_HIT on a miss).
-LUZ_INLINE void closest_hits(const SceneData* s, const Ray* rays, int lanes, Hit* hits) {
 #if LUZ_PACKET_TRAVERSAL
-    real tmax[LUZ_LANES];
+// The lanes of `lanes` that are finite rays, each with its planes' hit (hits[l], tmax[l]: the
+// walks below take it from there).
+LUZ_INLINE int lanes_past_planes(const SceneData* s, const Ray* rays, int lanes, real* tmax, Hit* hits) {
     int traced = 0;
     for (int l = 0; l < LUZ_LANES; ++l) {
         hits[l].prim = LUZ_NO_HIT;
-#if LUZ_HAS_INSTANCES
-        hits[l].instance = -1;
-#endif
+        set_hit_instance(&hits[l], -1);
         if (!(lanes & (1 << l)) || !ray_is_finite(&rays[l])) continue;
         tmax[l] = rays[l].tmax;
         planes_intersect(s, &rays[l], false, &tmax[l], &hits[l]);
         traced |= 1 << l;
     }
-#if LUZ_HAS_INSTANCES
-    // The world's geometry by the walk below, then the instances lane by lane (instance_lanes.h).
-    if (s->g.root < 0 || traced == 0) {
-        instance_lanes_closest(s, rays, traced, tmax, hits);
-        return;
-    }
-    if (popcount(traced) >= LUZ_PACKET_MIN_LANES) {
-        packet_closest(s, rays, traced, tmax, hits);
-        instance_lanes_closest(s, rays, traced, tmax, hits);
-        return;
-    }
-#else
-    if (s->g.root < 0 || traced == 0) return;
+    return traced;
+}
+
+// The world's BVH for the lanes of `traced`: as a packet, or, when too few lanes to repay its
+// set-up, lane by lane from the root.
+LUZ_INLINE void world_closest(const SceneData* s, const Ray* rays, int traced, real* tmax, Hit* hits) {
     if (popcount(traced) >= LUZ_PACKET_MIN_LANES) {
         packet_closest(s, rays, traced, tmax, hits);
         return;
     }
-#endif
     for (int l = 0; l < LUZ_LANES; ++l) {
         if (!(traced & (1 << l))) continue;
         TraversalRay tr = traversal_setup(&rays[l]);
         subtree_closest(s, &rays[l], &tr, s->g.root, false, &tmax[l], &hits[l]);
     }
-#if LUZ_HAS_INSTANCES
-    instance_lanes_closest(s, rays, traced, tmax, hits);
-#endif
-#else
-    for (int l = 0; l < LUZ_LANES; ++l) {
-        hits[l].prim = LUZ_NO_HIT;
-        if (lanes & (1 << l)) intersect_closest(s, &rays[l], LUZ_HAS_MASK, &hits[l]);
-    }
-#endif
 }
 
-// intersect_any for the lanes of `lanes`: the blocked ones as bits.
+// intersect_closest for the lanes of `lanes`: hits[l] for each (LUZ_NO_HIT on a miss). The
+// planes, the world's geometry, then the instances lane by lane (instance_lanes.h).
+LUZ_INLINE void closest_hits(const SceneData* s, const Ray* rays, int lanes, Hit* hits) {
+    real tmax[LUZ_LANES];
+    const int traced = lanes_past_planes(s, rays, lanes, tmax, hits);
+    if (s->g.root >= 0 && traced != 0) world_closest(s, rays, traced, tmax, hits);
+    if (LUZ_HAS_INSTANCES) instance_lanes_closest(s, rays, traced, tmax, hits);
+}
+
+// The lanes of `traced` that the world's BVH blocks, as bits: as a packet, or lane by lane.
+LUZ_INLINE int world_any(const SceneData* s, const Ray* rays, int traced, const real* tmax) {
+    if (popcount(traced) >= LUZ_PACKET_MIN_LANES) return packet_any(s, rays, traced, tmax);
+    int blocked = 0;
+    for (int l = 0; l < LUZ_LANES; ++l) {
+        if (!(traced & (1 << l))) continue;
+        TraversalRay tr = traversal_setup(&rays[l]);
+        Hit h;
+        h.prim = LUZ_NO_HIT;
+        if (subtree_any(s, &rays[l], &tr, s->g.root, false, tmax[l], &h)) blocked |= 1 << l;
+    }
+    return blocked;
+}
+
+// intersect_any for the lanes of `lanes`: the blocked ones as bits. The planes, the world's
+// geometry, then, for the lanes still unblocked, the instances (instance_lanes.h).
 LUZ_INLINE int occluded_lanes(const SceneData* s, const Ray* rays, int lanes) {
     int blocked = 0;
-#if LUZ_PACKET_TRAVERSAL
     real tmax[LUZ_LANES];
     int traced = 0;
     for (int l = 0; l < LUZ_LANES; ++l) {
@@ -122,35 +124,29 @@ LUZ_INLINE int occluded_lanes(const SceneData* s, const Ray* rays, int lanes) {
         else
             traced |= 1 << l;
     }
-#if LUZ_HAS_INSTANCES
-    // The lanes the world's geometry leaves unblocked ask the instances (instance_lanes.h).
-    if (s->g.root < 0 || traced == 0) return blocked | instance_lanes_any(s, rays, traced, tmax);
-    if (popcount(traced) >= LUZ_PACKET_MIN_LANES) {
-        const int world = packet_any(s, rays, traced, tmax);
-        return blocked | world | instance_lanes_any(s, rays, traced & ~world, tmax);
-    }
+    int world = 0;
+    if (s->g.root >= 0 && traced != 0) world = world_any(s, rays, traced, tmax);
+    if (LUZ_HAS_INSTANCES) world |= instance_lanes_any(s, rays, traced & ~world, tmax);
+    return blocked | world;
+}
 #else
-    if (s->g.root < 0 || traced == 0) return blocked;
-    if (popcount(traced) >= LUZ_PACKET_MIN_LANES) return blocked | packet_any(s, rays, traced, tmax);
-#endif
+// The single-ray queries lane by lane: screen-door masks (each pixel's pattern) and brute force.
+LUZ_INLINE void closest_hits(const SceneData* s, const Ray* rays, int lanes, Hit* hits) {
     for (int l = 0; l < LUZ_LANES; ++l) {
-        if (!(traced & (1 << l))) continue;
-        TraversalRay tr = traversal_setup(&rays[l]);
-        Hit h;
-        h.prim = LUZ_NO_HIT;
-        if (subtree_any(s, &rays[l], &tr, s->g.root, false, tmax[l], &h)) blocked |= 1 << l;
+        hits[l].prim = LUZ_NO_HIT;
+        if (lanes & (1 << l)) intersect_closest(s, &rays[l], LUZ_HAS_MASK, &hits[l]);
     }
-#if LUZ_HAS_INSTANCES
-    blocked |= instance_lanes_any(s, rays, traced & ~blocked, tmax);
-#endif
-#else
+}
+
+LUZ_INLINE int occluded_lanes(const SceneData* s, const Ray* rays, int lanes) {
+    int blocked = 0;
     for (int l = 0; l < LUZ_LANES; ++l) {
         Hit h;
         if ((lanes & (1 << l)) && intersect_any(s, &rays[l], LUZ_HAS_MASK, &h)) blocked |= 1 << l;
     }
-#endif
     return blocked;
 }
+#endif
 
 // Each lane's surface point offset to both sides of its geometric normal, sides[l][0] along ng
 // and [1] against it: where its shadow rays and its children start (shadow_ray, child_origin).
@@ -165,7 +161,6 @@ LUZ_INLINE void surface_sides_lanes(const Surface* sf, int lanes, real3 (*sides)
     }
 }
 
-#if !LUZ_HAS_TRANSPARENT_SHADOWS
 // specular_term of each lane of `lanes` towards its to_light[l], into spec[l]: the cosines lane
 // by lane, the powers (most of the highlight's cost: a division and two series on one lane's
 // latency) sixteen at once by unit_power_lanes, which gives each lane unit_power's bits.
@@ -244,16 +239,16 @@ LUZ_INLINE void illuminate_packet(const SceneData* s, const Surface* sf, const R
         }
     }
 }
-#endif
 
 // shade_local for the lanes of `lanes`: Gouraud surfaces and transparent shadows lane by lane,
 // the rest with packets of shadow rays.
 LUZ_INLINE void shade_local_lanes(const SceneData* s, const Surface* sf, const Ray* r, int lanes, real3 (*sides)[2],
                                   real3* out, RayCounters* counts) {
-#if LUZ_HAS_TRANSPARENT_SHADOWS
-    for (int l = 0; l < LUZ_LANES; ++l)
-        if (lanes & (1 << l)) out[l] = shade_local(s, &sf[l], &r[l], &counts[l].shadow);
-#else
+    if (LUZ_HAS_TRANSPARENT_SHADOWS) {  // the shadow rays' colour is each lane's own walk
+        for (int l = 0; l < LUZ_LANES; ++l)
+            if (lanes & (1 << l)) out[l] = shade_local(s, &sf[l], &r[l], &counts[l].shadow);
+        return;
+    }
     int together = lanes;
     for (int l = 0; LUZ_HAS_GOURAUD && l < LUZ_LANES; ++l) {
         if (!(lanes & (1 << l))) continue;
@@ -264,13 +259,11 @@ LUZ_INLINE void shade_local_lanes(const SceneData* s, const Surface* sf, const R
         }
     }
     if (together != 0) illuminate_packet(s, sf, r, together, sides, out, counts);
-#endif
 }
 
-// trace_eye_ray for the lanes of `lanes`: colour[l] for each, its rays counted in counts[l].
-LUZ_INLINE void trace_eye_packet(const SceneData* s, const Ray* eyes, int lanes, real3* colour, RayCounters* counts) {
-    StackRay stack[LUZ_LANES][LUZ_RAY_STACK];
-    int sp[LUZ_LANES];
+// Each lane of `lanes` starts its ray stack with its eye ray (counted), its colour black.
+LUZ_INLINE void eye_stacks(const Ray* eyes, int lanes, StackRay (*stack)[LUZ_RAY_STACK], int* sp, real3* colour,
+                           RayCounters* counts) {
     for (int l = 0; l < LUZ_LANES; ++l) {
         sp[l] = 0;
         colour[l] = make_real3_s(0.0f);
@@ -283,14 +276,56 @@ LUZ_INLINE void trace_eye_packet(const SceneData* s, const Ray* eyes, int lanes,
         stack[l][0].leaves = stack[l][0].leaves_instance = -1;
         sp[l] = 1;
     }
-    if (LUZ_PRIMARY_ONLY) {
-        Hit eye_hits[LUZ_LANES];
-        closest_hits(s, eyes, lanes, eye_hits);
-        for (int l = 0; l < LUZ_LANES; ++l) {
-            if (!(lanes & (1 << l))) continue;
-            if (eye_hits[l].prim != LUZ_NO_HIT) ++counts[l].eye_hit;
-            colour[l] = primary_colour(s, &eye_hits[l]);
+}
+
+// Benchmarking (LUZ_PRIMARY_ONLY): each lane's eye ray only, its colour what it hits.
+LUZ_INLINE void primary_packet(const SceneData* s, const Ray* eyes, int lanes, real3* colour, RayCounters* counts) {
+    Hit eye_hits[LUZ_LANES];
+    closest_hits(s, eyes, lanes, eye_hits);
+    for (int l = 0; l < LUZ_LANES; ++l) {
+        if (!(lanes & (1 << l))) continue;
+        if (eye_hits[l].prim != LUZ_NO_HIT) ++counts[l].eye_hit;
+        colour[l] = primary_colour(s, &eye_hits[l]);
+    }
+}
+
+// Each lane of `live` pops the next ray of its stack, with its weight and depth.
+LUZ_INLINE void pop_lanes(const Ray* eyes, int live, StackRay (*stack)[LUZ_RAY_STACK], int* sp, Ray* r, real3* weight,
+                          int* depth) {
+    for (int l = 0; l < LUZ_LANES; ++l) {
+        if (!(live & (1 << l))) continue;
+        --sp[l];
+        r[l] = stack_ray(&stack[l][sp[l]], &eyes[l]);
+        weight[l] = stack[l][sp[l]].weight;
+        depth[l] = stack[l][sp[l]].depth;
+    }
+}
+
+// The lanes of `live` whose ray hit something, with their surfaces in sf; the others take the
+// background, weighted.
+LUZ_INLINE int surfaces_hit(const SceneData* s, const Ray* r, const Hit* h, int live, const real3* weight,
+                            const int* depth, Surface* sf, real3* colour, RayCounters* counts) {
+    int hit = 0;
+    for (int l = 0; l < LUZ_LANES; ++l) {
+        if (!(live & (1 << l))) continue;
+        if (h[l].prim == LUZ_NO_HIT) {
+            colour[l] += weight[l] * R3(f4_xyz(s->g.background));
+            continue;
         }
+        if (depth[l] == 1) ++counts[l].eye_hit;
+        sf[l] = surface_at(s, &r[l], &h[l]);
+        hit |= 1 << l;
+    }
+    return hit;
+}
+
+// trace_eye_ray for the lanes of `lanes`: colour[l] for each, its rays counted in counts[l].
+LUZ_INLINE void trace_eye_packet(const SceneData* s, const Ray* eyes, int lanes, real3* colour, RayCounters* counts) {
+    StackRay stack[LUZ_LANES][LUZ_RAY_STACK];
+    int sp[LUZ_LANES];
+    eye_stacks(eyes, lanes, stack, sp, colour, counts);
+    if (LUZ_PRIMARY_ONLY) {
+        primary_packet(s, eyes, lanes, colour, counts);
         return;
     }
     int live = lanes;
@@ -298,27 +333,11 @@ LUZ_INLINE void trace_eye_packet(const SceneData* s, const Ray* eyes, int lanes,
         Ray r[LUZ_LANES];
         real3 weight[LUZ_LANES];
         int depth[LUZ_LANES];
-        for (int l = 0; l < LUZ_LANES; ++l) {
-            if (!(live & (1 << l))) continue;
-            --sp[l];
-            r[l] = stack_ray(&stack[l][sp[l]], &eyes[l]);
-            weight[l] = stack[l][sp[l]].weight;
-            depth[l] = stack[l][sp[l]].depth;
-        }
+        pop_lanes(eyes, live, stack, sp, r, weight, depth);
         Hit h[LUZ_LANES];
         closest_hits(s, r, live, h);
         Surface sf[LUZ_LANES];
-        int hit = 0;
-        for (int l = 0; l < LUZ_LANES; ++l) {
-            if (!(live & (1 << l))) continue;
-            if (h[l].prim == LUZ_NO_HIT) {
-                colour[l] += weight[l] * R3(f4_xyz(s->g.background));
-                continue;
-            }
-            if (depth[l] == 1) ++counts[l].eye_hit;
-            sf[l] = surface_at(s, &r[l], &h[l]);
-            hit |= 1 << l;
-        }
+        const int hit = surfaces_hit(s, r, h, live, weight, depth, sf, colour, counts);
         real3 local_colour[LUZ_LANES], sides[LUZ_LANES][2];
         if (hit != 0) {
             surface_sides_lanes(sf, hit, sides);

@@ -109,6 +109,16 @@ LUZ_INLINE real2 triangle_uv(const SceneData* s, LUZ_GLOBAL const LuzTriangleSha
     return t0 * b0 + t1 * h->u + t2 * h->v;
 }
 
+// A triangle's unit face normal: in double in the kernels whose triangles are tested in double
+// (geom/triangle_fp64.h: the float cross product's squared length overflows at their sizes).
+#if LUZ_TRIANGLES_IN_DOUBLE
+LUZ_INLINE real3 triangle_face_normal(real3 p0, real3 p1, real3 p2) { return triangle_normal_fp64(p0, p1, p2); }
+#else
+LUZ_INLINE real3 triangle_face_normal(real3 p0, real3 p1, real3 p2) {
+    return safe_normalize3(cross3(p1 - p0, p2 - p0));
+}
+#endif
+
 LUZ_INLINE real3 triangle_surface_at(const SceneData* s, const Hit* h, Surface* sf, real3* n) {
     LUZ_GLOBAL const LuzTriangleShading* sh = &s->triangle_shading[sf->index];
     const real b0 = 1.0f - h->u - h->v;
@@ -125,11 +135,7 @@ LUZ_INLINE real3 triangle_surface_at(const SceneData* s, const Hit* h, Surface* 
     sf->p = p0 * b0 + p1 * h->u + p2 * h->v;
     // The point's own error (geom/offset.h): rays spawned here skip this triangle (Ray::leaves).
     sf->err = triangle_own_point_error(p0, p1, p2, b0, h->u, h->v);
-#if defined(__OPENCL_VERSION__) && LUZ_TRIANGLE_FP64 && !defined(LUZ_REAL_IS_DOUBLE)
-    *n = triangle_normal_fp64(p0, p1, p2);
-#else
-    *n = safe_normalize3(cross3(p1 - p0, p2 - p0));
-#endif
+    *n = triangle_face_normal(p0, p1, p2);
     if (inst) {
         sf->err += instance_point_error(inst, sf->p) + instance_vertices_error(inst, object);
         if (inst->mirrors) *n = -*n;  // the flattened copy's winding is swapped
@@ -190,15 +196,13 @@ LUZ_INLINE Surface surface_at(const SceneData* s, const Ray* r, const Hit* h) {
         ns = plane_surface_at(s, r, h, &sf, &n);
     else
         ns = unknown_surface_at(r, h, &sf, &n);
-#if defined(__OPENCL_VERSION__) && LUZ_TRIANGLE_FP64 && !defined(LUZ_REAL_IS_DOUBLE)
     // Triangles float cannot place (geom/triangle_fp64.h): t came from the test in double, and
     // the point along the ray is within ulps of |o| + |t·d|, where the float barycentrics times
     // vertices at 1e8 slide it units along the plane. (An instance's triangles keep theirs.)
-    if (LUZ_HAS_TRIANGLES && sf.kind == LUZ_KIND_TRIANGLE && hit_instance(h) < 0) {
+    if (LUZ_TRIANGLES_IN_DOUBLE && LUZ_HAS_TRIANGLES && sf.kind == LUZ_KIND_TRIANGLE && hit_instance(h) < 0) {
         sf.p = r->o + r->d * h->t;
         sf.err = triangle_ray_point_error(r->o, r->d, h->t);
     }
-#endif
     // Every surface is two-sided: the geometric side the ray came from turns both normals
     // towards it (scene.h), so an interpolated normal never flips on its own at a silhouette
     // (on smooth triangles n is already on the shading normal's side, above).

@@ -172,6 +172,71 @@ LUZ_INLINE int nearest_lane(const SceneData* s, int kind, int slot0, int bits, r
     return best;
 }
 
+// The nearest of a leaf's `count` spheres from slot 4·first; updates *tmax and *hit with it.
+LUZ_INLINE bool leaf_spheres(const SceneData* s, const Ray* r, const TraversalRay* tr, int first, int count,
+                             bool mask_active, real* tmax, Hit* hit) {
+    LUZ_GLOBAL const LuzSphere4* b = &s->spheres[first];
+    real4 t4;
+    const int bits = sphere4_intersect(R4(b->x), R4(b->y), R4(b->z), R4(b->r), r->o, r->d, tr->dd, tr->inv_dd, r->tmin,
+                                       *tmax, count, &t4);
+    if (bits == 0) return false;
+    const int lane = nearest_lane(s, LUZ_KIND_SPHERE, 4 * first, bits, t4, mask_active, r);
+    if (lane < 0) return false;
+    const real t[4] = {t4.x, t4.y, t4.z, t4.w};
+    *tmax = t[lane];
+    hit->t = t[lane];
+    hit->u = 0.0f;
+    hit->v = 0.0f;
+    hit->prim = (4 * first + lane) * 4 + LUZ_KIND_SPHERE;
+    return true;
+}
+
+// The nearest of a leaf's `count` triangles from slot 4·first but the one the ray leaves;
+// updates *tmax and *hit with it (a tie in t by the tie rule above).
+LUZ_INLINE bool leaf_triangles(const SceneData* s, const Ray* r, TraversalRay* tr, int first, int count,
+                               bool mask_active, real* tmax, Hit* hit) {
+    const TriangleRay4* tri = triangle_setup_once(tr, r);
+    LUZ_GLOBAL const LuzTriangle4* b = &s->triangles[first];
+    const real4 p0[3] = {R4(b->p0[0]), R4(b->p0[1]), R4(b->p0[2])};
+    const real4 p1[3] = {R4(b->p1[0]), R4(b->p1[1]), R4(b->p1[2])};
+    const real4 p2[3] = {R4(b->p2[0]), R4(b->p2[1]), R4(b->p2[2])};
+    real4 t4, b14, b24;
+    int bits = triangle4_intersect(tri, p0, p1, p2, r->tmin, *tmax, count, &t4, &b14, &b24);
+    if (bits == 0) return false;
+    bits &= ~leaving_bit(r, 4 * first);  // not the triangle the ray leaves (Ray::leaves): integers, hit leaves only
+    const int lane = nearest_lane(s, LUZ_KIND_TRIANGLE, 4 * first, bits, t4, mask_active, r);
+    if (lane < 0) return false;
+    const real t[4] = {t4.x, t4.y, t4.z, t4.w}, u[4] = {b14.x, b14.y, b14.z, b14.w},
+               v[4] = {b24.x, b24.y, b24.z, b24.w};
+    // triangle4_intersect includes t == tmax: a tie with the current hit (or the ray's end).
+    if (t[lane] == *tmax && !triangle_wins_tie(s, 4 * first + lane, hit)) return false;
+    *tmax = t[lane];
+    hit->t = t[lane];
+    hit->u = u[lane];
+    hit->v = v[lane];
+    hit->prim = (4 * first + lane) * 4 + LUZ_KIND_TRIANGLE;
+    return true;
+}
+
+// The cones `first` to first + count − 1, in order; updates *tmax and *hit with each nearer hit.
+LUZ_INLINE bool leaf_cones(const SceneData* s, const Ray* r, int first, int count, bool mask_active, real* tmax,
+                           Hit* hit) {
+    bool any = false;
+    for (int i = first; i < first + count; ++i) {
+        real t, frac;
+        if (cone_intersect(R4(s->cones[i].base), R4(s->cones[i].apex), r->o, r->d, r->tmin, *tmax, &t, &frac)) {
+            if (mask_active && masked_out(s, LUZ_KIND_CONE, i, r->px, r->py)) continue;
+            *tmax = t;
+            hit->t = t;
+            hit->u = 0.0f;
+            hit->v = frac;
+            hit->prim = i * 4 + LUZ_KIND_CONE;
+            any = true;
+        }
+    }
+    return any;
+}
+
 // Intersects the primitives of one leaf; updates *tmax and *hit with a nearer hit.
 // Returns true when anything was hit (any-hit callers stop there).
 LUZ_INLINE bool leaf_intersect(const SceneData* s, const Ray* r, TraversalRay* tr, int payload, bool mask_active,
@@ -179,61 +244,11 @@ LUZ_INLINE bool leaf_intersect(const SceneData* s, const Ray* r, TraversalRay* t
     const int kind = (payload >> 2) & 3;
     const int count = (payload & 3) + 1;
     const int first = payload >> 4;
-    bool any = false;
-    if (LUZ_HAS_SPHERES && kind == LUZ_KIND_SPHERE) {
-        LUZ_GLOBAL const LuzSphere4* b = &s->spheres[first];
-        real4 t4;
-        const int bits = sphere4_intersect(R4(b->x), R4(b->y), R4(b->z), R4(b->r), r->o, r->d, tr->dd, tr->inv_dd,
-                                           r->tmin, *tmax, count, &t4);
-        if (bits == 0) return false;
-        const int lane = nearest_lane(s, LUZ_KIND_SPHERE, 4 * first, bits, t4, mask_active, r);
-        if (lane < 0) return false;
-        const real t[4] = {t4.x, t4.y, t4.z, t4.w};
-        *tmax = t[lane];
-        hit->t = t[lane];
-        hit->u = 0.0f;
-        hit->v = 0.0f;
-        hit->prim = (4 * first + lane) * 4 + LUZ_KIND_SPHERE;
-        return true;
-    }
-    if (LUZ_HAS_TRIANGLES && kind == LUZ_KIND_TRIANGLE) {
-        const TriangleRay4* tri = triangle_setup_once(tr, r);
-        LUZ_GLOBAL const LuzTriangle4* b = &s->triangles[first];
-        const real4 p0[3] = {R4(b->p0[0]), R4(b->p0[1]), R4(b->p0[2])};
-        const real4 p1[3] = {R4(b->p1[0]), R4(b->p1[1]), R4(b->p1[2])};
-        const real4 p2[3] = {R4(b->p2[0]), R4(b->p2[1]), R4(b->p2[2])};
-        real4 t4, b14, b24;
-        int bits = triangle4_intersect(tri, p0, p1, p2, r->tmin, *tmax, count, &t4, &b14, &b24);
-        if (bits == 0) return false;
-        bits &= ~leaving_bit(r, 4 * first);  // not the triangle the ray leaves (Ray::leaves): integers, hit leaves only
-        const int lane = nearest_lane(s, LUZ_KIND_TRIANGLE, 4 * first, bits, t4, mask_active, r);
-        if (lane < 0) return false;
-        const real t[4] = {t4.x, t4.y, t4.z, t4.w}, u[4] = {b14.x, b14.y, b14.z, b14.w},
-                   v[4] = {b24.x, b24.y, b24.z, b24.w};
-        // triangle4_intersect includes t == tmax: a tie with the current hit (or the ray's end).
-        if (t[lane] == *tmax && !triangle_wins_tie(s, 4 * first + lane, hit)) return false;
-        *tmax = t[lane];
-        hit->t = t[lane];
-        hit->u = u[lane];
-        hit->v = v[lane];
-        hit->prim = (4 * first + lane) * 4 + LUZ_KIND_TRIANGLE;
-        return true;
-    }
-    if (LUZ_HAS_CONES && kind == LUZ_KIND_CONE) {
-        for (int i = first; i < first + count; ++i) {
-            real t, frac;
-            if (cone_intersect(R4(s->cones[i].base), R4(s->cones[i].apex), r->o, r->d, r->tmin, *tmax, &t, &frac)) {
-                if (mask_active && masked_out(s, LUZ_KIND_CONE, i, r->px, r->py)) continue;
-                *tmax = t;
-                hit->t = t;
-                hit->u = 0.0f;
-                hit->v = frac;
-                hit->prim = i * 4 + LUZ_KIND_CONE;
-                any = true;
-            }
-        }
-    }
-    return any;
+    if (LUZ_HAS_SPHERES && kind == LUZ_KIND_SPHERE) return leaf_spheres(s, r, tr, first, count, mask_active, tmax, hit);
+    if (LUZ_HAS_TRIANGLES && kind == LUZ_KIND_TRIANGLE)
+        return leaf_triangles(s, r, tr, first, count, mask_active, tmax, hit);
+    if (LUZ_HAS_CONES && kind == LUZ_KIND_CONE) return leaf_cones(s, r, first, count, mask_active, tmax, hit);
+    return false;
 }
 
 LUZ_INLINE bool planes_intersect(const SceneData* s, const Ray* r, bool mask_active, real* tmax, Hit* hit) {
@@ -277,13 +292,60 @@ LUZ_INLINE bool intersect_every_leaf(const SceneData* s, const Ray* r, bool mask
 #define intersect_any(s, r, mask_active, hit) intersect_every_leaf(s, r, mask_active, true, hit)
 #else
 
+// Three or four hit children (lanes i0, i1 and those of `rest`, near distances d): pushed sorted
+// far to near after the entries already there, then the nearest taken back. Returns it.
+LUZ_INLINE int push_children_sorted(LUZ_GLOBAL const int* child, const real* d, int i0, int i1, int rest, int* stack_id,
+                                    real* stack_t, int* sp) {
+    const int base = *sp;
+    int lane = i0;
+    for (;;) {
+        int j = (*sp)++;
+        while (j > base && stack_t[j - 1] < d[lane]) {
+            stack_id[j] = stack_id[j - 1];
+            stack_t[j] = stack_t[j - 1];
+            --j;
+        }
+        stack_id[j] = child[lane];
+        stack_t[j] = d[lane];
+        if (lane == i0)
+            lane = i1;
+        else if (rest != 0) {
+            lane = lowest_bit(rest);
+            rest &= rest - 1;
+        } else
+            break;
+    }
+    return stack_id[--*sp];
+}
+
+// The child of a node to visit next, of those the box test hit (mask != 0, near distances tn):
+// the nearest; the others wait on the stack with their distances. With one hit child nothing is
+// pushed, with two a single compare orders them.
+LUZ_INLINE int nearest_child(LUZ_GLOBAL const int* child, real4 tn, int mask, int* stack_id, real* stack_t, int* sp) {
+    const real d[4] = {tn.x, tn.y, tn.z, tn.w};
+    const int i0 = lowest_bit(mask);
+    mask &= mask - 1;
+    if (mask == 0) return child[i0];
+    const int i1 = lowest_bit(mask);
+    mask &= mask - 1;
+    if (mask == 0) {
+        const bool first_nearer = d[i0] <= d[i1];
+        const int near = first_nearer ? i0 : i1, far = first_nearer ? i1 : i0;
+        stack_id[*sp] = child[far];
+        stack_t[*sp] = d[far];
+        ++*sp;
+        return child[near];
+    }
+    return push_children_sorted(child, d, i0, i1, mask, stack_id, stack_t, sp);
+}
+
 // The closest hit in the subtree under node `start` (an inner node or a leaf, ~leaf payload),
 // for a ray whose nearest hit so far is at *tmax (updated with *hit). The whole-scene query
 // below starts it at the root; the packet traversal (stages/packet.h) hands a lane over to it
 // where too few lanes of a packet remain to share the node tests.
 // Ordered traversal: of the children a node's box test hits, the nearest is visited next and the
-// others wait on the stack with their distances (popped ones beyond the hit found since are
-// skipped); with one hit child nothing is pushed, with two a single compare orders them.
+// others wait on the stack with their distances (nearest_child); popped ones beyond the hit
+// found since are skipped.
 LUZ_INLINE bool subtree_closest(const SceneData* s, const Ray* r, TraversalRay* tr, int start, bool mask_active,
                                 real* tmax_io, Hit* hit) {
     real tmax = *tmax_io;
@@ -295,48 +357,9 @@ LUZ_INLINE bool subtree_closest(const SceneData* s, const Ray* r, TraversalRay* 
     for (;;) {
         if (cur >= 0) {
             real4 tn;
-            int mask = node_intersect(&s->nodes[cur], tr, r->tmin, tmax, &tn);
+            const int mask = node_intersect(&s->nodes[cur], tr, r->tmin, tmax, &tn);
             if (mask != 0) {
-                LUZ_GLOBAL const int* child = s->nodes[cur].child;
-                const real d[4] = {tn.x, tn.y, tn.z, tn.w};
-                const int i0 = lowest_bit(mask);
-                mask &= mask - 1;
-                if (mask == 0) {
-                    cur = child[i0];
-                    continue;
-                }
-                const int i1 = lowest_bit(mask);
-                mask &= mask - 1;
-                if (mask == 0) {
-                    const bool first_nearer = d[i0] <= d[i1];
-                    const int near = first_nearer ? i0 : i1, far = first_nearer ? i1 : i0;
-                    stack_id[sp] = child[far];
-                    stack_t[sp] = d[far];
-                    ++sp;
-                    cur = child[near];
-                    continue;
-                }
-                // Three or four: push them sorted far to near, then take the nearest.
-                const int base = sp;
-                int lane = i0;
-                for (;;) {
-                    int j = sp++;
-                    while (j > base && stack_t[j - 1] < d[lane]) {
-                        stack_id[j] = stack_id[j - 1];
-                        stack_t[j] = stack_t[j - 1];
-                        --j;
-                    }
-                    stack_id[j] = child[lane];
-                    stack_t[j] = d[lane];
-                    if (lane == i0)
-                        lane = i1;
-                    else if (mask != 0) {
-                        lane = lowest_bit(mask);
-                        mask &= mask - 1;
-                    } else
-                        break;
-                }
-                cur = stack_id[--sp];
+                cur = nearest_child(s->nodes[cur].child, tn, mask, stack_id, stack_t, &sp);
                 continue;
             }
         } else if (leaf_intersect(s, r, tr, ~cur, mask_active, &tmax, hit)) {
