@@ -292,60 +292,16 @@ LUZ_INLINE bool intersect_every_leaf(const SceneData* s, const Ray* r, bool mask
 #define intersect_any(s, r, mask_active, hit) intersect_every_leaf(s, r, mask_active, true, hit)
 #else
 
-// Three or four hit children (lanes i0, i1 and those of `rest`, near distances d): pushed sorted
-// far to near after the entries already there, then the nearest taken back. Returns it.
-LUZ_INLINE int push_children_sorted(LUZ_GLOBAL const int* child, const real* d, int i0, int i1, int rest, int* stack_id,
-                                    real* stack_t, int* sp) {
-    const int base = *sp;
-    int lane = i0;
-    for (;;) {
-        int j = (*sp)++;
-        while (j > base && stack_t[j - 1] < d[lane]) {
-            stack_id[j] = stack_id[j - 1];
-            stack_t[j] = stack_t[j - 1];
-            --j;
-        }
-        stack_id[j] = child[lane];
-        stack_t[j] = d[lane];
-        if (lane == i0)
-            lane = i1;
-        else if (rest != 0) {
-            lane = lowest_bit(rest);
-            rest &= rest - 1;
-        } else
-            break;
-    }
-    return stack_id[--*sp];
-}
-
-// The child of a node to visit next, of those the box test hit (mask != 0, near distances tn):
-// the nearest; the others wait on the stack with their distances. With one hit child nothing is
-// pushed, with two a single compare orders them.
-LUZ_INLINE int nearest_child(LUZ_GLOBAL const int* child, real4 tn, int mask, int* stack_id, real* stack_t, int* sp) {
-    const real d[4] = {tn.x, tn.y, tn.z, tn.w};
-    const int i0 = lowest_bit(mask);
-    mask &= mask - 1;
-    if (mask == 0) return child[i0];
-    const int i1 = lowest_bit(mask);
-    mask &= mask - 1;
-    if (mask == 0) {
-        const bool first_nearer = d[i0] <= d[i1];
-        const int near = first_nearer ? i0 : i1, far = first_nearer ? i1 : i0;
-        stack_id[*sp] = child[far];
-        stack_t[*sp] = d[far];
-        ++*sp;
-        return child[near];
-    }
-    return push_children_sorted(child, d, i0, i1, mask, stack_id, stack_t, sp);
-}
-
 // The closest hit in the subtree under node `start` (an inner node or a leaf, ~leaf payload),
 // for a ray whose nearest hit so far is at *tmax (updated with *hit). The whole-scene query
 // below starts it at the root; the packet traversal (stages/packet.h) hands a lane over to it
 // where too few lanes of a packet remain to share the node tests.
 // Ordered traversal: of the children a node's box test hits, the nearest is visited next and the
-// others wait on the stack with their distances (nearest_child); popped ones beyond the hit
-// found since are skipped.
+// others wait on the stack with their distances (popped ones beyond the hit found since are
+// skipped); with one hit child nothing is pushed, with two a single compare orders them.
+// Left whole (70 lines): split into a function that returns the next node to visit, or into one
+// that pushes three or four children sorted, it cost 0.66 % and 0.38 % more kernel instructions
+// on balls_s4 (cachegrind, /work/notes/vgk.sh at 384²).
 LUZ_INLINE bool subtree_closest(const SceneData* s, const Ray* r, TraversalRay* tr, int start, bool mask_active,
                                 real* tmax_io, Hit* hit) {
     real tmax = *tmax_io;
@@ -357,9 +313,48 @@ LUZ_INLINE bool subtree_closest(const SceneData* s, const Ray* r, TraversalRay* 
     for (;;) {
         if (cur >= 0) {
             real4 tn;
-            const int mask = node_intersect(&s->nodes[cur], tr, r->tmin, tmax, &tn);
+            int mask = node_intersect(&s->nodes[cur], tr, r->tmin, tmax, &tn);
             if (mask != 0) {
-                cur = nearest_child(s->nodes[cur].child, tn, mask, stack_id, stack_t, &sp);
+                LUZ_GLOBAL const int* child = s->nodes[cur].child;
+                const real d[4] = {tn.x, tn.y, tn.z, tn.w};
+                const int i0 = lowest_bit(mask);
+                mask &= mask - 1;
+                if (mask == 0) {
+                    cur = child[i0];
+                    continue;
+                }
+                const int i1 = lowest_bit(mask);
+                mask &= mask - 1;
+                if (mask == 0) {
+                    const bool first_nearer = d[i0] <= d[i1];
+                    const int near = first_nearer ? i0 : i1, far = first_nearer ? i1 : i0;
+                    stack_id[sp] = child[far];
+                    stack_t[sp] = d[far];
+                    ++sp;
+                    cur = child[near];
+                    continue;
+                }
+                // Three or four: push them sorted far to near, then take the nearest.
+                const int base = sp;
+                int lane = i0;
+                for (;;) {
+                    int j = sp++;
+                    while (j > base && stack_t[j - 1] < d[lane]) {
+                        stack_id[j] = stack_id[j - 1];
+                        stack_t[j] = stack_t[j - 1];
+                        --j;
+                    }
+                    stack_id[j] = child[lane];
+                    stack_t[j] = d[lane];
+                    if (lane == i0)
+                        lane = i1;
+                    else if (mask != 0) {
+                        lane = lowest_bit(mask);
+                        mask &= mask - 1;
+                    } else
+                        break;
+                }
+                cur = stack_id[--sp];
                 continue;
             }
         } else if (leaf_intersect(s, r, tr, ~cur, mask_active, &tmax, hit)) {
