@@ -524,16 +524,22 @@ LUZ_INLINE void packet_spheres_closest(const SceneData* s, const PacketRays* p, 
     *tmax = select(*tmax, best_t, found);
 }
 
+// The nearest triangle of a leaf per lane, before the tie with the lane's current hit: the
+// slot in the leaf (k), t and barycentrics, among the lanes `found`.
+typedef struct PacketNearest {
+    lanei found, k, source;
+    lanef t, u, v;
+} PacketNearest;
+
 // The nearest of the count triangles of leaf `first` for each lane of `active` (nearest_lane's
 // order: nearer, or as near with the smaller scene index), each lane skipping the triangle it
-// leaves (Ray::leaves): the lanes that found one, with its slot in the leaf (*best_k), t and
-// barycentrics.
-LUZ_INLINE lanei packet_nearest_triangle(const SceneData* s, const PacketRays* p, int first, int count, lanei active,
-                                         lanef tmax, lanef* best_t, lanef* best_u, lanef* best_v, lanei* best_k) {
+// leaves (Ray::leaves).
+LUZ_INLINE PacketNearest packet_nearest_triangle(const SceneData* s, const PacketRays* p, int first, int count,
+                                                 lanei active, lanef tmax) {
     LUZ_GLOBAL const LuzTriangle4* b = &s->triangles[first];
-    lanei found = (lanei)(0), best_source = (lanei)(0);
-    *best_k = (lanei)(0);
-    *best_t = *best_u = *best_v = (lanef)(0.0f);
+    PacketNearest n;
+    n.found = n.k = n.source = (lanei)(0);
+    n.t = n.u = n.v = (lanef)(0.0f);
     for (int k = 0; k < count; ++k) {
         real3 p0, p1, p2;
         leaf_triangle(b, k, &p0, &p1, &p2);
@@ -542,35 +548,33 @@ LUZ_INLINE lanei packet_nearest_triangle(const SceneData* s, const PacketRays* p
         if (packet_bits(hit) == 0) continue;
         hit &= p->leaves != (lanei)(4 * first + k);  // not for the lanes leaving it (Ray::leaves)
         const int source = s->triangle_shading[4 * first + k].source;
-        const lanei better = hit & (~found | (t < *best_t) | ((t == *best_t) & ((lanei)(source) < best_source)));
-        *best_t = select(*best_t, t, better);
-        *best_u = select(*best_u, u, better);
-        *best_v = select(*best_v, v, better);
-        *best_k = select(*best_k, (lanei)(k), better);
-        best_source = select(best_source, (lanei)(source), better);
-        found |= hit;
+        const lanei better = hit & (~n.found | (t < n.t) | ((t == n.t) & ((lanei)(source) < n.source)));
+        n.t = select(n.t, t, better);
+        n.u = select(n.u, u, better);
+        n.v = select(n.v, v, better);
+        n.k = select(n.k, (lanei)(k), better);
+        n.source = select(n.source, (lanei)(source), better);
+        n.found |= hit;
     }
-    return found;
+    return n;
 }
 
 // The nearest triangle of leaf `first` per lane of `active`, into hits and tmax.
 LUZ_INLINE void packet_triangles_closest(const SceneData* s, PacketRays* p, int first, int count, lanei active,
                                          lanef* tmax, Hit* hits) {
     if (!p->tri_ready) packet_triangle_setup(p);
-    lanef best_t, best_u, best_v;
-    lanei best_k;
-    const lanei found = packet_nearest_triangle(s, p, first, count, active, *tmax, &best_t, &best_u, &best_v, &best_k);
-    const int bits = packet_bits(found);
+    const PacketNearest n = packet_nearest_triangle(s, p, first, count, active, *tmax);
+    const int bits = packet_bits(n.found);
     for (int l = 0; l < LUZ_LANES; ++l) {
         if (!(bits & (1 << l))) continue;
-        const real t = LUZ_LANE_OF(best_t, l);
-        const int slot = 4 * first + LUZ_ILANE_OF(best_k, l);
+        const real t = LUZ_LANE_OF(n.t, l);
+        const int slot = 4 * first + LUZ_ILANE_OF(n.k, l);
         // A t equal to the lane's tmax ties with its current hit (leaf_intersect's rule).
         if (t == LUZ_LANE_OF(*tmax, l) && !triangle_wins_tie(s, slot, &hits[l])) continue;
         LUZ_LANE_OF(*tmax, l) = t;
         hits[l].t = t;
-        hits[l].u = LUZ_LANE_OF(best_u, l);
-        hits[l].v = LUZ_LANE_OF(best_v, l);
+        hits[l].u = LUZ_LANE_OF(n.u, l);
+        hits[l].v = LUZ_LANE_OF(n.v, l);
         hits[l].prim = slot * 4 + LUZ_KIND_TRIANGLE;
     }
 }
