@@ -19,7 +19,37 @@
 #include "geom/instance.h"
 #include "geom/vec.h"
 
+// 1 in the float kernels whose triangles are tested in double (the functions below), 0 elsewhere:
+// a constant for `if`s (stages/surface.h).
 #if defined(__OPENCL_VERSION__) && LUZ_TRIANGLE_FP64 && !defined(LUZ_REAL_IS_DOUBLE)
+#define LUZ_TRIANGLES_IN_DOUBLE 1
+#else
+#define LUZ_TRIANGLES_IN_DOUBLE 0
+#endif
+
+// A triangle's hit point along the ray, p = o + t·d (stages/surface.h's surface_at), where t
+// comes from the test in double (below) rounded to float once: t within u of the exact crossing
+// (the double test's own error is ~2^-29 of that for a ray that does not graze the plane), its
+// product with d and the sum one rounding each: within
+// γ(2)·|t·d_k| + u·|p_k| <= γ(3)·(|o_k| + |t·d_k|), and one γ more for the double test's part.
+// As for triangle_own_point_error, a spawned ray skips the triangle it leaves, so this is the
+// error that matters: the origin must be on the right side of the plane.
+LUZ_INLINE real3 triangle_ray_point_error(real3 o, real3 d, real t) { return (fabs(o) + fabs(d * t)) * LUZ_GAMMA(4); }
+
+// What an instance's triangle adds to triangle_ray_point_error (docs/error-bounds.md,
+// "Instances"): the kernels met it with the ray carried into the mesh's space in float,
+// o' = M⁻¹·o + t' and d' = M⁻¹·d (stages/instances.h), each off by γ(3) of |M⁻¹|·|o| + |t'| and
+// |M⁻¹|·|d|, and took t there; the point o + t·d in world space then lies off the world image of
+// the plane o' + t·d' met by M times those errors, |M|·γ(3)·(|M⁻¹|·(|o| + |t·d|) + |t'|), with u
+// more for the float matrices not being each other's exact inverse; and a ray spawned there is
+// carried back into the mesh's space by the same rounding (instance_point_error's second term).
+// instance_point_error's γ(8) of |M|·(|M⁻¹|·a + |t'|) + |T| (T: to_world's translation) holds
+// all three at a = |o| + |t·d|.
+LUZ_INLINE real3 instance_ray_point_error(LUZ_GLOBAL const LuzInstance* in, real3 o, real3 d, real t) {
+    return instance_point_error(in, fabs(o) + fabs(d * t));
+}
+
+#if LUZ_TRIANGLES_IN_DOUBLE
 #pragma OPENCL EXTENSION cl_khr_fp64 : enable
 
 // Whether the triangle (a, b, c) is hit in (tmin, tmax] by o + t·d, every vector already in the
@@ -49,28 +79,6 @@ LUZ_INLINE bool triangle_hit_fp64(float3 a, float3 b, float3 c, float3 o, float3
     *b1 = (float)(v / det);
     *b2 = (float)(w / det);
     return true;
-}
-
-// A triangle's hit point along the ray, p = o + t·d (stages/surface.h's surface_at), where t
-// comes from the test in double (above) rounded to float once: t within u of the exact crossing
-// (the double test's own error is ~2^-29 of that for a ray that does not graze the plane), its
-// product with d and the sum one rounding each: within
-// γ(2)·|t·d_k| + u·|p_k| <= γ(3)·(|o_k| + |t·d_k|), and one γ more for the double test's part.
-// As for triangle_own_point_error, a spawned ray skips the triangle it leaves, so this is the
-// error that matters: the origin must be on the right side of the plane.
-LUZ_INLINE real3 triangle_ray_point_error(real3 o, real3 d, real t) { return (fabs(o) + fabs(d * t)) * LUZ_GAMMA(4); }
-
-// What an instance's triangle adds to triangle_ray_point_error (docs/error-bounds.md,
-// "Instances"): the kernels met it with the ray carried into the mesh's space in float,
-// o' = M⁻¹·o + t' and d' = M⁻¹·d (stages/instances.h), each off by γ(3) of |M⁻¹|·|o| + |t'| and
-// |M⁻¹|·|d|, and took t there; the point o + t·d in world space then lies off the world image of
-// the plane o' + t·d' met by M times those errors, |M|·γ(3)·(|M⁻¹|·(|o| + |t·d|) + |t'|), with u
-// more for the float matrices not being each other's exact inverse; and a ray spawned there is
-// carried back into the mesh's space by the same rounding (instance_point_error's second term).
-// instance_point_error's γ(8) of |M|·(|M⁻¹|·a + |t'|) + |T| (T: to_world's translation) holds
-// all three at a = |o| + |t·d|.
-LUZ_INLINE real3 instance_ray_point_error(LUZ_GLOBAL const LuzInstance* in, real3 o, real3 d, real t) {
-    return instance_point_error(in, fabs(o) + fabs(d * t));
 }
 
 // The unit face normal, from the cross product in double: the float one's squared length
