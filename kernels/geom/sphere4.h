@@ -13,12 +13,11 @@
 
 // Lanes hit in (tmin, tmax) among the first `count`, as bits; *t4 holds each hit lane's nearest
 // root. a = dot(d, d), inv_a = 1/a.
+#if defined(__OPENCL_VERSION__) && LUZ_SPHERE_FP64 && !defined(LUZ_REAL_IS_DOUBLE)
+// Scenes whose spheres float cannot place: each lane in double (geom/sphere_fp64.h), from the
+// sphere and the ray alone (a and inv_a, the float test's, are not needed).
 LUZ_INLINE int sphere4_intersect(real4 cx, real4 cy, real4 cz, real4 r, real3 o, real3 d, real a, real inv_a, real tmin,
                                  real tmax, int count, LUZ_PRIVATE real4* t4) {
-#if defined(__OPENCL_VERSION__) && LUZ_SPHERE_FP64 && !defined(LUZ_REAL_IS_DOUBLE)
-    // Scenes whose spheres float cannot place: each lane in double (geom/sphere_fp64.h).
-    (void)a;
-    (void)inv_a;
     float t[4] = {0.0f, 0.0f, 0.0f, 0.0f};
     const float ccx[4] = {cx.x, cx.y, cx.z, cx.w}, ccy[4] = {cy.x, cy.y, cy.z, cy.w}, ccz[4] = {cz.x, cz.y, cz.z, cz.w},
                 cr[4] = {r.x, r.y, r.z, r.w};
@@ -27,7 +26,10 @@ LUZ_INLINE int sphere4_intersect(real4 cx, real4 cy, real4 cz, real4 r, real3 o,
         if (sphere_root_fp64(ccx[i], ccy[i], ccz[i], cr[i], o, d, tmin, tmax, &t[i])) bits |= 1 << i;
     *t4 = make_real4(t[0], t[1], t[2], t[3]);
     return bits;
+}
 #else
+LUZ_INLINE int sphere4_intersect(real4 cx, real4 cy, real4 cz, real4 r, real3 o, real3 d, real a, real inv_a, real tmin,
+                                 real tmax, int count, LUZ_PRIVATE real4* t4) {
     const real4 fx = make_real4_s(o.x) - cx, fy = make_real4_s(o.y) - cy, fz = make_real4_s(o.z) - cz;
     const real4 b = (fx * d.x + fy * d.y) + fz * d.z;
     const real4 k = b * inv_a;
@@ -49,5 +51,5 @@ LUZ_INLINE int sphere4_intersect(real4 cx, real4 cy, real4 cz, real4 r, real3 o,
     const real_mask4 far_ok = ok & (tf > lo) & (tf < make_real4_s(tmax));
     *t4 = select(tf, tn, near_ok);
     return lane_bits(near_ok | far_ok);
-#endif
 }
+#endif

@@ -17,9 +17,10 @@ typedef struct TriangleRay4 {
     int kx, ky, kz;
     real sx, sy, sz;
     real ox, oy, oz;  // o[kx], o[ky], o[kz]
-#if defined(__OPENCL_VERSION__) && LUZ_TRIANGLE_FP64 && !defined(LUZ_REAL_IS_DOUBLE)
-    real dx, dy, dz;  // d[kx], d[ky], d[kz]: the double test's shear (geom/triangle_fp64.h)
-#endif
+    // d[kx], d[ky], d[kz]: the double test's shear (geom/triangle_fp64.h). Set in every kernel,
+    // so that no function body needs an #if; the float ones never read them (their stores cost
+    // 0.12 % of teapot_s12's kernel instructions, scripts/kernel-instructions.sh at 384²).
+    real dx, dy, dz;
 } TriangleRay4;
 
 LUZ_INLINE real component(real3 v, int k) { return k == 0 ? v.x : (k == 1 ? v.y : v.z); }
@@ -45,11 +46,9 @@ LUZ_INLINE TriangleRay4 triangle4_ray_setup(real3 o, real3 d) {
     r.ox = component(o, r.kx);
     r.oy = component(o, r.ky);
     r.oz = component(o, r.kz);
-#if defined(__OPENCL_VERSION__) && LUZ_TRIANGLE_FP64 && !defined(LUZ_REAL_IS_DOUBLE)
     r.dx = component(d, r.kx);
     r.dy = component(d, r.ky);
     r.dz = dz;
-#endif
     return r;
 }
 
