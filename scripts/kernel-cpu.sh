@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Kernel CPU of two copies of kernels/, interleaved: perf cpu-clock samples (1 kHz, 1 ms each)
 # inside PoCL's luz_render.so for one render per round, each copy in turn, so that a change in
-# the machine's load hits both alike; prints the least and median per copy and their ratios.
+# the machine's load hits both alike; prints the least and median per copy and their ratios
+# (A and B may be the same folder: an A/A run, the noise to judge a ratio by).
 #
 #   scripts/kernel-cpu.sh [--build-dir DIR] SCENE SIZE ROUNDS KERNEL_DIR_A KERNEL_DIR_B [luz render options]
 #
@@ -20,10 +21,11 @@ export LUZ_CACHE_DIR="$work/cache" LUZ_WAIT_FOR_KERNELS=1
 render() { LUZ_KERNEL_DIR="$1" "$build/luz" render "$scene" --width "$size" --height "$size" -o /dev/null --quiet "${@:2}"; }
 render "$a" "$@" && render "$b" "$@"
 for _ in $(seq "$rounds"); do
-  for dir in "$a" "$b"; do
+  for ab in A B; do
+    dir=$a; [[ $ab == B ]] && dir=$b
     LUZ_KERNEL_DIR="$dir" perf record -q -F 1000 -e cpu-clock -o "$work/perf.data" \
       "$build/luz" render "$scene" --width "$size" --height "$size" -o /dev/null --quiet "$@" 2> /dev/null
-    echo "$dir $(perf script -i "$work/perf.data" -F ip,dso 2> /dev/null | grep -c luz_render || true)"
+    echo "$ab $(perf script -i "$work/perf.data" -F ip,dso 2> /dev/null | grep -c luz_render || true)"
   done
 done | python3 -c "
 import collections, statistics, sys
@@ -31,8 +33,7 @@ t = collections.defaultdict(list)
 for line in sys.stdin:
     k, n = line.split()
     t[k].append(float(n))
-a, b = list(t)
-for k in (a, b):
-    print(k, 'kernel CPU ms: least %.0f, median %.0f' % (min(t[k]), statistics.median(t[k])))
-print('B/A: least %.3f, median %.3f' % (min(t[b]) / min(t[a]), statistics.median(t[b]) / statistics.median(t[a])))
-"
+for k, d in (('A', sys.argv[1]), ('B', sys.argv[2])):
+    print(k, d, 'kernel CPU ms: least %.0f, median %.0f' % (min(t[k]), statistics.median(t[k])))
+print('B/A: least %.3f, median %.3f' % (min(t['B']) / min(t['A']), statistics.median(t['B']) / statistics.median(t['A'])))
+" "$a" "$b"
