@@ -100,6 +100,11 @@ typedef struct PacketRays {
     bool tri_ready;
     bool k_same;  // every lane has lane 0's kx, ky, kz (kx0, ky0, kz0): coherent rays
     int kx0, ky0, kz0;
+    // The packet's frustum (packet_frustum), when every lane shares its direction signs and no
+    // lane is parallel to an axis: the least and greatest origin and inverse direction per axis
+    // over the lanes, the least tmin.
+    bool frustum;
+    real o_lo[3], o_hi[3], i_lo[3], i_hi[3], tmin_lo;
 } PacketRays;
 
 // The rays of `lanes` into p's origin, direction, tmin and (with triangles) leaves. Every lane's
@@ -131,6 +136,19 @@ LUZ_INLINE void packet_load(PacketRays* p, const Ray* rays, int lanes) {
     if (LUZ_HAS_TRIANGLES) p->leaves = select((lanei)(first->leaves), vload16(0, leaves), active);
 }
 
+LUZ_INLINE real packet_max(lanef v) { return -packet_min(-v); }  // negation is exact
+
+// The bounds packet_frustum reads: every lane's (the idle ones copy an active one).
+LUZ_INLINE void packet_frustum_setup(PacketRays* p) {
+    p->o_lo[0] = packet_min(p->ox), p->o_hi[0] = packet_max(p->ox);
+    p->o_lo[1] = packet_min(p->oy), p->o_hi[1] = packet_max(p->oy);
+    p->o_lo[2] = packet_min(p->oz), p->o_hi[2] = packet_max(p->oz);
+    p->i_lo[0] = packet_min(p->idx), p->i_hi[0] = packet_max(p->idx);
+    p->i_lo[1] = packet_min(p->idy), p->i_hi[1] = packet_max(p->idy);
+    p->i_lo[2] = packet_min(p->idz), p->i_hi[2] = packet_max(p->idz);
+    p->tmin_lo = packet_min(p->tmin);
+}
+
 // node_intersect's per-ray set-up per lane: the safe inverse direction, the near planes' signs,
 // the parallel axes; and whether the packet shares its signs (packet_box picks planes once).
 LUZ_INLINE void packet_box_setup(PacketRays* p) {
@@ -148,6 +166,8 @@ LUZ_INLINE void packet_box_setup(PacketRays* p) {
     const int nx = packet_bits(p->negx), ny = packet_bits(p->negy), nz = packet_bits(p->negz);
     const bool same = (nx == 0 || nx == 0xffff) && (ny == 0 || ny == 0xffff) && (nz == 0 || nz == 0xffff);
     p->sign = (nx ? 1 : 0) | (ny ? 2 : 0) | (nz ? 4 : 0) | (same ? 8 : 0);
+    p->frustum = same && p->parallel == 0;
+    if (p->frustum) packet_frustum_setup(p);
 }
 
 // The spheres' set-up: a division of 16 lanes, for every packet of a sphere scene.
@@ -377,6 +397,37 @@ LUZ_INLINE lanei packet_sphere(const PacketRays* p, real cx, real cy, real cz, r
     return near_ok | far_ok;
 }
 #endif
+
+// One axis of packet_frustum: the least near distance and the greatest far distance any lane
+// can have for the four children, from the bounds alone. Every lane computes (plane - o)·(1/d)
+// in float; rounding is monotone, so the same two operations on the extreme o and 1/d bound
+// every lane's result (which extreme depends on the sign of plane - o, and 1/d has one sign
+// in every lane here).
+LUZ_INLINE void frustum_axis(real4 lo, real4 hi, bool negative, real o_lo, real o_hi, real i_lo, real i_hi,
+                             real4* near_lo, real4* far_hi) {
+    const real4 near = negative ? hi : lo, far = negative ? lo : hi;
+    const real4 dn = near - make_real4_s(negative ? o_lo : o_hi);
+    const real4 df = far - make_real4_s(negative ? o_hi : o_lo);
+    const real4 il = make_real4_s(i_lo), ih = make_real4_s(i_hi);
+    *near_lo = select(dn * ih, dn * il, dn >= make_real4_s(0.0f));
+    *far_hi = select(df * il, df * ih, df >= make_real4_s(0.0f));
+}
+
+// The children of node n that some lane of the packet may hit before tmax_hi (the greatest tmax
+// of its lanes), as 4 bits: a child outside them is missed by every lane's own packet_box
+// (node_intersect per lane), so skipping it changes nothing; a child inside them still gets the
+// per-lane test. All 15 when the packet has no frustum (mixed signs or a parallel lane).
+LUZ_INLINE int packet_frustum(LUZ_GLOBAL const LuzBvhNode* n, const PacketRays* p, real tmax_hi) {
+    if (!p->frustum) return 15;
+    real4 lx, fx, ly, fy, lz, fz;
+    frustum_axis(R4(n->lo_x), R4(n->hi_x), p->sign & 1, p->o_lo[0], p->o_hi[0], p->i_lo[0], p->i_hi[0], &lx, &fx);
+    frustum_axis(R4(n->lo_y), R4(n->hi_y), p->sign & 2, p->o_lo[1], p->o_hi[1], p->i_lo[1], p->i_hi[1], &ly, &fy);
+    frustum_axis(R4(n->lo_z), R4(n->hi_z), p->sign & 4, p->o_lo[2], p->o_hi[2], p->i_lo[2], p->i_hi[2], &lz, &fz);
+    const real4 tnear = max(max(lx, ly), max(lz, make_real4_s(p->tmin_lo)));
+    const real4 tfar = min(min(fx, fy), min(fz, make_real4_s(tmax_hi))) * LUZ_BOX_ROBUST;
+    const real_mask4 hit = tnear <= tfar;
+    return (hit.x & 1) | (hit.y & 2) | (hit.z & 4) | (hit.w & 8);
+}
 
 // node_intersect for child `c` of a node, all lanes: near distances, hit lanes in *hit.
 LUZ_INLINE lanef packet_box(LUZ_GLOBAL const LuzBvhNode* n, int c, const PacketRays* p, lanef tmax, lanei* hit) {
@@ -676,7 +727,10 @@ LUZ_INLINE int packet_children_by_distance(LUZ_GLOBAL const LuzBvhNode* n, const
                                            lanei active, lanef* tn, int* child_bits, int* order) {
     real key[4];
     int hit_count = 0;
+    const int maybe = packet_frustum(n, p, packet_max(select((lanef)(-INFINITY), tmax, active)));
     for (int c = 0; c < 4; ++c) {
+        child_bits[c] = 0;
+        if (!(maybe & (1 << c))) continue;
         lanei hit;
         tn[c] = packet_box(n, c, p, tmax, &hit);
         hit &= active;
@@ -779,6 +833,7 @@ LUZ_INLINE int packet_child_lanes(LUZ_GLOBAL const LuzBvhNode* n, int c, const P
 LUZ_INLINE int packet_any(const SceneData* s, const Ray* rays, int lanes, const real* tmax_lanes) {
     PacketRays p = packet_setup(rays, lanes);
     const lanef tmax = vload16(0, tmax_lanes);
+    const real tmax_hi = packet_max(select((lanef)(-INFINITY), tmax, packet_mask(lanes)));
     int stack_id[LUZ_BVH_STACK], stack_bits[LUZ_BVH_STACK];
     int sp = 0;
     int cur = s->g.root;
@@ -795,8 +850,10 @@ LUZ_INLINE int packet_any(const SceneData* s, const Ray* rays, int lanes, const 
         } else if (cur >= 0) {
             LUZ_GLOBAL const LuzBvhNode* n = &s->nodes[cur];
             const int side = (bits & 0xff00) == 0 ? 1 : ((bits & 0x00ff) == 0 ? 2 : 0);
-            int next = 0, next_bits = 0;    // a child id (a leaf's is negative) and its lanes
+            int next = 0, next_bits = 0;  // a child id (a leaf's is negative) and its lanes
+            const int maybe = packet_frustum(n, &p, tmax_hi);
             for (int c = 3; c >= 0; --c) {  // the lowest slot is taken now, the others pushed
+                if (!(maybe & (1 << c))) continue;
                 const int b = packet_child_lanes(n, c, &p, side, bits, tmax);
                 if (b == 0) continue;
                 if (next_bits != 0) {

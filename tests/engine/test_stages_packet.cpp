@@ -149,6 +149,81 @@ TEST(StagePacket, ClosestAndAnyHitOfEveryLaneAreTheSingleRayOnes) {
               (1 << LUZ_KIND_SPHERE) | (1 << LUZ_KIND_TRIANGLE) | (1 << LUZ_KIND_CONE) | (1 << LUZ_KIND_PLANE));
 }
 
+float lane4(const float4& v, int c) { return c == 0 ? v.x : c == 1 ? v.y : c == 2 ? v.z : v.w; }
+
+// A packet of shadow rays: origins spread over a small patch, every lane towards one point (a
+// light), so they share their direction signs and have a frustum unless a lane is parallel.
+void shadow_packet(std::mt19937& rng, Ray* rays) {
+    std::uniform_real_distribution<float> u(-1, 1);
+    const float3 patch = make_float3(6 * u(rng), 6 * u(rng), 6 * u(rng));
+    const float3 light = make_float3(10 * u(rng), 10 * u(rng), 10 * u(rng));
+    const float size = 0.05f + 0.5f * (u(rng) + 1.0f);
+    for (int l = 0; l < LUZ_LANES; ++l) {
+        const float3 o = patch + make_float3(size * u(rng), size * u(rng), size * u(rng));
+        const float3 to = light - o;
+        const float dist = std::sqrt(dot3(to, to));
+        rays[l] = ray(o, to / dist, dist);
+    }
+}
+
+// packet_frustum only skips children that no lane's own packet_box would hit: over every node
+// of the BVH, for coherent eye-like packets, shadow packets, partial ones and lanes aimed at a
+// child box's corner exactly (the rounding that bounds decide), each child a lane hits is kept;
+// and the frustum does skip children (it would pass trivially by keeping all of them).
+TEST(StagePacket, TheFrustumKeepsEveryChildALaneHits) {
+    const luz::DeviceScene d = packet_scene(5);
+    std::mt19937 rng(41);
+    long kept = 0, skipped = 0, frustum_packets = 0;
+    for (int i = 0; i < 1500; ++i) {
+        Ray rays[LUZ_LANES];
+        int lanes = 0xffff;
+        if (i % 2 == 0)
+            make_packet(i, rng, rays, &lanes);  // coherent for an even i
+        else
+            shadow_packet(rng, rays);
+        if (i % 5 == 1 || i % 3 == 0) {  // lane 0 aimed at a corner of some child box
+            const LuzBvhNode& n = d.nodes[rng() % d.nodes.size()];
+            const int c = static_cast<int>(rng() % 4);
+            if (lane4(n.lo_x, c) <= lane4(n.hi_x, c)) {  // not an empty slot
+                const float3 corner = make_float3(rng() & 1 ? lane4(n.lo_x, c) : lane4(n.hi_x, c),
+                                                  rng() & 1 ? lane4(n.lo_y, c) : lane4(n.hi_y, c),
+                                                  rng() & 1 ? lane4(n.lo_z, c) : lane4(n.hi_z, c));
+                rays[0].d = safe_normalize3(corner - rays[0].o);
+            }
+            // every lane that ray: the bounds are then its own values, and only the robust far
+            // bound keeps the boxes its rounding just touches
+            if (i % 3 == 0)
+                for (int l = 1; l < LUZ_LANES; ++l) rays[l] = rays[0];
+        }
+        if (i % 7 == 3) lanes = static_cast<int>(rng() & 0xffff) | 1;
+        for (int l = 0; l < LUZ_LANES; ++l)  // the walks see finite rays only (lanes_past_planes)
+            if (!ray_is_finite(&rays[l])) lanes &= ~(1 << l);
+        if (lanes == 0) continue;
+        float tmax_lanes[LUZ_LANES];
+        for (int l = 0; l < LUZ_LANES; ++l) tmax_lanes[l] = rays[l].tmax;
+        const PacketRays p = packet_setup(rays, lanes);
+        frustum_packets += p.frustum ? 1 : 0;
+        const lanef tmax = vload16(0, tmax_lanes);
+        const lanei active = packet_mask(lanes);
+        const real tmax_hi = packet_max(select((lanef)(-INFINITY), tmax, active));
+        for (std::size_t k = 0; k < d.nodes.size(); ++k) {
+            const int maybe = packet_frustum(&d.nodes[k], &p, tmax_hi);
+            for (int c = 0; c < 4; ++c) {
+                lanei hit;
+                packet_box(&d.nodes[k], c, &p, tmax, &hit);
+                const bool lane_hits = packet_bits(hit & active) != 0;
+                const bool in = (maybe >> c) & 1;
+                if (lane_hits) {
+                    EXPECT_TRUE(in) << "packet " << i << " node " << k << " child " << c;
+                }
+                if (p.frustum) (in ? kept : skipped) += 1;
+            }
+        }
+    }
+    EXPECT_GT(frustum_packets, 400);
+    EXPECT_GT(skipped, kept);  // most children of most nodes are outside a coherent packet
+}
+
 TEST(StagePacket, CameraRaysAreCameraRayBitForBit) {
     const luz::DeviceScene d = packet_scene(3);
     const float offsets[] = {0.5f, 0.125f, 0.875f};
