@@ -51,6 +51,11 @@ add_executable(luz_bench
 target_link_libraries(luz_bench PRIVATE luz_bench_support benchmark::benchmark)
 set_target_properties(luz_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
+# `luz render FILE` in one process through the public API: the speed table's in-process column.
+add_executable(luz_file_bench file_bench.cpp)
+target_link_libraries(luz_file_bench PRIVATE Luz::luz benchmark::benchmark)
+set_target_properties(luz_file_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
 # A/B timing of kernel variants (copies of kernels/) against each other and Embree, one process.
 add_executable(luz_kernel_ab kernel_ab.cpp bench_fixture.cpp)
 target_link_libraries(luz_kernel_ab PRIVATE luz_bench_support benchmark::benchmark)
@@ -83,7 +88,8 @@ if(LUZ_BUILD_TESTS)
   # scripts/speed-table.sh's own pieces (the scene splitter, the table maker): a few seconds.
   add_test(NAME bench.speed_scripts
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_speed_scripts.sh $<TARGET_FILE:luz> ${PROJECT_SOURCE_DIR}
-                   ${LUZ_BENCH_TEST_OUTPUT}/speed-scripts)
+                   ${LUZ_BENCH_TEST_OUTPUT}/speed-scripts $<TARGET_FILE:luz_file_bench>)
   set_tests_properties(bench.smoke bench.report_smoke bench.speed_scripts PROPERTIES LABELS bench TIMEOUT 600)
+  set_tests_properties(bench.speed_scripts PROPERTIES ENVIRONMENT "LUZ_CACHE_DIR=${LUZ_SUITE_KERNEL_CACHE}")
   luz_use_test_costs(PLAIN bench.smoke bench.report_smoke bench.speed_scripts)
 endif()

@@ -10,7 +10,7 @@
 #
 # What it does:
 #   - builds ../shared/tools/embree_anchor into DIR/embree-anchor (never copied into the repo)
-#     and `luz` (DIR, default build/);
+#     and `luz` and `luz_file_bench` (DIR, default build/);
 #   - makes bunny.nff and benchy.nff from ../shared/scenes/models/{stanford-bunny,3dbenchy}.obj
 #     with ../shared/tools/obj2nff.py (into DIR/speed-table/), so both tracers read one file;
 #   - for every scene (balls_s4, teapot_s12, tetra_s6 of tests/scenes/spd/, bunny, benchy) and
@@ -18,6 +18,9 @@
 #     and `embree_anchor --mode whitted --cutoff 0 --no-image --width W --height H SCENE`, N
 #     rounds (default 3), Luz and the anchor alternating, so that a change in the machine's load
 #     hits both; the best of the rounds counts, and the two ray counts must agree within 1 %;
+#   - beside each `luz render`, the same render in one process (build/luz_file_bench: the public
+#     API, one warm-up render, then timed renders by their own render seconds), so that what a
+#     one-shot render pays beyond the renders after it shows as the CLI / in-process ratio;
 #   - at the first size: the anchor's --packets primary mode beside Luz's primary-only render
 #     (`luz render --primary-only`; --luz-primary-args "" leaves the column n/a), and
 #     POV-Ray on balls_s4 and teapot_s12 through ../shared/tools/nff2pov.py with the settings
@@ -86,6 +89,7 @@ done
 
 # ---- build -----------------------------------------------------------------------------------
 luz="$build/luz"
+file_bench="$build/luz_file_bench"
 anchor="$build/embree-anchor/embree_anchor"
 if [[ $do_build -eq 1 ]]; then
   echo "== building luz and the anchor" >&2
@@ -93,7 +97,7 @@ if [[ $do_build -eq 1 ]]; then
     cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release > "$work/configure.log" 2>&1 ||
       { cat "$work/configure.log" >&2; die "configuring $build failed"; }
   fi
-  cmake --build "$build" --target luz -j"$(nproc)" > "$work/build-luz.log" 2>&1 ||
+  cmake --build "$build" --target luz luz_file_bench -j"$(nproc)" > "$work/build-luz.log" 2>&1 ||
     { tail -n 30 "$work/build-luz.log" >&2; die "building luz failed ($work/build-luz.log)"; }
   cmake -S "$shared/tools/embree_anchor" -B "$build/embree-anchor" -DCMAKE_BUILD_TYPE=Release \
     > "$work/build-anchor.log" 2>&1 &&
@@ -102,6 +106,7 @@ if [[ $do_build -eq 1 ]]; then
       die "building the anchor failed ($work/build-anchor.log; scripts/install-deps.sh installs what it needs)"; }
 fi
 [[ -x "$luz" ]] || die "$luz: not built (drop --no-build)"
+[[ -x "$file_bench" ]] || die "$file_bench: not built (drop --no-build)"
 [[ -x "$anchor" ]] || die "$anchor: not built (drop --no-build)"
 if [[ $do_pov -eq 1 ]] && ! command -v povray > /dev/null; then
   die "povray: not installed (scripts/install-deps.sh installs it; --no-pov leaves POV-Ray out)"
@@ -149,6 +154,11 @@ run() {  # tool scene w h rep -- command...
 luz_render() {  # tool scene file w h rep [extra args]
   local tool="$1" name="$2" file="$3" w="$4" h="$5" rep="$6"; shift 6
   run "$tool" "$name" "$w" "$h" "$rep" -- "$luz" render "$file" --stats -o /dev/null --width "$w" --height "$h" --quiet "$@"
+}
+inproc_render() {  # scene file w h rep: luz_file_bench, the same render in one process (JSON)
+  local name="$1" file="$2" w="$3" h="$4" rep="$5"
+  run inproc-log "$name" "$w" "$h" "$rep" -- "$file_bench" --file="$name=$file" --size="${w}x$h" \
+    --benchmark_out="$raw/inproc__${name}__${w}x${h}__$rep.out" --benchmark_out_format=json
 }
 anchor_render() {  # tool scene file w h rep mode [extra args]
   local tool="$1" name="$2" file="$3" w="$4" h="$5" rep="$6" mode="$7"; shift 7
@@ -205,6 +215,7 @@ if [[ $do_table -eq 1 ]]; then
         f="$(scene_file "$s")"
         echo "== round $rep/$reps: $s ${w}x$h" >&2
         luz_render luz "$s" "$f" "$w" "$h" "$rep"
+        inproc_render "$s" "$f" "$w" "$h" "$rep"
         anchor_render anchor "$s" "$f" "$w" "$h" "$rep" whitted
         if [[ "$size" == "$first" ]]; then
           anchor_render anchorprim "$s" "$f" "$w" "$h" "$rep" primary --packets

@@ -7,6 +7,8 @@ usage: speed_table.py table   RAW_DIR META_FILE OUT.md OUT.csv
 RAW_DIR holds one file per process run, named TOOL__SCENE__WxH__REP.out, where TOOL is
   luz          `luz render ... --stats` (Whitted): the last stdout line is the --stats JSON
   luzprim      the same with `luz render --primary-only` (eye rays only)
+  inproc       luz_file_bench's Google Benchmark JSON (--benchmark_out): the same render in one
+               process, each timed iteration by its render seconds; the least iteration time counts
   anchor       `embree_anchor --mode whitted`: the last line `mode=... rays=... seconds=...`
   anchorprim   `embree_anchor --mode primary --packets`
   pov          `povray ...`: its "Trace Time" line
@@ -42,6 +44,17 @@ def parse_luz(path):
             "bvh": j["seconds"].get("bvh"), "device": j.get("device", "")}
 
 
+def parse_inproc(path):
+    runs = [b for b in json.load(open(path))["benchmarks"]
+            if b.get("run_type", "iteration") == "iteration" and not b.get("error_occurred")]
+    if not runs:
+        raise SystemExit(f"speed_table.py: {path}: no timed render (see the inproc-log file beside it)")
+    scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
+    seconds = min(b["real_time"] * scale[b["time_unit"]] for b in runs)
+    rays = int(runs[0]["rays"])
+    return {"rays": rays, "seconds": seconds, "mrays": rays / seconds / 1e6}
+
+
 def parse_anchor(path):
     kv = dict(w.split("=", 1) for w in last_line(path, lambda l: l.startswith("mode=")).split())
     # Mrays/s from rays and seconds (the printed rate has two decimals only).
@@ -66,7 +79,7 @@ def parse_verify(path):
             "verdict": "PASS" if re.search(r"^PASS", text, re.M) else "FAIL"}
 
 
-PARSERS = {"luz": parse_luz, "luzprim": parse_luz, "anchor": parse_anchor, "anchorprim": parse_anchor,
+PARSERS = {"luz": parse_luz, "luzprim": parse_luz, "inproc": parse_inproc, "anchor": parse_anchor, "anchorprim": parse_anchor,
            "pov": parse_pov, "verify": parse_verify, "scale-luz": parse_luz, "scale-anchor": parse_anchor}
 
 
@@ -125,6 +138,9 @@ def table(raw, meta, out_md, out_csv):
             diff = luz["rays"] / anc["rays"] - 1
             if abs(diff) > RAY_TOLERANCE:
                 bad_rays.append(f"{scene} {size_name(size)}: Luz {luz['rays']:,} rays, the anchor {anc['rays']:,}")
+            inp = best.get(("inproc", scene, size))
+            if inp and inp["rays"] != luz["rays"]:
+                bad_rays.append(f"{scene} {size_name(size)}: luz render {luz['rays']:,} rays, in process {inp['rays']:,}")
             lp = best.get(("luzprim", scene, size))
             ap = best.get(("anchorprim", scene, size))
             pov = best.get(("pov", scene, size))
@@ -133,6 +149,8 @@ def table(raw, meta, out_md, out_csv):
                 "luz_mrays": luz["mrays"], "anchor_mrays": anc["mrays"], "ratio": luz["mrays"] / anc["mrays"],
                 "luz_rays": luz["rays"], "anchor_rays": anc["rays"], "rays_diff_pct": 100 * diff,
                 "luz_seconds": luz["seconds"], "anchor_seconds": anc["seconds"],
+                "inproc_mrays": inp["mrays"] if inp else None,
+                "cli_over_inproc": luz["seconds"] / inp["seconds"] if inp else None,
                 "luz_primary_mrays": lp["mrays"] if lp else None,
                 "anchor_packets_primary_mrays": ap["mrays"] if ap else None,
                 "primary_ratio": lp["mrays"] / ap["mrays"] if lp and ap else None,
@@ -152,17 +170,25 @@ def table(raw, meta, out_md, out_csv):
     L = [open(meta).read().rstrip(), ""]
     L.append("### Whitted: `luz render` against the anchor (Mrays/s, best of the repetitions)")
     L.append("")
-    L.append("| scene | size | Luz Mrays/s | anchor Mrays/s | Luz / anchor | rays Luz | rays anchor | Δ rays | Luz PSNR dB | max abs |")
-    L.append("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+    L.append("\"in process\": the same file and size rendered by `luz_file_bench` (the public API in one")
+    L.append("process, one warm-up render, then timed renders); \"CLI s / in-process s\": `luz render`'s")
+    L.append("render seconds over the in-process render's, best of each (what a one-shot render pays that")
+    L.append("the renders after it do not).")
+    L.append("")
+    L.append("| scene | size | Luz Mrays/s | anchor Mrays/s | Luz / anchor | in process Mrays/s | CLI s / in-process s "
+             "| rays Luz | rays anchor | Δ rays | Luz PSNR dB | max abs |")
+    L.append("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for size in sizes:
         rs = [r for r in rows if (r["width"], r["height"]) == size]
         for r in rs:
             L.append(f"| {r['scene']} | {size_name(size)} | {r['luz_mrays']:.2f} | {r['anchor_mrays']:.2f} | {r['ratio']:.2f} | "
-                     f"{r['luz_rays']:,} | {r['anchor_rays']:,} | {r['rays_diff_pct']:+.2f} % | "
+                     f"{f(r['inproc_mrays'])} | {f(r['cli_over_inproc'])} | {r['luz_rays']:,} | {r['anchor_rays']:,} | {r['rays_diff_pct']:+.2f} % | "
                      f"{f(r['psnr_db'], '{:.1f}')}{' (verify: FAIL)' if r['verify'] == 'FAIL' else ''} | {f(r['max_abs'], '{:.2g}')} |")
         g = geomean([r["ratio"] for r in rs])
-        L.append(f"| **geometric mean** | {size_name(size)} | | | **{f(g)}** | | | | | |")
-    L.append(f"| **geometric mean, all** | | | | **{f(geomean([r['ratio'] for r in rows]))}** | | | | | |")
+        L.append(f"| **geometric mean** | {size_name(size)} | | | **{f(g)}** | | "
+                 f"{f(geomean([r['cli_over_inproc'] for r in rs]))} | | | | | |")
+    L.append(f"| **geometric mean, all** | | | | **{f(geomean([r['ratio'] for r in rows]))}** | | "
+             f"{f(geomean([r['cli_over_inproc'] for r in rows]))} | | | | | |")
     L.append("")
     prim = [r for r in rows if r["anchor_packets_primary_mrays"] is not None]
     if prim:
