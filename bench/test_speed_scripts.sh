@@ -6,7 +6,7 @@
 #   2. scripts/speed_table.py takes the best of the rounds, computes Luz / anchor and the
 #      geometric mean, and exits 4 when the two ray counts are more than 1 % apart.
 #   3. build/luz_file_bench renders a file in process with the rays `luz render` traces, and
-#      speed_table.py takes its least iteration time for the CLI / in-process column.
+#      speed_table.py takes its least entry (a mean over iterations) for the CLI / in-process column.
 #   bench/test_speed_scripts.sh LUZ_BINARY SOURCE_DIR WORK_DIR FILE_BENCH_BINARY
 set -euo pipefail
 luz="$1" src="$2" work="$3" file_bench="$4"

@@ -8,7 +8,8 @@ RAW_DIR holds one file per process run, named TOOL__SCENE__WxH__REP.out, where T
   luz          `luz render ... --stats` (Whitted): the last stdout line is the --stats JSON
   luzprim      the same with `luz render --primary-only` (eye rays only)
   inproc       luz_file_bench's Google Benchmark JSON (--benchmark_out): the same render in one
-               process, each timed iteration by its render seconds; the least iteration time counts
+               process, each iteration timed by its render seconds; an entry's real_time is the
+               mean over its iterations, and the least entry counts (as the best round does)
   anchor       `embree_anchor --mode whitted`: the last line `mode=... rays=... seconds=...`
   anchorprim   `embree_anchor --mode primary --packets`
   pov          `povray ...`: its "Trace Time" line
