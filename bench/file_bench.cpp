@@ -2,8 +2,9 @@
 // (include/luz/luz.h) as the command calls it: one Renderer per file and size, one warm-up
 // render, then timed renders, each iteration timed by the render's own seconds
 // (Stats::render_seconds, what `luz render --stats` reports as "render"). The speed table
-// (scripts/speed-table.sh) puts it beside the whole-process `luz render`: their ratio is what a
-// one-shot render pays that the renders after it do not (issue 11: within 10 % at 512²).
+// (scripts/speed-table.sh) puts it beside `luz render`'s own render seconds (`--stats`; the
+// process start, load, BVH and program are outside both): their ratio is what a one-shot render
+// pays that the renders after it do not (issue 11: within 10 % at 512²).
 //
 //   build/luz_file_bench --file=NAME=PATH [--file=...] --size=WxH [--size=...]
 //                        [Google Benchmark flags, e.g. --benchmark_out=FILE.json]

@@ -49,10 +49,12 @@ rm -f "$work/raw/anchor__s1__64x64__3.out"
   --benchmark_out="$work/fb.json" --benchmark_out_format=json > "$work/fb.log" 2>&1 ||
   { cat "$work/fb.log" >&2; fail "luz_file_bench failed"; }
 fb_rays="$(python3 -c 'import json,sys; print(int(json.load(open(sys.argv[1]))["benchmarks"][0]["rays"]))' "$work/fb.json")"
-cli_rays="$("$luz" render "$src/tests/scenes/spd/tetra_s4.nff" --width 32 --height 32 --stats -o /dev/null --quiet |
+cli_rays="$(LUZ_WAIT_FOR_KERNELS=1 "$luz" render "$src/tests/scenes/spd/tetra_s4.nff" --width 32 --height 32 --stats -o /dev/null --quiet |
             tail -n 1 | python3 -c 'import json,sys; print(json.load(sys.stdin)["rays"]["total"])')"
 [[ "$fb_rays" == "$cli_rays" ]] || fail "luz_file_bench traced $fb_rays rays, luz render $cli_rays"
-"$file_bench" --file=x=/no/such/scene.nff --size=8x8 > "$work/fb-missing.log" 2>&1 && fail "a missing file: exit 0"
+rc=0
+"$file_bench" --file=x=/no/such/scene.nff --size=8x8 > "$work/fb-missing.log" 2>&1 || rc=$?
+[[ $rc -eq 1 ]] || fail "a missing file: exit $rc, not 1"
 grep -q "/no/such/scene.nff" "$work/fb-missing.log" || fail "a missing file: the message does not name it"
 inproc_json() {  # rays, then iteration times in ms
   local rays="$1"; shift

@@ -52,6 +52,8 @@ def parse_inproc(path):
         raise SystemExit(f"speed_table.py: {path}: no timed render (see the inproc-log file beside it)")
     scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
     seconds = min(b["real_time"] * scale[b["time_unit"]] for b in runs)
+    if not seconds > 0:
+        raise SystemExit(f"speed_table.py: {path}: a render of no measurable time (too small to time)")
     rays = int(runs[0]["rays"])
     return {"rays": rays, "seconds": seconds, "mrays": rays / seconds / 1e6}
 
@@ -218,7 +220,8 @@ def table(raw, meta, out_md, out_csv):
                      f"{r['luz_seconds']:.3f} | {r['pov_over_luz']:.1f} |")
         L.append("")
     if bad_rays:
-        L.append("**Ray counts differ by more than %.0f %%** (not the same ray tree; the ratio is not like for like):"
+        L.append("**Ray counts differ** (Luz and the anchor by more than %.0f %%, or `luz render` and the same "
+                 "render in process at all: not the same ray tree, so the ratio is not like for like):"
                  % (100 * RAY_TOLERANCE))
         L.extend(f"- {b}" for b in bad_rays)
         L.append("")

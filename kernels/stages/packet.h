@@ -423,6 +423,8 @@ LUZ_INLINE int packet_frustum(LUZ_GLOBAL const LuzBvhNode* n, const PacketRays* 
     frustum_axis(R4(n->lo_x), R4(n->hi_x), p->sign & 1, p->o_lo[0], p->o_hi[0], p->i_lo[0], p->i_hi[0], &lx, &fx);
     frustum_axis(R4(n->lo_y), R4(n->hi_y), p->sign & 2, p->o_lo[1], p->o_hi[1], p->i_lo[1], p->i_hi[1], &ly, &fy);
     frustum_axis(R4(n->lo_z), R4(n->hi_z), p->sign & 4, p->o_lo[2], p->o_hi[2], p->i_lo[2], p->i_hi[2], &lz, &fz);
+    // No operand is NaN (finite bounds and inverses, ±inf planes give ±inf): min/max, single
+    // instructions, as in node_intersect.
     const real4 tnear = max(max(lx, ly), max(lz, make_real4_s(p->tmin_lo)));
     const real4 tfar = min(min(fx, fy), min(fz, make_real4_s(tmax_hi))) * LUZ_BOX_ROBUST;
     const real_mask4 hit = tnear <= tfar;
