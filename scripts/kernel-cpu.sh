@@ -18,13 +18,12 @@ shift 5
 work="$build/kernel-cpu"
 mkdir -p "$work"
 export LUZ_CACHE_DIR="$work/cache" LUZ_WAIT_FOR_KERNELS=1
-render() { LUZ_KERNEL_DIR="$1" "$build/luz" render "$scene" --width "$size" --height "$size" -o /dev/null --quiet "${@:2}"; }
-render "$a" "$@" && render "$b" "$@"
+render=("$build/luz" render "$scene" --width "$size" --height "$size" -o /dev/null --quiet "$@")
+LUZ_KERNEL_DIR="$a" "${render[@]}" && LUZ_KERNEL_DIR="$b" "${render[@]}"  # the builds, untimed
 for _ in $(seq "$rounds"); do
   for ab in A B; do
     dir=$a; [[ $ab == B ]] && dir=$b
-    LUZ_KERNEL_DIR="$dir" perf record -q -F 1000 -e cpu-clock -o "$work/perf.data" \
-      "$build/luz" render "$scene" --width "$size" --height "$size" -o /dev/null --quiet "$@" 2> /dev/null
+    LUZ_KERNEL_DIR="$dir" perf record -q -F 1000 -e cpu-clock -o "$work/perf.data" "${render[@]}" 2> /dev/null
     echo "$ab $(perf script -i "$work/perf.data" -F ip,dso 2> /dev/null | grep -c luz_render || true)"
   done
 done | python3 -c "

@@ -5,6 +5,7 @@
 #include "bvh/bvh4.h"
 #include "bvh/prefault.h"
 #include "bvh/round_outwards.h"
+#include "child_box.h"
 
 #include <gtest/gtest.h>
 
@@ -21,21 +22,7 @@
 namespace luz {
 namespace {
 
-struct Lane {
-    float lo[3], hi[3];
-};
-
-Lane lane_box(const LuzBvhNode& n, int lane) {
-    const float* lx = &n.lo_x.x;
-    const float* ly = &n.lo_y.x;
-    const float* lz = &n.lo_z.x;
-    const float* hx = &n.hi_x.x;
-    const float* hy = &n.hi_y.x;
-    const float* hz = &n.hi_z.x;
-    return Lane{{lx[lane], ly[lane], lz[lane]}, {hx[lane], hy[lane], hz[lane]}};
-}
-
-bool contains(const Lane& outer, const glm::dvec3& lo, const glm::dvec3& hi) {
+bool contains(const ChildBox& outer, const glm::dvec3& lo, const glm::dvec3& hi) {
     for (int a = 0; a < 3; ++a)
         if (!(outer.lo[a] <= lo[a] && hi[a] <= outer.hi[a])) return false;
     return true;
@@ -63,7 +50,7 @@ void check_node(const Bvh4& bvh, const std::vector<BvhPrimitive>& prims, int nod
     max_depth = std::max(max_depth, depth);
     const LuzBvhNode& n = bvh.nodes[static_cast<std::size_t>(node)];
     for (int lane = 0; lane < 4; ++lane) {
-        const Lane box = lane_box(n, lane);
+        const ChildBox box = child_box(n, lane);
         const int child = n.child[lane];
         if (box.lo[0] > box.hi[0]) {  // empty slot
             EXPECT_EQ(child, 0);
@@ -74,7 +61,7 @@ void check_node(const Bvh4& bvh, const std::vector<BvhPrimitive>& prims, int nod
             // The child's own lanes must lie inside this box.
             const LuzBvhNode& c = bvh.nodes[static_cast<std::size_t>(child)];
             for (int l = 0; l < 4; ++l) {
-                const Lane cb = lane_box(c, l);
+                const ChildBox cb = child_box(c, l);
                 if (cb.lo[0] > cb.hi[0]) continue;
                 EXPECT_TRUE(
                     contains(box, glm::dvec3(cb.lo[0], cb.lo[1], cb.lo[2]), glm::dvec3(cb.hi[0], cb.hi[1], cb.hi[2])));
@@ -228,7 +215,7 @@ TEST(Bvh, BoxesAreRoundedOutwardsToFloat) {
     // A box whose double bounds are not floats must still contain them after conversion.
     const double lo = 0.1, hi = 0.3;  // neither is a float
     const Bvh4 bvh = build_bvh4({BvhPrimitive{glm::dvec3(lo), glm::dvec3(hi), LUZ_KIND_SPHERE, 0}});
-    const Lane box = lane_box(bvh.nodes[0], 0);
+    const ChildBox box = child_box(bvh.nodes[0], 0);
     for (int a = 0; a < 3; ++a) {
         EXPECT_LE(static_cast<double>(box.lo[a]), lo);
         EXPECT_GE(static_cast<double>(box.hi[a]), hi);

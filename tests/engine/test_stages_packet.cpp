@@ -5,6 +5,7 @@
 // coherent packets (one origin, nearby directions: the planes picked once for the packet),
 // incoherent ones, partial packets, axis-parallel lanes, short segments and non-finite lanes;
 // the packet's camera rays; and a whole ray tree per lane (colour to the bit and ray counts).
+#include "child_box.h"
 #include "render/device_scene.h"
 #include "scene/load.h"
 
@@ -149,8 +150,6 @@ TEST(StagePacket, ClosestAndAnyHitOfEveryLaneAreTheSingleRayOnes) {
               (1 << LUZ_KIND_SPHERE) | (1 << LUZ_KIND_TRIANGLE) | (1 << LUZ_KIND_CONE) | (1 << LUZ_KIND_PLANE));
 }
 
-float lane4(const float4& v, int c) { return c == 0 ? v.x : c == 1 ? v.y : c == 2 ? v.z : v.w; }
-
 // A packet of shadow rays: origins spread over a small patch, every lane towards one point (a
 // light), so they share their direction signs and have a frustum unless a lane is parallel.
 void shadow_packet(std::mt19937& rng, Ray* rays) {
@@ -183,11 +182,10 @@ TEST(StagePacket, TheFrustumKeepsEveryChildALaneHits) {
             shadow_packet(rng, rays);
         if (i % 5 == 1 || i % 3 == 0) {  // lane 0 aimed at a corner of some child box
             const LuzBvhNode& n = d.nodes[rng() % d.nodes.size()];
-            const int c = static_cast<int>(rng() % 4);
-            if (lane4(n.lo_x, c) <= lane4(n.hi_x, c)) {  // not an empty slot
-                const float3 corner = make_float3(rng() & 1 ? lane4(n.lo_x, c) : lane4(n.hi_x, c),
-                                                  rng() & 1 ? lane4(n.lo_y, c) : lane4(n.hi_y, c),
-                                                  rng() & 1 ? lane4(n.lo_z, c) : lane4(n.hi_z, c));
+            const ChildBox b = child_box(n, static_cast<int>(rng() % 4));
+            if (b.lo[0] <= b.hi[0]) {  // not an empty slot
+                const float3 corner = make_float3(rng() & 1 ? b.lo[0] : b.hi[0], rng() & 1 ? b.lo[1] : b.hi[1],
+                                                  rng() & 1 ? b.lo[2] : b.hi[2]);
                 rays[0].d = safe_normalize3(corner - rays[0].o);
             }
             // every lane that ray: the bounds are then its own values, and only the robust far
